@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(celray VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CELRAY_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CELRAY_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(CELRAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(CELRAY_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Warnings are per target so that third-party headers stay quiet.
+add_library(celray_warnings INTERFACE)
+target_compile_options(celray_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers)
+
+find_package(glm REQUIRED)
+find_package(TBB REQUIRED)
+find_package(embree 3.13 REQUIRED)
+# Debian's OpenImageIO config names /usr/include/opencv4 as an include folder even when OpenCV's
+# headers are not installed, which CMake rejects; celray uses no OpenCV, so the imported target is
+# built from the library files instead.
+find_path(OIIO_INCLUDE_DIR OpenImageIO/imageio.h REQUIRED)
+find_library(OIIO_LIBRARY OpenImageIO REQUIRED)
+find_library(OIIO_UTIL_LIBRARY OpenImageIO_Util REQUIRED)
+add_library(celray_oiio INTERFACE)
+target_include_directories(celray_oiio SYSTEM INTERFACE ${OIIO_INCLUDE_DIR})
+target_link_libraries(celray_oiio INTERFACE ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY})
+find_package(OpenMesh REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(toon/shading)
+add_subdirectory(tracer/scene)
+add_subdirectory(tracer)
+add_subdirectory(tracer/cli)
+add_subdirectory(examples)
+
+if(CELRAY_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()
+
+if(CELRAY_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,2 @@
+add_executable(make_meshes make_meshes.cpp)
+target_link_libraries(make_meshes PRIVATE celray_scene celray_warnings)

@@ -1,0 +1,16 @@
+#pragma once
+// What the shading needs to know about one visible surface point. The fields are the fragment
+// shader's inputs, in view space, so a hit from Embree and a fragment from OpenGL are the same
+// record and the same function shades both.
+#include <glm/glm.hpp>
+
+namespace celray {
+
+struct HitRecord {
+    glm::vec3 normalView{0.0f};    // fragNormal: interpolated, normal-matrix transformed, unnormalised
+    glm::vec3 positionView{0.0f};  // fragPosition
+    glm::vec4 lightView{0.0f};     // lightVSPosition = viewMatrix * lightPosition
+    bool shadowed = false;         // a shadow ray found the light blocked
+};
+
+}  // namespace celray

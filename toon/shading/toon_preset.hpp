@@ -1,0 +1,38 @@
+#pragma once
+// The toon look's free parameters. The "seed" preset is the report's GLSL, quirks included; other
+// presets change only these numbers or the lighting mode, never the shape of the computation.
+#include <string>
+#include <vector>
+
+namespace celray {
+
+enum class LightingMode {
+    // The seed's quirk: the light's view-space position is used as a direction from the origin of
+    // view space (the eye), whatever point is shaded.
+    Seed,
+    // The physically intended variant: L = normalize(light - P) for a point light (w = 1),
+    // the light's direction for a directional one (w = 0).
+    Point,
+};
+
+struct ToonPreset {
+    std::string name = "seed";
+    LightingMode lighting = LightingMode::Seed;
+    float silhouetteThreshold = 0.2f;  // N.V at or under this is the black line
+    float bandThreshold = 0.2f;        // intensity above this (and under highlight) is the mid band
+    float highlightThreshold = 0.97f;  // intensity above this multiplies by shininess
+    float midScale = 0.7f;
+    float lowScale = 0.3f;
+};
+
+// The seed preset first; the returned list is the documented set of names.
+const std::vector<ToonPreset>& builtinPresets();
+
+// Throws std::invalid_argument naming the unknown preset and the known ones.
+ToonPreset presetByName(const std::string& name);
+
+const char* lightingModeName(LightingMode mode);
+// Returns false when the name is not a lighting mode.
+bool parseLightingMode(const std::string& name, LightingMode& out);
+
+}  // namespace celray

@@ -1,0 +1,63 @@
+#include "toon/shading/toon_shading.hpp"
+
+#include <cmath>
+
+namespace celray {
+
+namespace {
+// GLSL's normalize of a zero vector is undefined; returning zero keeps the result finite so it
+// lands in the silhouette branch instead of poisoning a float image with NaN.
+glm::vec3 safeNormalize(const glm::vec3& v) {
+    const float len2 = glm::dot(v, v);
+    if (!(len2 > 0.0f) || !std::isfinite(len2)) return glm::vec3(0.0f);
+    return v / std::sqrt(len2);
+}
+}  // namespace
+
+glm::vec3 lightDirectionView(const glm::vec4& lightView, const glm::vec3& positionView, LightingMode mode) {
+    const glm::vec3 light(lightView);
+    if (mode == LightingMode::Point && lightView.w != 0.0f) return safeNormalize(light - positionView);
+    return safeNormalize(light);
+}
+
+ToonBand bandOf(float intensity, const ToonPreset& preset) {
+    if (intensity > preset.highlightThreshold) return ToonBand::Highlight;
+    // Exactly at the highlight threshold the seed's two tests both fail and the pixel is low band.
+    if (intensity > preset.bandThreshold && intensity < preset.highlightThreshold) return ToonBand::Mid;
+    return ToonBand::Low;
+}
+
+ToonSample shadeToon(const HitRecord& hit, const Material& material, const ToonPreset& preset) {
+    ToonSample out;
+    const glm::vec3 normal = safeNormalize(hit.normalView);
+    const glm::vec3 lightDir = lightDirectionView(hit.lightView, hit.positionView, preset.lighting);
+    float intensity = std::fmax(0.0f, glm::dot(normal, lightDir));
+    if (hit.shadowed) intensity = 0.0f;
+
+    glm::vec3 color = material.ambientColor + material.diffuseColor * intensity;
+    glm::vec3 aux = color;
+    const glm::vec3 viewDir = safeNormalize(-hit.positionView);
+    const float facing = std::fmax(0.0f, glm::dot(normal, viewDir));
+    out.silhouette = facing <= preset.silhouetteThreshold;
+    if (out.silhouette) aux = glm::vec3(0.0f);
+    if (intensity > preset.highlightThreshold) aux *= material.shininess;
+    // The seed's quirk: the highlight band falls into the else branch, so it is shininess * 0.3.
+    if (intensity > preset.bandThreshold && intensity < preset.highlightThreshold) {
+        color = aux * preset.midScale;
+    } else {
+        color = aux * preset.lowScale;
+    }
+    out.color = color;
+    out.intensity = intensity;
+    out.facing = facing;
+    out.band = bandOf(intensity, preset);
+    return out;
+}
+
+unsigned char quantizeUnorm8(float value) {
+    if (!(value > 0.0f)) return 0;  // also catches NaN
+    if (value >= 1.0f) return 255;
+    return static_cast<unsigned char>(std::lrint(value * 255.0f));
+}
+
+}  // namespace celray

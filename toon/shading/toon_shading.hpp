@@ -1,0 +1,33 @@
+#pragma once
+// The seed's fragment shader as a pure function. Every value is float, in the order GLSL computes
+// it, so that a traced pixel and a rasterised one round the same way.
+#include <glm/glm.hpp>
+
+#include "toon/shading/hit_record.hpp"
+#include "toon/shading/material.hpp"
+#include "toon/shading/toon_preset.hpp"
+
+namespace celray {
+
+enum class ToonBand : unsigned char { Low = 0, Mid = 1, Highlight = 2 };
+
+struct ToonSample {
+    glm::vec3 color{0.0f};  // unclamped linear output, as fragColor.rgb before the framebuffer clamps it
+    float intensity = 0.0f; // max(0, N.L), zero when shadowed
+    float facing = 0.0f;    // max(0, N.V), the silhouette test's value
+    ToonBand band = ToonBand::Low;
+    bool silhouette = false;
+};
+
+// Unit direction towards the light in view space for the given mode. In Seed mode it does not
+// depend on the shaded point; shadow rays follow the same direction so they test what is shaded.
+glm::vec3 lightDirectionView(const glm::vec4& lightView, const glm::vec3& positionView, LightingMode mode);
+
+ToonBand bandOf(float intensity, const ToonPreset& preset);
+
+ToonSample shadeToon(const HitRecord& hit, const Material& material, const ToonPreset& preset);
+
+// The framebuffer's conversion of one channel: clamp to [0,1], scale to 255, round to nearest.
+unsigned char quantizeUnorm8(float value);
+
+}  // namespace celray

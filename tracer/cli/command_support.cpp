@@ -1,0 +1,98 @@
+#include "tracer/cli/command_support.hpp"
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <stdexcept>
+
+#include <unistd.h>
+
+#include "tracer/scene/error.hpp"
+
+namespace celray::cli {
+
+namespace {
+std::atomic<bool> interrupted{false};
+bool progressShown = false;
+
+extern "C" void onInterrupt(int) { interrupted.store(true); }
+
+bool samePath(const std::string& a, const std::string& b) {
+    std::error_code ec1, ec2;
+    const auto pa = std::filesystem::weakly_canonical(a, ec1);
+    const auto pb = std::filesystem::weakly_canonical(b, ec2);
+    return !ec1 && !ec2 && pa == pb;
+}
+}  // namespace
+
+const std::atomic<bool>& interruptFlag() { return interrupted; }
+
+void installInterruptHandler() {
+    struct sigaction action {};
+    action.sa_handler = onInterrupt;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, nullptr);
+    sigaction(SIGTERM, &action, nullptr);
+}
+
+std::function<void(double)> terminalProgress(const std::string& label) {
+    if (!::isatty(STDERR_FILENO)) return {};
+    return [label](double fraction) {
+        std::fprintf(stderr, "\rcelray: %s %3d%%", label.c_str(), int(fraction * 100.0));
+        std::fflush(stderr);
+        progressShown = true;
+    };
+}
+
+void endProgressLine() {
+    if (progressShown) std::fputc('\n', stderr);
+    progressShown = false;
+}
+
+void parseSize(const std::string& text, int& width, int& height) {
+    const auto x = text.find_first_of("xX");
+    try {
+        if (x == std::string::npos) throw std::invalid_argument("");
+        std::size_t used = 0;
+        const long long w = std::stoll(text.substr(0, x), &used);
+        if (used != x) throw std::invalid_argument("");
+        const std::string rest = text.substr(x + 1);
+        const long long h = std::stoll(rest, &used);
+        if (used != rest.size()) throw std::invalid_argument("");
+        if (w <= 0 || h <= 0 || w > (1 << 30) || h > (1 << 30)) throw std::out_of_range("");
+        width = int(w);
+        height = int(h);
+    } catch (const std::exception&) {
+        throw Error("--size " + text + ": expected WIDTHxHEIGHT with positive integers, e.g. 1920x1080");
+    }
+}
+
+void refuseToOverwriteInputs(const std::string& output, const Scene& scene) {
+    if (samePath(output, scene.source)) throw fileError(output, "refusing to write over the input scene file");
+    for (const SceneObject& object : scene.objects)
+        if (object.mesh && samePath(output, object.mesh->source))
+            throw fileError(output, "refusing to write over an input mesh file");
+}
+
+void StageTimer::print(bool enabled) const {
+    if (!enabled) return;
+    std::string line = "celray: times:";
+    char buffer[64];
+    for (const auto& [stage, seconds] : stages_) {
+        std::snprintf(buffer, sizeof buffer, " %s %.3f s,", stage.c_str(), seconds);
+        line += buffer;
+    }
+    if (!stages_.empty()) line.pop_back();
+    std::fprintf(stderr, "%s\n", line.c_str());
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void printWarnings(const std::vector<std::string>& warnings) {
+    for (const std::string& w : warnings) std::fprintf(stderr, "celray: warning: %s\n", w.c_str());
+}
+
+}  // namespace celray::cli

@@ -1,0 +1,72 @@
+#include "tracer/cli/render_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "tracer/cli/scene_arguments.hpp"
+#include "tracer/image_io.hpp"
+#include "tracer/renderer.hpp"
+#include "tracer/scene/error.hpp"
+#include "tracer/trace_scene.hpp"
+
+namespace celray::cli {
+
+namespace {
+
+struct RenderArguments {
+    SceneArguments scene;
+    std::string output;
+    int threads = 0;
+    std::string quality = "medium";
+};
+
+int runRender(const RenderArguments& args) {
+    checkWritableImagePath(args.output);
+    StageTimer timer;
+    LoadedScene loaded = loadSceneWithArguments(args.scene, timer);
+    const Scene& scene = loaded.scene;
+    refuseToOverwriteInputs(args.output, scene);
+
+    BuildOptions build;
+    if (!parseBuildQuality(args.quality, build.quality)) throw Error("--quality " + args.quality + ": expected low, medium or high");
+    const TraceScene traced(scene, build);
+    timer.add("bvh", traced.buildSeconds());
+
+    RenderOptions options;
+    options.shadows = scene.shadows;
+    options.threads = args.threads;
+    options.clampSamples = !isFloatFormat(args.output);
+    options.progress = terminalProgress("tracing");
+    options.cancel = &interruptFlag();
+    RenderStats stats;
+    Framebuffer framebuffer = render(scene, traced, options, &stats);
+    endProgressLine();
+    timer.add("trace", stats.seconds);
+
+    const auto writeStart = std::chrono::steady_clock::now();
+    writeImage(args.output, framebuffer);
+    timer.add("write", secondsSince(writeStart));
+    timer.print(args.scene.verbose);
+    if (args.scene.verbose) {
+        const double mrays = double(stats.primaryRays + stats.shadowRays) / stats.seconds * 1e-6;
+        std::fprintf(stderr, "celray: %zu triangles, %dx%d, %zu primary + %zu shadow rays, %.1f Mrays/s\n", loaded.triangles,
+                     scene.image.width, scene.image.height, stats.primaryRays, stats.shadowRays, mrays);
+    }
+    return 0;
+}
+
+}  // namespace
+
+void addRenderCommand(CLI::App& app, int& exitCode) {
+    auto args = std::make_shared<RenderArguments>();
+    CLI::App* command = app.add_subcommand("render", "ray-trace the toon look of a scene to an image file");
+    addSceneArguments(*command, args->scene);
+    command->add_option("-o,--output", args->output, "output image; the format follows the extension (.png .exr .tif .jpg)")->required();
+    command->add_option("--threads", args->threads, "worker threads (default: all cores); the image does not depend on it")
+        ->check(CLI::Range(0, 4096));
+    command->add_option("--quality", args->quality, "BVH build quality: low, medium or high");
+    command->callback([args, &exitCode] { exitCode = runRender(*args); });
+}
+
+}  // namespace celray::cli

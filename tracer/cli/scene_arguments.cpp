@@ -1,0 +1,46 @@
+#include "tracer/cli/scene_arguments.hpp"
+
+#include "tracer/scene/error.hpp"
+#include "tracer/scene/scene_validation.hpp"
+
+namespace celray::cli {
+
+void addSceneArguments(CLI::App& command, SceneArguments& args) {
+    command.add_option("scene", args.scene, "JSON scene file, or a mesh file (.obj .ply .off .stl) to frame automatically")->required();
+    command.add_option("--size", args.size, "image size WIDTHxHEIGHT (overrides the scene's image size)");
+    command.add_flag("--shadows", args.shadows, "trace shadow rays: points that cannot see the light fall to the lowest band");
+    command.add_option("--samples", args.samples, "anti-aliasing: NxN stratified samples per pixel (1 = one ray through the centre)");
+    command.add_flag("--flip-normals", args.flipNormals, "reverse the winding and normals of every mesh (meshes wound inward)");
+    command.add_flag("--recompute-normals", args.recomputeNormals, "ignore normals stored in mesh files");
+    command.add_option("--preset", args.preset, "toon preset (seed, point)");
+    command.add_option("--lighting", args.lighting, "light direction rule: seed (the report's quirk) or point (normalize(light - P))");
+    command.add_flag("-v,--verbose", args.verbose, "print the time of each stage");
+}
+
+LoadedScene loadSceneWithArguments(const SceneArguments& args, StageTimer& timer) {
+    SceneLoadOptions options;
+    options.flipNormals = args.flipNormals;
+    options.recomputeNormals = args.recomputeNormals;
+    if (!args.size.empty()) parseSize(args.size, options.width, options.height);
+    LoadedScene loaded = loadScene(args.scene, options);
+    printWarnings(loaded.warnings);
+    timer.add("load", loaded.loadSeconds);
+    timer.add("normals", loaded.normalSeconds);
+
+    Scene& scene = loaded.scene;
+    if (args.shadows) scene.shadows = true;
+    if (args.samples != 0) scene.image.samples = args.samples;
+    if (!args.preset.empty()) {
+        try {
+            scene.toon = presetByName(args.preset);
+        } catch (const std::invalid_argument& e) {
+            throw Error(std::string("--preset: ") + e.what());
+        }
+    }
+    if (!args.lighting.empty() && !parseLightingMode(args.lighting, scene.toon.lighting))
+        throw Error("--lighting " + args.lighting + ": expected seed or point");
+    validateScene(scene);
+    return loaded;
+}
+
+}  // namespace celray::cli

@@ -1,0 +1,31 @@
+#pragma once
+// The options every scene-consuming subcommand (render, raster, compare, bench) accepts, and how
+// they override the scene file.
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "tracer/cli/command_support.hpp"
+#include "tracer/scene/scene_file.hpp"
+
+namespace celray::cli {
+
+struct SceneArguments {
+    std::string scene;
+    std::string size;          // "WxH"
+    bool shadows = false;
+    int samples = 0;           // 0: the scene's value
+    bool flipNormals = false;
+    bool recomputeNormals = false;
+    std::string preset;
+    std::string lighting;
+    bool verbose = false;
+};
+
+void addSceneArguments(CLI::App& command, SceneArguments& args);
+
+// Loads the scene, applies the overrides, validates it; prints mesh warnings. Adds "load" and
+// "normals" to the timer.
+LoadedScene loadSceneWithArguments(const SceneArguments& args, StageTimer& timer);
+
+}  // namespace celray::cli

@@ -1,0 +1,44 @@
+#pragma once
+// Private to tracer/: the Embree handles behind TraceScene.
+#include <embree3/rtcore.h>
+
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "tracer/trace_scene.hpp"
+
+namespace celray {
+
+// Embree reports errors through a callback; it records the first one so the caller can turn it
+// into an exception once the Embree call has returned.
+struct EmbreeErrorSink {
+    std::mutex mutex;
+    std::string message;
+};
+
+struct ObjectShadingData {
+    glm::mat3 normalMatrix;          // mat3(transpose(inverse(view * model))), set per render
+    const glm::vec3* normals;        // object-space vertex normals
+    const glm::uvec3* triangles;
+};
+
+struct TraceScene::Impl {
+    RTCDevice device = nullptr;
+    RTCScene scene = nullptr;
+    EmbreeErrorSink errors;
+    double buildSeconds = 0.0;
+    std::size_t triangles = 0;
+    float scale = 1.0f;
+    std::vector<glm::mat4> models;
+    std::vector<const TriangleMesh*> meshes;
+
+    // Throws Error("embree: <call>: <code>: <message>") if Embree reported an error.
+    void check(const char* call);
+};
+
+const char* embreeErrorName(RTCError code);
+
+}  // namespace celray

@@ -1,0 +1,138 @@
+#include "tracer/image_io.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include "tracer/scene/error.hpp"
+
+namespace celray {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string lowerExtension(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    for (char& c : ext) c = char(std::tolower((unsigned char)c));
+    return ext;
+}
+
+// The temporary keeps the extension so OpenImageIO picks the same format for it.
+std::string temporaryPathFor(const std::string& path) {
+    const fs::path target(path);
+    const std::string name = "." + target.stem().string() + ".celray-tmp-" + std::to_string(::getpid()) + target.extension().string();
+    return (target.parent_path() / name).string();
+}
+
+void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& writeTo) {
+    const std::string temporary = temporaryPathFor(path);
+    try {
+        writeTo(temporary);
+    } catch (...) {
+        std::remove(temporary.c_str());
+        throw;
+    }
+    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+        const std::string reason = std::strerror(errno);
+        std::remove(temporary.c_str());
+        throw fileError(path, "cannot move the finished file into place (" + reason + ")");
+    }
+}
+
+void writePixels(const std::string& target, const std::string& temporary, int width, int height, int channels,
+                 OIIO::TypeDesc fileType, OIIO::TypeDesc memoryType, const void* pixels) {
+    auto out = OIIO::ImageOutput::create(temporary);
+    if (!out) throw fileError(target, "cannot write this image format (" + OIIO::geterror() + ")");
+    OIIO::ImageSpec spec(width, height, channels, fileType);
+    if (channels == 4) spec.alpha_channel = 3;
+    if (!out->open(temporary, spec)) throw fileError(target, "cannot write (" + out->geterror() + ")");
+    if (!out->write_image(memoryType, pixels)) {
+        const std::string reason = out->geterror();
+        out->close();
+        throw fileError(target, "write failed (" + reason + ")");
+    }
+    if (!out->close()) throw fileError(target, "write failed while closing (" + out->geterror() + ")");
+}
+
+}  // namespace
+
+Image8 toImage8(const Framebuffer& framebuffer, int channels) {
+    Image8 image;
+    image.width = framebuffer.width;
+    image.height = framebuffer.height;
+    image.channels = channels;
+    image.pixels.resize(std::size_t(image.width) * image.height * channels);
+    for (std::size_t i = 0; i < framebuffer.color.size(); ++i)
+        for (int c = 0; c < channels; ++c) image.pixels[i * channels + c] = quantizeUnorm8(framebuffer.color[i][c]);
+    return image;
+}
+
+bool isFloatFormat(const std::string& path) {
+    const std::string ext = lowerExtension(path);
+    return ext == ".exr" || ext == ".hdr" || ext == ".pfm";
+}
+
+void checkWritableImagePath(const std::string& path) {
+    const std::string ext = lowerExtension(path);
+    if (ext.empty()) throw fileError(path, "output has no extension; name the format, e.g. .png or .exr");
+    auto probe = OIIO::ImageOutput::create(path);
+    if (!probe) throw fileError(path, "no image format writes \"" + ext + "\" (try .png, .exr, .tif, .jpg)");
+    fs::path folder = fs::path(path).parent_path();
+    if (folder.empty()) folder = ".";
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec)) throw fileError(path, "the folder " + folder.string() + " does not exist");
+    if (::access(folder.c_str(), W_OK) != 0) throw fileError(path, "the folder " + folder.string() + " is not writable");
+    if (fs::is_directory(path, ec)) throw fileError(path, "is a folder, not an image file");
+}
+
+void writeImage(const std::string& path, const Framebuffer& framebuffer) {
+    if (isFloatFormat(path)) {
+        writeAtomically(path, [&](const std::string& temporary) {
+            writePixels(path, temporary, framebuffer.width, framebuffer.height, 4, OIIO::TypeDesc::FLOAT,
+                        OIIO::TypeDesc::FLOAT, framebuffer.color.data());
+        });
+        return;
+    }
+    writeImage(path, toImage8(framebuffer, 3));
+}
+
+void writeImage(const std::string& path, const Image8& image) {
+    writeAtomically(path, [&](const std::string& temporary) {
+        writePixels(path, temporary, image.width, image.height, image.channels, OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT8,
+                    image.pixels.data());
+    });
+}
+
+Image8 readImage8(const std::string& path) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) throw fileError(path, "cannot read image (" + OIIO::geterror() + ")");
+    const OIIO::ImageSpec& spec = in->spec();
+    Image8 image;
+    image.width = spec.width;
+    image.height = spec.height;
+    image.channels = spec.nchannels;
+    image.pixels.resize(std::size_t(spec.width) * spec.height * spec.nchannels);
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, image.pixels.data())) throw fileError(path, "cannot read image (" + in->geterror() + ")");
+    in->close();
+    return image;
+}
+
+void writeTextFile(const std::string& path, const std::string& text) {
+    writeAtomically(path, [&](const std::string& temporary) {
+        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        if (!out) throw fileError(path, std::string("cannot write (") + std::strerror(errno) + ")");
+        out << text;
+        out.close();
+        if (!out) throw fileError(path, "write failed");
+    });
+}
+
+}  // namespace celray

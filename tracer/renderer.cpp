@@ -1,0 +1,108 @@
+#include "tracer/renderer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <mutex>
+#include <numeric>
+
+#include <pmmintrin.h>
+#include <xmmintrin.h>
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "tracer/scene/error.hpp"
+#include "tracer/tile_kernel.hpp"
+
+namespace celray {
+
+namespace {
+
+// Denormals slow Embree's traversal; every worker gets the same mode, so results do not depend on
+// which thread ran a tile.
+void setFlushToZero() {
+    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+}
+
+std::vector<int> tileOrder(int tiles, bool shuffle) {
+    std::vector<int> order(static_cast<std::size_t>(tiles));
+    std::iota(order.begin(), order.end(), 0);
+    if (shuffle) {
+        // A fixed permutation (multiplicative stride coprime with the count) rather than a random one.
+        const int stride = 7919;
+        for (int i = 0; i < tiles; ++i) order[std::size_t(i)] = int((long long)(i) * stride % tiles);
+        if (std::gcd(stride, tiles) != 1) std::reverse(order.begin(), order.end());
+    }
+    return order;
+}
+
+class ProgressReporter {
+public:
+    ProgressReporter(const std::function<void(double)>& callback, int total) : callback_(callback), total_(total) {}
+    void tileDone() {
+        if (!callback_) return;
+        const int done = ++done_;
+        const int percent = int(100LL * done / total_);
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (percent > lastPercent_) {
+            lastPercent_ = percent;
+            callback_(double(done) / total_);
+        }
+    }
+
+private:
+    const std::function<void(double)>& callback_;
+    int total_;
+    std::atomic<int> done_{0};
+    std::mutex mutex_;
+    int lastPercent_ = -1;
+};
+
+}  // namespace
+
+Framebuffer render(const Scene& scene, const TraceScene& traced, const RenderOptions& options, RenderStats* stats) {
+    const auto start = std::chrono::steady_clock::now();
+    const int width = scene.image.width, height = scene.image.height;
+    Framebuffer framebuffer(width, height, options.keepRecords);
+    const RayCamera camera(scene.camera, width, height);
+    const ShadingContext context =
+        makeShadingContext(scene, traced.impl(), camera, options.shadows, options.clampSamples, options.keepRecords);
+
+    const int tilesX = (width + kTileSize - 1) / kTileSize;
+    const int tilesY = (height + kTileSize - 1) / kTileSize;
+    const std::vector<int> order = tileOrder(tilesX * tilesY, options.shuffleTiles);
+    ProgressReporter progress(options.progress, tilesX * tilesY);
+    std::atomic<std::size_t> primary{0}, shadow{0};
+    std::atomic<bool> stopped{false};
+
+    const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, order.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
+            setFlushToZero();
+            TileCounters counters;
+            for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
+                    stopped = true;
+                    return;
+                }
+                const int tile = order[i];
+                renderTile(context, (tile % tilesX) * kTileSize, (tile / tilesX) * kTileSize, framebuffer, counters);
+                progress.tileDone();
+            }
+            primary += counters.primaryRays;
+            shadow += counters.shadowRays;
+        });
+    });
+    if (stopped) throw Error("render interrupted");
+    if (stats) {
+        stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        stats->primaryRays = primary;
+        stats->shadowRays = shadow;
+    }
+    return framebuffer;
+}
+
+}  // namespace celray

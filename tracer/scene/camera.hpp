@@ -1,0 +1,25 @@
+#pragma once
+// The camera is exactly glm::lookAt and glm::perspective, the matrices the raster version uploads.
+#include <string>
+
+#include <glm/glm.hpp>
+
+namespace celray {
+
+struct Camera {
+    glm::vec3 eye{0.0f, 1.0f, 4.0f};
+    glm::vec3 target{0.0f, 0.0f, 0.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    float fovy = 45.0f;   // vertical, degrees
+    float near = 0.1f;
+    float far = 100.0f;
+
+    glm::mat4 view() const;
+    glm::mat4 projection(int width, int height) const;
+};
+
+// Throws Error("<source>: camera: ...") for eye = target, up parallel to the view direction,
+// fovy outside (0, 180), near <= 0, far <= near or non-finite values.
+void validateCamera(const Camera& camera, const std::string& source);
+
+}  // namespace celray

@@ -1,0 +1,25 @@
+#pragma once
+// Checks made once every source of settings (scene file, command line) has been applied, before
+// anything large is allocated.
+#include <cstddef>
+#include <string>
+
+#include "tracer/scene/scene.hpp"
+
+namespace celray {
+
+constexpr int kMaxImageSide = 32768;
+constexpr int kMaxSamples = 16;
+
+// Bytes the tracer's framebuffer and per-pixel records need for an image of this size.
+std::size_t framebufferBytes(int width, int height);
+
+// Throws Error("<source>: image: ...") for a size of 0 or less, a side above kMaxImageSide, or a
+// framebuffer larger than half the machine's memory (the message gives the size it would need).
+void validateImageSettings(const ImageSettings& image, const std::string& source);
+
+// Camera, image, light (not at the eye, which leaves the seed's light direction undefined) and
+// toon thresholds.
+void validateScene(const Scene& scene);
+
+}  // namespace celray

@@ -1,0 +1,41 @@
+#pragma once
+// The Embree side of a scene: device, geometry and BVH. Embree's types stay inside tracer/; users
+// see this handle only.
+#include <cstddef>
+#include <memory>
+#include <string>
+
+#include "tracer/scene/scene.hpp"
+
+namespace celray {
+
+enum class BuildQuality { Low, Medium, High };
+
+struct BuildOptions {
+    BuildQuality quality = BuildQuality::Medium;
+    bool compact = false;  // RTC_SCENE_FLAG_COMPACT: less memory, slower traversal
+    bool robust = false;   // RTC_SCENE_FLAG_ROBUST: watertight-leaning traversal
+};
+
+bool parseBuildQuality(const std::string& name, BuildQuality& out);
+
+class TraceScene {
+public:
+    // Throws Error naming the Embree call and its error code on failure.
+    TraceScene(const Scene& scene, const BuildOptions& options = {});
+    ~TraceScene();
+    TraceScene(const TraceScene&) = delete;
+    TraceScene& operator=(const TraceScene&) = delete;
+
+    double buildSeconds() const;
+    std::size_t triangleCount() const;
+    float sceneScale() const;  // largest absolute world coordinate, for scale-aware ray offsets
+
+    struct Impl;
+    const Impl& impl() const { return *impl_; }
+
+private:
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace celray
