@@ -14,7 +14,7 @@ enum class BuildQuality { Low, Medium, High };
 struct BuildOptions {
     BuildQuality quality = BuildQuality::Medium;
     bool compact = false;  // RTC_SCENE_FLAG_COMPACT: less memory, slower traversal
-    bool robust = false;   // RTC_SCENE_FLAG_ROBUST: watertight-leaning traversal
+    bool robust = true;    // RTC_SCENE_FLAG_ROBUST: watertight traversal, no rays slip between shared edges
 };
 
 bool parseBuildQuality(const std::string& name, BuildQuality& out);

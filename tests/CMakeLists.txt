@@ -1,0 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# celray_test(NAME SOURCES... [LIBS ...]): one GoogleTest executable, each case its own CTest test.
+# Tests that run the command line get CELRAY_EXE, and every test gets CELRAY_SOURCE_DIR.
+function(celray_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main celray_warnings test_support ${ARG_LIBS})
+  add_dependencies(${name} celray)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+add_library(test_support STATIC support/test_support.cpp)
+target_include_directories(test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_support PUBLIC celray_tracer celray_scene GTest::gtest PRIVATE celray_warnings)
+target_compile_definitions(test_support PRIVATE
+    CELRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    CELRAY_EXE="$<TARGET_FILE:celray>")
+
+celray_test(toon_shading_test SOURCES toon_shading_test.cpp LIBS celray_toon)

@@ -1,0 +1,90 @@
+#include "tests/support/test_support.hpp"
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include <sys/wait.h>
+
+#include "tracer/renderer.hpp"
+#include "tracer/trace_scene.hpp"
+
+namespace celray::testing {
+
+namespace fs = std::filesystem;
+
+TempDir::TempDir() {
+    std::random_device device;
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        const fs::path candidate = fs::temp_directory_path() / ("celray-test-" + std::to_string(device()));
+        std::error_code ec;
+        if (fs::create_directory(candidate, ec)) {
+            path_ = candidate.string();
+            return;
+        }
+    }
+    throw std::runtime_error("cannot create a temporary folder");
+}
+
+TempDir::~TempDir() {
+    std::error_code ec;
+    fs::permissions(path_, fs::perms::owner_all, fs::perm_options::add, ec);
+    fs::remove_all(path_, ec);
+}
+
+CommandResult runCelray(const std::string& arguments, int timeoutSeconds) {
+    const std::string command = "timeout -s KILL " + std::to_string(timeoutSeconds) + " " + std::string(CELRAY_EXE) + " " +
+                                arguments + " 2>&1";
+    CommandResult result;
+    FILE* pipe = ::popen(command.c_str(), "r");
+    if (!pipe) return result;
+    std::array<char, 4096> buffer{};
+    std::size_t n;
+    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+    const int status = ::pclose(pipe);
+    if (WIFEXITED(status)) {
+        result.exitCode = WEXITSTATUS(status);
+        // timeout(1) reports a killed child as 128 + signal.
+        if (result.exitCode > 128 && result.exitCode < 160) {
+            result.signal = result.exitCode - 128;
+            result.exitCode = -1;
+        }
+    } else if (WIFSIGNALED(status)) {
+        result.signal = WTERMSIG(status);
+    }
+    return result;
+}
+
+std::string sourceDir() { return CELRAY_SOURCE_DIR; }
+
+bool fileExists(const std::string& path) { return fs::exists(path); }
+
+void writeText(const std::string& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+}
+
+Scene sceneWithMesh(const TriangleMesh& mesh, int width, int height) {
+    Scene scene;
+    scene.source = "test scene";
+    scene.image.width = width;
+    scene.image.height = height;
+    SceneObject object;
+    object.mesh = std::make_shared<TriangleMesh>(mesh);
+    scene.objects.push_back(object);
+    return scene;
+}
+
+Framebuffer renderScene(const Scene& scene, bool shadows, int threads) {
+    const TraceScene traced(scene);
+    RenderOptions options;
+    options.shadows = shadows;
+    options.keepRecords = true;
+    options.threads = threads;
+    return render(scene, traced, options);
+}
+
+}  // namespace celray::testing
