@@ -19,3 +19,4 @@ target_compile_definitions(test_support PRIVATE
     CELRAY_EXE="$<TARGET_FILE:celray>")
 
 celray_test(toon_shading_test SOURCES toon_shading_test.cpp LIBS celray_toon)
+celray_test(analytic_images_test SOURCES analytic_images_test.cpp)
