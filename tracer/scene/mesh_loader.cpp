@@ -62,7 +62,8 @@ public:
                 return FaceHandle();
             }
         }
-        if (n < 3) {
+        if (n < 3) {  // readers pass on faces they reduced to fewer than three corners
+            ++repeatedIndexTriangles;
             ++faces;
             return FaceHandle();
         }
@@ -238,8 +239,11 @@ LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
         for (glm::vec3& n : importer.normals) {
             const float len = finite(n) ? std::sqrt(glm::dot(n, n)) : 0.0f;
             if (!(len > 0.0f) || !std::isfinite(len)) { ++broken; continue; }
-            if (std::fabs(len - 1.0f) > 1e-3f) ++rescaled;
-            n /= len;
+            // Unit-length file normals are kept bit for bit; only visibly scaled ones are rescaled.
+            if (std::fabs(len - 1.0f) > 1e-3f) {
+                ++rescaled;
+                n /= len;
+            }
         }
         if (broken > 0) {
             result.warnings.push_back(path + ": " + count(broken, "vertex normals") +
