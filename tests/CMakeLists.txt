@@ -21,3 +21,4 @@ target_compile_definitions(test_support PRIVATE
 celray_test(toon_shading_test SOURCES toon_shading_test.cpp LIBS celray_toon)
 celray_test(analytic_images_test SOURCES analytic_images_test.cpp)
 celray_test(mesh_loader_test SOURCES mesh_loader_test.cpp LIBS OpenMeshCore)
+celray_test(scene_file_test SOURCES scene_file_test.cpp)

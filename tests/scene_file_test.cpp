@@ -1,0 +1,168 @@
+// The scene file format is a contract with users: every documented key, and errors that name the
+// key and the file.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "tests/support/test_support.hpp"
+#include "tracer/scene/error.hpp"
+#include "tracer/scene/framing.hpp"
+#include "tracer/scene/procedural_meshes.hpp"
+#include "tracer/scene/scene_file.hpp"
+
+using namespace celray;
+using namespace celray::testing;
+
+namespace {
+
+const char* kIssueExample = R"({"image":  {"width": 1280, "height": 720, "background": [0, 0, 0]},
+ "camera": {"eye": [0, 1, 4], "target": [0, 0, 0], "up": [0, 1, 0], "fovy": 45, "near": 0.1, "far": 100},
+ "light":  {"position": [3, 4, 5, 1], "color": [1, 1, 1], "ambientStrength": 0.1},
+ "toon":   {"preset": "seed"},
+ "shadows": false,
+ "objects": [{"mesh": "meshes/bunny.ply",
+              "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1],
+              "material": {"ambientColor": [0.1,0.05,0.05], "diffuseColor": [0.8,0.3,0.2],
+                           "specularColor": [1,1,1], "emissionColor": [0,0,0],
+                           "opacity": 1, "shininess": 2.5}}]})";
+
+std::string errorOf(const std::string& json) {
+    try {
+        parseSceneDescription(json, "scene.json");
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "";
+}
+
+std::string withObject(const std::string& objectJson) { return R"({"objects": [)" + objectJson + "]}"; }
+
+}  // namespace
+
+TEST(SceneFile, TheIssuesExampleParsesToTheseValues) {
+    const SceneDescription d = parseSceneDescription(kIssueExample, "dir/scene.json");
+    const Scene& s = d.scene;
+    EXPECT_EQ(s.image.width, 1280);
+    EXPECT_EQ(s.image.height, 720);
+    EXPECT_EQ(s.camera.eye, glm::vec3(0, 1, 4));
+    EXPECT_EQ(s.camera.fovy, 45.0f);
+    EXPECT_EQ(s.camera.near, 0.1f);
+    EXPECT_EQ(s.light.position, glm::vec4(3, 4, 5, 1));
+    EXPECT_EQ(s.light.ambientStrength, 0.1f);
+    EXPECT_EQ(s.toon.name, "seed");
+    EXPECT_FALSE(s.shadows);
+    ASSERT_EQ(s.objects.size(), 1u);
+    EXPECT_EQ(s.objects[0].model, glm::mat4(1.0f));
+    EXPECT_EQ(s.objects[0].material.diffuseColor, glm::vec3(0.8f, 0.3f, 0.2f));
+    EXPECT_EQ(s.objects[0].material.shininess, 2.5f);
+    EXPECT_EQ(d.meshPaths[0], "dir/meshes/bunny.ply");  // relative to the scene file
+}
+
+TEST(SceneFile, CameraIsExactlyLookAtAndPerspective) {
+    const Scene s = parseSceneDescription(kIssueExample, "scene.json").scene;
+    EXPECT_EQ(s.camera.view(), glm::lookAt(glm::vec3(0, 1, 4), glm::vec3(0), glm::vec3(0, 1, 0)));
+    EXPECT_EQ(s.camera.projection(1280, 720), glm::perspective(glm::radians(45.0f), 1280.0f / 720.0f, 0.1f, 100.0f));
+}
+
+TEST(SceneFile, MatrixIsColumnMajorAndTransformsCompose) {
+    // Column-major: the translation is in elements 12..14, as GLM and GLSL store it.
+    const auto d = parseSceneDescription(withObject(R"({"mesh": "m.obj", "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 5,6,7,1]})"), "s.json");
+    EXPECT_EQ(d.scene.objects[0].model * glm::vec4(0, 0, 0, 1), glm::vec4(5, 6, 7, 1));
+
+    const auto trs = parseSceneDescription(
+        withObject(R"({"mesh": "m.obj", "translate": [1, 2, 3], "rotate": [90, 0, 1, 0], "scale": 2})"), "s.json");
+    glm::mat4 expected = glm::translate(glm::mat4(1.0f), glm::vec3(1, 2, 3));
+    expected = glm::rotate(expected, glm::radians(90.0f), glm::vec3(0, 1, 0));
+    expected = glm::scale(expected, glm::vec3(2.0f));
+    EXPECT_EQ(trs.scene.objects[0].model, expected);
+}
+
+TEST(SceneFile, ThreeNumberLightPositionIsAPoint) {
+    const auto d = parseSceneDescription(R"({"light": {"position": [1, 2, 3]}, "objects": [{"mesh": "m.obj"}]})", "s.json");
+    EXPECT_EQ(d.scene.light.position, glm::vec4(1, 2, 3, 1));
+}
+
+TEST(SceneFile, ToonOverridesAndPointLighting) {
+    const auto d = parseSceneDescription(
+        R"({"toon": {"preset": "seed", "lighting": "point", "silhouetteThreshold": 0.25}, "objects": [{"mesh": "m.obj"}]})", "s.json");
+    EXPECT_EQ(d.scene.toon.lighting, LightingMode::Point);
+    EXPECT_EQ(d.scene.toon.silhouetteThreshold, 0.25f);
+    EXPECT_EQ(d.scene.toon.highlightThreshold, 0.97f);
+}
+
+TEST(SceneFile, UnknownKeysAreErrorsThatNameKeyAndFile) {
+    EXPECT_EQ(errorOf(R"({"imagee": {}, "objects": [{"mesh": "m.obj"}]})").rfind("scene.json: imagee: unknown key", 0), 0u);
+    EXPECT_NE(errorOf(R"({"camera": {"fov": 45}, "objects": [{"mesh": "m.obj"}]})").find("camera.fov: unknown key"), std::string::npos);
+    EXPECT_NE(errorOf(withObject(R"({"mesh": "m.obj", "material": {"diffuse": [1,1,1]}})")).find("objects[0].material.diffuse: unknown key"),
+              std::string::npos);
+}
+
+TEST(SceneFile, WrongTypesAndShapesAreErrors) {
+    EXPECT_NE(errorOf(R"({"image": {"width": "wide"}, "objects": [{"mesh": "m.obj"}]})").find("image.width: expected an integer, got a string"),
+              std::string::npos);
+    EXPECT_NE(errorOf(R"({"image": {"width": 12.5}, "objects": [{"mesh": "m.obj"}]})").find("image.width: expected an integer"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"camera": {"eye": [0, 1]}, "objects": [{"mesh": "m.obj"}]})").find("camera.eye: expected an array of 3 numbers"),
+              std::string::npos);
+    EXPECT_NE(errorOf(R"({"shadows": 1, "objects": [{"mesh": "m.obj"}]})").find("shadows: expected true or false"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"objects": []})").find("objects"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"objects": [{"matrix": [1]}]})").find("objects[0].mesh"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"toon": {"preset": "anime"}, "objects": [{"mesh": "m.obj"}]})").find("unknown toon preset"), std::string::npos);
+    EXPECT_NE(errorOf(R"([1, 2])").find("expected an object"), std::string::npos);
+}
+
+TEST(SceneFile, MalformedJsonGivesLineAndColumn) {
+    const std::string e = errorOf("{\n  \"image\": {\"width\": 10,,\n}");
+    EXPECT_EQ(e.rfind("scene.json: malformed JSON", 0), 0u) << e;
+    EXPECT_NE(e.find("line 2"), std::string::npos) << e;
+    EXPECT_NE(e.find("column"), std::string::npos) << e;
+}
+
+TEST(SceneFile, MeshesAreSharedAndLoadedRelativeToTheSceneFile) {
+    TempDir dir;
+    std::filesystem::create_directory(dir.file("meshes"));
+    writePly(dir.file("meshes/s.ply"), makeSphere(glm::vec3(0), 1.0f, 8, 4));
+    writeText(dir.file("scene.json"), R"({"objects": [{"mesh": "meshes/s.ply"}, {"mesh": "meshes/s.ply", "translate": [3, 0, 0]}]})");
+    const LoadedScene loaded = loadScene(dir.file("scene.json"));
+    ASSERT_EQ(loaded.scene.objects.size(), 2u);
+    EXPECT_EQ(loaded.scene.objects[0].mesh, loaded.scene.objects[1].mesh);  // read once
+    EXPECT_EQ(loaded.triangles, 2 * loaded.scene.objects[0].mesh->triangleCount());
+}
+
+TEST(SceneFile, BareMeshIsFramedByItsBoundingSphere) {
+    TempDir dir;
+    writePly(dir.file("s.ply"), makeSphere(glm::vec3(10, 0, 0), 2.0f, 16, 8));
+    SceneLoadOptions options;
+    options.width = 300;
+    options.height = 200;
+    const LoadedScene loaded = loadScene(dir.file("s.ply"), options);
+    const Scene& s = loaded.scene;
+    EXPECT_EQ(s.image.width, 300);
+    EXPECT_NEAR(glm::distance(s.camera.target, glm::vec3(10, 0, 0)), 0.0f, 1e-5f);
+    // The sphere fills 90 % of the vertical field of view (the narrower one at 3:2).
+    const float distance = glm::distance(s.camera.eye, s.camera.target);
+    EXPECT_NEAR(2.0f / distance, 0.9f * std::sin(glm::radians(22.5f)), 1e-4f);
+    EXPECT_LT(s.camera.near, distance - 2.0f);
+    EXPECT_GT(s.camera.far, distance + 2.0f);
+}
+
+TEST(SceneFile, FileTypeThatIsNeitherSceneNorMeshIsRefused) {
+    TempDir dir;
+    writeText(dir.file("scene.yaml"), "objects: []\n");
+    try {
+        loadScene(dir.file("scene.yaml"));
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("unknown file type"), std::string::npos) << e.what();
+    }
+}
+
+TEST(SceneFile, EveryBundledSceneLoads) {
+    for (const auto& entry : std::filesystem::directory_iterator(sourceDir() + "/scenes")) {
+        if (entry.path().extension() != ".json") continue;
+        SCOPED_TRACE(entry.path().string());
+        const LoadedScene loaded = loadScene(entry.path().string());
+        EXPECT_GT(loaded.triangles, 0u);
+    }
+}
