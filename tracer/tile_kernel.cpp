@@ -154,7 +154,7 @@ void renderTile(const ShadingContext& c, int x0, int y0, Framebuffer& fb, TileCo
     const int s = c.samples;
     const float weight = 1.0f / float(s * s);
     const int centreSample = s / 2;
-    const glm::mat3 viewToWorld = glm::transpose(glm::mat3(c.view));  // the view matrix is rigid
+    const glm::mat3 viewToWorld = glm::inverse(glm::mat3(c.view));  // a user's view matrix need not be rigid
     glm::vec4 accumulated[kTileSize * kTileSize];
     std::fill(std::begin(accumulated), std::end(accumulated), glm::vec4(0.0f));
 

@@ -8,10 +8,23 @@
 
 namespace celray {
 
-glm::mat4 Camera::view() const { return glm::lookAt(eye, target, up); }
+glm::mat4 Camera::view() const { return explicitMatrices ? viewMatrix : glm::lookAt(eye, target, up); }
 
 glm::mat4 Camera::projection(int width, int height) const {
+    if (explicitMatrices) return projectionMatrix;
     return glm::perspective(glm::radians(fovy), float(width) / float(height), near, far);
+}
+
+Camera Camera::fromMatrices(const glm::mat4& view, const glm::mat4& projection) {
+    Camera camera;
+    camera.explicitMatrices = true;
+    camera.viewMatrix = view;
+    camera.projectionMatrix = projection;
+    const glm::mat4 inverseView = glm::inverse(view);
+    camera.eye = glm::vec3(inverseView[3]);
+    camera.target = camera.eye - glm::vec3(inverseView[2]);
+    camera.up = glm::vec3(inverseView[1]);
+    return camera;
 }
 
 namespace {
@@ -20,6 +33,12 @@ bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y
 
 void validateCamera(const Camera& camera, const std::string& source) {
     auto fail = [&](const std::string& what) { throw fileError(source, "camera: " + what); };
+    if (camera.explicitMatrices) {
+        const float dv = glm::determinant(camera.viewMatrix), dp = glm::determinant(camera.projectionMatrix);
+        if (!std::isfinite(dv) || !std::isfinite(dp) || dv == 0.0f || dp == 0.0f)
+            fail("the view and projection matrices must be finite and invertible");
+        return;
+    }
     if (!finite(camera.eye) || !finite(camera.target) || !finite(camera.up)) fail("eye, target and up must be finite");
     if (!std::isfinite(camera.fovy) || !std::isfinite(camera.near) || !std::isfinite(camera.far))
         fail("fovy, near and far must be finite");

@@ -14,8 +14,16 @@ struct Camera {
     float near = 0.1f;
     float far = 100.0f;
 
+    // A program that plugs celray in beside its own raster back end hands over the exact matrices
+    // it uploads; then eye/target/up/fovy are ignored and near/far are read from the projection.
+    bool explicitMatrices = false;
+    glm::mat4 viewMatrix{1.0f};
+    glm::mat4 projectionMatrix{1.0f};
+
     glm::mat4 view() const;
     glm::mat4 projection(int width, int height) const;
+
+    static Camera fromMatrices(const glm::mat4& view, const glm::mat4& projection);
 };
 
 // Throws Error("<source>: camera: ...") for eye = target, up parallel to the view direction,
