@@ -1,0 +1,86 @@
+// Image output: the format follows the extension, 8-bit files hold what an RGBA8 framebuffer holds,
+// float files keep the unclamped linear values.
+#include <filesystem>
+#include <fstream>
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include "tests/support/test_support.hpp"
+#include "tracer/image_io.hpp"
+#include "tracer/scene/error.hpp"
+
+using namespace celray;
+using namespace celray::testing;
+
+namespace {
+Framebuffer gradient() {
+    Framebuffer fb(7, 3, false);
+    for (int y = 0; y < fb.height; ++y)
+        for (int x = 0; x < fb.width; ++x)
+            fb.color[fb.index(x, y)] = glm::vec4(x / 4.0f, y * 0.37f, -0.5f + x * 0.3f, 1.0f);  // beyond [0, 1] on purpose
+    return fb;
+}
+}  // namespace
+
+TEST(ImageIo, EightBitFormatsHoldClampedRoundedValuesTopRowFirst) {
+    TempDir dir;
+    const Framebuffer fb = gradient();
+    for (const char* name : {"a.png", "a.tif"}) {
+        writeImage(dir.file(name), fb);
+        const Image8 back = readImage8(dir.file(name));
+        ASSERT_EQ(back.width, 7);
+        ASSERT_EQ(back.height, 3);
+        ASSERT_EQ(back.channels, 3);
+        for (int y = 0; y < 3; ++y)
+            for (int x = 0; x < 7; ++x)
+                for (int c = 0; c < 3; ++c)
+                    EXPECT_EQ(back.at(x, y)[c], quantizeUnorm8(fb.color[fb.index(x, y)][c])) << name << " " << x << "," << y;
+    }
+}
+
+TEST(ImageIo, JpegIsWrittenAndReadable) {
+    TempDir dir;
+    writeImage(dir.file("a.jpg"), gradient());
+    EXPECT_EQ(readImage8(dir.file("a.jpg")).width, 7);
+}
+
+TEST(ImageIo, ExrKeepsUnclampedLinearValues) {
+    TempDir dir;
+    const Framebuffer fb = gradient();
+    writeImage(dir.file("a.exr"), fb);
+    auto in = OIIO::ImageInput::open(dir.file("a.exr"));
+    ASSERT_TRUE(in);
+    ASSERT_EQ(in->spec().nchannels, 4);
+    std::vector<float> pixels(7 * 3 * 4);
+    ASSERT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, pixels.data()));
+    for (std::size_t i = 0; i < fb.color.size(); ++i)
+        for (int c = 0; c < 4; ++c) EXPECT_EQ(pixels[i * 4 + c], fb.color[i][c]);
+    EXPECT_GT(pixels[6 * 4], 1.0f);
+    EXPECT_LT(pixels[2], 0.0f);
+}
+
+TEST(ImageIo, UnknownExtensionAndMissingFolderAreRefusedUpFront) {
+    TempDir dir;
+    EXPECT_THROW(checkWritableImagePath(dir.file("a.notaformat")), Error);
+    EXPECT_THROW(checkWritableImagePath(dir.file("a")), Error);
+    EXPECT_THROW(checkWritableImagePath(dir.file("no/such/folder/a.png")), Error);
+    EXPECT_NO_THROW(checkWritableImagePath(dir.file("a.png")));
+}
+
+TEST(ImageIo, FailedWriteLeavesThePreviousFileAndNoTemporary) {
+    TempDir dir;
+    const std::string target = dir.file("keep.png");
+    writeText(target, "previous contents");
+    Framebuffer empty;  // a zero-size image cannot be written
+    EXPECT_THROW(writeImage(target, empty), Error);
+    std::ifstream in(target);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text, "previous contents");
+    int files = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+        (void)entry;
+        ++files;
+    }
+    EXPECT_EQ(files, 1);
+}
