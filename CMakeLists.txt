@@ -42,6 +42,8 @@ find_package(Threads REQUIRED)
 add_subdirectory(toon/shading)
 add_subdirectory(tracer/scene)
 add_subdirectory(tracer)
+add_subdirectory(toon/raster)
+add_subdirectory(tracer/bench)
 add_subdirectory(tracer/cli)
 add_subdirectory(examples)
 

@@ -1,0 +1,11 @@
+#pragma once
+// The shader files of toon/raster/shaders, compiled into the library (see embed_shaders.cmake).
+
+namespace celray::raster::embedded {
+
+extern const char phong_vert[];        // the seed's vertex shader, exactly
+extern const char phong_frag[];        // the seed's fragment shader, exactly
+extern const char toon_preset_frag[];  // phong.frag with the ToonPreset's numbers as uniforms, and point lighting
+extern const char probe_frag[];        // the comparison's auxiliary pass
+
+}  // namespace celray::raster::embedded

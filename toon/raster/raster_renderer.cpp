@@ -1,0 +1,275 @@
+#include "toon/raster/raster_renderer.hpp"
+
+#include <chrono>
+#include <climits>
+#include <map>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "toon/raster/render_target.hpp"
+#include "toon/raster/shader_program.hpp"
+#include "toon/raster/shader_sources.hpp"
+#include "tracer/scene/error.hpp"
+
+namespace celray::raster {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+struct GpuMesh {
+    GLuint positions = 0, normals = 0, indices = 0;
+    GLsizei indexCount = 0;
+};
+
+// Uniform setters that skip what the program does not use (the seed's phong.frag, for one, never
+// reads specularColor) but report a type mismatch in a user's shader as the GL error it is.
+class UniformWriter {
+public:
+    UniformWriter(const GlFunctions& gl, const ShaderProgram& program) : gl_(gl), program_(program) {}
+    void set(const char* name, float v) const { if (GLint l = at(name); l >= 0) { gl_.Uniform1f(l, v); check(name); } }
+    void set(const char* name, int v) const { if (GLint l = at(name); l >= 0) { gl_.Uniform1i(l, v); check(name); } }
+    void set(const char* name, unsigned v) const { if (GLint l = at(name); l >= 0) { gl_.Uniform1ui(l, v); check(name); } }
+    void set(const char* name, const glm::vec3& v) const { if (GLint l = at(name); l >= 0) { gl_.Uniform3fv(l, 1, glm::value_ptr(v)); check(name); } }
+    void set(const char* name, const glm::vec4& v) const { if (GLint l = at(name); l >= 0) { gl_.Uniform4fv(l, 1, glm::value_ptr(v)); check(name); } }
+    void set(const char* name, const glm::mat4& m) const {
+        if (GLint l = at(name); l >= 0) { gl_.UniformMatrix4fv(l, 1, GL_FALSE, glm::value_ptr(m)); check(name); }
+    }
+
+private:
+    GLint at(const char* name) const { return program_.uniform(name); }
+    void check(const char* name) const { gl_.check((std::string("glUniform(") + name + ") in " + program_.name()).c_str()); }
+    const GlFunctions& gl_;
+    const ShaderProgram& program_;
+};
+
+}  // namespace
+
+struct RasterRenderer::Impl {
+    Scene scene;
+    RasterOptions options;
+    std::unique_ptr<HeadlessContext> context;
+    std::unique_ptr<ShaderProgram> colorProgram, probeProgram;
+    std::vector<GpuMesh> meshes;
+    std::vector<std::size_t> meshOfObject;
+    std::vector<GLuint> colorVaos, probeVaos;  // one per mesh
+    std::unique_ptr<RenderTarget> colorTarget, probeTarget;
+    RasterSetup setup;
+
+    const GlFunctions& gl() const { return context->gl(); }
+
+    void upload() {
+        std::map<const TriangleMesh*, std::size_t> slot;
+        for (const SceneObject& object : scene.objects) {
+            const TriangleMesh* mesh = object.mesh.get();
+            if (!mesh) throw fileError(scene.source, "an object has no mesh");
+            auto [it, inserted] = slot.emplace(mesh, meshes.size());
+            meshOfObject.push_back(it->second);
+            if (!inserted) continue;
+            if (mesh->triangleCount() > std::size_t(INT_MAX / 3))
+                throw fileError(mesh->source, "too many triangles for one OpenGL draw call");
+            GpuMesh gpu;
+            gpu.indexCount = GLsizei(mesh->triangleCount() * 3);
+            gl().GenBuffers(1, &gpu.positions);
+            gl().GenBuffers(1, &gpu.normals);
+            gl().GenBuffers(1, &gpu.indices);
+            meshes.push_back(gpu);
+            gl().BindBuffer(GL_ARRAY_BUFFER, gpu.positions);
+            gl().BufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh->positions.size() * sizeof(glm::vec3)), mesh->positions.data(), GL_STATIC_DRAW);
+            gl().BindBuffer(GL_ARRAY_BUFFER, gpu.normals);
+            gl().BufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh->normals.size() * sizeof(glm::vec3)), mesh->normals.data(), GL_STATIC_DRAW);
+            // Buffers are typeless: filling the index buffer through the array target keeps this
+            // independent of which vertex array is bound (the element binding belongs to one).
+            static_assert(sizeof(glm::uvec3) == 3 * sizeof(GLuint), "triangles are three packed 32-bit indices");
+            gl().BindBuffer(GL_ARRAY_BUFFER, gpu.indices);
+            gl().BufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh->triangles.size() * sizeof(glm::uvec3)), mesh->triangles.data(), GL_STATIC_DRAW);
+            gl().BindBuffer(GL_ARRAY_BUFFER, 0);
+            gl().check("glBufferData (vertex and index buffers)");
+        }
+    }
+
+    std::vector<GLuint> makeVertexArrays(const ShaderProgram& program) {
+        std::vector<GLuint> vaos(meshes.size(), 0);
+        gl().GenVertexArrays(GLsizei(vaos.size()), vaos.data());
+        const GLint position = program.attribute("vertexPosition");
+        const GLint normal = program.attribute("vertexNormal");
+        if (position < 0)
+            throw Error(program.name() + ": the program has no active input vertexPosition (the seed's vertex shader interface)");
+        for (std::size_t m = 0; m < meshes.size(); ++m) {
+            gl().BindVertexArray(vaos[m]);
+            gl().BindBuffer(GL_ARRAY_BUFFER, meshes[m].positions);
+            gl().VertexAttribPointer(GLuint(position), 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+            gl().EnableVertexAttribArray(GLuint(position));
+            if (normal >= 0) {
+                gl().BindBuffer(GL_ARRAY_BUFFER, meshes[m].normals);
+                gl().VertexAttribPointer(GLuint(normal), 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+                gl().EnableVertexAttribArray(GLuint(normal));
+            }
+            gl().BindBuffer(GL_ELEMENT_ARRAY_BUFFER, meshes[m].indices);
+            gl().BindVertexArray(0);
+            gl().check("vertex array setup (glVertexAttribPointer)");
+        }
+        return vaos;
+    }
+
+    void setFrameUniforms(const UniformWriter& u) const {
+        const int w = scene.image.width, h = scene.image.height;
+        u.set("viewMatrix", scene.camera.view());
+        u.set("projectionMatrix", scene.camera.projection(w, h));
+        u.set("lightPosition", scene.light.position);
+        u.set("lightColor", scene.light.color);
+        u.set("ambientStrength", scene.light.ambientStrength);
+        const ToonPreset& toon = scene.toon;
+        u.set("silhouetteThreshold", toon.silhouetteThreshold);
+        u.set("bandThreshold", toon.bandThreshold);
+        u.set("highlightThreshold", toon.highlightThreshold);
+        u.set("midScale", toon.midScale);
+        u.set("lowScale", toon.lowScale);
+        u.set("pointLighting", toon.lighting == LightingMode::Point ? 1 : 0);
+    }
+
+    void drawObjects(const ShaderProgram& program, const std::vector<GLuint>& vaos) const {
+        gl().UseProgram(program.id());
+        gl().check("glUseProgram");
+        const UniformWriter u(gl(), program);
+        setFrameUniforms(u);
+        for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+            const SceneObject& object = scene.objects[i];
+            const Material& m = object.material;
+            u.set("modelMatrix", object.model);
+            u.set("ambientColor", m.ambientColor);
+            u.set("specularColor", m.specularColor);
+            u.set("diffuseColor", m.diffuseColor);
+            u.set("emissionColor", m.emissionColor);
+            u.set("opacity", m.opacity);
+            u.set("shininess", m.shininess);
+            u.set("objectIndex", unsigned(i));
+            const std::size_t mesh = meshOfObject[i];
+            if (meshes[mesh].indexCount == 0) continue;
+            gl().BindVertexArray(vaos[mesh]);
+            gl().DrawElements(GL_TRIANGLES, meshes[mesh].indexCount, GL_UNSIGNED_INT, nullptr);
+            gl().check("glDrawElements");
+        }
+        gl().BindVertexArray(0);
+    }
+};
+
+RasterRenderer::RasterRenderer(const Scene& scene, const RasterOptions& options) : impl_(std::make_unique<Impl>()) {
+    Impl& s = *impl_;
+    s.scene = scene;
+    s.options = options;
+    auto start = std::chrono::steady_clock::now();
+    s.context = std::make_unique<HeadlessContext>(options.platform);
+    s.setup.contextSeconds = secondsSince(start);
+    const GlFunctions& gl = s.gl();
+
+    start = std::chrono::steady_clock::now();
+    const ShaderPair shaders = options.shaderFolder.empty() ? builtinShaders(scene.toon) : loadShaderFolder(options.shaderFolder);
+    s.colorProgram = std::make_unique<ShaderProgram>(gl, shaders.vertex, shaders.fragment);
+    s.setup.colorProgram = s.colorProgram->name();
+    if (options.probe) {
+        try {
+            s.probeProgram = std::make_unique<ShaderProgram>(gl, shaders.vertex, probeFragmentShader());
+        } catch (const Error& e) {
+            // A user's vertex shader without the seed's outputs cannot feed the probe; the
+            // built-in one still gives the geometry the scene describes.
+            s.setup.notes.push_back("the probe pass uses the built-in vertex shader, because " + shaders.vertex.name +
+                                    " does not link with it: " + std::string(e.what()).substr(0, 200));
+            s.probeProgram = std::make_unique<ShaderProgram>(gl, builtinShaders(scene.toon).vertex, probeFragmentShader());
+        }
+        s.setup.probeProgram = s.probeProgram->name();
+    }
+    s.setup.compileSeconds = secondsSince(start);
+
+    start = std::chrono::steady_clock::now();
+    s.upload();
+    s.colorVaos = s.makeVertexArrays(*s.colorProgram);
+    if (s.probeProgram) s.probeVaos = s.makeVertexArrays(*s.probeProgram);
+    const int samplesPerPixel = scene.image.samples * scene.image.samples;
+    s.colorTarget = std::make_unique<RenderTarget>(gl, RenderTarget::Kind::Color, scene.image.width, scene.image.height, samplesPerPixel);
+    if (s.colorTarget->samples() < samplesPerPixel)
+        s.setup.notes.push_back("MSAA clamped to " + std::to_string(s.colorTarget->samples()) + " samples per pixel (GL_MAX_SAMPLES)");
+    if (s.probeProgram)
+        s.probeTarget = std::make_unique<RenderTarget>(gl, RenderTarget::Kind::Probe, scene.image.width, scene.image.height);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.Disable(GL_CULL_FACE);  // the seed draws both sides; back faces meet the silhouette test instead
+    if (samplesPerPixel > 1) gl.Enable(GL_MULTISAMPLE);
+    gl.check("glEnable(GL_DEPTH_TEST)");
+    s.setup.uploadSeconds = secondsSince(start);
+}
+
+RasterRenderer::~RasterRenderer() {
+    if (!impl_ || !impl_->context) return;
+    Impl& s = *impl_;
+    try {
+        s.context->makeCurrent();
+    } catch (const Error&) {
+        return;  // the context goes with its objects
+    }
+    const GlFunctions& gl = s.gl();
+    s.colorTarget.reset();
+    s.probeTarget.reset();
+    if (!s.colorVaos.empty()) gl.DeleteVertexArrays(GLsizei(s.colorVaos.size()), s.colorVaos.data());
+    if (!s.probeVaos.empty()) gl.DeleteVertexArrays(GLsizei(s.probeVaos.size()), s.probeVaos.data());
+    for (const GpuMesh& m : s.meshes) {
+        const GLuint buffers[] = {m.positions, m.normals, m.indices};
+        gl.DeleteBuffers(3, buffers);
+    }
+    s.colorProgram.reset();
+    s.probeProgram.reset();
+}
+
+RasterFrame RasterRenderer::render() {
+    Impl& s = *impl_;
+    s.context->makeCurrent();
+    RasterFrame frame;
+    auto start = std::chrono::steady_clock::now();
+    s.colorTarget->begin(s.scene.image.background);
+    s.drawObjects(*s.colorProgram, s.colorVaos);
+    s.gl().Finish();
+    s.gl().check("glFinish");
+    frame.drawSeconds = secondsSince(start);
+    start = std::chrono::steady_clock::now();
+    frame.image = s.colorTarget->readColor();
+    frame.readSeconds = secondsSince(start);
+    return frame;
+}
+
+RasterProbe RasterRenderer::renderProbe() {
+    Impl& s = *impl_;
+    if (!s.probeProgram) throw Error("raster: renderProbe needs RasterOptions::probe");
+    s.context->makeCurrent();
+    const auto start = std::chrono::steady_clock::now();
+    s.probeTarget->begin(glm::vec3(0.0f));
+    s.drawObjects(*s.probeProgram, s.probeVaos);
+    std::vector<glm::vec4> values;
+    std::vector<glm::uvec4> ids;
+    s.probeTarget->readProbe(values, ids);
+
+    RasterProbe probe;
+    probe.width = s.scene.image.width;
+    probe.height = s.scene.image.height;
+    const std::size_t n = values.size();
+    probe.intensity.resize(n);
+    probe.facing.resize(n);
+    probe.object.resize(n);
+    probe.primitive.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool hit = ids[i].x != 0;
+        probe.intensity[i] = values[i].x;
+        probe.facing[i] = values[i].y;
+        probe.object[i] = hit ? ids[i].x - 1 : kNoHit;
+        probe.primitive[i] = hit ? ids[i].y - 1 : kNoHit;
+    }
+    probe.seconds = secondsSince(start);
+    return probe;
+}
+
+const RasterSetup& RasterRenderer::setup() const { return impl_->setup; }
+
+std::string RasterRenderer::deviceDescription() const { return impl_->context->description(); }
+
+}  // namespace celray::raster

@@ -1,0 +1,52 @@
+#pragma once
+// The framebuffer objects a raster frame draws into: RGBA8 colour with a 24-bit depth buffer
+// (multisampled and resolved by a blit when the scene asks for anti-aliasing), or, for the
+// comparison's probe pass, a float and an unsigned-integer target with the same depth buffer.
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "toon/raster/gl_functions.hpp"
+#include "tracer/image_io.hpp"
+
+namespace celray::raster {
+
+class RenderTarget {
+public:
+    enum class Kind { Color, Probe };
+
+    // Throws Error naming the GL call, or the framebuffer status, on failure.
+    RenderTarget(const GlFunctions& gl, Kind kind, int width, int height, int samples = 1);
+    ~RenderTarget();
+    RenderTarget(const RenderTarget&) = delete;
+    RenderTarget& operator=(const RenderTarget&) = delete;
+
+    // Binds the target and its viewport, and clears colour to (background, 1) and depth to 1; the
+    // probe's targets clear to zero, which reads as "no surface".
+    void begin(const glm::vec3& background) const;
+
+    // glReadPixels of the colour target as RGB, top row first (OpenGL's rows start at the bottom).
+    Image8 readColor() const;
+
+    // The probe's two targets, top row first: (intensity, facing, -, -) and (object + 1, triangle + 1, -, -).
+    void readProbe(std::vector<glm::vec4>& values, std::vector<glm::uvec4>& ids) const;
+
+    int width() const { return width_; }
+    int height() const { return height_; }
+    int samples() const { return samples_; }
+
+private:
+    void release();
+    GLuint renderbuffer(GLenum format);
+    void attach(GLuint framebuffer, GLenum attachment, GLuint buffer) const;
+    void checkComplete(const char* what) const;
+
+    const GlFunctions& gl_;
+    Kind kind_;
+    int width_, height_, samples_;
+    GLuint framebuffer_ = 0, resolveFramebuffer_ = 0;
+    std::vector<GLuint> renderbuffers_;
+};
+
+}  // namespace celray::raster

@@ -1,0 +1,65 @@
+#include "toon/raster/shader_sources.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "toon/raster/embedded_shaders.hpp"
+#include "tracer/image_io.hpp"
+#include "tracer/scene/error.hpp"
+
+namespace celray::raster {
+
+namespace {
+std::string readShaderFile(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw fileError(path, "is a folder, not a shader file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw fileError(path, std::string("cannot read the shader (") + std::strerror(errno) + ")");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw fileError(path, "error while reading the shader");
+    return text.str();
+}
+}  // namespace
+
+bool isSeedShading(const ToonPreset& preset) {
+    // The literals of phong.frag, as GLSL reads them (float constants).
+    return preset.lighting == LightingMode::Seed && preset.silhouetteThreshold == 0.2f && preset.bandThreshold == 0.2f &&
+           preset.highlightThreshold == 0.97f && preset.midScale == 0.7f && preset.lowScale == 0.3f;
+}
+
+ShaderPair builtinShaders(const ToonPreset& preset) {
+    ShaderPair pair;
+    pair.vertex = {"built-in phong.vert", embedded::phong_vert};
+    if (isSeedShading(preset))
+        pair.fragment = {"built-in phong.frag", embedded::phong_frag};
+    else
+        pair.fragment = {"built-in toon_preset.frag", embedded::toon_preset_frag};
+    return pair;
+}
+
+ShaderPair loadShaderFolder(const std::string& folder) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(folder, ec))
+        throw fileError(folder, "--raster-shaders needs a folder holding phong.vert and phong.frag");
+    const std::string vertex = (std::filesystem::path(folder) / "phong.vert").string();
+    const std::string fragment = (std::filesystem::path(folder) / "phong.frag").string();
+    ShaderPair pair;
+    pair.vertex = {vertex, readShaderFile(vertex)};
+    pair.fragment = {fragment, readShaderFile(fragment)};
+    return pair;
+}
+
+ShaderSource probeFragmentShader() { return {"built-in probe.frag", embedded::probe_frag}; }
+
+void writeSeedShaders(const std::string& folder) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(folder, ec)) throw fileError(folder, "is not an existing folder");
+    writeTextFile((std::filesystem::path(folder) / "phong.vert").string(), embedded::phong_vert);
+    writeTextFile((std::filesystem::path(folder) / "phong.frag").string(), embedded::phong_frag);
+}
+
+}  // namespace celray::raster

@@ -1,0 +1,37 @@
+#pragma once
+// Which GLSL the raster version runs. The built-in pair is the seed's phong.vert/phong.frag, byte
+// for byte, whenever the scene's ToonPreset is the seed's; any other preset gets toon_preset.frag,
+// the same computation with the preset's numbers (and the point lighting mode) as uniforms. A user's
+// own pair (--raster-shaders DIR) is taken as it is.
+#include <string>
+
+#include "toon/shading/toon_preset.hpp"
+
+namespace celray::raster {
+
+struct ShaderSource {
+    std::string name;  // the file, or "built-in phong.frag", for messages
+    std::string text;
+};
+
+struct ShaderPair {
+    ShaderSource vertex;
+    ShaderSource fragment;
+};
+
+// True when the preset's numbers and lighting mode are exactly the seed shader's literals.
+bool isSeedShading(const ToonPreset& preset);
+
+ShaderPair builtinShaders(const ToonPreset& preset);
+
+// DIR/phong.vert and DIR/phong.frag. Throws Error("<file>: ...") when one cannot be read.
+ShaderPair loadShaderFolder(const std::string& folder);
+
+// The comparison's auxiliary fragment shader (intensity, N.V, object and triangle ids).
+ShaderSource probeFragmentShader();
+
+// Writes the built-in phong.vert and phong.frag into an existing folder (atomically), so a user
+// can start their own raster program from the seed's.
+void writeSeedShaders(const std::string& folder);
+
+}  // namespace celray::raster

@@ -1,0 +1,81 @@
+#include "tracer/cli/raster_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "toon/raster/raster_renderer.hpp"
+#include "toon/raster/shader_sources.hpp"
+#include "tracer/cli/scene_arguments.hpp"
+#include "tracer/image_io.hpp"
+#include "tracer/scene/error.hpp"
+
+namespace celray::cli {
+
+namespace {
+
+struct RasterArguments {
+    SceneArguments scene;
+    std::string output;
+    std::string shaders;
+    std::string platform = "auto";
+    std::string writeShaders;
+};
+
+raster::GlPlatform platformArgument(const std::string& name) {
+    raster::GlPlatform platform;
+    if (!raster::parseGlPlatform(name, platform)) throw Error("--gl-platform " + name + ": expected auto, device or surfaceless");
+    return platform;
+}
+
+int runRaster(const RasterArguments& args) {
+    checkWritableImagePath(args.output);
+    const raster::GlPlatform platform = platformArgument(args.platform);
+    StageTimer timer;
+    LoadedScene loaded = loadSceneWithArguments(args.scene, timer);
+    const Scene& scene = loaded.scene;
+    refuseToOverwriteInputs(args.output, scene);
+    if (scene.shadows) std::fprintf(stderr, "celray: note: the raster version has no shadows (the seed's program casts none)\n");
+
+    raster::RasterOptions options;
+    options.platform = platform;
+    options.shaderFolder = args.shaders;
+    raster::RasterRenderer renderer(scene, options);
+    const raster::RasterSetup& setup = renderer.setup();
+    for (const std::string& note : setup.notes) std::fprintf(stderr, "celray: note: %s\n", note.c_str());
+    timer.add("context", setup.contextSeconds);
+    timer.add("compile", setup.compileSeconds);
+    timer.add("upload", setup.uploadSeconds);
+    const raster::RasterFrame frame = renderer.render();
+    timer.add("draw", frame.drawSeconds);
+    timer.add("read", frame.readSeconds);
+
+    const auto writeStart = std::chrono::steady_clock::now();
+    writeImage(args.output, frame.image);
+    timer.add("write", secondsSince(writeStart));
+    timer.print(args.scene.verbose);
+    if (args.scene.verbose)
+        std::fprintf(stderr, "celray: %zu triangles, %dx%d, %s, %s\n", loaded.triangles, scene.image.width, scene.image.height,
+                     setup.colorProgram.c_str(), renderer.deviceDescription().c_str());
+    return 0;
+}
+
+}  // namespace
+
+void addRasterCommand(CLI::App& app, int& exitCode) {
+    auto args = std::make_shared<RasterArguments>();
+    CLI::App* command = app.add_subcommand("raster", "draw the seed's GLSL program with OpenGL (headless EGL) to an image file");
+    addSceneArguments(*command, args->scene);
+    command->add_option("-o,--output", args->output, "output image; the format follows the extension (.png .tif .jpg)")->required();
+    command->add_option("--raster-shaders", args->shaders,
+                        "folder with your own phong.vert and phong.frag (the seed's attribute and uniform names)");
+    command->add_option("--gl-platform", args->platform,
+                        "EGL route: auto (a GPU's EGL device if one works, else Mesa surfaceless), device or surfaceless");
+    command->callback([args, &exitCode] { exitCode = runRaster(*args); });
+
+    CLI::App* shaders = app.add_subcommand("shaders", "write the seed's phong.vert and phong.frag, to start a --raster-shaders folder from");
+    shaders->add_option("folder", args->writeShaders, "an existing folder")->required();
+    shaders->callback([args] { raster::writeSeedShaders(args->writeShaders); });
+}
+
+}  // namespace celray::cli
