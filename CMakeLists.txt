@@ -43,7 +43,6 @@ add_subdirectory(toon/shading)
 add_subdirectory(tracer/scene)
 add_subdirectory(tracer)
 add_subdirectory(toon/raster)
-add_subdirectory(tracer/bench)
 add_subdirectory(tracer/cli)
 add_subdirectory(examples)
 
