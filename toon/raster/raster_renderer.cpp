@@ -245,8 +245,8 @@ RasterProbe RasterRenderer::renderProbe() {
     const auto start = std::chrono::steady_clock::now();
     s.probeTarget->begin(glm::vec3(0.0f));
     s.drawObjects(*s.probeProgram, s.probeVaos);
-    std::vector<glm::vec4> values;
-    std::vector<glm::uvec4> ids;
+    std::vector<glm::vec2> values;
+    std::vector<glm::uvec2> ids;
     s.probeTarget->readProbe(values, ids);
 
     RasterProbe probe;

@@ -29,8 +29,8 @@ public:
     // glReadPixels of the colour target as RGB, top row first (OpenGL's rows start at the bottom).
     Image8 readColor() const;
 
-    // The probe's two targets, top row first: (intensity, facing, -, -) and (object + 1, triangle + 1, -, -).
-    void readProbe(std::vector<glm::vec4>& values, std::vector<glm::uvec4>& ids) const;
+    // The probe's two targets, top row first: (intensity, facing) and (object + 1, triangle + 1).
+    void readProbe(std::vector<glm::vec2>& values, std::vector<glm::uvec2>& ids) const;
 
     int width() const { return width_; }
     int height() const { return height_; }

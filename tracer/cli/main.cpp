@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "tracer/cli/command_support.hpp"
+#include "tracer/cli/compare_command.hpp"
 #include "tracer/cli/raster_command.hpp"
 #include "tracer/cli/render_command.hpp"
 #include "tracer/scene/error.hpp"
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
     int exitCode = 0;
     addRenderCommand(app, exitCode);
     addRasterCommand(app, exitCode);
+    addCompareCommand(app, exitCode);
     installInterruptHandler();
     try {
         app.parse(argc, argv);

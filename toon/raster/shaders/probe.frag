@@ -11,7 +11,7 @@ in vec4 lightVSPosition;
 uniform int pointLighting;
 uniform uint objectIndex;
 
-layout(location = 0) out vec4 probeValues;  // intensity, facing
+layout(location = 0) out vec2 probeValues;  // intensity, facing
 layout(location = 1) out uvec2 probeIds;    // object + 1, triangle + 1 (0 is "no surface")
 
 void main() {
@@ -20,6 +20,6 @@ void main() {
     float intensidad = max(0.0, dot(normalize(fragNormal), lightDir));
     vec3 viewDir = normalize(-fragPosition);
     float silueta = max(0.0,dot(normalize(fragNormal),viewDir));
-    probeValues = vec4(intensidad, silueta, 0.0, 1.0);
+    probeValues = vec2(intensidad, silueta);
     probeIds = uvec2(objectIndex + 1u, uint(gl_PrimitiveID) + 1u);
 }
