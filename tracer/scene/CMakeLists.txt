@@ -4,6 +4,9 @@ add_library(celray_scene
     scene_validation.cpp
     camera.cpp
     mesh_loader.cpp
+    mesh_file_check.cpp
+    mesh_file_off.cpp
+    mesh_file_ply.cpp
     vertex_normals.cpp
     mesh_topology.cpp
     framing.cpp

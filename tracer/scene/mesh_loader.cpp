@@ -5,14 +5,18 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <mutex>
+#include <stdexcept>
 
 #include <OpenMesh/Core/IO/IOManager.hh>
 #include <OpenMesh/Core/IO/importer/BaseImporter.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 
 #include "tracer/scene/error.hpp"
+#include "tracer/scene/mesh_file_check.hpp"
 #include "tracer/scene/mesh_topology.hpp"
 #include "tracer/scene/vertex_normals.hpp"
 
@@ -43,8 +47,12 @@ public:
     std::size_t faces = 0;
     std::size_t repeatedIndexTriangles = 0;
     std::string error;  // first structural problem seen; the reader cannot be stopped, so it is kept
+    // Every vertex and face takes at least a byte of the file. A reader that produces more is
+    // looping on a count the file does not back; throwing is the only way to stop it.
+    std::size_t limit = SIZE_MAX;
 
     VertexHandle add_vertex(const Vec3f& p) override {
+        if (positions.size() >= limit) throw std::length_error("the reader produced more vertices than the file can hold");
         positions.emplace_back(p[0], p[1], p[2]);
         return VertexHandle(int(positions.size() - 1));
     }
@@ -52,6 +60,7 @@ public:
     HalfedgeHandle add_edge(VertexHandle, VertexHandle) override { return HalfedgeHandle(); }
 
     FaceHandle add_face(const VHandles& ids) override {
+        if (faces >= limit) throw std::length_error("the reader produced more faces than the file can hold");
         const int n = int(ids.size());
         for (const VertexHandle& v : ids) {
             if (!v.is_valid() || std::size_t(v.idx()) >= positions.size()) {
@@ -156,6 +165,19 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// Some reader messages bypass omerr() and go straight to std::cerr; muted for the length of a read
+// (celray writes nothing to std::cerr itself; the command line uses stdio).
+class MutedCerr {
+public:
+    MutedCerr() : saved_(std::cerr.rdbuf(nullptr)) {}
+    ~MutedCerr() { std::cerr.rdbuf(saved_); }  // rdbuf() also clears the bad state writes left
+    MutedCerr(const MutedCerr&) = delete;
+    MutedCerr& operator=(const MutedCerr&) = delete;
+
+private:
+    std::streambuf* saved_;
+};
+
 // OpenMesh's readers print to their own streams; celray reports problems itself, once.
 void silenceOpenMesh() {
     static std::once_flag once;
@@ -188,13 +210,22 @@ LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
     if (!isMeshFile(path))
         throw fileError(path, "unknown mesh format \"" + lowerExtension(path) + "\" (celray reads .obj, .ply, .off, .stl)");
 
+    // Refuses files whose declared counts the readers would loop or allocate on without bound.
+    checkMeshFileStructure(path, lowerExtension(path));
+
     FlatImporter importer;
+    {
+        std::error_code ec;
+        const auto bytes = std::filesystem::file_size(path, ec);
+        if (!ec) importer.limit = std::size_t(bytes) + 16;
+    }
     OpenMesh::IO::Options readOptions = OpenMesh::IO::Options::VertexNormal;
     bool ok = false;
     try {
         // OpenMesh's readers are singletons that keep parse state in members: one read at a time.
         static std::mutex readerMutex;
         std::lock_guard<std::mutex> lock(readerMutex);
+        const MutedCerr muted;
         ok = OpenMesh::IO::IOManager().read(path, importer, readOptions);
     } catch (const std::exception& e) {
         throw fileError(path, std::string("mesh reader failed: ") + e.what());

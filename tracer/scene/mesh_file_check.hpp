@@ -1,0 +1,24 @@
+#pragma once
+// A structural check of a mesh file before OpenMesh's readers see it.
+//
+// The readers trust what a file declares. A PLY header without "end_header" makes the header loop
+// spin forever; a face that claims four billion corners, or an OFF header that promises more than
+// the file holds, makes them loop or allocate without bound; a number the stream cannot parse
+// leaves the stream failed while the loops keep running on the declared counts. This pass walks
+// the file token by token (text) or byte by byte (binary) exactly as the readers will, converting
+// nothing, and refuses the file with a message that says what is wrong and where. A file it
+// accepts is one whose every count is backed by data, so the readers' loops are bounded by the
+// file's size.
+#include <cstdint>
+#include <string>
+
+namespace celray {
+
+// `extension` is lower case with the dot (".ply"). Throws Error("<path>: <what>"); files of other
+// formats, and files that cannot be opened, are left to the reader.
+void checkMeshFileStructure(const std::string& path, const std::string& extension);
+
+// Checks bytes already in memory (the fuzz targets and tests use it directly).
+void checkMeshBytes(const char* data, std::size_t size, const std::string& path, const std::string& extension);
+
+}  // namespace celray
