@@ -104,7 +104,9 @@ CompareResult compareScenes(const Scene& rasterSceneIn, const Scene& traceSceneI
     result.trace = toImage8(framebuffer, 3);
 
     const auto start = std::chrono::steady_clock::now();
-    result.analysis = analyzePixels(result.raster, probe, result.trace, framebuffer.records, run.settings);
+    std::vector<const TriangleMesh*> meshes;
+    for (const SceneObject& o : traceScene.objects) meshes.push_back(o.mesh.get());
+    result.analysis = analyzePixels(result.raster, probe, result.trace, framebuffer.records, run.settings, meshes);
     result.diff = makeDiffImage(result.trace, result.analysis.classes);
     result.sideBySide = makeSideBySide(result.raster, result.trace, result.diff);
     stages.add("analysis", secondsSince(start));

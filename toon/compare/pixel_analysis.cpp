@@ -47,6 +47,19 @@ private:
     std::vector<Surface> cells_;
 };
 
+// Two triangles of one mesh touch when they share a corner position (not just an index: meshes
+// with split normals duplicate vertices along creases).
+bool trianglesTouch(const std::vector<const TriangleMesh*>& meshes, std::uint32_t object, std::uint32_t a, std::uint32_t b) {
+    if (object >= meshes.size() || !meshes[object]) return false;
+    const TriangleMesh& mesh = *meshes[object];
+    if (a >= mesh.triangles.size() || b >= mesh.triangles.size()) return false;
+    const glm::uvec3 ta = mesh.triangles[a], tb = mesh.triangles[b];
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            if (ta[i] == tb[j] || mesh.positions[ta[i]] == mesh.positions[tb[j]]) return true;
+    return false;
+}
+
 int bandCategory(bool covered, float intensity, const ToonPreset& toon) {
     if (!covered) return int(BandCategory::Background);
     return 1 + int(bandOf(intensity, toon));
@@ -94,7 +107,8 @@ const char* bandCategoryName(int category) {
 }
 
 PixelAnalysis analyzePixels(const Image8& raster, const raster::RasterProbe& probe, const Image8& trace,
-                            const std::vector<PixelRecord>& records, const AnalysisSettings& settings) {
+                            const std::vector<PixelRecord>& records, const AnalysisSettings& settings,
+                            const std::vector<const TriangleMesh*>& meshes) {
     const int width = trace.width, height = trace.height;
     const std::size_t n = std::size_t(width) * std::size_t(height);
     if (raster.width != width || raster.height != height || probe.width != width || probe.height != height)
@@ -163,8 +177,10 @@ PixelAnalysis analyzePixels(const Image8& raster, const raster::RasterProbe& pro
                        (ts.object != rs.object
                             // Another object (or background): the edge between them moved by less than a pixel.
                             ? traced.objectNear(x, y, rs.object) && rastered.objectNear(x, y, ts.object)
-                            // Another triangle of the same object; either side may miss a sub-pixel triangle.
-                            : traced.surfaceNear(x, y, rs) || rastered.surfaceNear(x, y, ts))) {
+                            // Another triangle of the same object: the pixel centre is on their shared
+                            // edge or vertex (sub-pixel triangles may be seen by one side only).
+                            : trianglesTouch(meshes, ts.object, ts.primitive, rs.primitive) ||
+                                  (traced.surfaceNear(x, y, rs) && rastered.surfaceNear(x, y, ts)))) {
                 cls = PixelClass::CoverageEdge;
             } else if (record.shadowed) {
                 cls = PixelClass::Shadow;

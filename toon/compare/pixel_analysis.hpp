@@ -12,6 +12,7 @@
 #include "toon/shading/toon_preset.hpp"
 #include "tracer/framebuffer.hpp"
 #include "tracer/image_io.hpp"
+#include "tracer/scene/mesh.hpp"
 
 namespace celray::compare {
 
@@ -65,9 +66,12 @@ struct PixelAnalysis {
     std::vector<PixelClass> classes;  // one per pixel, top row first
 };
 
-// Images are RGB8 of the same size; records and probe hold one entry per pixel. Throws Error on
-// mismatched sizes.
+// Images are RGB8 of the same size; records and probe hold one entry per pixel. meshes[i] is the
+// mesh of object i (the traced scene's), used to tell whether two triangles touch; without it two
+// triangles of one object count as touching only where each side sees the other's triangle next to
+// the pixel. Throws Error on mismatched sizes.
 PixelAnalysis analyzePixels(const Image8& raster, const raster::RasterProbe& probe, const Image8& trace,
-                            const std::vector<PixelRecord>& records, const AnalysisSettings& settings);
+                            const std::vector<PixelRecord>& records, const AnalysisSettings& settings,
+                            const std::vector<const TriangleMesh*>& meshes = {});
 
 }  // namespace celray::compare

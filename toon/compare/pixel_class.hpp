@@ -6,9 +6,11 @@
 //   rounding             no channel differs by more than the tolerance (1/255 by default): the two
 //                        back ends' float arithmetic differs in the last bits (llvmpipe's varying
 //                        interpolation vs the tracer's hit point) and the 8-bit rounding falls apart
-//   coverage edge        the two images see a different surface at this pixel (another triangle,
-//                        another object, or background) and each one's surface is within the other
-//                        image's 3x3 neighbourhood: an edge that moved by less than a pixel
+//   coverage edge        the two images see a different surface at this pixel, and it is an edge
+//                        that moved by less than a pixel: for another object (or background), each
+//                        side's object is within the other image's 3x3 neighbourhood; for another
+//                        triangle of the same object, the two triangles share a corner (or, as for
+//                        objects, each is within the other image's 3x3 neighbourhood)
 //   shadow               the tracer's shadow rays are on and found this point's light blocked; the
 //                        seed's raster program casts no shadows
 //   silhouette boundary  |N.V - silhouetteThreshold| <= e_s in either back end

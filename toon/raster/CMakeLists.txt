@@ -1,7 +1,12 @@
 # The raster version of the seed: its GLSL program through OpenGL 3.3 core in a headless EGL
 # context (Mesa's surfaceless platform, or the EGL device platform where a GPU driver is present).
 # It shares the Scene, meshes, normals and matrices with the tracer; only "rays -> hit" differs.
-find_package(OpenGL REQUIRED COMPONENTS EGL)
+#
+# Only libEGL is linked: every GL entry point is loaded through eglGetProcAddress (gl_functions.hpp),
+# so neither libGL (GLX, X11) nor libOpenGL is needed. Headers: libegl-dev and libgl-dev.
+find_library(CELRAY_EGL_LIBRARY EGL REQUIRED)
+find_path(CELRAY_EGL_INCLUDE_DIR EGL/egl.h REQUIRED)
+find_path(CELRAY_GLCOREARB_INCLUDE_DIR GL/glcorearb.h REQUIRED)
 
 set(CELRAY_RASTER_SHADERS
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phong.vert
@@ -26,6 +31,7 @@ add_library(celray_raster
     raster_renderer.cpp
     ${CELRAY_EMBEDDED_SHADERS})
 target_include_directories(celray_raster PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(celray_raster SYSTEM PUBLIC ${CELRAY_GLCOREARB_INCLUDE_DIR} PRIVATE ${CELRAY_EGL_INCLUDE_DIR})
 target_link_libraries(celray_raster
     PUBLIC celray_scene celray_tracer celray_toon glm::glm
-    PRIVATE celray_warnings OpenGL::EGL)
+    PRIVATE celray_warnings ${CELRAY_EGL_LIBRARY})

@@ -1,0 +1,246 @@
+// The comparison's per-pixel rules and metrics on hand-made inputs, where the right answer is known.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "toon/compare/base64.hpp"
+#include "toon/compare/diff_images.hpp"
+#include "toon/compare/pixel_analysis.hpp"
+#include "tracer/scene/error.hpp"
+
+using namespace celray;
+using namespace celray::compare;
+
+namespace {
+
+// A W x H case: both images mid grey on object 0 triangle 0, intensity 0.5, facing 0.8 (mid band,
+// far from every threshold); tests then change single pixels.
+struct Case {
+    int width, height;
+    Image8 raster, trace;
+    std::vector<PixelRecord> records;
+    raster::RasterProbe probe;
+
+    Case(int w, int h) : width(w), height(h) {
+        for (Image8* image : {&raster, &trace}) {
+            image->width = w;
+            image->height = h;
+            image->channels = 3;
+            image->pixels.assign(std::size_t(w) * h * 3, 128);
+        }
+        PixelRecord r;
+        r.object = 0;
+        r.primitive = 0;
+        r.intensity = r.intensityUnshadowed = 0.5f;
+        r.facing = 0.8f;
+        r.band = ToonBand::Mid;
+        records.assign(std::size_t(w) * h, r);
+        probe.width = w;
+        probe.height = h;
+        probe.intensity.assign(records.size(), 0.5f);
+        probe.facing.assign(records.size(), 0.8f);
+        probe.object.assign(records.size(), 0);
+        probe.primitive.assign(records.size(), 0);
+    }
+    std::size_t at(int x, int y) const { return std::size_t(y) * width + x; }
+    void setRaster(int x, int y, int v) { for (int c = 0; c < 3; ++c) raster.pixels[at(x, y) * 3 + c] = std::uint8_t(v); }
+    void setTrace(int x, int y, int v) { for (int c = 0; c < 3; ++c) trace.pixels[at(x, y) * 3 + c] = std::uint8_t(v); }
+    void traceBackground(int x, int y) { records[at(x, y)] = PixelRecord{}; }
+    void rasterBackground(int x, int y) { probe.object[at(x, y)] = probe.primitive[at(x, y)] = kNoHit; }
+
+    PixelAnalysis run(AnalysisSettings settings = {}) const { return analyzePixels(raster, probe, trace, records, settings); }
+    PixelAnalysis analyze(const std::vector<const TriangleMesh*>& meshes) const {
+        return analyzePixels(raster, probe, trace, records, AnalysisSettings{}, meshes);
+    }
+    PixelClass classAt(int x, int y, AnalysisSettings settings = {}) const { return run(settings).classes[at(x, y)]; }
+};
+
+}  // namespace
+
+TEST(CompareAnalysis, IdenticalImagesHaveInfinitePsnrAndPerfectScores) {
+    const Case c(4, 3);
+    const PixelAnalysis a = c.run();
+    EXPECT_EQ(a.metrics.identical, 12u);
+    EXPECT_EQ(a.metrics.withinOneLevel, 12u);
+    EXPECT_EQ(a.metrics.maxAbsDiff, 0);
+    EXPECT_TRUE(std::isinf(a.metrics.psnr));
+    EXPECT_DOUBLE_EQ(a.metrics.coverageIoU, 1.0);
+    EXPECT_EQ(a.metrics.bandConfusion[int(BandCategory::Mid)][int(BandCategory::Mid)], 12u);
+    EXPECT_EQ(a.metrics.unexplained(), 0u);
+}
+
+TEST(CompareAnalysis, OneLevelIsRoundingTwoLevelsIsNot) {
+    Case c(3, 3);
+    c.setRaster(1, 1, 129);
+    EXPECT_EQ(c.classAt(1, 1), PixelClass::Rounding);
+    c.setRaster(1, 1, 130);
+    EXPECT_EQ(c.classAt(1, 1), PixelClass::Unexplained);
+    AnalysisSettings loose;
+    loose.tolerance = 2;
+    EXPECT_EQ(c.classAt(1, 1, loose), PixelClass::Rounding);
+    const PixelAnalysis a = c.run();
+    EXPECT_EQ(a.metrics.maxAbsDiff, 2);
+    EXPECT_EQ(a.metrics.withinOneLevel, 8u);
+    // MSE = 3 channels * 2^2 / 27 values
+    EXPECT_NEAR(a.metrics.psnr, 10.0 * std::log10(255.0 * 255.0 / (12.0 / 27.0)), 1e-9);
+    EXPECT_NEAR(a.metrics.meanAbsDiff, 6.0 / 27.0, 1e-12);
+}
+
+TEST(CompareAnalysis, AnObjectEdgeShiftedBelowAPixelIsACoverageEdge) {
+    // Column 0 is background in both images; at (1, 1) the tracer sees the object and the raster
+    // background: each side's surface is next to the pixel in the other image.
+    Case c(4, 3);
+    for (int y = 0; y < 3; ++y) {
+        c.traceBackground(0, y);
+        c.rasterBackground(0, y);
+        c.setRaster(0, y, 10);
+        c.setTrace(0, y, 10);
+    }
+    c.rasterBackground(1, 1);
+    c.setRaster(1, 1, 10);
+    EXPECT_EQ(c.classAt(1, 1), PixelClass::CoverageEdge);
+    const PixelAnalysis a = c.run();
+    EXPECT_EQ(a.metrics.coveredTrace, 9u);
+    EXPECT_EQ(a.metrics.coveredRaster, 8u);
+    EXPECT_NEAR(a.metrics.coverageIoU, 8.0 / 9.0, 1e-12);
+    EXPECT_EQ(a.metrics.bandConfusion[int(BandCategory::Background)][int(BandCategory::Mid)], 1u);
+}
+
+TEST(CompareAnalysis, ADifferentObjectWithNoEdgeNearbyIsUnexplained) {
+    // The raster shows object 1 everywhere, the tracer object 0: no edge moved, the pictures differ.
+    Case c(3, 3);
+    std::fill(c.probe.object.begin(), c.probe.object.end(), 1u);
+    c.setRaster(1, 1, 40);
+    EXPECT_EQ(c.classAt(1, 1), PixelClass::Unexplained);
+    // ...even if one side has the other's object next to the pixel: both must.
+    c.records[c.at(0, 0)].object = 1;
+    EXPECT_EQ(c.classAt(1, 1), PixelClass::Unexplained);
+    c.probe.object[c.at(2, 2)] = 0;
+    EXPECT_EQ(c.classAt(1, 1), PixelClass::CoverageEdge);
+}
+
+TEST(CompareAnalysis, AnotherTriangleIsACoverageEdgeOnlyWhereTheTrianglesTouch) {
+    // A strip: triangles 0 and 1 share an edge, triangle 2 is elsewhere; 3 is a copy of 1's
+    // corners with their own vertices, as a mesh with split normals has along a crease.
+    TriangleMesh mesh;
+    mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {5, 5, 0}, {6, 5, 0}, {5, 6, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+    mesh.triangles = {{0, 1, 2}, {1, 3, 2}, {4, 5, 6}, {7, 9, 8}};
+    const std::vector<const TriangleMesh*> meshes = {&mesh};
+    Case c(3, 3);
+    c.setRaster(1, 1, 60);
+    for (std::uint32_t other : {1u, 3u}) {
+        c.probe.primitive[c.at(1, 1)] = other;
+        EXPECT_EQ(c.analyze(meshes).classes[c.at(1, 1)], PixelClass::CoverageEdge) << other;
+    }
+    c.probe.primitive[c.at(1, 1)] = 2;
+    EXPECT_EQ(c.analyze(meshes).classes[c.at(1, 1)], PixelClass::Unexplained);
+    // Without the mesh, or for triangles that do not touch, both sides must see the other's triangle nearby.
+    EXPECT_EQ(c.classAt(1, 1), PixelClass::Unexplained);
+    c.records[c.at(2, 1)].primitive = 2;
+    EXPECT_EQ(c.classAt(1, 1), PixelClass::CoverageEdge);
+    EXPECT_EQ(c.analyze(meshes).classes[c.at(1, 1)], PixelClass::CoverageEdge);
+}
+
+TEST(CompareAnalysis, ShadowedTracedPixelsAreShadow) {
+    Case c(3, 3);
+    c.records[c.at(1, 1)].shadowed = true;
+    c.records[c.at(1, 1)].intensity = 0.0f;
+    c.setTrace(1, 1, 40);
+    EXPECT_EQ(c.classAt(1, 1), PixelClass::Shadow);
+}
+
+TEST(CompareAnalysis, SilhouetteAndBandBoundariesUseEachSidesThresholds) {
+    // One pixel: no neighbours, so the boundaries are exactly epsilon wide.
+    Case c(1, 1);
+    c.setRaster(0, 0, 0);
+    c.records[0].facing = 0.2f + 5e-4f;
+    EXPECT_EQ(c.classAt(0, 0), PixelClass::SilhouetteBoundary);
+    c.records[0].facing = 0.8f;
+    c.probe.facing[0] = 0.2f - 5e-4f;
+    EXPECT_EQ(c.classAt(0, 0), PixelClass::SilhouetteBoundary);
+    c.probe.facing[0] = 0.8f;
+
+    c.probe.intensity[0] = 0.97f + 9e-4f;
+    EXPECT_EQ(c.classAt(0, 0), PixelClass::BandBoundary);
+    c.probe.intensity[0] = 0.5f;
+    c.records[0].intensity = 0.2f - 9e-4f;
+    EXPECT_EQ(c.classAt(0, 0), PixelClass::BandBoundary);
+    c.records[0].intensity = 0.2f - 2e-3f;
+    EXPECT_EQ(c.classAt(0, 0), PixelClass::Unexplained);
+    AnalysisSettings wide;
+    wide.bandEpsilon = 3e-3f;
+    EXPECT_EQ(c.classAt(0, 0, wide), PixelClass::BandBoundary);
+
+    // The raster side measured against its own threshold: 0.25 there.
+    AnalysisSettings settings;
+    settings.rasterToon.bandThreshold = 0.25f;
+    c.records[0].intensity = 0.5f;
+    c.probe.intensity[0] = 0.2502f;
+    EXPECT_EQ(c.classAt(0, 0, settings), PixelClass::BandBoundary);
+    EXPECT_EQ(c.classAt(0, 0), PixelClass::Unexplained);
+}
+
+TEST(CompareAnalysis, WhereTheValueChangesFastTheBoundaryWidensByHalfAStep) {
+    // Intensity falls by 0.1 per pixel to the right: a threshold 0.03 away is inside half a pixel.
+    Case c(3, 1);
+    for (int x = 0; x < 3; ++x) c.records[c.at(x, 0)].intensity = 0.23f - 0.1f * float(x - 1);
+    c.setRaster(1, 0, 60);
+    EXPECT_EQ(c.classAt(1, 0), PixelClass::BandBoundary);  // |0.23 - 0.2| = 0.03 <= 0.001 + 0.05
+    c.records[c.at(1, 0)].intensity = 0.26f;               // now the step to a neighbour is 0.01
+    c.records[c.at(0, 0)].intensity = 0.27f;
+    c.records[c.at(2, 0)].intensity = 0.25f;
+    EXPECT_EQ(c.classAt(1, 0), PixelClass::Unexplained);    // 0.06 > 0.001 + 0.005
+}
+
+TEST(CompareAnalysis, SilhouetteLineIouComesFromBlackCoveredPixels) {
+    Case c(4, 1);
+    c.setTrace(0, 0, 0);
+    c.setTrace(1, 0, 0);
+    c.setRaster(1, 0, 0);
+    c.setRaster(2, 0, 0);
+    c.traceBackground(3, 0);
+    c.rasterBackground(3, 0);
+    c.setTrace(3, 0, 0);  // black background is not a line
+    c.setRaster(3, 0, 0);
+    const PixelAnalysis a = c.run();
+    EXPECT_EQ(a.metrics.lineTrace, 2u);
+    EXPECT_EQ(a.metrics.lineRaster, 2u);
+    EXPECT_EQ(a.metrics.lineBoth, 1u);
+    EXPECT_NEAR(a.metrics.silhouetteIoU, 1.0 / 3.0, 1e-12);
+}
+
+TEST(CompareAnalysis, MismatchedInputsAreAnError) {
+    Case c(3, 3);
+    c.records.pop_back();
+    EXPECT_THROW(c.run(), Error);
+    Case d(3, 3);
+    d.raster.width = 2;
+    EXPECT_THROW(d.run(), Error);
+}
+
+TEST(CompareAnalysis, DiffImageDimsIdenticalPixelsAndColoursTheRest) {
+    Case c(2, 1);
+    c.setRaster(1, 0, 200);
+    const PixelAnalysis a = c.run();
+    const Image8 diff = makeDiffImage(c.trace, a.classes);
+    EXPECT_EQ(diff.at(0, 0)[0], 128 / 4);
+    const auto& red = pixelClassInfo(PixelClass::Unexplained).color;
+    EXPECT_EQ(diff.at(1, 0)[0], red[0]);
+    EXPECT_EQ(diff.at(1, 0)[1], red[1]);
+    const Image8 side = makeSideBySide(c.raster, c.trace, diff);
+    EXPECT_EQ(side.height, 1);
+    EXPECT_GT(side.width, 6);
+    EXPECT_EQ(side.at(1, 0)[0], 200);
+}
+
+TEST(CompareAnalysis, Base64MatchesRfc4648Vectors) {
+    auto enc = [](const std::string& s) { return base64Encode(std::vector<std::uint8_t>(s.begin(), s.end())); };
+    EXPECT_EQ(enc(""), "");
+    EXPECT_EQ(enc("f"), "Zg==");
+    EXPECT_EQ(enc("fo"), "Zm8=");
+    EXPECT_EQ(enc("foo"), "Zm9v");
+    EXPECT_EQ(enc("foob"), "Zm9vYg==");
+    EXPECT_EQ(enc("fooba"), "Zm9vYmE=");
+    EXPECT_EQ(enc("foobar"), "Zm9vYmFy");
+    EXPECT_EQ(base64Encode({0xff, 0xfe, 0x00}), "//4A");
+}
