@@ -17,6 +17,11 @@ if(CELRAY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(CELRAY_BUILD_FUZZERS)
+  # libFuzzer's coverage instrumentation and the sanitizers on every library the targets link.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Warnings are per target so that third-party headers stay quiet.
 add_library(celray_warnings INTERFACE)

@@ -78,6 +78,7 @@ void checkMeshBytes(const char* data, std::size_t size, const std::string& path,
     if (extension == ".ply") checkPlyStructure(data, size, fail);
     else if (extension == ".off") checkOffStructure(data, size, fail);
     else if (extension == ".stl") checkStl(data, size, fail);
+    else if (extension == ".obj") checkObjStructure(data, size, path, fail);
 }
 
 void checkMeshFileStructure(const std::string& path, const std::string& extension) {

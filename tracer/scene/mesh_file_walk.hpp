@@ -108,5 +108,6 @@ inline std::string describeBadNumber(std::string_view token, NumberToken problem
 // The per-format walks; each calls fail() with a message on the first problem.
 void checkPlyStructure(const char* data, std::size_t size, const Fail& fail);
 void checkOffStructure(const char* data, std::size_t size, const Fail& fail);
+void checkObjStructure(const char* data, std::size_t size, const std::string& path, const Fail& fail);
 
 }  // namespace celray

@@ -245,14 +245,17 @@ LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
         if (!finite(importer.positions[i]))
             throw fileError(path, "vertex " + std::to_string(i) + " has a non-finite coordinate (NaN or inf)");
 
-    // Zero-area triangles can never be hit and have no normal; they are dropped and counted.
+    // Zero-area triangles can never be hit and have no normal; they are dropped and counted. The
+    // test takes the cross product faceNormal() takes: a triangle so large that its normal
+    // overflows float has no normal either (it would make NaN vertex normals).
     std::vector<glm::uvec3>& tris = importer.triangles;
     std::size_t degenerate = importer.repeatedIndexTriangles;
     std::size_t kept = 0;
     for (const glm::uvec3& t : tris) {
         const glm::vec3 p0 = importer.positions[t.x], p1 = importer.positions[t.y], p2 = importer.positions[t.z];
-        const glm::vec3 n = glm::cross(p1 - p0, p2 - p0);
-        if (glm::dot(n, n) > 0.0f && finite(n)) tris[kept++] = t; else ++degenerate;
+        const glm::vec3 n = glm::cross(p2 - p1, p0 - p1);
+        const float squaredLength = glm::dot(n, n);
+        if (squaredLength > 0.0f && std::isfinite(squaredLength)) tris[kept++] = t; else ++degenerate;
     }
     tris.resize(kept);
     tris.shrink_to_fit();

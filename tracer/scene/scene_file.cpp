@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <set>
@@ -52,13 +53,14 @@ public:
         if (!has(key)) return;
         const json& v = at(key);
         if (!v.is_number()) fail(join(key), "expected a number, got " + typeName(v));
-        out = v.get<float>();
-        if (!std::isfinite(out)) fail(join(key), "must be finite");
+        if (!toFloat(v, out)) fail(join(key), "must be finite and within float range");
     }
     void integer(const char* key, int& out) const {
         if (!has(key)) return;
         const json& v = at(key);
         if (!v.is_number_integer()) fail(join(key), "expected an integer, got " + typeName(v));
+        // An unsigned above LLONG_MAX would wrap to a negative number that looks in range.
+        if (v.is_number_unsigned() && v.get<unsigned long long>() > (1ULL << 31) - 1) fail(join(key), "integer out of range");
         const auto n = v.get<long long>();
         if (n < -(1LL << 31) || n > (1LL << 31) - 1) fail(join(key), "integer out of range");
         out = int(n);
@@ -83,8 +85,9 @@ public:
         std::vector<float> out;
         for (const json& e : v) {
             if (!e.is_number()) fail(join(key), "expected an array of " + what + " numbers, got an element that is " + typeName(e));
-            out.push_back(e.get<float>());
-            if (!std::isfinite(out.back())) fail(join(key), "elements must be finite");
+            float f = 0.0f;
+            if (!toFloat(e, f)) fail(join(key), "elements must be finite and within float range");
+            out.push_back(f);
         }
         return out;
     }
@@ -92,6 +95,14 @@ public:
         if (!has(key)) return;
         const auto v = numbers(key, 3, 3);
         out = glm::vec3(v[0], v[1], v[2]);
+    }
+
+    // Through double: converting a double beyond float range straight to float is undefined.
+    static bool toFloat(const json& v, float& out) {
+        const double d = v.get<double>();
+        if (!std::isfinite(d) || std::fabs(d) > double(std::numeric_limits<float>::max())) return false;
+        out = float(d);
+        return true;
     }
 
     [[noreturn]] void fail(const std::string& key, const std::string& what) const {
@@ -201,7 +212,9 @@ glm::mat4 readModelMatrix(const ObjectReader& r) {
         const json& s = r.at("scale");
         glm::vec3 scale;
         if (s.is_number()) {
-            scale = glm::vec3(s.get<float>());
+            float uniform = 0.0f;
+            if (!ObjectReader::toFloat(s, uniform)) r.fail(r.join("scale"), "must be finite and within float range");
+            scale = glm::vec3(uniform);
         } else {
             const auto v = r.numbers("scale", 3, 3);
             scale = glm::vec3(v[0], v[1], v[2]);
@@ -223,8 +236,9 @@ std::string readFile(const std::string& path) {
     return text.str();
 }
 
-std::string parseErrorText(const json::parse_error& e) {
+std::string parseErrorText(const json::exception& e) {
     // nlohmann's message is "[json.exception.parse_error.101] parse error at line L, column C: ..."
+    // (a number too large for a double is "[json.exception.out_of_range.406] number overflow ...").
     std::string what = e.what();
     const auto pos = what.find("] ");
     if (pos != std::string::npos) what = what.substr(pos + 2);
@@ -241,7 +255,7 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
     json root;
     try {
         root = json::parse(jsonText);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
         throw fileError(source, parseErrorText(e));
     }
     SceneDescription out;

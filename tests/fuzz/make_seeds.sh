@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Writes the fuzzers' seed corpora: make_seeds.sh SCENE_FOLDER MESH_FOLDER.
+# Scene seeds are the bundled scenes plus small hand-written ones; mesh seeds are a small file of
+# each format and variant the readers know, each prefixed with the byte that makes
+# fuzz_mesh_loader pick its extension (0 .obj, 1 .ply, 2 .off, 3 .stl).
+set -euo pipefail
+root="$(cd "$(dirname "$0")/../.." && pwd)"
+scenes=$1 meshes=$2
+mkdir -p "$scenes" "$meshes"
+
+cp "$root"/scenes/*.json "$scenes"/
+printf '{"objects": [{"mesh": "a.obj"}]}' >"$scenes/minimal.json"
+printf '{"image": {"width": 64, "height": 32, "samples": 2, "background": [0, 0, 0]},\n "camera": {"eye": [0, 0, 3], "target": [0, 0, 0], "up": [0, 1, 0], "fovy": 45, "near": 0.1, "far": 10},\n "light": {"position": [1, 2, 3, 0], "color": [1, 1, 1], "ambientStrength": 0.2},\n "toon": {"preset": "point", "lighting": "point", "bandThreshold": 0.3, "highlightThreshold": 0.9},\n "shadows": true,\n "objects": [{"mesh": "m.ply", "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1], "translate": [0, 1, 0], "rotate": [30, 0, 1, 0], "scale": [1, 2, 1], "flipNormals": true,\n              "material": {"diffuseColor": [1, 0, 0], "opacity": 1, "shininess": 2}}]}\n' >"$scenes/every_key.json"
+
+seed() { # seed NAME SELECTOR-BYTE (file body on stdin)
+  { printf "\\x$2"; cat; } >"$meshes/$1"
+}
+cube_v='0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n'
+printf 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nvn 0 0 1\nvt 0 0\nf 1 4 3 2\nf 5/1 6/1 7/1 8/1\nf 1//1 2//1 6//1 5//1\nf 2 3 7 6\nf 3 4 8 7\nf -5 -8 -4 -1\n' | seed cube.obj 00
+printf "OFF\n8 6 0\n${cube_v}4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n" | seed cube.off 02
+printf 'NOFF\n3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n' | seed normals.off 02
+printf 'COFF\n3 1 0\n0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 255\n3 0 1 2 255 255 255\n' | seed colours.off 02
+# Binary OFF: counts 3 1 0, three vertices, one triangle.
+printf 'OFF BINARY\n\x03\0\0\0\x01\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80\x3f\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80\x3f\0\0\0\0\x03\0\0\0\0\0\0\0\x01\0\0\0\x02\0\0\0' | seed binary.off 02
+printf "ply\nformat ascii 1.0\ncomment seed\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\nelement face 6\nproperty list uchar int vertex_indices\nend_header\n${cube_v}4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n" | seed cube.ply 01
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nproperty float nx\nproperty float ny\nproperty float nz\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nproperty float s\nproperty float t\nelement face 1\nproperty list uchar int vertex_indices\nproperty uchar red\nend_header\n0 0 0 0 0 1 255 0 0 0 0\n1 0 0 0 0 1 0 255 0 1 0\n0 1 0 0 0 1 0 0 255 0 1\n3 0 1 2 7\n' | seed attributes.ply 01
+printf 'ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80\x3f\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80\x3f\0\0\0\0\x03\0\0\0\0\x01\0\0\0\x02\0\0\0' | seed little.ply 01
+printf 'ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty double x\nproperty double y\nproperty double z\nelement face 1\nproperty list uint16 uint vertex_index\nend_header\n\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x3f\xf0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x3f\xf0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\x01\0\0\0\x02' | seed big.ply 01
+cp "$root/scenes/meshes/ground.ply" /dev/stdout | seed ground.ply 01
+printf 'solid t\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n   vertex 0 1 0\n  endloop\n endfacet\nendsolid t\n' | seed ascii.stl 03
+{ head -c 80 /dev/zero; printf '\x01\0\0\0'; printf '\0\0\0\0\0\0\0\0\0\0\x80\x3f'; printf '\0\0\0\0\0\0\0\0\0\0\0\0'; printf '\0\0\x80\x3f\0\0\0\0\0\0\0\0'; printf '\0\0\0\0\0\0\x80\x3f\0\0\0\0'; printf '\0\0'; } | seed binary.stl 03
