@@ -49,6 +49,7 @@ add_subdirectory(tracer/scene)
 add_subdirectory(tracer)
 add_subdirectory(toon/raster)
 add_subdirectory(toon/compare)
+add_subdirectory(tracer/bench)
 add_subdirectory(tracer/cli)
 add_subdirectory(examples)
 

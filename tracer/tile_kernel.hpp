@@ -1,6 +1,12 @@
 #pragma once
 // Private to tracer/: traces and shades one tile. Split from the scheduler so the bench can time
 // the same kernel the renderer runs.
+//
+// A tile is 8x8 pixels, four 4x4 packets. Per packet and sub-pixel sample: the rays come from the
+// precomputed grid, one rtcIntersect16 with the coherent flag, the seed's shading for all 16 lanes
+// at once (packet_shading.hpp), one rtcOccluded16 for the lanes a blocked light would change, and
+// the colours go to a tile-local accumulator that is copied out once. Nothing is allocated per
+// tile or per pixel.
 #include <embree3/rtcore.h>
 
 #include <vector>
@@ -9,26 +15,23 @@
 #include "toon/shading/toon_preset.hpp"
 #include "tracer/embree_impl.hpp"
 #include "tracer/framebuffer.hpp"
+#include "tracer/lane_kernels.hpp"
+#include "tracer/packet_shading.hpp"
+#include "tracer/primary_rays.hpp"
 #include "tracer/ray_camera.hpp"
 
 namespace celray {
 
 constexpr int kTileSize = 8;
-constexpr int kPacketSize = 16;  // a 4x4 pixel block
 
 struct ShadingContext {
     RTCScene scene;
-    const RayCamera* camera;
-    glm::mat4 view;
-    glm::vec4 lightView;
-    glm::vec3 lightWorld;
-    LightingMode lighting;
-    ToonPreset toon;
+    PrimaryRayGrid grid;
+    ShadingConstants constants;
+    std::vector<ShadingObject> objects;
+    ShadowSetup shadowSetup;
     glm::vec3 background;
-    std::vector<ObjectShadingData> objects;
-    std::vector<Material> materials;
     bool shadows;
-    float shadowEpsilon;
     int width, height, samples;
     bool clampSamples;
     bool keepRecords;

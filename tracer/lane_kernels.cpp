@@ -1,0 +1,61 @@
+#include "tracer/lane_kernels.hpp"
+
+#include <cfloat>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace celray {
+
+// One copy of the kernels per instruction set. The target pragma covers only the functions defined
+// between push and pop, so the glm and standard library code they call keeps the baseline build
+// (no inline function is ever emitted with instructions an older CPU lacks).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define CELRAY_LANES_X86 1
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512dq,avx512vl,avx512bw,avx2,avx")
+namespace lanes_avx512 {
+#include "tracer/lane_kernels.inc"
+}  // namespace lanes_avx512
+#pragma GCC pop_options
+
+#pragma GCC push_options
+#pragma GCC target("avx2,avx")
+namespace lanes_avx2 {
+#include "tracer/lane_kernels.inc"
+}  // namespace lanes_avx2
+#pragma GCC pop_options
+#endif
+
+namespace lanes_baseline {
+#include "tracer/lane_kernels.inc"
+}  // namespace lanes_baseline
+
+namespace {
+
+#define CELRAY_KERNEL_TABLE(ns, label) LaneKernels{label, ns::unproject, ns::shade, ns::color, ns::accumulate, ns::shadowRays}
+
+std::vector<const LaneKernels*> detectVariants() {
+    std::vector<const LaneKernels*> variants;
+#ifdef CELRAY_LANES_X86
+    static const LaneKernels avx512 = CELRAY_KERNEL_TABLE(lanes_avx512, "avx512");
+    static const LaneKernels avx2 = CELRAY_KERNEL_TABLE(lanes_avx2, "avx2");
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") &&
+        __builtin_cpu_supports("avx512bw"))
+        variants.push_back(&avx512);
+    if (__builtin_cpu_supports("avx2")) variants.push_back(&avx2);
+#endif
+    static const LaneKernels baseline = CELRAY_KERNEL_TABLE(lanes_baseline, "baseline");
+    variants.push_back(&baseline);
+    return variants;
+}
+
+}  // namespace
+
+const std::vector<const LaneKernels*>& laneKernelVariants() {
+    static const std::vector<const LaneKernels*> variants = detectVariants();
+    return variants;
+}
+
+}  // namespace celray

@@ -1,0 +1,287 @@
+// The lane kernels' source, included once per instruction set by lane_kernels.cpp inside a
+// namespace of its own and under a `#pragma GCC target`, so every function here, the small lane
+// helpers included, is compiled for that set. (GCC lowers vector comparisons of a function to its
+// own instruction set before inlining, so helpers compiled once for the baseline would drag scalar
+// code into the AVX-512 variant.) No include guard: it is meant to be included several times.
+//
+// Sixteen lanes are one value through the GCC/Clang vector extension: +, -, *, / and comparisons
+// act lane by lane with the IEEE rounding of the scalar operation, so each lane computes exactly
+// what the scalar code computes.
+
+typedef float Float __attribute__((vector_size(4 * kShadeLanes)));
+typedef int Int __attribute__((vector_size(4 * kShadeLanes)));  // masks: -1 true, 0 false
+typedef double Double __attribute__((vector_size(8 * kShadeLanes)));
+
+#define CELRAY_LANE inline __attribute__((always_inline))
+
+CELRAY_LANE Float load(const float* p) {
+    Float v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+CELRAY_LANE Int load(const int* p) {
+    Int v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+CELRAY_LANE Double load(const double* p) {
+    Double v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+CELRAY_LANE void store(float* p, Float v) { std::memcpy(p, &v, sizeof v); }
+CELRAY_LANE void store(int* p, Int v) { std::memcpy(p, &v, sizeof v); }
+CELRAY_LANE Float splat(float x) { return Float{} + x; }
+
+// mask ? a : b, lane by lane: a blend, no arithmetic on the values.
+CELRAY_LANE Float select(Int mask, Float a, Float b) { return (Float)((mask & (Int)a) | (~mask & (Int)b)); }
+
+// One vector square root, correctly rounded like sqrtf (-fno-math-errno lets it vectorise).
+CELRAY_LANE Float sqrtLanes(Float x) {
+    Float r;
+    for (int i = 0; i < kShadeLanes; ++i) r[i] = std::sqrt(x[i]);
+    return r;
+}
+
+CELRAY_LANE Float toFloat(Double x) { return __builtin_convertvector(x, Float); }  // round to nearest
+
+CELRAY_LANE bool anyLane(Int mask) {
+    int bits = 0;
+    for (int i = 0; i < kShadeLanes; ++i) bits |= mask[i];
+    return bits != 0;
+}
+
+struct Vec3Lanes {
+    Float x, y, z;
+};
+
+// safeNormalize of toon_shading.cpp: zero for a zero or non-finite length. The division runs in
+// every lane and the result is selected afterwards.
+CELRAY_LANE Vec3Lanes safeNormalize(Float x, Float y, Float z) {
+    const Float len2 = x * x + y * y + z * z;
+    const Int ok = (len2 > 0.0f) & (len2 <= FLT_MAX);
+    const Float len = sqrtLanes(select(ok, len2, splat(1.0f)));
+    const Float zero = splat(0.0f);
+    return {select(ok, x / len, zero), select(ok, y / len, zero), select(ok, z / len, zero)};
+}
+
+// glm::normalize(v): v * (1 / sqrt(dot(v, v))).
+CELRAY_LANE Vec3Lanes glmNormalize(Float x, Float y, Float z) {
+    const Float inverse = splat(1.0f) / sqrtLanes(x * x + y * y + z * z);
+    return {x * inverse, y * inverse, z * inverse};
+}
+
+// std::fmax(0.0f, x): NaN and -0 both give +0.
+CELRAY_LANE Float positivePart(Float x) { return select(x > 0.0f, x, splat(0.0f)); }
+
+// Lane l of a packet is column l % 4 and row l / 4 of its block.
+CELRAY_LANE Double byColumn(const double* v) {
+    return Double{v[0], v[1], v[2], v[3], v[0], v[1], v[2], v[3], v[0], v[1], v[2], v[3], v[0], v[1], v[2], v[3]};
+}
+CELRAY_LANE Double byRow(const double* v) {
+    return Double{v[0], v[0], v[0], v[0], v[1], v[1], v[1], v[1], v[2], v[2], v[2], v[2], v[3], v[3], v[3], v[3]};
+}
+
+int unproject(const RayBlock& b, const glm::dvec4& kn, const glm::dvec4& kf, RTCRayHit16& packet, int* valid) {
+    // Exactly the double operations of PrimaryRayGrid::ray, sixteen lanes at a time.
+    const Double x = byColumn(b.column[0]) + byRow(b.row[0]);
+    const Double y = byColumn(b.column[1]) + byRow(b.row[1]);
+    const Double z = byColumn(b.column[2]) + byRow(b.row[2]);
+    const Double w = byColumn(b.column[3]) + byRow(b.row[3]);
+    const Double nw = w + kn.w, fw = w + kf.w;
+    const Double nx = (x + kn.x) / nw, ny = (y + kn.y) / nw, nz = (z + kn.z) / nw;
+    const Double fx = (x + kf.x) / fw, fy = (y + kf.y) / fw, fz = (z + kf.z) / fw;
+    RTCRay16& r = packet.ray;
+    store(r.org_x, toFloat(nx));
+    store(r.org_y, toFloat(ny));
+    store(r.org_z, toFloat(nz));
+    store(r.dir_x, toFloat(fx - nx));
+    store(r.dir_y, toFloat(fy - ny));
+    store(r.dir_z, toFloat(fz - nz));
+    const Int laneColumn = {0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3};
+    const Int laneRow = {0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3};
+    const Int inside = (laneColumn < b.columns) & (laneRow < b.rows);
+    const Float inf = splat(std::numeric_limits<float>::infinity());
+    store(r.tnear, splat(0.0f));
+    store(r.tfar, select(inside, splat(1.0f), -inf));
+    store(r.time, splat(0.0f));
+    store(valid, inside);
+    const Int none = Int{} - 1;  // RTC_INVALID_GEOMETRY_ID in every lane
+    const Int lane = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+    store(reinterpret_cast<int*>(r.mask), none);
+    store(reinterpret_cast<int*>(r.id), lane);
+    store(reinterpret_cast<int*>(r.flags), Int{});
+    store(reinterpret_cast<int*>(packet.hit.geomID), none);
+    store(reinterpret_cast<int*>(packet.hit.primID), none);
+    store(reinterpret_cast<int*>(packet.hit.instID[0]), none);
+    int live = 0;
+    for (int i = 0; i < kShadeLanes; ++i) live -= inside[i];
+    return live;
+}
+
+void shade(const ShadingConstants& c, const PacketHits& hits, const GatheredLanes& g, PacketSurface& out) {
+    const Int hit = load(hits.hit) != 0;
+    const Float zero = splat(0.0f);
+
+    // The interpolated vertex normal (1 - u - v) * n0 + u * n1 + v * n2, as glm evaluates it.
+    const Float u = load(g.u), v = load(g.v);
+    const Float w = 1.0f - u - v;
+    Float nv[9];
+    for (int k = 0; k < 9; ++k) nv[k] = load(g.normals[k]);
+    const Float gx = w * nv[0] + u * nv[3] + v * nv[6];
+    const Float gy = w * nv[1] + u * nv[4] + v * nv[7];
+    const Float gz = w * nv[2] + u * nv[5] + v * nv[8];
+
+    // fragNormal = normalMatrix * n, as glm: m[0][r] * x + m[1][r] * y + m[2][r] * z. A packet on
+    // one object broadcasts its matrix and material; a mixed one gathered them per lane.
+    Float m[9];
+    if (g.shared) {
+        for (int col = 0; col < 3; ++col)
+            for (int row = 0; row < 3; ++row) m[3 * col + row] = splat(g.shared->normalMatrix[col][row]);
+        const Material& material = g.shared->material;
+        store(out.ambientR, splat(material.ambientColor.r));
+        store(out.ambientG, splat(material.ambientColor.g));
+        store(out.ambientB, splat(material.ambientColor.b));
+        store(out.diffuseR, splat(material.diffuseColor.r));
+        store(out.diffuseG, splat(material.diffuseColor.g));
+        store(out.diffuseB, splat(material.diffuseColor.b));
+        store(out.shininess, splat(material.shininess));
+    } else {
+        for (int k = 0; k < 9; ++k) m[k] = load(g.m[k]);
+    }
+    const Vec3Lanes n = safeNormalize(m[0] * gx + m[3] * gy + m[6] * gz, m[1] * gx + m[4] * gy + m[7] * gz,
+                                      m[2] * gx + m[5] * gy + m[8] * gz);
+
+    // The hit point origin + t * direction; fragPosition = (V[0] * x + V[1] * y) + (V[2] * z + V[3]).
+    const Float t = select(hit, load(hits.t), zero);
+    const Float wx = load(hits.orgX) + t * load(hits.dirX);
+    const Float wy = load(hits.orgY) + t * load(hits.dirY);
+    const Float wz = load(hits.orgZ) + t * load(hits.dirZ);
+    const glm::mat4& V = c.view;
+    const Float px = (V[0][0] * wx + V[1][0] * wy) + (V[2][0] * wz + V[3][0]);
+    const Float py = (V[0][1] * wx + V[1][1] * wy) + (V[2][1] * wz + V[3][1]);
+    const Float pz = (V[0][2] * wx + V[1][2] * wy) + (V[2][2] * wz + V[3][2]);
+
+    // lightDirectionView: towards a point light from the shaded point, or one fixed direction.
+    const glm::vec3 light(c.lightView);
+    const Vec3Lanes l = c.toon.lighting == LightingMode::Point && c.lightView.w != 0.0f
+                            ? safeNormalize(light.x - px, light.y - py, light.z - pz)
+                            : safeNormalize(splat(light.x), splat(light.y), splat(light.z));
+    const Float intensity = positivePart(n.x * l.x + n.y * l.y + n.z * l.z);
+    const Vec3Lanes toEye = safeNormalize(-px, -py, -pz);
+    const Float facing = positivePart(n.x * toEye.x + n.y * toEye.y + n.z * toEye.z);
+
+    store(out.normalX, select(hit, n.x, zero));
+    store(out.normalY, select(hit, n.y, zero));
+    store(out.normalZ, select(hit, n.z, zero));
+    store(out.worldX, select(hit, wx, zero));
+    store(out.worldY, select(hit, wy, zero));
+    store(out.worldZ, select(hit, wz, zero));
+    store(out.viewX, select(hit, px, zero));
+    store(out.viewY, select(hit, py, zero));
+    store(out.viewZ, select(hit, pz, zero));
+    store(out.lightX, l.x);
+    store(out.lightY, l.y);
+    store(out.lightZ, l.z);
+    store(out.intensity, select(hit, intensity, zero));
+    store(out.facing, select(hit, facing, zero));
+    store(out.silhouette, hit & (facing <= c.toon.silhouetteThreshold));
+}
+
+void color(const ShadingConstants& c, const PacketSurface& s, const int* shadowed, PacketColor& out) {
+    // shadeToon, in its order: colour = ambient + diffuse * I; aux = colour, black on the line,
+    // times shininess in the highlight; the mid band is aux * mid, anything else aux * low.
+    const Float zero = splat(0.0f);
+    const Float intensity = select(load(shadowed) != 0, zero, load(s.intensity));
+    const Float r = load(s.ambientR) + load(s.diffuseR) * intensity;
+    const Float g = load(s.ambientG) + load(s.diffuseG) * intensity;
+    const Float b = load(s.ambientB) + load(s.diffuseB) * intensity;
+    const Int line = load(s.silhouette) != 0;
+    Float ar = select(line, zero, r), ag = select(line, zero, g), ab = select(line, zero, b);
+    const Int bright = intensity > c.toon.highlightThreshold;
+    const Float shininess = load(s.shininess);
+    ar = select(bright, ar * shininess, ar);
+    ag = select(bright, ag * shininess, ag);
+    ab = select(bright, ab * shininess, ab);
+    const Int midBand = (intensity > c.toon.bandThreshold) & (intensity < c.toon.highlightThreshold);
+    const Float scale = select(midBand, splat(c.toon.midScale), splat(c.toon.lowScale));
+    store(out.r, ar * scale);
+    store(out.g, ag * scale);
+    store(out.b, ab * scale);
+    store(out.intensity, intensity);
+}
+
+// glm::clamp(x, 0, 1) is min(max(x, 0), 1) with max(a, b) = a < b ? b : a and min(a, b) = b < a ? b : a.
+CELRAY_LANE Float clampUnit(Float x) {
+    const Float low = select(x < 0.0f, splat(0.0f), x);
+    return select(1.0f < low, splat(1.0f), low);
+}
+
+void accumulate(const PacketColor& color, const int* hit, const glm::vec4& background, bool clamp, float weight,
+                PacketPixels& pixels) {
+    const Int on = load(hit) != 0;
+    Float r = select(on, load(color.r), splat(background.r));
+    Float g = select(on, load(color.g), splat(background.g));
+    Float b = select(on, load(color.b), splat(background.b));
+    Float a = select(on, splat(1.0f), splat(background.a));
+    if (clamp) {
+        r = clampUnit(r);
+        g = clampUnit(g);
+        b = clampUnit(b);
+        a = clampUnit(a);
+    }
+    store(pixels.r, load(pixels.r) + r * weight);
+    store(pixels.g, load(pixels.g) + g * weight);
+    store(pixels.b, load(pixels.b) + b * weight);
+    store(pixels.a, load(pixels.a) + a * weight);
+}
+
+// Shadow rays for the lanes whose look a blocked light would change: hit, lit and not on the
+// line. Each starts at the hit point offset along the geometric normal, to the side the light is
+// on, by an amount that scales with the scene so it stays above float rounding of the hit point.
+int shadowRays(const ShadowSetup& setup, const PacketSurface& s, const int* hit, const RTCHit16& h, RTCRay16& ray,
+               int* need) {
+    const Int wanted = (load(hit) != 0) & (load(s.silhouette) == 0) & (load(s.intensity) > 0.0f);
+    if (!anyLane(wanted)) return 0;
+    const Float zero = splat(0.0f), one = splat(1.0f);
+    const Float inf = splat(std::numeric_limits<float>::infinity());
+    const Float wx = load(s.worldX), wy = load(s.worldY), wz = load(s.worldZ);
+    Vec3Lanes d{splat(setup.fixedDirection.x), splat(setup.fixedDirection.y), splat(setup.fixedDirection.z)};
+    Float tfar = inf;
+    if (setup.towardsPoint) {
+        // normalize(viewToWorld * toLightView), mat3 * vec3 as glm evaluates it.
+        const glm::mat3& M = setup.viewToWorld;
+        const Float lx = load(s.lightX), ly = load(s.lightY), lz = load(s.lightZ);
+        d = glmNormalize(M[0][0] * lx + M[1][0] * ly + M[2][0] * lz, M[0][1] * lx + M[1][1] * ly + M[2][1] * lz,
+                         M[0][2] * lx + M[1][2] * ly + M[2][2] * lz);
+        // A segment to the light, length(light - P) shortened a little: occluders beyond the light
+        // cast no shadow.
+        const glm::vec3 L = setup.lightWorld;
+        const Float ex = L.x - wx, ey = L.y - wy, ez = L.z - wz;
+        tfar = sqrtLanes(ex * ex + ey * ey + ez * ez) * (1.0f - 1e-4f);
+    }
+    const Vec3Lanes n = glmNormalize(select(wanted, load(h.Ng_x), zero), select(wanted, load(h.Ng_y), zero),
+                                     select(wanted, load(h.Ng_z), one));
+    const Float side = select(n.x * d.x + n.y * d.y + n.z * d.z >= 0.0f, one, -one);
+    const Float offset = side * setup.epsilon;
+    store(ray.org_x, select(wanted, wx + n.x * offset, zero));
+    store(ray.org_y, select(wanted, wy + n.y * offset, zero));
+    store(ray.org_z, select(wanted, wz + n.z * offset, zero));
+    store(ray.dir_x, select(wanted, d.x, zero));
+    store(ray.dir_y, select(wanted, d.y, zero));
+    store(ray.dir_z, select(wanted, d.z, one));
+    store(ray.tnear, zero);
+    store(ray.tfar, select(wanted, tfar, -inf));
+    store(ray.time, zero);
+    store(need, wanted);
+    int active = 0;
+    for (int lane = 0; lane < kShadeLanes; ++lane) {
+        ray.mask[lane] = 0xFFFFFFFFu;
+        ray.id[lane] = unsigned(lane);
+        ray.flags[lane] = 0;
+        active += wanted[lane] != 0;
+    }
+    return active;
+}
+
+#undef CELRAY_LANE

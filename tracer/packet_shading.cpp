@@ -1,0 +1,81 @@
+#include "tracer/packet_shading.hpp"
+
+#include "tracer/lane_kernels.hpp"
+
+namespace celray {
+
+namespace {
+
+constexpr std::uint32_t kNoObject = 0xFFFFFFFFu;
+
+const LaneKernels& variantAt(int variant) {
+    const auto& all = laneKernelVariants();
+    return variant >= 0 && std::size_t(variant) < all.size() ? *all[std::size_t(variant)] : *all.front();
+}
+
+// Scalar: the loads go to scattered addresses and the vector units would gain nothing. A packet
+// usually lies on one object; then its matrix and material are broadcast by the kernel instead.
+void gather(const ShadingObject* objects, const PacketHits& hits, GatheredLanes& g, PacketSurface& out) {
+    std::uint32_t first = kNoObject;
+    bool shared = true;
+    for (int i = 0; i < kShadeLanes; ++i) {
+        if (!hits.hit[i]) continue;
+        if (first == kNoObject) first = hits.object[i];
+        shared = shared && hits.object[i] == first;
+    }
+    g.shared = shared && first != kNoObject ? &objects[first] : nullptr;
+    for (int i = 0; i < kShadeLanes; ++i) {
+        if (!hits.hit[i]) {
+            for (int k = 0; k < 9; ++k) g.normals[k][i] = 0.0f;
+            g.u[i] = g.v[i] = 0.0f;
+            continue;
+        }
+        const ShadingObject& object = objects[hits.object[i]];
+        const glm::uvec3 tri = object.triangles[hits.primitive[i]];
+        const glm::vec3 n[3] = {object.normals[tri.x], object.normals[tri.y], object.normals[tri.z]};
+        for (int k = 0; k < 3; ++k) {
+            g.normals[3 * k][i] = n[k].x;
+            g.normals[3 * k + 1][i] = n[k].y;
+            g.normals[3 * k + 2][i] = n[k].z;
+        }
+        g.u[i] = hits.u[i];
+        g.v[i] = hits.v[i];
+    }
+    if (g.shared) return;
+    for (int i = 0; i < kShadeLanes; ++i) {
+        const bool hit = hits.hit[i] != 0;
+        const ShadingObject* object = hit ? &objects[hits.object[i]] : nullptr;
+        for (int c = 0; c < 3; ++c)
+            for (int r = 0; r < 3; ++r) g.m[3 * c + r][i] = hit ? object->normalMatrix[c][r] : 0.0f;
+        const Material material = hit ? object->material : Material{};
+        out.ambientR[i] = material.ambientColor.r;
+        out.ambientG[i] = material.ambientColor.g;
+        out.ambientB[i] = material.ambientColor.b;
+        out.diffuseR[i] = material.diffuseColor.r;
+        out.diffuseG[i] = material.diffuseColor.g;
+        out.diffuseB[i] = material.diffuseColor.b;
+        out.shininess[i] = material.shininess;
+    }
+}
+
+}  // namespace
+
+std::vector<std::string> shadingVariants() {
+    std::vector<std::string> names;
+    for (const LaneKernels* k : laneKernelVariants()) names.emplace_back(k->name);
+    return names;
+}
+
+void shadeSurface(const ShadingConstants& constants, const ShadingObject* objects, const PacketHits& hits,
+                  PacketSurface& out, int variant) {
+    GatheredLanes g;
+    gather(objects, hits, g, out);
+    variantAt(variant).shade(constants, hits, g, out);
+}
+
+void toonColor(const ShadingConstants& constants, const PacketSurface& surface, const int* shadowed, PacketColor& out,
+               int variant) {
+    variantAt(variant).color(constants, surface, shadowed, out);
+}
+
+}  // namespace celray
