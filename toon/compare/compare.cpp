@@ -37,7 +37,7 @@ private:
 Scene singleSample(const Scene& scene, const char* side, std::vector<std::string>& notes) {
     Scene copy = scene;
     if (copy.image.samples != 1) {
-        notes.push_back(std::string("the ") + side + " scene asks for " + std::to_string(copy.image.samples) + "x" +
+        notes.push_back(std::string("the ") + side + "scene asks for " + std::to_string(copy.image.samples) + "x" +
                         std::to_string(copy.image.samples) + " samples; the comparison uses one per pixel on both sides");
         copy.image.samples = 1;
     }
@@ -55,8 +55,10 @@ CompareResult compareScenes(const Scene& rasterSceneIn, const Scene& traceSceneI
     CompareResult result;
     CompareRun& run = result.run;
     Stages stages(run, options.log);
-    const Scene rasterScene = singleSample(rasterSceneIn, "rastered", run.notes);
-    const Scene traceScene = singleSample(traceSceneIn, "traced", run.notes);
+    const bool sameScene = &rasterSceneIn == &traceSceneIn;
+    const Scene rasterScene = singleSample(rasterSceneIn, sameScene ? "" : "rastered ", run.notes);
+    std::vector<std::string> traceNotes;
+    const Scene traceScene = singleSample(traceSceneIn, "traced ", sameScene ? traceNotes : run.notes);
     run.rasterSource = rasterScene.source;
     run.traceSource = traceScene.source;
     run.width = traceScene.image.width;

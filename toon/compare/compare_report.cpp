@@ -116,7 +116,7 @@ std::string reportHtml(const CompareResult& result, const std::vector<EncodedIma
          ".pass{background:#2e7d32} .fail{background:#c62828}\n"
          ".images{display:flex;flex-wrap:wrap;gap:12px} figure{margin:0} figcaption{font-size:13px;color:#555}\n"
          "img{max-width:100%;border:1px solid #bbb;image-rendering:pixelated;display:block}\n"
-         ".images img{width:420px}\n"
+         ".images img{width:min(100%,640px);height:auto}\n"
          "table{border-collapse:collapse;font-size:13px;background:#fff} td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}\n"
          "th{background:#eee} td.l,th.l{text-align:left}\n"
          ".swatch{display:inline-block;width:14px;height:14px;border:1px solid #444;vertical-align:middle}\n"
