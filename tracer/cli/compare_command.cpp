@@ -84,11 +84,12 @@ int runCompare(const CompareArguments& args) {
     timer.print(args.scene.verbose);
 
     const compare::CompareMetrics& m = result.analysis.metrics;
-    const std::string psnr = std::isfinite(m.psnr) ? std::to_string(int(std::lround(m.psnr * 100.0)) / 100.0).substr(0, 6) + " dB" : "inf";
+    char psnr[32] = "inf (identical)";
+    if (std::isfinite(m.psnr)) std::snprintf(psnr, sizeof psnr, "%.2f dB", m.psnr);
     std::printf("celray: compare %s: %.3f %% identical, %.3f %% within 1/255, max %d/255, PSNR %s, coverage IoU %.5f, "
                 "silhouette IoU %.5f, unexplained %zu -> %s\n",
                 traceScene.source.c_str(), 100.0 * m.fraction(m.identical), 100.0 * m.fraction(m.withinOneLevel), m.maxAbsDiff,
-                psnr.c_str(), m.coverageIoU, m.silhouetteIoU, m.unexplained(),
+                psnr, m.coverageIoU, m.silhouetteIoU, m.unexplained(),
                 (std::filesystem::path(args.output) / "report.html").string().c_str());
     if (args.scene.verbose) std::fprintf(stderr, "celray: compare took %.3f s\n", secondsSince(start));
     return result.passed() ? 0 : 1;
