@@ -1,5 +1,6 @@
 #include "tracer/image_io.hpp"
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -25,6 +26,41 @@ std::string lowerExtension(const std::string& path) {
     return ext;
 }
 
+// Temporaries being written, where a signal handler can find them without allocating or locking:
+// fixed slots of characters, each published by a lock-free flag once its path is complete.
+constexpr int kTemporarySlots = 8;
+constexpr std::size_t kSlotPathSize = 4096;
+char temporaryPaths[kTemporarySlots][kSlotPathSize];
+std::atomic<bool> slotClaimed[kTemporarySlots];
+std::atomic<bool> slotPublished[kTemporarySlots];
+static_assert(std::atomic<bool>::is_always_lock_free, "signal handlers need lock-free flags");
+
+// Registers a temporary for the length of a write. With every slot taken (more than eight
+// concurrent writes) or an over-long path, the file is simply not registered.
+class PendingTemporary {
+public:
+    explicit PendingTemporary(const std::string& path) {
+        if (path.size() >= kSlotPathSize) return;
+        for (int i = 0; i < kTemporarySlots; ++i) {
+            if (slotClaimed[i].exchange(true)) continue;
+            std::memcpy(temporaryPaths[i], path.c_str(), path.size() + 1);
+            slotPublished[i].store(true);
+            slot_ = i;
+            return;
+        }
+    }
+    ~PendingTemporary() {
+        if (slot_ < 0) return;
+        slotPublished[slot_].store(false);
+        slotClaimed[slot_].store(false);
+    }
+    PendingTemporary(const PendingTemporary&) = delete;
+    PendingTemporary& operator=(const PendingTemporary&) = delete;
+
+private:
+    int slot_ = -1;
+};
+
 // The temporary keeps the extension so OpenImageIO picks the same format for it.
 std::string temporaryPathFor(const std::string& path) {
     const fs::path target(path);
@@ -34,6 +70,7 @@ std::string temporaryPathFor(const std::string& path) {
 
 void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& writeTo) {
     const std::string temporary = temporaryPathFor(path);
+    const PendingTemporary pending(temporary);
     try {
         writeTo(temporary);
     } catch (...) {
@@ -123,6 +160,11 @@ Image8 readImage8(const std::string& path) {
     if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, image.pixels.data())) throw fileError(path, "cannot read image (" + in->geterror() + ")");
     in->close();
     return image;
+}
+
+void removeTemporaryFilesNow() {
+    for (int i = 0; i < kTemporarySlots; ++i)
+        if (slotPublished[i].load()) ::unlink(temporaryPaths[i]);
 }
 
 void writeTextFile(const std::string& path, const std::string& text) {

@@ -42,4 +42,9 @@ Image8 readImage8(const std::string& path);
 // Atomic write of a text file (reports).
 void writeTextFile(const std::string& path, const std::string& text);
 
+// Removes the temporary files of writes in progress. Async-signal-safe: an interrupt handler calls
+// it before _exit() so that an interrupted write leaves nothing behind (the target itself is only
+// ever replaced by rename, so it is untouched).
+void removeTemporaryFilesNow();
+
 }  // namespace celray

@@ -2,21 +2,32 @@
 
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <mutex>
 #include <stdexcept>
 
 #include <unistd.h>
 
+#include "tracer/image_io.hpp"
 #include "tracer/scene/error.hpp"
 
 namespace celray::cli {
 
 namespace {
 std::atomic<bool> interrupted{false};
-bool progressShown = false;
+std::atomic<bool> progressShown{false};
 
-extern "C" void onInterrupt(int) { interrupted.store(true); }
+// Only async-signal-safe calls: unlink (inside removeTemporaryFilesNow), write and _exit.
+extern "C" void onInterrupt(int) {
+    interrupted.store(true);
+    removeTemporaryFilesNow();
+    static const char afterProgress[] = "\ncelray: interrupted\n";
+    const char* message = progressShown.load() ? afterProgress : afterProgress + 1;
+    const ssize_t written = ::write(STDERR_FILENO, message, std::strlen(message));
+    (void)written;
+    ::_exit(kInterruptedExit);
+}
 
 bool samePath(const std::string& a, const std::string& b) {
     std::error_code ec1, ec2;
@@ -41,13 +52,12 @@ std::function<void(double)> terminalProgress(const std::string& label) {
     return [label](double fraction) {
         std::fprintf(stderr, "\rcelray: %s %3d%%", label.c_str(), int(fraction * 100.0));
         std::fflush(stderr);
-        progressShown = true;
+        progressShown.store(true);
     };
 }
 
 void endProgressLine() {
-    if (progressShown) std::fputc('\n', stderr);
-    progressShown = false;
+    if (progressShown.exchange(false)) std::fputc('\n', stderr);
 }
 
 void parseSize(const std::string& text, int& width, int& height) {

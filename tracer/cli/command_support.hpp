@@ -11,8 +11,11 @@
 
 namespace celray::cli {
 
-// Installs SIGINT/SIGTERM handlers that set the flag instead of killing the process, so a render
-// can stop at the next tile and remove its temporary file.
+// Installs SIGINT/SIGTERM handlers that end the process at once with kInterruptedExit, whatever
+// stage it is in (loading, building, tracing, writing): they remove the temporary file of any
+// write in progress first, and an output is only ever replaced by renaming a finished temporary,
+// so an interrupted run leaves the previous file untouched and no partial file. The flag is set
+// too, for code that polls it.
 const std::atomic<bool>& interruptFlag();
 void installInterruptHandler();
 constexpr int kInterruptedExit = 130;

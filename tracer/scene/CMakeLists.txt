@@ -8,6 +8,7 @@ add_library(celray_scene
     mesh_file_off.cpp
     mesh_file_ply.cpp
     mesh_file_obj.cpp
+    input_file.cpp
     vertex_normals.cpp
     mesh_topology.cpp
     framing.cpp

@@ -42,14 +42,29 @@ void validateCamera(const Camera& camera, const std::string& source) {
     if (!finite(camera.eye) || !finite(camera.target) || !finite(camera.up)) fail("eye, target and up must be finite");
     if (!std::isfinite(camera.fovy) || !std::isfinite(camera.near) || !std::isfinite(camera.far))
         fail("fovy, near and far must be finite");
-    const glm::vec3 forward = camera.target - camera.eye;
-    if (glm::length(forward) <= 0.0f) fail("eye and target are the same point");
-    if (glm::length(camera.up) <= 0.0f) fail("up is the zero vector");
-    const float sine = glm::length(glm::cross(glm::normalize(forward), glm::normalize(camera.up)));
-    if (sine < 1e-6f) fail("up is parallel to the view direction");
+    // In double: float's squared lengths overflow (and underflow) long before the coordinates do,
+    // which would turn a far-away target into "parallel" or NaN.
+    const glm::dvec3 forward = glm::dvec3(camera.target) - glm::dvec3(camera.eye);
+    const glm::dvec3 up(camera.up);
+    if (glm::length(forward) == 0.0) fail("eye and target are the same point");
+    if (glm::length(up) == 0.0) fail("up is the zero vector");
+    const double sine = glm::length(glm::cross(glm::normalize(forward), glm::normalize(up)));
+    if (!(sine >= 1e-6)) fail("up is parallel to the view direction");
     if (!(camera.fovy > 0.0f && camera.fovy < 180.0f)) fail("fovy must be in (0, 180) degrees, got " + std::to_string(camera.fovy));
     if (!(camera.near > 0.0f)) fail("near must be > 0, got " + std::to_string(camera.near));
     if (!(camera.far > camera.near)) fail("far must be > near");
+    // Both back ends build float matrices from these; values that are each fine can still overflow
+    // them (eye and target 1e38 apart, near * far beyond float, a fovy of 1e-40 degrees).
+    if (!finiteMatrices(camera, 1, 1)) fail("eye, target, fovy, near and far give view or projection matrices that overflow float");
+}
+
+bool finiteMatrices(const Camera& camera, int width, int height) {
+    const glm::mat4 m[2] = {camera.view(), camera.projection(width, height)};
+    for (const glm::mat4& matrix : m)
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r)
+                if (!std::isfinite(matrix[c][r])) return false;
+    return true;
 }
 
 }  // namespace celray

@@ -30,4 +30,7 @@ struct Camera {
 // fovy outside (0, 180), near <= 0, far <= near or non-finite values.
 void validateCamera(const Camera& camera, const std::string& source);
 
+// True when view() and projection(width, height) hold only finite values.
+bool finiteMatrices(const Camera& camera, int width, int height);
+
 }  // namespace celray

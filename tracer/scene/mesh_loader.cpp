@@ -16,6 +16,7 @@
 #include <OpenMesh/Core/System/omstream.hh>
 
 #include "tracer/scene/error.hpp"
+#include "tracer/scene/input_file.hpp"
 #include "tracer/scene/mesh_file_check.hpp"
 #include "tracer/scene/mesh_topology.hpp"
 #include "tracer/scene/vertex_normals.hpp"
@@ -203,10 +204,7 @@ bool isMeshFile(const std::string& path) {
 LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
     silenceOpenMesh();
     const auto start = std::chrono::steady_clock::now();
-    {
-        std::ifstream probe(path, std::ios::binary);
-        if (!probe) throw fileError(path, std::string("cannot open mesh file (") + std::strerror(errno) + ")");
-    }
+    requireReadableFile(path, "mesh");
     if (!isMeshFile(path))
         throw fileError(path, "unknown mesh format \"" + lowerExtension(path) + "\" (celray reads .obj, .ply, .off, .stl)");
 

@@ -19,6 +19,7 @@
 #include <tbb/parallel_for.h>
 
 #include "tracer/scene/error.hpp"
+#include "tracer/scene/input_file.hpp"
 #include "tracer/scene/framing.hpp"
 
 namespace celray {
@@ -228,6 +229,7 @@ glm::mat4 readModelMatrix(const ObjectReader& r) {
 }
 
 std::string readFile(const std::string& path) {
+    requireReadableFile(path, "scene");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw fileError(path, std::string("cannot open scene file (") + std::strerror(errno) + ")");
     std::ostringstream text;

@@ -1,8 +1,12 @@
 #include "tracer/scene/scene_validation.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <fstream>
 #include <sstream>
+#include <vector>
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "tracer/scene/error.hpp"
@@ -13,11 +17,40 @@ namespace {
 constexpr std::size_t kBytesPerPixel = 4 * sizeof(float) /*colour*/ + 2 * sizeof(float) /*intensity, facing*/ +
                                        2 * sizeof(std::uint32_t) /*object, primitive*/ + 1 /*shadowed*/;
 
-std::size_t physicalMemory() {
+// The memory this process may use: the least of the machine's memory, its address-space limit
+// (ulimit -v) and its control group's limit (a container), with the name of the one that binds.
+struct MemoryLimit {
+    std::size_t bytes;
+    std::string what;
+};
+
+std::size_t cgroupLimit() {
+    // cgroup v2: the process's own group, then the root of the namespace.
+    std::vector<std::string> candidates;
+    std::ifstream self("/proc/self/cgroup");
+    for (std::string line; std::getline(self, line);)
+        if (line.rfind("0::", 0) == 0) candidates.push_back("/sys/fs/cgroup" + line.substr(3) + "/memory.max");
+    candidates.push_back("/sys/fs/cgroup/memory.max");
+    candidates.push_back("/sys/fs/cgroup/memory/memory.limit_in_bytes");  // cgroup v1
+    for (const std::string& file : candidates) {
+        std::ifstream in(file);
+        unsigned long long value = 0;
+        if (in >> value && value > 0) return std::size_t(value);
+    }
+    return SIZE_MAX;  // "max", or no limit to be found
+}
+
+MemoryLimit availableMemory() {
     const long pages = sysconf(_SC_PHYS_PAGES);
     const long pageSize = sysconf(_SC_PAGESIZE);
-    if (pages <= 0 || pageSize <= 0) return std::size_t(1) << 32;
-    return std::size_t(pages) * std::size_t(pageSize);
+    MemoryLimit limit{pages > 0 && pageSize > 0 ? std::size_t(pages) * std::size_t(pageSize) : std::size_t(1) << 32,
+                      "this machine's memory"};
+    struct rlimit address {};
+    if (getrlimit(RLIMIT_AS, &address) == 0 && address.rlim_cur != RLIM_INFINITY && std::size_t(address.rlim_cur) < limit.bytes)
+        limit = {std::size_t(address.rlim_cur), "the address-space limit (ulimit -v)"};
+    const std::size_t group = cgroupLimit();
+    if (group < limit.bytes) limit = {group, "the control group's memory limit"};
+    return limit;
 }
 
 std::string humanBytes(double bytes) {
@@ -45,10 +78,10 @@ void validateImageSettings(const ImageSettings& image, const std::string& source
     if (image.samples < 1 || image.samples > kMaxSamples)
         fail("samples must be in 1.." + std::to_string(kMaxSamples) + ", got " + std::to_string(image.samples));
     const std::size_t need = framebufferBytes(image.width, image.height);
-    const std::size_t have = physicalMemory();
-    if (need > have / 2)
+    const MemoryLimit have = availableMemory();
+    if (need > have.bytes / 2)
         fail(std::to_string(image.width) + "x" + std::to_string(image.height) + " needs " + humanBytes(double(need)) +
-             " of framebuffer, more than half of this machine's " + humanBytes(double(have)));
+             " of framebuffer, more than half of " + have.what + ", " + humanBytes(double(have.bytes)));
     for (int c = 0; c < 3; ++c)
         if (!std::isfinite(image.background[c])) fail("background must be finite");
 }
@@ -56,6 +89,8 @@ void validateImageSettings(const ImageSettings& image, const std::string& source
 void validateScene(const Scene& scene) {
     validateImageSettings(scene.image, scene.source);
     validateCamera(scene.camera, scene.source);
+    if (!finiteMatrices(scene.camera, scene.image.width, scene.image.height))
+        throw fileError(scene.source, "camera: the projection overflows float at this image's aspect ratio");
     const glm::vec4& light = scene.light.position;
     for (int c = 0; c < 4; ++c)
         if (!std::isfinite(light[c])) throw fileError(scene.source, "light: position must be finite");

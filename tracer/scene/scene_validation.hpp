@@ -15,7 +15,8 @@ constexpr int kMaxSamples = 16;
 std::size_t framebufferBytes(int width, int height);
 
 // Throws Error("<source>: image: ...") for a size of 0 or less, a side above kMaxImageSide, or a
-// framebuffer larger than half the machine's memory (the message gives the size it would need).
+// framebuffer larger than half the memory celray may use: the machine's, or less under ulimit -v or a
+// control group's limit (the message gives the size it would need).
 void validateImageSettings(const ImageSettings& image, const std::string& source);
 
 // Camera, image, light (not at the eye, which leaves the seed's light direction undefined) and
