@@ -62,6 +62,55 @@ std::string humanBytes(double bytes) {
     out << std::fixed << bytes << " " << units[unit];
     return out.str();
 }
+std::string number(double value) {
+    std::ostringstream out;
+    out << value;
+    return out.str();
+}
+
+float largestCoordinate(const glm::vec3& p) { return std::fmax(std::fabs(p.x), std::fmax(std::fabs(p.y), std::fabs(p.z))); }
+
+// The largest world coordinate an object reaches: its bounding box's corners under its transform.
+float worldExtent(const SceneObject& object) {
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (const glm::vec3& p : object.mesh->positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    float extent = 0.0f;
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec3 p((corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z);
+        const glm::vec4 world = object.model * glm::vec4(p, 1.0f);
+        const float e = largestCoordinate(glm::vec3(world));
+        extent = std::isfinite(e) ? std::fmax(extent, e) : INFINITY;
+    }
+    return extent;
+}
+
+void validateExtent(const Scene& scene) {
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const SceneObject& object = scene.objects[i];
+        if (!object.mesh || object.mesh->positions.empty()) continue;
+        const float extent = worldExtent(object);
+        if (!(extent <= kMaxGeometryCoordinate)) {
+            const std::string which = object.mesh->source == scene.source ? std::string("the mesh")
+                                                                          : "objects[" + std::to_string(i) + "] (" + object.mesh->source + ")";
+            throw fileError(scene.source, which + " reaches coordinate " + number(extent) + (object.mesh->source == scene.source ? "" : " after its transform") +
+                                              "; celray traces geometry within +-" + number(kMaxGeometryCoordinate));
+        }
+    }
+    const float eye = largestCoordinate(scene.camera.eye);
+    if (!(eye <= kMaxViewCoordinate))
+        throw fileError(scene.source, "camera: the eye is at coordinate " + number(eye) + "; celray traces from within +-" +
+                                          number(kMaxViewCoordinate) + (scene.objects.size() == 1 && scene.objects[0].mesh &&
+                                                                                scene.objects[0].mesh->source == scene.source
+                                                                            ? " (framing this mesh puts the camera that far out)"
+                                                                            : ""));
+    const glm::vec4& light = scene.light.position;
+    if (light.w != 0.0f && !(largestCoordinate(glm::vec3(light)) <= kMaxViewCoordinate))
+        throw fileError(scene.source, "light: position coordinate " + number(largestCoordinate(glm::vec3(light))) +
+                                          " is beyond +-" + number(kMaxViewCoordinate));
+}
 }  // namespace
 
 std::size_t framebufferBytes(int width, int height) {
@@ -96,6 +145,7 @@ void validateScene(const Scene& scene) {
         if (!std::isfinite(light[c])) throw fileError(scene.source, "light: position must be finite");
     if (light.w != 0.0f && light.w != 1.0f)
         throw fileError(scene.source, "light: position w must be 1 (a point) or 0 (a direction)");
+    validateExtent(scene);
     const glm::vec3 fromEye = light.w != 0.0f ? glm::vec3(light) - scene.camera.eye : glm::vec3(light);
     const bool directionMatters = scene.toon.lighting == LightingMode::Seed || light.w == 0.0f;
     if (directionMatters && glm::length(fromEye) <= 1e-6f * std::fmax(1.0f, glm::length(scene.camera.eye)))
