@@ -2,6 +2,7 @@
 // Private to tracer/: the Embree handles behind TraceScene.
 #include <embree3/rtcore.h>
 
+#include <atomic>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -25,10 +26,17 @@ struct ObjectShadingData {
     const glm::uvec3* triangles;
 };
 
+// Embree's memory monitor callback keeps these up to date (from its build threads).
+struct EmbreeMemory {
+    std::atomic<long long> current{0};
+    std::atomic<long long> peak{0};
+};
+
 struct TraceScene::Impl {
     RTCDevice device = nullptr;
     RTCScene scene = nullptr;
     EmbreeErrorSink errors;
+    EmbreeMemory memory;
     double buildSeconds = 0.0;
     std::size_t triangles = 0;
     float scale = 1.0f;

@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include <pmmintrin.h>
+#include <sys/mman.h>
 #include <xmmintrin.h>
 
 #include <tbb/global_control.h>
@@ -60,12 +61,45 @@ private:
     int lastPercent_ = -1;
 };
 
+// A 1080p colour buffer is 32 MiB of fresh pages; faulting them in 2 MiB pieces instead of 4 KiB
+// ones costs a fraction of the time (the first touch of new memory is dear on virtual machines).
+// The vector is reserved, advised, then zero-filled as Framebuffer's constructor would.
+void allocateFramebuffer(Framebuffer& fb, int width, int height, bool withRecords) {
+    const std::size_t pixels = std::size_t(width) * std::size_t(height);
+    fb = Framebuffer();
+    fb.width = width;
+    fb.height = height;
+    fb.color.reserve(pixels);
+#ifdef MADV_HUGEPAGE
+    constexpr std::uintptr_t kHuge = std::uintptr_t(1) << 21;
+    const auto begin = reinterpret_cast<std::uintptr_t>(fb.color.data());
+    const std::uintptr_t end = begin + pixels * sizeof(glm::vec4);
+    const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1), last = end & ~(kHuge - 1);
+    if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // advice only
+#endif
+    fb.color.resize(pixels);
+    if (withRecords) fb.records.resize(pixels);
+}
+
 }  // namespace
 
 Framebuffer render(const Scene& scene, const TraceScene& traced, const RenderOptions& options, RenderStats* stats) {
     const auto start = std::chrono::steady_clock::now();
+    Framebuffer framebuffer;
+    allocateFramebuffer(framebuffer, scene.image.width, scene.image.height, options.keepRecords);
+    renderInto(scene, traced, options, framebuffer, stats);
+    if (stats) stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return framebuffer;
+}
+
+void renderInto(const Scene& scene, const TraceScene& traced, const RenderOptions& options, Framebuffer& framebuffer,
+                RenderStats* stats) {
+    const auto start = std::chrono::steady_clock::now();
     const int width = scene.image.width, height = scene.image.height;
-    Framebuffer framebuffer(width, height, options.keepRecords);
+    if (framebuffer.width != width || framebuffer.height != height ||
+        framebuffer.color.size() != std::size_t(width) * std::size_t(height) ||
+        framebuffer.records.empty() != !options.keepRecords)
+        allocateFramebuffer(framebuffer, width, height, options.keepRecords);
     const RayCamera camera(scene.camera, width, height);
     const ShadingContext context =
         makeShadingContext(scene, traced.impl(), camera, options.shadows, options.clampSamples, options.keepRecords);
@@ -102,7 +136,6 @@ Framebuffer render(const Scene& scene, const TraceScene& traced, const RenderOpt
         stats->primaryRays = primary;
         stats->shadowRays = shadow;
     }
-    return framebuffer;
 }
 
 }  // namespace celray

@@ -30,4 +30,9 @@ struct RenderStats {
 // Throws Error("render interrupted") if cancelled.
 Framebuffer render(const Scene& scene, const TraceScene& traced, const RenderOptions& options, RenderStats* stats = nullptr);
 
+// The same render into a framebuffer the caller keeps (frames of an animation, the bench): it is
+// reallocated only when its size or record setting differs, and every pixel is overwritten.
+void renderInto(const Scene& scene, const TraceScene& traced, const RenderOptions& options, Framebuffer& framebuffer,
+                RenderStats* stats = nullptr);
+
 }  // namespace celray

@@ -1,5 +1,6 @@
 #include "tracer/trace_scene.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -15,6 +16,15 @@ void onEmbreeError(void* user, RTCError code, const char* message) {
     auto* sink = static_cast<EmbreeErrorSink*>(user);
     std::lock_guard<std::mutex> lock(sink->mutex);
     if (sink->message.empty()) sink->message = std::string(embreeErrorName(code)) + ": " + (message ? message : "");
+}
+
+bool onEmbreeMemory(void* user, ssize_t bytes, bool) {
+    auto* memory = static_cast<EmbreeMemory*>(user);
+    const long long now = memory->current.fetch_add(bytes) + bytes;
+    long long peak = memory->peak.load();
+    while (now > peak && !memory->peak.compare_exchange_weak(peak, now)) {
+    }
+    return true;  // never refuse: the monitor only measures
 }
 
 RTCBuildQuality toEmbree(BuildQuality q) {
@@ -39,6 +49,15 @@ const char* embreeErrorName(RTCError code) {
     return "RTC_ERROR_?";
 }
 
+const char* buildQualityName(BuildQuality quality) {
+    switch (quality) {
+        case BuildQuality::Low: return "low";
+        case BuildQuality::Medium: return "medium";
+        case BuildQuality::High: return "high";
+    }
+    return "?";
+}
+
 bool parseBuildQuality(const std::string& name, BuildQuality& out) {
     if (name == "low") { out = BuildQuality::Low; return true; }
     if (name == "medium") { out = BuildQuality::Medium; return true; }
@@ -58,9 +77,11 @@ void TraceScene::Impl::check(const char* call) {
 TraceScene::TraceScene(const Scene& scene, const BuildOptions& options) : impl_(std::make_unique<Impl>()) {
     Impl& s = *impl_;
     const auto start = std::chrono::steady_clock::now();
-    s.device = rtcNewDevice("verbose=0");
+    const std::string config = "verbose=0" + (options.deviceConfig.empty() ? "" : "," + options.deviceConfig);
+    s.device = rtcNewDevice(config.c_str());
     if (!s.device) throw Error(std::string("embree: rtcNewDevice: ") + embreeErrorName(rtcGetDeviceError(nullptr)));
     rtcSetDeviceErrorFunction(s.device, onEmbreeError, &s.errors);
+    rtcSetDeviceMemoryMonitorFunction(s.device, onEmbreeMemory, &s.memory);
 
     s.scene = rtcNewScene(s.device);
     s.check("rtcNewScene");
@@ -115,6 +136,8 @@ TraceScene::~TraceScene() {
 }
 
 double TraceScene::buildSeconds() const { return impl_->buildSeconds; }
+std::size_t TraceScene::embreeBytes() const { return std::size_t(std::max(0LL, impl_->memory.current.load())); }
+std::size_t TraceScene::embreePeakBytes() const { return std::size_t(std::max(0LL, impl_->memory.peak.load())); }
 std::size_t TraceScene::triangleCount() const { return impl_->triangles; }
 float TraceScene::sceneScale() const { return impl_->scale; }
 

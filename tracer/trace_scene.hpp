@@ -15,7 +15,10 @@ struct BuildOptions {
     BuildQuality quality = BuildQuality::Medium;
     bool compact = false;  // RTC_SCENE_FLAG_COMPACT: less memory, slower traversal
     bool robust = true;    // RTC_SCENE_FLAG_ROBUST: watertight traversal, no rays slip between shared edges
+    std::string deviceConfig;  // extra rtcNewDevice settings ("frequency_level=simd512", ...), for experiments
 };
+
+const char* buildQualityName(BuildQuality quality);
 
 bool parseBuildQuality(const std::string& name, BuildQuality& out);
 
@@ -28,6 +31,10 @@ public:
     TraceScene& operator=(const TraceScene&) = delete;
 
     double buildSeconds() const;
+    // Bytes Embree holds for this scene (vertex copies and BVH) once built, and the most it held
+    // at any moment of the build, as its memory monitor reports them.
+    std::size_t embreeBytes() const;
+    std::size_t embreePeakBytes() const;
     std::size_t triangleCount() const;
     float sceneScale() const;  // largest absolute world coordinate, for scale-aware ray offsets
 

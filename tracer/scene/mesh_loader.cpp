@@ -95,6 +95,12 @@ public:
     }
     void set_normal(VertexHandle v, const Vec3f& n) override {
         if (!inRange(v)) return;
+        // Readers set a vertex's normal right after adding the vertex: append without a resize.
+        if (normals.size() + 1 == positions.size() && std::size_t(v.idx()) == normals.size()) {
+            normals.emplace_back(n[0], n[1], n[2]);
+            hasNormal.push_back(1);
+            return;
+        }
         if (normals.size() < positions.size()) {
             normals.resize(positions.size(), glm::vec3(0.0f));
             hasNormal.resize(positions.size(), 0);
@@ -108,6 +114,9 @@ public:
         // Headers can lie; cap what a header alone may make us allocate.
         positions.reserve(std::min(nV, 1u << 26));
         triangles.reserve(std::min(nF, 1u << 26));
+        // Address space only until written; saves regrowing copies when the file has normals.
+        normals.reserve(std::min(nV, 1u << 26));
+        hasNormal.reserve(std::min(nV, 1u << 26));
     }
     size_t n_vertices() const override { return positions.size(); }
     size_t n_faces() const override { return faces; }
