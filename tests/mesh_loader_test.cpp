@@ -201,9 +201,8 @@ TEST(MeshLoader, ErrorsNameTheFile) {
     nanMesh.positions[3].y = INFINITY;
     writePly(dir.file("inf.ply"), nanMesh, true);
     expectError(dir.file("inf.ply"), "non-finite");
-    // OpenMesh's OBJ reader skips a vertex it cannot parse, so the face then points past the end.
     writeText(dir.file("nan.obj"), "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
-    expectError(dir.file("nan.obj"), "references vertex");
+    expectError(dir.file("nan.obj"), "line 2: vertex has a non-finite value");
     writeText(dir.file("points.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
     expectError(dir.file("points.obj"), "no faces");
     writeText(dir.file("range.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
