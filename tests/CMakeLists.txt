@@ -29,3 +29,11 @@ celray_test(compare_analysis_test SOURCES compare_analysis_test.cpp LIBS celray_
 celray_test(compare_scenes_test SOURCES compare_scenes_test.cpp LIBS celray_compare)
 celray_test(compare_cli_test SOURCES compare_cli_test.cpp LIBS celray_raster nlohmann_json::nlohmann_json)
 celray_test(compare_report_html_test SOURCES compare_report_html_test.cpp)
+
+# Speed work (issue 4): the fast paths compute what the plain ones do, bit for bit, and
+# `celray bench` runs end to end on a tiny series. Timings are measured by the bench, never
+# asserted here.
+celray_test(bench_packet_shading_test SOURCES bench_packet_shading_test.cpp)
+target_compile_options(bench_packet_shading_test PRIVATE -ffp-contract=off)
+celray_test(bench_setup_test SOURCES bench_setup_test.cpp)
+celray_test(bench_command_test SOURCES bench_command_test.cpp LIBS celray_bench)

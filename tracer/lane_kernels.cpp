@@ -53,6 +53,21 @@ std::vector<const LaneKernels*> detectVariants() {
 
 }  // namespace
 
+PacketRays packetRays(const PrimaryRayGrid& grid, int bx, int by, int sx, int sy, int variant) {
+    const auto& variants = laneKernelVariants();
+    const LaneKernels& kernels = variant >= 0 && std::size_t(variant) < variants.size() ? *variants[std::size_t(variant)] : *variants.front();
+    alignas(64) RTCRayHit16 packet;
+    PacketRays out;
+    fillPrimaryPacket(kernels, grid, bx, by, sx, sy, packet, out.valid);
+    const float* origin[3] = {packet.ray.org_x, packet.ray.org_y, packet.ray.org_z};
+    const float* direction[3] = {packet.ray.dir_x, packet.ray.dir_y, packet.ray.dir_z};
+    for (int k = 0; k < 3; ++k) {
+        std::memcpy(out.origin[k], origin[k], sizeof out.origin[k]);
+        std::memcpy(out.direction[k], direction[k], sizeof out.direction[k]);
+    }
+    return out;
+}
+
 const std::vector<const LaneKernels*>& laneKernelVariants() {
     static const std::vector<const LaneKernels*> variants = detectVariants();
     return variants;

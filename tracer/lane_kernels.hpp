@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "tracer/packet_shading.hpp"
+#include "tracer/primary_rays.hpp"
 
 namespace celray {
 
@@ -24,14 +25,6 @@ struct ShadowSetup {
     float epsilon = 0.0f;            // offset along the geometric normal
 };
 
-// A 4x4 block of primary rays as PrimaryRayGrid tables it (see primary_rays.hpp): for each of
-// the four components, c0 * ndcX of the block's four columns and c1 * ndcY of its four rows.
-struct RayBlock {
-    const double* column[4];
-    const double* row[4];
-    int columns, rows;  // how many columns and rows from the block's corner lie inside the image
-};
-
 // A packet's share of the tile accumulator: the sum over samples of colour * weight.
 struct PacketPixels {
     alignas(64) float r[kShadeLanes], g[kShadeLanes], b[kShadeLanes], a[kShadeLanes];
@@ -42,8 +35,7 @@ struct LaneKernels {
     // Near and far points, perspective divide, origin and direction as floats; tfar 1 for lanes
     // inside the image (valid -1) and -inf for the others (valid 0); hits cleared. Returns the
     // number of lanes inside.
-    int (*unproject)(const RayBlock& block, const glm::dvec4& nearConstant, const glm::dvec4& farConstant,
-                     RTCRayHit16& packet, int* valid);
+    int (*unproject)(const RayBlock& block, RTCRayHit16& packet, int* valid);
     void (*shade)(const ShadingConstants& constants, const PacketHits& hits, const GatheredLanes& gathered,
                   PacketSurface& out);
     void (*color)(const ShadingConstants& constants, const PacketSurface& surface, const int* shadowed, PacketColor& out);
@@ -59,5 +51,11 @@ struct LaneKernels {
 // The variants this CPU can run, best first; the first is what the renderer uses.
 const std::vector<const LaneKernels*>& laneKernelVariants();
 inline const LaneKernels& laneKernels() { return *laneKernelVariants().front(); }
+
+// The primary rays of the 4x4 block at (bx, by), sample (sx, sy), with hits cleared; see unproject.
+inline int fillPrimaryPacket(const LaneKernels& kernels, const PrimaryRayGrid& grid, int bx, int by, int sx, int sy,
+                             RTCRayHit16& packet, int* valid) {
+    return kernels.unproject(grid.block(bx, by, sx, sy), packet, valid);
+}
 
 }  // namespace celray

@@ -82,8 +82,9 @@ CELRAY_LANE Double byRow(const double* v) {
     return Double{v[0], v[0], v[0], v[0], v[1], v[1], v[1], v[1], v[2], v[2], v[2], v[2], v[3], v[3], v[3], v[3]};
 }
 
-int unproject(const RayBlock& b, const glm::dvec4& kn, const glm::dvec4& kf, RTCRayHit16& packet, int* valid) {
+int unproject(const RayBlock& b, RTCRayHit16& packet, int* valid) {
     // Exactly the double operations of PrimaryRayGrid::ray, sixteen lanes at a time.
+    const glm::dvec4 kn = b.nearConstant, kf = b.farConstant;
     const Double x = byColumn(b.column[0]) + byRow(b.row[0]);
     const Double y = byColumn(b.column[1]) + byRow(b.row[1]);
     const Double z = byColumn(b.column[2]) + byRow(b.row[2]);

@@ -1,18 +1,11 @@
 #include "tracer/primary_rays.hpp"
 
 #include <algorithm>
-#include <limits>
-
-#include "tracer/lane_kernels.hpp"
 
 namespace celray {
 
-namespace {
-constexpr float kInf = std::numeric_limits<float>::infinity();
-}
-
 PrimaryRayGrid::PrimaryRayGrid(const RayCamera& camera, int width, int height, int samples)
-    : kernels_(&laneKernels()), width_(width), height_(height), samples_(samples) {
+    : width_(width), height_(height), samples_(samples) {
     // The same matrix RayCamera builds, by the same expression, so every entry is the same double.
     const glm::dmat4 m = glm::inverse(glm::dmat4(camera.projection()) * glm::dmat4(camera.view()));
     // (c2 * -1 + c3 * 1) and (c2 * 1 + c3 * 1): multiplying by one is exact, so these are the
@@ -59,7 +52,7 @@ void PrimaryRayGrid::ray(int x, int y, int sx, int sy, glm::vec3& origin, glm::v
     direction = glm::vec3(f - n);
 }
 
-int PrimaryRayGrid::fill(int bx, int by, int sx, int sy, RTCRayHit16& packet, int* valid) const {
+RayBlock PrimaryRayGrid::block(int bx, int by, int sx, int sy) const {
     RayBlock block;
     for (int k = 0; k < 4; ++k) {
         block.column[k] = column(sx, k, bx);
@@ -67,19 +60,9 @@ int PrimaryRayGrid::fill(int bx, int by, int sx, int sy, RTCRayHit16& packet, in
     }
     block.columns = width_ - bx;
     block.rows = height_ - by;
-    return kernels_->unproject(block, nearConstant_, farConstant_, packet, valid);
-}
-
-void disableLane(RTCRay16& ray, int lane) {
-    ray.org_x[lane] = ray.org_y[lane] = ray.org_z[lane] = 0.0f;
-    ray.dir_x[lane] = ray.dir_y[lane] = 0.0f;
-    ray.dir_z[lane] = 1.0f;
-    ray.tnear[lane] = 0.0f;
-    ray.tfar[lane] = -kInf;
-    ray.time[lane] = 0.0f;
-    ray.mask[lane] = 0xFFFFFFFFu;
-    ray.id[lane] = unsigned(lane);
-    ray.flags[lane] = 0;
+    block.nearConstant = nearConstant_;
+    block.farConstant = farConstant_;
+    return block;
 }
 
 }  // namespace celray

@@ -6,9 +6,8 @@
 // turns the second bracket into the exact constants c3 - c2 and c3 + c2. So the products with the
 // column's and the row's NDC coordinate can be tabled once per image and a pixel costs two adds per
 // component plus the perspective divide, with the same roundings as the per-pixel call. The tables
-// are the only state; filling a packet allocates nothing. Private to tracer/.
-#include <embree3/rtcore.h>
-
+// are the only state; a packet of rays is made from them by the unproject kernel
+// (lane_kernels.hpp) without allocating.
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -17,20 +16,26 @@
 
 namespace celray {
 
-struct LaneKernels;
-
 constexpr int kPacketSize = 16;  // a 4x4 pixel block, lane = 4 * row + column
+
+// A 4x4 block of primary rays as the grid tables it: for each of the four components, c0 * ndcX
+// of the block's four columns and c1 * ndcY of its four rows, and the two constant brackets.
+struct RayBlock {
+    const double* column[4];
+    const double* row[4];
+    int columns, rows;  // how many columns and rows from the block's corner lie inside the image
+    glm::dvec4 nearConstant, farConstant;
+};
 
 class PrimaryRayGrid {
 public:
     PrimaryRayGrid(const RayCamera& camera, int width, int height, int samples);
 
-    // Fills the rays of the 4x4 block whose top-left pixel is (bx, by) for sub-pixel sample
-    // (sx, sy), t in [0, 1], and clears the hits (geomID = RTC_INVALID_GEOMETRY_ID). Lanes outside
-    // the image get tfar = -inf and valid = 0; the others valid = -1. Returns the number of live lanes.
-    int fill(int bx, int by, int sx, int sy, RTCRayHit16& packet, int* valid) const;
+    // The 4x4 block whose top-left pixel is (bx, by), for sub-pixel sample (sx, sy).
+    RayBlock block(int bx, int by, int sx, int sy) const;
 
-    // One ray (for the single-ray reference path and tests): same values as fill().
+    // One ray, t in [0, 1] from the near to the far plane: the values the unproject kernel gives
+    // the block's lanes, and those of RayCamera::ray for the same window position.
     void ray(int x, int y, int sx, int sy, glm::vec3& origin, glm::vec3& direction) const;
 
     int width() const { return width_; }
@@ -45,12 +50,15 @@ private:
     std::vector<double> columns_, rows_;
     std::size_t columnStride_, rowStride_;
     glm::dvec4 nearConstant_, farConstant_;
-    const LaneKernels* kernels_;
     int width_, height_, samples_;
 };
 
-// Debian's Embree keeps its internal asserts on: an inactive lane must still hold a valid ray
-// (finite origin and direction, tnear <= +inf, tfar = -inf).
-void disableLane(RTCRay16& ray, int lane);
+// The rays the unproject kernel (variant as in shadingVariants(), -1 the best) makes for one
+// block, copied out of Embree's packet: for tests, which compare them with RayCamera::ray.
+struct PacketRays {
+    float origin[3][kPacketSize], direction[3][kPacketSize];
+    int valid[kPacketSize];
+};
+PacketRays packetRays(const PrimaryRayGrid& grid, int bx, int by, int sx, int sy, int variant = -1);
 
 }  // namespace celray

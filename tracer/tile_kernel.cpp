@@ -119,7 +119,7 @@ void renderTile(const ShadingContext& c, int x0, int y0, Framebuffer& fb, TileCo
             for (int p = 0; p < kPackets; ++p) {
                 const int bx = x0 + 4 * (p % (kTileSize / 4)), by = y0 + 4 * (p / (kTileSize / 4));
                 if (bx >= x1 || by >= y1) continue;
-                const int live = c.grid.fill(bx, by, sx, sy, rh, valid);
+                const int live = fillPrimaryPacket(kernels, c.grid, bx, by, sx, sy, rh, valid);
                 rtcIntersect16(valid, c.scene, &context, &rh);
                 counters.primaryRays += std::size_t(live);
 

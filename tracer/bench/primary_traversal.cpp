@@ -10,6 +10,7 @@
 #include <tbb/task_arena.h>
 
 #include "tracer/embree_impl.hpp"
+#include "tracer/lane_kernels.hpp"
 #include "tracer/primary_rays.hpp"
 #include "tracer/tile_kernel.hpp"
 
@@ -66,14 +67,14 @@ void copyHalf(const RTCRay16& from, int half, RTCRayHit8& to, int* valid8, const
     }
 }
 
-void traceTile(RTCScene scene, const PrimaryRayGrid& grid, TraversalMode mode, RTCIntersectContext& context, int x0, int y0,
-               Counts& counts) {
+void traceTile(const LaneKernels& kernels, RTCScene scene, const PrimaryRayGrid& grid, TraversalMode mode,
+               RTCIntersectContext& context, int x0, int y0, Counts& counts) {
     alignas(64) RTCRayHit16 packets[4];
     alignas(64) int valid[4][kPacketSize];
     int live[4];
     for (int p = 0; p < 4; ++p) {
         const int bx = x0 + 4 * (p & 1), by = y0 + 4 * (p >> 1);
-        live[p] = grid.fill(bx, by, 0, 0, packets[p], valid[p]);
+        live[p] = fillPrimaryPacket(kernels, grid, bx, by, 0, 0, packets[p], valid[p]);
         counts.rays += std::size_t(live[p]);
     }
     switch (mode) {
@@ -156,6 +157,7 @@ TraversalResult tracePrimaryRays(const Scene& scene, const TraceScene& traced, T
     const RayCamera camera(scene.camera, width, height);
     const PrimaryRayGrid grid(camera, width, height, 1);
     const RTCScene handle = traced.impl().scene;
+    const LaneKernels& kernels = laneKernels();
     const int tilesX = (width + kTileSize - 1) / kTileSize;
     const int tilesY = (height + kTileSize - 1) / kTileSize;
     std::atomic<std::size_t> rays{0}, hits{0};
@@ -169,7 +171,8 @@ TraversalResult tracePrimaryRays(const Scene& scene, const TraceScene& traced, T
             context.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
             Counts counts;
             for (int tile = range.begin(); tile != range.end(); ++tile)
-                traceTile(handle, grid, mode, context, (tile % tilesX) * kTileSize, (tile / tilesX) * kTileSize, counts);
+                traceTile(kernels, handle, grid, mode, context, (tile % tilesX) * kTileSize, (tile / tilesX) * kTileSize,
+                          counts);
             rays += counts.rays;
             hits += counts.hits;
         });

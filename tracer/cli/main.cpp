@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "tracer/cli/bench_command.hpp"
 #include "tracer/cli/command_support.hpp"
 #include "tracer/cli/compare_command.hpp"
 #include "tracer/cli/raster_command.hpp"
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
     addRenderCommand(app, exitCode);
     addRasterCommand(app, exitCode);
     addCompareCommand(app, exitCode);
+    addBenchCommand(app, exitCode);
     installInterruptHandler();
     try {
         app.parse(argc, argv);

@@ -1,0 +1,83 @@
+// `celray bench` end to end on a tiny series (a smoke test: its numbers are not checked), and the
+// series helpers. Timing targets are measured by the bench itself, never asserted in tests.
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "tests/support/test_support.hpp"
+#include "tracer/bench/bench_series.hpp"
+#include "tracer/scene/error.hpp"
+#include "tracer/scene/mesh_loader.hpp"
+
+using namespace celray;
+using celray::testing::TempDir;
+
+namespace {
+std::string readAll(const std::string& path) {
+    std::ifstream in(path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+}  // namespace
+
+TEST(BenchSeries, CountsParseWithSuffixes) {
+    EXPECT_EQ(bench::parseSeries("10k,100k,1m,10m"), (std::vector<std::size_t>{10000, 100000, 1000000, 10000000}));
+    EXPECT_EQ(bench::parseSeries("2500,1.5M,3K"), (std::vector<std::size_t>{2500, 1500000, 3000}));
+    for (const char* bad : {"", "1k,", "ten", "1g", "50", "1e12", "-5k", "1k 2k"}) EXPECT_THROW(bench::parseSeries(bad), Error) << bad;
+    EXPECT_EQ(bench::countLabel(1000), "1k");
+    EXPECT_EQ(bench::countLabel(1500000), "1.5m");
+    EXPECT_EQ(bench::countLabel(250), "250");
+}
+
+TEST(BenchSeries, MeshesAreBinaryPlySpheresOfAboutTheCount) {
+    TempDir dir;
+    const bench::SeriesMesh mesh = bench::writeSeriesMesh(dir.path(), 10000);
+    EXPECT_NEAR(double(mesh.triangles), 10000.0, 500.0);
+    const LoadedMesh loaded = loadMesh(mesh.path);
+    EXPECT_EQ(loaded.mesh->triangleCount(), mesh.triangles);
+    EXPECT_TRUE(loaded.mesh->stats.normalsFromFile);
+    EXPECT_TRUE(loaded.mesh->stats.closed);
+}
+
+TEST(BenchCommand, RunsATinySeriesAndWritesTheTableCsvAndPlot) {
+    TempDir dir;
+    const std::string csv = dir.file("bench.csv"), png = dir.file("bench.png");
+    const auto result = celray::testing::runCelray("bench --series 1k,4k --size 96x54 --repeat 1 --setup-repeat 1 --csv " + csv +
+                                                   " --plot " + png + " --meshes " + dir.path());
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    for (const char* row : {"render / limit", "intersect1 / intersect16", "raster frame", "peak RSS", "load + normals + bvh"})
+        EXPECT_NE(result.output.find(row), std::string::npos) << row << "\n" << result.output;
+    const std::string table = readAll(csv);
+    std::istringstream lines(table);
+    std::string header, first, second, extra;
+    std::getline(lines, header);
+    std::getline(lines, first);
+    std::getline(lines, second);
+    EXPECT_FALSE(std::getline(lines, extra)) << table;
+    EXPECT_EQ(header.rfind("case,triangles,width,height,threads,load_s", 0), 0u) << header;
+    EXPECT_EQ(first.rfind("1k,", 0), 0u) << first;
+    EXPECT_EQ(second.rfind("4k,", 0), 0u) << second;
+    // The plot needs gnuplot; without it the bench says so and still succeeds.
+    if (result.output.find("no plot:") == std::string::npos) {
+        EXPECT_TRUE(celray::testing::fileExists(png)) << result.output;
+    }
+    EXPECT_TRUE(celray::testing::fileExists(dir.file("sphere-1k.ply")));  // --meshes keeps them
+}
+
+TEST(BenchCommand, ExploreComparesBuildsAndTraversalCalls) {
+    TempDir dir;
+    const auto result = celray::testing::runCelray("bench --series 2k --size 64x36 --repeat 1 --explore --no-raster --meshes " + dir.path());
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    for (const char* row : {"low robust", "medium compact", "high", "intersect16", "intersectNM", "intersect1M", "incoherent"})
+        EXPECT_NE(result.output.find(row), std::string::npos) << row << "\n" << result.output;
+}
+
+TEST(BenchCommand, BadArgumentsAreOneLineAndExitOne) {
+    const auto series = celray::testing::runCelray("bench --series 1q --repeat 1");
+    EXPECT_EQ(series.exitCode, 1) << series.output;
+    EXPECT_NE(series.output.find("--series 1q"), std::string::npos) << series.output;
+    const auto both = celray::testing::runCelray("bench scenes/default.json --series 1k");
+    EXPECT_EQ(both.exitCode, 1) << both.output;
+}

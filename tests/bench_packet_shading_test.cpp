@@ -1,0 +1,212 @@
+// The fast trace path computes what the straightforward one computes, bit for bit: packet shading
+// against shadeToon lane by lane, and packets of primary rays against RayCamera::ray, for every
+// instruction-set variant this CPU runs.
+#include <cstring>
+#include <random>
+
+#include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "toon/shading/toon_shading.hpp"
+#include "tracer/packet_shading.hpp"
+#include "tracer/primary_rays.hpp"
+#include "tracer/ray_camera.hpp"
+
+using namespace celray;
+
+namespace {
+
+constexpr int N = kShadeLanes;
+
+bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// A few objects with their own model matrices, normals and materials.
+struct Fixture {
+    std::vector<std::vector<glm::vec3>> normals;
+    std::vector<std::vector<glm::uvec3>> triangles;
+    std::vector<ShadingObject> objects;
+    ShadingConstants constants;
+};
+
+Fixture makeFixture(std::mt19937& rng, LightingMode lighting, float lightW) {
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f), positive(0.0f, 1.0f);
+    Fixture f;
+    f.constants.view = glm::lookAt(glm::vec3(unit(rng), 2.0f, 5.0f), glm::vec3(0.0f), glm::vec3(0, 1, 0));
+    f.constants.lightView = f.constants.view * glm::vec4(3.0f * unit(rng), 4.0f, 5.0f, lightW);
+    f.constants.toon.lighting = lighting;
+    for (int o = 0; o < 3; ++o) {
+        std::vector<glm::vec3> normals(12);
+        for (glm::vec3& n : normals) n = glm::normalize(glm::vec3(unit(rng), unit(rng), unit(rng)));
+        normals[0] = glm::vec3(0.0f);  // a zero normal: the silhouette branch, no NaN
+        normals[1] = -normals[2];      // opposite normals interpolate to zero halfway
+        std::vector<glm::uvec3> triangles;
+        for (unsigned t = 0; t < 10; ++t) triangles.emplace_back(t, t + 1, t + 2);
+        triangles.emplace_back(1, 2, 0);
+        f.normals.push_back(std::move(normals));
+        f.triangles.push_back(std::move(triangles));
+    }
+    for (int o = 0; o < 3; ++o) {
+        const glm::mat4 model = glm::scale(glm::rotate(glm::mat4(1.0f), unit(rng), glm::vec3(0, 1, 0)), glm::vec3(1.0f + o));
+        ShadingObject object;
+        object.normalMatrix = glm::mat3(glm::transpose(glm::inverse(f.constants.view * model)));
+        object.normals = f.normals[o].data();
+        object.triangles = f.triangles[o].data();
+        object.material.ambientColor = glm::vec3(positive(rng), positive(rng), positive(rng)) * 0.2f;
+        object.material.diffuseColor = glm::vec3(positive(rng), positive(rng), positive(rng));
+        object.material.shininess = 1.0f + 2.0f * positive(rng);
+        f.objects.push_back(object);
+    }
+    return f;
+}
+
+// Sixteen lanes of random hits; `shared` puts every lane on object 1.
+struct Lanes {
+    alignas(64) float org[3][N], dir[3][N], t[N], u[N], v[N];
+    alignas(64) std::uint32_t object[N], primitive[N];
+    alignas(64) int hit[N], shadowed[N];
+    PacketHits view() const {
+        return PacketHits{org[0], org[1], org[2], dir[0], dir[1], dir[2], t, u, v, object, primitive, hit};
+    }
+};
+
+Lanes randomLanes(std::mt19937& rng, bool shared) {
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f), positive(0.0f, 1.0f);
+    Lanes l;
+    for (int i = 0; i < N; ++i) {
+        for (int k = 0; k < 3; ++k) {
+            l.org[k][i] = 3.0f * unit(rng);
+            l.dir[k][i] = unit(rng);
+        }
+        l.t[i] = positive(rng);
+        l.u[i] = positive(rng) * 0.5f;
+        l.v[i] = positive(rng) * 0.5f;
+        if (i == 3) l.u[i] = l.v[i] = 0.0f;   // exactly on a vertex
+        if (i == 4) l.u[i] = l.v[i] = 0.5f;   // halfway between opposite normals
+        l.object[i] = shared ? 1u : std::uint32_t(rng() % 3);
+        l.primitive[i] = std::uint32_t(rng() % 11);
+        l.hit[i] = (rng() % 5) ? -1 : 0;
+        l.shadowed[i] = (rng() % 3) == 0 ? -1 : 0;
+    }
+    return l;
+}
+
+// The scalar path the packet code replaced: the hit record the seed's vertex shader would
+// interpolate, then shadeToon.
+ToonSample reference(const Fixture& f, const Lanes& l, int i, bool shadowed, HitRecord& hit) {
+    const ShadingObject& object = f.objects[l.object[i]];
+    const glm::uvec3 tri = object.triangles[l.primitive[i]];
+    const float u = l.u[i], v = l.v[i];
+    const glm::vec3 normal = (1.0f - u - v) * object.normals[tri.x] + u * object.normals[tri.y] + v * object.normals[tri.z];
+    const glm::vec3 world = glm::vec3(l.org[0][i], l.org[1][i], l.org[2][i]) + l.t[i] * glm::vec3(l.dir[0][i], l.dir[1][i], l.dir[2][i]);
+    hit.normalView = object.normalMatrix * normal;
+    hit.positionView = glm::vec3(f.constants.view * glm::vec4(world, 1.0f));
+    hit.lightView = f.constants.lightView;
+    hit.shadowed = shadowed;
+    return shadeToon(hit, object.material, f.constants.toon);
+}
+
+void expectPacketMatchesScalar(int variant, LightingMode lighting, float lightW, bool shared, unsigned seed) {
+    std::mt19937 rng(seed);
+    const Fixture f = makeFixture(rng, lighting, lightW);
+    for (int round = 0; round < 50; ++round) {
+        const Lanes l = randomLanes(rng, shared);
+        PacketSurface surface;
+        PacketColor color;
+        shadeSurface(f.constants, f.objects.data(), l.view(), surface, variant);
+        toonColor(f.constants, surface, l.shadowed, color, variant);
+        for (int i = 0; i < N; ++i) {
+            if (!l.hit[i]) continue;
+            HitRecord hit;
+            const ToonSample unshadowed = reference(f, l, i, false, hit);
+            const ToonSample sample = reference(f, l, i, l.shadowed[i] != 0, hit);
+            SCOPED_TRACE("variant " + shadingVariants()[std::size_t(variant)] + ", round " + std::to_string(round) + ", lane " +
+                         std::to_string(i));
+            EXPECT_TRUE(sameBits(color.r[i], sample.color.r)) << color.r[i] << " vs " << sample.color.r;
+            EXPECT_TRUE(sameBits(color.g[i], sample.color.g)) << color.g[i] << " vs " << sample.color.g;
+            EXPECT_TRUE(sameBits(color.b[i], sample.color.b)) << color.b[i] << " vs " << sample.color.b;
+            EXPECT_TRUE(sameBits(color.intensity[i], sample.intensity));
+            EXPECT_TRUE(sameBits(surface.intensity[i], unshadowed.intensity));
+            EXPECT_TRUE(sameBits(surface.facing[i], sample.facing));
+            EXPECT_EQ(surface.silhouette[i] != 0, sample.silhouette);
+            EXPECT_TRUE(sameBits(surface.viewX[i], hit.positionView.x));
+            EXPECT_TRUE(sameBits(surface.viewZ[i], hit.positionView.z));
+            const glm::vec3 toLight = lightDirectionView(hit.lightView, hit.positionView, lighting);
+            EXPECT_TRUE(sameBits(surface.lightX[i], toLight.x));
+            EXPECT_TRUE(sameBits(surface.lightZ[i], toLight.z));
+        }
+    }
+}
+
+}  // namespace
+
+TEST(PacketShading, EveryVariantIsTheScalarShaderBitForBit) {
+    const std::vector<std::string> variants = shadingVariants();
+    ASSERT_FALSE(variants.empty());
+    EXPECT_EQ(variants.back(), "baseline");
+    for (int v = 0; v < int(variants.size()); ++v) {
+        expectPacketMatchesScalar(v, LightingMode::Seed, 1.0f, false, 1);
+        expectPacketMatchesScalar(v, LightingMode::Seed, 1.0f, true, 2);
+        expectPacketMatchesScalar(v, LightingMode::Point, 1.0f, false, 3);
+        expectPacketMatchesScalar(v, LightingMode::Point, 1.0f, true, 4);
+        expectPacketMatchesScalar(v, LightingMode::Point, 0.0f, false, 5);  // a directional light
+    }
+}
+
+TEST(PacketShading, LanesWithoutAHitAreBlankAndNotLines) {
+    std::mt19937 rng(9);
+    const Fixture f = makeFixture(rng, LightingMode::Seed, 1.0f);
+    Lanes l = randomLanes(rng, false);
+    for (int i = 0; i < N; ++i) l.hit[i] = 0;
+    PacketSurface surface;
+    shadeSurface(f.constants, f.objects.data(), l.view(), surface);
+    for (int i = 0; i < N; ++i) {
+        EXPECT_EQ(surface.intensity[i], 0.0f);
+        EXPECT_EQ(surface.silhouette[i], 0);
+    }
+}
+
+TEST(PrimaryRays, PacketsAreRayCameraRaysForEveryVariantSampleAndEdge) {
+    Camera camera;
+    camera.eye = glm::vec3(0.4f, 2.4f, 5.2f);
+    camera.target = glm::vec3(0.0f, 0.55f, 0.0f);
+    camera.fovy = 40.0f;
+    camera.near = 0.1f;
+    camera.far = 100.0f;
+    const Camera user = Camera::fromMatrices(glm::lookAt(glm::vec3(-3, 1, 2), glm::vec3(0), glm::vec3(0, 1, 0)),
+                                             glm::perspective(glm::radians(60.0f), 1.5f, 0.01f, 1000.0f));
+    const int width = 37, height = 23;  // neither a multiple of 4: blocks hang over both edges
+    for (const Camera& cam : {camera, user}) {
+        const RayCamera rays(cam, width, height);
+        for (int samples = 1; samples <= 3; ++samples) {
+            const PrimaryRayGrid grid(rays, width, height, samples);
+            for (int variant = 0; variant < int(shadingVariants().size()); ++variant) {
+                for (int sy = 0; sy < samples; ++sy) {
+                    for (int sx = 0; sx < samples; ++sx) {
+                        const double offsetX = (sx + 0.5) / samples, offsetY = (sy + 0.5) / samples;
+                        for (int by = 0; by < height; by += 4) {
+                            for (int bx = 0; bx < width; bx += 4) {
+                                const PacketRays packet = packetRays(grid, bx, by, sx, sy, variant);
+                                for (int lane = 0; lane < kPacketSize; ++lane) {
+                                    const int x = bx + (lane & 3), y = by + (lane >> 2);
+                                    ASSERT_EQ(packet.valid[lane] != 0, x < width && y < height);
+                                    if (!packet.valid[lane]) continue;
+                                    const PrimaryRay expected = rays.ray(x + offsetX, (height - 1 - y) + offsetY);
+                                    for (int k = 0; k < 3; ++k) {
+                                        ASSERT_TRUE(sameBits(packet.origin[k][lane], expected.origin[k]))
+                                            << "pixel " << x << "," << y << " variant " << variant;
+                                        ASSERT_TRUE(sameBits(packet.direction[k][lane], expected.direction[k]))
+                                            << "pixel " << x << "," << y << " variant " << variant;
+                                    }
+                                    glm::vec3 origin, direction;
+                                    grid.ray(x, y, sx, sy, origin, direction);
+                                    ASSERT_TRUE(sameBits(origin.x, expected.origin.x));
+                                    ASSERT_TRUE(sameBits(direction.z, expected.direction.z));
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+}

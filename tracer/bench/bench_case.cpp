@@ -1,0 +1,152 @@
+#include "tracer/bench/bench_case.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <set>
+#include <thread>
+#include <vector>
+
+#include "tracer/bench/primary_traversal.hpp"
+#include "tracer/bench/process_memory.hpp"
+#include "tracer/renderer.hpp"
+#include "tracer/scene/mesh_topology.hpp"
+#include "tracer/scene/scene_file.hpp"
+#include "tracer/scene/scene_validation.hpp"
+#include "tracer/scene/vertex_normals.hpp"
+
+namespace celray::bench {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::string ofTotal(const char* what, int i, int n) { return std::string(what) + " " + std::to_string(i + 1) + "/" + std::to_string(n); }
+
+std::vector<const TriangleMesh*> distinctMeshes(const Scene& scene) {
+    std::vector<const TriangleMesh*> meshes;
+    std::set<const TriangleMesh*> seen;
+    for (const SceneObject& object : scene.objects)
+        if (seen.insert(object.mesh.get()).second) meshes.push_back(object.mesh.get());
+    return meshes;
+}
+
+// The frame stages of one repetition, interleaved so that a slow moment of the machine spreads
+// over all of them instead of falling on one.
+struct FrameSamples {
+    std::vector<double> single, limit, render, renderReused, shadows, limitOne, limitTwo, renderOne, renderTwo;
+};
+
+double renderSeconds(const Scene& scene, const TraceScene& traced, int threads, bool shadows, RenderStats* keep = nullptr) {
+    RenderOptions options;
+    options.threads = threads;
+    options.shadows = shadows;
+    RenderStats stats;
+    render(scene, traced, options, &stats);
+    if (keep) *keep = stats;
+    return stats.seconds;
+}
+
+}  // namespace
+
+BenchCase runBenchCase(const std::string& path, const std::string& label, const BenchOptions& options) {
+    BenchCase out;
+    out.label = label;
+    out.source = path;
+    auto stage = [&](const std::string& what) {
+        if (options.progress) options.progress(what);
+    };
+    SceneLoadOptions loadOptions;
+    loadOptions.width = options.width;
+    loadOptions.height = options.height;
+    loadOptions.recomputeNormals = options.recomputeNormals;
+
+    resetPeakMemory();
+    out.baselineBytes = sampleMemory().residentBytes;
+    std::vector<double> load, normals, bvh;
+    LoadedScene loaded;
+    std::unique_ptr<TraceScene> traced;
+    const int setupRepeat = std::max(1, options.setupRepeat);
+    for (int r = 0; r < setupRepeat; ++r) {
+        traced.reset();
+        loaded = LoadedScene{};  // the previous repetition's arrays are gone before the next load
+        stage(ofTotal("load", r, setupRepeat));
+        LoadedScene fresh = loadScene(path, loadOptions);
+        validateScene(fresh.scene);
+        load.push_back(fresh.loadSeconds);
+        normals.push_back(fresh.normalSeconds);
+        stage(ofTotal("bvh", r, setupRepeat));
+        auto built = std::make_unique<TraceScene>(fresh.scene, options.build);
+        bvh.push_back(built->buildSeconds());
+        if (r == 0) out.setupPeakBytes = sampleMemory().peakBytes;
+        loaded = std::move(fresh);
+        traced = std::move(built);
+    }
+    out.load = summarize(load);
+    out.normals = summarize(normals);
+    out.bvh = summarize(bvh);
+    const Scene& scene = loaded.scene;
+    out.triangles = loaded.triangles;
+    out.width = scene.image.width;
+    out.height = scene.image.height;
+    out.threads = options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency());
+    out.embreeBytes = traced->embreeBytes();
+    out.embreePeakBytes = traced->embreePeakBytes();
+
+    // Two parts of the setup the loader's times include or skip, timed on their own.
+    stage("normals, topology");
+    for (const TriangleMesh* mesh : distinctMeshes(scene)) {
+        out.meshBytes += mesh->positions.size() * sizeof(glm::vec3) + mesh->normals.size() * sizeof(glm::vec3) +
+                         mesh->triangles.size() * sizeof(glm::uvec3);
+        auto start = std::chrono::steady_clock::now();
+        const std::vector<glm::vec3> computed = computeVertexNormals(mesh->positions, mesh->triangles);
+        out.normalsComputed += secondsSince(start);
+        start = std::chrono::steady_clock::now();
+        summarizeTopology(mesh->positions, mesh->triangles);
+        out.topology += secondsSince(start);
+    }
+
+    FrameSamples s;
+    Framebuffer kept;
+    const int repeat = std::max(1, options.repeat);
+    for (int r = 0; r < repeat; ++r) {
+        stage(ofTotal("frames", r, repeat));
+        s.single.push_back(tracePrimaryRays(scene, *traced, TraversalMode::Single, options.threads).seconds);
+        s.limit.push_back(tracePrimaryRays(scene, *traced, TraversalMode::Packet16, options.threads).seconds);
+        RenderStats stats;
+        s.render.push_back(renderSeconds(scene, *traced, options.threads, false, &stats));
+        out.primaryRays = stats.primaryRays;
+        RenderOptions reuse;
+        reuse.threads = options.threads;
+        renderInto(scene, *traced, reuse, kept, &stats);
+        s.renderReused.push_back(stats.seconds);
+        s.shadows.push_back(renderSeconds(scene, *traced, options.threads, true, &stats));
+        out.shadowRays = stats.shadowRays;
+        s.limitOne.push_back(tracePrimaryRays(scene, *traced, TraversalMode::Packet16, 1).seconds);
+        s.limitTwo.push_back(tracePrimaryRays(scene, *traced, TraversalMode::Packet16, 2).seconds);
+        s.renderOne.push_back(renderSeconds(scene, *traced, 1, false));
+        s.renderTwo.push_back(renderSeconds(scene, *traced, 2, false));
+    }
+    out.single = summarize(s.single);
+    out.limit = summarize(s.limit);
+    out.render = summarize(s.render);
+    out.renderReused = summarize(s.renderReused);
+    out.shadows = summarize(s.shadows);
+    out.limitOne = summarize(s.limitOne);
+    out.limitTwo = summarize(s.limitTwo);
+    out.renderOne = summarize(s.renderOne);
+    out.renderTwo = summarize(s.renderTwo);
+
+    if (options.raster) {
+        stage("raster");
+        out.raster = timeRasterFrame(scene, repeat);
+    } else {
+        out.raster.reason = "not measured (--no-raster)";
+    }
+    out.peakBytes = sampleMemory().peakBytes;
+    return out;
+}
+
+}  // namespace celray::bench

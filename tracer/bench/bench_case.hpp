@@ -1,0 +1,58 @@
+#pragma once
+// One bench case: a scene or mesh file taken through every stage of a still, each repeated and
+// reduced to its median, plus the Embree limit for the same rays, thread scaling, a raster frame
+// and the memory the process held.
+#include <cstddef>
+#include <functional>
+#include <string>
+
+#include "tracer/bench/raster_frame.hpp"
+#include "tracer/bench/timing_summary.hpp"
+#include "tracer/trace_scene.hpp"
+
+namespace celray::bench {
+
+struct BenchOptions {
+    int width = 0, height = 0;  // when positive, replace the scene's image size
+    int repeat = 5;             // timed frames per frame stage
+    int setupRepeat = 3;        // loads and BVH builds
+    int threads = 0;            // 0: all cores
+    BuildOptions build;
+    bool raster = true;
+    bool recomputeNormals = false;  // ignore normals in the file (the loader computes them)
+    // Called with a short description of the stage about to run ("bvh 2/3"), for a progress line.
+    std::function<void(const std::string&)> progress;
+};
+
+struct BenchCase {
+    std::string label;      // "1m", or the file name
+    std::string source;
+    std::size_t triangles = 0;
+    int width = 0, height = 0;
+    int threads = 0;        // what "all cores" was
+
+    TimingSummary load, normals, bvh;     // as the loader and TraceScene report them
+    double normalsComputed = 0.0;         // computeVertexNormals on the loaded mesh (what a file without normals costs)
+    double topology = 0.0;                // the loader's topology summary alone
+    TimingSummary single;                 // primary rays, one rtcIntersect1 each
+    TimingSummary limit;                  // the same rays, rtcIntersect16 packets: the limit
+    TimingSummary render;                 // celray's render(): framebuffer, trace, shade
+    TimingSummary renderReused;           // renderInto() a kept framebuffer
+    TimingSummary shadows;                // render() with shadow rays
+    TimingSummary limitOne, limitTwo;     // the limit with one and two threads
+    TimingSummary renderOne, renderTwo;   // render() with one and two threads
+    std::size_t primaryRays = 0, shadowRays = 0;
+    RasterTiming raster;
+
+    std::size_t meshBytes = 0;       // positions, normals and indices of every distinct mesh
+    std::size_t embreeBytes = 0;     // what Embree holds once built: vertex copies and BVH
+    std::size_t embreePeakBytes = 0; // the most Embree held during the build
+    std::size_t baselineBytes = 0;   // resident before loading
+    std::size_t setupPeakBytes = 0;  // peak resident through the first load and build
+    std::size_t peakBytes = 0;       // peak resident through the whole case
+};
+
+// Throws Error for a file the loader or Embree rejects.
+BenchCase runBenchCase(const std::string& path, const std::string& label, const BenchOptions& options);
+
+}  // namespace celray::bench

@@ -1,0 +1,205 @@
+#include "tracer/cli/bench_command.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <thread>
+
+#include <unistd.h>
+
+#include "tracer/bench/bench_report.hpp"
+#include "tracer/bench/bench_series.hpp"
+#include "tracer/bench/build_matrix.hpp"
+#include "tracer/cli/command_support.hpp"
+#include "tracer/image_io.hpp"
+#include "tracer/scene/error.hpp"
+#include "tracer/scene/scene_file.hpp"
+#include "tracer/scene/scene_validation.hpp"
+
+namespace celray::cli {
+
+namespace {
+
+constexpr const char* kDefaultSeries = "10k,100k,1m,10m";
+
+struct BenchArguments {
+    std::string scene;
+    std::string series;
+    std::string size;
+    int repeat = 5;
+    int setupRepeat = 3;
+    int threads = 0;
+    std::string quality = "low";
+    bool notRobust = false;
+    bool compact = false;
+    bool noRaster = false;
+    bool recomputeNormals = false;
+    bool explore = false;
+    std::string csv = "bench.csv";
+    std::string plot = "bench.png";
+    std::string meshes;
+};
+
+// One status line on a terminal, redrawn in place; nothing when stderr is a file or a pipe.
+class BenchProgress {
+public:
+    BenchProgress() : terminal_(::isatty(STDERR_FILENO) != 0) {}
+    void show(const std::string& text) {
+        if (!terminal_) return;
+        std::fprintf(stderr, "\r\033[Kcelray: bench %s", text.c_str());
+        std::fflush(stderr);
+        shown_ = true;
+    }
+    void line(const std::string& text) {
+        if (shown_) std::fputs("\r\033[K", stderr);
+        shown_ = false;
+        std::fprintf(stderr, "celray: %s\n", text.c_str());
+    }
+    ~BenchProgress() {
+        if (shown_) std::fputs("\r\033[K", stderr);
+    }
+
+private:
+    bool terminal_;
+    bool shown_ = false;
+};
+
+void checkOutputFolder(const std::string& path, const char* option) {
+    const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+    if (!folder.empty() && !std::filesystem::is_directory(folder))
+        throw Error(std::string(option) + " " + path + ": the folder " + folder.string() + " does not exist");
+}
+
+void checkInterrupt() {
+    if (interruptFlag().load()) throw Error("bench interrupted");
+}
+
+bench::BenchOptions benchOptions(const BenchArguments& args, BenchProgress& progress, const std::string& prefix) {
+    bench::BenchOptions options;
+    if (!args.size.empty()) parseSize(args.size, options.width, options.height);
+    options.repeat = args.repeat;
+    options.setupRepeat = args.setupRepeat;
+    options.threads = args.threads;
+    if (!parseBuildQuality(args.quality, options.build.quality)) throw Error("--quality " + args.quality + ": expected low, medium or high");
+    options.build.robust = !args.notRobust;
+    options.build.compact = args.compact;
+    options.raster = !args.noRaster;
+    options.recomputeNormals = args.recomputeNormals;
+    options.progress = [&progress, prefix](const std::string& stage) {
+        checkInterrupt();
+        progress.show(prefix + ": " + stage);
+    };
+    return options;
+}
+
+int runExplore(const BenchArguments& args, const std::string& path, BenchProgress& progress) {
+    bench::BenchOptions options = benchOptions(args, progress, "explore");
+    SceneLoadOptions load;
+    load.width = options.width;
+    load.height = options.height;
+    load.recomputeNormals = options.recomputeNormals;
+    LoadedScene loaded = loadScene(path, load);
+    validateScene(loaded.scene);
+    const bench::Exploration exploration = bench::explore(loaded.scene, options.build, options.repeat, options.threads, options.progress);
+    progress.line("explore: " + std::to_string(loaded.triangles) + " triangles, " + std::to_string(loaded.scene.image.width) + "x" +
+                  std::to_string(loaded.scene.image.height));
+    std::fputs(bench::formatExploration(exploration).c_str(), stdout);
+    return 0;
+}
+
+int runBench(const BenchArguments& args) {
+    if (args.repeat < 1 || args.setupRepeat < 1) throw Error("--repeat and --setup-repeat must be at least 1");
+    BenchProgress progress;
+    // The cases: the scene given, else the generated series (default 1920x1080).
+    struct Input {
+        std::string path, label;
+    };
+    std::vector<Input> inputs;
+    std::unique_ptr<bench::ScratchFolder> scratch;
+    BenchArguments effective = args;
+    if (!args.scene.empty() && !args.series.empty()) throw Error("give either a scene or --series, not both");
+    if (!args.scene.empty()) {
+        inputs.push_back({args.scene, std::filesystem::path(args.scene).filename().string()});
+    } else {
+        if (effective.size.empty()) effective.size = "1920x1080";
+        const std::vector<std::size_t> counts = bench::parseSeries(args.series.empty() ? kDefaultSeries : args.series);
+        std::string folder = args.meshes;
+        if (folder.empty()) {
+            scratch = std::make_unique<bench::ScratchFolder>();
+            folder = scratch->path();
+        } else if (!std::filesystem::is_directory(folder)) {
+            throw Error("--meshes " + folder + ": not a folder");
+        }
+        for (std::size_t count : counts) {
+            checkInterrupt();
+            progress.show("writing the " + bench::countLabel(count) + "-triangle sphere");
+            inputs.push_back({bench::writeSeriesMesh(folder, count).path, bench::countLabel(count)});
+        }
+    }
+    if (args.explore) {
+        if (inputs.size() != 1) throw Error("--explore measures one scene: give a scene or a --series of one size");
+        return runExplore(effective, inputs.front().path, progress);
+    }
+    if (!args.csv.empty()) checkOutputFolder(args.csv, "--csv");
+    if (!args.plot.empty()) checkWritableImagePath(args.plot);
+
+    std::vector<bench::BenchCase> cases;
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+        const std::string prefix = inputs[i].label + " [" + std::to_string(i + 1) + "/" + std::to_string(inputs.size()) + "]";
+        cases.push_back(bench::runBenchCase(inputs[i].path, inputs[i].label, benchOptions(effective, progress, prefix)));
+        const bench::BenchCase& c = cases.back();
+        char summary[256];
+        std::snprintf(summary, sizeof summary, "bench %s: %zu triangles, render %.1f ms, limit %.1f ms, raster %s", c.label.c_str(),
+                      c.triangles, c.render.median * 1e3, c.limit.median * 1e3,
+                      c.raster.available ? (std::to_string(int(c.raster.frameSeconds * 1e3 + 0.5)) + " ms").c_str()
+                                         : ("n/a (" + c.raster.reason + ")").c_str());
+        progress.line(summary);
+    }
+    std::fputs(bench::formatTable(cases).c_str(), stdout);
+    for (const bench::BenchCase& c : cases) {
+        if (c.raster.available) {
+            std::printf("raster: %s\n", c.raster.device.c_str());
+            break;
+        }
+    }
+    std::printf("bvh: %s%s%s; %d threads; median of %d frames, %d loads and builds\n", args.quality.c_str(),
+                args.notRobust ? "" : ", robust", args.compact ? ", compact" : "", cases.front().threads, args.repeat,
+                args.setupRepeat);
+    std::fflush(stdout);
+    if (!args.csv.empty()) {
+        writeTextFile(args.csv, bench::formatCsv(cases));
+        progress.line("wrote " + args.csv);
+    }
+    if (!args.plot.empty()) {
+        if (args.csv.empty()) throw Error("--plot needs the CSV (--csv)");
+        const std::string problem = bench::writePlot(args.plot, args.csv, cases);
+        progress.line(problem.empty() ? "wrote " + args.plot : "no plot: " + problem);
+    }
+    return 0;
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app, int& exitCode) {
+    auto args = std::make_shared<BenchArguments>();
+    CLI::App* command = app.add_subcommand(
+        "bench", "time every stage of a still against Embree's bare traversal of the same rays; writes a CSV and a plot");
+    command->add_option("scene", args->scene, "scene or mesh file to measure (default: a generated sphere series)");
+    command->add_option("--series", args->series, std::string("triangle counts of the generated series (default ") + kDefaultSeries + ")");
+    command->add_option("--size", args->size, "image size WIDTHxHEIGHT (default: 1920x1080 for the series, the scene's own size otherwise)");
+    command->add_option("--repeat", args->repeat, "timed frames per stage; the median is reported")->check(CLI::Range(1, 1000));
+    command->add_option("--setup-repeat", args->setupRepeat, "loads and BVH builds per case")->check(CLI::Range(1, 100));
+    command->add_option("--threads", args->threads, "worker threads (default: all cores)")->check(CLI::Range(0, 4096));
+    command->add_option("--quality", args->quality, "BVH build quality: low (default, fastest for a still), medium or high");
+    command->add_flag("--not-robust", args->notRobust, "build without RTC_SCENE_FLAG_ROBUST (faster; rays may slip through shared vertices)");
+    command->add_flag("--compact", args->compact, "build with RTC_SCENE_FLAG_COMPACT");
+    command->add_flag("--no-raster", args->noRaster, "skip the raster frame");
+    command->add_flag("--recompute-normals", args->recomputeNormals, "ignore normals stored in mesh files");
+    command->add_flag("--explore", args->explore, "compare BVH build qualities and flags and Embree's traversal calls on one scene");
+    command->add_option("--csv", args->csv, "CSV output, one row per case (default bench.csv; empty: none)");
+    command->add_option("--plot", args->plot, "PNG plot of frame time against triangle count (default bench.png; empty: none)");
+    command->add_option("--meshes", args->meshes, "folder to write and keep the series meshes in (default: a temporary folder)");
+    command->callback([args, &exitCode] { exitCode = runBench(*args); });
+}
+
+}  // namespace celray::cli
