@@ -30,6 +30,22 @@ celray_test(compare_scenes_test SOURCES compare_scenes_test.cpp LIBS celray_comp
 celray_test(compare_cli_test SOURCES compare_cli_test.cpp LIBS celray_raster nlohmann_json::nlohmann_json)
 celray_test(compare_report_html_test SOURCES compare_report_html_test.cpp)
 
+# Robustness (bad input, faults, determinism). The helpers run the celray binary under limits,
+# as an unprivileged user, or in the background to be interrupted.
+add_library(robustness_support STATIC regression/process.cpp)
+target_include_directories(robustness_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(robustness_support PRIVATE CELRAY_EXE="$<TARGET_FILE:celray>")
+target_link_libraries(robustness_support PRIVATE celray_warnings)
+celray_test(validation_cli_test SOURCES validation_cli_test.cpp LIBS robustness_support)
+celray_test(atomic_output_test SOURCES atomic_output_test.cpp LIBS robustness_support)
+celray_test(determinism_test SOURCES determinism_test.cpp LIBS robustness_support)
+celray_test(regression_inputs_test SOURCES regression/regression_inputs_test.cpp)
+# Debian's assimp-testmodels; the test fails (rather than skips) when the folder is missing.
+find_path(CELRAY_ASSIMP_MODELS NAMES OBJ/box.obj PATHS /usr/share/assimp/models NO_DEFAULT_PATH
+          DOC "models folder of Debian's assimp-testmodels package")
+celray_test(corpus_assimp_test SOURCES corpus_assimp_test.cpp LIBS robustness_support)
+target_compile_definitions(corpus_assimp_test PRIVATE CELRAY_ASSIMP_MODELS="${CELRAY_ASSIMP_MODELS}")
+
 # Speed work (issue 4): the fast paths compute what the plain ones do, bit for bit, and
 # `celray bench` runs end to end on a tiny series. Timings are measured by the bench, never
 # asserted here.

@@ -79,10 +79,11 @@ void parseSize(const std::string& text, int& width, int& height) {
 }
 
 void refuseToOverwriteInputs(const std::string& output, const Scene& scene) {
-    if (samePath(output, scene.source)) throw fileError(output, "refusing to write over the input scene file");
+    // Meshes first: a bare mesh is also the scene's source, and is a mesh to the user.
     for (const SceneObject& object : scene.objects)
         if (object.mesh && samePath(output, object.mesh->source))
             throw fileError(output, "refusing to write over an input mesh file");
+    if (samePath(output, scene.source)) throw fileError(output, "refusing to write over the input scene file");
 }
 
 void StageTimer::print(bool enabled) const {

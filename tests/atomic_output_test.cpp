@@ -1,0 +1,179 @@
+// Outputs are atomic: a failed or interrupted run leaves the previous file at the target untouched
+// and nothing else behind; celray never writes over an input; Ctrl-C ends a render promptly.
+#include <algorithm>
+#include <csignal>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "tests/regression/process.hpp"
+#include "tests/support/test_support.hpp"
+#include "tracer/image_io.hpp"
+
+using namespace celray;
+using namespace celray::testing;
+using celray::robustness::Background;
+using celray::robustness::Outcome;
+using celray::robustness::runShell;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readText(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::vector<std::string> entries(const std::string& folder) {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(folder)) names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+std::string defaultScene() { return sourceDir() + "/scenes/default.json"; }
+
+double since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// A render long enough to be interrupted in any stage: large, 8x8 samples, shadows.
+std::vector<std::string> longRender(const std::string& output) {
+    return {"render", defaultScene(), "--size", "3000x2000", "--samples", "8", "--shadows", "-o", output};
+}
+
+// What an interrupted run must leave: exit 130, one line, the previous file as it was, nothing else.
+void expectCleanInterrupt(const Outcome& r, const std::string& folder, const std::string& output, const std::string& previous) {
+    EXPECT_EQ(r.signal, 0) << "ended by signal " << r.signal << ":\n" << r.output;
+    EXPECT_EQ(r.exitCode, 130) << r.output;
+    EXPECT_NE(r.output.find("celray: interrupted"), std::string::npos) << r.output;
+    EXPECT_EQ(readText(output), previous) << "the previous file at the target must be untouched";
+    EXPECT_EQ(entries(folder), std::vector<std::string>{fs::path(output).filename().string()}) << "no partial or temporary file";
+}
+
+}  // namespace
+
+TEST(AtomicOutput, CtrlCStopsARenderPromptlyAndLeavesThePreviousFile) {
+    TempDir dir;
+    const std::string output = dir.file("image.png");
+    writeText(output, "previous image");
+    Background celray(longRender(output));
+    ASSERT_TRUE(celray.waitUntilCatching(SIGINT, 30));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // well into tracing
+    const auto sent = std::chrono::steady_clock::now();
+    celray.signal(SIGINT);
+    Outcome r;
+    ASSERT_TRUE(celray.wait(20, r)) << "still running 20 s after Ctrl-C";
+    EXPECT_LT(since(sent), 1.0) << "Ctrl-C must stop the render promptly";
+    expectCleanInterrupt(r, dir.path(), output, "previous image");
+}
+
+TEST(AtomicOutput, InterruptInEveryStageLeavesNoPartialFile) {
+    TempDir dir;
+    const std::string output = dir.file("image.png");
+    // Early (start-up, loading), middle (building, tracing); SIGTERM is handled as SIGINT.
+    const std::pair<int, int> cases[] = {{20, SIGINT}, {150, SIGINT}, {400, SIGTERM}, {900, SIGINT}};
+    for (const auto& [milliseconds, signal] : cases) {
+        writeText(output, "previous image");
+        Background celray(longRender(output));
+        ASSERT_TRUE(celray.waitUntilCatching(signal, 30));
+        std::this_thread::sleep_for(std::chrono::milliseconds(milliseconds));
+        const auto sent = std::chrono::steady_clock::now();
+        celray.signal(signal);
+        Outcome r;
+        ASSERT_TRUE(celray.wait(20, r));
+        EXPECT_LT(since(sent), 1.0) << "signal " << signal << " after " << milliseconds << " ms";
+        expectCleanInterrupt(r, dir.path(), output, "previous image");
+    }
+}
+
+TEST(AtomicOutput, InterruptWhileWritingLeavesEitherTheOldOrTheWholeNewFile) {
+    TempDir dir;
+    const std::string output = dir.file("image.exr");
+    // A quick trace and a large float image: the write is a large part of the run.
+    const std::vector<std::string> args = {"render", defaultScene(), "--size", "4000x3000", "-o", output};
+    double total = 0.0;  // from the handler's installation to the end
+    {
+        Background whole(args);
+        ASSERT_TRUE(whole.waitUntilCatching(SIGINT, 30));
+        const auto start = std::chrono::steady_clock::now();
+        Outcome r;
+        ASSERT_TRUE(whole.wait(120, r));
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        total = since(start);
+    }
+    const Image8 complete = readImage8(output);
+    for (double fraction : {0.5, 0.7, 0.85, 0.95, 1.05}) {
+        writeText(output, "previous image");
+        Background celray(args);
+        ASSERT_TRUE(celray.waitUntilCatching(SIGINT, 30));
+        std::this_thread::sleep_for(std::chrono::duration<double>(fraction * total));
+        celray.signal(SIGINT);
+        Outcome r;
+        ASSERT_TRUE(celray.wait(20, r));
+        EXPECT_EQ(r.signal, 0) << r.output;
+        EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"image.exr"}) << "no temporary left at " << fraction;
+        if (r.exitCode == 130) {
+            EXPECT_EQ(readText(output), "previous image") << fraction;
+        } else {
+            EXPECT_EQ(r.exitCode, 0) << r.output;
+            const Image8 written = readImage8(output);  // complete, or reading it would fail
+            EXPECT_EQ(written.pixels, complete.pixels) << fraction;
+        }
+    }
+}
+
+TEST(AtomicOutput, FailedWriteLeavesThePreviousFileAndNoTemporary) {
+    TempDir dir;
+    const std::string output = dir.file("image.png");
+    writeText(output, "previous image");
+    // A file-size limit makes the write fail part way, as a full disk would (with SIGXFSZ
+    // ignored, write() returns EFBIG instead of killing the process).
+    const Outcome r = runShell("trap '' XFSZ; ulimit -f 4; exec \"$CELRAY\" render " + defaultScene() + " --size 256x256 -o " + output);
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    ASSERT_EQ(r.lines().size(), 1u) << r.output;
+    EXPECT_EQ(r.lines()[0].rfind("celray: " + output + ": ", 0), 0u) << r.lines()[0];
+    EXPECT_EQ(readText(output), "previous image");
+    EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"image.png"});
+}
+
+TEST(AtomicOutput, UnwritableOrMissingFoldersAreRefusedBeforeRendering) {
+    TempDir dir;
+    fs::permissions(dir.path(), fs::perms::all);
+    const std::string locked = dir.file("locked");
+    fs::create_directory(locked);
+    fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read | fs::perms::group_exec |
+                                fs::perms::others_read | fs::perms::others_exec);
+    Outcome r = runShell(celray::robustness::unprivileged() + "\"$CELRAY\" render " + defaultScene() + " -o " + locked + "/a.png");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    ASSERT_EQ(r.lines().size(), 1u) << r.output;
+    EXPECT_EQ(r.lines()[0], "celray: " + locked + "/a.png: the folder " + locked + " is not writable");
+    EXPECT_TRUE(entries(locked).empty());
+
+    r = runShell("exec \"$CELRAY\" render " + defaultScene() + " -o " + dir.file("no/such/a.png"));
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_EQ(r.output, "celray: " + dir.file("no/such/a.png") + ": the folder " + dir.file("no/such") + " does not exist\n");
+
+    fs::create_directory(dir.file("folder.png"));
+    r = runShell("exec \"$CELRAY\" render " + defaultScene() + " -o " + dir.file("folder.png"));
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_EQ(r.output, "celray: " + dir.file("folder.png") + ": is a folder, not an image file\n");
+}
+
+TEST(AtomicOutput, NeverWritesOverAnInput) {
+    TempDir dir;
+    const std::string mesh = dir.file("cube.obj");
+    const std::string cube = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+    writeText(mesh, cube);
+    // An output name that resolves to the input (a symbolic link) is refused, and the input stays.
+    fs::create_symlink(mesh, dir.file("out.png"));
+    const Outcome r = runShell("exec \"$CELRAY\" render " + mesh + " -o " + dir.file("out.png"));
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_EQ(r.output, "celray: " + dir.file("out.png") + ": refusing to write over an input mesh file\n");
+    EXPECT_EQ(readText(mesh), cube);
+    EXPECT_TRUE(fs::is_symlink(dir.file("out.png")));
+}

@@ -1,0 +1,68 @@
+// The same input gives byte-identical images for any thread count and any tile order, with and
+// without shadows: every pixel depends only on its own rays, and nothing is summed across tiles.
+#include <cstring>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "tests/regression/process.hpp"
+#include "tests/support/test_support.hpp"
+#include "tracer/renderer.hpp"
+#include "tracer/scene/scene_file.hpp"
+#include "tracer/trace_scene.hpp"
+
+using namespace celray;
+using namespace celray::testing;
+
+namespace {
+
+std::string bytesOf(const std::vector<glm::vec4>& color) {
+    return std::string(reinterpret_cast<const char*>(color.data()), color.size() * sizeof(glm::vec4));
+}
+
+std::string readBytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+}  // namespace
+
+TEST(Determinism, ThreadsAndTileOrderDoNotChangeASingleBit) {
+    SceneLoadOptions load;
+    load.width = 150;  // not a multiple of the tile size: partial tiles at two edges
+    load.height = 97;
+    LoadedScene loaded = loadScene(sourceDir() + "/scenes/many_objects.json", load);
+    loaded.scene.image.samples = 2;
+    const TraceScene traced(loaded.scene);
+    for (const bool shadows : {false, true}) {
+        RenderOptions options;
+        options.shadows = shadows;
+        options.threads = 1;
+        const std::string reference = bytesOf(render(loaded.scene, traced, options).color);
+        for (const int threads : {1, 2, 7}) {
+            for (const bool shuffle : {false, true}) {
+                options.threads = threads;
+                options.shuffleTiles = shuffle;
+                const std::string image = bytesOf(render(loaded.scene, traced, options).color);
+                EXPECT_TRUE(image == reference) << "shadows " << shadows << ", " << threads << " threads, shuffled " << shuffle;
+            }
+        }
+    }
+}
+
+TEST(Determinism, CommandLineFilesAreByteIdenticalForOneTwoAndSevenThreads) {
+    TempDir dir;
+    for (const char* extra : {"", "--shadows"}) {
+        std::string reference;
+        for (const int threads : {1, 2, 7}) {
+            const std::string output = dir.file("t" + std::to_string(threads) + ".png");
+            const auto r = celray::robustness::runShell("exec \"$CELRAY\" render " + sourceDir() + "/scenes/default.json --size 200x120 " +
+                                                        extra + " --threads " + std::to_string(threads) + " -o " + output);
+            ASSERT_EQ(r.exitCode, 0) << r.output;
+            const std::string bytes = readBytes(output);
+            ASSERT_FALSE(bytes.empty());
+            if (reference.empty()) reference = bytes;
+            EXPECT_TRUE(bytes == reference) << threads << " threads " << extra;
+        }
+    }
+}

@@ -1,0 +1,45 @@
+#pragma once
+// Running the celray binary the way a user's shell does, for the robustness tests: under resource
+// limits, as an unprivileged user, or in the background to be interrupted.
+#include <string>
+#include <vector>
+
+namespace celray::robustness {
+
+// The celray executable under test.
+std::string celrayExe();
+
+struct Outcome {
+    int exitCode = -1;       // -1 when ended by a signal
+    int signal = 0;
+    double seconds = 0.0;    // wall time
+    std::string output;      // stdout and stderr together
+    std::vector<std::string> lines() const;
+};
+
+// Runs `sh -c script` with CELRAY set to the executable (use "$CELRAY" in the script), killing it
+// after timeoutSeconds.
+Outcome runShell(const std::string& script, double timeoutSeconds = 60.0);
+
+// Prefix for a command that must run without root's right to read and write anything: empty for
+// an ordinary user, a setpriv call to the "nobody" user for root.
+std::string unprivileged();
+
+// A celray process started in the background with output to a file; interrupt() sends a signal.
+class Background {
+public:
+    explicit Background(const std::vector<std::string>& arguments);
+    ~Background();
+    void signal(int number);
+    // Waits until the process has installed a handler for `number` (so the test measures celray's
+    // handling, not the moments before main() runs); false on timeout or if it ended.
+    bool waitUntilCatching(int number, double timeoutSeconds);
+    // Waits at most timeoutSeconds; false if it is still running (it is then killed).
+    bool wait(double timeoutSeconds, Outcome& outcome);
+
+private:
+    int pid_ = -1;
+    std::string log_;
+};
+
+}  // namespace celray::robustness

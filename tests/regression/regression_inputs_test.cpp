@@ -1,0 +1,100 @@
+// Inputs the fuzzers found crashing (or hanging) celray, kept and replayed through the same path
+// the fuzz targets take. Each must now load and render, or be refused with celray::Error naming
+// the file in one line; the expected refusal is checked where the fix made one.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "tests/support/test_support.hpp"
+#include "tracer/renderer.hpp"
+#include "tracer/scene/error.hpp"
+#include "tracer/scene/framing.hpp"
+#include "tracer/scene/mesh_loader.hpp"
+#include "tracer/scene/scene_file.hpp"
+#include "tracer/scene/scene_validation.hpp"
+#include "tracer/trace_scene.hpp"
+
+using namespace celray;
+using namespace celray::testing;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// File name -> what its refusal must say ("" where loading and rendering it is also fine).
+const std::map<std::string, std::string> kExpected = {
+    {"corner_without_vertex.obj", "face corner '/6"},  // aborted on OpenMesh's assertion
+    {"overflowing_normal.off", ""},                    // gave NaN vertex normals
+    {"beyond_trace_range.obj", "celray traces geometry within"},  // aborted on Embree's ray assertion
+    {"number_overflow.json", "malformed JSON: number overflow"},   // escaped as a bare nlohmann exception
+    {"ply_header_without_end.ply", "has no end_header line"},      // OpenMesh's header loop never ended
+    {"off_count_overflow.off", "is out of range for a count"},     // read for minutes, then ran out of memory
+};
+
+std::vector<std::string> filesIn(const std::string& folder) {
+    std::vector<std::string> files;
+    for (const auto& entry : fs::directory_iterator(folder)) files.push_back(entry.path().string());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+void expectOneLineNamingTheFile(const std::string& path, const std::string& message) {
+    EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    const auto expected = kExpected.find(fs::path(path).filename().string());
+    ASSERT_NE(expected, kExpected.end()) << "add " << path << " to kExpected";
+    EXPECT_NE(message.find(expected->second), std::string::npos) << message;
+}
+
+void renderTiny(const LoadedMesh& loaded) {
+    Scene scene;
+    scene.source = loaded.mesh->source;
+    scene.image.width = 6;
+    scene.image.height = 4;
+    SceneObject object;
+    object.mesh = loaded.mesh;
+    scene.objects.push_back(object);
+    frameSphere(scene, boundingSphere(*loaded.mesh));
+    validateScene(scene);
+    const TraceScene traced(scene);
+    RenderOptions options;
+    options.shadows = true;
+    for (const glm::vec4& c : render(scene, traced, options).color) ASSERT_TRUE(std::isfinite(c.r + c.g + c.b));
+}
+
+}  // namespace
+
+TEST(RegressionInputs, MeshesFoundByTheFuzzerLoadOrAreRefused) {
+    const auto files = filesIn(sourceDir() + "/tests/regression/mesh");
+    ASSERT_GE(files.size(), 4u);
+    for (const std::string& path : files) {
+        SCOPED_TRACE(path);
+        try {
+            const LoadedMesh loaded = loadMesh(path);
+            for (const glm::vec3& n : loaded.mesh->normals) ASSERT_TRUE(std::isfinite(n.x + n.y + n.z));
+            renderTiny(loaded);
+            const auto expected = kExpected.find(fs::path(path).filename().string());
+            ASSERT_NE(expected, kExpected.end());
+            EXPECT_EQ(expected->second, "") << "expected a refusal";
+        } catch (const Error& e) {
+            expectOneLineNamingTheFile(path, e.what());
+        }
+    }
+}
+
+TEST(RegressionInputs, ScenesFoundByTheFuzzerParseOrAreRefused) {
+    const auto files = filesIn(sourceDir() + "/tests/regression/scene");
+    ASSERT_GE(files.size(), 1u);
+    for (const std::string& path : files) {
+        SCOPED_TRACE(path);
+        try {
+            loadScene(path);
+            ADD_FAILURE() << "expected a refusal";
+        } catch (const Error& e) {
+            expectOneLineNamingTheFile(path, e.what());
+        }
+    }
+}
