@@ -272,3 +272,30 @@ TEST(RasterCommand, EglDevicePlatformWorksOrSaysWhy) {
         EXPECT_NE(r.output.find("celray: opengl: no headless OpenGL 3.3 core context"), std::string::npos) << r.output;
     }
 }
+
+TEST(Raster, ProbeFallsBackToTheBuiltInVertexShaderWhenTheUsersLacksTheSeedOutputs) {
+    EXPECT_TRUE(raster::declaresSeedOutputs(raster::builtinShaders(ToonPreset{}).vertex));
+    TempDir folder;
+    raster::writeSeedShaders(folder.path());
+    // A vertex shader of its own: positions only, no fragNormal/fragPosition/lightVSPosition.
+    writeText(folder.file("phong.vert"),
+              "#version 330 core\nin vec3 vertexPosition;\nuniform mat4 modelMatrix;\nuniform mat4 viewMatrix;\n"
+              "uniform mat4 projectionMatrix;\n// out vec3 fragNormal; out vec3 fragPosition;\n/* out vec4 lightVSPosition; */\n"
+              "void main() { gl_Position = projectionMatrix * viewMatrix * modelMatrix * vec4(vertexPosition, 1.0); }\n");
+    writeText(folder.file("phong.frag"), "#version 330 core\nout vec4 fragColor;\nvoid main() { fragColor = vec4(1.0, 0.0, 0.0, 1.0); }\n");
+    EXPECT_FALSE(raster::declaresSeedOutputs(raster::loadShaderFolder(folder.path()).vertex));
+    raster::RasterOptions options;
+    options.shaderFolder = folder.path();
+    options.probe = true;
+    const Scene scene = sphereScene(161, 121);
+    raster::RasterRenderer renderer(scene, options);
+    EXPECT_NE(renderer.setup().probeProgram.find("built-in phong.vert"), std::string::npos) << renderer.setup().probeProgram;
+    ASSERT_EQ(renderer.setup().notes.size(), 1u);
+    EXPECT_NE(renderer.setup().notes[0].find(folder.file("phong.vert")), std::string::npos);
+    const raster::RasterProbe probe = renderer.renderProbe();
+    EXPECT_EQ(probe.object[std::size_t(60) * 161 + 80], 0u);
+    const Image8 image = renderer.render().image;
+    const std::uint8_t* centre = image.at(80, 60);
+    EXPECT_EQ(centre[0], 255);
+    EXPECT_EQ(centre[1], 0);
+}

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 #include <cstring>
-#include <map>
+#include <set>
 #include <mutex>
 #include <vector>
 
@@ -52,34 +52,23 @@ bool hasExtension(const char* list, const char* name) {
     return false;
 }
 
-// eglInitialize and eglTerminate are not reference counted: two contexts on one display (two
-// renderers in one process) must not terminate it under each other.
+// A display, once initialised, stays so for the life of the process: eglInitialize and
+// eglTerminate are not reference counted, so two renderers must not terminate the display under
+// each other, and terminating it makes Mesa unload its driver, which a second renderer would
+// then load again (a tenth of a second) and leak-checkers see as leaks in an unloaded library.
 std::mutex displayMutex;
-std::map<EGLDisplay, int> displayUsers;
+std::set<EGLDisplay> initialisedDisplays;
 
 bool acquireDisplay(EGLDisplay display, std::string& error) {
     std::lock_guard<std::mutex> lock(displayMutex);
-    int& users = displayUsers[display];
-    if (users == 0) {
-        EGLint major = 0, minor = 0;
-        if (!eglInitialize(display, &major, &minor)) {
-            error = eglFailure("eglInitialize");
-            displayUsers.erase(display);
-            return false;
-        }
+    if (initialisedDisplays.count(display)) return true;
+    EGLint major = 0, minor = 0;
+    if (!eglInitialize(display, &major, &minor)) {
+        error = eglFailure("eglInitialize");
+        return false;
     }
-    ++users;
+    initialisedDisplays.insert(display);
     return true;
-}
-
-void releaseDisplay(EGLDisplay display) {
-    std::lock_guard<std::mutex> lock(displayMutex);
-    auto it = displayUsers.find(display);
-    if (it == displayUsers.end()) return;
-    if (--it->second == 0) {
-        eglTerminate(display);
-        displayUsers.erase(it);
-    }
 }
 
 struct Candidate {
@@ -155,7 +144,7 @@ HeadlessContext::HeadlessContext(GlPlatform platform) {
         if (display == EGL_NO_DISPLAY) { fail(eglFailure("eglGetPlatformDisplayEXT")); continue; }
         std::string error;
         if (!acquireDisplay(display, error)) { fail(error); continue; }
-        if (!eglBindAPI(EGL_OPENGL_API)) { fail(eglFailure("eglBindAPI(EGL_OPENGL_API)")); releaseDisplay(display); continue; }
+        if (!eglBindAPI(EGL_OPENGL_API)) { fail(eglFailure("eglBindAPI(EGL_OPENGL_API)")); continue; }
 
         const char* extensions = eglQueryString(display, EGL_EXTENSIONS);
         EGLConfig config = EGL_NO_CONFIG_KHR;
@@ -166,14 +155,13 @@ HeadlessContext::HeadlessContext(GlPlatform platform) {
             EGLint found = 0;
             if (!eglChooseConfig(display, configAttributes, &config, 1, &found) || found == 0) {
                 fail(found == 0 ? "eglChooseConfig: no OpenGL pbuffer config" : eglFailure("eglChooseConfig"));
-                releaseDisplay(display);
                 continue;
             }
         }
         const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
                                             EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
         EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttributes);
-        if (context == EGL_NO_CONTEXT) { fail(eglFailure("eglCreateContext(OpenGL 3.3 core)")); releaseDisplay(display); continue; }
+        if (context == EGL_NO_CONTEXT) { fail(eglFailure("eglCreateContext(OpenGL 3.3 core)")); continue; }
         EGLSurface surface = EGL_NO_SURFACE;
         if (!surfaceless) {
             const EGLint pbufferAttributes[] = {EGL_WIDTH, 1, EGL_HEIGHT, 1, EGL_NONE};
@@ -181,7 +169,6 @@ HeadlessContext::HeadlessContext(GlPlatform platform) {
             if (surface == EGL_NO_SURFACE) {
                 fail(eglFailure("eglCreatePbufferSurface"));
                 eglDestroyContext(display, context);
-                releaseDisplay(display);
                 continue;
             }
         }
@@ -189,7 +176,6 @@ HeadlessContext::HeadlessContext(GlPlatform platform) {
             fail(eglFailure("eglMakeCurrent"));
             if (surface != EGL_NO_SURFACE) eglDestroySurface(display, surface);
             eglDestroyContext(display, context);
-            releaseDisplay(display);
             continue;
         }
         display_ = display;
@@ -230,11 +216,12 @@ void HeadlessContext::release() {
     if (eglGetCurrentContext() == context_) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (surface_) eglDestroySurface(display_, surface_);
     eglDestroyContext(display_, context_);
-    releaseDisplay(display_);
     context_ = nullptr;
 }
 
 void HeadlessContext::makeCurrent() const {
+    // The bound client API is per thread and eglGetCurrentContext answers for it.
+    if (!eglBindAPI(EGL_OPENGL_API)) throw Error("opengl: " + eglFailure("eglBindAPI(EGL_OPENGL_API)"));
     if (eglGetCurrentContext() == context_) return;
     auto surface = static_cast<EGLSurface>(surface_);
     if (!eglMakeCurrent(display_, surface, surface, context_)) throw Error("opengl: " + eglFailure("eglMakeCurrent"));

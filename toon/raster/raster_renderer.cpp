@@ -170,13 +170,21 @@ RasterRenderer::RasterRenderer(const Scene& scene, const RasterOptions& options)
     s.colorProgram = std::make_unique<ShaderProgram>(gl, shaders.vertex, shaders.fragment);
     s.setup.colorProgram = s.colorProgram->name();
     if (options.probe) {
-        try {
-            s.probeProgram = std::make_unique<ShaderProgram>(gl, shaders.vertex, probeFragmentShader());
-        } catch (const Error& e) {
-            // A user's vertex shader without the seed's outputs cannot feed the probe; the
-            // built-in one still gives the geometry the scene describes.
-            s.setup.notes.push_back("the probe pass uses the built-in vertex shader, because " + shaders.vertex.name +
-                                    " does not link with it: " + std::string(e.what()).substr(0, 200));
+        // The probe runs the colour pass's vertex shader, so its coverage is that of the user's
+        // program; one without the seed's outputs cannot feed it, and the built-in one stands in.
+        std::string fallback;
+        if (!declaresSeedOutputs(shaders.vertex)) {
+            fallback = "it does not declare the seed's outputs fragPosition, fragNormal and lightVSPosition";
+        } else {
+            try {
+                s.probeProgram = std::make_unique<ShaderProgram>(gl, shaders.vertex, probeFragmentShader());
+            } catch (const Error& e) {
+                fallback = "it does not link with the probe: " + std::string(e.what()).substr(0, 300);
+            }
+        }
+        if (!s.probeProgram) {
+            s.setup.notes.push_back("the probe pass (coverage, bands) uses the built-in vertex shader instead of " +
+                                    shaders.vertex.name + ": " + fallback);
             s.probeProgram = std::make_unique<ShaderProgram>(gl, builtinShaders(scene.toon).vertex, probeFragmentShader());
         }
         s.setup.probeProgram = s.probeProgram->name();

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "toon/raster/embedded_shaders.hpp"
@@ -54,6 +55,15 @@ ShaderPair loadShaderFolder(const std::string& folder) {
 }
 
 ShaderSource probeFragmentShader() { return {"built-in probe.frag", embedded::probe_frag}; }
+
+bool declaresSeedOutputs(const ShaderSource& vertex) {
+    // Comments out first (a commented-out declaration declares nothing)...
+    const std::string code = std::regex_replace(vertex.text, std::regex(R"(//[^\n]*|/\*[\s\S]*?\*/)"), " ");
+    // ...then "out", anything but the end of a declaration, and the name as a whole word.
+    for (const char* name : {"fragPosition", "fragNormal", "lightVSPosition"})
+        if (!std::regex_search(code, std::regex(std::string(R"(\bout\b[^;]*\b)") + name + R"(\b)"))) return false;
+    return true;
+}
 
 void writeSeedShaders(const std::string& folder) {
     std::error_code ec;

@@ -30,6 +30,11 @@ ShaderPair loadShaderFolder(const std::string& folder);
 // The comparison's auxiliary fragment shader (intensity, N.V, object and triangle ids).
 ShaderSource probeFragmentShader();
 
+// Whether a vertex shader declares the seed's outputs fragPosition, fragNormal and lightVSPosition,
+// which the probe reads. Checked in the text because a GL 3.3 driver links a fragment input that no
+// vertex output writes (its value is then undefined) instead of refusing it.
+bool declaresSeedOutputs(const ShaderSource& vertex);
+
 // Writes the built-in phong.vert and phong.frag into an existing folder (atomically), so a user
 // can start their own raster program from the seed's.
 void writeSeedShaders(const std::string& folder);
