@@ -174,7 +174,8 @@ TEST(Raster, AFramebufferAboveTheDriverLimitIsAnErrorNamingIt) {
         raster::RasterRenderer renderer(scene);
         FAIL() << "expected an error";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("larger than this driver's limit"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("test scene: image: 40000x4 is larger than this OpenGL driver's limit"), std::string::npos)
+            << e.what();
     }
 }
 

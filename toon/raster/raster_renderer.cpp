@@ -1,6 +1,7 @@
 #include "toon/raster/raster_renderer.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <climits>
 #include <map>
 
@@ -195,6 +196,15 @@ RasterRenderer::RasterRenderer(const Scene& scene, const RasterOptions& options)
     s.upload();
     s.colorVaos = s.makeVertexArrays(*s.colorProgram);
     if (s.probeProgram) s.probeVaos = s.makeVertexArrays(*s.probeProgram);
+    GLint maxSize = 0, maxViewport[2] = {0, 0};
+    gl.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+    gl.GetIntegerv(GL_MAX_VIEWPORT_DIMS, maxViewport);
+    gl.check("glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE)");
+    const int limit = std::min(maxSize, std::min(maxViewport[0], maxViewport[1]));
+    if (scene.image.width > limit || scene.image.height > limit)
+        throw fileError(scene.source, "image: " + std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) +
+                                          " is larger than this OpenGL driver's limit of " + std::to_string(limit) +
+                                          " pixels a side (" + s.context->renderer() + ")");
     const int samplesPerPixel = scene.image.samples * scene.image.samples;
     s.colorTarget = std::make_unique<RenderTarget>(gl, RenderTarget::Kind::Color, scene.image.width, scene.image.height, samplesPerPixel);
     if (s.colorTarget->samples() < samplesPerPixel)
