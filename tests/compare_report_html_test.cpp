@@ -49,19 +49,26 @@ std::string chromium(const TempDir& profile) {
 
 class ReportHtml : public ::testing::Test {
 protected:
+    // One report for all cases; a failure here fails each case (with the reason) rather than skipping it.
     static void SetUpTestSuite() {
-        ASSERT_EQ(run("command -v chromium").exitCode, 0) << "chromium is not installed (setup.sh installs it)";
         report = new TempDir();
+        if (run("command -v chromium").exitCode != 0) {
+            setupError = "chromium is not installed (setup.sh installs it)";
+            return;
+        }
         const CommandResult r = runCelray("compare " + sourceDir() + "/scenes/default.json --size 640x360 -o " + report->path());
-        ASSERT_EQ(r.exitCode, 0) << r.output;
+        if (r.exitCode != 0) setupError = "celray compare failed: " + r.output;
     }
     static void TearDownTestSuite() {
         delete report;
         report = nullptr;
     }
+    void SetUp() override { ASSERT_TRUE(setupError.empty()) << setupError; }
     static TempDir* report;
+    static std::string setupError;
 };
 TempDir* ReportHtml::report = nullptr;
+std::string ReportHtml::setupError;
 
 }  // namespace
 
