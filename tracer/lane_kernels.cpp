@@ -33,7 +33,7 @@ namespace lanes_baseline {
 
 namespace {
 
-#define CELRAY_KERNEL_TABLE(ns, label) LaneKernels{label, ns::unproject, ns::shade, ns::color, ns::accumulate, ns::shadowRays}
+#define CELRAY_KERNEL_TABLE(ns, label) LaneKernels{label, ns::unproject, ns::shade, ns::color, ns::accumulate, ns::storePixels, ns::shadowRays}
 
 std::vector<const LaneKernels*> detectVariants() {
     std::vector<const LaneKernels*> variants;

@@ -43,6 +43,10 @@ struct LaneKernels {
     // when `clamp` (as glm::clamp), exactly as the scalar accumulation.
     void (*accumulate)(const PacketColor& color, const int* hit, const glm::vec4& background, bool clamp, float weight,
                        PacketPixels& pixels);
+    // The packet's pixels to the framebuffer: block row j (lanes 4j .. 4j + 3) is four RGBA
+    // pixels, 64 contiguous bytes at rows[j]; `columns` and `rowCount` say how much of the block
+    // lies inside the image.
+    void (*storePixels)(const PacketPixels& pixels, glm::vec4* const* rows, int columns, int rowCount);
     // Returns the number of shadow rays; need[lane] is -1 where one was set up.
     int (*shadowRays)(const ShadowSetup& setup, const PacketSurface& surface, const int* hit, const RTCHit16& hits,
                       RTCRay16& ray, int* need);

@@ -237,6 +237,36 @@ void accumulate(const PacketColor& color, const int* hit, const glm::vec4& backg
     store(pixels.a, load(pixels.a) + a * weight);
 }
 
+// Lane shuffles: pure data movement, no arithmetic.
+#if defined(__clang__)
+#define CELRAY_SHUFFLE(a, b, ...) __builtin_shufflevector(a, b, __VA_ARGS__)
+#else
+#define CELRAY_SHUFFLE(a, b, ...) __builtin_shuffle(a, b, Int{__VA_ARGS__})
+#endif
+
+void storePixels(const PacketPixels& pixels, glm::vec4* const* rows, int columns, int rowCount) {
+    const Float r = load(pixels.r), g = load(pixels.g), b = load(pixels.b), a = load(pixels.a);
+    // Interleave to r0 g0 r1 g1 ... and b0 a0 b1 a1 ..., then pairs of those to r g b a per pixel.
+    const Float rgLow = CELRAY_SHUFFLE(r, g, 0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23);
+    const Float rgHigh = CELRAY_SHUFFLE(r, g, 8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31);
+    const Float baLow = CELRAY_SHUFFLE(b, a, 0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23);
+    const Float baHigh = CELRAY_SHUFFLE(b, a, 8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31);
+    const Float block[4] = {
+        CELRAY_SHUFFLE(rgLow, baLow, 0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23),
+        CELRAY_SHUFFLE(rgLow, baLow, 8, 9, 24, 25, 10, 11, 26, 27, 12, 13, 28, 29, 14, 15, 30, 31),
+        CELRAY_SHUFFLE(rgHigh, baHigh, 0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23),
+        CELRAY_SHUFFLE(rgHigh, baHigh, 8, 9, 24, 25, 10, 11, 26, 27, 12, 13, 28, 29, 14, 15, 30, 31),
+    };
+    if (columns >= 4) {
+        for (int row = 0; row < rowCount && row < 4; ++row) std::memcpy(rows[row], &block[row], sizeof block[row]);
+    } else {
+        const std::size_t bytes = std::size_t(columns) * sizeof(glm::vec4);  // the image's right edge
+        for (int row = 0; row < rowCount && row < 4; ++row) std::memcpy(rows[row], &block[row], bytes);
+    }
+}
+
+#undef CELRAY_SHUFFLE
+
 // Shadow rays for the lanes whose look a blocked light would change: hit, lit and not on the
 // line. Each starts at the hit point offset along the geometric normal, to the side the light is
 // on, by an amount that scales with the scene so it stays above float rounding of the hit point.

@@ -15,7 +15,8 @@ const LaneKernels& variantAt(int variant) {
 
 // Scalar: the loads go to scattered addresses and the vector units would gain nothing. A packet
 // usually lies on one object; then its matrix and material are broadcast by the kernel instead.
-void gather(const ShadingObject* objects, const PacketHits& hits, GatheredLanes& g, PacketSurface& out) {
+void gather(const ShadingObject* objects, const PacketHits& hits, const PacketTriangles& tris, GatheredLanes& g,
+            PacketSurface& out) {
     std::uint32_t first = kNoObject;
     bool shared = true;
     for (int i = 0; i < kShadeLanes; ++i) {
@@ -30,9 +31,9 @@ void gather(const ShadingObject* objects, const PacketHits& hits, GatheredLanes&
             g.u[i] = g.v[i] = 0.0f;
             continue;
         }
-        const ShadingObject& object = objects[hits.object[i]];
-        const glm::uvec3 tri = object.triangles[hits.primitive[i]];
-        const glm::vec3 n[3] = {object.normals[tri.x], object.normals[tri.y], object.normals[tri.z]};
+        const glm::vec3* normals = objects[hits.object[i]].normals;
+        const glm::uvec3 tri = tris.vertices[i];
+        const glm::vec3 n[3] = {normals[tri.x], normals[tri.y], normals[tri.z]};
         for (int k = 0; k < 3; ++k) {
             g.normals[3 * k][i] = n[k].x;
             g.normals[3 * k + 1][i] = n[k].y;
@@ -66,11 +67,35 @@ std::vector<std::string> shadingVariants() {
     return names;
 }
 
+void prefetchTriangles(const ShadingObject* objects, const PacketHits& hits) {
+    for (int i = 0; i < kShadeLanes; ++i)
+        if (hits.hit[i]) __builtin_prefetch(&objects[hits.object[i]].triangles[hits.primitive[i]]);
+}
+
+void fetchTriangles(const ShadingObject* objects, const PacketHits& hits, PacketTriangles& out) {
+    for (int i = 0; i < kShadeLanes; ++i) {
+        if (!hits.hit[i]) continue;
+        const ShadingObject& object = objects[hits.object[i]];
+        const glm::uvec3 tri = object.triangles[hits.primitive[i]];
+        out.vertices[i] = tri;
+        __builtin_prefetch(&object.normals[tri.x]);
+        __builtin_prefetch(&object.normals[tri.y]);
+        __builtin_prefetch(&object.normals[tri.z]);
+    }
+}
+
+void shadeSurface(const ShadingConstants& constants, const ShadingObject* objects, const PacketHits& hits,
+                  const PacketTriangles& triangles, PacketSurface& out, int variant) {
+    GatheredLanes g;
+    gather(objects, hits, triangles, g, out);
+    variantAt(variant).shade(constants, hits, g, out);
+}
+
 void shadeSurface(const ShadingConstants& constants, const ShadingObject* objects, const PacketHits& hits,
                   PacketSurface& out, int variant) {
-    GatheredLanes g;
-    gather(objects, hits, g, out);
-    variantAt(variant).shade(constants, hits, g, out);
+    PacketTriangles triangles;
+    fetchTriangles(objects, hits, triangles);
+    shadeSurface(constants, objects, hits, triangles, out, variant);
 }
 
 void toonColor(const ShadingConstants& constants, const PacketSurface& surface, const int* shadowed, PacketColor& out,

@@ -75,6 +75,19 @@ struct GatheredLanes {
 // "baseline"); variant -1 is the best one.
 std::vector<std::string> shadingVariants();
 
+// The hit triangles' vertex indices. Reading them and then the vertex normals misses the cache
+// (the traversal never touched these arrays), so a tile first prefetches the indices of all its
+// packets, then reads them and prefetches the normals, and only then shades: the misses of all
+// lanes overlap instead of queueing one level after another.
+struct PacketTriangles {
+    glm::uvec3 vertices[kShadeLanes];
+};
+void prefetchTriangles(const ShadingObject* objects, const PacketHits& hits);
+void fetchTriangles(const ShadingObject* objects, const PacketHits& hits, PacketTriangles& out);
+
+void shadeSurface(const ShadingConstants& constants, const ShadingObject* objects, const PacketHits& hits,
+                  const PacketTriangles& triangles, PacketSurface& out, int variant = -1);
+// The same, fetching the triangles itself.
 void shadeSurface(const ShadingConstants& constants, const ShadingObject* objects, const PacketHits& hits,
                   PacketSurface& out, int variant = -1);
 

@@ -117,15 +117,17 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, order.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
             setFlushToZero();
             TileCounters counters;
+            TileRenderer tiles(context, framebuffer, counters);
             for (std::size_t i = range.begin(); i != range.end(); ++i) {
                 if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
                     stopped = true;
                     return;
                 }
                 const int tile = order[i];
-                renderTile(context, (tile % tilesX) * kTileSize, (tile / tilesX) * kTileSize, framebuffer, counters);
+                tiles.add((tile % tilesX) * kTileSize, (tile / tilesX) * kTileSize);
                 progress.tileDone();
             }
+            tiles.finish();
             primary += counters.primaryRays;
             shadow += counters.shadowRays;
         });

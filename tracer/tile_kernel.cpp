@@ -92,60 +92,122 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
     return c;
 }
 
-void renderTile(const ShadingContext& c, int x0, int y0, Framebuffer& fb, TileCounters& counters) {
-    const LaneKernels& kernels = laneKernels();
-    const int x1 = std::min(x0 + kTileSize, c.width);
-    const int y1 = std::min(y0 + kTileSize, c.height);
-    const int s = c.samples;
-    const float weight = 1.0f / float(s * s);
-    const int centreSample = s / 2;
-    const glm::vec4 background(c.background, 0.0f);
-    constexpr int kPackets = (kTileSize / 4) * (kTileSize / 4);
-    PacketPixels pixels[kPackets] = {};
+constexpr int kMaxPackets = (kTileSize / 4) * (kTileSize / 4);
 
-    alignas(64) RTCRayHit16 rh;
-    alignas(64) int valid[N];
-    alignas(64) int hit[N];
-    alignas(64) int shadowed[N];
+struct TileRenderer::Pass {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // the tile, clipped
+    int sx = 0, sy = 0;                  // the sub-pixel sample
+    int packets = 0;                     // 4x4 blocks inside the image
+    int bx[kMaxPackets], by[kMaxPackets];
+    alignas(64) RTCRayHit16 rh[kMaxPackets];
+    alignas(64) int valid[kMaxPackets][N];
+    alignas(64) int hit[kMaxPackets][N];
+    bool anyHit[kMaxPackets];
+    PacketTriangles triangles[kMaxPackets];
+    PacketHits hits(int p) const {
+        const RTCRayHit16& r = rh[p];
+        return PacketHits{r.ray.org_x, r.ray.org_y, r.ray.org_z, r.ray.dir_x, r.ray.dir_y, r.ray.dir_z, r.ray.tfar,
+                          r.hit.u,     r.hit.v,     r.hit.geomID, r.hit.primID, hit[p]};
+    }
+};
+
+// The per-worker state beside the passes: the tile's accumulator and the shading scratch.
+struct TileRenderer::Storage {
+    static constexpr int kDepth = 3;
+    Pass passes[kDepth];
+    PacketPixels pixels[kMaxPackets];
     PacketSurface surface;
     PacketColor color;
-    RTCIntersectContext context = coherentContext();
-    const PacketHits hits{rh.ray.org_x, rh.ray.org_y, rh.ray.org_z, rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z,
-                          rh.ray.tfar,  rh.hit.u,     rh.hit.v,     rh.hit.geomID, rh.hit.primID, hit};
+    alignas(64) int shadowed[N];
+};
 
+TileRenderer::TileRenderer(const ShadingContext& context, Framebuffer& framebuffer, TileCounters& counters)
+    : c_(context), fb_(framebuffer), counters_(counters), storage_(std::make_unique<Storage>()) {}
+
+TileRenderer::~TileRenderer() = default;
+
+TileRenderer::Pass& TileRenderer::slot(long long index) { return storage_->passes[index % Storage::kDepth]; }
+
+void TileRenderer::add(int x0, int y0) {
+    const int s = c_.samples;
     for (int sy = 0; sy < s; ++sy) {
         for (int sx = 0; sx < s; ++sx) {
-            const bool recordThis = c.keepRecords && sx == centreSample && sy == centreSample;
-            for (int p = 0; p < kPackets; ++p) {
-                const int bx = x0 + 4 * (p % (kTileSize / 4)), by = y0 + 4 * (p / (kTileSize / 4));
-                if (bx >= x1 || by >= y1) continue;
-                const int live = fillPrimaryPacket(kernels, c.grid, bx, by, sx, sy, rh, valid);
-                rtcIntersect16(valid, c.scene, &context, &rh);
-                counters.primaryRays += std::size_t(live);
-
-                int anyHit = 0;
-                for (int lane = 0; lane < N; ++lane) {
-                    hit[lane] = valid[lane] && rh.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID ? -1 : 0;
-                    shadowed[lane] = 0;
-                    anyHit |= hit[lane];
-                }
-                if (anyHit) {
-                    shadeSurface(c.constants, c.objects.data(), hits, surface);
-                    if (c.shadows) traceShadows(c, surface, hit, rh.hit, shadowed, counters);
-                    toonColor(c.constants, surface, shadowed, color);
-                }
-                kernels.accumulate(color, hit, background, c.clampSamples, weight, pixels[p]);
-                if (recordThis) writeRecords(c, surface, color, valid, hit, shadowed, rh.hit, bx, by, fb);
-            }
+            Pass& pass = slot(traced_);
+            pass.x0 = x0;
+            pass.y0 = y0;
+            pass.x1 = std::min(x0 + kTileSize, c_.width);
+            pass.y1 = std::min(y0 + kTileSize, c_.height);
+            pass.sx = sx;
+            pass.sy = sy;
+            trace(pass);
+            ++traced_;
+            while (fetched_ < traced_ - 1) fetch(slot(fetched_++));
+            while (shaded_ < traced_ - 2) shade(slot(shaded_++));
         }
     }
-    for (int p = 0; p < kPackets; ++p) {
-        const int bx = x0 + 4 * (p % (kTileSize / 4)), by = y0 + 4 * (p / (kTileSize / 4));
-        const PacketPixels& px = pixels[p];
-        for (int lane = 0; lane < N; ++lane) {
-            const int x = bx + (lane & 3), y = by + (lane >> 2);
-            if (x < x1 && y < y1) fb.color[fb.index(x, y)] = glm::vec4(px.r[lane], px.g[lane], px.b[lane], px.a[lane]);
+}
+
+void TileRenderer::finish() {
+    while (fetched_ < traced_) fetch(slot(fetched_++));
+    while (shaded_ < traced_) shade(slot(shaded_++));
+}
+
+void TileRenderer::trace(Pass& pass) {
+    const LaneKernels& kernels = laneKernels();
+    pass.packets = 0;
+    for (int y = pass.y0; y < pass.y1; y += 4)
+        for (int x = pass.x0; x < pass.x1; x += 4, ++pass.packets) {
+            pass.bx[pass.packets] = x;
+            pass.by[pass.packets] = y;
         }
+    RTCIntersectContext context = coherentContext();
+    for (int p = 0; p < pass.packets; ++p) {
+        counters_.primaryRays +=
+            std::size_t(fillPrimaryPacket(kernels, c_.grid, pass.bx[p], pass.by[p], pass.sx, pass.sy, pass.rh[p], pass.valid[p]));
+        rtcIntersect16(pass.valid[p], c_.scene, &context, &pass.rh[p]);
+        int any = 0;
+        for (int lane = 0; lane < N; ++lane) {
+            pass.hit[p][lane] = pass.valid[p][lane] && pass.rh[p].hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID ? -1 : 0;
+            any |= pass.hit[p][lane];
+        }
+        pass.anyHit[p] = any != 0;
+        if (pass.anyHit[p]) prefetchTriangles(c_.objects.data(), pass.hits(p));
+    }
+}
+
+void TileRenderer::fetch(Pass& pass) {
+    for (int p = 0; p < pass.packets; ++p)
+        if (pass.anyHit[p]) fetchTriangles(c_.objects.data(), pass.hits(p), pass.triangles[p]);
+}
+
+void TileRenderer::shade(Pass& pass) {
+    const LaneKernels& kernels = laneKernels();
+    Storage& scratch = *storage_;
+    const int s = c_.samples;
+    const float weight = 1.0f / float(s * s);
+    const glm::vec4 background(c_.background, 0.0f);
+    const bool firstSample = pass.sx == 0 && pass.sy == 0;
+    const bool lastSample = pass.sx == s - 1 && pass.sy == s - 1;
+    const bool recordThis = c_.keepRecords && pass.sx == s / 2 && pass.sy == s / 2;
+    if (firstSample) std::fill(std::begin(scratch.pixels), std::end(scratch.pixels), PacketPixels{});
+    for (int p = 0; p < pass.packets; ++p) {
+        std::fill(std::begin(scratch.shadowed), std::end(scratch.shadowed), 0);
+        if (pass.anyHit[p]) {
+            shadeSurface(c_.constants, c_.objects.data(), pass.hits(p), pass.triangles[p], scratch.surface);
+            if (c_.shadows) traceShadows(c_, scratch.surface, pass.hit[p], pass.rh[p].hit, scratch.shadowed, counters_);
+            toonColor(c_.constants, scratch.surface, scratch.shadowed, scratch.color);
+        }
+        kernels.accumulate(scratch.color, pass.hit[p], background, c_.clampSamples, weight, scratch.pixels[p]);
+        if (recordThis)
+            writeRecords(c_, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, pass.rh[p].hit,
+                         pass.bx[p], pass.by[p], fb_);
+    }
+    if (!lastSample) return;
+    for (int p = 0; p < pass.packets; ++p) {
+        glm::vec4* rows[4];
+        const int rowCount = std::min(4, pass.y1 - pass.by[p]);
+        for (int row = 0; row < rowCount; ++row) rows[row] = &fb_.color[fb_.index(pass.bx[p], pass.by[p] + row)];
+        kernels.storePixels(scratch.pixels[p], rows, std::min(4, pass.x1 - pass.bx[p]), rowCount);
     }
 }
 

@@ -1,14 +1,15 @@
 #pragma once
-// Private to tracer/: traces and shades one tile. Split from the scheduler so the bench can time
-// the same kernel the renderer runs.
+// Private to tracer/: traces and shades tiles. Split from the scheduler so the bench can time the
+// same kernel the renderer runs.
 //
 // A tile is 8x8 pixels, four 4x4 packets. Per packet and sub-pixel sample: the rays come from the
 // precomputed grid, one rtcIntersect16 with the coherent flag, the seed's shading for all 16 lanes
 // at once (packet_shading.hpp), one rtcOccluded16 for the lanes a blocked light would change, and
-// the colours go to a tile-local accumulator that is copied out once. Nothing is allocated per
+// the colours go to a tile-local accumulator that is written out once. Nothing is allocated per
 // tile or per pixel.
 #include <embree3/rtcore.h>
 
+#include <memory>
 #include <vector>
 
 #include "toon/shading/material.hpp"
@@ -45,7 +46,38 @@ struct TileCounters {
     std::size_t shadowRays = 0;
 };
 
-// Renders pixels [x0, x0 + 8) x [y0, y0 + 8) (clipped to the image) into the framebuffer.
-void renderTile(const ShadingContext& context, int x0, int y0, Framebuffer& framebuffer, TileCounters& counters);
+// Renders the tiles given to it, in order, through a three-stage pipeline over passes (one tile,
+// one sub-pixel sample). A pass is traced and the indices of its hit triangles prefetched; while
+// the next pass is traced those indices are read and the vertex normals prefetched; one pass later
+// still it is shaded. So the cache misses of the shading data, which the traversal never touches,
+// overlap the traversal of the following passes instead of stalling the shader. Each pixel still
+// depends only on its own rays: the image is the same for any tile order and thread count.
+class TileRenderer {
+public:
+    TileRenderer(const ShadingContext& context, Framebuffer& framebuffer, TileCounters& counters);
+    ~TileRenderer();
+    TileRenderer(const TileRenderer&) = delete;
+    TileRenderer& operator=(const TileRenderer&) = delete;
+
+    // Queues pixels [x0, x0 + 8) x [y0, y0 + 8) (clipped to the image).
+    void add(int x0, int y0);
+    // Finishes every queued tile: when it returns, their pixels are in the framebuffer.
+    void finish();
+
+    struct Pass;
+    struct Storage;
+
+private:
+    void trace(Pass& pass);
+    void fetch(Pass& pass);
+    void shade(Pass& pass);
+    Pass& slot(long long index);
+
+    const ShadingContext& c_;
+    Framebuffer& fb_;
+    TileCounters& counters_;
+    std::unique_ptr<Storage> storage_;  // three passes in flight and the shading scratch, ~25 KiB
+    long long traced_ = 0, fetched_ = 0, shaded_ = 0;
+};
 
 }  // namespace celray
