@@ -183,12 +183,13 @@ TEST(PrimaryRays, PacketsAreRayCameraRaysForEveryVariantSampleAndEdge) {
                 for (int sy = 0; sy < samples; ++sy) {
                     for (int sx = 0; sx < samples; ++sx) {
                         const double offsetX = (sx + 0.5) / samples, offsetY = (sy + 0.5) / samples;
+                        // The renderer starts its block grid up to three pixels left of the image.
                         for (int by = 0; by < height; by += 4) {
-                            for (int bx = 0; bx < width; bx += 4) {
+                            for (int bx = -(by / 4) % 4; bx < width; bx += 4) {
                                 const PacketRays packet = packetRays(grid, bx, by, sx, sy, variant);
                                 for (int lane = 0; lane < kPacketSize; ++lane) {
                                     const int x = bx + (lane & 3), y = by + (lane >> 2);
-                                    ASSERT_EQ(packet.valid[lane] != 0, x < width && y < height);
+                                    ASSERT_EQ(packet.valid[lane] != 0, x >= 0 && x < width && y < height) << bx << "," << by;
                                     if (!packet.valid[lane]) continue;
                                     const PrimaryRay expected = rays.ray(x + offsetX, (height - 1 - y) + offsetY);
                                     for (int k = 0; k < 3; ++k) {

@@ -2,8 +2,13 @@
 
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 namespace celray {
 
@@ -14,22 +19,32 @@ namespace celray {
 #define CELRAY_LANES_X86 1
 #pragma GCC push_options
 #pragma GCC target("avx512f,avx512dq,avx512vl,avx512bw,avx2,avx")
+#define CELRAY_STREAM_BYTES 64
 namespace lanes_avx512 {
 #include "tracer/lane_kernels.inc"
 }  // namespace lanes_avx512
+#undef CELRAY_STREAM_BYTES
 #pragma GCC pop_options
 
 #pragma GCC push_options
 #pragma GCC target("avx2,avx")
+#define CELRAY_STREAM_BYTES 32
 namespace lanes_avx2 {
 #include "tracer/lane_kernels.inc"
 }  // namespace lanes_avx2
+#undef CELRAY_STREAM_BYTES
 #pragma GCC pop_options
 #endif
 
+#if defined(__SSE2__)
+#define CELRAY_STREAM_BYTES 16
+#else
+#define CELRAY_STREAM_BYTES 0
+#endif
 namespace lanes_baseline {
 #include "tracer/lane_kernels.inc"
 }  // namespace lanes_baseline
+#undef CELRAY_STREAM_BYTES
 
 namespace {
 
@@ -52,6 +67,12 @@ std::vector<const LaneKernels*> detectVariants() {
 }
 
 }  // namespace
+
+void streamFence() {
+#if defined(__SSE2__)
+    _mm_sfence();
+#endif
+}
 
 PacketRays packetRays(const PrimaryRayGrid& grid, int bx, int by, int sx, int sy, int variant) {
     const auto& variants = laneKernelVariants();

@@ -44,13 +44,16 @@ struct LaneKernels {
     void (*accumulate)(const PacketColor& color, const int* hit, const glm::vec4& background, bool clamp, float weight,
                        PacketPixels& pixels);
     // The packet's pixels to the framebuffer: block row j (lanes 4j .. 4j + 3) is four RGBA
-    // pixels, 64 contiguous bytes at rows[j]; `columns` and `rowCount` say how much of the block
-    // lies inside the image.
-    void (*storePixels)(const PacketPixels& pixels, glm::vec4* const* rows, int columns, int rowCount);
+    // pixels; its columns first .. first + count - 1 lie inside the image and go to rows[j] on.
+    // Whole rows are written with streaming stores: call streamFence() before others read them.
+    void (*storePixels)(const PacketPixels& pixels, glm::vec4* const* rows, int first, int count, int rowCount);
     // Returns the number of shadow rays; need[lane] is -1 where one was set up.
     int (*shadowRays)(const ShadowSetup& setup, const PacketSurface& surface, const int* hit, const RTCHit16& hits,
                       RTCRay16& ray, int* need);
 };
+
+// Orders this thread's streaming stores before whatever it does next (a TBB task's end).
+void streamFence();
 
 // The variants this CPU can run, best first; the first is what the renderer uses.
 const std::vector<const LaneKernels*>& laneKernelVariants();

@@ -101,7 +101,7 @@ int unproject(const RayBlock& b, RTCRayHit16& packet, int* valid) {
     store(r.dir_z, toFloat(fz - nz));
     const Int laneColumn = {0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3};
     const Int laneRow = {0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3};
-    const Int inside = (laneColumn < b.columns) & (laneRow < b.rows);
+    const Int inside = (laneColumn >= b.firstColumn) & (laneColumn < b.columns) & (laneRow < b.rows);
     const Float inf = splat(std::numeric_limits<float>::infinity());
     store(r.tnear, splat(0.0f));
     store(r.tfar, select(inside, splat(1.0f), -inf));
@@ -244,7 +244,30 @@ void accumulate(const PacketColor& color, const int* hit, const glm::vec4& backg
 #define CELRAY_SHUFFLE(a, b, ...) __builtin_shuffle(a, b, Int{__VA_ARGS__})
 #endif
 
-void storePixels(const PacketPixels& pixels, glm::vec4* const* rows, int columns, int rowCount) {
+// A full block row, four RGBA pixels, goes to memory with streaming stores: the framebuffer is
+// written once and read by nobody during the render, so there is no point in reading its lines
+// into the cache first (write-allocate doubles the traffic) or in evicting BVH nodes for it.
+CELRAY_LANE void streamRow(float* to, const Float& row) {
+#if CELRAY_STREAM_BYTES == 64
+    if ((reinterpret_cast<std::uintptr_t>(to) & 63) == 0) {
+        _mm512_stream_ps(to, reinterpret_cast<const __m512&>(row));
+        return;
+    }
+#elif CELRAY_STREAM_BYTES == 32
+    if ((reinterpret_cast<std::uintptr_t>(to) & 31) == 0) {
+        _mm256_stream_ps(to, _mm256_loadu_ps(reinterpret_cast<const float*>(&row)));
+        _mm256_stream_ps(to + 8, _mm256_loadu_ps(reinterpret_cast<const float*>(&row) + 8));
+        return;
+    }
+#endif
+#if CELRAY_STREAM_BYTES >= 16
+    for (int q = 0; q < 4; ++q) _mm_stream_ps(to + 4 * q, _mm_loadu_ps(reinterpret_cast<const float*>(&row) + 4 * q));
+#else
+    std::memcpy(to, &row, sizeof row);
+#endif
+}
+
+void storePixels(const PacketPixels& pixels, glm::vec4* const* rows, int first, int count, int rowCount) {
     const Float r = load(pixels.r), g = load(pixels.g), b = load(pixels.b), a = load(pixels.a);
     // Interleave to r0 g0 r1 g1 ... and b0 a0 b1 a1 ..., then pairs of those to r g b a per pixel.
     const Float rgLow = CELRAY_SHUFFLE(r, g, 0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23);
@@ -257,11 +280,12 @@ void storePixels(const PacketPixels& pixels, glm::vec4* const* rows, int columns
         CELRAY_SHUFFLE(rgHigh, baHigh, 0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23),
         CELRAY_SHUFFLE(rgHigh, baHigh, 8, 9, 24, 25, 10, 11, 26, 27, 12, 13, 28, 29, 14, 15, 30, 31),
     };
-    if (columns >= 4) {
-        for (int row = 0; row < rowCount && row < 4; ++row) std::memcpy(rows[row], &block[row], sizeof block[row]);
-    } else {
-        const std::size_t bytes = std::size_t(columns) * sizeof(glm::vec4);  // the image's right edge
-        for (int row = 0; row < rowCount && row < 4; ++row) std::memcpy(rows[row], &block[row], bytes);
+    for (int row = 0; row < rowCount && row < 4; ++row) {
+        if (first == 0 && count == 4) {
+            streamRow(reinterpret_cast<float*>(rows[row]), block[row]);
+        } else {  // a block over the image's left or right edge
+            std::memcpy(rows[row], reinterpret_cast<const glm::vec4*>(&block[row]) + first, std::size_t(count) * sizeof(glm::vec4));
+        }
     }
 }
 

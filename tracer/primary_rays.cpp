@@ -13,16 +13,16 @@ PrimaryRayGrid::PrimaryRayGrid(const RayCamera& camera, int width, int height, i
     nearConstant_ = -m[2] + m[3];
     farConstant_ = m[2] + m[3];
     const double w = double(width), h = double(height);
-    columnStride_ = std::size_t(width) + 3;
+    columnStride_ = std::size_t(width) + 6;
     rowStride_ = std::size_t(height) + 3;
     columns_.resize(std::size_t(samples) * 4 * columnStride_);
     rows_.resize(std::size_t(samples) * 4 * rowStride_);
     for (int s = 0; s < samples; ++s) {
         const double offset = (s + 0.5) / samples;
-        for (int x = 0; x < width + 3; ++x) {
-            const double ndcX = 2.0 * (std::min(x, width - 1) + offset) / w - 1.0;
+        for (int x = -3; x < width + 3; ++x) {
+            const double ndcX = 2.0 * (std::clamp(x, 0, width - 1) + offset) / w - 1.0;
             const glm::dvec4 product = m[0] * ndcX;
-            for (int k = 0; k < 4; ++k) columns_[(std::size_t(s) * 4 + k) * columnStride_ + x] = product[k];
+            for (int k = 0; k < 4; ++k) columns_[(std::size_t(s) * 4 + k) * columnStride_ + std::size_t(x + 3)] = product[k];
         }
         for (int y = 0; y < height + 3; ++y) {
             // Image row y is OpenGL window row height - 1 - y.
@@ -34,7 +34,7 @@ PrimaryRayGrid::PrimaryRayGrid(const RayCamera& camera, int width, int height, i
 }
 
 const double* PrimaryRayGrid::column(int sample, int component, int x) const {
-    return &columns_[(std::size_t(sample) * 4 + std::size_t(component)) * columnStride_ + std::size_t(x)];
+    return &columns_[(std::size_t(sample) * 4 + std::size_t(component)) * columnStride_ + std::size_t(x + 3)];
 }
 
 const double* PrimaryRayGrid::row(int sample, int component, int y) const {
@@ -58,6 +58,7 @@ RayBlock PrimaryRayGrid::block(int bx, int by, int sx, int sy) const {
         block.column[k] = column(sx, k, bx);
         block.row[k] = row(sy, k, by);
     }
+    block.firstColumn = bx < 0 ? -bx : 0;
     block.columns = width_ - bx;
     block.rows = height_ - by;
     block.nearConstant = nearConstant_;

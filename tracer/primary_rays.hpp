@@ -23,7 +23,8 @@ constexpr int kPacketSize = 16;  // a 4x4 pixel block, lane = 4 * row + column
 struct RayBlock {
     const double* column[4];
     const double* row[4];
-    int columns, rows;  // how many columns and rows from the block's corner lie inside the image
+    int firstColumn;    // columns left of the image (a block at a negative x; 0 to 3)
+    int columns, rows;  // how many columns and rows from the block's corner lie left of the right and bottom edges
     glm::dvec4 nearConstant, farConstant;
 };
 
@@ -31,7 +32,8 @@ class PrimaryRayGrid {
 public:
     PrimaryRayGrid(const RayCamera& camera, int width, int height, int samples);
 
-    // The 4x4 block whose top-left pixel is (bx, by), for sub-pixel sample (sx, sy).
+    // The 4x4 block whose top-left pixel is (bx, by), for sub-pixel sample (sx, sy); bx may be as
+    // low as -3 (the renderer aligns blocks to the framebuffer's cache lines).
     RayBlock block(int bx, int by, int sx, int sy) const;
 
     // One ray, t in [0, 1] from the near to the far plane: the values the unproject kernel gives
@@ -44,7 +46,8 @@ public:
 private:
     // c0 * ndcX per column and c1 * ndcY per row, for each sub-pixel offset, one array per
     // component so a packet loads its four columns and four rows as vectors. Three entries of
-    // padding repeat the last column or row, so a block at the image edge reads finite values.
+    // padding repeat the last column or row, and three more the first column, so a block at the
+    // image edge reads finite values.
     const double* column(int sample, int component, int x) const;
     const double* row(int sample, int component, int y) const;
     std::vector<double> columns_, rows_;

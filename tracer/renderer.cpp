@@ -104,7 +104,8 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
     const ShadingContext context =
         makeShadingContext(scene, traced.impl(), camera, options.shadows, options.clampSamples, options.keepRecords);
 
-    const int tilesX = (width + kTileSize - 1) / kTileSize;
+    const int originX = tileOrigin(framebuffer);
+    const int tilesX = (width - originX + kTileSize - 1) / kTileSize;
     const int tilesY = (height + kTileSize - 1) / kTileSize;
     const std::vector<int> order = tileOrder(tilesX * tilesY, options.shuffleTiles);
     ProgressReporter progress(options.progress, tilesX * tilesY);
@@ -124,7 +125,7 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
                     return;
                 }
                 const int tile = order[i];
-                tiles.add((tile % tilesX) * kTileSize, (tile / tilesX) * kTileSize);
+                tiles.add(originX + (tile % tilesX) * kTileSize, (tile / tilesX) * kTileSize);
                 progress.tileDone();
             }
             tiles.finish();

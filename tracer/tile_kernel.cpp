@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "toon/shading/toon_shading.hpp"
@@ -55,6 +56,17 @@ void writeRecords(const ShadingContext& c, const PacketSurface& s, const PacketC
 }
 
 }  // namespace
+
+int tileOrigin(const Framebuffer& framebuffer) {
+    // Pixel x lies at data + 16 * (y * width + x); with a width divisible by four every row has the
+    // same alignment, and blocks starting at a pixel whose address is a multiple of 64 write whole
+    // cache lines.
+    if (framebuffer.width % 4 != 0 || framebuffer.color.empty()) return 0;
+    const auto address = reinterpret_cast<std::uintptr_t>(framebuffer.color.data());
+    if (address % sizeof(glm::vec4) != 0) return 0;
+    const int aligned = int(((64 - address % 64) % 64) / sizeof(glm::vec4));  // first aligned pixel, 0 to 3
+    return aligned == 0 ? 0 : aligned - 4;
+}
 
 ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& traced, const RayCamera& camera,
                                   bool shadows, bool clampSamples, bool keepRecords) {
@@ -150,6 +162,7 @@ void TileRenderer::add(int x0, int y0) {
 void TileRenderer::finish() {
     while (fetched_ < traced_) fetch(slot(fetched_++));
     while (shaded_ < traced_) shade(slot(shaded_++));
+    streamFence();
 }
 
 void TileRenderer::trace(Pass& pass) {
@@ -204,10 +217,13 @@ void TileRenderer::shade(Pass& pass) {
     }
     if (!lastSample) return;
     for (int p = 0; p < pass.packets; ++p) {
-        glm::vec4* rows[4];
+        // A block may start left of the image (tileOrigin() aligns blocks to cache lines).
+        const int first = std::max(0, -pass.bx[p]);
+        const int count = std::min(4, pass.x1 - pass.bx[p]) - first;
         const int rowCount = std::min(4, pass.y1 - pass.by[p]);
-        for (int row = 0; row < rowCount; ++row) rows[row] = &fb_.color[fb_.index(pass.bx[p], pass.by[p] + row)];
-        kernels.storePixels(scratch.pixels[p], rows, std::min(4, pass.x1 - pass.bx[p]), rowCount);
+        glm::vec4* rows[4];
+        for (int row = 0; row < rowCount; ++row) rows[row] = &fb_.color[fb_.index(pass.bx[p] + first, pass.by[p] + row)];
+        kernels.storePixels(scratch.pixels[p], rows, first, count, rowCount);
     }
 }
 

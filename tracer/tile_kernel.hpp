@@ -46,6 +46,10 @@ struct TileCounters {
     std::size_t shadowRays = 0;
 };
 
+// Where the tile grid starts (-3 to 0): blocks of four pixels then begin on 64-byte boundaries of
+// the framebuffer's rows, so a block row is one whole cache line, streamed to memory.
+int tileOrigin(const Framebuffer& framebuffer);
+
 // Renders the tiles given to it, in order, through a three-stage pipeline over passes (one tile,
 // one sub-pixel sample). A pass is traced and the indices of its hit triangles prefetched; while
 // the next pass is traced those indices are read and the vertex normals prefetched; one pass later
@@ -59,7 +63,7 @@ public:
     TileRenderer(const TileRenderer&) = delete;
     TileRenderer& operator=(const TileRenderer&) = delete;
 
-    // Queues pixels [x0, x0 + 8) x [y0, y0 + 8) (clipped to the image).
+    // Queues pixels [x0, x0 + 8) x [y0, y0 + 8) (clipped to the image; x0 >= -3).
     void add(int x0, int y0);
     // Finishes every queued tile: when it returns, their pixels are in the framebuffer.
     void finish();
