@@ -12,6 +12,8 @@
 
 namespace celray {
 
+static_assert(RTC_INVALID_GEOMETRY_ID == 0xFFFFFFFFu, "hitMask compares geometry IDs with all ones");
+
 // One copy of the kernels per instruction set. The target pragma covers only the functions defined
 // between push and pop, so the glm and standard library code they call keeps the baseline build
 // (no inline function is ever emitted with instructions an older CPU lacks).
@@ -48,7 +50,7 @@ namespace lanes_baseline {
 
 namespace {
 
-#define CELRAY_KERNEL_TABLE(ns, label) LaneKernels{label, ns::unproject, ns::shade, ns::color, ns::accumulate, ns::storePixels, ns::shadowRays}
+#define CELRAY_KERNEL_TABLE(ns, label) LaneKernels{label, ns::unproject, ns::shade, ns::color, ns::accumulate, ns::hitMask, ns::storePixels, ns::shadowRays}
 
 std::vector<const LaneKernels*> detectVariants() {
     std::vector<const LaneKernels*> variants;

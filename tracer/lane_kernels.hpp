@@ -40,9 +40,11 @@ struct LaneKernels {
                   PacketSurface& out);
     void (*color)(const ShadingConstants& constants, const PacketSurface& surface, const int* shadowed, PacketColor& out);
     // pixels += weight * (hit ? (colour, 1) : (background, 0)), each sample clamped to [0, 1] first
-    // when `clamp` (as glm::clamp), exactly as the scalar accumulation.
+    // when `clamp` (as glm::clamp), exactly as the scalar accumulation; `first` starts the sum at 0.
     void (*accumulate)(const PacketColor& color, const int* hit, const glm::vec4& background, bool clamp, float weight,
-                       PacketPixels& pixels);
+                       bool first, PacketPixels& pixels);
+    // hit = valid and geomID != RTC_INVALID_GEOMETRY_ID, lane by lane; returns whether any lane hit.
+    int (*hitMask)(const int* valid, const unsigned* geomID, int* hit);
     // The packet's pixels to the framebuffer: block row j (lanes 4j .. 4j + 3) is four RGBA
     // pixels; its columns first .. first + count - 1 lie inside the image and go to rows[j] on.
     // Whole rows are written with streaming stores: call streamFence() before others read them.

@@ -219,7 +219,7 @@ CELRAY_LANE Float clampUnit(Float x) {
 }
 
 void accumulate(const PacketColor& color, const int* hit, const glm::vec4& background, bool clamp, float weight,
-                PacketPixels& pixels) {
+                bool first, PacketPixels& pixels) {
     const Int on = load(hit) != 0;
     Float r = select(on, load(color.r), splat(background.r));
     Float g = select(on, load(color.g), splat(background.g));
@@ -231,10 +231,20 @@ void accumulate(const PacketColor& color, const int* hit, const glm::vec4& backg
         b = clampUnit(b);
         a = clampUnit(a);
     }
-    store(pixels.r, load(pixels.r) + r * weight);
-    store(pixels.g, load(pixels.g) + g * weight);
-    store(pixels.b, load(pixels.b) + b * weight);
-    store(pixels.a, load(pixels.a) + a * weight);
+    // The first sample adds to +0, as the scalar accumulator starting at vec4(0) does.
+    const Float zero = splat(0.0f);
+    store(pixels.r, (first ? zero : load(pixels.r)) + r * weight);
+    store(pixels.g, (first ? zero : load(pixels.g)) + g * weight);
+    store(pixels.b, (first ? zero : load(pixels.b)) + b * weight);
+    store(pixels.a, (first ? zero : load(pixels.a)) + a * weight);
+}
+
+int hitMask(const int* valid, const unsigned* geomID, int* hit) {
+    Int id;
+    std::memcpy(&id, geomID, sizeof id);
+    const Int mask = (load(valid) != 0) & (id != -1);  // RTC_INVALID_GEOMETRY_ID is all ones
+    store(hit, mask);
+    return anyLane(mask);
 }
 
 // Lane shuffles: pure data movement, no arithmetic.

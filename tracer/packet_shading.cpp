@@ -7,6 +7,7 @@ namespace celray {
 namespace {
 
 constexpr std::uint32_t kNoObject = 0xFFFFFFFFu;
+constexpr int kLocality = 3;  // into L1 (prefetcht0); measured no worse than L2 hints
 
 const LaneKernels& variantAt(int variant) {
     const auto& all = laneKernelVariants();
@@ -69,7 +70,7 @@ std::vector<std::string> shadingVariants() {
 
 void prefetchTriangles(const ShadingObject* objects, const PacketHits& hits) {
     for (int i = 0; i < kShadeLanes; ++i)
-        if (hits.hit[i]) __builtin_prefetch(&objects[hits.object[i]].triangles[hits.primitive[i]]);
+        if (hits.hit[i]) __builtin_prefetch(&objects[hits.object[i]].triangles[hits.primitive[i]], 0, kLocality);
 }
 
 void fetchTriangles(const ShadingObject* objects, const PacketHits& hits, PacketTriangles& out) {
@@ -78,9 +79,9 @@ void fetchTriangles(const ShadingObject* objects, const PacketHits& hits, Packet
         const ShadingObject& object = objects[hits.object[i]];
         const glm::uvec3 tri = object.triangles[hits.primitive[i]];
         out.vertices[i] = tri;
-        __builtin_prefetch(&object.normals[tri.x]);
-        __builtin_prefetch(&object.normals[tri.y]);
-        __builtin_prefetch(&object.normals[tri.z]);
+        __builtin_prefetch(&object.normals[tri.x], 0, kLocality);
+        __builtin_prefetch(&object.normals[tri.y], 0, kLocality);
+        __builtin_prefetch(&object.normals[tri.z], 0, kLocality);
     }
 }
 

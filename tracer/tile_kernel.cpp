@@ -178,12 +178,7 @@ void TileRenderer::trace(Pass& pass) {
         counters_.primaryRays +=
             std::size_t(fillPrimaryPacket(kernels, c_.grid, pass.bx[p], pass.by[p], pass.sx, pass.sy, pass.rh[p], pass.valid[p]));
         rtcIntersect16(pass.valid[p], c_.scene, &context, &pass.rh[p]);
-        int any = 0;
-        for (int lane = 0; lane < N; ++lane) {
-            pass.hit[p][lane] = pass.valid[p][lane] && pass.rh[p].hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID ? -1 : 0;
-            any |= pass.hit[p][lane];
-        }
-        pass.anyHit[p] = any != 0;
+        pass.anyHit[p] = kernels.hitMask(pass.valid[p], pass.rh[p].hit.geomID, pass.hit[p]) != 0;
         if (pass.anyHit[p]) prefetchTriangles(c_.objects.data(), pass.hits(p));
     }
 }
@@ -202,7 +197,6 @@ void TileRenderer::shade(Pass& pass) {
     const bool firstSample = pass.sx == 0 && pass.sy == 0;
     const bool lastSample = pass.sx == s - 1 && pass.sy == s - 1;
     const bool recordThis = c_.keepRecords && pass.sx == s / 2 && pass.sy == s / 2;
-    if (firstSample) std::fill(std::begin(scratch.pixels), std::end(scratch.pixels), PacketPixels{});
     for (int p = 0; p < pass.packets; ++p) {
         std::fill(std::begin(scratch.shadowed), std::end(scratch.shadowed), 0);
         if (pass.anyHit[p]) {
@@ -210,7 +204,7 @@ void TileRenderer::shade(Pass& pass) {
             if (c_.shadows) traceShadows(c_, scratch.surface, pass.hit[p], pass.rh[p].hit, scratch.shadowed, counters_);
             toonColor(c_.constants, scratch.surface, scratch.shadowed, scratch.color);
         }
-        kernels.accumulate(scratch.color, pass.hit[p], background, c_.clampSamples, weight, scratch.pixels[p]);
+        kernels.accumulate(scratch.color, pass.hit[p], background, c_.clampSamples, weight, firstSample, scratch.pixels[p]);
         if (recordThis)
             writeRecords(c_, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, pass.rh[p].hit,
                          pass.bx[p], pass.by[p], fb_);
