@@ -51,7 +51,7 @@ void expectCleanInterrupt(const Outcome& r, const std::string& folder, const std
     EXPECT_EQ(r.signal, 0) << "ended by signal " << r.signal << ":\n" << r.output;
     EXPECT_EQ(r.exitCode, 130) << r.output;
     EXPECT_NE(r.output.find("celray: interrupted"), std::string::npos) << r.output;
-    EXPECT_EQ(readText(output), previous) << "the previous file at the target must be untouched";
+    EXPECT_TRUE(readText(output) == previous) << "the previous file at the target must be untouched";
     EXPECT_EQ(entries(folder), std::vector<std::string>{fs::path(output).filename().string()}) << "no partial or temporary file";
 }
 
@@ -95,7 +95,7 @@ TEST(AtomicOutput, InterruptWhileWritingLeavesEitherTheOldOrTheWholeNewFile) {
     TempDir dir;
     const std::string output = dir.file("image.exr");
     // A quick trace and a large float image: the write is a large part of the run.
-    const std::vector<std::string> args = {"render", defaultScene(), "--size", "4000x3000", "-o", output};
+    const std::vector<std::string> args = {"render", defaultScene(), "--size", "2400x1600", "-o", output};
     double total = 0.0;  // from the handler's installation to the end
     {
         Background whole(args);
@@ -117,12 +117,14 @@ TEST(AtomicOutput, InterruptWhileWritingLeavesEitherTheOldOrTheWholeNewFile) {
         ASSERT_TRUE(celray.wait(20, r));
         EXPECT_EQ(r.signal, 0) << r.output;
         EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"image.exr"}) << "no temporary left at " << fraction;
-        if (r.exitCode == 130) {
-            EXPECT_EQ(readText(output), "previous image") << fraction;
-        } else {
-            EXPECT_EQ(r.exitCode, 0) << r.output;
+        EXPECT_TRUE(r.exitCode == 130 || r.exitCode == 0) << r.output;
+        // The signal may land after the rename and before the exit, so 130 can come with the new
+        // file; what must never be there is anything but the old file or the whole new one.
+        if (readText(output) != "previous image") {
             const Image8 written = readImage8(output);  // complete, or reading it would fail
-            EXPECT_EQ(written.pixels, complete.pixels) << fraction;
+            EXPECT_TRUE(written.pixels == complete.pixels) << "a partial image at " << fraction;
+        } else {
+            EXPECT_EQ(r.exitCode, 130) << "exit 0 but the old file is still there";
         }
     }
 }
@@ -137,7 +139,7 @@ TEST(AtomicOutput, FailedWriteLeavesThePreviousFileAndNoTemporary) {
     EXPECT_EQ(r.exitCode, 1) << r.output;
     ASSERT_EQ(r.lines().size(), 1u) << r.output;
     EXPECT_EQ(r.lines()[0].rfind("celray: " + output + ": ", 0), 0u) << r.lines()[0];
-    EXPECT_EQ(readText(output), "previous image");
+    EXPECT_TRUE(readText(output) == "previous image");
     EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"image.png"});
 }
 

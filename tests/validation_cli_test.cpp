@@ -2,6 +2,7 @@
 // line "celray: <file>: <what is wrong>", and no output file; and the repairs it makes (zero-area
 // triangles, non-unit normals, inward winding, non-manifold edges) must be warned about.
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
@@ -255,15 +256,27 @@ TEST(ValidationCli, ImageSizeErrorsAreRefusedBeforeAllocating) {
     expectRefusal(dir, scene, "--size 0x10", "expected WIDTHxHEIGHT with positive integers", "--size 0x10");
     expectRefusal(dir, scene, "--size -4x10", "expected WIDTHxHEIGHT with positive integers", "--size -4x10");
     expectRefusal(dir, scene, "--size 40000x100", "image: 40000x100 is larger than the limit of 32768 pixels a side");
-    // Under a 4 GiB address-space limit a 20000x20000 framebuffer (about 12 GiB) cannot fit: the
-    // refusal must come, with the size, before anything that large is allocated (an allocation
-    // would fail as "out of memory" instead).
+    // A framebuffer that cannot fit must be refused, with the size, before anything that large is
+    // allocated (an allocation would fail as "out of memory" instead).
     const std::string output = dir.file("big.png");
+#ifndef CELRAY_SANITIZED
+    // Under a 4 GiB address-space limit, 20000x20000 (about 12 GiB) cannot fit.
     const Outcome r = runShell("ulimit -v 4194304; exec \"$CELRAY\" render " + scene + " --size 20000x20000 -o " + output);
     EXPECT_EQ(r.exitCode, 1) << r.output;
     ASSERT_EQ(r.lines().size(), 1u) << r.output;
     EXPECT_EQ(r.lines()[0], "celray: " + scene + ": image: 20000x20000 needs 12 GiB of framebuffer, more than half of the "
                                                    "address-space limit (ulimit -v), 4.00 GiB");
+#else
+    // AddressSanitizer reserves terabytes of address space, so no ulimit -v can be set; the
+    // machine's memory is the limit instead, which the largest allowed image exceeds on any
+    // machine with less than 70 GB.
+    const double bytes = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGESIZE));
+    if (bytes > 66e9) GTEST_SKIP() << "this machine's memory holds a 32768x32768 framebuffer";
+    const Outcome r = runShell("exec \"$CELRAY\" render " + scene + " --size 32768x32768 -o " + output);
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    ASSERT_EQ(r.lines().size(), 1u) << r.output;
+    EXPECT_NE(r.lines()[0].find("image: 32768x32768 needs 33 GiB of framebuffer, more than half of"), std::string::npos) << r.output;
+#endif
     EXPECT_FALSE(fileExists(output));
 }
 

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# The checks that need builds of their own, run by `./setup.sh test` after the normal suite:
+#   1. the whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer (build-asan, the
+#      compiler setup.sh builds with, CELRAY_SANITIZE=ON);
+#   2. each libFuzzer target for a bounded time (build-fuzz, clang, CELRAY_BUILD_FUZZERS=ON),
+#      from the seed corpus tests/fuzz/make_seeds.sh writes. A crash, a sanitizer report, a leak,
+#      an input slower than 10 s or above 2 GiB fails the run, and the input is kept under
+#      build-fuzz/run/artifacts.
+# FUZZ_SECONDS (default 60) is the time per fuzz target; tests/fuzz/README.md has longer runs.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+jobs=$(nproc)
+fuzz_seconds=${FUZZ_SECONDS:-60}
+begin=$SECONDS
+mark=$SECONDS
+lap() { echo "extra-checks: $1 took $((SECONDS - mark)) s"; mark=$SECONDS; }
+
+# --- 1. sanitizers --------------------------------------------------------------------------------
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCELRAY_SANITIZE=ON >/dev/null
+cmake --build build-asan --parallel "$jobs"
+lap "sanitizer build"
+# Leak checking stays on: the suite leaks nothing, TBB's worker threads included (measured; see
+# tests/fuzz/README.md). halt_on_error makes the first report fail the test that caused it.
+export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ctest --test-dir build-asan --output-on-failure --timeout 900 -j "$jobs"
+lap "sanitizer tests"
+
+# --- 2. fuzzers -----------------------------------------------------------------------------------
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCELRAY_BUILD_FUZZERS=ON -DCELRAY_BUILD_TESTS=OFF >/dev/null
+cmake --build build-fuzz --parallel "$jobs" --target fuzz_scene_file fuzz_mesh_loader
+lap "fuzzer build"
+
+run=build-fuzz/run
+rm -rf "$run"
+mkdir -p "$run/artifacts" "$run/tmp"
+tests/fuzz/make_seeds.sh "$run/corpus-scene_file" "$run/corpus-mesh_loader"
+unset ASAN_OPTIONS  # libFuzzer sets what it needs; leaks are reported by it
+total_runs=0
+for target in scene_file mesh_loader; do
+  log="$run/fuzz_$target.log"
+  if ! TMPDIR="$run/tmp" "build-fuzz/tests/fuzz/fuzz_$target" -max_total_time="$fuzz_seconds" -timeout=10 \
+        -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$run/artifacts/${target}-" \
+        "$run/corpus-$target" >"$log" 2>&1; then
+    tail -n 60 "$log"
+    echo "extra-checks: fuzz_$target found a problem; the input is in $run/artifacts:" >&2
+    ls -l "$run/artifacts" >&2
+    exit 1
+  fi
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
+  total_runs=$((total_runs + ${runs:-0}))
+  echo "extra-checks: fuzz_$target: ${runs:-?} executions in ${fuzz_seconds} s, no crash"
+done
+lap "fuzzing ($total_runs executions)"
+echo "extra-checks: all passed in $((SECONDS - begin)) s"
