@@ -51,6 +51,7 @@ Fixture makeFixture(std::mt19937& rng, LightingMode lighting, float lightW) {
         object.normalMatrix = glm::mat3(glm::transpose(glm::inverse(f.constants.view * model)));
         object.normals = f.normals[o].data();
         object.triangles = f.triangles[o].data();
+        object.vertexCount = o == 2 ? 0 : f.normals[o].size();  // object 2: the kernel's scalar gather
         object.material.ambientColor = glm::vec3(positive(rng), positive(rng), positive(rng)) * 0.2f;
         object.material.diffuseColor = glm::vec3(positive(rng), positive(rng), positive(rng));
         object.material.shininess = 1.0f + 2.0f * positive(rng);

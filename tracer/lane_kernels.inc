@@ -51,6 +51,28 @@ CELRAY_LANE bool anyLane(Int mask) {
     return bits != 0;
 }
 
+// base[index] in the lanes where mask is set, 0 elsewhere (where index is not read).
+CELRAY_LANE Float gatherLanes(const float* base, Int index, Int mask) {
+#if CELRAY_STREAM_BYTES == 64
+    const __mmask16 on = _mm512_cmpneq_epi32_mask((__m512i)mask, _mm512_setzero_si512());
+    return (Float)_mm512_mask_i32gather_ps(_mm512_setzero_ps(), on, (__m512i)index, base, 4);
+#elif CELRAY_STREAM_BYTES == 32
+    Float out;
+    for (int half = 0; half < 2; ++half) {
+        __m256i i8, m8;
+        std::memcpy(&i8, reinterpret_cast<const int*>(&index) + 8 * half, sizeof i8);
+        std::memcpy(&m8, reinterpret_cast<const int*>(&mask) + 8 * half, sizeof m8);
+        const __m256 g8 = _mm256_mask_i32gather_ps(_mm256_setzero_ps(), base, i8, _mm256_castsi256_ps(m8), 4);
+        std::memcpy(reinterpret_cast<float*>(&out) + 8 * half, &g8, sizeof g8);
+    }
+    return out;
+#else
+    Float out;
+    for (int i = 0; i < kShadeLanes; ++i) out[i] = mask[i] ? base[index[i]] : 0.0f;
+    return out;
+#endif
+}
+
 struct Vec3Lanes {
     Float x, y, z;
 };
@@ -125,10 +147,22 @@ void shade(const ShadingConstants& c, const PacketHits& hits, const GatheredLane
     const Float zero = splat(0.0f);
 
     // The interpolated vertex normal (1 - u - v) * n0 + u * n1 + v * n2, as glm evaluates it.
-    const Float u = load(g.u), v = load(g.v);
+    Float u, v, nv[9];
+    if (g.vertices) {
+        const float* base = reinterpret_cast<const float*>(g.shared->normals);
+        const Int corner[3] = {load(reinterpret_cast<const int*>(g.vertices->x)) * 3,
+                               load(reinterpret_cast<const int*>(g.vertices->y)) * 3,
+                               load(reinterpret_cast<const int*>(g.vertices->z)) * 3};
+        for (int vertex = 0; vertex < 3; ++vertex)
+            for (int k = 0; k < 3; ++k) nv[3 * vertex + k] = gatherLanes(base, corner[vertex] + k, hit);
+        u = select(hit, load(hits.u), zero);
+        v = select(hit, load(hits.v), zero);
+    } else {
+        for (int k = 0; k < 9; ++k) nv[k] = load(g.normals[k]);
+        u = load(g.u);
+        v = load(g.v);
+    }
     const Float w = 1.0f - u - v;
-    Float nv[9];
-    for (int k = 0; k < 9; ++k) nv[k] = load(g.normals[k]);
     const Float gx = w * nv[0] + u * nv[3] + v * nv[6];
     const Float gy = w * nv[1] + u * nv[4] + v * nv[7];
     const Float gz = w * nv[2] + u * nv[5] + v * nv[8];

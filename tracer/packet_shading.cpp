@@ -26,6 +26,9 @@ void gather(const ShadingObject* objects, const PacketHits& hits, const PacketTr
         shared = shared && hits.object[i] == first;
     }
     g.shared = shared && first != kNoObject ? &objects[first] : nullptr;
+    // One object whose vertex indices times three fit a 32-bit gather index: the kernel gathers.
+    g.vertices = g.shared && g.shared->vertexCount > 0 && g.shared->vertexCount < (std::size_t(1) << 29) ? &tris : nullptr;
+    if (g.vertices) return;
     for (int i = 0; i < kShadeLanes; ++i) {
         if (!hits.hit[i]) {
             for (int k = 0; k < 9; ++k) g.normals[k][i] = 0.0f;
@@ -33,8 +36,7 @@ void gather(const ShadingObject* objects, const PacketHits& hits, const PacketTr
             continue;
         }
         const glm::vec3* normals = objects[hits.object[i]].normals;
-        const glm::uvec3 tri = tris.vertices[i];
-        const glm::vec3 n[3] = {normals[tri.x], normals[tri.y], normals[tri.z]};
+        const glm::vec3 n[3] = {normals[tris.x[i]], normals[tris.y[i]], normals[tris.z[i]]};
         for (int k = 0; k < 3; ++k) {
             g.normals[3 * k][i] = n[k].x;
             g.normals[3 * k + 1][i] = n[k].y;
@@ -75,10 +77,15 @@ void prefetchTriangles(const ShadingObject* objects, const PacketHits& hits) {
 
 void fetchTriangles(const ShadingObject* objects, const PacketHits& hits, PacketTriangles& out) {
     for (int i = 0; i < kShadeLanes; ++i) {
-        if (!hits.hit[i]) continue;
+        if (!hits.hit[i]) {
+            out.x[i] = out.y[i] = out.z[i] = 0;
+            continue;
+        }
         const ShadingObject& object = objects[hits.object[i]];
         const glm::uvec3 tri = object.triangles[hits.primitive[i]];
-        out.vertices[i] = tri;
+        out.x[i] = tri.x;
+        out.y[i] = tri.y;
+        out.z[i] = tri.z;
         __builtin_prefetch(&object.normals[tri.x], 0, kLocality);
         __builtin_prefetch(&object.normals[tri.y], 0, kLocality);
         __builtin_prefetch(&object.normals[tri.z], 0, kLocality);

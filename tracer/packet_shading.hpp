@@ -25,6 +25,7 @@ struct ShadingObject {
     glm::mat3 normalMatrix{1.0f};         // mat3(transpose(inverse(view * model)))
     const glm::vec3* normals = nullptr;   // object-space vertex normals
     const glm::uvec3* triangles = nullptr;
+    std::size_t vertexCount = 0;          // normals[0 .. vertexCount); 0: unknown (no vector gathers)
     Material material;
 };
 
@@ -61,6 +62,13 @@ struct PacketSurface {
     alignas(64) float shininess[kShadeLanes];
 };
 
+// The hit triangles' vertex indices. Reading them and then the vertex normals misses the cache
+// (the traversal never touched these arrays), so a tile first prefetches the indices of all its
+// packets, then reads them and prefetches the normals, and only then shades: the misses of all
+// lanes overlap instead of queueing one level after another.
+struct PacketTriangles {
+    alignas(64) std::uint32_t x[kShadeLanes], y[kShadeLanes], z[kShadeLanes];  // 0 in lanes without a hit
+};
 // What the lanes read from memory at scattered places: the vertex normals of the hit triangle
 // and, unless every hit lane lies on one object, the object's normal matrix and material (in
 // PacketSurface). Lanes without a hit hold zeros.
@@ -69,19 +77,15 @@ struct GatheredLanes {
     alignas(64) float u[kShadeLanes], v[kShadeLanes];
     alignas(64) float m[9][kShadeLanes];        // normal matrix, column-major
     const ShadingObject* shared = nullptr;      // when set, m and the material lanes were not filled
+    // When set (with shared), the normals and u, v were not gathered either: the kernel loads them
+    // with vector gathers from shared->normals at these vertex indices.
+    const PacketTriangles* vertices = nullptr;
 };
 
 // The instruction-set variants of the lane code this CPU runs, best first ("avx512", "avx2",
 // "baseline"); variant -1 is the best one.
 std::vector<std::string> shadingVariants();
 
-// The hit triangles' vertex indices. Reading them and then the vertex normals misses the cache
-// (the traversal never touched these arrays), so a tile first prefetches the indices of all its
-// packets, then reads them and prefetches the normals, and only then shades: the misses of all
-// lanes overlap instead of queueing one level after another.
-struct PacketTriangles {
-    glm::uvec3 vertices[kShadeLanes];
-};
 void prefetchTriangles(const ShadingObject* objects, const PacketHits& hits);
 void fetchTriangles(const ShadingObject* objects, const PacketHits& hits, PacketTriangles& out);
 

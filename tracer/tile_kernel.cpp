@@ -82,6 +82,7 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
         data.normalMatrix = glm::mat3(glm::transpose(glm::inverse(view * object.model)));
         data.normals = object.mesh->normals.data();
         data.triangles = object.mesh->triangles.data();
+        data.vertexCount = object.mesh->normals.size();
         data.material = object.material;
         c.objects.push_back(data);
     }
