@@ -12,7 +12,9 @@ namespace celray {
 enum class BuildQuality { Low, Medium, High };
 
 struct BuildOptions {
-    BuildQuality quality = BuildQuality::Medium;
+    // Low: for a still the build dominates; medium/high trace ~10 % faster but build 2-3x longer
+    // (numbers from `celray bench --explore` in README.md).
+    BuildQuality quality = BuildQuality::Low;
     bool compact = false;  // RTC_SCENE_FLAG_COMPACT: less memory, slower traversal
     bool robust = true;    // RTC_SCENE_FLAG_ROBUST: watertight traversal, no rays slip between shared edges
     std::string deviceConfig;  // extra rtcNewDevice settings ("frequency_level=simd512", ...), for experiments

@@ -18,7 +18,7 @@ struct RenderArguments {
     SceneArguments scene;
     std::string output;
     int threads = 0;
-    std::string quality = "medium";
+    std::string quality = "low";
 };
 
 int runRender(const RenderArguments& args) {
@@ -65,7 +65,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
     command->add_option("-o,--output", args->output, "output image; the format follows the extension (.png .exr .tif .jpg)")->required();
     command->add_option("--threads", args->threads, "worker threads (default: all cores); the image does not depend on it")
         ->check(CLI::Range(0, 4096));
-    command->add_option("--quality", args->quality, "BVH build quality: low, medium or high");
+    command->add_option("--quality", args->quality, "BVH build quality: low (default: the fastest build, and the fastest still overall), medium or high");
     command->callback([args, &exitCode] { exitCode = runRender(*args); });
 }
 
