@@ -7,6 +7,8 @@
 #include <thread>
 #include <vector>
 
+#include <sys/resource.h>
+
 #include "tracer/bench/primary_traversal.hpp"
 #include "tracer/bench/process_memory.hpp"
 #include "tracer/renderer.hpp"
@@ -37,7 +39,23 @@ std::vector<const TriangleMesh*> distinctMeshes(const Scene& scene) {
 // over all of them instead of falling on one.
 struct FrameSamples {
     std::vector<double> single, limit, render, renderReused, shadows, limitOne, limitTwo, renderOne, renderTwo;
+    std::vector<double> singleCpu, limitCpu, renderCpu, shadowsCpu;
 };
+
+double processCpuSeconds() {
+    rusage usage{};
+    ::getrusage(RUSAGE_SELF, &usage);
+    auto seconds = [](const timeval& t) { return double(t.tv_sec) + double(t.tv_usec) * 1e-6; };
+    return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+// Runs a frame, adds its wall time (as the frame reports it) and the CPU time around it.
+template <typename Frame>
+void timed(std::vector<double>& wall, std::vector<double>& cpu, Frame&& frame) {
+    const double before = processCpuSeconds();
+    wall.push_back(frame());
+    cpu.push_back(processCpuSeconds() - before);
+}
 
 double renderSeconds(const Scene& scene, const TraceScene& traced, int threads, bool shadows, RenderStats* keep = nullptr) {
     RenderOptions options;
@@ -113,16 +131,16 @@ BenchCase runBenchCase(const std::string& path, const std::string& label, const 
     const int repeat = std::max(1, options.repeat);
     for (int r = 0; r < repeat; ++r) {
         stage(ofTotal("frames", r, repeat));
-        s.single.push_back(tracePrimaryRays(scene, *traced, TraversalMode::Single, options.threads).seconds);
-        s.limit.push_back(tracePrimaryRays(scene, *traced, TraversalMode::Packet16, options.threads).seconds);
+        timed(s.single, s.singleCpu, [&] { return tracePrimaryRays(scene, *traced, TraversalMode::Single, options.threads).seconds; });
+        timed(s.limit, s.limitCpu, [&] { return tracePrimaryRays(scene, *traced, TraversalMode::Packet16, options.threads).seconds; });
         RenderStats stats;
-        s.render.push_back(renderSeconds(scene, *traced, options.threads, false, &stats));
+        timed(s.render, s.renderCpu, [&] { return renderSeconds(scene, *traced, options.threads, false, &stats); });
         out.primaryRays = stats.primaryRays;
         RenderOptions reuse;
         reuse.threads = options.threads;
         renderInto(scene, *traced, reuse, kept, &stats);
         s.renderReused.push_back(stats.seconds);
-        s.shadows.push_back(renderSeconds(scene, *traced, options.threads, true, &stats));
+        timed(s.shadows, s.shadowsCpu, [&] { return renderSeconds(scene, *traced, options.threads, true, &stats); });
         out.shadowRays = stats.shadowRays;
         s.limitOne.push_back(tracePrimaryRays(scene, *traced, TraversalMode::Packet16, 1).seconds);
         s.limitTwo.push_back(tracePrimaryRays(scene, *traced, TraversalMode::Packet16, 2).seconds);
@@ -134,6 +152,10 @@ BenchCase runBenchCase(const std::string& path, const std::string& label, const 
     out.render = summarize(s.render);
     out.renderReused = summarize(s.renderReused);
     out.shadows = summarize(s.shadows);
+    out.singleCpu = summarize(s.singleCpu);
+    out.limitCpu = summarize(s.limitCpu);
+    out.renderCpu = summarize(s.renderCpu);
+    out.shadowsCpu = summarize(s.shadowsCpu);
     out.limitOne = summarize(s.limitOne);
     out.limitTwo = summarize(s.limitTwo);
     out.renderOne = summarize(s.renderOne);

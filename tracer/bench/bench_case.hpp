@@ -39,6 +39,9 @@ struct BenchCase {
     TimingSummary render;                 // celray's render(): framebuffer, trace, shade
     TimingSummary renderReused;           // renderInto() a kept framebuffer
     TimingSummary shadows;                // render() with shadow rays
+    // The process's CPU time (all threads) for the same frames: on a machine others are using,
+    // wall time includes waiting for a core, CPU time mostly does not.
+    TimingSummary singleCpu, limitCpu, renderCpu, shadowsCpu;
     TimingSummary limitOne, limitTwo;     // the limit with one and two threads
     TimingSummary renderOne, renderTwo;   // render() with one and two threads
     std::size_t primaryRays = 0, shadowRays = 0;

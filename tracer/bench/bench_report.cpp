@@ -57,9 +57,12 @@ std::vector<Row> tableRows() {
         {"render with shadows (ms)", [](const BenchCase& c) { return milliseconds(c.shadows); }, ""},
         {"raster frame (ms)", [](const BenchCase& c) { return c.raster.available ? milliseconds(c.raster.frameSeconds) : "n/a"; }, ""},
         {"render / limit", [](const BenchCase& c) { return ratio(c.render.median, c.limit.median); }, "<= 1.15 at 1m"},
+        {"  same, CPU time", [](const BenchCase& c) { return ratio(c.renderCpu.median, c.limitCpu.median); }, ""},
         {"render kept fb / limit", [](const BenchCase& c) { return ratio(c.renderReused.median, c.limit.median); }, ""},
         {"shadows / limit", [](const BenchCase& c) { return ratio(c.shadows.median, c.limit.median); }, "<= 2.2"},
+        {"  same, CPU time", [](const BenchCase& c) { return ratio(c.shadowsCpu.median, c.limitCpu.median); }, ""},
         {"intersect1 / intersect16", [](const BenchCase& c) { return ratio(c.single.median, c.limit.median); }, ">= 3"},
+        {"  same, CPU time", [](const BenchCase& c) { return ratio(c.singleCpu.median, c.limitCpu.median); }, ""},
         {"raster / render", [](const BenchCase& c) { return c.raster.available ? ratio(rasterSeconds(c), c.render.median) : "n/a"; },
          ">= 10 at 1m"},
         {"limit: 1 thread / 2 threads", [](const BenchCase& c) { return ratio(c.limitOne.median, c.limitTwo.median); }, ""},
@@ -122,7 +125,8 @@ const std::vector<std::string>& csvColumns() {
     static const std::vector<std::string> columns = {
         "case", "triangles", "width", "height", "threads", "load_s", "normals_s", "normals_computed_s", "topology_s", "bvh_s",
         "intersect1_s", "limit_intersect16_s", "render_s", "render_kept_fb_s", "render_shadows_s", "limit_1thread_s",
-        "limit_2threads_s", "render_1thread_s", "render_2threads_s", "raster_frame_s", "primary_rays", "shadow_rays",
+        "limit_2threads_s", "render_1thread_s", "render_2threads_s", "raster_frame_s", "intersect1_cpu_s", "limit_cpu_s",
+        "render_cpu_s", "render_shadows_cpu_s", "primary_rays", "shadow_rays",
         "mesh_bytes", "embree_bytes", "embree_peak_bytes", "rss_before_bytes", "rss_peak_setup_bytes", "rss_peak_bytes"};
     return columns;
 }
@@ -138,7 +142,9 @@ std::string formatCsv(const std::vector<BenchCase>& cases) {
             << csvNumber(c.topology) << ',' << csvSeconds(c.bvh) << ',' << csvSeconds(c.single) << ',' << csvSeconds(c.limit)
             << ',' << csvSeconds(c.render) << ',' << csvSeconds(c.renderReused) << ',' << csvSeconds(c.shadows) << ','
             << csvSeconds(c.limitOne) << ',' << csvSeconds(c.limitTwo) << ',' << csvSeconds(c.renderOne) << ','
-            << csvSeconds(c.renderTwo) << ',' << csvNumber(rasterSeconds(c)) << ',' << c.primaryRays << ',' << c.shadowRays
+            << csvSeconds(c.renderTwo) << ',' << csvNumber(rasterSeconds(c)) << ',' << csvSeconds(c.singleCpu) << ','
+            << csvSeconds(c.limitCpu) << ',' << csvSeconds(c.renderCpu) << ',' << csvSeconds(c.shadowsCpu) << ',' << c.primaryRays
+            << ',' << c.shadowRays
             << ',' << c.meshBytes << ',' << c.embreeBytes << ',' << c.embreePeakBytes << ',' << c.baselineBytes << ','
             << c.setupPeakBytes << ',' << c.peakBytes << "\n";
     }
