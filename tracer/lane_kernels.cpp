@@ -50,7 +50,7 @@ namespace lanes_baseline {
 
 namespace {
 
-#define CELRAY_KERNEL_TABLE(ns, label) LaneKernels{label, ns::unproject, ns::shade, ns::color, ns::accumulate, ns::hitMask, ns::storePixels, ns::shadowRays}
+#define CELRAY_KERNEL_TABLE(ns, label) LaneKernels{label, ns::unproject, ns::shade, ns::color, ns::accumulate, ns::hitMask, ns::storePixels, ns::fillPixels, ns::shadowRays}
 
 std::vector<const LaneKernels*> detectVariants() {
     std::vector<const LaneKernels*> variants;

@@ -49,6 +49,8 @@ struct LaneKernels {
     // pixels; its columns first .. first + count - 1 lie inside the image and go to rows[j] on.
     // Whole rows are written with streaming stores: call streamFence() before others read them.
     void (*storePixels)(const PacketPixels& pixels, glm::vec4* const* rows, int first, int count, int rowCount);
+    // The same rows all set to one value (a packet that saw only background).
+    void (*fillPixels)(const glm::vec4& value, glm::vec4* const* rows, int first, int count, int rowCount);
     // Returns the number of shadow rays; need[lane] is -1 where one was set up.
     int (*shadowRays)(const ShadowSetup& setup, const PacketSurface& surface, const int* hit, const RTCHit16& hits,
                       RTCRay16& ray, int* need);

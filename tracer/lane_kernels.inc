@@ -333,6 +333,19 @@ void storePixels(const PacketPixels& pixels, glm::vec4* const* rows, int first, 
     }
 }
 
+void fillPixels(const glm::vec4& value, glm::vec4* const* rows, int first, int count, int rowCount) {
+    const glm::vec4 four[4] = {value, value, value, value};
+    Float row;
+    std::memcpy(&row, four, sizeof row);
+    for (int r = 0; r < rowCount && r < 4; ++r) {
+        if (first == 0 && count == 4) {
+            streamRow(reinterpret_cast<float*>(rows[r]), row);
+        } else {
+            std::memcpy(rows[r], four, std::size_t(count) * sizeof(glm::vec4));
+        }
+    }
+}
+
 #undef CELRAY_SHUFFLE
 
 // Shadow rays for the lanes whose look a blocked light would change: hit, lit and not on the

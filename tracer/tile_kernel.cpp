@@ -198,7 +198,17 @@ void TileRenderer::shade(Pass& pass) {
     const bool firstSample = pass.sx == 0 && pass.sy == 0;
     const bool lastSample = pass.sx == s - 1 && pass.sy == s - 1;
     const bool recordThis = c_.keepRecords && pass.sx == s / 2 && pass.sy == s / 2;
+    bool onlyBackground[kMaxPackets];
     for (int p = 0; p < pass.packets; ++p) {
+        // With one sample a packet that hit nothing is the background colour throughout: written
+        // directly below, with the accumulator's arithmetic done once.
+        onlyBackground[p] = s == 1 && !pass.anyHit[p];
+        if (recordThis) std::fill(std::begin(scratch.shadowed), std::end(scratch.shadowed), 0);
+        if (onlyBackground[p]) {
+            if (recordThis) writeRecords(c_, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed,
+                                         pass.rh[p].hit, pass.bx[p], pass.by[p], fb_);
+            continue;
+        }
         std::fill(std::begin(scratch.shadowed), std::end(scratch.shadowed), 0);
         if (pass.anyHit[p]) {
             shadeSurface(c_.constants, c_.objects.data(), pass.hits(p), pass.triangles[p], scratch.surface);
@@ -211,6 +221,8 @@ void TileRenderer::shade(Pass& pass) {
                          pass.bx[p], pass.by[p], fb_);
     }
     if (!lastSample) return;
+    // What accumulate() makes of a background lane: vec4(0) + clamp(background) * weight.
+    const glm::vec4 backgroundPixel = glm::vec4(0.0f) + (c_.clampSamples ? glm::clamp(background, 0.0f, 1.0f) : background) * weight;
     for (int p = 0; p < pass.packets; ++p) {
         // A block may start left of the image (tileOrigin() aligns blocks to cache lines).
         const int first = std::max(0, -pass.bx[p]);
@@ -218,7 +230,10 @@ void TileRenderer::shade(Pass& pass) {
         const int rowCount = std::min(4, pass.y1 - pass.by[p]);
         glm::vec4* rows[4];
         for (int row = 0; row < rowCount; ++row) rows[row] = &fb_.color[fb_.index(pass.bx[p] + first, pass.by[p] + row)];
-        kernels.storePixels(scratch.pixels[p], rows, first, count, rowCount);
+        if (onlyBackground[p])
+            kernels.fillPixels(backgroundPixel, rows, first, count, rowCount);
+        else
+            kernels.storePixels(scratch.pixels[p], rows, first, count, rowCount);
     }
 }
 
