@@ -199,9 +199,14 @@ void shade(const ShadingConstants& c, const PacketHits& hits, const GatheredLane
 
     // lightDirectionView: towards a point light from the shaded point, or one fixed direction.
     const glm::vec3 light(c.lightView);
-    const Vec3Lanes l = c.toon.lighting == LightingMode::Point && c.lightView.w != 0.0f
-                            ? safeNormalize(light.x - px, light.y - py, light.z - pz)
-                            : safeNormalize(splat(light.x), splat(light.y), splat(light.z));
+    Vec3Lanes l;
+    if (c.toon.lighting == LightingMode::Point && c.lightView.w != 0.0f) {
+        l = safeNormalize(light.x - px, light.y - py, light.z - pz);
+    } else {
+        // One direction for every lane: the scalar shader's own function, same operations.
+        const glm::vec3 fixed = lightDirectionView(c.lightView, glm::vec3(0.0f), c.toon.lighting);
+        l = {splat(fixed.x), splat(fixed.y), splat(fixed.z)};
+    }
     const Float intensity = positivePart(n.x * l.x + n.y * l.y + n.z * l.z);
     const Vec3Lanes toEye = safeNormalize(-px, -py, -pz);
     const Float facing = positivePart(n.x * toEye.x + n.y * toEye.y + n.z * toEye.z);
