@@ -134,10 +134,31 @@ struct TileRenderer::Storage {
     alignas(64) int shadowed[N];
 };
 
-TileRenderer::TileRenderer(const ShadingContext& context, Framebuffer& framebuffer, TileCounters& counters)
-    : c_(context), fb_(framebuffer), counters_(counters), storage_(std::make_unique<Storage>()) {}
+namespace {
+// One storage per worker thread, reused by every chunk of tiles and every frame that thread runs:
+// no allocation (and on a virtual machine no fresh page faults) per TBB task.
+struct ThreadStorage {
+    std::unique_ptr<TileRenderer::Storage> storage;
+    bool inUse = false;
+};
+thread_local ThreadStorage threadStorage;
+}  // namespace
 
-TileRenderer::~TileRenderer() = default;
+TileRenderer::TileRenderer(const ShadingContext& context, Framebuffer& framebuffer, TileCounters& counters)
+    : c_(context), fb_(framebuffer), counters_(counters) {
+    if (!threadStorage.inUse) {
+        if (!threadStorage.storage) threadStorage.storage = std::make_unique<Storage>();
+        threadStorage.inUse = true;
+        storage_ = threadStorage.storage.get();
+    } else {  // a second renderer on this thread (a nested render): storage of its own
+        owned_ = std::make_unique<Storage>();
+        storage_ = owned_.get();
+    }
+}
+
+TileRenderer::~TileRenderer() {
+    if (!owned_) threadStorage.inUse = false;
+}
 
 TileRenderer::Pass& TileRenderer::slot(long long index) { return storage_->passes[index % Storage::kDepth]; }
 

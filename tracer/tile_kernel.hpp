@@ -80,7 +80,8 @@ private:
     const ShadingContext& c_;
     Framebuffer& fb_;
     TileCounters& counters_;
-    std::unique_ptr<Storage> storage_;  // three passes in flight and the shading scratch, ~25 KiB
+    Storage* storage_;                 // three passes in flight and the shading scratch, ~25 KiB
+    std::unique_ptr<Storage> owned_;   // only when the thread's own storage is taken
     long long traced_ = 0, fetched_ = 0, shaded_ = 0;
 };
 

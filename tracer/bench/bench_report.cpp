@@ -151,7 +151,8 @@ std::string formatCsv(const std::vector<BenchCase>& cases) {
     return out.str();
 }
 
-std::string writePlot(const std::string& pngPath, const std::string& csvPath, const std::vector<BenchCase>& cases) {
+std::string writePlot(const std::string& pngPath, const std::string& csvPath, const std::vector<BenchCase>& cases,
+                      const std::string& note) {
     if (cases.empty()) return "no cases to plot";
     std::string rasterTitle = "raster frame";
     bool anyRaster = false;
@@ -175,11 +176,13 @@ std::string writePlot(const std::string& pngPath, const std::string& csvPath, co
     script << "set terminal pngcairo size 960,600 font 'sans,11'\n"
            << "set output " << quoted(pngPath) << "\n"
            << "set datafile separator ','\nset datafile missing 'NA'\n"
-           << "set logscale xy\nset grid xtics ytics mxtics mytics\nset key top left\n"
+           << "set logscale xy\nset grid xtics ytics mxtics mytics\nset key top left\nset tmargin 4\n"
            << "set format x '10^{%L}'\nset xlabel 'triangles'\nset ylabel 'frame time (ms)'\n"
            << "set title " << quoted("celray bench: " + std::to_string(first.width) + "x" + std::to_string(first.height) +
                                      ", one primary ray per pixel, " + std::to_string(first.threads) + " threads, median")
-           << "\n"
+           << " noenhanced\n";
+    if (!note.empty()) script << "set label 1 " << quoted(note) << " at graph 0.5, graph 1.02 center noenhanced font 'sans,9'\n";
+    script
            << "plot " << series("render_s", "traced frame (trace + shade + framebuffer)", "lw 2 pt 7") << ", \\\n  "
            << series("render_shadows_s", "traced frame with shadows", "lw 2 pt 5") << ", \\\n  "
            << series("limit_intersect16_s", "Embree limit (rtcIntersect16, same rays)", "lw 1 pt 6 dt 2") << ", \\\n  "

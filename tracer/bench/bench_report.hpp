@@ -17,6 +17,8 @@ std::string formatCsv(const std::vector<BenchCase>& cases);
 
 // Runs gnuplot on the CSV (already written at csvPath). Returns an empty string on success, else
 // why no plot was drawn (gnuplot missing or failing); the PNG is then not written.
-std::string writePlot(const std::string& pngPath, const std::string& csvPath, const std::vector<BenchCase>& cases);
+// `note` goes under the title (the machine's load, for instance).
+std::string writePlot(const std::string& pngPath, const std::string& csvPath, const std::vector<BenchCase>& cases,
+                      const std::string& note = "");
 
 }  // namespace celray::bench

@@ -70,6 +70,16 @@ void checkOutputFolder(const std::string& path, const char* option) {
         throw Error(std::string(option) + " " + path + ": the folder " + folder.string() + " does not exist");
 }
 
+// The 1-minute load average: a bench on a machine others use says how busy it was.
+std::string loadAverage() {
+    std::FILE* file = std::fopen("/proc/loadavg", "r");
+    if (!file) return "?";
+    char text[32] = {};
+    const int got = std::fscanf(file, "%31s", text);
+    std::fclose(file);
+    return got == 1 ? text : "?";
+}
+
 void checkInterrupt() {
     if (interruptFlag().load()) throw Error("bench interrupted");
 }
@@ -143,6 +153,7 @@ int runBench(const BenchArguments& args) {
     if (!args.csv.empty()) checkOutputFolder(args.csv, "--csv");
     if (!args.plot.empty()) checkWritableImagePath(args.plot);
 
+    const std::string loadBefore = loadAverage();
     std::vector<bench::BenchCase> cases;
     for (std::size_t i = 0; i < inputs.size(); ++i) {
         const std::string prefix = inputs[i].label + " [" + std::to_string(i + 1) + "/" + std::to_string(inputs.size()) + "]";
@@ -162,9 +173,11 @@ int runBench(const BenchArguments& args) {
             break;
         }
     }
-    std::printf("bvh: %s%s%s; %d threads; median of %d frames, %d loads and builds\n", args.quality.c_str(),
+    const std::string load = "load average " + loadBefore + " at the start, " + loadAverage() + " at the end, on " +
+                             std::to_string(std::thread::hardware_concurrency()) + " cores";
+    std::printf("bvh: %s%s%s; %d threads; median of %d frames, %d loads and builds; %s\n", args.quality.c_str(),
                 args.notRobust ? "" : ", robust", args.compact ? ", compact" : "", cases.front().threads, args.repeat,
-                args.setupRepeat);
+                args.setupRepeat, load.c_str());
     std::fflush(stdout);
     if (!args.csv.empty()) {
         writeTextFile(args.csv, bench::formatCsv(cases));
@@ -172,7 +185,7 @@ int runBench(const BenchArguments& args) {
     }
     if (!args.plot.empty()) {
         if (args.csv.empty()) throw Error("--plot needs the CSV (--csv)");
-        const std::string problem = bench::writePlot(args.plot, args.csv, cases);
+        const std::string problem = bench::writePlot(args.plot, args.csv, cases, load);
         progress.line(problem.empty() ? "wrote " + args.plot : "no plot: " + problem);
     }
     return 0;
