@@ -25,7 +25,9 @@ lap "sanitizer build"
 # test that caused it.
 export ASAN_OPTIONS=detect_leaks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir build-asan --output-on-failure --timeout 900 -j "$jobs"
+# A failure here is reported at the end, after the fuzzers have run too.
+failed=""
+ctest --test-dir build-asan --output-on-failure --timeout 900 -j "$jobs" || failed="the sanitizer test suite"
 lap "sanitizer tests"
 
 # --- 2. fuzzers -----------------------------------------------------------------------------------
@@ -48,11 +50,16 @@ for target in scene_file mesh_loader; do
     tail -n 60 "$log"
     echo "extra-checks: fuzz_$target found a problem; the input is in $run/artifacts:" >&2
     ls -l "$run/artifacts" >&2
-    exit 1
+    failed="$failed${failed:+, }fuzz_$target"
+    continue
   fi
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
   total_runs=$((total_runs + ${runs:-0}))
   echo "extra-checks: fuzz_$target: ${runs:-?} executions in ${fuzz_seconds} s, no crash"
 done
 lap "fuzzing ($total_runs executions)"
+if [ -n "$failed" ]; then
+  echo "extra-checks: FAILED: $failed ($((SECONDS - begin)) s)" >&2
+  exit 1
+fi
 echo "extra-checks: all passed in $((SECONDS - begin)) s"
