@@ -54,9 +54,12 @@ void PrimaryRayGrid::ray(int x, int y, int sx, int sy, glm::vec3& origin, glm::v
 
 RayBlock PrimaryRayGrid::block(int bx, int by, int sx, int sy) const {
     RayBlock block;
+    // A block that starts past the right or bottom edge has no valid lane, but its lanes still load
+    // four table entries: point them inside the padded tables.
+    const int tableX = std::min(bx, width_ - 1), tableY = std::min(by, height_ - 1);
     for (int k = 0; k < 4; ++k) {
-        block.column[k] = column(sx, k, bx);
-        block.row[k] = row(sy, k, by);
+        block.column[k] = column(sx, k, tableX);
+        block.row[k] = row(sy, k, tableY);
     }
     block.firstColumn = bx < 0 ? -bx : 0;
     block.columns = width_ - bx;
