@@ -43,15 +43,13 @@ case "${1:-render}" in
     mkdir -p out
     ./build/tracer/cli/celray render scenes/default.json -o out/default.png --verbose
     echo "setup: wrote out/default.png"
-    if [ -x ./build/tracer/cli/celray ] && ./build/tracer/cli/celray compare --help >/dev/null 2>&1; then
-      ./build/tracer/cli/celray compare scenes/default.json -o out/compare
-      echo "setup: wrote out/compare/report.html"
-    fi
+    ./build/tracer/cli/celray compare scenes/default.json -o out/compare
+    echo "setup: wrote out/compare/report.html (raster vs trace)"
     ;;
   test)
     build build
     ctest --test-dir build --output-on-failure --timeout 600 -j "$(nproc)"
-    if [ -x tests/run_extra_checks.sh ]; then tests/run_extra_checks.sh; fi
+    tests/run_extra_checks.sh
     ;;
   *)
     echo "usage: $0 [render|test]" >&2
