@@ -44,14 +44,29 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
-add_subdirectory(toon/shading)
-add_subdirectory(tracer/scene)
+include(GNUInstallDirs)
+
+# In-tree targets include private headers by their path from the project root ("toon/mesh/...")
+# and public ones as <celray/...>. celray_internal is never exported: a host program sees only the
+# public headers, through celray::celray. tests/layers checks which folder may include which.
+add_library(celray_internal INTERFACE)
+target_include_directories(celray_internal INTERFACE ${PROJECT_SOURCE_DIR})
+add_library(celray_public_headers INTERFACE)
+target_include_directories(celray_public_headers INTERFACE
+    ${PROJECT_SOURCE_DIR}/toon/include ${PROJECT_SOURCE_DIR}/tracer/include)
+
+# celray_library(NAME SOURCES...): one layer folder's static library, with the celray:: alias.
+function(celray_library name)
+  add_library(${name} STATIC ${ARGN})
+  string(REPLACE "celray_" "" short ${name})
+  add_library(celray::${short} ALIAS ${name})
+  target_link_libraries(${name} PUBLIC celray_public_headers PRIVATE celray_warnings celray_internal)
+endfunction()
+
+add_subdirectory(toon)
 add_subdirectory(tracer)
-add_subdirectory(toon/raster)
-add_subdirectory(toon/compare)
-add_subdirectory(tracer/bench)
-add_subdirectory(tracer/cli)
 add_subdirectory(examples)
+include(cmake/install.cmake)
 
 if(CELRAY_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)

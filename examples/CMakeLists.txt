@@ -1,6 +1,14 @@
-# Small programs that use the library as a user would.
-add_executable(make_meshes make_meshes.cpp)
-target_link_libraries(make_meshes PRIVATE celray_scene celray_warnings)
+# Programs that use only the public API (<celray/...>, celray::celray), as a host program would.
+# Built with the project, or on their own against an installed celray:
+#     cmake -S examples -B build-examples -DCMAKE_PREFIX_PATH=PREFIX && cmake --build build-examples
+cmake_minimum_required(VERSION 3.25)
+project(celray_examples LANGUAGES CXX)
+if(NOT TARGET celray::celray)
+  find_package(celray REQUIRED)
+endif()
 
-add_executable(trace_beside_raster trace_beside_raster.cpp)
-target_link_libraries(trace_beside_raster PRIVATE celray_tracer celray_warnings)
+foreach(example quick_start trace_beside_raster make_meshes)
+  add_executable(${example} ${example}.cpp)
+  target_link_libraries(${example} PRIVATE celray::celray)
+  target_compile_options(${example} PRIVATE -Wall -Wextra)
+endforeach()

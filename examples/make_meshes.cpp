@@ -2,8 +2,8 @@
 #include <cstdio>
 #include <string>
 
-#include "tracer/scene/error.hpp"
-#include "tracer/scene/procedural_meshes.hpp"
+#include <celray/error.hpp>
+#include <celray/procedural_meshes.hpp>
 
 int main(int argc, char** argv) {
     if (argc != 2) {

@@ -7,11 +7,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "tracer/image_io.hpp"
-#include "tracer/renderer.hpp"
-#include "tracer/scene/procedural_meshes.hpp"
-#include "tracer/scene/scene_validation.hpp"
-#include "tracer/trace_scene.hpp"
+#include <celray/celray.hpp>
 
 int main(int argc, char** argv) {
     if (argc != 2) {
@@ -44,12 +40,10 @@ int main(int argc, char** argv) {
         ball.model = glm::translate(glm::mat4(1.0f), glm::vec3(0, 1.2f, 0)) * glm::scale(glm::mat4(1.0f), glm::vec3(0.7f));
         scene.objects.push_back(ball);
 
+        scene.shadows = true;
         validateScene(scene);
-        const TraceScene traced(scene);
-        RenderOptions options;
-        options.shadows = true;
-        const Framebuffer image = render(scene, traced, options);
-        writeImage(argv[1], image);
+        const Image image = render(scene);
+        writeImage(image, argv[1]);
         std::printf("wrote %s (%dx%d)\n", argv[1], image.width, image.height);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "trace_beside_raster: %s\n", e.what());

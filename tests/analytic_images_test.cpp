@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/test_support.hpp"
-#include "tracer/ray_camera.hpp"
-#include "tracer/scene/procedural_meshes.hpp"
+#include "tracer/embree/ray_camera.hpp"
+#include <celray/procedural_meshes.hpp>
 
 using namespace celray;
 using namespace celray::testing;

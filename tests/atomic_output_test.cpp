@@ -11,7 +11,7 @@
 
 #include "tests/regression/process.hpp"
 #include "tests/support/test_support.hpp"
-#include "tracer/image_io.hpp"
+#include <celray/image_file.hpp>
 
 using namespace celray;
 using namespace celray::testing;

@@ -7,8 +7,8 @@
 
 #include "tests/support/test_support.hpp"
 #include "tracer/bench/bench_series.hpp"
-#include "tracer/scene/error.hpp"
-#include "tracer/scene/mesh_loader.hpp"
+#include <celray/error.hpp>
+#include <celray/mesh_loader.hpp>
 
 using namespace celray;
 using celray::testing::TempDir;

@@ -3,13 +3,12 @@
 
 #include <gtest/gtest.h>
 
-#include "toon/compare/base64.hpp"
-#include "toon/compare/diff_images.hpp"
-#include "toon/compare/pixel_analysis.hpp"
-#include "tracer/scene/error.hpp"
+#include "tracer/compare/base64.hpp"
+#include "tracer/compare/diff_images.hpp"
+#include "tracer/compare/pixel_analysis.hpp"
+#include <celray/error.hpp>
 
 using namespace celray;
-using namespace celray::compare;
 
 namespace {
 

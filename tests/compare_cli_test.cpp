@@ -8,7 +8,7 @@
 
 #include "tests/support/test_support.hpp"
 #include "toon/raster/shader_sources.hpp"
-#include "tracer/image_io.hpp"
+#include <celray/image_file.hpp>
 
 using namespace celray;
 using namespace celray::testing;

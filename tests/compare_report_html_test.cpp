@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/test_support.hpp"
-#include "tracer/image_io.hpp"
+#include <celray/image_file.hpp>
 
 using namespace celray;
 using namespace celray::testing;

@@ -6,11 +6,11 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/test_support.hpp"
-#include "toon/compare/compare.hpp"
-#include "tracer/scene/error.hpp"
-#include "tracer/scene/procedural_meshes.hpp"
-#include "tracer/scene/scene_file.hpp"
-#include "tracer/scene/scene_validation.hpp"
+#include <celray/compare.hpp>
+#include <celray/error.hpp>
+#include <celray/procedural_meshes.hpp>
+#include <celray/scene_file.hpp>
+#include <celray/scene_validation.hpp>
 
 using namespace celray;
 using namespace celray::testing;
@@ -25,8 +25,8 @@ std::vector<std::string> bundledScenes() {
     return scenes;
 }
 
-void expectAgreement(const compare::CompareResult& result, const std::string& what) {
-    const compare::CompareMetrics& m = result.analysis.metrics;
+void expectAgreement(const CompareResult& result, const std::string& what) {
+    const CompareMetrics& m = result.analysis.metrics;
     EXPECT_GE(m.fraction(m.withinOneLevel), 0.999) << what;
     EXPECT_EQ(m.unexplained(), 0u) << what;
     EXPECT_TRUE(result.passed()) << what;
@@ -43,60 +43,60 @@ TEST(CompareScenes, EveryBundledSceneMatchesItsRasterVersionWithShadowsOff) {
     const std::vector<std::string> scenes = bundledScenes();
     ASSERT_GE(scenes.size(), 2u);
     for (const std::string& path : scenes) {
-        Scene scene = loadScene(path).scene;
+        Scene scene = loadSceneFile(path).scene;
         scene.shadows = false;
         validateScene(scene);
-        expectAgreement(compare::compareScene(scene), path);
+        expectAgreement(compare(scene), path);
     }
 }
 
 TEST(CompareScenes, PointLightingAndDirectionalLightsMatchToo) {
-    Scene scene = loadScene(sourceDir() + "/scenes/default.json").scene;
+    Scene scene = loadSceneFile(sourceDir() + "/scenes/default.json").scene;
     scene.image.width = 640;
     scene.image.height = 360;
     scene.toon.lighting = LightingMode::Point;
-    expectAgreement(compare::compareScene(scene), "point lighting");
+    expectAgreement(compare(scene), "point lighting");
     scene.light.position = glm::vec4(0.4f, 1.0f, 0.6f, 0.0f);
-    expectAgreement(compare::compareScene(scene), "directional light");
+    expectAgreement(compare(scene), "directional light");
 }
 
 TEST(CompareScenes, ExplicitCameraMatricesMatch) {
-    Scene scene = loadScene(sourceDir() + "/scenes/default.json").scene;
+    Scene scene = loadSceneFile(sourceDir() + "/scenes/default.json").scene;
     scene.image.width = 480;
     scene.image.height = 270;
     scene.camera = Camera::fromMatrices(scene.camera.view(), scene.camera.projection(480, 270));
-    expectAgreement(compare::compareScene(scene), "explicit matrices");
+    expectAgreement(compare(scene), "explicit matrices");
 }
 
 TEST(CompareScenes, ShadowedPixelsAreTheirOwnClass) {
-    Scene scene = loadScene(sourceDir() + "/scenes/default.json").scene;
+    Scene scene = loadSceneFile(sourceDir() + "/scenes/default.json").scene;
     scene.shadows = true;
-    const compare::CompareResult result = compare::compareScene(scene);
-    const compare::CompareMetrics& m = result.analysis.metrics;
-    EXPECT_GT(m.count(compare::PixelClass::Shadow), 5000u);  // the objects' shadows on the ground
+    const CompareResult result = compare(scene);
+    const CompareMetrics& m = result.analysis.metrics;
+    EXPECT_GT(m.count(PixelClass::Shadow), 5000u);  // the objects' shadows on the ground
     EXPECT_EQ(m.unexplained(), 0u);
     EXPECT_TRUE(result.passed());
     EXPECT_LT(m.fraction(m.withinOneLevel), 0.999);  // shadows are a real difference in the pixels
 }
 
 TEST(CompareScenes, AWrongTracerThresholdIsUnexplained) {
-    const Scene scene = loadScene(sourceDir() + "/scenes/default.json").scene;
+    const Scene scene = loadSceneFile(sourceDir() + "/scenes/default.json").scene;
     Scene wrong = scene;
     wrong.toon.bandThreshold = 0.25f;
     // Classes measure each side against its own thresholds; the pixels between 0.2 and 0.25 are in
     // different bands and near neither side's threshold.
-    const compare::CompareResult result = compare::compareScenes(scene, wrong);
+    const CompareResult result = compareScenes(scene, wrong);
     EXPECT_GT(result.analysis.metrics.unexplained(), 500u);
     EXPECT_FALSE(result.passed());
     const auto& confusion = result.analysis.metrics.bandConfusion;
-    EXPECT_GT(confusion[int(compare::BandCategory::Mid)][int(compare::BandCategory::Low)], 500u);  // raster mid, traced low
+    EXPECT_GT(confusion[int(BandCategory::Mid)][int(BandCategory::Low)], 500u);  // raster mid, traced low
 }
 
 TEST(CompareScenes, AMirroredTracedSceneIsUnexplained) {
-    const Scene scene = loadScene(sourceDir() + "/scenes/default.json").scene;
+    const Scene scene = loadSceneFile(sourceDir() + "/scenes/default.json").scene;
     Scene mirrored = scene;
     for (SceneObject& object : mirrored.objects) object.model = glm::scale(glm::mat4(1.0f), glm::vec3(-1, 1, 1)) * object.model;
-    const compare::CompareResult result = compare::compareScenes(scene, mirrored);
+    const CompareResult result = compareScenes(scene, mirrored);
     EXPECT_GT(result.analysis.metrics.unexplained(), 20000u);
     EXPECT_LT(result.analysis.metrics.coverageIoU, 0.99);  // the ground covers most of both pictures
     EXPECT_FALSE(result.passed());
@@ -105,7 +105,7 @@ TEST(CompareScenes, AMirroredTracedSceneIsUnexplained) {
 TEST(CompareScenes, SamplesAreForcedToOneWithANote) {
     Scene scene = sceneWithMesh(makeSphere(glm::vec3(0), 1.0f, 48, 24), 120, 90);
     scene.image.samples = 3;
-    const compare::CompareResult result = compare::compareScene(scene);
+    const CompareResult result = compare(scene);
     EXPECT_TRUE(result.passed());
     ASSERT_FALSE(result.run.notes.empty());
     EXPECT_NE(result.run.notes.front().find("one per pixel"), std::string::npos);
@@ -115,15 +115,15 @@ TEST(CompareScenes, DifferentImageSizesAreRefused) {
     Scene a = sceneWithMesh(makeSphere(glm::vec3(0), 1.0f, 16, 8), 64, 48);
     Scene b = a;
     b.image.width = 65;
-    EXPECT_THROW(compare::compareScenes(a, b), Error);
+    EXPECT_THROW(compareScenes(a, b), Error);
 }
 
 TEST(CompareScenes, StagesAreLoggedAndTimed) {
     const Scene scene = sceneWithMesh(makeTorus(glm::vec3(0), 1.0f, 0.4f, 32, 16), 96, 72);
     std::vector<std::string> lines;
-    compare::CompareOptions options;
+    CompareOptions options;
     options.log = [&](const std::string& line) { lines.push_back(line); };
-    const compare::CompareResult result = compare::compareScene(scene, options);
+    const CompareResult result = compare(scene, options);
     EXPECT_GE(lines.size(), 6u);
     std::vector<std::string> stages;
     for (const auto& [stage, seconds] : result.run.timings) {

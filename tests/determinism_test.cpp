@@ -7,9 +7,9 @@
 
 #include "tests/regression/process.hpp"
 #include "tests/support/test_support.hpp"
-#include "tracer/renderer.hpp"
-#include "tracer/scene/scene_file.hpp"
-#include "tracer/trace_scene.hpp"
+#include "tracer/embree/renderer.hpp"
+#include <celray/scene_file.hpp>
+#include <celray/trace.hpp>
 
 using namespace celray;
 using namespace celray::testing;
@@ -31,19 +31,21 @@ TEST(Determinism, ThreadsAndTileOrderDoNotChangeASingleBit) {
     SceneLoadOptions load;
     load.width = 150;  // not a multiple of the tile size: partial tiles at two edges
     load.height = 97;
-    LoadedScene loaded = loadScene(sourceDir() + "/scenes/many_objects.json", load);
+    LoadedScene loaded = loadSceneFile(sourceDir() + "/scenes/many_objects.json", load);
     loaded.scene.image.samples = 2;
     const TraceScene traced(loaded.scene);
     for (const bool shadows : {false, true}) {
+        Scene scene = loaded.scene;
+        scene.shadows = shadows;
         RenderOptions options;
-        options.shadows = shadows;
         options.threads = 1;
-        const std::string reference = bytesOf(render(loaded.scene, traced, options).color);
+        const std::string reference = bytesOf(render(scene, traced, options).color);
         for (const int threads : {1, 2, 7}) {
             for (const bool shuffle : {false, true}) {
                 options.threads = threads;
-                options.shuffleTiles = shuffle;
-                const std::string image = bytesOf(render(loaded.scene, traced, options).color);
+                FramebufferOptions order;
+                order.order = shuffle ? TileOrder::Scrambled : TileOrder::Rows;
+                const std::string image = bytesOf(renderFramebuffer(scene, traced, options, order).color);
                 EXPECT_TRUE(image == reference) << "shadows " << shadows << ", " << threads << " threads, shuffled " << shuffle;
             }
         }

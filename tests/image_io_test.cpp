@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/test_support.hpp"
-#include "tracer/image_io.hpp"
-#include "tracer/scene/error.hpp"
+#include <celray/image_file.hpp>
+#include <celray/error.hpp>
 
 using namespace celray;
 using namespace celray::testing;
@@ -27,7 +27,7 @@ TEST(ImageIo, EightBitFormatsHoldClampedRoundedValuesTopRowFirst) {
     TempDir dir;
     const Framebuffer fb = gradient();
     for (const char* name : {"a.png", "a.tif"}) {
-        writeImage(dir.file(name), fb);
+        writeImage(fb, dir.file(name));
         const Image8 back = readImage8(dir.file(name));
         ASSERT_EQ(back.width, 7);
         ASSERT_EQ(back.height, 3);
@@ -41,14 +41,14 @@ TEST(ImageIo, EightBitFormatsHoldClampedRoundedValuesTopRowFirst) {
 
 TEST(ImageIo, JpegIsWrittenAndReadable) {
     TempDir dir;
-    writeImage(dir.file("a.jpg"), gradient());
+    writeImage(gradient(), dir.file("a.jpg"));
     EXPECT_EQ(readImage8(dir.file("a.jpg")).width, 7);
 }
 
 TEST(ImageIo, ExrKeepsUnclampedLinearValues) {
     TempDir dir;
     const Framebuffer fb = gradient();
-    writeImage(dir.file("a.exr"), fb);
+    writeImage(fb, dir.file("a.exr"));
     auto in = OIIO::ImageInput::open(dir.file("a.exr"));
     ASSERT_TRUE(in);
     ASSERT_EQ(in->spec().nchannels, 4);
@@ -73,7 +73,7 @@ TEST(ImageIo, FailedWriteLeavesThePreviousFileAndNoTemporary) {
     const std::string target = dir.file("keep.png");
     writeText(target, "previous contents");
     Framebuffer empty;  // a zero-size image cannot be written
-    EXPECT_THROW(writeImage(target, empty), Error);
+    EXPECT_THROW(writeImage(empty, target), Error);
     std::ifstream in(target);
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_EQ(text, "previous contents");

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/test_support.hpp"
-#include "tracer/scene/procedural_meshes.hpp"
-#include "tracer/scene/scene_validation.hpp"
+#include <celray/procedural_meshes.hpp>
+#include <celray/scene_validation.hpp>
 
 using namespace celray;
 using namespace celray::testing;

@@ -8,10 +8,10 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/test_support.hpp"
-#include "tracer/scene/error.hpp"
-#include "tracer/scene/mesh_loader.hpp"
-#include "tracer/scene/procedural_meshes.hpp"
-#include "tracer/scene/vertex_normals.hpp"
+#include <celray/error.hpp>
+#include <celray/mesh_loader.hpp>
+#include <celray/procedural_meshes.hpp>
+#include "toon/mesh/vertex_normals.hpp"
 
 using namespace celray;
 using namespace celray::testing;

@@ -10,9 +10,10 @@
 #include "toon/raster/raster_renderer.hpp"
 #include "toon/raster/shader_sources.hpp"
 #include "toon/shading/toon_shading.hpp"
-#include "tracer/scene/error.hpp"
-#include "tracer/scene/procedural_meshes.hpp"
-#include "tracer/scene/scene_file.hpp"
+#include <celray/error.hpp>
+#include <celray/image_file.hpp>
+#include <celray/procedural_meshes.hpp>
+#include <celray/scene_file.hpp>
 
 using namespace celray;
 using namespace celray::testing;
@@ -32,7 +33,7 @@ Scene loadAtSize(const std::string& path, int width, int height) {
     SceneLoadOptions options;
     options.width = width;
     options.height = height;
-    return loadScene(path, options).scene;
+    return loadSceneFile(path, options).scene;
 }
 
 int maxChannelDiff(const Image8& a, const Image8& b, std::size_t pixel) {
@@ -93,7 +94,7 @@ TEST(Raster, PresetVariantWithTheSeedNumbersWritesTheSeedShadersPixels) {
     const Scene scene = loadAtSize(sourceDir() + "/scenes/default.json", 320, 180);
     raster::RasterRenderer seed(scene);
     EXPECT_NE(seed.setup().colorProgram.find("built-in phong.frag"), std::string::npos);
-    raster::RasterOptions variantOptions;
+    RasterOptions variantOptions;
     variantOptions.shaderFolder = folder.path();
     raster::RasterRenderer variant(scene, variantOptions);
     const Image8 a = seed.render().image, b = variant.render().image;
@@ -138,7 +139,7 @@ TEST(Raster, MultisamplingBlendsOnlyEdgePixels) {
 
 TEST(Raster, ProbeReportsTheObjectTriangleIntensityAndFacing) {
     Scene scene = sphereScene(161, 121);
-    raster::RasterOptions options;
+    RasterOptions options;
     options.probe = true;
     raster::RasterRenderer renderer(scene, options);
     const raster::RasterProbe probe = renderer.renderProbe();
@@ -181,7 +182,7 @@ TEST(Raster, AFramebufferAboveTheDriverLimitIsAnErrorNamingIt) {
 
 TEST(Raster, ShaderFolderErrorsNameTheFile) {
     TempDir folder;
-    raster::RasterOptions options;
+    RasterOptions options;
     options.shaderFolder = folder.path();
     try {
         raster::RasterRenderer renderer(sphereScene(), options);
@@ -200,7 +201,7 @@ TEST(Raster, LinkErrorsCarryTheDriversLog) {
     raster::writeSeedShaders(folder.path());
     writeText(folder.file("phong.frag"), "#version 330 core\nin vec4 fragNormal;\nout vec4 fragColor;\n"
                                          "void main() { fragColor = fragNormal; }\n");
-    raster::RasterOptions options;
+    RasterOptions options;
     options.shaderFolder = folder.path();
     try {
         raster::RasterRenderer renderer(sphereScene(), options);
@@ -285,7 +286,7 @@ TEST(Raster, ProbeFallsBackToTheBuiltInVertexShaderWhenTheUsersLacksTheSeedOutpu
               "void main() { gl_Position = projectionMatrix * viewMatrix * modelMatrix * vec4(vertexPosition, 1.0); }\n");
     writeText(folder.file("phong.frag"), "#version 330 core\nout vec4 fragColor;\nvoid main() { fragColor = vec4(1.0, 0.0, 0.0, 1.0); }\n");
     EXPECT_FALSE(raster::declaresSeedOutputs(raster::loadShaderFolder(folder.path()).vertex));
-    raster::RasterOptions options;
+    RasterOptions options;
     options.shaderFolder = folder.path();
     options.probe = true;
     const Scene scene = sphereScene(161, 121);

@@ -7,10 +7,10 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "tests/support/test_support.hpp"
-#include "tracer/scene/error.hpp"
-#include "tracer/scene/framing.hpp"
-#include "tracer/scene/procedural_meshes.hpp"
-#include "tracer/scene/scene_file.hpp"
+#include <celray/error.hpp>
+#include "toon/scene/framing.hpp"
+#include <celray/procedural_meshes.hpp>
+#include <celray/scene_file.hpp>
 
 using namespace celray;
 using namespace celray::testing;
@@ -124,7 +124,7 @@ TEST(SceneFile, MeshesAreSharedAndLoadedRelativeToTheSceneFile) {
     std::filesystem::create_directory(dir.file("meshes"));
     writePly(dir.file("meshes/s.ply"), makeSphere(glm::vec3(0), 1.0f, 8, 4));
     writeText(dir.file("scene.json"), R"({"objects": [{"mesh": "meshes/s.ply"}, {"mesh": "meshes/s.ply", "translate": [3, 0, 0]}]})");
-    const LoadedScene loaded = loadScene(dir.file("scene.json"));
+    const LoadedScene loaded = loadSceneFile(dir.file("scene.json"));
     ASSERT_EQ(loaded.scene.objects.size(), 2u);
     EXPECT_EQ(loaded.scene.objects[0].mesh, loaded.scene.objects[1].mesh);  // read once
     EXPECT_EQ(loaded.triangles, 2 * loaded.scene.objects[0].mesh->triangleCount());
@@ -136,7 +136,7 @@ TEST(SceneFile, BareMeshIsFramedByItsBoundingSphere) {
     SceneLoadOptions options;
     options.width = 300;
     options.height = 200;
-    const LoadedScene loaded = loadScene(dir.file("s.ply"), options);
+    const LoadedScene loaded = loadSceneFile(dir.file("s.ply"), options);
     const Scene& s = loaded.scene;
     EXPECT_EQ(s.image.width, 300);
     EXPECT_NEAR(glm::distance(s.camera.target, glm::vec3(10, 0, 0)), 0.0f, 1e-5f);
@@ -151,7 +151,7 @@ TEST(SceneFile, FileTypeThatIsNeitherSceneNorMeshIsRefused) {
     TempDir dir;
     writeText(dir.file("scene.yaml"), "objects: []\n");
     try {
-        loadScene(dir.file("scene.yaml"));
+        loadSceneFile(dir.file("scene.yaml"));
         FAIL();
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("unknown file type"), std::string::npos) << e.what();
@@ -162,7 +162,7 @@ TEST(SceneFile, EveryBundledSceneLoads) {
     for (const auto& entry : std::filesystem::directory_iterator(sourceDir() + "/scenes")) {
         if (entry.path().extension() != ".json") continue;
         SCOPED_TRACE(entry.path().string());
-        const LoadedScene loaded = loadScene(entry.path().string());
+        const LoadedScene loaded = loadSceneFile(entry.path().string());
         EXPECT_GT(loaded.triangles, 0u);
     }
 }

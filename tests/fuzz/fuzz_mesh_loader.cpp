@@ -11,12 +11,12 @@
 #include <cstdlib>
 #include <string>
 
-#include "tracer/renderer.hpp"
-#include "tracer/scene/error.hpp"
-#include "tracer/scene/framing.hpp"
-#include "tracer/scene/mesh_loader.hpp"
-#include "tracer/scene/scene_validation.hpp"
-#include "tracer/trace_scene.hpp"
+#include "tracer/embree/renderer.hpp"
+#include <celray/error.hpp>
+#include "toon/scene/framing.hpp"
+#include <celray/mesh_loader.hpp>
+#include <celray/scene_validation.hpp>
+#include <celray/trace.hpp>
 
 namespace {
 

@@ -8,9 +8,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "tracer/scene/error.hpp"
-#include "tracer/scene/scene_file.hpp"
-#include "tracer/scene/scene_validation.hpp"
+#include <celray/error.hpp>
+#include <celray/scene_file.hpp>
+#include <celray/scene_validation.hpp>
 
 namespace {
 // A broken promise is reported by name, then aborts so libFuzzer keeps the input.

@@ -9,13 +9,13 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/test_support.hpp"
-#include "tracer/renderer.hpp"
-#include "tracer/scene/error.hpp"
-#include "tracer/scene/framing.hpp"
-#include "tracer/scene/mesh_loader.hpp"
-#include "tracer/scene/scene_file.hpp"
-#include "tracer/scene/scene_validation.hpp"
-#include "tracer/trace_scene.hpp"
+#include "tracer/embree/renderer.hpp"
+#include <celray/error.hpp>
+#include "toon/scene/framing.hpp"
+#include <celray/mesh_loader.hpp>
+#include <celray/scene_file.hpp>
+#include <celray/scene_validation.hpp>
+#include <celray/trace.hpp>
 
 using namespace celray;
 using namespace celray::testing;
@@ -58,11 +58,9 @@ void renderTiny(const LoadedMesh& loaded) {
     object.mesh = loaded.mesh;
     scene.objects.push_back(object);
     frameSphere(scene, boundingSphere(*loaded.mesh));
+    scene.shadows = true;
     validateScene(scene);
-    const TraceScene traced(scene);
-    RenderOptions options;
-    options.shadows = true;
-    for (const glm::vec4& c : render(scene, traced, options).color) ASSERT_TRUE(std::isfinite(c.r + c.g + c.b));
+    for (const glm::vec4& c : render(scene).color) ASSERT_TRUE(std::isfinite(c.r + c.g + c.b));
 }
 
 }  // namespace
@@ -91,7 +89,7 @@ TEST(RegressionInputs, ScenesFoundByTheFuzzerParseOrAreRefused) {
     for (const std::string& path : files) {
         SCOPED_TRACE(path);
         try {
-            loadScene(path);
+            loadSceneFile(path);
             ADD_FAILURE() << "expected a refusal";
         } catch (const Error& e) {
             expectOneLineNamingTheFile(path, e.what());

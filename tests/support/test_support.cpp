@@ -9,8 +9,8 @@
 
 #include <sys/wait.h>
 
-#include "tracer/renderer.hpp"
-#include "tracer/trace_scene.hpp"
+#include "tracer/embree/renderer.hpp"
+#include <celray/trace.hpp>
 
 namespace celray::testing {
 
@@ -79,12 +79,14 @@ Scene sceneWithMesh(const TriangleMesh& mesh, int width, int height) {
 }
 
 Framebuffer renderScene(const Scene& scene, bool shadows, int threads) {
-    const TraceScene traced(scene);
+    Scene withShadows = scene;
+    withShadows.shadows = shadows;
+    const TraceScene traced(withShadows);
     RenderOptions options;
-    options.shadows = shadows;
-    options.keepRecords = true;
     options.threads = threads;
-    return render(scene, traced, options);
+    FramebufferOptions records;
+    records.keepRecords = true;
+    return renderFramebuffer(withShadows, traced, options, records);
 }
 
 }  // namespace celray::testing

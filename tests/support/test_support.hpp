@@ -3,8 +3,8 @@
 #include <memory>
 #include <string>
 
-#include "tracer/framebuffer.hpp"
-#include "tracer/scene/scene.hpp"
+#include "toon/image/framebuffer.hpp"
+#include <celray/scene.hpp>
 
 namespace celray::testing {
 

@@ -22,7 +22,7 @@ add_custom_command(
     COMMENT "Embedding the raster shaders"
     VERBATIM)
 
-add_library(celray_raster
+celray_library(celray_raster
     gl_functions.cpp
     headless_context.cpp
     shader_sources.cpp
@@ -30,8 +30,6 @@ add_library(celray_raster
     render_target.cpp
     raster_renderer.cpp
     ${CELRAY_EMBEDDED_SHADERS})
-target_include_directories(celray_raster PUBLIC ${PROJECT_SOURCE_DIR})
-target_include_directories(celray_raster SYSTEM PUBLIC ${CELRAY_GLCOREARB_INCLUDE_DIR} PRIVATE ${CELRAY_EGL_INCLUDE_DIR})
-target_link_libraries(celray_raster
-    PUBLIC celray_scene celray_tracer celray_toon glm::glm
-    PRIVATE celray_warnings ${CELRAY_EGL_LIBRARY})
+# GL and EGL headers stay private: nothing above this folder sees them.
+target_include_directories(celray_raster SYSTEM PRIVATE ${CELRAY_GLCOREARB_INCLUDE_DIR} ${CELRAY_EGL_INCLUDE_DIR})
+target_link_libraries(celray_raster PUBLIC celray_scene celray_image PRIVATE ${CELRAY_EGL_LIBRARY})

@@ -5,7 +5,7 @@
 
 #include <EGL/egl.h>
 
-#include "tracer/scene/error.hpp"
+#include <celray/error.hpp>
 
 namespace celray::raster {
 

@@ -9,7 +9,7 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
-#include "tracer/scene/error.hpp"
+#include <celray/error.hpp>
 
 namespace celray::raster {
 
@@ -109,21 +109,6 @@ std::vector<Candidate> deviceCandidates(bool includeSoftware, std::vector<std::s
 }
 
 }  // namespace
-
-bool parseGlPlatform(const std::string& name, GlPlatform& out) {
-    if (name == "auto") { out = GlPlatform::Auto; return true; }
-    if (name == "device") { out = GlPlatform::Device; return true; }
-    if (name == "surfaceless") { out = GlPlatform::Surfaceless; return true; }
-    return false;
-}
-
-const char* glPlatformName(GlPlatform platform) {
-    switch (platform) {
-        case GlPlatform::Device: return "device";
-        case GlPlatform::Surfaceless: return "surfaceless";
-        default: return "auto";
-    }
-}
 
 HeadlessContext::HeadlessContext(GlPlatform platform) {
     std::vector<std::string> notes;
@@ -228,3 +213,22 @@ void HeadlessContext::makeCurrent() const {
 }
 
 }  // namespace celray::raster
+
+namespace celray {
+
+bool parseGlPlatform(const std::string& name, GlPlatform& out) {
+    if (name == "auto") { out = GlPlatform::Auto; return true; }
+    if (name == "device") { out = GlPlatform::Device; return true; }
+    if (name == "surfaceless") { out = GlPlatform::Surfaceless; return true; }
+    return false;
+}
+
+const char* glPlatformName(GlPlatform platform) {
+    switch (platform) {
+        case GlPlatform::Device: return "device";
+        case GlPlatform::Surfaceless: return "surfaceless";
+        default: return "auto";
+    }
+}
+
+}  // namespace celray

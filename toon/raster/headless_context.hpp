@@ -7,18 +7,10 @@
 // a 1x1 pbuffer is the fallback where that extension is missing).
 #include <string>
 
+#include <celray/raster.hpp>
 #include "toon/raster/gl_functions.hpp"
 
 namespace celray::raster {
-
-enum class GlPlatform {
-    Auto,         // a hardware EGL device if one works, else surfaceless
-    Device,       // EGL devices only (hardware first, then Mesa's software device)
-    Surfaceless,  // Mesa's surfaceless platform only
-};
-
-bool parseGlPlatform(const std::string& name, GlPlatform& out);
-const char* glPlatformName(GlPlatform platform);
 
 class HeadlessContext {
 public:

@@ -1,5 +1,7 @@
 #include "toon/raster/raster_renderer.hpp"
 
+#include <celray/scene_validation.hpp>
+
 #include <chrono>
 #include <algorithm>
 #include <climits>
@@ -7,18 +9,18 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "toon/image/framebuffer.hpp"
+#include "toon/raster/headless_context.hpp"
 #include "toon/raster/render_target.hpp"
 #include "toon/raster/shader_program.hpp"
 #include "toon/raster/shader_sources.hpp"
-#include "tracer/scene/error.hpp"
+#include <celray/error.hpp>
+#include "toon/base/timing.hpp"
 
 namespace celray::raster {
 
 namespace {
 
-double secondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 struct GpuMesh {
     GLuint positions = 0, normals = 0, indices = 0;
@@ -291,3 +293,13 @@ const RasterSetup& RasterRenderer::setup() const { return impl_->setup; }
 std::string RasterRenderer::deviceDescription() const { return impl_->context->description(); }
 
 }  // namespace celray::raster
+
+namespace celray {
+
+Image renderRaster(const Scene& scene, const RasterOptions& options) {
+    validateScene(scene);
+    raster::RasterRenderer renderer(scene, options);
+    return toImage(renderer.render().image);
+}
+
+}  // namespace celray

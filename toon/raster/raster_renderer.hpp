@@ -14,21 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "toon/raster/headless_context.hpp"
-#include "tracer/framebuffer.hpp"
-#include "tracer/image_io.hpp"
-#include "tracer/scene/scene.hpp"
+#include <celray/raster.hpp>
+#include <celray/image.hpp>
+#include <celray/scene.hpp>
 
 namespace celray::raster {
-
-struct RasterOptions {
-    GlPlatform platform = GlPlatform::Auto;
-    // A folder with phong.vert and phong.frag of the seed's interface; empty: the built-in shaders
-    // for the scene's ToonPreset (the seed's own files when the preset is the seed's).
-    std::string shaderFolder;
-    // Also build the probe pass (renderProbe), which the comparison uses.
-    bool probe = false;
-};
 
 struct RasterFrame {
     Image8 image;               // RGB, top row first, as glReadPixels of the RGBA8 target gives it

@@ -4,7 +4,7 @@
 #include <cstring>
 #include <string>
 
-#include "tracer/scene/error.hpp"
+#include <celray/error.hpp>
 
 namespace celray::raster {
 

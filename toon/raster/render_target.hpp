@@ -8,7 +8,7 @@
 #include <glm/glm.hpp>
 
 #include "toon/raster/gl_functions.hpp"
-#include "tracer/image_io.hpp"
+#include <celray/image_file.hpp>
 
 namespace celray::raster {
 

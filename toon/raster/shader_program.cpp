@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "tracer/scene/error.hpp"
+#include <celray/error.hpp>
 
 namespace celray::raster {
 

@@ -8,8 +8,9 @@
 #include <sstream>
 
 #include "toon/raster/embedded_shaders.hpp"
-#include "tracer/image_io.hpp"
-#include "tracer/scene/error.hpp"
+#include <celray/image_file.hpp>
+#include <celray/error.hpp>
+#include "toon/base/atomic_file.hpp"
 
 namespace celray::raster {
 

@@ -5,7 +5,7 @@
 // own pair (--raster-shaders DIR) is taken as it is.
 #include <string>
 
-#include "toon/shading/toon_preset.hpp"
+#include <celray/toon_preset.hpp>
 
 namespace celray::raster {
 

@@ -1,4 +1,3 @@
-# The shading model: pure functions of a hit record. No Embree, no GL.
-add_library(celray_toon toon_shading.cpp toon_preset.cpp)
-target_include_directories(celray_toon PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(celray_toon PUBLIC glm::glm PRIVATE celray_warnings)
+# The toon model: the scalar reference of the seed's fragment shader and its presets. No Embree, no GL.
+celray_library(celray_shading toon_shading.cpp toon_preset.cpp)
+target_link_libraries(celray_shading PUBLIC celray_base glm::glm)

@@ -1,4 +1,4 @@
-#include "toon/shading/toon_preset.hpp"
+#include <celray/toon_preset.hpp>
 
 #include <stdexcept>
 

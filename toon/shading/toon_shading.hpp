@@ -4,8 +4,8 @@
 #include <glm/glm.hpp>
 
 #include "toon/shading/hit_record.hpp"
-#include "toon/shading/material.hpp"
-#include "toon/shading/toon_preset.hpp"
+#include <celray/material.hpp>
+#include <celray/toon_preset.hpp>
 
 namespace celray {
 

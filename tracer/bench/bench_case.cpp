@@ -9,21 +9,19 @@
 
 #include <sys/resource.h>
 
-#include "tracer/bench/primary_traversal.hpp"
+#include "tracer/embree/primary_traversal.hpp"
 #include "tracer/bench/process_memory.hpp"
-#include "tracer/renderer.hpp"
-#include "tracer/scene/mesh_topology.hpp"
-#include "tracer/scene/scene_file.hpp"
-#include "tracer/scene/scene_validation.hpp"
-#include "tracer/scene/vertex_normals.hpp"
+#include "tracer/embree/renderer.hpp"
+#include "toon/mesh/mesh_topology.hpp"
+#include <celray/scene_file.hpp>
+#include <celray/scene_validation.hpp>
+#include "toon/mesh/vertex_normals.hpp"
+#include "toon/base/timing.hpp"
 
 namespace celray::bench {
 
 namespace {
 
-double secondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 std::string ofTotal(const char* what, int i, int n) { return std::string(what) + " " + std::to_string(i + 1) + "/" + std::to_string(n); }
 
@@ -57,12 +55,14 @@ void timed(std::vector<double>& wall, std::vector<double>& cpu, Frame&& frame) {
     cpu.push_back(processCpuSeconds() - before);
 }
 
+// Shadows are the scene's setting; the bench times the same geometry with and without them.
 double renderSeconds(const Scene& scene, const TraceScene& traced, int threads, bool shadows, RenderStats* keep = nullptr) {
+    Scene withShadows = scene;
+    withShadows.shadows = shadows;
     RenderOptions options;
     options.threads = threads;
-    options.shadows = shadows;
     RenderStats stats;
-    render(scene, traced, options, &stats);
+    render(withShadows, traced, options, &stats);
     if (keep) *keep = stats;
     return stats.seconds;
 }
@@ -91,7 +91,7 @@ BenchCase runBenchCase(const std::string& path, const std::string& label, const 
         traced.reset();
         loaded = LoadedScene{};  // the previous repetition's arrays are gone before the next load
         stage(ofTotal("load", r, setupRepeat));
-        LoadedScene fresh = loadScene(path, loadOptions);
+        LoadedScene fresh = loadSceneFile(path, loadOptions);
         validateScene(fresh.scene);
         load.push_back(fresh.loadSeconds);
         normals.push_back(fresh.normalSeconds);
@@ -138,7 +138,7 @@ BenchCase runBenchCase(const std::string& path, const std::string& label, const 
         out.primaryRays = stats.primaryRays;
         RenderOptions reuse;
         reuse.threads = options.threads;
-        renderInto(scene, *traced, reuse, kept, &stats);
+        renderInto(scene, *traced, reuse, kept, {}, &stats);
         s.renderReused.push_back(stats.seconds);
         timed(s.shadows, s.shadowsCpu, [&] { return renderSeconds(scene, *traced, options.threads, true, &stats); });
         out.shadowRays = stats.shadowRays;

@@ -8,7 +8,7 @@
 
 #include "tracer/bench/raster_frame.hpp"
 #include "tracer/bench/timing_summary.hpp"
-#include "tracer/trace_scene.hpp"
+#include <celray/trace.hpp>
 
 namespace celray::bench {
 

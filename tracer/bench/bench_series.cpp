@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <random>
 
-#include "tracer/scene/error.hpp"
-#include "tracer/scene/procedural_meshes.hpp"
+#include <celray/error.hpp>
+#include <celray/procedural_meshes.hpp>
 
 namespace celray::bench {
 

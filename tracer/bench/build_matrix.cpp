@@ -4,8 +4,8 @@
 #include <memory>
 #include <sstream>
 
-#include "tracer/bench/primary_traversal.hpp"
-#include "tracer/renderer.hpp"
+#include "tracer/embree/primary_traversal.hpp"
+#include "tracer/embree/renderer.hpp"
 
 namespace celray::bench {
 

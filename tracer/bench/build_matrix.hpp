@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "tracer/bench/timing_summary.hpp"
-#include "tracer/scene/scene.hpp"
-#include "tracer/trace_scene.hpp"
+#include <celray/scene.hpp>
+#include <celray/trace.hpp>
 
 namespace celray::bench {
 

@@ -7,6 +7,7 @@
 
 #include "toon/raster/raster_renderer.hpp"
 #include "tracer/bench/timing_summary.hpp"
+#include "toon/base/timing.hpp"
 
 namespace celray::bench {
 
@@ -15,7 +16,7 @@ RasterTiming timeRasterFrame(const Scene& scene, int repeat) {
     try {
         const auto start = std::chrono::steady_clock::now();
         raster::RasterRenderer renderer(scene);
-        timing.setupSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        timing.setupSeconds = secondsSince(start);
         timing.device = renderer.deviceDescription();
         renderer.render();  // the first frame pays for lazy driver work (llvmpipe compiles its shaders on first use)
         std::vector<double> seconds;

@@ -4,7 +4,7 @@
 // traced frame.
 #include <string>
 
-#include "tracer/scene/scene.hpp"
+#include <celray/scene.hpp>
 
 namespace celray::bench {
 

@@ -1,8 +1,8 @@
-# The celray command line. Subcommands are a library so tests and tools can link them.
-add_library(celray_cli command_support.cpp scene_arguments.cpp render_command.cpp
+# The celray command line. Subcommands are a library so tests and tools can link them. The
+# program links the static layers directly (no shared library to load at start-up).
+celray_library(celray_cli command_support.cpp scene_arguments.cpp render_command.cpp
     raster_command.cpp compare_command.cpp bench_command.cpp)
-target_include_directories(celray_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(celray_cli PUBLIC celray_tracer celray_scene celray_raster celray_compare celray_bench CLI11::CLI11 PRIVATE celray_warnings)
+target_link_libraries(celray_cli PUBLIC celray_embree celray_scene celray_raster celray_compare celray_bench CLI11::CLI11)
 
 add_executable(celray main.cpp)
-target_link_libraries(celray PRIVATE celray_cli celray_warnings)
+target_link_libraries(celray PRIVATE celray_cli celray_warnings celray_internal)

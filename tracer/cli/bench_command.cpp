@@ -11,10 +11,11 @@
 #include "tracer/bench/bench_series.hpp"
 #include "tracer/bench/build_matrix.hpp"
 #include "tracer/cli/command_support.hpp"
-#include "tracer/image_io.hpp"
-#include "tracer/scene/error.hpp"
-#include "tracer/scene/scene_file.hpp"
-#include "tracer/scene/scene_validation.hpp"
+#include <celray/image_file.hpp>
+#include <celray/error.hpp>
+#include <celray/scene_file.hpp>
+#include <celray/scene_validation.hpp>
+#include "toon/base/atomic_file.hpp"
 
 namespace celray::cli {
 
@@ -108,7 +109,7 @@ int runExplore(const BenchArguments& args, const std::string& path, BenchProgres
     load.width = options.width;
     load.height = options.height;
     load.recomputeNormals = options.recomputeNormals;
-    LoadedScene loaded = loadScene(path, load);
+    LoadedScene loaded = loadSceneFile(path, load);
     validateScene(loaded.scene);
     const bench::Exploration exploration = bench::explore(loaded.scene, options.build, options.repeat, options.threads, options.progress);
     progress.line("explore: " + std::to_string(loaded.triangles) + " triangles, " + std::to_string(loaded.scene.image.width) + "x" +

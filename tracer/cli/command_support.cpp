@@ -9,8 +9,9 @@
 
 #include <unistd.h>
 
-#include "tracer/image_io.hpp"
-#include "tracer/scene/error.hpp"
+#include <celray/image_file.hpp>
+#include <celray/error.hpp>
+#include "toon/base/atomic_file.hpp"
 
 namespace celray::cli {
 
@@ -98,9 +99,6 @@ void StageTimer::print(bool enabled) const {
     std::fprintf(stderr, "%s\n", line.c_str());
 }
 
-double secondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 void printWarnings(const std::vector<std::string>& warnings) {
     for (const std::string& w : warnings) std::fprintf(stderr, "celray: warning: %s\n", w.c_str());

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "tracer/scene/scene.hpp"
+#include <celray/scene.hpp>
 
 namespace celray::cli {
 
@@ -40,7 +40,6 @@ private:
     std::vector<std::pair<std::string, double>> stages_;
 };
 
-double secondsSince(std::chrono::steady_clock::time_point start);
 
 void printWarnings(const std::vector<std::string>& warnings);
 

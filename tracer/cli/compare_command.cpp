@@ -1,3 +1,4 @@
+#include "toon/base/timing.hpp"
 #include "tracer/cli/compare_command.hpp"
 
 #include <chrono>
@@ -6,9 +7,9 @@
 #include <filesystem>
 #include <memory>
 
-#include "toon/compare/compare.hpp"
+#include <celray/compare.hpp>
 #include "tracer/cli/scene_arguments.hpp"
-#include "tracer/scene/error.hpp"
+#include <celray/error.hpp>
 
 namespace celray::cli {
 
@@ -22,8 +23,8 @@ struct CompareArguments {
     std::string platform = "auto";
     int threads = 0;
     int tolerance = 1;
-    float bandEpsilon = compare::kDefaultBandEpsilon;
-    float silhouetteEpsilon = compare::kDefaultSilhouetteEpsilon;
+    float bandEpsilon = kDefaultBandEpsilon;
+    float silhouetteEpsilon = kDefaultSilhouetteEpsilon;
 };
 
 // The output folder may be new (its parent must exist), never a file.
@@ -40,8 +41,8 @@ void prepareOutputFolder(const std::string& folder) {
 }
 
 int runCompare(const CompareArguments& args) {
-    raster::GlPlatform platform;
-    if (!raster::parseGlPlatform(args.platform, platform)) throw Error("--gl-platform " + args.platform + ": expected auto, device or surfaceless");
+    GlPlatform platform;
+    if (!parseGlPlatform(args.platform, platform)) throw Error("--gl-platform " + args.platform + ": expected auto, device or surfaceless");
     if (args.tolerance < 0 || args.tolerance > 255) throw Error("--tolerance: expected 0..255 levels");
     if (!(args.bandEpsilon >= 0.0f && args.bandEpsilon < 1.0f) || !(args.silhouetteEpsilon >= 0.0f && args.silhouetteEpsilon < 1.0f))
         throw Error("--band-epsilon and --silhouette-epsilon must be in [0, 1)");
@@ -63,7 +64,7 @@ int runCompare(const CompareArguments& args) {
         refuseToOverwriteInputs(path, traceScene);
     }
 
-    compare::CompareOptions options;
+    CompareOptions options;
     options.raster.platform = platform;
     options.raster.shaderFolder = args.shaders;
     options.threads = args.threads;
@@ -77,13 +78,13 @@ int runCompare(const CompareArguments& args) {
             endProgressLine();
             std::fprintf(stderr, "celray: %s\n", line.c_str());
         };
-    compare::CompareResult result = compare::compareScenes(rasterScene, traceScene, options);
+    CompareResult result = compareScenes(rasterScene, traceScene, options);
     endProgressLine();
-    compare::writeCompareReport(args.output, result);
+    writeCompareReport(args.output, result);
     for (const std::string& note : result.run.notes) std::fprintf(stderr, "celray: note: %s\n", note.c_str());
     timer.print(args.scene.verbose);
 
-    const compare::CompareMetrics& m = result.analysis.metrics;
+    const CompareMetrics& m = result.analysis.metrics;
     char psnr[32] = "inf (identical)";
     if (std::isfinite(m.psnr)) std::snprintf(psnr, sizeof psnr, "%.2f dB", m.psnr);
     std::printf("celray: compare %s: %.3f %% identical, %.3f %% within 1/255, max %d/255, PSNR %s, coverage IoU %.5f, "

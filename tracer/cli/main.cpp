@@ -10,7 +10,7 @@
 #include "tracer/cli/compare_command.hpp"
 #include "tracer/cli/raster_command.hpp"
 #include "tracer/cli/render_command.hpp"
-#include "tracer/scene/error.hpp"
+#include <celray/error.hpp>
 
 int main(int argc, char** argv) {
     using namespace celray::cli;

@@ -1,3 +1,4 @@
+#include "toon/base/timing.hpp"
 #include "tracer/cli/raster_command.hpp"
 
 #include <chrono>
@@ -7,8 +8,8 @@
 #include "toon/raster/raster_renderer.hpp"
 #include "toon/raster/shader_sources.hpp"
 #include "tracer/cli/scene_arguments.hpp"
-#include "tracer/image_io.hpp"
-#include "tracer/scene/error.hpp"
+#include <celray/image_file.hpp>
+#include <celray/error.hpp>
 
 namespace celray::cli {
 
@@ -22,22 +23,22 @@ struct RasterArguments {
     std::string writeShaders;
 };
 
-raster::GlPlatform platformArgument(const std::string& name) {
-    raster::GlPlatform platform;
-    if (!raster::parseGlPlatform(name, platform)) throw Error("--gl-platform " + name + ": expected auto, device or surfaceless");
+GlPlatform platformArgument(const std::string& name) {
+    GlPlatform platform;
+    if (!parseGlPlatform(name, platform)) throw Error("--gl-platform " + name + ": expected auto, device or surfaceless");
     return platform;
 }
 
 int runRaster(const RasterArguments& args) {
     checkWritableImagePath(args.output);
-    const raster::GlPlatform platform = platformArgument(args.platform);
+    const GlPlatform platform = platformArgument(args.platform);
     StageTimer timer;
     LoadedScene loaded = loadSceneWithArguments(args.scene, timer);
     const Scene& scene = loaded.scene;
     refuseToOverwriteInputs(args.output, scene);
     if (scene.shadows) std::fprintf(stderr, "celray: note: the raster version has no shadows (the seed's program casts none)\n");
 
-    raster::RasterOptions options;
+    RasterOptions options;
     options.platform = platform;
     options.shaderFolder = args.shaders;
     raster::RasterRenderer renderer(scene, options);
@@ -51,7 +52,7 @@ int runRaster(const RasterArguments& args) {
     timer.add("read", frame.readSeconds);
 
     const auto writeStart = std::chrono::steady_clock::now();
-    writeImage(args.output, frame.image);
+    writeImage(frame.image, args.output);
     timer.add("write", secondsSince(writeStart));
     timer.print(args.scene.verbose);
     if (args.scene.verbose)

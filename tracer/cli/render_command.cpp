@@ -1,3 +1,4 @@
+#include "toon/base/timing.hpp"
 #include "tracer/cli/render_command.hpp"
 
 #include <chrono>
@@ -5,10 +6,10 @@
 #include <memory>
 
 #include "tracer/cli/scene_arguments.hpp"
-#include "tracer/image_io.hpp"
-#include "tracer/renderer.hpp"
-#include "tracer/scene/error.hpp"
-#include "tracer/trace_scene.hpp"
+#include <celray/image_file.hpp>
+#include "tracer/embree/renderer.hpp"
+#include <celray/error.hpp>
+#include <celray/trace.hpp>
 
 namespace celray::cli {
 
@@ -34,18 +35,17 @@ int runRender(const RenderArguments& args) {
     timer.add("bvh", traced.buildSeconds());
 
     RenderOptions options;
-    options.shadows = scene.shadows;
     options.threads = args.threads;
     options.clampSamples = !isFloatFormat(args.output);
     options.progress = terminalProgress("tracing");
     options.cancel = &interruptFlag();
     RenderStats stats;
-    Framebuffer framebuffer = render(scene, traced, options, &stats);
+    const Image framebuffer = render(scene, traced, options, &stats);
     endProgressLine();
     timer.add("trace", stats.seconds);
 
     const auto writeStart = std::chrono::steady_clock::now();
-    writeImage(args.output, framebuffer);
+    writeImage(framebuffer, args.output);
     timer.add("write", secondsSince(writeStart));
     timer.print(args.scene.verbose);
     if (args.scene.verbose) {

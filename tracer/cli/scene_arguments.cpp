@@ -1,7 +1,7 @@
 #include "tracer/cli/scene_arguments.hpp"
 
-#include "tracer/scene/error.hpp"
-#include "tracer/scene/scene_validation.hpp"
+#include <celray/error.hpp>
+#include <celray/scene_validation.hpp>
 
 namespace celray::cli {
 
@@ -22,7 +22,7 @@ LoadedScene loadSceneWithArguments(const SceneArguments& args, StageTimer& timer
     options.flipNormals = args.flipNormals;
     options.recomputeNormals = args.recomputeNormals;
     if (!args.size.empty()) parseSize(args.size, options.width, options.height);
-    LoadedScene loaded = loadScene(args.scene, options);
+    LoadedScene loaded = loadSceneFile(args.scene, options);
     printWarnings(loaded.warnings);
     timer.add("load", loaded.loadSeconds);
     timer.add("normals", loaded.normalSeconds);

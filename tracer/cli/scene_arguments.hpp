@@ -6,7 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "tracer/cli/command_support.hpp"
-#include "tracer/scene/scene_file.hpp"
+#include <celray/scene_file.hpp>
 
 namespace celray::cli {
 

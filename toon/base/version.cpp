@@ -1,0 +1,7 @@
+#include <celray/version.hpp>
+
+namespace celray {
+
+const char* version() { return CELRAY_VERSION; }
+
+}  // namespace celray

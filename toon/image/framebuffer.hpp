@@ -1,0 +1,34 @@
+#pragma once
+// What a render produces inside celray: the image plus, for the comparison tools, the record of the
+// sample nearest each pixel centre.
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <celray/image.hpp>
+#include "toon/shading/toon_shading.hpp"
+
+namespace celray {
+
+constexpr std::uint32_t kNoHit = std::numeric_limits<std::uint32_t>::max();
+
+struct PixelRecord {
+    std::uint32_t object = kNoHit;     // index into Scene::objects
+    std::uint32_t primitive = kNoHit;  // triangle index within the object's mesh
+    float intensity = 0.0f;
+    float facing = 0.0f;
+    float intensityUnshadowed = 0.0f;  // what intensity would be without the shadow test
+    ToonBand band = ToonBand::Low;
+    bool silhouette = false;
+    bool shadowed = false;
+};
+
+struct Framebuffer : Image {
+    std::vector<PixelRecord> records;  // empty unless requested
+
+    Framebuffer() = default;
+    Framebuffer(int w, int h, bool withRecords)
+        : Image(w, h), records(withRecords ? std::size_t(w) * std::size_t(h) : 0) {}
+};
+
+}  // namespace celray

@@ -1,0 +1,26 @@
+#pragma once
+// Image files through OpenImageIO. Every write goes to a temporary file in the target folder that
+// is renamed over the target only once it is complete, so a failed or interrupted write leaves the
+// previous file untouched and no partial file behind.
+#include <string>
+
+#include <celray/image.hpp>
+
+namespace celray {
+
+// True for the formats written as float (.exr, .hdr, .pfm): they keep the unclamped linear values.
+// Every other format (.png, .tif, .jpg, ...) is written as 8-bit clamped, rounded values.
+bool isFloatFormat(const std::string& path);
+
+// Checks the extension names a format OpenImageIO can write and the folder exists and is writable,
+// before any work. Throws Error("<path>: ...").
+void checkWritableImagePath(const std::string& path);
+
+// Throws Error("<path>: ...") on failure; the target is then untouched.
+void writeImage(const Image& image, const std::string& path);
+void writeImage(const Image8& image, const std::string& path);
+
+// Reads any image OpenImageIO reads, converted to 8 bits per channel.
+Image8 readImage8(const std::string& path);
+
+}  // namespace celray

@@ -1,0 +1,47 @@
+#pragma once
+// Scene files (JSON, keys documented in scenes/README.md) and bare mesh files to a Scene.
+#include <string>
+#include <vector>
+
+#include <celray/mesh_loader.hpp>
+#include <celray/scene.hpp>
+
+namespace celray {
+
+// A parsed scene file before its meshes are read: what the fuzzer exercises, and what tools that
+// only inspect a scene need.
+struct SceneDescription {
+    Scene scene;                          // objects[i].mesh is still empty
+    std::vector<std::string> meshPaths;   // one per object, resolved against the scene file's folder
+    std::vector<bool> flipNormals;        // one per object
+};
+
+// Throws Error("<source>: <what>") for malformed JSON (with line and column), an unknown or
+// mistyped key, or a value out of range.
+SceneDescription parseSceneDescription(const std::string& jsonText, const std::string& source);
+
+struct SceneLoadOptions {
+    bool flipNormals = false;       // applies to every mesh
+    bool recomputeNormals = false;  // ignore normals in mesh files
+    int width = 0, height = 0;      // when positive, replace the scene's image size (before framing a bare mesh)
+};
+
+struct LoadedScene {
+    Scene scene;
+    std::vector<std::string> warnings;
+    double loadSeconds = 0.0;     // reading and parsing files (meshes read in parallel)
+    double normalSeconds = 0.0;   // normals, summed over meshes
+    std::size_t triangles = 0;
+};
+
+// A JSON scene file, or a bare mesh file framed by frameMesh(), with what a user should be told
+// about it (warnings, each a full line "<file>: <what>") and the time it took.
+LoadedScene loadSceneFile(const std::string& path, const SceneLoadOptions& options = {});
+
+// The same, the scene alone. Throws Error("<file>: <what is wrong>").
+Scene loadScene(const std::string& path, const SceneLoadOptions& options = {});
+
+// Reads the meshes a description names (each distinct file once, in parallel).
+LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions& options = {});
+
+}  // namespace celray

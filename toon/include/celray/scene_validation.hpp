@@ -1,0 +1,33 @@
+#pragma once
+// Checks made once every source of settings (scene file, command line) has been applied, before
+// anything large is allocated.
+#include <cstddef>
+#include <string>
+
+#include <celray/scene.hpp>
+
+namespace celray {
+
+constexpr int kMaxImageSide = 32768;
+constexpr int kMaxSamples = 16;
+
+// The largest coordinate, after an object's transform, that a vertex may have, and that the eye
+// and a point light may have. Embree's traversal asserts on (or, built without assertions, misses)
+// rays whose origin or direction exceeds about 1.8e18, and float squared lengths overflow near
+// 1.8e19; these keep every ray and every product the shader forms well inside both.
+constexpr float kMaxGeometryCoordinate = 1e16f;
+constexpr float kMaxViewCoordinate = 1e17f;
+
+// Bytes the tracer's framebuffer and per-pixel records need for an image of this size.
+std::size_t framebufferBytes(int width, int height);
+
+// Throws Error("<source>: image: ...") for a size of 0 or less, a side above kMaxImageSide, or a
+// framebuffer larger than half the memory celray may use: the machine's, or less under ulimit -v or a
+// control group's limit (the message gives the size it would need).
+void validateImageSettings(const ImageSettings& image, const std::string& source);
+
+// Camera, image, light (not at the eye, which leaves the seed's light direction undefined), toon
+// thresholds, and the extent of every object, the eye and the light (kMax...Coordinate).
+void validateScene(const Scene& scene);
+
+}  // namespace celray

@@ -1,0 +1,12 @@
+# Triangle meshes as flat arrays: file readers (OpenMesh), structural prechecks, normals, topology
+# summary, meshes generated in code. OpenMesh appears in this folder only.
+celray_library(celray_mesh
+    mesh_loader.cpp
+    mesh_file_check.cpp
+    mesh_file_off.cpp
+    mesh_file_ply.cpp
+    mesh_file_obj.cpp
+    vertex_normals.cpp
+    mesh_topology.cpp
+    procedural_meshes.cpp)
+target_link_libraries(celray_mesh PUBLIC celray_base glm::glm PRIVATE OpenMeshCore TBB::tbb)

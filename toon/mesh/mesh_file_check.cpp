@@ -1,0 +1,91 @@
+#include "toon/mesh/mesh_file_check.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <string_view>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <celray/error.hpp>
+#include "toon/mesh/mesh_file_walk.hpp"
+
+namespace celray {
+
+namespace {
+
+// The file's bytes, mapped read-only for the length of the check.
+class MappedFile {
+public:
+    explicit MappedFile(const std::string& path) {
+        fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+        if (fd_ < 0) return;
+        struct stat st {};
+        if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) return;
+        empty_ = st.st_size == 0;
+        if (st.st_size <= 0) return;
+        size_ = std::size_t(st.st_size);
+        void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd_, 0);
+        if (p == MAP_FAILED) {
+            size_ = 0;
+            return;
+        }
+        data_ = static_cast<const char*>(p);
+    }
+    ~MappedFile() {
+        if (data_) ::munmap(const_cast<char*>(data_), size_);
+        if (fd_ >= 0) ::close(fd_);
+    }
+    MappedFile(const MappedFile&) = delete;
+    MappedFile& operator=(const MappedFile&) = delete;
+    const char* data() const { return data_; }
+    std::size_t size() const { return size_; }
+    bool empty() const { return empty_; }
+
+private:
+    int fd_ = -1;
+    const char* data_ = nullptr;
+    std::size_t size_ = 0;
+    bool empty_ = false;
+};
+
+// OpenMesh's binary STL test: the size must be exactly what the triangle count in the header says.
+void checkStl(const char* data, std::size_t size, const Fail& fail) {
+    std::size_t i = 0;
+    while (i < size && (data[i] == ' ' || (data[i] >= '\t' && data[i] <= '\r'))) ++i;
+    if (size - i >= 5 && strncasecmp(data + i, "solid", 5) == 0) return;  // ASCII, or binary with an unlucky header
+    if (size < 84) fail("neither an ASCII STL (it does not start with \"solid\") nor a binary STL (shorter than its 84-byte header)");
+    std::uint32_t triangles = 0;
+    std::memcpy(&triangles, data + 80, 4);
+    const std::uint64_t expected = 84 + 50ull * triangles;
+    if (expected != size)
+        fail("neither an ASCII STL (it does not start with \"solid\") nor a complete binary STL (its header declares " +
+             std::to_string(triangles) + " triangles, " + std::to_string(expected) + " bytes, but the file has " +
+             std::to_string(size) + ")");
+}
+
+}  // namespace
+
+void checkMeshBytes(const char* data, std::size_t size, const std::string& path, const std::string& extension) {
+    const Fail fail = [&path](const std::string& what) { throw fileError(path, what); };
+    if (size >= 2 && ((data[0] == '\xff' && data[1] == '\xfe') || (data[0] == '\xfe' && data[1] == '\xff')))
+        fail("is UTF-16 text; celray reads mesh files written in ASCII or UTF-8");
+    if (extension == ".ply") checkPlyStructure(data, size, fail);
+    else if (extension == ".off") checkOffStructure(data, size, fail);
+    else if (extension == ".stl") checkStl(data, size, fail);
+    else if (extension == ".obj") checkObjStructure(data, size, path, fail);
+}
+
+void checkMeshFileStructure(const std::string& path, const std::string& extension) {
+    const MappedFile file(path);
+    if (file.empty()) throw fileError(path, "the file is empty (0 bytes)");
+    if (!file.data()) return;  // empty, unreadable or special: the reader reports it
+    checkMeshBytes(file.data(), file.size(), path, extension);
+}
+
+}  // namespace celray

@@ -1,0 +1,89 @@
+// The OBJ walk of the mesh file check: line by line, the way OpenMesh's OBJ reader splits lines.
+//
+// The OBJ reader is bounded by its lines, so this walk is about what it does wrongly rather than
+// forever: a face corner with no vertex index ("/6", "//3") trips an assertion that aborts the
+// process (Debian builds OpenMesh with assertions); a corner like "a/1" makes it use an
+// uninitialised index; a "v" or "vn" line it cannot parse is skipped silently, shifting every
+// later index onto the wrong vertex; and "mtllib" opens whatever path the file names, so a device
+// such as /dev/zero would be read without end.
+#include <sys/stat.h>
+
+#include <string>
+
+#include "toon/mesh/mesh_file_walk.hpp"
+
+namespace celray {
+
+namespace {
+
+std::string_view trimmed(std::string_view s) {
+    while (!s.empty() && TextCursor::isSpace(s.front())) s.remove_prefix(1);
+    while (!s.empty() && TextCursor::isSpace(s.back())) s.remove_suffix(1);
+    return s;
+}
+
+// What `stream >> int` accepts at the start of a component: an optional sign, then a digit.
+bool startsWithInteger(std::string_view s) {
+    std::size_t i = (!s.empty() && (s[0] == '+' || s[0] == '-')) ? 1 : 0;
+    return i < s.size() && s[i] >= '0' && s[i] <= '9';
+}
+
+std::string shown(std::string_view s) {
+    std::string out(s.substr(0, 40));
+    for (char& c : out)
+        if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
+    return out;
+}
+
+void checkCorner(std::string_view corner, const std::string& where, const Fail& fail) {
+    if (corner.front() == '/') fail(where + "face corner '" + shown(corner) + "' has no vertex index");
+    for (std::size_t slash = corner.find('/'); slash != std::string_view::npos; slash = corner.find('/')) {
+        const std::string_view component = corner.substr(0, slash);
+        if (!component.empty() && !startsWithInteger(component))
+            fail(where + "face corner '" + shown(corner) + "': '" + shown(component) + "' is not an index");
+        corner.remove_prefix(slash + 1);
+    }
+}
+
+void checkVector(TextCursor& in, std::string_view keyword, const std::string& where, const Fail& fail) {
+    const char* what = keyword == "v" ? "vertex" : "normal";
+    for (int k = 0; k < 3; ++k) {
+        const std::string_view t = in.token();
+        if (t.empty()) fail(where + std::string(what) + " has fewer than three numbers");
+        const NumberToken r = checkFloatToken(t);
+        if (r == NumberToken::NonFinite) fail(where + std::string(what) + " has a non-finite value (NaN or inf)");
+        if (r != NumberToken::Ok) fail(where + std::string(what) + " " + describeBadNumber(t, r, "a float"));
+    }
+}
+
+void checkMaterialLibrary(std::string_view name, const std::string& path, const std::string& where, const Fail& fail) {
+    // The reader opens the name relative to the OBJ file's folder, as it is written.
+    const auto slash = path.rfind('/');
+    const std::string library = (slash == std::string::npos ? std::string("./") : path.substr(0, slash + 1)) + std::string(name);
+    struct stat st {};
+    if (::stat(library.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+        fail(where + "mtllib names " + shown(name) + ", which is not a regular file");
+}
+
+}  // namespace
+
+void checkObjStructure(const char* data, std::size_t size, const std::string& path, const Fail& fail) {
+    TextCursor lines(data, data + size);
+    for (std::size_t number = 1; !lines.atEnd(); ++number) {
+        const std::string_view line = trimmed(lines.line());
+        if (line.empty() || line[0] == '#') continue;
+        TextCursor in(line.data(), line.data() + line.size());
+        const std::string_view keyword = in.token();
+        const std::string where = "line " + std::to_string(number) + ": ";
+        if (keyword == "v" || keyword == "vn") {
+            checkVector(in, keyword, where, fail);
+        } else if (keyword == "f") {
+            for (std::string_view corner = in.token(); !corner.empty(); corner = in.token()) checkCorner(corner, where, fail);
+        } else if (keyword == "mtllib") {
+            checkMaterialLibrary(trimmed(std::string_view(in.position(), std::size_t(line.data() + line.size() - in.position()))), path,
+                                 where, fail);
+        }
+    }
+}
+
+}  // namespace celray

@@ -1,0 +1,322 @@
+#include <celray/mesh_loader.hpp>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <stdexcept>
+
+#include <OpenMesh/Core/IO/IOManager.hh>
+#include <OpenMesh/Core/IO/importer/BaseImporter.hh>
+#include <OpenMesh/Core/System/omstream.hh>
+
+#include <celray/error.hpp>
+#include "toon/base/input_file.hpp"
+#include "toon/mesh/mesh_file_check.hpp"
+#include "toon/mesh/mesh_topology.hpp"
+#include "toon/mesh/vertex_normals.hpp"
+#include "toon/base/timing.hpp"
+#include "toon/base/paths.hpp"
+
+namespace celray {
+
+namespace {
+
+using OpenMesh::FaceHandle;
+using OpenMesh::HalfedgeHandle;
+using OpenMesh::VertexHandle;
+using OpenMesh::EdgeHandle;
+using OpenMesh::Vec2f;
+using OpenMesh::Vec3f;
+using OpenMesh::Vec3d;
+using OpenMesh::Vec3uc;
+using OpenMesh::Vec4uc;
+using OpenMesh::Vec4f;
+using Status = OpenMesh::Attributes::StatusInfo;
+
+// Receives what an OpenMesh reader parses and keeps only what rendering needs: positions, vertex
+// normals and fan-triangulated faces. Everything else the readers offer is ignored.
+class FlatImporter final : public OpenMesh::IO::BaseImporter {
+public:
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;
+    std::vector<unsigned char> hasNormal;
+    std::vector<glm::uvec3> triangles;
+    std::size_t faces = 0;
+    std::size_t repeatedIndexTriangles = 0;
+    std::string error;  // first structural problem seen; the reader cannot be stopped, so it is kept
+    // Every vertex and face takes at least a byte of the file. A reader that produces more is
+    // looping on a count the file does not back; throwing is the only way to stop it.
+    std::size_t limit = SIZE_MAX;
+
+    VertexHandle add_vertex(const Vec3f& p) override {
+        if (positions.size() >= limit) throw std::length_error("the reader produced more vertices than the file can hold");
+        positions.emplace_back(p[0], p[1], p[2]);
+        return VertexHandle(int(positions.size() - 1));
+    }
+    VertexHandle add_vertex() override { return add_vertex(Vec3f(0.0f, 0.0f, 0.0f)); }
+    HalfedgeHandle add_edge(VertexHandle, VertexHandle) override { return HalfedgeHandle(); }
+
+    FaceHandle add_face(const VHandles& ids) override {
+        if (faces >= limit) throw std::length_error("the reader produced more faces than the file can hold");
+        const int n = int(ids.size());
+        for (const VertexHandle& v : ids) {
+            if (!v.is_valid() || std::size_t(v.idx()) >= positions.size()) {
+                if (error.empty())
+                    error = "face " + std::to_string(faces) + " references vertex " + std::to_string(v.idx()) +
+                            ", but only " + std::to_string(positions.size()) + " vertices exist";
+                ++faces;
+                return FaceHandle();
+            }
+        }
+        if (n < 3) {  // readers pass on faces they reduced to fewer than three corners
+            ++repeatedIndexTriangles;
+            ++faces;
+            return FaceHandle();
+        }
+        // Fan triangulation, as OpenMesh's own triangulate() does for a polygon.
+        for (int k = 1; k + 1 < n; ++k) {
+            const glm::uvec3 t(ids[0].idx(), ids[k].idx(), ids[k + 1].idx());
+            if (t.x == t.y || t.y == t.z || t.x == t.z) {
+                ++repeatedIndexTriangles;
+                continue;
+            }
+            triangles.push_back(t);
+        }
+        return FaceHandle(int(faces++));
+    }
+    FaceHandle add_face(HalfedgeHandle) override { return FaceHandle(); }
+
+    void set_point(VertexHandle v, const Vec3f& p) override {
+        if (inRange(v)) positions[v.idx()] = glm::vec3(p[0], p[1], p[2]);
+    }
+    void set_normal(VertexHandle v, const Vec3f& n) override {
+        if (!inRange(v)) return;
+        // Readers set a vertex's normal right after adding the vertex: append without a resize.
+        if (normals.size() + 1 == positions.size() && std::size_t(v.idx()) == normals.size()) {
+            normals.emplace_back(n[0], n[1], n[2]);
+            hasNormal.push_back(1);
+            return;
+        }
+        if (normals.size() < positions.size()) {
+            normals.resize(positions.size(), glm::vec3(0.0f));
+            hasNormal.resize(positions.size(), 0);
+        }
+        normals[v.idx()] = glm::vec3(n[0], n[1], n[2]);
+        hasNormal[v.idx()] = 1;
+    }
+    void set_normal(VertexHandle v, const Vec3d& n) override { set_normal(v, Vec3f(n)); }
+
+    void reserve(unsigned int nV, unsigned int, unsigned int nF) override {
+        // Headers can lie; cap what a header alone may make us allocate.
+        positions.reserve(std::min(nV, 1u << 26));
+        triangles.reserve(std::min(nF, 1u << 26));
+        // Address space only until written; saves regrowing copies when the file has normals.
+        normals.reserve(std::min(nV, 1u << 26));
+        hasNormal.reserve(std::min(nV, 1u << 26));
+    }
+    size_t n_vertices() const override { return positions.size(); }
+    size_t n_faces() const override { return faces; }
+    size_t n_edges() const override { return 0; }
+
+    // Attributes celray does not render.
+    void add_face_texcoords(FaceHandle, VertexHandle, const std::vector<Vec2f>&) override {}
+    void add_face_texcoords(FaceHandle, VertexHandle, const std::vector<Vec3f>&) override {}
+    void set_face_texindex(FaceHandle, int) override {}
+    void set_halfedge(VertexHandle, HalfedgeHandle) override {}
+    void set_color(VertexHandle, const Vec3uc&) override {}
+    void set_color(VertexHandle, const Vec4uc&) override {}
+    void set_color(VertexHandle, const Vec3f&) override {}
+    void set_color(VertexHandle, const Vec4f&) override {}
+    void set_texcoord(VertexHandle, const Vec2f&) override {}
+    void set_status(VertexHandle, const Status&) override {}
+    void set_next(HalfedgeHandle, HalfedgeHandle) override {}
+    void set_face(HalfedgeHandle, FaceHandle) override {}
+    void request_face_texcoords2D() override {}
+    void set_texcoord(HalfedgeHandle, const Vec2f&) override {}
+    void set_texcoord(VertexHandle, const Vec3f&) override {}
+    void set_texcoord(HalfedgeHandle, const Vec3f&) override {}
+    void set_status(HalfedgeHandle, const Status&) override {}
+    void set_color(EdgeHandle, const Vec3uc&) override {}
+    void set_color(EdgeHandle, const Vec4uc&) override {}
+    void set_color(EdgeHandle, const Vec3f&) override {}
+    void set_color(EdgeHandle, const Vec4f&) override {}
+    void set_status(EdgeHandle, const Status&) override {}
+    void set_normal(FaceHandle, const Vec3f&) override {}
+    void set_normal(FaceHandle, const Vec3d&) override {}
+    void set_color(FaceHandle, const Vec3uc&) override {}
+    void set_color(FaceHandle, const Vec4uc&) override {}
+    void set_color(FaceHandle, const Vec3f&) override {}
+    void set_color(FaceHandle, const Vec4f&) override {}
+    void set_status(FaceHandle, const Status&) override {}
+    void add_texture_information(int, std::string) override {}
+
+private:
+    bool inRange(VertexHandle v) const { return v.is_valid() && std::size_t(v.idx()) < positions.size(); }
+};
+
+
+bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+std::string count(std::size_t n, const char* what) { return std::to_string(n) + " " + what; }
+
+
+// Some reader messages bypass omerr() and go straight to std::cerr; muted for the length of a read
+// (celray writes nothing to std::cerr itself; the command line uses stdio).
+class MutedCerr {
+public:
+    MutedCerr() : saved_(std::cerr.rdbuf(nullptr)) {}
+    ~MutedCerr() { std::cerr.rdbuf(saved_); }  // rdbuf() also clears the bad state writes left
+    MutedCerr(const MutedCerr&) = delete;
+    MutedCerr& operator=(const MutedCerr&) = delete;
+
+private:
+    std::streambuf* saved_;
+};
+
+// OpenMesh's readers print to their own streams; celray reports problems itself, once.
+void silenceOpenMesh() {
+    static std::once_flag once;
+    std::call_once(once, [] {
+        omerr().disable();
+        omlog().disable();
+        omout().disable();
+    });
+}
+
+}  // namespace
+
+const std::vector<std::string>& supportedMeshExtensions() {
+    static const std::vector<std::string> extensions = {".obj", ".ply", ".off", ".stl"};
+    return extensions;
+}
+
+bool isMeshFile(const std::string& path) {
+    const auto& exts = supportedMeshExtensions();
+    return std::find(exts.begin(), exts.end(), lowerExtension(path)) != exts.end();
+}
+
+LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
+    silenceOpenMesh();
+    const auto start = std::chrono::steady_clock::now();
+    requireReadableFile(path, "mesh");
+    if (!isMeshFile(path))
+        throw fileError(path, "unknown mesh format \"" + lowerExtension(path) + "\" (celray reads .obj, .ply, .off, .stl)");
+
+    // Refuses files whose declared counts the readers would loop or allocate on without bound.
+    checkMeshFileStructure(path, lowerExtension(path));
+
+    FlatImporter importer;
+    {
+        std::error_code ec;
+        const auto bytes = std::filesystem::file_size(path, ec);
+        if (!ec) importer.limit = std::size_t(bytes) + 16;
+    }
+    OpenMesh::IO::Options readOptions = OpenMesh::IO::Options::VertexNormal;
+    bool ok = false;
+    try {
+        // OpenMesh's readers are singletons that keep parse state in members: one read at a time.
+        static std::mutex readerMutex;
+        std::lock_guard<std::mutex> lock(readerMutex);
+        const MutedCerr muted;
+        ok = OpenMesh::IO::IOManager().read(path, importer, readOptions);
+    } catch (const std::exception& e) {
+        throw fileError(path, std::string("mesh reader failed: ") + e.what());
+    }
+    if (!ok) throw fileError(path, "not a readable " + lowerExtension(path).substr(1) + " mesh (the reader rejected it)");
+    if (!importer.error.empty()) throw fileError(path, importer.error);
+
+    LoadedMesh result;
+    auto mesh = std::make_shared<TriangleMesh>();
+    mesh->source = path;
+    mesh->stats.inputVertices = importer.positions.size();
+    mesh->stats.inputFaces = importer.faces;
+    if (importer.positions.empty()) throw fileError(path, "the mesh is empty (no vertices)");
+    if (importer.faces == 0)
+        throw fileError(path, "has " + count(importer.positions.size(), "vertices") + " but no faces (points or lines only)");
+    for (std::size_t i = 0; i < importer.positions.size(); ++i)
+        if (!finite(importer.positions[i]))
+            throw fileError(path, "vertex " + std::to_string(i) + " has a non-finite coordinate (NaN or inf)");
+
+    // Zero-area triangles can never be hit and have no normal; they are dropped and counted. The
+    // test takes the cross product faceNormal() takes: a triangle so large that its normal
+    // overflows float has no normal either (it would make NaN vertex normals).
+    std::vector<glm::uvec3>& tris = importer.triangles;
+    std::size_t degenerate = importer.repeatedIndexTriangles;
+    std::size_t kept = 0;
+    for (const glm::uvec3& t : tris) {
+        const glm::vec3 p0 = importer.positions[t.x], p1 = importer.positions[t.y], p2 = importer.positions[t.z];
+        const glm::vec3 n = glm::cross(p2 - p1, p0 - p1);
+        const float squaredLength = glm::dot(n, n);
+        if (squaredLength > 0.0f && std::isfinite(squaredLength)) tris[kept++] = t; else ++degenerate;
+    }
+    tris.resize(kept);
+    tris.shrink_to_fit();
+    mesh->stats.droppedDegenerate = degenerate;
+    if (tris.empty()) throw fileError(path, "has no triangle with non-zero area (" + count(degenerate, "degenerate dropped") + ")");
+    if (degenerate > 0) result.warnings.push_back(path + ": dropped " + count(degenerate, "zero-area triangles"));
+    result.readSeconds = secondsSince(start);
+
+    const auto normalStart = std::chrono::steady_clock::now();
+    const bool fileHasNormals = readOptions.check(OpenMesh::IO::Options::VertexNormal) &&
+                                importer.hasNormal.size() == importer.positions.size() &&
+                                std::all_of(importer.hasNormal.begin(), importer.hasNormal.end(), [](unsigned char h) { return h != 0; });
+    if (fileHasNormals && !options.recomputeNormals) {
+        std::size_t broken = 0, rescaled = 0;
+        for (glm::vec3& n : importer.normals) {
+            const float len = finite(n) ? std::sqrt(glm::dot(n, n)) : 0.0f;
+            if (!(len > 0.0f) || !std::isfinite(len)) { ++broken; continue; }
+            // Unit-length file normals are kept bit for bit; only visibly scaled ones are rescaled.
+            if (std::fabs(len - 1.0f) > 1e-3f) {
+                ++rescaled;
+                n /= len;
+            }
+        }
+        if (broken > 0) {
+            result.warnings.push_back(path + ": " + count(broken, "vertex normals") +
+                                      " in the file are zero or non-finite; all normals recomputed from the faces");
+            mesh->stats.repairedNormals = broken;
+            mesh->normals = computeVertexNormals(importer.positions, tris);
+        } else {
+            if (rescaled > 0)
+                result.warnings.push_back(path + ": " + count(rescaled, "vertex normals") + " in the file were not unit length; renormalised");
+            mesh->stats.repairedNormals = rescaled;
+            mesh->stats.normalsFromFile = true;
+            mesh->normals = std::move(importer.normals);
+        }
+    } else {
+        mesh->normals = computeVertexNormals(importer.positions, tris);
+    }
+    mesh->positions = std::move(importer.positions);
+    mesh->triangles = std::move(tris);
+
+    if (options.flipNormals) {
+        for (glm::uvec3& t : mesh->triangles) std::swap(t.y, t.z);
+        for (glm::vec3& n : mesh->normals) n = -n;
+        mesh->stats.normalsFlipped = true;
+    }
+    result.normalSeconds = secondsSince(normalStart);
+
+    const TopologySummary topology = summarizeTopology(mesh->positions, mesh->triangles);
+    mesh->stats.nonManifoldEdges = topology.nonManifoldEdges;
+    mesh->stats.closed = topology.closed;
+    mesh->stats.signedVolume = topology.signedVolume;
+    if (topology.nonManifoldEdges > 0)
+        result.warnings.push_back(path + ": " + count(topology.nonManifoldEdges, "non-manifold edges") +
+                                  " (shared by more than two triangles); kept as they are");
+    if (topology.closed) {
+        const double orientation = topology.signedVolume * normalWindingAgreement(*mesh);
+        if (orientation < 0.0)
+            result.warnings.push_back(path + ": closed mesh whose normals point inward; the seed shader renders it black "
+                                      "(use --flip-normals)");
+    }
+    result.mesh = std::move(mesh);
+    return result;
+}
+
+}  // namespace celray

@@ -1,0 +1,75 @@
+#include "toon/mesh/vertex_normals.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+
+#include <tbb/parallel_for.h>
+
+namespace celray {
+
+glm::vec3 faceNormal(const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2) {
+    const glm::vec3 n = glm::cross(p2 - p1, p0 - p1);
+    const float len = std::sqrt(glm::dot(n, n));
+    return len != 0.0f ? n / len : n;
+}
+
+namespace {
+
+// Each vertex sums the unit normals of its faces in increasing triangle order, which is the order
+// a serial scatter over the triangles adds them in: the sums are bit for bit those of the serial
+// loop, whatever the thread count. The faces of each vertex come from a counting sort (two linear
+// passes), after which every vertex is summed independently, in parallel.
+template <typename Offset>
+void sumFaceNormals(const std::vector<glm::vec3>& faces, const std::vector<glm::uvec3>& triangles,
+                    std::vector<glm::vec3>& normals) {
+    const std::size_t vertexCount = normals.size();
+    std::vector<Offset> start(vertexCount + 1, 0);
+    for (const glm::uvec3& t : triangles) {
+        ++start[std::size_t(t.x) + 1];
+        ++start[std::size_t(t.y) + 1];
+        ++start[std::size_t(t.z) + 1];
+    }
+    for (std::size_t v = 0; v < vertexCount; ++v) start[v + 1] += start[v];
+    // Every slot is written below: no zero fill.
+    const std::unique_ptr<std::uint32_t[]> incident(new std::uint32_t[std::size_t(start[vertexCount])]);
+    {
+        std::vector<Offset> next(start.begin(), start.end() - 1);
+        for (std::size_t i = 0; i < triangles.size(); ++i) {
+            const glm::uvec3 t = triangles[i];
+            incident[std::size_t(next[t.x]++)] = std::uint32_t(i);
+            incident[std::size_t(next[t.y]++)] = std::uint32_t(i);
+            incident[std::size_t(next[t.z]++)] = std::uint32_t(i);
+        }
+    }
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertexCount, 1 << 12), [&](const auto& range) {
+        for (std::size_t v = range.begin(); v != range.end(); ++v) {
+            glm::vec3 sum(0.0f);
+            for (Offset k = start[v]; k != start[v + 1]; ++k) sum += faces[incident[std::size_t(k)]];
+            const float len = std::sqrt(glm::dot(sum, sum));
+            normals[v] = len != 0.0f ? sum / len : sum;
+        }
+    });
+}
+
+}  // namespace
+
+std::vector<glm::vec3> computeVertexNormals(const std::vector<glm::vec3>& positions,
+                                            const std::vector<glm::uvec3>& triangles) {
+    std::vector<glm::vec3> faces(triangles.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 1 << 14), [&](const auto& range) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+            const glm::uvec3 t = triangles[i];
+            faces[i] = faceNormal(positions[t.x], positions[t.y], positions[t.z]);
+        }
+    });
+    std::vector<glm::vec3> normals(positions.size(), glm::vec3(0.0f));
+    if (3 * triangles.size() <= std::numeric_limits<std::uint32_t>::max())
+        sumFaceNormals<std::uint32_t>(faces, triangles, normals);
+    else
+        sumFaceNormals<std::size_t>(faces, triangles, normals);
+    return normals;
+}
+
+}  // namespace celray

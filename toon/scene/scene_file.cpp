@@ -1,0 +1,371 @@
+#include <celray/scene_file.hpp>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <nlohmann/json.hpp>
+#include <tbb/parallel_for.h>
+
+#include <celray/error.hpp>
+#include "toon/base/input_file.hpp"
+#include "toon/scene/framing.hpp"
+#include "toon/base/timing.hpp"
+#include "toon/base/paths.hpp"
+
+namespace celray {
+
+namespace {
+
+using nlohmann::json;
+
+// Reads one JSON object whose keys are all known; every read names the key path in its error.
+class ObjectReader {
+public:
+    ObjectReader(const json& value, std::string path, const std::string& source) : value_(value), path_(std::move(path)), source_(source) {
+        if (!value.is_object()) fail(path_, "expected an object, got " + typeName(value));
+    }
+
+    // Call after all reads: any key not read is unknown.
+    void rejectUnknownKeys(const std::vector<std::string>& known) const {
+        for (auto it = value_.begin(); it != value_.end(); ++it) {
+            if (std::find(known.begin(), known.end(), it.key()) == known.end()) {
+                std::string list;
+                for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+                fail(join(it.key()), "unknown key (known keys here: " + list + ")");
+            }
+        }
+    }
+
+    bool has(const char* key) const { return value_.contains(key); }
+    const json& at(const char* key) const { return value_.at(key); }
+    std::string join(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+    void number(const char* key, float& out) const {
+        if (!has(key)) return;
+        const json& v = at(key);
+        if (!v.is_number()) fail(join(key), "expected a number, got " + typeName(v));
+        if (!toFloat(v, out)) fail(join(key), "must be finite and within float range");
+    }
+    void integer(const char* key, int& out) const {
+        if (!has(key)) return;
+        const json& v = at(key);
+        if (!v.is_number_integer()) fail(join(key), "expected an integer, got " + typeName(v));
+        // An unsigned above LLONG_MAX would wrap to a negative number that looks in range.
+        if (v.is_number_unsigned() && v.get<unsigned long long>() > (1ULL << 31) - 1) fail(join(key), "integer out of range");
+        const auto n = v.get<long long>();
+        if (n < -(1LL << 31) || n > (1LL << 31) - 1) fail(join(key), "integer out of range");
+        out = int(n);
+    }
+    void boolean(const char* key, bool& out) const {
+        if (!has(key)) return;
+        const json& v = at(key);
+        if (!v.is_boolean()) fail(join(key), "expected true or false, got " + typeName(v));
+        out = v.get<bool>();
+    }
+    void string(const char* key, std::string& out) const {
+        if (!has(key)) return;
+        const json& v = at(key);
+        if (!v.is_string()) fail(join(key), "expected a string, got " + typeName(v));
+        out = v.get<std::string>();
+    }
+    std::vector<float> numbers(const char* key, std::size_t minCount, std::size_t maxCount) const {
+        const json& v = at(key);
+        const std::string what = minCount == maxCount ? std::to_string(minCount) : std::to_string(minCount) + " or " + std::to_string(maxCount);
+        if (!v.is_array() || v.size() < minCount || v.size() > maxCount)
+            fail(join(key), "expected an array of " + what + " numbers, got " + describe(v));
+        std::vector<float> out;
+        for (const json& e : v) {
+            if (!e.is_number()) fail(join(key), "expected an array of " + what + " numbers, got an element that is " + typeName(e));
+            float f = 0.0f;
+            if (!toFloat(e, f)) fail(join(key), "elements must be finite and within float range");
+            out.push_back(f);
+        }
+        return out;
+    }
+    void vec3(const char* key, glm::vec3& out) const {
+        if (!has(key)) return;
+        const auto v = numbers(key, 3, 3);
+        out = glm::vec3(v[0], v[1], v[2]);
+    }
+
+    // Through double: converting a double beyond float range straight to float is undefined.
+    static bool toFloat(const json& v, float& out) {
+        const double d = v.get<double>();
+        if (!std::isfinite(d) || std::fabs(d) > double(std::numeric_limits<float>::max())) return false;
+        out = float(d);
+        return true;
+    }
+
+    [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+        throw fileError(source_, key + ": " + what);
+    }
+
+    static std::string typeName(const json& v) {
+        switch (v.type()) {
+            case json::value_t::null: return "null";
+            case json::value_t::boolean: return "a boolean";
+            case json::value_t::string: return "a string";
+            case json::value_t::array: return "an array";
+            case json::value_t::object: return "an object";
+            case json::value_t::number_float: return "a number";
+            case json::value_t::number_integer:
+            case json::value_t::number_unsigned: return "an integer";
+            default: return "an unsupported value";
+        }
+    }
+    static std::string describe(const json& v) {
+        return v.is_array() ? "an array of " + std::to_string(v.size()) : typeName(v);
+    }
+
+private:
+    const json& value_;
+    std::string path_;
+    const std::string& source_;
+};
+
+void readImage(const ObjectReader& r, ImageSettings& image) {
+    r.integer("width", image.width);
+    r.integer("height", image.height);
+    r.vec3("background", image.background);
+    r.integer("samples", image.samples);
+    r.rejectUnknownKeys({"width", "height", "background", "samples"});
+}
+
+void readCamera(const ObjectReader& r, Camera& camera) {
+    r.vec3("eye", camera.eye);
+    r.vec3("target", camera.target);
+    r.vec3("up", camera.up);
+    r.number("fovy", camera.fovy);
+    r.number("near", camera.near);
+    r.number("far", camera.far);
+    r.rejectUnknownKeys({"eye", "target", "up", "fovy", "near", "far"});
+}
+
+void readLight(const ObjectReader& r, Light& light) {
+    if (r.has("position")) {
+        const auto p = r.numbers("position", 3, 4);
+        light.position = glm::vec4(p[0], p[1], p[2], p.size() == 4 ? p[3] : 1.0f);
+    }
+    r.vec3("color", light.color);
+    r.number("ambientStrength", light.ambientStrength);
+    r.rejectUnknownKeys({"position", "color", "ambientStrength"});
+}
+
+void readToon(const ObjectReader& r, ToonPreset& toon) {
+    std::string name = toon.name;
+    r.string("preset", name);
+    try {
+        toon = presetByName(name);
+    } catch (const std::invalid_argument& e) {
+        r.fail(r.join("preset"), e.what());
+    }
+    if (r.has("lighting")) {
+        std::string mode;
+        r.string("lighting", mode);
+        if (!parseLightingMode(mode, toon.lighting)) r.fail(r.join("lighting"), "expected \"seed\" or \"point\", got \"" + mode + "\"");
+    }
+    r.number("silhouetteThreshold", toon.silhouetteThreshold);
+    r.number("bandThreshold", toon.bandThreshold);
+    r.number("highlightThreshold", toon.highlightThreshold);
+    r.number("midScale", toon.midScale);
+    r.number("lowScale", toon.lowScale);
+    r.rejectUnknownKeys({"preset", "lighting", "silhouetteThreshold", "bandThreshold", "highlightThreshold", "midScale", "lowScale"});
+}
+
+void readMaterial(const ObjectReader& r, Material& m) {
+    r.vec3("ambientColor", m.ambientColor);
+    r.vec3("diffuseColor", m.diffuseColor);
+    r.vec3("specularColor", m.specularColor);
+    r.vec3("emissionColor", m.emissionColor);
+    r.number("opacity", m.opacity);
+    r.number("shininess", m.shininess);
+    r.rejectUnknownKeys({"ambientColor", "diffuseColor", "specularColor", "emissionColor", "opacity", "shininess"});
+}
+
+// model = matrix * translate * rotate * scale, so the convenience keys compose after a given matrix.
+glm::mat4 readModelMatrix(const ObjectReader& r) {
+    glm::mat4 model(1.0f);
+    if (r.has("matrix")) {
+        const auto m = r.numbers("matrix", 16, 16);
+        model = glm::make_mat4(m.data());  // column-major, as GLM and GLSL store it
+    }
+    if (r.has("translate")) {
+        const auto t = r.numbers("translate", 3, 3);
+        model = glm::translate(model, glm::vec3(t[0], t[1], t[2]));
+    }
+    if (r.has("rotate")) {
+        const auto a = r.numbers("rotate", 4, 4);  // [degrees, axis x, y, z]
+        const glm::vec3 axis(a[1], a[2], a[3]);
+        if (glm::length(axis) == 0.0f) r.fail(r.join("rotate"), "the rotation axis is the zero vector");
+        model = glm::rotate(model, glm::radians(a[0]), glm::normalize(axis));
+    }
+    if (r.has("scale")) {
+        const json& s = r.at("scale");
+        glm::vec3 scale;
+        if (s.is_number()) {
+            float uniform = 0.0f;
+            if (!ObjectReader::toFloat(s, uniform)) r.fail(r.join("scale"), "must be finite and within float range");
+            scale = glm::vec3(uniform);
+        } else {
+            const auto v = r.numbers("scale", 3, 3);
+            scale = glm::vec3(v[0], v[1], v[2]);
+        }
+        if (!std::isfinite(scale.x) || scale.x * scale.y * scale.z == 0.0f) r.fail(r.join("scale"), "must be finite and non-zero");
+        model = glm::scale(model, scale);
+    }
+    const float det = glm::determinant(glm::mat3(model));
+    if (!std::isfinite(det) || std::fabs(det) < 1e-12f) r.fail(r.join("matrix"), "the model matrix is singular");
+    return model;
+}
+
+std::string readFile(const std::string& path) {
+    requireReadableFile(path, "scene");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw fileError(path, std::string("cannot open scene file (") + std::strerror(errno) + ")");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw fileError(path, "error while reading the scene file");
+    return text.str();
+}
+
+std::string parseErrorText(const json::exception& e) {
+    // nlohmann's message is "[json.exception.parse_error.101] parse error at line L, column C: ..."
+    // (a number too large for a double is "[json.exception.out_of_range.406] number overflow ...").
+    std::string what = e.what();
+    const auto pos = what.find("] ");
+    if (pos != std::string::npos) what = what.substr(pos + 2);
+    return "malformed JSON: " + what;
+}
+
+
+}  // namespace
+
+SceneDescription parseSceneDescription(const std::string& jsonText, const std::string& source) {
+    json root;
+    try {
+        root = json::parse(jsonText);
+    } catch (const json::exception& e) {
+        throw fileError(source, parseErrorText(e));
+    }
+    SceneDescription out;
+    Scene& scene = out.scene;
+    scene.source = source;
+    const ObjectReader top(root, "", source);
+    if (top.has("image")) readImage(ObjectReader(top.at("image"), "image", source), scene.image);
+    if (top.has("camera")) readCamera(ObjectReader(top.at("camera"), "camera", source), scene.camera);
+    if (top.has("light")) readLight(ObjectReader(top.at("light"), "light", source), scene.light);
+    if (top.has("toon")) readToon(ObjectReader(top.at("toon"), "toon", source), scene.toon);
+    top.boolean("shadows", scene.shadows);
+    if (!top.has("objects")) top.fail("objects", "missing: a scene needs at least one object");
+    const json& objects = top.at("objects");
+    if (!objects.is_array() || objects.empty()) top.fail("objects", "expected a non-empty array of objects");
+
+    const std::filesystem::path folder = std::filesystem::path(source).parent_path();
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+        const ObjectReader obj(objects[i], "objects[" + std::to_string(i) + "]", source);
+        std::string mesh;
+        obj.string("mesh", mesh);
+        if (mesh.empty()) obj.fail(obj.join("mesh"), "missing: each object names a mesh file");
+        SceneObject object;
+        object.model = readModelMatrix(obj);
+        if (obj.has("material")) readMaterial(ObjectReader(obj.at("material"), obj.join("material"), source), object.material);
+        bool flip = false;
+        obj.boolean("flipNormals", flip);
+        obj.rejectUnknownKeys({"mesh", "matrix", "translate", "rotate", "scale", "material", "flipNormals"});
+        const std::filesystem::path meshPath(mesh);
+        out.meshPaths.push_back(meshPath.is_absolute() ? mesh : (folder / meshPath).lexically_normal().string());
+        out.flipNormals.push_back(flip);
+        scene.objects.push_back(std::move(object));
+    }
+    top.rejectUnknownKeys({"image", "camera", "light", "toon", "shadows", "objects"});
+    return out;
+}
+
+LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    // Each distinct (file, flip) pair is read once and shared by every object that uses it.
+    std::map<std::pair<std::string, bool>, std::size_t> slotOf;
+    std::vector<std::pair<std::string, bool>> keys;
+    std::vector<std::size_t> objectSlot;
+    for (std::size_t i = 0; i < description.meshPaths.size(); ++i) {
+        const auto key = std::make_pair(description.meshPaths[i], description.flipNormals[i] != options.flipNormals);
+        auto [it, inserted] = slotOf.emplace(key, keys.size());
+        if (inserted) keys.push_back(key);
+        objectSlot.push_back(it->second);
+    }
+    std::vector<LoadedMesh> meshes(keys.size());
+    std::vector<std::string> errors(keys.size());
+    tbb::parallel_for(std::size_t(0), keys.size(), [&](std::size_t k) {
+        try {
+            MeshLoadOptions meshOptions;
+            meshOptions.flipNormals = keys[k].second;
+            meshOptions.recomputeNormals = options.recomputeNormals;
+            meshes[k] = loadMesh(keys[k].first, meshOptions);
+        } catch (const std::exception& e) {
+            errors[k] = e.what();
+        }
+    });
+    for (const std::string& e : errors)
+        if (!e.empty()) throw Error(e);  // the first in scene order, whatever finished first
+
+    LoadedScene out;
+    out.scene = std::move(description.scene);
+    for (std::size_t i = 0; i < out.scene.objects.size(); ++i) out.scene.objects[i].mesh = meshes[objectSlot[i]].mesh;
+    for (const LoadedMesh& m : meshes) {
+        out.warnings.insert(out.warnings.end(), m.warnings.begin(), m.warnings.end());
+        out.normalSeconds += m.normalSeconds;
+    }
+    for (const SceneObject& o : out.scene.objects) out.triangles += o.mesh->triangleCount();
+    out.loadSeconds = secondsSince(start) - out.normalSeconds;
+    return out;
+}
+
+namespace {
+void applySizeOverride(Scene& scene, const SceneLoadOptions& options) {
+    if (options.width > 0) scene.image.width = options.width;
+    if (options.height > 0) scene.image.height = options.height;
+}
+
+}  // namespace
+
+LoadedScene loadSceneFile(const std::string& path, const SceneLoadOptions& options) {
+    if (isMeshFile(path)) {
+        SceneDescription description;
+        description.scene.source = path;
+        applySizeOverride(description.scene, options);
+        description.scene.objects.emplace_back();
+        description.meshPaths.push_back(path);
+        description.flipNormals.push_back(false);
+        LoadedScene loaded = loadSceneMeshes(std::move(description), options);
+        frameSphere(loaded.scene, boundingSphere(*loaded.scene.objects.front().mesh));
+        return loaded;
+    }
+    if (lowerExtension(path) != ".json")
+        throw fileError(path, "unknown file type \"" + lowerExtension(path) +
+                                  "\" (celray reads scene files .json and meshes .obj, .ply, .off, .stl)");
+    const auto start = std::chrono::steady_clock::now();
+    SceneDescription description = parseSceneDescription(readFile(path), path);
+    applySizeOverride(description.scene, options);
+    const double parseSeconds = secondsSince(start);
+    LoadedScene loaded = loadSceneMeshes(std::move(description), options);
+    loaded.loadSeconds += parseSeconds;
+    return loaded;
+}
+
+Scene loadScene(const std::string& path, const SceneLoadOptions& options) {
+    return loadSceneFile(path, options).scene;
+}
+
+}  // namespace celray

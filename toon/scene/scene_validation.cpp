@@ -1,0 +1,165 @@
+#include <celray/scene_validation.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <celray/error.hpp>
+
+namespace celray {
+
+namespace {
+constexpr std::size_t kBytesPerPixel = 4 * sizeof(float) /*colour*/ + 2 * sizeof(float) /*intensity, facing*/ +
+                                       2 * sizeof(std::uint32_t) /*object, primitive*/ + 1 /*shadowed*/;
+
+// The memory this process may use: the least of the machine's memory, its address-space limit
+// (ulimit -v) and its control group's limit (a container), with the name of the one that binds.
+struct MemoryLimit {
+    std::size_t bytes;
+    std::string what;
+};
+
+std::size_t cgroupLimit() {
+    // cgroup v2: the process's own group, then the root of the namespace.
+    std::vector<std::string> candidates;
+    std::ifstream self("/proc/self/cgroup");
+    for (std::string line; std::getline(self, line);)
+        if (line.rfind("0::", 0) == 0) candidates.push_back("/sys/fs/cgroup" + line.substr(3) + "/memory.max");
+    candidates.push_back("/sys/fs/cgroup/memory.max");
+    candidates.push_back("/sys/fs/cgroup/memory/memory.limit_in_bytes");  // cgroup v1
+    for (const std::string& file : candidates) {
+        std::ifstream in(file);
+        unsigned long long value = 0;
+        if (in >> value && value > 0) return std::size_t(value);
+    }
+    return SIZE_MAX;  // "max", or no limit to be found
+}
+
+MemoryLimit availableMemory() {
+    const long pages = sysconf(_SC_PHYS_PAGES);
+    const long pageSize = sysconf(_SC_PAGESIZE);
+    MemoryLimit limit{pages > 0 && pageSize > 0 ? std::size_t(pages) * std::size_t(pageSize) : std::size_t(1) << 32,
+                      "this machine's memory"};
+    struct rlimit address {};
+    if (getrlimit(RLIMIT_AS, &address) == 0 && address.rlim_cur != RLIM_INFINITY && std::size_t(address.rlim_cur) < limit.bytes)
+        limit = {std::size_t(address.rlim_cur), "the address-space limit (ulimit -v)"};
+    const std::size_t group = cgroupLimit();
+    if (group < limit.bytes) limit = {group, "the control group's memory limit"};
+    return limit;
+}
+
+std::string humanBytes(double bytes) {
+    const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB"};
+    int unit = 0;
+    while (bytes >= 1024.0 && unit < 4) { bytes /= 1024.0; ++unit; }
+    std::ostringstream out;
+    out.precision(bytes < 10 ? 2 : 0);
+    out << std::fixed << bytes << " " << units[unit];
+    return out.str();
+}
+std::string number(double value) {
+    std::ostringstream out;
+    out << value;
+    return out.str();
+}
+
+float largestCoordinate(const glm::vec3& p) { return std::fmax(std::fabs(p.x), std::fmax(std::fabs(p.y), std::fabs(p.z))); }
+
+// The largest world coordinate an object reaches: its bounding box's corners under its transform.
+float worldExtent(const SceneObject& object) {
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (const glm::vec3& p : object.mesh->positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    float extent = 0.0f;
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec3 p((corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z);
+        const glm::vec4 world = object.model * glm::vec4(p, 1.0f);
+        const float e = largestCoordinate(glm::vec3(world));
+        extent = std::isfinite(e) ? std::fmax(extent, e) : INFINITY;
+    }
+    return extent;
+}
+
+void validateExtent(const Scene& scene) {
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const SceneObject& object = scene.objects[i];
+        if (!object.mesh || object.mesh->positions.empty()) continue;
+        const float extent = worldExtent(object);
+        if (!(extent <= kMaxGeometryCoordinate)) {
+            const std::string which = object.mesh->source == scene.source ? std::string("the mesh")
+                                                                          : "objects[" + std::to_string(i) + "] (" + object.mesh->source + ")";
+            throw fileError(scene.source, which + " reaches coordinate " + number(extent) + (object.mesh->source == scene.source ? "" : " after its transform") +
+                                              "; celray traces geometry within +-" + number(kMaxGeometryCoordinate));
+        }
+    }
+    const float eye = largestCoordinate(scene.camera.eye);
+    if (!(eye <= kMaxViewCoordinate))
+        throw fileError(scene.source, "camera: the eye is at coordinate " + number(eye) + "; celray traces from within +-" +
+                                          number(kMaxViewCoordinate) + (scene.objects.size() == 1 && scene.objects[0].mesh &&
+                                                                                scene.objects[0].mesh->source == scene.source
+                                                                            ? " (framing this mesh puts the camera that far out)"
+                                                                            : ""));
+    const glm::vec4& light = scene.light.position;
+    if (light.w != 0.0f && !(largestCoordinate(glm::vec3(light)) <= kMaxViewCoordinate))
+        throw fileError(scene.source, "light: position coordinate " + number(largestCoordinate(glm::vec3(light))) +
+                                          " is beyond +-" + number(kMaxViewCoordinate));
+}
+}  // namespace
+
+std::size_t framebufferBytes(int width, int height) {
+    return std::size_t(width) * std::size_t(height) * kBytesPerPixel;
+}
+
+void validateImageSettings(const ImageSettings& image, const std::string& source) {
+    auto fail = [&](const std::string& what) { throw fileError(source, "image: " + what); };
+    if (image.width <= 0 || image.height <= 0)
+        fail("width and height must be positive, got " + std::to_string(image.width) + "x" + std::to_string(image.height));
+    if (image.width > kMaxImageSide || image.height > kMaxImageSide)
+        fail(std::to_string(image.width) + "x" + std::to_string(image.height) + " is larger than the limit of " +
+             std::to_string(kMaxImageSide) + " pixels a side");
+    if (image.samples < 1 || image.samples > kMaxSamples)
+        fail("samples must be in 1.." + std::to_string(kMaxSamples) + ", got " + std::to_string(image.samples));
+    const std::size_t need = framebufferBytes(image.width, image.height);
+    const MemoryLimit have = availableMemory();
+    if (need > have.bytes / 2)
+        fail(std::to_string(image.width) + "x" + std::to_string(image.height) + " needs " + humanBytes(double(need)) +
+             " of framebuffer, more than half of " + have.what + ", " + humanBytes(double(have.bytes)));
+    for (int c = 0; c < 3; ++c)
+        if (!std::isfinite(image.background[c])) fail("background must be finite");
+}
+
+void validateScene(const Scene& scene) {
+    validateImageSettings(scene.image, scene.source);
+    validateCamera(scene.camera, scene.source);
+    if (!finiteMatrices(scene.camera, scene.image.width, scene.image.height))
+        throw fileError(scene.source, "camera: the projection overflows float at this image's aspect ratio");
+    const glm::vec4& light = scene.light.position;
+    for (int c = 0; c < 4; ++c)
+        if (!std::isfinite(light[c])) throw fileError(scene.source, "light: position must be finite");
+    if (light.w != 0.0f && light.w != 1.0f)
+        throw fileError(scene.source, "light: position w must be 1 (a point) or 0 (a direction)");
+    validateExtent(scene);
+    const glm::vec3 fromEye = light.w != 0.0f ? glm::vec3(light) - scene.camera.eye : glm::vec3(light);
+    const bool directionMatters = scene.toon.lighting == LightingMode::Seed || light.w == 0.0f;
+    if (directionMatters && glm::length(fromEye) <= 1e-6f * std::fmax(1.0f, glm::length(scene.camera.eye)))
+        throw fileError(scene.source, light.w != 0.0f
+                                          ? "light: position is at the camera eye, which leaves the light direction undefined"
+                                          : "light: a directional light (w = 0) needs a non-zero direction");
+    const ToonPreset& toon = scene.toon;
+    if (!(toon.silhouetteThreshold >= 0.0f && toon.silhouetteThreshold < 1.0f))
+        throw fileError(scene.source, "toon: silhouetteThreshold must be in [0, 1)");
+    if (!(toon.bandThreshold >= 0.0f && toon.bandThreshold < toon.highlightThreshold && toon.highlightThreshold <= 1.0f))
+        throw fileError(scene.source, "toon: need 0 <= bandThreshold < highlightThreshold <= 1");
+    if (!std::isfinite(toon.midScale) || !std::isfinite(toon.lowScale))
+        throw fileError(scene.source, "toon: midScale and lowScale must be finite");
+    if (scene.objects.empty()) throw fileError(scene.source, "the scene has no objects");
+}
+
+}  // namespace celray

@@ -1,0 +1,119 @@
+#include <celray/compare.hpp>
+
+#include <chrono>
+#include <cstdio>
+
+#include "toon/raster/raster_renderer.hpp"
+#include "tracer/compare/diff_images.hpp"
+#include "tracer/compare/pixel_analysis.hpp"
+#include "tracer/embree/renderer.hpp"
+#include <celray/error.hpp>
+#include <celray/trace.hpp>
+#include "toon/base/timing.hpp"
+
+namespace celray {
+
+namespace {
+
+
+class Stages {
+public:
+    Stages(CompareRun& run, const std::function<void(const std::string&)>& log) : run_(run), log_(log) {}
+    void add(const std::string& stage, double seconds, const std::string& detail = "") {
+        run_.timings.emplace_back(stage, seconds);
+        if (!log_) return;
+        char line[96];
+        std::snprintf(line, sizeof line, "%s %.3f s", stage.c_str(), seconds);
+        log_(std::string(line) + (detail.empty() ? "" : " (" + detail + ")"));
+    }
+
+private:
+    CompareRun& run_;
+    const std::function<void(const std::string&)>& log_;
+};
+
+// The tracer's record is of the centre sample; with one sample per pixel that sample is the
+// pixel, exactly where OpenGL samples.
+Scene singleSample(const Scene& scene, const char* side, std::vector<std::string>& notes) {
+    Scene copy = scene;
+    if (copy.image.samples != 1) {
+        notes.push_back(std::string("the ") + side + "scene asks for " + std::to_string(copy.image.samples) + "x" +
+                        std::to_string(copy.image.samples) + " samples; the comparison uses one per pixel on both sides");
+        copy.image.samples = 1;
+    }
+    return copy;
+}
+
+}  // namespace
+
+CompareResult compareScenes(const Scene& rasterSceneIn, const Scene& traceSceneIn, const CompareOptions& options) {
+    if (rasterSceneIn.image.width != traceSceneIn.image.width || rasterSceneIn.image.height != traceSceneIn.image.height)
+        throw fileError(traceSceneIn.source, "compare: the traced scene is " + std::to_string(traceSceneIn.image.width) + "x" +
+                                                 std::to_string(traceSceneIn.image.height) + " but the rastered one " +
+                                                 std::to_string(rasterSceneIn.image.width) + "x" +
+                                                 std::to_string(rasterSceneIn.image.height));
+    CompareResult result;
+    CompareRun& run = result.run;
+    Stages stages(run, options.log);
+    const bool sameScene = &rasterSceneIn == &traceSceneIn;
+    const Scene rasterScene = singleSample(rasterSceneIn, sameScene ? "" : "rastered ", run.notes);
+    std::vector<std::string> traceNotes;
+    const Scene traceScene = singleSample(traceSceneIn, "traced ", sameScene ? traceNotes : run.notes);
+    run.rasterSource = rasterScene.source;
+    run.traceSource = traceScene.source;
+    run.width = traceScene.image.width;
+    run.height = traceScene.image.height;
+    run.shadows = traceScene.shadows;
+    for (const SceneObject& o : traceScene.objects) run.triangles += o.mesh ? o.mesh->triangleCount() : 0;
+    run.settings.rasterToon = rasterScene.toon;
+    run.settings.traceToon = traceScene.toon;
+    run.settings.bandEpsilon = options.bandEpsilon;
+    run.settings.silhouetteEpsilon = options.silhouetteEpsilon;
+    run.settings.tolerance = options.tolerance;
+    if (rasterScene.shadows)
+        run.notes.push_back("shadows are on: the tracer casts them, the seed's raster program does not; shadowed pixels are their own class");
+
+    // The raster side.
+    RasterOptions rasterOptions = options.raster;
+    rasterOptions.probe = true;
+    raster::RasterRenderer renderer(rasterScene, rasterOptions);
+    const raster::RasterSetup& setup = renderer.setup();
+    run.device = renderer.deviceDescription();
+    run.colorProgram = setup.colorProgram;
+    run.probeProgram = setup.probeProgram;
+    run.notes.insert(run.notes.end(), setup.notes.begin(), setup.notes.end());
+    stages.add("raster context", setup.contextSeconds, run.device);
+    stages.add("raster compile", setup.compileSeconds, run.colorProgram);
+    stages.add("raster upload", setup.uploadSeconds);
+    raster::RasterFrame frame = renderer.render();
+    stages.add("raster frame", frame.drawSeconds + frame.readSeconds);
+    const raster::RasterProbe probe = renderer.renderProbe();
+    stages.add("raster probe", probe.seconds);
+    result.raster = std::move(frame.image);
+
+    // The traced side.
+    const TraceScene traced(traceScene);
+    stages.add("bvh", traced.buildSeconds());
+    RenderOptions renderOptions;
+    renderOptions.threads = options.threads;
+    renderOptions.progress = options.traceProgress;
+    renderOptions.cancel = options.cancel;
+    RenderStats stats;
+    FramebufferOptions records;
+    records.keepRecords = true;
+    const Framebuffer framebuffer = renderFramebuffer(traceScene, traced, renderOptions, records, &stats);
+    stages.add("trace", stats.seconds);
+    result.trace = toImage8(framebuffer, 3);
+
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<const TriangleMesh*> meshes;
+    for (const SceneObject& o : traceScene.objects) meshes.push_back(o.mesh.get());
+    result.analysis = analyzePixels(result.raster, probe, result.trace, framebuffer.records, run.settings, meshes);
+    result.diff = makeDiffImage(result.trace, result.analysis.classes);
+    result.sideBySide = makeSideBySide(result.raster, result.trace, result.diff);
+    result.unexplained = result.analysis.metrics.unexplained();
+    stages.add("analysis", secondsSince(start));
+    return result;
+}
+
+}  // namespace celray

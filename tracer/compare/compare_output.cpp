@@ -1,0 +1,73 @@
+// writeCompareReport: the comparison's files. The PNGs are written first and read back for the
+// HTML, so the page shows exactly the bytes that are on disk.
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <thread>
+
+#include <celray/compare.hpp>
+#include "tracer/compare/compare_report.hpp"
+#include <celray/error.hpp>
+#include "toon/base/timing.hpp"
+#include "toon/base/atomic_file.hpp"
+#include <celray/image_file.hpp>
+
+namespace celray {
+
+namespace {
+
+std::vector<std::uint8_t> readBytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw fileError(path, "cannot read back the image just written");
+    return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+}  // namespace
+
+void writeCompareReport(const std::string& folder, CompareResult& result) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec)) throw fileError(folder, "is not an existing folder");
+    const auto start = std::chrono::steady_clock::now();
+    auto path = [&](const char* name) { return (fs::path(folder) / name).string(); };
+
+    struct Output {
+        const char* file;
+        const char* title;
+        const Image8* image;
+        bool inline_;
+    };
+    const Output outputs[] = {
+        {"raster.png", "raster (OpenGL)", &result.raster, true},
+        {"trace.png", "trace (Embree)", &result.trace, true},
+        {"diff.png", "diff, coloured by class", &result.diff, true},
+        {"side_by_side.png", "raster | trace | diff", &result.sideBySide, false},
+    };
+    // PNG encoding is the slow part of the report and the files are independent: one thread each.
+    std::vector<std::string> errors(std::size(outputs));
+    std::vector<std::thread> writers;
+    for (std::size_t i = 0; i < std::size(outputs); ++i)
+        writers.emplace_back([&, i] {
+            try {
+                writeImage(*outputs[i].image, path(outputs[i].file));
+            } catch (const std::exception& e) {
+                errors[i] = e.what();
+            }
+        });
+    for (std::thread& t : writers) t.join();
+    for (const std::string& e : errors)
+        if (!e.empty()) throw Error(e);
+
+    std::vector<EncodedImage> images;
+    for (const Output& o : outputs) {
+        if (!o.inline_) continue;
+        images.push_back({o.title, o.file, readBytes(path(o.file)), o.image->width, o.image->height});
+    }
+    const double seconds = secondsSince(start);
+    result.run.timings.emplace_back("write", seconds);
+    writeTextFile(path("report.json"), reportJson(result));
+    writeTextFile(path("report.html"), reportHtml(result, images));
+}
+
+}  // namespace celray

@@ -1,0 +1,191 @@
+#include "tracer/compare/compare_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "tracer/compare/base64.hpp"
+
+namespace celray {
+
+namespace {
+
+using nlohmann::json;
+
+json toonJson(const ToonPreset& toon) {
+    return {{"preset", toon.name},
+            {"lighting", lightingModeName(toon.lighting)},
+            {"silhouetteThreshold", toon.silhouetteThreshold},
+            {"bandThreshold", toon.bandThreshold},
+            {"highlightThreshold", toon.highlightThreshold},
+            {"midScale", toon.midScale},
+            {"lowScale", toon.lowScale}};
+}
+
+std::string escapeHtml(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        switch (c) {
+            case '&': out += "&amp;"; break;
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '"': out += "&quot;"; break;
+            default: out += c;
+        }
+    }
+    return out;
+}
+
+std::string format(const char* pattern, double value) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, pattern, value);
+    return buffer;
+}
+
+std::string percent(std::size_t n, std::size_t total) {
+    return total ? format("%.4f %%", 100.0 * double(n) / double(total)) : "-";
+}
+
+std::string countAndPercent(std::size_t n, std::size_t total) { return std::to_string(n) + " (" + percent(n, total) + ")"; }
+
+std::string hexColor(const std::array<std::uint8_t, 3>& c) {
+    char buffer[8];
+    std::snprintf(buffer, sizeof buffer, "#%02x%02x%02x", c[0], c[1], c[2]);
+    return buffer;
+}
+
+}  // namespace
+
+std::string reportJson(const CompareResult& result) {
+    const CompareMetrics& m = result.analysis.metrics;
+    const CompareRun& run = result.run;
+    json classes = json::object();
+    for (int c = 0; c < kPixelClassCount; ++c) classes[pixelClassInfo(PixelClass(c)).key] = m.classCounts[c];
+    json categories = json::array();
+    for (int c = 0; c < kBandCategoryCount; ++c) categories.push_back(bandCategoryName(c));
+    json timings = json::object();
+    for (const auto& [stage, seconds] : run.timings) timings[stage] = seconds;
+    json report = {
+        {"passed", result.passed()},
+        {"unexplained", m.unexplained()},
+        {"scene", {{"raster", run.rasterSource}, {"trace", run.traceSource}, {"width", run.width}, {"height", run.height},
+                   {"triangles", run.triangles}, {"shadows", run.shadows}}},
+        {"raster", {{"device", run.device}, {"program", run.colorProgram}, {"probeProgram", run.probeProgram}}},
+        {"settings", {{"tolerance", run.settings.tolerance}, {"bandEpsilon", run.settings.bandEpsilon},
+                      {"silhouetteEpsilon", run.settings.silhouetteEpsilon}, {"rasterToon", toonJson(run.settings.rasterToon)},
+                      {"traceToon", toonJson(run.settings.traceToon)}}},
+        {"metrics",
+         {{"pixels", m.pixels},
+          {"identical", m.identical},
+          {"identicalFraction", m.fraction(m.identical)},
+          {"withinOneLevel", m.withinOneLevel},
+          {"withinOneLevelFraction", m.fraction(m.withinOneLevel)},
+          {"maxAbsDiff", m.maxAbsDiff},
+          {"meanAbsDiff", m.meanAbsDiff},
+          // JSON has no infinity: identical images have no finite PSNR.
+          {"psnr", std::isfinite(m.psnr) ? json(m.psnr) : json(nullptr)},
+          {"coverageIoU", m.coverageIoU},
+          {"coverage", {{"raster", m.coveredRaster}, {"trace", m.coveredTrace}, {"both", m.coveredBoth}}},
+          {"silhouetteIoU", m.silhouetteIoU},
+          {"maxIntensityDelta", m.maxIntensityDelta},
+          {"maxFacingDelta", m.maxFacingDelta},
+          {"silhouette", {{"raster", m.lineRaster}, {"trace", m.lineTrace}, {"both", m.lineBoth}}}}},
+        {"units", {{"maxAbsDiff", "8-bit levels (1 = 1/255)"}, {"meanAbsDiff", "8-bit levels, mean over pixels and RGB channels"},
+                   {"psnr", "dB over RGB, peak 255; null when identical"}}},
+        {"bandConfusion", {{"rows", "raster"}, {"columns", "trace"}, {"categories", categories}, {"counts", m.bandConfusion}}},
+        {"classes", classes},
+        {"notes", run.notes},
+        {"timings", timings},
+        {"files", {"raster.png", "trace.png", "diff.png", "side_by_side.png", "report.html"}},
+    };
+    return report.dump(2) + "\n";
+}
+
+std::string reportHtml(const CompareResult& result, const std::vector<EncodedImage>& images) {
+    const CompareMetrics& m = result.analysis.metrics;
+    const CompareRun& run = result.run;
+    std::ostringstream h;
+    h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      << "<title>celray compare: " << escapeHtml(run.traceSource) << "</title>\n"
+      << "<style>\n"
+         "body{font-family:system-ui,sans-serif;margin:24px;background:#f6f6f4;color:#222}\n"
+         "h1{font-size:20px;margin:0 0 4px} h2{font-size:16px;margin:24px 0 8px}\n"
+         ".verdict{display:inline-block;padding:2px 10px;border-radius:4px;color:#fff;font-weight:600}\n"
+         ".pass{background:#2e7d32} .fail{background:#c62828}\n"
+         ".images{display:flex;flex-wrap:wrap;gap:12px} figure{margin:0} figcaption{font-size:13px;color:#555}\n"
+         "img{max-width:100%;border:1px solid #bbb;image-rendering:pixelated;display:block}\n"
+         ".images img{width:min(100%,640px);height:auto}\n"
+         "table{border-collapse:collapse;font-size:13px;background:#fff} td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}\n"
+         "th{background:#eee} td.l,th.l{text-align:left}\n"
+         ".swatch{display:inline-block;width:14px;height:14px;border:1px solid #444;vertical-align:middle}\n"
+         "</style>\n</head>\n<body>\n";
+    h << "<h1>celray compare <span class=\"verdict " << (result.passed() ? "pass\">pass" : "fail\">fail") << "</span></h1>\n";
+    h << "<p>" << escapeHtml(run.rasterSource == run.traceSource ? run.traceSource
+                                                                  : "raster " + run.rasterSource + ", trace " + run.traceSource)
+      << " &middot; " << run.width << "&times;" << run.height << " &middot; " << run.triangles << " triangles &middot; shadows "
+      << (run.shadows ? "on" : "off") << "<br>raster: " << escapeHtml(run.colorProgram) << " on " << escapeHtml(run.device)
+      << "</p>\n";
+
+    h << "<div class=\"images\">\n";
+    for (const EncodedImage& image : images)
+        h << "<figure><img alt=\"" << escapeHtml(image.title) << "\" width=\"" << image.width << "\" height=\"" << image.height
+          << "\" src=\"data:image/png;base64," << base64Encode(image.png) << "\"><figcaption>" << escapeHtml(image.title) << " ("
+          << escapeHtml(image.file) << ")</figcaption></figure>\n";
+    h << "</div>\n";
+
+    h << "<h2>Metrics</h2>\n<table>\n";
+    auto row = [&](const std::string& name, const std::string& value) {
+        h << "<tr><td class=\"l\">" << name << "</td><td>" << value << "</td></tr>\n";
+    };
+    row("pixels", std::to_string(m.pixels));
+    row("identical", countAndPercent(m.identical, m.pixels));
+    row("within 1/255", countAndPercent(m.withinOneLevel, m.pixels));
+    row("max abs difference", std::to_string(m.maxAbsDiff) + " / 255");
+    row("mean abs difference", format("%.5f", m.meanAbsDiff) + " / 255");
+    row("PSNR", std::isfinite(m.psnr) ? format("%.2f dB", m.psnr) : "&infin; (identical)");
+    row("coverage IoU", format("%.6f", m.coverageIoU) + " (raster " + std::to_string(m.coveredRaster) + ", trace " +
+                            std::to_string(m.coveredTrace) + ", both " + std::to_string(m.coveredBoth) + ")");
+    row("silhouette-line IoU", format("%.6f", m.silhouetteIoU) + " (raster " + std::to_string(m.lineRaster) + ", trace " +
+                                   std::to_string(m.lineTrace) + ", both " + std::to_string(m.lineBoth) + ")");
+    row("max |&Delta; intensity|, same triangle", format("%.3g", m.maxIntensityDelta));
+    row("max |&Delta; N&middot;V|, same triangle", format("%.3g", m.maxFacingDelta));
+    row("unexplained", std::to_string(m.unexplained()));
+    h << "</table>\n";
+
+    h << "<h2>Pixel classes (diff.png legend)</h2>\n<table>\n<tr><th class=\"l\">class</th><th>pixels</th><th>share</th><th "
+         "class=\"l\">meaning</th></tr>\n";
+    for (int c = 0; c < kPixelClassCount; ++c) {
+        const PixelClassInfo& info = pixelClassInfo(PixelClass(c));
+        const std::string swatch = c == 0 ? "background:linear-gradient(90deg,#111,#444)" : "background:" + hexColor(info.color);
+        h << "<tr><td class=\"l\"><span class=\"swatch\" style=\"" << swatch << "\"></span> " << info.label << "</td><td>"
+          << m.classCounts[c] << "</td><td>" << percent(m.classCounts[c], m.pixels) << "</td><td class=\"l\">" << info.description
+          << (c == 0 ? " (shown as the traced image, dimmed)" : "") << "</td></tr>\n";
+    }
+    h << "</table>\n<p>Rules apply in the order listed; tolerance " << run.settings.tolerance << "/255, band &epsilon; "
+      << run.settings.bandEpsilon << ", silhouette &epsilon; " << run.settings.silhouetteEpsilon << ".</p>\n";
+
+    h << "<h2>Band confusion (rows: raster, columns: trace)</h2>\n<table>\n<tr><th></th>";
+    for (int c = 0; c < kBandCategoryCount; ++c) h << "<th>" << bandCategoryName(c) << "</th>";
+    h << "</tr>\n";
+    for (int r = 0; r < kBandCategoryCount; ++r) {
+        h << "<tr><th class=\"l\">" << bandCategoryName(r) << "</th>";
+        for (int c = 0; c < kBandCategoryCount; ++c) h << "<td>" << m.bandConfusion[r][c] << "</td>";
+        h << "</tr>\n";
+    }
+    h << "</table>\n<p>The raster band is that of the probe pass's intensity (the same vertex shader with a fragment shader "
+         "that writes the intensity and N&middot;V), against the raster scene's thresholds; the traced band is the tracer's.</p>\n";
+
+    if (!run.notes.empty()) {
+        h << "<h2>Notes</h2>\n<ul>\n";
+        for (const std::string& note : run.notes) h << "<li>" << escapeHtml(note) << "</li>\n";
+        h << "</ul>\n";
+    }
+    h << "<h2>Timings</h2>\n<table>\n";
+    for (const auto& [stage, seconds] : run.timings) row(escapeHtml(stage), format("%.3f s", seconds));
+    h << "</table>\n</body>\n</html>\n";
+    return h.str();
+}
+
+}  // namespace celray

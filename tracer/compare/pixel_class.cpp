@@ -1,0 +1,23 @@
+#include <celray/compare_metrics.hpp>
+
+namespace celray {
+
+const PixelClassInfo& pixelClassInfo(PixelClass c) {
+    static const std::array<PixelClassInfo, kPixelClassCount> table = {{
+        {"identical", "identical", "all three 8-bit channels equal", {0, 0, 0}},
+        {"rounding", "rounding", "no channel differs by more than the tolerance: last-bit float differences in the 8-bit rounding",
+         {40, 130, 130}},
+        {"coverage_edge", "coverage edge",
+         "a different triangle, object or background at this pixel, with each side's surface within one pixel in the other image",
+         {255, 200, 0}},
+        {"shadow", "shadow", "the tracer's shadow ray found the light blocked; the raster program casts no shadows",
+         {70, 110, 255}},
+        {"silhouette_boundary", "silhouette boundary", "N.V within epsilon of the silhouette threshold in either back end",
+         {255, 0, 255}},
+        {"band_boundary", "band boundary", "the intensity within epsilon of a band threshold in either back end", {0, 230, 255}},
+        {"unexplained", "unexplained", "none of the above: the two pictures really disagree here", {255, 0, 0}},
+    }};
+    return table[static_cast<int>(c)];
+}
+
+}  // namespace celray

@@ -1,0 +1,107 @@
+#pragma once
+// The seed's shading for a packet of 16 hits at once, in structure-of-arrays form: every step is
+// vector code (lane_kernels.hpp). Each lane performs exactly the float operations, in exactly the
+// order, of the scalar path (normal interpolation and transforms as glm evaluates them, then
+// shadeToon), so a packet-shaded pixel is bit for bit the pixel shadeToon gives; the test
+// tests/bench_packet_shading_test.cpp checks that lane by lane for every compiled variant. No
+// Embree type appears here: the tile kernel points the hit views at Embree's arrays, tests at
+// their own.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include <celray/material.hpp>
+#include <celray/toon_preset.hpp>
+#include "toon/shading/toon_shading.hpp"
+
+namespace celray {
+
+constexpr int kShadeLanes = 16;
+
+// One scene object as shading sees it.
+struct ShadingObject {
+    glm::mat3 normalMatrix{1.0f};         // mat3(transpose(inverse(view * model)))
+    const glm::vec3* normals = nullptr;   // object-space vertex normals
+    const glm::uvec3* triangles = nullptr;
+    std::size_t vertexCount = 0;          // normals[0 .. vertexCount); 0: unknown (no vector gathers)
+    Material material;
+};
+
+// Per render: what does not change from pixel to pixel.
+struct ShadingConstants {
+    glm::mat4 view{1.0f};
+    glm::vec4 lightView{0.0f};  // view * light position
+    ToonPreset toon;            // its lighting mode picks the light direction rule
+};
+
+// Views of 16 lanes of traversal results. hit[lane] is nonzero where the lane carries a ray that
+// hit; the other lanes are not read beyond that flag.
+struct PacketHits {
+    const float *orgX, *orgY, *orgZ;
+    const float *dirX, *dirY, *dirZ;
+    const float *t, *u, *v;
+    const std::uint32_t *object, *primitive;
+    const int* hit;
+};
+
+// Everything about the visible points that does not depend on the shadow test. Lanes without a
+// hit hold zeros.
+struct PacketSurface {
+    alignas(64) float normalX[kShadeLanes], normalY[kShadeLanes], normalZ[kShadeLanes];  // normalize(fragNormal)
+    alignas(64) float viewX[kShadeLanes], viewY[kShadeLanes], viewZ[kShadeLanes];        // fragPosition
+    alignas(64) float worldX[kShadeLanes], worldY[kShadeLanes], worldZ[kShadeLanes];
+    alignas(64) float lightX[kShadeLanes], lightY[kShadeLanes], lightZ[kShadeLanes];     // unit light direction, view space
+    alignas(64) float intensity[kShadeLanes];  // max(0, N.L) before the shadow test
+    alignas(64) float facing[kShadeLanes];     // max(0, N.V)
+    alignas(64) int silhouette[kShadeLanes];
+    // The lane's material, gathered once.
+    alignas(64) float ambientR[kShadeLanes], ambientG[kShadeLanes], ambientB[kShadeLanes];
+    alignas(64) float diffuseR[kShadeLanes], diffuseG[kShadeLanes], diffuseB[kShadeLanes];
+    alignas(64) float shininess[kShadeLanes];
+};
+
+// The hit triangles' vertex indices. Reading them and then the vertex normals misses the cache
+// (the traversal never touched these arrays), so a tile first prefetches the indices of all its
+// packets, then reads them and prefetches the normals, and only then shades: the misses of all
+// lanes overlap instead of queueing one level after another.
+struct PacketTriangles {
+    alignas(64) std::uint32_t x[kShadeLanes], y[kShadeLanes], z[kShadeLanes];  // 0 in lanes without a hit
+};
+// What the lanes read from memory at scattered places: the vertex normals of the hit triangle
+// and, unless every hit lane lies on one object, the object's normal matrix and material (in
+// PacketSurface). Lanes without a hit hold zeros.
+struct GatheredLanes {
+    alignas(64) float normals[9][kShadeLanes];  // n0.xyz, n1.xyz, n2.xyz
+    alignas(64) float u[kShadeLanes], v[kShadeLanes];
+    alignas(64) float m[9][kShadeLanes];        // normal matrix, column-major
+    const ShadingObject* shared = nullptr;      // when set, m and the material lanes were not filled
+    // When set (with shared), the normals and u, v were not gathered either: the kernel loads them
+    // with vector gathers from shared->normals at these vertex indices.
+    const PacketTriangles* vertices = nullptr;
+};
+
+// The instruction-set variants of the lane code this CPU runs, best first ("avx512", "avx2",
+// "baseline"); variant -1 is the best one.
+std::vector<std::string> shadingVariants();
+
+void prefetchTriangles(const ShadingObject* objects, const PacketHits& hits);
+void fetchTriangles(const ShadingObject* objects, const PacketHits& hits, PacketTriangles& out);
+
+void shadeSurface(const ShadingConstants& constants, const ShadingObject* objects, const PacketHits& hits,
+                  const PacketTriangles& triangles, PacketSurface& out, int variant = -1);
+// The same, fetching the triangles itself.
+void shadeSurface(const ShadingConstants& constants, const ShadingObject* objects, const PacketHits& hits,
+                  PacketSurface& out, int variant = -1);
+
+struct PacketColor {
+    alignas(64) float r[kShadeLanes], g[kShadeLanes], b[kShadeLanes];
+    alignas(64) float intensity[kShadeLanes];  // after the shadow test, as ToonSample::intensity
+};
+
+// The toon bands; shadowed[lane] nonzero means a shadow ray found the light blocked.
+void toonColor(const ShadingConstants& constants, const PacketSurface& surface, const int* shadowed, PacketColor& out,
+               int variant = -1);
+
+}  // namespace celray

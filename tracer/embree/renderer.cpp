@@ -1,0 +1,160 @@
+#include "tracer/embree/renderer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <mutex>
+#include <numeric>
+
+#include <pmmintrin.h>
+#include <sys/mman.h>
+#include <xmmintrin.h>
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <celray/error.hpp>
+#include <celray/scene_validation.hpp>
+#include "tracer/embree/tile_kernel.hpp"
+#include "toon/base/timing.hpp"
+
+namespace celray {
+
+namespace {
+
+// Denormals slow Embree's traversal; every worker gets the same mode, so results do not depend on
+// which thread ran a tile.
+void setFlushToZero() {
+    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+}
+
+std::vector<int> tileOrder(int tiles, TileOrder kind) {
+    std::vector<int> order(static_cast<std::size_t>(tiles));
+    std::iota(order.begin(), order.end(), 0);
+    if (kind == TileOrder::Scrambled && tiles > 1) {
+        // A fixed permutation (a multiplicative stride coprime with the count) rather than a random
+        // one, so a failure reproduces. The stride starts at a prime and moves up to the next value
+        // coprime with the count, so it is a permutation for every count.
+        long long stride = 7919;
+        while (std::gcd(stride, (long long)tiles) != 1) ++stride;
+        for (int i = 0; i < tiles; ++i) order[std::size_t(i)] = int((long long)(i)*stride % tiles);
+    }
+    return order;
+}
+
+class ProgressReporter {
+public:
+    ProgressReporter(const std::function<void(double)>& callback, int total) : callback_(callback), total_(total) {}
+    void tileDone() {
+        if (!callback_) return;
+        const int done = ++done_;
+        const int percent = int(100LL * done / total_);
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (percent > lastPercent_) {
+            lastPercent_ = percent;
+            callback_(double(done) / total_);
+        }
+    }
+
+private:
+    const std::function<void(double)>& callback_;
+    int total_;
+    std::atomic<int> done_{0};
+    std::mutex mutex_;
+    int lastPercent_ = -1;
+};
+
+// A 1080p colour buffer is 32 MiB of fresh pages; faulting them in 2 MiB pieces instead of 4 KiB
+// ones costs a fraction of the time (the first touch of new memory is dear on virtual machines).
+// The vector is reserved, advised, then zero-filled as Framebuffer's constructor would.
+void allocateFramebuffer(Framebuffer& fb, int width, int height, bool withRecords) {
+    const std::size_t pixels = std::size_t(width) * std::size_t(height);
+    fb = Framebuffer();
+    fb.width = width;
+    fb.height = height;
+    fb.color.reserve(pixels);
+#ifdef MADV_HUGEPAGE
+    constexpr std::uintptr_t kHuge = std::uintptr_t(1) << 21;
+    const auto begin = reinterpret_cast<std::uintptr_t>(fb.color.data());
+    const std::uintptr_t end = begin + pixels * sizeof(glm::vec4);
+    const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1), last = end & ~(kHuge - 1);
+    if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // advice only
+#endif
+    fb.color.resize(pixels);
+    if (withRecords) fb.records.resize(pixels);
+}
+
+}  // namespace
+
+Framebuffer renderFramebuffer(const Scene& scene, const TraceScene& traced, const RenderOptions& options,
+                              const FramebufferOptions& framebufferOptions, RenderStats* stats) {
+    const auto start = std::chrono::steady_clock::now();
+    Framebuffer framebuffer;
+    allocateFramebuffer(framebuffer, scene.image.width, scene.image.height, framebufferOptions.keepRecords);
+    renderInto(scene, traced, options, framebuffer, framebufferOptions, stats);
+    if (stats) stats->seconds = secondsSince(start);
+    return framebuffer;
+}
+
+void renderInto(const Scene& scene, const TraceScene& traced, const RenderOptions& options, Framebuffer& framebuffer,
+                const FramebufferOptions& framebufferOptions, RenderStats* stats) {
+    const bool keepRecords = framebufferOptions.keepRecords;
+    const auto start = std::chrono::steady_clock::now();
+    const int width = scene.image.width, height = scene.image.height;
+    if (framebuffer.width != width || framebuffer.height != height ||
+        framebuffer.color.size() != std::size_t(width) * std::size_t(height) ||
+        framebuffer.records.empty() != !keepRecords)
+        allocateFramebuffer(framebuffer, width, height, keepRecords);
+    const RayCamera camera(scene.camera, width, height);
+    const ShadingContext context =
+        makeShadingContext(scene, TraceSceneAccess::impl(traced), camera, scene.shadows, options.clampSamples, keepRecords);
+
+    const int originX = tileOrigin(framebuffer);
+    const int tilesX = (width - originX + kTileSize - 1) / kTileSize;
+    const int tilesY = (height + kTileSize - 1) / kTileSize;
+    const std::vector<int> order = tileOrder(tilesX * tilesY, framebufferOptions.order);
+    ProgressReporter progress(options.progress, tilesX * tilesY);
+    std::atomic<std::size_t> primary{0}, shadow{0};
+    std::atomic<bool> stopped{false};
+
+    const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, order.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
+            setFlushToZero();
+            TileCounters counters;
+            TileRenderer tiles(context, framebuffer, counters);
+            for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
+                    stopped = true;
+                    return;
+                }
+                const int tile = order[i];
+                tiles.add(originX + (tile % tilesX) * kTileSize, (tile / tilesX) * kTileSize);
+                progress.tileDone();
+            }
+            tiles.finish();
+            primary += counters.primaryRays;
+            shadow += counters.shadowRays;
+        });
+    });
+    if (stopped) throw Error("render interrupted");
+    if (stats) {
+        stats->seconds = secondsSince(start);
+        stats->primaryRays = primary;
+        stats->shadowRays = shadow;
+    }
+}
+
+Image render(const Scene& scene, const TraceScene& traced, const RenderOptions& options, RenderStats* stats) {
+    return renderFramebuffer(scene, traced, options, {}, stats);
+}
+
+Image render(const Scene& scene, const RenderOptions& options) {
+    validateScene(scene);
+    const TraceScene traced(scene);
+    return render(scene, traced, options);
+}
+
+}  // namespace celray

@@ -1,0 +1,156 @@
+#include <celray/trace.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <tbb/parallel_for.h>
+
+#include "tracer/embree/embree_impl.hpp"
+#include <celray/error.hpp>
+#include "toon/base/timing.hpp"
+
+namespace celray {
+
+namespace {
+void onEmbreeError(void* user, RTCError code, const char* message) {
+    auto* sink = static_cast<EmbreeErrorSink*>(user);
+    std::lock_guard<std::mutex> lock(sink->mutex);
+    if (sink->message.empty()) sink->message = std::string(embreeErrorName(code)) + ": " + (message ? message : "");
+}
+
+bool onEmbreeMemory(void* user, ssize_t bytes, bool) {
+    auto* memory = static_cast<EmbreeMemory*>(user);
+    const long long now = memory->current.fetch_add(bytes) + bytes;
+    long long peak = memory->peak.load();
+    while (now > peak && !memory->peak.compare_exchange_weak(peak, now)) {
+    }
+    return true;  // never refuse: the monitor only measures
+}
+
+struct GeometryReference {
+    RTCGeometry geometry;
+    ~GeometryReference() {
+        if (geometry) rtcReleaseGeometry(geometry);
+    }
+};
+
+RTCBuildQuality toEmbree(BuildQuality q) {
+    switch (q) {
+        case BuildQuality::Low: return RTC_BUILD_QUALITY_LOW;
+        case BuildQuality::High: return RTC_BUILD_QUALITY_HIGH;
+        default: return RTC_BUILD_QUALITY_MEDIUM;
+    }
+}
+}  // namespace
+
+const char* embreeErrorName(RTCError code) {
+    switch (code) {
+        case RTC_ERROR_NONE: return "RTC_ERROR_NONE";
+        case RTC_ERROR_UNKNOWN: return "RTC_ERROR_UNKNOWN";
+        case RTC_ERROR_INVALID_ARGUMENT: return "RTC_ERROR_INVALID_ARGUMENT";
+        case RTC_ERROR_INVALID_OPERATION: return "RTC_ERROR_INVALID_OPERATION";
+        case RTC_ERROR_OUT_OF_MEMORY: return "RTC_ERROR_OUT_OF_MEMORY";
+        case RTC_ERROR_UNSUPPORTED_CPU: return "RTC_ERROR_UNSUPPORTED_CPU";
+        case RTC_ERROR_CANCELLED: return "RTC_ERROR_CANCELLED";
+    }
+    return "RTC_ERROR_?";
+}
+
+const char* buildQualityName(BuildQuality quality) {
+    switch (quality) {
+        case BuildQuality::Low: return "low";
+        case BuildQuality::Medium: return "medium";
+        case BuildQuality::High: return "high";
+    }
+    return "?";
+}
+
+bool parseBuildQuality(const std::string& name, BuildQuality& out) {
+    if (name == "low") { out = BuildQuality::Low; return true; }
+    if (name == "medium") { out = BuildQuality::Medium; return true; }
+    if (name == "high") { out = BuildQuality::High; return true; }
+    return false;
+}
+
+void TraceScene::Impl::check(const char* call) {
+    std::string message;
+    {
+        std::lock_guard<std::mutex> lock(errors.mutex);
+        message.swap(errors.message);
+    }
+    if (!message.empty()) throw Error(std::string("embree: ") + call + ": " + message);
+}
+
+TraceScene::TraceScene(const Scene& scene, const BuildOptions& options) : impl_(std::make_unique<Impl>()) {
+    Impl& s = *impl_;
+    const auto start = std::chrono::steady_clock::now();
+    const std::string config = "verbose=0";
+    s.device = rtcNewDevice(config.c_str());
+    if (!s.device) throw Error(std::string("embree: rtcNewDevice: ") + embreeErrorName(rtcGetDeviceError(nullptr)));
+    rtcSetDeviceErrorFunction(s.device, onEmbreeError, &s.errors);
+    rtcSetDeviceMemoryMonitorFunction(s.device, onEmbreeMemory, &s.memory);
+
+    s.scene = rtcNewScene(s.device);
+    s.check("rtcNewScene");
+    int flags = RTC_SCENE_FLAG_NONE;
+    if (options.compact) flags |= RTC_SCENE_FLAG_COMPACT;
+    if (options.robust) flags |= RTC_SCENE_FLAG_ROBUST;
+    rtcSetSceneFlags(s.scene, RTCSceneFlags(flags));
+    rtcSetSceneBuildQuality(s.scene, toEmbree(options.quality));
+
+    float scale = 0.0f;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const SceneObject& object = scene.objects[i];
+        const TriangleMesh& mesh = *object.mesh;
+        // Released by the guard if any check below throws; after attaching, the scene holds it.
+        const GeometryReference guard{rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_TRIANGLE)};
+        RTCGeometry geometry = guard.geometry;
+        s.check("rtcNewGeometry");
+        // World-space vertices are baked into Embree's own buffer (it pads it as Embree requires);
+        // the index array is shared with the mesh, never copied.
+        auto* vertices = static_cast<glm::vec3*>(rtcSetNewGeometryBuffer(
+            geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, sizeof(glm::vec3), mesh.vertexCount()));
+        s.check("rtcSetNewGeometryBuffer");
+        const glm::mat4 model = object.model;
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.vertexCount(), 1 << 14), [&](const auto& range) {
+            for (std::size_t v = range.begin(); v != range.end(); ++v)
+                vertices[v] = glm::vec3(model * glm::vec4(mesh.positions[v], 1.0f));
+        });
+        for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
+            const glm::vec3 a = glm::abs(vertices[v]);
+            scale = std::fmax(scale, std::fmax(a.x, std::fmax(a.y, a.z)));
+        }
+        rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.triangles.data(), 0,
+                                   sizeof(glm::uvec3), mesh.triangleCount());
+        s.check("rtcSetSharedGeometryBuffer");
+        rtcSetGeometryBuildQuality(geometry, toEmbree(options.quality));
+        rtcCommitGeometry(geometry);
+        s.check("rtcCommitGeometry");
+        rtcAttachGeometryByID(s.scene, geometry, unsigned(i));
+        s.check("rtcAttachGeometryByID");
+        s.triangles += mesh.triangleCount();
+        s.models.push_back(object.model);
+        s.meshes.push_back(object.mesh.get());
+    }
+    rtcCommitScene(s.scene);
+    s.check("rtcCommitScene");
+    s.scale = scale > 0.0f ? scale : 1.0f;
+    s.buildSeconds = secondsSince(start);
+}
+
+// The handles are released by Impl, so a constructor that throws half-way releases what it made.
+TraceScene::Impl::~Impl() {
+    if (scene) rtcReleaseScene(scene);
+    if (device) rtcReleaseDevice(device);
+}
+
+TraceScene::~TraceScene() = default;
+
+double TraceScene::buildSeconds() const { return impl_->buildSeconds; }
+std::size_t TraceScene::embreeBytes() const { return std::size_t(std::max(0LL, impl_->memory.current.load())); }
+std::size_t TraceScene::embreePeakBytes() const { return std::size_t(std::max(0LL, impl_->memory.peak.load())); }
+std::size_t TraceScene::triangleCount() const { return impl_->triangles; }
+float TraceScene::sceneScale() const { return impl_->scale; }
+
+}  // namespace celray

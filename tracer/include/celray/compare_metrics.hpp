@@ -1,0 +1,113 @@
+#pragma once
+// What celray compare measures: the class of every differing pixel and the metrics over the image.
+//
+// Why a raster pixel and a traced pixel differ. Every pixel gets exactly one class; the first rule
+// that applies wins, in this order:
+//
+//   identical            all three 8-bit channels equal
+//   rounding             no channel differs by more than the tolerance (1/255 by default): the two
+//                        back ends' float arithmetic differs in the last bits (llvmpipe's varying
+//                        interpolation vs the tracer's hit point) and the 8-bit rounding falls apart
+//   coverage edge        the two images see a different surface at this pixel, and it is an edge
+//                        that moved by less than a pixel: for another object (or background), each
+//                        side's object is within the other image's 3x3 neighbourhood; for another
+//                        triangle of the same object, the two triangles share a corner (or, as for
+//                        objects, each is within the other image's 3x3 neighbourhood)
+//   shadow               the tracer's shadow rays are on and found this point's light blocked; the
+//                        seed's raster program casts no shadows
+//   silhouette boundary  |N.V - silhouetteThreshold| <= e_s in either back end
+//   band boundary        |intensity - bandThreshold| or |intensity - highlightThreshold| <= e_b in
+//                        either back end
+//   where e = epsilon + half the value's largest change to a 4-neighbour on the same object in the
+//   traced image: where the value changes fast (near the silhouette, on coarse meshes) a threshold
+//   half a pixel away is still the same boundary, shifted by sub-pixel differences in sampling
+//   unexplained          none of the above: a real disagreement
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <celray/toon_preset.hpp>
+
+namespace celray {
+
+enum class PixelClass : std::uint8_t {
+    Identical,
+    Rounding,
+    CoverageEdge,
+    Shadow,
+    SilhouetteBoundary,
+    BandBoundary,
+    Unexplained,
+};
+
+constexpr int kPixelClassCount = 7;
+
+struct PixelClassInfo {
+    const char* key;          // report.json key
+    const char* label;        // report.html legend
+    const char* description;
+    std::array<std::uint8_t, 3> color;  // diff.png colour; identical pixels are the dimmed trace instead
+};
+
+const PixelClassInfo& pixelClassInfo(PixelClass c);
+
+// The default epsilons. On the bundled scenes llvmpipe and the tracer agree on intensity and N.V to
+// 1e-5 or better at nearly every pixel where both see the same triangle, and to 5e-4 at worst
+// (llvmpipe snaps vertices to 1/256 pixel, which moves interpolated normals where they vary fast);
+// 1e-3 is above that and far below any threshold change a user would make.
+constexpr float kDefaultBandEpsilon = 1e-3f;
+constexpr float kDefaultSilhouetteEpsilon = 1e-3f;
+
+// Rows and columns of the band confusion matrix.
+enum class BandCategory { Background = 0, Low = 1, Mid = 2, Highlight = 3 };
+constexpr int kBandCategoryCount = 4;
+const char* bandCategoryName(int category);
+
+struct AnalysisSettings {
+    ToonPreset rasterToon;  // thresholds the raster side's values are measured against
+    ToonPreset traceToon;   // and the tracer's
+    float bandEpsilon = kDefaultBandEpsilon;
+    float silhouetteEpsilon = kDefaultSilhouetteEpsilon;
+    int tolerance = 1;      // 8-bit levels; a pixel within it is "rounding"
+};
+
+struct CompareMetrics {
+    int width = 0, height = 0;
+    std::size_t pixels = 0;
+    std::size_t identical = 0;
+    std::size_t withinOneLevel = 0;   // no channel off by more than 1/255; identical ones included
+    int tolerance = 1;                // the rounding class's bound, in 8-bit levels
+    int maxAbsDiff = 0;               // 8-bit levels, over channels
+    double meanAbsDiff = 0.0;         // 8-bit levels, mean over pixels and channels
+    double psnr = std::numeric_limits<double>::infinity();  // dB over RGB; infinite when identical
+
+    // Coverage: pixels where a surface was hit (raster: the probe pass; trace: the PixelRecord).
+    std::size_t coveredRaster = 0, coveredTrace = 0, coveredBoth = 0;
+    double coverageIoU = 1.0;
+    // Silhouette line: covered pixels written as exactly (0, 0, 0), the seed's line colour, in
+    // each image, so a raster program that draws no lines scores as such.
+    std::size_t lineRaster = 0, lineTrace = 0, lineBoth = 0;
+    double silhouetteIoU = 1.0;
+
+    // Over pixels where both back ends see the same triangle: how far apart their intensity and
+    // N.V are. This is the evidence behind the epsilons.
+    float maxIntensityDelta = 0.0f;
+    float maxFacingDelta = 0.0f;
+
+    // bandConfusion[raster][trace]; bands from the intensities against each side's thresholds.
+    std::array<std::array<std::size_t, kBandCategoryCount>, kBandCategoryCount> bandConfusion{};
+    std::array<std::size_t, kPixelClassCount> classCounts{};
+
+    std::size_t count(PixelClass c) const { return classCounts[static_cast<int>(c)]; }
+    std::size_t unexplained() const { return count(PixelClass::Unexplained); }
+    double fraction(std::size_t n) const { return pixels ? double(n) / double(pixels) : 0.0; }
+};
+
+struct PixelAnalysis {
+    CompareMetrics metrics;
+    std::vector<PixelClass> classes;  // one per pixel, top row first
+};
+
+}  // namespace celray

@@ -1,0 +1,86 @@
+#pragma once
+// The traced back end: an Embree scene built once from a Scene, and renders of it. Primary rays in
+// 16-wide packets over 8x8 tiles, the toon shading per hit, optional shadow rays. Every pixel
+// depends only on its own rays, so the image is identical for any thread count and tile order.
+//
+//     celray::Image image = celray::render(scene);          // builds the BVH, traces, returns the image
+//
+//     celray::TraceScene traced(scene);                      // or keep the BVH for several frames
+//     for (...) { scene.camera = ...; celray::Image frame = celray::render(scene, traced); }
+//
+// What the scene asks for (shadows, samples, size, toon model) comes from the Scene alone;
+// RenderOptions only say how to run (threads, progress, cancel).
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <celray/image.hpp>
+#include <celray/scene.hpp>
+
+namespace celray {
+
+enum class BuildQuality { Low, Medium, High };
+
+struct BuildOptions {
+    // Low: for a still the build dominates; medium/high trace ~10 % faster but build 2-3x longer
+    // (numbers from `celray bench --explore` in README.md).
+    BuildQuality quality = BuildQuality::Low;
+    bool compact = false;  // less memory, slower traversal
+    bool robust = true;    // watertight traversal: no ray slips between triangles sharing an edge
+};
+
+const char* buildQualityName(BuildQuality quality);
+bool parseBuildQuality(const std::string& name, BuildQuality& out);
+
+// The Embree side of a scene: device, geometry and BVH. It keeps pointers to the scene's meshes
+// (and copies their positions), so the meshes must outlive it; the camera, light, material and toon
+// settings are read at each render, so one TraceScene serves any number of frames of the same
+// geometry. Moving or re-shaping objects needs a new TraceScene.
+class TraceScene {
+public:
+    // Throws Error naming the Embree call and its error code on failure. The scene must be valid
+    // (validateScene).
+    explicit TraceScene(const Scene& scene, const BuildOptions& options = {});
+    ~TraceScene();
+    TraceScene(const TraceScene&) = delete;
+    TraceScene& operator=(const TraceScene&) = delete;
+
+    double buildSeconds() const;
+    // Bytes Embree holds for this scene (vertex copies and BVH) once built, and the most it held
+    // at any moment of the build, as its memory monitor reports them.
+    std::size_t embreeBytes() const;
+    std::size_t embreePeakBytes() const;
+    std::size_t triangleCount() const;
+    float sceneScale() const;  // largest absolute world coordinate, for scale-aware ray offsets
+
+    struct Impl;
+
+private:
+    friend struct TraceSceneAccess;  // the tracer's own code (tracer/embree/embree_impl.hpp)
+    std::unique_ptr<Impl> impl_;
+};
+
+struct RenderOptions {
+    int threads = 0;            // 0: all cores
+    bool clampSamples = true;   // clamp each sample to [0,1] before averaging (8-bit outputs); off for EXR
+    std::function<void(double)> progress;       // fraction done, called from worker threads, serialised
+    const std::atomic<bool>* cancel = nullptr;  // when it turns true the render stops and throws Error
+};
+
+struct RenderStats {
+    double seconds = 0.0;
+    std::size_t primaryRays = 0;
+    std::size_t shadowRays = 0;
+};
+
+// Validates the scene, builds its TraceScene and renders it. Throws Error("render interrupted")
+// if cancelled, Error("<source>: ...") for an invalid scene.
+Image render(const Scene& scene, const RenderOptions& options = {});
+
+// Renders with a TraceScene built from this scene's geometry.
+Image render(const Scene& scene, const TraceScene& traced, const RenderOptions& options = {},
+             RenderStats* stats = nullptr);
+
+}  // namespace celray
