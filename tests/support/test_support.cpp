@@ -35,29 +35,6 @@ TempDir::~TempDir() {
     fs::remove_all(path_, ec);
 }
 
-CommandResult runCelray(const std::string& arguments, int timeoutSeconds) {
-    const std::string command = "timeout -s KILL " + std::to_string(timeoutSeconds) + " " + std::string(CELRAY_EXE) + " " +
-                                arguments + " 2>&1";
-    CommandResult result;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe) return result;
-    std::array<char, 4096> buffer{};
-    std::size_t n;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
-    const int status = ::pclose(pipe);
-    if (WIFEXITED(status)) {
-        result.exitCode = WEXITSTATUS(status);
-        // timeout(1) reports a killed child as 128 + signal.
-        if (result.exitCode > 128 && result.exitCode < 160) {
-            result.signal = result.exitCode - 128;
-            result.exitCode = -1;
-        }
-    } else if (WIFSIGNALED(status)) {
-        result.signal = WTERMSIG(status);
-    }
-    return result;
-}
-
 std::string sourceDir() { return CELRAY_SOURCE_DIR; }
 
 bool fileExists(const std::string& path) { return fs::exists(path); }

@@ -1,10 +1,12 @@
 #pragma once
-// Helpers the test files share: temporary folders, running the celray binary, scenes built in code.
+// Helpers the test files share: temporary folders, scenes built in code (and, through process.hpp,
+// running the celray binary).
 #include <memory>
 #include <string>
 
 #include "toon/image/framebuffer.hpp"
 #include <celray/scene.hpp>
+#include "tests/support/process.hpp"
 
 namespace celray::testing {
 
@@ -19,15 +21,6 @@ public:
 private:
     std::string path_;
 };
-
-struct CommandResult {
-    int exitCode = -1;      // -1 when killed by a signal
-    int signal = 0;
-    std::string output;     // stdout and stderr together
-};
-
-// Runs the celray executable with the given argument string (shell-quoted by the caller).
-CommandResult runCelray(const std::string& arguments, int timeoutSeconds = 120);
 
 std::string sourceDir();
 bool fileExists(const std::string& path);

@@ -1,4 +1,4 @@
-#include "tests/regression/process.hpp"
+#include "tests/support/process.hpp"
 
 #include <chrono>
 #include <csignal>
@@ -16,13 +16,13 @@
 
 extern char** environ;
 
-namespace celray::robustness {
+namespace celray::testing {
 
 namespace {
 
 double since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+}  // (tests do not link the library's toon/base timing helper)
 
 void decode(int status, Outcome& outcome) {
     if (WIFEXITED(status)) outcome.exitCode = WEXITSTATUS(status);
@@ -104,6 +104,10 @@ Outcome runShell(const std::string& script, double timeoutSeconds) {
     return outcome;
 }
 
+Outcome runCelray(const std::string& arguments, double timeoutSeconds) {
+    return runShell("exec \"$CELRAY\" " + arguments, timeoutSeconds);
+}
+
 std::string unprivileged() { return ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : ""; }
 
 Background::Background(const std::vector<std::string>& arguments) : log_(logPath()) {
@@ -149,4 +153,4 @@ bool Background::wait(double timeoutSeconds, Outcome& outcome) {
     return ended;
 }
 
-}  // namespace celray::robustness
+}  // namespace celray::testing

@@ -42,7 +42,7 @@ std::string writeSceneWithToon(const TempDir& dir, const std::string& toon) {
 TEST(CompareCommand, DefaultSceneWritesEveryFileAndPasses) {
     TempDir out;
     const std::string folder = out.file("report");  // created by compare
-    const CommandResult r = runCelray("compare " + defaultScene() + " -v -o " + folder);
+    const Outcome r = runCelray("compare " + defaultScene() + " -v -o " + folder);
     ASSERT_EQ(r.exitCode, 0) << r.output;
     for (const char* file : {"raster.png", "trace.png", "diff.png", "side_by_side.png", "report.json", "report.html"})
         EXPECT_TRUE(fileExists(folder + "/" + file)) << file;
@@ -73,20 +73,20 @@ TEST(CompareCommand, AWrongThresholdInTheUsersRasterProgramExitsOne) {
     const std::string scene = writeSceneWithToon(dir, "{\"preset\": \"seed\", \"bandThreshold\": 0.25}");
     std::filesystem::create_directory(dir.file("shaders"));
     raster::writeSeedShaders(dir.file("shaders"));
-    const CommandResult r = runCelray("compare " + scene + " --raster-shaders " + dir.file("shaders") + " -o " + dir.file("out"));
+    const Outcome r = runCelray("compare " + scene + " --raster-shaders " + dir.file("shaders") + " -o " + dir.file("out"));
     EXPECT_EQ(r.exitCode, 1) << r.output;
     const nlohmann::json report = readJson(dir.file("out/report.json"));
     EXPECT_FALSE(report["passed"].get<bool>());
     EXPECT_GT(report["classes"]["unexplained"].get<int>(), 500);
     // With the built-in shaders the raster follows the scene's 0.25 too, and they agree again.
-    const CommandResult agree = runCelray("compare " + scene + " -o " + dir.file("out2"));
+    const Outcome agree = runCelray("compare " + scene + " -o " + dir.file("out2"));
     EXPECT_EQ(agree.exitCode, 0) << agree.output;
 }
 
 TEST(CompareCommand, TraceSceneComparesTwoConfigurations) {
     TempDir dir;
     const std::string scene = writeSceneWithToon(dir, "{\"preset\": \"seed\", \"highlightThreshold\": 0.9}");
-    const CommandResult r = runCelray("compare " + defaultScene() + " --trace-scene " + scene + " -o " + dir.file("out"));
+    const Outcome r = runCelray("compare " + defaultScene() + " --trace-scene " + scene + " -o " + dir.file("out"));
     EXPECT_EQ(r.exitCode, 1) << r.output;
     const nlohmann::json report = readJson(dir.file("out/report.json"));
     EXPECT_NEAR(report["settings"]["traceToon"]["highlightThreshold"].get<double>(), 0.9, 1e-6);
@@ -99,7 +99,7 @@ TEST(CompareCommand, AnAllRedShaderIsALargeDifference) {
     std::filesystem::create_directory(dir.file("red"));
     raster::writeSeedShaders(dir.file("red"));
     writeText(dir.file("red/phong.frag"), "#version 330 core\nout vec4 fragColor;\nvoid main() { fragColor = vec4(1.0, 0.0, 0.0, 1.0); }\n");
-    const CommandResult r = runCelray("compare " + defaultScene() + " --size 480x270 --raster-shaders " + dir.file("red") + " -o " + dir.file("out"));
+    const Outcome r = runCelray("compare " + defaultScene() + " --size 480x270 --raster-shaders " + dir.file("red") + " -o " + dir.file("out"));
     EXPECT_EQ(r.exitCode, 1) << r.output;
     const nlohmann::json report = readJson(dir.file("out/report.json"));
     const auto& m = report["metrics"];
@@ -117,7 +117,7 @@ TEST(CompareCommand, ASyntaxErrorGivesTheCompilerLogAndNoReport) {
     std::filesystem::create_directory(dir.file("bad"));
     raster::writeSeedShaders(dir.file("bad"));
     writeText(dir.file("bad/phong.vert"), "#version 330 core\nin vec3 vertexPosition\nvoid main() { gl_Position = vec4(vertexPosition, 1.0); }\n");
-    const CommandResult r = runCelray("compare " + defaultScene() + " --raster-shaders " + dir.file("bad") + " -o " + dir.file("out"));
+    const Outcome r = runCelray("compare " + defaultScene() + " --raster-shaders " + dir.file("bad") + " -o " + dir.file("out"));
     EXPECT_NE(r.exitCode, 0) << r.output;
     EXPECT_EQ(r.signal, 0) << r.output;
     EXPECT_NE(r.output.find("celray: " + dir.file("bad/phong.vert") + ": GLSL compile error"), std::string::npos) << r.output;
@@ -127,7 +127,7 @@ TEST(CompareCommand, ASyntaxErrorGivesTheCompilerLogAndNoReport) {
 
 TEST(CompareCommand, ShadowsOnAreReportedAsTheirOwnClass) {
     TempDir out;
-    const CommandResult r = runCelray("compare " + defaultScene() + " --size 640x360 --shadows -o " + out.path());
+    const Outcome r = runCelray("compare " + defaultScene() + " --size 640x360 --shadows -o " + out.path());
     EXPECT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("shadows are on"), std::string::npos) << r.output;
     const nlohmann::json report = readJson(out.file("report.json"));
@@ -151,7 +151,7 @@ TEST(CompareCommand, BadInputIsOneClearLineAndExitOne) {
         {"compare " + defaultScene() + " --size 64x64 --trace-scene " + defaultScene() + " -o " + dir.file("o5"), ""},
     };
     for (const Case& c : cases) {
-        const CommandResult r = runCelray(c.arguments);
+        const Outcome r = runCelray(c.arguments);
         if (c.expected.empty()) {  // --size applies to both scenes: this one is fine
             EXPECT_EQ(r.exitCode, 0) << c.arguments << "\n" << r.output;
             continue;

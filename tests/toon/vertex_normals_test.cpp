@@ -73,7 +73,7 @@ bool sameBits(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b) 
 
 }  // namespace
 
-TEST(BenchSetup, VertexNormalsAreTheSerialScatterForAnyThreadCount) {
+TEST(MeshNormalsAndTopology, VertexNormalsAreTheSerialScatterForAnyThreadCount) {
     std::vector<glm::vec3> positions;
     std::vector<glm::uvec3> triangles;
     randomSoup(3, positions, triangles);
@@ -86,7 +86,7 @@ TEST(BenchSetup, VertexNormalsAreTheSerialScatterForAnyThreadCount) {
     }
 }
 
-TEST(BenchSetup, TopologyCountsAreThoseOfSortingEveryEdge) {
+TEST(MeshNormalsAndTopology, TopologyCountsAreThoseOfSortingEveryEdge) {
     for (unsigned seed : {1u, 2u, 3u}) {
         std::vector<glm::vec3> positions;
         std::vector<glm::uvec3> triangles;

@@ -56,7 +56,7 @@ struct Case {
 
 }  // namespace
 
-TEST(CompareAnalysis, IdenticalImagesHaveInfinitePsnrAndPerfectScores) {
+TEST(PixelAnalysis, IdenticalImagesHaveInfinitePsnrAndPerfectScores) {
     const Case c(4, 3);
     const PixelAnalysis a = c.run();
     EXPECT_EQ(a.metrics.identical, 12u);
@@ -68,7 +68,7 @@ TEST(CompareAnalysis, IdenticalImagesHaveInfinitePsnrAndPerfectScores) {
     EXPECT_EQ(a.metrics.unexplained(), 0u);
 }
 
-TEST(CompareAnalysis, OneLevelIsRoundingTwoLevelsIsNot) {
+TEST(PixelAnalysis, OneLevelIsRoundingTwoLevelsIsNot) {
     Case c(3, 3);
     c.setRaster(1, 1, 129);
     EXPECT_EQ(c.classAt(1, 1), PixelClass::Rounding);
@@ -85,7 +85,7 @@ TEST(CompareAnalysis, OneLevelIsRoundingTwoLevelsIsNot) {
     EXPECT_NEAR(a.metrics.meanAbsDiff, 6.0 / 27.0, 1e-12);
 }
 
-TEST(CompareAnalysis, AnObjectEdgeShiftedBelowAPixelIsACoverageEdge) {
+TEST(PixelAnalysis, AnObjectEdgeShiftedBelowAPixelIsACoverageEdge) {
     // Column 0 is background in both images; at (1, 1) the tracer sees the object and the raster
     // background: each side's surface is next to the pixel in the other image.
     Case c(4, 3);
@@ -105,7 +105,7 @@ TEST(CompareAnalysis, AnObjectEdgeShiftedBelowAPixelIsACoverageEdge) {
     EXPECT_EQ(a.metrics.bandConfusion[int(BandCategory::Background)][int(BandCategory::Mid)], 1u);
 }
 
-TEST(CompareAnalysis, ADifferentObjectWithNoEdgeNearbyIsUnexplained) {
+TEST(PixelAnalysis, ADifferentObjectWithNoEdgeNearbyIsUnexplained) {
     // The raster shows object 1 everywhere, the tracer object 0: no edge moved, the pictures differ.
     Case c(3, 3);
     std::fill(c.probe.object.begin(), c.probe.object.end(), 1u);
@@ -118,7 +118,7 @@ TEST(CompareAnalysis, ADifferentObjectWithNoEdgeNearbyIsUnexplained) {
     EXPECT_EQ(c.classAt(1, 1), PixelClass::CoverageEdge);
 }
 
-TEST(CompareAnalysis, AnotherTriangleIsACoverageEdgeOnlyWhereTheTrianglesTouch) {
+TEST(PixelAnalysis, AnotherTriangleIsACoverageEdgeOnlyWhereTheTrianglesTouch) {
     // A strip: triangles 0 and 1 share an edge, triangle 2 is elsewhere; 3 is a copy of 1's
     // corners with their own vertices, as a mesh with split normals has along a crease.
     TriangleMesh mesh;
@@ -140,7 +140,7 @@ TEST(CompareAnalysis, AnotherTriangleIsACoverageEdgeOnlyWhereTheTrianglesTouch) 
     EXPECT_EQ(c.analyze(meshes).classes[c.at(1, 1)], PixelClass::CoverageEdge);
 }
 
-TEST(CompareAnalysis, ShadowedTracedPixelsAreShadow) {
+TEST(PixelAnalysis, ShadowedTracedPixelsAreShadow) {
     Case c(3, 3);
     c.records[c.at(1, 1)].shadowed = true;
     c.records[c.at(1, 1)].intensity = 0.0f;
@@ -148,7 +148,7 @@ TEST(CompareAnalysis, ShadowedTracedPixelsAreShadow) {
     EXPECT_EQ(c.classAt(1, 1), PixelClass::Shadow);
 }
 
-TEST(CompareAnalysis, SilhouetteAndBandBoundariesUseEachSidesThresholds) {
+TEST(PixelAnalysis, SilhouetteAndBandBoundariesUseEachSidesThresholds) {
     // One pixel: no neighbours, so the boundaries are exactly epsilon wide.
     Case c(1, 1);
     c.setRaster(0, 0, 0);
@@ -179,7 +179,7 @@ TEST(CompareAnalysis, SilhouetteAndBandBoundariesUseEachSidesThresholds) {
     EXPECT_EQ(c.classAt(0, 0), PixelClass::Unexplained);
 }
 
-TEST(CompareAnalysis, WhereTheValueChangesFastTheBoundaryWidensByHalfAStep) {
+TEST(PixelAnalysis, WhereTheValueChangesFastTheBoundaryWidensByHalfAStep) {
     // Intensity falls by 0.1 per pixel to the right: a threshold 0.03 away is inside half a pixel.
     Case c(3, 1);
     for (int x = 0; x < 3; ++x) c.records[c.at(x, 0)].intensity = 0.23f - 0.1f * float(x - 1);
@@ -191,7 +191,7 @@ TEST(CompareAnalysis, WhereTheValueChangesFastTheBoundaryWidensByHalfAStep) {
     EXPECT_EQ(c.classAt(1, 0), PixelClass::Unexplained);    // 0.06 > 0.001 + 0.005
 }
 
-TEST(CompareAnalysis, SilhouetteLineIouComesFromBlackCoveredPixels) {
+TEST(PixelAnalysis, SilhouetteLineIouComesFromBlackCoveredPixels) {
     Case c(4, 1);
     c.setTrace(0, 0, 0);
     c.setTrace(1, 0, 0);
@@ -208,7 +208,7 @@ TEST(CompareAnalysis, SilhouetteLineIouComesFromBlackCoveredPixels) {
     EXPECT_NEAR(a.metrics.silhouetteIoU, 1.0 / 3.0, 1e-12);
 }
 
-TEST(CompareAnalysis, MismatchedInputsAreAnError) {
+TEST(PixelAnalysis, MismatchedInputsAreAnError) {
     Case c(3, 3);
     c.records.pop_back();
     EXPECT_THROW(c.run(), Error);
@@ -217,7 +217,7 @@ TEST(CompareAnalysis, MismatchedInputsAreAnError) {
     EXPECT_THROW(d.run(), Error);
 }
 
-TEST(CompareAnalysis, DiffImageDimsIdenticalPixelsAndColoursTheRest) {
+TEST(PixelAnalysis, DiffImageDimsIdenticalPixelsAndColoursTheRest) {
     Case c(2, 1);
     c.setRaster(1, 0, 200);
     const PixelAnalysis a = c.run();
@@ -232,7 +232,7 @@ TEST(CompareAnalysis, DiffImageDimsIdenticalPixelsAndColoursTheRest) {
     EXPECT_EQ(side.at(1, 0)[0], 200);
 }
 
-TEST(CompareAnalysis, Base64MatchesRfc4648Vectors) {
+TEST(PixelAnalysis, Base64MatchesRfc4648Vectors) {
     auto enc = [](const std::string& s) { return base64Encode(std::vector<std::uint8_t>(s.begin(), s.end())); };
     EXPECT_EQ(enc(""), "");
     EXPECT_EQ(enc("f"), "Zg==");

@@ -66,7 +66,7 @@ void renderTiny(const LoadedMesh& loaded) {
 }  // namespace
 
 TEST(RegressionInputs, MeshesFoundByTheFuzzerLoadOrAreRefused) {
-    const auto files = filesIn(sourceDir() + "/tests/regression/mesh");
+    const auto files = filesIn(sourceDir() + "/tests/robustness/inputs/mesh");
     ASSERT_GE(files.size(), 4u);
     for (const std::string& path : files) {
         SCOPED_TRACE(path);
@@ -84,7 +84,7 @@ TEST(RegressionInputs, MeshesFoundByTheFuzzerLoadOrAreRefused) {
 }
 
 TEST(RegressionInputs, ScenesFoundByTheFuzzerParseOrAreRefused) {
-    const auto files = filesIn(sourceDir() + "/tests/regression/scene");
+    const auto files = filesIn(sourceDir() + "/tests/robustness/inputs/scene");
     ASSERT_GE(files.size(), 1u);
     for (const std::string& path : files) {
         SCOPED_TRACE(path);

@@ -1,10 +1,11 @@
 #pragma once
-// Running the celray binary the way a user's shell does, for the robustness tests: under resource
-// limits, as an unprivileged user, or in the background to be interrupted.
+// The one way the tests run programs: the celray binary the way a user's shell does (under resource
+// limits, as an unprivileged user, or in the background to be interrupted) and other tools. Exit
+// status and signal are told apart from waitpid(), never guessed from a number.
 #include <string>
 #include <vector>
 
-namespace celray::robustness {
+namespace celray::testing {
 
 // The celray executable under test.
 std::string celrayExe();
@@ -20,6 +21,9 @@ struct Outcome {
 // Runs `sh -c script` with CELRAY set to the executable (use "$CELRAY" in the script), killing it
 // after timeoutSeconds.
 Outcome runShell(const std::string& script, double timeoutSeconds = 60.0);
+
+// Runs the celray executable with the given argument string (shell-quoted by the caller).
+Outcome runCelray(const std::string& arguments, double timeoutSeconds = 120.0);
 
 // Prefix for a command that must run without root's right to read and write anything: empty for
 // an ordinary user, a setpriv call to the "nobody" user for root.
@@ -42,4 +46,4 @@ private:
     std::string log_;
 };
 
-}  // namespace celray::robustness
+}  // namespace celray::testing

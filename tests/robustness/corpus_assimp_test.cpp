@@ -12,13 +12,12 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/regression/process.hpp"
+#include "tests/support/process.hpp"
 #include "tests/support/test_support.hpp"
 #include <celray/image_file.hpp>
 
 using namespace celray;
 using namespace celray::testing;
-using celray::robustness::Outcome;
 
 namespace fs = std::filesystem;
 
@@ -61,7 +60,7 @@ TEST(CorpusAssimp, EveryMeshRendersOrIsRefusedWithOneLine) {
     for (const std::string& file : files) {
         SCOPED_TRACE(file);
         fs::remove(output);
-        const Outcome r = celray::robustness::runShell("exec \"$CELRAY\" render '" + file + "' --size 64x48 -o " + output, 60);
+        const Outcome r = celray::testing::runShell("exec \"$CELRAY\" render '" + file + "' --size 64x48 -o " + output, 60);
         EXPECT_EQ(r.signal, 0) << "killed by signal " << r.signal << ":\n" << r.output;
         EXPECT_LT(r.seconds, kSecondsPerFile) << "took " << r.seconds << " s";
         for (const char* crash : {"Assertion", "terminate called", "Sanitizer", "Segmentation", "Aborted", "stack trace"})

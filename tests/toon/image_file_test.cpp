@@ -23,7 +23,7 @@ Framebuffer gradient() {
 }
 }  // namespace
 
-TEST(ImageIo, EightBitFormatsHoldClampedRoundedValuesTopRowFirst) {
+TEST(ImageFile, EightBitFormatsHoldClampedRoundedValuesTopRowFirst) {
     TempDir dir;
     const Framebuffer fb = gradient();
     for (const char* name : {"a.png", "a.tif"}) {
@@ -39,13 +39,13 @@ TEST(ImageIo, EightBitFormatsHoldClampedRoundedValuesTopRowFirst) {
     }
 }
 
-TEST(ImageIo, JpegIsWrittenAndReadable) {
+TEST(ImageFile, JpegIsWrittenAndReadable) {
     TempDir dir;
     writeImage(gradient(), dir.file("a.jpg"));
     EXPECT_EQ(readImage8(dir.file("a.jpg")).width, 7);
 }
 
-TEST(ImageIo, ExrKeepsUnclampedLinearValues) {
+TEST(ImageFile, ExrKeepsUnclampedLinearValues) {
     TempDir dir;
     const Framebuffer fb = gradient();
     writeImage(fb, dir.file("a.exr"));
@@ -60,7 +60,7 @@ TEST(ImageIo, ExrKeepsUnclampedLinearValues) {
     EXPECT_LT(pixels[2], 0.0f);
 }
 
-TEST(ImageIo, UnknownExtensionAndMissingFolderAreRefusedUpFront) {
+TEST(ImageFile, UnknownExtensionAndMissingFolderAreRefusedUpFront) {
     TempDir dir;
     EXPECT_THROW(checkWritableImagePath(dir.file("a.notaformat")), Error);
     EXPECT_THROW(checkWritableImagePath(dir.file("a")), Error);
@@ -68,7 +68,7 @@ TEST(ImageIo, UnknownExtensionAndMissingFolderAreRefusedUpFront) {
     EXPECT_NO_THROW(checkWritableImagePath(dir.file("a.png")));
 }
 
-TEST(ImageIo, FailedWriteLeavesThePreviousFileAndNoTemporary) {
+TEST(ImageFile, FailedWriteLeavesThePreviousFileAndNoTemporary) {
     TempDir dir;
     const std::string target = dir.file("keep.png");
     writeText(target, "previous contents");

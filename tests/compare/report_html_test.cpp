@@ -21,16 +21,10 @@ struct Output {
     std::string text;
 };
 
+// stdout only: the tools' stderr chatter (Chromium's) is not part of what the tests read.
 Output run(const std::string& command) {
-    Output out;
-    FILE* pipe = ::popen((command + " 2>/dev/null").c_str(), "r");
-    if (!pipe) return out;
-    std::array<char, 4096> buffer{};
-    std::size_t n;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.text.append(buffer.data(), n);
-    const int status = ::pclose(pipe);
-    out.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return out;
+    const Outcome outcome = runShell(command + " 2>/dev/null", 120.0);
+    return {outcome.exitCode, outcome.output};
 }
 
 std::string readText(const std::string& path) {
@@ -56,7 +50,7 @@ protected:
             setupError = "chromium is not installed (setup.sh installs it)";
             return;
         }
-        const CommandResult r = runCelray("compare " + sourceDir() + "/scenes/default.json --size 640x360 -o " + report->path());
+        const Outcome r = runCelray("compare " + sourceDir() + "/scenes/default.json --size 640x360 -o " + report->path());
         if (r.exitCode != 0) setupError = "celray compare failed: " + r.output;
     }
     static void TearDownTestSuite() {

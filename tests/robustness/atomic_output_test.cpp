@@ -9,15 +9,12 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/regression/process.hpp"
+#include "tests/support/process.hpp"
 #include "tests/support/test_support.hpp"
 #include <celray/image_file.hpp>
 
 using namespace celray;
 using namespace celray::testing;
-using celray::robustness::Background;
-using celray::robustness::Outcome;
-using celray::robustness::runShell;
 
 namespace fs = std::filesystem;
 
@@ -150,7 +147,7 @@ TEST(AtomicOutput, UnwritableOrMissingFoldersAreRefusedBeforeRendering) {
     fs::create_directory(locked);
     fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read | fs::perms::group_exec |
                                 fs::perms::others_read | fs::perms::others_exec);
-    Outcome r = runShell(celray::robustness::unprivileged() + "\"$CELRAY\" render " + defaultScene() + " -o " + locked + "/a.png");
+    Outcome r = runShell(celray::testing::unprivileged() + "\"$CELRAY\" render " + defaultScene() + " -o " + locked + "/a.png");
     EXPECT_EQ(r.exitCode, 1) << r.output;
     ASSERT_EQ(r.lines().size(), 1u) << r.output;
     EXPECT_EQ(r.lines()[0], "celray: " + locked + "/a.png: the folder " + locked + " is not writable");

@@ -9,7 +9,7 @@
 using namespace celray;
 using namespace celray::testing;
 
-TEST(LibraryApi, ExplicitMatricesRenderTheSameImageAsLookAt) {
+TEST(PublicApi, ExplicitMatricesRenderTheSameImageAsLookAt) {
     Scene described = sceneWithMesh(makeTorus(glm::vec3(0), 1.0f, 0.4f, 48, 24), 160, 120);
     described.camera.eye = glm::vec3(1, 2, 4);
     described.camera.target = glm::vec3(0, 0, 0);
@@ -29,7 +29,7 @@ TEST(LibraryApi, ExplicitMatricesRenderTheSameImageAsLookAt) {
     EXPECT_NEAR(glm::distance(explicitScene.camera.eye, described.camera.eye), 0.0f, 1e-5f);
 }
 
-TEST(LibraryApi, SingularExplicitMatricesAreRefused) {
+TEST(PublicApi, SingularExplicitMatricesAreRefused) {
     Scene scene = sceneWithMesh(makeSphere(glm::vec3(0), 1.0f, 8, 4), 10, 10);
     scene.camera = Camera::fromMatrices(glm::mat4(0.0f), glm::mat4(1.0f));
     EXPECT_THROW(validateScene(scene), std::exception);

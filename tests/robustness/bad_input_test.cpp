@@ -12,14 +12,12 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/regression/process.hpp"
+#include "tests/support/process.hpp"
 #include "tests/support/test_support.hpp"
 #include <celray/image_file.hpp>
 
 using namespace celray;
 using namespace celray::testing;
-using celray::robustness::Outcome;
-using celray::robustness::runShell;
 
 namespace {
 
@@ -83,7 +81,7 @@ bool hasLine(const Outcome& r, const std::string& fragment) {
 
 }  // namespace
 
-TEST(ValidationCli, MissingFolderFifoAndDeviceInputsAreRefusedWithoutBlocking) {
+TEST(BadInput, MissingFolderFifoAndDeviceInputsAreRefusedWithoutBlocking) {
     TempDir dir;
     expectRefusal(dir, dir.file("missing.obj"), "", "cannot open mesh file (No such file or directory)");
     expectRefusal(dir, dir.file("missing.json"), "", "cannot open scene file (No such file or directory)");
@@ -96,21 +94,21 @@ TEST(ValidationCli, MissingFolderFifoAndDeviceInputsAreRefusedWithoutBlocking) {
     expectRefusal(dir, dir.file("pipe.json"), "", "is not a regular file");
 }
 
-TEST(ValidationCli, UnreadableFileIsRefused) {
+TEST(BadInput, UnreadableFileIsRefused) {
     TempDir dir;
     // The unprivileged user must be able to reach the folder and write the output there.
     std::filesystem::permissions(dir.path(), std::filesystem::perms::all);
     writeText(dir.file("secret.obj"), kCubeObj);
     std::filesystem::permissions(dir.file("secret.obj"), std::filesystem::perms::none);
     const std::string output = dir.file("out.png");
-    const Outcome r = runShell(celray::robustness::unprivileged() + "\"$CELRAY\" render " + dir.file("secret.obj") + " -o " + output);
+    const Outcome r = runShell(celray::testing::unprivileged() + "\"$CELRAY\" render " + dir.file("secret.obj") + " -o " + output);
     EXPECT_EQ(r.exitCode, 1) << r.output;
     ASSERT_EQ(r.lines().size(), 1u) << r.output;
     EXPECT_EQ(r.lines()[0], "celray: " + dir.file("secret.obj") + ": cannot open mesh file (Permission denied)");
     EXPECT_FALSE(fileExists(output));
 }
 
-TEST(ValidationCli, UnknownFormatsAreRefused) {
+TEST(BadInput, UnknownFormatsAreRefused) {
     TempDir dir;
     writeText(dir.file("points.xyz"), "0 0 0\n1 0 0\n0 1 0\n");
     expectRefusal(dir, dir.file("points.xyz"), "", "unknown file type \".xyz\"");
@@ -122,7 +120,7 @@ TEST(ValidationCli, UnknownFormatsAreRefused) {
     expectRefusal(dir, dir.file("s.json"), "", "unknown mesh format \".3ds\"", dir.file("m.3ds"));
 }
 
-TEST(ValidationCli, EmptyMeshesAreRefused) {
+TEST(BadInput, EmptyMeshesAreRefused) {
     TempDir dir;
     for (const char* name : {"empty.obj", "empty.ply", "empty.off", "empty.stl"}) {
         writeText(dir.file(name), "");
@@ -134,7 +132,7 @@ TEST(ValidationCli, EmptyMeshesAreRefused) {
     expectRefusal(dir, dir.file("zero.off"), "", "empty");
 }
 
-TEST(ValidationCli, PointsOrLinesOnlyAreRefused) {
+TEST(BadInput, PointsOrLinesOnlyAreRefused) {
     TempDir dir;
     writeText(dir.file("lines.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\n");
     expectRefusal(dir, dir.file("lines.obj"), "", "has 3 vertices but no faces (points or lines only)");
@@ -145,7 +143,7 @@ TEST(ValidationCli, PointsOrLinesOnlyAreRefused) {
     expectRefusal(dir, dir.file("cloud.off"), "", "but no faces (points or lines only)");
 }
 
-TEST(ValidationCli, NonFiniteCoordinatesAreRefusedInEveryFormat) {
+TEST(BadInput, NonFiniteCoordinatesAreRefusedInEveryFormat) {
     TempDir dir;
     writeText(dir.file("nan.obj"), "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
     expectRefusal(dir, dir.file("nan.obj"), "", "line 2: vertex has a non-finite value (NaN or inf)");
@@ -158,7 +156,7 @@ TEST(ValidationCli, NonFiniteCoordinatesAreRefusedInEveryFormat) {
     expectRefusal(dir, dir.file("binary-nan.ply"), "", "vertex 1 has a non-finite coordinate (NaN or inf)");
 }
 
-TEST(ValidationCli, NonFiniteNormalsAreRefusedInTextAndRecomputedFromBinary) {
+TEST(BadInput, NonFiniteNormalsAreRefusedInTextAndRecomputedFromBinary) {
     TempDir dir;
     writeText(dir.file("nan-normal.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvn inf 0 1\nf 1//1 2//2 3//1\n");
     expectRefusal(dir, dir.file("nan-normal.obj"), "", "line 5: normal has a non-finite value (NaN or inf)");
@@ -176,7 +174,7 @@ TEST(ValidationCli, NonFiniteNormalsAreRefusedInTextAndRecomputedFromBinary) {
     EXPECT_TRUE(fileExists(dir.file("n.png")));
 }
 
-TEST(ValidationCli, IndicesOutOfRangeAreRefused) {
+TEST(BadInput, IndicesOutOfRangeAreRefused) {
     TempDir dir;
     writeText(dir.file("range.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
     expectRefusal(dir, dir.file("range.off"), "", "face 0 references vertex 7, but only 3 vertices exist");
@@ -189,7 +187,7 @@ TEST(ValidationCli, IndicesOutOfRangeAreRefused) {
     expectRefusal(dir, dir.file("corners.off"), "", "the file ends inside face 0 (of 1), which declares 4000000000 corners");
 }
 
-TEST(ValidationCli, ZeroAreaTrianglesAreDroppedCountedAndWarned) {
+TEST(BadInput, ZeroAreaTrianglesAreDroppedCountedAndWarned) {
     TempDir dir;
     writeText(dir.file("d.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nv 3 0 0\nf 1 2 3\nf 1 2 4\nf 2 4 5\n");
     const Outcome r = runShell("exec \"$CELRAY\" render " + dir.file("d.obj") + " --size 16x16 --verbose -o " + dir.file("d.png"));
@@ -202,7 +200,7 @@ TEST(ValidationCli, ZeroAreaTrianglesAreDroppedCountedAndWarned) {
     expectRefusal(dir, dir.file("flat.obj"), "", "has no triangle with non-zero area (1 degenerate dropped)");
 }
 
-TEST(ValidationCli, NonUnitNormalsAreRenormalisedAndZeroNormalsRecomputedWithWarnings) {
+TEST(BadInput, NonUnitNormalsAreRenormalisedAndZeroNormalsRecomputedWithWarnings) {
     TempDir dir;
     writeText(dir.file("long.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 2\nf 1//1 2//1 3//1\n");
     Outcome r = runShell("exec \"$CELRAY\" render " + dir.file("long.obj") + " --size 16x16 -o " + dir.file("a.png"));
@@ -217,7 +215,7 @@ TEST(ValidationCli, NonUnitNormalsAreRenormalisedAndZeroNormalsRecomputedWithWar
         << r.output;
 }
 
-TEST(ValidationCli, CameraErrors) {
+TEST(BadInput, CameraErrors) {
     TempDir dir;
     writeText(dir.file("cube.obj"), kCubeObj);
     const std::string scene = dir.file("s.json");
@@ -242,7 +240,7 @@ TEST(ValidationCli, CameraErrors) {
     EXPECT_EQ(r.exitCode, 0) << r.output;
 }
 
-TEST(ValidationCli, ImageSizeErrorsAreRefusedBeforeAllocating) {
+TEST(BadInput, ImageSizeErrorsAreRefusedBeforeAllocating) {
     TempDir dir;
     writeText(dir.file("cube.obj"), kCubeObj);
     const std::string scene = dir.file("s.json");
@@ -280,14 +278,14 @@ TEST(ValidationCli, ImageSizeErrorsAreRefusedBeforeAllocating) {
     EXPECT_FALSE(fileExists(output));
 }
 
-TEST(ValidationCli, LightAtTheCameraIsRefused) {
+TEST(BadInput, LightAtTheCameraIsRefused) {
     TempDir dir;
     writeText(dir.file("cube.obj"), kCubeObj);
     writeText(dir.file("s.json"), sceneWith(kGoodCamera, R"({"position": [2, 2, 3, 1]})"));
     expectRefusal(dir, dir.file("s.json"), "", "light: position is at the camera eye");
 }
 
-TEST(ValidationCli, MalformedJsonGivesLineAndColumn) {
+TEST(BadInput, MalformedJsonGivesLineAndColumn) {
     TempDir dir;
     writeText(dir.file("s.json"), "{\n  \"image\": {\"width\": 32,, \"height\": 24},\n  \"objects\": []\n}\n");
     expectRefusal(dir, dir.file("s.json"), "", "malformed JSON: parse error at line 2, column 25");
@@ -297,7 +295,7 @@ TEST(ValidationCli, MalformedJsonGivesLineAndColumn) {
     expectRefusal(dir, dir.file("u.json"), "", "malformed JSON: number overflow");
 }
 
-TEST(ValidationCli, WrongTypeForAKeyNamesTheKey) {
+TEST(BadInput, WrongTypeForAKeyNamesTheKey) {
     TempDir dir;
     writeText(dir.file("cube.obj"), kCubeObj);
     auto refuse = [&](const std::string& json, const std::string& fragment) {
@@ -313,7 +311,7 @@ TEST(ValidationCli, WrongTypeForAKeyNamesTheKey) {
     refuse(R"({"camera": {"eye": [0, 1, 1e300]}, "objects": [{"mesh": "cube.obj"}]})", "camera.eye: elements must be finite and within float range");
 }
 
-TEST(ValidationCli, InwardWoundClosedMeshIsWarnedAndFlipNormalsFixesIt) {
+TEST(BadInput, InwardWoundClosedMeshIsWarnedAndFlipNormalsFixesIt) {
     TempDir dir;
     // The cube with every face's winding reversed: closed, negative signed volume.
     writeText(dir.file("inward.obj"),
@@ -339,7 +337,7 @@ TEST(ValidationCli, InwardWoundClosedMeshIsWarnedAndFlipNormalsFixesIt) {
     EXPECT_GT(brightest(after), brightest(before) + 60);
 }
 
-TEST(ValidationCli, NonManifoldEdgesAreCountedWarnedAndKept) {
+TEST(BadInput, NonManifoldEdgesAreCountedWarnedAndKept) {
     TempDir dir;
     // Three triangles on the edge 1-2: a fin OpenMesh's mesh kernel would split off.
     writeText(dir.file("fin.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n");

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/regression/process.hpp"
+#include "tests/support/process.hpp"
 #include "tests/support/test_support.hpp"
 #include "tracer/embree/renderer.hpp"
 #include <celray/scene_file.hpp>
@@ -58,7 +58,7 @@ TEST(Determinism, CommandLineFilesAreByteIdenticalForOneTwoAndSevenThreads) {
         std::string reference;
         for (const int threads : {1, 2, 7}) {
             const std::string output = dir.file("t" + std::to_string(threads) + ".png");
-            const auto r = celray::robustness::runShell("exec \"$CELRAY\" render " + sourceDir() + "/scenes/default.json --size 200x120 " +
+            const auto r = celray::testing::runShell("exec \"$CELRAY\" render " + sourceDir() + "/scenes/default.json --size 200x120 " +
                                                         extra + " --threads " + std::to_string(threads) + " -o " + output);
             ASSERT_EQ(r.exitCode, 0) << r.output;
             const std::string bytes = readBytes(output);

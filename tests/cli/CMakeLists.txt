@@ -1,0 +1,3 @@
+celray_test(raster_command_test SOURCES raster_command_test.cpp LIBS celray_raster)
+celray_test(compare_command_test SOURCES compare_command_test.cpp LIBS celray_raster nlohmann_json::nlohmann_json)
+celray_test(bench_command_test SOURCES bench_command_test.cpp LIBS celray_bench)

@@ -1,0 +1,3 @@
+celray_test(pixel_analysis_test SOURCES pixel_analysis_test.cpp LIBS celray_compare)
+celray_test(compare_scenes_test SOURCES compare_scenes_test.cpp LIBS celray_compare)
+celray_test(report_html_test SOURCES report_html_test.cpp)

@@ -1,0 +1,13 @@
+# Bad input, faults and interrupts, through the command line as a user meets them.
+celray_test(bad_input_test SOURCES bad_input_test.cpp)
+if(CELRAY_SANITIZE)
+  target_compile_definitions(bad_input_test PRIVATE CELRAY_SANITIZED=1)
+endif()
+celray_test(atomic_output_test SOURCES atomic_output_test.cpp LIBS celray_mesh)
+# Inputs the fuzzers found (inputs/mesh, inputs/scene), replayed with the refusal each must give.
+celray_test(regression_inputs_test SOURCES regression_inputs_test.cpp)
+# Debian's assimp-testmodels; the test fails (rather than skips) when the folder is missing.
+find_path(CELRAY_ASSIMP_MODELS NAMES OBJ/box.obj PATHS /usr/share/assimp/models NO_DEFAULT_PATH
+          DOC "models folder of Debian's assimp-testmodels package")
+celray_test(corpus_assimp_test SOURCES corpus_assimp_test.cpp)
+target_compile_definitions(corpus_assimp_test PRIVATE CELRAY_ASSIMP_MODELS="${CELRAY_ASSIMP_MODELS}")

@@ -1,0 +1,6 @@
+celray_test(toon_shading_test SOURCES toon_shading_test.cpp LIBS celray_shading)
+celray_test(mesh_loader_test SOURCES mesh_loader_test.cpp LIBS celray_mesh OpenMeshCore)
+celray_test(vertex_normals_test SOURCES vertex_normals_test.cpp LIBS celray_mesh TBB::tbb)
+celray_test(scene_file_test SOURCES scene_file_test.cpp LIBS celray_scene)
+celray_test(image_file_test SOURCES image_file_test.cpp LIBS celray_image celray_oiio)
+celray_test(raster_render_test SOURCES raster_render_test.cpp LIBS celray_raster)
