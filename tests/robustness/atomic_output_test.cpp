@@ -176,3 +176,26 @@ TEST(AtomicOutput, NeverWritesOverAnInput) {
     EXPECT_EQ(readText(mesh), cube);
     EXPECT_TRUE(fs::is_symlink(dir.file("out.png")));
 }
+
+// Ctrl-C goes through the ordinary unwinding path, not an immediate exit: the bench's scratch
+// folder (meshes it generated) and the temporary of a mesh being written are removed by their
+// owners. Interrupted while writing the sphere and while measuring it.
+TEST(AtomicOutput, CtrlCDuringTheBenchRemovesItsScratchFolder) {
+    TempDir scratch, out;
+    ::setenv("TMPDIR", scratch.path().c_str(), 1);  // the bench's scratch folder goes under TMPDIR
+    for (const int milliseconds : {60, 1500}) {
+        Background bench({"bench", "--series", "1m", "--repeat", "3", "--size", "640x360", "--csv", out.file("b.csv"),
+                          "--plot", out.file("b.png")});
+        ASSERT_TRUE(bench.waitUntilCatching(SIGINT, 30));
+        std::this_thread::sleep_for(std::chrono::milliseconds(milliseconds));
+        bench.signal(SIGINT);
+        Outcome r;
+        ASSERT_TRUE(bench.wait(20, r));
+        EXPECT_EQ(r.signal, 0) << r.output;
+        EXPECT_EQ(r.exitCode, 130) << r.output;
+        EXPECT_NE(r.output.find("celray: interrupted"), std::string::npos) << r.output;
+        for (const std::string& name : entries(scratch.path()))  // the test's own logs live there too
+            EXPECT_NE(name.rfind("celray-bench-", 0), 0u) << "left behind after " << milliseconds << " ms: " << name;
+        EXPECT_TRUE(entries(out.path()).empty());
+    }
+}

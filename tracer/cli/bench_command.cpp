@@ -41,30 +41,6 @@ struct BenchArguments {
     std::string meshes;
 };
 
-// One status line on a terminal, redrawn in place; nothing when stderr is a file or a pipe.
-class BenchProgress {
-public:
-    BenchProgress() : terminal_(::isatty(STDERR_FILENO) != 0) {}
-    void show(const std::string& text) {
-        if (!terminal_) return;
-        std::fprintf(stderr, "\r\033[Kcelray: bench %s", text.c_str());
-        std::fflush(stderr);
-        shown_ = true;
-    }
-    void line(const std::string& text) {
-        if (shown_) std::fputs("\r\033[K", stderr);
-        shown_ = false;
-        std::fprintf(stderr, "celray: %s\n", text.c_str());
-    }
-    ~BenchProgress() {
-        if (shown_) std::fputs("\r\033[K", stderr);
-    }
-
-private:
-    bool terminal_;
-    bool shown_ = false;
-};
-
 void checkOutputFolder(const std::string& path, const char* option) {
     const std::filesystem::path folder = std::filesystem::path(path).parent_path();
     if (!folder.empty() && !std::filesystem::is_directory(folder))
@@ -81,11 +57,7 @@ std::string loadAverage() {
     return got == 1 ? text : "?";
 }
 
-void checkInterrupt() {
-    if (interruptFlag().load()) throw Error("bench interrupted");
-}
-
-bench::BenchOptions benchOptions(const BenchArguments& args, BenchProgress& progress, const std::string& prefix) {
+bench::BenchOptions benchOptions(const BenchArguments& args, const std::string& prefix) {
     bench::BenchOptions options;
     if (!args.size.empty()) parseSize(args.size, options.width, options.height);
     options.repeat = args.repeat;
@@ -96,15 +68,15 @@ bench::BenchOptions benchOptions(const BenchArguments& args, BenchProgress& prog
     options.build.compact = args.compact;
     options.raster = !args.noRaster;
     options.recomputeNormals = args.recomputeNormals;
-    options.progress = [&progress, prefix](const std::string& stage) {
-        checkInterrupt();
-        progress.show(prefix + ": " + stage);
+    options.progress = [prefix](const std::string& stage) {
+        throwIfInterrupted();
+        ProgressLine::show("bench " + prefix + ": " + stage);
     };
     return options;
 }
 
-int runExplore(const BenchArguments& args, const std::string& path, BenchProgress& progress) {
-    bench::BenchOptions options = benchOptions(args, progress, "explore");
+int runExplore(const BenchArguments& args, const std::string& path) {
+    bench::BenchOptions options = benchOptions(args, "explore");
     SceneLoadOptions load;
     load.width = options.width;
     load.height = options.height;
@@ -112,7 +84,7 @@ int runExplore(const BenchArguments& args, const std::string& path, BenchProgres
     LoadedScene loaded = loadSceneFile(path, load);
     validateScene(loaded.scene);
     const bench::Exploration exploration = bench::explore(loaded.scene, options.build, options.repeat, options.threads, options.progress);
-    progress.line("explore: " + std::to_string(loaded.triangles) + " triangles, " + std::to_string(loaded.scene.image.width) + "x" +
+    ProgressLine::note("explore: " + std::to_string(loaded.triangles) + " triangles, " + std::to_string(loaded.scene.image.width) + "x" +
                   std::to_string(loaded.scene.image.height));
     std::fputs(bench::formatExploration(exploration).c_str(), stdout);
     return 0;
@@ -120,7 +92,6 @@ int runExplore(const BenchArguments& args, const std::string& path, BenchProgres
 
 int runBench(const BenchArguments& args) {
     if (args.repeat < 1 || args.setupRepeat < 1) throw Error("--repeat and --setup-repeat must be at least 1");
-    BenchProgress progress;
     // The cases: the scene given, else the generated series (default 1920x1080).
     struct Input {
         std::string path, label;
@@ -142,14 +113,14 @@ int runBench(const BenchArguments& args) {
             throw Error("--meshes " + folder + ": not a folder");
         }
         for (std::size_t count : counts) {
-            checkInterrupt();
-            progress.show("writing the " + bench::countLabel(count) + "-triangle sphere");
+            throwIfInterrupted();
+            ProgressLine::show("bench writing the " + bench::countLabel(count) + "-triangle sphere");
             inputs.push_back({bench::writeSeriesMesh(folder, count).path, bench::countLabel(count)});
         }
     }
     if (args.explore) {
         if (inputs.size() != 1) throw Error("--explore measures one scene: give a scene or a --series of one size");
-        return runExplore(effective, inputs.front().path, progress);
+        return runExplore(effective, inputs.front().path);
     }
     if (!args.csv.empty()) checkOutputFolder(args.csv, "--csv");
     if (!args.plot.empty()) checkWritableImagePath(args.plot);
@@ -158,14 +129,14 @@ int runBench(const BenchArguments& args) {
     std::vector<bench::BenchCase> cases;
     for (std::size_t i = 0; i < inputs.size(); ++i) {
         const std::string prefix = inputs[i].label + " [" + std::to_string(i + 1) + "/" + std::to_string(inputs.size()) + "]";
-        cases.push_back(bench::runBenchCase(inputs[i].path, inputs[i].label, benchOptions(effective, progress, prefix)));
+        cases.push_back(bench::runBenchCase(inputs[i].path, inputs[i].label, benchOptions(effective, prefix)));
         const bench::BenchCase& c = cases.back();
         char summary[256];
         std::snprintf(summary, sizeof summary, "bench %s: %zu triangles, render %.1f ms, limit %.1f ms, raster %s", c.label.c_str(),
                       c.triangles, c.render.median * 1e3, c.limit.median * 1e3,
                       c.raster.available ? (std::to_string(int(c.raster.frameSeconds * 1e3 + 0.5)) + " ms").c_str()
                                          : ("n/a (" + c.raster.reason + ")").c_str());
-        progress.line(summary);
+        ProgressLine::note(summary);
     }
     std::fputs(bench::formatTable(cases).c_str(), stdout);
     for (const bench::BenchCase& c : cases) {
@@ -182,12 +153,12 @@ int runBench(const BenchArguments& args) {
     std::fflush(stdout);
     if (!args.csv.empty()) {
         writeTextFile(args.csv, bench::formatCsv(cases));
-        progress.line("wrote " + args.csv);
+        ProgressLine::note("wrote " + args.csv);
     }
     if (!args.plot.empty()) {
         if (args.csv.empty()) throw Error("--plot needs the CSV (--csv)");
         const std::string problem = bench::writePlot(args.plot, args.csv, cases, load);
-        progress.line(problem.empty() ? "wrote " + args.plot : "no plot: " + problem);
+        ProgressLine::note(problem.empty() ? "wrote " + args.plot : "no plot: " + problem);
     }
     return 0;
 }

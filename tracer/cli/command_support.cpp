@@ -11,25 +11,10 @@
 
 #include <celray/image_file.hpp>
 #include <celray/error.hpp>
-#include "toon/base/atomic_file.hpp"
 
 namespace celray::cli {
 
 namespace {
-std::atomic<bool> interrupted{false};
-std::atomic<bool> progressShown{false};
-
-// Only async-signal-safe calls: unlink (inside removeTemporaryFilesNow), write and _exit.
-extern "C" void onInterrupt(int) {
-    interrupted.store(true);
-    removeTemporaryFilesNow();
-    static const char afterProgress[] = "\ncelray: interrupted\n";
-    const char* message = progressShown.load() ? afterProgress : afterProgress + 1;
-    const ssize_t written = ::write(STDERR_FILENO, message, std::strlen(message));
-    (void)written;
-    ::_exit(kInterruptedExit);
-}
-
 bool samePath(const std::string& a, const std::string& b) {
     std::error_code ec1, ec2;
     const auto pa = std::filesystem::weakly_canonical(a, ec1);
@@ -37,29 +22,6 @@ bool samePath(const std::string& a, const std::string& b) {
     return !ec1 && !ec2 && pa == pb;
 }
 }  // namespace
-
-const std::atomic<bool>& interruptFlag() { return interrupted; }
-
-void installInterruptHandler() {
-    struct sigaction action {};
-    action.sa_handler = onInterrupt;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, nullptr);
-    sigaction(SIGTERM, &action, nullptr);
-}
-
-std::function<void(double)> terminalProgress(const std::string& label) {
-    if (!::isatty(STDERR_FILENO)) return {};
-    return [label](double fraction) {
-        std::fprintf(stderr, "\rcelray: %s %3d%%", label.c_str(), int(fraction * 100.0));
-        std::fflush(stderr);
-        progressShown.store(true);
-    };
-}
-
-void endProgressLine() {
-    if (progressShown.exchange(false)) std::fputc('\n', stderr);
-}
 
 void parseSize(const std::string& text, int& width, int& height) {
     const auto x = text.find_first_of("xX");

@@ -1,6 +1,6 @@
 #pragma once
-// What every celray subcommand shares: Ctrl-C handling, terminal progress, stage timing, and
-// the guard against writing over an input.
+// What every celray subcommand shares: stage timing, warnings, the size option and the guard
+// against writing over an input (Ctrl-C: interrupt.hpp; the status line: terminal_progress.hpp).
 #include <atomic>
 #include <chrono>
 #include <functional>
@@ -8,21 +8,10 @@
 #include <vector>
 
 #include <celray/scene.hpp>
+#include "tracer/cli/interrupt.hpp"
+#include "tracer/cli/terminal_progress.hpp"
 
 namespace celray::cli {
-
-// Installs SIGINT/SIGTERM handlers that end the process at once with kInterruptedExit, whatever
-// stage it is in (loading, building, tracing, writing): they remove the temporary file of any
-// write in progress first, and an output is only ever replaced by renaming a finished temporary,
-// so an interrupted run leaves the previous file untouched and no partial file. The flag is set
-// too, for code that polls it.
-const std::atomic<bool>& interruptFlag();
-void installInterruptHandler();
-constexpr int kInterruptedExit = 130;
-
-// A progress callback that redraws one line on stderr when it is a terminal, and does nothing otherwise.
-std::function<void(double)> terminalProgress(const std::string& label);
-void endProgressLine();
 
 // Parses "WxH"; throws CLI-style std::invalid_argument on anything else.
 void parseSize(const std::string& text, int& width, int& height);

@@ -72,14 +72,14 @@ int runCompare(const CompareArguments& args) {
     options.bandEpsilon = args.bandEpsilon;
     options.silhouetteEpsilon = args.silhouetteEpsilon;
     options.cancel = &interruptFlag();
-    options.traceProgress = terminalProgress("tracing");
+    options.traceProgress = ProgressLine::fraction("tracing");
     if (args.scene.verbose)
         options.log = [](const std::string& line) {
-            endProgressLine();
+            ProgressLine::clear();
             std::fprintf(stderr, "celray: %s\n", line.c_str());
         };
     CompareResult result = compareScenes(rasterScene, traceScene, options);
-    endProgressLine();
+    ProgressLine::clear();
     writeCompareReport(args.output, result);
     for (const std::string& note : result.run.notes) std::fprintf(stderr, "celray: note: %s\n", note.c_str());
     timer.print(args.scene.verbose);

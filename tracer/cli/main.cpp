@@ -22,22 +22,26 @@ int main(int argc, char** argv) {
     addCompareCommand(app, exitCode);
     addBenchCommand(app, exitCode);
     installInterruptHandler();
+    // After Ctrl-C whatever stopped the work (the render's cancel, a stage check, a failed write of
+    // a removed temporary) is the interrupt; the one line says so.
+    const auto interruptedExit = [] {
+        ProgressLine::note("interrupted");
+        return kInterruptedExit;
+    };
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e);
-    } catch (const celray::Error& e) {
-        endProgressLine();
-        std::fprintf(stderr, "celray: %s\n", e.what());
-        return interruptFlag().load() ? kInterruptedExit : 1;
     } catch (const std::bad_alloc&) {
-        endProgressLine();
-        std::fprintf(stderr, "celray: out of memory\n");
+        if (interruptFlag().load()) return interruptedExit();
+        ProgressLine::note("out of memory");
         return 1;
     } catch (const std::exception& e) {
-        endProgressLine();
-        std::fprintf(stderr, "celray: %s\n", e.what());
+        if (interruptFlag().load()) return interruptedExit();
+        ProgressLine::note(e.what());
         return 1;
     }
+    ProgressLine::clear();
+    if (interruptFlag().load()) return interruptedExit();
     return exitCode;
 }

@@ -1,4 +1,3 @@
-#include "toon/base/timing.hpp"
 #include "tracer/cli/render_command.hpp"
 
 #include <chrono>
@@ -10,6 +9,7 @@
 #include "tracer/embree/renderer.hpp"
 #include <celray/error.hpp>
 #include <celray/trace.hpp>
+#include "toon/base/timing.hpp"
 
 namespace celray::cli {
 
@@ -28,8 +28,10 @@ int runRender(const RenderArguments& args) {
     LoadedScene loaded = loadSceneWithArguments(args.scene, timer);
     const Scene& scene = loaded.scene;
     refuseToOverwriteInputs(args.output, scene);
+    throwIfInterrupted();
 
     BuildOptions build;
+    build.cancel = &interruptFlag();
     if (!parseBuildQuality(args.quality, build.quality)) throw Error("--quality " + args.quality + ": expected low, medium or high");
     const TraceScene traced(scene, build);
     timer.add("bvh", traced.buildSeconds());
@@ -37,12 +39,13 @@ int runRender(const RenderArguments& args) {
     RenderOptions options;
     options.threads = args.threads;
     options.clampSamples = !isFloatFormat(args.output);
-    options.progress = terminalProgress("tracing");
+    options.progress = ProgressLine::fraction("tracing");
     options.cancel = &interruptFlag();
     RenderStats stats;
     const Image framebuffer = render(scene, traced, options, &stats);
-    endProgressLine();
+    ProgressLine::clear();
     timer.add("trace", stats.seconds);
+    throwIfInterrupted();
 
     const auto writeStart = std::chrono::steady_clock::now();
     writeImage(framebuffer, args.output);

@@ -92,7 +92,9 @@ CompareResult compareScenes(const Scene& rasterSceneIn, const Scene& traceSceneI
     result.raster = std::move(frame.image);
 
     // The traced side.
-    const TraceScene traced(traceScene);
+    BuildOptions build;
+    build.cancel = options.cancel;
+    const TraceScene traced(traceScene, build);
     stages.add("bvh", traced.buildSeconds());
     RenderOptions renderOptions;
     renderOptions.threads = options.threads;

@@ -28,6 +28,9 @@ bool onEmbreeMemory(void* user, ssize_t bytes, bool) {
     return true;  // never refuse: the monitor only measures
 }
 
+// Embree asks during the build whether to go on; a cancelled build fails with RTC_ERROR_CANCELLED.
+bool continueBuild(void* cancel, double) { return !static_cast<const std::atomic<bool>*>(cancel)->load(std::memory_order_relaxed); }
+
 struct GeometryReference {
     RTCGeometry geometry;
     ~GeometryReference() {
@@ -98,6 +101,7 @@ TraceScene::TraceScene(const Scene& scene, const BuildOptions& options) : impl_(
     if (options.robust) flags |= RTC_SCENE_FLAG_ROBUST;
     rtcSetSceneFlags(s.scene, RTCSceneFlags(flags));
     rtcSetSceneBuildQuality(s.scene, toEmbree(options.quality));
+    if (options.cancel) rtcSetSceneProgressMonitorFunction(s.scene, continueBuild, const_cast<std::atomic<bool>*>(options.cancel));
 
     float scale = 0.0f;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {

@@ -29,6 +29,7 @@ struct BuildOptions {
     BuildQuality quality = BuildQuality::Low;
     bool compact = false;  // less memory, slower traversal
     bool robust = true;    // watertight traversal: no ray slips between triangles sharing an edge
+    const std::atomic<bool>* cancel = nullptr;  // when it turns true the build stops and throws Error
 };
 
 const char* buildQualityName(BuildQuality quality);

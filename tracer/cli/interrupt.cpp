@@ -1,0 +1,70 @@
+#include "tracer/cli/interrupt.hpp"
+
+#include <csignal>
+#include <cstring>
+#include <ctime>
+
+#include <unistd.h>
+
+#include <celray/error.hpp>
+#include "toon/base/atomic_file.hpp"
+#include "tracer/cli/terminal_progress.hpp"
+
+namespace celray::cli {
+
+namespace {
+
+std::atomic<bool> interrupted{false};
+timer_t graceTimer;
+bool graceTimerReady = false;
+
+// Only async-signal-safe calls: unlink (inside removeTemporaryFilesNow), write and _exit.
+void endNow() {
+    removeTemporaryFilesNow();
+    static const char afterProgress[] = "\ncelray: interrupted\n";
+    const char* message = ProgressLine::shownFromSignal() ? afterProgress : afterProgress + 1;
+    const ssize_t written = ::write(STDERR_FILENO, message, std::strlen(message));
+    (void)written;
+    ::_exit(kInterruptedExit);
+}
+
+extern "C" void onInterrupt(int) {
+    if (interrupted.exchange(true)) endNow();  // the second signal: the user means it
+    if (graceTimerReady) {
+        itimerspec grace{};
+        grace.it_value.tv_sec = kInterruptGraceMilliseconds / 1000;
+        grace.it_value.tv_nsec = (kInterruptGraceMilliseconds % 1000) * 1000000L;
+        timer_settime(graceTimer, 0, &grace, nullptr);  // async-signal-safe
+    } else {
+        endNow();
+    }
+}
+
+extern "C" void onGraceOver(int) { endNow(); }
+
+}  // namespace
+
+void installInterruptHandler() {
+    struct sigaction grace {};
+    grace.sa_handler = onGraceOver;
+    sigemptyset(&grace.sa_mask);
+    sigaction(SIGALRM, &grace, nullptr);
+    sigevent event{};
+    event.sigev_notify = SIGEV_SIGNAL;
+    event.sigev_signo = SIGALRM;
+    graceTimerReady = timer_create(CLOCK_MONOTONIC, &event, &graceTimer) == 0;
+
+    struct sigaction action {};
+    action.sa_handler = onInterrupt;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, nullptr);
+    sigaction(SIGTERM, &action, nullptr);
+}
+
+const std::atomic<bool>& interruptFlag() { return interrupted; }
+
+void throwIfInterrupted() {
+    if (interrupted.load()) throw Error("interrupted");
+}
+
+}  // namespace celray::cli
