@@ -45,14 +45,27 @@ TEST(RasterCommand, SyntaxErrorInAShaderShowsTheCompilerLog) {
     EXPECT_FALSE(fileExists(out.file("r.png")));
 }
 
-TEST(RasterCommand, EglDevicePlatformWorksOrSaysWhy) {
+// Debian's Mesa always offers the EGL device platform, with a software device where no GPU driver
+// has one, so --gl-platform device must work. On the software device the rasteriser is the same
+// llvmpipe as on the surfaceless platform, so the two images must be the same bytes.
+TEST(RasterCommand, EglDevicePlatformRendersWhatSurfacelessDoes) {
     TempDir out;
-    const Outcome r =
-        runCelray("raster " + sourceDir() + "/scenes/default.json --size 64x36 --gl-platform device -v -o " + out.file("r.png"));
-    if (r.exitCode == 0) {
-        EXPECT_NE(r.output.find("EGL device"), std::string::npos) << r.output;
+    const std::string scene = sourceDir() + "/scenes/default.json --size 64x36 -v ";
+    const Outcome device = runCelray("raster " + scene + "--gl-platform device -o " + out.file("device.png"));
+    ASSERT_EQ(device.exitCode, 0) << device.output;
+    EXPECT_NE(device.output.find("EGL device"), std::string::npos) << device.output;
+    const Outcome surfaceless = runCelray("raster " + scene + "--gl-platform surfaceless -o " + out.file("surfaceless.png"));
+    ASSERT_EQ(surfaceless.exitCode, 0) << surfaceless.output;
+    EXPECT_NE(surfaceless.output.find("EGL surfaceless"), std::string::npos) << surfaceless.output;
+    const Image8 a = readImage8(out.file("device.png")), b = readImage8(out.file("surfaceless.png"));
+    ASSERT_EQ(a.width, 64);
+    ASSERT_EQ(a.height, 36);
+    if (device.output.find("(software)") != std::string::npos) {
+        EXPECT_TRUE(a.pixels == b.pixels) << "the software device and surfaceless llvmpipe drew different images";
     } else {
-        EXPECT_EQ(r.exitCode, 1) << r.output;
-        EXPECT_NE(r.output.find("celray: opengl: no headless OpenGL 3.3 core context"), std::string::npos) << r.output;
+        // A GPU: its own rounding, but the same picture (covered pixels are not the background).
+        int covered = 0;
+        for (std::size_t i = 0; i < a.pixels.size(); i += 3) covered += a.pixels[i] != b.pixels[0] || a.pixels[i + 1] != b.pixels[1];
+        EXPECT_GT(covered, 64 * 36 / 10) << device.output;
     }
 }

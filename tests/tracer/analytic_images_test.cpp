@@ -108,6 +108,7 @@ TEST(AnalyticSphere, ColoursFollowTheBands) {
         else expected *= 0.3f;
         EXPECT_NEAR(c.r, expected.r, 1e-5f) << "pixel " << x;
         EXPECT_NEAR(c.g, expected.g, 1e-5f) << "pixel " << x;
+        EXPECT_NEAR(c.b, expected.b, 1e-5f) << "pixel " << x;
     }
 }
 

@@ -5,7 +5,7 @@
 namespace celray {
 
 PrimaryRayGrid::PrimaryRayGrid(const RayCamera& camera, int width, int height, int samples)
-    : width_(width), height_(height), samples_(samples) {
+    : width_(width), height_(height) {
     // The same matrix RayCamera builds, by the same expression, so every entry is the same double.
     const glm::dmat4 m = glm::inverse(glm::dmat4(camera.projection()) * glm::dmat4(camera.view()));
     // (c2 * -1 + c3 * 1) and (c2 * 1 + c3 * 1): multiplying by one is exact, so these are the

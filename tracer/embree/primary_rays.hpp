@@ -53,7 +53,7 @@ private:
     std::vector<double> columns_, rows_;
     std::size_t columnStride_, rowStride_;
     glm::dvec4 nearConstant_, farConstant_;
-    int width_, height_, samples_;
+    int width_, height_;
 };
 
 // The rays the unproject kernel (variant as in shadingVariants(), -1 the best) makes for one

@@ -55,6 +55,13 @@ void writeRecords(const ShadingContext& c, const PacketSurface& s, const PacketC
     }
 }
 
+// A packet that saw only background: its pixels' records say "no hit" (nothing of the scratch
+// storage, which still holds another packet's surface, is read).
+void clearRecords(const int* valid, int bx, int by, Framebuffer& fb) {
+    for (int lane = 0; lane < N; ++lane)
+        if (valid[lane]) fb.records[fb.index(bx + (lane & 3), by + (lane >> 2))] = PixelRecord{};
+}
+
 }  // namespace
 
 int tileOrigin(const Framebuffer& framebuffer) {
@@ -224,10 +231,8 @@ void TileRenderer::shade(Pass& pass) {
         // With one sample a packet that hit nothing is the background colour throughout: written
         // directly below, with the accumulator's arithmetic done once.
         onlyBackground[p] = s == 1 && !pass.anyHit[p];
-        if (recordThis) std::fill(std::begin(scratch.shadowed), std::end(scratch.shadowed), 0);
         if (onlyBackground[p]) {
-            if (recordThis) writeRecords(c_, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed,
-                                         pass.rh[p].hit, pass.bx[p], pass.by[p], fb_);
+            if (recordThis) clearRecords(pass.valid[p], pass.bx[p], pass.by[p], fb_);
             continue;
         }
         std::fill(std::begin(scratch.shadowed), std::end(scratch.shadowed), 0);
