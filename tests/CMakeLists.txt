@@ -35,3 +35,8 @@ add_subdirectory(tracer)
 add_subdirectory(compare)
 add_subdirectory(cli)
 add_subdirectory(robustness)
+# The sanitized build is a test build, not a package: its library needs the sanitizer runtime in
+# every program that links it, which an outside project does not have.
+if(NOT CELRAY_SANITIZE)
+  add_subdirectory(package)
+endif()

@@ -1,0 +1,55 @@
+# What a user of the installed package does, from outside the source tree:
+#   cmake --install BUILD --prefix PREFIX
+#   cmake -S examples -B OUT -DCMAKE_PREFIX_PATH=PREFIX && cmake --build OUT
+#   OUT/quick_start scenes/default.json FOLDER
+# and that the public headers pull in no Embree, OpenGL/EGL, OpenMesh or OpenImageIO header.
+#
+#   cmake -DBUILD=<build> -DSOURCE=<source> -DWORK=<scratch> -DCXX=<compiler> -P package_test.cmake
+cmake_minimum_required(VERSION 3.25)
+file(REMOVE_RECURSE ${WORK})
+set(prefix ${WORK}/prefix)
+
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
+  endif()
+  set(output "${out}${err}" PARENT_SCOPE)
+endfunction()
+
+run("install" ${CMAKE_COMMAND} --install ${BUILD} --prefix ${prefix})
+foreach(installed bin/celray include/celray/celray.hpp lib/cmake/celray/celrayConfig.cmake)
+  if(NOT EXISTS ${prefix}/${installed})
+    message(FATAL_ERROR "the install has no ${installed}")
+  endif()
+endforeach()
+if(EXISTS ${prefix}/include/tracer OR EXISTS ${prefix}/include/toon OR EXISTS ${prefix}/include/tests)
+  message(FATAL_ERROR "the install exposes private headers under ${prefix}/include")
+endif()
+
+# Every header the umbrella header reaches, as the compiler resolves them.
+run("preprocessing <celray/celray.hpp>" ${CXX} -std=c++17 -M -I${prefix}/include ${prefix}/include/celray/celray.hpp)
+foreach(private embree3 EGL/ GL/ OpenMesh OpenImageIO tbb/ nlohmann CLI/)
+  string(FIND "${output}" "${private}" at)
+  if(NOT at EQUAL -1)
+    message(FATAL_ERROR "<celray/celray.hpp> includes a ${private} header:\n${output}")
+  endif()
+endforeach()
+
+# The examples as an outside project, found through find_package(celray) alone.
+run("configuring examples/ against the install" ${CMAKE_COMMAND} -S ${SOURCE}/examples -B ${WORK}/examples
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+run("building examples/" ${CMAKE_COMMAND} --build ${WORK}/examples --parallel 2)
+file(MAKE_DIRECTORY ${WORK}/out)
+run("quick_start" ${WORK}/examples/quick_start ${SOURCE}/scenes/default.json ${WORK}/out)
+if(NOT output MATCHES "0 pixels unexplained: passed")
+  message(FATAL_ERROR "quick_start did not pass its comparison:\n${output}")
+endif()
+foreach(image trace.png raster.png)
+  if(NOT EXISTS ${WORK}/out/${image})
+    message(FATAL_ERROR "quick_start wrote no ${image}")
+  endif()
+endforeach()
+run("trace_beside_raster" ${WORK}/examples/trace_beside_raster ${WORK}/out/beside.png)
+run("make_meshes" ${WORK}/examples/make_meshes ${WORK}/out)
+message("package: installed, examples built against it, quick_start: ${output}")
