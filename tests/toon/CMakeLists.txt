@@ -4,3 +4,4 @@ celray_test(vertex_normals_test SOURCES vertex_normals_test.cpp LIBS celray_mesh
 celray_test(scene_file_test SOURCES scene_file_test.cpp LIBS celray_scene)
 celray_test(image_file_test SOURCES image_file_test.cpp LIBS celray_image celray_oiio)
 celray_test(raster_render_test SOURCES raster_render_test.cpp LIBS celray_raster)
+celray_test(toon_fields_test SOURCES toon_fields_test.cpp LIBS celray_shading celray_scene)

@@ -16,6 +16,7 @@
 #include "toon/raster/shader_sources.hpp"
 #include <celray/error.hpp>
 #include "toon/base/timing.hpp"
+#include "toon/shading/toon_fields.hpp"
 
 namespace celray::raster {
 
@@ -125,11 +126,8 @@ struct RasterRenderer::Impl {
         u.set("lightColor", scene.light.color);
         u.set("ambientStrength", scene.light.ambientStrength);
         const ToonPreset& toon = scene.toon;
-        u.set("silhouetteThreshold", toon.silhouetteThreshold);
-        u.set("bandThreshold", toon.bandThreshold);
-        u.set("highlightThreshold", toon.highlightThreshold);
-        u.set("midScale", toon.midScale);
-        u.set("lowScale", toon.lowScale);
+        // Each table field's uniform has the field's name (toon/shading/toon_fields.hpp).
+        forEachField(kToonFields, toon, [&](const char* name, const auto& value) { u.set(name, value); });
         u.set("pointLighting", toon.lighting == LightingMode::Point ? 1 : 0);
     }
 
@@ -140,14 +138,8 @@ struct RasterRenderer::Impl {
         setFrameUniforms(u);
         for (std::size_t i = 0; i < scene.objects.size(); ++i) {
             const SceneObject& object = scene.objects[i];
-            const Material& m = object.material;
             u.set("modelMatrix", object.model);
-            u.set("ambientColor", m.ambientColor);
-            u.set("specularColor", m.specularColor);
-            u.set("diffuseColor", m.diffuseColor);
-            u.set("emissionColor", m.emissionColor);
-            u.set("opacity", m.opacity);
-            u.set("shininess", m.shininess);
+            forEachField(kMaterialFields, object.material, [&](const char* name, const auto& value) { u.set(name, value); });
             u.set("objectIndex", unsigned(i));
             const std::size_t mesh = meshOfObject[i];
             if (meshes[mesh].indexCount == 0) continue;

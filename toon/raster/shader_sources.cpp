@@ -11,6 +11,7 @@
 #include <celray/image_file.hpp>
 #include <celray/error.hpp>
 #include "toon/base/atomic_file.hpp"
+#include "toon/shading/toon_fields.hpp"
 
 namespace celray::raster {
 
@@ -28,9 +29,10 @@ std::string readShaderFile(const std::string& path) {
 }  // namespace
 
 bool isSeedShading(const ToonPreset& preset) {
-    // The literals of phong.frag, as GLSL reads them (float constants).
-    return preset.lighting == LightingMode::Seed && preset.silhouetteThreshold == 0.2f && preset.bandThreshold == 0.2f &&
-           preset.highlightThreshold == 0.97f && preset.midScale == 0.7f && preset.lowScale == 0.3f;
+    // phong.frag's literals are the default ToonPreset's numbers (the "seed" preset), as GLSL reads
+    // them (float constants); every table field must match for the seed's own shader to stand in.
+    static const ToonPreset seed{};
+    return preset.lighting == LightingMode::Seed && fieldsEqual(kToonFields, preset, seed);
 }
 
 ShaderPair builtinShaders(const ToonPreset& preset) {

@@ -1,6 +1,7 @@
 #include <celray/scene_file.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <type_traits>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -23,6 +25,7 @@
 #include "toon/scene/framing.hpp"
 #include "toon/base/timing.hpp"
 #include "toon/base/paths.hpp"
+#include "toon/shading/toon_fields.hpp"
 
 namespace celray {
 
@@ -163,6 +166,18 @@ void readLight(const ObjectReader& r, Light& light) {
     r.rejectUnknownKeys({"position", "color", "ambientStrength"});
 }
 
+// The numeric fields come from the one table (toon/shading/toon_fields.hpp), read in its order so
+// the first bad key is the one reported.
+template <class T, std::size_t N>
+void readFields(const ObjectReader& r, const std::array<Field<T>, N>& table, T& out) {
+    forEachField(table, out, [&](const char* name, auto& member) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(member)>, float>)
+            r.number(name, member);
+        else
+            r.vec3(name, member);
+    });
+}
+
 void readToon(const ObjectReader& r, ToonPreset& toon) {
     std::string name = toon.name;
     r.string("preset", name);
@@ -176,22 +191,15 @@ void readToon(const ObjectReader& r, ToonPreset& toon) {
         r.string("lighting", mode);
         if (!parseLightingMode(mode, toon.lighting)) r.fail(r.join("lighting"), "expected \"seed\" or \"point\", got \"" + mode + "\"");
     }
-    r.number("silhouetteThreshold", toon.silhouetteThreshold);
-    r.number("bandThreshold", toon.bandThreshold);
-    r.number("highlightThreshold", toon.highlightThreshold);
-    r.number("midScale", toon.midScale);
-    r.number("lowScale", toon.lowScale);
-    r.rejectUnknownKeys({"preset", "lighting", "silhouetteThreshold", "bandThreshold", "highlightThreshold", "midScale", "lowScale"});
+    readFields(r, kToonFields, toon);
+    std::vector<std::string> known = {"preset", "lighting"};
+    for (const std::string& key : fieldNames(kToonFields)) known.push_back(key);
+    r.rejectUnknownKeys(known);
 }
 
 void readMaterial(const ObjectReader& r, Material& m) {
-    r.vec3("ambientColor", m.ambientColor);
-    r.vec3("diffuseColor", m.diffuseColor);
-    r.vec3("specularColor", m.specularColor);
-    r.vec3("emissionColor", m.emissionColor);
-    r.number("opacity", m.opacity);
-    r.number("shininess", m.shininess);
-    r.rejectUnknownKeys({"ambientColor", "diffuseColor", "specularColor", "emissionColor", "opacity", "shininess"});
+    readFields(r, kMaterialFields, m);
+    r.rejectUnknownKeys(fieldNames(kMaterialFields));
 }
 
 // model = matrix * translate * rotate * scale, so the convenience keys compose after a given matrix.

@@ -3,9 +3,11 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <type_traits>
 
 #include <nlohmann/json.hpp>
 
+#include "toon/shading/toon_fields.hpp"
 #include "tracer/compare/base64.hpp"
 
 namespace celray {
@@ -14,14 +16,16 @@ namespace {
 
 using nlohmann::json;
 
+// preset and lighting, then the numeric fields under their table names (toon/shading/toon_fields.hpp).
 json toonJson(const ToonPreset& toon) {
-    return {{"preset", toon.name},
-            {"lighting", lightingModeName(toon.lighting)},
-            {"silhouetteThreshold", toon.silhouetteThreshold},
-            {"bandThreshold", toon.bandThreshold},
-            {"highlightThreshold", toon.highlightThreshold},
-            {"midScale", toon.midScale},
-            {"lowScale", toon.lowScale}};
+    json out = {{"preset", toon.name}, {"lighting", lightingModeName(toon.lighting)}};
+    forEachField(kToonFields, toon, [&](const char* name, const auto& value) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(value)>, float>)
+            out[name] = value;
+        else
+            out[name] = {value.x, value.y, value.z};
+    });
+    return out;
 }
 
 std::string escapeHtml(const std::string& text) {
