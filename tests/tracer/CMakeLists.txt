@@ -1,5 +1,5 @@
 celray_test(analytic_images_test SOURCES analytic_images_test.cpp)
-celray_test(public_api_test SOURCES public_api_test.cpp)
+celray_test(public_api_test SOURCES public_api_test.cpp LIBS celray_compare celray_raster)
 # The lane kernels compute what the scalar shader does, bit for bit: compiled as the kernels are.
 celray_test(packet_shading_matches_scalar_test SOURCES packet_shading_matches_scalar_test.cpp)
 target_compile_options(packet_shading_matches_scalar_test PRIVATE -ffp-contract=off)

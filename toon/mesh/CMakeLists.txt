@@ -2,6 +2,7 @@
 # summary, meshes generated in code. OpenMesh appears in this folder only.
 celray_library(celray_mesh
     mesh_loader.cpp
+    mesh_finish.cpp
     mesh_file_check.cpp
     mesh_file_off.cpp
     mesh_file_ply.cpp

@@ -18,8 +18,7 @@
 #include <celray/error.hpp>
 #include "toon/base/input_file.hpp"
 #include "toon/mesh/mesh_file_check.hpp"
-#include "toon/mesh/mesh_topology.hpp"
-#include "toon/mesh/vertex_normals.hpp"
+#include "toon/mesh/mesh_finish.hpp"
 #include "toon/base/timing.hpp"
 #include "toon/base/paths.hpp"
 
@@ -161,7 +160,6 @@ private:
 };
 
 
-bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 std::string count(std::size_t n, const char* what) { return std::to_string(n) + " " + what; }
 
@@ -231,92 +229,21 @@ LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
     if (!ok) throw fileError(path, "not a readable " + lowerExtension(path).substr(1) + " mesh (the reader rejected it)");
     if (!importer.error.empty()) throw fileError(path, importer.error);
 
-    LoadedMesh result;
-    auto mesh = std::make_shared<TriangleMesh>();
-    mesh->source = path;
-    mesh->stats.inputVertices = importer.positions.size();
-    mesh->stats.inputFaces = importer.faces;
     if (importer.positions.empty()) throw fileError(path, "the mesh is empty (no vertices)");
     if (importer.faces == 0)
         throw fileError(path, "has " + count(importer.positions.size(), "vertices") + " but no faces (points or lines only)");
-    for (std::size_t i = 0; i < importer.positions.size(); ++i)
-        if (!finite(importer.positions[i]))
-            throw fileError(path, "vertex " + std::to_string(i) + " has a non-finite coordinate (NaN or inf)");
-
-    // Zero-area triangles can never be hit and have no normal; they are dropped and counted. The
-    // test takes the cross product faceNormal() takes: a triangle so large that its normal
-    // overflows float has no normal either (it would make NaN vertex normals).
-    std::vector<glm::uvec3>& tris = importer.triangles;
-    std::size_t degenerate = importer.repeatedIndexTriangles;
-    std::size_t kept = 0;
-    for (const glm::uvec3& t : tris) {
-        const glm::vec3 p0 = importer.positions[t.x], p1 = importer.positions[t.y], p2 = importer.positions[t.z];
-        const glm::vec3 n = glm::cross(p2 - p1, p0 - p1);
-        const float squaredLength = glm::dot(n, n);
-        if (squaredLength > 0.0f && std::isfinite(squaredLength)) tris[kept++] = t; else ++degenerate;
-    }
-    tris.resize(kept);
-    tris.shrink_to_fit();
-    mesh->stats.droppedDegenerate = degenerate;
-    if (tris.empty()) throw fileError(path, "has no triangle with non-zero area (" + count(degenerate, "degenerate dropped") + ")");
-    if (degenerate > 0) result.warnings.push_back(path + ": dropped " + count(degenerate, "zero-area triangles"));
-    result.readSeconds = secondsSince(start);
-
-    const auto normalStart = std::chrono::steady_clock::now();
     const bool fileHasNormals = readOptions.check(OpenMesh::IO::Options::VertexNormal) &&
                                 importer.hasNormal.size() == importer.positions.size() &&
                                 std::all_of(importer.hasNormal.begin(), importer.hasNormal.end(), [](unsigned char h) { return h != 0; });
-    if (fileHasNormals && !options.recomputeNormals) {
-        std::size_t broken = 0, rescaled = 0;
-        for (glm::vec3& n : importer.normals) {
-            const float len = finite(n) ? std::sqrt(glm::dot(n, n)) : 0.0f;
-            if (!(len > 0.0f) || !std::isfinite(len)) { ++broken; continue; }
-            // Unit-length file normals are kept bit for bit; only visibly scaled ones are rescaled.
-            if (std::fabs(len - 1.0f) > 1e-3f) {
-                ++rescaled;
-                n /= len;
-            }
-        }
-        if (broken > 0) {
-            result.warnings.push_back(path + ": " + count(broken, "vertex normals") +
-                                      " in the file are zero or non-finite; all normals recomputed from the faces");
-            mesh->stats.repairedNormals = broken;
-            mesh->normals = computeVertexNormals(importer.positions, tris);
-        } else {
-            if (rescaled > 0)
-                result.warnings.push_back(path + ": " + count(rescaled, "vertex normals") + " in the file were not unit length; renormalised");
-            mesh->stats.repairedNormals = rescaled;
-            mesh->stats.normalsFromFile = true;
-            mesh->normals = std::move(importer.normals);
-        }
-    } else {
-        mesh->normals = computeVertexNormals(importer.positions, tris);
-    }
-    mesh->positions = std::move(importer.positions);
-    mesh->triangles = std::move(tris);
-
-    if (options.flipNormals) {
-        for (glm::uvec3& t : mesh->triangles) std::swap(t.y, t.z);
-        for (glm::vec3& n : mesh->normals) n = -n;
-        mesh->stats.normalsFlipped = true;
-    }
-    result.normalSeconds = secondsSince(normalStart);
-
-    const TopologySummary topology = summarizeTopology(mesh->positions, mesh->triangles);
-    mesh->stats.nonManifoldEdges = topology.nonManifoldEdges;
-    mesh->stats.closed = topology.closed;
-    mesh->stats.signedVolume = topology.signedVolume;
-    if (topology.nonManifoldEdges > 0)
-        result.warnings.push_back(path + ": " + count(topology.nonManifoldEdges, "non-manifold edges") +
-                                  " (shared by more than two triangles); kept as they are");
-    if (topology.closed) {
-        const double orientation = topology.signedVolume * normalWindingAgreement(*mesh);
-        if (orientation < 0.0)
-            result.warnings.push_back(path + ": closed mesh whose normals point inward; the seed shader renders it black "
-                                      "(use --flip-normals)");
-    }
-    result.mesh = std::move(mesh);
-    return result;
+    MeshArrays arrays;
+    arrays.positions = std::move(importer.positions);
+    arrays.triangles = std::move(importer.triangles);
+    if (fileHasNormals) arrays.normals = std::move(importer.normals);
+    MeshInput input;
+    input.faces = importer.faces;
+    input.repeatedIndexTriangles = importer.repeatedIndexTriangles;
+    input.readStart = start;
+    return finishMesh(std::move(arrays), path, options, input);
 }
 
 }  // namespace celray

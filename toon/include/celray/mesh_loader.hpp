@@ -26,6 +26,20 @@ struct LoadedMesh {
     double normalSeconds = 0.0;
 };
 
+// A mesh as a host program holds it. Normals are optional: one per vertex, or none (then they are
+// computed by the rule above).
+struct MeshArrays {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::uvec3> triangles;  // indices into positions, counter-clockwise seen from the front
+    std::vector<glm::vec3> normals;
+};
+
+// A mesh built in code gets the checks and repairs a file gets: non-finite coordinates, indices out
+// of range and a normal count that is not the vertex count are errors; zero-area triangles are
+// dropped and warned; broken normals are recomputed. `name` starts every message and stands for the
+// file in messages. Throws Error("<name>: <what is wrong>").
+LoadedMesh meshFromArrays(MeshArrays arrays, const std::string& name, const MeshLoadOptions& options = {});
+
 // The extensions celray reads, lower case with the dot.
 const std::vector<std::string>& supportedMeshExtensions();
 bool isMeshFile(const std::string& path);

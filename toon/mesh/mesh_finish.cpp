@@ -1,0 +1,126 @@
+#include "toon/mesh/mesh_finish.hpp"
+
+#include <cmath>
+
+#include <celray/error.hpp>
+#include "toon/base/timing.hpp"
+#include "toon/mesh/mesh_topology.hpp"
+#include "toon/mesh/vertex_normals.hpp"
+
+namespace celray {
+
+namespace {
+
+bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+std::string count(std::size_t n, const char* what) { return std::to_string(n) + " " + what; }
+
+// File normals kept bit for bit where they are unit length; the rest repaired or all recomputed.
+void takeNormals(MeshArrays& arrays, const std::string& name, const MeshLoadOptions& options, TriangleMesh& mesh,
+                 LoadedMesh& result) {
+    if (arrays.normals.empty() || options.recomputeNormals) {
+        mesh.normals = computeVertexNormals(arrays.positions, arrays.triangles);
+        return;
+    }
+    std::size_t broken = 0, rescaled = 0;
+    for (glm::vec3& n : arrays.normals) {
+        const float len = finite(n) ? std::sqrt(glm::dot(n, n)) : 0.0f;
+        if (!(len > 0.0f) || !std::isfinite(len)) {
+            ++broken;
+            continue;
+        }
+        if (std::fabs(len - 1.0f) > 1e-3f) {
+            ++rescaled;
+            n /= len;
+        }
+    }
+    if (broken > 0) {
+        result.warnings.push_back(name + ": " + count(broken, "vertex normals") +
+                                  " in the file are zero or non-finite; all normals recomputed from the faces");
+        mesh.stats.repairedNormals = broken;
+        mesh.normals = computeVertexNormals(arrays.positions, arrays.triangles);
+        return;
+    }
+    if (rescaled > 0)
+        result.warnings.push_back(name + ": " + count(rescaled, "vertex normals") + " in the file were not unit length; renormalised");
+    mesh.stats.repairedNormals = rescaled;
+    mesh.stats.normalsFromFile = true;
+    mesh.normals = std::move(arrays.normals);
+}
+
+}  // namespace
+
+LoadedMesh finishMesh(MeshArrays arrays, const std::string& name, const MeshLoadOptions& options, const MeshInput& input) {
+    LoadedMesh result;
+    auto mesh = std::make_shared<TriangleMesh>();
+    mesh->source = name;
+    mesh->stats.inputVertices = arrays.positions.size();
+    mesh->stats.inputFaces = input.faces ? input.faces : arrays.triangles.size() + input.repeatedIndexTriangles;
+    if (arrays.positions.empty()) throw fileError(name, "the mesh is empty (no vertices)");
+    if (arrays.triangles.empty() && input.repeatedIndexTriangles == 0)
+        throw fileError(name, "has " + count(arrays.positions.size(), "vertices") + " but no triangles");
+    if (!arrays.normals.empty() && arrays.normals.size() != arrays.positions.size())
+        throw fileError(name, "has " + count(arrays.normals.size(), "normals") + " for " + count(arrays.positions.size(), "vertices") +
+                                  " (give one per vertex, or none)");
+    for (std::size_t i = 0; i < arrays.positions.size(); ++i)
+        if (!finite(arrays.positions[i]))
+            throw fileError(name, "vertex " + std::to_string(i) + " has a non-finite coordinate (NaN or inf)");
+    const std::size_t vertices = arrays.positions.size();
+    for (std::size_t i = 0; i < arrays.triangles.size(); ++i) {
+        const glm::uvec3 t = arrays.triangles[i];
+        if (t.x >= vertices || t.y >= vertices || t.z >= vertices)
+            throw fileError(name, "triangle " + std::to_string(i) + " references a vertex past the last (" + count(vertices, "vertices") + ")");
+    }
+
+    // Zero-area triangles can never be hit and have no normal; they are dropped and counted. The
+    // test takes the cross product faceNormal() takes: a triangle so large that its normal
+    // overflows float has no normal either (it would make NaN vertex normals).
+    std::vector<glm::uvec3>& tris = arrays.triangles;
+    std::size_t degenerate = input.repeatedIndexTriangles;
+    std::size_t kept = 0;
+    for (const glm::uvec3& t : tris) {
+        const glm::vec3 p0 = arrays.positions[t.x], p1 = arrays.positions[t.y], p2 = arrays.positions[t.z];
+        const glm::vec3 n = glm::cross(p2 - p1, p0 - p1);
+        const float squaredLength = glm::dot(n, n);
+        if (squaredLength > 0.0f && std::isfinite(squaredLength)) tris[kept++] = t; else ++degenerate;
+    }
+    tris.resize(kept);
+    tris.shrink_to_fit();
+    mesh->stats.droppedDegenerate = degenerate;
+    if (tris.empty()) throw fileError(name, "has no triangle with non-zero area (" + count(degenerate, "degenerate dropped") + ")");
+    if (degenerate > 0) result.warnings.push_back(name + ": dropped " + count(degenerate, "zero-area triangles"));
+    result.readSeconds = secondsSince(input.readStart);
+
+    const auto normalStart = std::chrono::steady_clock::now();
+    takeNormals(arrays, name, options, *mesh, result);
+    mesh->positions = std::move(arrays.positions);
+    mesh->triangles = std::move(tris);
+    if (options.flipNormals) {
+        for (glm::uvec3& t : mesh->triangles) std::swap(t.y, t.z);
+        for (glm::vec3& n : mesh->normals) n = -n;
+        mesh->stats.normalsFlipped = true;
+    }
+    result.normalSeconds = secondsSince(normalStart);
+
+    const TopologySummary topology = summarizeTopology(mesh->positions, mesh->triangles);
+    mesh->stats.nonManifoldEdges = topology.nonManifoldEdges;
+    mesh->stats.closed = topology.closed;
+    mesh->stats.signedVolume = topology.signedVolume;
+    if (topology.nonManifoldEdges > 0)
+        result.warnings.push_back(name + ": " + count(topology.nonManifoldEdges, "non-manifold edges") +
+                                  " (shared by more than two triangles); kept as they are");
+    if (topology.closed) {
+        const double orientation = topology.signedVolume * normalWindingAgreement(*mesh);
+        if (orientation < 0.0)
+            result.warnings.push_back(name + ": closed mesh whose normals point inward; the seed shader renders it black "
+                                      "(use --flip-normals)");
+    }
+    result.mesh = std::move(mesh);
+    return result;
+}
+
+LoadedMesh meshFromArrays(MeshArrays arrays, const std::string& name, const MeshLoadOptions& options) {
+    return finishMesh(std::move(arrays), name, options, MeshInput{});
+}
+
+}  // namespace celray

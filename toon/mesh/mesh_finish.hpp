@@ -1,0 +1,24 @@
+#pragma once
+// What every mesh goes through once its arrays exist, whether a file reader or a host program made
+// them: the checks (finite coordinates, indices in range), the repairs (zero-area triangles dropped,
+// broken file normals recomputed, scaled ones renormalised), normals by OpenMesh's rule where there
+// are none, the optional flip, and the topology summary behind the user's warnings.
+#include <chrono>
+#include <cstddef>
+#include <string>
+
+#include <celray/mesh_loader.hpp>
+
+namespace celray {
+
+// What the reader knew that the arrays do not say.
+struct MeshInput {
+    std::size_t faces = 0;                   // polygons as the source had them (0: the triangles)
+    std::size_t repeatedIndexTriangles = 0;  // dropped by the reader already (a corner repeated)
+    std::chrono::steady_clock::time_point readStart = std::chrono::steady_clock::now();
+};
+
+// `name` starts every message. Throws Error("<name>: <what is wrong>").
+LoadedMesh finishMesh(MeshArrays arrays, const std::string& name, const MeshLoadOptions& options, const MeshInput& input);
+
+}  // namespace celray
