@@ -35,6 +35,7 @@ add_subdirectory(tracer)
 add_subdirectory(compare)
 add_subdirectory(cli)
 add_subdirectory(robustness)
+add_subdirectory(golden)
 # The sanitized build is a test build, not a package: its library needs the sanitizer runtime in
 # every program that links it, which an outside project does not have.
 if(NOT CELRAY_SANITIZE)
