@@ -1,7 +1,10 @@
 #pragma once
 // What the shading needs to know about one visible surface point. The fields are the fragment
-// shader's inputs, in view space, so a hit from Embree and a fragment from OpenGL are the same
-// record and the same function shades both.
+// shader's inputs, in view space, so a hit from Embree and a fragment from OpenGL carry the same
+// numbers. The shading itself exists three times, on purpose: shadeToon() (toon_shading.hpp) is
+// the scalar reference, the tracer's lane kernels are its SIMD twin (proved equal bit for bit by
+// tests/tracer/packet_shading_matches_scalar_test), and the GLSL is the raster version (held to
+// the tracer by celray compare and tests/compare).
 #include <glm/glm.hpp>
 
 namespace celray {
