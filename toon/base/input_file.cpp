@@ -2,6 +2,8 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -23,6 +25,16 @@ void requireReadableFile(const std::string& path, const char* kind) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) throw fileError(path, std::string("cannot open ") + kind + " file (" + std::strerror(errno) + ")");
     ::close(fd);
+}
+
+std::string readTextFile(const std::string& path, const char* kind) {
+    requireReadableFile(path, kind);
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw fileError(path, std::string("cannot open ") + kind + " file (" + std::strerror(errno) + ")");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw fileError(path, std::string("error while reading the ") + kind + " file");
+    return text.str();
 }
 
 }  // namespace celray

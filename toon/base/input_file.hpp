@@ -10,4 +10,8 @@ namespace celray {
 // not a regular file. `kind` names the file in messages ("mesh", "scene").
 void requireReadableFile(const std::string& path, const char* kind);
 
+// The whole file, after requireReadableFile. Throws Error("<path>: ...") as it does, or for a read
+// error part way.
+std::string readTextFile(const std::string& path, const char* kind);
+
 }  // namespace celray

@@ -11,22 +11,11 @@
 #include <celray/image_file.hpp>
 #include <celray/error.hpp>
 #include "toon/base/atomic_file.hpp"
+#include "toon/base/input_file.hpp"
 #include "toon/shading/toon_fields.hpp"
 
 namespace celray::raster {
 
-namespace {
-std::string readShaderFile(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw fileError(path, "is a folder, not a shader file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw fileError(path, std::string("cannot read the shader (") + std::strerror(errno) + ")");
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw fileError(path, "error while reading the shader");
-    return text.str();
-}
-}  // namespace
 
 bool isSeedShading(const ToonPreset& preset) {
     // phong.frag's literals are the default ToonPreset's numbers (the "seed" preset), as GLSL reads
@@ -52,8 +41,8 @@ ShaderPair loadShaderFolder(const std::string& folder) {
     const std::string vertex = (std::filesystem::path(folder) / "phong.vert").string();
     const std::string fragment = (std::filesystem::path(folder) / "phong.frag").string();
     ShaderPair pair;
-    pair.vertex = {vertex, readShaderFile(vertex)};
-    pair.fragment = {fragment, readShaderFile(fragment)};
+    pair.vertex = {vertex, readTextFile(vertex, "shader")};
+    pair.fragment = {fragment, readTextFile(fragment, "shader")};
     return pair;
 }
 

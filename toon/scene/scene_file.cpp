@@ -238,16 +238,6 @@ glm::mat4 readModelMatrix(const ObjectReader& r) {
     return model;
 }
 
-std::string readFile(const std::string& path) {
-    requireReadableFile(path, "scene");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw fileError(path, std::string("cannot open scene file (") + std::strerror(errno) + ")");
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw fileError(path, "error while reading the scene file");
-    return text.str();
-}
-
 std::string parseErrorText(const json::exception& e) {
     // nlohmann's message is "[json.exception.parse_error.101] parse error at line L, column C: ..."
     // (a number too large for a double is "[json.exception.out_of_range.406] number overflow ...").
@@ -364,7 +354,7 @@ LoadedScene loadSceneFile(const std::string& path, const SceneLoadOptions& optio
         throw fileError(path, "unknown file type \"" + lowerExtension(path) +
                                   "\" (celray reads scene files .json and meshes .obj, .ply, .off, .stl)");
     const auto start = std::chrono::steady_clock::now();
-    SceneDescription description = parseSceneDescription(readFile(path), path);
+    SceneDescription description = parseSceneDescription(readTextFile(path, "scene"), path);
     applySizeOverride(description.scene, options);
     const double parseSeconds = secondsSince(start);
     LoadedScene loaded = loadSceneMeshes(std::move(description), options);
