@@ -1,5 +1,6 @@
 // `celray bench` end to end on a tiny series (a smoke test: its numbers are not checked), and the
 // series helpers. Timing targets are measured by the bench itself, never asserted in tests.
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -59,10 +60,13 @@ TEST(BenchCommand, RunsATinySeriesAndWritesTheTableCsvAndPlot) {
     EXPECT_EQ(header.rfind("case,triangles,width,height,threads,load_s", 0), 0u) << header;
     EXPECT_EQ(first.rfind("1k,", 0), 0u) << first;
     EXPECT_EQ(second.rfind("4k,", 0), 0u) << second;
-    // The plot needs gnuplot; without it the bench says so and still succeeds.
-    if (result.output.find("no plot:") == std::string::npos) {
-        EXPECT_TRUE(celray::testing::fileExists(png)) << result.output;
-    }
+    EXPECT_TRUE(celray::testing::fileExists(png)) << result.output;  // gnuplot-nox is installed by setup.sh
+    // What it will do is said before it starts.
+    const std::size_t announced = result.output.find("celray: bench: the generated sphere series 1k, 4k triangles at 96x54");
+    EXPECT_NE(announced, std::string::npos) << result.output;
+    EXPECT_LT(announced, result.output.find("bench 1k:")) << result.output;
+    EXPECT_NE(result.output.find("roughly"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("target"), std::string::npos) << "the series shows the project's targets";
     EXPECT_TRUE(celray::testing::fileExists(dir.file("sphere-1k.ply")));  // --meshes keeps them
 }
 
@@ -80,4 +84,30 @@ TEST(BenchCommand, BadArgumentsAreOneLineAndExitOne) {
     EXPECT_NE(series.output.find("--series 1q"), std::string::npos) << series.output;
     const auto both = celray::testing::runCelray("bench scenes/default.json --series 1k");
     EXPECT_EQ(both.exitCode, 1) << both.output;
+}
+
+// A user's own scene: no project targets next to it, and gnuplot's warning about a one-point range
+// (there is one triangle count) neither shows nor leaves a file behind.
+TEST(BenchCommand, AUsersSceneGetsNoTargetsAndAQuietPlot) {
+    TempDir dir;
+    const std::string csv = dir.file("b.csv"), png = dir.file("b.png");
+    const auto result = celray::testing::runCelray("bench " + celray::testing::sourceDir() +
+                                                   "/scenes/sphere_point.json --size 64x36 --repeat 1 --setup-repeat 1 --csv " +
+                                                   csv + " --plot " + png);
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    EXPECT_EQ(result.output.find("target"), std::string::npos) << result.output;
+    EXPECT_EQ(result.output.find("<="), std::string::npos) << result.output;
+    EXPECT_EQ(result.output.find("arning"), std::string::npos) << result.output;
+    EXPECT_EQ(result.output.find("the generated sphere series"), std::string::npos) << result.output;
+    EXPECT_TRUE(celray::testing::fileExists(png)) << result.output;
+    std::size_t files = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir.path())) files += entry.is_regular_file();
+    EXPECT_EQ(files, 2u) << "only the CSV and the plot";
+}
+
+TEST(BenchCommand, HelpShowsTheDefaults) {
+    const auto result = celray::testing::runCelray("bench --help");
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    for (const char* shown : {"]=5", "]=3", "=low", "=bench.csv", "=bench.png", "10k,100k,1m,10m"})
+        EXPECT_NE(result.output.find(shown), std::string::npos) << shown << "\n" << result.output;
 }

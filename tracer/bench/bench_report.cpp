@@ -8,6 +8,9 @@
 #include <functional>
 #include <sstream>
 
+#include <celray/error.hpp>
+#include "toon/base/atomic_file.hpp"
+
 namespace celray::bench {
 
 namespace {
@@ -95,7 +98,7 @@ std::size_t columnNumber(const std::string& name) {
 
 }  // namespace
 
-std::string formatTable(const std::vector<BenchCase>& cases) {
+std::string formatTable(const std::vector<BenchCase>& cases, bool withTargets) {
     const std::vector<Row> rows = tableRows();
     std::size_t nameWidth = 6;
     for (const Row& row : rows) nameWidth = std::max(nameWidth, row.name.size());
@@ -111,11 +114,11 @@ std::string formatTable(const std::vector<BenchCase>& cases) {
     std::ostringstream out;
     out << padRight("case", nameWidth);
     for (std::size_t c = 0; c < cases.size(); ++c) out << "  " << padLeft(cases[c].label, widths[c]);
-    out << "  target\n";
+    out << (withTargets ? "  target\n" : "\n");
     for (std::size_t r = 0; r < rows.size(); ++r) {
         out << padRight(rows[r].name, nameWidth);
         for (std::size_t c = 0; c < cases.size(); ++c) out << "  " << padLeft(cells[r][c], widths[c]);
-        if (!rows[r].target.empty()) out << "  " << rows[r].target;
+        if (withTargets && !rows[r].target.empty()) out << "  " << rows[r].target;
         out << "\n";
     }
     return out.str();
@@ -174,13 +177,21 @@ std::string writePlot(const std::string& pngPath, const std::string& csvPath, co
     };
     std::ostringstream script;
     script << "set terminal pngcairo size 960,600 font 'sans,11'\n"
-           << "set output " << quoted(pngPath) << "\n"
+           << "set output " << quoted(temporaryPathFor(pngPath)) << "\n"
            << "set datafile separator ','\nset datafile missing 'NA'\n"
            << "set logscale xy\nset grid xtics ytics mxtics mytics\nset key top left\nset tmargin 4\n"
            << "set format x '10^{%L}'\nset xlabel 'triangles'\nset ylabel 'frame time (ms)'\n"
            << "set title " << quoted("celray bench: " + std::to_string(first.width) + "x" + std::to_string(first.height) +
                                      ", one primary ray per pixel, " + std::to_string(first.threads) + " threads, median")
            << " noenhanced\n";
+    // One triangle count (a single scene) is an empty x range to gnuplot, which then warns and picks
+    // one itself: give it a range around the point instead.
+    std::size_t fewest = first.triangles, most = first.triangles;
+    for (const BenchCase& c : cases) {
+        fewest = std::min(fewest, c.triangles);
+        most = std::max(most, c.triangles);
+    }
+    if (fewest == most) script << "set xrange [" << double(fewest) / 2.0 << ":" << double(most) * 2.0 << "]\n";
     if (!note.empty()) script << "set label 1 " << quoted(note) << " at graph 0.5, graph 1.02 center noenhanced font 'sans,9'\n";
     script
            << "plot " << series("render_s", "traced frame (trace + shade + framebuffer)", "lw 2 pt 7") << ", \\\n  "
@@ -189,15 +200,35 @@ std::string writePlot(const std::string& pngPath, const std::string& csvPath, co
            << series("intersect1_s", "rtcIntersect1 per ray", "lw 1 pt 4 dt 3");
     if (anyRaster) script << ", \\\n  " << series("raster_frame_s", rasterTitle, "lw 2 pt 9");
     script << "\n";
-    std::FILE* gnuplot = ::popen("gnuplot 2>&1", "w");
-    if (!gnuplot) return "cannot start gnuplot";
-    const std::string text = script.str();
-    std::fwrite(text.data(), 1, text.size(), gnuplot);
-    const int status = ::pclose(gnuplot);
-    if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        return WIFEXITED(status) && WEXITSTATUS(status) == 127 ? "gnuplot is not installed (Debian package gnuplot-nox)"
-                                                               : "gnuplot failed";
-    return "";
+    // gnuplot's own chatter goes to a file beside the plot: nothing of it reaches the user's terminal
+    // unless it failed, and then its first line says why. The PNG is written as every output is:
+    // to the temporary, renamed only once gnuplot finished (writeAtomically).
+    std::string problem;
+    try {
+        writeAtomically(pngPath, [&](const std::string&) {
+            const std::string log = pngPath + ".gnuplot-log";
+            std::FILE* gnuplot = ::popen(("gnuplot >" + quoted(log) + " 2>&1").c_str(), "w");
+            if (!gnuplot) throw Error("cannot start gnuplot");
+            const std::string text = script.str();
+            std::fwrite(text.data(), 1, text.size(), gnuplot);
+            const int status = ::pclose(gnuplot);
+            std::string firstLine;
+            if (std::FILE* in = std::fopen(log.c_str(), "r")) {
+                char line[256] = {};
+                if (std::fgets(line, sizeof line, in)) firstLine = line;
+                std::fclose(in);
+                if (!firstLine.empty() && firstLine.back() == '\n') firstLine.pop_back();
+            }
+            std::remove(log.c_str());
+            if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+                if (WIFEXITED(status) && WEXITSTATUS(status) == 127) throw Error("gnuplot is not installed (Debian package gnuplot-nox)");
+                throw Error("gnuplot failed" + (firstLine.empty() ? std::string() : ": " + firstLine));
+            }
+        });
+    } catch (const Error& e) {
+        problem = e.what();
+    }
+    return problem;
 }
 
 }  // namespace celray::bench

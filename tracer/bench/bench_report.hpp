@@ -9,7 +9,10 @@
 
 namespace celray::bench {
 
-std::string formatTable(const std::vector<BenchCase>& cases);
+// `withTargets`: the project's own speed targets in a last column. They are goals for the generated
+// sphere series on the project's machine, meaningless next to a user's scene, so only the series
+// shows them.
+std::string formatTable(const std::vector<BenchCase>& cases, bool withTargets);
 
 // The CSV's columns, in order; times in seconds, sizes in bytes, "NA" where not measured.
 const std::vector<std::string>& csvColumns();

@@ -1,5 +1,7 @@
 #include "tracer/cli/bench_command.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -90,6 +92,32 @@ int runExplore(const BenchArguments& args, const std::string& path) {
     return 0;
 }
 
+// What a series run will do and roughly how long it takes, said before it starts. The model is
+// fitted to this project's 2-core machine (README's bench table): per case 0.15 us per triangle to
+// write the sphere and 0.8 us per triangle for each load and build, plus per timed frame ~0.4 s at
+// 1080p and 0.25 us per triangle; a rough guide, not a promise.
+std::string announcement(const std::vector<std::size_t>& counts, int width, int height, int repeat, int setupRepeat) {
+    double seconds = 3.0, triangles = 0.0;
+    const double pixels = double(width) * double(height) / (1920.0 * 1080.0);
+    std::string list;
+    for (std::size_t count : counts) {
+        const double t = double(count);
+        seconds += setupRepeat * 0.8e-6 * t + 0.15e-6 * t + repeat * (0.4 * pixels + 0.25e-6 * t);
+        triangles = std::max(triangles, t);
+        list += (list.empty() ? "" : ", ") + bench::countLabel(count);
+    }
+    // About 150 bytes a triangle at the peak (mesh arrays, Embree's build, README's bench table).
+    const std::string memory =
+        triangles >= 5e6 ? " and " + std::to_string(int(std::ceil(triangles * 150.0 / 1e8)) * 100) + " MB of memory at the largest" : "";
+    char text[400];
+    std::snprintf(text, sizeof text,
+                  "bench: the generated sphere series %s triangles at %dx%d, %d timed frames and %d loads per stage: "
+                  "roughly %.0f s%s; Ctrl-C stops it and leaves nothing behind",
+                  list.c_str(), width, height, repeat, setupRepeat, std::ceil(seconds / 5.0) * 5.0,
+                  memory.c_str());
+    return text;
+}
+
 int runBench(const BenchArguments& args) {
     if (args.repeat < 1 || args.setupRepeat < 1) throw Error("--repeat and --setup-repeat must be at least 1");
     // The cases: the scene given, else the generated series (default 1920x1080).
@@ -105,6 +133,9 @@ int runBench(const BenchArguments& args) {
     } else {
         if (effective.size.empty()) effective.size = "1920x1080";
         const std::vector<std::size_t> counts = bench::parseSeries(args.series.empty() ? kDefaultSeries : args.series);
+        int width = 0, height = 0;
+        parseSize(effective.size, width, height);
+        ProgressLine::note(announcement(counts, width, height, args.repeat, args.setupRepeat));
         std::string folder = args.meshes;
         if (folder.empty()) {
             scratch = std::make_unique<bench::ScratchFolder>();
@@ -138,7 +169,7 @@ int runBench(const BenchArguments& args) {
                                          : ("n/a (" + c.raster.reason + ")").c_str());
         ProgressLine::note(summary);
     }
-    std::fputs(bench::formatTable(cases).c_str(), stdout);
+    std::fputs(bench::formatTable(cases, args.scene.empty()).c_str(), stdout);
     for (const bench::BenchCase& c : cases) {
         if (c.raster.available) {
             std::printf("raster: %s\n", c.raster.device.c_str());
@@ -169,20 +200,21 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
     auto args = std::make_shared<BenchArguments>();
     CLI::App* command = app.add_subcommand(
         "bench", "time every stage of a still against Embree's bare traversal of the same rays; writes a CSV and a plot");
+    command->option_defaults()->always_capture_default();  // --help shows every default
     command->add_option("scene", args->scene, "scene or mesh file to measure (default: a generated sphere series)");
     command->add_option("--series", args->series, std::string("triangle counts of the generated series (default ") + kDefaultSeries + ")");
     command->add_option("--size", args->size, "image size WIDTHxHEIGHT (default: 1920x1080 for the series, the scene's own size otherwise)");
     command->add_option("--repeat", args->repeat, "timed frames per stage; the median is reported")->check(CLI::Range(1, 1000));
     command->add_option("--setup-repeat", args->setupRepeat, "loads and BVH builds per case")->check(CLI::Range(1, 100));
-    command->add_option("--threads", args->threads, "worker threads (default: all cores)")->check(CLI::Range(0, 4096));
-    command->add_option("--quality", args->quality, "BVH build quality: low (default, fastest for a still), medium or high");
+    command->add_option("--threads", args->threads, "worker threads (0: all cores)")->check(CLI::Range(0, 4096));
+    command->add_option("--quality", args->quality, "BVH build quality: low (the fastest for a still), medium or high");
     command->add_flag("--not-robust", args->notRobust, "build without RTC_SCENE_FLAG_ROBUST (faster; rays may slip through shared vertices)");
     command->add_flag("--compact", args->compact, "build with RTC_SCENE_FLAG_COMPACT");
     command->add_flag("--no-raster", args->noRaster, "skip the raster frame");
     command->add_flag("--recompute-normals", args->recomputeNormals, "ignore normals stored in mesh files");
     command->add_flag("--explore", args->explore, "compare BVH build qualities and flags and Embree's traversal calls on one scene");
-    command->add_option("--csv", args->csv, "CSV output, one row per case (default bench.csv; empty: none)");
-    command->add_option("--plot", args->plot, "PNG plot of frame time against triangle count (default bench.png; empty: none)");
+    command->add_option("--csv", args->csv, "CSV output, one row per case (empty: none)");
+    command->add_option("--plot", args->plot, "PNG plot of frame time against triangle count (empty: none)");
     command->add_option("--meshes", args->meshes, "folder to write and keep the series meshes in (default: a temporary folder)");
     command->callback([args, &exitCode] { exitCode = runBench(*args); });
 }
