@@ -1,3 +1,6 @@
-celray_test(raster_command_test SOURCES raster_command_test.cpp LIBS celray_raster)
+celray_test(raster_command_test SOURCES raster_command_test.cpp LIBS celray_raster celray_oiio)
 celray_test(compare_command_test SOURCES compare_command_test.cpp LIBS celray_raster nlohmann_json::nlohmann_json)
 celray_test(bench_command_test SOURCES bench_command_test.cpp LIBS celray_bench)
+# Bare mesh files: their background, the camera options on any scene, the warnings from what the camera sees.
+celray_test(bare_mesh_test SOURCES bare_mesh_test.cpp LIBS celray_cli)
+celray_test(usage_errors_test SOURCES usage_errors_test.cpp)

@@ -78,12 +78,19 @@ TEST(BenchCommand, ExploreComparesBuildsAndTraversalCalls) {
         EXPECT_NE(result.output.find(row), std::string::npos) << row << "\n" << result.output;
 }
 
-TEST(BenchCommand, BadArgumentsAreOneLineAndExitOne) {
+TEST(BenchCommand, BadArgumentsAreUsageErrors) {
+    // Two lines and exit 2 (tests/cli/usage_errors_test.cpp holds the contract), before any work.
     const auto series = celray::testing::runCelray("bench --series 1q --repeat 1");
-    EXPECT_EQ(series.exitCode, 1) << series.output;
-    EXPECT_NE(series.output.find("--series 1q"), std::string::npos) << series.output;
+    EXPECT_EQ(series.exitCode, 2) << series.output;
+    EXPECT_EQ(series.lines().size(), 2u) << series.output;
+    EXPECT_EQ(series.output.rfind("celray: --series 1q: ", 0), 0u) << series.output;
     const auto both = celray::testing::runCelray("bench scenes/default.json --series 1k");
-    EXPECT_EQ(both.exitCode, 1) << both.output;
+    EXPECT_EQ(both.exitCode, 2) << both.output;
+    EXPECT_EQ(both.lines(), (std::vector<std::string>{"celray: give either a scene or --series, not both", "try: celray bench --help"}))
+        << both.output;
+    const auto plot = celray::testing::runCelray("bench --series 1k --csv '' --plot p.png");
+    EXPECT_EQ(plot.exitCode, 2) << plot.output;
+    EXPECT_EQ(plot.lines().front(), "celray: --plot needs the CSV (--csv)") << plot.output;
 }
 
 // A user's own scene: no project targets next to it, and gnuplot's warning about a one-point range

@@ -58,12 +58,22 @@ TEST(CompareCommand, DefaultSceneWritesEveryFileAndPasses) {
     for (const auto& [name, count] : report["classes"].items()) classes += count.get<std::size_t>();
     EXPECT_EQ(classes, report["metrics"]["pixels"].get<std::size_t>());
     EXPECT_EQ(report["scene"]["width"].get<int>(), 1280);
+    // The summary never rounds a share that is not all up to 100 % (at 1280x720 one pixel is 0.0001 %).
+    const auto pixels = report["metrics"]["pixels"].get<std::size_t>();
+    for (const char* what : {"identical", "withinOneLevel"}) {
+        const std::string text = std::string(what) == "identical" ? " identical" : " within 1/255";
+        if (report["metrics"][what].get<std::size_t>() < pixels)
+            EXPECT_EQ(r.output.find("100.000 %" + text), std::string::npos) << r.output;
+        else
+            EXPECT_NE(r.output.find("100.000 %" + text), std::string::npos) << r.output;
+    }
 
     const Image8 raster = readImage8(folder + "/raster.png");
     const Image8 side = readImage8(folder + "/side_by_side.png");
     EXPECT_EQ(raster.width, 1280);
     EXPECT_GT(side.width, 3 * 1280);
-    EXPECT_EQ(side.height, 720);
+    EXPECT_GT(side.height, 720);  // the panels under a strip with their names
+    EXPECT_LT(side.height, 720 + 100);
 }
 
 TEST(CompareCommand, AWrongThresholdInTheUsersRasterProgramExitsOne) {
@@ -140,14 +150,15 @@ TEST(CompareCommand, BadInputIsOneClearLineAndExitOne) {
     writeText(dir.file("file"), "x");
     struct Case {
         std::string arguments, expected;
+        int exit = 1;  // 2: a usage error (a bad option value), two lines (tests/cli/usage_errors_test.cpp)
     };
     const std::vector<Case> cases = {
         {"compare " + dir.file("missing.json") + " -o " + dir.file("o1"), "celray: " + dir.file("missing.json") + ": "},
         {"compare " + defaultScene() + " -o " + dir.file("file"), "celray: " + dir.file("file") + ": exists and is not a folder"},
         {"compare " + defaultScene() + " -o " + dir.file("no/such/folder"), "celray: " + dir.file("no/such/folder") + ": the folder"},
-        {"compare " + defaultScene() + " --gl-platform wayland -o " + dir.file("o2"), "celray: --gl-platform wayland"},
+        {"compare " + defaultScene() + " --gl-platform wayland -o " + dir.file("o2"), "celray: --gl-platform wayland", 2},
         {"compare " + defaultScene() + " --raster-shaders " + dir.file("nowhere") + " -o " + dir.file("o3"), "celray: " + dir.file("nowhere") + ": "},
-        {"compare " + defaultScene() + " --tolerance 300 -o " + dir.file("o4"), "celray: --tolerance"},
+        {"compare " + defaultScene() + " --tolerance 300 -o " + dir.file("o4"), "celray: --tolerance 300: expected 0..255 levels", 2},
         {"compare " + defaultScene() + " --size 64x64 --trace-scene " + defaultScene() + " -o " + dir.file("o5"), ""},
     };
     for (const Case& c : cases) {
@@ -156,7 +167,8 @@ TEST(CompareCommand, BadInputIsOneClearLineAndExitOne) {
             EXPECT_EQ(r.exitCode, 0) << c.arguments << "\n" << r.output;
             continue;
         }
-        EXPECT_EQ(r.exitCode, 1) << c.arguments << "\n" << r.output;
+        EXPECT_EQ(r.exitCode, c.exit) << c.arguments << "\n" << r.output;
+        EXPECT_EQ(r.lines().size(), c.exit == 2 ? 2u : 1u) << c.arguments << "\n" << r.output;
         EXPECT_EQ(r.signal, 0) << c.arguments;
         EXPECT_NE(r.output.find(c.expected), std::string::npos) << c.arguments << "\n" << r.output;
     }

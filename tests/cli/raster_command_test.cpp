@@ -1,4 +1,5 @@
 // `celray raster`: the raster version from the command line, its timings, and its errors.
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include "tests/support/test_support.hpp"
@@ -23,13 +24,36 @@ TEST(RasterCommand, WritesTheImageAndReportsTimesWithVerbose) {
 TEST(RasterCommand, BadInputIsOneLineAndExitOne) {
     TempDir out;
     const std::string scene = sourceDir() + "/scenes/default.json";
+    // A bad option value is a usage error: two lines, exit 2 (tests/cli/usage_errors_test.cpp).
     Outcome r = runCelray("raster " + scene + " --gl-platform x11 -o " + out.file("r.png"));
-    EXPECT_EQ(r.exitCode, 1) << r.output;
-    EXPECT_NE(r.output.find("celray: --gl-platform x11"), std::string::npos) << r.output;
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_EQ(r.lines(), (std::vector<std::string>{"celray: --gl-platform x11: expected auto, device or surfaceless", "try: celray raster --help"}))
+        << r.output;
     r = runCelray("raster " + scene + " --raster-shaders " + out.file("none") + " -o " + out.file("r.png"));
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_NE(r.output.find("celray: " + out.file("none") + ": "), std::string::npos) << r.output;
     EXPECT_FALSE(fileExists(out.file("r.png")));
+}
+
+TEST(RasterCommand, ExrIsFloatRgbaAsTheTracerWritesIt) {
+    // The two back ends' .exr files compare like for like: float RGBA (the raster's alpha is 1).
+    TempDir out;
+    const std::string scene = sourceDir() + "/scenes/default.json --size 64x36 -o ";
+    Outcome r = runCelray("raster " + scene + out.file("r.exr"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    r = runCelray("render " + scene + out.file("t.exr"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    for (const char* name : {"r.exr", "t.exr"}) {
+        auto in = OIIO::ImageInput::open(out.file(name));
+        ASSERT_TRUE(in) << name;
+        EXPECT_EQ(in->spec().nchannels, 4) << name;
+        EXPECT_EQ(in->spec().format, OIIO::TypeDesc::FLOAT) << name;
+        EXPECT_EQ(in->spec().alpha_channel, 3) << name;
+    }
+    const Image8 raster = readImage8(out.file("r.exr"));
+    for (std::size_t i = 3; i < raster.pixels.size(); i += 4) ASSERT_EQ(raster.pixels[i], 255) << "alpha at " << i / 4;
+    const Outcome help = runCelray("raster --help");
+    EXPECT_NE(help.output.find("(.png .exr .tif .jpg)"), std::string::npos) << help.output;
 }
 
 TEST(RasterCommand, SyntaxErrorInAShaderShowsTheCompilerLog) {

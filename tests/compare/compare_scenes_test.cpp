@@ -32,6 +32,9 @@ void expectAgreement(const CompareResult& result, const std::string& what) {
     EXPECT_TRUE(result.passed()) << what;
     EXPECT_GT(m.coverageIoU, 0.999) << what;
     EXPECT_GT(m.coveredTrace, m.pixels / 50) << what << ": the scene shows almost nothing";
+    // The depth-precision class's float slack covers how far the two depths are apart where both
+    // back ends see the same triangle.
+    EXPECT_EQ(m.depthBeyondSlack, 0u) << what << ": max |depth delta| " << m.maxDepthDelta / kDepthUnit << " units";
     std::size_t sum = 0;
     for (std::size_t n : m.classCounts) sum += n;
     EXPECT_EQ(sum, m.pixels) << what << ": every pixel has exactly one class";
@@ -132,4 +135,51 @@ TEST(CompareScenes, StagesAreLoggedAndTimed) {
     }
     for (const char* expected : {"raster context", "raster frame", "raster probe", "bvh", "trace", "analysis"})
         EXPECT_NE(std::find(stages.begin(), stages.end(), expected), stages.end()) << expected;
+}
+
+namespace {
+
+// Two unit quads of different colours in the plane y = 0, overlapping by half, seen from above at
+// an angle: in the overlap the depth test and the ray both choose by rounding (z-fighting).
+Scene coplanarQuads() {
+    Scene scene = sceneWithMesh(makeGroundPlane(1.0f, 0.0f, 1), 160, 120);
+    SceneObject other = scene.objects.front();
+    other.model = glm::translate(glm::mat4(1.0f), glm::vec3(0.8f, 0.0f, 0.6f));
+    other.material.diffuseColor = glm::vec3(0.2f, 0.3f, 0.8f);
+    scene.objects.push_back(other);
+    scene.camera.eye = glm::vec3(0.4f, 2.5f, 3.0f);
+    scene.camera.target = glm::vec3(0.4f, 0.0f, 0.3f);
+    scene.light.position = glm::vec4(0.3f, 1.0f, 0.2f, 0.0f);
+    return scene;
+}
+
+}  // namespace
+
+TEST(CompareScenes, CoplanarQuadsOfTwoObjectsAreDepthPrecisionNotUnexplained) {
+    const Scene scene = coplanarQuads();
+    validateScene(scene);
+    const CompareResult result = compare(scene);
+    const CompareMetrics& m = result.analysis.metrics;
+    EXPECT_GT(m.count(PixelClass::DepthPrecision), 100u) << "the overlap should z-fight";
+    EXPECT_EQ(m.unexplained(), 0u);
+    EXPECT_TRUE(result.passed());
+    // Lift the traced blue quad by a millimetre (about 140 depth units here): the tracer always sees
+    // it on top, and where the raster's z-fighting shows the red one that is a real disagreement.
+    Scene lifted = scene;
+    lifted.objects[1].model = glm::translate(lifted.objects[1].model, glm::vec3(0.0f, 1e-3f, 0.0f));
+    const CompareResult apart = compareScenes(scene, lifted);
+    EXPECT_GT(apart.analysis.metrics.unexplained(), 100u);
+    EXPECT_LT(apart.analysis.metrics.count(PixelClass::DepthPrecision), apart.analysis.metrics.unexplained() / 20);
+}
+
+TEST(CompareScenes, AWrongTracerCameraIsUnexplainedNotDepthPrecision) {
+    const Scene scene = loadSceneFile(sourceDir() + "/scenes/default.json").scene;
+    Scene wrong = scene;
+    wrong.camera.fovy += 1.0f;
+    const CompareResult result = compareScenes(scene, wrong);
+    const CompareMetrics& m = result.analysis.metrics;
+    EXPECT_GT(m.unexplained(), 5000u);
+    EXPECT_FALSE(result.passed());
+    // Surfaces that moved are far apart in depth: only where two really meet can depth excuse a pixel.
+    EXPECT_LT(m.count(PixelClass::DepthPrecision), m.unexplained() / 20);
 }

@@ -11,9 +11,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "tracer/embree/renderer.hpp"
 #include <celray/error.hpp>
-#include "toon/scene/framing.hpp"
+#include <celray/framing.hpp>
 #include <celray/mesh_loader.hpp>
 #include <celray/scene_validation.hpp>
 #include <celray/trace.hpp>
@@ -50,13 +49,14 @@ void exercise(const celray::LoadedMesh& loaded) {
     celray::SceneObject object;
     object.mesh = loaded.mesh;
     scene.objects.push_back(object);
-    celray::frameSphere(scene, celray::boundingSphere(mesh));
+    celray::frameScene(scene);
+    celray::placeLightBehindEye(scene);
+    scene.shadows = true;
     celray::validateScene(scene);  // may refuse, e.g. a mesh too large for float precision to frame
     const celray::TraceScene traced(scene);
     celray::RenderOptions options;
     options.threads = 1;
-    options.shadows = true;
-    const celray::Framebuffer image = celray::render(scene, traced, options);
+    const celray::Image image = celray::render(scene, traced, options);
     for (const glm::vec4& c : image.color)
         if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b)) violated("finite pixels");
 }

@@ -184,7 +184,7 @@ TEST(AtomicOutput, CtrlCDuringTheBenchRemovesItsScratchFolder) {
     TempDir scratch, out;
     ::setenv("TMPDIR", scratch.path().c_str(), 1);  // the bench's scratch folder goes under TMPDIR
     for (const int milliseconds : {60, 1500}) {
-        Background bench({"bench", "--series", "1m", "--repeat", "3", "--size", "640x360", "--csv", out.file("b.csv"),
+        Background bench({"bench", "--series", "300k", "--repeat", "3", "--size", "640x360", "--csv", out.file("b.csv"),
                           "--plot", out.file("b.png")});
         ASSERT_TRUE(bench.waitUntilCatching(SIGINT, 30));
         std::this_thread::sleep_for(std::chrono::milliseconds(milliseconds));

@@ -177,12 +177,13 @@ TEST(BadInput, NonFiniteNormalsAreRefusedInTextAndRecomputedFromBinary) {
 TEST(BadInput, IndicesOutOfRangeAreRefused) {
     TempDir dir;
     writeText(dir.file("range.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
-    expectRefusal(dir, dir.file("range.off"), "", "face 0 references vertex 7, but only 3 vertices exist");
+    expectRefusal(dir, dir.file("range.off"), "", "face 0 (counting from 0) references vertex 7, but the file has 3 vertices (0 to 2)");
+    // OBJ counts from 1: its numbers and its line, as the file has them.
     writeText(dir.file("range.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n");
-    expectRefusal(dir, dir.file("range.obj"), "", "face 1 references vertex 8, but only 3 vertices exist");
+    expectRefusal(dir, dir.file("range.obj"), "", "line 5: face 2 references vertex 9, but the file has 3 vertices");
     writeText(dir.file("range.ply"), "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                                      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n");
-    expectRefusal(dir, dir.file("range.ply"), "", "face 0 references vertex 3, but only 3 vertices exist");
+    expectRefusal(dir, dir.file("range.ply"), "", "face 0 (counting from 0) references vertex 3, but the file has 3 vertices (0 to 2)");
     writeText(dir.file("corners.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n");
     expectRefusal(dir, dir.file("corners.off"), "", "the file ends inside face 0 (of 1), which declares 4000000000 corners");
 }
@@ -250,10 +251,17 @@ TEST(BadInput, ImageSizeErrorsAreRefusedBeforeAllocating) {
     expectRefusal(dir, scene, "", "image: width and height must be positive, got 32x-5");
     writeText(scene, sceneWith(kGoodCamera, R"({"position": [3, 4, 5, 1]})", R"({"width": 4000000000, "height": 5})"));
     expectRefusal(dir, scene, "", "image.width: integer out of range");
+    writeText(scene, sceneWith(kGoodCamera, R"({"position": [3, 4, 5, 1]})", R"({"width": 40000, "height": 100})"));
+    expectRefusal(dir, scene, "", "image: 40000x100 is larger than the limit of 32768 pixels a side");
+    // The same sizes from --size are usage errors that name the option (tests/cli/usage_errors_test.cpp).
     writeText(scene, sceneWith(kGoodCamera));
-    expectRefusal(dir, scene, "--size 0x10", "expected WIDTHxHEIGHT with positive integers", "--size 0x10");
-    expectRefusal(dir, scene, "--size -4x10", "expected WIDTHxHEIGHT with positive integers", "--size -4x10");
-    expectRefusal(dir, scene, "--size 40000x100", "image: 40000x100 is larger than the limit of 32768 pixels a side");
+    for (const char* size : {"0x10", "-4x10", "40000x100"}) {
+        const Outcome r = runShell("exec \"$CELRAY\" render " + scene + " --size " + size + " -o " + dir.file("out.png"));
+        EXPECT_EQ(r.exitCode, 2) << r.output;
+        ASSERT_EQ(r.lines().size(), 2u) << r.output;
+        EXPECT_EQ(r.lines()[0].rfind(std::string("celray: --size ") + size + ": ", 0), 0u) << r.output;
+        EXPECT_FALSE(fileExists(dir.file("out.png")));
+    }
     // A framebuffer that cannot fit must be refused, with the size, before anything that large is
     // allocated (an allocation would fail as "out of memory" instead).
     const std::string output = dir.file("big.png");
@@ -317,13 +325,21 @@ TEST(BadInput, InwardWoundClosedMeshIsWarnedAndFlipNormalsFixesIt) {
     writeText(dir.file("inward.obj"),
               "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
               "f 2 3 4 1\nf 8 7 6 5\nf 5 6 2 1\nf 6 7 3 2\nf 7 8 4 3\nf 8 5 1 4\n");
-    const Outcome bad = runShell("exec \"$CELRAY\" render " + dir.file("inward.obj") + " --size 48x48 -o " + dir.file("bad.png"));
+    // On black, as the seed clears, so the brightest pixel below is the cube's (a bare mesh's own
+    // background is light).
+    const Outcome bad = runShell("exec \"$CELRAY\" render " + dir.file("inward.obj") + " --background 0,0,0 --size 48x48 -o " +
+                                 dir.file("bad.png"));
     EXPECT_EQ(bad.exitCode, 0) << bad.output;
     EXPECT_TRUE(hasLine(bad, "celray: warning: " + dir.file("inward.obj") +
                                  ": closed mesh whose normals point inward; the seed shader renders it black (use --flip-normals)"))
         << bad.output;
-    const Outcome good =
-        runShell("exec \"$CELRAY\" render " + dir.file("inward.obj") + " --flip-normals --size 48x48 -o " + dir.file("good.png"));
+    // And what the camera sees says the same.
+    EXPECT_TRUE(hasLine(bad, "celray: warning: " + dir.file("inward.obj") +
+                                 ": most of what the camera sees faces away (N·V < 0), so the seed shader draws it black: the "
+                                 "mesh is probably wound inward; try --flip-normals"))
+        << bad.output;
+    const Outcome good = runShell("exec \"$CELRAY\" render " + dir.file("inward.obj") +
+                                  " --background 0,0,0 --flip-normals --size 48x48 -o " + dir.file("good.png"));
     EXPECT_EQ(good.exitCode, 0) << good.output;
     EXPECT_FALSE(hasLine(good, "--flip-normals")) << good.output;
     // Where the cube covers the image, flipping lights it: the brightest pixel gets brighter.

@@ -11,7 +11,7 @@
 #include "tests/support/test_support.hpp"
 #include "tracer/embree/renderer.hpp"
 #include <celray/error.hpp>
-#include "toon/scene/framing.hpp"
+#include <celray/framing.hpp>
 #include <celray/mesh_loader.hpp>
 #include <celray/scene_file.hpp>
 #include <celray/scene_validation.hpp>
@@ -57,7 +57,8 @@ void renderTiny(const LoadedMesh& loaded) {
     SceneObject object;
     object.mesh = loaded.mesh;
     scene.objects.push_back(object);
-    frameSphere(scene, boundingSphere(*loaded.mesh));
+    frameScene(scene);
+    placeLightBehindEye(scene);
     scene.shadows = true;
     validateScene(scene);
     for (const glm::vec4& c : render(scene).color) ASSERT_TRUE(std::isfinite(c.r + c.g + c.b));

@@ -1,5 +1,6 @@
 // Image output: the format follows the extension, 8-bit files hold what an RGBA8 framebuffer holds,
 // float files keep the unclamped linear values.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -58,6 +59,47 @@ TEST(ImageFile, ExrKeepsUnclampedLinearValues) {
         for (int c = 0; c < 4; ++c) EXPECT_EQ(pixels[i * 4 + c], fb.color[i][c]);
     EXPECT_GT(pixels[6 * 4], 1.0f);
     EXPECT_LT(pixels[2], 0.0f);
+}
+
+TEST(ImageFile, HdrHoldsFloatRgb) {
+    // Radiance HDR has no alpha channel: the RGB of each pixel is written, unclamped above 1.
+    TempDir dir;
+    const Framebuffer fb = gradient();
+    for (const char* name : {"a.hdr"}) {
+        writeImage(fb, dir.file(name));
+        auto in = OIIO::ImageInput::open(dir.file(name));
+        ASSERT_TRUE(in) << name;
+        ASSERT_EQ(in->spec().nchannels, 3) << name;
+        std::vector<float> pixels(7 * 3 * 3);
+        ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, pixels.data())) << name;
+        // The three share one exponent (8-bit mantissas): close, not exact. A negative value, which
+        // the format cannot hold, is written as 0.
+        for (std::size_t i = 0; i < fb.color.size(); ++i) {
+            const float largest = std::max({fb.color[i].r, fb.color[i].g, fb.color[i].b});
+            for (int c = 0; c < 3; ++c)
+                EXPECT_NEAR(pixels[i * 3 + c], std::max(fb.color[i][c], 0.0f), largest / 128.0f) << name << " pixel " << i << " channel " << c;
+        }
+        EXPECT_GT(pixels[6 * 3], 1.0f);
+    }
+}
+
+TEST(ImageFile, EightBitImagesGoToExrAsFloatRgbaWithAlphaOne) {
+    // What the raster version writes to .exr: the same float RGBA a render writes, not half floats.
+    TempDir dir;
+    Image8 image;
+    image.width = 2;
+    image.height = 1;
+    image.channels = 3;
+    image.pixels = {0, 51, 255, 128, 1, 2};
+    writeImage(image, dir.file("a.exr"));
+    auto in = OIIO::ImageInput::open(dir.file("a.exr"));
+    ASSERT_TRUE(in);
+    ASSERT_EQ(in->spec().nchannels, 4);
+    EXPECT_EQ(in->spec().format, OIIO::TypeDesc::FLOAT);
+    EXPECT_EQ(in->spec().alpha_channel, 3);
+    std::vector<float> pixels(2 * 4);
+    ASSERT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, pixels.data()));
+    EXPECT_EQ(pixels, (std::vector<float>{0.0f, 51 / 255.0f, 1.0f, 1.0f, 128 / 255.0f, 1 / 255.0f, 2 / 255.0f, 1.0f}));
 }
 
 TEST(ImageFile, UnknownExtensionAndMissingFolderAreRefusedUpFront) {

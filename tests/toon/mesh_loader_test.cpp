@@ -178,6 +178,48 @@ TEST(MeshLoader, InwardWoundClosedMeshIsWarnedAndFlipFixesIt) {
     for (const auto& w : flipped.warnings) EXPECT_EQ(w.find("--flip-normals"), std::string::npos) << w;
 }
 
+namespace {
+std::string loadError(const std::string& path) {
+    try {
+        loadMesh(path);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "";
+}
+}  // namespace
+
+TEST(MeshLoader, ObjFaceIndicesAreCheckedInTheFilesOwnNumbersWithTheLine) {
+    TempDir dir;
+    const std::string cube = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n";
+    writeText(dir.file("a.obj"), "# a cube's vertices\n" + cube + "f 1 2 3\n\nf 1 2 9\n");
+    EXPECT_EQ(loadError(dir.file("a.obj")), dir.file("a.obj") + ": line 12: face 2 references vertex 9, but the file has 8 vertices");
+    writeText(dir.file("b.obj"), cube + "f 1/1/1 2/2/2 12/3/3\n");
+    EXPECT_EQ(loadError(dir.file("b.obj")), dir.file("b.obj") + ": line 9: face 1 references vertex 12, but the file has 8 vertices");
+    writeText(dir.file("c.obj"), "v 0 0 0\nv 1 0 0\nf 0 1 2\nv 0 1 0\n");
+    EXPECT_EQ(loadError(dir.file("c.obj")), dir.file("c.obj") + ": line 3: face 1 has vertex index 0 (OBJ counts vertices from 1)");
+    // A negative index counts back from the face's line, as the reader resolves it.
+    writeText(dir.file("d.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\nv 5 5 5\n");
+    EXPECT_EQ(loadError(dir.file("d.obj")),
+              dir.file("d.obj") + ": line 4: face 1 references vertex -4 (counting back from the face), but only 3 vertices come before it");
+    writeText(dir.file("e.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999\n");
+    EXPECT_EQ(loadError(dir.file("e.obj")), dir.file("e.obj") + ": line 4: face 1 references vertex 99999999999, but the file has 3 vertices");
+    // Faces may come before the vertices they use, and negative indices inside the range load.
+    writeText(dir.file("f.obj"), "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n");
+    EXPECT_EQ(loadMesh(dir.file("f.obj")).mesh->triangleCount(), 2u);
+}
+
+TEST(MeshLoader, PlyAndOffIndexErrorsUseTheirZeroBasedNumbers) {
+    TempDir dir;
+    writeText(dir.file("a.off"), "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 3\n");
+    EXPECT_EQ(loadError(dir.file("a.off")),
+              dir.file("a.off") + ": face 1 (counting from 0) references vertex 3, but the file has 3 vertices (0 to 2)");
+    writeText(dir.file("a.ply"), "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                                 "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n");
+    EXPECT_EQ(loadError(dir.file("a.ply")),
+              dir.file("a.ply") + ": face 0 (counting from 0) references vertex 5, but the file has 3 vertices (0 to 2)");
+}
+
 TEST(MeshLoader, ErrorsNameTheFile) {
     TempDir dir;
     auto expectError = [&](const std::string& path, const std::string& fragment) {

@@ -152,6 +152,14 @@ TEST(Raster, ProbeReportsTheObjectTriangleIntensityAndFacing) {
     EXPECT_NEAR(probe.intensity[centre], std::fmax(0.0f, l.z), 2e-3f);
     EXPECT_EQ(probe.object[0], kNoHit);
     EXPECT_EQ(probe.primitive[0], kNoHit);
+    // Depth: gl_FragCoord.z, what the tracer's record computes for its hit (a few float steps of
+    // 2^-24 apart), and 1, the cleared depth buffer, for background.
+    const Framebuffer traced = renderScene(scene);
+    EXPECT_GT(probe.depth[centre], 0.5f);
+    EXPECT_LT(probe.depth[centre], 1.0f);
+    EXPECT_NEAR(probe.depth[centre], traced.records[centre].depth, 8.0f / 16777216.0f);
+    EXPECT_EQ(probe.depth[0], 1.0f);
+    EXPECT_EQ(traced.records[0].depth, 1.0f);
     EXPECT_THROW(raster::RasterRenderer(scene).renderProbe(), Error);  // not asked for
 }
 

@@ -1,5 +1,7 @@
 // The scene file format is a contract with users: every documented key, and errors that name the
 // key and the file.
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -8,7 +10,6 @@
 
 #include "tests/support/test_support.hpp"
 #include <celray/error.hpp>
-#include "toon/scene/framing.hpp"
 #include <celray/procedural_meshes.hpp>
 #include <celray/scene_file.hpp>
 
@@ -109,7 +110,33 @@ TEST(SceneFile, WrongTypesAndShapesAreErrors) {
     EXPECT_NE(errorOf(R"({"objects": []})").find("objects"), std::string::npos);
     EXPECT_NE(errorOf(R"({"objects": [{"matrix": [1]}]})").find("objects[0].mesh"), std::string::npos);
     EXPECT_NE(errorOf(R"({"toon": {"preset": "anime"}, "objects": [{"mesh": "m.obj"}]})").find("unknown toon preset"), std::string::npos);
-    EXPECT_NE(errorOf(R"([1, 2])").find("expected an object"), std::string::npos);
+    EXPECT_EQ(errorOf(R"([1, 2])"), "scene.json: expected a JSON object at the top level (a scene), got an array");
+    EXPECT_EQ(errorOf(R"("scene")"), "scene.json: expected a JSON object at the top level (a scene), got a string");
+}
+
+TEST(SceneFile, ADuplicateKeyIsAnErrorWithItsPathAndBothLines) {
+    // JSON parsers keep the last of two equal keys; a scene file that says a thing twice is a mistake.
+    EXPECT_EQ(errorOf("{\"image\": {\"samples\": 2,\n  \"width\": 8,\n  \"samples\": 4},\n \"objects\": [{\"mesh\": \"m.obj\"}]}"),
+              "scene.json: image.samples: duplicate key, on lines 1 and 3 (JSON would keep only the last; give each key once)");
+    EXPECT_EQ(errorOf(withObject("{\"mesh\": \"a.obj\"}, {\"mesh\": \"b.obj\",\n \"material\": {\"opacity\": 1, \"opacity\": 0.5}}")),
+              "scene.json: objects[1].material.opacity: duplicate key, twice on line 2 (JSON would keep only the last; give each key once)");
+    EXPECT_EQ(errorOf("{\"objects\": [{\"mesh\": \"m.obj\"}],\n\n\"objects\": []}"),
+              "scene.json: objects: duplicate key, on lines 1 and 3 (JSON would keep only the last; give each key once)");
+    // Equal keys in different objects, and a key's text inside a string value, are no duplicates.
+    EXPECT_EQ(errorOf(withObject(R"({"mesh": "\"mesh\": x.obj"}, {"mesh": "b.obj", "material": {"opacity": 1}})")), "");
+    // Escapes are compared decoded: "\u006desh" is "mesh".
+    EXPECT_NE(errorOf(withObject(R"({"mesh": "a.obj", "\u006desh": "b.obj"})")).find("objects[0].mesh: duplicate key"), std::string::npos);
+}
+
+TEST(SceneFile, KeysTheShadingNeverReadsAreListed) {
+    const SceneDescription d = parseSceneDescription(
+        R"({"light": {"position": [1, 2, 3], "color": [1, 1, 1], "ambientStrength": 0.2},
+            "objects": [{"mesh": "a.obj", "material": {"diffuseColor": [1, 0, 0], "shininess": 2}},
+                        {"mesh": "b.obj", "material": {"specularColor": [1, 1, 1], "emissionColor": [0, 0, 0], "opacity": 1}}]})",
+        "scene.json");
+    EXPECT_EQ(d.ignoredKeys, (std::vector<std::string>{"light.color", "light.ambientStrength", "objects[1].material.specularColor",
+                                                       "objects[1].material.emissionColor", "objects[1].material.opacity"}));
+    EXPECT_TRUE(parseSceneDescription(withObject(R"({"mesh": "a.obj"})"), "scene.json").ignoredKeys.empty());
 }
 
 TEST(SceneFile, MalformedJsonGivesLineAndColumn) {
@@ -130,21 +157,41 @@ TEST(SceneFile, MeshesAreSharedAndLoadedRelativeToTheSceneFile) {
     EXPECT_EQ(loaded.triangles, 2 * loaded.scene.objects[0].mesh->triangleCount());
 }
 
-TEST(SceneFile, BareMeshIsFramedByItsBoundingSphere) {
+TEST(SceneFile, BareMeshIsFramedByItsProjectedBounds) {
     TempDir dir;
-    writePly(dir.file("s.ply"), makeSphere(glm::vec3(10, 0, 0), 2.0f, 16, 8));
+    writePly(dir.file("s.ply"), makeSphere(glm::vec3(10, 0, 0), 2.0f, 48, 24));
     SceneLoadOptions options;
     options.width = 300;
     options.height = 200;
     const LoadedScene loaded = loadSceneFile(dir.file("s.ply"), options);
     const Scene& s = loaded.scene;
     EXPECT_EQ(s.image.width, 300);
-    EXPECT_NEAR(glm::distance(s.camera.target, glm::vec3(10, 0, 0)), 0.0f, 1e-5f);
-    // The sphere fills 90 % of the vertical field of view (the narrower one at 3:2).
+    EXPECT_EQ(s.image.background, kBareMeshBackground);
+    EXPECT_EQ(s.camera.fovy, 45.0f);
+    // A sphere is centred, seen from the three-quarter direction of the file's axes (its variances
+    // are equal, so the file's axes are its principal axes).
+    EXPECT_NEAR(glm::distance(s.camera.target, glm::vec3(10, 0, 0)), 0.0f, 0.02f);
+    const glm::vec3 direction = glm::normalize(s.camera.eye - s.camera.target);
+    EXPECT_NEAR(direction.y, std::sin(glm::radians(25.0f)), 1e-3f);
+    EXPECT_GT(direction.x, 0.0f);
+    EXPECT_GT(direction.z, direction.x);
+    // Its outline, every vertex projected, spans 85 % of the vertical field (the narrower at 3:2).
+    const glm::mat4 clip = s.camera.projection(300, 200) * s.camera.view();
+    float top = -1.0f, bottom = 1.0f;
+    for (const glm::vec3& p : s.objects[0].mesh->positions) {
+        const glm::vec4 c = clip * glm::vec4(p, 1.0f);
+        top = std::max(top, c.y / c.w), bottom = std::min(bottom, c.y / c.w);
+    }
+    EXPECT_NEAR(top, 0.85f, 0.01f);
+    EXPECT_NEAR(bottom, -0.85f, 0.01f);
     const float distance = glm::distance(s.camera.eye, s.camera.target);
-    EXPECT_NEAR(2.0f / distance, 0.9f * std::sin(glm::radians(22.5f)), 1e-4f);
     EXPECT_LT(s.camera.near, distance - 2.0f);
     EXPECT_GT(s.camera.far, distance + 2.0f);
+    // The light is behind the eye, upper right, in view space.
+    const glm::vec3 light = glm::normalize(glm::vec3(s.camera.view() * s.light.position));
+    EXPECT_GT(light.x, 0.0f);
+    EXPECT_GT(light.y, 0.0f);
+    EXPECT_GT(light.z, 0.0f);
 }
 
 TEST(SceneFile, FileTypeThatIsNeitherSceneNorMeshIsRefused) {

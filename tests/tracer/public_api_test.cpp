@@ -173,3 +173,22 @@ TEST(PublicApi, WriteImageWritesWhatToImage8Holds) {
         EXPECT_EQ(std::string(e.what()).rfind(dir.file("no/such/out.png") + ": ", 0), 0u) << e.what();
     }
 }
+
+// A build asked to stop fails with an Error (Embree's RTC_ERROR_CANCELLED through the progress
+// monitor) and releases what it had made: under LeakSanitizer (tests/run_extra_checks.sh) a leaked
+// device, scene or geometry fails this test.
+TEST(PublicApi, ACancelledBuildThrowsAndReleasesEverything) {
+    const Scene scene = loadScene(sourceDir() + "/scenes/many_objects.json");
+    const std::atomic<bool> stop{true};
+    BuildOptions options;
+    options.cancel = &stop;
+    try {
+        const TraceScene traced(scene, options);
+        FAIL() << "the build did not stop";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("RTC_ERROR_CANCELLED"), std::string::npos) << e.what();
+    }
+    const std::atomic<bool> go{false};
+    options.cancel = &go;
+    EXPECT_GT(TraceScene(scene, options).triangleCount(), 0u);
+}

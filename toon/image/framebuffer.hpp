@@ -18,6 +18,10 @@ struct PixelRecord {
     float intensity = 0.0f;
     float facing = 0.0f;
     float intensityUnshadowed = 0.0f;  // what intensity would be without the shadow test
+    // The window-space depth the raster would compute for this hit: projection * view, NDC z mapped
+    // to [0, 1] as glDepthRange(0, 1) does; 1 (a cleared depth buffer) where nothing was hit. It
+    // lets the comparison tell z-fighting from a real disagreement.
+    float depth = 1.0f;
     ToonBand band = ToonBand::Low;
     bool silhouette = false;
     bool shadowed = false;

@@ -109,8 +109,10 @@ void verifyReadsBack(const std::string& target, const std::string& temporary, in
     if (!ok) throw fileError(target, "write failed (the written file does not read back whole)");
 }
 
+// `xstride`: bytes from one pixel to the next in memory, when the file keeps fewer channels than
+// memory holds (RGB of RGBA).
 void writePixels(const std::string& target, const std::string& temporary, int width, int height, int channels,
-                 OIIO::TypeDesc fileType, OIIO::TypeDesc memoryType, const void* pixels) {
+                 OIIO::TypeDesc fileType, OIIO::TypeDesc memoryType, const void* pixels, OIIO::stride_t xstride = OIIO::AutoStride) {
     std::unique_ptr<CheckedFileOutput> file;  // outlives `out`, which points at it
     auto out = OIIO::ImageOutput::create(temporary);
     if (!out) throw fileError(target, "cannot write this image format (" + OIIO::geterror() + ")");
@@ -122,7 +124,7 @@ void writePixels(const std::string& target, const std::string& temporary, int wi
     OIIO::ImageSpec spec(width, height, channels, fileType);
     if (channels == 4) spec.alpha_channel = 3;
     if (!out->open(temporary, spec)) throw fileError(target, "cannot write (" + out->geterror() + ")");
-    if (!out->write_image(memoryType, pixels)) {
+    if (!out->write_image(memoryType, pixels, xstride)) {
         const std::string reason = file && !file->failure().empty() ? file->failure() : out->geterror();
         out->close();
         throw fileError(target, "write failed (" + reason + ")");
@@ -160,10 +162,24 @@ void checkWritableImagePath(const std::string& path) {
 }
 
 void writeImage(const Image& image, const std::string& path) {
-    if (isFloatFormat(path)) {
+    const std::string ext = lowerExtension(path);
+    if (ext == ".hdr") {
+        // Radiance HDR holds RGB only, and no negative value (its shared exponent makes one
+        // garbage): the colour, with a negative channel written as 0.
+        std::vector<float> rgb(image.color.size() * 3);
+        for (std::size_t i = 0; i < image.color.size(); ++i)
+            for (int c = 0; c < 3; ++c) rgb[i * 3 + c] = std::max(image.color[i][c], 0.0f);
         writeAtomically(path, [&](const std::string& temporary) {
-            writePixels(path, temporary, image.width, image.height, 4, OIIO::TypeDesc::FLOAT,
-                        OIIO::TypeDesc::FLOAT, image.color.data());
+            writePixels(path, temporary, image.width, image.height, 3, OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::FLOAT, rgb.data());
+        });
+        return;
+    }
+    if (isFloatFormat(path)) {
+        // EXR keeps the alpha (coverage); PFM holds RGB only: the first three floats of each pixel.
+        const int channels = ext == ".exr" ? 4 : 3;
+        writeAtomically(path, [&](const std::string& temporary) {
+            writePixels(path, temporary, image.width, image.height, channels, OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::FLOAT,
+                        image.color.data(), OIIO::stride_t(sizeof(glm::vec4)));
         });
         return;
     }
@@ -171,6 +187,12 @@ void writeImage(const Image& image, const std::string& path) {
 }
 
 void writeImage(const Image8& image, const std::string& path) {
+    // A float format gets what a render writes there (float RGBA in .exr, alpha 1), not OpenImageIO's
+    // conversion of 8-bit data (half-float EXR), so the two back ends' files compare like for like.
+    if (isFloatFormat(path)) {
+        writeImage(toImage(image), path);
+        return;
+    }
     writeAtomically(path, [&](const std::string& temporary) {
         writePixels(path, temporary, image.width, image.height, image.channels, OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT8,
                     image.pixels.data());

@@ -9,5 +9,6 @@ celray_library(celray_mesh
     mesh_file_obj.cpp
     vertex_normals.cpp
     mesh_topology.cpp
-    procedural_meshes.cpp)
+    procedural_meshes.cpp
+    mesh_library_version.cpp)
 target_link_libraries(celray_mesh PUBLIC celray_base glm::glm PRIVATE OpenMeshCore TBB::tbb)

@@ -5,9 +5,11 @@
 // process (Debian builds OpenMesh with assertions); a corner like "a/1" makes it use an
 // uninitialised index; a "v" or "vn" line it cannot parse is skipped silently, shifting every
 // later index onto the wrong vertex; and "mtllib" opens whatever path the file names, so a device
-// such as /dev/zero would be read without end.
+// such as /dev/zero would be read without end. It also checks every face's vertex indices, because
+// only here are the file's own numbers and lines known: past the reader, "f 1 2 9" is a 0-based 8.
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <string>
 
 #include "toon/mesh/mesh_file_walk.hpp"
@@ -56,6 +58,47 @@ void checkVector(TextCursor& in, std::string_view keyword, const std::string& wh
     }
 }
 
+// The vertex index of a corner ("9", "-1", "9/4/2") as written, or false when it is not a number
+// (checkCorner has refused that already where it matters). Saturates far beyond any vertex count.
+bool vertexIndex(std::string_view corner, long long& index) {
+    const std::string_view text = corner.substr(0, corner.find('/'));
+    if (!startsWithInteger(text)) return false;
+    std::size_t i = (text[0] == '+' || text[0] == '-') ? 1 : 0;
+    long long magnitude = 0;
+    for (; i < text.size() && text[i] >= '0' && text[i] <= '9'; ++i) magnitude = std::min(magnitude * 10 + (text[i] - '0'), 1LL << 40);
+    index = text[0] == '-' ? -magnitude : magnitude;
+    return true;
+}
+
+// OpenMesh's reader takes a positive index against every vertex of the file (it reads them first),
+// a negative one against the vertices above the face's line, as the OBJ format counts them.
+void checkFaceIndices(TextCursor& in, std::size_t face, std::size_t verticesAbove, std::size_t verticesInFile,
+                      const std::string& where, const Fail& fail) {
+    for (std::string_view corner = in.token(); !corner.empty(); corner = in.token()) {
+        long long index = 0;
+        if (!vertexIndex(corner, index)) continue;
+        const bool inRange = index > 0 ? std::size_t(index) <= verticesInFile : index < 0 && std::size_t(-index) <= verticesAbove;
+        if (inRange) continue;  // the message only when needed: a large file has tens of millions of corners
+        const std::string which = where + "face " + std::to_string(face);
+        if (index == 0) fail(which + " has vertex index 0 (OBJ counts vertices from 1)");
+        if (index > 0) fail(which + " references vertex " + std::to_string(index) + ", but the file has " + std::to_string(verticesInFile) + " vertices");
+        fail(which + " references vertex " + std::to_string(index) + " (counting back from the face), but only " + std::to_string(verticesAbove) +
+             " vertices come before it");
+    }
+}
+
+// The vertices the reader will have: one per "v" line (a "v" line it cannot read is refused below).
+std::size_t countVertices(const char* data, std::size_t size) {
+    TextCursor lines(data, data + size);
+    std::size_t vertices = 0;
+    while (!lines.atEnd()) {
+        const std::string_view line = trimmed(lines.line());
+        TextCursor in(line.data(), line.data() + line.size());
+        if (in.token() == "v") ++vertices;
+    }
+    return vertices;
+}
+
 void checkMaterialLibrary(std::string_view name, const std::string& path, const std::string& where, const Fail& fail) {
     // The reader opens the name relative to the OBJ file's folder, as it is written.
     const auto slash = path.rfind('/');
@@ -68,6 +111,8 @@ void checkMaterialLibrary(std::string_view name, const std::string& path, const 
 }  // namespace
 
 void checkObjStructure(const char* data, std::size_t size, const std::string& path, const Fail& fail) {
+    const std::size_t verticesInFile = countVertices(data, size);
+    std::size_t verticesAbove = 0, faces = 0;
     TextCursor lines(data, data + size);
     for (std::size_t number = 1; !lines.atEnd(); ++number) {
         const std::string_view line = trimmed(lines.line());
@@ -77,8 +122,11 @@ void checkObjStructure(const char* data, std::size_t size, const std::string& pa
         const std::string where = "line " + std::to_string(number) + ": ";
         if (keyword == "v" || keyword == "vn") {
             checkVector(in, keyword, where, fail);
+            if (keyword == "v") ++verticesAbove;
         } else if (keyword == "f") {
+            TextCursor indices = in;
             for (std::string_view corner = in.token(); !corner.empty(); corner = in.token()) checkCorner(corner, where, fail);
+            checkFaceIndices(indices, ++faces, verticesAbove, verticesInFile, where, fail);
         } else if (keyword == "mtllib") {
             checkMaterialLibrary(trimmed(std::string_view(in.position(), std::size_t(line.data() + line.size() - in.position()))), path,
                                  where, fail);

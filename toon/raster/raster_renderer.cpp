@@ -257,7 +257,7 @@ RasterProbe RasterRenderer::renderProbe() {
     const auto start = std::chrono::steady_clock::now();
     s.probeTarget->begin(glm::vec3(0.0f));
     s.drawObjects(*s.probeProgram, s.probeVaos);
-    std::vector<glm::vec2> values;
+    std::vector<glm::vec4> values;
     std::vector<glm::uvec2> ids;
     s.probeTarget->readProbe(values, ids);
 
@@ -267,12 +267,14 @@ RasterProbe RasterRenderer::renderProbe() {
     const std::size_t n = values.size();
     probe.intensity.resize(n);
     probe.facing.resize(n);
+    probe.depth.resize(n);
     probe.object.resize(n);
     probe.primitive.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
         const bool hit = ids[i].x != 0;
         probe.intensity[i] = values[i].x;
         probe.facing[i] = values[i].y;
+        probe.depth[i] = hit ? values[i].z : 1.0f;  // the float target clears to 0, the depth buffer to 1
         probe.object[i] = hit ? ids[i].x - 1 : kNoHit;
         probe.primitive[i] = hit ? ids[i].y - 1 : kNoHit;
     }

@@ -31,6 +31,7 @@ struct RasterProbe {
     int width = 0, height = 0;
     std::vector<float> intensity;              // max(0, N.L) as the fragment shader computes it
     std::vector<float> facing;                 // max(0, N.V)
+    std::vector<float> depth;                  // gl_FragCoord.z, before the 24-bit buffer rounds it; 1 for background
     std::vector<std::uint32_t> object;         // index into Scene::objects, kNoHit for background
     std::vector<std::uint32_t> primitive;      // triangle index within the object's mesh, kNoHit for background
     double seconds = 0.0;

@@ -64,13 +64,13 @@ RenderTarget::RenderTarget(const GlFunctions& gl, Kind kind, int width, int heig
                 samples_ = drawSamples;
             }
         } else {
-            attach(framebuffer_, GL_COLOR_ATTACHMENT0, renderbuffer(GL_RG32F));
+            attach(framebuffer_, GL_COLOR_ATTACHMENT0, renderbuffer(GL_RGBA32F));
             attach(framebuffer_, GL_COLOR_ATTACHMENT1, renderbuffer(GL_RG32UI));
             attach(framebuffer_, GL_DEPTH_ATTACHMENT, renderbuffer(GL_DEPTH_COMPONENT24));
             const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
             gl_.DrawBuffers(2, buffers);
             gl_.check("glDrawBuffers");
-            checkComplete("probe RG32F + RG32UI + DEPTH_COMPONENT24");
+            checkComplete("probe RGBA32F + RG32UI + DEPTH_COMPONENT24");
         }
     } catch (...) {
         release();
@@ -166,14 +166,14 @@ Image8 RenderTarget::readColor() const {
     return image;
 }
 
-void RenderTarget::readProbe(std::vector<glm::vec2>& values, std::vector<glm::uvec2>& ids) const {
+void RenderTarget::readProbe(std::vector<glm::vec4>& values, std::vector<glm::uvec2>& ids) const {
     const std::size_t count = std::size_t(width_) * std::size_t(height_);
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
     gl_.PixelStorei(GL_PACK_ALIGNMENT, 4);
-    std::vector<glm::vec2> floatRows(count);
+    std::vector<glm::vec4> floatRows(count);
     gl_.ReadBuffer(GL_COLOR_ATTACHMENT0);
-    gl_.ReadPixels(0, 0, width_, height_, GL_RG, GL_FLOAT, floatRows.data());
-    gl_.check("glReadPixels(GL_RG, GL_FLOAT)");
+    gl_.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, floatRows.data());
+    gl_.check("glReadPixels(GL_RGBA, GL_FLOAT)");
     std::vector<glm::uvec2> idRows(count);
     gl_.ReadBuffer(GL_COLOR_ATTACHMENT1);
     gl_.ReadPixels(0, 0, width_, height_, GL_RG_INTEGER, GL_UNSIGNED_INT, idRows.data());

@@ -1,7 +1,8 @@
 #pragma once
 // The framebuffer objects a raster frame draws into: RGBA8 colour with a 24-bit depth buffer
 // (multisampled and resolved by a blit when the scene asks for anti-aliasing), or, for the
-// comparison's probe pass, a float and an unsigned-integer target with the same depth buffer.
+// comparison's probe pass, a float and an unsigned-integer target with the same depth buffer (the
+// float one RGBA: RGB32F need not be renderable in OpenGL 3.3).
 #include <cstdint>
 #include <vector>
 
@@ -29,8 +30,8 @@ public:
     // glReadPixels of the colour target as RGB, top row first (OpenGL's rows start at the bottom).
     Image8 readColor() const;
 
-    // The probe's two targets, top row first: (intensity, facing) and (object + 1, triangle + 1).
-    void readProbe(std::vector<glm::vec2>& values, std::vector<glm::uvec2>& ids) const;
+    // The probe's two targets, top row first: (intensity, facing, depth, 0) and (object + 1, triangle + 1).
+    void readProbe(std::vector<glm::vec4>& values, std::vector<glm::uvec2>& ids) const;
 
     int width() const { return width_; }
     int height() const { return height_; }

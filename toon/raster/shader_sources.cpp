@@ -57,6 +57,21 @@ bool declaresSeedOutputs(const ShaderSource& vertex) {
     return true;
 }
 
+std::vector<std::string> seedShadersThatDiffer(const std::string& folder) {
+    std::vector<std::string> differ;
+    for (const auto& [name, text] : {std::pair{"phong.vert", embedded::phong_vert}, std::pair{"phong.frag", embedded::phong_frag}}) {
+        const std::string path = (std::filesystem::path(folder) / name).string();
+        std::error_code ec;
+        if (!std::filesystem::exists(path, ec)) continue;
+        try {
+            if (readTextFile(path, "shader") == text) continue;
+        } catch (const Error&) {
+        }
+        differ.push_back(path);
+    }
+    return differ;
+}
+
 void writeSeedShaders(const std::string& folder) {
     std::error_code ec;
     if (!std::filesystem::is_directory(folder, ec)) throw fileError(folder, "is not an existing folder");

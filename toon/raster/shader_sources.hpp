@@ -4,6 +4,7 @@
 // the same computation with the preset's numbers (and the point lighting mode) as uniforms. A user's
 // own pair (--raster-shaders DIR) is taken as it is.
 #include <string>
+#include <vector>
 
 #include <celray/toon_preset.hpp>
 
@@ -38,5 +39,10 @@ bool declaresSeedOutputs(const ShaderSource& vertex);
 // Writes the built-in phong.vert and phong.frag into an existing folder (atomically), so a user
 // can start their own raster program from the seed's.
 void writeSeedShaders(const std::string& folder);
+
+// The files in `folder` that writeSeedShaders() would replace with other text (a phong.frag the
+// user edited): `celray shaders` refuses to lose that work unless told --force. A file that
+// exists but cannot be read counts as different.
+std::vector<std::string> seedShadersThatDiffer(const std::string& folder);
 
 }  // namespace celray::raster

@@ -1,7 +1,9 @@
 # The scene both back ends consume: its file format (strict JSON), validation, camera, framing.
 celray_library(celray_scene
     scene_file.cpp
+    scene_json.cpp
     scene_validation.cpp
     camera.cpp
-    framing.cpp)
+    framing.cpp
+    principal_axes.cpp)
 target_link_libraries(celray_scene PUBLIC celray_mesh celray_shading PRIVATE nlohmann_json::nlohmann_json TBB::tbb)

@@ -21,8 +21,9 @@
 #include <tbb/parallel_for.h>
 
 #include <celray/error.hpp>
+#include <celray/framing.hpp>
 #include "toon/base/input_file.hpp"
-#include "toon/scene/framing.hpp"
+#include "toon/scene/scene_json.hpp"
 #include "toon/base/timing.hpp"
 #include "toon/base/paths.hpp"
 #include "toon/shading/toon_fields.hpp"
@@ -238,25 +239,29 @@ glm::mat4 readModelMatrix(const ObjectReader& r) {
     return model;
 }
 
-std::string parseErrorText(const json::exception& e) {
-    // nlohmann's message is "[json.exception.parse_error.101] parse error at line L, column C: ..."
-    // (a number too large for a double is "[json.exception.out_of_range.406] number overflow ...").
-    std::string what = e.what();
-    const auto pos = what.find("] ");
-    if (pos != std::string::npos) what = what.substr(pos + 2);
-    return "malformed JSON: " + what;
+// Keys the seed's phong.frag declares as uniforms but never reads (and no preset reads: presets
+// change numbers, not the computation). Accepted, since a scene written for the seed sets them; the
+// command line's --verbose names the ones a file set. Called after the reads, so the types are right.
+std::vector<std::string> ignoredKeys(const json& root) {
+    std::vector<std::string> out;
+    const auto collect = [&out](const json& object, const std::string& path, std::initializer_list<const char*> keys) {
+        for (const char* key : keys)
+            if (object.contains(key)) out.push_back(path + "." + key);
+    };
+    if (root.contains("light")) collect(root.at("light"), "light", {"color", "ambientStrength"});
+    const json& objects = root.at("objects");
+    for (std::size_t i = 0; i < objects.size(); ++i)
+        if (objects[i].contains("material"))
+            collect(objects[i].at("material"), "objects[" + std::to_string(i) + "].material", {"specularColor", "emissionColor", "opacity"});
+    return out;
 }
 
 
 }  // namespace
 
 SceneDescription parseSceneDescription(const std::string& jsonText, const std::string& source) {
-    json root;
-    try {
-        root = json::parse(jsonText);
-    } catch (const json::exception& e) {
-        throw fileError(source, parseErrorText(e));
-    }
+    const json root = parseSceneJson(jsonText, source);
+    if (!root.is_object()) throw fileError(source, "expected a JSON object at the top level (a scene), got " + ObjectReader::typeName(root));
     SceneDescription out;
     Scene& scene = out.scene;
     scene.source = source;
@@ -288,6 +293,7 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
         scene.objects.push_back(std::move(object));
     }
     top.rejectUnknownKeys({"image", "camera", "light", "toon", "shadows", "objects"});
+    out.ignoredKeys = ignoredKeys(root);
     return out;
 }
 
@@ -320,6 +326,7 @@ LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions
 
     LoadedScene out;
     out.scene = std::move(description.scene);
+    out.ignoredKeys = std::move(description.ignoredKeys);
     for (std::size_t i = 0; i < out.scene.objects.size(); ++i) out.scene.objects[i].mesh = meshes[objectSlot[i]].mesh;
     for (const LoadedMesh& m : meshes) {
         out.warnings.insert(out.warnings.end(), m.warnings.begin(), m.warnings.end());
@@ -347,7 +354,13 @@ LoadedScene loadSceneFile(const std::string& path, const SceneLoadOptions& optio
         description.meshPaths.push_back(path);
         description.flipNormals.push_back(false);
         LoadedScene loaded = loadSceneMeshes(std::move(description), options);
-        frameSphere(loaded.scene, boundingSphere(*loaded.scene.objects.front().mesh));
+        // A bare mesh has no camera, light or background of its own: the framing rule picks the
+        // first two (<celray/framing.hpp>), and a light neutral background keeps the black outline
+        // and every band visible against it.
+        loaded.scene.image.background = kBareMeshBackground;
+        loaded.scene.camera.fovy = 45.0f;
+        frameScene(loaded.scene);
+        placeLightBehindEye(loaded.scene);
         return loaded;
     }
     if (lowerExtension(path) != ".json")

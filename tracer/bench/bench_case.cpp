@@ -4,7 +4,6 @@
 #include <chrono>
 #include <memory>
 #include <set>
-#include <thread>
 #include <vector>
 
 #include <sys/resource.h>
@@ -12,6 +11,7 @@
 #include "tracer/embree/primary_traversal.hpp"
 #include "tracer/bench/process_memory.hpp"
 #include "tracer/embree/renderer.hpp"
+#include "tracer/embree/worker_count.hpp"
 #include "toon/mesh/mesh_topology.hpp"
 #include <celray/scene_file.hpp>
 #include <celray/scene_validation.hpp>
@@ -109,7 +109,7 @@ BenchCase runBenchCase(const std::string& path, const std::string& label, const 
     out.triangles = loaded.triangles;
     out.width = scene.image.width;
     out.height = scene.image.height;
-    out.threads = options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency());
+    out.threads = arenaConcurrency(options.threads);  // the threads that ran, not those asked for
     out.embreeBytes = traced->embreeBytes();
     out.embreePeakBytes = traced->embreePeakBytes();
 

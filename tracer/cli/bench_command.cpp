@@ -13,6 +13,7 @@
 #include "tracer/bench/bench_series.hpp"
 #include "tracer/bench/build_matrix.hpp"
 #include "tracer/cli/command_support.hpp"
+#include "tracer/cli/usage_error.hpp"
 #include <celray/image_file.hpp>
 #include <celray/error.hpp>
 #include <celray/scene_file.hpp>
@@ -65,7 +66,7 @@ bench::BenchOptions benchOptions(const BenchArguments& args, const std::string& 
     options.repeat = args.repeat;
     options.setupRepeat = args.setupRepeat;
     options.threads = args.threads;
-    if (!parseBuildQuality(args.quality, options.build.quality)) throw Error("--quality " + args.quality + ": expected low, medium or high");
+    if (!parseBuildQuality(args.quality, options.build.quality)) throw UsageError("--quality " + args.quality + ": expected low, medium or high");
     options.build.robust = !args.notRobust;
     options.build.compact = args.compact;
     options.raster = !args.noRaster;
@@ -119,7 +120,8 @@ std::string announcement(const std::vector<std::size_t>& counts, int width, int 
 }
 
 int runBench(const BenchArguments& args) {
-    if (args.repeat < 1 || args.setupRepeat < 1) throw Error("--repeat and --setup-repeat must be at least 1");
+    if (args.repeat < 1 || args.setupRepeat < 1) throw UsageError("--repeat and --setup-repeat must be at least 1");
+    if (!args.plot.empty() && args.csv.empty()) throw UsageError("--plot needs the CSV (--csv)");  // before the work, not after it
     // The cases: the scene given, else the generated series (default 1920x1080).
     struct Input {
         std::string path, label;
@@ -127,12 +129,17 @@ int runBench(const BenchArguments& args) {
     std::vector<Input> inputs;
     std::unique_ptr<bench::ScratchFolder> scratch;
     BenchArguments effective = args;
-    if (!args.scene.empty() && !args.series.empty()) throw Error("give either a scene or --series, not both");
+    if (!args.scene.empty() && !args.series.empty()) throw UsageError("give either a scene or --series, not both");
     if (!args.scene.empty()) {
         inputs.push_back({args.scene, std::filesystem::path(args.scene).filename().string()});
     } else {
         if (effective.size.empty()) effective.size = "1920x1080";
-        const std::vector<std::size_t> counts = bench::parseSeries(args.series.empty() ? kDefaultSeries : args.series);
+        std::vector<std::size_t> counts;
+        try {
+            counts = bench::parseSeries(args.series.empty() ? kDefaultSeries : args.series);
+        } catch (const Error& e) {
+            throw UsageError(e.what());  // the library names the option; to the command line it is a usage error
+        }
         int width = 0, height = 0;
         parseSize(effective.size, width, height);
         ProgressLine::note(announcement(counts, width, height, args.repeat, args.setupRepeat));
@@ -150,7 +157,7 @@ int runBench(const BenchArguments& args) {
         }
     }
     if (args.explore) {
-        if (inputs.size() != 1) throw Error("--explore measures one scene: give a scene or a --series of one size");
+        if (inputs.size() != 1) throw UsageError("--explore measures one scene: give a scene or a --series of one size");
         return runExplore(effective, inputs.front().path);
     }
     if (!args.csv.empty()) checkOutputFolder(args.csv, "--csv");
@@ -187,7 +194,6 @@ int runBench(const BenchArguments& args) {
         ProgressLine::note("wrote " + args.csv);
     }
     if (!args.plot.empty()) {
-        if (args.csv.empty()) throw Error("--plot needs the CSV (--csv)");
         const std::string problem = bench::writePlot(args.plot, args.csv, cases, load);
         ProgressLine::note(problem.empty() ? "wrote " + args.plot : "no plot: " + problem);
     }

@@ -11,6 +11,8 @@
 
 #include <celray/image_file.hpp>
 #include <celray/error.hpp>
+#include <celray/scene_validation.hpp>
+#include "tracer/cli/usage_error.hpp"
 
 namespace celray::cli {
 
@@ -37,8 +39,11 @@ void parseSize(const std::string& text, int& width, int& height) {
         width = int(w);
         height = int(h);
     } catch (const std::exception&) {
-        throw Error("--size " + text + ": expected WIDTHxHEIGHT with positive integers, e.g. 1920x1080");
+        throw UsageError("--size " + text + ": expected WIDTHxHEIGHT with positive integers, e.g. 1920x1080");
     }
+    // Checked here, not with the scene, so the message blames the option rather than the scene file.
+    if (width > kMaxImageSide || height > kMaxImageSide)
+        throw UsageError("--size " + text + ": larger than the limit of " + std::to_string(kMaxImageSide) + " pixels a side");
 }
 
 void refuseToOverwriteInputs(const std::string& output, const Scene& scene) {
@@ -64,6 +69,14 @@ void StageTimer::print(bool enabled) const {
 
 void printWarnings(const std::vector<std::string>& warnings) {
     for (const std::string& w : warnings) std::fprintf(stderr, "celray: warning: %s\n", w.c_str());
+}
+
+void noteIgnoredKeys(const LoadedScene& loaded, bool verbose) {
+    if (!verbose || loaded.ignoredKeys.empty()) return;
+    std::string keys;
+    for (const std::string& key : loaded.ignoredKeys) keys += (keys.empty() ? "" : ", ") + key;
+    ProgressLine::note("note: " + loaded.scene.source + ": the " + loaded.scene.toon.name + " preset ignores " + keys +
+                       " (later presets may use them)");
 }
 
 }  // namespace celray::cli

@@ -8,12 +8,13 @@
 #include <vector>
 
 #include <celray/scene.hpp>
+#include <celray/scene_file.hpp>
 #include "tracer/cli/interrupt.hpp"
 #include "tracer/cli/terminal_progress.hpp"
 
 namespace celray::cli {
 
-// Parses "WxH"; throws CLI-style std::invalid_argument on anything else.
+// Parses "WxH"; throws UsageError on anything else and on a side above kMaxImageSide.
 void parseSize(const std::string& text, int& width, int& height);
 
 // Throws Error when the output path is the scene file or one of its meshes.
@@ -31,5 +32,9 @@ private:
 
 
 void printWarnings(const std::vector<std::string>& warnings);
+
+// With --verbose, one note naming the keys the scene set that its preset's shading never reads:
+// "celray: note: <scene>: the seed preset ignores light.color (later presets may use them)".
+void noteIgnoredKeys(const LoadedScene& loaded, bool verbose);
 
 }  // namespace celray::cli

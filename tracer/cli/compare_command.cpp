@@ -9,6 +9,8 @@
 
 #include <celray/compare.hpp>
 #include "tracer/cli/scene_arguments.hpp"
+#include "tracer/cli/usage_error.hpp"
+#include "tracer/compare/percent.hpp"
 #include <celray/error.hpp>
 
 namespace celray::cli {
@@ -42,10 +44,10 @@ void prepareOutputFolder(const std::string& folder) {
 
 int runCompare(const CompareArguments& args) {
     GlPlatform platform;
-    if (!parseGlPlatform(args.platform, platform)) throw Error("--gl-platform " + args.platform + ": expected auto, device or surfaceless");
-    if (args.tolerance < 0 || args.tolerance > 255) throw Error("--tolerance: expected 0..255 levels");
+    if (!parseGlPlatform(args.platform, platform)) throw UsageError("--gl-platform " + args.platform + ": expected auto, device or surfaceless");
+    if (args.tolerance < 0 || args.tolerance > 255) throw UsageError("--tolerance " + std::to_string(args.tolerance) + ": expected 0..255 levels");
     if (!(args.bandEpsilon >= 0.0f && args.bandEpsilon < 1.0f) || !(args.silhouetteEpsilon >= 0.0f && args.silhouetteEpsilon < 1.0f))
-        throw Error("--band-epsilon and --silhouette-epsilon must be in [0, 1)");
+        throw UsageError("--band-epsilon and --silhouette-epsilon must be in [0, 1)");
     const auto start = std::chrono::steady_clock::now();
     StageTimer timer;
     LoadedScene loaded = loadSceneWithArguments(args.scene, timer);
@@ -87,9 +89,11 @@ int runCompare(const CompareArguments& args) {
     const CompareMetrics& m = result.analysis.metrics;
     char psnr[32] = "inf (identical)";
     if (std::isfinite(m.psnr)) std::snprintf(psnr, sizeof psnr, "%.2f dB", m.psnr);
-    std::printf("celray: compare %s: %.3f %% identical, %.3f %% within 1/255, max %d/255, PSNR %s, coverage IoU %.5f, "
+    // percentOf: never "100.000 %" while a pixel is outside.
+    std::printf("celray: compare %s: %s identical, %s within 1/255, max %d/255, PSNR %s, coverage IoU %.5f, "
                 "silhouette IoU %.5f, unexplained %zu -> %s\n",
-                traceScene.source.c_str(), 100.0 * m.fraction(m.identical), 100.0 * m.fraction(m.withinOneLevel), m.maxAbsDiff,
+                traceScene.source.c_str(), percentOf(m.identical, m.pixels, 3).c_str(),
+                percentOf(m.withinOneLevel, m.pixels, 3).c_str(), m.maxAbsDiff,
                 psnr, m.coverageIoU, m.silhouetteIoU, m.unexplained(),
                 (std::filesystem::path(args.output) / "report.html").string().c_str());
     if (args.scene.verbose) std::fprintf(stderr, "celray: compare took %.3f s\n", secondsSince(start));

@@ -13,7 +13,7 @@
 namespace celray::cli {
 
 constexpr int kInterruptedExit = 130;
-constexpr long kInterruptGraceMilliseconds = 500;
+constexpr long kInterruptGraceMilliseconds = 2000;
 
 void installInterruptHandler();
 

@@ -10,12 +10,15 @@
 #include "tracer/cli/compare_command.hpp"
 #include "tracer/cli/raster_command.hpp"
 #include "tracer/cli/render_command.hpp"
+#include "tracer/cli/usage_error.hpp"
+#include "tracer/cli/version_text.hpp"
 #include <celray/error.hpp>
 
 int main(int argc, char** argv) {
     using namespace celray::cli;
     CLI::App app{"celray: a ray tracer for the toon (cel) look, built on Embree"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", versionText, "print the versions of celray and the libraries it runs with");
     int exitCode = 0;
     addRenderCommand(app, exitCode);
     addRasterCommand(app, exitCode);
@@ -31,7 +34,9 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e);
+        return reportParseError(app, e);  // also --help and --version, which exit 0
+    } catch (const UsageError& e) {
+        return reportUsageError(app, e.what());
     } catch (const std::bad_alloc&) {
         if (interruptFlag().load()) return interruptedExit();
         ProgressLine::note("out of memory");

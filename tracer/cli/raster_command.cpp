@@ -8,6 +8,8 @@
 #include "toon/raster/raster_renderer.hpp"
 #include "toon/raster/shader_sources.hpp"
 #include "tracer/cli/scene_arguments.hpp"
+#include "tracer/cli/view_warnings.hpp"
+#include "tracer/cli/usage_error.hpp"
 #include <celray/image_file.hpp>
 #include <celray/error.hpp>
 
@@ -21,11 +23,21 @@ struct RasterArguments {
     std::string shaders;
     std::string platform = "auto";
     std::string writeShaders;
+    bool force = false;
 };
+
+// Another run of `celray shaders` on a folder being worked in must not undo the edits.
+void writeShaderFolder(const RasterArguments& args) {
+    if (!args.force) {
+        const std::vector<std::string> edited = raster::seedShadersThatDiffer(args.writeShaders);
+        if (!edited.empty()) throw fileError(edited.front(), "exists and differs from the seed's; not written over (--force replaces it)");
+    }
+    raster::writeSeedShaders(args.writeShaders);
+}
 
 GlPlatform platformArgument(const std::string& name) {
     GlPlatform platform;
-    if (!parseGlPlatform(name, platform)) throw Error("--gl-platform " + name + ": expected auto, device or surfaceless");
+    if (!parseGlPlatform(name, platform)) throw UsageError("--gl-platform " + name + ": expected auto, device or surfaceless");
     return platform;
 }
 
@@ -54,6 +66,13 @@ int runRaster(const RasterArguments& args) {
     const auto writeStart = std::chrono::steady_clock::now();
     writeImage(frame.image, args.output);
     timer.add("write", secondsSince(writeStart));
+    // The raster has no hit records: the same coarse grid of traced rays tells what the camera sees.
+    const auto checkStart = std::chrono::steady_clock::now();
+    BuildOptions build;
+    build.cancel = &interruptFlag();
+    const TraceScene traced(scene, build);
+    printWarnings(viewWarnings(scene, traced, frame.image));
+    timer.add("view check", secondsSince(checkStart));
     timer.print(args.scene.verbose);
     if (args.scene.verbose)
         std::fprintf(stderr, "celray: %zu triangles, %dx%d, %s, %s\n", loaded.triangles, scene.image.width, scene.image.height,
@@ -67,7 +86,7 @@ void addRasterCommand(CLI::App& app, int& exitCode) {
     auto args = std::make_shared<RasterArguments>();
     CLI::App* command = app.add_subcommand("raster", "draw the seed's GLSL program with OpenGL (headless EGL) to an image file");
     addSceneArguments(*command, args->scene);
-    command->add_option("-o,--output", args->output, "output image; the format follows the extension (.png .tif .jpg)")->required();
+    command->add_option("-o,--output", args->output, "output image; the format follows the extension (.png .exr .tif .jpg)")->required();
     command->add_option("--raster-shaders", args->shaders,
                         "folder with your own phong.vert and phong.frag (the seed's attribute and uniform names)");
     command->add_option("--gl-platform", args->platform,
@@ -76,7 +95,8 @@ void addRasterCommand(CLI::App& app, int& exitCode) {
 
     CLI::App* shaders = app.add_subcommand("shaders", "write the seed's phong.vert and phong.frag, to start a --raster-shaders folder from");
     shaders->add_option("folder", args->writeShaders, "an existing folder")->required();
-    shaders->callback([args] { raster::writeSeedShaders(args->writeShaders); });
+    shaders->add_flag("--force", args->force, "write over a phong.vert or phong.frag that differs from the seed's");
+    shaders->callback([args] { writeShaderFolder(*args); });
 }
 
 }  // namespace celray::cli

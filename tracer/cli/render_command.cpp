@@ -5,6 +5,8 @@
 #include <memory>
 
 #include "tracer/cli/scene_arguments.hpp"
+#include "tracer/cli/view_warnings.hpp"
+#include "tracer/cli/usage_error.hpp"
 #include <celray/image_file.hpp>
 #include "tracer/embree/renderer.hpp"
 #include <celray/error.hpp>
@@ -32,7 +34,7 @@ int runRender(const RenderArguments& args) {
 
     BuildOptions build;
     build.cancel = &interruptFlag();
-    if (!parseBuildQuality(args.quality, build.quality)) throw Error("--quality " + args.quality + ": expected low, medium or high");
+    if (!parseBuildQuality(args.quality, build.quality)) throw UsageError("--quality " + args.quality + ": expected low, medium or high");
     const TraceScene traced(scene, build);
     timer.add("bvh", traced.buildSeconds());
 
@@ -50,6 +52,9 @@ int runRender(const RenderArguments& args) {
     const auto writeStart = std::chrono::steady_clock::now();
     writeImage(framebuffer, args.output);
     timer.add("write", secondsSince(writeStart));
+    const auto checkStart = std::chrono::steady_clock::now();
+    printWarnings(viewWarnings(scene, traced, framebuffer));
+    timer.add("view check", secondsSince(checkStart));
     timer.print(args.scene.verbose);
     if (args.scene.verbose) {
         const double mrays = double(stats.primaryRays + stats.shadowRays) / stats.seconds * 1e-6;

@@ -1,7 +1,9 @@
 #include "tracer/cli/scene_arguments.hpp"
 
 #include <celray/error.hpp>
+#include <celray/mesh_loader.hpp>
 #include <celray/scene_validation.hpp>
+#include "tracer/cli/usage_error.hpp"
 
 namespace celray::cli {
 
@@ -9,11 +11,14 @@ void addSceneArguments(CLI::App& command, SceneArguments& args) {
     command.add_option("scene", args.scene, "JSON scene file, or a mesh file (.obj .ply .off .stl) to frame automatically")->required();
     command.add_option("--size", args.size, "image size WIDTHxHEIGHT (overrides the scene's image size)");
     command.add_flag("--shadows", args.shadows, "trace shadow rays: points that cannot see the light fall to the lowest band");
-    command.add_option("--samples", args.samples, "anti-aliasing: NxN stratified samples per pixel (1 = one ray through the centre)");
+    command.add_option("--samples", args.samples, "anti-aliasing: NxN stratified samples per pixel (1 = one ray through the centre)")
+        ->check(CLI::Range(1, kMaxSamples));
     command.add_flag("--flip-normals", args.flipNormals, "reverse the winding and normals of every mesh (meshes wound inward)");
     command.add_flag("--recompute-normals", args.recomputeNormals, "ignore normals stored in mesh files");
     command.add_option("--preset", args.preset, "toon preset (seed, point)");
     command.add_option("--lighting", args.lighting, "light direction rule: seed (the report's quirk) or point (normalize(light - P))");
+    command.add_option("--background", args.background, "background colour R,G,B in [0, 1] (overrides the scene's image.background)");
+    addCameraArguments(command, args.camera);
     command.add_flag("-v,--verbose", args.verbose, "print the time of each stage");
 }
 
@@ -22,6 +27,8 @@ LoadedScene loadSceneWithArguments(const SceneArguments& args, StageTimer& timer
     options.flipNormals = args.flipNormals;
     options.recomputeNormals = args.recomputeNormals;
     if (!args.size.empty()) parseSize(args.size, options.width, options.height);
+    const CameraOverrides camera = parseCameraArguments(args.camera);
+    const glm::vec3 background = args.background.empty() ? glm::vec3(0.0f) : parseBackground(args.background);
     LoadedScene loaded = loadSceneFile(args.scene, options);
     printWarnings(loaded.warnings);
     timer.add("load", loaded.loadSeconds);
@@ -34,11 +41,14 @@ LoadedScene loadSceneWithArguments(const SceneArguments& args, StageTimer& timer
         try {
             scene.toon = presetByName(args.preset);
         } catch (const std::invalid_argument& e) {
-            throw Error(std::string("--preset: ") + e.what());
+            throw UsageError(std::string("--preset: ") + e.what());
         }
     }
     if (!args.lighting.empty() && !parseLightingMode(args.lighting, scene.toon.lighting))
-        throw Error("--lighting " + args.lighting + ": expected seed or point");
+        throw UsageError("--lighting " + args.lighting + ": expected seed or point");
+    if (!args.background.empty()) scene.image.background = background;
+    applyCameraOverrides(camera, scene, isMeshFile(args.scene));
+    noteIgnoredKeys(loaded, args.verbose);
     validateScene(scene);
     return loaded;
 }

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "tracer/cli/camera_arguments.hpp"
 #include "tracer/cli/command_support.hpp"
 #include <celray/scene_file.hpp>
 
@@ -19,6 +20,8 @@ struct SceneArguments {
     bool recomputeNormals = false;
     std::string preset;
     std::string lighting;
+    std::string background;    // "R,G,B"
+    CameraArguments camera;    // --view, --eye, --target, --up, --fovy
     bool verbose = false;
 };
 

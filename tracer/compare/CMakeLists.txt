@@ -6,6 +6,8 @@ celray_library(celray_compare
     pixel_analysis.cpp
     pixel_class.cpp
     diff_images.cpp
+    label_font.cpp
+    pixel_crops.cpp
     base64.cpp)
 target_link_libraries(celray_compare
     PUBLIC celray_raster celray_embree celray_scene celray_shading

@@ -69,6 +69,7 @@ CompareResult compareScenes(const Scene& rasterSceneIn, const Scene& traceSceneI
     run.settings.traceToon = traceScene.toon;
     run.settings.bandEpsilon = options.bandEpsilon;
     run.settings.silhouetteEpsilon = options.silhouetteEpsilon;
+    run.settings.depthTolerance = options.depthTolerance;
     run.settings.tolerance = options.tolerance;
     if (rasterScene.shadows)
         run.notes.push_back("shadows are on: the tracer casts them, the seed's raster program does not; shadowed pixels are their own class");

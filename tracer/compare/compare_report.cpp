@@ -7,14 +7,22 @@
 
 #include <nlohmann/json.hpp>
 
+#include "toon/image/png_bytes.hpp"
 #include "toon/shading/toon_fields.hpp"
 #include "tracer/compare/base64.hpp"
+#include "tracer/compare/percent.hpp"
+#include "tracer/compare/pixel_crops.hpp"
 
 namespace celray {
 
 namespace {
 
 using nlohmann::json;
+
+// report.json lists this many unexplained pixels (a broken shader makes them all unexplained: the
+// list is to find a few, not to copy the image); report.html shows this many with crops.
+constexpr std::size_t kListedPixels = 1000;
+constexpr std::size_t kCroppedPixels = 24;
 
 // preset and lighting, then the numeric fields under their table names (toon/shading/toon_fields.hpp).
 json toonJson(const ToonPreset& toon) {
@@ -48,9 +56,7 @@ std::string format(const char* pattern, double value) {
     return buffer;
 }
 
-std::string percent(std::size_t n, std::size_t total) {
-    return total ? format("%.4f %%", 100.0 * double(n) / double(total)) : "-";
-}
+std::string percent(std::size_t n, std::size_t total) { return escapeHtml(percentOf(n, total, 4)); }
 
 std::string countAndPercent(std::size_t n, std::size_t total) { return std::to_string(n) + " (" + percent(n, total) + ")"; }
 
@@ -59,6 +65,67 @@ std::string hexColor(const std::array<std::uint8_t, 3>& c) {
     std::snprintf(buffer, sizeof buffer, "#%02x%02x%02x", c[0], c[1], c[2]);
     return buffer;
 }
+
+std::string rgb(const Image8& image, const PixelPosition& p) {
+    const std::uint8_t* v = image.at(p.x, p.y);
+    return std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]);
+}
+
+std::string cropImage(const Image8& image, const PixelPosition& p, const char* what) {
+    constexpr int side = kCropSize * kCropZoom;
+    return "<img class=\"crop\" alt=\"" + std::string(what) + " around " + std::to_string(p.x) + ", " + std::to_string(p.y) +
+           "\" width=\"" + std::to_string(side) + "\" height=\"" + std::to_string(side) + "\" src=\"data:image/png;base64," +
+           base64Encode(encodePng(zoomCrop(image, p.x, p.y))) + "\">";
+}
+
+// Where the unexplained pixels are: a few red pixels in a dimmed diff image cannot be found by eye.
+void unexplainedSection(std::ostringstream& h, const CompareResult& result) {
+    const std::size_t count = result.analysis.metrics.unexplained();
+    h << "<h2 id=\"unexplained\">Unexplained pixels</h2>\n";
+    if (count == 0) {
+        h << "<p>None.</p>\n";
+        return;
+    }
+    const std::vector<PixelPosition> shown = pixelsOfClass(result.analysis, PixelClass::Unexplained, kCroppedPixels);
+    h << "<p>" << count << " pixel" << (count == 1 ? "" : "s") << ", at (x, y) from the top-left pixel; report.json's "
+      << "<code>unexplainedPixels</code> lists the first " << kListedPixels << ". Each crop is the " << kCropSize << "&times;"
+      << kCropSize << " pixels around one, enlarged " << kCropZoom << "&times;, the pixel itself framed.</p>\n"
+      << "<table class=\"pixels\">\n<tr><th>#</th><th>x</th><th>y</th><th>raster RGB</th><th>trace RGB</th><th>raster</th>"
+         "<th>trace</th><th>difference</th></tr>\n";
+    for (std::size_t k = 0; k < shown.size(); ++k) {
+        const PixelPosition& p = shown[k];
+        h << "<tr><td>" << k + 1 << "</td><td>" << p.x << "</td><td>" << p.y << "</td><td>" << rgb(result.raster, p) << "</td><td>"
+          << rgb(result.trace, p) << "</td><td>" << cropImage(result.raster, p, "raster") << "</td><td>"
+          << cropImage(result.trace, p, "trace") << "</td><td>" << cropImage(result.diff, p, "difference") << "</td></tr>\n";
+    }
+    h << "</table>\n";
+    if (count > shown.size()) h << "<p class=\"more\">and " << count - shown.size() << " more, not shown here.</p>\n";
+}
+
+// One picture that is the raster or the traced image, swapped in place by a click (or Enter): a
+// difference shows as a flicker where side by side the eye misses it. It borrows the two images'
+// data: URIs from the figures above rather than inlining them twice.
+const char* const kAbScript = R"(<script>
+(function () {
+  var img = document.getElementById('ab-image'), label = document.getElementById('ab-label');
+  var sources = {raster: document.getElementById('image-raster'), trace: document.getElementById('image-trace')};
+  if (!img || !label || !sources.raster || !sources.trace) return;
+  var shown = 'trace';
+  function swap() {
+    shown = shown === 'raster' ? 'trace' : 'raster';
+    img.src = sources[shown].src;
+    img.alt = shown;
+    img.setAttribute('data-shown', shown);
+    label.textContent = shown;
+  }
+  img.addEventListener('click', swap);
+  img.addEventListener('keydown', function (e) {
+    if (e.key === 'Enter' || e.key === ' ') { e.preventDefault(); swap(); }
+  });
+  swap();
+})();
+</script>
+)";
 
 }  // namespace
 
@@ -71,6 +138,9 @@ std::string reportJson(const CompareResult& result) {
     for (int c = 0; c < kBandCategoryCount; ++c) categories.push_back(bandCategoryName(c));
     json timings = json::object();
     for (const auto& [stage, seconds] : run.timings) timings[stage] = seconds;
+    json unexplained = json::array();
+    for (const PixelPosition& p : pixelsOfClass(result.analysis, PixelClass::Unexplained, kListedPixels))
+        unexplained.push_back({p.x, p.y});
     json report = {
         {"passed", result.passed()},
         {"unexplained", m.unexplained()},
@@ -78,7 +148,8 @@ std::string reportJson(const CompareResult& result) {
                    {"triangles", run.triangles}, {"shadows", run.shadows}}},
         {"raster", {{"device", run.device}, {"program", run.colorProgram}, {"probeProgram", run.probeProgram}}},
         {"settings", {{"tolerance", run.settings.tolerance}, {"bandEpsilon", run.settings.bandEpsilon},
-                      {"silhouetteEpsilon", run.settings.silhouetteEpsilon}, {"rasterToon", toonJson(run.settings.rasterToon)},
+                      {"silhouetteEpsilon", run.settings.silhouetteEpsilon}, {"depthTolerance", run.settings.depthTolerance},
+                      {"rasterToon", toonJson(run.settings.rasterToon)},
                       {"traceToon", toonJson(run.settings.traceToon)}}},
         {"metrics",
          {{"pixels", m.pixels},
@@ -95,11 +166,17 @@ std::string reportJson(const CompareResult& result) {
           {"silhouetteIoU", m.silhouetteIoU},
           {"maxIntensityDelta", m.maxIntensityDelta},
           {"maxFacingDelta", m.maxFacingDelta},
+          {"maxDepthDelta", m.maxDepthDelta},
+          {"depthBeyondSlack", m.depthBeyondSlack},
           {"silhouette", {{"raster", m.lineRaster}, {"trace", m.lineTrace}, {"both", m.lineBoth}}}}},
         {"units", {{"maxAbsDiff", "8-bit levels (1 = 1/255)"}, {"meanAbsDiff", "8-bit levels, mean over pixels and RGB channels"},
-                   {"psnr", "dB over RGB, peak 255; null when identical"}}},
+                   {"psnr", "dB over RGB, peak 255; null when identical"},
+                   {"maxDepthDelta", "window-space depth in [0, 1]; one 24-bit depth unit is 2^-24"},
+                   {"depthBeyondSlack", "pixels on the same triangle in both whose depths differ by more than the float slack"},
+                   {"unexplainedPixels", "[x, y] from the top-left pixel, in row order, the first " + std::to_string(kListedPixels)}}},
         {"bandConfusion", {{"rows", "raster"}, {"columns", "trace"}, {"categories", categories}, {"counts", m.bandConfusion}}},
         {"classes", classes},
+        {"unexplainedPixels", {{"count", m.unexplained()}, {"pixels", unexplained}}},
         {"notes", run.notes},
         {"timings", timings},
         {"files", {"raster.png", "trace.png", "diff.png", "side_by_side.png", "report.html"}},
@@ -124,6 +201,8 @@ std::string reportHtml(const CompareResult& result, const std::vector<EncodedIma
          "table{border-collapse:collapse;font-size:13px;background:#fff} td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}\n"
          "th{background:#eee} td.l,th.l{text-align:left}\n"
          ".swatch{display:inline-block;width:14px;height:14px;border:1px solid #444;vertical-align:middle}\n"
+         "#ab-image{cursor:pointer;width:auto;max-width:100%;height:auto} #ab-label{font-weight:600}\n"
+         "table.pixels td{vertical-align:middle} img.crop{width:128px;height:128px;border:0}\n"
          "</style>\n</head>\n<body>\n";
     h << "<h1>celray compare <span class=\"verdict " << (result.passed() ? "pass\">pass" : "fail\">fail") << "</span></h1>\n";
     h << "<p>" << escapeHtml(run.rasterSource == run.traceSource ? run.traceSource
@@ -133,11 +212,20 @@ std::string reportHtml(const CompareResult& result, const std::vector<EncodedIma
       << "</p>\n";
 
     h << "<div class=\"images\">\n";
-    for (const EncodedImage& image : images)
-        h << "<figure><img alt=\"" << escapeHtml(image.title) << "\" width=\"" << image.width << "\" height=\"" << image.height
+    const EncodedImage* abImage = nullptr;  // the A/B view's size
+    for (const EncodedImage& image : images) {
+        const std::string stem = image.file.substr(0, image.file.rfind('.'));
+        if (stem == "raster") abImage = &image;
+        h << "<figure><img id=\"image-" << escapeHtml(stem) << "\" alt=\"" << escapeHtml(image.title) << "\" width=\"" << image.width << "\" height=\"" << image.height
           << "\" src=\"data:image/png;base64," << base64Encode(image.png) << "\"><figcaption>" << escapeHtml(image.title) << " ("
           << escapeHtml(image.file) << ")</figcaption></figure>\n";
+    }
     h << "</div>\n";
+    if (abImage)
+        h << "<h2>A/B</h2>\n<figure><img id=\"ab-image\" tabindex=\"0\" role=\"button\" alt=\"raster or trace\" width=\""
+          << abImage->width << "\" height=\"" << abImage->height << "\"><figcaption>showing <span id=\"ab-label\">raster</span>: "
+          << "click the picture (or press Enter) to swap raster and trace</figcaption></figure>\n"
+          << "<noscript><p>The A/B view needs JavaScript; raster.png and trace.png are above.</p></noscript>\n";
 
     h << "<h2>Metrics</h2>\n<table>\n";
     auto row = [&](const std::string& name, const std::string& value) {
@@ -155,7 +243,10 @@ std::string reportHtml(const CompareResult& result, const std::vector<EncodedIma
                                    std::to_string(m.lineTrace) + ", both " + std::to_string(m.lineBoth) + ")");
     row("max |&Delta; intensity|, same triangle", format("%.3g", m.maxIntensityDelta));
     row("max |&Delta; N&middot;V|, same triangle", format("%.3g", m.maxFacingDelta));
-    row("unexplained", std::to_string(m.unexplained()));
+    row("max |&Delta; depth|, same triangle", format("%.3g", m.maxDepthDelta) + " (" +
+                                                   format("%.1f", m.maxDepthDelta / kDepthUnit) + " 24-bit depth units; " +
+                                                   std::to_string(m.depthBeyondSlack) + " beyond the float slack)");
+    row("unexplained", m.unexplained() ? "<a href=\"#unexplained\">" + std::to_string(m.unexplained()) + "</a>" : "0");
     h << "</table>\n";
 
     h << "<h2>Pixel classes (diff.png legend)</h2>\n<table>\n<tr><th class=\"l\">class</th><th>pixels</th><th>share</th><th "
@@ -168,7 +259,10 @@ std::string reportHtml(const CompareResult& result, const std::vector<EncodedIma
           << (c == 0 ? " (shown as the traced image, dimmed)" : "") << "</td></tr>\n";
     }
     h << "</table>\n<p>Rules apply in the order listed; tolerance " << run.settings.tolerance << "/255, band &epsilon; "
-      << run.settings.bandEpsilon << ", silhouette &epsilon; " << run.settings.silhouetteEpsilon << ".</p>\n";
+      << run.settings.bandEpsilon << ", silhouette &epsilon; " << run.settings.silhouetteEpsilon << ", depth tolerance "
+      << run.settings.depthTolerance << " (" << format("%.0f", run.settings.depthTolerance / kDepthUnit)
+      << " units of 2<sup>-24</sup>) plus 1/256 of the depth's change to a neighbour pixel (sub-pixel vertex snapping).</p>\n";
+    unexplainedSection(h, result);
 
     h << "<h2>Band confusion (rows: raster, columns: trace)</h2>\n<table>\n<tr><th></th>";
     for (int c = 0; c < kBandCategoryCount; ++c) h << "<th>" << bandCategoryName(c) << "</th>";
@@ -188,7 +282,7 @@ std::string reportHtml(const CompareResult& result, const std::vector<EncodedIma
     }
     h << "<h2>Timings</h2>\n<table>\n";
     for (const auto& [stage, seconds] : run.timings) row(escapeHtml(stage), format("%.3f s", seconds));
-    h << "</table>\n</body>\n</html>\n";
+    h << "</table>\n" << kAbScript << "</body>\n</html>\n";
     return h.str();
 }
 

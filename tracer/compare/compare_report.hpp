@@ -1,6 +1,7 @@
 #pragma once
 // report.json and report.html of a comparison. The HTML is one self-contained file: its images are
-// data: URIs, it has no script and loads nothing, so it works opened from disk or mailed around.
+// data: URIs, its one script (the raster/trace A/B toggle) is inline, and it loads nothing, so it
+// works opened from disk or mailed around.
 #include <cstdint>
 #include <string>
 #include <vector>

@@ -115,7 +115,8 @@ PixelAnalysis analyzePixels(const Image8& raster, const raster::RasterProbe& pro
         throw Error("compare: the raster image is " + std::to_string(raster.width) + "x" + std::to_string(raster.height) +
                     " and the traced one " + std::to_string(width) + "x" + std::to_string(height));
     if (raster.channels != 3 || trace.channels != 3) throw Error("compare: images must be RGB");
-    if (records.size() != n || probe.intensity.size() != n) throw Error("compare: per-pixel records are missing");
+    if (records.size() != n || probe.intensity.size() != n || probe.depth.size() != n)
+        throw Error("compare: per-pixel records are missing");
 
     PixelAnalysis out;
     CompareMetrics& m = out.metrics;
@@ -161,9 +162,16 @@ PixelAnalysis analyzePixels(const Image8& raster, const raster::RasterProbe& pro
             m.lineTrace += lineT;
             m.lineRaster += lineR;
             m.lineBoth += lineT && lineR;
+            // How far apart two surfaces' depths may be and still be a tie for the 24-bit buffer here.
+            const float depthDelta = std::fabs(record.depth - probe.depth[i]);
+            auto depthBound = [&] {
+                return settings.depthTolerance + kDepthSnapFraction * step(records, x, y, width, height, &PixelRecord::depth);
+            };
             if (coveredT && ts == rs) {
                 m.maxIntensityDelta = std::max(m.maxIntensityDelta, std::fabs(record.intensityUnshadowed - probe.intensity[i]));
                 m.maxFacingDelta = std::max(m.maxFacingDelta, std::fabs(record.facing - probe.facing[i]));
+                m.maxDepthDelta = std::max(m.maxDepthDelta, depthDelta);
+                m.depthBeyondSlack += depthDelta > depthBound() - kDepthUnit;
             }
             m.bandConfusion[bandCategory(coveredR, probe.intensity[i], settings.rasterToon)]
                            [bandCategory(coveredT, record.intensity, settings.traceToon)]++;
@@ -182,6 +190,10 @@ PixelAnalysis analyzePixels(const Image8& raster, const raster::RasterProbe& pro
                             : trianglesTouch(meshes, ts.object, ts.primitive, rs.primitive) ||
                                   (traced.surfaceNear(x, y, rs) && rastered.surfaceNear(x, y, ts)))) {
                 cls = PixelClass::CoverageEdge;
+            } else if (coveredT && coveredR && !(ts == rs) && depthDelta <= depthBound()) {
+                // Two surfaces the depth buffer cannot order: a depth test tie or a last-bit
+                // difference picked one on each side (background is no surface: it has no depth).
+                cls = PixelClass::DepthPrecision;
             } else if (record.shadowed) {
                 cls = PixelClass::Shadow;
             } else if (nearAny(record.facing, probe.facing[i], coveredT, coveredR, {settings.traceToon.silhouetteThreshold},

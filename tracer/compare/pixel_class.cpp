@@ -10,6 +10,10 @@ const PixelClassInfo& pixelClassInfo(PixelClass c) {
         {"coverage_edge", "coverage edge",
          "a different triangle, object or background at this pixel, with each side's surface within one pixel in the other image",
          {255, 200, 0}},
+        {"depth_precision", "depth precision",
+         "another surface at this pixel, within the 24-bit depth buffer's precision of the other side's (z-fighting, "
+         "surfaces that cross)",
+         {110, 220, 60}},
         {"shadow", "shadow", "the tracer's shadow ray found the light blocked; the raster program casts no shadows",
          {70, 110, 255}},
         {"silhouette_boundary", "silhouette boundary", "N.V within epsilon of the silhouette threshold in either back end",

@@ -9,7 +9,9 @@ celray_library(celray_embree
     lane_kernels.cpp
     tile_kernel.cpp
     renderer.cpp
-    primary_traversal.cpp)
+    primary_traversal.cpp
+    view_check.cpp
+    embree_version.cpp)
 target_link_libraries(celray_embree
     PUBLIC celray_scene celray_image celray_shading glm::glm TBB::tbb
     PRIVATE embree)

@@ -13,6 +13,7 @@
 #include "tracer/embree/lane_kernels.hpp"
 #include "tracer/embree/primary_rays.hpp"
 #include "tracer/embree/tile_kernel.hpp"
+#include "tracer/embree/worker_count.hpp"
 #include "toon/base/timing.hpp"
 
 namespace celray::bench {
@@ -162,7 +163,7 @@ TraversalResult tracePrimaryRays(const Scene& scene, const TraceScene& traced, T
     const int tilesX = (width + kTileSize - 1) / kTileSize;
     const int tilesY = (height + kTileSize - 1) / kTileSize;
     std::atomic<std::size_t> rays{0}, hits{0};
-    tbb::task_arena arena(threads > 0 ? threads : tbb::this_task_arena::max_concurrency());
+    tbb::task_arena arena(arenaConcurrency(threads));
     arena.execute([&] {
         tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY, 1), [&](const tbb::blocked_range<int>& range) {
             _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);

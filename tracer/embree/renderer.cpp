@@ -16,6 +16,7 @@
 #include <celray/error.hpp>
 #include <celray/scene_validation.hpp>
 #include "tracer/embree/tile_kernel.hpp"
+#include "tracer/embree/worker_count.hpp"
 #include "toon/base/timing.hpp"
 
 namespace celray {
@@ -118,8 +119,7 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
     std::atomic<std::size_t> primary{0}, shadow{0};
     std::atomic<bool> stopped{false};
 
-    const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
-    tbb::task_arena arena(threads);
+    tbb::task_arena arena(arenaConcurrency(options.threads));
     arena.execute([&] {
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, order.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
             setFlushToZero();

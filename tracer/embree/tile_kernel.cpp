@@ -35,8 +35,19 @@ void traceShadows(const ShadingContext& c, const PacketSurface& s, const int* hi
     for (int i = 0; i < N; ++i) shadowed[i] = need[i] && ray.tfar[i] == -kInf;
 }
 
+// The window-space depth OpenGL would give the hit point: clip = projection * view * p, NDC z =
+// clip.z / clip.w, mapped to [0, 1] as glDepthRange(0, 1) does.
+float windowDepth(const ShadingContext& c, const RTCRay16& ray, int lane) {
+    const double t = ray.tfar[lane];
+    const glm::dvec4 p(ray.org_x[lane] + t * ray.dir_x[lane], ray.org_y[lane] + t * ray.dir_y[lane],
+                       ray.org_z[lane] + t * ray.dir_z[lane], 1.0);
+    const glm::dvec4 clip = c.depthProjection * p;
+    return float(0.5 * (clip.z / clip.w) + 0.5);
+}
+
 void writeRecords(const ShadingContext& c, const PacketSurface& s, const PacketColor& color, const int* valid,
-                  const int* hit, const int* shadowed, const RTCHit16& h, int bx, int by, Framebuffer& fb) {
+                  const int* hit, const int* shadowed, const RTCRayHit16& rh, int bx, int by, Framebuffer& fb) {
+    const RTCHit16& h = rh.hit;
     for (int lane = 0; lane < N; ++lane) {
         if (!valid[lane]) continue;
         PixelRecord& record = fb.records[fb.index(bx + (lane & 3), by + (lane >> 2))];
@@ -52,6 +63,7 @@ void writeRecords(const ShadingContext& c, const PacketSurface& s, const PacketC
         record.silhouette = s.silhouette[lane] != 0;
         record.shadowed = shadowed[lane] != 0;
         record.intensityUnshadowed = s.intensity[lane];
+        record.depth = windowDepth(c, rh.ray, lane);
     }
 }
 
@@ -109,6 +121,7 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
     c.samples = scene.image.samples;
     c.clampSamples = clampSamples;
     c.keepRecords = keepRecords;
+    c.depthProjection = glm::dmat4(camera.projection()) * glm::dmat4(view);
     return c;
 }
 
@@ -243,7 +256,7 @@ void TileRenderer::shade(Pass& pass) {
         }
         kernels.accumulate(scratch.color, pass.hit[p], background, c_.clampSamples, weight, firstSample, scratch.pixels[p]);
         if (recordThis)
-            writeRecords(c_, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, pass.rh[p].hit,
+            writeRecords(c_, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, pass.rh[p],
                          pass.bx[p], pass.by[p], fb_);
     }
     if (!lastSample) return;

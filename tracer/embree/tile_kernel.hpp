@@ -36,6 +36,9 @@ struct ShadingContext {
     int width, height, samples;
     bool clampSamples;
     bool keepRecords;
+    // projection * view in double, for PixelRecord::depth only (read where records are kept):
+    // the tracer's side of that comparison adds next to no rounding of its own.
+    glm::dmat4 depthProjection;
 };
 
 ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& traced, const RayCamera& camera,

@@ -8,7 +8,9 @@
 
 namespace celray {
 
-// True for the formats written as float (.exr, .hdr, .pfm): they keep the unclamped linear values.
+// True for the formats written as float (.exr, .hdr, .pfm): they keep the unclamped linear values,
+// .exr as RGBA (alpha: coverage, 1 for an 8-bit image), .hdr and .pfm as RGB (they hold no alpha;
+// .hdr holds no negative value either, so one is written as 0).
 // Every other format (.png, .tif, .jpg, ...) is written as 8-bit clamped, rounded values.
 bool isFloatFormat(const std::string& path);
 

@@ -14,10 +14,13 @@ struct SceneDescription {
     Scene scene;                          // objects[i].mesh is still empty
     std::vector<std::string> meshPaths;   // one per object, resolved against the scene file's folder
     std::vector<bool> flipNormals;        // one per object
+    // Key paths the file sets that no preset's shading reads ("light.color",
+    // "objects[2].material.specularColor"): the seed declares them, so they are accepted.
+    std::vector<std::string> ignoredKeys;
 };
 
-// Throws Error("<source>: <what>") for malformed JSON (with line and column), an unknown or
-// mistyped key, or a value out of range.
+// Throws Error("<source>: <what>") for malformed JSON (with line and column), a key given twice in
+// one object, a top level that is not an object, an unknown or mistyped key, or a value out of range.
 SceneDescription parseSceneDescription(const std::string& jsonText, const std::string& source);
 
 struct SceneLoadOptions {
@@ -32,9 +35,14 @@ struct LoadedScene {
     double loadSeconds = 0.0;     // reading and parsing files (meshes read in parallel)
     double normalSeconds = 0.0;   // normals, summed over meshes
     std::size_t triangles = 0;
+    std::vector<std::string> ignoredKeys;  // SceneDescription::ignoredKeys
 };
 
-// A JSON scene file, or a bare mesh file framed by frameMesh(), with what a user should be told
+// The background of a bare mesh file: light and neutral, so the black outline and every band of
+// any material stand out against it (a JSON scene's default stays black, as the seed clears).
+inline const glm::vec3 kBareMeshBackground{0.82f, 0.85f, 0.88f};
+
+// A JSON scene file, or a bare mesh file framed by frameScene() (<celray/framing.hpp>), with what a user should be told
 // about it (warnings, each a full line "<file>: <what>") and the time it took.
 LoadedScene loadSceneFile(const std::string& path, const SceneLoadOptions& options = {});
 

@@ -14,6 +14,7 @@
 #include <celray/compare.hpp>
 #include <celray/compare_metrics.hpp>
 #include <celray/error.hpp>
+#include <celray/framing.hpp>
 #include <celray/image.hpp>
 #include <celray/image_file.hpp>
 #include <celray/material.hpp>

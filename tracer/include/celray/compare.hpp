@@ -27,6 +27,7 @@ struct CompareOptions {
     int threads = 0;               // tracer threads, 0: all cores
     float bandEpsilon = kDefaultBandEpsilon;
     float silhouetteEpsilon = kDefaultSilhouetteEpsilon;
+    float depthTolerance = kDefaultDepthTolerance;  // window-space depth, for the depth-precision class
     int tolerance = 1;             // 8-bit levels within which a difference is "rounding"
     std::function<void(const std::string&)> log;   // one line per finished stage (for --verbose)
     std::function<void(double)> traceProgress;     // as RenderOptions::progress

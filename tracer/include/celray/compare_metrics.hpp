@@ -13,6 +13,14 @@
 //                        side's object is within the other image's 3x3 neighbourhood; for another
 //                        triangle of the same object, the two triangles share a corner (or, as for
 //                        objects, each is within the other image's 3x3 neighbourhood)
+//   depth precision      both back ends see a surface, not the same one (another object, or another
+//                        triangle of the same object, with no edge nearby), and the two surfaces'
+//                        window-space depths at this pixel (the raster's gl_FragCoord.z, the
+//                        tracer's hit projected as OpenGL would) differ by at most one unit of the
+//                        24-bit depth buffer plus float slack (kDefaultDepthTolerance) plus 1/256 of
+//                        the traced depth's largest change to a 4-neighbour on the same object
+//                        (kDepthSnapFraction): which one wins the depth test there is rounding
+//                        (z-fighting, surfaces that cross), not a disagreement
 //   shadow               the tracer's shadow rays are on and found this point's light blocked; the
 //                        seed's raster program casts no shadows
 //   silhouette boundary  |N.V - silhouetteThreshold| <= e_s in either back end
@@ -36,13 +44,14 @@ enum class PixelClass : std::uint8_t {
     Identical,
     Rounding,
     CoverageEdge,
+    DepthPrecision,
     Shadow,
     SilhouetteBoundary,
     BandBoundary,
     Unexplained,
 };
 
-constexpr int kPixelClassCount = 7;
+constexpr int kPixelClassCount = 8;
 
 struct PixelClassInfo {
     const char* key;          // report.json key
@@ -60,6 +69,21 @@ const PixelClassInfo& pixelClassInfo(PixelClass c);
 constexpr float kDefaultBandEpsilon = 1e-3f;
 constexpr float kDefaultSilhouetteEpsilon = 1e-3f;
 
+// One step of a 24-bit depth buffer: two surfaces closer than this have the same stored depth, and
+// which one the depth test keeps depends on drawing order and rounding.
+constexpr float kDepthUnit = 1.0f / 16777216.0f;  // 2^-24
+// Float slack on top: perspective puts most of a scene's depths above 0.95, where a float's own step
+// is 2^-24, one depth unit, and the raster's depth is rounded in the vertex transform, the divide,
+// the viewport mapping and the interpolation (the tracer's is projected in double). Where both see
+// the same triangle the bundled scenes' two depths differ by 0, 1 or 2 units at 99.99 % of pixels and
+// by 3 at most (llvmpipe), once the snapping below is allowed for.
+constexpr float kDepthFloatSlack = 3.0f * kDepthUnit;
+constexpr float kDefaultDepthTolerance = kDepthUnit + kDepthFloatSlack;
+// llvmpipe (like most GPUs) snaps vertex positions to 1/256 pixel, which shifts the depth plane it
+// interpolates by up to 1/512 pixel in x and in y: on a steep surface that is worth more than the
+// float rounding (7 units where the depth changes by 8750 units a pixel, on sphere_point).
+constexpr float kDepthSnapFraction = 1.0f / 256.0f;
+
 // Rows and columns of the band confusion matrix.
 enum class BandCategory { Background = 0, Low = 1, Mid = 2, Highlight = 3 };
 constexpr int kBandCategoryCount = 4;
@@ -70,6 +94,7 @@ struct AnalysisSettings {
     ToonPreset traceToon;   // and the tracer's
     float bandEpsilon = kDefaultBandEpsilon;
     float silhouetteEpsilon = kDefaultSilhouetteEpsilon;
+    float depthTolerance = kDefaultDepthTolerance;  // window-space depth, for the depth-precision class
     int tolerance = 1;      // 8-bit levels; a pixel within it is "rounding"
 };
 
@@ -95,6 +120,10 @@ struct CompareMetrics {
     // N.V are. This is the evidence behind the epsilons.
     float maxIntensityDelta = 0.0f;
     float maxFacingDelta = 0.0f;
+    float maxDepthDelta = 0.0f;       // window-space depth
+    // Of those pixels, how many have depths further apart than the depth-precision bound less the
+    // buffer's unit: 0 when the slack covers the two back ends' agreement, as it should.
+    std::size_t depthBeyondSlack = 0;
 
     // bandConfusion[raster][trace]; bands from the intensities against each side's thresholds.
     std::array<std::array<std::size_t, kBandCategoryCount>, kBandCategoryCount> bandConfusion{};

@@ -1,0 +1,122 @@
+#include "toon/scene/scene_json.hpp"
+
+#include <map>
+#include <vector>
+
+#include <celray/error.hpp>
+
+namespace celray {
+
+namespace {
+
+using nlohmann::json;
+
+std::string parseErrorText(const json::exception& e) {
+    // nlohmann's message is "[json.exception.parse_error.101] parse error at line L, column C: ..."
+    // (a number too large for a double is "[json.exception.out_of_range.406] number overflow ...").
+    std::string what = e.what();
+    const auto pos = what.find("] ");
+    if (pos != std::string::npos) what = what.substr(pos + 2);
+    return "malformed JSON: " + what;
+}
+
+// Follows the parser's events (nlohmann's parser callback, which sees every key in document
+// order with its decoded text) to know each key's path and which keys an object already has.
+class DuplicateKeyFinder {
+public:
+    bool operator()(int, json::parse_event_t event, const json& parsed) {
+        switch (event) {
+            case json::parse_event_t::object_start:
+            case json::parse_event_t::array_start:
+                frames_.push_back({event == json::parse_event_t::object_start, childPath(), {}, "", 0});
+                break;
+            case json::parse_event_t::object_end:
+            case json::parse_event_t::array_end:
+                frames_.pop_back();
+                break;
+            case json::parse_event_t::key: {
+                Frame& object = frames_.back();
+                object.key = parsed.get<std::string>();
+                const auto [it, added] = object.keys.emplace(object.key, keyCount_);
+                if (!added && !found) {
+                    found = true;
+                    path = join(object.path, object.key);
+                    firstKey = it->second;
+                    secondKey = keyCount_;
+                }
+                ++keyCount_;
+                break;
+            }
+            case json::parse_event_t::value:
+                if (!frames_.empty() && !frames_.back().object) ++frames_.back().elements;
+                break;
+        }
+        return true;  // keep everything: this only watches
+    }
+
+    bool found = false;
+    std::string path;
+    std::size_t firstKey = 0, secondKey = 0;  // the n-th key of the document, from 0
+
+private:
+    struct Frame {
+        bool object;
+        std::string path;
+        std::map<std::string, std::size_t> keys;  // key -> its number in the document
+        std::string key;                          // the key whose value comes next
+        std::size_t elements;                     // of an array: elements seen
+    };
+
+    static std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+    // The path of the container starting now, counted as an element of an enclosing array.
+    std::string childPath() {
+        if (frames_.empty()) return "";
+        Frame& parent = frames_.back();
+        if (parent.object) return join(parent.path, parent.key);
+        return parent.path + "[" + std::to_string(parent.elements++) + "]";
+    }
+
+    std::vector<Frame> frames_;
+    std::size_t keyCount_ = 0;
+};
+
+// The line of the n-th key (from 0) in text the parser accepted: a key is a string followed by a
+// colon. The parser's callback has no positions, so they are found again here, only on error.
+std::size_t lineOfKey(const std::string& text, std::size_t wanted) {
+    std::size_t line = 1, keys = 0;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i] == '\n') ++line;
+        if (text[i] != '"') continue;
+        std::size_t end = i + 1;
+        while (end < text.size() && text[end] != '"') end += text[end] == '\\' ? 2 : 1;
+        std::size_t next = end + 1;
+        while (next < text.size() && (text[next] == ' ' || text[next] == '\t' || text[next] == '\r' || text[next] == '\n')) ++next;
+        if (next < text.size() && text[next] == ':' && keys++ == wanted) return line;
+        i = end;  // strings hold no raw newline (the parser refuses control characters in them)
+    }
+    return 0;
+}
+
+}  // namespace
+
+json parseSceneJson(const std::string& text, const std::string& source) {
+    DuplicateKeyFinder duplicates;
+    json root;
+    try {
+        root = json::parse(text, [&duplicates](int depth, json::parse_event_t event, json& parsed) {
+            return duplicates(depth, event, parsed);
+        });
+    } catch (const json::exception& e) {
+        throw fileError(source, parseErrorText(e));
+    }
+    if (duplicates.found) {
+        const std::size_t first = lineOfKey(text, duplicates.firstKey), second = lineOfKey(text, duplicates.secondKey);
+        const std::string where = first == second ? "twice on line " + std::to_string(first)
+                                                  : "on lines " + std::to_string(first) + " and " + std::to_string(second);
+        throw fileError(source, duplicates.path + ": duplicate key, " + where + " (JSON would keep only the last; give each key once)");
+    }
+    return root;
+}
+
+}  // namespace celray
