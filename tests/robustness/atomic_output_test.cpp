@@ -184,7 +184,7 @@ TEST(AtomicOutput, CtrlCDuringTheBenchRemovesItsScratchFolder) {
     TempDir scratch, out;
     ::setenv("TMPDIR", scratch.path().c_str(), 1);  // the bench's scratch folder goes under TMPDIR
     for (const int milliseconds : {60, 1500}) {
-        Background bench({"bench", "--series", "300k", "--repeat", "3", "--size", "640x360", "--csv", out.file("b.csv"),
+        Background bench({"bench", "--series", "1m", "--repeat", "3", "--size", "640x360", "--csv", out.file("b.csv"),
                           "--plot", out.file("b.png")});
         ASSERT_TRUE(bench.waitUntilCatching(SIGINT, 30));
         std::this_thread::sleep_for(std::chrono::milliseconds(milliseconds));
@@ -196,6 +196,7 @@ TEST(AtomicOutput, CtrlCDuringTheBenchRemovesItsScratchFolder) {
         EXPECT_NE(r.output.find("celray: interrupted"), std::string::npos) << r.output;
         for (const std::string& name : entries(scratch.path()))  // the test's own logs live there too
             EXPECT_NE(name.rfind("celray-bench-", 0), 0u) << "left behind after " << milliseconds << " ms: " << name;
-        EXPECT_TRUE(entries(out.path()).empty());
+        // Interrupted late, the CSV may be finished (and whole); never a partial file or temporary.
+        for (const std::string& name : entries(out.path())) EXPECT_EQ(name.find(".celray-tmp-"), std::string::npos) << name;
     }
 }
