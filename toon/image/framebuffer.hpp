@@ -29,6 +29,10 @@ struct PixelRecord {
 
 struct Framebuffer : Image {
     std::vector<PixelRecord> records;  // empty unless requested
+    // Feature lines, per pixel, empty when the scene draws none: how much of the pixel the line
+    // covers (0-1, already composited into color) and which kind of line it is (a LineKind bit).
+    std::vector<float> lineStrength;
+    std::vector<std::uint8_t> lineKind;
 
     Framebuffer() = default;
     Framebuffer(int w, int h, bool withRecords)

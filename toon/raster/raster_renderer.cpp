@@ -129,6 +129,7 @@ struct RasterRenderer::Impl {
         // Each table field's uniform has the field's name (toon/shading/toon_fields.hpp).
         forEachField(kToonFields, toon, [&](const char* name, const auto& value) { u.set(name, value); });
         u.set("pointLighting", toon.lighting == LightingMode::Point ? 1 : 0);
+        u.set("silhouetteThreshold", silhouetteCutoff(toon));  // -1 when the N.V line is off
     }
 
     void drawObjects(const ShaderProgram& program, const std::vector<GLuint>& vaos) const {

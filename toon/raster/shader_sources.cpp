@@ -21,7 +21,7 @@ bool isSeedShading(const ToonPreset& preset) {
     // phong.frag's literals are the default ToonPreset's numbers (the "seed" preset), as GLSL reads
     // them (float constants); every table field must match for the seed's own shader to stand in.
     static const ToonPreset seed{};
-    return preset.lighting == LightingMode::Seed && fieldsEqual(kToonFields, preset, seed);
+    return preset.lighting == LightingMode::Seed && preset.silhouetteLine && fieldsEqual(kToonFields, preset, seed);
 }
 
 ShaderPair builtinShaders(const ToonPreset& preset) {

@@ -38,7 +38,7 @@ ToonSample shadeToon(const HitRecord& hit, const Material& material, const ToonP
     glm::vec3 aux = color;
     const glm::vec3 viewDir = safeNormalize(-hit.positionView);
     const float facing = std::fmax(0.0f, glm::dot(normal, viewDir));
-    out.silhouette = facing <= preset.silhouetteThreshold;
+    out.silhouette = facing <= silhouetteCutoff(preset);
     if (out.silhouette) aux = glm::vec3(0.0f);
     if (intensity > preset.highlightThreshold) aux *= material.shininess;
     // The seed's quirk: the highlight band falls into the else branch, so it is shininess * 0.3.

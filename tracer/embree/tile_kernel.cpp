@@ -94,6 +94,7 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
     c.constants.view = view;
     c.constants.lightView = view * scene.light.position;
     c.constants.toon = scene.toon;
+    c.constants.toon.silhouetteThreshold = silhouetteCutoff(scene.toon);  // the lane kernels read only the cutoff
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const SceneObject& object = scene.objects[i];
         ShadingObject data;

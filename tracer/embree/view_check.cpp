@@ -51,7 +51,7 @@ ViewSamples sampleView(const Scene& scene, const TraceScene& traced, int rays) {
             for (ViewCounts* counts : {&out.total, &out.objects[rh.hit.geomID]}) {
                 ++counts->covered;
                 counts->backFacing += facing < 0.0f;
-                counts->silhouette += !(std::max(0.0f, facing) > scene.toon.silhouetteThreshold);
+                counts->silhouette += !(std::max(0.0f, facing) > silhouetteCutoff(scene.toon));
             }
         }
     }

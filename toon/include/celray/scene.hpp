@@ -1,11 +1,13 @@
 #pragma once
 // A scene as both back ends consume it. Loaded from a JSON scene file or built around a bare mesh.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include <celray/lines.hpp>
 #include <celray/material.hpp>
 #include <celray/toon_preset.hpp>
 #include <celray/camera.hpp>
@@ -24,6 +26,8 @@ struct SceneObject {
     std::shared_ptr<const TriangleMesh> mesh;
     glm::mat4 model{1.0f};
     Material material;
+    // The object's own line style (its "lines" block merged over the scene's); unset: the scene's.
+    std::optional<LineStyle> lines;
 };
 
 struct Scene {
@@ -33,6 +37,7 @@ struct Scene {
     Light light;
     ToonPreset toon;
     bool shadows = false;
+    LineStyle lines;  // the default style of every object without its own
     std::vector<SceneObject> objects;
 };
 

@@ -23,7 +23,14 @@ struct ToonPreset {
     float highlightThreshold = 0.97f;  // intensity above this multiplies by shininess
     float midScale = 0.7f;
     float lowScale = 0.3f;
+    // The seed's N.V line; false draws no pixel black for facing the other way (feature lines
+    // replace it). Both back ends read the cutoff through silhouetteCutoff().
+    bool silhouetteLine = true;
 };
+
+// The threshold the shading compares N.V with: the preset's, or -1 (never: N.V is clamped at 0)
+// when the silhouette line is off.
+inline float silhouetteCutoff(const ToonPreset& toon) { return toon.silhouetteLine ? toon.silhouetteThreshold : -1.0f; }
 
 // The seed preset first; the returned list is the documented set of names.
 const std::vector<ToonPreset>& builtinPresets();

@@ -1,0 +1,39 @@
+#pragma once
+// Feature lines: outlines, creases, depth and material boundaries drawn at a chosen width in
+// pixels of the output image, whatever the distance, resolution or curvature. The scene's "lines"
+// block sets the defaults; an object's own block overrides any of them (scene_file.hpp). The
+// tracer finds the lines from rays (tracer/embree/feature_lines.hpp); the raster back end has none.
+#include <cstdint>
+#include <string>
+
+#include <glm/glm.hpp>
+
+namespace celray {
+
+// Bit flags: a style draws the kinds whose bits are set in LineStyle::kinds.
+enum LineKind : std::uint8_t {
+    kLineNone = 0,
+    kLineOutline = 1,   // an object against the background or against another object
+    kLineCrease = 2,    // the faces on either side meet at more than creaseAngle degrees
+    kLineDepth = 4,     // the same object in front of itself (a relative depth jump)
+    kLineMaterial = 8,  // two materials of the same object meet
+    kLineAllKinds = 15,
+};
+
+// The scene-file names of the kinds, in bit order ("outline", "crease", "depth", "material").
+const char* lineKindName(LineKind kind);
+// Returns kLineNone for an unknown name.
+LineKind parseLineKind(const std::string& name);
+
+struct LineStyle {
+    bool enabled = false;               // "lines": false, or no block at all, draws nothing
+    float width = 2.0f;                 // full width in pixels of the output image
+    glm::vec3 color{0.0f};
+    std::uint8_t kinds = kLineAllKinds;
+    float creaseAngle = 30.0f;          // degrees between face normals
+    float depthThreshold = 0.05f;       // relative to the distance from the eye
+    int quality = 1;                    // 1-4: the edge search runs on a grid of pixel/quality spacing
+    int priority = 0;                   // on an edge two styles share, the higher priority draws it
+};
+
+}  // namespace celray
