@@ -32,6 +32,9 @@ struct Framebuffer : Image {
     // Feature lines, per pixel, empty when the scene draws none: how much of the pixel the line
     // covers (0-1, already composited into color) and which kind of line it is (a LineKind bit).
     std::vector<float> lineStrength;
+    // (object, primitive) of each pixel-centre sample, kNoHit for background: what the feature-line
+    // pass starts from, a quarter of the records' size. Empty unless that pass needs it.
+    std::vector<glm::uvec2> hitIds;
     std::vector<std::uint8_t> lineKind;
 
     Framebuffer() = default;

@@ -2,6 +2,7 @@
 celray_library(celray_scene
     scene_file.cpp
     scene_json.cpp
+    scene_lines.cpp
     scene_validation.cpp
     camera.cpp
     framing.cpp

@@ -25,6 +25,7 @@
 #include "toon/base/input_file.hpp"
 #include "toon/scene/object_reader.hpp"
 #include "toon/scene/scene_json.hpp"
+#include "toon/scene/scene_lines.hpp"
 #include "toon/base/timing.hpp"
 #include "toon/base/paths.hpp"
 #include "toon/shading/toon_fields.hpp"
@@ -169,6 +170,7 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
     if (top.has("light")) readLight(ObjectReader(top.at("light"), "light", source), scene.light);
     if (top.has("toon")) readToon(ObjectReader(top.at("toon"), "toon", source), scene.toon);
     top.boolean("shadows", scene.shadows);
+    if (top.has("lines")) readLineStyle(top.at("lines"), "lines", source, scene.lines, true);
     if (!top.has("objects")) top.fail("objects", "missing: a scene needs at least one object");
     const json& objects = top.at("objects");
     if (!objects.is_array() || objects.empty()) top.fail("objects", "expected a non-empty array of objects");
@@ -182,15 +184,21 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
         SceneObject object;
         object.model = readModelMatrix(obj);
         if (obj.has("material")) readMaterial(ObjectReader(obj.at("material"), obj.join("material"), source), object.material);
+        if (obj.has("lines")) {
+            // The object's block overrides the scene's style key by key.
+            LineStyle style = scene.lines;
+            readLineStyle(obj.at("lines"), obj.join("lines"), source, style, true);
+            object.lines = style;
+        }
         bool flip = false;
         obj.boolean("flipNormals", flip);
-        obj.rejectUnknownKeys({"mesh", "matrix", "translate", "rotate", "scale", "material", "flipNormals"});
+        obj.rejectUnknownKeys({"mesh", "matrix", "translate", "rotate", "scale", "material", "flipNormals", "lines"});
         const std::filesystem::path meshPath(mesh);
         out.meshPaths.push_back(meshPath.is_absolute() ? mesh : (folder / meshPath).lexically_normal().string());
         out.flipNormals.push_back(flip);
         scene.objects.push_back(std::move(object));
     }
-    top.rejectUnknownKeys({"image", "camera", "light", "toon", "shadows", "objects"});
+    top.rejectUnknownKeys({"image", "camera", "light", "toon", "shadows", "lines", "objects"});
     out.ignoredKeys = ignoredKeys(root);
     return out;
 }

@@ -135,6 +135,18 @@ void validateImageSettings(const ImageSettings& image, const std::string& source
         if (!std::isfinite(image.background[c])) fail("background must be finite");
 }
 
+// The same limits the scene reader applies (scene_lines.cpp), for scenes built in code.
+void validateLineStyle(const LineStyle& style, const std::string& source, const std::string& where) {
+    auto fail = [&](const std::string& what) { throw fileError(source, where + ": " + what); };
+    if (!(style.width >= 0.25f && style.width <= 64.0f)) fail("width must be between 0.25 and 64 pixels");
+    for (int c = 0; c < 3; ++c)
+        if (!(style.color[c] >= 0.0f && style.color[c] <= 1.0f)) fail("color components must be in [0, 1]");
+    if (style.kinds & ~kLineAllKinds) fail("kinds holds an unknown kind bit");
+    if (!(style.creaseAngle >= 0.0f && style.creaseAngle <= 180.0f)) fail("creaseAngle must be between 0 and 180 degrees");
+    if (!(style.depthThreshold >= 1e-6f && style.depthThreshold <= 1e6f)) fail("depthThreshold must be positive");
+    if (style.quality < 1 || style.quality > 4) fail("quality must be 1, 2, 3 or 4");
+}
+
 void validateScene(const Scene& scene) {
     validateImageSettings(scene.image, scene.source);
     validateCamera(scene.camera, scene.source);
@@ -160,6 +172,9 @@ void validateScene(const Scene& scene) {
     if (!std::isfinite(toon.midScale) || !std::isfinite(toon.lowScale))
         throw fileError(scene.source, "toon: midScale and lowScale must be finite");
     if (scene.objects.empty()) throw fileError(scene.source, "the scene has no objects");
+    validateLineStyle(scene.lines, scene.source, "lines");
+    for (std::size_t i = 0; i < scene.objects.size(); ++i)
+        if (scene.objects[i].lines) validateLineStyle(*scene.objects[i].lines, scene.source, "objects[" + std::to_string(i) + "].lines");
 }
 
 }  // namespace celray

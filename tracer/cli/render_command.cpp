@@ -46,7 +46,8 @@ int runRender(const RenderArguments& args) {
     RenderStats stats;
     const Image framebuffer = render(scene, traced, options, &stats);
     ProgressLine::clear();
-    timer.add("trace", stats.seconds);
+    timer.add("trace", stats.seconds - stats.lineSeconds);
+    if (stats.lineSeconds > 0.0) timer.add("lines", stats.lineSeconds);
     throwIfInterrupted();
 
     const auto writeStart = std::chrono::steady_clock::now();
@@ -57,9 +58,9 @@ int runRender(const RenderArguments& args) {
     timer.add("view check", secondsSince(checkStart));
     timer.print(args.scene.verbose);
     if (args.scene.verbose) {
-        const double mrays = double(stats.primaryRays + stats.shadowRays) / stats.seconds * 1e-6;
-        std::fprintf(stderr, "celray: %zu triangles, %dx%d, %zu primary + %zu shadow rays, %.1f Mrays/s\n", loaded.triangles,
-                     scene.image.width, scene.image.height, stats.primaryRays, stats.shadowRays, mrays);
+        const double mrays = double(stats.primaryRays + stats.shadowRays + stats.lineRays) / stats.seconds * 1e-6;
+        std::fprintf(stderr, "celray: %zu triangles, %dx%d, %zu primary + %zu shadow + %zu line rays, %.1f Mrays/s\n", loaded.triangles,
+                     scene.image.width, scene.image.height, stats.primaryRays, stats.shadowRays, stats.lineRays, mrays);
     }
     return 0;
 }

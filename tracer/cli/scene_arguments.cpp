@@ -18,6 +18,9 @@ void addSceneArguments(CLI::App& command, SceneArguments& args) {
     command.add_option("--preset", args.preset, "toon preset (seed, point)");
     command.add_option("--lighting", args.lighting, "light direction rule: seed (the report's quirk) or point (normalize(light - P))");
     command.add_option("--background", args.background, "background colour R,G,B in [0, 1] (overrides the scene's image.background)");
+    command.add_flag("--lines", args.lines, "draw feature lines (outline, crease, depth, material) with the scene's line style, 2 px wide unless it says otherwise");
+    command.add_option("--line-width", args.lineWidth, "feature-line width in pixels of the output image (turns lines on)")
+        ->check(CLI::Range(0.25f, 64.0f));
     addCameraArguments(command, args.camera);
     command.add_flag("-v,--verbose", args.verbose, "print the time of each stage");
 }
@@ -47,6 +50,12 @@ LoadedScene loadSceneWithArguments(const SceneArguments& args, StageTimer& timer
     if (!args.lighting.empty() && !parseLightingMode(args.lighting, scene.toon.lighting))
         throw UsageError("--lighting " + args.lighting + ": expected seed or point");
     if (!args.background.empty()) scene.image.background = background;
+    if (args.lines || args.lineWidth > 0.0f) scene.lines.enabled = true;
+    if (args.lineWidth > 0.0f) {
+        scene.lines.width = args.lineWidth;
+        for (SceneObject& object : scene.objects)
+            if (object.lines) object.lines->width = args.lineWidth;
+    }
     applyCameraOverrides(camera, scene, isMeshFile(args.scene));
     noteIgnoredKeys(loaded, args.verbose);
     validateScene(scene);

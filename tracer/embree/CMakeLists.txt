@@ -11,6 +11,8 @@ celray_library(celray_embree
     renderer.cpp
     primary_traversal.cpp
     view_check.cpp
+    line_features.cpp
+    feature_lines.cpp
     embree_version.cpp)
 target_link_libraries(celray_embree
     PUBLIC celray_scene celray_image celray_shading glm::glm TBB::tbb

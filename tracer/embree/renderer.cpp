@@ -6,7 +6,6 @@
 #include <numeric>
 
 #include <pmmintrin.h>
-#include <sys/mman.h>
 #include <xmmintrin.h>
 
 #include <tbb/global_control.h>
@@ -15,6 +14,8 @@
 
 #include <celray/error.hpp>
 #include <celray/scene_validation.hpp>
+#include "tracer/embree/feature_lines.hpp"
+#include "tracer/embree/fresh_memory.hpp"
 #include "tracer/embree/tile_kernel.hpp"
 #include "tracer/embree/worker_count.hpp"
 #include "toon/base/timing.hpp"
@@ -66,23 +67,12 @@ private:
     int lastPercent_ = -1;
 };
 
-// A 1080p colour buffer is 32 MiB of fresh pages; faulting them in 2 MiB pieces instead of 4 KiB
-// ones costs a fraction of the time (the first touch of new memory is dear on virtual machines).
-// The vector is reserved, advised, then zero-filled as Framebuffer's constructor would.
 void allocateFramebuffer(Framebuffer& fb, int width, int height, bool withRecords) {
     const std::size_t pixels = std::size_t(width) * std::size_t(height);
     fb = Framebuffer();
     fb.width = width;
     fb.height = height;
-    fb.color.reserve(pixels);
-#ifdef MADV_HUGEPAGE
-    constexpr std::uintptr_t kHuge = std::uintptr_t(1) << 21;
-    const auto begin = reinterpret_cast<std::uintptr_t>(fb.color.data());
-    const std::uintptr_t end = begin + pixels * sizeof(glm::vec4);
-    const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1), last = end & ~(kHuge - 1);
-    if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // advice only
-#endif
-    fb.color.resize(pixels);
+    allocatePlane(fb.color, pixels);
     if (withRecords) fb.records.resize(pixels);
 }
 
@@ -108,8 +98,14 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
         framebuffer.records.empty() != !keepRecords)
         allocateFramebuffer(framebuffer, width, height, keepRecords);
     const RayCamera camera(scene.camera, width, height);
-    const ShadingContext context =
+    ShadingContext context =
         makeShadingContext(scene, TraceSceneAccess::impl(traced), camera, scene.shadows, options.clampSamples, keepRecords);
+    // The line pass starts from the pixel-centre hits when it can (featureLinesUseRecords).
+    context.keepIds = featureLinesUseRecords(scene);
+    if (context.keepIds)
+        allocatePlane(framebuffer.hitIds, framebuffer.color.size());
+    else
+        framebuffer.hitIds = {};
 
     const int originX = tileOrigin(framebuffer);
     const int tilesX = (width - originX + kTileSize - 1) / kTileSize;
@@ -140,7 +136,11 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
         });
     });
     if (stopped) throw Error("render interrupted");
+    LineStats lines;
+    drawFeatureLines(scene, TraceSceneAccess::impl(traced), camera, framebuffer, options, &lines);
     if (stats) {
+        stats->lineRays = lines.rays;
+        stats->lineSeconds = lines.seconds;
         stats->seconds = secondsSince(start);
         stats->primaryRays = primary;
         stats->shadowRays = shadow;

@@ -67,6 +67,14 @@ void writeRecords(const ShadingContext& c, const PacketSurface& s, const PacketC
     }
 }
 
+void writeIds(const int* valid, const int* hit, const RTCHit16& h, int bx, int by, Framebuffer& fb) {
+    for (int lane = 0; lane < N; ++lane) {
+        if (!valid[lane]) continue;
+        fb.hitIds[fb.index(bx + (lane & 3), by + (lane >> 2))] =
+            hit[lane] ? glm::uvec2(h.geomID[lane], h.primID[lane]) : glm::uvec2(kNoHit, kNoHit);
+    }
+}
+
 // A packet that saw only background: its pixels' records say "no hit" (nothing of the scratch
 // storage, which still holds another packet's surface, is read).
 void clearRecords(const int* valid, int bx, int by, Framebuffer& fb) {
@@ -122,6 +130,7 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
     c.samples = scene.image.samples;
     c.clampSamples = clampSamples;
     c.keepRecords = keepRecords;
+    c.keepIds = false;
     c.depthProjection = glm::dmat4(camera.projection()) * glm::dmat4(view);
     return c;
 }
@@ -240,6 +249,7 @@ void TileRenderer::shade(Pass& pass) {
     const bool firstSample = pass.sx == 0 && pass.sy == 0;
     const bool lastSample = pass.sx == s - 1 && pass.sy == s - 1;
     const bool recordThis = c_.keepRecords && pass.sx == s / 2 && pass.sy == s / 2;
+    const bool idsThis = c_.keepIds && pass.sx == s / 2 && pass.sy == s / 2;
     bool onlyBackground[kMaxPackets];
     for (int p = 0; p < pass.packets; ++p) {
         // With one sample a packet that hit nothing is the background colour throughout: written
@@ -247,6 +257,7 @@ void TileRenderer::shade(Pass& pass) {
         onlyBackground[p] = s == 1 && !pass.anyHit[p];
         if (onlyBackground[p]) {
             if (recordThis) clearRecords(pass.valid[p], pass.bx[p], pass.by[p], fb_);
+            if (idsThis) writeIds(pass.valid[p], pass.hit[p], pass.rh[p].hit, pass.bx[p], pass.by[p], fb_);
             continue;
         }
         std::fill(std::begin(scratch.shadowed), std::end(scratch.shadowed), 0);
@@ -259,6 +270,7 @@ void TileRenderer::shade(Pass& pass) {
         if (recordThis)
             writeRecords(c_, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, pass.rh[p],
                          pass.bx[p], pass.by[p], fb_);
+        if (idsThis) writeIds(pass.valid[p], pass.hit[p], pass.rh[p].hit, pass.bx[p], pass.by[p], fb_);
     }
     if (!lastSample) return;
     // What accumulate() makes of a background lane: vec4(0) + clamp(background) * weight.

@@ -2,6 +2,7 @@
 // A triangle mesh as the back ends consume it: flat arrays, no topology. Both Embree and OpenGL
 // read these arrays as they are.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ struct TriangleMesh {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;      // one per vertex, unit length
     std::vector<glm::uvec3> triangles;
+    std::vector<std::uint32_t> materialSlots;  // one per triangle, or empty: every triangle slot 0
     MeshStats stats;
 
     std::size_t vertexCount() const { return positions.size(); }

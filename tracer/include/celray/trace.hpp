@@ -74,6 +74,8 @@ struct RenderStats {
     double seconds = 0.0;
     std::size_t primaryRays = 0;
     std::size_t shadowRays = 0;
+    std::size_t lineRays = 0;   // the feature-line pass's grid and bisection rays
+    double lineSeconds = 0.0;   // of seconds, the feature-line pass
 };
 
 // Validates the scene, builds its TraceScene and renders it. Throws Error("render interrupted")

@@ -1,0 +1,338 @@
+#include "tracer/embree/feature_lines.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <celray/error.hpp>
+#include "toon/base/timing.hpp"
+#include "tracer/embree/fresh_memory.hpp"
+#include "tracer/embree/line_features.hpp"
+#include "tracer/embree/worker_count.hpp"
+
+namespace celray {
+
+namespace {
+
+// 2^-6 of the grid spacing: the crossing's error is then under 1/128 pixel at quality 1, far
+// below what the 0.25 px width target can see, for six rays per crossing.
+constexpr int kBisectionSteps = 6;
+
+struct Crossing {
+    float t = -1.0f;  // where along the grid edge, 0-1; negative: no line crosses it
+    std::uint8_t kind = kLineNone;
+    std::uint32_t owner = kNoHit;
+};
+
+// A crossing on the grid edge from point (i, j) to (i + 1, j) ("across") or to (i, j + 1) ("down").
+struct EdgeCrossing {
+    int i;
+    Crossing crossing;
+};
+using CrossingRow = std::vector<EdgeCrossing>;  // sorted by i
+
+struct Grid {
+    int width = 0, height = 0, quality = 1;
+    // The surface ids per grid point: the framebuffer's hitIds at quality 1, traced otherwise.
+    const glm::uvec2* ids = nullptr;
+    std::vector<std::uint32_t> object, primitive;
+    std::vector<CrossingRow> across, down;  // per grid row
+    double x(double i) const { return (i + 0.5) / quality; }  // grid coordinate -> pixel units
+    double y(double j) const { return (j + 0.5) / quality; }
+    std::size_t index(int i, int j) const { return std::size_t(j) * std::size_t(width) + std::size_t(i); }
+    std::uint32_t objectAt(std::size_t k) const { return ids ? ids[k].x : object[k]; }
+    std::uint32_t primitiveAt(std::size_t k) const { return ids ? ids[k].y : primitive[k]; }
+};
+
+const Crossing* find(const CrossingRow& row, int i) {
+    const auto it = std::lower_bound(row.begin(), row.end(), i, [](const EdgeCrossing& e, int v) { return e.i < v; });
+    return it != row.end() && it->i == i ? &it->crossing : nullptr;
+}
+
+class Cancelled {};
+
+void checkCancel(const RenderOptions& options) {
+    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) throw Cancelled();
+}
+
+void traceGrid(Grid& grid, const LineFeatures& features, std::atomic<std::size_t>& rays, const RenderOptions& options) {
+    const std::size_t points = std::size_t(grid.width) * std::size_t(grid.height);
+    grid.object.resize(points);
+    grid.primitive.resize(points);
+    tbb::parallel_for(tbb::blocked_range<int>(0, grid.height, 4), [&](const tbb::blocked_range<int>& rows) {
+        checkCancel(options);
+        for (int j = rows.begin(); j != rows.end(); ++j)
+            for (int i = 0; i < grid.width; ++i) {
+                const LineSample s = features.trace(grid.x(i), grid.y(j));
+                grid.object[grid.index(i, j)] = s.object;
+                grid.primitive[grid.index(i, j)] = s.primitive;
+            }
+        rays += std::size_t(rows.size()) * std::size_t(grid.width);
+    });
+}
+
+// The grid points of one row, their surfaces computed only when an edge needs them.
+class SampleRow {
+public:
+    SampleRow(const Grid& grid, const LineFeatures& features) : grid_(grid), features_(features), samples_(std::size_t(grid.width)), ready_(std::size_t(grid.width)) {}
+    void reset(int j) {
+        j_ = j;
+        std::fill(ready_.begin(), ready_.end(), 0);
+    }
+    std::uint32_t object(int i) const { return grid_.objectAt(grid_.index(i, j_)); }
+    std::uint32_t primitive(int i) const { return grid_.primitiveAt(grid_.index(i, j_)); }
+    const LineSample& sample(int i) {
+        if (!ready_[std::size_t(i)]) {
+            samples_[std::size_t(i)] = features_.fromHit(object(i), primitive(i), grid_.x(i), grid_.y(j_));
+            ready_[std::size_t(i)] = 1;
+        }
+        return samples_[std::size_t(i)];
+    }
+    glm::dvec2 point(int i) const { return {grid_.x(i), grid_.y(j_)}; }
+
+private:
+    const Grid& grid_;
+    const LineFeatures& features_;
+    std::vector<LineSample> samples_;
+    std::vector<std::uint8_t> ready_;
+    int j_ = 0;
+};
+
+// The line between grid points a and b, and its crossing by bisection: the midpoint joins a's
+// side when it shows no line against a. Returns the rays traced.
+std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, SampleRow& rowB, int ib, CrossingRow& out,
+                         int edge) {
+    const std::uint32_t objectA = rowA.object(ia), objectB = rowB.object(ib);
+    if (objectA == objectB && (objectA == kNoHit || rowA.primitive(ia) == rowB.primitive(ib))) return 0;
+    LineSample a, b;
+    bool surfaces = features.needsSurfaces(objectA, objectB);
+    if (surfaces) {
+        a = rowA.sample(ia);
+        b = rowB.sample(ib);
+    } else {
+        a.object = objectA, b.object = objectB;  // an outline whose owner the ids alone decide
+        a.primitive = rowA.primitive(ia), b.primitive = rowB.primitive(ib);
+    }
+    const LineEvent event = features.classify(a, b);
+    if (!event) return 0;
+    const glm::dvec2 pa = rowA.point(ia), pb = rowB.point(ib);
+    double low = 0.0, high = 1.0;
+    for (int step = 0; step < kBisectionSteps; ++step) {
+        const double mid = 0.5 * (low + high);
+        const glm::dvec2 p = pa + (pb - pa) * mid;
+        const LineSample m = features.trace(p.x, p.y);
+        if (!surfaces && features.needsSurfaces(objectA, m.object)) {
+            a = rowA.sample(ia);  // the midpoint met a's object again: compare the surfaces
+            surfaces = true;
+        }
+        if (features.classify(a, m))
+            high = mid;
+        else
+            low = mid;
+    }
+    out.push_back({edge, {float(0.5 * (low + high)), event.kind, event.owner}});
+    return kBisectionSteps;
+}
+
+void findCrossings(Grid& grid, const LineFeatures& features, std::atomic<std::size_t>& rays, const RenderOptions& options) {
+    grid.across.assign(std::size_t(grid.height), {});
+    grid.down.assign(std::size_t(grid.height), {});
+    tbb::parallel_for(tbb::blocked_range<int>(0, grid.height, 8), [&](const tbb::blocked_range<int>& rows) {
+        checkCancel(options);
+        SampleRow first(grid, features), second(grid, features);
+        SampleRow* current = &first;
+        SampleRow* next = &second;
+        std::size_t traced = 0;
+        current->reset(rows.begin());
+        for (int j = rows.begin(); j != rows.end(); ++j) {
+            const bool below = j + 1 < grid.height;
+            if (below) next->reset(j + 1);
+            for (int i = 0; i < grid.width; ++i) {
+                if (i + 1 < grid.width) traced += findCrossing(features, *current, i, *current, i + 1, grid.across[std::size_t(j)], i);
+                if (below) traced += findCrossing(features, *current, i, *next, i, grid.down[std::size_t(j)], i);
+            }
+            std::swap(current, next);
+        }
+        rays += traced;
+    });
+}
+
+struct ContourPoint {
+    glm::dvec2 p;
+    const Crossing* crossing;
+};
+
+struct Segment {
+    glm::dvec2 a, b;
+    const Crossing* crossing;  // whose kind and owner the segment carries
+};
+
+// The contour of one grid cell from the crossings on its four edges (marching squares): two make
+// a segment, one a point (a line ending inside the cell), three or four a star to their centroid
+// (where lines meet).
+int cellSegments(const Grid& grid, int i, int j, const LineFeatures& features, Segment out[4]) {
+    ContourPoint points[4];
+    int n = 0;
+    const Crossing* top = find(grid.across[std::size_t(j)], i);
+    const Crossing* right = find(grid.down[std::size_t(j)], i + 1);
+    const Crossing* bottom = find(grid.across[std::size_t(j) + 1], i);
+    const Crossing* left = find(grid.down[std::size_t(j)], i);
+    if (top) points[n++] = {{grid.x(i + double(top->t)), grid.y(j)}, top};
+    if (right) points[n++] = {{grid.x(i + 1), grid.y(j + double(right->t))}, right};
+    if (bottom) points[n++] = {{grid.x(i + double(bottom->t)), grid.y(j + 1)}, bottom};
+    if (left) points[n++] = {{grid.x(i), grid.y(j + double(left->t))}, left};
+    if (n == 0) return 0;
+    if (n == 1) {
+        out[0] = {points[0].p, points[0].p, points[0].crossing};
+        return 1;
+    }
+    if (n == 2) {
+        const Crossing* a = points[0].crossing;
+        const Crossing* b = points[1].crossing;
+        const bool bWins = features.style(b->owner).priority > features.style(a->owner).priority;
+        out[0] = {points[0].p, points[1].p, bWins ? b : a};
+        return 1;
+    }
+    glm::dvec2 centre(0.0);
+    for (int k = 0; k < n; ++k) centre += points[k].p;
+    centre /= double(n);
+    for (int k = 0; k < n; ++k) out[k] = {points[k].p, centre, points[k].crossing};
+    return n;
+}
+
+double distanceToSegment(glm::dvec2 p, const Segment& s) {
+    const glm::dvec2 ab = s.b - s.a;
+    const double lengthSquared = glm::dot(ab, ab);
+    const double t = lengthSquared > 0.0 ? std::clamp(glm::dot(p - s.a, ab) / lengthSquared, 0.0, 1.0) : 0.0;
+    return glm::length(p - (s.a + ab * t));
+}
+
+// How much of a pixel (a box one pixel wide across the line) a band of this width covers when its
+// centre line passes at distance d from the pixel's centre: the box filter of the band, so half
+// coverage falls exactly at d = width / 2.
+double bandCoverage(double d, double width) {
+    const double half = 0.5 * width;
+    return std::max(0.0, std::min(d + 0.5, half) - std::max(d - 0.5, -half));
+}
+
+// The cells of cell row j (between grid rows j and j + 1) with a crossing on any edge.
+std::vector<int> activeCells(const Grid& grid, int j) {
+    std::vector<int> cells;
+    for (const EdgeCrossing& e : grid.across[std::size_t(j)]) cells.push_back(e.i);
+    for (const EdgeCrossing& e : grid.across[std::size_t(j) + 1]) cells.push_back(e.i);
+    for (const EdgeCrossing& e : grid.down[std::size_t(j)]) {
+        if (e.i > 0) cells.push_back(e.i - 1);
+        if (e.i + 1 < grid.width) cells.push_back(e.i);
+    }
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    return cells;
+}
+
+void drawCoverage(const Grid& grid, const LineFeatures& features, Framebuffer& fb, const RenderOptions& options) {
+    const int width = fb.width, height = fb.height;
+    std::vector<std::vector<int>> active(std::size_t(std::max(0, grid.height - 1)));
+    tbb::parallel_for(0, grid.height - 1, [&](int j) { active[std::size_t(j)] = activeCells(grid, j); });
+    const double reach = 0.5 * double(features.widest()) + 0.5;  // beyond it no band covers a pixel
+    const double q = grid.quality;
+    tbb::parallel_for(tbb::blocked_range<int>(0, height, 4), [&](const tbb::blocked_range<int>& rows) {
+        checkCancel(options);
+        std::vector<const Crossing*> owner(static_cast<std::size_t>(width), nullptr);
+        Segment segments[4];
+        for (int y = rows.begin(); y != rows.end(); ++y) {
+            const double py = y + 0.5;
+            float* strength = &fb.lineStrength[std::size_t(y) * std::size_t(width)];
+            std::fill(owner.begin(), owner.end(), nullptr);
+            const int firstRow = std::max(0, int(std::floor((py - reach) * q - 1.5)));
+            const int lastRow = std::min(grid.height - 2, int(std::ceil((py + reach) * q - 0.5)));
+            for (int j = firstRow; j <= lastRow; ++j) {
+                for (const int i : active[std::size_t(j)]) {
+                    const int n = cellSegments(grid, i, j, features, segments);
+                    const int x0 = std::max(0, int(std::floor(grid.x(i) - reach - 0.5)));
+                    const int x1 = std::min(width - 1, int(std::ceil(grid.x(i + 1) + reach - 0.5)));
+                    for (int x = x0; x <= x1; ++x) {
+                        const glm::dvec2 p(x + 0.5, py);
+                        for (int k = 0; k < n; ++k) {
+                            const Crossing* c = segments[k].crossing;
+                            const LineStyle& style = features.style(c->owner);
+                            const float s = float(bandCoverage(distanceToSegment(p, segments[k]), double(style.width)));
+                            if (s <= 0.0f) continue;
+                            const Crossing* held = owner[std::size_t(x)];
+                            if (s > strength[x] || (s == strength[x] && held && style.priority > features.style(held->owner).priority)) {
+                                strength[x] = s;
+                                owner[std::size_t(x)] = c;
+                            }
+                        }
+                    }
+                }
+            }
+            for (int x = 0; x < width; ++x) {
+                const Crossing* c = owner[std::size_t(x)];
+                if (!c) continue;
+                const std::size_t k = std::size_t(y) * std::size_t(width) + std::size_t(x);
+                fb.lineKind[k] = c->kind;
+                const glm::vec3 ink = features.style(c->owner).color;
+                glm::vec4& colour = fb.color[k];
+                colour = glm::vec4(glm::mix(glm::vec3(colour), ink, strength[x]), colour.a);
+            }
+        }
+    });
+}
+
+}  // namespace
+
+bool featureLinesUseRecords(const Scene& scene) {
+    if (!sceneDrawsLines(scene) || scene.image.samples % 2 == 0) return false;
+    for (const SceneObject& object : scene.objects) {
+        const LineStyle& style = object.lines ? *object.lines : scene.lines;
+        if (style.enabled && style.quality > 1) return false;
+    }
+    return true;
+}
+
+void drawFeatureLines(const Scene& scene, const TraceScene::Impl& traced, const RayCamera& camera, Framebuffer& fb,
+                      const RenderOptions& options, LineStats* stats) {
+    const auto start = std::chrono::steady_clock::now();
+    const LineFeatures features(scene, traced, camera, fb.height);
+    if (!features.anyEnabled()) {
+        fb.lineStrength = {};
+        fb.lineKind = {};
+        return;
+    }
+    const std::size_t pixels = std::size_t(fb.width) * std::size_t(fb.height);
+    allocatePlane(fb.lineStrength, pixels);
+    allocatePlane(fb.lineKind, pixels);
+
+    Grid grid;
+    grid.quality = features.quality();
+    grid.width = fb.width * grid.quality;
+    grid.height = fb.height * grid.quality;
+    const bool fromRecords = grid.quality == 1 && fb.hitIds.size() == pixels && featureLinesUseRecords(scene);
+    std::atomic<std::size_t> rays{0};
+    try {
+        tbb::task_arena arena(arenaConcurrency(options.threads));
+        arena.execute([&] {
+            if (fromRecords)
+                grid.ids = fb.hitIds.data();
+            else
+                traceGrid(grid, features, rays, options);
+            findCrossings(grid, features, rays, options);
+            drawCoverage(grid, features, fb, options);
+        });
+    } catch (const Cancelled&) {
+        throw Error("render interrupted");
+    }
+    if (stats) {
+        stats->rays = rays;
+        stats->crossings = 0;
+        for (const CrossingRow& row : grid.across) stats->crossings += row.size();
+        for (const CrossingRow& row : grid.down) stats->crossings += row.size();
+        stats->seconds = secondsSince(start);
+    }
+}
+
+}  // namespace celray

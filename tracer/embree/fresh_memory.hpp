@@ -1,0 +1,32 @@
+#pragma once
+// Private to tracer/embree: per-pixel planes allocated with transparent huge pages. A 1080p plane
+// is megabytes of fresh pages; faulting them in 2 MiB pieces instead of 4 KiB ones costs a
+// fraction of the time (the first touch of new memory is dear on virtual machines).
+#include <cstdint>
+#include <vector>
+
+#include <sys/mman.h>
+
+namespace celray {
+
+// Makes v hold n value-initialised elements in fresh memory advised for huge pages; keeps the
+// existing storage when it already has exactly n elements (only refilled then).
+template <class T>
+void allocatePlane(std::vector<T>& v, std::size_t n, const T& fill = T()) {
+    if (v.size() == n) {
+        std::fill(v.begin(), v.end(), fill);
+        return;
+    }
+    v = std::vector<T>();
+    v.reserve(n);
+#ifdef MADV_HUGEPAGE
+    constexpr std::uintptr_t kHuge = std::uintptr_t(1) << 21;
+    const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+    const std::uintptr_t end = begin + n * sizeof(T);
+    const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1), last = end & ~(kHuge - 1);
+    if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // advice only
+#endif
+    v.resize(n, fill);
+}
+
+}  // namespace celray
