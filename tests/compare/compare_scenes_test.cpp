@@ -4,8 +4,10 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "tests/support/test_support.hpp"
+#include "tracer/compare/compare_report.hpp"
 #include <celray/compare.hpp>
 #include <celray/error.hpp>
 #include <celray/procedural_meshes.hpp>
@@ -182,4 +184,37 @@ TEST(CompareScenes, AWrongTracerCameraIsUnexplainedNotDepthPrecision) {
     EXPECT_FALSE(result.passed());
     // Surfaces that moved are far apart in depth: only where two really meet can depth excuse a pixel.
     EXPECT_LT(m.count(PixelClass::DepthPrecision), m.unexplained() / 20);
+}
+
+TEST(CompareScenes, TheReportMeasuresTheWidthOfTheSeedsNVLine) {
+    Scene scene = loadSceneFile(sourceDir() + "/scenes/default.json").scene;
+    scene.image.width = 480;
+    scene.image.height = 270;
+    const CompareResult result = compare(scene);
+    // The seed's line is where N.V is at most the threshold: a band along every outline, wider
+    // where the surface turns away slowly. Its widths are real numbers of pixels, in order.
+    const LineWidthStats& nv = result.lineWidths[0];
+    EXPECT_GT(nv.count, 100u);
+    EXPECT_GT(nv.median, 1.0);
+    EXPECT_LT(nv.median, 40.0);
+    EXPECT_LE(nv.p5, nv.median);
+    EXPECT_LE(nv.median, nv.p95);
+    EXPECT_GT(nv.p5, 0.0);
+
+    const nlohmann::json report = nlohmann::json::parse(reportJson(result));
+    ASSERT_TRUE(report.contains("lineWidths"));
+    for (const char* series : {"silhouette", "outline", "crease", "depth", "material"}) {
+        ASSERT_TRUE(report["lineWidths"].contains(series)) << series;
+        const nlohmann::json& w = report["lineWidths"][series];
+        for (const char* key : {"count", "median", "p5", "p95", "mean", "rejected"}) EXPECT_TRUE(w.contains(key)) << series << " " << key;
+        if (w["count"].get<std::size_t>() == 0) {
+            EXPECT_EQ(w["median"].get<double>(), 0.0) << series;
+        } else {
+            EXPECT_GT(w["p5"].get<double>(), 0.0) << series;
+            EXPECT_LE(w["p5"].get<double>(), w["median"].get<double>()) << series;
+            EXPECT_LE(w["median"].get<double>(), w["p95"].get<double>()) << series;
+        }
+    }
+    EXPECT_EQ(report["lineWidths"]["silhouette"]["count"].get<std::size_t>(), nv.count);
+    EXPECT_DOUBLE_EQ(report["lineWidths"]["silhouette"]["median"].get<double>(), nv.median);
 }

@@ -156,6 +156,49 @@ TEST(PixelAnalysis, ShadowedTracedPixelsAreShadow) {
     EXPECT_EQ(c.classAt(1, 1), PixelClass::Shadow);
 }
 
+TEST(PixelAnalysis, DifferingPixelsUnderATracedLineAreLine) {
+    // The raster version draws no feature lines: a traced line over the shading is "line", never
+    // "unexplained", however dark, and however little of the pixel it covers.
+    Case c(4, 3);
+    std::vector<float> strength(c.records.size(), 0.0f);
+    strength[c.at(1, 1)] = 1.0f;
+    strength[c.at(2, 1)] = 0.05f;
+    c.setTrace(1, 1, 0);
+    c.setTrace(2, 1, 120);
+    c.setTrace(3, 1, 60);  // a difference with no line over it stays unexplained
+    const PixelAnalysis a = analyzePixels(c.raster, c.probe, c.trace, c.records, AnalysisSettings{}, {}, strength);
+    EXPECT_EQ(a.classes[c.at(1, 1)], PixelClass::Line);
+    EXPECT_EQ(a.classes[c.at(2, 1)], PixelClass::Line);
+    EXPECT_EQ(a.classes[c.at(3, 1)], PixelClass::Unexplained);
+    EXPECT_EQ(a.metrics.count(PixelClass::Line), 2u);
+    EXPECT_EQ(a.metrics.unexplained(), 1u);
+    // Without the line planes the same pixels are unexplained.
+    EXPECT_EQ(c.run().metrics.unexplained(), 3u);
+}
+
+TEST(PixelAnalysis, LineComesAfterTheGeometryClassesAndBeforeShadow) {
+    Case c(3, 3);
+    std::vector<float> strength(c.records.size(), 1.0f);
+    // Identical and rounding pixels under a line stay what they are.
+    c.setTrace(0, 0, 129);
+    // A shadowed pixel under a line is a line: its colour is the line's.
+    c.records[c.at(1, 1)].shadowed = true;
+    c.setTrace(1, 1, 0);
+    // An object edge that moved by less than a pixel is a coverage edge first.
+    c.traceBackground(2, 2);
+    c.rasterBackground(2, 1);
+    c.setTrace(2, 2, 0);
+    const PixelAnalysis a = analyzePixels(c.raster, c.probe, c.trace, c.records, AnalysisSettings{}, {}, strength);
+    EXPECT_EQ(a.classes[c.at(0, 1)], PixelClass::Identical);
+    EXPECT_EQ(a.classes[c.at(0, 0)], PixelClass::Rounding);
+    EXPECT_EQ(a.classes[c.at(1, 1)], PixelClass::Line);
+    EXPECT_EQ(a.classes[c.at(2, 2)], PixelClass::CoverageEdge);
+    EXPECT_LT(int(PixelClass::DepthPrecision), int(PixelClass::Line));
+    EXPECT_LT(int(PixelClass::Line), int(PixelClass::Shadow));
+    EXPECT_STREQ(pixelClassInfo(PixelClass::Line).key, "line");
+    EXPECT_THROW(analyzePixels(c.raster, c.probe, c.trace, c.records, AnalysisSettings{}, {}, std::vector<float>(4, 0.0f)), Error);
+}
+
 TEST(PixelAnalysis, SilhouetteAndBandBoundariesUseEachSidesThresholds) {
     // One pixel: no neighbours, so the boundaries are exactly epsilon wide.
     Case c(1, 1);

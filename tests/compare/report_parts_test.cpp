@@ -1,8 +1,12 @@
 // The report's parts on hand-made inputs: shares that never round to all or none, the labels of
-// side_by_side.png, and the list and zoomed crops of the unexplained pixels.
+// side_by_side.png, the list and zoomed crops of the unexplained pixels, and the line widths.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include "tracer/compare/compare_report.hpp"
 #include "tracer/compare/diff_images.hpp"
+#include "tracer/compare/line_width_plot.hpp"
+#include "tracer/compare/line_widths.hpp"
 #include "tracer/compare/label_font.hpp"
 #include "tracer/compare/percent.hpp"
 #include "tracer/compare/pixel_analysis.hpp"
@@ -135,4 +139,53 @@ TEST(PixelAnalysisReport, UnexplainedPixelsAreListedInRowOrderWithCrops) {
         white |= crop.at(x, centre)[0] == 255;
     }
     EXPECT_TRUE(black && white);
+}
+
+namespace {
+
+std::size_t occurrences(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t p = 0; (p = text.find(what, p)) != std::string::npos; p += what.size()) ++n;
+    return n;
+}
+
+}  // namespace
+
+TEST(PixelAnalysisReport, LineWidthsAreInTheJsonAndPlottedInTheHtml) {
+    CompareResult result;
+    result.analysis = Case(4, 4).run();
+    std::vector<float> outline;
+    for (int i = 0; i < 100; ++i) outline.push_back(1.5f + 0.01f * i);  // 1.5 to 2.49
+    result.lineWidths[1] = summarizeLineWidths(outline, 7);
+    result.lineWidths[0] = summarizeLineWidths({3.0f, 4.0f, 5.0f}, 0);
+
+    const nlohmann::json json = nlohmann::json::parse(reportJson(result));
+    const nlohmann::json& widths = json["lineWidths"];
+    EXPECT_EQ(widths.size(), 5u);
+    EXPECT_EQ(widths["outline"]["count"].get<int>(), 100);
+    EXPECT_EQ(widths["outline"]["rejected"].get<int>(), 7);
+    EXPECT_NEAR(widths["outline"]["median"].get<double>(), 1.995, 1e-5);
+    EXPECT_NEAR(widths["outline"]["p5"].get<double>(), 1.5495, 1e-5);
+    EXPECT_NEAR(widths["outline"]["p95"].get<double>(), 2.4405, 1e-5);
+    EXPECT_DOUBLE_EQ(widths["silhouette"]["median"].get<double>(), 4.0);
+    for (const char* none : {"crease", "depth", "material"}) {
+        EXPECT_EQ(widths[none]["count"].get<int>(), 0) << none;
+        EXPECT_EQ(widths[none]["median"].get<double>(), 0.0) << none;
+    }
+
+    const std::string html = reportHtml(result, {});
+    EXPECT_EQ(occurrences(html, "<svg"), 5u);  // a plot for every series, the empty ones say so
+    EXPECT_EQ(occurrences(html, "no line of this kind"), 3u);
+    EXPECT_NE(html.find("median 2.00 px, p5 1.55, p95 2.44"), std::string::npos);
+    EXPECT_NE(html.find("median 4.00 px, p5 3.10, p95 4.90"), std::string::npos);
+    EXPECT_EQ(html.find("http"), std::string::npos) << "the page loads nothing, the SVG needs no namespace URL";
+}
+
+TEST(PixelAnalysisReport, TheHistogramsBarsAddUpToTheSamples) {
+    // Widths 2.0 (x3) and 2.6 (x1): two bars of a quarter pixel, one three times the other's height.
+    const std::string svg = lineWidthHistogramSvg("crease", summarizeLineWidths({2.0f, 2.0f, 2.0f, 2.6f}, 0));
+    EXPECT_EQ(occurrences(svg, "fill=\"#6b8fc7\""), 2u);
+    EXPECT_NE(svg.find(">crease<"), std::string::npos);
+    EXPECT_NE(svg.find("4 samples"), std::string::npos);
+    EXPECT_EQ(occurrences(svg, "stroke=\"#c62828\""), 3u);  // p5, median, p95
 }

@@ -9,7 +9,8 @@ celray_library(celray_compare
     label_font.cpp
     pixel_crops.cpp
     base64.cpp
-    line_widths.cpp)
+    line_widths.cpp
+    line_width_plot.cpp)
 target_link_libraries(celray_compare
     PUBLIC celray_raster celray_embree celray_scene celray_shading
     PRIVATE nlohmann_json::nlohmann_json Threads::Threads)

@@ -5,6 +5,7 @@
 
 #include "toon/raster/raster_renderer.hpp"
 #include "tracer/compare/diff_images.hpp"
+#include "tracer/compare/line_widths.hpp"
 #include "tracer/compare/pixel_analysis.hpp"
 #include "tracer/embree/renderer.hpp"
 #include <celray/error.hpp>
@@ -111,11 +112,15 @@ CompareResult compareScenes(const Scene& rasterSceneIn, const Scene& traceSceneI
     const auto start = std::chrono::steady_clock::now();
     std::vector<const TriangleMesh*> meshes;
     for (const SceneObject& o : traceScene.objects) meshes.push_back(o.mesh.get());
-    result.analysis = analyzePixels(result.raster, probe, result.trace, framebuffer.records, run.settings, meshes);
+    result.analysis =
+        analyzePixels(result.raster, probe, result.trace, framebuffer.records, run.settings, meshes, framebuffer.lineStrength);
     result.diff = makeDiffImage(result.trace, result.analysis.classes);
     result.sideBySide = makeSideBySide(result.raster, result.trace, result.diff);
     result.unexplained = result.analysis.metrics.unexplained();
     stages.add("analysis", secondsSince(start));
+    const auto widthsStart = std::chrono::steady_clock::now();
+    result.lineWidths = measureAllLineWidths(framebuffer);
+    stages.add("line widths", secondsSince(widthsStart));
     return result;
 }
 

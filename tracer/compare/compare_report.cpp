@@ -10,6 +10,7 @@
 #include "toon/image/png_bytes.hpp"
 #include "toon/shading/toon_fields.hpp"
 #include "tracer/compare/base64.hpp"
+#include "tracer/compare/line_width_plot.hpp"
 #include "tracer/compare/percent.hpp"
 #include "tracer/compare/pixel_crops.hpp"
 
@@ -127,6 +128,34 @@ const char* const kAbScript = R"(<script>
 </script>
 )";
 
+json lineWidthsJson(const LineWidthReport& widths) {
+    json out = json::object();
+    for (int series = 0; series < kLineWidthSeriesCount; ++series) {
+        const LineWidthStats& w = widths[series];
+        out[lineWidthSeriesName(series)] = {{"count", w.count}, {"rejected", w.rejected}, {"median", w.median},
+                                            {"p5", w.p5},       {"p95", w.p95},           {"mean", w.mean}};
+    }
+    return out;
+}
+
+// A histogram per series, then their numbers in a table.
+void lineWidthsSection(std::ostringstream& h, const LineWidthReport& widths) {
+    h << "<h2>Line widths</h2>\n<p>Full width at half darkness across the traced image's lines, in pixels, sampled at every "
+         "place along them where the darkness crosses one half: the seed's N&middot;V line (its pixels as a mask) and each "
+         "feature line kind (its line strength).</p>\n<div class=\"images\">\n";
+    for (int series = 0; series < kLineWidthSeriesCount; ++series)
+        h << "<figure>" << lineWidthHistogramSvg(lineWidthSeriesName(series), widths[series]) << "</figure>\n";
+    h << "</div>\n<table>\n<tr><th class=\"l\">line</th><th>samples</th><th>median</th><th>p5</th><th>p95</th><th>mean</th>"
+         "<th>rejected</th></tr>\n";
+    for (int series = 0; series < kLineWidthSeriesCount; ++series) {
+        const LineWidthStats& w = widths[series];
+        h << "<tr><td class=\"l\">" << lineWidthSeriesName(series) << "</td><td>" << w.count << "</td>";
+        for (double v : {w.median, w.p5, w.p95, w.mean}) h << "<td>" << (w.count ? format("%.2f", v) : "&ndash;") << "</td>";
+        h << "<td>" << w.rejected << "</td></tr>\n";
+    }
+    h << "</table>\n";
+}
+
 }  // namespace
 
 std::string reportJson(const CompareResult& result) {
@@ -173,9 +202,12 @@ std::string reportJson(const CompareResult& result) {
                    {"psnr", "dB over RGB, peak 255; null when identical"},
                    {"maxDepthDelta", "window-space depth in [0, 1]; one 24-bit depth unit is 2^-24"},
                    {"depthBeyondSlack", "pixels on the same triangle in both whose depths differ by more than the float slack"},
+                   {"lineWidths", "pixels: full width at half darkness across the traced lines; count samples, "
+                                  "rejected crossings with no consistent opposite side"},
                    {"unexplainedPixels", "[x, y] from the top-left pixel, in row order, the first " + std::to_string(kListedPixels)}}},
         {"bandConfusion", {{"rows", "raster"}, {"columns", "trace"}, {"categories", categories}, {"counts", m.bandConfusion}}},
         {"classes", classes},
+        {"lineWidths", lineWidthsJson(result.lineWidths)},
         {"unexplainedPixels", {{"count", m.unexplained()}, {"pixels", unexplained}}},
         {"notes", run.notes},
         {"timings", timings},
@@ -263,6 +295,7 @@ std::string reportHtml(const CompareResult& result, const std::vector<EncodedIma
       << run.settings.depthTolerance << " (" << format("%.0f", run.settings.depthTolerance / kDepthUnit)
       << " units of 2<sup>-24</sup>) plus 1/256 of the depth's change to a neighbour pixel (sub-pixel vertex snapping).</p>\n";
     unexplainedSection(h, result);
+    lineWidthsSection(h, result.lineWidths);
 
     h << "<h2>Band confusion (rows: raster, columns: trace)</h2>\n<table>\n<tr><th></th>";
     for (int c = 0; c < kBandCategoryCount; ++c) h << "<th>" << bandCategoryName(c) << "</th>";

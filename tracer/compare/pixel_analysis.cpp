@@ -108,7 +108,7 @@ const char* bandCategoryName(int category) {
 
 PixelAnalysis analyzePixels(const Image8& raster, const raster::RasterProbe& probe, const Image8& trace,
                             const std::vector<PixelRecord>& records, const AnalysisSettings& settings,
-                            const std::vector<const TriangleMesh*>& meshes) {
+                            const std::vector<const TriangleMesh*>& meshes, const std::vector<float>& lineStrength) {
     const int width = trace.width, height = trace.height;
     const std::size_t n = std::size_t(width) * std::size_t(height);
     if (raster.width != width || raster.height != height || probe.width != width || probe.height != height)
@@ -117,6 +117,9 @@ PixelAnalysis analyzePixels(const Image8& raster, const raster::RasterProbe& pro
     if (raster.channels != 3 || trace.channels != 3) throw Error("compare: images must be RGB");
     if (records.size() != n || probe.intensity.size() != n || probe.depth.size() != n)
         throw Error("compare: per-pixel records are missing");
+    if (!lineStrength.empty() && lineStrength.size() != n)
+        throw Error("compare: the traced line strengths are " + std::to_string(lineStrength.size()) + " values for " +
+                    std::to_string(n) + " pixels");
 
     PixelAnalysis out;
     CompareMetrics& m = out.metrics;
@@ -194,6 +197,8 @@ PixelAnalysis analyzePixels(const Image8& raster, const raster::RasterProbe& pro
                 // Two surfaces the depth buffer cannot order: a depth test tie or a last-bit
                 // difference picked one on each side (background is no surface: it has no depth).
                 cls = PixelClass::DepthPrecision;
+            } else if (!lineStrength.empty() && lineStrength[i] > 0.0f) {
+                cls = PixelClass::Line;
             } else if (record.shadowed) {
                 cls = PixelClass::Shadow;
             } else if (nearAny(record.facing, probe.facing[i], coveredT, coveredR, {settings.traceToon.silhouetteThreshold},

@@ -15,9 +15,11 @@ namespace celray {
 // Images are RGB8 of the same size; records and probe hold one entry per pixel. meshes[i] is the
 // mesh of object i (the traced scene's), used to tell whether two triangles touch; without it two
 // triangles of one object count as touching only where each side sees the other's triangle next to
-// the pixel. Throws Error on mismatched sizes.
+// the pixel. lineStrength is the traced Framebuffer's (empty when it drew no feature lines): a
+// differing pixel under a line is class Line. Throws Error on mismatched sizes.
 PixelAnalysis analyzePixels(const Image8& raster, const raster::RasterProbe& probe, const Image8& trace,
                             const std::vector<PixelRecord>& records, const AnalysisSettings& settings,
-                            const std::vector<const TriangleMesh*>& meshes = {});
+                            const std::vector<const TriangleMesh*>& meshes = {},
+                            const std::vector<float>& lineStrength = {});
 
 }  // namespace celray

@@ -14,6 +14,7 @@ const PixelClassInfo& pixelClassInfo(PixelClass c) {
          "another surface at this pixel, within the 24-bit depth buffer's precision of the other side's (z-fighting, "
          "surfaces that cross)",
          {110, 220, 60}},
+        {"line", "line", "the tracer drew a feature line over this pixel; the raster version draws none", {150, 95, 45}},
         {"shadow", "shadow", "the tracer's shadow ray found the light blocked; the raster program casts no shadows",
          {70, 110, 255}},
         {"silhouette_boundary", "silhouette boundary", "N.V within epsilon of the silhouette threshold in either back end",

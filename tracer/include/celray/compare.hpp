@@ -17,6 +17,7 @@
 
 #include <celray/compare_metrics.hpp>
 #include <celray/image.hpp>
+#include <celray/line_width_stats.hpp>
 #include <celray/raster.hpp>
 #include <celray/scene.hpp>
 
@@ -51,6 +52,9 @@ struct CompareRun {
 struct CompareResult {
     Image8 raster, trace, diff, sideBySide;
     PixelAnalysis analysis;
+    // The traced image's line widths: the seed's N.V line (from the per-pixel records) and each
+    // feature line kind (from the line planes), in lineWidthSeriesName order.
+    LineWidthReport lineWidths;
     CompareRun run;
     std::size_t unexplained = 0;  // pixels no class explains (analysis.metrics.unexplained())
     bool passed() const { return unexplained == 0; }

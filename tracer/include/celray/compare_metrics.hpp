@@ -21,6 +21,9 @@
 //                        the traced depth's largest change to a 4-neighbour on the same object
 //                        (kDepthSnapFraction): which one wins the depth test there is rounding
 //                        (z-fighting, surfaces that cross), not a disagreement
+//   line                 the tracer drew a feature line over this pixel (its line strength is above
+//                        0); the raster version draws none. Before shadow: where a line is drawn,
+//                        the pixel's colour is mostly the line's, whatever the light under it
 //   shadow               the tracer's shadow rays are on and found this point's light blocked; the
 //                        seed's raster program casts no shadows
 //   silhouette boundary  |N.V - silhouetteThreshold| <= e_s in either back end
@@ -45,13 +48,14 @@ enum class PixelClass : std::uint8_t {
     Rounding,
     CoverageEdge,
     DepthPrecision,
+    Line,
     Shadow,
     SilhouetteBoundary,
     BandBoundary,
     Unexplained,
 };
 
-constexpr int kPixelClassCount = 8;
+constexpr int kPixelClassCount = 9;
 
 struct PixelClassInfo {
     const char* key;          // report.json key
