@@ -192,11 +192,11 @@ TEST(CompareScenes, TheReportMeasuresTheWidthOfTheSeedsNVLine) {
     scene.image.height = 270;
     const CompareResult result = compare(scene);
     // The seed's line is where N.V is at most the threshold: a band along every outline, wider
-    // where the surface turns away slowly. Its widths are real numbers of pixels, in order.
+    // where the surface turns away slowly. Its widths are numbers of pixels, in order.
     const LineWidthStats& nv = result.lineWidths[0];
     EXPECT_GT(nv.count, 100u);
-    EXPECT_GT(nv.median, 1.0);
-    EXPECT_LT(nv.median, 40.0);
+    EXPECT_GT(nv.median, 0.5);  // about a pixel at this size: the bunny, sphere and torus turn away fast
+    EXPECT_LT(nv.median, 10.0);
     EXPECT_LE(nv.p5, nv.median);
     EXPECT_LE(nv.median, nv.p95);
     EXPECT_GT(nv.p5, 0.0);

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/test_support.hpp"
 #include "tracer/compare/line_widths.hpp"
+#include <celray/procedural_meshes.hpp>
 #include <celray/error.hpp>
 
 using namespace celray;
@@ -193,4 +195,39 @@ TEST(LineWidths, WithoutLinesOrRecordsTheFramebufferHasNothingToMeasure) {
     EXPECT_THROW(measureSilhouetteWidths(noRecords), Error);
     const LineWidthReport all = measureAllLineWidths(noRecords);
     for (const LineWidthStats& s : all) EXPECT_EQ(s.count, 0u);
+}
+
+namespace {
+
+// The N.V <= t band of a sphere of radius r seen from distance d on its axis, in pixels of an image
+// `height` pixels high with vertical field of view fovy: a ring, from the silhouette (cos of the
+// angle from the axis = r/d) inward to where N.V = t. At angle theta from the axis a point's
+// N.V = (d cos theta - r) / |eye - point| and it is seen at tan(alpha) = r sin theta / (d - r cos theta).
+double sphereSilhouetteBand(double r, double d, double t, double fovyDegrees, int height) {
+    auto facing = [&](double c) { return (d * c - r) / std::sqrt(r * r + d * d - 2.0 * r * d * c); };
+    double lo = r / d, hi = 1.0;  // facing rises from 0 at the silhouette to 1 on the axis
+    for (int i = 0; i < 100; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (facing(mid) < t ? lo : hi) = mid;
+    }
+    auto tanAlpha = [&](double c) { return r * std::sqrt(1.0 - c * c) / (d - r * c); };
+    const double focal = 0.5 * height / std::tan(0.5 * fovyDegrees * kPi / 180.0);
+    return focal * (tanAlpha(r / d) - tanAlpha(lo));
+}
+
+}  // namespace
+
+TEST(LineWidths, TheSeedsLineOnASphereIsAsWideAsItsAnalyticBand) {
+    // A finely tessellated sphere, camera on its axis: the traced N.V mask is a ring whose width
+    // follows from the geometry alone: 2.0 pixels at 300x300, 4.0 at 600x600.
+    for (int size : {300, 600}) {
+        Scene scene = celray::testing::sceneWithMesh(makeSphere(glm::vec3(0.0f), 1.0f, 384, 192), size, size);
+        scene.camera.eye = glm::vec3(0.0f, 0.0f, 4.0f);
+        scene.camera.target = glm::vec3(0.0f);
+        const double expected = sphereSilhouetteBand(1.0, 4.0, scene.toon.silhouetteThreshold, scene.camera.fovy, size);
+        const LineWidthStats s = measureSilhouetteWidths(celray::testing::renderScene(scene));
+        EXPECT_GT(s.count, 500u) << size;
+        EXPECT_NEAR(s.median, expected, 0.3) << size << " px: the band is " << expected;
+        EXPECT_NEAR(s.p95, expected, 0.6) << size;
+    }
 }
