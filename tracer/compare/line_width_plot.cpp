@@ -11,7 +11,7 @@ namespace celray {
 namespace {
 
 constexpr int kWidth = 320, kHeight = 150;
-constexpr int kLeft = 10, kRight = 10, kTop = 34, kBottom = 22;  // room for the labels
+constexpr int kLeft = 10, kRight = 26, kTop = 36, kBottom = 22;  // room for the labels
 // Quarter-pixel bins show a binary line's staircase steps and an anti-aliased line's spread alike.
 constexpr double kBin = 0.25;
 
@@ -34,7 +34,7 @@ std::string lineWidthHistogramSvg(const std::string& name, const LineWidthStats&
           << "no line of this kind</text>\n</svg>";
         return s.str();
     }
-    s << "<text x=\"" << kWidth - kRight << "\" y=\"14\" font-size=\"11\" text-anchor=\"end\">" << stats.count
+    s << "<text x=\"" << kWidth - 10 << "\" y=\"14\" font-size=\"11\" text-anchor=\"end\">" << stats.count
       << " samples</text>\n";
 
     // The range: the 5th to 95th percentile with a pixel either side; the tails go in the end bins.
@@ -62,7 +62,7 @@ std::string lineWidthHistogramSvg(const std::string& name, const LineWidthStats&
     for (double tick = low; tick <= high + 1e-9; tick += step)
         s << "<text x=\"" << number(xOf(tick)) << "\" y=\"" << number(axisY + 14) << "\" font-size=\"10\" text-anchor=\"middle\">"
           << number(tick, "%.0f") << "</text>\n";
-    s << "<text x=\"" << kWidth - kRight << "\" y=\"" << kHeight - 2 << "\" font-size=\"9\" text-anchor=\"end\" fill=\"#555\">px"
+    s << "<text x=\"" << kWidth - 4 << "\" y=\"" << number(axisY + 14) << "\" font-size=\"10\" text-anchor=\"end\" fill=\"#555\">px"
       << "</text>\n";
 
     struct Marker {
@@ -73,7 +73,7 @@ std::string lineWidthHistogramSvg(const std::string& name, const LineWidthStats&
     const Marker markers[] = {{"p5", stats.p5, "3,2"}, {"median", stats.median, ""}, {"p95", stats.p95, "3,2"}};
     for (const Marker& m : markers) {
         const double x = xOf(m.value);
-        s << "<line x1=\"" << number(x) << "\" y1=\"" << kTop - 4 << "\" x2=\"" << number(x) << "\" y2=\"" << number(axisY)
+        s << "<line x1=\"" << number(x) << "\" y1=\"" << kTop << "\" x2=\"" << number(x) << "\" y2=\"" << number(axisY)
           << "\" stroke=\"#c62828\"" << (*m.dash ? std::string(" stroke-dasharray=\"") + m.dash + "\"" : "") << "/>\n";
     }
     s << "<text x=\"" << kLeft << "\" y=\"28\" font-size=\"11\" fill=\"#c62828\">median " << number(stats.median) << " px, p5 "
