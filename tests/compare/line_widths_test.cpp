@@ -1,5 +1,6 @@
 // The line-width measurement on images drawn analytically here: bands of known width around a line
 // or a circle, box-filtered (each pixel's value is the area of it the band covers) or binary.
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -101,6 +102,23 @@ TEST(LineWidths, BoxFilteredCirclesMeasureTheirWidth) {
         EXPECT_NEAR(s.median, width, 0.1) << "width " << width;
         EXPECT_NEAR(s.p95, width, 0.3) << "width " << width;
     }
+}
+
+TEST(LineWidths, ATentProfileMeasuresItsFullWidthAtHalfDarkness) {
+    // The stencil method's strength falls linearly from 1 on the edge to 0 at a distance a: a tent,
+    // half dark at a/2 either side, so its full width at half darkness is a. Sampled at the pixel
+    // centres, as a per-pixel strength is.
+    for (double a : {2.0, 4.0, 8.0})
+        for (double angle : {0.0, 30.0}) {
+            const Distance distance = straightLine(angle, 80.37, 79.81);
+            std::vector<float> image(std::size_t(kSize) * kSize);
+            for (int y = 0; y < kSize; ++y)
+                for (int x = 0; x < kSize; ++x)
+                    image[std::size_t(y) * kSize + x] = float(std::max(0.0, 1.0 - std::fabs(distance(x + 0.5, y + 0.5)) / a));
+            const LineWidthStats s = measureLineWidths(image, kSize, kSize);
+            EXPECT_NEAR(s.median, a, 0.1) << "half-base " << a << " at " << angle << " degrees";
+            EXPECT_NEAR(s.p95, a, 0.3) << "half-base " << a << " at " << angle << " degrees";
+        }
 }
 
 TEST(LineWidths, ABinaryBandOfFivePixelsMeasuresFive) {

@@ -39,8 +39,8 @@ struct LineWidthOptions {
 LineWidthStats measureLineWidths(const std::vector<float>& darkness, int width, int height,
                                  const LineWidthOptions& options = {});
 
-// The feature lines of one kind: lineStrength where lineKind has that bit, 0 elsewhere. Count 0
-// when the render drew no lines.
+// The feature lines of one kind: lineStrength where lineKind has that bit, 0 elsewhere (several
+// bits, kLineAllKinds for one, measure those kinds together). Count 0 when the render drew no lines.
 LineWidthStats measureLineWidths(const Framebuffer& framebuffer, LineKind kind, const LineWidthOptions& options = {});
 
 // The seed's N.V line: 1 where the pixel's record is a silhouette pixel, 0 elsewhere. Throws Error
