@@ -3,3 +3,4 @@ celray_test(report_parts_test SOURCES report_parts_test.cpp LIBS celray_compare 
 celray_test(compare_scenes_test SOURCES compare_scenes_test.cpp LIBS celray_compare nlohmann_json::nlohmann_json)
 celray_test(report_html_test SOURCES report_html_test.cpp LIBS nlohmann_json::nlohmann_json)
 celray_test(line_widths_test SOURCES line_widths_test.cpp LIBS celray_compare)
+celray_test(line_width_targets_test SOURCES line_width_targets_test.cpp LIBS celray_compare celray_raster)
