@@ -9,6 +9,8 @@ celray_library(celray_mesh
     mesh_file_obj.cpp
     vertex_normals.cpp
     mesh_topology.cpp
+    vertex_weld.cpp
+    mesh_info.cpp
     procedural_meshes.cpp
     mesh_library_version.cpp)
 target_link_libraries(celray_mesh PUBLIC celray_base glm::glm PRIVATE OpenMeshCore TBB::tbb)

@@ -1,5 +1,7 @@
 #include "toon/mesh/mesh_topology.hpp"
 
+#include "toon/mesh/edge_buckets.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <limits>
@@ -16,39 +18,19 @@ struct EdgeCounts {
     std::size_t boundary = 0, nonManifold = 0;
 };
 
-// Each edge (a, b), a < b, is filed under a: a counting sort by the smaller vertex, in two linear
-// passes, instead of sorting all 3T edge keys. A vertex's list is short (its valence, about six),
-// so it is sorted in place and runs of equal b are the uses of one edge. The counts are integers,
-// so the parallel sum does not depend on the thread count.
+// Edges are filed by their smaller vertex (edge_buckets.hpp); runs of equal larger vertex in a
+// bucket are the uses of one edge. The counts are integers, so the parallel sum does not depend on
+// the thread count.
 template <typename Offset>
 EdgeCounts countEdgeUses(std::size_t vertexCount, const std::vector<glm::uvec3>& triangles) {
-    std::vector<Offset> start(vertexCount + 1, 0);
-    for (const glm::uvec3& t : triangles) {
-        ++start[std::min(t.x, t.y) + 1];
-        ++start[std::min(t.y, t.z) + 1];
-        ++start[std::min(t.z, t.x) + 1];
-    }
-    for (std::size_t v = 0; v < vertexCount; ++v) start[v + 1] += start[v];
-    // Every slot is written below: no zero fill (it would touch 12 bytes a triangle twice).
-    const std::unique_ptr<std::uint32_t[]> other(new std::uint32_t[std::size_t(start[vertexCount])]);
-    {
-        std::vector<Offset> next(start.begin(), start.end() - 1);
-        auto file = [&](std::uint32_t a, std::uint32_t b) {
-            const std::uint32_t low = std::min(a, b), high = std::max(a, b);
-            other[std::size_t(next[low]++)] = high;
-        };
-        for (const glm::uvec3& t : triangles) {
-            file(t.x, t.y);
-            file(t.y, t.z);
-            file(t.z, t.x);
-        }
-    }
+    const EdgeBuckets<Offset, std::uint32_t> buckets = fileEdgesByLowerVertex<Offset, std::uint32_t>(
+        vertexCount, triangles, [](std::uint32_t, std::uint32_t high, std::size_t, int) { return high; });
     return tbb::parallel_reduce(
         tbb::blocked_range<std::size_t>(0, vertexCount, 1 << 12), EdgeCounts{},
         [&](const tbb::blocked_range<std::size_t>& range, EdgeCounts counts) {
             for (std::size_t v = range.begin(); v != range.end(); ++v) {
-                std::uint32_t* first = other.get() + std::size_t(start[v]);
-                std::uint32_t* last = other.get() + std::size_t(start[v + 1]);
+                std::uint32_t* first = buckets.begin(v);
+                std::uint32_t* last = buckets.end(v);
                 std::sort(first, last);
                 for (std::uint32_t* i = first; i != last;) {
                     std::uint32_t* j = i;
@@ -82,8 +64,13 @@ TopologySummary summarizeTopology(const std::vector<glm::vec3>& positions, const
     summary.nonManifoldEdges = counts.nonManifold;
     summary.closed = !triangles.empty() && summary.boundaryEdges == 0 && summary.nonManifoldEdges == 0;
 
+    summary.signedVolume = signedVolume(positions, triangles);
+    return summary;
+}
+
+double signedVolume(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles) {
     // Fixed-size chunks reduced in order keep the sum independent of the thread count.
-    summary.signedVolume = tbb::parallel_deterministic_reduce(
+    return tbb::parallel_deterministic_reduce(
         tbb::blocked_range<std::size_t>(0, triangles.size(), 1 << 14), 0.0,
         [&](const tbb::blocked_range<std::size_t>& range, double sum) {
             for (std::size_t i = range.begin(); i != range.end(); ++i) {
@@ -95,7 +82,6 @@ TopologySummary summarizeTopology(const std::vector<glm::vec3>& positions, const
             return sum;
         },
         [](double a, double b) { return a + b; });
-    return summary;
 }
 
 double normalWindingAgreement(const TriangleMesh& mesh) {

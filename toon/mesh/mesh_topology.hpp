@@ -18,6 +18,11 @@ struct TopologySummary {
 
 TopologySummary summarizeTopology(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles);
 
+// The volume enclosed, by the divergence theorem: exact for a closed mesh, positive when it is wound
+// outward (counter-clockwise seen from outside). Summed in fixed chunks, so any thread count gives
+// the same bits.
+double signedVolume(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles);
+
 // Positive when the vertex normals point the way the winding does (the usual case), negative when
 // they point against it; area weighted.
 double normalWindingAgreement(const TriangleMesh& mesh);
