@@ -8,6 +8,7 @@
 #include "tracer/cli/bench_command.hpp"
 #include "tracer/cli/command_support.hpp"
 #include "tracer/cli/compare_command.hpp"
+#include "tracer/cli/info_command.hpp"
 #include "tracer/cli/raster_command.hpp"
 #include "tracer/cli/render_command.hpp"
 #include "tracer/cli/usage_error.hpp"
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
     addRasterCommand(app, exitCode);
     addCompareCommand(app, exitCode);
     addBenchCommand(app, exitCode);
+    addInfoCommand(app, exitCode);
     installInterruptHandler();
     // After Ctrl-C whatever stopped the work (the render's cancel, a stage check, a failed write of
     // a removed temporary) is the interrupt; the one line says so.

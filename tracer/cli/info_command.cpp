@@ -1,0 +1,109 @@
+#include "tracer/cli/info_command.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "toon/base/timing.hpp"
+#include "tracer/cli/command_support.hpp"
+#include "tracer/cli/usage_error.hpp"
+#include <celray/mesh_info.hpp>
+#include <celray/mesh_loader.hpp>
+
+namespace celray::cli {
+
+namespace {
+
+struct InfoArguments {
+    std::string mesh;
+    float creaseAngle = kDefaultCreaseAngleDegrees;
+    bool json = false;
+    bool verbose = false;
+};
+
+// Shortest text that reads back as the same float or double (no "8.0000000001" noise for 8).
+std::string number(double value) {
+    char text[32];
+    for (int digits = 6; digits <= 17; ++digits) {
+        std::snprintf(text, sizeof text, "%.*g", digits, value);
+        if (std::strtod(text, nullptr) == value) break;
+    }
+    return text;
+}
+
+std::string point(const glm::vec3& p) { return number(p.x) + " " + number(p.y) + " " + number(p.z); }
+
+void printText(const std::string& file, const MeshInfo& info) {
+    std::printf("file                %s\n", file.c_str());
+    std::printf("vertices            %zu as stored, %zu welded by position\n", info.vertices, info.weldedVertices);
+    std::printf("triangles           %zu\n", info.triangles);
+    std::printf("edges               %zu\n", info.edges);
+    std::printf("border edges        %zu\n", info.borderEdges);
+    std::printf("non-manifold edges  %zu\n", info.nonManifoldEdges);
+    std::printf("crease edges        %zu (face normals more than %s degrees apart)\n", info.creaseEdges,
+                number(info.creaseAngleDegrees).c_str());
+    std::printf("winding flips       %zu edges\n", info.inconsistentEdges);
+    std::printf("closed              %s\n", info.closed ? "yes" : "no");
+    std::printf("signed volume       %s%s\n", number(info.signedVolume).c_str(), info.closed ? "" : " (not closed: not a volume)");
+    std::printf("bounds              %s to %s\n", point(info.boundsMin).c_str(), point(info.boundsMax).c_str());
+}
+
+void printJson(const std::string& file, const MeshInfo& info) {
+    auto vec = [](const glm::vec3& p) { return nlohmann::ordered_json::array({p.x, p.y, p.z}); };
+    // In the order the text lists them.
+    const nlohmann::ordered_json out = {
+        {"file", file},
+        {"vertices", info.vertices},
+        {"weldedVertices", info.weldedVertices},
+        {"triangles", info.triangles},
+        {"edges", info.edges},
+        {"borderEdges", info.borderEdges},
+        {"nonManifoldEdges", info.nonManifoldEdges},
+        {"creaseEdges", info.creaseEdges},
+        {"creaseAngle", info.creaseAngleDegrees},
+        {"windingFlipEdges", info.inconsistentEdges},
+        {"closed", info.closed},
+        {"signedVolume", info.signedVolume},
+        {"bounds", {{"min", vec(info.boundsMin)}, {"max", vec(info.boundsMax)}}},
+    };
+    std::printf("%s\n", out.dump(2).c_str());
+}
+
+int runInfo(const InfoArguments& args) {
+    // NaN passes any range check, so the test is written to fail for it.
+    if (!(args.creaseAngle >= 0.0f && args.creaseAngle <= 180.0f))
+        throw UsageError("--crease-angle " + number(args.creaseAngle) + ": expected degrees from 0 to 180");
+    StageTimer timer;
+    const LoadedMesh loaded = loadMesh(args.mesh);
+    timer.add("load", loaded.readSeconds);
+    timer.add("normals", loaded.normalSeconds);
+    printWarnings(loaded.warnings);
+    const auto start = std::chrono::steady_clock::now();
+    const MeshInfo info = describeMesh(*loaded.mesh, args.creaseAngle);
+    timer.add("topology", secondsSince(start));
+    if (args.json) printJson(args.mesh, info); else printText(args.mesh, info);
+    std::fflush(stdout);
+    timer.print(args.verbose);
+    return 0;
+}
+
+}  // namespace
+
+void addInfoCommand(CLI::App& app, int& exitCode) {
+    auto args = std::make_shared<InfoArguments>();
+    CLI::App* command = app.add_subcommand(
+        "info", "print a mesh file's vertices, triangles, border, non-manifold and crease edges, closedness, volume and bounds");
+    command->add_option("mesh", args->mesh, "mesh file (.obj .ply .off .stl)")->required();
+    command->add_option("--crease-angle", args->creaseAngle,
+                        "an edge is a crease where its two face normals differ by more than this, in degrees (default 30)");
+    command->add_flag("--json", args->json, "print the same as one JSON object");
+    command->add_flag("-v,--verbose", args->verbose, "time per stage on stderr");
+    command->callback([args, &exitCode] { exitCode = runInfo(*args); });
+}
+
+}  // namespace celray::cli
