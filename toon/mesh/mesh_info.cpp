@@ -55,8 +55,8 @@ WeldedTriangles weldTriangles(const TriangleMesh& mesh, const WeldedVertices& we
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
         const glm::uvec3& t = mesh.triangles[i];
         if (t.x >= vertexCount || t.y >= vertexCount || t.z >= vertexCount)
-            throw fileError(mesh.source, "triangle " + std::to_string(i) + " has a vertex index past the " +
-                                             std::to_string(vertexCount) + " vertices");
+            throw fileError(mesh.source, "triangle " + std::to_string(i) + " references a vertex past the last (" +
+                                             std::to_string(vertexCount) + " vertices)");
         const glm::uvec3 w(welded.index[t.x], welded.index[t.y], welded.index[t.z]);
         const bool distinct = w.x != w.y && w.y != w.z && w.z != w.x;
         if (!distinct && result.original.empty()) {

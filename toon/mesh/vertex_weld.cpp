@@ -1,41 +1,54 @@
 #include "toon/mesh/vertex_weld.hpp"
 
-#include <numeric>
-
-#include <tbb/parallel_sort.h>
+#include <cstring>
+#include <limits>
 
 namespace celray {
 
+namespace {
+
+// The bits of a position, with -0 made +0 so the two equal coordinates hash alike.
+struct PositionBits {
+    std::uint32_t x, y, z;
+};
+
+PositionBits bitsOf(const glm::vec3& p) {
+    const glm::vec3 q = p + glm::vec3(0.0f);  // -0 + 0 is +0
+    PositionBits bits;
+    std::memcpy(&bits.x, &q.x, 4);
+    std::memcpy(&bits.y, &q.y, 4);
+    std::memcpy(&bits.z, &q.z, 4);
+    return bits;
+}
+
+std::uint64_t hashOf(const PositionBits& b) {
+    std::uint64_t h = std::uint64_t(b.x) * 0x9E3779B97F4A7C15ull;
+    h ^= std::uint64_t(b.y) * 0xC2B2AE3D27D4EB4Full;
+    h ^= std::uint64_t(b.z) * 0x165667B19E3779F9ull;
+    return h ^ (h >> 31);
+}
+
+}  // namespace
+
 WeldedVertices weldByPosition(const std::vector<glm::vec3>& positions) {
-    const std::size_t n = positions.size();
-    // Sorting by position, ties by index, is a total order: the parallel sort gives one result,
-    // and each run of equal positions starts at its smallest index.
-    std::vector<std::uint32_t> order(n);
-    std::iota(order.begin(), order.end(), 0u);
-    tbb::parallel_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-        const glm::vec3& p = positions[a];
-        const glm::vec3& q = positions[b];
-        if (p.x != q.x) return p.x < q.x;
-        if (p.y != q.y) return p.y < q.y;
-        if (p.z != q.z) return p.z < q.z;
-        return a < b;
-    });
-    std::vector<std::uint32_t> first(n);
-    for (std::size_t i = 0; i < n;) {
-        std::size_t j = i;
-        while (j < n && positions[order[j]] == positions[order[i]]) first[order[j++]] = order[i];
-        i = j;
-    }
+    // One serial pass with an open-addressing table of the first vertex at each position: linear
+    // time (a sort of the positions took four times as long on a 1M-triangle sphere), and the
+    // order of first appearance comes for free.
+    std::size_t capacity = 16;
+    while (capacity < 2 * positions.size()) capacity *= 2;
+    constexpr std::uint32_t kEmpty = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> table(capacity, kEmpty);  // welded index, or empty
     WeldedVertices welded;
-    welded.index.resize(n);
-    // A vertex's first occurrence is at or before it, so its entry is known when it is reached.
-    for (std::size_t v = 0; v < n; ++v) {
-        if (first[v] == v) {
-            welded.index[v] = std::uint32_t(welded.positions.size());
-            welded.positions.push_back(positions[v]);
-        } else {
-            welded.index[v] = welded.index[first[v]];
+    welded.index.resize(positions.size());
+    for (std::size_t v = 0; v < positions.size(); ++v) {
+        const glm::vec3& p = positions[v];
+        std::size_t slot = std::size_t(hashOf(bitsOf(p))) & (capacity - 1);
+        while (table[slot] != kEmpty && welded.positions[table[slot]] != p) slot = (slot + 1) & (capacity - 1);
+        if (table[slot] == kEmpty) {
+            table[slot] = std::uint32_t(welded.positions.size());
+            welded.positions.push_back(p);
         }
+        welded.index[v] = table[slot];
     }
     return welded;
 }

@@ -15,7 +15,7 @@ struct WeldedVertices {
 };
 
 // Exact equality of coordinates (-0 and +0 are equal): a weld with a tolerance is not transitive
-// and would join separate vertices of a fine mesh. The result is the same for any thread count.
+// and would join separate vertices of a fine mesh.
 WeldedVertices weldByPosition(const std::vector<glm::vec3>& positions);
 
 }  // namespace celray

@@ -19,6 +19,7 @@
 #include <celray/image_file.hpp>
 #include <celray/material.hpp>
 #include <celray/mesh.hpp>
+#include <celray/mesh_info.hpp>
 #include <celray/mesh_loader.hpp>
 #include <celray/procedural_meshes.hpp>
 #include <celray/raster.hpp>
