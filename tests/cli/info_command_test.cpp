@@ -132,4 +132,6 @@ TEST(InfoCommand, ACreaseAngleOutOfRangeIsAUsageError) {
     }
     const Outcome missing = runCelray("info");
     EXPECT_EQ(missing.exitCode, 2) << missing.output;
+    EXPECT_EQ(missing.lines(), (std::vector<std::string>{"celray: info: the mesh argument is required", "try: celray info --help"}))
+        << missing.output;
 }
