@@ -78,6 +78,7 @@ TEST(InfoCommand, JsonHoldsTheSameNumbers) {
     EXPECT_EQ(info["nonManifoldEdges"], 0);
     EXPECT_EQ(info["creaseEdges"], 12);
     EXPECT_EQ(info["creaseAngle"], 89.5);
+    EXPECT_EQ(info["windingFlipEdges"], 0);
     EXPECT_EQ(info["closed"], true);
     EXPECT_EQ(info["signedVolume"], 8.0);
     EXPECT_EQ(info["bounds"]["min"], nlohmann::json::array({-1.0, -1.0, -1.0}));

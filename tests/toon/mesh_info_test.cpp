@@ -115,7 +115,7 @@ TEST(MeshInfo, CubeHasTwelveCreasesBelowNinetyDegreesAndNoneAbove) {
         EXPECT_EQ(info.edges, 18u);  // 12 cube edges and 6 face diagonals
         EXPECT_EQ(info.borderEdges, 0u);
         EXPECT_EQ(info.nonManifoldEdges, 0u);
-        EXPECT_EQ(info.inconsistentEdges, 0u);
+        EXPECT_EQ(info.windingFlipEdges, 0u);
         EXPECT_EQ(info.creaseEdges, 12u);
         EXPECT_FLOAT_EQ(info.creaseAngleDegrees, 30.0f);
         EXPECT_TRUE(info.closed);
@@ -145,7 +145,7 @@ TEST(MeshInfo, AWindingFlipIsCountedAndMakesNoCrease) {
     TriangleMesh mesh = cube(2.0f, false);
     std::swap(mesh.triangles[0].y, mesh.triangles[0].z);  // half of one face wound inward
     const MeshInfo info = describeMesh(mesh);
-    EXPECT_EQ(info.inconsistentEdges, 3u);  // its diagonal and its two cube edges
+    EXPECT_EQ(info.windingFlipEdges, 3u);  // its diagonal and its two cube edges
     EXPECT_EQ(info.creaseEdges, 12u);
     EXPECT_TRUE(info.closed);
 }

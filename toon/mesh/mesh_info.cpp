@@ -32,7 +32,7 @@ struct EdgeUse {
 };
 
 struct ChunkResult {
-    std::size_t edges = 0, border = 0, nonManifold = 0, crease = 0, inconsistent = 0;
+    std::size_t edges = 0, border = 0, nonManifold = 0, crease = 0, windingFlips = 0;
     std::vector<FeatureEdge> featureEdges;
 };
 
@@ -94,7 +94,7 @@ public:
                 ++out.nonManifold;
             } else {
                 const bool sameWay = runsUpward(i[0].slot, low) == runsUpward(i[1].slot, low);
-                if (sameWay) ++out.inconsistent;
+                if (sameWay) ++out.windingFlips;
                 if (isCrease(i[0].slot, i[1].slot, sameWay)) {
                     kind = kCreaseEdge;
                     ++out.crease;
@@ -180,7 +180,7 @@ MeshInfo describeMesh(const TriangleMesh& mesh, float creaseAngleDegrees) {
         info.borderEdges += chunk.border;
         info.nonManifoldEdges += chunk.nonManifold;
         info.creaseEdges += chunk.crease;
-        info.inconsistentEdges += chunk.inconsistent;
+        info.windingFlipEdges += chunk.windingFlips;
         info.featureEdges.insert(info.featureEdges.end(), chunk.featureEdges.begin(), chunk.featureEdges.end());
     }
     info.closed = !triangles.triangles.empty() && info.borderEdges == 0 && info.nonManifoldEdges == 0;

@@ -47,7 +47,7 @@ void printText(const std::string& file, const MeshInfo& info) {
     std::printf("non-manifold edges  %zu\n", info.nonManifoldEdges);
     std::printf("crease edges        %zu (face normals more than %s degrees apart)\n", info.creaseEdges,
                 number(info.creaseAngleDegrees).c_str());
-    std::printf("winding flips       %zu edges\n", info.inconsistentEdges);
+    std::printf("winding flips       %zu edges\n", info.windingFlipEdges);
     std::printf("closed              %s\n", info.closed ? "yes" : "no");
     std::printf("signed volume       %s%s\n", number(info.signedVolume).c_str(), info.closed ? "" : " (not closed: not a volume)");
     std::printf("bounds              %s to %s\n", point(info.boundsMin).c_str(), point(info.boundsMax).c_str());
@@ -66,7 +66,7 @@ void printJson(const std::string& file, const MeshInfo& info) {
         {"nonManifoldEdges", info.nonManifoldEdges},
         {"creaseEdges", info.creaseEdges},
         {"creaseAngle", info.creaseAngleDegrees},
-        {"windingFlipEdges", info.inconsistentEdges},
+        {"windingFlipEdges", info.windingFlipEdges},
         {"closed", info.closed},
         {"signedVolume", info.signedVolume},
         {"bounds", {{"min", vec(info.boundsMin)}, {"max", vec(info.boundsMax)}}},

@@ -41,7 +41,7 @@ struct MeshInfo {
     std::size_t creaseEdges = 0;
     // Edges whose two triangles run them the same way: the winding flips there. Their dihedral
     // angle is measured with one normal reversed, so a flip alone makes no crease.
-    std::size_t inconsistentEdges = 0;
+    std::size_t windingFlipEdges = 0;
     bool closed = false;             // every edge has exactly two triangles
     double signedVolume = 0.0;       // exact for a closed mesh; negative: wound inward
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};
