@@ -273,6 +273,15 @@ TEST(GoldenImages, ReadmeDefaultPictureIsCurrent) {
     expectMatchesGolden("default.png", image, traceThreshold(image.width, image.height));
 }
 
+// celray render scenes/default.json --lines --shadows: the seed look with feature lines.
+TEST(GoldenImages, ReadmeDefaultWithLinesPictureIsCurrent) {
+    Scene scene = bundledScene("default");
+    scene.lines.enabled = true;
+    scene.shadows = true;
+    const Image8 image = traced(scene);
+    expectMatchesGolden("default_lines.png", image, traceThreshold(image.width, image.height));
+}
+
 TEST(GoldenImages, ReadmeSideBySidePictureIsCurrent) {
     CompareOptions options;
     options.raster = softwareRaster();

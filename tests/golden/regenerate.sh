@@ -3,6 +3,7 @@
 #   scenes/images/golden/<scene>.png          celray render scenes/<scene>.json   (every bundled scene)
 #   scenes/images/golden/<scene>_raster.png   celray raster scenes/<scene>.json
 #   scenes/images/default.png                 celray render scenes/default.json   (the README's picture)
+#   scenes/images/default_lines.png           celray render scenes/default.json --lines --shadows
 #   scenes/images/compare_side_by_side.png    side_by_side.png of celray compare scenes/default.json
 # Each at the scene's own size. scenes/images/bench.png is a measured plot and is left alone.
 #
@@ -51,6 +52,7 @@ for scene in "${scenes[@]}"; do
   "$celray" raster "${gl[@]}" "$scene" -o "$work/golden/${name}_raster.png"
 done
 "$celray" render scenes/default.json -o "$work/default.png"
+"$celray" render scenes/default.json --lines --shadows -o "$work/default_lines.png"
 # compare exits 1 when a pixel is unexplained: a real raster/trace disagreement, which must be
 # fixed, not frozen into the README picture.
 if ! "$celray" compare "${gl[@]}" scenes/default.json -o "$work/compare" >"$work/compare.log"; then
@@ -64,11 +66,12 @@ mkdir -p scenes/images/golden
 rm -f scenes/images/golden/*.png
 cp "$work"/golden/*.png scenes/images/golden/
 cp "$work/default.png" scenes/images/default.png
+cp "$work/default_lines.png" scenes/images/default_lines.png
 cp "$work/compare/side_by_side.png" scenes/images/compare_side_by_side.png
 
 echo "wrote:"
 total=0
-for file in scenes/images/golden/*.png scenes/images/default.png scenes/images/compare_side_by_side.png; do
+for file in scenes/images/golden/*.png scenes/images/default.png scenes/images/default_lines.png scenes/images/compare_side_by_side.png; do
   bytes=$(stat -c %s "$file")
   total=$((total + bytes))
   printf '  %-45s %6d KB\n' "$file" $(((bytes + 1023) / 1024))
