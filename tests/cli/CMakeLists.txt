@@ -6,3 +6,4 @@ celray_test(bare_mesh_test SOURCES bare_mesh_test.cpp LIBS celray_cli)
 celray_test(usage_errors_test SOURCES usage_errors_test.cpp)
 # celray info: mesh topology counts as text and JSON, and its errors.
 celray_test(info_command_test SOURCES info_command_test.cpp LIBS nlohmann_json::nlohmann_json)
+celray_test(lines_options_test SOURCES lines_options_test.cpp LIBS celray_image celray_oiio)

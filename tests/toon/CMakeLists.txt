@@ -7,3 +7,4 @@ celray_test(raster_render_test SOURCES raster_render_test.cpp LIBS celray_raster
 celray_test(toon_fields_test SOURCES toon_fields_test.cpp LIBS celray_shading celray_scene)
 celray_test(framing_test SOURCES framing_test.cpp LIBS celray_scene celray_mesh)
 celray_test(mesh_info_test SOURCES mesh_info_test.cpp LIBS celray_mesh OpenMeshCore TBB::tbb)
+celray_test(scene_lines_test SOURCES scene_lines_test.cpp LIBS celray_scene)

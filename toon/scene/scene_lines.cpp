@@ -35,7 +35,8 @@ void readLineStyle(const json& value, const std::string& path, const std::string
         style.enabled = value.get<bool>();
         return;
     }
-    const ObjectReader r(value, path, source);  // refuses anything but an object
+    if (!value.is_object()) throw fileError(source, path + ": expected true, false or an object of line settings, got " + ObjectReader::typeName(value));
+    const ObjectReader r(value, path, source);
     style.enabled = true;
     r.boolean("enabled", style.enabled);
     r.number("width", style.width);

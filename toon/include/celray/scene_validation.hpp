@@ -28,6 +28,10 @@ void validateImageSettings(const ImageSettings& image, const std::string& source
 
 // Camera, image, light (not at the eye, which leaves the seed's light direction undefined), toon
 // thresholds, and the extent of every object, the eye and the light (kMax...Coordinate).
+// A line style's values within the scene file's limits; `where` names it ("lines",
+// "objects[2].lines"). Throws Error("<source>: <where>: <what>").
+void validateLineStyle(const LineStyle& style, const std::string& source, const std::string& where);
+
 void validateScene(const Scene& scene);
 
 }  // namespace celray
