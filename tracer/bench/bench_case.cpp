@@ -38,6 +38,7 @@ std::vector<const TriangleMesh*> distinctMeshes(const Scene& scene) {
 struct FrameSamples {
     std::vector<double> single, limit, render, renderReused, shadows, limitOne, limitTwo, renderOne, renderTwo;
     std::vector<double> singleCpu, limitCpu, renderCpu, shadowsCpu;
+    std::vector<double> lines, linesCpu;
 };
 
 double processCpuSeconds() {
@@ -65,6 +66,19 @@ double renderSeconds(const Scene& scene, const TraceScene& traced, int threads, 
     render(withShadows, traced, options, &stats);
     if (keep) *keep = stats;
     return stats.seconds;
+}
+
+// The frame with feature lines of every kind at the 2 px, the seed's N.V line left on.
+double linesSeconds(const Scene& scene, const TraceScene& traced, int threads, RenderStats* keep) {
+    Scene withLines = scene;
+    withLines.lines.enabled = true;
+    withLines.lines.width = 2.0f;
+    withLines.lines.kinds = kLineAllKinds;
+    for (SceneObject& object : withLines.objects) object.lines.reset();
+    RenderOptions options;
+    options.threads = threads;
+    render(withLines, traced, options, keep);
+    return keep->seconds;
 }
 
 }  // namespace
@@ -142,6 +156,8 @@ BenchCase runBenchCase(const std::string& path, const std::string& label, const 
         s.renderReused.push_back(stats.seconds);
         timed(s.shadows, s.shadowsCpu, [&] { return renderSeconds(scene, *traced, options.threads, true, &stats); });
         out.shadowRays = stats.shadowRays;
+        timed(s.lines, s.linesCpu, [&] { return linesSeconds(scene, *traced, options.threads, &stats); });
+        out.lineRays = stats.lineRays;
         s.limitOne.push_back(tracePrimaryRays(scene, *traced, TraversalMode::Packet16, 1).seconds);
         s.limitTwo.push_back(tracePrimaryRays(scene, *traced, TraversalMode::Packet16, 2).seconds);
         s.renderOne.push_back(renderSeconds(scene, *traced, 1, false));
@@ -156,6 +172,8 @@ BenchCase runBenchCase(const std::string& path, const std::string& label, const 
     out.limitCpu = summarize(s.limitCpu);
     out.renderCpu = summarize(s.renderCpu);
     out.shadowsCpu = summarize(s.shadowsCpu);
+    out.lines = summarize(s.lines);
+    out.linesCpu = summarize(s.linesCpu);
     out.limitOne = summarize(s.limitOne);
     out.limitTwo = summarize(s.limitTwo);
     out.renderOne = summarize(s.renderOne);

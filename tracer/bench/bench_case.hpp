@@ -39,12 +39,13 @@ struct BenchCase {
     TimingSummary render;                 // celray's render(): framebuffer, trace, shade
     TimingSummary renderReused;           // renderInto() a kept framebuffer
     TimingSummary shadows;                // render() with shadow rays
+    TimingSummary lines, linesCpu;        // render() with feature lines of every kind, 2 px wide
     // The process's CPU time (all threads) for the same frames: on a machine others are using,
     // wall time includes waiting for a core, CPU time mostly does not.
     TimingSummary singleCpu, limitCpu, renderCpu, shadowsCpu;
     TimingSummary limitOne, limitTwo;     // the limit with one and two threads
     TimingSummary renderOne, renderTwo;   // render() with one and two threads
-    std::size_t primaryRays = 0, shadowRays = 0;
+    std::size_t primaryRays = 0, shadowRays = 0, lineRays = 0;
     RasterTiming raster;
 
     std::size_t meshBytes = 0;       // positions, normals and indices of every distinct mesh

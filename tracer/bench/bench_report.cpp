@@ -58,12 +58,15 @@ std::vector<Row> tableRows() {
         {"render: trace+shade+fb (ms)", [](const BenchCase& c) { return milliseconds(c.render); }, ""},
         {"render, framebuffer kept (ms)", [](const BenchCase& c) { return milliseconds(c.renderReused); }, ""},
         {"render with shadows (ms)", [](const BenchCase& c) { return milliseconds(c.shadows); }, ""},
+        {"render with lines, 2 px (ms)", [](const BenchCase& c) { return milliseconds(c.lines); }, ""},
         {"raster frame (ms)", [](const BenchCase& c) { return c.raster.available ? milliseconds(c.raster.frameSeconds) : "n/a"; }, ""},
         {"render / limit", [](const BenchCase& c) { return ratio(c.render.median, c.limit.median); }, "<= 1.15 at 1m"},
         {"  same, CPU time", [](const BenchCase& c) { return ratio(c.renderCpu.median, c.limitCpu.median); }, ""},
         {"render kept fb / limit", [](const BenchCase& c) { return ratio(c.renderReused.median, c.limit.median); }, ""},
         {"shadows / limit", [](const BenchCase& c) { return ratio(c.shadows.median, c.limit.median); }, "<= 2.2"},
         {"  same, CPU time", [](const BenchCase& c) { return ratio(c.shadowsCpu.median, c.limitCpu.median); }, ""},
+        {"lines / render", [](const BenchCase& c) { return ratio(c.lines.median, c.render.median); }, "<= 1.6 at 1m"},
+        {"  same, CPU time", [](const BenchCase& c) { return ratio(c.linesCpu.median, c.renderCpu.median); }, ""},
         {"intersect1 / intersect16", [](const BenchCase& c) { return ratio(c.single.median, c.limit.median); }, ">= 3"},
         {"  same, CPU time", [](const BenchCase& c) { return ratio(c.singleCpu.median, c.limitCpu.median); }, ""},
         {"raster / render", [](const BenchCase& c) { return c.raster.available ? ratio(rasterSeconds(c), c.render.median) : "n/a"; },
@@ -75,6 +78,7 @@ std::vector<Row> tableRows() {
         {"Mrays/s, render", [](const BenchCase& c) { return mrays(c.primaryRays, c.render.median); }, ""},
         {"Mrays/s, render with shadows", [](const BenchCase& c) { return mrays(c.primaryRays + c.shadowRays, c.shadows.median); }, ""},
         {"shadow rays", [](const BenchCase& c) { return std::to_string(c.shadowRays); }, ""},
+        {"line rays", [](const BenchCase& c) { return std::to_string(c.lineRays); }, ""},
         {"mesh arrays (MiB)", [](const BenchCase& c) { return megabytes(c.meshBytes); }, ""},
         {"embree: built / peak (MiB)", [](const BenchCase& c) { return megabytes(c.embreeBytes) + " / " + megabytes(c.embreePeakBytes); }, ""},
         {"RSS before load (MiB)", [](const BenchCase& c) { return megabytes(c.baselineBytes); }, ""},
@@ -130,7 +134,8 @@ const std::vector<std::string>& csvColumns() {
         "intersect1_s", "limit_intersect16_s", "render_s", "render_kept_fb_s", "render_shadows_s", "limit_1thread_s",
         "limit_2threads_s", "render_1thread_s", "render_2threads_s", "raster_frame_s", "intersect1_cpu_s", "limit_cpu_s",
         "render_cpu_s", "render_shadows_cpu_s", "primary_rays", "shadow_rays",
-        "mesh_bytes", "embree_bytes", "embree_peak_bytes", "rss_before_bytes", "rss_peak_setup_bytes", "rss_peak_bytes"};
+        "mesh_bytes", "embree_bytes", "embree_peak_bytes", "rss_before_bytes", "rss_peak_setup_bytes", "rss_peak_bytes",
+        "render_lines_s", "render_lines_cpu_s", "line_rays"};
     return columns;
 }
 
@@ -149,7 +154,8 @@ std::string formatCsv(const std::vector<BenchCase>& cases) {
             << csvSeconds(c.limitCpu) << ',' << csvSeconds(c.renderCpu) << ',' << csvSeconds(c.shadowsCpu) << ',' << c.primaryRays
             << ',' << c.shadowRays
             << ',' << c.meshBytes << ',' << c.embreeBytes << ',' << c.embreePeakBytes << ',' << c.baselineBytes << ','
-            << c.setupPeakBytes << ',' << c.peakBytes << "\n";
+            << c.setupPeakBytes << ',' << c.peakBytes << ',' << csvSeconds(c.lines) << ',' << csvSeconds(c.linesCpu) << ','
+            << c.lineRays << "\n";
     }
     return out.str();
 }

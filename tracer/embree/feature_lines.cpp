@@ -5,6 +5,9 @@
 #include <chrono>
 #include <cmath>
 
+#include <memory>
+
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -141,11 +144,15 @@ std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, 
 void findCrossings(Grid& grid, const LineFeatures& features, std::atomic<std::size_t>& rays, const RenderOptions& options) {
     grid.across.assign(std::size_t(grid.height), {});
     grid.down.assign(std::size_t(grid.height), {});
+    tbb::enumerable_thread_specific<std::pair<std::unique_ptr<SampleRow>, std::unique_ptr<SampleRow>>> buffers;
     tbb::parallel_for(tbb::blocked_range<int>(0, grid.height, 8), [&](const tbb::blocked_range<int>& rows) {
         checkCancel(options);
-        SampleRow first(grid, features), second(grid, features);
-        SampleRow* current = &first;
-        SampleRow* next = &second;
+        // Each worker keeps its two rows of samples for every chunk it runs: fresh ones per chunk
+        // would be megabytes of newly mapped pages per frame (a row of 1920 samples is 140 KiB).
+        auto& rowPair = buffers.local();
+        if (!rowPair.first) rowPair = {std::make_unique<SampleRow>(grid, features), std::make_unique<SampleRow>(grid, features)};
+        SampleRow* current = rowPair.first.get();
+        SampleRow* next = rowPair.second.get();
         std::size_t traced = 0;
         current->reset(rows.begin());
         for (int j = rows.begin(); j != rows.end(); ++j) {

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <tbb/parallel_for.h>
-
 namespace celray {
 
 namespace {
@@ -31,29 +29,7 @@ LineFeatures::LineFeatures(const Scene& scene, const TraceScene::Impl& traced, c
         widest_ = std::max(widest_, style.width);
         quality_ = std::max(quality_, style.quality);
     }
-    // An outline between two objects is drawn by either's style, so every object that can meet
-    // one with lines needs its planes (for the nearer-wins rule); all of them when any draws.
-    planes_.resize(scene.objects.size());
-    if (!anyEnabled_) return;
-    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-        const SceneObject& object = scene.objects[o];
-        const TriangleMesh& mesh = *object.mesh;
-        const glm::dmat4 model(object.model);
-        std::vector<Plane>& planes = planes_[o];
-        planes.resize(mesh.triangles.size());
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, planes.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-            for (std::size_t k = r.begin(); k != r.end(); ++k) {
-                const glm::uvec3 t = mesh.triangles[k];
-                const glm::dvec3 v0(model * glm::dvec4(glm::dvec3(mesh.positions[t.x]), 1.0));
-                const glm::dvec3 v1(model * glm::dvec4(glm::dvec3(mesh.positions[t.y]), 1.0));
-                const glm::dvec3 v2(model * glm::dvec4(glm::dvec3(mesh.positions[t.z]), 1.0));
-                glm::dvec3 n = glm::cross(v1 - v0, v2 - v0);
-                const double length = glm::length(n);
-                n = length > 0.0 ? n / length : glm::dvec3(0.0);
-                planes[k] = {glm::vec3(n), glm::dot(n, v0)};
-            }
-        });
-    }
+    for (const SceneObject& object : scene.objects) models_.emplace_back(object.model);
 }
 
 bool LineFeatures::needsSurfaces(std::uint32_t a, std::uint32_t b) const {
@@ -95,13 +71,20 @@ LineSample LineFeatures::fromHit(std::uint32_t object, std::uint32_t primitive, 
 // The ray meets the triangle's plane; in double, so the plane offsets the depth test compares stay
 // well above rounding even for a ground plane seen at a grazing angle.
 void LineFeatures::surface(LineSample& s, const PrimaryRay& ray) const {
+    // The triangle's plane from its corners, per point rather than tabled per triangle: a table
+    // for a million-triangle mesh is megabytes of fresh pages each render, dearer than the maths.
     const TriangleMesh& mesh = *scene_.objects[s.object].mesh;
-    const Plane& plane = planes_[s.object][s.primitive];
+    const glm::uvec3 t = mesh.triangles[s.primitive];
+    const glm::dmat4& model = models_[s.object];
+    const glm::dvec3 v0(model * glm::dvec4(glm::dvec3(mesh.positions[t.x]), 1.0));
+    const glm::dvec3 v1(model * glm::dvec4(glm::dvec3(mesh.positions[t.y]), 1.0));
+    const glm::dvec3 v2(model * glm::dvec4(glm::dvec3(mesh.positions[t.z]), 1.0));
     const glm::dvec3 origin(ray.origin), direction(ray.direction);
-    glm::dvec3 n(plane.normal);
-    double offset = plane.offset;
-    if (n == glm::dvec3(0.0)) n = -glm::normalize(direction), offset = glm::dot(origin, n);  // no plane: at the near point
-    if (glm::dot(n, direction) > 0.0) n = -n, offset = -offset;  // towards the eye, whatever the winding
+    glm::dvec3 n = glm::cross(v1 - v0, v2 - v0);
+    const double length = glm::length(n);
+    n = length > 0.0 ? n / length : -glm::normalize(direction);
+    if (glm::dot(n, direction) > 0.0) n = -n;  // towards the eye, whatever the winding
+    const double offset = length > 0.0 ? glm::dot(n, v0) : glm::dot(n, origin);  // no plane: at the near point
     const double along = glm::dot(direction, n);
     const double tHit = along != 0.0 ? (offset - glm::dot(origin, n)) / along : 0.0;
     s.position = origin + direction * tHit;

@@ -62,10 +62,6 @@ public:
 private:
     void surface(LineSample& s, const PrimaryRay& ray) const;
 
-    struct Plane {
-        glm::vec3 normal;  // unit, world space, as wound
-        double offset;     // normal . vertex, in double: far from the origin float would lose it
-    };
 
     const Scene& scene_;
     RTCScene embree_;
@@ -73,9 +69,7 @@ private:
     double imageHeight_;
     std::vector<LineStyle> styles_;    // per object, resolved
     std::vector<float> cosCrease_;     // per object, cos(creaseAngle)
-    // Per object drawing lines, its triangles' planes in world space, computed once per render so
-    // a grid point costs one load and a ray-plane intersection.
-    std::vector<std::vector<Plane>> planes_;
+    std::vector<glm::dmat4> models_;   // per object, in double for the plane maths
     bool anyEnabled_ = false;
     float widest_ = 0.0f;
     int quality_ = 1;
