@@ -4,10 +4,13 @@
 // leaves the previous file untouched and no partial file behind.
 //
 // The temporaries of writes in progress are kept in one registry that an interrupt handler can
-// empty without allocating or locking (removeTemporaryFilesNow), so Ctrl-C at any moment also leaves
-// nothing behind.
+// empty without allocating or locking (toon/base/temporary_registry.hpp), so Ctrl-C at any moment
+// also leaves nothing behind; and a write removes the stale temporaries of killed processes beside
+// its target.
 #include <functional>
 #include <string>
+
+#include "toon/base/temporary_registry.hpp"
 
 namespace celray {
 
@@ -15,15 +18,12 @@ namespace celray {
 // extension, so a library that picks a format by extension picks the target's.
 std::string temporaryPathFor(const std::string& target);
 
-// Calls writeTo(temporary), then renames the temporary over `target`. If writeTo throws, or the
-// rename fails, the temporary is removed and the target untouched; the exception carries on (the
-// rename failure as Error("<target>: ...")).
+// Removes the target's stale temporaries, calls writeTo(temporary), then renames the temporary
+// over `target`. If writeTo throws, or the rename fails, the temporary is removed and the target
+// untouched; the exception carries on (the rename failure as Error("<target>: ...")).
 void writeAtomically(const std::string& target, const std::function<void(const std::string& temporary)>& writeTo);
 
-// Atomic write of a whole text (or binary) file.
+// Atomic write of a whole text (or binary) file; a failure names its reason (strerror).
 void writeTextFile(const std::string& path, const std::string& text);
-
-// Removes the temporaries of every write in progress. Async-signal-safe.
-void removeTemporaryFilesNow();
 
 }  // namespace celray

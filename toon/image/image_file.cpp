@@ -5,6 +5,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -28,6 +30,27 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// OpenImageIO's reason for a failure, or a plain statement when it gives none (an empty
+// "write failed ()" tells the user nothing).
+std::string reasonOr(const std::string& reason, const char* fallback) { return reason.empty() ? fallback : reason; }
+
+// The time an image file records (TIFF and EXR store one, and their writers insert the wall clock
+// when none is given, so no two runs would write the same bytes): SOURCE_DATE_EPOCH when set (the
+// reproducible-builds convention), otherwise the epoch itself. Format: "YYYY:MM:DD HH:MM:SS", UTC.
+std::string recordedDateTime() {
+    std::time_t seconds = 0;
+    if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH")) {
+        char* end = nullptr;
+        errno = 0;
+        const long long value = std::strtoll(epoch, &end, 10);
+        if (errno == 0 && end != epoch && *end == '\0' && value >= 0 && value <= 253402300799LL) seconds = std::time_t(value);
+    }
+    std::tm utc{};
+    gmtime_r(&seconds, &utc);
+    char text[32];
+    std::strftime(text, sizeof text, "%Y:%m:%d %H:%M:%S", &utc);
+    return text;
+}
 
 // The file OpenImageIO writes through, when the format allows it: every write is checked, and the
 // data is synced before close. OpenImageIO's own stdio output loses short writes for some formats
@@ -101,7 +124,9 @@ private:
 // For a format that cannot write through the checked file: the finished file must read back whole.
 void verifyReadsBack(const std::string& target, const std::string& temporary, int width, int height) {
     auto in = OIIO::ImageInput::open(temporary);
-    if (!in) throw fileError(target, "write failed (the written file does not read back: " + OIIO::geterror() + ")");
+    if (!in)
+        throw fileError(target, "write failed (the written file does not read back: " +
+                                    reasonOr(OIIO::geterror(), "the image library gave no reason") + ")");
     const OIIO::ImageSpec& spec = in->spec();
     std::vector<float> pixels(std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(spec.nchannels));
     const bool ok = spec.width == width && spec.height == height && in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data());
@@ -123,15 +148,17 @@ void writePixels(const std::string& target, const std::string& temporary, int wi
     }
     OIIO::ImageSpec spec(width, height, channels, fileType);
     if (channels == 4) spec.alpha_channel = 3;
-    if (!out->open(temporary, spec)) throw fileError(target, "cannot write (" + out->geterror() + ")");
+    spec.attribute("DateTime", recordedDateTime());  // identical input, identical bytes
+    if (!out->open(temporary, spec))
+        throw fileError(target, "cannot write (" + reasonOr(out->geterror(), "the image library gave no reason") + ")");
     if (!out->write_image(memoryType, pixels, xstride)) {
         const std::string reason = file && !file->failure().empty() ? file->failure() : out->geterror();
         out->close();
-        throw fileError(target, "write failed (" + reason + ")");
+        throw fileError(target, "write failed (" + reasonOr(reason, "the image library gave no reason") + ")");
     }
     if (!out->close()) {
         const std::string reason = file && !file->failure().empty() ? file->failure() : out->geterror();
-        throw fileError(target, "write failed while closing (" + reason + ")");
+        throw fileError(target, "write failed while closing (" + reasonOr(reason, "the image library gave no reason") + ")");
     }
     if (file) {
         const std::string failure = file->finish();
@@ -152,6 +179,8 @@ void checkWritableImagePath(const std::string& path) {
     const std::string ext = lowerExtension(path);
     if (ext.empty()) throw fileError(path, "output has no extension; name the format, e.g. .png or .exr");
     auto probe = OIIO::ImageOutput::create(path);
+    // OpenImageIO's "null" format discards the pixels: no file would be written.
+    if (probe && std::string(probe->format_name()) == "null") probe.reset();
     if (!probe) throw fileError(path, "no image format writes \"" + ext + "\" (try .png, .exr, .tif, .jpg)");
     fs::path folder = fs::path(path).parent_path();
     if (folder.empty()) folder = ".";

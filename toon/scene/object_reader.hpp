@@ -95,7 +95,7 @@ public:
     }
 
     [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-        throw fileError(source_, key + ": " + what);
+        throw fileError(source_, echoed(key) + ": " + what);
     }
 
     static std::string typeName(const json& v) {

@@ -114,7 +114,7 @@ json parseSceneJson(const std::string& text, const std::string& source) {
         const std::size_t first = lineOfKey(text, duplicates.firstKey), second = lineOfKey(text, duplicates.secondKey);
         const std::string where = first == second ? "twice on line " + std::to_string(first)
                                                   : "on lines " + std::to_string(first) + " and " + std::to_string(second);
-        throw fileError(source, duplicates.path + ": duplicate key, " + where + " (JSON would keep only the last; give each key once)");
+        throw fileError(source, echoed(duplicates.path) + ": duplicate key, " + where + " (JSON would keep only the last; give each key once)");
     }
     return root;
 }

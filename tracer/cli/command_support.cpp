@@ -68,14 +68,14 @@ void StageTimer::print(bool enabled) const {
 
 
 void printWarnings(const std::vector<std::string>& warnings) {
-    for (const std::string& w : warnings) std::fprintf(stderr, "celray: warning: %s\n", w.c_str());
+    for (const std::string& w : warnings) ProgressLine::note("warning: " + w);
 }
 
 void noteIgnoredKeys(const LoadedScene& loaded, bool verbose) {
     if (!verbose || loaded.ignoredKeys.empty()) return;
     std::string keys;
     for (const std::string& key : loaded.ignoredKeys) keys += (keys.empty() ? "" : ", ") + key;
-    ProgressLine::note("note: " + loaded.scene.source + ": the " + loaded.scene.toon.name + " preset ignores " + keys +
+    ProgressLine::note("note: " + echoed(loaded.scene.source) + ": the " + loaded.scene.toon.name + " preset ignores " + keys +
                        " (later presets may use them)");
 }
 

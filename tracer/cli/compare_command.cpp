@@ -77,13 +77,12 @@ int runCompare(const CompareArguments& args) {
     options.traceProgress = ProgressLine::fraction("tracing");
     if (args.scene.verbose)
         options.log = [](const std::string& line) {
-            ProgressLine::clear();
-            std::fprintf(stderr, "celray: %s\n", line.c_str());
+            ProgressLine::note(line);
         };
     CompareResult result = compareScenes(rasterScene, traceScene, options);
     ProgressLine::clear();
     writeCompareReport(args.output, result);
-    for (const std::string& note : result.run.notes) std::fprintf(stderr, "celray: note: %s\n", note.c_str());
+    for (const std::string& note : result.run.notes) ProgressLine::note("note: " + note);
     timer.print(args.scene.verbose);
 
     const CompareMetrics& m = result.analysis.metrics;

@@ -57,8 +57,15 @@ void installInterruptHandler() {
     struct sigaction action {};
     action.sa_handler = onInterrupt;
     sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, nullptr);
-    sigaction(SIGTERM, &action, nullptr);
+    // A closed terminal (HUP), a reader gone from a pipe (PIPE) and Ctrl-backslash (QUIT) end the run the
+    // way Ctrl-C does, cleanly, instead of killing it with its temporaries in place.
+    for (const int signal : {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGQUIT}) sigaction(signal, &action, nullptr);
+    // A file-size limit (ulimit -f) is a write error with its reason, "File too large" (EFBIG),
+    // which the atomic writer handles like a full disk, not a signal that kills the process.
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    sigemptyset(&ignore.sa_mask);
+    sigaction(SIGXFSZ, &ignore, nullptr);
 }
 
 const std::atomic<bool>& interruptFlag() { return interrupted; }

@@ -1,5 +1,6 @@
 #pragma once
-// Ctrl-C (SIGINT) and SIGTERM for the command line.
+// Ctrl-C (SIGINT), SIGTERM, SIGHUP, SIGPIPE and SIGQUIT for the command line (and SIGXFSZ, ignored
+// so that a file-size limit fails the write with its reason instead of killing the process).
 //
 // The first signal asks the work to stop: it sets the flag that the render, the BVH build, the
 // bench and every stage boundary poll, so the program unwinds through its ordinary error path

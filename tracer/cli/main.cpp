@@ -47,6 +47,8 @@ int main(int argc, char** argv) {
         return 1;
     }
     ProgressLine::clear();
-    if (interruptFlag().load()) return interruptedExit();
+    // The command finished: its output is complete and in place, so a signal that came too late to
+    // stop it (after the last rename) does not turn the result into a failure.
+    if (interruptFlag().load()) ProgressLine::note("interrupted after the work was complete; its output is kept");
     return exitCode;
 }

@@ -55,7 +55,7 @@ int runRaster(const RasterArguments& args) {
     options.shaderFolder = args.shaders;
     raster::RasterRenderer renderer(scene, options);
     const raster::RasterSetup& setup = renderer.setup();
-    for (const std::string& note : setup.notes) std::fprintf(stderr, "celray: note: %s\n", note.c_str());
+    for (const std::string& note : setup.notes) ProgressLine::note("note: " + note);
     timer.add("context", setup.contextSeconds);
     timer.add("compile", setup.compileSeconds);
     timer.add("upload", setup.uploadSeconds);

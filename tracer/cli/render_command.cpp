@@ -9,6 +9,7 @@
 #include "tracer/cli/usage_error.hpp"
 #include <celray/image_file.hpp>
 #include "tracer/embree/renderer.hpp"
+#include "tracer/embree/worker_count.hpp"
 #include <celray/error.hpp>
 #include <celray/trace.hpp>
 #include "toon/base/timing.hpp"
@@ -58,8 +59,10 @@ int runRender(const RenderArguments& args) {
     timer.print(args.scene.verbose);
     if (args.scene.verbose) {
         const double mrays = double(stats.primaryRays + stats.shadowRays) / stats.seconds * 1e-6;
-        std::fprintf(stderr, "celray: %zu triangles, %dx%d, %zu primary + %zu shadow rays, %.1f Mrays/s\n", loaded.triangles,
-                     scene.image.width, scene.image.height, stats.primaryRays, stats.shadowRays, mrays);
+        // The tracer's arena ran this many workers (--threads N runs N whatever the CPU set).
+        std::fprintf(stderr, "celray: %zu triangles, %dx%d, %zu primary + %zu shadow rays, %.1f Mrays/s, %d threads\n",
+                     loaded.triangles, scene.image.width, scene.image.height, stats.primaryRays, stats.shadowRays, mrays,
+                     arenaConcurrency(args.threads));
     }
     return 0;
 }

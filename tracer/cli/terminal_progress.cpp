@@ -6,6 +6,8 @@
 
 #include <unistd.h>
 
+#include <celray/error.hpp>
+
 namespace celray::cli {
 
 namespace {
@@ -21,7 +23,7 @@ bool terminal() {
 void ProgressLine::show(const std::string& text) {
     if (!terminal()) return;
     const std::lock_guard<std::mutex> lock(lineMutex);
-    std::fprintf(stderr, "\r\033[Kcelray: %s", text.c_str());
+    std::fprintf(stderr, "\r\033[Kcelray: %s", printable(text).c_str());
     std::fflush(stderr);
     shown.store(true);
 }
@@ -45,7 +47,10 @@ void ProgressLine::clear() {
 
 void ProgressLine::note(const std::string& text) {
     clear();
-    std::fprintf(stderr, "celray: %s\n", text.c_str());
+    // Escaped here, where every lasting line passes: whatever input a message quotes, it stays
+    // one line and sends the terminal no control sequence (a NUL no longer cuts it short either).
+    const std::string line = "celray: " + printable(text) + "\n";
+    std::fwrite(line.data(), 1, line.size(), stderr);
 }
 
 bool ProgressLine::shownFromSignal() { return shown.load(); }

@@ -14,7 +14,8 @@ public:
     static std::function<void(double)> fraction(const std::string& label);
     // Clears the status line (if one is shown) so the next output starts on a clean line.
     static void clear();
-    // A lasting line on stderr, "celray: <text>", printed below a cleared status line.
+    // A lasting line on stderr, "celray: <text>", printed below a cleared status line, with any
+    // control character in `text` escaped (celray::printable). Every message goes through here.
     static void note(const std::string& text);
 
     // Whether a status line is on screen now; safe to call from a signal handler.

@@ -1,5 +1,6 @@
 // writeCompareReport: the comparison's files. The PNGs are written first and read back for the
-// HTML, so the page shows exactly the bytes that are on disk.
+// HTML, so the page shows exactly the bytes that are on disk. The six files are replaced as a set
+// (AtomicFileSet): a failed write or an interrupt leaves the folder's previous set whole.
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include <celray/error.hpp>
 #include "toon/base/timing.hpp"
 #include "toon/base/atomic_file.hpp"
+#include "toon/base/atomic_file_set.hpp"
 #include <celray/image_file.hpp>
 
 namespace celray {
@@ -30,7 +32,8 @@ void writeCompareReport(const std::string& folder, CompareResult& result) {
     std::error_code ec;
     if (!fs::is_directory(folder, ec)) throw fileError(folder, "is not an existing folder");
     const auto start = std::chrono::steady_clock::now();
-    auto path = [&](const char* name) { return (fs::path(folder) / name).string(); };
+    AtomicFileSet set(folder, {"raster.png", "trace.png", "diff.png", "side_by_side.png", "report.json", "report.html"});
+    auto path = [&](const char* name) { return set.pending(name); };
 
     struct Output {
         const char* file;
@@ -52,7 +55,7 @@ void writeCompareReport(const std::string& folder, CompareResult& result) {
             try {
                 writeImage(*outputs[i].image, path(outputs[i].file));
             } catch (const std::exception& e) {
-                errors[i] = e.what();
+                errors[i] = set.namingTargets(e.what());
             }
         });
     for (std::thread& t : writers) t.join();
@@ -66,8 +69,13 @@ void writeCompareReport(const std::string& folder, CompareResult& result) {
     }
     const double seconds = secondsSince(start);
     result.run.timings.emplace_back("write", seconds);
-    writeTextFile(path("report.json"), reportJson(result));
-    writeTextFile(path("report.html"), reportHtml(result, images));
+    try {
+        writeTextFile(path("report.json"), reportJson(result));
+        writeTextFile(path("report.html"), reportHtml(result, images));
+    } catch (const Error& e) {
+        throw Error(set.namingTargets(e.what()));
+    }
+    set.commit();
 }
 
 }  // namespace celray
