@@ -11,3 +11,5 @@ find_path(CELRAY_ASSIMP_MODELS NAMES OBJ/box.obj PATHS /usr/share/assimp/models 
           DOC "models folder of Debian's assimp-testmodels package")
 celray_test(corpus_assimp_test SOURCES corpus_assimp_test.cpp)
 target_compile_definitions(corpus_assimp_test PRIVATE CELRAY_ASSIMP_MODELS="${CELRAY_ASSIMP_MODELS}")
+# Signals besides Ctrl-C (HUP, PIPE, QUIT, XFSZ), a late interrupt, stale temporaries.
+celray_test(signals_test SOURCES signals_test.cpp LIBS celray_mesh)

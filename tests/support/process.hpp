@@ -40,6 +40,8 @@ public:
     bool waitUntilCatching(int number, double timeoutSeconds);
     // Waits at most timeoutSeconds; false if it is still running (it is then killed).
     bool wait(double timeoutSeconds, Outcome& outcome);
+    // The process id (-1 once waited for): to stop and resume it at a chosen moment.
+    int pid() const { return pid_; }
 
 private:
     int pid_ = -1;

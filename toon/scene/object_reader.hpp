@@ -65,6 +65,8 @@ public:
         const json& v = at(key);
         if (!v.is_string()) fail(join(key), "expected a string, got " + typeName(v));
         out = v.get<std::string>();
+        // A path with a NUL would open only what comes before it: another file than the one named.
+        if (out.find('\0') != std::string::npos) fail(join(key), "contains a NUL character (\\u0000)");
     }
     std::vector<float> numbers(const char* key, std::size_t minCount, std::size_t maxCount) const {
         const json& v = at(key);
