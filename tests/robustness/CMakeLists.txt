@@ -13,3 +13,5 @@ celray_test(corpus_assimp_test SOURCES corpus_assimp_test.cpp)
 target_compile_definitions(corpus_assimp_test PRIVATE CELRAY_ASSIMP_MODELS="${CELRAY_ASSIMP_MODELS}")
 # Signals besides Ctrl-C (HUP, PIPE, QUIT, XFSZ), a late interrupt, stale temporaries.
 celray_test(signals_test SOURCES signals_test.cpp LIBS celray_mesh)
+# compare -o DIR: the six files replaced as a set.
+celray_test(compare_output_test SOURCES compare_output_test.cpp)
