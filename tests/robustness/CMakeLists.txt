@@ -15,3 +15,5 @@ target_compile_definitions(corpus_assimp_test PRIVATE CELRAY_ASSIMP_MODELS="${CE
 celray_test(signals_test SOURCES signals_test.cpp LIBS celray_mesh)
 # compare -o DIR: the six files replaced as a set.
 celray_test(compare_output_test SOURCES compare_output_test.cpp)
+# Input quoted in messages: control characters escaped, long input cut.
+celray_test(echoed_input_test SOURCES echoed_input_test.cpp LIBS celray_base)
