@@ -4,3 +4,5 @@ celray_test(bench_command_test SOURCES bench_command_test.cpp LIBS celray_bench)
 # Bare mesh files: their background, the camera options on any scene, the warnings from what the camera sees.
 celray_test(bare_mesh_test SOURCES bare_mesh_test.cpp LIBS celray_cli)
 celray_test(usage_errors_test SOURCES usage_errors_test.cpp)
+# --threads N under a one-CPU affinity mask: N workers ran, the same image.
+celray_test(thread_count_test SOURCES thread_count_test.cpp)

@@ -17,3 +17,5 @@ celray_test(signals_test SOURCES signals_test.cpp LIBS celray_mesh)
 celray_test(compare_output_test SOURCES compare_output_test.cpp)
 # Input quoted in messages: control characters escaped, long input cut.
 celray_test(echoed_input_test SOURCES echoed_input_test.cpp LIBS celray_base)
+# Every image format byte-identical from run to run (no wall-clock time in TIFF or EXR).
+celray_test(reproducible_output_test SOURCES reproducible_output_test.cpp)
