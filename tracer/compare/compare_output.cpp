@@ -65,7 +65,11 @@ void writeCompareReport(const std::string& folder, CompareResult& result) {
     std::vector<EncodedImage> images;
     for (const Output& o : outputs) {
         if (!o.inline_) continue;
-        images.push_back({o.title, o.file, readBytes(path(o.file)), o.image->width, o.image->height});
+        try {
+            images.push_back({o.title, o.file, readBytes(path(o.file)), o.image->width, o.image->height});
+        } catch (const Error& e) {
+            throw Error(set.namingTargets(e.what()));
+        }
     }
     const double seconds = secondsSince(start);
     result.run.timings.emplace_back("write", seconds);
