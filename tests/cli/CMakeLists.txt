@@ -7,3 +7,5 @@ celray_test(usage_errors_test SOURCES usage_errors_test.cpp)
 # celray info: mesh topology counts as text and JSON, and its errors.
 celray_test(info_command_test SOURCES info_command_test.cpp LIBS nlohmann_json::nlohmann_json)
 celray_test(lines_options_test SOURCES lines_options_test.cpp LIBS celray_image celray_oiio)
+# --threads N under a one-CPU affinity mask: N workers ran, the same image.
+celray_test(thread_count_test SOURCES thread_count_test.cpp)

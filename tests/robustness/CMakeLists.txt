@@ -11,3 +11,11 @@ find_path(CELRAY_ASSIMP_MODELS NAMES OBJ/box.obj PATHS /usr/share/assimp/models 
           DOC "models folder of Debian's assimp-testmodels package")
 celray_test(corpus_assimp_test SOURCES corpus_assimp_test.cpp)
 target_compile_definitions(corpus_assimp_test PRIVATE CELRAY_ASSIMP_MODELS="${CELRAY_ASSIMP_MODELS}")
+# Signals besides Ctrl-C (HUP, PIPE, QUIT, XFSZ), a late interrupt, stale temporaries.
+celray_test(signals_test SOURCES signals_test.cpp LIBS celray_mesh)
+# compare -o DIR: the six files replaced as a set.
+celray_test(compare_output_test SOURCES compare_output_test.cpp)
+# Input quoted in messages: control characters escaped, long input cut.
+celray_test(echoed_input_test SOURCES echoed_input_test.cpp LIBS celray_base)
+# Every image format byte-identical from run to run (no wall-clock time in TIFF or EXR).
+celray_test(reproducible_output_test SOURCES reproducible_output_test.cpp)

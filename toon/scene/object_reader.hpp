@@ -65,6 +65,8 @@ public:
         const json& v = at(key);
         if (!v.is_string()) fail(join(key), "expected a string, got " + typeName(v));
         out = v.get<std::string>();
+        // A path with a NUL would open only what comes before it: another file than the one named.
+        if (out.find('\0') != std::string::npos) fail(join(key), "contains a NUL character (\\u0000)");
     }
     std::vector<float> numbers(const char* key, std::size_t minCount, std::size_t maxCount) const {
         const json& v = at(key);
@@ -95,7 +97,7 @@ public:
     }
 
     [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-        throw fileError(source_, key + ": " + what);
+        throw fileError(source_, echoed(key) + ": " + what);
     }
 
     static std::string typeName(const json& v) {
