@@ -224,3 +224,20 @@ TEST(FeatureLines, NoLinesLeavesTheImageAsItWas) {
     const Framebuffer none = renderLines(scene);
     EXPECT_EQ(0, std::memcmp(off.color.data(), none.color.data(), off.color.size() * sizeof(glm::vec4)));
 }
+
+TEST(FeatureLines, AFinerGridOrEvenSamplingTracesItsOwnGridAndKeepsTheWidth) {
+    // quality 2 (a half-pixel grid) and an even sample count (no sample at the pixel centre) both
+    // trace the grid themselves instead of reading the render's pixel-centre hits.
+    for (const bool finer : {false, true}) {
+        Scene scene = lineScene({makeSphere(glm::vec3(0.0f), 1.0f, 96, 48)}, 200, 200, glm::vec3(0, 0, 4), 3.0f);
+        if (finer)
+            scene.lines.quality = 2;
+        else
+            scene.image.samples = 2;
+        const Framebuffer fb = renderLines(scene);
+        double strength = 0.0;
+        for (const float s : fb.lineStrength) strength += s;
+        const double radius = screenRadius(scene, 1.0, 4.0);
+        EXPECT_NEAR(strength, 2 * kPi * radius * 3.0, 0.03 * 2 * kPi * radius * 3.0) << (finer ? "quality 2" : "samples 2");
+    }
+}

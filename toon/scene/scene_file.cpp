@@ -92,8 +92,9 @@ void readToon(const ObjectReader& r, ToonPreset& toon) {
     }
     readFields(r, kToonFields, toon);
     r.boolean("silhouetteLine", toon.silhouetteLine);
-    std::vector<std::string> known = {"preset", "lighting", "silhouetteLine"};
+    std::vector<std::string> known = {"preset", "lighting"};
     for (const std::string& key : fieldNames(kToonFields)) known.push_back(key);
+    known.push_back("silhouetteLine");
     r.rejectUnknownKeys(known);
 }
 

@@ -61,8 +61,7 @@ int runRender(const RenderArguments& args) {
     if (args.scene.verbose) {
         const double mrays = double(stats.primaryRays + stats.shadowRays + stats.lineRays) / stats.seconds * 1e-6;
         // The tracer's arena ran this many workers (--threads N runs N whatever the CPU set).
-        std::fprintf(stderr, "celray: %zu triangles, %dx%d, %zu primary + %zu shadow + %zu line rays, %.1f Mrays/s, %d threads
-",
+        std::fprintf(stderr, "celray: %zu triangles, %dx%d, %zu primary + %zu shadow + %zu line rays, %.1f Mrays/s, %d threads\n",
                      loaded.triangles, scene.image.width, scene.image.height, stats.primaryRays, stats.shadowRays, stats.lineRays,
                      mrays, arenaConcurrency(args.threads));
     }
