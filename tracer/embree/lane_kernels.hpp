@@ -66,6 +66,7 @@ inline const LaneKernels& laneKernels() { return *laneKernelVariants().front(); 
 // The primary rays of the 4x4 block at (bx, by), sample (sx, sy), with hits cleared; see unproject.
 inline int fillPrimaryPacket(const LaneKernels& kernels, const PrimaryRayGrid& grid, int bx, int by, int sx, int sy,
                              RTCRayHit16& packet, int* valid) {
+    if (grid.directRays()) return grid.fillDirect(bx, by, sx, sy, packet, valid);
     return kernels.unproject(grid.block(bx, by, sx, sy), packet, valid);
 }
 

@@ -8,7 +8,13 @@
 // component plus the perspective divide, with the same roundings as the per-pixel call. The tables
 // are the only state; a packet of rays is made from them by the unproject kernel
 // (lane_kernels.hpp) without allocating.
+//
+// A camera whose rays are direct (RayCamera::unprojects() false: extreme planes or a far eye) has
+// no tables; its packets are filled ray by ray from RayCamera::ray, which those cameras can afford.
+#include <optional>
 #include <vector>
+
+#include <embree3/rtcore_ray.h>
 
 #include <glm/glm.hpp>
 
@@ -40,6 +46,11 @@ public:
     // the block's lanes, and those of RayCamera::ray for the same window position.
     void ray(int x, int y, int sx, int sy, glm::vec3& origin, glm::vec3& direction) const;
 
+    // The camera's direct rays, where it has them; then block() must not be used.
+    const RayCamera* directRays() const { return direct_ ? &*direct_ : nullptr; }
+    // The block's rays from RayCamera::ray (direct rays), with hits cleared as unproject does.
+    int fillDirect(int bx, int by, int sx, int sy, RTCRayHit16& packet, int* valid) const;
+
     int width() const { return width_; }
     int height() const { return height_; }
 
@@ -53,7 +64,8 @@ private:
     std::vector<double> columns_, rows_;
     std::size_t columnStride_, rowStride_;
     glm::dvec4 nearConstant_, farConstant_;
-    int width_, height_;
+    int width_, height_, samples_;
+    std::optional<RayCamera> direct_;
 };
 
 // The rays the unproject kernel (variant as in shadingVariants(), -1 the best) makes for one

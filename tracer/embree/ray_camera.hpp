@@ -1,8 +1,18 @@
 #pragma once
 // Primary rays that sample exactly where OpenGL rasterisation samples: a window position
-// (x + 0.5, y + 0.5) with the origin at the bottom-left is taken to NDC and unprojected through
-// inverse(projection * view) onto the near and far planes. The ray runs from the near-plane point
-// (t = 0) to the far-plane point (t = 1), which is the clip volume's depth range.
+// (x + 0.5, y + 0.5) with the origin at the bottom-left is taken to NDC and, for an ordinary
+// camera, unprojected through inverse(projection * view) onto the near and far planes. That ray
+// runs from the near-plane point (t = 0) to the far-plane point (t = 1), the clip volume's depth
+// range, and is what the raster version draws bit for bit.
+//
+// Unprojecting breaks down where the float projection does: with far / near above about 3e7 the
+// far plane's w rounds to zero (the far point goes to infinity), and an eye far from the origin
+// (1e16) leaves f - n as the difference of two nearly equal huge numbers. Embree asserts on a
+// non-finite or huge ray, so the constructor checks the four corners of the view (a ratio of
+// linear functions with one-signed w takes its extremes there) and, where unprojection would give
+// a ray that is not finite, not within range or not where the camera looks, switches to direct
+// rays: the origin the eye, the direction built in double from the camera's basis and normalised,
+// and tnear / tfar the distances to the planes along it, clamped to finite float.
 #include <glm/glm.hpp>
 
 #include <celray/camera.hpp>
@@ -11,8 +21,13 @@ namespace celray {
 
 struct PrimaryRay {
     glm::vec3 origin;
-    glm::vec3 direction;  // far point - near point, not normalised
+    glm::vec3 direction;  // unprojected: far point - near point (not normalised); direct: unit length
+    float tnear = 0.0f, tfar = 1.0f;  // tfar = -inf: no ray can be made (the lane is skipped)
 };
+
+// Embree's bound on |origin| and |direction| components (FLT_LARGE, 1.844e18), with a margin for
+// the rounding between these checks and the float the ray is stored in.
+constexpr double kMaxRayComponent = 1.0e18;
 
 class RayCamera {
 public:
@@ -21,13 +36,25 @@ public:
     // windowX, windowY in OpenGL window coordinates (origin bottom-left, pixel centres at +0.5).
     PrimaryRay ray(double windowX, double windowY) const;
 
+    // False where the rays are direct (see above); PrimaryRayGrid tables only unprojected rays.
+    bool unprojects() const { return unprojects_; }
+
     const glm::mat4& view() const { return view_; }
     const glm::mat4& projection() const { return projection_; }
 
 private:
+    PrimaryRay unprojected(double ndcX, double ndcY) const;
+    PrimaryRay direct(double ndcX, double ndcY) const;
+    bool unprojectionHolds() const;
+
     glm::mat4 view_, projection_;
     glm::dmat4 inverseViewProjection_;
     double width_, height_;
+    bool explicitMatrices_;
+    // The direct rays of a lookAt / perspective camera, in double.
+    glm::dvec3 eye_, forward_, right_, up_;  // right_ and up_ scaled by the half-extent of the view at depth 1
+    double near_, far_;
+    bool unprojects_ = true;
 };
 
 }  // namespace celray

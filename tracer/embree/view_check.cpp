@@ -30,8 +30,8 @@ ViewSamples sampleView(const Scene& scene, const TraceScene& traced, int rays) {
             RTCRayHit rh{};
             rh.ray.org_x = ray.origin.x, rh.ray.org_y = ray.origin.y, rh.ray.org_z = ray.origin.z;
             rh.ray.dir_x = ray.direction.x, rh.ray.dir_y = ray.direction.y, rh.ray.dir_z = ray.direction.z;
-            rh.ray.tnear = 0.0f;
-            rh.ray.tfar = 1.0f;  // the far plane
+            rh.ray.tnear = ray.tnear;
+            rh.ray.tfar = ray.tfar;  // the far plane (-inf where the camera has no ray there)
             rh.ray.mask = 0xFFFFFFFFu;
             rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
             rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
