@@ -146,9 +146,14 @@ void validateScene(const Scene& scene) {
     if (light.w != 0.0f && light.w != 1.0f)
         throw fileError(scene.source, "light: position w must be 1 (a point) or 0 (a direction)");
     validateExtent(scene);
-    const glm::vec3 fromEye = light.w != 0.0f ? glm::vec3(light) - scene.camera.eye : glm::vec3(light);
+    // In double and relative to the points' own size: a scene a millionth of a unit across (and its
+    // light, placed beside its eye) is as valid as one a billion units across. A direction has no
+    // position, so the eye's distance from the origin says nothing about it.
+    const glm::dvec3 eye(scene.camera.eye), lightPoint(light);
+    const double separation = light.w != 0.0f ? glm::length(lightPoint - eye) : glm::length(lightPoint);
+    const double size = light.w != 0.0f ? std::fmax(glm::length(eye), glm::length(lightPoint)) : 0.0;
     const bool directionMatters = scene.toon.lighting == LightingMode::Seed || light.w == 0.0f;
-    if (directionMatters && glm::length(fromEye) <= 1e-6f * std::fmax(1.0f, glm::length(scene.camera.eye)))
+    if (directionMatters && !(separation > 1e-6 * size))
         throw fileError(scene.source, light.w != 0.0f
                                           ? "light: position is at the camera eye, which leaves the light direction undefined"
                                           : "light: a directional light (w = 0) needs a non-zero direction");

@@ -283,8 +283,19 @@ int shadowRays(const ShadowSetup& setup, const PacketSurface& s, const int* hit,
         const Float ex = L.x - wx, ey = L.y - wy, ez = L.z - wz;
         tfar = sqrtLanes(ex * ex + ey * ey + ez * ez) * (1.0f - 1e-4f);
     }
-    const Vec3Lanes n = glmNormalize(select(wanted, load(h.Ng_x), zero), select(wanted, load(h.Ng_y), zero),
-                                     select(wanted, load(h.Ng_z), one));
+    // Embree's Ng is cross(e1, e0), unnormalised: its squared length overflows float for edges
+    // above about 4e9 (and underflows below about 1e-10), which left the offset zero and the ground
+    // shadowing itself. Such lanes are scaled by their largest component first; others keep the
+    // exact expression they always had.
+    Float gx = select(wanted, load(h.Ng_x), zero), gy = select(wanted, load(h.Ng_y), zero), gz = select(wanted, load(h.Ng_z), one);
+    const Float ax = select(gx < 0.0f, -gx, gx), ay = select(gy < 0.0f, -gy, gy), az = select(gz < 0.0f, -gz, gz);
+    const Float largest = select(ax > ay, select(ax > az, ax, az), select(ay > az, ay, az));
+    const Int rescale = (largest > 0x1p40f) | (largest < 0x1p-40f);
+    if (anyLane(rescale & wanted)) {
+        const Float scale = select(rescale & (largest > 0.0f), one / largest, one);
+        gx = gx * scale, gy = gy * scale, gz = gz * scale;
+    }
+    const Vec3Lanes n = glmNormalize(gx, gy, gz);
     const Float side = select(n.x * d.x + n.y * d.y + n.z * d.z >= 0.0f, one, -one);
     const Float offset = side * setup.epsilon;
     store(ray.org_x, select(wanted, wx + n.x * offset, zero));

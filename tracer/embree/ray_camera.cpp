@@ -93,9 +93,9 @@ bool RayCamera::unprojectionHolds() const {
         if (!(N.w * F.w > 0.0)) return false;
         const glm::dvec3 n = glm::dvec3(N) / N.w, f = glm::dvec3(F) / F.w;
         if (!finite(n) || !finite(f)) return false;
-        if (largestComponent(n) > kMaxRayComponent / 2 || largestComponent(f) > kMaxRayComponent / 2) return false;
+        if (largestComponent(n) > kMaxUnprojectedPoint || largestComponent(f) > kMaxUnprojectedPoint) return false;
         if (explicitMatrices_) continue;
-        // Finite is not enough: an eye at 1e16 gives finite rays that point anywhere. They must be
+        // Finite is not enough: an eye at 1e12 gives finite rays that point anywhere. They must be
         // the camera's own rays, within what float matrices can hold (the raster draws with those).
         const glm::dvec3 d = forward_ + ndcX * right_ + ndcY * up_;
         const double length = glm::length(d);

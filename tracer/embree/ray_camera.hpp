@@ -7,7 +7,7 @@
 //
 // Unprojecting breaks down where the float projection does: with far / near above about 3e7 the
 // far plane's w rounds to zero (the far point goes to infinity), and an eye far from the origin
-// (1e16) leaves f - n as the difference of two nearly equal huge numbers. Embree asserts on a
+// (1e12 with near 0.1) leaves f - n as the difference of two nearly equal huge numbers. Embree asserts on a
 // non-finite or huge ray, so the constructor checks the four corners of the view (a ratio of
 // linear functions with one-signed w takes its extremes there) and, where unprojection would give
 // a ray that is not finite, not within range or not where the camera looks, switches to direct
@@ -28,6 +28,11 @@ struct PrimaryRay {
 // Embree's bound on |origin| and |direction| components (FLT_LARGE, 1.844e18), with a margin for
 // the rounding between these checks and the float the ray is stored in.
 constexpr double kMaxRayComponent = 1.0e18;
+// The largest near or far point an unprojected ray may have: its direction (far - near) enters
+// Embree's float triangle test as a factor beside a vertex distance and an edge, so a long one
+// overflows it for geometry at the coordinate limits (scene_validation.hpp); beyond this the rays
+// are direct, of unit length.
+constexpr double kMaxUnprojectedPoint = 5.0e12;
 
 class RayCamera {
 public:

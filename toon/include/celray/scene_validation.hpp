@@ -12,11 +12,13 @@ constexpr int kMaxImageSide = 32768;
 constexpr int kMaxSamples = 16;
 
 // The largest coordinate, after an object's transform, that a vertex may have, and that the eye
-// and a point light may have. Embree's traversal asserts on (or, built without assertions, misses)
-// rays whose origin or direction exceeds about 1.8e18, and float squared lengths overflow near
-// 1.8e19; these keep every ray and every product the shader forms well inside both.
-constexpr float kMaxGeometryCoordinate = 1e16f;
-constexpr float kMaxViewCoordinate = 1e17f;
+// and a point light may have. Embree's triangle test forms products of a vertex's distance from the
+// ray origin and two edge vectors in float (T = dot(v0 - org, Ng), Ng = cross(e1, e0)): a triangle
+// 2e12 across seen from 1e13 overflows them (3.4e38) and is missed; Embree also asserts on rays
+// whose origin or direction exceeds about 1.8e18. At these limits the largest such product is
+// about 1e35, a hundredth of the float range; extreme_cameras_test renders at them.
+constexpr float kMaxGeometryCoordinate = 1e11f;
+constexpr float kMaxViewCoordinate = 1e12f;
 
 // Bytes the tracer's framebuffer and per-pixel records need for an image of this size.
 std::size_t framebufferBytes(int width, int height);
