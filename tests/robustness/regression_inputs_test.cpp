@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -32,7 +33,18 @@ const std::map<std::string, std::string> kExpected = {
     {"number_overflow.json", "malformed JSON: number overflow"},   // escaped as a bare nlohmann exception
     {"ply_header_without_end.ply", "has no end_header line"},      // OpenMesh's header loop never ended
     {"off_count_overflow.off", "is out of range for a count"},     // read for minutes, then ran out of memory
+    // Issue 15: float area and distance tests refused ("no triangle with non-zero area", "light:
+    // position is at the camera eye" for the light the framing placed) or dropped valid geometry.
+    {"tetrahedron_1e10.off", ""},
+    {"tetrahedron_1e-7.off", ""},
+    {"ground_triangle_1e10.obj", ""},
+    // Issue 15: the tracer ignored a projective bottom row that the raster divides by (exit 0, IoU 0.23 and 0).
+    {"non_affine_bottom_row_ones.json", "objects[0].matrix: the bottom row (elements 3, 7, 11, 15) is 1 1 1 1"},
+    {"non_affine_w_minus_one.json", "objects[0].matrix: the bottom row (elements 3, 7, 11, 15) is 0 0 0 -1"},
 };
+
+// Inputs that are valid: they must load and render (a refusal of any kind fails).
+const std::set<std::string> kMustRender = {"tetrahedron_1e10.off", "tetrahedron_1e-7.off", "ground_triangle_1e10.obj"};
 
 std::vector<std::string> filesIn(const std::string& folder) {
     std::vector<std::string> files;
@@ -79,6 +91,7 @@ TEST(RegressionInputs, MeshesFoundByTheFuzzerLoadOrAreRefused) {
             ASSERT_NE(expected, kExpected.end());
             EXPECT_EQ(expected->second, "") << "expected a refusal";
         } catch (const Error& e) {
+            EXPECT_EQ(kMustRender.count(fs::path(path).filename().string()), 0u) << "a valid input was refused: " << e.what();
             expectOneLineNamingTheFile(path, e.what());
         }
     }

@@ -73,16 +73,14 @@ LoadedMesh finishMesh(MeshArrays arrays, const std::string& name, const MeshLoad
     }
 
     // Zero-area triangles can never be hit and have no normal; they are dropped and counted. The
-    // test takes the cross product faceNormal() takes: a triangle so large that its normal
-    // overflows float has no normal either (it would make NaN vertex normals).
+    // test is faceNormal()'s: the cross product in double when float's would overflow or
+    // underflow, so a triangle 1e10 across or 1e-8 across keeps its area and its normal.
     std::vector<glm::uvec3>& tris = arrays.triangles;
     std::size_t degenerate = input.repeatedIndexTriangles;
     std::size_t kept = 0;
     for (const glm::uvec3& t : tris) {
-        const glm::vec3 p0 = arrays.positions[t.x], p1 = arrays.positions[t.y], p2 = arrays.positions[t.z];
-        const glm::vec3 n = glm::cross(p2 - p1, p0 - p1);
-        const float squaredLength = glm::dot(n, n);
-        if (squaredLength > 0.0f && std::isfinite(squaredLength)) tris[kept++] = t; else ++degenerate;
+        const glm::vec3 n = faceNormal(arrays.positions[t.x], arrays.positions[t.y], arrays.positions[t.z]);
+        if (n != glm::vec3(0.0f)) tris[kept++] = t; else ++degenerate;
     }
     tris.resize(kept);
     tris.shrink_to_fit();

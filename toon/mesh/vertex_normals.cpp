@@ -12,7 +12,14 @@ namespace celray {
 glm::vec3 faceNormal(const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2) {
     const glm::vec3 n = glm::cross(p2 - p1, p0 - p1);
     const float len = std::sqrt(glm::dot(n, n));
-    return len != 0.0f ? n / len : n;
+    // Float's squared length overflows for edges above about 1e9 and loses its digits to
+    // underflow below about 1e-9; such triangles (and only those, so every other normal keeps its
+    // bits) take the same cross product in double, where differences of floats are exact.
+    if (len > 1e-30f && std::isfinite(len)) return n / len;
+    const glm::dvec3 a(p0), b(p1), c(p2);
+    const glm::dvec3 exact = glm::cross(c - b, a - b);
+    const double exactLength = glm::length(exact);
+    return exactLength > 0.0 && std::isfinite(exactLength) ? glm::vec3(exact / exactLength) : glm::vec3(0.0f);
 }
 
 namespace {

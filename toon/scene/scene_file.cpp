@@ -101,12 +101,23 @@ void readMaterial(const ObjectReader& r, Material& m) {
     r.rejectUnknownKeys(fieldNames(kMaterialFields));
 }
 
+std::string affineRowText(const std::vector<float>& m) {
+    std::ostringstream out;
+    out << m[3] << " " << m[7] << " " << m[11] << " " << m[15];
+    return out.str();
+}
+
 // model = matrix * translate * rotate * scale, so the convenience keys compose after a given matrix.
 glm::mat4 readModelMatrix(const ObjectReader& r) {
     glm::mat4 model(1.0f);
     if (r.has("matrix")) {
         const auto m = r.numbers("matrix", 16, 16);
         model = glm::make_mat4(m.data());  // column-major, as GLM and GLSL store it
+        // The tracer bakes model * (p, 1) without dividing by w, the raster divides: a projective
+        // model matrix would draw two different pictures, so neither draws one.
+        if (m[3] != 0.0f || m[7] != 0.0f || m[11] != 0.0f || m[15] != 1.0f)
+            r.fail(r.join("matrix"), "the bottom row (elements 3, 7, 11, 15) is " + affineRowText(m) +
+                                         "; celray draws affine transforms only, whose bottom row is 0 0 0 1");
     }
     if (r.has("translate")) {
         const auto t = r.numbers("translate", 3, 3);
@@ -132,8 +143,12 @@ glm::mat4 readModelMatrix(const ObjectReader& r) {
         if (!std::isfinite(scale.x) || scale.x * scale.y * scale.z == 0.0f) r.fail(r.join("scale"), "must be finite and non-zero");
         model = glm::scale(model, scale);
     }
-    const float det = glm::determinant(glm::mat3(model));
-    if (!std::isfinite(det) || std::fabs(det) < 1e-12f) r.fail(r.join("matrix"), "the model matrix is singular");
+    // Relative to the columns' lengths, in double: a uniform scale of 1e-5 (det 1e-15) is as
+    // invertible as a scale of 1, while two nearly parallel columns are not.
+    const glm::dmat3 linear(model);
+    const double det = glm::determinant(linear);
+    const double size = glm::length(linear[0]) * glm::length(linear[1]) * glm::length(linear[2]);
+    if (!std::isfinite(det) || !(std::fabs(det) > 1e-9 * size)) r.fail(r.join("matrix"), "the model matrix is singular");
     return model;
 }
 

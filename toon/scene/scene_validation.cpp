@@ -90,6 +90,13 @@ float worldExtent(const SceneObject& object) {
 void validateExtent(const Scene& scene) {
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const SceneObject& object = scene.objects[i];
+        // The scene reader refuses these already; a scene built in code meets the same rule (the
+        // tracer ignores the bottom row, the raster divides by it).
+        const glm::mat4& m = object.model;
+        if (m[0][3] != 0.0f || m[1][3] != 0.0f || m[2][3] != 0.0f || m[3][3] != 1.0f)
+            throw fileError(scene.source, "objects[" + std::to_string(i) + "]: the model matrix is not affine (its bottom row is " +
+                                              number(m[0][3]) + " " + number(m[1][3]) + " " + number(m[2][3]) + " " + number(m[3][3]) +
+                                              ", celray draws only 0 0 0 1)");
         if (!object.mesh || object.mesh->positions.empty()) continue;
         const float extent = worldExtent(object);
         if (!(extent <= kMaxGeometryCoordinate)) {
