@@ -38,13 +38,23 @@ const std::map<std::string, std::string> kExpected = {
     {"tetrahedron_1e10.off", ""},
     {"tetrahedron_1e-7.off", ""},
     {"ground_triangle_1e10.obj", ""},
+    // Issue 15: valid files misread (OpenMesh skipped a vertex list property as one value) or
+    // refused for the wrong reason, and NaN accepted in ASCII STL only.
+    {"ply_vertex_list_ascii.ply", ""},
+    {"ply_vertex_list_binary_le.ply", ""},
+    {"ply_vertex_list_binary_be.ply", ""},
+    {"off_binary_big_endian.off", "binary OFF in big-endian byte order"},
+    {"off_face_colour.off", "face 0: 3 more numbers follow its 3 vertex indices on the same line (a face colour?)"},
+    {"off_counts_on_header_line.off", "the OFF reader takes the vertex, face and edge counts from the next line"},
+    {"stl_ascii_vertex_nan.stl", "vertex 0 has a non-finite coordinate"},
     // Issue 15: the tracer ignored a projective bottom row that the raster divides by (exit 0, IoU 0.23 and 0).
     {"non_affine_bottom_row_ones.json", "objects[0].matrix: the bottom row (elements 3, 7, 11, 15) is 1 1 1 1"},
     {"non_affine_w_minus_one.json", "objects[0].matrix: the bottom row (elements 3, 7, 11, 15) is 0 0 0 -1"},
 };
 
 // Inputs that are valid: they must load and render (a refusal of any kind fails).
-const std::set<std::string> kMustRender = {"tetrahedron_1e10.off", "tetrahedron_1e-7.off", "ground_triangle_1e10.obj"};
+const std::set<std::string> kMustRender = {"tetrahedron_1e10.off", "tetrahedron_1e-7.off", "ground_triangle_1e10.obj",
+                                           "ply_vertex_list_ascii.ply", "ply_vertex_list_binary_le.ply", "ply_vertex_list_binary_be.ply"};
 
 std::vector<std::string> filesIn(const std::string& folder) {
     std::vector<std::string> files;
@@ -90,6 +100,13 @@ TEST(RegressionInputs, MeshesFoundByTheFuzzerLoadOrAreRefused) {
             const auto expected = kExpected.find(fs::path(path).filename().string());
             ASSERT_NE(expected, kExpected.end());
             EXPECT_EQ(expected->second, "") << "expected a refusal";
+            // A file the vertex list once shifted: its four vertices and two faces, read as written.
+            if (fs::path(path).filename().string().rfind("ply_vertex_list", 0) == 0) {
+                const std::vector<glm::vec3> corners = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+                EXPECT_EQ(loaded.mesh->positions, corners);
+                ASSERT_EQ(loaded.mesh->triangleCount(), 2u);
+                EXPECT_EQ(loaded.mesh->triangles[1], glm::uvec3(1, 3, 2));
+            }
         } catch (const Error& e) {
             EXPECT_EQ(kMustRender.count(fs::path(path).filename().string()), 0u) << "a valid input was refused: " << e.what();
             expectOneLineNamingTheFile(path, e.what());

@@ -58,7 +58,26 @@ private:
 void checkStl(const char* data, std::size_t size, const Fail& fail) {
     std::size_t i = 0;
     while (i < size && (data[i] == ' ' || (data[i] >= '\t' && data[i] <= '\r'))) ++i;
-    if (size - i >= 5 && strncasecmp(data + i, "solid", 5) == 0) return;  // ASCII, or binary with an unlucky header
+    if (size - i >= 5 && strncasecmp(data + i, "solid", 5) == 0) {  // ASCII, or binary with an unlucky header
+        // The ASCII reader turns "vertex nan 0 0" into a NaN vertex where the other formats refuse
+        // it; refuse it here the same way (a binary file that only starts with "solid" is left be).
+        if (std::memchr(data, '\0', std::min<std::size_t>(size, 84))) return;
+        TextCursor in(data + i, data + size);
+        std::size_t vertex = 0;
+        for (std::string_view t = in.token(); !t.empty(); t = in.token()) {
+            const bool isVertex = t == "vertex";
+            if (!isVertex && t != "normal") continue;
+            for (int k = 0; k < 3; ++k) {
+                const std::string_view number = in.token();
+                const NumberToken r = checkFloatToken(number);
+                if (r == NumberToken::NonFinite || r == NumberToken::OutOfRange)
+                    fail(std::string(isVertex ? "vertex " + std::to_string(vertex) + " has a non-finite coordinate"
+                                              : "a facet has a non-finite normal") + " (" + describeBadNumber(number, r, "a float") + ")");
+            }
+            vertex += isVertex;
+        }
+        return;
+    }
     if (size < 84) fail("neither an ASCII STL (it does not start with \"solid\") nor a binary STL (shorter than its 84-byte header)");
     std::uint32_t triangles = 0;
     std::memcpy(&triangles, data + 80, 4);
@@ -71,21 +90,22 @@ void checkStl(const char* data, std::size_t size, const Fail& fail) {
 
 }  // namespace
 
-void checkMeshBytes(const char* data, std::size_t size, const std::string& path, const std::string& extension) {
+std::string checkMeshBytes(const char* data, std::size_t size, const std::string& path, const std::string& extension) {
     const Fail fail = [&path](const std::string& what) { throw fileError(path, what); };
     if (size >= 2 && ((data[0] == '\xff' && data[1] == '\xfe') || (data[0] == '\xfe' && data[1] == '\xff')))
         fail("is UTF-16 text; celray reads mesh files written in ASCII or UTF-8");
-    if (extension == ".ply") checkPlyStructure(data, size, fail);
-    else if (extension == ".off") checkOffStructure(data, size, fail);
+    if (extension == ".ply") return checkPlyStructure(data, size, fail);
+    if (extension == ".off") checkOffStructure(data, size, fail);
     else if (extension == ".stl") checkStl(data, size, fail);
     else if (extension == ".obj") checkObjStructure(data, size, path, fail);
+    return "";
 }
 
-void checkMeshFileStructure(const std::string& path, const std::string& extension) {
+std::string checkMeshFileStructure(const std::string& path, const std::string& extension) {
     const MappedFile file(path);
     if (file.empty()) throw fileError(path, "the file is empty (0 bytes)");
-    if (!file.data()) return;  // empty, unreadable or special: the reader reports it
-    checkMeshBytes(file.data(), file.size(), path, extension);
+    if (!file.data()) return "";  // empty, unreadable or special: the reader reports it
+    return checkMeshBytes(file.data(), file.size(), path, extension);
 }
 
 }  // namespace celray

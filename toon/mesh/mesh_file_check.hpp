@@ -15,10 +15,12 @@
 namespace celray {
 
 // `extension` is lower case with the dot (".ply"). Throws Error("<path>: <what>"); files of other
-// formats, and files that cannot be opened, are left to the reader.
-void checkMeshFileStructure(const std::string& path, const std::string& extension);
+// formats, and files that cannot be opened, are left to the reader. Returns the bytes the reader
+// must read instead of the file, where the file is valid but the reader would misread it (a PLY
+// whose vertex element has list properties comes back without them), and "" otherwise.
+std::string checkMeshFileStructure(const std::string& path, const std::string& extension);
 
-// Checks bytes already in memory (the fuzz targets and tests use it directly).
-void checkMeshBytes(const char* data, std::size_t size, const std::string& path, const std::string& extension);
+// Checks bytes already in memory (the fuzz targets and tests use it directly); returns as above.
+std::string checkMeshBytes(const char* data, std::size_t size, const std::string& path, const std::string& extension);
 
 }  // namespace celray

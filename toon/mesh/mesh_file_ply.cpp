@@ -269,11 +269,88 @@ void walkAscii(const Header& header, const char* end, const Fail& fail) {
     }
 }
 
+bool hasVertexList(const Header& header) {
+    for (const Element& e : header.elements)
+        if (e.name == "vertex")
+            for (const Property& p : e.properties)
+                if (p.list) return true;
+    return false;
+}
+
+// The file without the vertex element's list properties. OpenMesh's reader skips a vertex list as
+// one value, so everything after it is misread (a valid file came out as "face 0 references
+// vertex 5"); the lists hold nothing celray reads, so they are cut from the header and from every
+// vertex, and the rest of the file is kept byte for byte.
+std::string withoutVertexLists(const char* data, std::size_t size, const Header& header, const Fail& fail) {
+    std::string out;
+    // The header, line by line, less the "property list" lines of the vertex element.
+    TextCursor lines(data, header.body);
+    std::string_view element;
+    while (!lines.atEnd()) {
+        const std::string_view line = lines.line();
+        TextCursor words(line.data(), line.data() + line.size());
+        const std::string_view first = words.token();
+        if (first == "element") element = words.token();
+        if (first == "property" && words.token() == "list" && element == "vertex") continue;
+        out.append(line);
+        if (first == "end_header") break;
+    }
+    if (out.empty() || out.back() != '\n') out += '\n';
+    if (!header.binary) {
+        TextCursor in(header.body, data + size);
+        for (const Element& e : header.elements) {
+            for (std::uint64_t i = 0; i < e.count; ++i) {
+                for (const Property& p : e.properties) {
+                    std::string_view t = in.token();
+                    if (t.empty()) fail("the file ends inside " + where(e, i));
+                    std::uint64_t n = 0;
+                    if (p.list && checkIntegerToken(t, false, UINT32_MAX, &n) != NumberToken::Ok)
+                        fail(where(e, i) + ": list " + p.name + " count " + describeBadNumber(t, checkIntegerToken(t, false, UINT32_MAX), "a count"));
+                    const bool keep = !(p.list && e.name == "vertex");
+                    if (keep) out.append(t).append(" ");
+                    for (std::uint64_t k = 0; k < n; ++k) {
+                        t = in.token();
+                        if (t.empty()) fail("the file ends inside " + where(e, i));
+                        if (keep) out.append(t).append(" ");
+                    }
+                }
+                out += '\n';
+            }
+            if (e.name == "vertex") break;
+        }
+        out.append(in.position(), data + size);
+        return out;
+    }
+    BinaryCursor in(header.body, data + size, header.bigEndian);
+    const char* at = header.body;
+    for (const Element& e : header.elements) {
+        for (std::uint64_t i = 0; i < e.count; ++i) {
+            for (const Property& p : e.properties) {
+                const char* start = at;
+                std::uint64_t n = 1;
+                if (p.list && !in.readCount(p.countType, n)) fail("the file ends inside " + where(e, i));
+                const std::uint64_t values = n * sizeOf(p.type);
+                if (!in.skip(values)) fail("the file ends inside " + where(e, i));
+                at += (p.list ? sizeOf(p.countType) : 0) + values;
+                if (!(p.list && e.name == "vertex")) out.append(start, at);
+            }
+        }
+        if (e.name == "vertex") break;
+    }
+    out.append(at, data + size);
+    return out;
+}
+
 }  // namespace
 
-void checkPlyStructure(const char* data, std::size_t size, const Fail& fail) {
+std::string checkPlyStructure(const char* data, std::size_t size, const Fail& fail) {
     Header header;
-    if (!parseHeader(data, size, header, fail)) return;
+    if (!parseHeader(data, size, header, fail)) return "";
+    if (hasVertexList(header)) {
+        std::string rewritten = withoutVertexLists(data, size, header, fail);
+        checkPlyStructure(rewritten.data(), rewritten.size(), fail);
+        return rewritten;
+    }
     std::uint64_t vertices = 0, faces = 0;
     bool hasFaces = false;
     for (const Element& e : header.elements) {
@@ -284,6 +361,7 @@ void checkPlyStructure(const char* data, std::size_t size, const Fail& fail) {
         fail("has " + std::to_string(vertices) + " vertices but no faces (points or lines only)");
     if (header.binary) walkBinary(header, data + size, fail);
     else walkAscii(header, data + size, fail);
+    return "";
 }
 
 }  // namespace celray

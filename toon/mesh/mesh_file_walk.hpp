@@ -106,7 +106,9 @@ inline std::string describeBadNumber(std::string_view token, NumberToken problem
 }
 
 // The per-format walks; each calls fail() with a message on the first problem.
-void checkPlyStructure(const char* data, std::size_t size, const Fail& fail);
+// Returns the bytes the reader is to read instead of the file's (a PLY whose vertices carry list
+// properties, without them), or "" to read the file as it is.
+std::string checkPlyStructure(const char* data, std::size_t size, const Fail& fail);
 void checkOffStructure(const char* data, std::size_t size, const Fail& fail);
 void checkObjStructure(const char* data, std::size_t size, const std::string& path, const Fail& fail);
 

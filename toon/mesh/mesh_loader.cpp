@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <sstream>
 #include <stdexcept>
 
 #include <OpenMesh/Core/IO/IOManager.hh>
@@ -210,7 +211,7 @@ LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
         throw fileError(path, "unknown mesh format \"" + lowerExtension(path) + "\" (celray reads .obj, .ply, .off, .stl)");
 
     // Refuses files whose declared counts the readers would loop or allocate on without bound.
-    checkMeshFileStructure(path, lowerExtension(path));
+    const std::string replacement = checkMeshFileStructure(path, lowerExtension(path));
 
     FlatImporter importer;
     {
@@ -225,7 +226,13 @@ LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
         static std::mutex readerMutex;
         std::lock_guard<std::mutex> lock(readerMutex);
         const MutedCerr muted;
-        ok = OpenMesh::IO::IOManager().read(path, importer, readOptions);
+        if (replacement.empty()) {
+            ok = OpenMesh::IO::IOManager().read(path, importer, readOptions);
+        } else {
+            std::istringstream bytes(replacement, std::ios::binary);
+            importer.limit = replacement.size() + 16;
+            ok = OpenMesh::IO::IOManager().read(bytes, lowerExtension(path), importer, readOptions);
+        }
     } catch (const std::exception& e) {
         throw fileError(path, std::string("mesh reader failed: ") + e.what());
     }
