@@ -9,7 +9,7 @@ endif()
 
 function(celray_fuzzer name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE celray_scene celray_embree celray_warnings celray_internal)
+  target_link_libraries(${name} PRIVATE celray_scene celray_mesh celray_embree celray_warnings celray_internal)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()

@@ -10,6 +10,10 @@ mkdir -p "$scenes" "$meshes"
 
 cp "$root"/scenes/*.json "$scenes"/
 printf '{"objects": [{"mesh": "a.obj"}]}' >"$scenes/minimal.json"
+# Issue 15: cameras and transforms that once aborted in Embree or drew a wrong picture, now traced.
+printf '{"camera": {"near": 0.1, "far": 1e7}, "objects": [{"mesh": "a.obj"}]}' >"$scenes/far_planes.json"
+printf '{"camera": {"eye": [5e11, 1, 1], "far": 1e12, "near": 1}, "shadows": true, "objects": [{"mesh": "a.obj", "scale": 1e10}]}' >"$scenes/far_eye.json"
+printf '{"objects": [{"mesh": "a.obj", "matrix": [1,0,0,1, 0,1,0,1, 0,0,1,1, 0,0,0,1]}]}' >"$scenes/non_affine.json"
 printf '{"image": {"width": 64, "height": 32, "samples": 2, "background": [0, 0, 0]},\n "camera": {"eye": [0, 0, 3], "target": [0, 0, 0], "up": [0, 1, 0], "fovy": 45, "near": 0.1, "far": 10},\n "light": {"position": [1, 2, 3, 0], "color": [1, 1, 1], "ambientStrength": 0.2},\n "toon": {"preset": "point", "lighting": "point", "bandThreshold": 0.3, "highlightThreshold": 0.9},\n "shadows": true,\n "objects": [{"mesh": "m.ply", "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1], "translate": [0, 1, 0], "rotate": [30, 0, 1, 0], "scale": [1, 2, 1], "flipNormals": true,\n              "material": {"diffuseColor": [1, 0, 0], "opacity": 1, "shininess": 2}}]}\n' >"$scenes/every_key.json"
 
 seed() { # seed NAME SELECTOR-BYTE (file body on stdin)
@@ -28,4 +32,11 @@ printf 'ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x
 printf 'ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty double x\nproperty double y\nproperty double z\nelement face 1\nproperty list uint16 uint vertex_index\nend_header\n\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x3f\xf0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x3f\xf0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\x01\0\0\0\x02' | seed big.ply 01
 cp "$root/scenes/meshes/ground.ply" /dev/stdout | seed ground.ply 01
 printf 'solid t\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n   vertex 0 1 0\n  endloop\n endfacet\nendsolid t\n' | seed ascii.stl 03
+# Issue 15: the variants a reader once misread or refused for the wrong reason.
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty list uchar int extra\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 2 7 8 0 0\n1 0 0 0\n0 1 5 1 0\n3 0 1 2\n' | seed vertex_list.ply 01
+printf 'ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nproperty list uchar int extra\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n\0\0\0\0\0\0\0\0\0\0\0\0\x01\x07\0\0\0\0\0\x80\x3f\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80\x3f\0\0\0\0\0\x03\0\0\0\0\x01\0\0\0\x02\0\0\0' | seed vertex_list_binary.ply 01
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 1.0 0.0 0.0\n' | seed face_colour.off 02
+printf 'OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' | seed counts_on_header.off 02
+printf 'OFF BINARY\n\0\0\0\x03\0\0\0\x01\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x3f\x80\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x3f\x80\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\x01\0\0\0\x02' | seed big_endian.off 02
+printf 'solid t\n facet normal 0 0 1\n  outer loop\n   vertex nan 0 0\n   vertex 1 0 0\n   vertex 0 1 0\n  endloop\n endfacet\nendsolid t\n' | seed nan.stl 03
 { head -c 80 /dev/zero; printf '\x01\0\0\0'; printf '\0\0\0\0\0\0\0\0\0\0\x80\x3f'; printf '\0\0\0\0\0\0\0\0\0\0\0\0'; printf '\0\0\x80\x3f\0\0\0\0\0\0\0\0'; printf '\0\0\0\0\0\0\x80\x3f\0\0\0\0'; printf '\0\0'; } | seed binary.stl 03
