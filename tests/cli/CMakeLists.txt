@@ -4,3 +4,5 @@ celray_test(bench_command_test SOURCES bench_command_test.cpp LIBS celray_bench)
 # Bare mesh files: their background, the camera options on any scene, the warnings from what the camera sees.
 celray_test(bare_mesh_test SOURCES bare_mesh_test.cpp LIBS celray_cli)
 celray_test(usage_errors_test SOURCES usage_errors_test.cpp)
+# Cameras that once aborted in Embree, through render and compare (issue 15).
+celray_test(extreme_camera_commands_test SOURCES extreme_camera_commands_test.cpp)
