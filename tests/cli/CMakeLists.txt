@@ -9,3 +9,5 @@ celray_test(info_command_test SOURCES info_command_test.cpp LIBS nlohmann_json::
 celray_test(lines_options_test SOURCES lines_options_test.cpp LIBS celray_image celray_oiio)
 # --threads N under a one-CPU affinity mask: N workers ran, the same image.
 celray_test(thread_count_test SOURCES thread_count_test.cpp)
+# Cameras that once aborted in Embree, through render and compare (issue 15).
+celray_test(extreme_camera_commands_test SOURCES extreme_camera_commands_test.cpp)

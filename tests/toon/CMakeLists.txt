@@ -8,3 +8,5 @@ celray_test(toon_fields_test SOURCES toon_fields_test.cpp LIBS celray_shading ce
 celray_test(framing_test SOURCES framing_test.cpp LIBS celray_scene celray_mesh)
 celray_test(mesh_info_test SOURCES mesh_info_test.cpp LIBS celray_mesh OpenMeshCore TBB::tbb)
 celray_test(scene_lines_test SOURCES scene_lines_test.cpp LIBS celray_scene)
+# The scale-aware mesh and scene checks, and the model-matrix rule (issue 15).
+celray_test(scene_checks_test SOURCES scene_checks_test.cpp LIBS celray_scene celray_mesh)

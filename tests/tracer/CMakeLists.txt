@@ -5,3 +5,5 @@ celray_test(packet_shading_matches_scalar_test SOURCES packet_shading_matches_sc
 target_compile_options(packet_shading_matches_scalar_test PRIVATE -ffp-contract=off)
 celray_test(determinism_test SOURCES determinism_test.cpp)
 celray_test(feature_lines_test SOURCES feature_lines_test.cpp)
+# Cameras that once aborted in Embree, and the documented coordinate and camera limits (issue 15).
+celray_test(extreme_cameras_test SOURCES extreme_cameras_test.cpp)

@@ -90,6 +90,13 @@ float worldExtent(const SceneObject& object) {
 void validateExtent(const Scene& scene) {
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const SceneObject& object = scene.objects[i];
+        // The scene reader refuses these already; a scene built in code meets the same rule (the
+        // tracer ignores the bottom row, the raster divides by it).
+        const glm::mat4& m = object.model;
+        if (m[0][3] != 0.0f || m[1][3] != 0.0f || m[2][3] != 0.0f || m[3][3] != 1.0f)
+            throw fileError(scene.source, "objects[" + std::to_string(i) + "]: the model matrix is not affine (its bottom row is " +
+                                              number(m[0][3]) + " " + number(m[1][3]) + " " + number(m[2][3]) + " " + number(m[3][3]) +
+                                              ", celray draws only 0 0 0 1)");
         if (!object.mesh || object.mesh->positions.empty()) continue;
         const float extent = worldExtent(object);
         if (!(extent <= kMaxGeometryCoordinate)) {
@@ -158,9 +165,14 @@ void validateScene(const Scene& scene) {
     if (light.w != 0.0f && light.w != 1.0f)
         throw fileError(scene.source, "light: position w must be 1 (a point) or 0 (a direction)");
     validateExtent(scene);
-    const glm::vec3 fromEye = light.w != 0.0f ? glm::vec3(light) - scene.camera.eye : glm::vec3(light);
+    // In double and relative to the points' own size: a scene a millionth of a unit across (and its
+    // light, placed beside its eye) is as valid as one a billion units across. A direction has no
+    // position, so the eye's distance from the origin says nothing about it.
+    const glm::dvec3 eye(scene.camera.eye), lightPoint(light);
+    const double separation = light.w != 0.0f ? glm::length(lightPoint - eye) : glm::length(lightPoint);
+    const double size = light.w != 0.0f ? std::fmax(glm::length(eye), glm::length(lightPoint)) : 0.0;
     const bool directionMatters = scene.toon.lighting == LightingMode::Seed || light.w == 0.0f;
-    if (directionMatters && glm::length(fromEye) <= 1e-6f * std::fmax(1.0f, glm::length(scene.camera.eye)))
+    if (directionMatters && !(separation > 1e-6 * size))
         throw fileError(scene.source, light.w != 0.0f
                                           ? "light: position is at the camera eye, which leaves the light direction undefined"
                                           : "light: a directional light (w = 0) needs a non-zero direction");
