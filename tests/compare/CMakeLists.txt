@@ -2,3 +2,4 @@ celray_test(pixel_analysis_test SOURCES pixel_analysis_test.cpp LIBS celray_comp
 celray_test(report_parts_test SOURCES report_parts_test.cpp LIBS celray_compare)
 celray_test(compare_scenes_test SOURCES compare_scenes_test.cpp LIBS celray_compare)
 celray_test(report_html_test SOURCES report_html_test.cpp LIBS nlohmann_json::nlohmann_json)
+celray_test(material_slots_compare_test SOURCES material_slots_compare_test.cpp LIBS celray_compare celray_raster)

@@ -6,3 +6,4 @@ celray_test(image_file_test SOURCES image_file_test.cpp LIBS celray_image celray
 celray_test(raster_render_test SOURCES raster_render_test.cpp LIBS celray_raster)
 celray_test(toon_fields_test SOURCES toon_fields_test.cpp LIBS celray_shading celray_scene)
 celray_test(framing_test SOURCES framing_test.cpp LIBS celray_scene celray_mesh)
+celray_test(material_slots_test SOURCES material_slots_test.cpp LIBS celray_mesh celray_scene)

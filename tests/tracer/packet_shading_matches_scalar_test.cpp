@@ -24,12 +24,22 @@ bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 struct Fixture {
     std::vector<std::vector<glm::vec3>> normals;
     std::vector<std::vector<glm::uvec3>> triangles;
+    std::vector<std::uint32_t> slots;  // objects 1 and 2 with slots: triangle t is slot t % 3
     std::vector<ShadingObject> objects;
     ShadingConstants constants;
 };
 
-Fixture makeFixture(std::mt19937& rng, LightingMode lighting, float lightW) {
-    std::uniform_real_distribution<float> unit(-1.0f, 1.0f), positive(0.0f, 1.0f);
+Material randomMaterial(std::mt19937& rng) {
+    std::uniform_real_distribution<float> positive(0.0f, 1.0f);
+    Material m;
+    m.ambientColor = glm::vec3(positive(rng), positive(rng), positive(rng)) * 0.2f;
+    m.diffuseColor = glm::vec3(positive(rng), positive(rng), positive(rng));
+    m.shininess = 1.0f + 2.0f * positive(rng);
+    return m;
+}
+
+Fixture makeFixture(std::mt19937& rng, LightingMode lighting, float lightW, bool slots = false) {
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
     Fixture f;
     f.constants.view = glm::lookAt(glm::vec3(unit(rng), 2.0f, 5.0f), glm::vec3(0.0f), glm::vec3(0, 1, 0));
     f.constants.lightView = f.constants.view * glm::vec4(3.0f * unit(rng), 4.0f, 5.0f, lightW);
@@ -52,10 +62,15 @@ Fixture makeFixture(std::mt19937& rng, LightingMode lighting, float lightW) {
         object.normals = f.normals[o].data();
         object.triangles = f.triangles[o].data();
         object.vertexCount = o == 2 ? 0 : f.normals[o].size();  // object 2: the kernel's scalar gather
-        object.material.ambientColor = glm::vec3(positive(rng), positive(rng), positive(rng)) * 0.2f;
-        object.material.diffuseColor = glm::vec3(positive(rng), positive(rng), positive(rng));
-        object.material.shininess = 1.0f + 2.0f * positive(rng);
+        object.material = randomMaterial(rng);
         f.objects.push_back(object);
+    }
+    if (slots) {
+        for (unsigned t = 0; t < 11; ++t) f.slots.push_back(t % 3);
+        for (int o = 1; o < 3; ++o) {
+            f.objects[o].slots = f.slots.data();
+            for (int k = 0; k < 3; ++k) f.objects[o].slotMaterials.push_back(randomMaterial(rng));
+        }
     }
     return f;
 }
@@ -103,14 +118,17 @@ ToonSample reference(const Fixture& f, const Lanes& l, int i, bool shadowed, Hit
     hit.positionView = glm::vec3(f.constants.view * glm::vec4(world, 1.0f));
     hit.lightView = f.constants.lightView;
     hit.shadowed = shadowed;
-    return shadeToon(hit, object.material, f.constants.toon);
+    return shadeToon(hit, triangleMaterial(object, l.primitive[i]), f.constants.toon);
 }
 
-void expectPacketMatchesScalar(int variant, LightingMode lighting, float lightW, bool shared, unsigned seed) {
+void expectPacketMatchesScalar(int variant, LightingMode lighting, float lightW, bool shared, unsigned seed, bool slots = false) {
     std::mt19937 rng(seed);
-    const Fixture f = makeFixture(rng, lighting, lightW);
+    const Fixture f = makeFixture(rng, lighting, lightW, slots);
     for (int round = 0; round < 50; ++round) {
-        const Lanes l = randomLanes(rng, shared);
+        Lanes l = randomLanes(rng, shared);
+        // Every other round of a shared packet keeps to slot 0: the one-material broadcast of a slotted object.
+        if (slots && shared && round % 2 == 0)
+            for (int i = 0; i < N; ++i) l.primitive[i] = 3 * std::uint32_t(rng() % 4);
         PacketSurface surface;
         PacketColor color;
         shadeSurface(f.constants, f.objects.data(), l.view(), surface, variant);
@@ -150,6 +168,14 @@ TEST(PacketShading, EveryVariantIsTheScalarShaderBitForBit) {
         expectPacketMatchesScalar(v, LightingMode::Point, 1.0f, false, 3);
         expectPacketMatchesScalar(v, LightingMode::Point, 1.0f, true, 4);
         expectPacketMatchesScalar(v, LightingMode::Point, 0.0f, false, 5);  // a directional light
+    }
+}
+
+TEST(PacketShading, EveryLaneShadesWithItsTrianglesSlotMaterial) {
+    for (int v = 0; v < int(shadingVariants().size()); ++v) {
+        expectPacketMatchesScalar(v, LightingMode::Seed, 1.0f, false, 11, true);
+        expectPacketMatchesScalar(v, LightingMode::Seed, 1.0f, true, 12, true);
+        expectPacketMatchesScalar(v, LightingMode::Point, 1.0f, true, 13, true);
     }
 }
 

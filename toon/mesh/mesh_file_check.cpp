@@ -71,21 +71,22 @@ void checkStl(const char* data, std::size_t size, const Fail& fail) {
 
 }  // namespace
 
-void checkMeshBytes(const char* data, std::size_t size, const std::string& path, const std::string& extension) {
+void checkMeshBytes(const char* data, std::size_t size, const std::string& path, const std::string& extension,
+                    FaceMaterials* materials) {
     const Fail fail = [&path](const std::string& what) { throw fileError(path, what); };
     if (size >= 2 && ((data[0] == '\xff' && data[1] == '\xfe') || (data[0] == '\xfe' && data[1] == '\xff')))
         fail("is UTF-16 text; celray reads mesh files written in ASCII or UTF-8");
-    if (extension == ".ply") checkPlyStructure(data, size, fail);
+    if (extension == ".ply") checkPlyStructure(data, size, fail, materials);
     else if (extension == ".off") checkOffStructure(data, size, fail);
     else if (extension == ".stl") checkStl(data, size, fail);
-    else if (extension == ".obj") checkObjStructure(data, size, path, fail);
+    else if (extension == ".obj") checkObjStructure(data, size, path, fail, materials);
 }
 
-void checkMeshFileStructure(const std::string& path, const std::string& extension) {
+void checkMeshFileStructure(const std::string& path, const std::string& extension, FaceMaterials* materials) {
     const MappedFile file(path);
     if (file.empty()) throw fileError(path, "the file is empty (0 bytes)");
     if (!file.data()) return;  // empty, unreadable or special: the reader reports it
-    checkMeshBytes(file.data(), file.size(), path, extension);
+    checkMeshBytes(file.data(), file.size(), path, extension, materials);
 }
 
 }  // namespace celray

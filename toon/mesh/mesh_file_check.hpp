@@ -11,14 +11,24 @@
 // file's size.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace celray {
 
+// The material slot of each face as the file lists its faces, which the walk sees anyway (the
+// readers pass it on to no importer): a PLY face's "material_index", an OBJ's "usemtl" groups.
+struct FaceMaterials {
+    std::vector<std::uint32_t> slotOfFace;  // empty: the file gives no slots
+    std::vector<std::string> names;         // OBJ: the slot names in slot order ("" for faces before any usemtl)
+};
+
 // `extension` is lower case with the dot (".ply"). Throws Error("<path>: <what>"); files of other
 // formats, and files that cannot be opened, are left to the reader.
-void checkMeshFileStructure(const std::string& path, const std::string& extension);
+// `materials`, when given, receives the faces' slots.
+void checkMeshFileStructure(const std::string& path, const std::string& extension, FaceMaterials* materials = nullptr);
 
 // Checks bytes already in memory (the fuzz targets and tests use it directly).
-void checkMeshBytes(const char* data, std::size_t size, const std::string& path, const std::string& extension);
+void checkMeshBytes(const char* data, std::size_t size, const std::string& path, const std::string& extension,
+                    FaceMaterials* materials = nullptr);
 
 }  // namespace celray

@@ -10,8 +10,11 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <vector>
 #include <string>
 
+#include "toon/mesh/mesh_file_check.hpp"
 #include "toon/mesh/mesh_file_walk.hpp"
 
 namespace celray {
@@ -110,9 +113,16 @@ void checkMaterialLibrary(std::string_view name, const std::string& path, const 
 
 }  // namespace
 
-void checkObjStructure(const char* data, std::size_t size, const std::string& path, const Fail& fail) {
+void checkObjStructure(const char* data, std::size_t size, const std::string& path, const Fail& fail, FaceMaterials* materials) {
     const std::size_t verticesInFile = countVertices(data, size);
     std::size_t verticesAbove = 0, faces = 0;
+    // "usemtl NAME" groups: each distinct name a slot in order of first use by a face; faces before
+    // any usemtl form the unnamed group "" (slot 0 when it has faces).
+    std::vector<std::uint32_t> slotOfFace;
+    std::vector<std::string> names;
+    std::string current;
+    std::uint32_t currentSlot = 0;
+    bool currentKnown = false, anyUsemtl = false;
     TextCursor lines(data, data + size);
     for (std::size_t number = 1; !lines.atEnd(); ++number) {
         const std::string_view line = trimmed(lines.line());
@@ -127,10 +137,27 @@ void checkObjStructure(const char* data, std::size_t size, const std::string& pa
             TextCursor indices = in;
             for (std::string_view corner = in.token(); !corner.empty(); corner = in.token()) checkCorner(corner, where, fail);
             checkFaceIndices(indices, ++faces, verticesAbove, verticesInFile, where, fail);
+            if (!materials) continue;
+            if (!currentKnown) {
+                const auto it = std::find(names.begin(), names.end(), current);
+                currentSlot = std::uint32_t(it - names.begin());
+                if (it == names.end()) names.push_back(current);
+                currentKnown = true;
+            }
+            slotOfFace.push_back(currentSlot);
+        } else if (keyword == "usemtl") {
+            // The name is the rest of the line, as modelling tools write names with spaces.
+            current = std::string(trimmed(std::string_view(in.position(), std::size_t(line.data() + line.size() - in.position()))));
+            currentKnown = false;
+            anyUsemtl = true;
         } else if (keyword == "mtllib") {
             checkMaterialLibrary(trimmed(std::string_view(in.position(), std::size_t(line.data() + line.size() - in.position()))), path,
                                  where, fail);
         }
+    }
+    if (materials && anyUsemtl) {
+        materials->slotOfFace = std::move(slotOfFace);
+        materials->names = std::move(names);
     }
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "toon/mesh/mesh_file_check.hpp"
 #include "toon/mesh/mesh_file_walk.hpp"
 
 namespace celray {
@@ -44,7 +45,8 @@ bool isFloat(Scalar s) { return s == Scalar::Float32 || s == Scalar::Float64; }
 
 // How the reader reads a property: as a float (coordinates, normals, texture coordinates, float
 // colours), as an integer (other colours), as the face's corner list, or skipped as one value.
-enum class Role { Float, Integer, Corners, Skipped };
+// The reader skips a face's material_index too; celray takes it from this walk (Role::Slot).
+enum class Role { Float, Integer, Corners, Skipped, Slot };
 
 struct Property {
     std::string name;
@@ -71,6 +73,7 @@ Role roleOf(const std::string& element, const Property& p) {
         for (const char* n : vertexColours) if (p.name == n) return colour();
     } else if (element == "face") {
         for (const char* n : faceColours) if (p.name == n) return colour();
+        if (p.name == "material_index" && !isFloat(p.type)) return Role::Slot;  // a float one stays skipped, as before
     }
     return Role::Skipped;
 }
@@ -187,6 +190,16 @@ public:
         return true;
     }
 
+    // A material index: any integer type, negative values refused by the caller.
+    bool readInteger(Scalar type, long long& value) {
+        std::uint64_t raw = 0;
+        if (!readCount(type, raw)) return false;
+        const std::uint64_t bits = sizeOf(type) * 8;
+        const bool isSigned = type == Scalar::Int8 || type == Scalar::Int16 || type == Scalar::Int32;
+        value = isSigned && (raw >> (bits - 1)) != 0 ? (long long)raw - (1LL << bits) : (long long)raw;
+        return true;
+    }
+
 private:
     const char* p_;
     const char* end_;
@@ -197,7 +210,19 @@ std::string where(const Element& e, std::uint64_t i) {
     return e.name + " " + std::to_string(i) + " (of " + std::to_string(e.count) + ")";
 }
 
-void walkBinary(const Header& header, const char* end, const Fail& fail) {
+// A face's material_index, refused when negative.
+std::uint32_t slotValue(long long value, const std::string& face, const Fail& fail) {
+    if (value < 0 || value > (long long)UINT32_MAX) fail(face + ": material_index " + std::to_string(value) + " is negative or out of range");
+    return std::uint32_t(value);
+}
+
+bool hasSlot(const Element& e) {
+    for (const Property& p : e.properties)
+        if (p.role == Role::Slot) return true;
+    return false;
+}
+
+void walkBinary(const Header& header, const char* end, const Fail& fail, FaceMaterials* materials) {
     BinaryCursor in(header.body, end, header.bigEndian);
     for (const Element& e : header.elements) {
         bool corners = false;
@@ -212,8 +237,16 @@ void walkBinary(const Header& header, const char* end, const Fail& fail) {
                      std::to_string(e.count * stride) + " bytes needed, " + std::to_string(in.left()) + " left");
             in.skip(e.count * stride);
         } else {
+            const bool slots = materials && hasSlot(e);
+            if (slots) materials->slotOfFace.reserve(std::size_t(e.count));
             for (std::uint64_t i = 0; i < e.count; ++i) {
                 for (const Property& p : e.properties) {
+                    if (p.role == Role::Slot && slots) {
+                        long long value = 0;
+                        if (!in.readInteger(p.type, value)) fail("the file ends inside " + where(e, i));
+                        materials->slotOfFace.push_back(slotValue(value, where(e, i), fail));
+                        continue;
+                    }
                     if (p.role != Role::Corners) {
                         if (!in.skip(sizeOf(p.type))) fail("the file ends inside " + where(e, i));
                         continue;
@@ -231,7 +264,7 @@ void walkBinary(const Header& header, const char* end, const Fail& fail) {
     }
 }
 
-void walkAscii(const Header& header, const char* end, const Fail& fail) {
+void walkAscii(const Header& header, const char* end, const Fail& fail, FaceMaterials* materials) {
     TextCursor in(header.body, end);
     // The reader's face loop runs to the count of the last element named "face".
     std::uint64_t faceCount = 0;
@@ -239,11 +272,19 @@ void walkAscii(const Header& header, const char* end, const Fail& fail) {
         if (e.name == "face") faceCount = e.count;
     for (const Element& e : header.elements) {
         const std::uint64_t count = e.name == "face" ? faceCount : e.count;
+        const bool slots = materials && e.name == "face" && hasSlot(e);
         for (std::uint64_t i = 0; i < count; ++i) {
             for (const Property& p : e.properties) {
                 const std::string_view t = in.token();
                 if (t.empty()) fail("the file ends inside " + where(e, i));
-                if (p.role == Role::Skipped) continue;
+                if (p.role == Role::Skipped || (p.role == Role::Slot && !slots)) continue;
+                if (p.role == Role::Slot) {
+                    std::uint64_t value = 0;
+                    const NumberToken r = checkIntegerToken(t, false, UINT32_MAX, &value);
+                    if (r != NumberToken::Ok) fail(where(e, i) + ": material_index " + describeBadNumber(t, r, "a non-negative integer"));
+                    materials->slotOfFace.push_back(std::uint32_t(value));
+                    continue;
+                }
                 if (p.role == Role::Float) {
                     const NumberToken r = checkFloatToken(t);
                     if (r == NumberToken::NonFinite) fail(where(e, i) + " has a non-finite " + p.name + " (NaN or inf)");
@@ -271,7 +312,7 @@ void walkAscii(const Header& header, const char* end, const Fail& fail) {
 
 }  // namespace
 
-void checkPlyStructure(const char* data, std::size_t size, const Fail& fail) {
+void checkPlyStructure(const char* data, std::size_t size, const Fail& fail, FaceMaterials* materials) {
     Header header;
     if (!parseHeader(data, size, header, fail)) return;
     std::uint64_t vertices = 0, faces = 0;
@@ -282,8 +323,8 @@ void checkPlyStructure(const char* data, std::size_t size, const Fail& fail) {
     }
     if (!hasFaces || faces == 0)
         fail("has " + std::to_string(vertices) + " vertices but no faces (points or lines only)");
-    if (header.binary) walkBinary(header, data + size, fail);
-    else walkAscii(header, data + size, fail);
+    if (header.binary) walkBinary(header, data + size, fail, materials);
+    else walkAscii(header, data + size, fail, materials);
 }
 
 }  // namespace celray

@@ -105,9 +105,12 @@ inline std::string describeBadNumber(std::string_view token, NumberToken problem
     }
 }
 
-// The per-format walks; each calls fail() with a message on the first problem.
-void checkPlyStructure(const char* data, std::size_t size, const Fail& fail);
+struct FaceMaterials;
+
+// The per-format walks; each calls fail() with a message on the first problem, and fills
+// `materials` (when given) with the faces' slots where the format has them.
+void checkPlyStructure(const char* data, std::size_t size, const Fail& fail, FaceMaterials* materials);
 void checkOffStructure(const char* data, std::size_t size, const Fail& fail);
-void checkObjStructure(const char* data, std::size_t size, const std::string& path, const Fail& fail);
+void checkObjStructure(const char* data, std::size_t size, const std::string& path, const Fail& fail, FaceMaterials* materials);
 
 }  // namespace celray

@@ -1,5 +1,6 @@
 #include "toon/mesh/mesh_finish.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <celray/error.hpp>
@@ -65,6 +66,13 @@ LoadedMesh finishMesh(MeshArrays arrays, const std::string& name, const MeshLoad
     for (std::size_t i = 0; i < arrays.positions.size(); ++i)
         if (!finite(arrays.positions[i]))
             throw fileError(name, "vertex " + std::to_string(i) + " has a non-finite coordinate (NaN or inf)");
+    if (!arrays.materialSlots.empty() && arrays.materialSlots.size() != arrays.triangles.size())
+        throw fileError(name, "has " + count(arrays.materialSlots.size(), "material slots") + " for " + count(arrays.triangles.size(), "triangles") +
+                                  " (give one per triangle, or none)");
+    for (std::size_t i = 0; i < arrays.materialSlots.size(); ++i)
+        if (arrays.materialSlots[i] >= kMaxMaterialSlots)
+            throw fileError(name, "triangle " + std::to_string(i) + " has material slot " + std::to_string(arrays.materialSlots[i]) +
+                                      "; slots run from 0 to " + std::to_string(kMaxMaterialSlots - 1));
     const std::size_t vertices = arrays.positions.size();
     for (std::size_t i = 0; i < arrays.triangles.size(); ++i) {
         const glm::uvec3 t = arrays.triangles[i];
@@ -75,17 +83,26 @@ LoadedMesh finishMesh(MeshArrays arrays, const std::string& name, const MeshLoad
     // Zero-area triangles can never be hit and have no normal; they are dropped and counted. The
     // test takes the cross product faceNormal() takes: a triangle so large that its normal
     // overflows float has no normal either (it would make NaN vertex normals).
+    // The slots move with their triangles.
     std::vector<glm::uvec3>& tris = arrays.triangles;
+    std::vector<std::uint32_t>& slots = arrays.materialSlots;
     std::size_t degenerate = input.repeatedIndexTriangles;
     std::size_t kept = 0;
-    for (const glm::uvec3& t : tris) {
+    for (std::size_t i = 0; i < tris.size(); ++i) {
+        const glm::uvec3 t = tris[i];
         const glm::vec3 p0 = arrays.positions[t.x], p1 = arrays.positions[t.y], p2 = arrays.positions[t.z];
         const glm::vec3 n = glm::cross(p2 - p1, p0 - p1);
         const float squaredLength = glm::dot(n, n);
-        if (squaredLength > 0.0f && std::isfinite(squaredLength)) tris[kept++] = t; else ++degenerate;
+        if (!(squaredLength > 0.0f && std::isfinite(squaredLength))) {
+            ++degenerate;
+            continue;
+        }
+        if (!slots.empty()) slots[kept] = slots[i];
+        tris[kept++] = t;
     }
     tris.resize(kept);
     tris.shrink_to_fit();
+    if (!slots.empty()) slots.resize(kept);
     mesh->stats.droppedDegenerate = degenerate;
     if (tris.empty()) throw fileError(name, "has no triangle with non-zero area (" + count(degenerate, "degenerate dropped") + ")");
     if (degenerate > 0) result.warnings.push_back(name + ": dropped " + count(degenerate, "zero-area triangles"));
@@ -95,6 +112,9 @@ LoadedMesh finishMesh(MeshArrays arrays, const std::string& name, const MeshLoad
     takeNormals(arrays, name, options, *mesh, result);
     mesh->positions = std::move(arrays.positions);
     mesh->triangles = std::move(tris);
+    // All slot 0 says no more than no slots, and the back ends take their fast path for the latter.
+    if (std::any_of(slots.begin(), slots.end(), [](std::uint32_t s) { return s != 0; })) mesh->materialSlots = std::move(slots);
+    mesh->materialNames = std::move(arrays.materialNames);
     if (options.flipNormals) {
         for (glm::uvec3& t : mesh->triangles) std::swap(t.y, t.z);
         for (glm::vec3& n : mesh->normals) n = -n;

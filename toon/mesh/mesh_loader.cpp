@@ -46,6 +46,9 @@ public:
     std::vector<glm::vec3> normals;
     std::vector<unsigned char> hasNormal;
     std::vector<glm::uvec3> triangles;
+    // The file's face slots (from the structure walk) become one slot per triangle as faces are cut.
+    const std::vector<std::uint32_t>* slotOfFace = nullptr;
+    std::vector<std::uint32_t> materialSlots;
     std::size_t faces = 0;
     std::size_t repeatedIndexTriangles = 0;
     std::string error;  // first structural problem seen; the reader cannot be stopped, so it is kept
@@ -89,6 +92,7 @@ public:
                 continue;
             }
             triangles.push_back(t);
+            if (slotOfFace) materialSlots.push_back(faces < slotOfFace->size() ? (*slotOfFace)[faces] : 0u);
         }
         return FaceHandle(int(faces++));
     }
@@ -210,9 +214,11 @@ LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
         throw fileError(path, "unknown mesh format \"" + lowerExtension(path) + "\" (celray reads .obj, .ply, .off, .stl)");
 
     // Refuses files whose declared counts the readers would loop or allocate on without bound.
-    checkMeshFileStructure(path, lowerExtension(path));
+    FaceMaterials faceMaterials;
+    checkMeshFileStructure(path, lowerExtension(path), &faceMaterials);
 
     FlatImporter importer;
+    if (!faceMaterials.slotOfFace.empty()) importer.slotOfFace = &faceMaterials.slotOfFace;
     {
         std::error_code ec;
         const auto bytes = std::filesystem::file_size(path, ec);
@@ -242,6 +248,12 @@ LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
     arrays.positions = std::move(importer.positions);
     arrays.triangles = std::move(importer.triangles);
     if (fileHasNormals) arrays.normals = std::move(importer.normals);
+    // The walk and the reader must have seen the same faces, or the slots would land on the wrong ones.
+    if (importer.slotOfFace && faceMaterials.slotOfFace.size() != importer.faces)
+        throw fileError(path, "the file lists " + count(faceMaterials.slotOfFace.size(), "faces with a material") + " but the reader made " +
+                                  count(importer.faces, "faces") + "; the material slots cannot be matched to faces");
+    arrays.materialSlots = std::move(importer.materialSlots);
+    arrays.materialNames = std::move(faceMaterials.names);
     MeshInput input;
     input.faces = importer.faces;
     input.repeatedIndexTriangles = importer.repeatedIndexTriangles;

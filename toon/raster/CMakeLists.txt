@@ -29,6 +29,7 @@ celray_library(celray_raster
     shader_program.cpp
     render_target.cpp
     raster_renderer.cpp
+    slot_ranges.cpp
     ${CELRAY_EMBEDDED_SHADERS})
 # GL and EGL headers stay private: nothing above this folder sees them.
 target_include_directories(celray_raster SYSTEM PRIVATE ${CELRAY_GLCOREARB_INCLUDE_DIR} ${CELRAY_EGL_INCLUDE_DIR})

@@ -14,6 +14,7 @@
 #include "toon/raster/render_target.hpp"
 #include "toon/raster/shader_program.hpp"
 #include "toon/raster/shader_sources.hpp"
+#include "toon/raster/slot_ranges.hpp"
 #include <celray/error.hpp>
 #include "toon/base/timing.hpp"
 #include "toon/shading/toon_fields.hpp"
@@ -26,6 +27,8 @@ namespace {
 struct GpuMesh {
     GLuint positions = 0, normals = 0, indices = 0;
     GLsizei indexCount = 0;
+    std::vector<SlotRange> ranges;             // the index buffer's triangles grouped by slot
+    std::vector<std::uint32_t> meshTriangle;   // uploaded triangle -> the mesh's; empty: the same
 };
 
 // Uniform setters that skip what the program does not use (the seed's phong.frag, for one, never
@@ -76,19 +79,24 @@ struct RasterRenderer::Impl {
                 throw fileError(mesh->source, "too many triangles for one OpenGL draw call");
             GpuMesh gpu;
             gpu.indexCount = GLsizei(mesh->triangleCount() * 3);
+            SlotOrder order = groupBySlot(*mesh);
+            gpu.ranges = std::move(order.ranges);
+            gpu.meshTriangle = std::move(order.meshTriangle);
+            const std::vector<glm::uvec3>& triangles = order.triangles.empty() ? mesh->triangles : order.triangles;
             gl().GenBuffers(1, &gpu.positions);
             gl().GenBuffers(1, &gpu.normals);
             gl().GenBuffers(1, &gpu.indices);
-            meshes.push_back(gpu);
-            gl().BindBuffer(GL_ARRAY_BUFFER, gpu.positions);
+            meshes.push_back(std::move(gpu));
+            const GpuMesh& uploaded = meshes.back();
+            gl().BindBuffer(GL_ARRAY_BUFFER, uploaded.positions);
             gl().BufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh->positions.size() * sizeof(glm::vec3)), mesh->positions.data(), GL_STATIC_DRAW);
-            gl().BindBuffer(GL_ARRAY_BUFFER, gpu.normals);
+            gl().BindBuffer(GL_ARRAY_BUFFER, uploaded.normals);
             gl().BufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh->normals.size() * sizeof(glm::vec3)), mesh->normals.data(), GL_STATIC_DRAW);
             // Buffers are typeless: filling the index buffer through the array target keeps this
             // independent of which vertex array is bound (the element binding belongs to one).
             static_assert(sizeof(glm::uvec3) == 3 * sizeof(GLuint), "triangles are three packed 32-bit indices");
-            gl().BindBuffer(GL_ARRAY_BUFFER, gpu.indices);
-            gl().BufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh->triangles.size() * sizeof(glm::uvec3)), mesh->triangles.data(), GL_STATIC_DRAW);
+            gl().BindBuffer(GL_ARRAY_BUFFER, uploaded.indices);
+            gl().BufferData(GL_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(glm::uvec3)), triangles.data(), GL_STATIC_DRAW);
             gl().BindBuffer(GL_ARRAY_BUFFER, 0);
             gl().check("glBufferData (vertex and index buffers)");
         }
@@ -132,6 +140,10 @@ struct RasterRenderer::Impl {
         u.set("silhouetteThreshold", silhouetteCutoff(toon));  // -1 when the N.V line is off
     }
 
+    static void setMaterial(const UniformWriter& u, const Material& material) {
+        forEachField(kMaterialFields, material, [&](const char* name, const auto& value) { u.set(name, value); });
+    }
+
     void drawObjects(const ShaderProgram& program, const std::vector<GLuint>& vaos) const {
         gl().UseProgram(program.id());
         gl().check("glUseProgram");
@@ -140,13 +152,25 @@ struct RasterRenderer::Impl {
         for (std::size_t i = 0; i < scene.objects.size(); ++i) {
             const SceneObject& object = scene.objects[i];
             u.set("modelMatrix", object.model);
-            forEachField(kMaterialFields, object.material, [&](const char* name, const auto& value) { u.set(name, value); });
             u.set("objectIndex", unsigned(i));
-            const std::size_t mesh = meshOfObject[i];
-            if (meshes[mesh].indexCount == 0) continue;
-            gl().BindVertexArray(vaos[mesh]);
-            gl().DrawElements(GL_TRIANGLES, meshes[mesh].indexCount, GL_UNSIGNED_INT, nullptr);
-            gl().check("glDrawElements");
+            const GpuMesh& mesh = meshes[meshOfObject[i]];
+            if (mesh.indexCount == 0) continue;
+            gl().BindVertexArray(vaos[meshOfObject[i]]);
+            if (!object.hasMaterialSlots()) {  // one material: one draw of the whole mesh, as before slots
+                setMaterial(u, object.materialFor(0));
+                u.set("primitiveBase", 0u);
+                gl().DrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
+                gl().check("glDrawElements");
+                continue;
+            }
+            for (const SlotRange& range : mesh.ranges) {
+                setMaterial(u, object.materialFor(range.slot));
+                // gl_PrimitiveID counts from 0 in each draw; the probe adds where the range starts.
+                u.set("primitiveBase", range.first);
+                gl().DrawElements(GL_TRIANGLES, GLsizei(range.count * 3), GL_UNSIGNED_INT,
+                                  reinterpret_cast<const void*>(std::uintptr_t(range.first) * sizeof(glm::uvec3)));
+                gl().check("glDrawElements (one material slot)");
+            }
         }
         gl().BindVertexArray(0);
     }
@@ -278,6 +302,11 @@ RasterProbe RasterRenderer::renderProbe() {
         probe.depth[i] = hit ? values[i].z : 1.0f;  // the float target clears to 0, the depth buffer to 1
         probe.object[i] = hit ? ids[i].x - 1 : kNoHit;
         probe.primitive[i] = hit ? ids[i].y - 1 : kNoHit;
+        // The index buffer of a mesh with slots holds its triangles grouped by slot: back to the mesh's numbers.
+        if (hit && probe.object[i] < s.meshOfObject.size()) {
+            const std::vector<std::uint32_t>& meshTriangle = s.meshes[s.meshOfObject[probe.object[i]]].meshTriangle;
+            if (probe.primitive[i] < meshTriangle.size()) probe.primitive[i] = meshTriangle[probe.primitive[i]];
+        }
     }
     probe.seconds = secondsSince(start);
     return probe;

@@ -37,6 +37,7 @@ public:
     bool has(const char* key) const { return value_.contains(key); }
     const json& at(const char* key) const { return value_.at(key); }
     std::string join(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+    const std::string& source() const { return source_; }
 
     void number(const char* key, float& out) const {
         if (!has(key)) return;

@@ -101,6 +101,19 @@ void readMaterial(const ObjectReader& r, Material& m) {
     r.rejectUnknownKeys(fieldNames(kMaterialFields));
 }
 
+// "materials": [{...}, ...], one material per mesh slot, each read as "material" is.
+void readMaterials(const ObjectReader& obj, SceneObject& object) {
+    const json& list = obj.at("materials");
+    if (!list.is_array() || list.empty())
+        obj.fail(obj.join("materials"), "expected a non-empty array of materials (one per slot), got " + ObjectReader::describe(list));
+    for (std::size_t k = 0; k < list.size(); ++k) {
+        Material m;
+        readMaterial(ObjectReader(list[k], obj.join("materials") + "[" + std::to_string(k) + "]", obj.source()), m);
+        object.materials.push_back(m);
+    }
+    object.material = object.materials.front();  // what readers of the one material see
+}
+
 // model = matrix * translate * rotate * scale, so the convenience keys compose after a given matrix.
 glm::mat4 readModelMatrix(const ObjectReader& r) {
     glm::mat4 model(1.0f);
@@ -148,9 +161,14 @@ std::vector<std::string> ignoredKeys(const json& root) {
     };
     if (root.contains("light")) collect(root.at("light"), "light", {"color", "ambientStrength"});
     const json& objects = root.at("objects");
-    for (std::size_t i = 0; i < objects.size(); ++i)
-        if (objects[i].contains("material"))
-            collect(objects[i].at("material"), "objects[" + std::to_string(i) + "].material", {"specularColor", "emissionColor", "opacity"});
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+        const std::string path = "objects[" + std::to_string(i) + "].material";
+        if (objects[i].contains("material")) collect(objects[i].at("material"), path, {"specularColor", "emissionColor", "opacity"});
+        if (!objects[i].contains("materials")) continue;
+        const json& list = objects[i].at("materials");
+        for (std::size_t k = 0; k < list.size(); ++k)
+            collect(list[k], path + "s[" + std::to_string(k) + "]", {"specularColor", "emissionColor", "opacity"});
+    }
     return out;
 }
 
@@ -181,10 +199,13 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
         if (mesh.empty()) obj.fail(obj.join("mesh"), "missing: each object names a mesh file");
         SceneObject object;
         object.model = readModelMatrix(obj);
+        if (obj.has("material") && obj.has("materials"))
+            obj.fail(obj.join("materials"), "give either \"material\" (one for the whole mesh) or \"materials\" (one per slot), not both");
         if (obj.has("material")) readMaterial(ObjectReader(obj.at("material"), obj.join("material"), source), object.material);
+        if (obj.has("materials")) readMaterials(obj, object);
         bool flip = false;
         obj.boolean("flipNormals", flip);
-        obj.rejectUnknownKeys({"mesh", "matrix", "translate", "rotate", "scale", "material", "flipNormals"});
+        obj.rejectUnknownKeys({"mesh", "matrix", "translate", "rotate", "scale", "material", "materials", "flipNormals"});
         const std::filesystem::path meshPath(mesh);
         out.meshPaths.push_back(meshPath.is_absolute() ? mesh : (folder / meshPath).lexically_normal().string());
         out.flipNormals.push_back(flip);

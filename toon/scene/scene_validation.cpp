@@ -1,5 +1,6 @@
 #include <celray/scene_validation.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -111,6 +112,21 @@ void validateExtent(const Scene& scene) {
         throw fileError(scene.source, "light: position coordinate " + number(largestCoordinate(glm::vec3(light))) +
                                           " is beyond +-" + number(kMaxViewCoordinate));
 }
+// Every slot a mesh uses needs an entry in its object's "materials" (an empty list: one material for all).
+void validateMaterialSlots(const Scene& scene) {
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const SceneObject& object = scene.objects[i];
+        if (!object.mesh || object.materials.empty()) continue;
+        const std::vector<std::uint32_t>& slots = object.mesh->materialSlots;
+        const auto highest = std::max_element(slots.begin(), slots.end());
+        if (highest == slots.end() || *highest < object.materials.size()) continue;
+        const std::size_t triangle = std::size_t(highest - slots.begin());
+        throw fileError(scene.source, "objects[" + std::to_string(i) + "] (" + object.mesh->source + "): triangle " + std::to_string(triangle) +
+                                          " uses material slot " + std::to_string(*highest) + ", but \"materials\" has " +
+                                          std::to_string(object.materials.size()) + (object.materials.size() == 1 ? " entry" : " entries") +
+                                          " (slots 0 to " + std::to_string(object.materials.size() - 1) + ")");
+    }
+}
 }  // namespace
 
 std::size_t framebufferBytes(int width, int height) {
@@ -146,6 +162,7 @@ void validateScene(const Scene& scene) {
     if (light.w != 0.0f && light.w != 1.0f)
         throw fileError(scene.source, "light: position w must be 1 (a point) or 0 (a direction)");
     validateExtent(scene);
+    validateMaterialSlots(scene);
     const glm::vec3 fromEye = light.w != 0.0f ? glm::vec3(light) - scene.camera.eye : glm::vec3(light);
     const bool directionMatters = scene.toon.lighting == LightingMode::Seed || light.w == 0.0f;
     if (directionMatters && glm::length(fromEye) <= 1e-6f * std::fmax(1.0f, glm::length(scene.camera.eye)))

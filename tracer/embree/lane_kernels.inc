@@ -74,12 +74,17 @@ void shade(const ShadingConstants& c, const PacketHits& hits, const GatheredLane
     const Float gz = w * nv[2] + u * nv[5] + v * nv[8];
 
     // fragNormal = normalMatrix * n, as glm: m[0][r] * x + m[1][r] * y + m[2][r] * z. A packet on
-    // one object broadcasts its matrix and material; a mixed one gathered them per lane.
+    // one object broadcasts its matrix, and on one material that material; a mixed one gathered
+    // them per lane.
     Float m[9];
     if (g.shared) {
         for (int col = 0; col < 3; ++col)
             for (int row = 0; row < 3; ++row) m[3 * col + row] = splat(g.shared->normalMatrix[col][row]);
-        const Material& material = g.shared->material;
+    } else {
+        for (int k = 0; k < 9; ++k) m[k] = load(g.m[k]);
+    }
+    if (g.material) {
+        const Material& material = *g.material;
         store(out.ambientR, splat(material.ambientColor.r));
         store(out.ambientG, splat(material.ambientColor.g));
         store(out.ambientB, splat(material.ambientColor.b));
@@ -87,8 +92,6 @@ void shade(const ShadingConstants& c, const PacketHits& hits, const GatheredLane
         store(out.diffuseG, splat(material.diffuseColor.g));
         store(out.diffuseB, splat(material.diffuseColor.b));
         store(out.shininess, splat(material.shininess));
-    } else {
-        for (int k = 0; k < 9; ++k) m[k] = load(g.m[k]);
     }
     const Vec3Lanes n = safeNormalize(m[0] * gx + m[3] * gy + m[6] * gz, m[1] * gx + m[4] * gy + m[7] * gz,
                                       m[2] * gx + m[5] * gy + m[8] * gz);

@@ -14,18 +14,53 @@ const LaneKernels& variantAt(int variant) {
     return variant >= 0 && std::size_t(variant) < all.size() ? *all[std::size_t(variant)] : *all.front();
 }
 
+// The object a lane hit. The one place a hit is mapped to its object's data, so that a change
+// of where the object comes from (an instance id, say) is made here.
+inline const ShadingObject& laneObject(const ShadingObject* objects, const PacketHits& hits, int lane) {
+    return objects[hits.object[lane]];
+}
+
+// The one material every hit lane of a packet on `object` shares, or null when they differ.
+const Material* sharedMaterial(const ShadingObject& object, const PacketHits& hits) {
+    if (!object.slots) return &object.material;
+    std::uint32_t slot = kNoObject;
+    for (int i = 0; i < kShadeLanes; ++i) {
+        if (!hits.hit[i]) continue;
+        const std::uint32_t s = object.slots[hits.primitive[i]];
+        if (slot == kNoObject) slot = s;
+        if (s != slot) return nullptr;
+    }
+    return &object.slotMaterials[slot];
+}
+
+void gatherMaterials(const ShadingObject* objects, const PacketHits& hits, PacketSurface& out) {
+    for (int i = 0; i < kShadeLanes; ++i) {
+        const Material material = hits.hit[i] ? triangleMaterial(laneObject(objects, hits, i), hits.primitive[i]) : Material{};
+        out.ambientR[i] = material.ambientColor.r;
+        out.ambientG[i] = material.ambientColor.g;
+        out.ambientB[i] = material.ambientColor.b;
+        out.diffuseR[i] = material.diffuseColor.r;
+        out.diffuseG[i] = material.diffuseColor.g;
+        out.diffuseB[i] = material.diffuseColor.b;
+        out.shininess[i] = material.shininess;
+    }
+}
+
 // Scalar: the loads go to scattered addresses and the vector units would gain nothing. A packet
-// usually lies on one object; then its matrix and material are broadcast by the kernel instead.
+// usually lies on one object and one material; then its matrix and material are broadcast by the
+// kernel instead.
 void gather(const ShadingObject* objects, const PacketHits& hits, const PacketTriangles& tris, GatheredLanes& g,
             PacketSurface& out) {
-    std::uint32_t first = kNoObject;
+    int firstLane = -1;
     bool shared = true;
     for (int i = 0; i < kShadeLanes; ++i) {
         if (!hits.hit[i]) continue;
-        if (first == kNoObject) first = hits.object[i];
-        shared = shared && hits.object[i] == first;
+        if (firstLane < 0) firstLane = i;
+        shared = shared && hits.object[i] == hits.object[firstLane];
     }
-    g.shared = shared && first != kNoObject ? &objects[first] : nullptr;
+    g.shared = shared && firstLane >= 0 ? &laneObject(objects, hits, firstLane) : nullptr;
+    g.material = g.shared ? sharedMaterial(*g.shared, hits) : nullptr;
+    if (!g.material) gatherMaterials(objects, hits, out);
     // One object whose vertex indices times three fit a 32-bit gather index: the kernel gathers.
     g.vertices = g.shared && g.shared->vertexCount > 0 && g.shared->vertexCount < (std::size_t(1) << 29) ? &tris : nullptr;
     if (g.vertices) return;
@@ -35,7 +70,7 @@ void gather(const ShadingObject* objects, const PacketHits& hits, const PacketTr
             g.u[i] = g.v[i] = 0.0f;
             continue;
         }
-        const glm::vec3* normals = objects[hits.object[i]].normals;
+        const glm::vec3* normals = laneObject(objects, hits, i).normals;
         const glm::vec3 n[3] = {normals[tris.x[i]], normals[tris.y[i]], normals[tris.z[i]]};
         for (int k = 0; k < 3; ++k) {
             g.normals[3 * k][i] = n[k].x;
@@ -48,17 +83,9 @@ void gather(const ShadingObject* objects, const PacketHits& hits, const PacketTr
     if (g.shared) return;
     for (int i = 0; i < kShadeLanes; ++i) {
         const bool hit = hits.hit[i] != 0;
-        const ShadingObject* object = hit ? &objects[hits.object[i]] : nullptr;
+        const ShadingObject* object = hit ? &laneObject(objects, hits, i) : nullptr;
         for (int c = 0; c < 3; ++c)
             for (int r = 0; r < 3; ++r) g.m[3 * c + r][i] = hit ? object->normalMatrix[c][r] : 0.0f;
-        const Material material = hit ? object->material : Material{};
-        out.ambientR[i] = material.ambientColor.r;
-        out.ambientG[i] = material.ambientColor.g;
-        out.ambientB[i] = material.ambientColor.b;
-        out.diffuseR[i] = material.diffuseColor.r;
-        out.diffuseG[i] = material.diffuseColor.g;
-        out.diffuseB[i] = material.diffuseColor.b;
-        out.shininess[i] = material.shininess;
     }
 }
 
@@ -72,7 +99,11 @@ std::vector<std::string> shadingVariants() {
 
 void prefetchTriangles(const ShadingObject* objects, const PacketHits& hits) {
     for (int i = 0; i < kShadeLanes; ++i)
-        if (hits.hit[i]) __builtin_prefetch(&objects[hits.object[i]].triangles[hits.primitive[i]], 0, kLocality);
+        if (hits.hit[i]) {
+            const ShadingObject& object = laneObject(objects, hits, i);
+            __builtin_prefetch(&object.triangles[hits.primitive[i]], 0, kLocality);
+            if (object.slots) __builtin_prefetch(&object.slots[hits.primitive[i]], 0, kLocality);
+        }
 }
 
 void fetchTriangles(const ShadingObject* objects, const PacketHits& hits, PacketTriangles& out) {
@@ -81,7 +112,7 @@ void fetchTriangles(const ShadingObject* objects, const PacketHits& hits, Packet
             out.x[i] = out.y[i] = out.z[i] = 0;
             continue;
         }
-        const ShadingObject& object = objects[hits.object[i]];
+        const ShadingObject& object = laneObject(objects, hits, i);
         const glm::uvec3 tri = object.triangles[hits.primitive[i]];
         out.x[i] = tri.x;
         out.y[i] = tri.y;

@@ -26,8 +26,17 @@ struct ShadingObject {
     const glm::vec3* normals = nullptr;   // object-space vertex normals
     const glm::uvec3* triangles = nullptr;
     std::size_t vertexCount = 0;          // normals[0 .. vertexCount); 0: unknown (no vector gathers)
-    Material material;
+    Material material;                    // every triangle's, unless `slots` is set
+    // Per-triangle material slots into `slotMaterials`; null when the object has one material
+    // (then no lane reads a slot, and the packet path is the one-material path of old).
+    const std::uint32_t* slots = nullptr;
+    std::vector<Material> slotMaterials;
 };
+
+// The material of triangle `primitive` of `object`.
+inline const Material& triangleMaterial(const ShadingObject& object, std::uint32_t primitive) {
+    return object.slots ? object.slotMaterials[object.slots[primitive]] : object.material;
+}
 
 // Per render: what does not change from pixel to pixel.
 struct ShadingConstants {
@@ -69,14 +78,15 @@ struct PacketSurface {
 struct PacketTriangles {
     alignas(64) std::uint32_t x[kShadeLanes], y[kShadeLanes], z[kShadeLanes];  // 0 in lanes without a hit
 };
-// What the lanes read from memory at scattered places: the vertex normals of the hit triangle
-// and, unless every hit lane lies on one object, the object's normal matrix and material (in
-// PacketSurface). Lanes without a hit hold zeros.
+// What the lanes read from memory at scattered places: the vertex normals of the hit triangle,
+// unless every hit lane lies on one object the object's normal matrix, and unless every hit lane
+// has one material that material (in PacketSurface). Lanes without a hit hold zeros.
 struct GatheredLanes {
     alignas(64) float normals[9][kShadeLanes];  // n0.xyz, n1.xyz, n2.xyz
     alignas(64) float u[kShadeLanes], v[kShadeLanes];
     alignas(64) float m[9][kShadeLanes];        // normal matrix, column-major
-    const ShadingObject* shared = nullptr;      // when set, m and the material lanes were not filled
+    const ShadingObject* shared = nullptr;      // when set, m was not filled
+    const Material* material = nullptr;         // when set (only with shared), the material lanes were not filled
     // When set (with shared), the normals and u, v were not gathered either: the kernel loads them
     // with vector gathers from shared->normals at these vertex indices.
     const PacketTriangles* vertices = nullptr;

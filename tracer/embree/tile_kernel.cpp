@@ -104,7 +104,13 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
         data.triangles = object.mesh->triangles.data();
         data.vertexCount = object.mesh->normals.size();
         data.material = object.material;
-        c.objects.push_back(data);
+        if (object.hasMaterialSlots()) {
+            data.slots = object.mesh->materialSlots.data();
+            data.slotMaterials = object.materials;
+        } else {
+            data.material = object.materialFor(0);
+        }
+        c.objects.push_back(std::move(data));
     }
     ShadowSetup& shadow = c.shadowSetup;
     shadow.viewToWorld = glm::inverse(glm::mat3(view));  // a user's view matrix need not be rigid

@@ -2,6 +2,7 @@
 // A triangle mesh as the back ends consume it: flat arrays, no topology. Both Embree and OpenGL
 // read these arrays as they are.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -21,15 +22,31 @@ struct MeshStats {
     bool closed = false;                 // every edge has exactly two triangles
 };
 
+// Slots a mesh may use; a file's material index beyond this is refused as an error.
+constexpr std::uint32_t kMaxMaterialSlots = 1u << 16;
+
 struct TriangleMesh {
     std::string source;                  // file it came from, for messages
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;      // one per vertex, unit length
     std::vector<glm::uvec3> triangles;
+    // The material slot of each triangle (a scene object's "materials"[slot] shades it); empty
+    // means every triangle is slot 0. Kept parallel to `triangles` through every repair.
+    std::vector<std::uint32_t> materialSlots;
+    // The names the file gave its slots, in slot order (OBJ "usemtl"); may be empty or shorter
+    // than the slot count (a PLY material_index has no names).
+    std::vector<std::string> materialNames;
     MeshStats stats;
 
     std::size_t vertexCount() const { return positions.size(); }
     std::size_t triangleCount() const { return triangles.size(); }
+    std::uint32_t slotOf(std::size_t triangle) const { return materialSlots.empty() ? 0u : materialSlots[triangle]; }
+    // One past the highest slot any triangle uses (1 for a mesh without slots).
+    std::uint32_t slotCount() const {
+        std::uint32_t highest = 0;
+        for (const std::uint32_t s : materialSlots) highest = s > highest ? s : highest;
+        return highest + 1;
+    }
 };
 
 }  // namespace celray

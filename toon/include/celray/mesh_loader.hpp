@@ -6,6 +6,7 @@
 // normals come from the file when it has them for every vertex; otherwise they are computed by
 // OpenMesh's update_normals() rule (see vertex_normals.hpp), so any OpenMesh-based tool gets the
 // same normals.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,15 +28,19 @@ struct LoadedMesh {
 };
 
 // A mesh as a host program holds it. Normals are optional: one per vertex, or none (then they are
-// computed by the rule above).
+// computed by the rule above). Material slots are optional too: one per triangle, or none (every
+// triangle slot 0).
 struct MeshArrays {
     std::vector<glm::vec3> positions;
     std::vector<glm::uvec3> triangles;  // indices into positions, counter-clockwise seen from the front
     std::vector<glm::vec3> normals;
+    std::vector<std::uint32_t> materialSlots;  // per triangle
+    std::vector<std::string> materialNames;    // per slot, optional
 };
 
 // A mesh built in code gets the checks and repairs a file gets: non-finite coordinates, indices out
-// of range and a normal count that is not the vertex count are errors; zero-area triangles are
+// of range, a normal count that is not the vertex count and a slot count that is not the triangle
+// count are errors; zero-area triangles are
 // dropped and warned; broken normals are recomputed. `name` starts every message and stands for the
 // file in messages. Throws Error("<name>: <what is wrong>").
 LoadedMesh meshFromArrays(MeshArrays arrays, const std::string& name, const MeshLoadOptions& options = {});

@@ -1,5 +1,6 @@
 #pragma once
 // A scene as both back ends consume it. Loaded from a JSON scene file or built around a bare mesh.
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -26,8 +27,17 @@ struct SceneObject {
     std::shared_ptr<const TriangleMesh> mesh;
     glm::mat4 model{1.0f};
     Material material;
+    // Per material slot of the mesh (TriangleMesh::materialSlots): slot i uses materials[i]. Empty:
+    // `material` for every slot. A scene file's "materials" also sets `material` to its first entry.
+    std::vector<Material> materials;
     // The object's own line style (its "lines" block merged over the scene's); unset: the scene's.
     std::optional<LineStyle> lines;
+
+    // Validation (validateScene) refuses a slot beyond a non-empty list; unchecked, one beyond it
+    // falls back to `material`.
+    const Material& materialFor(std::uint32_t slot) const { return slot < materials.size() ? materials[slot] : material; }
+    // Whether the triangles can differ in material: the back ends' per-slot paths, else one material.
+    bool hasMaterialSlots() const { return materials.size() > 1 && mesh && !mesh->materialSlots.empty(); }
 };
 
 struct Scene {

@@ -11,6 +11,7 @@ in vec4 lightVSPosition;
 
 uniform int pointLighting;
 uniform uint objectIndex;
+uniform uint primitiveBase;  // the first triangle of this draw in the object's index buffer
 
 layout(location = 0) out vec4 probeValues;  // intensity, facing, window-space depth, unused
 layout(location = 1) out uvec2 probeIds;    // object + 1, triangle + 1 (0 is "no surface")
@@ -22,5 +23,5 @@ void main() {
     vec3 viewDir = normalize(-fragPosition);
     float silueta = max(0.0,dot(normalize(fragNormal),viewDir));
     probeValues = vec4(intensidad, silueta, gl_FragCoord.z, 0.0);
-    probeIds = uvec2(objectIndex + 1u, uint(gl_PrimitiveID) + 1u);
+    probeIds = uvec2(objectIndex + 1u, primitiveBase + uint(gl_PrimitiveID) + 1u);
 }
