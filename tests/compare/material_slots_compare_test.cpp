@@ -75,10 +75,14 @@ TEST(MaterialSlotsCompare, TracedPixelsTakeTheirSlotsColour) {
         for (int x = 0; x < kWidth; ++x) {
             const glm::vec4 c = fb.at(x, y);
             if (fb.records[fb.index(x, y)].object == kNoHit) continue;
-            if (c.r > c.b) ++red;
-            if (c.b > c.r) ++blue;
-            if (c.r > c.b) EXPECT_LT(x, kWidth / 2 + 1) << "red right of the seam at " << x << ", " << y;
-            if (c.b > c.r) EXPECT_GE(x, kWidth / 2 - 1) << "blue left of the seam at " << x << ", " << y;
+            if (c.r > c.b) {
+                ++red;
+                EXPECT_LT(x, kWidth / 2 + 1) << "red right of the seam at " << x << ", " << y;
+            }
+            if (c.b > c.r) {
+                ++blue;
+                EXPECT_GE(x, kWidth / 2 - 1) << "blue left of the seam at " << x << ", " << y;
+            }
         }
     EXPECT_GT(red, 1000u);
     EXPECT_GT(blue, 1000u);
