@@ -92,8 +92,9 @@ TEST(MaterialSlots, ArraysWithTheWrongSlotCountOrAHugeSlotAreErrors) {
 
 TEST(MaterialSlots, ObjUsemtlGroupsAreSlotsInOrderOfFirstUse) {
     TempDir dir;
+    // With faces the reader drops (fewer than three distinct corners), which must not shift the slots.
     writeText(dir.file("two.obj"), std::string(kTwoQuadVertices) +
-                                       "usemtl red\nf 1 2 3 4\nusemtl blue paint\nf 2 5 6 3\n");
+                                       "usemtl red\nf 1 1 2\nf 1 2 3 4\nf 1 2\nusemtl blue paint\nf 2 2 2\nf 2 5 6 3\nf 3 3 -3 -4 4\n");
     const LoadedMesh loaded = loadMesh(dir.file("two.obj"));
     const TriangleMesh& mesh = *loaded.mesh;
     ASSERT_EQ(mesh.triangleCount(), 4u);

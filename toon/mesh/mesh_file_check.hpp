@@ -18,7 +18,7 @@ namespace celray {
 // The material slot of each face as the file lists its faces, which the walk sees anyway (the
 // readers pass it on to no importer): a PLY face's "material_index", an OBJ's "usemtl" groups.
 struct FaceMaterials {
-    std::vector<std::uint32_t> slotOfFace;  // empty: the file gives no slots
+    std::vector<std::uint32_t> slotOfFace;  // per face the reader makes, in order; empty: the file gives no slots
     std::vector<std::string> names;         // OBJ: the slot names in slot order ("" for faces before any usemtl)
 };
 

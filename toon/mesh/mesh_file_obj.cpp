@@ -90,6 +90,22 @@ void checkFaceIndices(TextCursor& in, std::size_t face, std::size_t verticesAbov
     }
 }
 
+// Whether the reader makes a face of this line: it drops repeated vertices from a face and adds
+// none with fewer than three left, so the faces the importer sees are only these.
+bool readerAddsFace(TextCursor corners, std::size_t verticesAbove) {
+    long long distinct[2] = {0, 0};
+    int found = 0;
+    for (std::string_view corner = corners.token(); !corner.empty(); corner = corners.token()) {
+        long long index = 0;
+        if (!vertexIndex(corner, index)) continue;  // the reader skips a corner it cannot read too
+        if (index < 0) index += (long long)verticesAbove + 1;  // the same vertex written both ways is one
+        if ((found > 0 && index == distinct[0]) || (found > 1 && index == distinct[1])) continue;
+        if (found == 2) return true;
+        distinct[found++] = index;
+    }
+    return false;
+}
+
 // The vertices the reader will have: one per "v" line (a "v" line it cannot read is refused below).
 std::size_t countVertices(const char* data, std::size_t size) {
     TextCursor lines(data, data + size);
@@ -134,10 +150,10 @@ void checkObjStructure(const char* data, std::size_t size, const std::string& pa
             checkVector(in, keyword, where, fail);
             if (keyword == "v") ++verticesAbove;
         } else if (keyword == "f") {
-            TextCursor indices = in;
+            TextCursor indices = in, corners = in;
             for (std::string_view corner = in.token(); !corner.empty(); corner = in.token()) checkCorner(corner, where, fail);
             checkFaceIndices(indices, ++faces, verticesAbove, verticesInFile, where, fail);
-            if (!materials) continue;
+            if (!materials || !readerAddsFace(corners, verticesAbove)) continue;
             if (!currentKnown) {
                 const auto it = std::find(names.begin(), names.end(), current);
                 currentSlot = std::uint32_t(it - names.begin());
