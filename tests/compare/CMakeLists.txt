@@ -4,3 +4,4 @@ celray_test(compare_scenes_test SOURCES compare_scenes_test.cpp LIBS celray_comp
 celray_test(report_html_test SOURCES report_html_test.cpp LIBS nlohmann_json::nlohmann_json)
 celray_test(line_widths_test SOURCES line_widths_test.cpp LIBS celray_compare)
 celray_test(line_width_targets_test SOURCES line_width_targets_test.cpp LIBS celray_compare celray_raster)
+celray_test(material_slots_compare_test SOURCES material_slots_compare_test.cpp LIBS celray_compare celray_raster)

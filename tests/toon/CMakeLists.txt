@@ -10,3 +10,4 @@ celray_test(mesh_info_test SOURCES mesh_info_test.cpp LIBS celray_mesh OpenMeshC
 celray_test(scene_lines_test SOURCES scene_lines_test.cpp LIBS celray_scene)
 # The scale-aware mesh and scene checks, and the model-matrix rule (issue 15).
 celray_test(scene_checks_test SOURCES scene_checks_test.cpp LIBS celray_scene celray_mesh)
+celray_test(material_slots_test SOURCES material_slots_test.cpp LIBS celray_mesh celray_scene)

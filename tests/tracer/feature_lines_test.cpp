@@ -109,7 +109,8 @@ TEST(FeatureLines, TwoMaterialsOnOneMeshMeetInAMaterialLine) {
         sphere.materialSlots[k] = y > 0.0f ? 1 : 0;
     }
     Scene scene = lineScene({sphere}, 240, 240, glm::vec3(0, 0, 5), width);
-    // MERGE: slot materials
+    scene.objects[0].materials = {Material{}, Material{}};
+    scene.objects[0].materials[1].diffuseColor = glm::vec3(0.1f, 0.2f, 0.9f);
     const Framebuffer fb = renderLines(scene);
     int pixels = 0;
     for (int y = 0; y < fb.height; ++y)

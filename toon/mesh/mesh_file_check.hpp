@@ -11,16 +11,26 @@
 // file's size.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace celray {
+
+// The material slot of each face as the file lists its faces, which the walk sees anyway (the
+// readers pass it on to no importer): a PLY face's "material_index", an OBJ's "usemtl" groups.
+struct FaceMaterials {
+    std::vector<std::uint32_t> slotOfFace;  // per face the reader makes, in order; empty: the file gives no slots
+    std::vector<std::string> names;         // OBJ: the slot names in slot order ("" for faces before any usemtl)
+};
 
 // `extension` is lower case with the dot (".ply"). Throws Error("<path>: <what>"); files of other
 // formats, and files that cannot be opened, are left to the reader. Returns the bytes the reader
 // must read instead of the file, where the file is valid but the reader would misread it (a PLY
 // whose vertex element has list properties comes back without them), and "" otherwise.
-std::string checkMeshFileStructure(const std::string& path, const std::string& extension);
+// `materials`, when given, receives the faces' slots.
+std::string checkMeshFileStructure(const std::string& path, const std::string& extension, FaceMaterials* materials = nullptr);
 
 // Checks bytes already in memory (the fuzz targets and tests use it directly); returns as above.
-std::string checkMeshBytes(const char* data, std::size_t size, const std::string& path, const std::string& extension);
+std::string checkMeshBytes(const char* data, std::size_t size, const std::string& path, const std::string& extension,
+                           FaceMaterials* materials = nullptr);
 
 }  // namespace celray

@@ -10,8 +10,11 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <vector>
 #include <string>
 
+#include "toon/mesh/mesh_file_check.hpp"
 #include "toon/mesh/mesh_file_walk.hpp"
 
 namespace celray {
@@ -87,6 +90,22 @@ void checkFaceIndices(TextCursor& in, std::size_t face, std::size_t verticesAbov
     }
 }
 
+// Whether the reader makes a face of this line: it drops repeated vertices from a face and adds
+// none with fewer than three left, so the faces the importer sees are only these.
+bool readerAddsFace(TextCursor corners, std::size_t verticesAbove) {
+    long long distinct[2] = {0, 0};
+    int found = 0;
+    for (std::string_view corner = corners.token(); !corner.empty(); corner = corners.token()) {
+        long long index = 0;
+        if (!vertexIndex(corner, index)) continue;  // the reader skips a corner it cannot read too
+        if (index < 0) index += (long long)verticesAbove + 1;  // the same vertex written both ways is one
+        if ((found > 0 && index == distinct[0]) || (found > 1 && index == distinct[1])) continue;
+        if (found == 2) return true;
+        distinct[found++] = index;
+    }
+    return false;
+}
+
 // The vertices the reader will have: one per "v" line (a "v" line it cannot read is refused below).
 std::size_t countVertices(const char* data, std::size_t size) {
     TextCursor lines(data, data + size);
@@ -110,9 +129,16 @@ void checkMaterialLibrary(std::string_view name, const std::string& path, const 
 
 }  // namespace
 
-void checkObjStructure(const char* data, std::size_t size, const std::string& path, const Fail& fail) {
+void checkObjStructure(const char* data, std::size_t size, const std::string& path, const Fail& fail, FaceMaterials* materials) {
     const std::size_t verticesInFile = countVertices(data, size);
     std::size_t verticesAbove = 0, faces = 0;
+    // "usemtl NAME" groups: each distinct name a slot in order of first use by a face; faces before
+    // any usemtl form the unnamed group "" (slot 0 when it has faces).
+    std::vector<std::uint32_t> slotOfFace;
+    std::vector<std::string> names;
+    std::string current;
+    std::uint32_t currentSlot = 0;
+    bool currentKnown = false, anyUsemtl = false;
     TextCursor lines(data, data + size);
     for (std::size_t number = 1; !lines.atEnd(); ++number) {
         const std::string_view line = trimmed(lines.line());
@@ -124,13 +150,30 @@ void checkObjStructure(const char* data, std::size_t size, const std::string& pa
             checkVector(in, keyword, where, fail);
             if (keyword == "v") ++verticesAbove;
         } else if (keyword == "f") {
-            TextCursor indices = in;
+            TextCursor indices = in, corners = in;
             for (std::string_view corner = in.token(); !corner.empty(); corner = in.token()) checkCorner(corner, where, fail);
             checkFaceIndices(indices, ++faces, verticesAbove, verticesInFile, where, fail);
+            if (!materials || !readerAddsFace(corners, verticesAbove)) continue;
+            if (!currentKnown) {
+                const auto it = std::find(names.begin(), names.end(), current);
+                currentSlot = std::uint32_t(it - names.begin());
+                if (it == names.end()) names.push_back(current);
+                currentKnown = true;
+            }
+            slotOfFace.push_back(currentSlot);
+        } else if (keyword == "usemtl") {
+            // The name is the rest of the line, as modelling tools write names with spaces.
+            current = std::string(trimmed(std::string_view(in.position(), std::size_t(line.data() + line.size() - in.position()))));
+            currentKnown = false;
+            anyUsemtl = true;
         } else if (keyword == "mtllib") {
             checkMaterialLibrary(trimmed(std::string_view(in.position(), std::size_t(line.data() + line.size() - in.position()))), path,
                                  where, fail);
         }
+    }
+    if (materials && anyUsemtl) {
+        materials->slotOfFace = std::move(slotOfFace);
+        materials->names = std::move(names);
     }
 }
 
