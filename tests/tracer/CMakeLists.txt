@@ -4,3 +4,4 @@ celray_test(public_api_test SOURCES public_api_test.cpp LIBS celray_compare celr
 celray_test(packet_shading_matches_scalar_test SOURCES packet_shading_matches_scalar_test.cpp)
 target_compile_options(packet_shading_matches_scalar_test PRIVATE -ffp-contract=off)
 celray_test(determinism_test SOURCES determinism_test.cpp)
+celray_test(instancing_test SOURCES instancing_test.cpp)

@@ -17,13 +17,6 @@ namespace {
 constexpr std::size_t kBytesPerPixel = 4 * sizeof(float) /*colour*/ + 2 * sizeof(float) /*intensity, facing*/ +
                                        2 * sizeof(std::uint32_t) /*object, primitive*/ + 1 /*shadowed*/;
 
-// The memory this process may use: the least of the machine's memory, its address-space limit
-// (ulimit -v) and its control group's limit (a container), with the name of the one that binds.
-struct MemoryLimit {
-    std::size_t bytes;
-    std::string what;
-};
-
 std::size_t cgroupLimit() {
     // cgroup v2: the process's own group, then the root of the namespace.
     std::vector<std::string> candidates;
@@ -39,6 +32,7 @@ std::size_t cgroupLimit() {
     }
     return SIZE_MAX;  // "max", or no limit to be found
 }
+}  // namespace
 
 MemoryLimit availableMemory() {
     const long pages = sysconf(_SC_PHYS_PAGES);
@@ -62,6 +56,7 @@ std::string humanBytes(double bytes) {
     out << std::fixed << bytes << " " << units[unit];
     return out.str();
 }
+namespace {
 std::string number(double value) {
     std::ostringstream out;
     out << value;

@@ -3,6 +3,8 @@
 # against. Embree appears in this folder only.
 celray_library(celray_embree
     trace_scene.cpp
+    geometry_plan.cpp
+    hit_object.cpp
     ray_camera.cpp
     primary_rays.cpp
     packet_shading.cpp

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include <celray/trace.hpp>
+#include "tracer/embree/hit_object.hpp"
 
 namespace celray {
 
@@ -39,7 +40,11 @@ struct TraceScene::Impl {
     Impl& operator=(const Impl&) = delete;
 
     RTCDevice device = nullptr;
-    RTCScene scene = nullptr;
+    RTCScene scene = nullptr;           // the top level: baked objects and instances
+    std::vector<RTCScene> meshScenes;   // one per instanced mesh, in the mesh's own space
+    InstanceTable instances;
+    std::size_t instanceCount = 0;
+    std::size_t estimatedBytes = 0;
     EmbreeErrorSink errors;
     EmbreeMemory memory;
     double buildSeconds = 0.0;

@@ -30,7 +30,10 @@ void traceShadows(const ShadingContext& c, const PacketSurface& s, const int* hi
     const int active = laneKernels().shadowRays(c.shadowSetup, s, hit, h, ray, need);
     if (active == 0) return;
     RTCIntersectContext context = coherentContext();
-    rtcOccluded16(need, c.scene, &context, &ray);
+    if (c.instances->any)
+        occludedByLane(c.scene, need, ray);
+    else
+        rtcOccluded16(need, c.scene, &context, &ray);
     counters.shadowRays += std::size_t(active);
     for (int i = 0; i < N; ++i) shadowed[i] = need[i] && ray.tfar[i] == -kInf;
 }
@@ -46,7 +49,8 @@ float windowDepth(const ShadingContext& c, const RTCRay16& ray, int lane) {
 }
 
 void writeRecords(const ShadingContext& c, const PacketSurface& s, const PacketColor& color, const int* valid,
-                  const int* hit, const int* shadowed, const RTCRayHit16& rh, int bx, int by, Framebuffer& fb) {
+                  const int* hit, const int* shadowed, const RTCRayHit16& rh, const unsigned* objects, int bx, int by,
+                  Framebuffer& fb) {
     const RTCHit16& h = rh.hit;
     for (int lane = 0; lane < N; ++lane) {
         if (!valid[lane]) continue;
@@ -55,7 +59,7 @@ void writeRecords(const ShadingContext& c, const PacketSurface& s, const PacketC
             record = PixelRecord{};
             continue;
         }
-        record.object = h.geomID[lane];
+        record.object = objects[lane];
         record.primitive = h.primID[lane];
         record.intensity = color.intensity[lane];
         record.facing = s.facing[lane];
@@ -123,6 +127,7 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
     c.clampSamples = clampSamples;
     c.keepRecords = keepRecords;
     c.depthProjection = glm::dmat4(camera.projection()) * glm::dmat4(view);
+    c.instances = &traced.instances;
     return c;
 }
 
@@ -136,12 +141,13 @@ struct TileRenderer::Pass {
     alignas(64) RTCRayHit16 rh[kMaxPackets];
     alignas(64) int valid[kMaxPackets][N];
     alignas(64) int hit[kMaxPackets][N];
+    alignas(64) unsigned object[kMaxPackets][N];  // hitObject() of each lane
     bool anyHit[kMaxPackets];
     PacketTriangles triangles[kMaxPackets];
     PacketHits hits(int p) const {
         const RTCRayHit16& r = rh[p];
         return PacketHits{r.ray.org_x, r.ray.org_y, r.ray.org_z, r.ray.dir_x, r.ray.dir_y, r.ray.dir_z, r.ray.tfar,
-                          r.hit.u,     r.hit.v,     r.hit.geomID, r.hit.primID, hit[p]};
+                          r.hit.u,     r.hit.v,     object[p],    r.hit.primID, hit[p]};
     }
 };
 
@@ -222,6 +228,7 @@ void TileRenderer::trace(Pass& pass) {
             std::size_t(fillPrimaryPacket(kernels, c_.grid, pass.bx[p], pass.by[p], pass.sx, pass.sy, pass.rh[p], pass.valid[p]));
         rtcIntersect16(pass.valid[p], c_.scene, &context, &pass.rh[p]);
         pass.anyHit[p] = kernels.hitMask(pass.valid[p], pass.rh[p].hit.geomID, pass.hit[p]) != 0;
+        if (pass.anyHit[p]) resolvePacketHits(*c_.instances, pass.valid[p], pass.rh[p].hit, pass.object[p]);
         if (pass.anyHit[p]) prefetchTriangles(c_.objects.data(), pass.hits(p));
     }
 }
@@ -258,7 +265,7 @@ void TileRenderer::shade(Pass& pass) {
         kernels.accumulate(scratch.color, pass.hit[p], background, c_.clampSamples, weight, firstSample, scratch.pixels[p]);
         if (recordThis)
             writeRecords(c_, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, pass.rh[p],
-                         pass.bx[p], pass.by[p], fb_);
+                         pass.object[p], pass.bx[p], pass.by[p], fb_);
     }
     if (!lastSample) return;
     // What accumulate() makes of a background lane: vec4(0) + clamp(background) * weight.

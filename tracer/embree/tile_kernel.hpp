@@ -39,6 +39,7 @@ struct ShadingContext {
     // projection * view in double, for PixelRecord::depth only (read where records are kept):
     // the tracer's side of that comparison adds next to no rounding of its own.
     glm::dmat4 depthProjection;
+    const InstanceTable* instances = nullptr;  // for resolvePacketHits
 };
 
 ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& traced, const RayCamera& camera,

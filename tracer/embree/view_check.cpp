@@ -37,18 +37,19 @@ ViewSamples sampleView(const Scene& scene, const TraceScene& traced, int rays) {
             rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
             rtcIntersect1(embreeScene, &context, &rh);
             ++out.samples;
-            if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || rh.hit.geomID >= scene.objects.size()) continue;
+            const unsigned object = hitObject(rh.hit);
+            if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || object >= scene.objects.size()) continue;
 
-            const TriangleMesh& mesh = *scene.objects[rh.hit.geomID].mesh;
+            const TriangleMesh& mesh = *scene.objects[object].mesh;
             const glm::uvec3 t = mesh.triangles[rh.hit.primID];
             const float u = rh.hit.u, v = rh.hit.v;
             const glm::vec3 n = (1.0f - u - v) * mesh.normals[t.x] + u * mesh.normals[t.y] + v * mesh.normals[t.z];
-            const glm::vec3 normal = normalMatrices[rh.hit.geomID] * n;
+            const glm::vec3 normal = normalMatrices[object] * n;
             const glm::vec3 hitPoint = ray.origin + rh.ray.tfar * ray.direction;
             const glm::vec3 position = glm::vec3(view * glm::vec4(hitPoint, 1.0f));
             const float facing = glm::dot(glm::normalize(normal), glm::normalize(-position));
 
-            for (ViewCounts* counts : {&out.total, &out.objects[rh.hit.geomID]}) {
+            for (ViewCounts* counts : {&out.total, &out.objects[object]}) {
                 ++counts->covered;
                 counts->backFacing += facing < 0.0f;
                 counts->silhouette += !(std::max(0.0f, facing) > silhouetteCutoff(scene.toon));

@@ -23,6 +23,12 @@ namespace celray {
 
 enum class BuildQuality { Low, Medium, High };
 
+// How objects that share a mesh (the same SceneObject::mesh) go into the BVH. Auto: each such mesh
+// gets one BVH of its own and every object an instance of it (one copy of the mesh however many
+// objects use it) once enough objects share it for that to pay; objects below that are baked into
+// the top-level BVH in world space, which traces faster. Never/Always force one way (tests, bench).
+enum class Instancing { Auto, Never, Always };
+
 struct BuildOptions {
     // Low: for a still the build dominates; medium/high trace ~10 % faster but build 2-3x longer
     // (numbers from `celray bench --explore` in README.md).
@@ -30,6 +36,11 @@ struct BuildOptions {
     bool compact = false;  // less memory, slower traversal
     bool robust = true;    // watertight traversal: no ray slips between triangles sharing an edge
     const std::atomic<bool>* cancel = nullptr;  // when it turns true the build stops and throws Error
+    Instancing instancing = Instancing::Auto;
+    // The most memory the build may expect to need (traceMemoryEstimate): 0 takes the environment
+    // variable CELRAY_MEMORY_LIMIT (bytes, or with a K/M/G/T suffix) if set, else all the memory
+    // celray may use (the machine's, ulimit -v, the control group's limit).
+    std::size_t memoryLimit = 0;
 };
 
 const char* buildQualityName(BuildQuality quality);
@@ -41,8 +52,9 @@ bool parseBuildQuality(const std::string& name, BuildQuality& out);
 // geometry. Moving or re-shaping objects needs a new TraceScene.
 class TraceScene {
 public:
-    // Throws Error naming the Embree call and its error code on failure. The scene must be valid
-    // (validateScene).
+    // Throws Error naming the Embree call and its error code on failure, and Error("<source>: the
+    // scene needs about ... to trace ...") before building anything when its estimate is over the
+    // memory limit (BuildOptions::memoryLimit). The scene must be valid (validateScene).
     explicit TraceScene(const Scene& scene, const BuildOptions& options = {});
     ~TraceScene();
     TraceScene(const TraceScene&) = delete;
@@ -53,7 +65,9 @@ public:
     // at any moment of the build, as its memory monitor reports them.
     std::size_t embreeBytes() const;
     std::size_t embreePeakBytes() const;
-    std::size_t triangleCount() const;
+    std::size_t triangleCount() const;     // as traced: every object's triangles, instanced or not
+    std::size_t instanceCount() const;     // objects traced as instances of a shared mesh BVH
+    std::size_t estimatedBytes() const;    // what traceMemoryEstimate said before the build
     float sceneScale() const;  // largest absolute world coordinate, for scale-aware ray offsets
 
     struct Impl;
@@ -62,6 +76,11 @@ private:
     friend struct TraceSceneAccess;  // the tracer's own code (tracer/embree/embree_impl.hpp)
     std::unique_ptr<Impl> impl_;
 };
+
+// Bytes a TraceScene of this scene (with these options' instancing rule) and its framebuffer are
+// expected to need at their peak: Embree's vertex copies and BVH nodes per triangle, one record per
+// instance, the per-object shading tables and the framebuffer.
+std::size_t traceMemoryEstimate(const Scene& scene, const BuildOptions& options = {});
 
 struct RenderOptions {
     int threads = 0;            // 0: all cores

@@ -1,0 +1,35 @@
+#pragma once
+// Private to tracer/embree: which objects are traced as instances of a shared mesh BVH and which
+// are baked into the top-level BVH, and what memory that takes.
+#include <cstddef>
+#include <vector>
+
+#include <celray/scene.hpp>
+#include <celray/trace.hpp>
+
+namespace celray {
+
+struct GeometryPlan {
+    // Per object: the index into `shared` of the mesh it instances, or -1 when it is baked.
+    std::vector<int> sharedSlot;
+    std::vector<const TriangleMesh*> shared;  // meshes with a BVH of their own, each once
+    std::size_t bakedVertices = 0, bakedTriangles = 0;
+    std::size_t sharedVertices = 0, sharedTriangles = 0;  // counted once per shared mesh
+    std::size_t instances = 0;
+};
+
+// Auto instances a mesh once at least kInstanceFromObjects objects use it. Below that, one BVH
+// over world-space copies traces faster and the copies are small (measurements in
+// tracer/embree/geometry_plan.cpp).
+constexpr std::size_t kInstanceFromObjects = 16;
+
+GeometryPlan planGeometry(const Scene& scene, Instancing rule);
+
+// The peak bytes building and rendering this plan is expected to take (traceMemoryEstimate).
+std::size_t estimateBytes(const Scene& scene, const GeometryPlan& plan);
+
+// Throws Error("<scene source>: the scene needs about ...") when `need` is over the limit:
+// `limit` if nonzero, else CELRAY_MEMORY_LIMIT, else availableMemory().
+void checkMemory(const Scene& scene, const GeometryPlan& plan, std::size_t need, std::size_t limit);
+
+}  // namespace celray
