@@ -20,39 +20,38 @@ std::string parseErrorText(const json::exception& e) {
     return "malformed JSON: " + what;
 }
 
-// Follows the parser's events (nlohmann's parser callback, which sees every key in document
-// order with its decoded text) to know each key's path and which keys an object already has.
-class DuplicateKeyFinder {
+// Watches a SAX pass over the document (nlohmann's json::sax_parse, which sees every key in
+// document order with its decoded text) to know each key's path and which keys an object already
+// has. A separate pass, not the DOM parser's callback: that callback costs a scan of the enclosing
+// container at every object's end, quadratic in an array of 100,000 objects (12 s of a 5 MB scene).
+class DuplicateKeyFinder : public nlohmann::json_sax<json> {
 public:
-    bool operator()(int, json::parse_event_t event, const json& parsed) {
-        switch (event) {
-            case json::parse_event_t::object_start:
-            case json::parse_event_t::array_start:
-                frames_.push_back({event == json::parse_event_t::object_start, childPath(), {}, "", 0});
-                break;
-            case json::parse_event_t::object_end:
-            case json::parse_event_t::array_end:
-                frames_.pop_back();
-                break;
-            case json::parse_event_t::key: {
-                Frame& object = frames_.back();
-                object.key = parsed.get<std::string>();
-                const auto [it, added] = object.keys.emplace(object.key, keyCount_);
-                if (!added && !found) {
-                    found = true;
-                    path = join(object.path, object.key);
-                    firstKey = it->second;
-                    secondKey = keyCount_;
-                }
-                ++keyCount_;
-                break;
-            }
-            case json::parse_event_t::value:
-                if (!frames_.empty() && !frames_.back().object) ++frames_.back().elements;
-                break;
+    bool start_object(std::size_t) override { return push(true); }
+    bool start_array(std::size_t) override { return push(false); }
+    bool end_object() override { return pop(); }
+    bool end_array() override { return pop(); }
+    bool key(string_t& text) override {
+        Frame& object = frames_.back();
+        object.key = text;
+        const auto [it, added] = object.keys.emplace(object.key, keyCount_);
+        if (!added && !found) {
+            found = true;
+            path = join(object.path, object.key);
+            firstKey = it->second;
+            secondKey = keyCount_;
         }
-        return true;  // keep everything: this only watches
+        ++keyCount_;
+        return true;
     }
+    bool null() override { return value(); }
+    bool boolean(bool) override { return value(); }
+    bool number_integer(number_integer_t) override { return value(); }
+    bool number_unsigned(number_unsigned_t) override { return value(); }
+    bool number_float(number_float_t, const string_t&) override { return value(); }
+    bool string(string_t&) override { return value(); }
+    bool binary(binary_t&) override { return value(); }
+    // The DOM parse that follows reports the error with its position.
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
 
     bool found = false;
     std::string path;
@@ -68,6 +67,19 @@ private:
     };
 
     static std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+    bool push(bool object) {
+        frames_.push_back({object, childPath(), {}, "", 0});
+        return true;
+    }
+    bool pop() {
+        frames_.pop_back();
+        return true;
+    }
+    bool value() {
+        if (!frames_.empty() && !frames_.back().object) ++frames_.back().elements;
+        return true;
+    }
 
     // The path of the container starting now, counted as an element of an enclosing array.
     std::string childPath() {
@@ -104,9 +116,8 @@ json parseSceneJson(const std::string& text, const std::string& source) {
     DuplicateKeyFinder duplicates;
     json root;
     try {
-        root = json::parse(text, [&duplicates](int depth, json::parse_event_t event, json& parsed) {
-            return duplicates(depth, event, parsed);
-        });
+        root = json::parse(text);
+        json::sax_parse(text, &duplicates);
     } catch (const json::exception& e) {
         throw fileError(source, parseErrorText(e));
     }

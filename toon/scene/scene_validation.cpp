@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
 #include <vector>
 
 #include <sys/resource.h>
@@ -65,13 +66,21 @@ std::string number(double value) {
 
 float largestCoordinate(const glm::vec3& p) { return std::fmax(std::fabs(p.x), std::fmax(std::fabs(p.y), std::fabs(p.z))); }
 
-// The largest world coordinate an object reaches: its bounding box's corners under its transform.
-float worldExtent(const SceneObject& object) {
-    glm::vec3 lo(INFINITY), hi(-INFINITY);
-    for (const glm::vec3& p : object.mesh->positions) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
+struct Bounds {
+    glm::vec3 lo{INFINITY}, hi{-INFINITY};
+};
+Bounds meshBounds(const TriangleMesh& mesh) {
+    Bounds b;
+    for (const glm::vec3& p : mesh.positions) {
+        b.lo = glm::min(b.lo, p);
+        b.hi = glm::max(b.hi, p);
     }
+    return b;
+}
+
+// The largest world coordinate an object reaches: its bounding box's corners under its transform.
+float worldExtent(const SceneObject& object, const Bounds& bounds) {
+    const glm::vec3 lo = bounds.lo, hi = bounds.hi;
     float extent = 0.0f;
     for (int corner = 0; corner < 8; ++corner) {
         const glm::vec3 p((corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z);
@@ -83,10 +92,14 @@ float worldExtent(const SceneObject& object) {
 }
 
 void validateExtent(const Scene& scene) {
+    // Each mesh's bounds once, however many objects share it.
+    std::unordered_map<const TriangleMesh*, Bounds> bounds;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const SceneObject& object = scene.objects[i];
         if (!object.mesh || object.mesh->positions.empty()) continue;
-        const float extent = worldExtent(object);
+        auto [it, fresh] = bounds.try_emplace(object.mesh.get());
+        if (fresh) it->second = meshBounds(*object.mesh);
+        const float extent = worldExtent(object, it->second);
         if (!(extent <= kMaxGeometryCoordinate)) {
             const std::string which = object.mesh->source == scene.source ? std::string("the mesh")
                                                                           : "objects[" + std::to_string(i) + "] (" + object.mesh->source + ")";

@@ -14,6 +14,8 @@
 #include <celray/scene_validation.hpp>
 #include "tracer/cli/usage_error.hpp"
 
+#include <unordered_set>
+
 namespace celray::cli {
 
 namespace {
@@ -48,8 +50,10 @@ void parseSize(const std::string& text, int& width, int& height) {
 
 void refuseToOverwriteInputs(const std::string& output, const Scene& scene) {
     // Meshes first: a bare mesh is also the scene's source, and is a mesh to the user.
+    // Each mesh once, however many objects share it (a path lookup per object is seconds at 100k).
+    std::unordered_set<const TriangleMesh*> seen;
     for (const SceneObject& object : scene.objects)
-        if (object.mesh && samePath(output, object.mesh->source))
+        if (object.mesh && seen.insert(object.mesh.get()).second && samePath(output, object.mesh->source))
             throw fileError(output, "refusing to write over an input mesh file");
     if (samePath(output, scene.source)) throw fileError(output, "refusing to write over the input scene file");
 }
