@@ -25,13 +25,13 @@ namespace {
 
 // side x side spheres sharing one mesh on a grid, seen from above at an angle, lit so that shadows
 // fall on neighbours.
-Scene sphereGrid(int side, int width, int height, bool rotate) {
-    auto mesh = std::make_shared<TriangleMesh>(makeSphere(glm::vec3(0.0f), 1.0f, 24, 12));
+Scene sphereGrid(int side, int width, int height, bool rotate, int segments = 24, int count = 0) {
+    auto mesh = std::make_shared<TriangleMesh>(makeSphere(glm::vec3(0.0f), 1.0f, segments, segments / 2));
     Scene scene;
     scene.source = "grid scene";
     scene.image.width = width;
     scene.image.height = height;
-    for (int i = 0; i < side * side; ++i) {
+    for (int i = 0; i < (count > 0 ? count : side * side); ++i) {
         SceneObject object;
         object.mesh = mesh;
         const float x = (float(i % side) - 0.5f * float(side - 1)) * 2.25f, z = (float(i / side) - 0.5f * float(side - 1)) * 2.25f;
@@ -108,17 +108,21 @@ TEST(Instancing, ManyObjectsSharingAMeshRenderAlikeInstancedOrBaked) {
     }
 }
 
-// Auto keeps a few objects per mesh baked (the bundled scenes: at most 9 objects share a mesh)
-// and instances a mesh that many objects share.
-TEST(Instancing, AutoInstancesOnlyMeshesManyObjectsShare) {
-    Scene scene = sphereGrid(2, 64, 48, false);
+// Auto bakes a mesh until its copies would reach kInstanceFromCopiedTriangles (the bundled scenes:
+// at most 9 objects of 9,216 triangles share a mesh) and instances it from there, each mesh on
+// its own count.
+TEST(Instancing, AutoInstancesAMeshOnceItsCopiesWouldBeMany) {
+    // 16,128 triangles: 17 objects copy 258,048 beyond the first, below 2^18; 18 copy 274,176.
+    Scene scene = sphereGrid(5, 64, 48, false, 128, 17);
+    ASSERT_EQ(scene.objects[0].mesh->triangleCount(), 16128u);
     EXPECT_EQ(TraceScene(scene).instanceCount(), 0u);
-    scene = sphereGrid(8, 64, 48, false);
+    scene = sphereGrid(5, 64, 48, false, 128, 18);
     auto lone = std::make_shared<TriangleMesh>(makeSphere(glm::vec3(0.0f), 1.0f, 8, 4));
     scene.objects.push_back(SceneObject{lone, glm::mat4(1.0f), Material{}, {}});
+    scene.objects.push_back(SceneObject{lone, glm::translate(glm::mat4(1.0f), glm::vec3(3.0f)), Material{}, {}});
     const TraceScene traced(scene);
-    EXPECT_EQ(traced.instanceCount(), 64u);  // the grid's mesh, not the lone one
-    EXPECT_EQ(traced.triangleCount(), 64 * scene.objects[0].mesh->triangleCount() + lone->triangleCount());
+    EXPECT_EQ(traced.instanceCount(), 18u);  // the grid's mesh, not the small one
+    EXPECT_EQ(traced.triangleCount(), 18 * 16128 + 2 * lone->triangleCount());
 }
 
 // Baked, Embree's memory grows with the object count; instanced, it grows with the instances'

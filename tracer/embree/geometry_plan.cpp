@@ -12,6 +12,26 @@
 
 namespace celray {
 
+// Measured on the 2-core machine (shared, load 8-10, so +-30 %), celray render at 1920x1080 with
+// shadows, a latitude-longitude sphere of 8,960 triangles on a grid, objects sharing it; bvh and
+// trace in s (best of three), peak RSS in MB (about 168 of it is the process before loading):
+//
+//     objects      baked: bvh  trace   RSS      instanced: bvh  trace   RSS
+//     1                  0.010 0.109   168                 0.009 0.255   168
+//     10                 0.119 0.187   175                 0.010 0.298   168
+//     100                0.498 0.258   247                 0.007 0.258   168
+//     1,000              9.0   1.16    943                 0.019 1.00    169
+//     10,000             (11.5 GB estimated)               0.084 1.64    179
+//     100,000            (115 GB: refused)                 0.43  1.47    264   (4.9 s wall)
+//     one 1M-triangle sphere, 1 object    0.201 0.136 287     0.355 0.467 287
+//     the same, 4 objects                 1.81  0.607 577     0.441 0.897 287
+//     scenes/many_objects.json (26)       0.096 0.100 185     0.014 0.191 170
+//
+// Baked traces up to twice as fast (one level, packet shadow rays); instanced builds in time and
+// memory of the distinct meshes. Baking costs ~0.5 us and ~100 bytes per copied triangle, so a
+// mesh is instanced from 2^18 copied triangles (kInstanceFromCopiedTriangles), where the build it
+// saves passes the tracing it costs; every bundled scene stays baked, image for image the same.
+
 namespace {
 // Peak bytes per triangle and per vertex while Embree builds a low-quality BVH (its memory
 // monitor's peak over the build, divided by the triangle count; see the measurements below), and
@@ -47,7 +67,8 @@ GeometryPlan planGeometry(const Scene& scene, Instancing rule) {
     plan.sharedSlot.assign(scene.objects.size(), -1);
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const TriangleMesh* mesh = scene.objects[i].mesh.get();
-        const bool instance = rule == Instancing::Always || (rule == Instancing::Auto && users[mesh] >= kInstanceFromObjects);
+        const std::size_t copies = (users[mesh] - 1) * mesh->triangleCount();
+        const bool instance = rule == Instancing::Always || (rule == Instancing::Auto && copies >= kInstanceFromCopiedTriangles);
         if (!instance) {
             plan.bakedVertices += mesh->vertexCount();
             plan.bakedTriangles += mesh->triangleCount();

@@ -18,10 +18,12 @@ struct GeometryPlan {
     std::size_t instances = 0;
 };
 
-// Auto instances a mesh once at least kInstanceFromObjects objects use it. Below that, one BVH
-// over world-space copies traces faster and the copies are small (measurements in
-// tracer/embree/geometry_plan.cpp).
-constexpr std::size_t kInstanceFromObjects = 16;
+// Auto instances a mesh once baking it would copy at least this many triangles beyond the first
+// copy ((objects using it - 1) x its triangles). Baked, a build costs ~0.5 us a triangle on the
+// 2-core machine; instanced, a 1080p frame traces ~0.1-0.3 s slower (two-level traversal, shadow
+// rays one by one): the two meet near a quarter of a million copied triangles. Measurements in
+// tracer/embree/geometry_plan.cpp.
+constexpr std::size_t kInstanceFromCopiedTriangles = std::size_t(1) << 18;
 
 GeometryPlan planGeometry(const Scene& scene, Instancing rule);
 
