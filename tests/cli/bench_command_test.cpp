@@ -10,6 +10,8 @@
 #include "tracer/bench/bench_series.hpp"
 #include <celray/error.hpp>
 #include <celray/mesh_loader.hpp>
+#include <celray/scene_file.hpp>
+#include <celray/trace.hpp>
 
 using namespace celray;
 using celray::testing::TempDir;
@@ -117,4 +119,25 @@ TEST(BenchCommand, HelpShowsTheDefaults) {
     ASSERT_EQ(result.exitCode, 0) << result.output;
     for (const char* shown : {"]=5", "]=3", "=low", "=bench.csv", "=bench.png", "10k,100k,1m,10m"})
         EXPECT_NE(result.output.find(shown), std::string::npos) << shown << "\n" << result.output;
+}
+
+// The many-objects case: one mesh file, every object sharing it, traced as instances of one BVH.
+TEST(BenchSeries, TheInstanceSceneSharesOneMeshAcrossItsObjects) {
+    TempDir dir;
+    const std::string path = bench::writeInstanceScene(dir.path(), 40);
+    const Scene scene = loadScene(path);
+    ASSERT_EQ(scene.objects.size(), 40u);
+    for (const SceneObject& object : scene.objects) EXPECT_EQ(object.mesh, scene.objects[0].mesh);
+    EXPECT_EQ(scene.objects[0].mesh->triangleCount(), 8960u);
+    EXPECT_NE(scene.objects[0].model, scene.objects[39].model);
+    EXPECT_EQ(TraceScene(scene).instanceCount(), 40u);  // 39 copies of 8,960 triangles: instanced
+}
+
+TEST(BenchCommand, MeasuresManyInstances) {
+    const auto result = celray::testing::runCelray("bench --instances 40 --size 64x36 --repeat 1 --setup-repeat 1 --no-raster --csv '' --plot ''");
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    EXPECT_NE(result.output.find("40 objects"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("358400"), std::string::npos) << result.output;  // 40 x 8,960 triangles traced
+    const auto both = celray::testing::runCelray("bench --instances 40 --series 1k");
+    EXPECT_EQ(both.exitCode, 2) << both.output;
 }

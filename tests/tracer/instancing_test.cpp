@@ -108,6 +108,20 @@ TEST(Instancing, ManyObjectsSharingAMeshRenderAlikeInstancedOrBaked) {
     }
 }
 
+// Instanced, as baked, every pixel depends only on its own rays: any thread count, the same image.
+TEST(Instancing, InstancedImagesDoNotDependOnTheThreadCount) {
+    const Scene scene = sphereGrid(6, 160, 120, true);
+    BuildOptions build;
+    build.instancing = Instancing::Always;
+    const TraceScene traced(scene, build);
+    RenderOptions one, two;
+    one.threads = 1;
+    two.threads = 2;
+    const Framebuffer a = renderFramebuffer(scene, traced, one), b = renderFramebuffer(scene, traced, two);
+    ASSERT_EQ(a.color.size(), b.color.size());
+    for (std::size_t i = 0; i < a.color.size(); ++i) ASSERT_EQ(a.color[i], b.color[i]) << "pixel " << i;
+}
+
 // Auto bakes a mesh until its copies would reach kInstanceFromCopiedTriangles (the bundled scenes:
 // at most 9 objects of 9,216 triangles share a mesh) and instances it from there, each mesh on
 // its own count.

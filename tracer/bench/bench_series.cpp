@@ -67,6 +67,33 @@ SeriesMesh writeSeriesMesh(const std::string& folder, std::size_t triangles) {
     return out;
 }
 
+std::string writeInstanceScene(const std::string& folder, std::size_t objects) {
+    const TriangleMesh mesh = makeSphere(glm::vec3(0.0f), 1.0f, 64, 71);  // 2 * 64 * 70 = 8,960 triangles
+    writePly((fs::path(folder) / "sphere-9k.ply").string(), mesh, true);
+    const std::size_t side = std::size_t(std::ceil(std::sqrt(double(objects))));
+    const double spacing = 2.5, extent = double(side) * spacing / 2.0;
+    std::string text;
+    char buffer[256];
+    std::snprintf(buffer, sizeof buffer,
+                  "{\"image\": {\"width\": 1920, \"height\": 1080}, \"camera\": {\"eye\": [0, %.9g, %.9g], \"target\": [0, 0, 0], "
+                  "\"up\": [0, 1, 0], \"fovy\": 45, \"near\": 0.1, \"far\": %.9g}, \"light\": {\"position\": [%.9g, %.9g, %.9g, 1]}, "
+                  "\"objects\": [\n",
+                  1.2 * extent, 1.6 * extent, 6.0 * extent, extent, 3.0 * extent, 2.0 * extent);
+    text += buffer;
+    for (std::size_t i = 0; i < objects; ++i) {
+        const double x = (double(i % side) - double(side) / 2.0) * spacing, z = (double(i / side) - double(side) / 2.0) * spacing;
+        std::snprintf(buffer, sizeof buffer, "{\"mesh\": \"sphere-9k.ply\", \"translate\": [%.9g, 0, %.9g]}%s\n", x, z,
+                      i + 1 < objects ? "," : "");
+        text += buffer;
+    }
+    text += "]}\n";
+    const std::string path = (fs::path(folder) / ("instances-" + countLabel(objects) + ".json")).string();
+    std::FILE* file = std::fopen(path.c_str(), "wb");
+    if (!file || std::fwrite(text.data(), 1, text.size(), file) != text.size() || std::fclose(file) != 0)
+        throw Error(path + ": cannot write the bench scene");
+    return path;
+}
+
 ScratchFolder::ScratchFolder() {
     std::random_device device;
     for (int attempt = 0; attempt < 100; ++attempt) {

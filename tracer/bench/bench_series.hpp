@@ -23,6 +23,11 @@ struct SeriesMesh {
 };
 SeriesMesh writeSeriesMesh(const std::string& folder, std::size_t triangles);
 
+// The many-objects case: `objects` objects sharing one sphere of 8,960 triangles (instanced, one
+// BVH for the mesh), on a square grid seen from above at an angle, 1920x1080. Writes
+// sphere-9k.ply and instances-<label>.json into `folder` and returns the scene's path.
+std::string writeInstanceScene(const std::string& folder, std::size_t objects);
+
 // A fresh folder under the system's temporary folder, removed with its files on destruction.
 class ScratchFolder {
 public:

@@ -42,6 +42,7 @@ struct BenchArguments {
     std::string csv = "bench.csv";
     std::string plot = "bench.png";
     std::string meshes;
+    std::size_t instances = 0;
 };
 
 void checkOutputFolder(const std::string& path, const char* option) {
@@ -130,7 +131,18 @@ int runBench(const BenchArguments& args) {
     std::unique_ptr<bench::ScratchFolder> scratch;
     BenchArguments effective = args;
     if (!args.scene.empty() && !args.series.empty()) throw UsageError("give either a scene or --series, not both");
-    if (!args.scene.empty()) {
+    if (args.instances > 0 && (!args.scene.empty() || !args.series.empty()))
+        throw UsageError("--instances is a case of its own: give no scene or --series with it");
+    if (args.instances > 0) {
+        std::string folder = args.meshes;
+        if (folder.empty()) {
+            scratch = std::make_unique<bench::ScratchFolder>();
+            folder = scratch->path();
+        } else if (!std::filesystem::is_directory(folder)) {
+            throw Error("--meshes " + folder + ": not a folder");
+        }
+        inputs.push_back({bench::writeInstanceScene(folder, args.instances), bench::countLabel(args.instances) + " objects"});
+    } else if (!args.scene.empty()) {
         inputs.push_back({args.scene, std::filesystem::path(args.scene).filename().string()});
     } else {
         if (effective.size.empty()) effective.size = "1920x1080";
@@ -221,6 +233,9 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
     command->add_flag("--explore", args->explore, "compare BVH build qualities and flags and Embree's traversal calls on one scene");
     command->add_option("--csv", args->csv, "CSV output, one row per case (empty: none)");
     command->add_option("--plot", args->plot, "PNG plot of frame time against triangle count (empty: none)");
+    command->add_option("--instances", args->instances,
+                        "measure N objects sharing one 9k-triangle sphere on a grid (one BVH for the mesh, an instance per object)")
+        ->check(CLI::Range(std::size_t(1), std::size_t(1000000)));
     command->add_option("--meshes", args->meshes, "folder to write and keep the series meshes in (default: a temporary folder)");
     command->callback([args, &exitCode] { exitCode = runBench(*args); });
 }
