@@ -7,3 +7,4 @@ celray_test(determinism_test SOURCES determinism_test.cpp)
 celray_test(feature_lines_test SOURCES feature_lines_test.cpp)
 # Cameras that once aborted in Embree, and the documented coordinate and camera limits (issue 15).
 celray_test(extreme_cameras_test SOURCES extreme_cameras_test.cpp)
+celray_test(instancing_test SOURCES instancing_test.cpp)

@@ -389,7 +389,7 @@ std::string checkPlyStructure(const char* data, std::size_t size, const Fail& fa
     if (!parseHeader(data, size, header, fail)) return "";
     if (hasVertexList(header)) {
         std::string rewritten = withoutVertexLists(data, size, header, fail);
-        checkPlyStructure(rewritten.data(), rewritten.size(), fail);
+        checkPlyStructure(rewritten.data(), rewritten.size(), fail, materials);
         return rewritten;
     }
     std::uint64_t vertices = 0, faces = 0;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
 #include <vector>
 
 #include <sys/resource.h>
@@ -17,13 +18,6 @@ namespace celray {
 namespace {
 constexpr std::size_t kBytesPerPixel = 4 * sizeof(float) /*colour*/ + 2 * sizeof(float) /*intensity, facing*/ +
                                        2 * sizeof(std::uint32_t) /*object, primitive*/ + 1 /*shadowed*/;
-
-// The memory this process may use: the least of the machine's memory, its address-space limit
-// (ulimit -v) and its control group's limit (a container), with the name of the one that binds.
-struct MemoryLimit {
-    std::size_t bytes;
-    std::string what;
-};
 
 std::size_t cgroupLimit() {
     // cgroup v2: the process's own group, then the root of the namespace.
@@ -40,6 +34,7 @@ std::size_t cgroupLimit() {
     }
     return SIZE_MAX;  // "max", or no limit to be found
 }
+}  // namespace
 
 MemoryLimit availableMemory() {
     const long pages = sysconf(_SC_PHYS_PAGES);
@@ -63,6 +58,7 @@ std::string humanBytes(double bytes) {
     out << std::fixed << bytes << " " << units[unit];
     return out.str();
 }
+namespace {
 std::string number(double value) {
     std::ostringstream out;
     out << value;
@@ -71,13 +67,21 @@ std::string number(double value) {
 
 float largestCoordinate(const glm::vec3& p) { return std::fmax(std::fabs(p.x), std::fmax(std::fabs(p.y), std::fabs(p.z))); }
 
-// The largest world coordinate an object reaches: its bounding box's corners under its transform.
-float worldExtent(const SceneObject& object) {
-    glm::vec3 lo(INFINITY), hi(-INFINITY);
-    for (const glm::vec3& p : object.mesh->positions) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
+struct Bounds {
+    glm::vec3 lo{INFINITY}, hi{-INFINITY};
+};
+Bounds meshBounds(const TriangleMesh& mesh) {
+    Bounds b;
+    for (const glm::vec3& p : mesh.positions) {
+        b.lo = glm::min(b.lo, p);
+        b.hi = glm::max(b.hi, p);
     }
+    return b;
+}
+
+// The largest world coordinate an object reaches: its bounding box's corners under its transform.
+float worldExtent(const SceneObject& object, const Bounds& bounds) {
+    const glm::vec3 lo = bounds.lo, hi = bounds.hi;
     float extent = 0.0f;
     for (int corner = 0; corner < 8; ++corner) {
         const glm::vec3 p((corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z);
@@ -89,6 +93,8 @@ float worldExtent(const SceneObject& object) {
 }
 
 void validateExtent(const Scene& scene) {
+    // Each mesh's bounds once, however many objects share it.
+    std::unordered_map<const TriangleMesh*, Bounds> bounds;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const SceneObject& object = scene.objects[i];
         // The scene reader refuses these already; a scene built in code meets the same rule (the
@@ -99,7 +105,9 @@ void validateExtent(const Scene& scene) {
                                               number(m[0][3]) + " " + number(m[1][3]) + " " + number(m[2][3]) + " " + number(m[3][3]) +
                                               ", celray draws only 0 0 0 1)");
         if (!object.mesh || object.mesh->positions.empty()) continue;
-        const float extent = worldExtent(object);
+        auto [it, fresh] = bounds.try_emplace(object.mesh.get());
+        if (fresh) it->second = meshBounds(*object.mesh);
+        const float extent = worldExtent(object, it->second);
         if (!(extent <= kMaxGeometryCoordinate)) {
             const std::string which = object.mesh->source == scene.source ? std::string("the mesh")
                                                                           : "objects[" + std::to_string(i) + "] (" + object.mesh->source + ")";

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tracer/embree/hit_object.hpp"
+
 namespace celray {
 
 namespace {
@@ -52,8 +54,9 @@ LineSample LineFeatures::trace(double px, double py) const {
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(embree_, &context, &rh);
     LineSample s;
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || rh.hit.geomID >= scene_.objects.size()) return s;
-    s.object = rh.hit.geomID;
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return s;
+    s.object = hitObject(rh.hit);  // an instance's object, not its mesh's geometry
+    if (s.object >= scene_.objects.size()) return LineSample{};
     s.primitive = rh.hit.primID;
     surface(s, ray);
     return s;
