@@ -44,12 +44,20 @@ void expectAgreement(const CompareResult& result, const std::string& what) {
 
 }  // namespace
 
-TEST(CompareScenes, EveryBundledSceneMatchesItsRasterVersionWithShadowsOff) {
+// The shading agrees pixel for pixel once the two things the raster version does not draw are off:
+// shadows and feature lines. With them on, every differing pixel is still explained.
+TEST(CompareScenes, EveryBundledSceneMatchesItsRasterVersionWithShadowsAndLinesOff) {
     const std::vector<std::string> scenes = bundledScenes();
     ASSERT_GE(scenes.size(), 2u);
     for (const std::string& path : scenes) {
         Scene scene = loadSceneFile(path).scene;
+        if (scene.lines.enabled || scene.shadows) {
+            const CompareResult asShipped = compare(scene);
+            EXPECT_EQ(asShipped.unexplained, 0u) << path << " as shipped (lines " << scene.lines.enabled << ", shadows " << scene.shadows << ")";
+        }
         scene.shadows = false;
+        scene.lines.enabled = false;
+        for (SceneObject& object : scene.objects) object.lines.reset();
         validateScene(scene);
         expectAgreement(compare(scene), path);
     }

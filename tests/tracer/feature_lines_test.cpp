@@ -2,10 +2,13 @@
 // stability under a small camera move, and their determinism.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include <gtest/gtest.h>
 
+#include <celray/scene_file.hpp>
+#include "tests/support/test_support.hpp"
 #include "tests/tracer/line_scenes.hpp"
 
 using namespace celray;
@@ -240,5 +243,32 @@ TEST(FeatureLines, AFinerGridOrEvenSamplingTracesItsOwnGridAndKeepsTheWidth) {
         for (const float s : fb.lineStrength) strength += s;
         const double radius = screenRadius(scene, 1.0, 4.0);
         EXPECT_NEAR(strength, 2 * kPi * radius * 3.0, 0.03 * 2 * kPi * radius * 3.0) << (finer ? "quality 2" : "samples 2");
+    }
+}
+
+TEST(FeatureLines, TheShowcaseScenesMoveLessThanTwoPercentUnderAQuarterPixelShift) {
+    for (const char* name : {"lowpoly", "smooth"}) {
+        SceneLoadOptions load;
+        load.width = 640;
+        load.height = 360;
+        const Scene scene = loadSceneFile(sourceDir() + "/scenes/" + name + ".json", load).scene;
+        auto total = [](const Framebuffer& fb) {
+            double sum = 0.0;
+            for (const float s : fb.lineStrength) sum += s;
+            return sum;
+        };
+        const double before = total(renderLines(scene));
+        ASSERT_GT(before, 1000.0) << name;
+        const glm::vec3 forward = scene.camera.target - scene.camera.eye;
+        const double pixel = 2.0 * glm::length(forward) * std::tan(double(scene.camera.fovy) * kPi / 360.0) / scene.image.height;
+        const glm::vec3 right = glm::normalize(glm::cross(forward, scene.camera.up));
+        for (const glm::vec3 shift : {right, glm::normalize(glm::cross(right, forward))}) {
+            Scene moved = scene;
+            moved.camera.eye += shift * float(0.25 * pixel);
+            moved.camera.target += shift * float(0.25 * pixel);
+            const double after = total(renderLines(moved));
+            std::printf("%s: summed line coverage %.1f -> %.1f (%.3f %%)\n", name, before, after, 100.0 * std::fabs(after - before) / before);
+            EXPECT_LE(std::fabs(after - before) / before, 0.02) << name << ": " << before << " -> " << after;
+        }
     }
 }
