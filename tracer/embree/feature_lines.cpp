@@ -40,15 +40,16 @@ using CrossingRow = std::vector<EdgeCrossing>;  // sorted by i
 
 struct Grid {
     int width = 0, height = 0, quality = 1;
-    // The surface ids per grid point: the framebuffer's hitIds at quality 1, traced otherwise.
+    // The surface ids (object, primitive) per grid point: the framebuffer's hitIds at quality 1,
+    // traced into `traced` otherwise.
     const glm::uvec2* ids = nullptr;
-    std::vector<std::uint32_t> object, primitive;
+    std::vector<glm::uvec2> traced;
     std::vector<CrossingRow> across, down;  // per grid row
     double x(double i) const { return (i + 0.5) / quality; }  // grid coordinate -> pixel units
     double y(double j) const { return (j + 0.5) / quality; }
     std::size_t index(int i, int j) const { return std::size_t(j) * std::size_t(width) + std::size_t(i); }
-    std::uint32_t objectAt(std::size_t k) const { return ids ? ids[k].x : object[k]; }
-    std::uint32_t primitiveAt(std::size_t k) const { return ids ? ids[k].y : primitive[k]; }
+    std::uint32_t objectAt(std::size_t k) const { return ids[k].x; }
+    std::uint32_t primitiveAt(std::size_t k) const { return ids[k].y; }
 };
 
 const Crossing* find(const CrossingRow& row, int i) {
@@ -64,18 +65,17 @@ void checkCancel(const RenderOptions& options) {
 
 void traceGrid(Grid& grid, const LineFeatures& features, std::atomic<std::size_t>& rays, const RenderOptions& options) {
     const std::size_t points = std::size_t(grid.width) * std::size_t(grid.height);
-    grid.object.resize(points);
-    grid.primitive.resize(points);
+    grid.traced.resize(points);
     tbb::parallel_for(tbb::blocked_range<int>(0, grid.height, 4), [&](const tbb::blocked_range<int>& rows) {
         checkCancel(options);
         for (int j = rows.begin(); j != rows.end(); ++j)
             for (int i = 0; i < grid.width; ++i) {
                 const LineSample s = features.trace(grid.x(i), grid.y(j));
-                grid.object[grid.index(i, j)] = s.object;
-                grid.primitive[grid.index(i, j)] = s.primitive;
+                grid.traced[grid.index(i, j)] = glm::uvec2(s.object, s.primitive);
             }
         rays += std::size_t(rows.size()) * std::size_t(grid.width);
     });
+    grid.ids = grid.traced.data();
 }
 
 // The grid points of one row, their surfaces computed only when an edge needs them.
@@ -90,7 +90,7 @@ public:
     std::uint32_t primitive(int i) const { return grid_.primitiveAt(grid_.index(i, j_)); }
     const LineSample& sample(int i) {
         if (!ready_[std::size_t(i)]) {
-            samples_[std::size_t(i)] = features_.fromHit(object(i), primitive(i), grid_.x(i), grid_.y(j_));
+            samples_[std::size_t(i)] = features_.fromHit(object(i), primitive(i), grid_.x(i), grid_.y(j_), &cache_);
             ready_[std::size_t(i)] = 1;
         }
         return samples_[std::size_t(i)];
@@ -102,6 +102,7 @@ private:
     const LineFeatures& features_;
     std::vector<LineSample> samples_;
     std::vector<std::uint8_t> ready_;
+    PlaneCache cache_;
     int j_ = 0;
 };
 
@@ -110,7 +111,6 @@ private:
 std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, SampleRow& rowB, int ib, CrossingRow& out,
                          int edge) {
     const std::uint32_t objectA = rowA.object(ia), objectB = rowB.object(ib);
-    if (objectA == objectB && (objectA == kNoHit || rowA.primitive(ia) == rowB.primitive(ib))) return 0;
     LineSample a, b;
     bool surfaces = features.needsSurfaces(objectA, objectB);
     if (surfaces) {
@@ -158,9 +158,16 @@ void findCrossings(Grid& grid, const LineFeatures& features, std::atomic<std::si
         for (int j = rows.begin(); j != rows.end(); ++j) {
             const bool below = j + 1 < grid.height;
             if (below) next->reset(j + 1);
+            // Most edges join two points on one triangle (or both on the background): a tight scan
+            // of the ids skips them before any surface is looked at.
+            const glm::uvec2* row = grid.ids + grid.index(0, j);
+            const glm::uvec2* rowBelow = below ? row + grid.width : nullptr;
             for (int i = 0; i < grid.width; ++i) {
-                if (i + 1 < grid.width) traced += findCrossing(features, *current, i, *current, i + 1, grid.across[std::size_t(j)], i);
-                if (below) traced += findCrossing(features, *current, i, *next, i, grid.down[std::size_t(j)], i);
+                const bool across = i + 1 < grid.width && row[i] != row[i + 1];
+                const bool down = below && row[i] != rowBelow[i];
+                if (!across && !down) continue;
+                if (across) traced += findCrossing(features, *current, i, *current, i + 1, grid.across[std::size_t(j)], i);
+                if (down) traced += findCrossing(features, *current, i, *next, i, grid.down[std::size_t(j)], i);
             }
             std::swap(current, next);
         }

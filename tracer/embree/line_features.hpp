@@ -8,6 +8,8 @@
 // between two triangles found by bisection is their shared mesh edge.
 #include <embree3/rtcore.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -36,6 +38,39 @@ struct LineEvent {
     explicit operator bool() const { return kind != kLineNone; }
 };
 
+// A triangle's plane in world space, as wound: unit normal (zero for a degenerate triangle) and
+// offset (normal . any corner).
+struct TrianglePlane {
+    glm::dvec3 normal{0.0};
+    double offset = 0.0;
+};
+
+// The planes of the triangles a worker met last, direct-mapped: neighbouring grid points mostly see
+// the same triangles (a triangle of the default scene covers tens of pixels), and a plane costs
+// three transformed corners. One per worker; not shared between threads.
+class PlaneCache {
+public:
+    PlaneCache() : entries_(kSize) {}
+    const TrianglePlane* find(std::uint32_t object, std::uint32_t primitive) const {
+        const Entry& e = entries_[slot(object, primitive)];
+        return e.object == object && e.primitive == primitive ? &e.plane : nullptr;
+    }
+    void put(std::uint32_t object, std::uint32_t primitive, const TrianglePlane& plane) {
+        entries_[slot(object, primitive)] = {object, primitive, plane};
+    }
+
+private:
+    static constexpr std::size_t kSize = 4096;
+    struct Entry {
+        std::uint32_t object = kNoHit, primitive = kNoHit;
+        TrianglePlane plane;
+    };
+    static std::size_t slot(std::uint32_t object, std::uint32_t primitive) {
+        return std::size_t((primitive * 2654435761u) ^ (object * 40503u)) & (kSize - 1);
+    }
+    std::vector<Entry> entries_;
+};
+
 class LineFeatures {
 public:
     LineFeatures(const Scene& scene, const TraceScene::Impl& traced, const RayCamera& camera, int imageHeight);
@@ -44,7 +79,8 @@ public:
     // corner, pixel centres at +0.5. Traces one ray.
     LineSample trace(double px, double py) const;
     // The same from a primary hit already traced through that point (the framebuffer's records).
-    LineSample fromHit(std::uint32_t object, std::uint32_t primitive, double px, double py) const;
+    // `cache`, when given, keeps the planes of the triangles met.
+    LineSample fromHit(std::uint32_t object, std::uint32_t primitive, double px, double py, PlaneCache* cache = nullptr) const;
 
     // The line between two points' surfaces, as the style of its owner draws it (kLineNone when
     // there is none, or the owner's style does not draw that kind).
@@ -60,7 +96,8 @@ public:
     bool needsSurfaces(std::uint32_t objectA, std::uint32_t objectB) const;
 
 private:
-    void surface(LineSample& s, const PrimaryRay& ray) const;
+    void surface(LineSample& s, const PrimaryRay& ray, PlaneCache* cache) const;
+    TrianglePlane plane(std::uint32_t object, std::uint32_t primitive) const;
 
 
     const Scene& scene_;
@@ -70,6 +107,7 @@ private:
     std::vector<LineStyle> styles_;    // per object, resolved
     std::vector<float> cosCrease_;     // per object, cos(creaseAngle)
     std::vector<glm::dmat4> models_;   // per object, in double for the plane maths
+    std::vector<glm::dmat3> normalMatrices_;  // per object: inverse transpose of the model's 3x3
     bool anyEnabled_ = false;
     float widest_ = 0.0f;
     int quality_ = 1;
@@ -77,5 +115,50 @@ private:
 
 // Whether any object of the scene draws feature lines.
 bool sceneDrawsLines(const Scene& scene);
+
+// Inline: the pass asks these for every edge between two different triangles.
+inline bool LineFeatures::needsSurfaces(std::uint32_t a, std::uint32_t b) const {
+    if (a == kNoHit || b == kNoHit) return false;
+    if (a != b) return styles_[a].priority == styles_[b].priority;  // the nearer one draws
+    return styles_[a].enabled && (styles_[a].kinds & (kLineCrease | kLineDepth | kLineMaterial));
+}
+
+inline LineEvent LineFeatures::classify(const LineSample& a, const LineSample& b) const {
+    LineEvent e;
+    if (a.object == kNoHit && b.object == kNoHit) return e;
+    if (a.object != b.object) {
+        e.kind = kLineOutline;
+        if (a.object == kNoHit || b.object == kNoHit) {
+            e.owner = a.object == kNoHit ? b.object : a.object;
+        } else {
+            // On an edge two objects share, the higher priority draws it; then the nearer one.
+            const int pa = styles_[a.object].priority, pb = styles_[b.object].priority;
+            if (pa != pb)
+                e.owner = pa > pb ? a.object : b.object;
+            else if (a.distance != b.distance)
+                e.owner = a.distance < b.distance ? a.object : b.object;
+            else
+                e.owner = std::min(a.object, b.object);
+        }
+    } else if (a.primitive != b.primitive) {
+        e.owner = a.object;
+        const LineStyle& style = styles_[a.object];
+        // Depth: either point lies off the other's plane by more than the threshold, relative to
+        // its distance from the eye. Symmetric, so both sides of the jump see the same line.
+        const double offA = std::fabs(glm::dot(b.position - a.position, a.normal));
+        const double offB = std::fabs(glm::dot(a.position - b.position, b.normal));
+        const double near = std::min(a.distance, b.distance);
+        if (std::max(offA, offB) > double(style.depthThreshold) * near)
+            e.kind = kLineDepth;
+        else if (a.material != b.material)
+            e.kind = kLineMaterial;
+        else if (glm::dot(a.normal, b.normal) < double(cosCrease_[a.object]))
+            e.kind = kLineCrease;
+    }
+    if (e.kind == kLineNone) return e;
+    const LineStyle& style = styles_[e.owner];
+    if (!style.enabled || !(style.kinds & e.kind)) return {};
+    return e;
+}
 
 }  // namespace celray
