@@ -9,13 +9,11 @@
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <celray/error.hpp>
 #include "toon/base/timing.hpp"
 #include "tracer/embree/fresh_memory.hpp"
 #include "tracer/embree/line_features.hpp"
-#include "tracer/embree/worker_count.hpp"
 
 namespace celray {
 
@@ -111,16 +109,18 @@ private:
 std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, SampleRow& rowB, int ib, CrossingRow& out,
                          int edge) {
     const std::uint32_t objectA = rowA.object(ia), objectB = rowB.object(ib);
-    LineSample a, b;
+    LineSample idsA, idsB;  // an outline whose owner the ids alone decide needs no surfaces
+    const LineSample* a = &idsA;
+    const LineSample* b = &idsB;
     bool surfaces = features.needsSurfaces(objectA, objectB);
     if (surfaces) {
-        a = rowA.sample(ia);
-        b = rowB.sample(ib);
+        a = &rowA.sample(ia);  // references into the rows, which do not move while this runs
+        b = &rowB.sample(ib);
     } else {
-        a.object = objectA, b.object = objectB;  // an outline whose owner the ids alone decide
-        a.primitive = rowA.primitive(ia), b.primitive = rowB.primitive(ib);
+        idsA.object = objectA, idsB.object = objectB;
+        idsA.primitive = rowA.primitive(ia), idsB.primitive = rowB.primitive(ib);
     }
-    const LineEvent event = features.classify(a, b);
+    const LineEvent event = features.classify(*a, *b);
     if (!event) return 0;
     const glm::dvec2 pa = rowA.point(ia), pb = rowB.point(ib);
     double low = 0.0, high = 1.0;
@@ -129,10 +129,10 @@ std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, 
         const glm::dvec2 p = pa + (pb - pa) * mid;
         const LineSample m = features.trace(p.x, p.y);
         if (!surfaces && features.needsSurfaces(objectA, m.object)) {
-            a = rowA.sample(ia);  // the midpoint met a's object again: compare the surfaces
+            a = &rowA.sample(ia);  // the midpoint met a's object again: compare the surfaces
             surfaces = true;
         }
-        if (features.classify(a, m))
+        if (features.classify(*a, m))
             high = mid;
         else
             low = mid;
@@ -247,7 +247,7 @@ std::vector<int> activeCells(const Grid& grid, int j) {
     return cells;
 }
 
-void drawCoverage(const Grid& grid, const LineFeatures& features, Framebuffer& fb, const RenderOptions& options) {
+void drawCoverage(const Grid& grid, const LineFeatures& features, Framebuffer& fb, bool keepPlanes, const RenderOptions& options) {
     const int width = fb.width, height = fb.height;
     std::vector<std::vector<int>> active(std::size_t(std::max(0, grid.height - 1)));
     tbb::parallel_for(0, grid.height - 1, [&](int j) { active[std::size_t(j)] = activeCells(grid, j); });
@@ -256,11 +256,13 @@ void drawCoverage(const Grid& grid, const LineFeatures& features, Framebuffer& f
     tbb::parallel_for(tbb::blocked_range<int>(0, height, 4), [&](const tbb::blocked_range<int>& rows) {
         checkCancel(options);
         std::vector<const Crossing*> owner(static_cast<std::size_t>(width), nullptr);
+        std::vector<float> rowStrength(static_cast<std::size_t>(width));
         Segment segments[4];
         for (int y = rows.begin(); y != rows.end(); ++y) {
             const double py = y + 0.5;
-            float* strength = &fb.lineStrength[std::size_t(y) * std::size_t(width)];
+            float* strength = keepPlanes ? &fb.lineStrength[std::size_t(y) * std::size_t(width)] : rowStrength.data();
             std::fill(owner.begin(), owner.end(), nullptr);
+            if (!keepPlanes) std::fill(rowStrength.begin(), rowStrength.end(), 0.0f);
             const int firstRow = std::max(0, int(std::floor((py - reach) * q - 1.5)));
             const int lastRow = std::min(grid.height - 2, int(std::ceil((py + reach) * q - 0.5)));
             for (int j = firstRow; j <= lastRow; ++j) {
@@ -288,7 +290,7 @@ void drawCoverage(const Grid& grid, const LineFeatures& features, Framebuffer& f
                 const Crossing* c = owner[std::size_t(x)];
                 if (!c) continue;
                 const std::size_t k = std::size_t(y) * std::size_t(width) + std::size_t(x);
-                fb.lineKind[k] = c->kind;
+                if (keepPlanes) fb.lineKind[k] = c->kind;
                 const glm::vec3 ink = features.style(c->owner).color;
                 glm::vec4& colour = fb.color[k];
                 colour = glm::vec4(glm::mix(glm::vec3(colour), ink, strength[x]), colour.a);
@@ -309,7 +311,7 @@ bool featureLinesUseRecords(const Scene& scene) {
 }
 
 void drawFeatureLines(const Scene& scene, const TraceScene::Impl& traced, const RayCamera& camera, Framebuffer& fb,
-                      const RenderOptions& options, LineStats* stats) {
+                      bool keepPlanes, const RenderOptions& options, LineStats* stats) {
     const auto start = std::chrono::steady_clock::now();
     const LineFeatures features(scene, traced, camera, fb.height);
     if (!features.anyEnabled()) {
@@ -318,8 +320,13 @@ void drawFeatureLines(const Scene& scene, const TraceScene::Impl& traced, const 
         return;
     }
     const std::size_t pixels = std::size_t(fb.width) * std::size_t(fb.height);
-    allocatePlane(fb.lineStrength, pixels);
-    allocatePlane(fb.lineKind, pixels);
+    if (keepPlanes) {
+        allocatePlane(fb.lineStrength, pixels);
+        allocatePlane(fb.lineKind, pixels);
+    } else {
+        fb.lineStrength = {};
+        fb.lineKind = {};
+    }
 
     Grid grid;
     grid.quality = features.quality();
@@ -328,15 +335,12 @@ void drawFeatureLines(const Scene& scene, const TraceScene::Impl& traced, const 
     const bool fromRecords = grid.quality == 1 && fb.hitIds.size() == pixels && featureLinesUseRecords(scene);
     std::atomic<std::size_t> rays{0};
     try {
-        tbb::task_arena arena(arenaConcurrency(options.threads));
-        arena.execute([&] {
-            if (fromRecords)
-                grid.ids = fb.hitIds.data();
-            else
-                traceGrid(grid, features, rays, options);
-            findCrossings(grid, features, rays, options);
-            drawCoverage(grid, features, fb, options);
-        });
+        if (fromRecords)
+            grid.ids = fb.hitIds.data();
+        else
+            traceGrid(grid, features, rays, options);
+        findCrossings(grid, features, rays, options);
+        drawCoverage(grid, features, fb, keepPlanes, options);
     } catch (const Cancelled&) {
         throw Error("render interrupted");
     }

@@ -33,10 +33,12 @@ struct LineStats {
 // Whether the pass starts from the framebuffer's hitIds (the pixel-centre hits the tiles traced).
 bool featureLinesUseRecords(const Scene& scene);
 
-// Fills framebuffer.lineStrength and lineKind and composites the lines into its colour; clears
-// both planes when the scene draws no lines. Reads framebuffer.hitIds when
-// featureLinesUseRecords(scene) and they are there. Throws Error("render interrupted") on cancel.
+// Composites the lines into framebuffer.color and, with keepPlanes, fills its lineStrength and
+// lineKind (the comparison reads them; a still needs only the colour). Clears both planes when the
+// scene draws no lines. Reads framebuffer.hitIds when featureLinesUseRecords(scene) and they are
+// there. Runs its parallel loops in the caller's task arena (the render's, so its threads are
+// already awake). Throws Error("render interrupted") on cancel.
 void drawFeatureLines(const Scene& scene, const TraceScene::Impl& traced, const RayCamera& camera, Framebuffer& framebuffer,
-                      const RenderOptions& options, LineStats* stats = nullptr);
+                      bool keepPlanes, const RenderOptions& options, LineStats* stats = nullptr);
 
 }  // namespace celray

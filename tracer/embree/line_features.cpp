@@ -103,7 +103,8 @@ void LineFeatures::surface(LineSample& s, const PrimaryRay& ray, PlaneCache* cac
     const double tHit = along != 0.0 ? (offset - glm::dot(origin, n)) / along : 0.0;
     s.position = origin + direction * tHit;
     s.normal = n;
-    s.distance = std::max(glm::length(s.position - origin), 1e-300);
+    const glm::dvec3 fromOrigin = s.position - origin;
+    s.distanceSquared = std::max(glm::dot(fromOrigin, fromOrigin), 1e-300);
     const TriangleMesh& mesh = *scene_.objects[s.object].mesh;
     if (s.primitive < mesh.materialSlots.size()) s.material = mesh.materialSlots[s.primitive];
 }

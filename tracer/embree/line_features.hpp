@@ -29,7 +29,7 @@ struct LineSample {
     std::uint32_t material = 0;     // the triangle's material slot
     glm::dvec3 position{0.0};       // world space, on the triangle's plane
     glm::dvec3 normal{0.0};         // unit face normal turned towards the eye
-    double distance = 0.0;          // from the ray's origin
+    double distanceSquared = 0.0;   // from the ray's origin (squared: the tests only compare it)
 };
 
 struct LineEvent {
@@ -135,8 +135,8 @@ inline LineEvent LineFeatures::classify(const LineSample& a, const LineSample& b
             const int pa = styles_[a.object].priority, pb = styles_[b.object].priority;
             if (pa != pb)
                 e.owner = pa > pb ? a.object : b.object;
-            else if (a.distance != b.distance)
-                e.owner = a.distance < b.distance ? a.object : b.object;
+            else if (a.distanceSquared != b.distanceSquared)
+                e.owner = a.distanceSquared < b.distanceSquared ? a.object : b.object;
             else
                 e.owner = std::min(a.object, b.object);
         }
@@ -147,8 +147,8 @@ inline LineEvent LineFeatures::classify(const LineSample& a, const LineSample& b
         // its distance from the eye. Symmetric, so both sides of the jump see the same line.
         const double offA = std::fabs(glm::dot(b.position - a.position, a.normal));
         const double offB = std::fabs(glm::dot(a.position - b.position, b.normal));
-        const double near = std::min(a.distance, b.distance);
-        if (std::max(offA, offB) > double(style.depthThreshold) * near)
+        const double off = std::max(offA, offB), threshold = double(style.depthThreshold);
+        if (off * off > threshold * threshold * std::min(a.distanceSquared, b.distanceSquared))
             e.kind = kLineDepth;
         else if (a.material != b.material)
             e.kind = kLineMaterial;

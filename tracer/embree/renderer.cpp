@@ -137,7 +137,7 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
     });
     if (stopped) throw Error("render interrupted");
     LineStats lines;
-    drawFeatureLines(scene, TraceSceneAccess::impl(traced), camera, framebuffer, options, &lines);
+    arena.execute([&] { drawFeatureLines(scene, TraceSceneAccess::impl(traced), camera, framebuffer, keepRecords, options, &lines); });
     if (stats) {
         stats->lineRays = lines.rays;
         stats->lineSeconds = lines.seconds;
