@@ -27,14 +27,21 @@ struct PixelRecord {
     bool shadowed = false;
 };
 
+struct LineHit {
+    std::uint32_t object = kNoHit;     // kNoHit: background
+    std::uint32_t primitive = kNoHit;
+    float t = 0.0f;                    // the ray's hit distance, in the ray's own units
+    std::uint32_t normal = 0;          // the geometric normal, world space, octahedral code
+};
+
 struct Framebuffer : Image {
     std::vector<PixelRecord> records;  // empty unless requested
     // Feature lines, per pixel, empty when the scene draws none: how much of the pixel the line
     // covers (0-1, already composited into color) and which kind of line it is (a LineKind bit).
     std::vector<float> lineStrength;
-    // (object, primitive) of each pixel-centre sample, kNoHit for background: what the feature-line
-    // pass starts from, a quarter of the records' size. Empty unless that pass needs it.
-    std::vector<glm::uvec2> hitIds;
+    // Each pixel-centre sample's hit as the feature-line pass starts from it (half the records'
+    // size). Empty unless that pass needs it.
+    std::vector<LineHit> lineHits;
     std::vector<std::uint8_t> lineKind;
 
     Framebuffer() = default;

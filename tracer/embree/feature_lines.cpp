@@ -38,16 +38,16 @@ using CrossingRow = std::vector<EdgeCrossing>;  // sorted by i
 
 struct Grid {
     int width = 0, height = 0, quality = 1;
-    // The surface ids (object, primitive) per grid point: the framebuffer's hitIds at quality 1,
-    // traced into `traced` otherwise.
-    const glm::uvec2* ids = nullptr;
-    std::vector<glm::uvec2> traced;
+    // The hit per grid point: the framebuffer's lineHits at quality 1, traced into `traced`
+    // otherwise.
+    const LineHit* hits = nullptr;
+    std::vector<LineHit> traced;
     std::vector<CrossingRow> across, down;  // per grid row
     double x(double i) const { return (i + 0.5) / quality; }  // grid coordinate -> pixel units
     double y(double j) const { return (j + 0.5) / quality; }
     std::size_t index(int i, int j) const { return std::size_t(j) * std::size_t(width) + std::size_t(i); }
-    std::uint32_t objectAt(std::size_t k) const { return ids[k].x; }
-    std::uint32_t primitiveAt(std::size_t k) const { return ids[k].y; }
+    std::uint32_t objectAt(std::size_t k) const { return hits[k].object; }
+    std::uint32_t primitiveAt(std::size_t k) const { return hits[k].primitive; }
 };
 
 const Crossing* find(const CrossingRow& row, int i) {
@@ -68,12 +68,11 @@ void traceGrid(Grid& grid, const LineFeatures& features, std::atomic<std::size_t
         checkCancel(options);
         for (int j = rows.begin(); j != rows.end(); ++j)
             for (int i = 0; i < grid.width; ++i) {
-                const LineSample s = features.trace(grid.x(i), grid.y(j));
-                grid.traced[grid.index(i, j)] = glm::uvec2(s.object, s.primitive);
+                grid.traced[grid.index(i, j)] = features.traceHit(grid.x(i), grid.y(j));
             }
         rays += std::size_t(rows.size()) * std::size_t(grid.width);
     });
-    grid.ids = grid.traced.data();
+    grid.hits = grid.traced.data();
 }
 
 // The grid points of one row, their surfaces computed only when an edge needs them.
@@ -88,7 +87,7 @@ public:
     std::uint32_t primitive(int i) const { return grid_.primitiveAt(grid_.index(i, j_)); }
     const LineSample& sample(int i) {
         if (!ready_[std::size_t(i)]) {
-            samples_[std::size_t(i)] = features_.fromHit(object(i), primitive(i), grid_.x(i), grid_.y(j_), &cache_);
+            samples_[std::size_t(i)] = features_.fromHit(grid_.hits[grid_.index(i, j_)], grid_.x(i), grid_.y(j_));
             ready_[std::size_t(i)] = 1;
         }
         return samples_[std::size_t(i)];
@@ -100,7 +99,6 @@ private:
     const LineFeatures& features_;
     std::vector<LineSample> samples_;
     std::vector<std::uint8_t> ready_;
-    PlaneCache cache_;
     int j_ = 0;
 };
 
@@ -160,11 +158,12 @@ void findCrossings(Grid& grid, const LineFeatures& features, std::atomic<std::si
             if (below) next->reset(j + 1);
             // Most edges join two points on one triangle (or both on the background): a tight scan
             // of the ids skips them before any surface is looked at.
-            const glm::uvec2* row = grid.ids + grid.index(0, j);
-            const glm::uvec2* rowBelow = below ? row + grid.width : nullptr;
+            const LineHit* row = grid.hits + grid.index(0, j);
+            const LineHit* rowBelow = below ? row + grid.width : nullptr;
+            auto differ = [](const LineHit& a, const LineHit& b) { return a.object != b.object || a.primitive != b.primitive; };
             for (int i = 0; i < grid.width; ++i) {
-                const bool across = i + 1 < grid.width && row[i] != row[i + 1];
-                const bool down = below && row[i] != rowBelow[i];
+                const bool across = i + 1 < grid.width && differ(row[i], row[i + 1]);
+                const bool down = below && differ(row[i], rowBelow[i]);
                 if (!across && !down) continue;
                 if (across) traced += findCrossing(features, *current, i, *current, i + 1, grid.across[std::size_t(j)], i);
                 if (down) traced += findCrossing(features, *current, i, *next, i, grid.down[std::size_t(j)], i);
@@ -332,11 +331,11 @@ void drawFeatureLines(const Scene& scene, const TraceScene::Impl& traced, const 
     grid.quality = features.quality();
     grid.width = fb.width * grid.quality;
     grid.height = fb.height * grid.quality;
-    const bool fromRecords = grid.quality == 1 && fb.hitIds.size() == pixels && featureLinesUseRecords(scene);
+    const bool fromRecords = grid.quality == 1 && fb.lineHits.size() == pixels && featureLinesUseRecords(scene);
     std::atomic<std::size_t> rays{0};
     try {
         if (fromRecords)
-            grid.ids = fb.hitIds.data();
+            grid.hits = fb.lineHits.data();
         else
             traceGrid(grid, features, rays, options);
         findCrossings(grid, features, rays, options);

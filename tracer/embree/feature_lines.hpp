@@ -30,12 +30,12 @@ struct LineStats {
     double seconds = 0.0;
 };
 
-// Whether the pass starts from the framebuffer's hitIds (the pixel-centre hits the tiles traced).
+// Whether the pass starts from the framebuffer's lineHits (the pixel-centre hits the tiles traced).
 bool featureLinesUseRecords(const Scene& scene);
 
 // Composites the lines into framebuffer.color and, with keepPlanes, fills its lineStrength and
 // lineKind (the comparison reads them; a still needs only the colour). Clears both planes when the
-// scene draws no lines. Reads framebuffer.hitIds when featureLinesUseRecords(scene) and they are
+// scene draws no lines. Reads framebuffer.lineHits when featureLinesUseRecords(scene) and they are
 // there. Runs its parallel loops in the caller's task arena (the render's, so its threads are
 // already awake). Throws Error("render interrupted") on cancel.
 void drawFeatureLines(const Scene& scene, const TraceScene::Impl& traced, const RayCamera& camera, Framebuffer& framebuffer,

@@ -2,10 +2,10 @@
 // Private to tracer/embree: what the feature-line pass knows about one point of the image plane
 // (the surface a ray through it sees) and which line, if any, lies between two such points.
 //
-// A point's surface is described by its triangle's geometric (face) normal and the exact point
-// where the ray meets that triangle's plane, never by the interpolated vertex normals: a crease is
-// where the faces turn, so split or smoothed normals neither move nor split it, and the boundary
-// between two triangles found by bisection is their shared mesh edge.
+// A point's surface is described by its triangle's geometric (face) normal and the point where the
+// ray meets it, never by the interpolated vertex normals: a crease is where the faces turn, so split
+// or smoothed normals neither move nor split it, and the boundary between two triangles found by
+// bisection is their shared mesh edge.
 #include <embree3/rtcore.h>
 
 #include <algorithm>
@@ -38,49 +38,17 @@ struct LineEvent {
     explicit operator bool() const { return kind != kLineNone; }
 };
 
-// A triangle's plane in world space, as wound: unit normal (zero for a degenerate triangle) and
-// offset (normal . any corner).
-struct TrianglePlane {
-    glm::dvec3 normal{0.0};
-    double offset = 0.0;
-};
-
-// The planes of the triangles a worker met last, direct-mapped: neighbouring grid points mostly see
-// the same triangles (a triangle of the default scene covers tens of pixels), and a plane costs
-// three transformed corners. One per worker; not shared between threads.
-class PlaneCache {
-public:
-    PlaneCache() : entries_(kSize) {}
-    const TrianglePlane* find(std::uint32_t object, std::uint32_t primitive) const {
-        const Entry& e = entries_[slot(object, primitive)];
-        return e.object == object && e.primitive == primitive ? &e.plane : nullptr;
-    }
-    void put(std::uint32_t object, std::uint32_t primitive, const TrianglePlane& plane) {
-        entries_[slot(object, primitive)] = {object, primitive, plane};
-    }
-
-private:
-    static constexpr std::size_t kSize = 4096;
-    struct Entry {
-        std::uint32_t object = kNoHit, primitive = kNoHit;
-        TrianglePlane plane;
-    };
-    static std::size_t slot(std::uint32_t object, std::uint32_t primitive) {
-        return std::size_t((primitive * 2654435761u) ^ (object * 40503u)) & (kSize - 1);
-    }
-    std::vector<Entry> entries_;
-};
-
 class LineFeatures {
 public:
     LineFeatures(const Scene& scene, const TraceScene::Impl& traced, const RayCamera& camera, int imageHeight);
 
-    // The surface seen through image point (px, py): pixel units, origin at the image's top-left
-    // corner, pixel centres at +0.5. Traces one ray.
-    LineSample trace(double px, double py) const;
-    // The same from a primary hit already traced through that point (the framebuffer's records).
-    // `cache`, when given, keeps the planes of the triangles met.
-    LineSample fromHit(std::uint32_t object, std::uint32_t primitive, double px, double py, PlaneCache* cache = nullptr) const;
+    // The hit of the ray through image point (px, py): pixel units, origin at the image's top-left
+    // corner, pixel centres at +0.5.
+    LineHit traceHit(double px, double py) const;
+    // The surface a hit through that point shows: where the ray meets it and its geometric normal,
+    // from the hit alone (no fetch of the triangle).
+    LineSample fromHit(const LineHit& hit, double px, double py) const;
+    LineSample trace(double px, double py) const { return fromHit(traceHit(px, py), px, py); }
 
     // The line between two points' surfaces, as the style of its owner draws it (kLineNone when
     // there is none, or the owner's style does not draw that kind).
@@ -96,18 +64,15 @@ public:
     bool needsSurfaces(std::uint32_t objectA, std::uint32_t objectB) const;
 
 private:
-    void surface(LineSample& s, const PrimaryRay& ray, PlaneCache* cache) const;
-    TrianglePlane plane(std::uint32_t object, std::uint32_t primitive) const;
 
 
     const Scene& scene_;
     RTCScene embree_;
     const RayCamera& camera_;
     double imageHeight_;
+    const InstanceTable& instances_;
     std::vector<LineStyle> styles_;    // per object, resolved
     std::vector<float> cosCrease_;     // per object, cos(creaseAngle)
-    std::vector<glm::dmat4> models_;   // per object, in double for the plane maths
-    std::vector<glm::dmat3> normalMatrices_;  // per object: inverse transpose of the model's 3x3
     bool anyEnabled_ = false;
     float widest_ = 0.0f;
     int quality_ = 1;

@@ -103,9 +103,9 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
     // The line pass starts from the pixel-centre hits when it can (featureLinesUseRecords).
     context.keepIds = featureLinesUseRecords(scene);
     if (context.keepIds)
-        allocatePlane(framebuffer.hitIds, framebuffer.color.size());
+        allocatePlane(framebuffer.lineHits, framebuffer.color.size());
     else
-        framebuffer.hitIds = {};
+        framebuffer.lineHits = {};
 
     const int originX = tileOrigin(framebuffer);
     const int tilesX = (width - originX + kTileSize - 1) / kTileSize;

@@ -7,6 +7,7 @@
 
 #include "toon/shading/toon_shading.hpp"
 #include "tracer/embree/lane_kernels.hpp"
+#include "tracer/embree/oct_normal.hpp"
 
 namespace celray {
 
@@ -71,12 +72,20 @@ void writeRecords(const ShadingContext& c, const PacketSurface& s, const PacketC
     }
 }
 
-// object: hitObject() of each lane (an instance's object, not its mesh's geometry).
-void writeIds(const int* valid, const int* hit, const RTCHit16& h, const unsigned* object, int bx, int by, Framebuffer& fb) {
+// object: hitObject() of each lane (an instance's object, not its mesh's geometry). The normal is
+// Embree's geometric one, in world space once resolvePacketHits has run.
+void writeLineHits(const int* valid, const int* hit, const RTCRayHit16& rh, const unsigned* object, int bx, int by, Framebuffer& fb) {
     for (int lane = 0; lane < N; ++lane) {
         if (!valid[lane]) continue;
-        fb.hitIds[fb.index(bx + (lane & 3), by + (lane >> 2))] =
-            hit[lane] ? glm::uvec2(object[lane], h.primID[lane]) : glm::uvec2(kNoHit, kNoHit);
+        LineHit& out = fb.lineHits[fb.index(bx + (lane & 3), by + (lane >> 2))];
+        if (!hit[lane]) {
+            out = LineHit{};
+            continue;
+        }
+        out.object = object[lane];
+        out.primitive = rh.hit.primID[lane];
+        out.t = rh.ray.tfar[lane];
+        out.normal = encodeOctNormal(glm::vec3(rh.hit.Ng_x[lane], rh.hit.Ng_y[lane], rh.hit.Ng_z[lane]));
     }
 }
 
@@ -271,7 +280,7 @@ void TileRenderer::shade(Pass& pass) {
         onlyBackground[p] = s == 1 && !pass.anyHit[p];
         if (onlyBackground[p]) {
             if (recordThis) clearRecords(pass.valid[p], pass.bx[p], pass.by[p], fb_);
-            if (idsThis) writeIds(pass.valid[p], pass.hit[p], pass.rh[p].hit, pass.object[p], pass.bx[p], pass.by[p], fb_);
+            if (idsThis) writeLineHits(pass.valid[p], pass.hit[p], pass.rh[p], pass.object[p], pass.bx[p], pass.by[p], fb_);
             continue;
         }
         std::fill(std::begin(scratch.shadowed), std::end(scratch.shadowed), 0);
@@ -284,7 +293,7 @@ void TileRenderer::shade(Pass& pass) {
         if (recordThis)
             writeRecords(c_, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, pass.rh[p],
                          pass.object[p], pass.bx[p], pass.by[p], fb_);
-        if (idsThis) writeIds(pass.valid[p], pass.hit[p], pass.rh[p].hit, pass.object[p], pass.bx[p], pass.by[p], fb_);
+        if (idsThis) writeLineHits(pass.valid[p], pass.hit[p], pass.rh[p], pass.object[p], pass.bx[p], pass.by[p], fb_);
     }
     if (!lastSample) return;
     // What accumulate() makes of a background lane: vec4(0) + clamp(background) * weight.

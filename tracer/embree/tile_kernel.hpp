@@ -36,7 +36,7 @@ struct ShadingContext {
     int width, height, samples;
     bool clampSamples;
     bool keepRecords;
-    bool keepIds;  // fill Framebuffer::hitIds (the feature-line pass)
+    bool keepIds;  // fill Framebuffer::lineHits (the feature-line pass)
     // projection * view in double, for PixelRecord::depth only (read where records are kept):
     // the tracer's side of that comparison adds next to no rounding of its own.
     glm::dmat4 depthProjection;
