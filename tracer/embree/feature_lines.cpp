@@ -82,12 +82,14 @@ public:
     void reset(int j) {
         j_ = j;
         std::fill(ready_.begin(), ready_.end(), 0);
+        useRow_ = features_.camera().unprojects();
+        if (useRow_) row_ = features_.camera().row(features_.imageHeight() - grid_.y(j));
     }
     std::uint32_t object(int i) const { return grid_.objectAt(grid_.index(i, j_)); }
     std::uint32_t primitive(int i) const { return grid_.primitiveAt(grid_.index(i, j_)); }
     const LineSample& sample(int i) {
         if (!ready_[std::size_t(i)]) {
-            samples_[std::size_t(i)] = features_.fromHit(grid_.hits[grid_.index(i, j_)], grid_.x(i), grid_.y(j_));
+            samples_[std::size_t(i)] = features_.fromHit(grid_.hits[grid_.index(i, j_)], grid_.x(i), grid_.y(j_), useRow_ ? &row_ : nullptr);
             ready_[std::size_t(i)] = 1;
         }
         return samples_[std::size_t(i)];
@@ -99,6 +101,8 @@ private:
     const LineFeatures& features_;
     std::vector<LineSample> samples_;
     std::vector<std::uint8_t> ready_;
+    RayCamera::Row row_{};
+    bool useRow_ = false;
     int j_ = 0;
 };
 
@@ -143,7 +147,8 @@ void findCrossings(Grid& grid, const LineFeatures& features, std::atomic<std::si
     grid.across.assign(std::size_t(grid.height), {});
     grid.down.assign(std::size_t(grid.height), {});
     tbb::enumerable_thread_specific<std::pair<std::unique_ptr<SampleRow>, std::unique_ptr<SampleRow>>> buffers;
-    tbb::parallel_for(tbb::blocked_range<int>(0, grid.height, 8), [&](const tbb::blocked_range<int>& rows) {
+    // Chunks of 16 rows: the first row of each is sampled twice (once as the last of the chunk above).
+    tbb::parallel_for(tbb::blocked_range<int>(0, grid.height, 16), [&](const tbb::blocked_range<int>& rows) {
         checkCancel(options);
         // Each worker keeps its two rows of samples for every chunk it runs: fresh ones per chunk
         // would be megabytes of newly mapped pages per frame (a row of 1920 samples is 140 KiB).

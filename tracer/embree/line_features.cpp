@@ -60,12 +60,12 @@ LineHit LineFeatures::traceHit(double px, double py) const {
 
 // In double from the hit's float distance: the plane offsets the depth test compares stay well
 // above rounding even for a ground plane seen at a grazing angle.
-LineSample LineFeatures::fromHit(const LineHit& hit, double px, double py) const {
+LineSample LineFeatures::fromHit(const LineHit& hit, double px, double py, const RayCamera::Row* row) const {
     LineSample s;
     if (hit.object == kNoHit || hit.object >= scene_.objects.size()) return s;
     s.object = hit.object;
     s.primitive = hit.primitive;
-    const PrimaryRay ray = camera_.ray(px, imageHeight_ - py);
+    const PrimaryRay ray = row ? RayCamera::rayInRow(*row, px) : camera_.ray(px, imageHeight_ - py);
     const glm::dvec3 origin(ray.origin), direction(ray.direction);
     glm::dvec3 n = decodeOctNormal(hit.normal);
     if (glm::dot(n, direction) > 0.0) n = -n;  // towards the eye, whatever the winding

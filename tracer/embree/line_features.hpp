@@ -47,7 +47,10 @@ public:
     LineHit traceHit(double px, double py) const;
     // The surface a hit through that point shows: where the ray meets it and its geometric normal,
     // from the hit alone (no fetch of the triangle).
-    LineSample fromHit(const LineHit& hit, double px, double py) const;
+    // `row`, when given, is the camera's rays along the point's row (RayCamera::row).
+    LineSample fromHit(const LineHit& hit, double px, double py, const RayCamera::Row* row = nullptr) const;
+    const RayCamera& camera() const { return camera_; }
+    double imageHeight() const { return imageHeight_; }
     LineSample trace(double px, double py) const { return fromHit(traceHit(px, py), px, py); }
 
     // The line between two points' surfaces, as the style of its owner draws it (kLineNone when

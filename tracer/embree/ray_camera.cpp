@@ -50,6 +50,12 @@ PrimaryRay RayCamera::ray(double windowX, double windowY) const {
     return unprojects_ ? unprojected(ndcX, ndcY) : direct(ndcX, ndcY);
 }
 
+RayCamera::Row RayCamera::row(double windowY) const {
+    const double ndcY = 2.0 * windowY / height_ - 1.0;
+    return Row{inverseViewProjection_ * glm::dvec4(0.0, ndcY, -1.0, 1.0), inverseViewProjection_ * glm::dvec4(0.0, ndcY, 1.0, 1.0),
+               inverseViewProjection_[0], width_};
+}
+
 PrimaryRay RayCamera::unprojected(double ndcX, double ndcY) const {
     glm::dvec4 nearPoint = inverseViewProjection_ * glm::dvec4(ndcX, ndcY, -1.0, 1.0);
     glm::dvec4 farPoint = inverseViewProjection_ * glm::dvec4(ndcX, ndcY, 1.0, 1.0);

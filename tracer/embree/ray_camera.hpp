@@ -44,6 +44,23 @@ public:
     // False where the rays are direct (see above); PrimaryRayGrid tables only unprojected rays.
     bool unprojects() const { return unprojects_; }
 
+    // Unprojected rays along one row of window positions, for code that makes many of them (the
+    // feature-line pass): the homogeneous near and far points are linear in x, so a ray costs a
+    // multiply-add per component and the perspective divides. Only where unprojects(); the rays
+    // equal ray()'s to rounding.
+    struct Row {
+        glm::dvec4 nearBase, farBase, step;  // at ndcX = 0, and per unit of ndcX
+        double width;
+    };
+    Row row(double windowY) const;
+    static PrimaryRay rayInRow(const Row& row, double windowX) {
+        const double ndcX = 2.0 * windowX / row.width - 1.0;
+        const glm::dvec4 nearPoint = row.nearBase + ndcX * row.step, farPoint = row.farBase + ndcX * row.step;
+        const glm::dvec3 n = glm::dvec3(nearPoint) / nearPoint.w;
+        const glm::dvec3 f = glm::dvec3(farPoint) / farPoint.w;
+        return PrimaryRay{glm::vec3(n), glm::vec3(f - n)};
+    }
+
     const glm::mat4& view() const { return view_; }
     const glm::mat4& projection() const { return projection_; }
 
