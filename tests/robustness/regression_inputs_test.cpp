@@ -47,6 +47,8 @@ const std::map<std::string, std::string> kExpected = {
     {"off_face_colour.off", "face 0: 3 more numbers follow its 3 vertex indices on the same line (a face colour?)"},
     {"off_counts_on_header_line.off", "the OFF reader takes the vertex, face and edge counts from the next line"},
     {"stl_ascii_vertex_nan.stl", "vertex 0 has a non-finite coordinate"},
+    // the vertex-list rewrite recursed until the stack overflowed (mesh fuzzer)
+    {"ply_two_vertex_elements.ply", "has a vertex element whose list properties cannot be separated"},
     // Issue 15: the tracer ignored a projective bottom row that the raster divides by (exit 0, IoU 0.23 and 0).
     {"non_affine_bottom_row_ones.json", "objects[0].matrix: the bottom row (elements 3, 7, 11, 15) is 1 1 1 1"},
     {"non_affine_w_minus_one.json", "objects[0].matrix: the bottom row (elements 3, 7, 11, 15) is 0 0 0 -1"},

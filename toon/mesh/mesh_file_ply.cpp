@@ -389,6 +389,14 @@ std::string checkPlyStructure(const char* data, std::size_t size, const Fail& fa
     if (!parseHeader(data, size, header, fail)) return "";
     if (hasVertexList(header)) {
         std::string rewritten = withoutVertexLists(data, size, header, fail);
+        // The rewrite is checked like any file, but once: a header it cannot free of vertex lists
+        // (two vertex elements, say) is refused, never rewritten again (that recursed until the
+        // stack overflowed; a fuzz finding, tests/robustness/inputs/mesh/ply_two_vertex_elements.ply).
+        Header again;
+        if (parseHeader(rewritten.data(), rewritten.size(), again, fail) && hasVertexList(again)) {
+            fail("has a vertex element whose list properties cannot be separated from the rest (more than one vertex element?)");
+            return "";
+        }
         checkPlyStructure(rewritten.data(), rewritten.size(), fail, materials);
         return rewritten;
     }
