@@ -6,6 +6,7 @@ celray_library(celray_mesh
     mesh_file_check.cpp
     mesh_file_off.cpp
     mesh_file_ply.cpp
+    ply_header.cpp
     mesh_file_obj.cpp
     vertex_normals.cpp
     mesh_topology.cpp
