@@ -63,6 +63,12 @@ LoadedMesh finishMesh(MeshArrays arrays, const std::string& name, const MeshLoad
     if (!arrays.normals.empty() && arrays.normals.size() != arrays.positions.size())
         throw fileError(name, "has " + count(arrays.normals.size(), "normals") + " for " + count(arrays.positions.size(), "vertices") +
                                   " (give one per vertex, or none)");
+    if (!arrays.texcoords.empty() && arrays.texcoords.size() != arrays.positions.size())
+        throw fileError(name, "has " + count(arrays.texcoords.size(), "texture coordinates") + " for " + count(arrays.positions.size(), "vertices") +
+                                  " (give one per vertex, or none)");
+    for (std::size_t i = 0; i < arrays.texcoords.size(); ++i)
+        if (!std::isfinite(arrays.texcoords[i].x) || !std::isfinite(arrays.texcoords[i].y))
+            throw fileError(name, "vertex " + std::to_string(i) + " has a non-finite texture coordinate (NaN or inf)");
     for (std::size_t i = 0; i < arrays.positions.size(); ++i)
         if (!finite(arrays.positions[i]))
             throw fileError(name, "vertex " + std::to_string(i) + " has a non-finite coordinate (NaN or inf)");
@@ -113,6 +119,10 @@ LoadedMesh finishMesh(MeshArrays arrays, const std::string& name, const MeshLoad
     // All slot 0 says no more than no slots, and the back ends take their fast path for the latter.
     if (std::any_of(slots.begin(), slots.end(), [](std::uint32_t s) { return s != 0; })) mesh->materialSlots = std::move(slots);
     mesh->materialNames = std::move(arrays.materialNames);
+    mesh->texcoords = std::move(arrays.texcoords);
+    if (!arrays.fileMaterials.empty() && arrays.fileMaterials.size() < mesh->slotCount())
+        throw fileError(name, "defines " + count(arrays.fileMaterials.size(), "materials") + " for " + count(mesh->slotCount(), "material slots"));
+    mesh->fileMaterials = std::move(arrays.fileMaterials);
     if (options.flipNormals) {
         for (glm::uvec3& t : mesh->triangles) std::swap(t.y, t.z);
         for (glm::vec3& n : mesh->normals) n = -n;

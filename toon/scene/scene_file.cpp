@@ -233,6 +233,7 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
         const std::filesystem::path meshPath(mesh);
         out.meshPaths.push_back(meshPath.is_absolute() ? mesh : (folder / meshPath).lexically_normal().string());
         out.flipNormals.push_back(flip);
+        out.materialGiven.push_back(obj.has("material") || obj.has("materials"));
         scene.objects.push_back(std::move(object));
     }
     top.rejectUnknownKeys({"image", "camera", "light", "toon", "shadows", "lines", "objects"});
@@ -270,7 +271,15 @@ LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions
     LoadedScene out;
     out.scene = std::move(description.scene);
     out.ignoredKeys = std::move(description.ignoredKeys);
-    for (std::size_t i = 0; i < out.scene.objects.size(); ++i) out.scene.objects[i].mesh = meshes[objectSlot[i]].mesh;
+    for (std::size_t i = 0; i < out.scene.objects.size(); ++i) {
+        SceneObject& object = out.scene.objects[i];
+        object.mesh = meshes[objectSlot[i]].mesh;
+        const bool given = i < description.materialGiven.size() && description.materialGiven[i];
+        if (!given && !object.mesh->fileMaterials.empty()) {
+            object.materials = object.mesh->fileMaterials;
+            object.material = object.materials.front();
+        }
+    }
     for (const LoadedMesh& m : meshes) {
         out.warnings.insert(out.warnings.end(), m.warnings.begin(), m.warnings.end());
         out.normalSeconds += m.normalSeconds;

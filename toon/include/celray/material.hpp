@@ -1,9 +1,27 @@
 #pragma once
 // Material and light exactly as the seed's uniforms name them, so a scene file, the GLSL program
 // and the tracer all speak of the same numbers.
+#include <memory>
+#include <string>
+#include <vector>
+
 #include <glm/glm.hpp>
 
 namespace celray {
+
+// How texture coordinates outside [0, 1] map into the image (glTF's sampler wrap modes).
+enum class TextureWrap { Repeat, Clamp, Mirror };
+
+// An image file that gives a material's diffuse colour at each texture coordinate. Empty path: none.
+struct TextureRef {
+    std::string path;  // absolute, or relative to the working folder (loaders resolve it against their file)
+    TextureWrap wrapS = TextureWrap::Repeat;
+    TextureWrap wrapT = TextureWrap::Repeat;
+    // The encoded file (PNG, JPEG...) when the image is embedded in its mesh file (a glTF .glb or
+    // data URI) rather than a file of its own; `path` then names it for messages and caches.
+    std::shared_ptr<const std::vector<unsigned char>> encoded;
+    bool empty() const { return path.empty(); }
+};
 
 struct Material {
     glm::vec3 ambientColor{0.1f, 0.05f, 0.05f};
@@ -12,6 +30,9 @@ struct Material {
     glm::vec3 emissionColor{0.0f, 0.0f, 0.0f};
     float opacity = 1.0f;
     float shininess = 2.5f;
+    // Multiplies diffuseColor where the mesh has texture coordinates (not a seed uniform: the seed
+    // has no textures, so an empty reference keeps its look exact).
+    TextureRef diffuseTexture;
 };
 
 struct Light {

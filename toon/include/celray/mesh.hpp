@@ -8,6 +8,8 @@
 
 #include <glm/glm.hpp>
 
+#include <celray/material.hpp>
+
 namespace celray {
 
 struct MeshStats {
@@ -29,6 +31,8 @@ struct TriangleMesh {
     std::string source;                  // file it came from, for messages
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;      // one per vertex, unit length
+    // One per vertex (u, v with v up, as OBJ, PLY and OpenGL count it), or empty: the file has none.
+    std::vector<glm::vec2> texcoords;
     std::vector<glm::uvec3> triangles;
     // The material slot of each triangle (a scene object's "materials"[slot] shades it); empty
     // means every triangle is slot 0. Kept parallel to `triangles` through every repair.
@@ -36,6 +40,9 @@ struct TriangleMesh {
     // The names the file gave its slots, in slot order (OBJ "usemtl"); may be empty or shorter
     // than the slot count (a PLY material_index has no names).
     std::vector<std::string> materialNames;
+    // The materials the file itself defines, in slot order (an OBJ's MTL file, a glTF's materials);
+    // empty if it defines none. A scene object that gives no "material"/"materials" uses these.
+    std::vector<Material> fileMaterials;
     MeshStats stats;
 
     std::size_t vertexCount() const { return positions.size(); }

@@ -34,8 +34,12 @@ struct MeshArrays {
     std::vector<glm::vec3> positions;
     std::vector<glm::uvec3> triangles;  // indices into positions, counter-clockwise seen from the front
     std::vector<glm::vec3> normals;
+    std::vector<glm::vec2> texcoords;          // per vertex, optional
     std::vector<std::uint32_t> materialSlots;  // per triangle
     std::vector<std::string> materialNames;    // per slot, optional
+    // The file's own materials per slot (TriangleMesh::fileMaterials); optional, but when given it
+    // covers every slot a triangle uses.
+    std::vector<Material> fileMaterials;
 };
 
 // A mesh built in code gets the checks and repairs a file gets: non-finite coordinates, indices out

@@ -14,6 +14,9 @@ struct SceneDescription {
     Scene scene;                          // objects[i].mesh is still empty
     std::vector<std::string> meshPaths;   // one per object, resolved against the scene file's folder
     std::vector<bool> flipNormals;        // one per object
+    // One per object: whether it gives "material" or "materials". An object that does not takes
+    // the materials its mesh file defines (TriangleMesh::fileMaterials), if any. Missing: false.
+    std::vector<bool> materialGiven;
     // Key paths the file sets that no preset's shading reads ("light.color",
     // "objects[2].material.specularColor"): the seed declares them, so they are accepted.
     std::vector<std::string> ignoredKeys;
