@@ -14,6 +14,7 @@ PACKAGES=(
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   clang libclang-rt-14-dev
   assimp-testmodels gnuplot-nox chromium
+  blender python3-numpy
 )
 
 install_missing() {

@@ -1,0 +1,28 @@
+# The Blender add-on, headless: each test is a script run by `blender -b --factory-startup` with
+# the built add-on enabled (tracer/blender's scripts folder as BLENDER_USER_SCRIPTS, --addons) and
+# the built celray module on PYTHONPATH (which Blender reads with --python-use-system-env). A
+# failed check raises, and --python-exit-code makes that the test's exit status.
+find_program(BLENDER_EXECUTABLE blender)
+if(NOT BLENDER_EXECUTABLE)
+  message(WARNING "blender not found: the Blender add-on tests are not registered (setup.sh installs Debian's blender)")
+  return()
+endif()
+
+set(blender_tests
+    FactoryCube:test_factory_cube.py
+    CommandLine:test_command_line.py
+    SceneMatchesJson:test_scene_matches_json.py
+    EvaluatedGeometry:test_evaluated_geometry.py)
+foreach(entry IN LISTS blender_tests)
+  string(REPLACE ":" ";" parts ${entry})
+  list(GET parts 0 name)
+  list(GET parts 1 script)
+  add_test(NAME Blender.${name}
+           COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup --python-use-system-env
+                   --python-exit-code 1 --addons celray_toon
+                   --python ${CMAKE_CURRENT_SOURCE_DIR}/${script})
+  set_tests_properties(Blender.${name} PROPERTIES
+      TIMEOUT 120
+      LABELS blender
+      ENVIRONMENT "BLENDER_USER_SCRIPTS=${PROJECT_BINARY_DIR}/tracer/blender/scripts;BLENDER_USER_CONFIG=${CMAKE_CURRENT_BINARY_DIR}/config;PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+endforeach()
