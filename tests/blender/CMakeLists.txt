@@ -9,6 +9,7 @@ if(NOT BLENDER_EXECUTABLE)
 endif()
 
 set(blender_tests
+    ExportArrays:test_export_arrays.py
     FactoryCube:test_factory_cube.py
     CommandLine:test_command_line.py
     SceneMatchesJson:test_scene_matches_json.py

@@ -1,0 +1,112 @@
+"""The add-on's export without celray: every triangle corner carries exactly its loop's position,
+split normal and UV; vertices are split only where corners differ; and the exported camera
+matrices project world points where Blender's own camera code does, for every sensor fit, with
+shift, portrait and landscape frames and a non-square pixel aspect."""
+
+import itertools
+import os
+import sys
+
+import bpy
+import numpy as np
+from bpy_extras.object_utils import world_to_camera_view
+from mathutils import Vector
+
+sys.path.insert(0, os.path.dirname(__file__))
+import blender_support as support  # noqa: E402
+from celray_toon import camera_export, mesh_export  # noqa: E402
+
+
+def loop_data(mesh):
+    mesh.calc_normals_split()
+    mesh.calc_loop_triangles()
+    corners = np.array([list(t.loops) for t in mesh.loop_triangles])
+    positions = np.array([mesh.vertices[mesh.loops[l].vertex_index].co[:] for l in corners.ravel()])
+    normals = np.array([mesh.loops[l].normal[:] for l in corners.ravel()])
+    uvs = None
+    if mesh.uv_layers.active is not None:
+        uvs = np.array([mesh.uv_layers.active.data[l].uv[:] for l in corners.ravel()])
+    return positions, normals, uvs
+
+
+def check_mesh(name, mesh, expect_vertices=None):
+    arrays = mesh_export.mesh_arrays(mesh)
+    positions, normals, uvs = loop_data(mesh)
+    corners = arrays.triangles.ravel()
+    support.check(arrays.triangle_count == len(mesh.loop_triangles), f"{name}: triangle count")
+    support.check(np.array_equal(arrays.positions[corners], positions.astype(np.float32)), f"{name}: positions")
+    support.check(np.array_equal(arrays.normals[corners], normals.astype(np.float32)), f"{name}: normals")
+    if uvs is not None:
+        support.check(np.array_equal(arrays.uvs[corners], uvs.astype(np.float32)), f"{name}: uvs")
+    # No two output vertices carry the same data: the split is minimal.
+    rows = [arrays.positions, arrays.normals] + ([arrays.uvs] if arrays.uvs is not None else [])
+    data = np.concatenate(rows, axis=1)
+    support.check(len(np.unique(data, axis=0)) == len(data), f"{name}: duplicated vertices")
+    support.check(len(np.unique(corners)) == len(arrays.positions), f"{name}: unused vertices")
+    if expect_vertices is not None:
+        support.check(len(arrays.positions) == expect_vertices,
+                      f"{name}: {len(arrays.positions)} vertices, expected {expect_vertices}")
+    slots = np.array([t.material_index for t in mesh.loop_triangles])
+    support.check(np.array_equal(arrays.slots, slots), f"{name}: material slots")
+    return arrays
+
+
+for obj in list(bpy.data.objects):
+    if obj.type == 'MESH':
+        bpy.data.objects.remove(obj)
+
+# Smooth, no UVs: one vertex per Blender vertex.
+bpy.ops.mesh.primitive_ico_sphere_add(subdivisions=3)
+ico = bpy.context.active_object
+bpy.ops.object.shade_smooth()
+ico.data.uv_layers.remove(ico.data.uv_layers[0])
+check_mesh("smooth icosphere", ico.data, expect_vertices=len(ico.data.vertices))
+
+# Flat cube with UVs: one vertex per face corner (24).
+bpy.ops.mesh.primitive_cube_add()
+check_mesh("flat cube", bpy.context.active_object.data, expect_vertices=24)
+
+# Smooth UV sphere with a seam and auto-smooth sharp edges, two material slots.
+bpy.ops.mesh.primitive_uv_sphere_add(segments=24, ring_count=12)
+uv_sphere = bpy.context.active_object
+bpy.ops.object.shade_smooth()
+uv_sphere.data.use_auto_smooth = True
+uv_sphere.data.auto_smooth_angle = 0.3
+for polygon in uv_sphere.data.polygons:
+    polygon.material_index = polygon.index % 2
+check_mesh("uv sphere", uv_sphere.data)
+
+# Camera matrices against Blender's projection of points, in several frames.
+scene = bpy.context.scene
+camera = scene.camera
+points = [Vector(p) for p in itertools.product((-1.5, 0.0, 1.5), repeat=3)]
+cases = [(fit, w, h, shift, aspect)
+         for fit in ('AUTO', 'HORIZONTAL', 'VERTICAL')
+         for w, h in ((320, 180), (180, 320))
+         for shift in ((0.0, 0.0), (0.15, -0.1))
+         for aspect in ((1.0, 1.0), (1.0, 2.0))]
+for fit, width, height, shift, aspect in cases:
+    camera.data.sensor_fit = fit
+    camera.data.shift_x, camera.data.shift_y = shift
+    scene.render.resolution_x, scene.render.resolution_y = width, height
+    scene.render.resolution_percentage = 100
+    scene.render.pixel_aspect_x, scene.render.pixel_aspect_y = aspect
+    depsgraph = bpy.context.evaluated_depsgraph_get()
+    view, projection = camera_export.camera_matrices(depsgraph, camera.evaluated_get(depsgraph), width, height)
+    for point in points:
+        clip = projection @ view @ np.array([*point, 1.0])
+        ndc = clip[:3] / clip[3]
+        expected = world_to_camera_view(scene, camera, point)
+        got = ((ndc[0] + 1) / 2, (ndc[1] + 1) / 2)
+        support.check(abs(got[0] - expected.x) < 1e-5 and abs(got[1] - expected.y) < 1e-5,
+                      f"{fit} {width}x{height} shift {shift} aspect {aspect}: {tuple(point)} at {got}, "
+                      f"Blender: {tuple(expected)[:2]}")
+
+camera.data.type = 'ORTHO'
+try:
+    camera_export.camera_matrices(bpy.context.evaluated_depsgraph_get(), camera, 320, 180)
+except camera_export.CameraExportError as error:
+    support.check("perspective" in str(error), f"unclear message: {error}")
+else:
+    raise AssertionError("an orthographic camera was accepted")
+print(f"export arrays: meshes split exactly, camera matches Blender in {len(cases)} frames")
