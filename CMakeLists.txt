@@ -12,6 +12,14 @@ endif()
 option(CELRAY_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CELRAY_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(CELRAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The Python module is loaded into an interpreter that is not built with the sanitizers (their
+# runtime must come first in a process), so the sanitizer and fuzzer builds leave it out.
+if(CELRAY_SANITIZE OR CELRAY_BUILD_FUZZERS)
+  set(python_default OFF)
+else()
+  set(python_default ON)
+endif()
+option(CELRAY_BUILD_PYTHON "Build the celray Python module (pybind11) and its tests" ${python_default})
 
 if(CELRAY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -43,6 +51,15 @@ find_package(OpenMesh REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+if(CELRAY_BUILD_PYTHON)
+  # Debian's own Python by default: the one python3-numpy is installed for and Blender runs, even
+  # where another python3 comes first on PATH. -DPython3_EXECUTABLE=... picks another.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the celray module is built for")
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+endif()
 
 include(GNUInstallDirs)
 

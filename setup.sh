@@ -14,6 +14,7 @@ PACKAGES=(
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   clang libclang-rt-14-dev
   assimp-testmodels gnuplot-nox chromium
+  pybind11-dev python3-pybind11 python3-numpy python3-dev
 )
 
 install_missing() {

@@ -1,7 +1,11 @@
 # tracer/: Embree and everything above it. It may include toon/; toon/ never includes it.
-#   embree -> compare -> bench -> cli, and the installable library celray::celray
+#   embree -> compare -> bench -> cli, and the installable library celray::celray (and, on it,
+#   the Python module in python/)
 add_subdirectory(embree)
 add_subdirectory(compare)
 add_subdirectory(bench)
 add_subdirectory(cli)
 add_subdirectory(library)
+if(CELRAY_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

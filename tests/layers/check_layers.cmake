@@ -20,8 +20,10 @@ set(allowed_tracer/compare "${toon_all};tracer/embree")
 set(allowed_tracer/bench "${toon_all};tracer/embree")
 set(allowed_tracer/cli "${toon_all};tracer/embree;tracer/compare;tracer/bench")
 set(allowed_tracer/library "${toon_all};tracer/embree;tracer/compare")
+# The Python module binds the public API only: its own folder and <celray/...>.
+set(allowed_tracer/python "")
 set(layers toon/base toon/shading toon/mesh toon/scene toon/image toon/raster
-    tracer/embree tracer/compare tracer/bench tracer/cli tracer/library)
+    tracer/embree tracer/compare tracer/bench tracer/cli tracer/library tracer/python)
 
 # Third-party headers that belong to one folder only (prefix of the <...> path).
 set(owner_embree3 "tracer/embree")
@@ -30,6 +32,7 @@ set(owner_GL "toon/raster")
 set(owner_OpenMesh "toon/mesh")
 set(owner_OpenImageIO "toon/image")
 set(owner_CLI "tracer/cli")
+set(owner_pybind11 "tracer/python")
 
 if(NOT ROOT)
   message(FATAL_ERROR "usage: cmake -DROOT=<source tree> -P check_layers.cmake")

@@ -82,4 +82,6 @@ void writeCompareReport(const std::string& folder, CompareResult& result) {
     set.commit();
 }
 
+std::string compareReportJson(const CompareResult& result) { return reportJson(result); }
+
 }  // namespace celray

@@ -74,4 +74,8 @@ inline CompareResult compare(const Scene& scene, const CompareOptions& options =
 // inlined as data: URIs) into an existing folder, each atomically. Adds a "write" timing.
 void writeCompareReport(const std::string& folder, CompareResult& result);
 
+// report.json's text for a result, without writing anything (a host that wants the numbers, such
+// as the Python module's compare(), parses it).
+std::string compareReportJson(const CompareResult& result);
+
 }  // namespace celray

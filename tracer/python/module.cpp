@@ -1,0 +1,45 @@
+// The `celray` Python module: celray's public C++ API (libcelray) for Python scripts and Blender.
+#include <pybind11/pybind11.h>
+
+#include <celray/error.hpp>
+#include <celray/version.hpp>
+#include "tracer/python/bindings.hpp"
+#include "tracer/python/python_values.hpp"
+
+namespace py = pybind11;
+
+PYBIND11_MODULE(celray, m) {
+    m.doc() = R"(celray: a toon (cel) ray tracer, the seed's GLSL toon look traced with Embree.
+
+    import celray
+    scene = celray.load_scene("scenes/default.json")   # or celray.Scene(...) built from arrays
+    image = celray.render(scene)                       # numpy float32, H x W x 4, rows top-down
+    celray.write_image(image, "out.png")
+
+Build a scene in code with Scene(width, height), then scene.camera = Camera(...), scene.light =
+Light(...), scene.add_object(positions, triangles, matrix=..., material=Material(...)).
+render(scene, backend="raster") draws it with the seed's GLSL through OpenGL instead, and
+compare(scene) explains where the two differ. Everything a user can get wrong raises celray.Error,
+whose message is celray's one line ("<file or name>: <what is wrong>"); warnings are celray.Warning.
+Rendering releases the GIL.)";
+    m.attr("__version__") = celray::version();
+
+    static py::exception<celray::Error> error(m, "Error", PyExc_Exception);
+    error.doc() = "What a user got wrong (a file, a value, a cancelled render): str(e) is celray's one-line message.";
+    py::register_exception_translator([](std::exception_ptr p) {
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (const celray::Error& e) {
+            error(e.what());
+        }
+    });
+    const py::object warning = py::reinterpret_steal<py::object>(
+        PyErr_NewExceptionWithDoc("celray.Warning", "A mesh or scene problem celray repaired or ignored (one line each).", PyExc_UserWarning, nullptr));
+    m.attr("Warning") = warning;
+    celray::python::setWarningCategory(warning);
+
+    celray::python::bindSettings(m);
+    celray::python::bindScene(m);
+    celray::python::bindRender(m);
+    celray::python::bindImages(m);
+}

@@ -1,0 +1,123 @@
+// render and compare: the scene is copied while the GIL is held (meshes are shared, not copied),
+// then the work runs with the GIL released (BackgroundWork), so another Python thread may change or
+// render the scene meanwhile.
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <celray/compare.hpp>
+#include <celray/error.hpp>
+#include <celray/raster.hpp>
+#include <celray/scene_validation.hpp>
+#include <celray/trace.hpp>
+#include "tracer/python/background_work.hpp"
+#include "tracer/python/bindings.hpp"
+#include "tracer/python/image_binding.hpp"
+#include "tracer/python/scene_binding.hpp"
+
+namespace celray::python {
+
+namespace {
+
+void checkThreads(int threads, const std::string& what) {
+    if (threads < 0 || threads > 4096) throw py::value_error(what + ": threads must be in 0..4096 (0: one per core), got " + std::to_string(threads));
+}
+
+RasterOptions rasterOptions(const py::object& shaders) {
+    RasterOptions options;
+    if (!shaders.is_none()) options.shaderFolder = shaders.cast<std::filesystem::path>().string();
+    return options;
+}
+
+py::array renderScene(const PyScene& s, const std::string& backend, int threads, const py::object& progress, const py::object& cancel,
+                      bool clampSamples, const py::object& shaders) {
+    const std::string what = echoed(s.scene.source) + ": render";
+    if (backend != "trace" && backend != "raster")
+        throw py::value_error(what + ": backend '" + echoed(backend) + "': expected 'trace' or 'raster'");
+    checkThreads(threads, what);
+    const bool raster = backend == "raster";
+    const RasterOptions rasterSettings = rasterOptions(shaders);
+    const Scene scene = s.scene;
+    BackgroundWork background(progress, cancel, what);
+    Image image;
+    background.run([&] {
+        validateScene(scene);
+        if (raster) {
+            image = renderRaster(scene, rasterSettings);
+            return;
+        }
+        // As `celray render` does: a build the cancel flag can stop, then the render.
+        BuildOptions build;
+        build.cancel = background.cancelFlag();
+        const TraceScene traced(scene, build);
+        RenderOptions options;
+        options.threads = threads;
+        options.clampSamples = clampSamples;
+        options.progress = background.progressSink();
+        options.cancel = background.cancelFlag();
+        image = render(scene, traced, options);
+    });
+    return imageToArray(std::move(image));
+}
+
+py::object compareScene(const PyScene& s, const py::object& outDir, int threads, const py::object& progress, const py::object& cancel,
+                        const py::object& shaders) {
+    const std::string what = echoed(s.scene.source) + ": compare";
+    checkThreads(threads, what);
+    std::string folder;
+    if (!outDir.is_none()) folder = outDir.cast<std::filesystem::path>().string();
+    CompareOptions options;
+    options.raster = rasterOptions(shaders);
+    options.threads = threads;
+    const Scene scene = s.scene;
+    BackgroundWork background(progress, cancel, what);
+    options.traceProgress = background.progressSink();
+    options.cancel = background.cancelFlag();
+    std::string json;
+    background.run([&] {
+        validateScene(scene);
+        if (!folder.empty()) {
+            std::error_code ec;
+            std::filesystem::create_directories(folder, ec);
+            if (ec) throw fileError(folder, "cannot create the folder (" + ec.message() + ")");
+        }
+        CompareResult result = compare(scene, options);
+        if (!folder.empty()) writeCompareReport(folder, result);
+        json = compareReportJson(result);
+    });
+    return py::module_::import("json").attr("loads")(json);
+}
+
+}  // namespace
+
+void bindRender(py::module_& m) {
+    m.def("render", &renderScene, py::arg("scene"), py::arg("backend") = "trace", py::arg("threads") = 0, py::arg("progress") = py::none(),
+          py::arg("cancel") = py::none(), py::arg("clamp_samples") = true, py::arg("raster_shaders") = py::none(),
+          R"(Renders a scene and returns the image: a float32 NumPy array (height, width, 4), rows top-down,
+linear RGBA as the framebuffer holds it (alpha: coverage; the raster back end's is 1).
+
+backend: "trace" (Embree) or "raster" (the seed's GLSL through OpenGL, headless EGL).
+threads: tracer workers, 0 one per core; the image is the same for any number.
+progress: None or a callable progress(fraction), called on this thread with the GIL held (0 first,
+    1 at the end). cancel: None, an object with is_set() (threading.Event) or a callable returning
+    bool, checked every few milliseconds; once true the render stops and raises
+    celray.Error("... render cancelled"). The GIL is released while rendering.
+clamp_samples: clamp each sample to [0, 1] before averaging the samples of a pixel, as `celray
+    render` does for 8-bit outputs (PNG); False keeps unclamped averages, as it does for EXR. Only
+    scenes with samples > 1 differ.
+raster_shaders: for the raster back end, a folder with your own phong.vert and phong.frag.
+Raises celray.Error with celray's one-line message for an invalid scene.)");
+    m.def("compare", &compareScene, py::arg("scene"), py::arg("out_dir") = py::none(), py::arg("threads") = 0,
+          py::arg("progress") = py::none(), py::arg("cancel") = py::none(), py::arg("raster_shaders") = py::none(),
+          R"(Renders the scene with both back ends and explains every pixel where they differ, as `celray compare`.
+
+Returns report.json as a dict (metrics, pixel classes, band confusion, line widths, ...); with
+out_dir it also writes raster.png, trace.png, diff.png, side_by_side.png, report.json and
+report.html there (created if missing). progress and cancel as for render (progress follows the
+trace).)");
+}
+
+}  // namespace celray::python

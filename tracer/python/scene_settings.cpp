@@ -1,0 +1,362 @@
+// The scene's settings as Python classes: Camera, Light, LineStyle, Material, Texture and Toon.
+// Each wraps the public C++ struct itself (no copy of its fields), so what Python sets is exactly
+// what the C++ API and a scene file would set; keyword names are the scene file's keys in
+// snake_case, without the seed's "Color" suffixes on materials.
+#include <string>
+#include <vector>
+
+#include <pybind11/stl.h>
+
+#include <celray/camera.hpp>
+#include <celray/error.hpp>
+#include <celray/lines.hpp>
+#include <celray/scene_validation.hpp>
+#include <celray/material.hpp>
+#include <celray/toon_preset.hpp>
+#include "tracer/python/bindings.hpp"
+#include "tracer/python/python_values.hpp"
+#include "tracer/python/scene_settings.hpp"
+
+namespace celray::python {
+
+namespace {
+
+std::string vecText(const glm::vec3& v) {
+    return "(" + py::repr(py::float_(v.x)).cast<std::string>() + ", " + py::repr(py::float_(v.y)).cast<std::string>() + ", " +
+           py::repr(py::float_(v.z)).cast<std::string>() + ")";
+}
+
+void refuseOnMatrices(const Camera& camera, const char* field) {
+    if (camera.explicitMatrices)
+        throw Error(std::string("Camera: ") + field + ": this camera was made from matrices, which it keeps; make a new Camera(...) instead");
+}
+
+// A vec3 property checked on assignment: `what` names it in the message ("Camera: eye").
+template <typename T>
+void vec3Property(py::class_<T>& cls, const char* name, glm::vec3 T::*field, const char* what, const char* doc,
+                  void (*guard)(const T&, const char*) = nullptr) {
+    cls.def_property(
+        name, [field](const T& self) { return fromVec3(self.*field); },
+        [field, what, guard, name](T& self, const py::object& value) {
+            if (guard) guard(self, name);
+            self.*field = toVec3(value, what);
+        },
+        doc);
+}
+
+const char* wrapName(TextureWrap wrap) {
+    switch (wrap) {
+        case TextureWrap::Repeat: return "repeat";
+        case TextureWrap::Clamp: return "clamp";
+        case TextureWrap::Mirror: return "mirror";
+    }
+    return "repeat";
+}
+
+TextureWrap parseWrap(const std::string& name, const char* what) {
+    if (name == "repeat") return TextureWrap::Repeat;
+    if (name == "clamp") return TextureWrap::Clamp;
+    if (name == "mirror") return TextureWrap::Mirror;
+    throw Error(std::string("Texture: ") + what + ": unknown wrap mode '" + echoed(name) + "' (repeat, clamp, mirror)");
+}
+
+std::uint8_t parseKinds(const std::vector<std::string>& names) {
+    std::uint8_t kinds = kLineNone;
+    for (const std::string& name : names) {
+        const LineKind kind = parseLineKind(name);
+        if (kind == kLineNone) throw Error("LineStyle: kinds: unknown kind '" + echoed(name) + "' (outline, crease, depth, material)");
+        kinds |= kind;
+    }
+    return kinds;
+}
+
+std::vector<std::string> kindNames(std::uint8_t kinds) {
+    std::vector<std::string> names;
+    for (std::uint8_t bit = 1; bit <= kLineMaterial; bit <<= 1)
+        if (kinds & bit) names.emplace_back(lineKindName(LineKind(bit)));
+    return names;
+}
+
+void bindCamera(py::module_& m) {
+    py::class_<Camera> camera(m, "Camera", R"(The camera: exactly glm::lookAt(eye, target, up) and glm::perspective(fovy, width / height,
+near, far), the matrices the raster version uploads (the scene file's "camera" block).
+
+Camera(eye=(0, 1, 4), target=(0, 0, 0), up=(0, 1, 0), fovy=45, near=0.1, far=100)
+Camera.from_matrices(view, projection) takes a host program's own 4x4 matrices instead.)");
+    camera.def(py::init([](const py::object& eye, const py::object& target, const py::object& up, float fovy, float near, float far) {
+                   Camera c;
+                   c.eye = toVec3(eye, "Camera: eye");
+                   c.target = toVec3(target, "Camera: target");
+                   c.up = toVec3(up, "Camera: up");
+                   c.fovy = fovy;
+                   c.near = near;
+                   c.far = far;
+                   validateCamera(c, "Camera");
+                   return c;
+               }),
+               py::arg("eye") = py::make_tuple(0.0, 1.0, 4.0), py::arg("target") = py::make_tuple(0.0, 0.0, 0.0),
+               py::arg("up") = py::make_tuple(0.0, 1.0, 0.0), py::arg("fovy") = 45.0f, py::arg("near") = 0.1f, py::arg("far") = 100.0f,
+               "A look-at camera: world-space eye, target and up; fovy the vertical field of view in degrees, in (0, 180); "
+               "0 < near < far. Raises celray.Error for eye = target, up along the view and the like.");
+    camera.def_static(
+        "from_matrices",
+        [](const py::object& view, const py::object& projection) {
+            Camera c = Camera::fromMatrices(toMat4(view, "Camera.from_matrices: view"), toMat4(projection, "Camera.from_matrices: projection"));
+            validateCamera(c, "Camera.from_matrices");
+            return c;
+        },
+        py::arg("view"), py::arg("projection"),
+        R"(A camera from a host's own (4, 4) view and projection matrices, in the column-vector convention
+(clip = projection @ view @ world, as NumPy and Blender write them). The projection is used as
+given, whatever the image's aspect; near and far are read from it.)");
+    auto guard = [](const Camera& c, const char* field) { refuseOnMatrices(c, field); };
+    vec3Property<Camera>(camera, "eye", &Camera::eye, "Camera: eye", "The eye, world space (3 floats).", guard);
+    vec3Property<Camera>(camera, "target", &Camera::target, "Camera: target", "The point looked at, world space (3 floats).", guard);
+    vec3Property<Camera>(camera, "up", &Camera::up, "Camera: up", "The up direction, world space (3 floats).", guard);
+    camera.def_property(
+        "fovy", [](const Camera& c) { return c.fovy; },
+        [](Camera& c, float v) {
+            refuseOnMatrices(c, "fovy");
+            c.fovy = v;
+        },
+        "Vertical field of view in degrees.");
+    camera.def_property(
+        "near", [](const Camera& c) { return c.near; },
+        [](Camera& c, float v) {
+            refuseOnMatrices(c, "near");
+            c.near = v;
+        },
+        "Near clip plane distance.");
+    camera.def_property(
+        "far", [](const Camera& c) { return c.far; },
+        [](Camera& c, float v) {
+            refuseOnMatrices(c, "far");
+            c.far = v;
+        },
+        "Far clip plane distance.");
+    camera.def_property_readonly("from_host_matrices", [](const Camera& c) { return c.explicitMatrices; },
+                                 "True for a camera made by from_matrices (eye, target and up are then read from its view matrix).");
+    camera.def("view", [](const Camera& c) { return fromMat4(c.view()); }, "The (4, 4) view matrix (column-vector convention).");
+    camera.def("projection", [](const Camera& c, int width, int height) { return fromMat4(c.projection(width, height)); },
+               py::arg("width"), py::arg("height"), "The (4, 4) projection matrix for an image of this size.");
+    camera.def("__repr__", [](const Camera& c) {
+        if (c.explicitMatrices) return std::string("celray.Camera.from_matrices(...)");
+        return "celray.Camera(eye=" + vecText(c.eye) + ", target=" + vecText(c.target) + ", up=" + vecText(c.up) +
+               ", fovy=" + py::repr(py::float_(c.fovy)).cast<std::string>() + ", near=" + py::repr(py::float_(c.near)).cast<std::string>() +
+               ", far=" + py::repr(py::float_(c.far)).cast<std::string>() + ")";
+    });
+}
+
+void bindLight(py::module_& m) {
+    py::class_<Light> light(m, "Light", R"(The light: the seed's lightPosition, lightColor and ambientStrength uniforms.
+
+Light(position=(3, 4, 5), directional=False, color=(1, 1, 1), ambient_strength=0.1)
+position is world space; directional=True makes it a direction (w = 0) instead of a point.)");
+    light.def(py::init([](const py::object& position, bool directional, const py::object& color, float ambientStrength) {
+                  Light l;
+                  l.position = glm::vec4(toVec3(position, "Light: position"), directional ? 0.0f : 1.0f);
+                  l.color = toVec3(color, "Light: color");
+                  l.ambientStrength = ambientStrength;
+                  return l;
+              }),
+              py::arg("position") = py::make_tuple(3.0, 4.0, 5.0), py::arg("directional") = false,
+              py::arg("color") = py::make_tuple(1.0, 1.0, 1.0), py::arg("ambient_strength") = 0.1f,
+              "color and ambient_strength are the seed's declared uniforms; no preset's shading reads them.");
+    light.def_property(
+        "position", [](const Light& l) { return fromVec3(glm::vec3(l.position)); },
+        [](Light& l, const py::object& v) { l.position = glm::vec4(toVec3(v, "Light: position"), l.position.w); },
+        "A point (world space) or, when directional, a direction (3 floats).");
+    light.def_property(
+        "directional", [](const Light& l) { return l.position.w == 0.0f; },
+        [](Light& l, bool directional) { l.position.w = directional ? 0.0f : 1.0f; }, "True: position is a direction (w = 0).");
+    vec3Property<Light>(light, "color", &Light::color, "Light: color", "The seed's lightColor (3 floats).");
+    light.def_readwrite("ambient_strength", &Light::ambientStrength, "The seed's ambientStrength.");
+    light.def("__repr__", [](const Light& l) {
+        return "celray.Light(position=" + vecText(glm::vec3(l.position)) + ", directional=" + (l.position.w == 0.0f ? "True" : "False") +
+               ", color=" + vecText(l.color) + ", ambient_strength=" + py::repr(py::float_(l.ambientStrength)).cast<std::string>() + ")";
+    });
+}
+
+void bindLineStyle(py::module_& m) {
+    py::class_<LineStyle> style(m, "LineStyle", R"(A feature-line style (the scene file's "lines" block): lines of a constant width in pixels.
+
+LineStyle(width=2.0, color=(0, 0, 0), kinds=["outline", "crease", "depth", "material"],
+          crease_angle=30, depth_threshold=0.05, quality=1, priority=0, enabled=True)
+Set scene.lines to one (None draws no lines), or pass one as add_object(lines=...).)");
+    style.def(py::init([](float width, const py::object& color, const std::vector<std::string>& kinds, float creaseAngle,
+                          float depthThreshold, int quality, int priority, bool enabled) {
+                  LineStyle s;
+                  s.enabled = enabled;
+                  s.width = width;
+                  s.color = toVec3(color, "LineStyle: color");
+                  s.kinds = parseKinds(kinds);
+                  s.creaseAngle = creaseAngle;
+                  s.depthThreshold = depthThreshold;
+                  s.quality = quality;
+                  s.priority = priority;
+                  validateLineStyle(s, "LineStyle", "lines");
+                  return s;
+              }),
+              py::arg("width") = 2.0f, py::arg("color") = py::make_tuple(0.0, 0.0, 0.0),
+              py::arg("kinds") = std::vector<std::string>{"outline", "crease", "depth", "material"}, py::arg("crease_angle") = 30.0f,
+              py::arg("depth_threshold") = 0.05f, py::arg("quality") = 1, py::arg("priority") = 0, py::arg("enabled") = true,
+              "Values within the scene file's limits (scenes/README.md, \"lines\"), else celray.Error.");
+    style.def_readwrite("enabled", &LineStyle::enabled, "False keeps the settings but draws nothing.");
+    style.def_readwrite("width", &LineStyle::width, "Full width in pixels, 0.25 to 64.");
+    vec3Property<LineStyle>(style, "color", &LineStyle::color, "LineStyle: color", "Line colour (3 floats in [0, 1]).");
+    style.def_property(
+        "kinds", [](const LineStyle& s) { return kindNames(s.kinds); },
+        [](LineStyle& s, const std::vector<std::string>& kinds) { s.kinds = parseKinds(kinds); },
+        "The kinds drawn: a list of \"outline\", \"crease\", \"depth\", \"material\".");
+    style.def_readwrite("crease_angle", &LineStyle::creaseAngle, "Degrees between face normals above which an edge is a crease.");
+    style.def_readwrite("depth_threshold", &LineStyle::depthThreshold, "Relative depth jump that makes a depth line.");
+    style.def_readwrite("quality", &LineStyle::quality, "1 to 4: the edge search grid's spacing is 1/quality pixel.");
+    style.def_readwrite("priority", &LineStyle::priority, "On an edge two styles share, the higher priority draws it.");
+    style.def("__repr__", [](const LineStyle& s) {
+        return "celray.LineStyle(width=" + py::repr(py::float_(s.width)).cast<std::string>() + ", color=" + vecText(s.color) +
+               ", kinds=" + py::repr(py::cast(kindNames(s.kinds))).cast<std::string>() + ", enabled=" + (s.enabled ? "True" : "False") + ")";
+    });
+}
+
+void bindMaterial(py::module_& m) {
+    py::class_<TextureRef> texture(m, "Texture", R"(An image file whose colour multiplies a material's diffuse colour where the mesh has UVs.
+
+Texture(path, wrap_s="repeat", wrap_t="repeat"); wrap modes "repeat", "clamp", "mirror".)");
+    texture.def(py::init([](const std::string& path, const std::string& wrapS, const std::string& wrapT) {
+                    if (path.empty()) throw Error("Texture: path: empty");
+                    TextureRef t;
+                    t.path = path;
+                    t.wrapS = parseWrap(wrapS, "wrap_s");
+                    t.wrapT = parseWrap(wrapT, "wrap_t");
+                    return t;
+                }),
+                py::arg("path"), py::arg("wrap_s") = "repeat", py::arg("wrap_t") = "repeat");
+    texture.def_readonly("path", &TextureRef::path, "The image file.");
+    texture.def_property_readonly("wrap_s", [](const TextureRef& t) { return wrapName(t.wrapS); }, "Wrap mode across u.");
+    texture.def_property_readonly("wrap_t", [](const TextureRef& t) { return wrapName(t.wrapT); }, "Wrap mode across v.");
+    texture.def("__repr__", [](const TextureRef& t) {
+        return "celray.Texture(" + py::repr(py::str(t.path)).cast<std::string>() + ", wrap_s='" + wrapName(t.wrapS) + "', wrap_t='" +
+               wrapName(t.wrapT) + "')";
+    });
+
+    py::class_<Material> material(m, "Material", R"(A material: the seed's uniforms (the scene file's "material" block).
+
+Material(diffuse=(0.8, 0.3, 0.2), ambient=(0.1, 0.05, 0.05), specular=(1, 1, 1), emission=(0, 0, 0),
+         shininess=2.5, opacity=1.0, texture=None)
+The toon shading reads ambient, diffuse and shininess (the highlight band is shininess * 0.3);
+specular, emission and opacity are the seed's declared uniforms, kept but unused. texture: None,
+a path, or a celray.Texture.)");
+    material.def(py::init([](const py::object& diffuse, const py::object& ambient, const py::object& specular, const py::object& emission,
+                             float shininess, float opacity, const py::object& textureValue) {
+                     Material mat;
+                     mat.diffuseColor = toVec3(diffuse, "Material: diffuse");
+                     mat.ambientColor = toVec3(ambient, "Material: ambient");
+                     mat.specularColor = toVec3(specular, "Material: specular");
+                     mat.emissionColor = toVec3(emission, "Material: emission");
+                     mat.shininess = shininess;
+                     mat.opacity = opacity;
+                     mat.diffuseTexture = toTexture(textureValue);
+                     return mat;
+                 }),
+                 py::arg("diffuse") = py::make_tuple(0.8, 0.3, 0.2), py::arg("ambient") = py::make_tuple(0.1, 0.05, 0.05),
+                 py::arg("specular") = py::make_tuple(1.0, 1.0, 1.0), py::arg("emission") = py::make_tuple(0.0, 0.0, 0.0),
+                 py::arg("shininess") = 2.5f, py::arg("opacity") = 1.0f, py::arg("texture") = py::none());
+    vec3Property<Material>(material, "diffuse", &Material::diffuseColor, "Material: diffuse", "The seed's diffuseColor (3 floats).");
+    vec3Property<Material>(material, "ambient", &Material::ambientColor, "Material: ambient", "The seed's ambientColor (3 floats).");
+    vec3Property<Material>(material, "specular", &Material::specularColor, "Material: specular", "The seed's specularColor (unused).");
+    vec3Property<Material>(material, "emission", &Material::emissionColor, "Material: emission", "The seed's emissionColor (unused).");
+    material.def_readwrite("shininess", &Material::shininess, "Multiplies the colour in the highlight band.");
+    material.def_readwrite("opacity", &Material::opacity, "The seed's opacity (unused).");
+    material.def_property(
+        "texture", [](const Material& mat) { return mat.diffuseTexture.empty() ? py::none() : py::cast(mat.diffuseTexture); },
+        [](Material& mat, const py::object& t) { mat.diffuseTexture = toTexture(t); }, "None or a celray.Texture (a path is accepted too).");
+    material.def("__repr__", [](const Material& mat) {
+        return "celray.Material(diffuse=" + vecText(mat.diffuseColor) + ", ambient=" + vecText(mat.ambientColor) +
+               ", shininess=" + py::repr(py::float_(mat.shininess)).cast<std::string>() + ")";
+    });
+}
+
+void bindToon(py::module_& m) {
+    py::class_<ToonPreset> toon(m, "Toon", R"(The toon model's numbers (the scene file's "toon" block): a preset and what overrides it.
+
+Toon(preset="seed", lighting=None, silhouette_threshold=None, band_threshold=None,
+     highlight_threshold=None, mid_scale=None, low_scale=None, silhouette_line=None)
+None keeps the preset's value. Presets: celray.presets(). lighting: "seed" or "point".)");
+    toon.def(py::init([](const std::string& preset, const py::object& lighting, const py::object& silhouette, const py::object& band,
+                         const py::object& highlight, const py::object& mid, const py::object& low, const py::object& line) {
+                 ToonPreset t = presetNamed(preset, "Toon: preset");
+                 if (!lighting.is_none()) t.lighting = lightingNamed(lighting.cast<std::string>(), "Toon: lighting");
+                 if (!silhouette.is_none()) t.silhouetteThreshold = silhouette.cast<float>();
+                 if (!band.is_none()) t.bandThreshold = band.cast<float>();
+                 if (!highlight.is_none()) t.highlightThreshold = highlight.cast<float>();
+                 if (!mid.is_none()) t.midScale = mid.cast<float>();
+                 if (!low.is_none()) t.lowScale = low.cast<float>();
+                 if (!line.is_none()) t.silhouetteLine = line.cast<bool>();
+                 return t;
+             }),
+             py::arg("preset") = "seed", py::arg("lighting") = py::none(), py::arg("silhouette_threshold") = py::none(),
+             py::arg("band_threshold") = py::none(), py::arg("highlight_threshold") = py::none(), py::arg("mid_scale") = py::none(),
+             py::arg("low_scale") = py::none(), py::arg("silhouette_line") = py::none());
+    toon.def_readonly("preset", &ToonPreset::name, "The preset the numbers started from.");
+    toon.def_property(
+        "lighting", [](const ToonPreset& t) { return std::string(lightingModeName(t.lighting)); },
+        [](ToonPreset& t, const std::string& name) { t.lighting = lightingNamed(name, "Toon: lighting"); },
+        "\"seed\" (the seed's light direction quirk) or \"point\" (L = normalize(light - P)).");
+    toon.def_readwrite("silhouette_threshold", &ToonPreset::silhouetteThreshold, "N.V at or under this is the black line.");
+    toon.def_readwrite("band_threshold", &ToonPreset::bandThreshold, "Intensity above this (and under the highlight) is the mid band.");
+    toon.def_readwrite("highlight_threshold", &ToonPreset::highlightThreshold, "Intensity above this multiplies by shininess.");
+    toon.def_readwrite("mid_scale", &ToonPreset::midScale, "The mid band's factor.");
+    toon.def_readwrite("low_scale", &ToonPreset::lowScale, "The low band's factor.");
+    toon.def_readwrite("silhouette_line", &ToonPreset::silhouetteLine, "False: no pixel goes black for facing away.");
+    toon.def("__repr__", [](const ToonPreset& t) {
+        return "celray.Toon(preset=" + py::repr(py::str(t.name)).cast<std::string>() + ", lighting='" + lightingModeName(t.lighting) + "')";
+    });
+    m.def(
+        "presets",
+        [] {
+            std::vector<std::string> names;
+            for (const ToonPreset& p : builtinPresets()) names.push_back(p.name);
+            return names;
+        },
+        "The names of the built-in toon presets, the seed's first.");
+}
+
+}  // namespace
+
+TextureRef toTexture(const py::object& value) {
+    if (value.is_none()) return {};
+    if (py::isinstance<TextureRef>(value)) return value.cast<TextureRef>();
+    const py::object os = py::module_::import("os");
+    if (py::isinstance<py::str>(value) || py::hasattr(value, "__fspath__")) {
+        TextureRef t;
+        t.path = os.attr("fspath")(value).cast<std::string>();
+        if (t.path.empty()) throw Error("Material: texture: empty path");
+        return t;
+    }
+    throw Error("Material: texture: expected None, a path or a celray.Texture");
+}
+
+ToonPreset presetNamed(const std::string& name, const std::string& what) {
+    try {
+        return presetByName(name);
+    } catch (const std::invalid_argument& e) {
+        throw Error(what + ": " + e.what());
+    }
+}
+
+LightingMode lightingNamed(const std::string& name, const std::string& what) {
+    LightingMode mode;
+    if (!parseLightingMode(name, mode)) throw Error(what + ": '" + echoed(name) + "': expected seed or point");
+    return mode;
+}
+
+
+void bindSettings(py::module_& m) {
+    bindCamera(m);
+    bindLight(m);
+    bindLineStyle(m);
+    bindMaterial(m);
+    bindToon(m);
+}
+
+}  // namespace celray::python
