@@ -8,6 +8,7 @@
 #   robustness/  bad input, interrupted and failed writes, replayed fuzz findings, a real-world corpus
 #   golden/      every bundled scene and README picture against its reference image
 #   package/     install, then build and run an example against the installed package
+#   python/      the Python module (unittest): the README example, arrays vs files, errors, threads
 #   support/     what the tests share (temporary folders, scenes in code, the process runner)
 #   fuzz/        libFuzzer targets (built separately, tests/run_extra_checks.sh runs them)
 find_package(GTest REQUIRED)
@@ -36,6 +37,9 @@ add_subdirectory(compare)
 add_subdirectory(cli)
 add_subdirectory(robustness)
 add_subdirectory(golden)
+if(CELRAY_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 # The sanitized build is a test build, not a package: its library needs the sanitizer runtime in
 # every program that links it, which an outside project does not have.
 if(NOT CELRAY_SANITIZE)
