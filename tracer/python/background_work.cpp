@@ -33,12 +33,13 @@ bool BackgroundWork::cancelRequested() const {
 
 void BackgroundWork::poll() {
     if (PyErr_CheckSignals() != 0) throw py::error_already_set();  // KeyboardInterrupt and the like
-    if (!cancelled_ && cancelRequested()) cancelled_ = true;
     const double fraction = fraction_.load(std::memory_order_relaxed);
     if (!progress_.is_none() && fraction != reported_) {
         reported_ = fraction;
         progress_(fraction);
     }
+    // After the progress call, so that a callback that sets the cancel object is heard at once.
+    if (!cancelled_ && cancelRequested()) cancelled_ = true;
 }
 
 void BackgroundWork::run(const std::function<void()>& work) {
