@@ -14,7 +14,8 @@ PACKAGES=(
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   clang libclang-rt-14-dev
   assimp-testmodels gnuplot-nox chromium
-  blender python3-numpy
+  pybind11-dev python3-pybind11 python3-numpy python3-dev
+  blender
 )
 
 install_missing() {
