@@ -30,12 +30,10 @@ for collection in list(cube.users_collection):
     collection.objects.unlink(cube)
 group.objects.link(cube)
 cube.location = (0.0, -2.5, 0.0)
-bpy.context.view_layer.objects.active = cube
 for offset in (2.5, 5.0):
-    bpy.ops.object.select_all(action='DESELECT')
-    cube.select_set(True)
-    bpy.ops.object.duplicate(linked=True)
-    duplicate = bpy.context.active_object
+    # What Alt+D makes: a new object (its own modifiers and matrix) sharing the mesh data.
+    duplicate = cube.copy()
+    group.objects.link(duplicate)
     duplicate.location = (0.0, -2.5 + offset, 0.0)
 duplicates = [o for o in group.objects]
 support.check(len(duplicates) == 3 and len({o.data.name for o in duplicates}) == 1,
@@ -47,11 +45,12 @@ instancer.instance_type = 'COLLECTION'
 instancer.instance_collection = group
 instancer.location = (-4.0, 0.0, 2.5)
 scene.collection.objects.link(instancer)
-scene.camera.location = (14.0, -2.0, 9.0)
+scene.camera.location = (18.0, -3.0, 9.0)
 scene.camera.rotation_euler = (0.0, 0.0, 0.0)
 scene.camera.rotation_mode = 'QUATERNION'
 scene.camera.rotation_quaternion = (Vector((-2.0, 0.0, 1.2)) - scene.camera.location).to_track_quat('-Z', 'Y')
 
+bpy.context.view_layer.update()   # the matrices of the moved objects and the camera
 instances = 6
 # Catmull-Clark level 2 of a cube: 6 x 4^2 quads, two triangles each.
 per_cube = 6 * 4 ** 2 * 2

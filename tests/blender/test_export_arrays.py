@@ -61,6 +61,10 @@ ico = bpy.context.active_object
 bpy.ops.object.shade_smooth()
 ico.data.uv_layers.remove(ico.data.uv_layers[0])
 check_mesh("smooth icosphere", ico.data, expect_vertices=len(ico.data.vertices))
+# Half its faces flat (no auto smooth): smooth corners keep the vertex normal, flat ones the face's.
+for polygon in ico.data.polygons:
+    polygon.use_smooth = polygon.index % 2 == 0
+check_mesh("half-flat icosphere", ico.data)
 
 # Flat cube with UVs: one vertex per face corner (24).
 bpy.ops.mesh.primitive_cube_add()

@@ -45,7 +45,7 @@ def _corner_indices(loop_vertex, corner_data):
     first_loop = np.full(vertex_count, -1, dtype=np.int64)
     # Writing in reverse order leaves each vertex's lowest loop index: deterministic.
     first_loop[loop_vertex[::-1]] = np.arange(loop_count - 1, -1, -1)
-    bits = np.ascontiguousarray(corner_data).view(np.int32)
+    bits = np.ascontiguousarray(corner_data, dtype=np.float32).view(np.int32)
     differs = np.any(bits != bits[first_loop[loop_vertex]], axis=1)
 
     used = np.zeros(vertex_count, dtype=bool)
@@ -70,31 +70,58 @@ def _corner_indices(loop_vertex, corner_data):
     return output, np.concatenate(source_loops)
 
 
-def mesh_arrays(mesh):
-    """The loop triangles of an evaluated mesh with split normals and the active UV map."""
-    mesh.calc_normals_split()
+def _loop_normals(mesh, loop_vertex, loop_polygon, polygon_count):
+    """Each loop's split normal. Without auto smooth (so without custom normals, which need it in
+    Blender 3.4) a loop's normal is its vertex's on a smooth face and its face's on a flat one, read
+    from Mesh.vertex_normals / polygon_normals (raw arrays, about 100 times faster than reading
+    MeshLoop.normal); otherwise Blender's calc_normals_split result."""
+    loop_count = loop_vertex.shape[0]
+    if mesh.use_auto_smooth:
+        mesh.calc_normals_split()
+        return _get(mesh.loops, "normal", loop_count, np.float32, 3)
+    smooth = _get(mesh.polygons, "use_smooth", polygon_count, bool)
+    if smooth.all():
+        return _get(mesh.vertex_normals, "vector", len(mesh.vertices), np.float32, 3)[loop_vertex]
+    face_normals = _get(mesh.polygon_normals, "vector", polygon_count, np.float32, 3)
+    if not smooth.any():
+        return face_normals[loop_polygon]
+    vertex_normals = _get(mesh.vertex_normals, "vector", len(mesh.vertices), np.float32, 3)
+    return np.where(smooth[loop_polygon, None], vertex_normals[loop_vertex], face_normals[loop_polygon])
+
+
+def mesh_arrays(mesh, with_uvs=True):
+    """The loop triangles of an evaluated mesh with split normals and (with_uvs) the active UV map.
+
+    Index arrays are read as uint32, the type Blender stores, which keeps foreach_get on its raw
+    copy path instead of converting element by element."""
     mesh.calc_loop_triangles()
     vertex_count = len(mesh.vertices)
     loop_count = len(mesh.loops)
+    polygon_count = len(mesh.polygons)
     triangle_count = len(mesh.loop_triangles)
 
     coordinates = _get(mesh.vertices, "co", vertex_count, np.float32, 3)
-    loop_vertex = _get(mesh.loops, "vertex_index", loop_count, np.int32)
-    loop_normals = _get(mesh.loops, "normal", loop_count, np.float32, 3)
-    triangle_loops = _get(mesh.loop_triangles, "loops", triangle_count, np.int32, 3)
-    slots = _get(mesh.loop_triangles, "material_index", triangle_count, np.int32)
+    loop_vertex = _get(mesh.loops, "vertex_index", loop_count, np.uint32).astype(np.int64)
+    triangle_loops = _get(mesh.loop_triangles, "loops", triangle_count, np.uint32, 3).astype(np.int64)
+    loop_totals = _get(mesh.polygons, "loop_total", polygon_count, np.uint32).astype(np.int64)
+    # Loop triangles come polygon by polygon, loop_total - 2 of them each.
+    triangle_polygon = np.repeat(np.arange(polygon_count), np.maximum(loop_totals - 2, 0))
+    loop_polygon = np.repeat(np.arange(polygon_count), loop_totals)
+    polygon_slots = _get(mesh.polygons, "material_index", polygon_count, np.int16).astype(np.int32)
+    slots = polygon_slots[triangle_polygon] if triangle_count else np.zeros(0, np.int32)
 
-    uv_layer = mesh.uv_layers.active
-    uvs = None
-    corner_data = loop_normals
-    if uv_layer is not None and loop_count:
-        uvs = _get(uv_layer.data, "uv", loop_count, np.float32, 2)
-        corner_data = np.concatenate([loop_normals, uvs], axis=1)
-
-    if loop_count == 0:
+    if loop_count == 0 or triangle_count == 0:
         empty3 = np.zeros((0, 3), dtype=np.float32)
         return MeshArrays(empty3, np.zeros((0, 3), dtype=np.int32), empty3,
-                          None if uvs is None else np.zeros((0, 2), np.float32), slots)
+                          np.zeros((0, 2), np.float32) if with_uvs and mesh.uv_layers.active else None, slots)
+
+    loop_normals = _loop_normals(mesh, loop_vertex, loop_polygon, polygon_count)
+    uv_layer = mesh.uv_layers.active if with_uvs else None
+    uvs = None
+    corner_data = loop_normals
+    if uv_layer is not None:
+        uvs = _get(uv_layer.data, "uv", loop_count, np.float32, 2)
+        corner_data = np.concatenate([loop_normals, uvs], axis=1)
 
     loop_output, source_loops = _corner_indices(loop_vertex, corner_data)
     positions = coordinates[loop_vertex[source_loops]]

@@ -35,6 +35,9 @@ class CelraySceneSettings(bpy.types.PropertyGroup):
                          description="Anti-aliasing: samples x samples rays per pixel")
     threads: IntProperty(name="Threads", default=0, min=0, max=1024,
                          description="Render threads (0: one per core); the image is the same for any value")
+    export_uvs: BoolProperty(
+        name="Texture coordinates", default=True,
+        description="Export the active UV map (celray's textures read it; off saves the time on big meshes)")
     color_output: EnumProperty(
         name="Colour", default='RAW',
         items=[('RAW', "Scene linear",

@@ -45,15 +45,15 @@ def _object_materials(obj):
     return [material_uniforms(slot.material) for slot in slots]
 
 
-def _evaluated_arrays(obj):
+def _evaluated_arrays(obj, with_uvs):
     mesh = obj.to_mesh()
     try:
-        return mesh_export.mesh_arrays(mesh)
+        return mesh_export.mesh_arrays(mesh, with_uvs)
     finally:
         obj.to_mesh_clear()
 
 
-def export_geometry(depsgraph, description):
+def export_geometry(depsgraph, description, with_uvs=True):
     """Every visible mesh object and instance of the evaluated depsgraph, modifiers applied."""
     cache = {}
     for instance in depsgraph.object_instances:
@@ -66,7 +66,7 @@ def export_geometry(depsgraph, description):
         key = (obj.name, data.as_pointer() if data is not None else 0)
         arrays = cache.get(key)
         if arrays is None:
-            arrays = _evaluated_arrays(obj)
+            arrays = _evaluated_arrays(obj, with_uvs)
             cache[key] = arrays
         if arrays.triangle_count == 0:
             continue
@@ -128,7 +128,7 @@ def export_scene(depsgraph, width=None, height=None):
         description.background = tuple(scene.world.color)
     if description.transparent:
         description.background = (0.0, 0.0, 0.0)
-    export_geometry(depsgraph, description)
+    export_geometry(depsgraph, description, scene.celray.export_uvs)
     export_light(depsgraph, description, description.view)
     return description
 

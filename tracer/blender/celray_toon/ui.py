@@ -37,6 +37,7 @@ class RENDER_PT_celray(CelrayPanel, bpy.types.Panel):
         column.prop(settings, "shadows")
         column.prop(settings, "samples")
         layout.prop(settings, "threads")
+        layout.prop(settings, "export_uvs")
         layout.prop(settings, "color_output")
 
 
