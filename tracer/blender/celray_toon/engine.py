@@ -4,6 +4,7 @@ import importlib
 import os
 import sys
 import time
+import warnings
 
 import bpy
 import numpy as np
@@ -82,10 +83,16 @@ class CelrayRenderEngine(bpy.types.RenderEngine):
         if self.test_break():
             return
         try:
-            scene = scene_export.build_celray_scene(celray, description, settings)
+            # celray.Warning: repairs such as dropped zero-area triangles, passed on to Blender.
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always", celray.Warning)
+                scene = scene_export.build_celray_scene(celray, description, settings)
         except (celray.Error, ValueError, TypeError) as error:
             self._fail(str(error))
             return
+        for warning in caught:
+            description.warnings.append(str(warning.message))
+            self.report({'WARNING'}, f"celray: {warning.message}")
         exported = time.perf_counter()
         self.update_stats("", f"celray: rendering {description.triangle_count:,} triangles")
         try:

@@ -29,6 +29,16 @@ class CelraySceneSettings(bpy.types.PropertyGroup):
         name="Toon preset", default='seed',
         items=[('seed', "Seed", "the report's GLSL exactly (light direction from the view origin)"),
                ('point', "Point", "the same with the light direction taken from each point")])
+    silhouette_line: BoolProperty(
+        name="Silhouette line", default=True,
+        description="The seed's black N.V line where the surface turns away (feature lines can replace it)")
+    use_custom_toon: BoolProperty(name="Custom bands", default=False,
+                                  description="Set the toon model's thresholds and band factors instead of the preset's")
+    silhouette_threshold: FloatProperty(name="Silhouette threshold", default=0.2, min=0.0, max=1.0)
+    band_threshold: FloatProperty(name="Band threshold", default=0.2, min=0.0, max=1.0)
+    highlight_threshold: FloatProperty(name="Highlight threshold", default=0.97, min=0.0, max=1.0)
+    mid_scale: FloatProperty(name="Mid band factor", default=0.7, min=0.0, soft_max=2.0)
+    low_scale: FloatProperty(name="Low band factor", default=0.3, min=0.0, soft_max=2.0)
     shadows: BoolProperty(name="Shadows", default=False,
                           description="Trace shadow rays: a point that cannot see the light is in the lowest band")
     samples: IntProperty(name="Samples", default=1, min=1, max=16,

@@ -144,7 +144,11 @@ def build_celray_scene(celray, description, settings):
     scene = celray.Scene(width=description.width, height=description.height)
     scene.samples = settings.samples
     scene.shadows = bool(settings.shadows)
-    scene.toon_preset = settings.toon_preset
+    custom = {}
+    if settings.use_custom_toon:
+        custom = {name: getattr(settings, name) for name in (
+            "silhouette_threshold", "band_threshold", "highlight_threshold", "mid_scale", "low_scale")}
+    scene.toon = celray.Toon(preset=settings.toon_preset, silhouette_line=settings.silhouette_line, **custom)
     scene.background = tuple(float(c) for c in description.background)
     scene.camera = celray.Camera.from_matrices(description.view, description.projection)
     light = description.light
@@ -158,6 +162,7 @@ def build_celray_scene(celray, description, settings):
     else:
         scene.lines = None
     materials_cache = {}
+    first_use = {}  # id of a mesh's arrays -> the object that holds them in celray
     for obj in description.objects:
         arrays = obj.arrays
         materials = []
@@ -166,13 +171,19 @@ def build_celray_scene(celray, description, settings):
             if key not in materials_cache:
                 materials_cache[key] = _celray_material(celray, uniforms)
             materials.append(materials_cache[key])
-        common = dict(normals=arrays.normals, uvs=arrays.uvs, matrix=obj.matrix, name=obj.name)
-        if len(materials) == 1:
-            scene.add_object(arrays.positions, arrays.triangles, material=materials[0], **common)
-        else:
-            # Blender clamps a face's material index to the last slot; so does the export.
-            slots = np.minimum(arrays.slots, len(materials) - 1).astype(np.int32)
-            scene.add_object(arrays.positions, arrays.triangles, materials=materials,
-                             material_slots=slots, **common)
+        # One entry per slot the mesh uses: Blender gives a face whose index is past the object's
+        # last material that last material, and ignores materials past the mesh's slots.
+        slot_count = int(arrays.slots.max()) + 1 if arrays.slots.shape[0] else 1
+        materials = (materials + [materials[-1]] * slot_count)[:slot_count]
+        chosen = {"material": materials[0]} if slot_count == 1 else {"materials": materials}
+        shared = first_use.get(id(arrays))
+        if shared is not None:
+            # Linked duplicates and instances share one mesh in celray too.
+            scene.add_instance(shared, matrix=obj.matrix, name=obj.name, **chosen)
+            continue
+        if slot_count > 1:
+            chosen["material_slots"] = arrays.slots
+        first_use[id(arrays)] = scene.add_object(arrays.positions, arrays.triangles, normals=arrays.normals,
+                                                 uvs=arrays.uvs, matrix=obj.matrix, name=obj.name, **chosen)
     return scene
 

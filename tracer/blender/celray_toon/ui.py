@@ -32,6 +32,11 @@ class RENDER_PT_celray(CelrayPanel, bpy.types.Panel):
         layout.use_property_split = True
         layout.prop(settings, "backend")
         layout.prop(settings, "toon_preset")
+        layout.prop(settings, "silhouette_line")
+        layout.prop(settings, "use_custom_toon")
+        if settings.use_custom_toon:
+            for name in ("silhouette_threshold", "band_threshold", "highlight_threshold", "mid_scale", "low_scale"):
+                layout.prop(settings, name)
         column = layout.column()
         column.active = settings.backend == 'trace'
         column.prop(settings, "shadows")
