@@ -198,3 +198,46 @@ print(f"scene vs JSON: {within * 100:.4f} % of pixels within 1/255, max differen
       f"{difference.max():.4g}, {colours} colours in the reference")
 support.check(colours >= 8, f"the reference image shows only {colours} colours")
 support.check(within >= 0.999, f"only {within * 100:.3f} % of pixels within 1/255 of celray's own render")
+
+# The panel's other settings reach celray as the scene file's keys do: feature lines, the silhouette
+# line off, custom bands, anti-aliasing.
+scene.celray.lines = True
+scene.celray.line_width = 1.5
+scene.celray.line_kinds = {'outline', 'crease'}
+scene.celray.crease_angle = 40.0
+scene.celray.silhouette_line = False
+scene.celray.use_custom_toon = True
+scene.celray.band_threshold = 0.35
+scene.celray.samples = 2
+json_scene["lines"] = {"width": 1.5, "kinds": ["outline", "crease"], "creaseAngle": 40.0}
+json_scene["toon"] = {"preset": "seed", "silhouetteLine": False, "bandThreshold": 0.35}
+json_scene["image"]["samples"] = 2
+with open(json_path, "w") as f:
+    json.dump(json_scene, f, indent=1)
+from_blender = support.render_image(scene, "lines.exr")
+reference = celray.render(celray.load_scene(json_path))
+difference = np.abs(from_blender[..., :3] - reference[..., :3]).max(axis=2)
+within = float(np.mean(difference <= 1.0 / 255.0))
+line_pixels = int(np.count_nonzero(reference[..., :3].max(axis=2) < 0.01))
+print(f"with lines: {within * 100:.4f} % of pixels within 1/255, {line_pixels} line pixels")
+support.check(line_pixels > 200, f"only {line_pixels} black line pixels")
+support.check(within >= 0.999, f"with lines only {within * 100:.3f} % of pixels within 1/255")
+
+# "As celray's PNG": under the Standard view transform, Blender's PNG holds celray's own PNG.
+scene.celray.color_output = 'DISPLAY'
+scene.view_settings.view_transform = 'Standard'
+scene.view_settings.look = 'None'
+scene.render.dither_intensity = 0.0
+scene.render.image_settings.file_format = 'PNG'
+scene.render.image_settings.color_depth = '8'
+scene.render.image_settings.color_mode = 'RGB'
+blender_png = support.temporary_path("display.png")
+scene.render.filepath = blender_png
+support.check(bpy.ops.render.render(write_still=True) == {'FINISHED'}, "PNG render failed")
+celray_png = support.temporary_path("celray.png")
+celray.write_image(reference, celray_png)
+ours = np.round(support.read_image(blender_png)[..., :3] * 255)
+theirs = np.round(support.read_image(celray_png)[..., :3] * 255)
+within = float(np.mean(np.abs(ours - theirs).max(axis=2) <= 1))
+print(f"as celray's PNG: {within * 100:.4f} % of 8-bit pixels within 1")
+support.check(within >= 0.999, f"Blender's PNG and celray's differ: {within * 100:.3f} % within 1/255")
