@@ -4,8 +4,8 @@
       blender -b --factory-startup --python-use-system-env --addons celray_toon \
               --python tracer/blender/benchmark.py -- [--segments 1000] [--repeat 5] [--cycles-samples 16]
 
-The scene is one smooth UV sphere (segments x segments/2: 998,000 triangles at 1000, the same count
-as `celray bench`'s 1m case), the factory camera and light, 1920 x 1080. Each engine renders
+The scene is one smooth UV sphere without UVs (segments x segments/2: 998,000 triangles at 1000,
+the same count as `celray bench`'s 1m case), the factory camera and light, 1920 x 1080. Each engine renders
 through bpy.ops.render.render, so the time is what F12 costs; the median of the repeats is printed,
 and for CELRAY the add-on's own split into export, render and the result copy.
 """
@@ -16,6 +16,7 @@ import sys
 import time
 
 import bpy
+import numpy as np
 
 
 def arguments():
@@ -28,16 +29,45 @@ def arguments():
     return parser.parse_args(argv)
 
 
+def uv_sphere_mesh(segments, rings, radius=1.5):
+    """A smooth UV sphere built with foreach_set (the mesh operator takes minutes at this size)."""
+    theta = np.pi * np.arange(1, rings) / rings
+    phi = 2.0 * np.pi * np.arange(segments) / segments
+    t, p = np.meshgrid(theta, phi, indexing="ij")
+    ring_points = np.stack([np.sin(t) * np.cos(p), np.sin(t) * np.sin(p), np.cos(t)], -1).reshape(-1, 3)
+    points = (np.concatenate([[[0.0, 0.0, 1.0]], ring_points, [[0.0, 0.0, -1.0]]]) * radius).astype(np.float32)
+    s = np.arange(segments)
+    n = (s + 1) % segments
+    first = lambda ring: 1 + (ring - 1) * segments  # noqa: E731
+    tops = np.stack([np.zeros(segments, np.int64), first(1) + s, first(1) + n], 1)
+    bottoms = np.stack([first(rings - 1) + s, np.full(segments, len(points) - 1), first(rings - 1) + n], 1)
+    r = np.arange(1, rings - 1)[:, None]
+    quads = np.stack([first(r) + s, first(r + 1) + s, first(r + 1) + n, first(r) + n], -1).reshape(-1, 4)
+    loops = np.concatenate([tops.ravel(), quads.ravel(), bottoms.ravel()]).astype(np.int32)
+    sizes = np.concatenate([np.full(segments, 3), np.full(len(quads), 4), np.full(segments, 3)]).astype(np.int32)
+    mesh = bpy.data.meshes.new("sphere")
+    mesh.vertices.add(len(points))
+    mesh.vertices.foreach_set("co", points.ravel())
+    mesh.loops.add(len(loops))
+    mesh.loops.foreach_set("vertex_index", loops)
+    mesh.polygons.add(len(sizes))
+    mesh.polygons.foreach_set("loop_start", (np.cumsum(sizes) - sizes).astype(np.int32))
+    mesh.polygons.foreach_set("loop_total", sizes)
+    mesh.polygons.foreach_set("use_smooth", np.ones(len(sizes), dtype=bool))
+    mesh.update()
+    return mesh
+
+
 def build_scene(segments):
     bpy.data.objects.remove(bpy.data.objects["Cube"])
-    bpy.ops.mesh.primitive_uv_sphere_add(segments=segments, ring_count=segments // 2, radius=1.5)
-    bpy.ops.object.shade_smooth()
-    sphere = bpy.context.active_object
-    sphere.data.materials.append(bpy.data.materials["Material"])
-    sphere.data.calc_loop_triangles()
+    mesh = uv_sphere_mesh(segments, segments // 2)
+    mesh.materials.append(bpy.data.materials["Material"])
+    sphere = bpy.data.objects.new("sphere", mesh)
+    bpy.context.scene.collection.objects.link(sphere)
+    mesh.calc_loop_triangles()
     scene = bpy.context.scene
     scene.render.resolution_x, scene.render.resolution_y, scene.render.resolution_percentage = 1920, 1080, 100
-    return len(sphere.data.loop_triangles)
+    return len(mesh.loop_triangles)
 
 
 def time_renders(scene, repeat):
