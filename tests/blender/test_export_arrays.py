@@ -14,7 +14,7 @@ from mathutils import Vector
 
 sys.path.insert(0, os.path.dirname(__file__))
 import blender_support as support  # noqa: E402
-from celray_toon import camera_export, mesh_export  # noqa: E402
+from celray_toon import camera_export, mesh_export, scene_export  # noqa: E402
 
 
 def loop_data(mesh):
@@ -105,6 +105,35 @@ for fit, width, height, shift, aspect in cases:
         support.check(abs(got[0] - expected.x) < 1e-5 and abs(got[1] - expected.y) < 1e-5,
                       f"{fit} {width}x{height} shift {shift} aspect {aspect}: {tuple(point)} at {got}, "
                       f"Blender: {tuple(expected)[:2]}")
+
+# Lights: a sun is the direction towards it (its local +Z), the first point or sun light by name
+# is the one light, a spot is a point light only without either, the rest are warned about.
+def exported_light():
+    depsgraph = bpy.context.evaluated_depsgraph_get()
+    description = scene_export.SceneDescription()
+    scene_export.export_light(depsgraph, description, np.identity(4))
+    return description.light, description.warnings
+
+
+for obj in [o for o in bpy.data.objects if o.type == 'LIGHT']:
+    bpy.data.objects.remove(obj)
+light, warnings = exported_light()
+support.check(not light["directional"] and len(warnings) == 1 and "no point or sun" in warnings[0],
+              f"no light: {light}, {warnings}")
+spot = bpy.data.objects.new("b spot", bpy.data.lights.new("spot", 'SPOT'))
+scene.collection.objects.link(spot)
+spot.location = (1.0, 2.0, 3.0)
+bpy.context.view_layer.update()
+light, warnings = exported_light()
+support.check(np.allclose(light["position"], (1, 2, 3)) and "point light" in warnings[0], f"spot: {light}, {warnings}")
+sun = bpy.data.objects.new("c sun", bpy.data.lights.new("sun", 'SUN'))
+scene.collection.objects.link(sun)
+sun.rotation_euler = (0.5, 0.0, 0.0)   # about X: +Z turns towards -Y
+bpy.context.view_layer.update()
+light, warnings = exported_light()
+support.check(light["directional"] and np.allclose(light["position"], (0.0, -np.sin(0.5), np.cos(0.5)), atol=1e-6),
+              f"sun: {light}")
+support.check(len(warnings) == 1 and "b spot" in warnings[0], f"sun with a spot: {warnings}")
 
 camera.data.type = 'ORTHO'
 try:
