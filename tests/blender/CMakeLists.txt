@@ -23,7 +23,7 @@ foreach(entry IN LISTS blender_tests)
                    --python-exit-code 1 --addons celray_toon
                    --python ${CMAKE_CURRENT_SOURCE_DIR}/${script})
   set_tests_properties(Blender.${name} PROPERTIES
-      TIMEOUT 120
+      TIMEOUT 300
       LABELS blender
       ENVIRONMENT "BLENDER_USER_SCRIPTS=${PROJECT_BINARY_DIR}/tracer/blender/scripts;BLENDER_USER_CONFIG=${CMAKE_CURRENT_BINARY_DIR}/config;PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 endforeach()

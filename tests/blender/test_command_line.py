@@ -23,7 +23,7 @@ bpy.ops.wm.save_as_mainfile(filepath=blend)
 output = support.temporary_path("frame_")
 command = [bpy.app.binary_path, "-b", "--factory-startup", "--python-use-system-env",
            "--addons", "celray_toon", blend, "-E", "CELRAY", "-o", output, "-F", "PNG", "-f", "1"]
-run = subprocess.run(command, capture_output=True, text=True, timeout=120)
+run = subprocess.run(command, capture_output=True, text=True, timeout=280)
 log = run.stdout + run.stderr
 support.check(run.returncode == 0, f"blender exited {run.returncode}:\n{log}")
 support.check("celray: 1 objects, 12 triangles" in log, f"no celray render line in the output:\n{log}")

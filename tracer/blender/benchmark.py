@@ -70,12 +70,18 @@ def build_scene(segments):
     return len(mesh.loop_triangles)
 
 
+cpu_times = {}
+
+
 def time_renders(scene, repeat):
+    """Wall-clock seconds per render; the process's CPU seconds (all threads) go to cpu_times, a
+    figure that a busy machine disturbs less."""
     times = []
     for _ in range(repeat):
-        started = time.perf_counter()
+        started, cpu_started = time.perf_counter(), time.process_time()
         bpy.ops.render.render()
         times.append(time.perf_counter() - started)
+        cpu_times.setdefault(scene.render.engine, []).append(time.process_time() - cpu_started)
     return times
 
 
@@ -104,6 +110,8 @@ def main():
     scene.cycles.use_adaptive_sampling = False
     cycles_times = time_renders(scene, options.cycles_repeat or options.repeat)
 
+    cpu = {engine_name: statistics.median(values) for engine_name, values in cpu_times.items()}
+    print(f"CPU seconds per render, median: CELRAY {cpu['CELRAY']:.3f}, Cycles {cpu['CYCLES']:.3f}")
     print(f"CELRAY  F12 median {statistics.median(celray_times):.3f} s over {len(celray_times)} "
           f"(export {export:.3f} s, celray render {render:.3f} s, result {result:.3f} s); all: "
           + ", ".join(f"{t:.3f}" for t in celray_times))
