@@ -1,12 +1,13 @@
 """A scene built from NumPy arrays renders exactly as the same scene written as a scene file:
 through the module's load_scene, and through the celray program (byte-identical PNGs)."""
 import json
+import os
 import unittest
 
 import numpy as np
 
 import celray
-from celray_test_support import ScratchTestCase, column_major, run_celray, uv_sphere, write_ply
+from celray_test_support import SOURCE_DIR, ScratchTestCase, column_major, run_celray, uv_sphere, write_ply
 
 WIDTH, HEIGHT = 320, 240
 EYE, TARGET, FOVY = (0.6, 1.6, 5.0), (0.0, 0.3, 0.0), 40.0
@@ -175,6 +176,35 @@ class SceneFromArrays(ScratchTestCase):
         self.assertIsNone(scene.lines)
         self.assertFalse(np.array_equal(lined, celray.render(scene)))
         self.assertIn("seed", celray.presets())
+
+
+class MeshFiles(ScratchTestCase):
+    BUNNY = os.path.join(SOURCE_DIR, "scenes", "meshes", "bunny.ply")
+
+    def test_a_bare_mesh_file_renders_as_the_command_line_does(self):
+        celray.write_image(celray.render(celray.load_scene(self.BUNNY, width=320, height=240)), self.path("ours.png"))
+        cli = run_celray("render", self.BUNNY, "--size", "320x240", "-o", self.path("cli.png"))
+        self.assertEqual(cli.returncode, 0, cli.stderr)
+        self.assertTrue(np.array_equal(celray.read_image(self.path("ours.png")), celray.read_image(self.path("cli.png"))))
+
+    def test_add_mesh_and_frame_follow_the_bare_mesh_rule(self):
+        scene = celray.Scene(320, 240)
+        index = scene.add_mesh(self.BUNNY, material=celray.Material(diffuse=(0.2, 0.6, 0.9)))
+        self.assertEqual(scene.objects[index].name, self.BUNNY)
+        scene.frame()
+        framed = celray.load_scene(self.BUNNY, width=320, height=240).camera
+        np.testing.assert_array_equal(scene.camera.eye, framed.eye)
+        np.testing.assert_array_equal(scene.camera.target, framed.target)
+        scene.frame("top")
+        self.assertFalse(np.array_equal(scene.camera.eye, framed.eye))
+
+    def test_texture_references(self):
+        material = celray.Material(texture=self.path("wood.png"))
+        self.assertEqual(material.texture.path, self.path("wood.png"))
+        material.texture = celray.Texture("tiles.png", wrap_s="clamp", wrap_t="mirror")
+        self.assertEqual((material.texture.wrap_s, material.texture.wrap_t), ("clamp", "mirror"))
+        material.texture = None
+        self.assertIsNone(material.texture)
 
 
 if __name__ == "__main__":

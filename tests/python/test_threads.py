@@ -128,6 +128,17 @@ class Threads(unittest.TestCase):
         for r in results:
             self.assertTrue(np.array_equal(r, expected))
 
+    def test_stats(self):
+        scene = celray.load_scene(DEFAULT_SCENE, width=320, height=180)
+        scene.samples = 2
+        stats = {}
+        celray.render(scene, stats=stats)
+        self.assertEqual(stats["primary_rays"], 320 * 180 * 4)
+        self.assertEqual(stats["triangles"], sum(o.triangle_count for o in scene.objects))
+        self.assertGreater(stats["render_seconds"], 0.0)
+        with self.assertRaises(TypeError):
+            celray.render(scene, stats=[])
+
     def test_compare_can_be_cancelled(self):
         scene = celray.load_scene(DEFAULT_SCENE, width=320, height=180)
         with self.assertRaises(celray.Error) as caught:

@@ -1,4 +1,6 @@
 // The `celray` Python module: celray's public C++ API (libcelray) for Python scripts and Blender.
+#include <string>
+
 #include <pybind11/pybind11.h>
 
 #include <celray/error.hpp>
@@ -23,6 +25,12 @@ compare(scene) explains where the two differ. Everything a user can get wrong ra
 whose message is celray's one line ("<file or name>: <what is wrong>"); warnings are celray.Warning.
 Rendering releases the GIL.)";
     m.attr("__version__") = celray::version();
+    // Every image and array is NumPy's: without it, fail at import, not at the first render.
+    try {
+        py::module_::import("numpy");
+    } catch (py::error_already_set& e) {
+        throw py::import_error(std::string("celray needs NumPy (Debian: python3-numpy) for this Python: ") + e.what());
+    }
 
     static py::exception<celray::Error> error(m, "Error", PyExc_Exception);
     error.doc() = "What a user got wrong (a file, a value, a cancelled render): str(e) is celray's one-line message.";

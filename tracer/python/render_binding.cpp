@@ -1,6 +1,7 @@
 // render and compare: the scene is copied while the GIL is held (meshes are shared, not copied),
 // then the work runs with the GIL released (BackgroundWork), so another Python thread may change or
 // render the scene meanwhile.
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -32,19 +33,45 @@ RasterOptions rasterOptions(const py::object& shaders) {
     return options;
 }
 
+// What a traced render measured, for render(stats={}).
+struct TraceStats {
+    RenderStats render;
+    double buildSeconds = 0.0;
+    std::size_t triangles = 0, instances = 0;
+};
+
+void fillStats(const py::object& out, const TraceStats& t, double validateSeconds) {
+    if (out.is_none()) return;
+    py::dict stats = out.cast<py::dict>();
+    stats["validate_seconds"] = validateSeconds;
+    stats["build_seconds"] = t.buildSeconds;
+    stats["render_seconds"] = t.render.seconds;
+    stats["line_seconds"] = t.render.lineSeconds;
+    stats["primary_rays"] = t.render.primaryRays;
+    stats["shadow_rays"] = t.render.shadowRays;
+    stats["line_rays"] = t.render.lineRays;
+    stats["triangles"] = t.triangles;
+    stats["instances"] = t.instances;
+}
+
 py::array renderScene(const PyScene& s, const std::string& backend, int threads, const py::object& progress, const py::object& cancel,
-                      bool clampSamples, const py::object& shaders) {
+                      bool clampSamples, const py::object& shaders, const py::object& statsOut) {
     const std::string what = echoed(s.scene.source) + ": render";
     if (backend != "trace" && backend != "raster")
         throw py::value_error(what + ": backend '" + echoed(backend) + "': expected 'trace' or 'raster'");
     checkThreads(threads, what);
     const bool raster = backend == "raster";
     const RasterOptions rasterSettings = rasterOptions(shaders);
+    if (!statsOut.is_none() && !py::isinstance<py::dict>(statsOut)) throw py::type_error(what + ": stats: expected None or a dict to fill");
     const Scene scene = s.scene;
     BackgroundWork background(progress, cancel, what);
     Image image;
+    TraceStats stats;
+    double validateSeconds = 0.0;
     background.run([&] {
+        const auto start = std::chrono::steady_clock::now();
         validateScene(scene);
+        validateSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (raster) {
             image = renderRaster(scene, rasterSettings);
             return;
@@ -58,8 +85,12 @@ py::array renderScene(const PyScene& s, const std::string& backend, int threads,
         options.clampSamples = clampSamples;
         options.progress = background.progressSink();
         options.cancel = background.cancelFlag();
-        image = render(scene, traced, options);
+        image = render(scene, traced, options, &stats.render);
+        stats.buildSeconds = traced.buildSeconds();
+        stats.triangles = traced.triangleCount();
+        stats.instances = traced.instanceCount();
     });
+    fillStats(statsOut, stats, validateSeconds);
     return imageToArray(std::move(image));
 }
 
@@ -96,6 +127,7 @@ py::object compareScene(const PyScene& s, const py::object& outDir, int threads,
 void bindRender(py::module_& m) {
     m.def("render", &renderScene, py::arg("scene"), py::arg("backend") = "trace", py::arg("threads") = 0, py::arg("progress") = py::none(),
           py::arg("cancel") = py::none(), py::arg("clamp_samples") = true, py::arg("raster_shaders") = py::none(),
+          py::arg("stats") = py::none(),
           R"(Renders a scene and returns the image: a float32 NumPy array (height, width, 4), rows top-down,
 linear RGBA as the framebuffer holds it (alpha: coverage; the raster back end's is 1).
 
@@ -109,6 +141,8 @@ clamp_samples: clamp each sample to [0, 1] before averaging the samples of a pix
     render` does for 8-bit outputs (PNG); False keeps unclamped averages, as it does for EXR. Only
     scenes with samples > 1 differ.
 raster_shaders: for the raster back end, a folder with your own phong.vert and phong.frag.
+stats: None or a dict, filled (traced renders) with validate_seconds, build_seconds (the BVH),
+    render_seconds, line_seconds, primary_rays, shadow_rays, line_rays, triangles and instances.
 Raises celray.Error with celray's one-line message for an invalid scene.)");
     m.def("compare", &compareScene, py::arg("scene"), py::arg("out_dir") = py::none(), py::arg("threads") = 0,
           py::arg("progress") = py::none(), py::arg("cancel") = py::none(), py::arg("raster_shaders") = py::none(),
