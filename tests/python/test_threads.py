@@ -1,5 +1,6 @@
 """Rendering releases the GIL; progress and cancel are bridged to the calling thread."""
 import os
+import signal
 import threading
 import time
 import unittest
@@ -127,6 +128,14 @@ class Threads(unittest.TestCase):
             t.join()
         for r in results:
             self.assertTrue(np.array_equal(r, expected))
+
+    def test_ctrl_c_stops_a_render(self):
+        scene = big_scene()
+        timer = threading.Timer(0.05, os.kill, args=(os.getpid(), signal.SIGINT))
+        timer.start()
+        with self.assertRaises(KeyboardInterrupt):
+            celray.render(scene)
+        timer.join()
 
     def test_stats(self):
         scene = celray.load_scene(DEFAULT_SCENE, width=320, height=180)
