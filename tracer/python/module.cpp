@@ -32,13 +32,14 @@ Rendering releases the GIL.)";
         throw py::import_error(std::string("celray needs NumPy (Debian: python3-numpy) for this Python: ") + e.what());
     }
 
-    static py::exception<celray::Error> error(m, "Error", PyExc_Exception);
-    error.doc() = "What a user got wrong (a file, a value, a cancelled render): str(e) is celray's one-line message.";
+    // Leaked on purpose: a static py::object would be released after the interpreter has finalised.
+    static auto* error = new py::exception<celray::Error>(m, "Error", PyExc_Exception);
+    error->doc() = "What a user got wrong (a file, a value, a cancelled render): str(e) is celray's one-line message.";
     py::register_exception_translator([](std::exception_ptr p) {
         try {
             if (p) std::rethrow_exception(p);
         } catch (const celray::Error& e) {
-            error(e.what());
+            (*error)(e.what());
         }
     });
     const py::object warning = py::reinterpret_steal<py::object>(
