@@ -32,7 +32,8 @@ find_package(TBB REQUIRED)
 find_package(embree 3.13 REQUIRED)
 # Debian's OpenImageIO config names /usr/include/opencv4 as an include folder even when OpenCV's
 # headers are not installed, which CMake rejects; celray uses no OpenCV, so the imported target is
-# built from the library files instead.
+# built from the library files instead. Only the image module (toon/image) links it: it is loaded
+# with dlopen when a run needs a format other than PNG, never at start-up.
 find_path(OIIO_INCLUDE_DIR OpenImageIO/imageio.h REQUIRED)
 find_library(OIIO_LIBRARY OpenImageIO REQUIRED)
 find_library(OIIO_UTIL_LIBRARY OpenImageIO_Util REQUIRED)

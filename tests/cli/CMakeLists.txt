@@ -11,3 +11,6 @@ celray_test(lines_options_test SOURCES lines_options_test.cpp LIBS celray_image 
 celray_test(thread_count_test SOURCES thread_count_test.cpp)
 # Cameras that once aborted in Embree, through render and compare (issue 15).
 celray_test(extreme_camera_commands_test SOURCES extreme_camera_commands_test.cpp)
+# Start-up without OpenImageIO: --version and PNG renders never load it, other formats load the image
+# module on demand, a missing module is one line.
+celray_test(startup_test SOURCES startup_test.cpp LIBS celray_image)

@@ -50,7 +50,9 @@ TEST(BenchCommand, RunsATinySeriesAndWritesTheTableCsvAndPlot) {
     const auto result = celray::testing::runCelray("bench --series 1k,4k --size 96x54 --repeat 1 --setup-repeat 1 --csv " + csv +
                                                    " --plot " + png + " --meshes " + dir.path());
     ASSERT_EQ(result.exitCode, 0) << result.output;
-    for (const char* row : {"render / limit", "intersect1 / intersect16", "raster frame", "peak RSS", "load + normals + bvh"})
+    for (const char* row : {"render / limit", "intersect1 / intersect16", "raster frame", "peak RSS", "load + normals + bvh",
+                            "start-up: celray --version (ms)", "start-up: to the first traced ray (ms)", "image write: PNG (ms)",
+                            "image write: PNG, RGB8 (MB/s)", "image write: EXR, first: module (ms)"})
         EXPECT_NE(result.output.find(row), std::string::npos) << row << "\n" << result.output;
     const std::string table = readAll(csv);
     std::istringstream lines(table);

@@ -120,9 +120,9 @@ TEST(UsageErrors, HelpAndVersionExitZero) {
     const Outcome version = runCelray("--version");
     EXPECT_EQ(version.exitCode, 0) << version.output;
     const auto lines = version.lines();
-    ASSERT_EQ(lines.size(), 2u) << version.output;
+    ASSERT_EQ(lines.size(), 3u) << version.output;  // celray, the libraries, what is loaded only when needed
     EXPECT_EQ(lines[0], std::string("celray ") + celray::version());
-    for (const char* library : {"Embree 3.", "OpenImageIO 2.", "OpenMesh ", "oneTBB 20"})
+    for (const char* library : {"Embree 3.", "OpenImageIO 2.", "OpenMesh ", "oneTBB 20", "libspng 0."})
         EXPECT_NE(lines[1].find(library), std::string::npos) << library << " in: " << lines[1];
 }
 

@@ -45,30 +45,33 @@ void writeAtomically(const std::string& target, const std::function<void(const s
     }
 }
 
-void writeTextFile(const std::string& path, const std::string& text) {
-    writeAtomically(path, [&](const std::string& temporary) {
-        // Plain POSIX calls, so that every failure keeps its reason (errno) for the message.
-        const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-        if (fd < 0) throw fileError(path, "cannot write (" + reasonOf(errno) + ")");
-        std::size_t done = 0;
-        while (done < text.size()) {
-            errno = 0;
-            const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-            if (n < 0 && errno == EINTR) continue;
-            if (n <= 0) {
-                const std::string reason = reasonOf(errno);
-                ::close(fd);
-                throw fileError(path, "write failed (" + reason + ")");
-            }
-            done += std::size_t(n);
-        }
-        if (::fsync(fd) != 0) {
+void writeWholeFile(const std::string& target, const std::string& file, const void* data, std::size_t size) {
+    // Plain POSIX calls, so that every failure keeps its reason (errno) for the message.
+    const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd < 0) throw fileError(target, "cannot write (" + reasonOf(errno) + ")");
+    const char* bytes = static_cast<const char*>(data);
+    std::size_t done = 0;
+    while (done < size) {
+        errno = 0;
+        const ssize_t n = ::write(fd, bytes + done, size - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
             const std::string reason = reasonOf(errno);
             ::close(fd);
-            throw fileError(path, "write failed (" + reason + ")");
+            throw fileError(target, "write failed (" + reason + ")");
         }
-        if (::close(fd) != 0) throw fileError(path, "write failed (" + reasonOf(errno) + ")");
-    });
+        done += std::size_t(n);
+    }
+    if (::fsync(fd) != 0) {
+        const std::string reason = reasonOf(errno);
+        ::close(fd);
+        throw fileError(target, "write failed (" + reason + ")");
+    }
+    if (::close(fd) != 0) throw fileError(target, "write failed (" + reasonOf(errno) + ")");
+}
+
+void writeTextFile(const std::string& path, const std::string& text) {
+    writeAtomically(path, [&](const std::string& temporary) { writeWholeFile(path, temporary, text.data(), text.size()); });
 }
 
 }  // namespace celray

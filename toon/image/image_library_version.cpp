@@ -1,12 +1,21 @@
 #include "toon/image/image_library_version.hpp"
 
-#include <OpenImageIO/imageio.h>
+// The version header only (it includes nothing and declares no function): the OpenImageIO
+// libraries themselves are linked by the image module alone.
+#include <OpenImageIO/oiioversion.h>
+
+#include "toon/image/image_library.hpp"
 
 namespace celray {
 
 std::string openImageIOVersion() {
-    const int v = OIIO::openimageio_version();  // 10000 * major + 100 * minor + patch
-    return std::to_string(v / 10000) + "." + std::to_string(v / 100 % 100) + "." + std::to_string(v % 100);
+    if (imageLibraryLoaded()) return imageLibrary("OpenImageIO").version();
+    return OIIO_VERSION_STRING;
+}
+
+std::string openImageIOVersionNote() {
+    if (imageLibraryLoaded()) return "OpenImageIO: loaded from " + imageLibraryPath();
+    return "OpenImageIO: the headers' version; the library is loaded only to read or write formats other than PNG";
 }
 
 }  // namespace celray

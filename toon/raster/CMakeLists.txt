@@ -2,9 +2,10 @@
 # context (Mesa's surfaceless platform, or the EGL device platform where a GPU driver is present).
 # It shares the Scene, meshes, normals and matrices with the tracer; only "rays -> hit" differs.
 #
-# Only libEGL is linked: every GL entry point is loaded through eglGetProcAddress (gl_functions.hpp),
-# so neither libGL (GLX, X11) nor libOpenGL is needed. Headers: libegl-dev and libgl-dev.
-find_library(CELRAY_EGL_LIBRARY EGL REQUIRED)
+# Nothing GL is linked: libEGL.so.1 is opened with dlopen by the first raster context
+# (egl_library.hpp), so render, info and --version never map it, and every GL entry point is
+# loaded through eglGetProcAddress (gl_functions.hpp), so neither libGL (GLX, X11) nor libOpenGL
+# is needed. Headers: libegl-dev and libgl-dev.
 find_path(CELRAY_EGL_INCLUDE_DIR EGL/egl.h REQUIRED)
 find_path(CELRAY_GLCOREARB_INCLUDE_DIR GL/glcorearb.h REQUIRED)
 
@@ -23,6 +24,7 @@ add_custom_command(
     VERBATIM)
 
 celray_library(celray_raster
+    egl_library.cpp
     gl_functions.cpp
     headless_context.cpp
     shader_sources.cpp
@@ -33,4 +35,4 @@ celray_library(celray_raster
     ${CELRAY_EMBEDDED_SHADERS})
 # GL and EGL headers stay private: nothing above this folder sees them.
 target_include_directories(celray_raster SYSTEM PRIVATE ${CELRAY_GLCOREARB_INCLUDE_DIR} ${CELRAY_EGL_INCLUDE_DIR})
-target_link_libraries(celray_raster PUBLIC celray_scene celray_image PRIVATE ${CELRAY_EGL_LIBRARY})
+target_link_libraries(celray_raster PUBLIC celray_scene celray_image PRIVATE ${CMAKE_DL_LIBS})

@@ -6,6 +6,7 @@
 #include <EGL/egl.h>
 
 #include <celray/error.hpp>
+#include "toon/raster/egl_library.hpp"
 
 namespace celray::raster {
 
@@ -25,7 +26,7 @@ const char* glErrorName(GLenum code) {
 
 void GlFunctions::load() {
 #define CELRAY_GL_LOAD(type, name)                                                            \
-    name = reinterpret_cast<type>(eglGetProcAddress("gl" #name));                             \
+    name = reinterpret_cast<type>(egl().GetProcAddress("gl" #name));                             \
     if (!name) throw Error("opengl: gl" #name " is not provided by the driver (OpenGL 3.3 core is needed)");
     CELRAY_GL_FUNCTIONS(CELRAY_GL_LOAD)
 #undef CELRAY_GL_LOAD

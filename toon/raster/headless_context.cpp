@@ -10,6 +10,7 @@
 #include <EGL/eglext.h>
 
 #include <celray/error.hpp>
+#include "toon/raster/egl_library.hpp"
 
 namespace celray::raster {
 
@@ -38,7 +39,7 @@ const char* eglErrorName(EGLint code) {
 
 // An EGL failure as "<call>: EGL_BAD_MATCH (0x3009)".
 std::string eglFailure(const char* call) {
-    const EGLint code = eglGetError();
+    const EGLint code = egl().GetError();
     char hex[16];
     std::snprintf(hex, sizeof hex, "0x%04X", unsigned(code));
     return std::string(call) + ": " + eglErrorName(code) + " (" + hex + ")";
@@ -63,7 +64,7 @@ bool acquireDisplay(EGLDisplay display, std::string& error) {
     std::lock_guard<std::mutex> lock(displayMutex);
     if (initialisedDisplays.count(display)) return true;
     EGLint major = 0, minor = 0;
-    if (!eglInitialize(display, &major, &minor)) {
+    if (!egl().Initialize(display, &major, &minor)) {
         error = eglFailure("eglInitialize");
         return false;
     }
@@ -81,13 +82,13 @@ struct Candidate {
 // surfaceless platform gives) only when EGL devices were asked for explicitly.
 std::vector<Candidate> deviceCandidates(bool includeSoftware, std::vector<std::string>& notes) {
     std::vector<Candidate> hardware, software;
-    const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    const char* client = egl().QueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (!hasExtension(client, "EGL_EXT_platform_device") || !hasExtension(client, "EGL_EXT_device_enumeration")) {
         notes.push_back("EGL device platform: not offered by this EGL (no EGL_EXT_platform_device)");
         return {};
     }
-    auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-    auto queryDeviceString = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
+    auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(egl().GetProcAddress("eglQueryDevicesEXT"));
+    auto queryDeviceString = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(egl().GetProcAddress("eglQueryDeviceStringEXT"));
     if (!queryDevices || !queryDeviceString) {
         notes.push_back("EGL device platform: eglQueryDevicesEXT is missing");
         return {};
@@ -115,12 +116,12 @@ HeadlessContext::HeadlessContext(GlPlatform platform) {
     std::vector<Candidate> candidates;
     if (platform != GlPlatform::Surfaceless) candidates = deviceCandidates(platform == GlPlatform::Device, notes);
     if (platform != GlPlatform::Device) {
-        if (hasExtension(eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS), "EGL_MESA_platform_surfaceless"))
+        if (hasExtension(egl().QueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS), "EGL_MESA_platform_surfaceless"))
             candidates.push_back({"surfaceless", EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY});
         else
             notes.push_back("surfaceless: not offered by this EGL (no EGL_MESA_platform_surfaceless; install libegl-mesa0)");
     }
-    auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(egl().GetProcAddress("eglGetPlatformDisplayEXT"));
 
     for (const Candidate& candidate : candidates) {
         auto fail = [&](const std::string& what) { notes.push_back(candidate.name + ": " + what); };
@@ -129,38 +130,38 @@ HeadlessContext::HeadlessContext(GlPlatform platform) {
         if (display == EGL_NO_DISPLAY) { fail(eglFailure("eglGetPlatformDisplayEXT")); continue; }
         std::string error;
         if (!acquireDisplay(display, error)) { fail(error); continue; }
-        if (!eglBindAPI(EGL_OPENGL_API)) { fail(eglFailure("eglBindAPI(EGL_OPENGL_API)")); continue; }
+        if (!egl().BindAPI(EGL_OPENGL_API)) { fail(eglFailure("egl().BindAPI(EGL_OPENGL_API)")); continue; }
 
-        const char* extensions = eglQueryString(display, EGL_EXTENSIONS);
+        const char* extensions = egl().QueryString(display, EGL_EXTENSIONS);
         EGLConfig config = EGL_NO_CONFIG_KHR;
         const bool surfaceless = hasExtension(extensions, "EGL_KHR_surfaceless_context");
         if (!surfaceless || !hasExtension(extensions, "EGL_KHR_no_config_context")) {
             const EGLint configAttributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
                                                EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_NONE};
             EGLint found = 0;
-            if (!eglChooseConfig(display, configAttributes, &config, 1, &found) || found == 0) {
+            if (!egl().ChooseConfig(display, configAttributes, &config, 1, &found) || found == 0) {
                 fail(found == 0 ? "eglChooseConfig: no OpenGL pbuffer config" : eglFailure("eglChooseConfig"));
                 continue;
             }
         }
         const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
                                             EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-        EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttributes);
-        if (context == EGL_NO_CONTEXT) { fail(eglFailure("eglCreateContext(OpenGL 3.3 core)")); continue; }
+        EGLContext context = egl().CreateContext(display, config, EGL_NO_CONTEXT, contextAttributes);
+        if (context == EGL_NO_CONTEXT) { fail(eglFailure("egl().CreateContext(OpenGL 3.3 core)")); continue; }
         EGLSurface surface = EGL_NO_SURFACE;
         if (!surfaceless) {
             const EGLint pbufferAttributes[] = {EGL_WIDTH, 1, EGL_HEIGHT, 1, EGL_NONE};
-            surface = eglCreatePbufferSurface(display, config, pbufferAttributes);
+            surface = egl().CreatePbufferSurface(display, config, pbufferAttributes);
             if (surface == EGL_NO_SURFACE) {
                 fail(eglFailure("eglCreatePbufferSurface"));
-                eglDestroyContext(display, context);
+                egl().DestroyContext(display, context);
                 continue;
             }
         }
-        if (!eglMakeCurrent(display, surface, surface, context)) {
+        if (!egl().MakeCurrent(display, surface, surface, context)) {
             fail(eglFailure("eglMakeCurrent"));
-            if (surface != EGL_NO_SURFACE) eglDestroySurface(display, surface);
-            eglDestroyContext(display, context);
+            if (surface != EGL_NO_SURFACE) egl().DestroySurface(display, surface);
+            egl().DestroyContext(display, context);
             continue;
         }
         display_ = display;
@@ -198,18 +199,18 @@ HeadlessContext::~HeadlessContext() { release(); }
 
 void HeadlessContext::release() {
     if (!context_) return;
-    if (eglGetCurrentContext() == context_) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    if (surface_) eglDestroySurface(display_, surface_);
-    eglDestroyContext(display_, context_);
+    if (egl().GetCurrentContext() == context_) egl().MakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (surface_) egl().DestroySurface(display_, surface_);
+    egl().DestroyContext(display_, context_);
     context_ = nullptr;
 }
 
 void HeadlessContext::makeCurrent() const {
     // The bound client API is per thread and eglGetCurrentContext answers for it.
-    if (!eglBindAPI(EGL_OPENGL_API)) throw Error("opengl: " + eglFailure("eglBindAPI(EGL_OPENGL_API)"));
-    if (eglGetCurrentContext() == context_) return;
+    if (!egl().BindAPI(EGL_OPENGL_API)) throw Error("opengl: " + eglFailure("egl().BindAPI(EGL_OPENGL_API)"));
+    if (egl().GetCurrentContext() == context_) return;
     auto surface = static_cast<EGLSurface>(surface_);
-    if (!eglMakeCurrent(display_, surface, surface, context_)) throw Error("opengl: " + eglFailure("eglMakeCurrent"));
+    if (!egl().MakeCurrent(display_, surface, surface, context_)) throw Error("opengl: " + eglFailure("eglMakeCurrent"));
 }
 
 }  // namespace celray::raster

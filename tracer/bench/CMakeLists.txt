@@ -7,5 +7,6 @@ celray_library(celray_bench
     raster_frame.cpp
     bench_case.cpp
     build_matrix.cpp
-    bench_report.cpp)
+    bench_report.cpp
+    startup_bench.cpp)
 target_link_libraries(celray_bench PUBLIC celray_embree celray_scene PRIVATE celray_raster TBB::tbb)

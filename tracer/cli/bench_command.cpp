@@ -12,6 +12,7 @@
 #include "tracer/bench/bench_report.hpp"
 #include "tracer/bench/bench_series.hpp"
 #include "tracer/bench/build_matrix.hpp"
+#include "tracer/bench/startup_bench.hpp"
 #include "tracer/cli/command_support.hpp"
 #include "tracer/cli/usage_error.hpp"
 #include <celray/image_file.hpp>
@@ -39,6 +40,7 @@ struct BenchArguments {
     bool noRaster = false;
     bool recomputeNormals = false;
     bool explore = false;
+    bool noStartup = false;
     std::string csv = "bench.csv";
     std::string plot = "bench.png";
     std::string meshes;
@@ -120,6 +122,18 @@ std::string announcement(const std::vector<std::size_t>& counts, int width, int 
     return text;
 }
 
+// Start-up and image writing, beside the trace (tracer/bench/startup_bench.hpp): this program run
+// again from outside, and a render of the first case written to PNG and EXR.
+void printStartupRows(const BenchArguments& args, const std::string& firstCase) {
+    ProgressLine::show("bench: start-up and image writing");
+    int width = 0, height = 0;
+    if (!args.size.empty()) parseSize(args.size, width, height);
+    const bench::ScratchFolder scratch;
+    const bench::StartupRows rows = bench::measureStartup(std::filesystem::read_symlink("/proc/self/exe").string(), firstCase,
+                                                          width, height, scratch.path(), std::max(args.repeat, 5));
+    std::fputs(bench::formatStartupRows(rows).c_str(), stdout);
+}
+
 int runBench(const BenchArguments& args) {
     if (args.repeat < 1 || args.setupRepeat < 1) throw UsageError("--repeat and --setup-repeat must be at least 1");
     if (!args.plot.empty() && args.csv.empty()) throw UsageError("--plot needs the CSV (--csv)");  // before the work, not after it
@@ -189,6 +203,7 @@ int runBench(const BenchArguments& args) {
         ProgressLine::note(summary);
     }
     std::fputs(bench::formatTable(cases, args.scene.empty()).c_str(), stdout);
+    if (!args.noStartup) printStartupRows(effective, inputs.front().path);
     for (const bench::BenchCase& c : cases) {
         if (c.raster.available) {
             std::printf("raster: %s\n", c.raster.device.c_str());
@@ -231,6 +246,7 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
     command->add_flag("--no-raster", args->noRaster, "skip the raster frame");
     command->add_flag("--recompute-normals", args->recomputeNormals, "ignore normals stored in mesh files");
     command->add_flag("--explore", args->explore, "compare BVH build qualities and flags and Embree's traversal calls on one scene");
+    command->add_flag("--no-startup", args->noStartup, "skip the start-up and image-write rows");
     command->add_option("--csv", args->csv, "CSV output, one row per case (empty: none)");
     command->add_option("--plot", args->plot, "PNG plot of frame time against triangle count (empty: none)");
     command->add_option("--instances", args->instances,

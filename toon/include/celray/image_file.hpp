@@ -1,5 +1,7 @@
 #pragma once
-// Image files through OpenImageIO. Every write goes to a temporary file in the target folder that
+// Image files: PNG through libspng, every other format through OpenImageIO, which is loaded only
+// when a run reads or writes one (its own module, libcelray_oiio.so, installed beside libcelray;
+// without it those formats fail with one line naming it, and PNG still works). Every write goes to a temporary file in the target folder that
 // is renamed over the target only once it is complete, so a failed or interrupted write leaves the
 // previous file untouched and no partial file behind.
 #include <string>
@@ -14,7 +16,7 @@ namespace celray {
 // Every other format (.png, .tif, .jpg, ...) is written as 8-bit clamped, rounded values.
 bool isFloatFormat(const std::string& path);
 
-// Checks the extension names a format OpenImageIO can write and the folder exists and is writable,
+// Checks the extension names a format celray can write and the folder exists and is writable,
 // before any work. Throws Error("<path>: ...").
 void checkWritableImagePath(const std::string& path);
 
@@ -22,7 +24,7 @@ void checkWritableImagePath(const std::string& path);
 void writeImage(const Image& image, const std::string& path);
 void writeImage(const Image8& image, const std::string& path);
 
-// Reads any image OpenImageIO reads, converted to 8 bits per channel.
+// Reads a PNG, or any image OpenImageIO reads, converted to 8 bits per channel.
 Image8 readImage8(const std::string& path);
 
 }  // namespace celray

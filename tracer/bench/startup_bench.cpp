@@ -1,0 +1,127 @@
+#include "tracer/bench/startup_bench.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <celray/error.hpp>
+#include <celray/image_file.hpp>
+#include <celray/scene_file.hpp>
+#include <celray/trace.hpp>
+
+namespace celray::bench {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+struct ChildRun {
+    double seconds = 0.0;
+    double peakMiB = 0.0;
+};
+
+// fork + exec with output to /dev/null; wall time from before fork to after the wait, which is the
+// whole process as a shell sees it.
+ChildRun runChild(const std::vector<std::string>& arguments) {
+    std::vector<char*> argv;
+    for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    const Clock::time_point start = Clock::now();
+    const pid_t pid = ::fork();
+    if (pid < 0) throw Error("bench: cannot start " + arguments.front());
+    if (pid == 0) {
+        const int null = ::open("/dev/null", O_WRONLY);
+        ::dup2(null, 1);
+        ::dup2(null, 2);
+        ::execv(argv[0], argv.data());
+        ::_exit(127);
+    }
+    int status = 0;
+    struct rusage usage {};
+    while (::wait4(pid, &status, 0, &usage) < 0) {
+    }
+    ChildRun run;
+    run.seconds = secondsSince(start);
+    run.peakMiB = double(usage.ru_maxrss) / 1024.0;
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw Error("bench: " + arguments.front() + " " + arguments[1] + " failed");
+    return run;
+}
+
+TimingSummary timeWrites(const Image& image, const std::string& path, int repeat) {
+    std::vector<double> seconds;
+    for (int i = 0; i < repeat; ++i) {
+        const Clock::time_point start = Clock::now();
+        writeImage(image, path);
+        seconds.push_back(secondsSince(start));
+    }
+    return summarize(seconds);
+}
+
+}  // namespace
+
+StartupRows measureStartup(const std::string& celray, const std::string& scene, int width, int height,
+                           const std::string& folder, int repeat) {
+    StartupRows rows;
+    std::vector<double> version, peak, firstRay;
+    const std::string triangle = folder + "/startup_triangle.obj";
+    {
+        std::ofstream out(triangle);
+        out << "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n";
+    }
+    const std::string pixel = folder + "/startup_pixel.png";
+    for (int i = 0; i < repeat; ++i) {
+        const ChildRun v = runChild({celray, "--version"});
+        version.push_back(v.seconds);
+        peak.push_back(v.peakMiB);
+        firstRay.push_back(runChild({celray, "render", triangle, "--size", "1x1", "-o", pixel}).seconds);
+    }
+    rows.version = summarize(version);
+    rows.versionPeakMiB = summarize(peak).median;
+    rows.firstRay = summarize(firstRay);
+
+    SceneLoadOptions load;
+    load.width = width;
+    load.height = height;
+    const Image image = render(loadScene(scene, load));
+    rows.width = image.width;
+    rows.height = image.height;
+    const std::string png = folder + "/startup_write.png", exr = folder + "/startup_write.exr";
+    rows.pngWrite = timeWrites(image, png, repeat);
+    rows.pngBytes = double(std::filesystem::file_size(png));
+    rows.exrFirstSeconds = timeWrites(image, exr, 1).median;
+    rows.exrWrite = timeWrites(image, exr, repeat);
+    std::filesystem::remove(png);
+    std::filesystem::remove(exr);
+    std::filesystem::remove(pixel);
+    std::filesystem::remove(triangle);
+    return rows;
+}
+
+std::string formatStartupRows(const StartupRows& r) {
+    const double pixels = double(r.width) * double(r.height);
+    char text[1200];
+    std::snprintf(text, sizeof text,
+                  "%-36s %12.1f\n%-36s %12.1f\n%-36s %12.1f\n"
+                  "%-36s %12s\n%-36s %12.1f\n%-36s %12.0f\n%-36s %12.1f\n%-36s %12.1f\n%-36s %12.1f\n",
+                  "start-up: celray --version (ms)", r.version.median * 1e3,
+                  "  its peak RSS (MiB)", r.versionPeakMiB,
+                  "start-up: to the first traced ray (ms)", r.firstRay.median * 1e3,
+                  "image write: size", (std::to_string(r.width) + "x" + std::to_string(r.height)).c_str(),
+                  "image write: PNG (ms)", r.pngWrite.median * 1e3,
+                  "image write: PNG, RGB8 (MB/s)", pixels * 3.0 / r.pngWrite.median / 1e6,
+                  "image write: PNG file (KiB)", r.pngBytes / 1024.0,
+                  "image write: EXR, first: module (ms)", r.exrFirstSeconds * 1e3,
+                  "image write: EXR, then (ms)", r.exrWrite.median * 1e3);
+    return text;
+}
+
+}  // namespace celray::bench
