@@ -105,6 +105,11 @@ foreach(file IN LISTS sources)
       endif()
       if(DEFINED owner_${top} AND NOT folder STREQUAL owner_${top})
         violation(${file} ${shown} "${top} headers belong to ${owner_${top}} only")
+      elseif(top STREQUAL "OpenImageIO" AND NOT header STREQUAL "OpenImageIO/oiioversion.h"
+             AND NOT file MATCHES "^toon/image/oiio_[^/]*$")
+        # Only the image module (loaded on demand, toon/image/image_library.hpp) links OpenImageIO:
+        # its code is in toon/image/oiio_*.cpp; the rest of the folder sees the version header only.
+        violation(${file} ${shown} "OpenImageIO is the image module's (toon/image/oiio_*.cpp), elsewhere only <OpenImageIO/oiioversion.h>")
       endif()
     endif()
   endforeach()

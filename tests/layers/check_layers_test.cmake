@@ -16,6 +16,9 @@ write(toon/scene/tracer_public.cpp "#include <celray/trace.hpp>")
 write(toon/image/embree.cpp "#include <embree3/rtcore.h>")
 write(toon/include/celray/leak.hpp "#include \"toon/mesh/mesh_file_walk.hpp\"")
 write(tracer/include/celray/gl.hpp "#include <GL/glcorearb.h>")
+write(toon/image/oiio_module.cpp "#include <OpenImageIO/imageio.h>")
+write(toon/image/version.cpp "#include <OpenImageIO/oiioversion.h>")
+write(toon/image/image_file.cpp "#include <OpenImageIO/imageio.h>")
 write(examples/private.cpp "#include \"tracer/embree/embree_impl.hpp\"")
 execute_process(COMMAND ${CMAKE_COMMAND} -DROOT=${WORK} -P ${CHECK} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
 set(expected
@@ -26,7 +29,8 @@ set(expected
     "toon/include/celray/leak.hpp: includes \"toon/mesh/mesh_file_walk.hpp\": a public header includes only public headers"
     "tracer/include/celray/gl.hpp: includes <GL/glcorearb.h>: the public API shows only"
     "examples/private.cpp: includes \"tracer/embree/embree_impl.hpp\": examples use only the public headers"
-    "layers: 7 include(s) cross a layer the wrong way")
+    "toon/image/image_file.cpp: includes <OpenImageIO/imageio.h>: OpenImageIO is the image module's"
+    "layers: 8 include(s) cross a layer the wrong way")
 if(rc EQUAL 0)
   message(FATAL_ERROR "the check passed a tree with wrong includes:\n${out}")
 endif()
@@ -36,4 +40,4 @@ foreach(line IN LISTS expected)
     message(FATAL_ERROR "the check did not report: ${line}\nit said:\n${out}")
   endif()
 endforeach()
-message("layers check: all 7 wrong includes reported, and the good ones passed")
+message("layers check: all 8 wrong includes reported, and the good ones passed")

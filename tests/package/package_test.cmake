@@ -4,7 +4,7 @@
 #   OUT/quick_start scenes/default.json FOLDER
 # and that the public headers pull in no Embree, OpenGL/EGL, OpenMesh or OpenImageIO header.
 #
-#   cmake -DBUILD=<build> -DSOURCE=<source> -DWORK=<scratch> -DCXX=<compiler> -P package_test.cmake
+#   cmake -DBUILD=<build> -DSOURCE=<source> -DWORK=<scratch> -DCXX=<compiler> -DLIBDIR=<lib> -P package_test.cmake
 cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE ${WORK})
 set(prefix ${WORK}/prefix)
@@ -18,11 +18,25 @@ function(run what)
 endfunction()
 
 run("install" ${CMAKE_COMMAND} --install ${BUILD} --prefix ${prefix})
-foreach(installed bin/celray include/celray/celray.hpp lib/cmake/celray/celrayConfig.cmake)
+foreach(installed bin/celray include/celray/celray.hpp lib/cmake/celray/celrayConfig.cmake ${LIBDIR}/libcelray_oiio.so)
   if(NOT EXISTS ${prefix}/${installed})
     message(FATAL_ERROR "the install has no ${installed}")
   endif()
 endforeach()
+# The installed program finds the installed image module (bin/../lib), not the build tree's: an
+# EXR needs it, and the dynamic loader's record names the file it opened.
+file(MAKE_DIRECTORY ${WORK}/module)
+execute_process(COMMAND ${CMAKE_COMMAND} -E env LD_DEBUG=files ${prefix}/bin/celray render ${SOURCE}/scenes/default.json
+                        --size 32x18 -o ${WORK}/module/out.exr
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+file(REAL_PATH ${prefix}/${LIBDIR}/libcelray_oiio.so installed_module)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${WORK}/module/out.exr)
+  message(FATAL_ERROR "the installed celray could not write an EXR (${rc}):\n${out}")
+endif()
+string(FIND "${out}" "file=${installed_module}" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "the installed celray did not load the installed ${installed_module}:\n${out}")
+endif()
 if(EXISTS ${prefix}/include/tracer OR EXISTS ${prefix}/include/toon OR EXISTS ${prefix}/include/tests)
   message(FATAL_ERROR "the install exposes private headers under ${prefix}/include")
 endif()

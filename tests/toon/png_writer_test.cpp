@@ -1,6 +1,6 @@
-// PNG through libspng, without OpenImageIO: the pixels are those OpenImageIO's PNG writer stored
-// before (read back by OpenImageIO itself), the vectorised 8-bit conversion gives the scalar
-// reference's bytes, and only a format other than PNG loads the image module.
+// PNG through libspng, without OpenImageIO: the pixels are stored as given (for RGB and grey, what
+// OpenImageIO's PNG writer stored before, read back by OpenImageIO), the vectorised 8-bit conversion
+// gives the scalar reference's bytes, and only a format other than PNG loads the image module.
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -39,8 +39,11 @@ Framebuffer testImage(int width, int height) {
     return fb;
 }
 
+// The bytes as stored: OpenImageIO would otherwise premultiply a PNG's alpha on reading.
 Image8 readWithOpenImageIO(const std::string& path) {
-    auto in = OIIO::ImageInput::open(path);
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = OIIO::ImageInput::open(path, &config);
     EXPECT_TRUE(in) << path;
     Image8 image;
     if (!in) return image;
@@ -65,7 +68,7 @@ void writeWithOpenImageIO(const Image8& image, const std::string& path) {
 
 }  // namespace
 
-TEST(PngWriter, PixelsEqualThoseOfTheOpenImageIOWriterForEveryChannelCount) {
+TEST(PngWriter, StoresThePixelsGivenAndWhatOpenImageIOStoredForRgb) {
     TempDir dir;
     const Framebuffer fb = testImage(67, 45);
     for (int channels = 1; channels <= 4; ++channels) {
@@ -79,11 +82,16 @@ TEST(PngWriter, PixelsEqualThoseOfTheOpenImageIOWriterForEveryChannelCount) {
         EXPECT_EQ(a.width, 67);
         EXPECT_EQ(a.height, 45);
         EXPECT_TRUE(a.pixels == image.pixels) << channels << " channels: not the pixels written";
-        EXPECT_TRUE(a.pixels == b.pixels) << channels << " channels: not the pixels OpenImageIO's writer stores";
-        // celray's own reader (libspng) reads both alike.
-        const Image8 back = readImage8(theirs);
+        // celray's own reader (libspng) reads the bytes as stored.
+        const Image8 back = readImage8(ours);
         EXPECT_EQ(back.channels, channels);
         EXPECT_TRUE(back.pixels == image.pixels) << channels;
+        // Without alpha (every image celray itself writes is RGB) the files hold what OpenImageIO's
+        // writer stored. With alpha they differ on purpose: OpenImageIO's writer took the values as
+        // premultiplied and divided them by alpha; now they are stored as given, as the 8-bit
+        // framebuffer holds them.
+        if (channels == 1 || channels == 3) EXPECT_TRUE(a.pixels == b.pixels) << channels << " channels: not what OpenImageIO's writer stores";
+        else EXPECT_FALSE(a.pixels == b.pixels) << channels << " channels: the test image has partial alpha";
     }
 }
 

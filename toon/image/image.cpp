@@ -3,26 +3,40 @@
 #include <algorithm>
 #include <cstdint>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "toon/shading/toon_shading.hpp"
 
 namespace celray {
 
 namespace {
 
-// quantizeUnorm8 (toon/shading) in a branch-free form the compiler vectorises, byte for byte the
-// same (tests/toon/image_file_test holds them equal): NaN and values <= 0 give 0, values >= 1 give
-// 255, and adding then taking away 2^23 rounds a value in [0, 255] to the nearest integer, ties to
-// even, exactly as lrint does in the default rounding mode (at 2^23 a float's step is 1).
-inline std::uint8_t quantizeLane(float value) {
-    float scaled = value > 0.0f ? value * 255.0f : 0.0f;
-    scaled = value >= 1.0f ? 255.0f : scaled;
-    const float rounded = (scaled + 8388608.0f) - 8388608.0f;
-    return std::uint8_t(int(rounded));
-}
-
-// Whole RGBA pixels: `count` pixels of four floats to four bytes each (contiguous, so it vectorises).
+// Whole RGBA pixels: `count` pixels of four floats to four bytes each, byte for byte what
+// quantizeUnorm8 (toon/shading) gives (tests/toon/png_writer_test holds them equal). SSE2, part of
+// every x86-64 CPU, 16 values at a time: NaN and values <= 0 give 0 (the compare is false for NaN,
+// as in the scalar test), values >= 1 give 255, the rest value * 255 rounded by cvtps2dq in the
+// current rounding mode, as lrint rounds. The compiler does not vectorise the scalar form itself
+// (its branches on NaN-aware compares stay branches).
 void quantizeRgba(const float* in, std::uint8_t* out, std::size_t count) {
-    for (std::size_t k = 0; k < count * 4; ++k) out[k] = quantizeLane(in[k]);
+    const std::size_t values = count * 4;
+    std::size_t k = 0;
+#if defined(__SSE2__)
+    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f), top = _mm_set1_ps(255.0f);
+    const auto lane = [&](const float* p) {
+        const __m128 v = _mm_loadu_ps(p);
+        const __m128 scaled = _mm_and_ps(_mm_mul_ps(v, top), _mm_cmpgt_ps(v, zero));
+        const __m128 saturated = _mm_cmpge_ps(v, one);
+        return _mm_cvtps_epi32(_mm_or_ps(_mm_andnot_ps(saturated, scaled), _mm_and_ps(saturated, top)));
+    };
+    for (; k + 16 <= values; k += 16) {
+        const __m128i low = _mm_packs_epi32(lane(in + k), lane(in + k + 4));        // 0..255 fit int16
+        const __m128i high = _mm_packs_epi32(lane(in + k + 8), lane(in + k + 12));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(out + k), _mm_packus_epi16(low, high));
+    }
+#endif
+    for (; k < values; ++k) out[k] = quantizeUnorm8(in[k]);
 }
 
 }  // namespace

@@ -49,7 +49,7 @@ std::vector<std::string> moduleCandidates() {
     if (!holder.empty()) {
         const std::string folder = folderOf(holder);
         candidates.push_back(folder + "/" + kModuleName);
-        candidates.push_back(folder + "/" CELRAY_IMAGE_MODULE_FROM_PROGRAM "/" + kModuleName);  // bin/../lib
+        candidates.push_back(realPath(folder + "/" CELRAY_IMAGE_MODULE_FROM_PROGRAM) + "/" + kModuleName);  // bin/../lib
     }
     candidates.push_back(CELRAY_IMAGE_MODULE_BUILD_PATH);
     return candidates;
