@@ -1,17 +1,70 @@
 #include <celray/image.hpp>
 
+#include <algorithm>
+#include <cstdint>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "toon/shading/toon_shading.hpp"
 
 namespace celray {
+
+namespace {
+
+// Whole RGBA pixels: `count` pixels of four floats to four bytes each, byte for byte what
+// quantizeUnorm8 (toon/shading) gives (tests/toon/png_writer_test holds them equal). SSE2, part of
+// every x86-64 CPU, 16 values at a time: NaN and values <= 0 give 0 (the compare is false for NaN,
+// as in the scalar test), values >= 1 give 255, the rest value * 255 rounded by cvtps2dq in the
+// current rounding mode, as lrint rounds. The compiler does not vectorise the scalar form itself
+// (its branches on NaN-aware compares stay branches).
+void quantizeRgba(const float* in, std::uint8_t* out, std::size_t count) {
+    const std::size_t values = count * 4;
+    std::size_t k = 0;
+#if defined(__SSE2__)
+    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f), top = _mm_set1_ps(255.0f);
+    const auto lane = [&](const float* p) {
+        const __m128 v = _mm_loadu_ps(p);
+        const __m128 scaled = _mm_and_ps(_mm_mul_ps(v, top), _mm_cmpgt_ps(v, zero));
+        const __m128 saturated = _mm_cmpge_ps(v, one);
+        return _mm_cvtps_epi32(_mm_or_ps(_mm_andnot_ps(saturated, scaled), _mm_and_ps(saturated, top)));
+    };
+    for (; k + 16 <= values; k += 16) {
+        const __m128i low = _mm_packs_epi32(lane(in + k), lane(in + k + 4));        // 0..255 fit int16
+        const __m128i high = _mm_packs_epi32(lane(in + k + 8), lane(in + k + 12));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(out + k), _mm_packus_epi16(low, high));
+    }
+#endif
+    for (; k < values; ++k) out[k] = quantizeUnorm8(in[k]);
+}
+
+}  // namespace
 
 Image8 toImage8(const Image& image, int channels) {
     Image8 out;
     out.width = image.width;
     out.height = image.height;
     out.channels = channels;
-    out.pixels.resize(std::size_t(out.width) * std::size_t(out.height) * std::size_t(channels));
-    for (std::size_t i = 0; i < image.color.size(); ++i)
-        for (int c = 0; c < channels; ++c) out.pixels[i * channels + c] = quantizeUnorm8(image.color[i][c]);
+    const std::size_t pixels = image.color.size();
+    out.pixels.resize(pixels * std::size_t(channels));
+    if (pixels == 0) return out;
+    const float* in = &image.color.data()->x;
+    if (channels == 4) {
+        quantizeRgba(in, out.pixels.data(), pixels);
+        return out;
+    }
+    // Fewer channels: a block of RGBA bytes at a time (it stays in the L1 cache), then the first
+    // `channels` of each.
+    constexpr std::size_t kBlock = 1024;
+    std::uint8_t rgba[kBlock * 4];
+    for (std::size_t first = 0; first < pixels; first += kBlock) {
+        const std::size_t n = std::min(kBlock, pixels - first);
+        quantizeRgba(in + first * 4, rgba, n);
+        std::uint8_t* dst = out.pixels.data() + first * std::size_t(channels);
+        for (std::size_t i = 0; i < n; ++i)
+            for (int c = 0; c < channels; ++c) dst[i * std::size_t(channels) + std::size_t(c)] = rgba[i * 4 + std::size_t(c)];
+    }
     return out;
 }
 
