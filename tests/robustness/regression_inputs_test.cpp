@@ -29,7 +29,10 @@ namespace {
 const std::map<std::string, std::string> kExpected = {
     {"corner_without_vertex.obj", "face corner '/6"},  // aborted on OpenMesh's assertion
     {"overflowing_normal.off", ""},                    // gave NaN vertex normals
-    {"beyond_trace_range.obj", "celray traces geometry within"},  // aborted on Embree's ray assertion
+    // aborted on Embree's ray assertion; celray's OBJ reader refuses its corrupt face corner first,
+    // so the same huge vertex without the corruption keeps the range check covered
+    {"beyond_trace_range.obj", "line 15: face corner '6??4': '6??4' is not an index"},
+    {"beyond_trace_range_clean.obj", "celray traces geometry within"},
     {"number_overflow.json", "malformed JSON: number overflow"},   // escaped as a bare nlohmann exception
     {"ply_header_without_end.ply", "has no end_header line"},      // OpenMesh's header loop never ended
     {"off_count_overflow.off", "is out of range for a count"},     // read for minutes, then ran out of memory

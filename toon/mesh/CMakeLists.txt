@@ -7,11 +7,14 @@ celray_library(celray_mesh
     mesh_file_off.cpp
     mesh_file_ply.cpp
     ply_header.cpp
-    mesh_file_obj.cpp
+    obj_parse.cpp
+    obj_corners.cpp
+    obj_materials.cpp
+    obj_mesh_file.cpp
     vertex_normals.cpp
     mesh_topology.cpp
     vertex_weld.cpp
     mesh_info.cpp
     procedural_meshes.cpp
     mesh_library_version.cpp)
-target_link_libraries(celray_mesh PUBLIC celray_base glm::glm PRIVATE OpenMeshCore TBB::tbb)
+target_link_libraries(celray_mesh PUBLIC celray_base glm::glm PRIVATE OpenMeshCore TBB::tbb tinyobjloader::tinyobjloader)

@@ -113,6 +113,5 @@ struct FaceMaterials;
 // properties, without them), or "" to read the file as it is.
 std::string checkPlyStructure(const char* data, std::size_t size, const Fail& fail, FaceMaterials* materials);
 void checkOffStructure(const char* data, std::size_t size, const Fail& fail);
-void checkObjStructure(const char* data, std::size_t size, const std::string& path, const Fail& fail, FaceMaterials* materials);
 
 }  // namespace celray

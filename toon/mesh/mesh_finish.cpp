@@ -17,8 +17,12 @@ bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y
 std::string count(std::size_t n, const char* what) { return std::to_string(n) + " " + what; }
 
 // File normals kept bit for bit where they are unit length; the rest repaired or all recomputed.
-void takeNormals(MeshArrays& arrays, const std::string& name, const MeshLoadOptions& options, TriangleMesh& mesh,
-                 LoadedMesh& result) {
+void takeNormals(MeshArrays& arrays, const std::string& name, const MeshLoadOptions& options, const MeshInput& input,
+                 TriangleMesh& mesh, LoadedMesh& result) {
+    if (input.normalsComputed && !arrays.normals.empty()) {
+        mesh.normals = std::move(arrays.normals);
+        return;
+    }
     if (arrays.normals.empty() || options.recomputeNormals) {
         mesh.normals = computeVertexNormals(arrays.positions, arrays.triangles);
         return;
@@ -113,7 +117,7 @@ LoadedMesh finishMesh(MeshArrays arrays, const std::string& name, const MeshLoad
     result.readSeconds = secondsSince(input.readStart);
 
     const auto normalStart = std::chrono::steady_clock::now();
-    takeNormals(arrays, name, options, *mesh, result);
+    takeNormals(arrays, name, options, input, *mesh, result);
     mesh->positions = std::move(arrays.positions);
     mesh->triangles = std::move(tris);
     // All slot 0 says no more than no slots, and the back ends take their fast path for the latter.

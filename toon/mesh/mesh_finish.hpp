@@ -15,6 +15,9 @@ namespace celray {
 struct MeshInput {
     std::size_t faces = 0;                   // polygons as the source had them (0: the triangles)
     std::size_t repeatedIndexTriangles = 0;  // dropped by the reader already (a corner repeated)
+    // The reader computed the normals by the same rule, from the surface before it split vertices
+    // (an OBJ split by texture coordinates only): kept, also for --recompute-normals.
+    bool normalsComputed = false;
     std::chrono::steady_clock::time_point readStart = std::chrono::steady_clock::now();
 };
 

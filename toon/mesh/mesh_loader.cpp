@@ -20,6 +20,7 @@
 #include "toon/base/input_file.hpp"
 #include "toon/mesh/mesh_file_check.hpp"
 #include "toon/mesh/mesh_finish.hpp"
+#include "toon/mesh/obj_parse.hpp"
 #include "toon/base/timing.hpp"
 #include "toon/base/paths.hpp"
 
@@ -213,6 +214,9 @@ LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
     requireReadableFile(path, "mesh");
     if (!isMeshFile(path))
         throw fileError(path, "unknown mesh format \"" + lowerExtension(path) + "\" (celray reads .obj, .ply, .off, .stl)");
+
+    // OBJ has celray's own reader (per-corner normals, texture coordinates, MTL materials).
+    if (lowerExtension(path) == ".obj") return loadObjMesh(path, options, start);
 
     // Refuses files whose declared counts the readers would loop or allocate on without bound.
     FaceMaterials faceMaterials;
