@@ -260,3 +260,13 @@ TEST(BareMeshWarnings, WellFramedMeshAndBundledScenesGetNone) {
         EXPECT_FALSE(mentions(r, "warning")) << r.output;
     }
 }
+
+TEST(BareMeshWarnings, AnObjWithAMissingMtlRendersWithAWarning) {
+    TempDir dir;
+    writeText(dir.file("m.obj"), "mtllib gone.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n");
+    const Outcome r = runCelray("render " + dir.file("m.obj") + " -o " + dir.file("m.png") + " --size 32x24");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find(dir.file("m.obj") + ": mtllib gone.mtl: No such file or directory; default materials used"), std::string::npos)
+        << r.output;
+    EXPECT_TRUE(fileExists(dir.file("m.png")));
+}

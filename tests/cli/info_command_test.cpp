@@ -136,3 +136,26 @@ TEST(InfoCommand, ACreaseAngleOutOfRangeIsAUsageError) {
     EXPECT_EQ(missing.lines(), (std::vector<std::string>{"celray: info: the mesh argument is required", "try: celray info --help"}))
         << missing.output;
 }
+
+TEST(InfoCommand, ListsAnObjsMaterialsAndTextureCoordinates) {
+    TempDir dir;
+    writeText(dir.file("m.mtl"), "newmtl red\nKd 1 0 0\nmap_Kd red.png\nnewmtl blue\nKd 0 0 1\n");
+    writeText(dir.file("m.obj"), "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\n"
+                                 "usemtl red\nf 1/1 2/2 3/3\nusemtl blue\nf 2/2 4/4 3/3\n");
+    const Outcome r = runCelray("info " + dir.file("m.obj"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(hasLine(r, "texture coordinates yes")) << r.output;
+    EXPECT_TRUE(hasLine(r, "materials           2")) << r.output;
+    EXPECT_TRUE(hasLine(r, "  0 red: Kd 1 0 0, texture " + dir.file("red.png"))) << r.output;
+    EXPECT_TRUE(hasLine(r, "  1 blue: Kd 0 0 1")) << r.output;
+    const nlohmann::json info = infoJson(dir.file("m.obj"));
+    EXPECT_EQ(info["textureCoordinates"], true);
+    ASSERT_EQ(info["materials"].size(), 2u);
+    EXPECT_EQ(info["materials"][1]["name"], "blue");
+    EXPECT_EQ(info["materials"][0]["texture"], dir.file("red.png"));
+
+    writeText(dir.file("plain.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    const Outcome plain = runCelray("info " + dir.file("plain.obj"));
+    EXPECT_TRUE(hasLine(plain, "texture coordinates no")) << plain.output;
+    EXPECT_TRUE(hasLine(plain, "materials           0 (the scene's material is used)")) << plain.output;
+}

@@ -38,7 +38,15 @@ std::string number(double value) {
 
 std::string point(const glm::vec3& p) { return number(p.x) + " " + number(p.y) + " " + number(p.z); }
 
-void printText(const std::string& file, const MeshInfo& info) {
+std::string colour(const glm::vec3& c) { return number(c.r) + " " + number(c.g) + " " + number(c.b); }
+
+// The slot's name as the file gives it ("" for faces before any usemtl, or a file without names).
+std::string slotName(const TriangleMesh& mesh, std::size_t slot) {
+    if (slot < mesh.materialNames.size() && !mesh.materialNames[slot].empty()) return mesh.materialNames[slot];
+    return "(slot " + std::to_string(slot) + ")";
+}
+
+void printText(const std::string& file, const MeshInfo& info, const TriangleMesh& mesh) {
     std::printf("file                %s\n", file.c_str());
     std::printf("vertices            %zu as stored, %zu welded by position\n", info.vertices, info.weldedVertices);
     std::printf("triangles           %zu\n", info.triangles);
@@ -51,10 +59,24 @@ void printText(const std::string& file, const MeshInfo& info) {
     std::printf("closed              %s\n", info.closed ? "yes" : "no");
     std::printf("signed volume       %s%s\n", number(info.signedVolume).c_str(), info.closed ? "" : " (not closed: not a volume)");
     std::printf("bounds              %s to %s\n", point(info.boundsMin).c_str(), point(info.boundsMax).c_str());
+    std::printf("texture coordinates %s\n", mesh.texcoords.empty() ? "no" : "yes");
+    std::printf("materials           %zu%s\n", mesh.fileMaterials.size(), mesh.fileMaterials.empty() ? " (the scene's material is used)" : "");
+    for (std::size_t slot = 0; slot < mesh.fileMaterials.size(); ++slot) {
+        const Material& m = mesh.fileMaterials[slot];
+        std::printf("  %zu %s: Kd %s%s%s\n", slot, slotName(mesh, slot).c_str(), colour(m.diffuseColor).c_str(),
+                    m.diffuseTexture.empty() ? "" : ", texture ", m.diffuseTexture.path.c_str());
+    }
 }
 
-void printJson(const std::string& file, const MeshInfo& info) {
+void printJson(const std::string& file, const MeshInfo& info, const TriangleMesh& mesh) {
     auto vec = [](const glm::vec3& p) { return nlohmann::ordered_json::array({p.x, p.y, p.z}); };
+    nlohmann::ordered_json materials = nlohmann::ordered_json::array();
+    for (std::size_t slot = 0; slot < mesh.fileMaterials.size(); ++slot) {
+        const Material& m = mesh.fileMaterials[slot];
+        materials.push_back({{"name", slot < mesh.materialNames.size() ? mesh.materialNames[slot] : std::string()},
+                             {"diffuseColor", vec(m.diffuseColor)},
+                             {"texture", m.diffuseTexture.path}});
+    }
     // In the order the text lists them.
     const nlohmann::ordered_json out = {
         {"file", file},
@@ -70,6 +92,8 @@ void printJson(const std::string& file, const MeshInfo& info) {
         {"closed", info.closed},
         {"signedVolume", info.signedVolume},
         {"bounds", {{"min", vec(info.boundsMin)}, {"max", vec(info.boundsMax)}}},
+        {"textureCoordinates", !mesh.texcoords.empty()},
+        {"materials", materials},
     };
     std::printf("%s\n", out.dump(2).c_str());
 }
@@ -86,7 +110,7 @@ int runInfo(const InfoArguments& args) {
     const auto start = std::chrono::steady_clock::now();
     const MeshInfo info = describeMesh(*loaded.mesh, args.creaseAngle);
     timer.add("topology", secondsSince(start));
-    if (args.json) printJson(args.mesh, info); else printText(args.mesh, info);
+    if (args.json) printJson(args.mesh, info, *loaded.mesh); else printText(args.mesh, info, *loaded.mesh);
     std::fflush(stdout);
     timer.print(args.verbose);
     return 0;
@@ -97,7 +121,7 @@ int runInfo(const InfoArguments& args) {
 void addInfoCommand(CLI::App& app, int& exitCode) {
     auto args = std::make_shared<InfoArguments>();
     CLI::App* command = app.add_subcommand(
-        "info", "print a mesh file's vertices, triangles, border, non-manifold and crease edges, closedness, volume and bounds");
+        "info", "print a mesh file's vertices, triangles, border, non-manifold and crease edges, closedness, volume, bounds, texture coordinates and materials");
     command->add_option("mesh", args->mesh, "mesh file (.obj .ply .off .stl)")->required();
     command->add_option("--crease-angle", args->creaseAngle,
                         "an edge is a crease where its two face normals differ by more than this, in degrees (default 30)");
