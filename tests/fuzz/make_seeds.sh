@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# Writes the fuzzers' seed corpora: make_seeds.sh SCENE_FOLDER MESH_FOLDER.
+# Writes the fuzzers' seed corpora: make_seeds.sh SCENE_FOLDER MESH_FOLDER [OBJ_FOLDER].
 # Scene seeds are the bundled scenes plus small hand-written ones; mesh seeds are a small file of
 # each format and variant the readers know, each prefixed with the byte that makes
 # fuzz_mesh_loader pick its extension (0 .obj, 1 .ply, 2 .off, 3 .stl).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
-scenes=$1 meshes=$2
+scenes=$1 meshes=$2 objs=${3:-}
 mkdir -p "$scenes" "$meshes"
 
 cp "$root"/scenes/*.json "$scenes"/
@@ -40,3 +40,14 @@ printf 'OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' | seed counts_on_header.off 0
 printf 'OFF BINARY\n\0\0\0\x03\0\0\0\x01\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x3f\x80\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x3f\x80\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\x01\0\0\0\x02' | seed big_endian.off 02
 printf 'solid t\n facet normal 0 0 1\n  outer loop\n   vertex nan 0 0\n   vertex 1 0 0\n   vertex 0 1 0\n  endloop\n endfacet\nendsolid t\n' | seed nan.stl 03
 { head -c 80 /dev/zero; printf '\x01\0\0\0'; printf '\0\0\0\0\0\0\0\0\0\0\x80\x3f'; printf '\0\0\0\0\0\0\0\0\0\0\0\0'; printf '\0\0\x80\x3f\0\0\0\0\0\0\0\0'; printf '\0\0\0\0\0\0\x80\x3f\0\0\0\0'; printf '\0\0'; } | seed binary.stl 03
+
+# fuzz_obj: an OBJ, then a NUL byte and the MTL file its "mtllib f.mtl" reads.
+if [ -n "$objs" ]; then
+  mkdir -p "$objs"
+  cube_obj='mtllib f.mtl\no cube\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nvn 0 0 -1\nvn 0 0 1\nvn 0 -1 0\nvn 1 0 0\nvn 0 1 0\nvn -1 0 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl red\nf 1/1/1 4/4/1 3/3/1 2/2/1\nf 5/1/2 6/2/2 7/3/2 8/4/2\nusemtl blue\nf 1//3 2//3 6//3 5//3\nf 2//4 3//4 7//4 6//4\ng top\ns 1\nf 3 4 8 7\nf -5/-4/-1 -8/-3/-1 -4/-2/-1 -1/-1/-1\n'
+  mtl='newmtl red\nKa 0.1 0 0\nKd 0.9 0.1 0.1\nKs 1 1 1\nNs 20\nd 0.5\nKe 0 0 0\nmap_Kd -clamp on tex/red.png\nnewmtl blue\nKd 0.1 0.1 0.9\nTr 0.25\nillum 2\n'
+  printf "${cube_obj}\\0${mtl}" >"$objs/cube_mtl"
+  printf "${cube_obj}" >"$objs/cube_no_mtl"
+  printf 'v 0 0 0\r\nv 1 \\\r\n 0 0\r\nv 0 1 0\r\nf 1 \\\n2 3\r\n' >"$objs/continuation_crlf"
+  printf 'mtllib f.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl missing\nf 1 2 3\n\0newmtl other\nKd 1 1 1\n' >"$objs/missing_name"
+fi
