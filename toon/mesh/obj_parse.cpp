@@ -59,9 +59,10 @@ void countChunk(const char* begin, const char* end, ChunkCounts& counts) {
             std::size_t corners = 0;
             for (std::string_view corner = in.next(); !corner.empty(); corner = in.next(), ++corners) {
                 CornerText text;
-                std::string problem = parseCorner(corner, text);
-                if (!problem.empty()) {
-                    counts.error = LineError{number, std::move(problem)};
+                if (!readCorner(corner, text)) {
+                    CornerText unused;
+                    std::string problem = cornerProblem(corner, unused);
+                    counts.error = LineError{number, problem.empty() ? "face corner '" + shown(corner) + "' is malformed" : problem};
                     return;
                 }
                 counts.cornersWithTexcoord += text.present[1];
@@ -142,7 +143,7 @@ void fillChunk(const char* begin, const char* end, const ChunkStart& start, std:
             cornerTexts.clear();
             for (std::string_view token = in.next(); !token.empty(); token = in.next()) {
                 cornerTexts.emplace_back();
-                parseCorner(token, cornerTexts.back());  // well formed: the first pass checked it
+                readCorner(token, cornerTexts.back());  // well formed: the first pass checked it
             }
             const std::size_t written = cornerTexts.size();
             cornersOfFace.resize(written);

@@ -100,8 +100,33 @@ struct CornerText {
     bool present[3] = {false, false, false};
 };
 
-// Empty string when the corner is well formed.
-inline std::string parseCorner(std::string_view corner, CornerText& out) {
+// The fast path of every corner: false when it is malformed (cornerProblem() then says why).
+inline bool readCorner(std::string_view corner, CornerText& out) {
+    int part = 0;
+    const char* p = corner.data();
+    const char* const end = p + corner.size();
+    while (true) {
+        const char* const start = p;
+        const bool negative = p < end && *p == '-';
+        if (p < end && (*p == '+' || *p == '-')) ++p;
+        const char* const digits = p;
+        long long magnitude = 0;
+        for (; p < end && static_cast<unsigned>(*p - '0') < 10u; ++p) magnitude = std::min(magnitude * 10 + (*p - '0'), kIndexSaturation);
+        if (p == start) {
+            if (part == 0) return false;  // no vertex index
+        } else {
+            if (p == digits) return false;  // a sign alone
+            out.index[part] = negative ? -magnitude : magnitude;
+            out.present[part] = true;
+        }
+        if (p == end) return true;
+        if (*p != '/' || ++part == 3) return false;
+        ++p;
+    }
+}
+
+// What is wrong with a corner readCorner() refused ("" when it is well formed).
+inline std::string cornerProblem(std::string_view corner, CornerText& out) {
     int part = 0;
     std::size_t i = 0;
     while (true) {
