@@ -7,9 +7,11 @@
 #include <vector>
 
 #include <fcntl.h>
-#include <sys/resource.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+extern char** environ;
 
 #include <celray/error.hpp>
 #include <celray/image_file.hpp>
@@ -24,36 +26,28 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-struct ChildRun {
-    double seconds = 0.0;
-    double peakMiB = 0.0;
-};
-
-// fork + exec with output to /dev/null; wall time from before fork to after the wait, which is the
-// whole process as a shell sees it.
-ChildRun runChild(const std::vector<std::string>& arguments) {
+// posix_spawn (a vfork: no copy of this process's page tables to time) with output to /dev/null;
+// wall time from before the spawn to after the wait, the whole process as a shell sees it. Its peak
+// RSS is not reported: the kernel counts the spawning process's memory into a child's maximum.
+double runChild(const std::vector<std::string>& arguments) {
     std::vector<char*> argv;
     for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
     const Clock::time_point start = Clock::now();
-    const pid_t pid = ::fork();
-    if (pid < 0) throw Error("bench: cannot start " + arguments.front());
-    if (pid == 0) {
-        const int null = ::open("/dev/null", O_WRONLY);
-        ::dup2(null, 1);
-        ::dup2(null, 2);
-        ::execv(argv[0], argv.data());
-        ::_exit(127);
-    }
+    pid_t pid = -1;
+    const int failed = ::posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (failed) throw Error("bench: cannot start " + arguments.front());
     int status = 0;
-    struct rusage usage {};
-    while (::wait4(pid, &status, 0, &usage) < 0) {
+    while (::waitpid(pid, &status, 0) < 0) {
     }
-    ChildRun run;
-    run.seconds = secondsSince(start);
-    run.peakMiB = double(usage.ru_maxrss) / 1024.0;
+    const double seconds = secondsSince(start);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw Error("bench: " + arguments.front() + " " + arguments[1] + " failed");
-    return run;
+    return seconds;
 }
 
 TimingSummary timeWrites(const Image& image, const std::string& path, int repeat) {
@@ -71,7 +65,7 @@ TimingSummary timeWrites(const Image& image, const std::string& path, int repeat
 StartupRows measureStartup(const std::string& celray, const std::string& scene, int width, int height,
                            const std::string& folder, int repeat) {
     StartupRows rows;
-    std::vector<double> version, peak, firstRay;
+    std::vector<double> version, firstRay;
     const std::string triangle = folder + "/startup_triangle.obj";
     {
         std::ofstream out(triangle);
@@ -79,13 +73,10 @@ StartupRows measureStartup(const std::string& celray, const std::string& scene, 
     }
     const std::string pixel = folder + "/startup_pixel.png";
     for (int i = 0; i < repeat; ++i) {
-        const ChildRun v = runChild({celray, "--version"});
-        version.push_back(v.seconds);
-        peak.push_back(v.peakMiB);
-        firstRay.push_back(runChild({celray, "render", triangle, "--size", "1x1", "-o", pixel}).seconds);
+        version.push_back(runChild({celray, "--version"}));
+        firstRay.push_back(runChild({celray, "render", triangle, "--size", "1x1", "-o", pixel}));
     }
     rows.version = summarize(version);
-    rows.versionPeakMiB = summarize(peak).median;
     rows.firstRay = summarize(firstRay);
 
     SceneLoadOptions load;
@@ -110,10 +101,9 @@ std::string formatStartupRows(const StartupRows& r) {
     const double pixels = double(r.width) * double(r.height);
     char text[1200];
     std::snprintf(text, sizeof text,
-                  "%-36s %12.1f\n%-36s %12.1f\n%-36s %12.1f\n"
+                  "%-36s %12.1f\n%-36s %12.1f\n"
                   "%-36s %12s\n%-36s %12.1f\n%-36s %12.0f\n%-36s %12.1f\n%-36s %12.1f\n%-36s %12.1f\n",
                   "start-up: celray --version (ms)", r.version.median * 1e3,
-                  "  its peak RSS (MiB)", r.versionPeakMiB,
                   "start-up: to the first traced ray (ms)", r.firstRay.median * 1e3,
                   "image write: size", (std::to_string(r.width) + "x" + std::to_string(r.height)).c_str(),
                   "image write: PNG (ms)", r.pngWrite.median * 1e3,

@@ -9,7 +9,6 @@ namespace celray::bench {
 
 struct StartupRows {
     TimingSummary version;        // `celray --version`: process start, main, exit
-    double versionPeakMiB = 0.0;  // its peak RSS (median)
     TimingSummary firstRay;       // `celray render` of a one-triangle mesh at 1x1: start-up to the first traced ray, and a 1-pixel PNG
     int width = 0, height = 0;    // the written image's size
     TimingSummary pngWrite;       // writeImage to .png of a render of `scene` (8-bit conversion, encode, write, sync)
