@@ -1,5 +1,7 @@
 celray_test(toon_shading_test SOURCES toon_shading_test.cpp LIBS celray_shading)
 celray_test(mesh_loader_test SOURCES mesh_loader_test.cpp LIBS celray_mesh OpenMeshCore)
+# The fast binary PLY and STL path, bit for bit against the OpenMesh readers.
+celray_test(fast_binary_mesh_test SOURCES fast_binary_mesh_test.cpp LIBS celray_mesh TBB::tbb)
 celray_test(vertex_normals_test SOURCES vertex_normals_test.cpp LIBS celray_mesh TBB::tbb)
 celray_test(scene_file_test SOURCES scene_file_test.cpp LIBS celray_scene)
 celray_test(image_file_test SOURCES image_file_test.cpp LIBS celray_image celray_oiio)

@@ -2,6 +2,9 @@
 # summary, meshes generated in code. OpenMesh appears in this folder only.
 celray_library(celray_mesh
     mesh_loader.cpp
+    fast_mesh_load.cpp
+    fast_ply.cpp
+    fast_stl.cpp
     mesh_finish.cpp
     mesh_file_check.cpp
     mesh_file_off.cpp

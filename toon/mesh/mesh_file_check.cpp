@@ -7,52 +7,14 @@
 #include <string_view>
 #include <vector>
 
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <celray/error.hpp>
+#include "toon/mesh/mapped_file.hpp"
 #include "toon/mesh/mesh_file_walk.hpp"
 
 namespace celray {
 
 namespace {
-
-// The file's bytes, mapped read-only for the length of the check.
-class MappedFile {
-public:
-    explicit MappedFile(const std::string& path) {
-        fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-        if (fd_ < 0) return;
-        struct stat st {};
-        if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) return;
-        empty_ = st.st_size == 0;
-        if (st.st_size <= 0) return;
-        size_ = std::size_t(st.st_size);
-        void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd_, 0);
-        if (p == MAP_FAILED) {
-            size_ = 0;
-            return;
-        }
-        data_ = static_cast<const char*>(p);
-    }
-    ~MappedFile() {
-        if (data_) ::munmap(const_cast<char*>(data_), size_);
-        if (fd_ >= 0) ::close(fd_);
-    }
-    MappedFile(const MappedFile&) = delete;
-    MappedFile& operator=(const MappedFile&) = delete;
-    const char* data() const { return data_; }
-    std::size_t size() const { return size_; }
-    bool empty() const { return empty_; }
-
-private:
-    int fd_ = -1;
-    const char* data_ = nullptr;
-    std::size_t size_ = 0;
-    bool empty_ = false;
-};
 
 // OpenMesh's binary STL test: the size must be exactly what the triangle count in the header says.
 void checkStl(const char* data, std::size_t size, const Fail& fail) {

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -18,6 +19,7 @@
 
 #include <celray/error.hpp>
 #include "toon/base/input_file.hpp"
+#include "toon/mesh/fast_binary_mesh.hpp"
 #include "toon/mesh/mesh_file_check.hpp"
 #include "toon/mesh/mesh_finish.hpp"
 #include "toon/base/timing.hpp"
@@ -195,6 +197,9 @@ void silenceOpenMesh() {
     });
 }
 
+// The readers' path, after the checks every path shares (below).
+LoadedMesh loadMeshThroughReaders(const std::string& path, const MeshLoadOptions& options, std::chrono::steady_clock::time_point start);
+
 }  // namespace
 
 const std::vector<std::string>& supportedMeshExtensions() {
@@ -208,11 +213,27 @@ bool isMeshFile(const std::string& path) {
 }
 
 LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
-    silenceOpenMesh();
     const auto start = std::chrono::steady_clock::now();
     requireReadableFile(path, "mesh");
     if (!isMeshFile(path))
         throw fileError(path, "unknown mesh format \"" + lowerExtension(path) + "\" (celray reads .obj, .ply, .off, .stl)");
+    // Binary PLY and STL: mapped and read in parallel (fast_binary_mesh.hpp); the rest, and any
+    // file the fast path does not take, through OpenMesh's readers.
+    if (std::optional<LoadedMesh> fast = loadBinaryMeshFast(path, lowerExtension(path), options, start)) return std::move(*fast);
+    return loadMeshThroughReaders(path, options, start);
+}
+
+LoadedMesh loadMeshThroughReaders(const std::string& path, const MeshLoadOptions& options) {
+    requireReadableFile(path, "mesh");
+    if (!isMeshFile(path))
+        throw fileError(path, "unknown mesh format \"" + lowerExtension(path) + "\" (celray reads .obj, .ply, .off, .stl)");
+    return loadMeshThroughReaders(path, options, std::chrono::steady_clock::now());
+}
+
+namespace {
+
+LoadedMesh loadMeshThroughReaders(const std::string& path, const MeshLoadOptions& options, std::chrono::steady_clock::time_point start) {
+    silenceOpenMesh();
 
     // Refuses files whose declared counts the readers would loop or allocate on without bound.
     FaceMaterials faceMaterials;
@@ -267,5 +288,7 @@ LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
     input.readStart = start;
     return finishMesh(std::move(arrays), path, options, input);
 }
+
+}  // namespace
 
 }  // namespace celray
