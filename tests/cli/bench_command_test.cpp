@@ -50,7 +50,8 @@ TEST(BenchCommand, RunsATinySeriesAndWritesTheTableCsvAndPlot) {
     const auto result = celray::testing::runCelray("bench --series 1k,4k --size 96x54 --repeat 1 --setup-repeat 1 --csv " + csv +
                                                    " --plot " + png + " --meshes " + dir.path());
     ASSERT_EQ(result.exitCode, 0) << result.output;
-    for (const char* row : {"render / limit", "intersect1 / intersect16", "raster frame", "peak RSS", "load + normals + bvh"})
+    for (const char* row : {"render / limit", "intersect1 / intersect16", "raster frame", "peak RSS", "load + normals + bvh",
+                            "load, mesh files (MB/s)", "load (M triangles/s)"})
         EXPECT_NE(result.output.find(row), std::string::npos) << row << "\n" << result.output;
     const std::string table = readAll(csv);
     std::istringstream lines(table);
@@ -70,6 +71,9 @@ TEST(BenchCommand, RunsATinySeriesAndWritesTheTableCsvAndPlot) {
     EXPECT_NE(result.output.find("roughly"), std::string::npos) << result.output;
     EXPECT_NE(result.output.find("target"), std::string::npos) << "the series shows the project's targets";
     EXPECT_TRUE(celray::testing::fileExists(dir.file("sphere-1k.ply")));  // --meshes keeps them
+    // The load throughput's bytes are the mesh file's.
+    EXPECT_NE(header.find(",mesh_file_bytes"), std::string::npos) << header;
+    EXPECT_EQ(first.substr(first.rfind(',') + 1), std::to_string(std::filesystem::file_size(dir.file("sphere-1k.ply")))) << first;
 }
 
 TEST(BenchCommand, ExploreComparesBuildsAndTraversalCalls) {

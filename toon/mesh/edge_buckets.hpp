@@ -10,6 +10,8 @@
 
 #include <glm/glm.hpp>
 
+#include "toon/mesh/huge_pages.hpp"
+
 namespace celray {
 
 template <typename Offset, typename Record>
@@ -28,7 +30,7 @@ template <typename Offset, typename Record, typename MakeRecord>
 EdgeBuckets<Offset, Record> fileEdgesByLowerVertex(std::size_t vertexCount, const std::vector<glm::uvec3>& triangles,
                                                    MakeRecord record) {
     EdgeBuckets<Offset, Record> buckets;
-    buckets.start.assign(vertexCount + 1, 0);
+    resizeOnHugePages(buckets.start, vertexCount + 1);  // zeroed
     for (const glm::uvec3& t : triangles) {
         ++buckets.start[std::size_t(glm::min(t.x, t.y)) + 1];
         ++buckets.start[std::size_t(glm::min(t.y, t.z)) + 1];
@@ -37,6 +39,7 @@ EdgeBuckets<Offset, Record> fileEdgesByLowerVertex(std::size_t vertexCount, cons
     for (std::size_t v = 0; v < vertexCount; ++v) buckets.start[v + 1] += buckets.start[v];
     // Every slot is written below: no zero fill (it would touch every record twice).
     buckets.records.reset(new Record[std::size_t(buckets.start[vertexCount])]);
+    adviseHugePages(buckets.records.get(), std::size_t(buckets.start[vertexCount]) * sizeof(Record));
     std::vector<Offset> next(buckets.start.begin(), buckets.start.end() - 1);
     for (std::size_t i = 0; i < triangles.size(); ++i) {
         const glm::uvec3& t = triangles[i];

@@ -16,6 +16,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
+#include "toon/mesh/huge_pages.hpp"
 #include "toon/mesh/ply_header.hpp"
 
 namespace celray {
@@ -105,9 +106,9 @@ VertexLayout vertexLayout(const Element& e) {
 
 void readVertices(const char* body, std::uint64_t count, const VertexLayout& layout, bool big, MeshArrays& out) {
     const bool normals = layout.offset[3] >= 0, texcoords = layout.offset[6] >= 0 && layout.offset[7] >= 0;
-    out.positions.resize(std::size_t(count));
-    if (normals) out.normals.resize(std::size_t(count));
-    if (texcoords) out.texcoords.resize(std::size_t(count));
+    resizeOnHugePages(out.positions, std::size_t(count));
+    if (normals) resizeOnHugePages(out.normals, std::size_t(count));
+    if (texcoords) resizeOnHugePages(out.texcoords, std::size_t(count));
     auto field = [&](const char* record, int f) { return readFloat(record + layout.offset[f], layout.type[f], big); };
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, std::size_t(count), kGrain), [&](const auto& range) {
         for (std::size_t i = range.begin(); i != range.end(); ++i) {
@@ -158,7 +159,8 @@ void cutFaces(const char* body, std::uint64_t faces, const FaceLayout& layout, b
     const std::uint64_t countSize = sizeOf(layout.countType), indexSize = sizeOf(layout.indexType);
     const bool slots = layout.slotOffset >= 0;
     std::vector<glm::uvec3>& triangles = out.arrays.triangles;
-    std::vector<unsigned char> repeated(triangles.size(), 0);
+    std::vector<unsigned char> repeated;
+    resizeOnHugePages(repeated, triangles.size());
     std::vector<std::uint32_t>& faceSlots = out.arrays.materialSlots;
     const bool failed = tbb::parallel_reduce(
         tbb::blocked_range<std::size_t>(0, std::size_t(faces), kGrain), false,
@@ -253,8 +255,8 @@ void readFaces(const char* body, std::uint64_t left, std::uint64_t faces, const 
         for (std::uint64_t f = 0; f < faces; ++f)
             if (readInteger(body + offsets[f], layout.countType, big) < 3) ++out.repeatedIndexTriangles;
     }
-    out.arrays.triangles.resize(std::size_t(triangles));
-    if (layout.slotOffset >= 0) out.arrays.materialSlots.resize(std::size_t(triangles));
+    resizeOnHugePages(out.arrays.triangles, std::size_t(triangles));
+    if (layout.slotOffset >= 0) resizeOnHugePages(out.arrays.materialSlots, std::size_t(triangles));
     const std::size_t shortFaces = out.repeatedIndexTriangles;
     cutFaces(body, faces, layout, big, vertexCount, offsets, triangleSize, firstTriangle, out);
     out.repeatedIndexTriangles += shortFaces;

@@ -19,6 +19,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
+#include "toon/mesh/huge_pages.hpp"
+
 namespace celray {
 
 namespace {
@@ -95,7 +97,8 @@ std::optional<FastMeshArrays> readBinaryStlFast(const char* data, std::size_t si
 
     // The corners, in file order; the facet normal and attribute bytes are not used (the reader
     // keeps facet normals only as face normals, which celray does not read).
-    std::vector<glm::vec3> corners(3 * std::size_t(count));
+    std::vector<glm::vec3> corners;
+    resizeOnHugePages(corners, 3 * std::size_t(count));
     const bool plain = tbb::parallel_reduce(
         tbb::blocked_range<std::size_t>(0, count, 1 << 14), true,
         [&](const tbb::blocked_range<std::size_t>& range, bool ok) {

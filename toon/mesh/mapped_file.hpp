@@ -11,7 +11,8 @@
 
 namespace celray {
 
-// The file's bytes, mapped read-only for the length of the check.
+// The file's bytes, mapped read-only for the length of the check or the read. MAP_POPULATE maps
+// every page of the page cache in one call instead of one fault per page.
 class MappedFile {
 public:
     explicit MappedFile(const std::string& path) {
@@ -22,7 +23,7 @@ public:
         empty_ = st.st_size == 0;
         if (st.st_size <= 0) return;
         size_ = std::size_t(st.st_size);
-        void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd_, 0);
+        void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd_, 0);
         if (p == MAP_FAILED) {
             size_ = 0;
             return;

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
 #include <celray/error.hpp>
 #include "toon/base/timing.hpp"
 #include "toon/mesh/mesh_topology.hpp"
@@ -15,6 +18,10 @@ namespace {
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 std::string count(std::size_t n, const char* what) { return std::to_string(n) + " " + what; }
+
+bool isZeroArea(const std::vector<glm::vec3>& positions, const glm::uvec3& t) {
+    return faceNormal(positions[t.x], positions[t.y], positions[t.z]) == glm::vec3(0.0f);
+}
 
 // File normals kept bit for bit where they are unit length; the rest repaired or all recomputed.
 void takeNormals(MeshArrays& arrays, const std::string& name, const MeshLoadOptions& options, TriangleMesh& mesh,
@@ -92,17 +99,23 @@ LoadedMesh finishMesh(MeshArrays arrays, const std::string& name, const MeshLoad
     // The slots move with their triangles.
     std::vector<glm::uvec3>& tris = arrays.triangles;
     std::vector<std::uint32_t>& slots = arrays.materialSlots;
-    std::size_t degenerate = input.repeatedIndexTriangles;
-    std::size_t kept = 0;
-    for (std::size_t i = 0; i < tris.size(); ++i) {
-        const glm::uvec3 t = tris[i];
-        const glm::vec3 n = faceNormal(arrays.positions[t.x], arrays.positions[t.y], arrays.positions[t.z]);
-        if (n == glm::vec3(0.0f)) {
-            ++degenerate;
-            continue;
+    // The test runs in parallel; the rare mesh with zero-area triangles is then compacted in order.
+    const std::size_t zeroArea = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, tris.size(), 1 << 14), std::size_t(0),
+        [&](const tbb::blocked_range<std::size_t>& range, std::size_t found) {
+            for (std::size_t i = range.begin(); i != range.end(); ++i) found += isZeroArea(arrays.positions, tris[i]);
+            return found;
+        },
+        [](std::size_t a, std::size_t b) { return a + b; });
+    const std::size_t degenerate = input.repeatedIndexTriangles + zeroArea;
+    std::size_t kept = tris.size();
+    if (zeroArea > 0) {
+        kept = 0;
+        for (std::size_t i = 0; i < tris.size(); ++i) {
+            if (isZeroArea(arrays.positions, tris[i])) continue;
+            if (!slots.empty()) slots[kept] = slots[i];
+            tris[kept++] = tris[i];
         }
-        if (!slots.empty()) slots[kept] = slots[i];
-        tris[kept++] = t;
     }
     tris.resize(kept);
     tris.shrink_to_fit();

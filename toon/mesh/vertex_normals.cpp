@@ -7,6 +7,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include "toon/mesh/huge_pages.hpp"
+
 namespace celray {
 
 glm::vec3 faceNormal(const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2) {
@@ -32,7 +34,8 @@ template <typename Offset>
 void sumFaceNormals(const std::vector<glm::vec3>& faces, const std::vector<glm::uvec3>& triangles,
                     std::vector<glm::vec3>& normals) {
     const std::size_t vertexCount = normals.size();
-    std::vector<Offset> start(vertexCount + 1, 0);
+    std::vector<Offset> start;
+    resizeOnHugePages(start, vertexCount + 1);  // zeroed
     for (const glm::uvec3& t : triangles) {
         ++start[std::size_t(t.x) + 1];
         ++start[std::size_t(t.y) + 1];
@@ -41,6 +44,7 @@ void sumFaceNormals(const std::vector<glm::vec3>& faces, const std::vector<glm::
     for (std::size_t v = 0; v < vertexCount; ++v) start[v + 1] += start[v];
     // Every slot is written below: no zero fill.
     const std::unique_ptr<std::uint32_t[]> incident(new std::uint32_t[std::size_t(start[vertexCount])]);
+    adviseHugePages(incident.get(), std::size_t(start[vertexCount]) * sizeof(std::uint32_t));
     {
         std::vector<Offset> next(start.begin(), start.end() - 1);
         for (std::size_t i = 0; i < triangles.size(); ++i) {
@@ -64,14 +68,16 @@ void sumFaceNormals(const std::vector<glm::vec3>& faces, const std::vector<glm::
 
 std::vector<glm::vec3> computeVertexNormals(const std::vector<glm::vec3>& positions,
                                             const std::vector<glm::uvec3>& triangles) {
-    std::vector<glm::vec3> faces(triangles.size());
+    std::vector<glm::vec3> faces;
+    resizeOnHugePages(faces, triangles.size());
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 1 << 14), [&](const auto& range) {
         for (std::size_t i = range.begin(); i != range.end(); ++i) {
             const glm::uvec3 t = triangles[i];
             faces[i] = faceNormal(positions[t.x], positions[t.y], positions[t.z]);
         }
     });
-    std::vector<glm::vec3> normals(positions.size(), glm::vec3(0.0f));
+    std::vector<glm::vec3> normals;
+    resizeOnHugePages(normals, positions.size());  // zeroed
     if (3 * triangles.size() <= std::numeric_limits<std::uint32_t>::max())
         sumFaceNormals<std::uint32_t>(faces, triangles, normals);
     else

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <memory>
 #include <set>
 #include <vector>
@@ -132,6 +133,9 @@ BenchCase runBenchCase(const std::string& path, const std::string& label, const 
     for (const TriangleMesh* mesh : distinctMeshes(scene)) {
         out.meshBytes += mesh->positions.size() * sizeof(glm::vec3) + mesh->normals.size() * sizeof(glm::vec3) +
                          mesh->triangles.size() * sizeof(glm::uvec3);
+        std::error_code missing;  // a mesh made in code has no file
+        const std::uintmax_t fileBytes = std::filesystem::file_size(mesh->source, missing);
+        if (!missing) out.meshFileBytes += std::size_t(fileBytes);
         auto start = std::chrono::steady_clock::now();
         const std::vector<glm::vec3> computed = computeVertexNormals(mesh->positions, mesh->triangles);
         out.normalsComputed += secondsSince(start);

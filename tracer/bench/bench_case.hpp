@@ -49,6 +49,7 @@ struct BenchCase {
     RasterTiming raster;
 
     std::size_t meshBytes = 0;       // positions, normals and indices of every distinct mesh
+    std::size_t meshFileBytes = 0;   // the files those meshes were read from
     std::size_t embreeBytes = 0;     // what Embree holds once built: vertex copies and BVH
     std::size_t embreePeakBytes = 0; // the most Embree held during the build
     std::size_t baselineBytes = 0;   // resident before loading

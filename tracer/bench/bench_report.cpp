@@ -41,8 +41,18 @@ struct Row {
     std::string target;
 };
 
-std::vector<Row> tableRows() {
+// Load throughput of the case's mesh files: bytes and triangles over the median load, which is
+// what a user's large binary PLY or STL costs before anything is traced.
+std::vector<Row> loadThroughputRows() {
+    auto per = [](double amount, const TimingSummary& t) { return t.valid() && t.median > 0.0 ? printf1("%.1f", amount / t.median) : "-"; };
     return {
+        {"  load, mesh files (MB/s)", [per](const BenchCase& c) { return per(double(c.meshFileBytes) / 1e6, c.load); }, ""},
+        {"  load (M triangles/s)", [per](const BenchCase& c) { return per(double(c.triangles) / 1e6, c.load); }, ""},
+    };
+}
+
+std::vector<Row> tableRows() {
+    std::vector<Row> rows = {
         {"triangles", [](const BenchCase& c) { return std::to_string(c.triangles); }, ""},
         {"image", [](const BenchCase& c) { return std::to_string(c.width) + "x" + std::to_string(c.height); }, ""},
         {"load (ms)", [](const BenchCase& c) { return milliseconds(c.load); }, ""},
@@ -87,6 +97,10 @@ std::vector<Row> tableRows() {
          [](const BenchCase& c) { return ratio(double(residentForScene(c)), double(c.meshBytes + c.embreeBytes)); }, "<= 1.3"},
         {"peak RSS, whole case (MiB)", [](const BenchCase& c) { return megabytes(c.peakBytes); }, ""},
     };
+    const auto load = std::find_if(rows.begin(), rows.end(), [](const Row& r) { return r.name == "load (ms)"; });
+    const std::vector<Row> throughput = loadThroughputRows();
+    rows.insert(load + 1, throughput.begin(), throughput.end());
+    return rows;
 }
 
 std::string padRight(const std::string& s, std::size_t width) { return s.size() >= width ? s : s + std::string(width - s.size(), ' '); }
@@ -135,7 +149,7 @@ const std::vector<std::string>& csvColumns() {
         "limit_2threads_s", "render_1thread_s", "render_2threads_s", "raster_frame_s", "intersect1_cpu_s", "limit_cpu_s",
         "render_cpu_s", "render_shadows_cpu_s", "primary_rays", "shadow_rays",
         "mesh_bytes", "embree_bytes", "embree_peak_bytes", "rss_before_bytes", "rss_peak_setup_bytes", "rss_peak_bytes",
-        "render_lines_s", "render_lines_cpu_s", "line_rays"};
+        "render_lines_s", "render_lines_cpu_s", "line_rays", "mesh_file_bytes"};
     return columns;
 }
 
@@ -155,7 +169,7 @@ std::string formatCsv(const std::vector<BenchCase>& cases) {
             << ',' << c.shadowRays
             << ',' << c.meshBytes << ',' << c.embreeBytes << ',' << c.embreePeakBytes << ',' << c.baselineBytes << ','
             << c.setupPeakBytes << ',' << c.peakBytes << ',' << csvSeconds(c.lines) << ',' << csvSeconds(c.linesCpu) << ','
-            << c.lineRays << "\n";
+            << c.lineRays << ',' << c.meshFileBytes << "\n";
     }
     return out.str();
 }
