@@ -97,8 +97,7 @@ std::vector<Row> tableRows() {
          [](const BenchCase& c) { return ratio(double(residentForScene(c)), double(c.meshBytes + c.embreeBytes)); }, "<= 1.3"},
         {"peak RSS, whole case (MiB)", [](const BenchCase& c) { return megabytes(c.peakBytes); }, ""},
     };
-    // After the load and its share in the topology summary.
-    const auto load = std::find_if(rows.begin(), rows.end(), [](const Row& r) { return r.name == "  of which topology summary"; });
+    const auto load = std::find_if(rows.begin(), rows.end(), [](const Row& r) { return r.name == "load (ms)"; });
     const std::vector<Row> throughput = loadThroughputRows();
     rows.insert(load + 1, throughput.begin(), throughput.end());
     return rows;
