@@ -52,7 +52,8 @@ TEST(BenchCommand, RunsATinySeriesAndWritesTheTableCsvAndPlot) {
     ASSERT_EQ(result.exitCode, 0) << result.output;
     for (const char* row : {"render / limit", "intersect1 / intersect16", "raster frame", "peak RSS", "load + normals + bvh",
                             "start-up: celray --version (ms)", "start-up: to the first traced ray (ms)", "image write: PNG (ms)",
-                            "image write: PNG, RGB8 (MB/s)", "image write: EXR, first: module (ms)"})
+                            "image write: PNG, RGB8 (MB/s)", "image write: EXR, first: module (ms)",
+                            "load, mesh files (MB/s)", "load (M triangles/s)"})
         EXPECT_NE(result.output.find(row), std::string::npos) << row << "\n" << result.output;
     const std::string table = readAll(csv);
     std::istringstream lines(table);
@@ -72,6 +73,9 @@ TEST(BenchCommand, RunsATinySeriesAndWritesTheTableCsvAndPlot) {
     EXPECT_NE(result.output.find("roughly"), std::string::npos) << result.output;
     EXPECT_NE(result.output.find("target"), std::string::npos) << "the series shows the project's targets";
     EXPECT_TRUE(celray::testing::fileExists(dir.file("sphere-1k.ply")));  // --meshes keeps them
+    // The load throughput's bytes are the mesh file's.
+    EXPECT_NE(header.find(",mesh_file_bytes"), std::string::npos) << header;
+    EXPECT_EQ(first.substr(first.rfind(',') + 1), std::to_string(std::filesystem::file_size(dir.file("sphere-1k.ply")))) << first;
 }
 
 TEST(BenchCommand, ExploreComparesBuildsAndTraversalCalls) {

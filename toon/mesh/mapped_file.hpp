@@ -1,6 +1,7 @@
 #pragma once
-// A file's bytes mapped read-only (the mesh readers and the structure check parse in place, with no
-// copy). Only regular files are mapped: a device or FIFO is left unmapped, so nothing reads it.
+// Private to toon/mesh: a file's bytes mapped read-only, for the structure check and the readers that
+// parse in place (no copy into a buffer; the page cache is read where it is). Only regular files are
+// mapped: a device or FIFO is left unmapped, so nothing reads it.
 #include <cstddef>
 #include <string>
 
@@ -11,6 +12,7 @@
 
 namespace celray {
 
+// MAP_POPULATE maps every page of the page cache in one call instead of one fault per page.
 class MappedFile {
 public:
     explicit MappedFile(const std::string& path) {
@@ -22,7 +24,7 @@ public:
         empty_ = st.st_size == 0;
         if (st.st_size <= 0) return;
         size_ = std::size_t(st.st_size);
-        void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd_, 0);
+        void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd_, 0);
         if (p == MAP_FAILED) {
             size_ = 0;
             return;

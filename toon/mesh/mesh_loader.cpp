@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -18,6 +19,7 @@
 
 #include <celray/error.hpp>
 #include "toon/base/input_file.hpp"
+#include "toon/mesh/fast_binary_mesh.hpp"
 #include "toon/mesh/mesh_file_check.hpp"
 #include "toon/mesh/mesh_finish.hpp"
 #include "toon/mesh/obj_parse.hpp"
@@ -196,6 +198,9 @@ void silenceOpenMesh() {
     });
 }
 
+// The readers' path, after the checks every path shares (below).
+LoadedMesh loadMeshThroughReaders(const std::string& path, const MeshLoadOptions& options, std::chrono::steady_clock::time_point start);
+
 }  // namespace
 
 const std::vector<std::string>& supportedMeshExtensions() {
@@ -209,11 +214,27 @@ bool isMeshFile(const std::string& path) {
 }
 
 LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
-    silenceOpenMesh();
     const auto start = std::chrono::steady_clock::now();
     requireReadableFile(path, "mesh");
     if (!isMeshFile(path))
         throw fileError(path, "unknown mesh format \"" + lowerExtension(path) + "\" (celray reads .obj, .ply, .off, .stl)");
+    // Binary PLY and STL: mapped and read in parallel (fast_binary_mesh.hpp); the rest, and any
+    // file the fast path does not take, through OpenMesh's readers.
+    if (std::optional<LoadedMesh> fast = loadBinaryMeshFast(path, lowerExtension(path), options, start)) return std::move(*fast);
+    return loadMeshThroughReaders(path, options, start);
+}
+
+LoadedMesh loadMeshThroughReaders(const std::string& path, const MeshLoadOptions& options) {
+    requireReadableFile(path, "mesh");
+    if (!isMeshFile(path))
+        throw fileError(path, "unknown mesh format \"" + lowerExtension(path) + "\" (celray reads .obj, .ply, .off, .stl)");
+    return loadMeshThroughReaders(path, options, std::chrono::steady_clock::now());
+}
+
+namespace {
+
+LoadedMesh loadMeshThroughReaders(const std::string& path, const MeshLoadOptions& options, std::chrono::steady_clock::time_point start) {
+    silenceOpenMesh();
 
     // OBJ has celray's own reader (per-corner normals, texture coordinates, MTL materials).
     if (lowerExtension(path) == ".obj") return loadObjMesh(path, options, start);
@@ -271,5 +292,7 @@ LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
     input.readStart = start;
     return finishMesh(std::move(arrays), path, options, input);
 }
+
+}  // namespace
 
 }  // namespace celray
