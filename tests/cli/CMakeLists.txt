@@ -11,3 +11,5 @@ celray_test(lines_options_test SOURCES lines_options_test.cpp LIBS celray_image 
 celray_test(thread_count_test SOURCES thread_count_test.cpp)
 # Cameras that once aborted in Embree, through render and compare (issue 15).
 celray_test(extreme_camera_commands_test SOURCES extreme_camera_commands_test.cpp)
+# --weld and --smooth-angle: the flat cube in both back ends, the scene keys, info, bad angles.
+celray_test(weld_options_test SOURCES weld_options_test.cpp LIBS celray_image celray_oiio nlohmann_json::nlohmann_json)

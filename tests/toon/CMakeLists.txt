@@ -11,3 +11,8 @@ celray_test(scene_lines_test SOURCES scene_lines_test.cpp LIBS celray_scene)
 # The scale-aware mesh and scene checks, and the model-matrix rule (issue 15).
 celray_test(scene_checks_test SOURCES scene_checks_test.cpp LIBS celray_scene celray_mesh)
 celray_test(material_slots_test SOURCES material_slots_test.cpp LIBS celray_mesh celray_scene)
+# --weld and --smooth-angle: welding, Blender's auto smooth on OpenMesh's topology, the scene keys.
+find_path(CELRAY_ASSIMP_MODELS_SMOOTH NAMES PLY/Wuson.ply PATHS /usr/share/assimp/models NO_DEFAULT_PATH
+          DOC "models folder of Debian's assimp-testmodels package")
+celray_test(smooth_normals_test SOURCES smooth_normals_test.cpp LIBS celray_mesh celray_scene TBB::tbb)
+target_compile_definitions(smooth_normals_test PRIVATE CELRAY_ASSIMP_MODELS="${CELRAY_ASSIMP_MODELS_SMOOTH}")

@@ -11,6 +11,8 @@ celray_library(celray_mesh
     vertex_normals.cpp
     mesh_topology.cpp
     vertex_weld.cpp
+    mesh_weld.cpp
+    smooth_normals.cpp
     mesh_info.cpp
     procedural_meshes.cpp
     mesh_library_version.cpp)

@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include <celray/error.hpp>
 #include "toon/base/timing.hpp"
 #include "toon/mesh/mesh_topology.hpp"
+#include "toon/mesh/mesh_weld.hpp"
+#include "toon/mesh/smooth_normals.hpp"
 #include "toon/mesh/vertex_normals.hpp"
 
 namespace celray {
@@ -16,12 +19,14 @@ bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y
 
 std::string count(std::size_t n, const char* what) { return std::to_string(n) + " " + what; }
 
-// File normals kept bit for bit where they are unit length; the rest repaired or all recomputed.
-void takeNormals(MeshArrays& arrays, const std::string& name, const MeshLoadOptions& options, TriangleMesh& mesh,
-                 LoadedMesh& result) {
-    if (arrays.normals.empty() || options.recomputeNormals) {
-        mesh.normals = computeVertexNormals(arrays.positions, arrays.triangles);
-        return;
+// Whether the file's normals are kept: bit for bit where they are unit length, renormalised where
+// scaled. False (and arrays.normals cleared) when there are none, when they are to be recomputed or
+// auto-smoothed, or when one is broken (then all are recomputed from the faces).
+bool keepFileNormals(MeshArrays& arrays, const std::string& name, const MeshLoadOptions& options, TriangleMesh& mesh,
+                     LoadedMesh& result) {
+    if (arrays.normals.empty() || options.recomputeNormals || options.smoothAngle) {
+        arrays.normals.clear();
+        return false;
     }
     std::size_t broken = 0, rescaled = 0;
     for (glm::vec3& n : arrays.normals) {
@@ -39,13 +44,28 @@ void takeNormals(MeshArrays& arrays, const std::string& name, const MeshLoadOpti
         result.warnings.push_back(name + ": " + count(broken, "vertex normals") +
                                   " in the file are zero or non-finite; all normals recomputed from the faces");
         mesh.stats.repairedNormals = broken;
-        mesh.normals = computeVertexNormals(arrays.positions, arrays.triangles);
-        return;
+        arrays.normals.clear();
+        return false;
     }
     if (rescaled > 0)
         result.warnings.push_back(name + ": " + count(rescaled, "vertex normals") + " in the file were not unit length; renormalised");
     mesh.stats.repairedNormals = rescaled;
     mesh.stats.normalsFromFile = true;
+    return true;
+}
+
+// The weld and the normals, in that order: a weld changes which faces share a vertex, so normals
+// computed or smoothed afterwards see the welded surface.
+void takeNormals(MeshArrays& arrays, const std::string& name, const MeshLoadOptions& options, TriangleMesh& mesh,
+                 LoadedMesh& result) {
+    const bool fileNormals = keepFileNormals(arrays, name, options, mesh, result);
+    if (options.weld) weldMeshVertices(arrays, fileNormals);
+    if (options.smoothAngle)
+        autoSmoothNormals(arrays, *options.smoothAngle);
+    else if (!fileNormals && options.weld && !arrays.texcoords.empty())
+        arrays.normals = normalsAcrossSeams(arrays.positions, arrays.triangles);
+    else if (!fileNormals)
+        arrays.normals = computeVertexNormals(arrays.positions, arrays.triangles);
     mesh.normals = std::move(arrays.normals);
 }
 
@@ -57,6 +77,8 @@ LoadedMesh finishMesh(MeshArrays arrays, const std::string& name, const MeshLoad
     mesh->source = name;
     mesh->stats.inputVertices = arrays.positions.size();
     mesh->stats.inputFaces = input.faces ? input.faces : arrays.triangles.size() + input.repeatedIndexTriangles;
+    if (options.smoothAngle && !(*options.smoothAngle >= 0.0f && *options.smoothAngle <= 180.0f))  // NaN fails too
+        throw fileError(name, "smooth angle " + (std::ostringstream() << *options.smoothAngle).str() + ": expected degrees from 0 to 180");
     if (arrays.positions.empty()) throw fileError(name, "the mesh is empty (no vertices)");
     if (arrays.triangles.empty() && input.repeatedIndexTriangles == 0)
         throw fileError(name, "has " + count(arrays.positions.size(), "vertices") + " but no triangles");

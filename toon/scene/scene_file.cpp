@@ -11,8 +11,10 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <type_traits>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -229,7 +231,18 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
         }
         bool flip = false;
         obj.boolean("flipNormals", flip);
-        obj.rejectUnknownKeys({"mesh", "matrix", "translate", "rotate", "scale", "material", "materials", "flipNormals", "lines"});
+        std::optional<bool> weld;
+        if (obj.has("weld")) obj.boolean("weld", weld.emplace());
+        std::optional<float> smoothAngle;
+        if (obj.has("smoothAngle")) {
+            obj.number("smoothAngle", smoothAngle.emplace());
+            if (!(*smoothAngle >= 0.0f && *smoothAngle <= 180.0f))
+                obj.fail(obj.join("smoothAngle"), "expected degrees from 0 to 180, got " + ObjectReader::describe(obj.at("smoothAngle")));
+        }
+        obj.rejectUnknownKeys(
+            {"mesh", "matrix", "translate", "rotate", "scale", "material", "materials", "flipNormals", "weld", "smoothAngle", "lines"});
+        out.weld.push_back(weld);
+        out.smoothAngle.push_back(smoothAngle);
         const std::filesystem::path meshPath(mesh);
         out.meshPaths.push_back(meshPath.is_absolute() ? mesh : (folder / meshPath).lexically_normal().string());
         out.flipNormals.push_back(flip);
@@ -243,12 +256,17 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
 
 LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions& options) {
     const auto start = std::chrono::steady_clock::now();
-    // Each distinct (file, flip) pair is read once and shared by every object that uses it.
-    std::map<std::pair<std::string, bool>, std::size_t> slotOf;
-    std::vector<std::pair<std::string, bool>> keys;
+    // Each distinct (file, flip, weld, smooth angle) is read once and shared by every object that
+    // uses it; an object's own "weld" and "smoothAngle" override the options.
+    using MeshKey = std::tuple<std::string, bool, bool, std::optional<float>>;
+    std::map<MeshKey, std::size_t> slotOf;
+    std::vector<MeshKey> keys;
     std::vector<std::size_t> objectSlot;
     for (std::size_t i = 0; i < description.meshPaths.size(); ++i) {
-        const auto key = std::make_pair(description.meshPaths[i], description.flipNormals[i] != options.flipNormals);
+        const std::optional<bool> weld = i < description.weld.size() ? description.weld[i] : std::nullopt;
+        const std::optional<float> angle = i < description.smoothAngle.size() ? description.smoothAngle[i] : std::nullopt;
+        const MeshKey key(description.meshPaths[i], description.flipNormals[i] != options.flipNormals, weld.value_or(options.weld),
+                          angle ? angle : options.smoothAngle);
         auto [it, inserted] = slotOf.emplace(key, keys.size());
         if (inserted) keys.push_back(key);
         objectSlot.push_back(it->second);
@@ -258,9 +276,11 @@ LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions
     tbb::parallel_for(std::size_t(0), keys.size(), [&](std::size_t k) {
         try {
             MeshLoadOptions meshOptions;
-            meshOptions.flipNormals = keys[k].second;
+            meshOptions.flipNormals = std::get<1>(keys[k]);
             meshOptions.recomputeNormals = options.recomputeNormals;
-            meshes[k] = loadMesh(keys[k].first, meshOptions);
+            meshOptions.weld = std::get<2>(keys[k]);
+            meshOptions.smoothAngle = std::get<3>(keys[k]);
+            meshes[k] = loadMesh(std::get<0>(keys[k]), meshOptions);
         } catch (const std::exception& e) {
             errors[k] = e.what();
         }

@@ -94,6 +94,8 @@ BenchCase runBenchCase(const std::string& path, const std::string& label, const 
     loadOptions.width = options.width;
     loadOptions.height = options.height;
     loadOptions.recomputeNormals = options.recomputeNormals;
+    loadOptions.weld = options.weld;
+    loadOptions.smoothAngle = options.smoothAngle;
 
     resetPeakMemory();
     out.baselineBytes = sampleMemory().residentBytes;

@@ -4,6 +4,7 @@
 // and the memory the process held.
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "tracer/bench/raster_frame.hpp"
@@ -20,6 +21,8 @@ struct BenchOptions {
     BuildOptions build;
     bool raster = true;
     bool recomputeNormals = false;  // ignore normals in the file (the loader computes them)
+    bool weld = false;                 // MeshLoadOptions::weld
+    std::optional<float> smoothAngle;  // MeshLoadOptions::smoothAngle
     // Called with a short description of the stage about to run ("bvh 2/3"), for a progress line.
     std::function<void(const std::string&)> progress;
 };

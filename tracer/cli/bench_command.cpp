@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include <unistd.h>
@@ -13,6 +14,7 @@
 #include "tracer/bench/bench_series.hpp"
 #include "tracer/bench/build_matrix.hpp"
 #include "tracer/cli/command_support.hpp"
+#include "tracer/cli/scene_arguments.hpp"
 #include "tracer/cli/usage_error.hpp"
 #include <celray/image_file.hpp>
 #include <celray/error.hpp>
@@ -38,6 +40,8 @@ struct BenchArguments {
     bool compact = false;
     bool noRaster = false;
     bool recomputeNormals = false;
+    bool weld = false;
+    std::optional<float> smoothAngle;
     bool explore = false;
     std::string csv = "bench.csv";
     std::string plot = "bench.png";
@@ -72,6 +76,8 @@ bench::BenchOptions benchOptions(const BenchArguments& args, const std::string& 
     options.build.compact = args.compact;
     options.raster = !args.noRaster;
     options.recomputeNormals = args.recomputeNormals;
+    options.weld = args.weld;
+    options.smoothAngle = args.smoothAngle;
     options.progress = [prefix](const std::string& stage) {
         throwIfInterrupted();
         ProgressLine::show("bench " + prefix + ": " + stage);
@@ -85,6 +91,8 @@ int runExplore(const BenchArguments& args, const std::string& path) {
     load.width = options.width;
     load.height = options.height;
     load.recomputeNormals = options.recomputeNormals;
+    load.weld = options.weld;
+    load.smoothAngle = options.smoothAngle;
     LoadedScene loaded = loadSceneFile(path, load);
     validateScene(loaded.scene);
     const bench::Exploration exploration = bench::explore(loaded.scene, options.build, options.repeat, options.threads, options.progress);
@@ -123,6 +131,7 @@ std::string announcement(const std::vector<std::size_t>& counts, int width, int 
 int runBench(const BenchArguments& args) {
     if (args.repeat < 1 || args.setupRepeat < 1) throw UsageError("--repeat and --setup-repeat must be at least 1");
     if (!args.plot.empty() && args.csv.empty()) throw UsageError("--plot needs the CSV (--csv)");  // before the work, not after it
+    checkSmoothAngle(args.smoothAngle);
     // The cases: the scene given, else the generated series (default 1920x1080).
     struct Input {
         std::string path, label;
@@ -230,6 +239,7 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
     command->add_flag("--compact", args->compact, "build with RTC_SCENE_FLAG_COMPACT");
     command->add_flag("--no-raster", args->noRaster, "skip the raster frame");
     command->add_flag("--recompute-normals", args->recomputeNormals, "ignore normals stored in mesh files");
+    addNormalArguments(*command, args->weld, args->smoothAngle);
     command->add_flag("--explore", args->explore, "compare BVH build qualities and flags and Embree's traversal calls on one scene");
     command->add_option("--csv", args->csv, "CSV output, one row per case (empty: none)");
     command->add_option("--plot", args->plot, "PNG plot of frame time against triangle count (empty: none)");

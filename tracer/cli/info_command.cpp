@@ -5,12 +5,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "toon/base/timing.hpp"
 #include "tracer/cli/command_support.hpp"
+#include "tracer/cli/scene_arguments.hpp"
 #include "tracer/cli/usage_error.hpp"
 #include <celray/mesh_info.hpp>
 #include <celray/mesh_loader.hpp>
@@ -24,6 +26,8 @@ struct InfoArguments {
     float creaseAngle = kDefaultCreaseAngleDegrees;
     bool json = false;
     bool verbose = false;
+    bool weld = false;
+    std::optional<float> smoothAngle;
 };
 
 // Shortest text that reads back as the same float or double (no "8.0000000001" noise for 8).
@@ -78,8 +82,12 @@ int runInfo(const InfoArguments& args) {
     // NaN passes any range check, so the test is written to fail for it.
     if (!(args.creaseAngle >= 0.0f && args.creaseAngle <= 180.0f))
         throw UsageError("--crease-angle " + number(args.creaseAngle) + ": expected degrees from 0 to 180");
+    checkSmoothAngle(args.smoothAngle);
     StageTimer timer;
-    const LoadedMesh loaded = loadMesh(args.mesh);
+    MeshLoadOptions options;
+    options.weld = args.weld;
+    options.smoothAngle = args.smoothAngle;
+    const LoadedMesh loaded = loadMesh(args.mesh, options);
     timer.add("load", loaded.readSeconds);
     timer.add("normals", loaded.normalSeconds);
     printWarnings(loaded.warnings);
@@ -101,6 +109,7 @@ void addInfoCommand(CLI::App& app, int& exitCode) {
     command->add_option("mesh", args->mesh, "mesh file (.obj .ply .off .stl)")->required();
     command->add_option("--crease-angle", args->creaseAngle,
                         "an edge is a crease where its two face normals differ by more than this, in degrees (default 30)");
+    addNormalArguments(*command, args->weld, args->smoothAngle);
     command->add_flag("--json", args->json, "print the same as one JSON object");
     command->add_flag("-v,--verbose", args->verbose, "time per stage on stderr");
     command->callback([args, &exitCode] { exitCode = runInfo(*args); });

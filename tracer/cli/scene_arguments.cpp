@@ -1,5 +1,7 @@
 #include "tracer/cli/scene_arguments.hpp"
 
+#include <sstream>
+
 #include <celray/error.hpp>
 #include <celray/mesh_loader.hpp>
 #include <celray/scene_validation.hpp>
@@ -15,6 +17,7 @@ void addSceneArguments(CLI::App& command, SceneArguments& args) {
         ->check(CLI::Range(1, kMaxSamples));
     command.add_flag("--flip-normals", args.flipNormals, "reverse the winding and normals of every mesh (meshes wound inward)");
     command.add_flag("--recompute-normals", args.recomputeNormals, "ignore normals stored in mesh files");
+    addNormalArguments(command, args.weld, args.smoothAngle);
     command.add_option("--preset", args.preset, "toon preset (seed, point)");
     command.add_option("--lighting", args.lighting, "light direction rule: seed (the report's quirk) or point (normalize(light - P))");
     command.add_option("--background", args.background, "background colour R,G,B in [0, 1] (overrides the scene's image.background)");
@@ -25,10 +28,27 @@ void addSceneArguments(CLI::App& command, SceneArguments& args) {
     command.add_flag("-v,--verbose", args.verbose, "print the time of each stage");
 }
 
+void addNormalArguments(CLI::App& command, bool& weld, std::optional<float>& smoothAngle) {
+    command.add_flag("--weld", weld,
+                     "merge vertices at the same position (and texture coordinate) before normals are made; a scene object's \"weld\" overrides it");
+    command.add_option_function<float>(
+        "--smooth-angle", [&smoothAngle](const float& degrees) { smoothAngle = degrees; },
+        "auto smooth: normals smooth across edges below DEG degrees (0 to 180), hard above; replaces file normals");
+}
+
+void checkSmoothAngle(const std::optional<float>& smoothAngle) {
+    // NaN passes any range check, so the test is written to fail for it.
+    if (smoothAngle && !(*smoothAngle >= 0.0f && *smoothAngle <= 180.0f))
+        throw UsageError("--smooth-angle " + (std::ostringstream() << *smoothAngle).str() + ": expected degrees from 0 to 180");
+}
+
 LoadedScene loadSceneWithArguments(const SceneArguments& args, StageTimer& timer) {
+    checkSmoothAngle(args.smoothAngle);
     SceneLoadOptions options;
     options.flipNormals = args.flipNormals;
     options.recomputeNormals = args.recomputeNormals;
+    options.weld = args.weld;
+    options.smoothAngle = args.smoothAngle;
     if (!args.size.empty()) parseSize(args.size, options.width, options.height);
     const CameraOverrides camera = parseCameraArguments(args.camera);
     const glm::vec3 background = args.background.empty() ? glm::vec3(0.0f) : parseBackground(args.background);

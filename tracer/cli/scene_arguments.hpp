@@ -1,6 +1,7 @@
 #pragma once
 // The options every scene-consuming subcommand (render, raster, compare, bench) accepts, and how
 // they override the scene file.
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -18,6 +19,8 @@ struct SceneArguments {
     int samples = 0;           // 0: the scene's value
     bool flipNormals = false;
     bool recomputeNormals = false;
+    bool weld = false;                 // --weld
+    std::optional<float> smoothAngle;  // --smooth-angle DEG
     std::string preset;
     std::string lighting;
     std::string background;    // "R,G,B"
@@ -28,6 +31,11 @@ struct SceneArguments {
 };
 
 void addSceneArguments(CLI::App& command, SceneArguments& args);
+
+// --weld and --smooth-angle DEG, for every command that loads meshes (render, raster, compare,
+// bench, info). A bad angle (negative, above 180, NaN) is a UsageError naming the option.
+void addNormalArguments(CLI::App& command, bool& weld, std::optional<float>& smoothAngle);
+void checkSmoothAngle(const std::optional<float>& smoothAngle);
 
 // Loads the scene, applies the overrides, validates it; prints mesh warnings. Adds "load" and
 // "normals" to the timer.

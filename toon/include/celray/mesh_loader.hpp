@@ -8,6 +8,7 @@
 // same normals.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,14 @@ namespace celray {
 struct MeshLoadOptions {
     bool flipNormals = false;      // reverse winding and normals of a mesh wound inward
     bool recomputeNormals = false; // ignore normals in the file
+    // Merge vertices at exactly the same position (and the same texture coordinates, where the mesh
+    // has them) after the repairs; normals are then recomputed from the welded mesh, unless the
+    // file's own are kept (they are, unless recomputeNormals or smoothAngle is set): then only
+    // vertices with equal normals merge, so the file's hard edges stay hard.
+    bool weld = false;
+    // Blender's auto smooth, in degrees from 0 to 180: normals smooth across edges whose faces meet
+    // below this angle and hard across the rest (vertices split there); replaces the file's normals.
+    std::optional<float> smoothAngle;
 };
 
 struct LoadedMesh {

@@ -1,5 +1,6 @@
 #pragma once
 // Scene files (JSON, keys documented in scenes/README.md) and bare mesh files to a Scene.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,10 @@ struct SceneDescription {
     // One per object: whether it gives "material" or "materials". An object that does not takes
     // the materials its mesh file defines (TriangleMesh::fileMaterials), if any. Missing: false.
     std::vector<bool> materialGiven;
+    // One per object where the file says (missing or shorter: the load options decide): its "weld"
+    // and "smoothAngle", which override SceneLoadOptions for that object's mesh.
+    std::vector<std::optional<bool>> weld;
+    std::vector<std::optional<float>> smoothAngle;
     // Key paths the file sets that no preset's shading reads ("light.color",
     // "objects[2].material.specularColor"): the seed declares them, so they are accepted.
     std::vector<std::string> ignoredKeys;
@@ -29,6 +34,8 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
 struct SceneLoadOptions {
     bool flipNormals = false;       // applies to every mesh
     bool recomputeNormals = false;  // ignore normals in mesh files
+    bool weld = false;                 // MeshLoadOptions::weld for every object that does not say
+    std::optional<float> smoothAngle;  // MeshLoadOptions::smoothAngle likewise
     int width = 0, height = 0;      // when positive, replace the scene's image size (before framing a bare mesh)
 };
 
