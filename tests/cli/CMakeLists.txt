@@ -14,3 +14,5 @@ celray_test(extreme_camera_commands_test SOURCES extreme_camera_commands_test.cp
 # Start-up without OpenImageIO: --version and PNG renders never load it, other formats load the image
 # module on demand, a missing module is one line.
 celray_test(startup_test SOURCES startup_test.cpp LIBS celray_image)
+# --weld and --smooth-angle: the flat cube in both back ends, the scene keys, info, bad angles.
+celray_test(weld_options_test SOURCES weld_options_test.cpp LIBS celray_image celray_oiio nlohmann_json::nlohmann_json)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
@@ -9,6 +10,8 @@
 #include <celray/error.hpp>
 #include "toon/base/timing.hpp"
 #include "toon/mesh/mesh_topology.hpp"
+#include "toon/mesh/mesh_weld.hpp"
+#include "toon/mesh/smooth_normals.hpp"
 #include "toon/mesh/vertex_normals.hpp"
 
 namespace celray {
@@ -23,16 +26,14 @@ bool isZeroArea(const std::vector<glm::vec3>& positions, const glm::uvec3& t) {
     return faceNormal(positions[t.x], positions[t.y], positions[t.z]) == glm::vec3(0.0f);
 }
 
-// File normals kept bit for bit where they are unit length; the rest repaired or all recomputed.
-void takeNormals(MeshArrays& arrays, const std::string& name, const MeshLoadOptions& options, const MeshInput& input,
-                 TriangleMesh& mesh, LoadedMesh& result) {
-    if (input.normalsComputed && !arrays.normals.empty()) {
-        mesh.normals = std::move(arrays.normals);
-        return;
-    }
-    if (arrays.normals.empty() || options.recomputeNormals) {
-        mesh.normals = computeVertexNormals(arrays.positions, arrays.triangles);
-        return;
+// Whether the file's normals are kept: bit for bit where they are unit length, renormalised where
+// scaled. False (and arrays.normals cleared) when there are none, when they are to be recomputed or
+// auto-smoothed, or when one is broken (then all are recomputed from the faces).
+bool keepFileNormals(MeshArrays& arrays, const std::string& name, const MeshLoadOptions& options, TriangleMesh& mesh,
+                     LoadedMesh& result) {
+    if (arrays.normals.empty() || options.recomputeNormals || options.smoothAngle) {
+        arrays.normals.clear();
+        return false;
     }
     std::size_t broken = 0, rescaled = 0;
     for (glm::vec3& n : arrays.normals) {
@@ -50,13 +51,37 @@ void takeNormals(MeshArrays& arrays, const std::string& name, const MeshLoadOpti
         result.warnings.push_back(name + ": " + count(broken, "vertex normals") +
                                   " in the file are zero or non-finite; all normals recomputed from the faces");
         mesh.stats.repairedNormals = broken;
-        mesh.normals = computeVertexNormals(arrays.positions, arrays.triangles);
-        return;
+        arrays.normals.clear();
+        return false;
     }
     if (rescaled > 0)
         result.warnings.push_back(name + ": " + count(rescaled, "vertex normals") + " in the file were not unit length; renormalised");
     mesh.stats.repairedNormals = rescaled;
     mesh.stats.normalsFromFile = true;
+    return true;
+}
+
+// The weld and the normals, in that order: a weld changes which faces share a vertex, so normals
+// computed or smoothed afterwards see the welded surface.
+void takeNormals(MeshArrays& arrays, const std::string& name, const MeshLoadOptions& options, const MeshInput& input,
+                 TriangleMesh& mesh, LoadedMesh& result) {
+    // Normals the reader computed itself (an OBJ's faces without "vn", split at its corners) are
+    // not the file's: kept as they are unless the mesh is to be welded, smoothed or recomputed.
+    if (input.normalsComputed && !arrays.normals.empty()) {
+        if (!options.weld && !options.smoothAngle && !options.recomputeNormals) {
+            mesh.normals = std::move(arrays.normals);
+            return;
+        }
+        arrays.normals.clear();
+    }
+    const bool fileNormals = keepFileNormals(arrays, name, options, mesh, result);
+    if (options.weld) weldMeshVertices(arrays, fileNormals);
+    if (options.smoothAngle)
+        autoSmoothNormals(arrays, *options.smoothAngle);
+    else if (!fileNormals && options.weld && !arrays.texcoords.empty())
+        arrays.normals = normalsAcrossSeams(arrays.positions, arrays.triangles);
+    else if (!fileNormals)
+        arrays.normals = computeVertexNormals(arrays.positions, arrays.triangles);
     mesh.normals = std::move(arrays.normals);
 }
 
@@ -68,6 +93,8 @@ LoadedMesh finishMesh(MeshArrays arrays, const std::string& name, const MeshLoad
     mesh->source = name;
     mesh->stats.inputVertices = arrays.positions.size();
     mesh->stats.inputFaces = input.faces ? input.faces : arrays.triangles.size() + input.repeatedIndexTriangles;
+    if (options.smoothAngle && !(*options.smoothAngle >= 0.0f && *options.smoothAngle <= 180.0f))  // NaN fails too
+        throw fileError(name, "smooth angle " + (std::ostringstream() << *options.smoothAngle).str() + ": expected degrees from 0 to 180");
     if (arrays.positions.empty()) throw fileError(name, "the mesh is empty (no vertices)");
     if (arrays.triangles.empty() && input.repeatedIndexTriangles == 0)
         throw fileError(name, "has " + count(arrays.positions.size(), "vertices") + " but no triangles");
