@@ -72,7 +72,6 @@ public:
         for (const VertexHandle& v : ids) {
             if (!v.is_valid() || std::size_t(v.idx()) >= positions.size()) {
                 // PLY and OFF number faces and vertices from 0, so these are the file's own numbers
-                // (OBJ counts from 1: its indices are checked, with lines, before the reader runs).
                 if (error.empty())
                     error = "face " + std::to_string(faces) + " (counting from 0) references vertex " + std::to_string(v.idx()) +
                             ", but the file has " + std::to_string(positions.size()) + " vertices" +
