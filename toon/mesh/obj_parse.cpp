@@ -175,7 +175,9 @@ void fillChunk(const char* begin, const char* end, const ChunkStart& start, std:
             }
             const std::size_t slots = written >= 3 ? written - 2 : 0;
             const std::uint32_t group = usemtl == 0 ? kObjNone : std::uint32_t(usemtl - 1);
-            if (face.size() < 3) ++fill.repeatedFaces;
+            // Three corners or more, fewer of them distinct: a degenerate polygon, counted and
+            // warned. Fewer written (an empty "f", "f 1 2") describe no area; skipped like OpenMesh.
+            if (face.size() < 3) fill.repeatedFaces += written >= 3;
             else ++fill.faces;
             for (std::size_t k = 0; k < slots; ++k) {
                 glm::uvec3 t(kObjNone);
