@@ -5,3 +5,4 @@ celray_test(report_html_test SOURCES report_html_test.cpp LIBS nlohmann_json::nl
 celray_test(line_widths_test SOURCES line_widths_test.cpp LIBS celray_compare)
 celray_test(line_width_targets_test SOURCES line_width_targets_test.cpp LIBS celray_compare celray_raster)
 celray_test(material_slots_compare_test SOURCES material_slots_compare_test.cpp LIBS celray_compare celray_raster)
+celray_test(textured_box_test SOURCES textured_box_test.cpp LIBS celray_compare celray_raster)

@@ -25,6 +25,7 @@ struct PixelRecord {
     ToonBand band = ToonBand::Low;
     bool silhouette = false;
     bool shadowed = false;
+    bool textured = false;  // the diffuse colour came from a texture (the comparison's "texture" class)
 };
 
 struct LineHit {

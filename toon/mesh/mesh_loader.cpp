@@ -46,6 +46,8 @@ public:
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;
     std::vector<unsigned char> hasNormal;
+    std::vector<glm::vec2> texcoords;  // per vertex, where the reader gives them (an STOFF file)
+    std::vector<unsigned char> hasTexcoord;
     std::vector<glm::uvec3> triangles;
     // The file's face slots (from the structure walk) become one slot per triangle as faces are cut.
     const std::vector<std::uint32_t>* slotOfFace = nullptr;
@@ -140,7 +142,15 @@ public:
     void set_color(VertexHandle, const Vec4uc&) override {}
     void set_color(VertexHandle, const Vec3f&) override {}
     void set_color(VertexHandle, const Vec4f&) override {}
-    void set_texcoord(VertexHandle, const Vec2f&) override {}
+    void set_texcoord(VertexHandle v, const Vec2f& t) override {
+        if (!inRange(v)) return;
+        if (texcoords.size() < positions.size()) {
+            texcoords.resize(positions.size(), glm::vec2(0.0f));
+            hasTexcoord.resize(positions.size(), 0);
+        }
+        texcoords[v.idx()] = glm::vec2(t[0], t[1]);
+        hasTexcoord[v.idx()] = 1;
+    }
     void set_status(VertexHandle, const Status&) override {}
     void set_next(HalfedgeHandle, HalfedgeHandle) override {}
     void set_face(HalfedgeHandle, FaceHandle) override {}
@@ -226,6 +236,8 @@ LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
         if (!ec) importer.limit = std::size_t(bytes) + 16;
     }
     OpenMesh::IO::Options readOptions = OpenMesh::IO::Options::VertexNormal;
+    // Per-vertex texture coordinates from OFF's "ST" vertices; OBJ and PLY have readers of their own for them.
+    if (lowerExtension(path) == ".off") readOptions += OpenMesh::IO::Options::VertexTexCoord;
     bool ok = false;
     try {
         // OpenMesh's readers are singletons that keep parse state in members: one read at a time.
@@ -255,6 +267,9 @@ LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
     arrays.positions = std::move(importer.positions);
     arrays.triangles = std::move(importer.triangles);
     if (fileHasNormals) arrays.normals = std::move(importer.normals);
+    if (readOptions.check(OpenMesh::IO::Options::VertexTexCoord) && importer.hasTexcoord.size() == arrays.positions.size() &&
+        std::all_of(importer.hasTexcoord.begin(), importer.hasTexcoord.end(), [](unsigned char h) { return h != 0; }))
+        arrays.texcoords = std::move(importer.texcoords);
     // The walk and the reader must have seen the same faces, or the slots would land on the wrong ones.
     if (importer.slotOfFace && faceMaterials.slotOfFace.size() != importer.faces)
         throw fileError(path, "the file lists " + count(faceMaterials.slotOfFace.size(), "faces with a material") + " but the reader made " +

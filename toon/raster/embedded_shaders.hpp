@@ -7,5 +7,7 @@ extern const char phong_vert[];        // the seed's vertex shader, exactly
 extern const char phong_frag[];        // the seed's fragment shader, exactly
 extern const char toon_preset_frag[];  // phong.frag with the ToonPreset's numbers as uniforms, and point lighting
 extern const char probe_frag[];        // the comparison's auxiliary pass
+extern const char textured_vert[];      // phong.vert passing the texture coordinates on
+extern const char textured_frag[];      // toon_preset.frag with diffuseColor * texture
 
 }  // namespace celray::raster::embedded

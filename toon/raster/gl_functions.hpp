@@ -68,7 +68,14 @@
     X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)                         \
     X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray)                 \
     X(PFNGLDISABLEVERTEXATTRIBARRAYPROC, DisableVertexAttribArray)               \
-    X(PFNGLDRAWELEMENTSPROC, DrawElements)
+    X(PFNGLDRAWELEMENTSPROC, DrawElements)                                       \
+    X(PFNGLGENTEXTURESPROC, GenTextures)                                         \
+    X(PFNGLDELETETEXTURESPROC, DeleteTextures)                                   \
+    X(PFNGLBINDTEXTUREPROC, BindTexture)                                         \
+    X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                                     \
+    X(PFNGLTEXIMAGE2DPROC, TexImage2D)                                           \
+    X(PFNGLTEXPARAMETERIPROC, TexParameteri)                                     \
+    X(PFNGLGENERATEMIPMAPPROC, GenerateMipmap)
 
 namespace celray::raster {
 

@@ -10,6 +10,8 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "toon/image/framebuffer.hpp"
+#include "toon/raster/embedded_shaders.hpp"
+#include "toon/raster/gl_textures.hpp"
 #include "toon/raster/headless_context.hpp"
 #include "toon/raster/render_target.hpp"
 #include "toon/raster/shader_program.hpp"
@@ -26,6 +28,7 @@ namespace {
 
 struct GpuMesh {
     GLuint positions = 0, normals = 0, indices = 0;
+    GLuint texcoords = 0;  // only for a mesh with texture coordinates that a textured material uses
     GLsizei indexCount = 0;
     std::vector<SlotRange> ranges;             // the index buffer's triangles grouped by slot
     std::vector<std::uint32_t> meshTriangle;   // uploaded triangle -> the mesh's; empty: the same
@@ -59,6 +62,12 @@ struct RasterRenderer::Impl {
     RasterOptions options;
     std::unique_ptr<HeadlessContext> context;
     std::unique_ptr<ShaderProgram> colorProgram, probeProgram;
+    // Textured draws only (textured.vert/.frag); null when no object is textured.
+    std::unique_ptr<ShaderProgram> texturedProgram;
+    std::unique_ptr<GlTextures> textures;
+    std::vector<GLuint> texturedVaos;
+    // The texture of each object's material slots (0: none), one entry for an object without slots.
+    std::vector<std::vector<GLuint>> objectTextures;
     std::vector<GpuMesh> meshes;
     std::vector<std::size_t> meshOfObject;
     std::vector<GLuint> colorVaos, probeVaos;  // one per mesh
@@ -97,6 +106,11 @@ struct RasterRenderer::Impl {
             static_assert(sizeof(glm::uvec3) == 3 * sizeof(GLuint), "triangles are three packed 32-bit indices");
             gl().BindBuffer(GL_ARRAY_BUFFER, uploaded.indices);
             gl().BufferData(GL_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(glm::uvec3)), triangles.data(), GL_STATIC_DRAW);
+            if (!mesh->texcoords.empty() && mesh->texcoords.size() == mesh->positions.size()) {
+                gl().GenBuffers(1, &meshes.back().texcoords);
+                gl().BindBuffer(GL_ARRAY_BUFFER, meshes.back().texcoords);
+                gl().BufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh->texcoords.size() * sizeof(glm::vec2)), mesh->texcoords.data(), GL_STATIC_DRAW);
+            }
             gl().BindBuffer(GL_ARRAY_BUFFER, 0);
             gl().check("glBufferData (vertex and index buffers)");
         }
@@ -107,6 +121,7 @@ struct RasterRenderer::Impl {
         gl().GenVertexArrays(GLsizei(vaos.size()), vaos.data());
         const GLint position = program.attribute("vertexPosition");
         const GLint normal = program.attribute("vertexNormal");
+        const GLint texcoord = program.attribute("vertexTexcoord");
         if (position < 0)
             throw Error(program.name() + ": the program has no active input vertexPosition (the seed's vertex shader interface)");
         for (std::size_t m = 0; m < meshes.size(); ++m) {
@@ -119,11 +134,43 @@ struct RasterRenderer::Impl {
                 gl().VertexAttribPointer(GLuint(normal), 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
                 gl().EnableVertexAttribArray(GLuint(normal));
             }
+            if (texcoord >= 0 && meshes[m].texcoords) {
+                gl().BindBuffer(GL_ARRAY_BUFFER, meshes[m].texcoords);
+                gl().VertexAttribPointer(GLuint(texcoord), 2, GL_FLOAT, GL_FALSE, sizeof(glm::vec2), nullptr);
+                gl().EnableVertexAttribArray(GLuint(texcoord));
+            }
             gl().BindBuffer(GL_ELEMENT_ARRAY_BUFFER, meshes[m].indices);
             gl().BindVertexArray(0);
             gl().check("vertex array setup (glVertexAttribPointer)");
         }
         return vaos;
+    }
+
+    // Which draws are textured: a material with a texture on a mesh with texture coordinates (the
+    // tracer's rule, texture_shading.cpp). With the user's own shaders nothing is: their program
+    // has no texture input to feed.
+    void setUpTextures(bool ownShaders) {
+        objectTextures.assign(scene.objects.size(), {});
+        for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+            const SceneObject& object = scene.objects[i];
+            const std::uint32_t slots = object.hasMaterialSlots() ? object.mesh->slotCount() : 1;
+            for (std::uint32_t s = 0; s < slots && meshes[meshOfObject[i]].texcoords; ++s) {
+                const TextureRef& texture = object.materialFor(s).diffuseTexture;
+                if (texture.empty()) continue;
+                if (ownShaders) {
+                    setup.notes.push_back("textures are not drawn with --raster-shaders (the program has no texture input)");
+                    objectTextures.assign(scene.objects.size(), {});
+                    return;
+                }
+                if (!textures) textures = std::make_unique<GlTextures>(gl());
+                objectTextures[i].resize(slots, 0);
+                objectTextures[i][s] = textures->get(texture);
+            }
+        }
+        if (!textures) return;
+        texturedProgram = std::make_unique<ShaderProgram>(gl(), ShaderSource{"built-in textured.vert", embedded::textured_vert},
+                                                          ShaderSource{"built-in textured.frag", embedded::textured_frag});
+        texturedVaos = makeVertexArrays(*texturedProgram);
     }
 
     void setFrameUniforms(const UniformWriter& u) const {
@@ -144,35 +191,54 @@ struct RasterRenderer::Impl {
         forEachField(kMaterialFields, material, [&](const char* name, const auto& value) { u.set(name, value); });
     }
 
-    void drawObjects(const ShaderProgram& program, const std::vector<GLuint>& vaos) const {
+    // textured: the colour pass, whose textured draws switch to the textured program (the probe
+    // pass draws everything with its own).
+    void drawObjects(const ShaderProgram& program, const std::vector<GLuint>& vaos, bool textured = false) const {
+        const UniformWriter plain(gl(), program);
+        if (textured && texturedProgram) {
+            gl().UseProgram(texturedProgram->id());
+            const UniformWriter t(gl(), *texturedProgram);
+            setFrameUniforms(t);
+            t.set("diffuseTexture", 0);
+        }
         gl().UseProgram(program.id());
         gl().check("glUseProgram");
-        const UniformWriter u(gl(), program);
-        setFrameUniforms(u);
+        setFrameUniforms(plain);
+        const ShaderProgram* current = &program;
         for (std::size_t i = 0; i < scene.objects.size(); ++i) {
             const SceneObject& object = scene.objects[i];
-            u.set("modelMatrix", object.model);
-            u.set("objectIndex", unsigned(i));
             const GpuMesh& mesh = meshes[meshOfObject[i]];
             if (mesh.indexCount == 0) continue;
-            gl().BindVertexArray(vaos[meshOfObject[i]]);
-            if (!object.hasMaterialSlots()) {  // one material: one draw of the whole mesh, as before slots
-                setMaterial(u, object.materialFor(0));
-                u.set("primitiveBase", 0u);
-                gl().DrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
+            // One draw: the whole mesh (one material, as before slots) or one slot's range.
+            auto draw = [&](std::uint32_t slot, std::uint32_t first, GLsizei count) {
+                const GLuint texture = textured && slot < objectTextures[i].size() ? objectTextures[i][slot] : 0;
+                const ShaderProgram& use = texture ? *texturedProgram : program;
+                if (&use != current) {
+                    gl().UseProgram(use.id());
+                    current = &use;
+                }
+                const UniformWriter u(gl(), use);
+                u.set("modelMatrix", object.model);
+                u.set("objectIndex", unsigned(i));
+                gl().BindVertexArray((texture ? texturedVaos : vaos)[meshOfObject[i]]);
+                if (texture) {
+                    gl().ActiveTexture(GL_TEXTURE0);
+                    gl().BindTexture(GL_TEXTURE_2D, texture);
+                }
+                setMaterial(u, object.materialFor(slot));
+                // gl_PrimitiveID counts from 0 in each draw; the probe adds where the range starts.
+                u.set("primitiveBase", first);
+                gl().DrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, reinterpret_cast<const void*>(std::uintptr_t(first) * sizeof(glm::uvec3)));
                 gl().check("glDrawElements");
+            };
+            if (!object.hasMaterialSlots()) {
+                draw(0, 0, mesh.indexCount);
                 continue;
             }
-            for (const SlotRange& range : mesh.ranges) {
-                setMaterial(u, object.materialFor(range.slot));
-                // gl_PrimitiveID counts from 0 in each draw; the probe adds where the range starts.
-                u.set("primitiveBase", range.first);
-                gl().DrawElements(GL_TRIANGLES, GLsizei(range.count * 3), GL_UNSIGNED_INT,
-                                  reinterpret_cast<const void*>(std::uintptr_t(range.first) * sizeof(glm::uvec3)));
-                gl().check("glDrawElements (one material slot)");
-            }
+            for (const SlotRange& range : mesh.ranges) draw(range.slot, range.first, GLsizei(range.count * 3));
         }
         gl().BindVertexArray(0);
+        gl().BindTexture(GL_TEXTURE_2D, 0);
     }
 };
 
@@ -215,6 +281,7 @@ RasterRenderer::RasterRenderer(const Scene& scene, const RasterOptions& options)
     s.upload();
     s.colorVaos = s.makeVertexArrays(*s.colorProgram);
     if (s.probeProgram) s.probeVaos = s.makeVertexArrays(*s.probeProgram);
+    s.setUpTextures(!options.shaderFolder.empty());
     GLint maxSize = 0, maxViewport[2] = {0, 0};
     gl.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
     gl.GetIntegerv(GL_MAX_VIEWPORT_DIMS, maxViewport);
@@ -251,10 +318,14 @@ RasterRenderer::~RasterRenderer() {
     s.probeTarget.reset();
     if (!s.colorVaos.empty()) gl.DeleteVertexArrays(GLsizei(s.colorVaos.size()), s.colorVaos.data());
     if (!s.probeVaos.empty()) gl.DeleteVertexArrays(GLsizei(s.probeVaos.size()), s.probeVaos.data());
+    if (!s.texturedVaos.empty()) gl.DeleteVertexArrays(GLsizei(s.texturedVaos.size()), s.texturedVaos.data());
     for (const GpuMesh& m : s.meshes) {
         const GLuint buffers[] = {m.positions, m.normals, m.indices};
         gl.DeleteBuffers(3, buffers);
+        if (m.texcoords) gl.DeleteBuffers(1, &m.texcoords);
     }
+    s.textures.reset();
+    s.texturedProgram.reset();
     s.colorProgram.reset();
     s.probeProgram.reset();
 }
@@ -265,7 +336,7 @@ RasterFrame RasterRenderer::render() {
     RasterFrame frame;
     auto start = std::chrono::steady_clock::now();
     s.colorTarget->begin(s.scene.image.background);
-    s.drawObjects(*s.colorProgram, s.colorVaos);
+    s.drawObjects(*s.colorProgram, s.colorVaos, true);
     s.gl().Finish();
     s.gl().check("glFinish");
     frame.drawSeconds = secondsSince(start);

@@ -98,9 +98,41 @@ void readToon(const ObjectReader& r, ToonPreset& toon) {
     r.rejectUnknownKeys(known);
 }
 
+bool parseTextureWrap(const json& value, TextureWrap& out) {
+    if (!value.is_string()) return false;
+    const std::string name = value.get<std::string>();
+    if (name == "repeat") out = TextureWrap::Repeat;
+    else if (name == "clamp") out = TextureWrap::Clamp;
+    else if (name == "mirror") out = TextureWrap::Mirror;
+    else return false;
+    return true;
+}
+
+// "texture": an image file, relative to the scene file; "textureWrap": one mode for both
+// directions or [s, t]. The file is opened when a render starts (both back ends, one error).
+void readTexture(const ObjectReader& r, TextureRef& texture) {
+    std::string file;
+    r.string("texture", file);
+    if (file.empty()) r.fail(r.join("texture"), "expected the name of an image file, got an empty string");
+    const std::filesystem::path path(file);
+    texture.path = path.is_absolute() ? file : (std::filesystem::path(r.source()).parent_path() / path).lexically_normal().string();
+    if (!r.has("textureWrap")) return;
+    const json& wrap = r.at("textureWrap");
+    const bool ok = wrap.is_array() ? wrap.size() == 2 && parseTextureWrap(wrap[0], texture.wrapS) && parseTextureWrap(wrap[1], texture.wrapT)
+                                    : parseTextureWrap(wrap, texture.wrapS);
+    if (!ok)
+        r.fail(r.join("textureWrap"), "expected \"repeat\", \"clamp\" or \"mirror\", or an array [s, t] of two of them, got " +
+                                          ObjectReader::describe(wrap));
+    if (!wrap.is_array()) texture.wrapT = texture.wrapS;
+}
+
 void readMaterial(const ObjectReader& r, Material& m) {
     readFields(r, kMaterialFields, m);
-    r.rejectUnknownKeys(fieldNames(kMaterialFields));
+    if (r.has("texture")) readTexture(r, m.diffuseTexture);
+    else if (r.has("textureWrap")) r.fail(r.join("textureWrap"), "needs \"texture\" (the image it wraps)");
+    std::vector<std::string> known = fieldNames(kMaterialFields);
+    known.insert(known.end(), {"texture", "textureWrap"});
+    r.rejectUnknownKeys(known);
 }
 
 std::string affineRowText(const std::vector<float>& m) {

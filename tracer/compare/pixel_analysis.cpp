@@ -210,6 +210,11 @@ PixelAnalysis analyzePixels(const Image8& raster, const raster::RasterProbe& pro
                                {settings.rasterToon.bandThreshold, settings.rasterToon.highlightThreshold},
                                settings.bandEpsilon + 0.5f * step(records, x, y, width, height, &PixelRecord::intensity))) {
                 cls = PixelClass::BandBoundary;
+            } else if (record.textured && ts == rs &&
+                       bandCategory(coveredT, record.intensity, settings.traceToon) ==
+                           bandCategory(coveredR, probe.intensity[i], settings.rasterToon)) {
+                // Same surface, same band: only the texture's filtered colour can differ.
+                cls = PixelClass::Texture;
             } else {
                 cls = PixelClass::Unexplained;
             }

@@ -20,6 +20,10 @@ const PixelClassInfo& pixelClassInfo(PixelClass c) {
         {"silhouette_boundary", "silhouette boundary", "N.V within epsilon of the silhouette threshold in either back end",
          {255, 0, 255}},
         {"band_boundary", "band boundary", "the intensity within epsilon of a band threshold in either back end", {0, 230, 255}},
+        {"texture", "texture",
+         "the tracer sampled a texture here and both sides see the same triangle: the two back ends filter the "
+         "texture differently (OpenImageIO's trilinear lookup and MIP levels against OpenGL's)",
+         {255, 150, 200}},
         {"unexplained", "unexplained", "none of the above: the two pictures really disagree here", {255, 0, 0}},
     }};
     return table[static_cast<int>(c)];

@@ -15,6 +15,7 @@ celray_library(celray_embree
     view_check.cpp
     line_features.cpp
     feature_lines.cpp
+    texture_shading.cpp
     embree_version.cpp)
 target_link_libraries(celray_embree
     PUBLIC celray_scene celray_image celray_shading glm::glm TBB::tbb

@@ -50,8 +50,8 @@ float windowDepth(const ShadingContext& c, const RTCRay16& ray, int lane) {
 }
 
 void writeRecords(const ShadingContext& c, const PacketSurface& s, const PacketColor& color, const int* valid,
-                  const int* hit, const int* shadowed, const RTCRayHit16& rh, const unsigned* objects, int bx, int by,
-                  Framebuffer& fb) {
+                  const int* hit, const int* shadowed, const int* textured, const RTCRayHit16& rh, const unsigned* objects,
+                  int bx, int by, Framebuffer& fb) {
     const RTCHit16& h = rh.hit;
     for (int lane = 0; lane < N; ++lane) {
         if (!valid[lane]) continue;
@@ -67,6 +67,7 @@ void writeRecords(const ShadingContext& c, const PacketSurface& s, const PacketC
         record.band = bandOf(color.intensity[lane], c.constants.toon);
         record.silhouette = s.silhouette[lane] != 0;
         record.shadowed = shadowed[lane] != 0;
+        record.textured = textured[lane] != 0;
         record.intensityUnshadowed = s.intensity[lane];
         record.depth = windowDepth(c, rh.ray, lane);
     }
@@ -153,6 +154,7 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
     c.keepIds = false;
     c.depthProjection = glm::dmat4(camera.projection()) * glm::dmat4(view);
     c.instances = &traced.instances;
+    c.textures = TextureShading::make(scene, camera);
     return c;
 }
 
@@ -184,6 +186,7 @@ struct TileRenderer::Storage {
     PacketSurface surface;
     PacketColor color;
     alignas(64) int shadowed[N];
+    alignas(64) int textured[N];
 };
 
 namespace {
@@ -284,14 +287,17 @@ void TileRenderer::shade(Pass& pass) {
             continue;
         }
         std::fill(std::begin(scratch.shadowed), std::end(scratch.shadowed), 0);
+        if (recordThis) std::fill(std::begin(scratch.textured), std::end(scratch.textured), 0);
         if (pass.anyHit[p]) {
             shadeSurface(c_.constants, c_.objects.data(), pass.hits(p), pass.triangles[p], scratch.surface);
+            if (c_.textures)
+                c_.textures->apply(pass.hits(p), pass.bx[p], pass.by[p], pass.sx, pass.sy, s, scratch.surface, scratch.textured);
             if (c_.shadows) traceShadows(c_, scratch.surface, pass.hit[p], pass.rh[p].hit, scratch.shadowed, counters_);
             toonColor(c_.constants, scratch.surface, scratch.shadowed, scratch.color);
         }
         kernels.accumulate(scratch.color, pass.hit[p], background, c_.clampSamples, weight, firstSample, scratch.pixels[p]);
         if (recordThis)
-            writeRecords(c_, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, pass.rh[p],
+            writeRecords(c_, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, scratch.textured, pass.rh[p],
                          pass.object[p], pass.bx[p], pass.by[p], fb_);
         if (idsThis) writeLineHits(pass.valid[p], pass.hit[p], pass.rh[p], pass.object[p], pass.bx[p], pass.by[p], fb_);
     }

@@ -20,6 +20,7 @@
 #include "tracer/embree/packet_shading.hpp"
 #include "tracer/embree/primary_rays.hpp"
 #include "tracer/embree/ray_camera.hpp"
+#include "tracer/embree/texture_shading.hpp"
 
 namespace celray {
 
@@ -41,6 +42,8 @@ struct ShadingContext {
     // the tracer's side of that comparison adds next to no rounding of its own.
     glm::dmat4 depthProjection;
     const InstanceTable* instances = nullptr;  // for resolvePacketHits
+    // Null unless an object has a textured material and texture coordinates.
+    std::shared_ptr<const TextureShading> textures;
 };
 
 ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& traced, const RayCamera& camera,

@@ -52,10 +52,11 @@ enum class PixelClass : std::uint8_t {
     Shadow,
     SilhouetteBoundary,
     BandBoundary,
+    Texture,
     Unexplained,
 };
 
-constexpr int kPixelClassCount = 9;
+constexpr int kPixelClassCount = 10;
 
 struct PixelClassInfo {
     const char* key;          // report.json key

@@ -1,0 +1,93 @@
+// A texture's pixels for an upload, and what both texture readers share (texture_source.hpp).
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+#include <celray/error.hpp>
+#include "toon/image/texture_sampler.hpp"
+#include "toon/image/texture_source.hpp"
+
+namespace celray {
+
+void checkTextureFile(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw fileError(path, "cannot read the texture: no such file");
+    if (!std::filesystem::is_regular_file(path, ec)) throw fileError(path, "cannot read the texture: not a regular file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw fileError(path, std::string("cannot read the texture: ") + std::strerror(errno));
+}
+
+std::string firstLine(const std::string& message) { return message.substr(0, message.find('\n')); }
+
+std::string embeddedTextureName(const TextureRef& texture, std::size_t serial) {
+    const std::vector<unsigned char>& b = *texture.encoded;
+    auto startsWith = [&](std::initializer_list<unsigned char> magic) {
+        return b.size() >= magic.size() && std::equal(magic.begin(), magic.end(), b.begin());
+    };
+    std::string extension;
+    if (startsWith({0x89, 'P', 'N', 'G'})) extension = ".png";
+    else if (startsWith({0xFF, 0xD8, 0xFF})) extension = ".jpg";
+    else if (startsWith({'R', 'I', 'F', 'F'})) extension = ".webp";
+    else if (startsWith({'B', 'M'})) extension = ".bmp";
+    return "embedded:" + std::to_string(serial) + ":" + texture.path + extension;
+}
+
+TextureImage readTextureImage(const TextureRef& texture) {
+    std::unique_ptr<OIIO::Filesystem::IOMemReader> reader;
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);  // as the sampler reads it
+    std::string name = texture.path;
+    if (texture.encoded) {
+        reader = std::make_unique<OIIO::Filesystem::IOMemReader>(texture.encoded->data(), texture.encoded->size());
+        void* proxy = reader.get();
+        config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+        name = embeddedTextureName(texture, 0);
+    } else {
+        checkTextureFile(texture.path);
+    }
+    auto input = OIIO::ImageInput::open(name, &config);
+    if (!input) {
+        const std::string reason = firstLine(OIIO::geterror());
+        throw fileError(texture.path, "cannot read the texture: " + (reason.empty() ? std::string("not an image OpenImageIO reads") : reason));
+    }
+    const OIIO::ImageSpec spec = input->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+        throw fileError(texture.path, "cannot read the texture: it has no pixels");
+    const bool eightBit = spec.format == OIIO::TypeDesc::UINT8;
+    const bool linear = spec.format.is_floating_point();
+    const int channels = spec.nchannels;
+    const std::size_t w = std::size_t(spec.width), h = std::size_t(spec.height);
+    std::vector<float> pixels(w * h * std::size_t(channels));
+    if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, pixels.data()))
+        throw fileError(texture.path, "cannot read the texture: " + firstLine(input->geterror()));
+    TextureImage out;
+    out.width = spec.width;
+    out.height = spec.height;
+    if (eightBit) out.bytes.resize(4 * w * h);
+    else out.floats.resize(4 * w * h);
+    for (std::size_t y = 0; y < h; ++y) {
+        const float* row = &pixels[(h - 1 - y) * w * std::size_t(channels)];  // OpenGL's rows run bottom first
+        for (std::size_t x = 0; x < w; ++x) {
+            const float* p = row + x * std::size_t(channels);
+            // One or two channels: grey (and alpha), as the sampler's gray_to_rgb reads them.
+            const float rgb[3] = {p[0], channels >= 3 ? p[1] : p[0], channels >= 3 ? p[2] : p[0]};
+            for (int c = 0; c < 4; ++c) {
+                float v = c < 3 ? rgb[c] : 1.0f;
+                if (c < 3 && linear) v = encodeSrgb(v);
+                const std::size_t at = 4 * (y * w + x) + std::size_t(c);
+                // An 8-bit value read as float is n / 255 exactly enough to round back to n.
+                if (eightBit) out.bytes[at] = std::uint8_t(std::lround(std::min(std::max(v, 0.0f), 1.0f) * 255.0f));
+                else out.floats[at] = v;
+            }
+        }
+    }
+    return out;
+}
+
+}  // namespace celray
