@@ -29,7 +29,9 @@ std::vector<std::string> bundledScenes() {
 
 void expectAgreement(const CompareResult& result, const std::string& what) {
     const CompareMetrics& m = result.analysis.metrics;
-    EXPECT_GE(m.fraction(m.withinOneLevel), 0.999) << what;
+    // A textured pixel may differ by more (the two back ends' texture filtering): those are the
+    // "texture" class, counted beside the ones within a level; an untextured scene has none.
+    EXPECT_GE(m.fraction(m.withinOneLevel + m.count(PixelClass::Texture)), 0.999) << what;
     EXPECT_EQ(m.unexplained(), 0u) << what;
     EXPECT_TRUE(result.passed()) << what;
     EXPECT_GT(m.coverageIoU, 0.999) << what;

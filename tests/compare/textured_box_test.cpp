@@ -156,11 +156,11 @@ TEST(TexturedBox, CompareExplainsEveryDifferingPixel) {
     EXPECT_EQ(m.unexplained(), 0u);
     EXPECT_TRUE(result.passed());
     EXPECT_GT(m.coverageIoU, 0.999);
-    // Trilinear filtering on both sides, but each with its own MIP pyramid and level rule: the
-    // textured pixels off by more than a level are the "texture" class (measured: 96.5 % of all
-    // pixels within one level, about 3.4 % texture, at this view of ~1 texel per pixel).
-    EXPECT_GE(m.fraction(m.withinOneLevel), 0.95);
-    EXPECT_LE(m.fraction(m.count(PixelClass::Texture)), 0.05);
+    // Trilinear filtering by the same rule on both sides: what is left is the two pyramids'
+    // filters and llvmpipe's fixed-point weights (measured: 99.76 % of the pixels within one
+    // level, 77 of 32000 in the texture class, at this view of about one texel per pixel).
+    EXPECT_GE(m.fraction(m.withinOneLevel), 0.99);
+    EXPECT_LE(m.fraction(m.count(PixelClass::Texture)), 0.01);
 }
 
 TEST(TexturedBox, AWhiteTextureChangesNoPixel) {

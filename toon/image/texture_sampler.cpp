@@ -1,5 +1,6 @@
 #include "toon/image/texture_sampler.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -34,6 +35,8 @@ struct OpenTexture {
     OIIO::TextureSystem::TextureHandle* handle = nullptr;
     OIIO::TextureOpt options;
     bool linear = false;  // floating-point data: encoded to sRGB after filtering
+    float width = 1.0f, height = 1.0f;  // the finest level's texels
+    int coarsest = 0;                   // the 1x1 level of the pyramid
 };
 
 }  // namespace
@@ -91,12 +94,14 @@ int TextureSampler::add(const TextureRef& texture) {
     }
     if (spec->width <= 0 || spec->height <= 0) throw fileError(texture.path, "cannot read the texture: it has no pixels");
     open.linear = spec->format.is_floating_point();
+    open.width = float(spec->width);
+    open.height = float(spec->height);
+    open.coarsest = int(std::floor(std::log2(float(std::max(spec->width, spec->height)))));
     OIIO::TextureOpt& o = open.options;
     o.swrap = oiioWrap(texture.wrapS);
     o.twrap = oiioWrap(texture.wrapT);
-    // Bilinear within a level and linear between two levels: what OpenGL's
-    // GL_LINEAR_MIPMAP_LINEAR does, so the raster version can filter the same way.
-    o.mipmode = OIIO::TextureOpt::MipModeTrilinear;
+    // Bilinear lookups in one level each; sample() picks the levels and blends them.
+    o.mipmode = OIIO::TextureOpt::MipModeOneLevel;
     o.interpmode = OIIO::TextureOpt::InterpBilinear;
     o.fill = 0.0f;
     s.textures.push_back(open);
@@ -105,15 +110,35 @@ int TextureSampler::add(const TextureRef& texture) {
     return index;
 }
 
+// Trilinear filtering by OpenGL's rule (GL 3.3 core, 3.8.11), so the raster version's
+// GL_LINEAR_MIPMAP_LINEAR agrees: the level of detail is log2 of the longer of the footprint's two
+// sides in texels of the finest level; at or below 0 the finest level alone (magnification), else
+// the two levels around it blended by its fraction. OpenImageIO's own trilinear mode picks and
+// blends its levels by another rule (the widths, not their logarithm), which left about 10 % of
+// a textured box's pixels more than a level apart from OpenGL's; it still does each level's
+// bilinear lookup, from its cache and its in-memory pyramid.
 glm::vec3 TextureSampler::sample(int texture, const TextureFootprint& f) const {
     const Impl& s = *impl_;
     const OpenTexture& open = s.textures[std::size_t(texture)];
-    OIIO::TextureOpt options = open.options;  // texture() may write to it
-    // OpenImageIO's t runs down the image, a mesh's v up it.
-    float rgb[3] = {0.0f, 0.0f, 0.0f};
+    const glm::vec2 texels(open.width, open.height);
+    const float rho = std::max(glm::length(f.dx * texels), glm::length(f.dy * texels));
+    float lod = rho > 0.0f ? std::log2(rho) : 0.0f;
+    if (!(lod > 0.0f)) lod = 0.0f;  // also NaN from a degenerate footprint
+    lod = std::min(lod, float(open.coarsest));
+    const int level = int(std::floor(lod));
+    const float blend = lod - float(level);
     OIIO::TextureSystem::Perthread* thread = s.system->get_perthread_info();
-    s.system->texture(open.handle, thread, options, f.uv.x, 1.0f - f.uv.y, f.dx.x, -f.dx.y, f.dy.x, -f.dy.y, 3, rgb);
-    glm::vec3 colour(rgb[0], rgb[1], rgb[2]);
+    // One level's bilinear lookup: a footprint of 3/4 of that level's texel makes OpenImageIO's
+    // one-level mode take exactly that level. OpenImageIO's t runs down the image, a mesh's v up.
+    auto lookup = [&](int at) {
+        OIIO::TextureOpt options = open.options;  // texture() may write to it
+        const float scale = 0.75f * std::ldexp(1.0f, at);
+        float rgb[3] = {0.0f, 0.0f, 0.0f};
+        s.system->texture(open.handle, thread, options, f.uv.x, 1.0f - f.uv.y, scale / open.width, 0.0f, 0.0f, scale / open.height, 3, rgb);
+        return glm::vec3(rgb[0], rgb[1], rgb[2]);
+    };
+    glm::vec3 colour = lookup(level);
+    if (blend > 0.0f && level < open.coarsest) colour = colour * (1.0f - blend) + lookup(level + 1) * blend;
     if (open.linear) colour = glm::vec3(encodeSrgb(colour.r), encodeSrgb(colour.g), encodeSrgb(colour.b));
     return colour;
 }
