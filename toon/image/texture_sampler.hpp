@@ -30,8 +30,8 @@ struct TextureFootprint {
 float encodeSrgb(float linear);
 
 // The textures of one render, sampled through OpenImageIO's TextureSystem (cached, a MIP pyramid
-// built in memory, any format it reads), trilinear by OpenGL's rule (texture_sampler.cpp). Its own TextureSystem, not the
-// process's shared one, so renders do not see each other's state. sample() is thread-safe and a
+// built in memory, any format it reads), trilinear by OpenGL's rule (texture_sampler.cpp). Its
+// own TextureSystem, not the process's shared one, so renders do not see each other's state. sample() is thread-safe and a
 // function of its arguments only: the same footprint gives the same colour on any thread.
 class TextureSampler {
 public:
