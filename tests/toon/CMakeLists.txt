@@ -21,3 +21,5 @@ find_path(CELRAY_ASSIMP_MODELS_SMOOTH NAMES PLY/Wuson.ply PATHS /usr/share/assim
           DOC "models folder of Debian's assimp-testmodels package")
 celray_test(smooth_normals_test SOURCES smooth_normals_test.cpp LIBS celray_mesh celray_scene TBB::tbb)
 target_compile_definitions(smooth_normals_test PRIVATE CELRAY_ASSIMP_MODELS="${CELRAY_ASSIMP_MODELS_SMOOTH}")
+celray_test(texture_sampler_test SOURCES texture_sampler_test.cpp LIBS celray_image)
+celray_test(scene_texture_keys_test SOURCES scene_texture_keys_test.cpp LIBS celray_scene)

@@ -22,14 +22,20 @@
 //      the wrong table.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include <celray/material.hpp>
+
 namespace celray {
+
+class TextureBackend;  // texture_backend.hpp
+struct TextureImage;   // texture_sampler.hpp
 
 // The module's factory: extern "C" const ImageLibrary* CELRAY_IMAGE_LIBRARY_FACTORY(), the one symbol
 // it exports. The number is the interface's version.
-#define CELRAY_IMAGE_LIBRARY_FACTORY celray_image_library_v1
+#define CELRAY_IMAGE_LIBRARY_FACTORY celray_image_library_v2
 #define CELRAY_IMAGE_LIBRARY_NAME_OF(symbol) #symbol
 #define CELRAY_IMAGE_LIBRARY_NAME(symbol) CELRAY_IMAGE_LIBRARY_NAME_OF(symbol)
 inline constexpr const char* kImageLibraryFactory = CELRAY_IMAGE_LIBRARY_NAME(CELRAY_IMAGE_LIBRARY_FACTORY);
@@ -67,6 +73,10 @@ public:
     virtual std::string write(const ImageWriteRequest& request) const = 0;
     // Empty on success (`image` filled, converted to 8 bits per channel); otherwise the reason.
     virtual std::string read8(const std::string& path, ImageRead8& image) const = 0;
+    // Texture sampling through OpenImageIO's TextureSystem, one per TextureSampler (a render's).
+    virtual std::unique_ptr<TextureBackend> createTextureBackend() const = 0;
+    // A texture's pixels for an upload: empty on success (`image` filled), otherwise the reason.
+    virtual std::string readTextureImage(const TextureRef& texture, TextureImage& image) const = 0;
 };
 
 // The module, loaded on first call (thread-safe; it stays loaded). Where it is looked for, in order:

@@ -17,6 +17,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "toon/image/image_library.hpp"
+#include "toon/image/oiio_textures.hpp"
 
 namespace celray {
 
@@ -160,7 +161,11 @@ public:
         if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, image.pixels.data()))
             return "cannot read image (" + in->geterror() + ")";
         in->close();
-        return {};
+        return {    std::unique_ptr<TextureBackend> createTextureBackend() const override { return createOiioTextureBackend(); }
+    std::string readTextureImage(const TextureRef& texture, TextureImage& image) const override {
+        return readOiioTextureImage(texture, image);
+    }
+};
     }
 };
 
