@@ -10,7 +10,7 @@ cd "$(dirname "$0")"
 PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libembree-dev libopenimageio-dev libglm-dev libopenmesh-dev libtbb-dev
-  nlohmann-json3-dev libcli11-dev libgtest-dev
+  nlohmann-json3-dev libcli11-dev libgtest-dev libtinygltf-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   clang libclang-rt-14-dev
   assimp-testmodels gnuplot-nox chromium

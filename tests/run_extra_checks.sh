@@ -39,16 +39,16 @@ lap "sanitizer tests"
 # --- 2. fuzzers -----------------------------------------------------------------------------------
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCELRAY_BUILD_FUZZERS=ON -DCELRAY_BUILD_TESTS=OFF >/dev/null
-cmake --build build-fuzz --parallel "$jobs" --target fuzz_scene_file fuzz_mesh_loader
+cmake --build build-fuzz --parallel "$jobs" --target fuzz_scene_file fuzz_mesh_loader fuzz_gltf
 lap "fuzzer build"
 
 run=build-fuzz/run
 rm -rf "$run"
 mkdir -p "$run/artifacts" "$run/tmp"
-tests/fuzz/make_seeds.sh "$run/corpus-scene_file" "$run/corpus-mesh_loader"
+tests/fuzz/make_seeds.sh "$run/corpus-scene_file" "$run/corpus-mesh_loader" "$run/corpus-gltf"
 unset ASAN_OPTIONS  # libFuzzer sets what it needs; leaks are reported by it
 total_runs=0
-for target in scene_file mesh_loader; do
+for target in scene_file mesh_loader gltf; do
   log="$run/fuzz_$target.log"
   if ! TMPDIR="$run/tmp" "build-fuzz/tests/fuzz/fuzz_$target" -max_total_time="$fuzz_seconds" -timeout=10 \
         -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$run/artifacts/${target}-" \

@@ -11,3 +11,5 @@ celray_test(lines_options_test SOURCES lines_options_test.cpp LIBS celray_image 
 celray_test(thread_count_test SOURCES thread_count_test.cpp)
 # Cameras that once aborted in Embree, through render and compare (issue 15).
 celray_test(extreme_camera_commands_test SOURCES extreme_camera_commands_test.cpp)
+# glTF files as bare scenes: the same image as the scene written as JSON, info, --camera.
+celray_test(gltf_scene_test SOURCES gltf_scene_test.cpp LIBS celray_image celray_oiio)

@@ -1,6 +1,6 @@
 # libFuzzer targets. Configure a separate build folder with clang, for example
 #   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCELRAY_BUILD_FUZZERS=ON -DCELRAY_BUILD_TESTS=OFF
-#   cmake --build build-fuzz --target fuzz_scene_file fuzz_mesh_loader
+#   cmake --build build-fuzz --target fuzz_scene_file fuzz_mesh_loader fuzz_gltf
 # The top-level CMakeLists.txt instruments every library for coverage and the sanitizers when
 # CELRAY_BUILD_FUZZERS is on; see README.md here for running them.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -16,3 +16,4 @@ endfunction()
 
 celray_fuzzer(fuzz_scene_file)
 celray_fuzzer(fuzz_mesh_loader)
+celray_fuzzer(fuzz_gltf)

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# Writes the fuzzers' seed corpora: make_seeds.sh SCENE_FOLDER MESH_FOLDER.
+# Writes the fuzzers' seed corpora: make_seeds.sh SCENE_FOLDER MESH_FOLDER [GLTF_FOLDER].
 # Scene seeds are the bundled scenes plus small hand-written ones; mesh seeds are a small file of
 # each format and variant the readers know, each prefixed with the byte that makes
 # fuzz_mesh_loader pick its extension (0 .obj, 1 .ply, 2 .off, 3 .stl).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
-scenes=$1 meshes=$2
+scenes=$1 meshes=$2 gltf=${3:-}
 mkdir -p "$scenes" "$meshes"
 
 cp "$root"/scenes/*.json "$scenes"/
@@ -40,3 +40,23 @@ printf 'OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' | seed counts_on_header.off 0
 printf 'OFF BINARY\n\0\0\0\x03\0\0\0\x01\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x3f\x80\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x3f\x80\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\x01\0\0\0\x02' | seed big_endian.off 02
 printf 'solid t\n facet normal 0 0 1\n  outer loop\n   vertex nan 0 0\n   vertex 1 0 0\n   vertex 0 1 0\n  endloop\n endfacet\nendsolid t\n' | seed nan.stl 03
 { head -c 80 /dev/zero; printf '\x01\0\0\0'; printf '\0\0\0\0\0\0\0\0\0\0\x80\x3f'; printf '\0\0\0\0\0\0\0\0\0\0\0\0'; printf '\0\0\x80\x3f\0\0\0\0\0\0\0\0'; printf '\0\0\0\0\0\0\x80\x3f\0\0\0\0'; printf '\0\0'; } | seed binary.stl 03
+
+# glTF seeds for fuzz_gltf: one triangle (positions, normals, texture coordinates, 16-bit indices)
+# in a data-URI buffer, placed by nodes with TRS and matrix transforms, with a material, a
+# texture, a camera and a light; variants without normals, as a strip, with a sparse accessor.
+if [ -n "$gltf" ]; then
+  mkdir -p "$gltf"
+  buffer='"buffers": [{"byteLength": 104, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAABAAIAAAA="}],
+ "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 36},
+                 {"buffer": 0, "byteOffset": 72, "byteLength": 24}, {"buffer": 0, "byteOffset": 96, "byteLength": 6},
+                 {"buffer": 0, "byteOffset": 96, "byteLength": 8}],
+ "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+               {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3"},
+               {"bufferView": 2, "componentType": 5126, "count": 3, "type": "VEC2"},
+               {"bufferView": 3, "componentType": 5123, "count": 3, "type": "SCALAR"},
+               {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                "sparse": {"count": 1, "indices": {"bufferView": 4, "componentType": 5123}, "values": {"bufferView": 1}}}]'
+  printf '{"asset": {"version": "2.0"}, %s,\n "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2}, "indices": 3, "material": 0}]}],\n "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [1, 0, 0, 1], "baseColorTexture": {"index": 0}}, "emissiveFactor": [0, 0.1, 0], "normalTexture": {"index": 0}}],\n "textures": [{"source": 0, "sampler": 0}], "samplers": [{"wrapS": 33071}], "images": [{"uri": "t.png"}],\n "cameras": [{"type": "perspective", "perspective": {"yfov": 0.7, "znear": 0.1}}],\n "extensionsUsed": ["KHR_lights_punctual"], "extensions": {"KHR_lights_punctual": {"lights": [{"type": "spot"}]}},\n "nodes": [{"mesh": 0, "children": [1], "translation": [1, 2, 3], "rotation": [0, 0.7071, 0, 0.7071], "scale": [1, -1, 1]},\n           {"mesh": 0, "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,5,1]}, {"camera": 0}, {"extensions": {"KHR_lights_punctual": {"light": 0}}}],\n "scenes": [{"nodes": [0, 2, 3]}], "scene": 0}\n' "$buffer" >"$gltf/full.gltf"
+  printf '{"asset": {"version": "2.0"}, %s,\n "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}, {"attributes": {"POSITION": 4}, "mode": 5}, {"attributes": {"POSITION": 0}, "mode": 6}, {"attributes": {"POSITION": 0}, "mode": 1}]}],\n "nodes": [{"mesh": 0}]}\n' "$buffer" >"$gltf/modes.gltf"
+  printf '{"asset": {"version": "2.0"}, "extensionsRequired": ["KHR_draco_mesh_compression"], %s, "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "nodes": [{"mesh": 0}]}\n' "$buffer" >"$gltf/required.gltf"
+fi

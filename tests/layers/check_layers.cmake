@@ -30,6 +30,7 @@ set(owner_GL "toon/raster")
 set(owner_OpenMesh "toon/mesh")
 set(owner_OpenImageIO "toon/image")
 set(owner_CLI "tracer/cli")
+set(owner_tiny_gltf.h "toon/mesh")
 
 if(NOT ROOT)
   message(FATAL_ERROR "usage: cmake -DROOT=<source tree> -P check_layers.cmake")

@@ -19,3 +19,6 @@ celray_test(compare_output_test SOURCES compare_output_test.cpp)
 celray_test(echoed_input_test SOURCES echoed_input_test.cpp LIBS celray_base)
 # Every image format byte-identical from run to run (no wall-clock time in TIFF or EXR).
 celray_test(reproducible_output_test SOURCES reproducible_output_test.cpp)
+# The glTF2 folder of the same package, as bare scenes; the outcome of every file is printed.
+celray_test(corpus_gltf_test SOURCES corpus_gltf_test.cpp)
+target_compile_definitions(corpus_gltf_test PRIVATE CELRAY_ASSIMP_MODELS="${CELRAY_ASSIMP_MODELS}")

@@ -11,3 +11,4 @@ celray_test(scene_lines_test SOURCES scene_lines_test.cpp LIBS celray_scene)
 # The scale-aware mesh and scene checks, and the model-matrix rule (issue 15).
 celray_test(scene_checks_test SOURCES scene_checks_test.cpp LIBS celray_scene celray_mesh)
 celray_test(material_slots_test SOURCES material_slots_test.cpp LIBS celray_mesh celray_scene)
+celray_test(gltf_test SOURCES gltf_test.cpp LIBS celray_scene celray_mesh)

@@ -1,5 +1,5 @@
 # Triangle meshes as flat arrays: file readers (OpenMesh), structural prechecks, normals, topology
-# summary, meshes generated in code. OpenMesh appears in this folder only.
+# summary, meshes generated in code, glTF files (tinygltf, compiled in gltf_model.cpp). OpenMesh appears in this folder only.
 celray_library(celray_mesh
     mesh_loader.cpp
     mesh_finish.cpp
@@ -12,6 +12,12 @@ celray_library(celray_mesh
     mesh_topology.cpp
     vertex_weld.cpp
     mesh_info.cpp
+    gltf_model.cpp
+    gltf_accessors.cpp
+    gltf_primitives.cpp
+    gltf_materials.cpp
+    gltf_content.cpp
+    gltf_info.cpp
     procedural_meshes.cpp
     mesh_library_version.cpp)
-target_link_libraries(celray_mesh PUBLIC celray_base glm::glm PRIVATE OpenMeshCore TBB::tbb)
+target_link_libraries(celray_mesh PUBLIC celray_base glm::glm PRIVATE OpenMeshCore TBB::tbb nlohmann_json::nlohmann_json)

@@ -18,6 +18,7 @@
 
 #include <celray/error.hpp>
 #include "toon/base/input_file.hpp"
+#include "toon/mesh/gltf_content.hpp"
 #include "toon/mesh/mesh_file_check.hpp"
 #include "toon/mesh/mesh_finish.hpp"
 #include "toon/base/timing.hpp"
@@ -198,7 +199,7 @@ void silenceOpenMesh() {
 }  // namespace
 
 const std::vector<std::string>& supportedMeshExtensions() {
-    static const std::vector<std::string> extensions = {".obj", ".ply", ".off", ".stl"};
+    static const std::vector<std::string> extensions = {".obj", ".ply", ".off", ".stl", ".gltf", ".glb"};
     return extensions;
 }
 
@@ -207,13 +208,27 @@ bool isMeshFile(const std::string& path) {
     return std::find(exts.begin(), exts.end(), lowerExtension(path)) != exts.end();
 }
 
+bool isGltfFile(const std::string& path) {
+    const std::string ext = lowerExtension(path);
+    return ext == ".gltf" || ext == ".glb";
+}
+
 LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
     silenceOpenMesh();
     const auto start = std::chrono::steady_clock::now();
     requireReadableFile(path, "mesh");
     if (!isMeshFile(path))
-        throw fileError(path, "unknown mesh format \"" + lowerExtension(path) + "\" (celray reads .obj, .ply, .off, .stl)");
+        throw fileError(path, "unknown mesh format \"" + lowerExtension(path) + "\" (celray reads .obj, .ply, .off, .stl, .gltf, .glb)");
 
+    if (isGltfFile(path)) {
+        // The whole glTF scene in the file's coordinates, one slot per glTF material.
+        GltfContent content = readGltfContent(path);
+        MeshInput input;
+        input.readStart = start;
+        LoadedMesh loaded = finishMesh(flattenGltf(content), path, options, input);
+        loaded.warnings.insert(loaded.warnings.begin(), content.warnings.begin(), content.warnings.end());
+        return loaded;
+    }
     // Refuses files whose declared counts the readers would loop or allocate on without bound.
     FaceMaterials faceMaterials;
     const std::string replacement = checkMeshFileStructure(path, lowerExtension(path), &faceMaterials);

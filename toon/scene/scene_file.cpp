@@ -23,6 +23,7 @@
 #include <celray/error.hpp>
 #include <celray/framing.hpp>
 #include "toon/base/input_file.hpp"
+#include "toon/scene/gltf_scene.hpp"
 #include "toon/scene/object_reader.hpp"
 #include "toon/scene/scene_json.hpp"
 #include "toon/scene/scene_lines.hpp"
@@ -298,6 +299,9 @@ void applySizeOverride(Scene& scene, const SceneLoadOptions& options) {
 }  // namespace
 
 LoadedScene loadSceneFile(const std::string& path, const SceneLoadOptions& options) {
+    if (isGltfFile(path)) return loadGltfScene(path, options);
+    if (!options.cameraName.empty())
+        throw fileError(path, "a camera is chosen by name (--camera) in glTF scenes only; this file has no named cameras");
     if (isMeshFile(path)) {
         SceneDescription description;
         description.scene.source = path;
@@ -317,7 +321,7 @@ LoadedScene loadSceneFile(const std::string& path, const SceneLoadOptions& optio
     }
     if (lowerExtension(path) != ".json")
         throw fileError(path, "unknown file type \"" + lowerExtension(path) +
-                                  "\" (celray reads scene files .json and meshes .obj, .ply, .off, .stl)");
+                                  "\" (celray reads scene files .json and .gltf/.glb, and meshes .obj, .ply, .off, .stl)");
     const auto start = std::chrono::steady_clock::now();
     SceneDescription description = parseSceneDescription(readTextFile(path, "scene"), path);
     applySizeOverride(description.scene, options);

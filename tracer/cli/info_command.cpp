@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -38,6 +39,20 @@ std::string number(double value) {
 
 std::string point(const glm::vec3& p) { return number(p.x) + " " + number(p.y) + " " + number(p.z); }
 
+void printSection(const char* title, const std::vector<std::string>& lines) {
+    if (lines.empty()) return;
+    std::printf("%-20s%zu\n", title, lines.size());
+    for (const std::string& line : lines) std::printf("  %s\n", line.c_str());
+}
+
+void printContents(const MeshFileContents& c) {
+    printSection("meshes", c.meshes);
+    printSection("materials", c.materials);
+    printSection("cameras", c.cameras);
+    printSection("lights", c.lights);
+    printSection("ignored", c.ignored);
+}
+
 void printText(const std::string& file, const MeshInfo& info) {
     std::printf("file                %s\n", file.c_str());
     std::printf("vertices            %zu as stored, %zu welded by position\n", info.vertices, info.weldedVertices);
@@ -53,7 +68,7 @@ void printText(const std::string& file, const MeshInfo& info) {
     std::printf("bounds              %s to %s\n", point(info.boundsMin).c_str(), point(info.boundsMax).c_str());
 }
 
-void printJson(const std::string& file, const MeshInfo& info) {
+void printJson(const std::string& file, const MeshInfo& info, const MeshFileContents& c) {
     auto vec = [](const glm::vec3& p) { return nlohmann::ordered_json::array({p.x, p.y, p.z}); };
     // In the order the text lists them.
     const nlohmann::ordered_json out = {
@@ -71,7 +86,15 @@ void printJson(const std::string& file, const MeshInfo& info) {
         {"signedVolume", info.signedVolume},
         {"bounds", {{"min", vec(info.boundsMin)}, {"max", vec(info.boundsMax)}}},
     };
-    std::printf("%s\n", out.dump(2).c_str());
+    nlohmann::ordered_json whole = out;
+    if (isGltfFile(file)) {
+        whole["meshes"] = c.meshes;
+        whole["materials"] = c.materials;
+        whole["cameras"] = c.cameras;
+        whole["lights"] = c.lights;
+        whole["ignored"] = c.ignored;
+    }
+    std::printf("%s\n", whole.dump(2).c_str());
 }
 
 int runInfo(const InfoArguments& args) {
@@ -86,7 +109,13 @@ int runInfo(const InfoArguments& args) {
     const auto start = std::chrono::steady_clock::now();
     const MeshInfo info = describeMesh(*loaded.mesh, args.creaseAngle);
     timer.add("topology", secondsSince(start));
-    if (args.json) printJson(args.mesh, info); else printText(args.mesh, info);
+    const MeshFileContents contents = describeMeshFileContents(args.mesh);
+    if (args.json) {
+        printJson(args.mesh, info, contents);
+    } else {
+        printText(args.mesh, info);
+        printContents(contents);
+    }
     std::fflush(stdout);
     timer.print(args.verbose);
     return 0;
@@ -97,8 +126,8 @@ int runInfo(const InfoArguments& args) {
 void addInfoCommand(CLI::App& app, int& exitCode) {
     auto args = std::make_shared<InfoArguments>();
     CLI::App* command = app.add_subcommand(
-        "info", "print a mesh file's vertices, triangles, border, non-manifold and crease edges, closedness, volume and bounds");
-    command->add_option("mesh", args->mesh, "mesh file (.obj .ply .off .stl)")->required();
+        "info", "print a mesh file's vertices, triangles, border, non-manifold and crease edges, closedness, volume and bounds (for glTF also its meshes, materials, cameras, lights and what is ignored)");
+    command->add_option("mesh", args->mesh, "mesh file (.obj .ply .off .stl .gltf .glb)")->required();
     command->add_option("--crease-angle", args->creaseAngle,
                         "an edge is a crease where its two face normals differ by more than this, in degrees (default 30)");
     command->add_flag("--json", args->json, "print the same as one JSON object");

@@ -8,7 +8,7 @@
 namespace celray::cli {
 
 void addSceneArguments(CLI::App& command, SceneArguments& args) {
-    command.add_option("scene", args.scene, "JSON scene file, or a mesh file (.obj .ply .off .stl) to frame automatically")->required();
+    command.add_option("scene", args.scene, "JSON or glTF (.gltf .glb) scene file, or a mesh file (.obj .ply .off .stl) to frame automatically")->required();
     command.add_option("--size", args.size, "image size WIDTHxHEIGHT (overrides the scene's image size)");
     command.add_flag("--shadows", args.shadows, "trace shadow rays: points that cannot see the light fall to the lowest band");
     command.add_option("--samples", args.samples, "anti-aliasing: NxN stratified samples per pixel (1 = one ray through the centre)")
@@ -22,6 +22,7 @@ void addSceneArguments(CLI::App& command, SceneArguments& args) {
     command.add_option("--line-width", args.lineWidth, "feature-line width in pixels of the output image (turns lines on)")
         ->check(CLI::Range(0.25f, 64.0f));
     addCameraArguments(command, args.camera);
+    command.add_option("--camera", args.cameraName, "a glTF scene's camera by name (default: its first camera in node order)");
     command.add_flag("-v,--verbose", args.verbose, "print the time of each stage");
 }
 
@@ -29,6 +30,7 @@ LoadedScene loadSceneWithArguments(const SceneArguments& args, StageTimer& timer
     SceneLoadOptions options;
     options.flipNormals = args.flipNormals;
     options.recomputeNormals = args.recomputeNormals;
+    options.cameraName = args.cameraName;
     if (!args.size.empty()) parseSize(args.size, options.width, options.height);
     const CameraOverrides camera = parseCameraArguments(args.camera);
     const glm::vec3 background = args.background.empty() ? glm::vec3(0.0f) : parseBackground(args.background);

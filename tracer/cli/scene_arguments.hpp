@@ -22,6 +22,7 @@ struct SceneArguments {
     std::string lighting;
     std::string background;    // "R,G,B"
     CameraArguments camera;    // --view, --eye, --target, --up, --fovy
+    std::string cameraName;    // --camera: a glTF scene's camera by name
     bool lines = false;        // --lines: the scene's default line style on
     float lineWidth = 0.0f;    // 0: the scene's value
     bool verbose = false;

@@ -52,6 +52,8 @@ LoadedMesh meshFromArrays(MeshArrays arrays, const std::string& name, const Mesh
 // The extensions celray reads, lower case with the dot.
 const std::vector<std::string>& supportedMeshExtensions();
 bool isMeshFile(const std::string& path);
+// A glTF 2.0 file (.gltf or .glb): a mesh for loadMesh (its scene flattened) and a scene of its own.
+bool isGltfFile(const std::string& path);
 
 // Throws Error("<path>: <what is wrong>") for a missing or unreadable file, an unknown format,
 // a file the reader rejects, no triangles, non-finite values or out-of-range indices.

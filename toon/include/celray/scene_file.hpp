@@ -30,6 +30,9 @@ struct SceneLoadOptions {
     bool flipNormals = false;       // applies to every mesh
     bool recomputeNormals = false;  // ignore normals in mesh files
     int width = 0, height = 0;      // when positive, replace the scene's image size (before framing a bare mesh)
+    // A bare glTF scene's camera by name (empty: its first camera in node order). Naming one for
+    // any other file, or a name the file lacks, is an error.
+    std::string cameraName;
 };
 
 struct LoadedScene {
@@ -45,7 +48,8 @@ struct LoadedScene {
 // any material stand out against it (a JSON scene's default stays black, as the seed clears).
 inline const glm::vec3 kBareMeshBackground{0.82f, 0.85f, 0.88f};
 
-// A JSON scene file, or a bare mesh file framed by frameScene() (<celray/framing.hpp>), with what a user should be told
+// A JSON scene file, a glTF file (its own camera and first KHR_lights_punctual light where it has
+// them, else the bare-mesh rules; one object per node with a mesh), or a bare mesh file framed by frameScene() (<celray/framing.hpp>), with what a user should be told
 // about it (warnings, each a full line "<file>: <what>") and the time it took.
 LoadedScene loadSceneFile(const std::string& path, const SceneLoadOptions& options = {});
 

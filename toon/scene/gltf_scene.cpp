@@ -1,0 +1,132 @@
+#include "toon/scene/gltf_scene.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <utility>
+
+#include <celray/error.hpp>
+#include <celray/framing.hpp>
+#include "toon/base/timing.hpp"
+#include "toon/mesh/gltf_content.hpp"
+#include "toon/mesh/mesh_finish.hpp"
+
+namespace celray {
+
+namespace {
+
+glm::vec3 worldPoint(const glm::mat4& m, const glm::vec3& p) { return glm::vec3(m * glm::vec4(p, 1.0f)); }
+glm::vec3 worldDirection(const glm::mat4& m, const glm::vec3& d) { return glm::normalize(glm::vec3(m * glm::vec4(d, 0.0f))); }
+
+const GltfCamera* chooseCamera(const GltfContent& content, const std::string& wanted, const std::string& path) {
+    if (wanted.empty()) return content.cameras.empty() ? nullptr : &content.cameras.front();
+    std::string names;
+    for (const GltfCamera& c : content.cameras) {
+        if (c.name == wanted) return &c;
+        names += (names.empty() ? "\"" : ", \"") + c.name + "\"";
+    }
+    throw fileError(path, "has no camera named \"" + wanted + "\"" +
+                              (names.empty() ? std::string(" (it has no perspective camera)") : " (its cameras: " + names + ")"));
+}
+
+// The scene's centre and the distance from the eye to it, for a look-at target and the light rule.
+double distanceToContent(const Scene& scene, const glm::vec3& eye) {
+    glm::dvec3 lo(INFINITY), hi(-INFINITY);
+    for (const SceneObject& o : scene.objects)
+        for (const glm::vec3& p : o.mesh->positions) {
+            const glm::dvec3 w(worldPoint(o.model, p));
+            lo = glm::min(lo, w), hi = glm::max(hi, w);
+        }
+    const double d = glm::length((lo + hi) * 0.5 - glm::dvec3(eye));
+    return std::isfinite(d) && d > 1e-6 ? d : 1.0;
+}
+
+void placeCamera(Scene& scene, const GltfCamera& c) {
+    Camera& camera = scene.camera;
+    camera.eye = worldPoint(c.world, glm::vec3(0.0f));
+    camera.up = worldDirection(c.world, glm::vec3(0.0f, 1.0f, 0.0f));
+    // Only the direction matters to the view; the distance keeps the light rule's scale.
+    camera.target = camera.eye + worldDirection(c.world, glm::vec3(0.0f, 0.0f, -1.0f)) * float(distanceToContent(scene, camera.eye));
+    camera.fovy = c.yfovDegrees;
+    if (c.zfar > 0.0f) {
+        camera.near = c.znear;
+        camera.far = c.zfar;
+    } else {  // an infinite projection: the far plane just beyond the scene
+        fitClipPlanes(scene);
+        camera.near = c.znear;
+        if (!(camera.far > camera.near)) camera.far = camera.near * 1000.0f;
+    }
+}
+
+void placeLight(Scene& scene, const GltfContent& content, std::vector<std::string>& warnings) {
+    const GltfLight& l = content.lights.front();
+    if (content.lights.size() > 1)
+        warnings.push_back(content.source + ": " + std::to_string(content.lights.size()) + " lights, only the first is used (\"" + l.name + "\")");
+    if (l.type == "directional") {
+        // celray's direction light is given as the direction towards it, as the seed's shader reads it.
+        scene.light.position = glm::vec4(-worldDirection(l.world, glm::vec3(0.0f, 0.0f, -1.0f)), 0.0f);
+    } else {
+        if (l.type == "spot") warnings.push_back(content.source + ": spot light \"" + l.name + "\" drawn as a point light (no cone)");
+        scene.light.position = glm::vec4(worldPoint(l.world, glm::vec3(0.0f)), 1.0f);
+    }
+    scene.light.color = l.color;
+}
+
+}  // namespace
+
+LoadedScene loadGltfScene(const std::string& path, const SceneLoadOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    GltfContent content = readGltfContent(path);
+    LoadedScene out;
+    out.warnings = content.warnings;
+    Scene& scene = out.scene;
+    scene.source = path;
+    if (options.width > 0) scene.image.width = options.width;
+    if (options.height > 0) scene.image.height = options.height;
+    scene.image.background = kBareMeshBackground;
+
+    // Each glTF mesh is finished once (twice if some instance mirrors it: that copy's winding is
+    // reversed so the model matrix turns it back) and shared by its instances.
+    std::map<std::pair<std::size_t, bool>, std::shared_ptr<const TriangleMesh>> finished;
+    MeshLoadOptions meshOptions;
+    meshOptions.flipNormals = options.flipNormals;
+    meshOptions.recomputeNormals = options.recomputeNormals;
+    for (const GltfInstance& instance : content.instances) {
+        if (content.meshes[instance.mesh].triangles.empty()) continue;
+        const bool mirrored = glm::determinant(glm::mat3(instance.world)) < 0.0f;
+        auto& mesh = finished[{instance.mesh, mirrored}];
+        if (!mesh) {
+            MeshArrays arrays = content.meshes[instance.mesh];
+            if (mirrored)
+                for (glm::uvec3& t : arrays.triangles) std::swap(t.y, t.z);
+            const std::string name = content.meshes.size() == 1 ? path : path + " (mesh \"" + content.summaries[instance.mesh].name + "\")";
+            MeshInput input;
+            LoadedMesh loaded = finishMesh(std::move(arrays), name, meshOptions, input);
+            out.warnings.insert(out.warnings.end(), loaded.warnings.begin(), loaded.warnings.end());
+            out.normalSeconds += loaded.normalSeconds;
+            mesh = loaded.mesh;
+        }
+        SceneObject object;
+        object.mesh = mesh;
+        object.model = instance.world;
+        object.materials = mesh->fileMaterials;
+        object.material = object.materials.front();
+        scene.objects.push_back(std::move(object));
+    }
+    for (const SceneObject& o : scene.objects) out.triangles += o.mesh->triangleCount();
+
+    if (const GltfCamera* camera = chooseCamera(content, options.cameraName, path)) {
+        placeCamera(scene, *camera);
+    } else {
+        scene.camera.fovy = 45.0f;
+        frameScene(scene);
+    }
+    if (!content.lights.empty())
+        placeLight(scene, content, out.warnings);
+    else
+        placeLightBehindEye(scene);
+    out.loadSeconds = secondsSince(start) - out.normalSeconds;
+    return out;
+}
+
+}  // namespace celray
