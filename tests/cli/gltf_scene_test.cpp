@@ -3,6 +3,7 @@
 // `celray info` lists what the file holds; --camera picks a camera or names the ones there are.
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -77,8 +78,10 @@ Written writeBothWays(const TempDir& dir) {
     GltfBuilder b;
     const int pa = b.positions(p), na = b.vec3s(n), ia = b.indices(idx);
     const int red = b.material({0.9f, 0.2f, 0.1f}), green = b.material({0.2f, 0.7f, 0.3f});
-    b.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pa}, {"NORMAL", na}}}, {"indices", ia}, {"material", red}}}}}},
-                       {{"primitives", {{{"attributes", {{"POSITION", pa}, {"NORMAL", na}}}, {"indices", ia}, {"material", green}}}}}}};
+    for (const int material : {red, green}) {
+        json primitive = {{"attributes", {{"POSITION", pa}, {"NORMAL", na}}}, {"indices", ia}, {"material", material}};
+        b.doc["meshes"].push_back({{"primitives", json::array({primitive})}});
+    }
     std::vector<float> m(glm::value_ptr(modelA), glm::value_ptr(modelA) + 16);
     const int a = b.node({{"mesh", 0}, {"matrix", m}});
     const int child = b.node({{"mesh", 1}, {"translation", {-1.25, 0.25, 0}}, {"scale", {0.5, 0.5, 0.5}}});
@@ -116,10 +119,13 @@ Written writeBothWays(const TempDir& dir) {
 
 TEST(GltfScene, RendersLikeTheSameSceneWrittenAsJson) {
     TempDir dir;
+
     const Written w = writeBothWays(dir);
-    const Outcome fromJson = runCelray("render " + w.json + " -o " + dir.file("json.png"));
+    // The point preset and lighting, so each face's band follows the light's position.
+    const std::string shading = " --preset point --lighting point";
+    const Outcome fromJson = runCelray("render " + w.json + shading + " -o " + dir.file("json.png"));
     ASSERT_EQ(fromJson.exitCode, 0) << fromJson.output;
-    const Outcome fromGltf = runCelray("render " + w.gltf + " --size 160x120 -o " + dir.file("gltf.png"));
+    const Outcome fromGltf = runCelray("render " + w.gltf + shading + " --size 160x120 -o " + dir.file("gltf.png"));
     ASSERT_EQ(fromGltf.exitCode, 0) << fromGltf.output;
     const Image8 a = readImage8(dir.file("json.png")), b = readImage8(dir.file("gltf.png"));
     ASSERT_EQ(a.width, b.width);
@@ -135,7 +141,9 @@ TEST(GltfScene, RendersLikeTheSameSceneWrittenAsJson) {
     // The glTF camera's look-at comes from its node's rotation in float, the JSON one from the
     // same numbers printed and read back: the two views can differ by a float rounding, which
     // can move an edge pixel's band. Hence identical, or within 1/255 on 99.99 % of pixels.
-    if (bytesOf(dir.file("json.png")) == bytesOf(dir.file("gltf.png"))) return;
+    const bool identical = bytesOf(dir.file("json.png")) == bytesOf(dir.file("gltf.png"));
+    std::cout << "glTF vs JSON: " << (identical ? "byte-identical" : "not byte-identical") << "\n";
+    if (identical) return;
     std::size_t off = 0;
     for (std::size_t i = 0; i < a.pixels.size(); ++i) off += std::abs(int(a.pixels[i]) - int(b.pixels[i])) > 1;
     EXPECT_LE(double(off) / double(a.pixels.size()), 1e-4) << off << " of " << a.pixels.size() << " channel values differ by more than 1/255";

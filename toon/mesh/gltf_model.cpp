@@ -2,7 +2,10 @@
 #define TINYGLTF_IMPLEMENTATION
 #include "toon/mesh/gltf_model.hpp"
 
+#include <cstring>
 #include <filesystem>
+
+#include <nlohmann/json.hpp>
 
 #include <celray/error.hpp>
 #include "toon/base/input_file.hpp"
@@ -53,6 +56,25 @@ bool readBufferFile(std::vector<unsigned char>* out, std::string* err, const std
     }
 }
 
+// A file tinygltf cannot parse may just use a compression extension that moves its data out of
+// the plain accessors (Draco, meshopt): named first, it is the reason a user can act on.
+std::string requiredExtensionNote(const std::string& bytes, bool binary) {
+    std::string text = bytes;
+    if (binary) {
+        std::uint32_t length = 0;
+        if (bytes.size() < 20) return "";
+        std::memcpy(&length, bytes.data() + 12, 4);
+        text = bytes.substr(20, std::min<std::size_t>(length, bytes.size() - 20));
+    }
+    const nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
+    if (!doc.is_object() || !doc.contains("extensionsRequired") || !doc["extensionsRequired"].is_array()) return "";
+    std::string names;
+    for (const auto& e : doc["extensionsRequired"])
+        if (e.is_string() && e.get<std::string>() != "KHR_lights_punctual" && e.get<std::string>() != "KHR_mesh_quantization")
+            names += (names.empty() ? "" : ", ") + e.get<std::string>();
+    return names.empty() ? "" : "requires the glTF extension " + names + ", which celray does not support; ";
+}
+
 }  // namespace
 
 tinygltf::Model parseGltf(const std::string& bytes, const std::string& name, const std::string& baseDir,
@@ -77,7 +99,7 @@ tinygltf::Model parseGltf(const std::string& bytes, const std::string& name, con
     }
     if (!warning.empty()) warnings.push_back(name + ": " + oneLine(warning));
     if (!ok || !error.empty())
-        throw fileError(name, "not a readable glTF file: " + (error.empty() ? std::string("the parser rejected it") : oneLine(error)));
+        throw fileError(name, requiredExtensionNote(bytes, binary) + "not a readable glTF file: " + (error.empty() ? std::string("the parser rejected it") : oneLine(error)));
     return model;
 }
 
