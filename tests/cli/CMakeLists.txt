@@ -16,3 +16,5 @@ celray_test(extreme_camera_commands_test SOURCES extreme_camera_commands_test.cp
 celray_test(startup_test SOURCES startup_test.cpp LIBS celray_image)
 # --weld and --smooth-angle: the flat cube in both back ends, the scene keys, info, bad angles.
 celray_test(weld_options_test SOURCES weld_options_test.cpp LIBS celray_image celray_oiio nlohmann_json::nlohmann_json)
+# glTF files as bare scenes: the same image as the scene written as JSON, info, --camera.
+celray_test(gltf_scene_test SOURCES gltf_scene_test.cpp LIBS celray_image celray_oiio)

@@ -23,3 +23,4 @@ celray_test(smooth_normals_test SOURCES smooth_normals_test.cpp LIBS celray_mesh
 target_compile_definitions(smooth_normals_test PRIVATE CELRAY_ASSIMP_MODELS="${CELRAY_ASSIMP_MODELS_SMOOTH}")
 celray_test(texture_sampler_test SOURCES texture_sampler_test.cpp LIBS celray_image)
 celray_test(scene_texture_keys_test SOURCES scene_texture_keys_test.cpp LIBS celray_scene)
+celray_test(gltf_test SOURCES gltf_test.cpp LIBS celray_scene celray_mesh)

@@ -20,6 +20,7 @@
 #include <celray/error.hpp>
 #include "toon/base/input_file.hpp"
 #include "toon/mesh/fast_binary_mesh.hpp"
+#include "toon/mesh/gltf_content.hpp"
 #include "toon/mesh/mesh_file_check.hpp"
 #include "toon/mesh/mesh_finish.hpp"
 #include "toon/mesh/obj_parse.hpp"
@@ -213,7 +214,7 @@ LoadedMesh loadMeshThroughReaders(const std::string& path, const MeshLoadOptions
 }  // namespace
 
 const std::vector<std::string>& supportedMeshExtensions() {
-    static const std::vector<std::string> extensions = {".obj", ".ply", ".off", ".stl"};
+    static const std::vector<std::string> extensions = {".obj", ".ply", ".off", ".stl", ".gltf", ".glb"};
     return extensions;
 }
 
@@ -222,11 +223,16 @@ bool isMeshFile(const std::string& path) {
     return std::find(exts.begin(), exts.end(), lowerExtension(path)) != exts.end();
 }
 
+bool isGltfFile(const std::string& path) {
+    const std::string ext = lowerExtension(path);
+    return ext == ".gltf" || ext == ".glb";
+}
+
 LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     requireReadableFile(path, "mesh");
     if (!isMeshFile(path))
-        throw fileError(path, "unknown mesh format \"" + lowerExtension(path) + "\" (celray reads .obj, .ply, .off, .stl)");
+        throw fileError(path, "unknown mesh format \"" + lowerExtension(path) + "\" (celray reads .obj, .ply, .off, .stl, .gltf, .glb)");
     // Binary PLY and STL: mapped and read in parallel (fast_binary_mesh.hpp); the rest, and any
     // file the fast path does not take, through OpenMesh's readers.
     if (std::optional<LoadedMesh> fast = loadBinaryMeshFast(path, lowerExtension(path), options, start)) return std::move(*fast);
@@ -236,7 +242,7 @@ LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
 LoadedMesh loadMeshThroughReaders(const std::string& path, const MeshLoadOptions& options) {
     requireReadableFile(path, "mesh");
     if (!isMeshFile(path))
-        throw fileError(path, "unknown mesh format \"" + lowerExtension(path) + "\" (celray reads .obj, .ply, .off, .stl)");
+        throw fileError(path, "unknown mesh format \"" + lowerExtension(path) + "\" (celray reads .obj, .ply, .off, .stl, .gltf, .glb)");
     return loadMeshThroughReaders(path, options, std::chrono::steady_clock::now());
 }
 
@@ -248,6 +254,15 @@ LoadedMesh loadMeshThroughReaders(const std::string& path, const MeshLoadOptions
     // OBJ has celray's own reader (per-corner normals, texture coordinates, MTL materials).
     if (lowerExtension(path) == ".obj") return loadObjMesh(path, options, start);
 
+    if (isGltfFile(path)) {
+        // The whole glTF scene in the file's coordinates, one slot per glTF material.
+        GltfContent content = readGltfContent(path);
+        MeshInput input;
+        input.readStart = start;
+        LoadedMesh loaded = finishMesh(flattenGltf(content), path, options, input);
+        loaded.warnings.insert(loaded.warnings.begin(), content.warnings.begin(), content.warnings.end());
+        return loaded;
+    }
     // Refuses files whose declared counts the readers would loop or allocate on without bound.
     FaceMaterials faceMaterials;
     const std::string replacement = checkMeshFileStructure(path, lowerExtension(path), &faceMaterials);

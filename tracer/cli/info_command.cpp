@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -42,6 +43,20 @@ std::string number(double value) {
 
 std::string point(const glm::vec3& p) { return number(p.x) + " " + number(p.y) + " " + number(p.z); }
 
+void printSection(const char* title, const std::vector<std::string>& lines) {
+    if (lines.empty()) return;
+    std::printf("%-20s%zu\n", title, lines.size());
+    for (const std::string& line : lines) std::printf("  %s\n", line.c_str());
+}
+
+void printContents(const MeshFileContents& c) {
+    printSection("meshes", c.meshes);
+    printSection("materials", c.materials);
+    printSection("cameras", c.cameras);
+    printSection("lights", c.lights);
+    printSection("ignored", c.ignored);
+}
+
 std::string colour(const glm::vec3& c) { return number(c.r) + " " + number(c.g) + " " + number(c.b); }
 
 // The slot's name as the file gives it ("" for faces before any usemtl, or a file without names).
@@ -64,6 +79,7 @@ void printText(const std::string& file, const MeshInfo& info, const TriangleMesh
     std::printf("signed volume       %s%s\n", number(info.signedVolume).c_str(), info.closed ? "" : " (not closed: not a volume)");
     std::printf("bounds              %s to %s\n", point(info.boundsMin).c_str(), point(info.boundsMax).c_str());
     std::printf("texture coordinates %s\n", mesh.texcoords.empty() ? "no" : "yes");
+    if (isGltfFile(file)) return;  // printContents lists a glTF file's materials, with more about them
     std::printf("materials           %zu%s\n", mesh.fileMaterials.size(), mesh.fileMaterials.empty() ? " (the scene's material is used)" : "");
     for (std::size_t slot = 0; slot < mesh.fileMaterials.size(); ++slot) {
         const Material& m = mesh.fileMaterials[slot];
@@ -72,7 +88,7 @@ void printText(const std::string& file, const MeshInfo& info, const TriangleMesh
     }
 }
 
-void printJson(const std::string& file, const MeshInfo& info, const TriangleMesh& mesh) {
+void printJson(const std::string& file, const MeshInfo& info, const TriangleMesh& mesh, const MeshFileContents& c) {
     auto vec = [](const glm::vec3& p) { return nlohmann::ordered_json::array({p.x, p.y, p.z}); };
     nlohmann::ordered_json materials = nlohmann::ordered_json::array();
     for (std::size_t slot = 0; slot < mesh.fileMaterials.size(); ++slot) {
@@ -99,7 +115,15 @@ void printJson(const std::string& file, const MeshInfo& info, const TriangleMesh
         {"textureCoordinates", !mesh.texcoords.empty()},
         {"materials", materials},
     };
-    std::printf("%s\n", out.dump(2).c_str());
+    nlohmann::ordered_json whole = out;
+    if (isGltfFile(file)) {
+        whole["meshes"] = c.meshes;
+        whole["materials"] = c.materials;
+        whole["cameras"] = c.cameras;
+        whole["lights"] = c.lights;
+        whole["ignored"] = c.ignored;
+    }
+    std::printf("%s\n", whole.dump(2).c_str());
 }
 
 int runInfo(const InfoArguments& args) {
@@ -118,7 +142,13 @@ int runInfo(const InfoArguments& args) {
     const auto start = std::chrono::steady_clock::now();
     const MeshInfo info = describeMesh(*loaded.mesh, args.creaseAngle);
     timer.add("topology", secondsSince(start));
-    if (args.json) printJson(args.mesh, info, *loaded.mesh); else printText(args.mesh, info, *loaded.mesh);
+    const MeshFileContents contents = describeMeshFileContents(args.mesh);
+    if (args.json) {
+        printJson(args.mesh, info, *loaded.mesh, contents);
+    } else {
+        printText(args.mesh, info, *loaded.mesh);
+        printContents(contents);
+    }
     std::fflush(stdout);
     timer.print(args.verbose);
     return 0;
@@ -129,8 +159,8 @@ int runInfo(const InfoArguments& args) {
 void addInfoCommand(CLI::App& app, int& exitCode) {
     auto args = std::make_shared<InfoArguments>();
     CLI::App* command = app.add_subcommand(
-        "info", "print a mesh file's vertices, triangles, border, non-manifold and crease edges, closedness, volume, bounds, texture coordinates and materials");
-    command->add_option("mesh", args->mesh, "mesh file (.obj .ply .off .stl)")->required();
+        "info", "print a mesh file's vertices, triangles, border, non-manifold and crease edges, closedness, volume, bounds, texture coordinates and materials (for glTF also its meshes, cameras, lights and what is ignored)");
+    command->add_option("mesh", args->mesh, "mesh file (.obj .ply .off .stl .gltf .glb)")->required();
     command->add_option("--crease-angle", args->creaseAngle,
                         "an edge is a crease where its two face normals differ by more than this, in degrees (default 30)");
     addNormalArguments(*command, args->weld, args->smoothAngle);
