@@ -5,6 +5,7 @@
 #   scenes/images/default.png                 celray render scenes/default.json   (the README's picture)
 #   scenes/images/default_lines.png           celray render scenes/default.json --lines --shadows
 #   scenes/images/compare_side_by_side.png    side_by_side.png of celray compare scenes/default.json
+#   scenes/images/gltf_textured.png           celray render BoxTextured.glb (assimp-testmodels) --lines --preset point
 # Each at the scene's own size. scenes/images/bench.png is a measured plot and is left alone.
 #
 # This is the only way these files change: run it for a deliberate change of the look, look at what
@@ -53,6 +54,8 @@ for scene in "${scenes[@]}"; do
 done
 "$celray" render scenes/default.json -o "$work/default.png"
 "$celray" render scenes/default.json --lines --shadows -o "$work/default_lines.png"
+"$celray" render /usr/share/assimp/models/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb --size 640x480 --lines --preset point \
+  -o "$work/gltf_textured.png"
 # compare exits 1 when a pixel is unexplained: a real raster/trace disagreement, which must be
 # fixed, not frozen into the README picture.
 if ! "$celray" compare "${gl[@]}" scenes/default.json -o "$work/compare" >"$work/compare.log"; then
@@ -67,6 +70,7 @@ rm -f scenes/images/golden/*.png
 cp "$work"/golden/*.png scenes/images/golden/
 cp "$work/default.png" scenes/images/default.png
 cp "$work/default_lines.png" scenes/images/default_lines.png
+cp "$work/gltf_textured.png" scenes/images/gltf_textured.png
 cp "$work/compare/side_by_side.png" scenes/images/compare_side_by_side.png
 
 echo "wrote:"

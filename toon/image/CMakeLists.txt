@@ -9,7 +9,9 @@ find_package(ZLIB REQUIRED)
 add_library(celray_oiio_module MODULE oiio_image_library.cpp oiio_texture_sampler.cpp oiio_texture_image.cpp)
 set_target_properties(celray_oiio_module PROPERTIES OUTPUT_NAME celray_oiio PREFIX lib
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_link_libraries(celray_oiio_module PRIVATE celray_oiio celray_warnings celray_internal)
+target_link_libraries(celray_oiio_module PRIVATE celray_oiio celray_warnings celray_internal glm::glm)
+# The texture functions speak of celray/material.hpp's TextureRef (header-only; no celray code is linked).
+target_include_directories(celray_oiio_module PRIVATE ${PROJECT_SOURCE_DIR}/toon/include)
 install(TARGETS celray_oiio_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 celray_library(celray_image image.cpp image_file.cpp image_library_loader.cpp image_library_version.cpp png_bytes.cpp

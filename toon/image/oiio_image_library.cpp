@@ -161,11 +161,11 @@ public:
         if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, image.pixels.data()))
             return "cannot read image (" + in->geterror() + ")";
         in->close();
-        return {    std::unique_ptr<TextureBackend> createTextureBackend() const override { return createOiioTextureBackend(); }
+        return {};
+    }
+    std::unique_ptr<TextureBackend> createTextureBackend() const override { return createOiioTextureBackend(); }
     std::string readTextureImage(const TextureRef& texture, TextureImage& image) const override {
         return readOiioTextureImage(texture, image);
-    }
-};
     }
 };
 
