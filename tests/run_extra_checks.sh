@@ -23,7 +23,11 @@ lap "sanitizer build"
 # Leak checking stays on (LeakSanitizer's default): the whole suite ran without a leak report,
 # TBB's and Embree's worker threads included, so no suppression is needed. Any report fails the
 # test that caused it.
-export ASAN_OPTIONS=detect_leaks=1
+# new_delete_type_mismatch is off for one defect outside celray: Debian's OpenImageIO 2.4 frees its
+# TextureSystem in TextureSystem::destroy() with a sized delete of the wrong type (184 bytes
+# allocated, 1 byte deleted: ASan's trace ends inside libOpenImageIO), which celray cannot avoid
+# without leaking every render's texture cache. Every other ASan check stays on.
+export ASAN_OPTIONS=detect_leaks=1:new_delete_type_mismatch=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # A failure here is reported at the end, after the fuzzers have run too.
 failed=""
