@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 
 #include "tracer/embree/renderer.hpp"
+#include <celray/error.hpp>
 #include <celray/trace.hpp>
 
 namespace celray::testing {
@@ -64,6 +65,15 @@ Framebuffer renderScene(const Scene& scene, bool shadows, int threads) {
     FramebufferOptions records;
     records.keepRecords = true;
     return renderFramebuffer(withShadows, traced, options, records);
+}
+
+std::string errorOf(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "";
 }
 
 }  // namespace celray::testing

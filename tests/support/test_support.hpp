@@ -1,6 +1,7 @@
 #pragma once
 // Helpers the test files share: temporary folders, scenes built in code (and, through process.hpp,
 // running the celray binary).
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -31,5 +32,8 @@ Scene sceneWithMesh(const TriangleMesh& mesh, int width, int height);
 
 // Renders with the library, one sample per pixel, keeping per-pixel records.
 Framebuffer renderScene(const Scene& scene, bool shadows = false, int threads = 0);
+
+// The message of the celray::Error that `f` throws; "" when it throws none.
+std::string errorOf(const std::function<void()>& f);
 
 }  // namespace celray::testing

@@ -20,15 +20,6 @@ using namespace celray::testing;
 
 namespace {
 
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
-}
-
 // Two unit squares side by side in z = 0, each a quad: x in [0, 1] and [1, 2].
 const char* kTwoQuadVertices = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\n";
 

@@ -26,15 +26,6 @@ const char* kFlatCube =
     "f 1//1 4//1 3//1 2//1\nf 5//2 6//2 7//2 8//2\nf 1//3 2//3 6//3 5//3\n"
     "f 2//4 3//4 7//4 6//4\nf 3//5 4//5 8//5 7//5\nf 4//6 1//6 5//6 8//6\n";
 
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
-}
-
 ObjContents parse(const std::string& text, std::size_t chunkBytes = kObjChunkBytes) {
     return parseObj(text.data(), text.size(), "t.obj", chunkBytes);
 }

@@ -23,15 +23,6 @@ using namespace celray::testing;
 
 namespace {
 
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
-}
-
 // Every triangle gets three vertices of its own: how a file split at every face stores a mesh.
 MeshArrays splitEveryCorner(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles,
                             const std::vector<glm::vec2>& texcoords = {}) {
