@@ -2,6 +2,8 @@ celray_test(toon_shading_test SOURCES toon_shading_test.cpp LIBS celray_shading)
 celray_test(mesh_loader_test SOURCES mesh_loader_test.cpp LIBS celray_mesh OpenMeshCore)
 # The fast binary PLY and STL path, bit for bit against the OpenMesh readers.
 celray_test(fast_binary_mesh_test SOURCES fast_binary_mesh_test.cpp LIBS celray_mesh TBB::tbb)
+# ASCII PLY texture coordinates (u v, s t, texture_u texture_v) from the structure walk.
+celray_test(ply_texcoords_test SOURCES ply_texcoords_test.cpp LIBS celray_mesh)
 celray_test(vertex_normals_test SOURCES vertex_normals_test.cpp LIBS celray_mesh TBB::tbb)
 celray_test(scene_file_test SOURCES scene_file_test.cpp LIBS celray_scene)
 celray_test(image_file_test SOURCES image_file_test.cpp LIBS celray_image celray_oiio)

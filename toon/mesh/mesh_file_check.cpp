@@ -52,7 +52,7 @@ void checkStl(const char* data, std::size_t size, const Fail& fail) {
 }  // namespace
 
 std::string checkMeshBytes(const char* data, std::size_t size, const std::string& path, const std::string& extension,
-                           FaceMaterials* materials) {
+                           MeshFileExtras* materials) {
     const Fail fail = [&path](const std::string& what) { throw fileError(path, what); };
     if (size >= 2 && ((data[0] == '\xff' && data[1] == '\xfe') || (data[0] == '\xfe' && data[1] == '\xff')))
         fail("is UTF-16 text; celray reads mesh files written in ASCII or UTF-8");
@@ -62,7 +62,7 @@ std::string checkMeshBytes(const char* data, std::size_t size, const std::string
     return "";
 }
 
-std::string checkMeshFileStructure(const std::string& path, const std::string& extension, FaceMaterials* materials) {
+std::string checkMeshFileStructure(const std::string& path, const std::string& extension, MeshFileExtras* materials) {
     const MappedFile file(path);
     if (file.empty()) throw fileError(path, "the file is empty (0 bytes)");
     if (!file.data()) return "";  // empty, unreadable or special: the reader reports it

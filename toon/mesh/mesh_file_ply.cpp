@@ -7,6 +7,7 @@
 // consumed, so everything after it is misread; and a corner count the file cannot back loops or
 // allocates without bound.
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -73,7 +74,7 @@ bool hasSlot(const Element& e) {
     return false;
 }
 
-void walkBinary(const Header& header, const char* end, const Fail& fail, FaceMaterials* materials) {
+void walkBinary(const Header& header, const char* end, const Fail& fail, MeshFileExtras* materials) {
     BinaryCursor in(header.body, end, header.bigEndian);
     for (const Element& e : header.elements) {
         bool corners = false;
@@ -115,7 +116,38 @@ void walkBinary(const Header& header, const char* end, const Fail& fail, FaceMat
     }
 }
 
-void walkAscii(const Header& header, const char* end, const Fail& fail, FaceMaterials* materials) {
+// The vertex properties that hold texture coordinates, under the names the fast binary path takes;
+// -1 where the element has no such pair.
+struct TexcoordColumns {
+    int u = -1, v = -1;
+};
+
+TexcoordColumns texcoordColumns(const Element& e) {
+    static const char* const uNames[] = {"u", "s", "texture_u"};
+    static const char* const vNames[] = {"v", "t", "texture_v"};
+    TexcoordColumns columns;
+    for (std::size_t i = 0; i < e.properties.size(); ++i) {
+        const Property& p = e.properties[i];
+        if (p.list) continue;
+        for (const char* n : uNames)
+            if (p.name == n && columns.u < 0) columns.u = int(i);
+        for (const char* n : vNames)
+            if (p.name == n && columns.v < 0) columns.v = int(i);
+    }
+    if (columns.u < 0 || columns.v < 0) return TexcoordColumns{};
+    return columns;
+}
+
+// One texture coordinate token; the walk has checked Role::Float tokens already, "texture_u" and
+// "texture_v" (which the reader skips) are checked here.
+float texcoordValue(std::string_view t, const Property& p, const std::string& vertex, const Fail& fail) {
+    const NumberToken r = checkFloatToken(t);
+    if (r == NumberToken::NonFinite) fail(vertex + " has a non-finite " + p.name + " (NaN or inf)");
+    if (r != NumberToken::Ok) fail(vertex + ": " + p.name + " " + describeBadNumber(t, r, "a float"));
+    return std::strtof(std::string(t).c_str(), nullptr);
+}
+
+void walkAscii(const Header& header, const char* end, const Fail& fail, MeshFileExtras* materials) {
     TextCursor in(header.body, end);
     // The reader's face loop runs to the count of the last element named "face".
     std::uint64_t faceCount = 0;
@@ -124,10 +156,15 @@ void walkAscii(const Header& header, const char* end, const Fail& fail, FaceMate
     for (const Element& e : header.elements) {
         const std::uint64_t count = e.name == "face" ? faceCount : e.count;
         const bool slots = materials && e.name == "face" && hasSlot(e);
+        const TexcoordColumns uv = materials && e.name == "vertex" ? texcoordColumns(e) : TexcoordColumns{};
+        if (uv.u >= 0) materials->texcoords.assign(std::size_t(count), glm::vec2(0.0f));
         for (std::uint64_t i = 0; i < count; ++i) {
-            for (const Property& p : e.properties) {
+            for (std::size_t k = 0; k < e.properties.size(); ++k) {
+                const Property& p = e.properties[k];
                 const std::string_view t = in.token();
                 if (t.empty()) fail("the file ends inside " + where(e, i));
+                if (uv.u >= 0 && (int(k) == uv.u || int(k) == uv.v))
+                    materials->texcoords[std::size_t(i)][int(k) == uv.u ? 0 : 1] = texcoordValue(t, p, where(e, i), fail);
                 if (p.role == Role::Skipped || (p.role == Role::Slot && !slots)) continue;
                 if (p.role == Role::Slot) {
                     std::uint64_t value = 0;
@@ -235,7 +272,7 @@ std::string withoutVertexLists(const char* data, std::size_t size, const Header&
 
 }  // namespace
 
-std::string checkPlyStructure(const char* data, std::size_t size, const Fail& fail, FaceMaterials* materials) {
+std::string checkPlyStructure(const char* data, std::size_t size, const Fail& fail, MeshFileExtras* materials) {
     Header header;
     if (!parseHeader(data, size, header, fail)) return "";
     if (hasVertexList(header)) {

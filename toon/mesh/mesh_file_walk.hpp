@@ -105,13 +105,13 @@ inline std::string describeBadNumber(std::string_view token, NumberToken problem
     }
 }
 
-struct FaceMaterials;
+struct MeshFileExtras;
 
 // The per-format walks; each calls fail() with a message on the first problem, and fills
 // `materials` (when given) with the faces' slots where the format has them.
 // Returns the bytes the reader is to read instead of the file's (a PLY whose vertices carry list
 // properties, without them), or "" to read the file as it is.
-std::string checkPlyStructure(const char* data, std::size_t size, const Fail& fail, FaceMaterials* materials);
+std::string checkPlyStructure(const char* data, std::size_t size, const Fail& fail, MeshFileExtras* materials);
 void checkOffStructure(const char* data, std::size_t size, const Fail& fail);
 
 }  // namespace celray

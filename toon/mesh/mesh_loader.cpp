@@ -264,18 +264,19 @@ LoadedMesh loadMeshThroughReaders(const std::string& path, const MeshLoadOptions
         return loaded;
     }
     // Refuses files whose declared counts the readers would loop or allocate on without bound.
-    FaceMaterials faceMaterials;
-    const std::string replacement = checkMeshFileStructure(path, lowerExtension(path), &faceMaterials);
+    MeshFileExtras extras;
+    const std::string replacement = checkMeshFileStructure(path, lowerExtension(path), &extras);
 
     FlatImporter importer;
-    if (!faceMaterials.slotOfFace.empty()) importer.slotOfFace = &faceMaterials.slotOfFace;
+    if (!extras.slotOfFace.empty()) importer.slotOfFace = &extras.slotOfFace;
     {
         std::error_code ec;
         const auto bytes = std::filesystem::file_size(path, ec);
         if (!ec) importer.limit = std::size_t(bytes) + 16;
     }
     OpenMesh::IO::Options readOptions = OpenMesh::IO::Options::VertexNormal;
-    // Per-vertex texture coordinates from OFF's "ST" vertices; OBJ and PLY have readers of their own for them.
+    // Per-vertex texture coordinates from OFF's "ST" vertices; OBJ has a reader of its own for them, PLY
+    // gets them from the fast binary path or, for ASCII, from the structure walk.
     if (lowerExtension(path) == ".off") readOptions += OpenMesh::IO::Options::VertexTexCoord;
     bool ok = false;
     try {
@@ -309,12 +310,14 @@ LoadedMesh loadMeshThroughReaders(const std::string& path, const MeshLoadOptions
     if (readOptions.check(OpenMesh::IO::Options::VertexTexCoord) && importer.hasTexcoord.size() == arrays.positions.size() &&
         std::all_of(importer.hasTexcoord.begin(), importer.hasTexcoord.end(), [](unsigned char h) { return h != 0; }))
         arrays.texcoords = std::move(importer.texcoords);
+    else if (extras.texcoords.size() == arrays.positions.size())
+        arrays.texcoords = std::move(extras.texcoords);  // an ASCII PLY's, from the walk
     // The walk and the reader must have seen the same faces, or the slots would land on the wrong ones.
-    if (importer.slotOfFace && faceMaterials.slotOfFace.size() != importer.faces)
-        throw fileError(path, "the file lists " + count(faceMaterials.slotOfFace.size(), "faces with a material") + " but the reader made " +
+    if (importer.slotOfFace && extras.slotOfFace.size() != importer.faces)
+        throw fileError(path, "the file lists " + count(extras.slotOfFace.size(), "faces with a material") + " but the reader made " +
                                   count(importer.faces, "faces") + "; the material slots cannot be matched to faces");
     arrays.materialSlots = std::move(importer.materialSlots);
-    arrays.materialNames = std::move(faceMaterials.names);
+    arrays.materialNames = std::move(extras.names);
     MeshInput input;
     input.faces = importer.faces;
     input.repeatedIndexTriangles = importer.repeatedIndexTriangles;
