@@ -16,7 +16,7 @@ install(TARGETS celray_oiio_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 celray_library(celray_image image.cpp image_file.cpp image_library_loader.cpp image_library_version.cpp png_bytes.cpp
     texture_sampler.cpp)
-target_link_libraries(celray_image PUBLIC celray_shading PRIVATE PkgConfig::CELRAY_SPNG ZLIB::ZLIB ${CMAKE_DL_LIBS})
+target_link_libraries(celray_image PUBLIC celray_shading PRIVATE PkgConfig::CELRAY_SPNG ZLIB::ZLIB TBB::tbb ${CMAKE_DL_LIBS})
 # OpenImageIO's version header, for --version without loading the library; nothing here links it.
 target_include_directories(celray_image SYSTEM PRIVATE ${OIIO_INCLUDE_DIR})
 # Where the loader looks (image_library_loader.cpp): beside the object holding celray_image, the

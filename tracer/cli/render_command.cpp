@@ -26,6 +26,7 @@ struct RenderArguments {
 };
 
 int runRender(const RenderArguments& args) {
+    prepareImageFile(args.output);  // an EXR's image module loads beside the scene and the trace
     checkWritableImagePath(args.output);
     StageTimer timer;
     LoadedScene loaded = loadSceneWithArguments(args.scene, timer);
