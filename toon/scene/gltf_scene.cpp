@@ -1,6 +1,5 @@
 #include "toon/scene/gltf_scene.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -9,7 +8,6 @@
 #include <celray/error.hpp>
 #include <celray/framing.hpp>
 #include "toon/base/timing.hpp"
-#include "toon/image/image_library.hpp"
 #include "toon/mesh/gltf_content.hpp"
 #include "toon/mesh/mesh_finish.hpp"
 
@@ -79,9 +77,6 @@ void placeLight(Scene& scene, const GltfContent& content, std::vector<std::strin
 LoadedScene loadGltfScene(const std::string& path, const SceneLoadOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     GltfContent content = readGltfContent(path);
-    // Textures are sampled through the image module: its loading starts now, beside the mesh building.
-    if (std::any_of(content.materials.begin(), content.materials.end(), [](const Material& m) { return !m.diffuseTexture.empty(); }))
-        preloadImageLibrary();
     LoadedScene out;
     out.warnings = content.warnings;
     Scene& scene = out.scene;

@@ -25,7 +25,6 @@
 #include <celray/error.hpp>
 #include <celray/framing.hpp>
 #include "toon/base/input_file.hpp"
-#include "toon/image/image_library.hpp"
 #include "toon/scene/gltf_scene.hpp"
 #include "toon/scene/object_reader.hpp"
 #include "toon/scene/scene_json.hpp"
@@ -288,9 +287,6 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
     return out;
 }
 
-static bool usesTexture(const SceneObject& o) {
-    return !o.material.diffuseTexture.empty() || std::any_of(o.materials.begin(), o.materials.end(), [](const Material& m) { return !m.diffuseTexture.empty(); });
-}
 LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     // Each distinct (file, flip, weld, smooth angle) is read once and shared by every object that
@@ -308,8 +304,6 @@ LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions
         if (inserted) keys.push_back(key);
         objectSlot.push_back(it->second);
     }
-    // Textures are sampled through the image module: its loading starts now, beside the mesh loads.
-    if (std::any_of(description.scene.objects.begin(), description.scene.objects.end(), usesTexture)) preloadImageLibrary();
     std::vector<LoadedMesh> meshes(keys.size());
     std::vector<std::string> errors(keys.size());
     tbb::parallel_for(std::size_t(0), keys.size(), [&](std::size_t k) {
@@ -344,8 +338,6 @@ LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions
         out.normalSeconds += m.normalSeconds;
     }
     for (const SceneObject& o : out.scene.objects) out.triangles += o.mesh->triangleCount();
-    // The mesh files' own materials (MTL map_Kd, glTF baseColorTexture) are known only now.
-    if (std::any_of(out.scene.objects.begin(), out.scene.objects.end(), usesTexture)) preloadImageLibrary();
     out.loadSeconds = secondsSince(start) - out.normalSeconds;
     return out;
 }
