@@ -18,3 +18,5 @@ celray_test(startup_test SOURCES startup_test.cpp LIBS celray_image)
 celray_test(weld_options_test SOURCES weld_options_test.cpp LIBS celray_image celray_oiio nlohmann_json::nlohmann_json)
 # glTF files as bare scenes: the same image as the scene written as JSON, info, --camera.
 celray_test(gltf_scene_test SOURCES gltf_scene_test.cpp LIBS celray_image celray_oiio)
+# --alpha, --color-space, --filter and their scene keys, in render and raster; their errors.
+celray_test(output_options_test SOURCES output_options_test.cpp LIBS celray_image)

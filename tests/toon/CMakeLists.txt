@@ -24,3 +24,6 @@ target_compile_definitions(smooth_normals_test PRIVATE CELRAY_ASSIMP_MODELS="${C
 celray_test(texture_sampler_test SOURCES texture_sampler_test.cpp LIBS celray_image)
 celray_test(scene_texture_keys_test SOURCES scene_texture_keys_test.cpp LIBS celray_scene)
 celray_test(gltf_test SOURCES gltf_test.cpp LIBS celray_scene celray_mesh)
+# Alpha and colour space of written images: the sRGB curve, straight PNG and premultiplied EXR alpha,
+# the EXR's linear values and tag (image.alpha, image.colorSpace).
+celray_test(image_encoding_test SOURCES image_encoding_test.cpp LIBS celray_image celray_oiio)

@@ -1,6 +1,8 @@
 #include <celray/image.hpp>
+#include <celray/image_file.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #if defined(__SSE2__)
@@ -79,6 +81,18 @@ Image toImage(const Image8& image) {
         out.color[i] = c;
     }
     return out;
+}
+
+float srgbEncode(float linear) {
+    const double x = std::abs(double(linear));
+    const double y = x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1.0 / 2.4) - 0.055;
+    return float(std::copysign(y, double(linear)));
+}
+
+float srgbDecode(float encoded) {
+    const double x = std::abs(double(encoded));
+    const double y = x <= 0.04045 ? x / 12.92 : std::pow((x + 0.055) / 1.055, 2.4);
+    return float(std::copysign(y, double(encoded)));
 }
 
 }  // namespace celray

@@ -46,7 +46,7 @@ bool isPng(const std::string& path) { return lowerExtension(path) == ".png"; }
 
 // Everything but PNG goes through the image module (loaded here on first use).
 void writeThroughLibrary(const std::string& target, const std::string& temporary, int width, int height, int fileChannels,
-                         bool floatPixels, const void* pixels, std::size_t pixelStride) {
+                         bool floatPixels, const void* pixels, std::size_t pixelStride, bool linearTag = false) {
     ImageWriteRequest request;
     request.path = temporary;
     request.width = width;
@@ -55,10 +55,14 @@ void writeThroughLibrary(const std::string& target, const std::string& temporary
     request.floatPixels = floatPixels;
     request.pixels = pixels;
     request.pixelStride = pixelStride;
+    request.linearRec709 = linearTag;
     request.dateTime = recordedDateTime();  // identical input, identical bytes
     const std::string failure = imageLibrary(target).write(request);
     if (!failure.empty()) throw fileError(target, failure);
 }
+
+// Every float format, and the 8-bit ones through toImage8; linearTag: ImageWriteRequest::linearRec709.
+void writeImageTagged(const Image& image, const std::string& path, bool linearTag);
 
 }  // namespace
 
@@ -80,28 +84,33 @@ void checkWritableImagePath(const std::string& path) {
     if (fs::is_directory(path, ec)) throw fileError(path, "is a folder, not an image file");
 }
 
-void writeImage(const Image& image, const std::string& path) {
-    const std::string ext = lowerExtension(path);
-    if (ext == ".hdr") {
-        // Radiance HDR holds RGB only, and no negative value (its shared exponent makes one
-        // garbage): the colour, with a negative channel written as 0.
-        std::vector<float> rgb(image.color.size() * 3);
-        for (std::size_t i = 0; i < image.color.size(); ++i)
-            for (int c = 0; c < 3; ++c) rgb[i * 3 + c] = std::max(image.color[i][c], 0.0f);
-        writeAtomically(path, [&](const std::string& temporary) {
-            writeThroughLibrary(path, temporary, image.width, image.height, 3, true, rgb.data(), 3 * sizeof(float));
-        });
+void writeImage(const Image& image, const std::string& path) { writeImageTagged(image, path, false); }
+
+void writeImage(const Image& image, const std::string& path, const ImageEncoding& encoding) {
+    const bool floatFile = isFloatFormat(path);
+    if (!encoding.alpha && encoding.colorSpace == ColorSpace::Raw && !floatFile) {
+        writeImage(image, path);  // the seed's bytes
         return;
     }
-    if (isFloatFormat(path)) {
-        // EXR keeps the alpha (coverage); PFM holds RGB only: the first three floats of each pixel.
-        const int channels = ext == ".exr" ? 4 : 3;
-        writeAtomically(path, [&](const std::string& temporary) {
-            writeThroughLibrary(path, temporary, image.width, image.height, channels, true, image.color.data(), sizeof(glm::vec4));
-        });
+    Image out(image.width, image.height);
+    const bool decode = floatFile && encoding.colorSpace == ColorSpace::Raw;
+    const bool encode = !floatFile && encoding.colorSpace == ColorSpace::Srgb;
+    for (std::size_t i = 0; i < image.color.size(); ++i) {
+        glm::vec4 c = image.color[i];
+        const float a = c.a;
+        // The transfer curve applies to straight colour: premultiplied values would bend with alpha.
+        glm::vec3 rgb(c);
+        if (encoding.alpha) rgb = a > 0.0f ? rgb / a : glm::vec3(0.0f);
+        if (decode) rgb = glm::vec3(srgbDecode(rgb.r), srgbDecode(rgb.g), srgbDecode(rgb.b));
+        if (encode) rgb = glm::vec3(srgbEncode(rgb.r), srgbEncode(rgb.g), srgbEncode(rgb.b));
+        if (encoding.alpha && floatFile) rgb *= a;  // EXR: associated alpha
+        out.color[i] = glm::vec4(rgb, a);
+    }
+    if (floatFile) {
+        writeImageTagged(out, path, true);
         return;
     }
-    writeImage(toImage8(image, 3), path);
+    writeImage(toImage8(out, encoding.alpha ? 4 : 3), path);
 }
 
 void writeImage(const Image8& image, const std::string& path) {
@@ -121,6 +130,33 @@ void writeImage(const Image8& image, const std::string& path) {
                             std::size_t(image.channels));
     });
 }
+
+namespace {
+void writeImageTagged(const Image& image, const std::string& path, bool linearTag) {
+    const std::string ext = lowerExtension(path);
+    if (ext == ".hdr") {
+        // Radiance HDR holds RGB only, and no negative value (its shared exponent makes one
+        // garbage): the colour, with a negative channel written as 0.
+        std::vector<float> rgb(image.color.size() * 3);
+        for (std::size_t i = 0; i < image.color.size(); ++i)
+            for (int c = 0; c < 3; ++c) rgb[i * 3 + c] = std::max(image.color[i][c], 0.0f);
+        writeAtomically(path, [&](const std::string& temporary) {
+            writeThroughLibrary(path, temporary, image.width, image.height, 3, true, rgb.data(), 3 * sizeof(float), linearTag);
+        });
+        return;
+    }
+    if (isFloatFormat(path)) {
+        // EXR keeps the alpha (coverage); PFM holds RGB only: the first three floats of each pixel.
+        const int channels = ext == ".exr" ? 4 : 3;
+        writeAtomically(path, [&](const std::string& temporary) {
+            writeThroughLibrary(path, temporary, image.width, image.height, channels, true, image.color.data(), sizeof(glm::vec4),
+                                linearTag);
+        });
+        return;
+    }
+    writeImage(toImage8(image, 3), path);
+}
+}  // namespace
 
 Image8 readImage8(const std::string& path) {
     if (isPng(path)) {

@@ -35,7 +35,7 @@ struct TextureImage;   // texture_sampler.hpp
 
 // The module's factory: extern "C" const ImageLibrary* CELRAY_IMAGE_LIBRARY_FACTORY(), the one symbol
 // it exports. The number is the interface's version.
-#define CELRAY_IMAGE_LIBRARY_FACTORY celray_image_library_v2
+#define CELRAY_IMAGE_LIBRARY_FACTORY celray_image_library_v3
 #define CELRAY_IMAGE_LIBRARY_NAME_OF(symbol) #symbol
 #define CELRAY_IMAGE_LIBRARY_NAME(symbol) CELRAY_IMAGE_LIBRARY_NAME_OF(symbol)
 inline constexpr const char* kImageLibraryFactory = CELRAY_IMAGE_LIBRARY_NAME(CELRAY_IMAGE_LIBRARY_FACTORY);
@@ -52,6 +52,9 @@ struct ImageWriteRequest {
     const void* pixels = nullptr;
     std::size_t pixelStride = 0;
     std::string dateTime;         // "YYYY:MM:DD HH:MM:SS", recorded by the formats that store one
+    // Tag the file as linear light with Rec.709/sRGB primaries (EXR: its chromaticities attribute
+    // and OpenImageIO's colour-space name), for a float file written through an ImageEncoding.
+    bool linearRec709 = false;
 };
 
 struct ImageRead8 {

@@ -135,6 +135,13 @@ public:
         OIIO::ImageSpec spec(r.width, r.height, r.fileChannels, type);
         if (r.fileChannels == 4) spec.alpha_channel = 3;
         spec.attribute("DateTime", r.dateTime);  // identical input, identical bytes
+        if (r.linearRec709) {
+            // Rec.709 / sRGB primaries and D65 white (x, y of red, green, blue, white), and the name
+            // OpenImageIO gives linear data with those primaries.
+            const float chromaticities[8] = {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};
+            spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), chromaticities);
+            spec.attribute("oiio:ColorSpace", "Linear");
+        }
         if (!out->open(r.path, spec)) return "cannot write (" + reasonOr(out->geterror(), "the image library gave no reason") + ")";
         if (!out->write_image(type, r.pixels, OIIO::stride_t(r.pixelStride))) {
             const std::string reason = file && !file->failure().empty() ? file->failure() : out->geterror();

@@ -1,7 +1,6 @@
 #include "toon/raster/raster_renderer.hpp"
 
 #include <celray/scene_validation.hpp>
-
 #include <chrono>
 #include <algorithm>
 #include <climits>
@@ -335,13 +334,14 @@ RasterFrame RasterRenderer::render() {
     s.context->makeCurrent();
     RasterFrame frame;
     auto start = std::chrono::steady_clock::now();
-    s.colorTarget->begin(s.scene.image.background);
+    const bool alpha = s.scene.image.alpha;  // transparent background: premultiplied colour, alpha = coverage
+    s.colorTarget->begin(alpha ? glm::vec3(0.0f) : s.scene.image.background, alpha ? 0.0f : 1.0f);
     s.drawObjects(*s.colorProgram, s.colorVaos, true);
     s.gl().Finish();
     s.gl().check("glFinish");
     frame.drawSeconds = secondsSince(start);
     start = std::chrono::steady_clock::now();
-    frame.image = s.colorTarget->readColor();
+    frame.image = s.colorTarget->readColor(alpha ? 4 : 3);
     frame.readSeconds = secondsSince(start);
     return frame;
 }

@@ -115,11 +115,11 @@ void RenderTarget::checkComplete(const char* what) const {
     throw Error(std::string("opengl: glCheckFramebufferStatus(") + what + "): " + framebufferStatusName(status) + " (" + hex + ")");
 }
 
-void RenderTarget::begin(const glm::vec3& background) const {
+void RenderTarget::begin(const glm::vec3& background, float alpha) const {
     gl_.BindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
     gl_.Viewport(0, 0, width_, height_);
     if (kind_ == Kind::Color) {
-        gl_.ClearColor(background.r, background.g, background.b, 1.0f);
+        gl_.ClearColor(background.r, background.g, background.b, alpha);
         gl_.ClearDepth(1.0);
         gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     } else {
@@ -133,7 +133,7 @@ void RenderTarget::begin(const glm::vec3& background) const {
     gl_.check("glClear");
 }
 
-Image8 RenderTarget::readColor() const {
+Image8 RenderTarget::readColor(int channels) const {
     GLuint source = framebuffer_;
     if (resolveFramebuffer_) {
         gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
@@ -152,16 +152,14 @@ Image8 RenderTarget::readColor() const {
     Image8 image;
     image.width = width_;
     image.height = height_;
-    image.channels = 3;
-    image.pixels.resize(bottomFirst.size() * 3);
+    const std::size_t n = std::size_t(channels);
+    image.channels = channels;
+    image.pixels.resize(bottomFirst.size() * n);
     for (int y = 0; y < height_; ++y) {
         const glm::u8vec4* row = &bottomFirst[std::size_t(height_ - 1 - y) * std::size_t(width_)];
-        std::uint8_t* out = &image.pixels[std::size_t(y) * std::size_t(width_) * 3];
-        for (int x = 0; x < width_; ++x) {
-            out[3 * x + 0] = row[x].r;
-            out[3 * x + 1] = row[x].g;
-            out[3 * x + 2] = row[x].b;
-        }
+        std::uint8_t* out = &image.pixels[std::size_t(y) * std::size_t(width_) * n];
+        for (int x = 0; x < width_; ++x)
+            for (std::size_t c = 0; c < n; ++c) out[n * std::size_t(x) + c] = row[x][int(c)];
     }
     return image;
 }

@@ -23,12 +23,14 @@ public:
     RenderTarget(const RenderTarget&) = delete;
     RenderTarget& operator=(const RenderTarget&) = delete;
 
-    // Binds the target and its viewport, and clears colour to (background, 1) and depth to 1; the
-    // probe's targets clear to zero, which reads as "no surface".
-    void begin(const glm::vec3& background) const;
+    // Binds the target and its viewport, and clears colour to (background, alpha) and depth to 1;
+    // the probe's targets clear to zero, which reads as "no surface". Alpha output clears to
+    // (0, 0, 0, 0): the resolved multisample colour is then premultiplied and its alpha the coverage.
+    void begin(const glm::vec3& background, float alpha = 1.0f) const;
 
-    // glReadPixels of the colour target as RGB, top row first (OpenGL's rows start at the bottom).
-    Image8 readColor() const;
+    // glReadPixels of the colour target as RGB (channels 3) or RGBA (4), top row first (OpenGL's
+    // rows start at the bottom).
+    Image8 readColor(int channels = 3) const;
 
     // The probe's two targets, top row first: (intensity, facing, depth, 0) and (object + 1, triangle + 1).
     void readProbe(std::vector<glm::vec4>& values, std::vector<glm::uvec2>& ids) const;

@@ -27,6 +27,7 @@
 #include "toon/base/input_file.hpp"
 #include "toon/scene/gltf_scene.hpp"
 #include "toon/scene/object_reader.hpp"
+#include "toon/scene/image_output_keys.hpp"
 #include "toon/scene/scene_json.hpp"
 #include "toon/scene/scene_lines.hpp"
 #include "toon/base/timing.hpp"
@@ -45,7 +46,8 @@ void readImage(const ObjectReader& r, ImageSettings& image) {
     r.integer("height", image.height);
     r.vec3("background", image.background);
     r.integer("samples", image.samples);
-    r.rejectUnknownKeys({"width", "height", "background", "samples"});
+    readImageOutput(r, image);
+    r.rejectUnknownKeys({"width", "height", "background", "samples", "alpha", "colorSpace", "filter"});
 }
 
 void readCamera(const ObjectReader& r, Camera& camera) {

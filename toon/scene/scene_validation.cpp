@@ -164,6 +164,17 @@ void validateImageSettings(const ImageSettings& image, const std::string& source
              " of framebuffer, more than half of " + have.what + ", " + humanBytes(double(have.bytes)));
     for (int c = 0; c < 3; ++c)
         if (!std::isfinite(image.background[c])) fail("background must be finite");
+    if (!image.filter.isPixelBox()) {
+        const std::string bad = checkFilterWidth(image.filter.width);
+        if (!bad.empty()) fail("filter: " + bad);
+        // A wider filter keeps every sample (and its rows once filtered) until the image is resolved.
+        const double s = double(image.samples), pixels = double(image.width) * double(image.height);
+        const double samples = pixels * s * s * 16.0 + pixels * s * 16.0;
+        if (samples + double(need) > double(have.bytes / 2))
+            fail("the " + std::string(filterTypeName(image.filter.type)) + " filter at " + std::to_string(image.width) + "x" +
+                 std::to_string(image.height) + " with " + std::to_string(image.samples) + "x" + std::to_string(image.samples) +
+                 " samples needs " + humanBytes(samples) + " of samples, more than half of " + have.what);
+    }
 }
 
 // The same limits the scene reader applies (scene_lines.cpp), for scenes built in code.

@@ -7,6 +7,7 @@
 
 #include "toon/raster/raster_renderer.hpp"
 #include "toon/raster/shader_sources.hpp"
+#include "tracer/cli/output_arguments.hpp"
 #include "tracer/cli/scene_arguments.hpp"
 #include "tracer/cli/view_warnings.hpp"
 #include "tracer/cli/usage_error.hpp"
@@ -19,6 +20,7 @@ namespace {
 
 struct RasterArguments {
     SceneArguments scene;
+    OutputArguments encoding;  // --alpha, --color-space, --filter
     std::string output;
     std::string shaders;
     std::string platform = "auto";
@@ -46,9 +48,12 @@ int runRaster(const RasterArguments& args) {
     const GlPlatform platform = platformArgument(args.platform);
     StageTimer timer;
     LoadedScene loaded = loadSceneWithArguments(args.scene, timer);
+    applyOutputArguments(args.encoding, loaded.scene);
     const Scene& scene = loaded.scene;
     refuseToOverwriteInputs(args.output, scene);
     if (scene.shadows) std::fprintf(stderr, "celray: note: the raster version has no shadows (the seed's program casts none)\n");
+    if (!scene.image.filter.isPixelBox())
+        std::fprintf(stderr, "celray: note: the raster version resolves its multisamples with OpenGL's box; image.filter applies to render\n");
 
     RasterOptions options;
     options.platform = platform;
@@ -64,7 +69,10 @@ int runRaster(const RasterArguments& args) {
     timer.add("read", frame.readSeconds);
 
     const auto writeStart = std::chrono::steady_clock::now();
-    writeImage(frame.image, args.output);
+    if (scene.image.alpha || scene.image.colorSpace != ColorSpace::Raw || isFloatFormat(args.output))
+        writeImage(toImage(frame.image), args.output, imageEncoding(scene));
+    else
+        writeImage(frame.image, args.output);  // the 8-bit frame as read back
     timer.add("write", secondsSince(writeStart));
     // The raster has no hit records: the same coarse grid of traced rays tells what the camera sees.
     const auto checkStart = std::chrono::steady_clock::now();
@@ -86,6 +94,7 @@ void addRasterCommand(CLI::App& app, int& exitCode) {
     auto args = std::make_shared<RasterArguments>();
     CLI::App* command = app.add_subcommand("raster", "draw the seed's GLSL program with OpenGL (headless EGL) to an image file");
     addSceneArguments(*command, args->scene);
+    addOutputArguments(*command, args->encoding);
     command->add_option("-o,--output", args->output, "output image; the format follows the extension (.png .exr .tif .jpg)")->required();
     command->add_option("--raster-shaders", args->shaders,
                         "folder with your own phong.vert and phong.frag (the seed's attribute and uniform names)");

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "tracer/cli/output_arguments.hpp"
 #include "tracer/cli/scene_arguments.hpp"
 #include "tracer/cli/view_warnings.hpp"
 #include "tracer/cli/usage_error.hpp"
@@ -20,6 +21,7 @@ namespace {
 
 struct RenderArguments {
     SceneArguments scene;
+    OutputArguments encoding;  // --alpha, --color-space, --filter
     std::string output;
     int threads = 0;
     std::string quality = "low";
@@ -29,6 +31,7 @@ int runRender(const RenderArguments& args) {
     checkWritableImagePath(args.output);
     StageTimer timer;
     LoadedScene loaded = loadSceneWithArguments(args.scene, timer);
+    applyOutputArguments(args.encoding, loaded.scene);
     const Scene& scene = loaded.scene;
     refuseToOverwriteInputs(args.output, scene);
     throwIfInterrupted();
@@ -52,7 +55,7 @@ int runRender(const RenderArguments& args) {
     throwIfInterrupted();
 
     const auto writeStart = std::chrono::steady_clock::now();
-    writeImage(framebuffer, args.output);
+    writeImage(framebuffer, args.output, imageEncoding(scene));
     timer.add("write", secondsSince(writeStart));
     const auto checkStart = std::chrono::steady_clock::now();
     printWarnings(viewWarnings(scene, traced, framebuffer));
@@ -74,6 +77,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
     auto args = std::make_shared<RenderArguments>();
     CLI::App* command = app.add_subcommand("render", "ray-trace the toon look of a scene to an image file");
     addSceneArguments(*command, args->scene);
+    addOutputArguments(*command, args->encoding);
     command->add_option("-o,--output", args->output, "output image; the format follows the extension (.png .exr .tif .jpg)")->required();
     command->add_option("--threads", args->threads, "worker threads (default: all cores); the image does not depend on it")
         ->check(CLI::Range(0, 4096));

@@ -251,7 +251,8 @@ std::vector<int> activeCells(const Grid& grid, int j) {
     return cells;
 }
 
-void drawCoverage(const Grid& grid, const LineFeatures& features, Framebuffer& fb, bool keepPlanes, const RenderOptions& options) {
+void drawCoverage(const Grid& grid, const LineFeatures& features, Framebuffer& fb, bool keepPlanes, bool coverAlpha,
+                  const RenderOptions& options) {
     const int width = fb.width, height = fb.height;
     std::vector<std::vector<int>> active(std::size_t(std::max(0, grid.height - 1)));
     tbb::parallel_for(0, grid.height - 1, [&](int j) { active[std::size_t(j)] = activeCells(grid, j); });
@@ -297,7 +298,10 @@ void drawCoverage(const Grid& grid, const LineFeatures& features, Framebuffer& f
                 if (keepPlanes) fb.lineKind[k] = c->kind;
                 const glm::vec3 ink = features.style(c->owner).color;
                 glm::vec4& colour = fb.color[k];
-                colour = glm::vec4(glm::mix(glm::vec3(colour), ink, strength[x]), colour.a);
+                // Over a transparent background (alpha output) the ink covers its share of the pixel
+                // too: the "over" operator on premultiplied colour.
+                const float alpha = coverAlpha ? glm::mix(colour.a, 1.0f, strength[x]) : colour.a;
+                colour = glm::vec4(glm::mix(glm::vec3(colour), ink, strength[x]), alpha);
             }
         }
     });
@@ -344,7 +348,7 @@ void drawFeatureLines(const Scene& scene, const TraceScene::Impl& traced, const 
         else
             traceGrid(grid, features, rays, options);
         findCrossings(grid, features, rays, options);
-        drawCoverage(grid, features, fb, keepPlanes, options);
+        drawCoverage(grid, features, fb, keepPlanes, scene.image.alpha, options);
     } catch (const Cancelled&) {
         throw Error("render interrupted");
     }

@@ -107,6 +107,12 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
     else
         framebuffer.lineHits = {};
 
+    SampleBuffer samples;  // only for a filter wider than the pixel's box
+    if (!scene.image.filter.isPixelBox()) {
+        allocateSamples(samples, width, height, scene.image.samples);
+        context.sampleBuffer = &samples;
+    }
+
     const int originX = tileOrigin(framebuffer);
     const int tilesX = (width - originX + kTileSize - 1) / kTileSize;
     const int tilesY = (height + kTileSize - 1) / kTileSize;
@@ -136,6 +142,7 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
         });
     });
     if (stopped) throw Error("render interrupted");
+    if (context.sampleBuffer) arena.execute([&] { resolveFilter(scene.image.filter, samples, framebuffer); });
     LineStats lines;
     arena.execute([&] { drawFeatureLines(scene, TraceSceneAccess::impl(traced), camera, framebuffer, keepRecords, options, &lines); });
     if (stats) {

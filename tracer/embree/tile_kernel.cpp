@@ -97,6 +97,16 @@ void clearRecords(const int* valid, int bx, int by, Framebuffer& fb) {
         if (valid[lane]) fb.records[fb.index(bx + (lane & 3), by + (lane >> 2))] = PixelRecord{};
 }
 
+// One pass's samples of a 4x4 block into the sample buffer (lanes outside the image skipped).
+void storeSamples(const PacketPixels& sample, int bx, int by, int sx, int sy, int width, int height, SampleBuffer& buffer) {
+    const int s = buffer.samples;
+    for (int lane = 0; lane < N; ++lane) {
+        const int x = bx + (lane & 3), y = by + (lane >> 2);
+        if (x < 0 || x >= width || y >= height) continue;
+        buffer.at(x * s + sx, y * s + sy) = glm::vec4(sample.r[lane], sample.g[lane], sample.b[lane], sample.a[lane]);
+    }
+}
+
 }  // namespace
 
 int tileOrigin(const Framebuffer& framebuffer) {
@@ -144,7 +154,9 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
     shadow.fixedDirection = glm::normalize(shadow.viewToWorld * toLightView);
     // About 170 float ulps of the largest coordinate: above the rounding of any hit point.
     shadow.epsilon = traced.scale * 2e-5f;
-    c.background = scene.image.background;
+    // With alpha the background is transparent: what a sample that hit nothing adds is zero, and
+    // the accumulated colour is premultiplied by the coverage.
+    c.background = scene.image.alpha ? glm::vec3(0.0f) : scene.image.background;
     c.shadows = shadows;
     c.width = scene.image.width;
     c.height = scene.image.height;
@@ -185,6 +197,7 @@ struct TileRenderer::Storage {
     PacketPixels pixels[kMaxPackets];
     PacketSurface surface;
     PacketColor color;
+    PacketPixels sample;  // one sample's values, for the sample buffer of a wide filter
     alignas(64) int shadowed[N];
     alignas(64) int textured[N];
 };
@@ -280,7 +293,7 @@ void TileRenderer::shade(Pass& pass) {
     for (int p = 0; p < pass.packets; ++p) {
         // With one sample a packet that hit nothing is the background colour throughout: written
         // directly below, with the accumulator's arithmetic done once.
-        onlyBackground[p] = s == 1 && !pass.anyHit[p];
+        onlyBackground[p] = s == 1 && !pass.anyHit[p] && !c_.sampleBuffer;
         if (onlyBackground[p]) {
             if (recordThis) clearRecords(pass.valid[p], pass.bx[p], pass.by[p], fb_);
             if (idsThis) writeLineHits(pass.valid[p], pass.hit[p], pass.rh[p], pass.object[p], pass.bx[p], pass.by[p], fb_);
@@ -296,6 +309,11 @@ void TileRenderer::shade(Pass& pass) {
             toonColor(c_.constants, scratch.surface, scratch.shadowed, scratch.color);
         }
         kernels.accumulate(scratch.color, pass.hit[p], background, c_.clampSamples, weight, firstSample, scratch.pixels[p]);
+        if (c_.sampleBuffer) {
+            // The sample alone: what the accumulator adds with weight 1 to zero.
+            kernels.accumulate(scratch.color, pass.hit[p], background, c_.clampSamples, 1.0f, true, scratch.sample);
+            storeSamples(scratch.sample, pass.bx[p], pass.by[p], pass.sx, pass.sy, c_.width, c_.height, *c_.sampleBuffer);
+        }
         if (recordThis)
             writeRecords(c_, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, scratch.textured, pass.rh[p],
                          pass.object[p], pass.bx[p], pass.by[p], fb_);

@@ -18,6 +18,7 @@
 #include "toon/image/framebuffer.hpp"
 #include "tracer/embree/lane_kernels.hpp"
 #include "tracer/embree/packet_shading.hpp"
+#include "tracer/embree/pixel_filter.hpp"
 #include "tracer/embree/primary_rays.hpp"
 #include "tracer/embree/ray_camera.hpp"
 #include "tracer/embree/texture_shading.hpp"
@@ -44,6 +45,9 @@ struct ShadingContext {
     const InstanceTable* instances = nullptr;  // for resolvePacketHits
     // Null unless an object has a textured material and texture coordinates.
     std::shared_ptr<const TextureShading> textures;
+    // Null unless the reconstruction filter is wider than a pixel's box: every sample is also
+    // stored there for resolveFilter (pixel_filter.hpp).
+    SampleBuffer* sampleBuffer = nullptr;
 };
 
 ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& traced, const RayCamera& camera,

@@ -7,6 +7,7 @@
 #include <string>
 
 #include <celray/image.hpp>
+#include <celray/image_output.hpp>
 
 namespace celray {
 
@@ -23,6 +24,27 @@ void checkWritableImagePath(const std::string& path);
 // Throws Error("<path>: ...") on failure; the target is then untouched.
 void writeImage(const Image& image, const std::string& path);
 void writeImage(const Image8& image, const std::string& path);
+
+// How a command writes a render (scenes/README.md, "image"): alpha and the colour space.
+struct ImageEncoding {
+    // The image's colour is premultiplied by its alpha (coverage over a transparent background):
+    // PNG and other 8-bit files get straight (unassociated) colour and an alpha channel, EXR keeps
+    // it premultiplied (associated), as each format expects.
+    bool alpha = false;
+    // raw: 8-bit files get the values as computed; float files get them decoded to linear light
+    // with the sRGB curve, since those values are what the 8-bit image shows. srgb: the values are
+    // linear light; 8-bit files get them sRGB-encoded, float files as computed. Either way an EXR
+    // is linear, tagged with Rec.709/sRGB primaries, and a colour-managed viewer shows it like the PNG.
+    ColorSpace colorSpace = ColorSpace::Raw;
+};
+
+// writeImage(image, path) when the encoding is the default and the format 8-bit: the seed's bytes.
+void writeImage(const Image& image, const std::string& path, const ImageEncoding& encoding);
+
+// The sRGB transfer curve (IEC 61966-2-1), extended to values beyond [0, 1] by odd symmetry and the
+// same power law, so the unclamped values of a float output survive a round trip.
+float srgbEncode(float linear);
+float srgbDecode(float encoded);
 
 // Reads a PNG, or any image OpenImageIO reads, converted to 8 bits per channel.
 Image8 readImage8(const std::string& path);

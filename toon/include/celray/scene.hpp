@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include <celray/image_output.hpp>
 #include <celray/lines.hpp>
 #include <celray/material.hpp>
 #include <celray/toon_preset.hpp>
@@ -21,6 +22,12 @@ struct ImageSettings {
     int height = 720;
     glm::vec3 background{0.0f};
     int samples = 1;  // per pixel along each axis: samples*samples stratified sub-pixel rays
+    // Output (celray/image_output.hpp): coverage alpha over a transparent background (the colour is
+    // then premultiplied, `background` is not composited), the output colour space, and the
+    // reconstruction filter of the samples.
+    bool alpha = false;
+    ColorSpace colorSpace = ColorSpace::Raw;
+    PixelFilter filter;
 };
 
 struct SceneObject {

@@ -1,0 +1,57 @@
+#pragma once
+// How a render becomes an output image: coverage alpha, the colour space its values are written in,
+// and the reconstruction filter that turns the sub-pixel samples of --samples into pixels
+// (scenes/README.md, "image"). The defaults are the seed's output exactly: no alpha, raw values, box.
+#include <string>
+#include <vector>
+
+namespace celray {
+
+// raw: the values a render computes are written as they are (the seed's RGBA8 framebuffer, no
+// transfer curve): they are what the 8-bit image shows. srgb: the computed values are linear light
+// and 8-bit outputs get the sRGB transfer curve.
+enum class ColorSpace { Raw, Srgb };
+
+enum class FilterType { Box, Gaussian, BlackmanHarris };
+
+struct PixelFilter {
+    FilterType type = FilterType::Box;
+    float width = 1.0f;  // the diameter of the filter's support, in output pixels
+
+    // The seed's reconstruction: each pixel the plain mean of its own samples (the fast path).
+    bool isPixelBox() const { return type == FilterType::Box && width == 1.0f; }
+};
+
+inline constexpr float kMinFilterWidth = 1.0f;
+inline constexpr float kMaxFilterWidth = 16.0f;
+
+// "raw" / "srgb"; false for any other name.
+bool parseColorSpace(const std::string& name, ColorSpace& out);
+const char* colorSpaceName(ColorSpace space);
+
+// "box", "gaussian", "blackman-harris"; false for any other name.
+bool parseFilterType(const std::string& name, FilterType& out);
+const char* filterTypeName(FilterType type);
+// The width a filter type has when none is given: box 1, gaussian 3 (sigma 0.5 px), blackman-harris 3.
+float defaultFilterWidth(FilterType type);
+
+// "TYPE" or "TYPE:WIDTH" (the --filter option). Returns an empty string on success, otherwise what
+// is wrong ("unknown filter \"x\" (expected box, gaussian or blackman-harris)").
+std::string parsePixelFilter(const std::string& text, PixelFilter& out);
+// Empty when the width is in [kMinFilterWidth, kMaxFilterWidth], otherwise why not.
+std::string checkFilterWidth(float width);
+
+// The filter's 1-D weight at `offset` pixels from a pixel's centre (0 outside its support); the
+// 2-D filter is the product of two of them (separable). Not normalised.
+double filterWeight(const PixelFilter& filter, double offset);
+
+// The weights of the samples that reach one pixel along one axis, with `samples` stratified samples
+// per pixel at (k + 0.5) / samples: taps[i] weighs the sample `first + i` sample positions from the
+// pixel's own first sample. The same for every pixel; zero-weight ends are trimmed.
+struct FilterTaps {
+    int first = 0;
+    std::vector<float> weights;
+};
+FilterTaps filterTaps(const PixelFilter& filter, int samples);
+
+}  // namespace celray
