@@ -220,9 +220,10 @@ TEST(Gltf, ABareSceneTakesTheFileCameraAndLightAndOneObjectPerNode) {
     EXPECT_EQ(s.light.position.w, 0.0f);
     expectNear(glm::vec3(s.light.position), {0, 1, 0});
     EXPECT_EQ(s.light.color, glm::vec3(1, 0.5f, 0.25f));
-    bool told = false;
-    for (const std::string& w : loaded.warnings) told = told || w.find("2 lights, only the first is used") != std::string::npos;
-    EXPECT_TRUE(told);
+    // Every further light is a fill light (the first stays the key).
+    ASSERT_EQ(s.fillLights.size(), 1u);
+    EXPECT_EQ(s.fillLights[0].type, LightType::Point);
+    expectNear(s.fillLights[0].position, {1, 2, 3});
     // The mirrored instance's mesh is wound the other way, so the model matrix turns it back.
     const TriangleMesh& mirrored = *s.objects[1].mesh;
     const glm::vec3 world[3] = {glm::vec3(s.objects[1].model * glm::vec4(mirrored.positions[mirrored.triangles[0].x], 1)),

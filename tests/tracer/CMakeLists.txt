@@ -8,3 +8,5 @@ celray_test(feature_lines_test SOURCES feature_lines_test.cpp)
 # Cameras that once aborted in Embree, and the documented coordinate and camera limits (issue 15).
 celray_test(extreme_cameras_test SOURCES extreme_cameras_test.cpp)
 celray_test(instancing_test SOURCES instancing_test.cpp)
+# Lights beyond the key light: analytic steps, cones, shadows, thread-count identity (issue 12).
+celray_test(fill_lights_test SOURCES fill_lights_test.cpp)

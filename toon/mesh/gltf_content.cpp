@@ -193,6 +193,8 @@ struct NodeWalk {
             g.type = l.type;
             g.world = world;
             if (l.color.size() == 3) g.color = glm::vec3(float(l.color[0]), float(l.color[1]), float(l.color[2]));
+            g.innerConeAngle = float(l.spot.innerConeAngle);
+            g.outerConeAngle = float(l.spot.outerConeAngle);
             out.lights.push_back(g);
         }
         onPath[std::size_t(index)] = 1;

@@ -34,6 +34,7 @@ struct GltfLight {
     std::string type;      // "point", "directional" or "spot"
     glm::mat4 world{1.0f}; // of the node that holds it: directional and spot lights shine along -Z
     glm::vec3 color{1.0f};
+    float innerConeAngle = 0.0f, outerConeAngle = 0.7853982f;  // radians, spot lights (glTF's defaults)
 };
 
 struct GltfMeshSummary {

@@ -11,6 +11,7 @@
 
 #include "toon/image/framebuffer.hpp"
 #include "toon/raster/embedded_shaders.hpp"
+#include "toon/raster/fill_light_uniforms.hpp"
 #include "toon/raster/gl_textures.hpp"
 #include "toon/raster/headless_context.hpp"
 #include "toon/raster/render_target.hpp"
@@ -24,8 +25,6 @@
 namespace celray::raster {
 
 namespace {
-
-
 struct GpuMesh {
     GLuint positions = 0, normals = 0, indices = 0;
     GLuint texcoords = 0;  // only for a mesh with texture coordinates that a textured material uses
@@ -185,6 +184,7 @@ struct RasterRenderer::Impl {
         forEachField(kToonFields, toon, [&](const char* name, const auto& value) { u.set(name, value); });
         u.set("pointLighting", toon.lighting == LightingMode::Point ? 1 : 0);
         u.set("silhouetteThreshold", silhouetteCutoff(toon));  // -1 when the N.V line is off
+        forEachFillLightUniform(scene, [&](const std::string& name, const auto& value) { u.set(name.c_str(), value); });
     }
 
     static void setMaterial(const UniformWriter& u, const Material& material) {
@@ -252,7 +252,7 @@ RasterRenderer::RasterRenderer(const Scene& scene, const RasterOptions& options)
     const GlFunctions& gl = s.gl();
 
     start = std::chrono::steady_clock::now();
-    const ShaderPair shaders = options.shaderFolder.empty() ? builtinShaders(scene.toon) : loadShaderFolder(options.shaderFolder);
+    const ShaderPair shaders = options.shaderFolder.empty() ? builtinShaders(scene.toon, !scene.fillLights.empty()) : loadShaderFolder(options.shaderFolder);
     s.colorProgram = std::make_unique<ShaderProgram>(gl, shaders.vertex, shaders.fragment);
     s.setup.colorProgram = s.colorProgram->name();
     if (options.probe) {

@@ -24,10 +24,11 @@ bool isSeedShading(const ToonPreset& preset) {
     return preset.lighting == LightingMode::Seed && preset.silhouetteLine && fieldsEqual(kToonFields, preset, seed);
 }
 
-ShaderPair builtinShaders(const ToonPreset& preset) {
+ShaderPair builtinShaders(const ToonPreset& preset, bool fillLights) {
     ShaderPair pair;
     pair.vertex = {"built-in phong.vert", embedded::phong_vert};
-    if (isSeedShading(preset))
+    // The seed's phong.frag has one light; fill lights need the preset program's arrays.
+    if (isSeedShading(preset) && !fillLights)
         pair.fragment = {"built-in phong.frag", embedded::phong_frag};
     else
         pair.fragment = {"built-in toon_preset.frag", embedded::toon_preset_frag};

@@ -23,7 +23,8 @@ struct ShaderPair {
 // True when the preset's numbers and lighting mode are exactly the seed shader's literals.
 bool isSeedShading(const ToonPreset& preset);
 
-ShaderPair builtinShaders(const ToonPreset& preset);
+// fillLights: the scene has lights beyond the key (the seed's phong.frag draws one light only).
+ShaderPair builtinShaders(const ToonPreset& preset, bool fillLights = false);
 
 // DIR/phong.vert and DIR/phong.frag. Throws Error("<file>: ...") when one cannot be read.
 ShaderPair loadShaderFolder(const std::string& folder);

@@ -58,18 +58,34 @@ void placeCamera(Scene& scene, const GltfCamera& c) {
     }
 }
 
+// The first light is the key light, as before; every other one (up to celray's maximum) is a
+// fill light. glTF's intensity is photometric (candela, lux) and has no toon meaning: unused.
+FillLight fillLightOf(const GltfLight& l) {
+    FillLight f;
+    f.type = l.type == "directional" ? LightType::Directional : l.type == "spot" ? LightType::Spot : LightType::Point;
+    f.position = worldPoint(l.world, glm::vec3(0.0f));
+    f.direction = worldDirection(l.world, glm::vec3(0.0f, 0.0f, -1.0f));
+    f.color = l.color;
+    // glTF allows inner == outer (a hard edge); the smooth falloff needs a band, however thin.
+    f.outerAngle = std::fmin(90.0f, glm::degrees(l.outerConeAngle));
+    f.innerAngle = std::fmin(glm::degrees(l.innerConeAngle), f.outerAngle * 0.999f);
+    return f;
+}
+
 void placeLight(Scene& scene, const GltfContent& content, std::vector<std::string>& warnings) {
     const GltfLight& l = content.lights.front();
-    if (content.lights.size() > 1)
-        warnings.push_back(content.source + ": " + std::to_string(content.lights.size()) + " lights, only the first is used (\"" + l.name + "\")");
+    if (content.lights.size() > std::size_t(kMaxLights))
+        warnings.push_back(content.source + ": " + std::to_string(content.lights.size()) + " lights, only the first " +
+                           std::to_string(kMaxLights) + " are used");
     if (l.type == "directional") {
         // celray's direction light is given as the direction towards it, as the seed's shader reads it.
         scene.light.position = glm::vec4(-worldDirection(l.world, glm::vec3(0.0f, 0.0f, -1.0f)), 0.0f);
     } else {
-        if (l.type == "spot") warnings.push_back(content.source + ": spot light \"" + l.name + "\" drawn as a point light (no cone)");
+        if (l.type == "spot") warnings.push_back(content.source + ": spot light \"" + l.name + "\" is the key light, drawn as a point light (no cone)");
         scene.light.position = glm::vec4(worldPoint(l.world, glm::vec3(0.0f)), 1.0f);
     }
     scene.light.color = l.color;
+    for (std::size_t i = 1; i < content.lights.size() && i < std::size_t(kMaxLights); ++i) scene.fillLights.push_back(fillLightOf(content.lights[i]));
 }
 
 }  // namespace

@@ -28,6 +28,7 @@
 #include "toon/scene/gltf_scene.hpp"
 #include "toon/scene/object_reader.hpp"
 #include "toon/scene/scene_json.hpp"
+#include "toon/scene/scene_lights.hpp"
 #include "toon/scene/scene_lines.hpp"
 #include "toon/base/timing.hpp"
 #include "toon/base/paths.hpp"
@@ -237,6 +238,7 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
     if (top.has("image")) readImage(ObjectReader(top.at("image"), "image", source), scene.image);
     if (top.has("camera")) readCamera(ObjectReader(top.at("camera"), "camera", source), scene.camera);
     if (top.has("light")) readLight(ObjectReader(top.at("light"), "light", source), scene.light);
+    if (top.has("lights")) readLights(top, scene);
     if (top.has("toon")) readToon(ObjectReader(top.at("toon"), "toon", source), scene.toon);
     top.boolean("shadows", scene.shadows);
     if (top.has("lines")) readLineStyle(top.at("lines"), "lines", source, scene.lines, true);
@@ -282,7 +284,7 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
         out.materialGiven.push_back(obj.has("material") || obj.has("materials"));
         scene.objects.push_back(std::move(object));
     }
-    top.rejectUnknownKeys({"image", "camera", "light", "toon", "shadows", "lines", "objects"});
+    top.rejectUnknownKeys({"image", "camera", "light", "lights", "toon", "shadows", "lines", "objects"});
     out.ignoredKeys = ignoredKeys(root);
     return out;
 }

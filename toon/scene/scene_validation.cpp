@@ -178,6 +178,27 @@ void validateLineStyle(const LineStyle& style, const std::string& source, const 
     if (style.quality < 1 || style.quality > 4) fail("quality must be 1, 2, 3 or 4");
 }
 
+// The scene file's reader checks each entry; a scene built in code gets the same limits here.
+void validateFillLights(const Scene& scene) {
+    if (scene.fillLights.size() > std::size_t(kMaxLights - 1))
+        throw fileError(scene.source, "lights: " + std::to_string(scene.fillLights.size() + 1) + " lights; celray draws at most " +
+                                          std::to_string(kMaxLights));
+    for (std::size_t i = 0; i < scene.fillLights.size(); ++i) {
+        const FillLight& l = scene.fillLights[i];
+        const std::string name = "fill light " + std::to_string(i);
+        const auto finite3 = [](const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+        const bool finite = finite3(l.position) && finite3(l.direction) && finite3(l.color) && std::isfinite(l.intensity);
+        if (!finite) throw fileError(scene.source, name + ": position, direction, color and intensity must be finite");
+        if (l.type != LightType::Directional && !(largestCoordinate(l.position) <= kMaxViewCoordinate))
+            throw fileError(scene.source, name + ": position coordinate " + number(largestCoordinate(l.position)) + " is beyond +-" +
+                                              number(kMaxViewCoordinate));
+        if (l.type != LightType::Point && !(glm::dot(l.direction, l.direction) > 0.0f))
+            throw fileError(scene.source, name + ": direction must not be the zero vector");
+        if (l.type == LightType::Spot && !(l.innerAngle >= 0.0f && l.innerAngle < l.outerAngle && l.outerAngle <= 90.0f))
+            throw fileError(scene.source, name + ": need 0 <= innerAngle < outerAngle <= 90 (degrees)");
+    }
+}
+
 void validateScene(const Scene& scene) {
     validateImageSettings(scene.image, scene.source);
     validateCamera(scene.camera, scene.source);
@@ -190,6 +211,7 @@ void validateScene(const Scene& scene) {
         throw fileError(scene.source, "light: position w must be 1 (a point) or 0 (a direction)");
     validateExtent(scene);
     validateMaterialSlots(scene);
+    validateFillLights(scene);
     // In double and relative to the points' own size: a scene a millionth of a unit across (and its
     // light, placed beside its eye) is as valid as one a billion units across. A direction has no
     // position, so the eye's distance from the origin says nothing about it.

@@ -10,6 +10,7 @@ celray_library(celray_embree
     packet_shading.cpp
     lane_kernels.cpp
     tile_kernel.cpp
+    fill_lighting.cpp
     renderer.cpp
     primary_traversal.cpp
     view_check.cpp

@@ -145,7 +145,8 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
     // About 170 float ulps of the largest coordinate: above the rounding of any hit point.
     shadow.epsilon = traced.scale * 2e-5f;
     c.background = scene.image.background;
-    c.shadows = shadows;
+    c.shadows = scene.light.shadows.value_or(shadows);
+    c.fills = makeFillLighting(scene, view, shadow.epsilon, shadows, traced.instances.any);
     c.width = scene.image.width;
     c.height = scene.image.height;
     c.samples = scene.image.samples;
@@ -294,6 +295,10 @@ void TileRenderer::shade(Pass& pass) {
                 c_.textures->apply(pass.hits(p), pass.bx[p], pass.by[p], pass.sx, pass.sy, s, scratch.surface, scratch.textured);
             if (c_.shadows) traceShadows(c_, scratch.surface, pass.hit[p], pass.rh[p].hit, scratch.shadowed, counters_);
             toonColor(c_.constants, scratch.surface, scratch.shadowed, scratch.color);
+            // After the key light's colour; a blocked fill light marks the lane shadowed too.
+            if (!c_.fills.lights.empty())
+                counters_.shadowRays +=
+                    addFillLights(c_.fills, c_.scene, scratch.surface, pass.hit[p], pass.rh[p].hit, scratch.color, scratch.shadowed);
         }
         kernels.accumulate(scratch.color, pass.hit[p], background, c_.clampSamples, weight, firstSample, scratch.pixels[p]);
         if (recordThis)

@@ -15,6 +15,7 @@
 #include <celray/material.hpp>
 #include <celray/toon_preset.hpp>
 #include "tracer/embree/embree_impl.hpp"
+#include "tracer/embree/fill_lighting.hpp"
 #include "toon/image/framebuffer.hpp"
 #include "tracer/embree/lane_kernels.hpp"
 #include "tracer/embree/packet_shading.hpp"
@@ -32,6 +33,7 @@ struct ShadingContext {
     ShadingConstants constants;
     std::vector<ShadingObject> objects;
     ShadowSetup shadowSetup;
+    FillLighting fills;  // the lights beyond the key; none in a one-light scene
     glm::vec3 background;
     bool shadows;
     int width, height, samples;

@@ -2,6 +2,7 @@
 // Material and light exactly as the seed's uniforms name them, so a scene file, the GLSL program
 // and the tracer all speak of the same numbers.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,8 @@ struct Light {
     glm::vec4 position{3.0f, 4.0f, 5.0f, 1.0f};
     glm::vec3 color{1.0f, 1.0f, 1.0f};
     float ambientStrength = 0.1f;
+    // Whether this light casts shadows; unset: the scene's "shadows" (set by a "lights" entry).
+    std::optional<bool> shadows;
 };
 
 }  // namespace celray

@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include <celray/lights.hpp>
 #include <celray/lines.hpp>
 #include <celray/material.hpp>
 #include <celray/toon_preset.hpp>
@@ -44,7 +45,9 @@ struct Scene {
     std::string source;  // the scene or mesh file, for messages
     ImageSettings image;
     Camera camera;
-    Light light;
+    Light light;  // the key light: it drives the toon bands
+    // The scene file's "lights" other than the key, each adding its own term (toon/shading/fill_light.hpp).
+    std::vector<FillLight> fillLights;
     ToonPreset toon;
     bool shadows = false;
     LineStyle lines;  // the default style of every object without its own

@@ -1,0 +1,108 @@
+#include "toon/scene/scene_lights.hpp"
+
+#include <string>
+#include <vector>
+
+namespace celray {
+
+namespace {
+
+struct Entry {
+    FillLight light;
+    float ambientStrength = 0.1f;
+    bool hasAmbient = false;
+    std::optional<bool> key;
+};
+
+bool parseLightType(const std::string& name, LightType& out) {
+    if (name == "point") out = LightType::Point;
+    else if (name == "directional") out = LightType::Directional;
+    else if (name == "spot") out = LightType::Spot;
+    else return false;
+    return true;
+}
+
+Entry readEntry(const ObjectReader& r) {
+    Entry e;
+    FillLight& l = e.light;
+    if (!r.has("type")) r.fail(r.join("type"), "missing: \"point\", \"directional\" or \"spot\"");
+    std::string type;
+    r.string("type", type);
+    if (!parseLightType(type, l.type)) r.fail(r.join("type"), "expected \"point\", \"directional\" or \"spot\", got \"" + type + "\"");
+    const bool positioned = l.type != LightType::Directional, aimed = l.type != LightType::Point;
+    if (positioned && !r.has("position")) r.fail(r.join("position"), "missing: a " + type + " light needs a position [x, y, z]");
+    if (!positioned && r.has("position")) r.fail(r.join("position"), "a directional light has no position (give \"direction\")");
+    if (aimed && !r.has("direction")) r.fail(r.join("direction"), "missing: a " + type + " light needs a direction [x, y, z]");
+    if (!aimed && r.has("direction")) r.fail(r.join("direction"), "a point light shines every way (no \"direction\"; use type \"spot\")");
+    r.vec3("position", l.position);
+    r.vec3("direction", l.direction);
+    if (aimed && !(glm::dot(l.direction, l.direction) > 0.0f)) r.fail(r.join("direction"), "must not be the zero vector");
+    r.vec3("color", l.color);
+    if (!(l.color.r >= 0.0f && l.color.g >= 0.0f && l.color.b >= 0.0f)) r.fail(r.join("color"), "components must not be negative");
+    r.number("intensity", l.intensity);
+    if (!(l.intensity >= 0.0f)) r.fail(r.join("intensity"), "must not be negative");
+    if (l.type != LightType::Spot) {
+        for (const char* key : {"innerAngle", "outerAngle"})
+            if (r.has(key)) r.fail(r.join(key), "only a spot light has a cone");
+    }
+    r.number("innerAngle", l.innerAngle);
+    r.number("outerAngle", l.outerAngle);
+    if (l.type == LightType::Spot && !(l.innerAngle >= 0.0f && l.innerAngle < l.outerAngle && l.outerAngle <= 90.0f))
+        r.fail(r.join("outerAngle"), "need 0 <= innerAngle < outerAngle <= 90 (degrees)");
+    e.hasAmbient = r.has("ambientStrength");
+    r.number("ambientStrength", e.ambientStrength);
+    if (r.has("key")) r.boolean("key", e.key.emplace());
+    if (r.has("shadows")) r.boolean("shadows", l.shadows.emplace());
+    r.rejectUnknownKeys({"type", "position", "direction", "color", "intensity", "innerAngle", "outerAngle", "ambientStrength", "key",
+                         "shadows"});
+    return e;
+}
+
+}  // namespace
+
+void readLights(const ObjectReader& top, Scene& scene) {
+    if (top.has("light")) top.fail("lights", "give either \"light\" (the seed's one light) or \"lights\" (a list), not both");
+    const json& list = top.at("lights");
+    if (!list.is_array() || list.empty()) top.fail("lights", "expected a non-empty array of lights, got " + ObjectReader::describe(list));
+    if (list.size() > std::size_t(kMaxLights))
+        top.fail("lights", std::to_string(list.size()) + " lights; celray draws at most " + std::to_string(kMaxLights));
+    std::vector<Entry> entries;
+    std::vector<std::string> paths;
+    for (std::size_t k = 0; k < list.size(); ++k) {
+        paths.push_back("lights[" + std::to_string(k) + "]");
+        entries.push_back(readEntry(ObjectReader(list[k], paths.back(), top.source())));
+    }
+    // The key: the one entry that says "key": true, else the first that does not say false.
+    std::size_t key = entries.size();
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+        if (!entries[k].key.value_or(false)) continue;
+        if (key != entries.size())
+            top.fail(paths[k] + ".key", "two key lights (" + paths[key] + " is one); only one light drives the bands");
+        key = k;
+    }
+    for (std::size_t k = 0; k < entries.size() && key == entries.size(); ++k)
+        if (!entries[k].key.has_value()) key = k;
+    if (key == entries.size()) top.fail("lights", "every light says \"key\": false; one light must drive the bands");
+
+    const Entry& k = entries[key];
+    const ObjectReader keyReader(list[key], paths[key], top.source());
+    // The key light is the seed's `light`: its cone and intensity would scale the band intensity,
+    // which the seed's code path does not do yet.
+    if (k.light.type == LightType::Spot)
+        keyReader.fail(paths[key] + ".type", "the key light cannot be a spot yet (make it point or directional, or another light the key)");
+    if (k.light.intensity != 1.0f)
+        keyReader.fail(paths[key] + ".intensity", "the key light's intensity must be 1 (its colour and the bands set its look)");
+    scene.light.position = k.light.type == LightType::Directional ? glm::vec4(-glm::normalize(k.light.direction), 0.0f)
+                                                                  : glm::vec4(k.light.position, 1.0f);
+    scene.light.color = k.light.color;
+    scene.light.ambientStrength = k.ambientStrength;
+    scene.light.shadows = k.light.shadows;
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        if (i == key) continue;
+        if (entries[i].hasAmbient)
+            top.fail(paths[i] + ".ambientStrength", "applies to the key light only (the seed's ambient term)");
+        scene.fillLights.push_back(entries[i].light);
+    }
+}
+
+}  // namespace celray

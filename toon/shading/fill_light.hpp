@@ -1,0 +1,47 @@
+#pragma once
+// The term one fill light (any light of the scene's "lights" but the key) adds to a point's colour,
+// after the key light's toon colour. One scalar rule that the tracer calls per lane and the GLSL
+// (toon_preset.frag, textured.frag) mirrors statement for statement:
+//
+//   L      = normalize(position - P)                        point and spot lights
+//          = -direction                                     directional lights
+//   step   = smoothstep(b, b + kFillStepWidth, N.L)         b: the preset's bandThreshold
+//   cone   = smoothstep(cos(outerAngle), cos(innerAngle), dot(-L, direction))   spot lights, else 1
+//   term   = diffuse * (color * intensity) * (step * cone)  zero where its shadow ray is blocked
+//
+// A flat step, not N.L: a fill light lights the part of a surface facing it as one more flat band
+// (anti-aliased over kFillStepWidth of N.L, which also keeps the two back ends within rounding of
+// each other at its edge). No distance falloff, as the key light has none. The terms of several
+// fill lights are added in list order, so the sum is the same whatever thread shades the point.
+#include <glm/glm.hpp>
+
+#include <celray/lights.hpp>
+
+namespace celray {
+
+inline constexpr float kFillStepWidth = 0.05f;
+
+// A fill light as shading uses it: view space, per render.
+struct FillLightView {
+    LightType type = LightType::Point;
+    glm::vec3 position{0.0f};   // view space (point, spot)
+    glm::vec3 direction{0.0f};  // view space, unit, the way the light travels (directional, spot)
+    glm::vec3 radiance{0.0f};   // color * intensity
+    float cosInner = 1.0f, cosOuter = 0.0f;
+};
+
+FillLightView fillLightInView(const FillLight& light, const glm::mat4& view);
+
+// GLSL's smoothstep: t = clamp((x - e0) / (e1 - e0), 0, 1), t * t * (3 - 2 * t).
+float glslSmoothstep(float edge0, float edge1, float x);
+
+// step * cone for a point at positionView with unit normal normalView (0 where the light does not
+// reach it); bandThreshold is the preset's.
+float fillLightWeight(const FillLightView& light, const glm::vec3& normalView, const glm::vec3& positionView, float bandThreshold);
+
+// diffuse * radiance * weight, the colour the light adds.
+inline glm::vec3 fillLightTerm(const FillLightView& light, const glm::vec3& diffuse, float weight) {
+    return diffuse * light.radiance * weight;
+}
+
+}  // namespace celray
