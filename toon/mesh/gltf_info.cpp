@@ -1,6 +1,7 @@
 // The glTF part of `celray info`: what the file holds besides triangles, one line per item.
 #include <cstdio>
 
+#include <celray/lights.hpp>
 #include <celray/mesh_info.hpp>
 #include "toon/mesh/gltf_content.hpp"
 
@@ -47,7 +48,7 @@ MeshFileContents describeMeshFileContents(const std::string& path) {
         const GltfLight& l = content.lights[k];
         const glm::vec3 at(l.world * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
         out.lights.push_back(l.name + ": " + l.type + ", colour " + triple(l.color) + ", at " + triple(at) +
-                             (k == 0 ? " (used)" : " (ignored: celray uses the first light)"));
+                             (k == 0 ? " (used)" : k < std::size_t(kMaxLights) ? " (used, a fill light)" : " (ignored: celray draws 8 lights)"));
     }
     out.ignored = content.ignored;
     return out;
