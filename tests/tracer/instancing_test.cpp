@@ -108,6 +108,23 @@ TEST(Instancing, ManyObjectsSharingAMeshRenderAlikeInstancedOrBaked) {
     }
 }
 
+// A fill light's shadow rays go through the same per-lane occlusion as the key light's when the
+// scene has instances: the shadows it casts match the baked scene's.
+TEST(Instancing, FillLightShadowsMatchInstancedOrBaked) {
+    Scene scene = sphereGrid(6, 320, 240, true);
+    scene.light.shadows = false;  // only the fill light casts shadows
+    FillLight side;
+    side.type = LightType::Directional;
+    side.direction = glm::vec3(-1.0f, -0.6f, 0.2f);
+    side.color = glm::vec3(0.2f, 0.4f, 0.9f);
+    scene.fillLights.push_back(side);
+    const Framebuffer baked = renderWith(scene, Instancing::Never);
+    const Framebuffer instances = renderWith(scene, Instancing::Always);
+    const Difference d = compare(baked, instances);
+    EXPECT_LE(d.records, baked.records.size() / 2000);
+    EXPECT_GT(d.shadowed, std::size_t(300)) << "the fill light should cast shadows on the grid";
+}
+
 // Instanced, as baked, every pixel depends only on its own rays: any thread count, the same image.
 TEST(Instancing, InstancedImagesDoNotDependOnTheThreadCount) {
     const Scene scene = sphereGrid(6, 160, 120, true);
