@@ -10,3 +10,5 @@ celray_test(extreme_cameras_test SOURCES extreme_cameras_test.cpp)
 celray_test(instancing_test SOURCES instancing_test.cpp)
 # Coverage alpha and the reconstruction filters (image.alpha, image.filter).
 celray_test(output_filters_test SOURCES output_filters_test.cpp)
+# Lights beyond the key light: analytic steps, cones, shadows, thread-count identity (issue 12).
+celray_test(fill_lights_test SOURCES fill_lights_test.cpp)

@@ -11,6 +11,7 @@ celray_library(celray_embree
     lane_kernels.cpp
     tile_kernel.cpp
     pixel_filter.cpp
+    fill_lighting.cpp
     renderer.cpp
     primary_traversal.cpp
     view_check.cpp

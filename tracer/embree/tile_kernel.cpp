@@ -160,7 +160,8 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
     // With alpha the background is transparent: what a sample that hit nothing adds is zero, and
     // the accumulated colour is premultiplied by the coverage.
     c.background = scene.image.alpha ? glm::vec3(0.0f) : scene.image.background;
-    c.shadows = shadows;
+    c.shadows = scene.light.shadows.value_or(shadows);
+    c.fills = makeFillLighting(scene, view, shadow.epsilon, shadows, traced.instances.any);
     c.width = scene.image.width;
     c.height = scene.image.height;
     c.samples = scene.image.samples;
@@ -323,6 +324,10 @@ void TileRenderer::shade(Pass& pass) {
                 c_.textures->apply(pass.hits(p), pass.bx[p], pass.by[p], pass.sx, pass.sy, s, scratch.surface, scratch.textured);
             if (c_.shadows) traceShadows(c_, scratch.surface, pass.hit[p], pass.rh[p].hit, scratch.shadowed, counters_);
             toonColor(c_.constants, scratch.surface, scratch.shadowed, scratch.color);
+            // After the key light's colour; a blocked fill light marks the lane shadowed too.
+            if (!c_.fills.lights.empty())
+                counters_.shadowRays +=
+                    addFillLights(c_.fills, c_.scene, scratch.surface, pass.hit[p], pass.rh[p].hit, scratch.color, scratch.shadowed);
         }
         kernels.accumulate(scratch.color, pass.hit[p], background, c_.clampSamples, weight, firstSample, scratch.pixels[p]);
         if (c_.sampleBuffer) {
