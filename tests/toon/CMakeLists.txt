@@ -24,3 +24,4 @@ target_compile_definitions(smooth_normals_test PRIVATE CELRAY_ASSIMP_MODELS="${C
 celray_test(texture_sampler_test SOURCES texture_sampler_test.cpp LIBS celray_image)
 celray_test(scene_texture_keys_test SOURCES scene_texture_keys_test.cpp LIBS celray_scene)
 celray_test(gltf_test SOURCES gltf_test.cpp LIBS celray_scene celray_mesh)
+celray_test(toon_model_test SOURCES toon_model_test.cpp LIBS celray_scene celray_image celray_oiio)

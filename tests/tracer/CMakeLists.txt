@@ -8,3 +8,5 @@ celray_test(feature_lines_test SOURCES feature_lines_test.cpp)
 # Cameras that once aborted in Embree, and the documented coordinate and camera limits (issue 15).
 celray_test(extreme_cameras_test SOURCES extreme_cameras_test.cpp)
 celray_test(instancing_test SOURCES instancing_test.cpp)
+# The general toon model on an analytic sphere, and its thread-count determinism.
+celray_test(toon_model_images_test SOURCES toon_model_images_test.cpp)

@@ -15,7 +15,8 @@ set(CELRAY_RASTER_SHADERS
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/toon_preset.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/probe.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/textured.vert
-    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/textured.frag)
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/textured.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/toon_model.frag)
 set(CELRAY_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
 add_custom_command(
     OUTPUT ${CELRAY_EMBEDDED_SHADERS}
@@ -35,6 +36,7 @@ celray_library(celray_raster
     raster_renderer.cpp
     slot_ranges.cpp
     gl_textures.cpp
+    toon_model_uniforms.cpp
     ${CELRAY_EMBEDDED_SHADERS})
 # GL and EGL headers stay private: nothing above this folder sees them.
 target_include_directories(celray_raster SYSTEM PRIVATE ${CELRAY_GLCOREARB_INCLUDE_DIR} ${CELRAY_EGL_INCLUDE_DIR})

@@ -9,5 +9,6 @@ extern const char toon_preset_frag[];  // phong.frag with the ToonPreset's numbe
 extern const char probe_frag[];        // the comparison's auxiliary pass
 extern const char textured_vert[];      // phong.vert passing the texture coordinates on
 extern const char textured_frag[];      // toon_preset.frag with diffuseColor * texture
+extern const char toon_model_frag[];    // the general toon model (ToonPreset::model)
 
 }  // namespace celray::raster::embedded

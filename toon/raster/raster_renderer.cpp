@@ -7,8 +7,6 @@
 #include <climits>
 #include <map>
 
-#include <glm/gtc/type_ptr.hpp>
-
 #include "toon/image/framebuffer.hpp"
 #include "toon/raster/embedded_shaders.hpp"
 #include "toon/raster/gl_textures.hpp"
@@ -17,6 +15,9 @@
 #include "toon/raster/shader_program.hpp"
 #include "toon/raster/shader_sources.hpp"
 #include "toon/raster/slot_ranges.hpp"
+#include "toon/raster/toon_model_uniforms.hpp"
+#include "toon/raster/uniform_writer.hpp"
+#include "toon/image/toon_ramp.hpp"
 #include <celray/error.hpp>
 #include "toon/base/timing.hpp"
 #include "toon/shading/toon_fields.hpp"
@@ -25,34 +26,12 @@ namespace celray::raster {
 
 namespace {
 
-
 struct GpuMesh {
     GLuint positions = 0, normals = 0, indices = 0;
     GLuint texcoords = 0;  // only for a mesh with texture coordinates that a textured material uses
     GLsizei indexCount = 0;
     std::vector<SlotRange> ranges;             // the index buffer's triangles grouped by slot
     std::vector<std::uint32_t> meshTriangle;   // uploaded triangle -> the mesh's; empty: the same
-};
-
-// Uniform setters that skip what the program does not use (the seed's phong.frag, for one, never
-// reads specularColor) but report a type mismatch in a user's shader as the GL error it is.
-class UniformWriter {
-public:
-    UniformWriter(const GlFunctions& gl, const ShaderProgram& program) : gl_(gl), program_(program) {}
-    void set(const char* name, float v) const { if (GLint l = at(name); l >= 0) { gl_.Uniform1f(l, v); check(name); } }
-    void set(const char* name, int v) const { if (GLint l = at(name); l >= 0) { gl_.Uniform1i(l, v); check(name); } }
-    void set(const char* name, unsigned v) const { if (GLint l = at(name); l >= 0) { gl_.Uniform1ui(l, v); check(name); } }
-    void set(const char* name, const glm::vec3& v) const { if (GLint l = at(name); l >= 0) { gl_.Uniform3fv(l, 1, glm::value_ptr(v)); check(name); } }
-    void set(const char* name, const glm::vec4& v) const { if (GLint l = at(name); l >= 0) { gl_.Uniform4fv(l, 1, glm::value_ptr(v)); check(name); } }
-    void set(const char* name, const glm::mat4& m) const {
-        if (GLint l = at(name); l >= 0) { gl_.UniformMatrix4fv(l, 1, GL_FALSE, glm::value_ptr(m)); check(name); }
-    }
-
-private:
-    GLint at(const char* name) const { return program_.uniform(name); }
-    void check(const char* name) const { gl_.check((std::string("glUniform(") + name + ") in " + program_.name()).c_str()); }
-    const GlFunctions& gl_;
-    const ShaderProgram& program_;
 };
 
 }  // namespace
@@ -169,7 +148,7 @@ struct RasterRenderer::Impl {
         }
         if (!textures) return;
         texturedProgram = std::make_unique<ShaderProgram>(gl(), ShaderSource{"built-in textured.vert", embedded::textured_vert},
-                                                          ShaderSource{"built-in textured.frag", embedded::textured_frag});
+                                                          texturedFragmentShader(scene.toon));
         texturedVaos = makeVertexArrays(*texturedProgram);
     }
 
@@ -185,6 +164,7 @@ struct RasterRenderer::Impl {
         forEachField(kToonFields, toon, [&](const char* name, const auto& value) { u.set(name, value); });
         u.set("pointLighting", toon.lighting == LightingMode::Point ? 1 : 0);
         u.set("silhouetteThreshold", silhouetteCutoff(toon));  // -1 when the N.V line is off
+        setToonModelUniforms(u, toon);
     }
 
     static void setMaterial(const UniformWriter& u, const Material& material) {
@@ -245,6 +225,7 @@ struct RasterRenderer::Impl {
 RasterRenderer::RasterRenderer(const Scene& scene, const RasterOptions& options) : impl_(std::make_unique<Impl>()) {
     Impl& s = *impl_;
     s.scene = scene;
+    loadToonRamp(s.scene.toon.model);  // before any GL work: a bad ramp file is the first error
     s.options = options;
     auto start = std::chrono::steady_clock::now();
     s.context = std::make_unique<HeadlessContext>(options.platform);

@@ -21,17 +21,28 @@ bool isSeedShading(const ToonPreset& preset) {
     // phong.frag's literals are the default ToonPreset's numbers (the "seed" preset), as GLSL reads
     // them (float constants); every table field must match for the seed's own shader to stand in.
     static const ToonPreset seed{};
-    return preset.lighting == LightingMode::Seed && preset.silhouetteLine && fieldsEqual(kToonFields, preset, seed);
+    return !preset.model.enabled && preset.lighting == LightingMode::Seed && preset.silhouetteLine && fieldsEqual(kToonFields, preset, seed);
 }
 
 ShaderPair builtinShaders(const ToonPreset& preset) {
     ShaderPair pair;
     pair.vertex = {"built-in phong.vert", embedded::phong_vert};
-    if (isSeedShading(preset))
+    if (preset.model.enabled)
+        pair.fragment = {"built-in toon_model.frag", embedded::toon_model_frag};
+    else if (isSeedShading(preset))
         pair.fragment = {"built-in phong.frag", embedded::phong_frag};
     else
         pair.fragment = {"built-in toon_preset.frag", embedded::toon_preset_frag};
     return pair;
+}
+
+ShaderSource texturedFragmentShader(const ToonPreset& preset) {
+    if (!preset.model.enabled) return {"built-in textured.frag", embedded::textured_frag};
+    // The model's shader with TEXTURED defined: the line after #version is the first it may take.
+    std::string text = embedded::toon_model_frag;
+    const std::size_t lineEnd = text.find('\n');
+    text.insert(lineEnd + 1, "#define TEXTURED 1\n");
+    return {"built-in toon_model.frag (textured)", text};
 }
 
 ShaderPair loadShaderFolder(const std::string& folder) {

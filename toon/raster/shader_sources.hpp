@@ -25,6 +25,10 @@ bool isSeedShading(const ToonPreset& preset);
 
 ShaderPair builtinShaders(const ToonPreset& preset);
 
+// The fragment shader of textured draws (with textured.vert): textured.frag, or toon_model.frag
+// with TEXTURED defined when the general model is on.
+ShaderSource texturedFragmentShader(const ToonPreset& preset);
+
 // DIR/phong.vert and DIR/phong.frag. Throws Error("<file>: ...") when one cannot be read.
 ShaderPair loadShaderFolder(const std::string& folder);
 

@@ -29,6 +29,7 @@
 #include "toon/scene/object_reader.hpp"
 #include "toon/scene/scene_json.hpp"
 #include "toon/scene/scene_lines.hpp"
+#include "toon/scene/scene_toon_model.hpp"
 #include "toon/base/timing.hpp"
 #include "toon/base/paths.hpp"
 #include "toon/shading/toon_fields.hpp"
@@ -95,9 +96,11 @@ void readToon(const ObjectReader& r, ToonPreset& toon) {
     }
     readFields(r, kToonFields, toon);
     r.boolean("silhouetteLine", toon.silhouetteLine);
+    readToonModel(r, toon);
     std::vector<std::string> known = {"preset", "lighting"};
     for (const std::string& key : fieldNames(kToonFields)) known.push_back(key);
     known.push_back("silhouetteLine");
+    known.insert(known.end(), toonModelKeys().begin(), toonModelKeys().end());
     r.rejectUnknownKeys(known);
 }
 
@@ -205,13 +208,15 @@ glm::mat4 readModelMatrix(const ObjectReader& r) {
 // Keys the seed's phong.frag declares as uniforms but never reads (and no preset reads: presets
 // change numbers, not the computation). Accepted, since a scene written for the seed sets them; the
 // command line's --verbose names the ones a file set. Called after the reads, so the types are right.
-std::vector<std::string> ignoredKeys(const json& root) {
+std::vector<std::string> ignoredKeys(const json& root, bool lightColorRead) {
     std::vector<std::string> out;
     const auto collect = [&out](const json& object, const std::string& path, std::initializer_list<const char*> keys) {
         for (const char* key : keys)
             if (object.contains(key)) out.push_back(path + "." + key);
     };
-    if (root.contains("light")) collect(root.at("light"), "light", {"color", "ambientStrength"});
+    // The general toon model (toon_model.hpp) reads the light's colour.
+    if (root.contains("light")) collect(root.at("light"), "light", lightColorRead ? std::initializer_list<const char*>{"ambientStrength"}
+                                                                                  : std::initializer_list<const char*>{"color", "ambientStrength"});
     const json& objects = root.at("objects");
     for (std::size_t i = 0; i < objects.size(); ++i) {
         const std::string path = "objects[" + std::to_string(i) + "].material";
@@ -240,6 +245,7 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
     if (top.has("toon")) readToon(ObjectReader(top.at("toon"), "toon", source), scene.toon);
     top.boolean("shadows", scene.shadows);
     if (top.has("lines")) readLineStyle(top.at("lines"), "lines", source, scene.lines, true);
+    else if (scene.toon.featureLines) scene.lines.enabled = true;  // a preset with lines (cel)
     if (!top.has("objects")) top.fail("objects", "missing: a scene needs at least one object");
     const json& objects = top.at("objects");
     if (!objects.is_array() || objects.empty()) top.fail("objects", "expected a non-empty array of objects");
@@ -283,7 +289,7 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
         scene.objects.push_back(std::move(object));
     }
     top.rejectUnknownKeys({"image", "camera", "light", "toon", "shadows", "lines", "objects"});
-    out.ignoredKeys = ignoredKeys(root);
+    out.ignoredKeys = ignoredKeys(root, scene.toon.model.enabled);
     return out;
 }
 

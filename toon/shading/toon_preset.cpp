@@ -4,6 +4,57 @@
 
 namespace celray {
 
+namespace {
+
+ToonModelBand levelBand(float above, float level) {
+    ToonModelBand band;
+    band.above = above;
+    band.level = level;
+    return band;
+}
+
+// Flat two-tone bands with cool tinted shadows, a hard white highlight and a lit-side rim; the
+// feature lines draw the outline instead of the seed's N.V line.
+ToonPreset celPreset() {
+    ToonPreset cel;
+    cel.name = "cel";
+    cel.lighting = LightingMode::Point;
+    cel.silhouetteLine = false;
+    cel.featureLines = true;
+    ToonModel& m = cel.model;
+    m.enabled = true;
+    m.bands = {levelBand(0.0f, 1.0f), levelBand(0.3f, 1.0f)};
+    m.softness = 0.02f;
+    m.shadowMode = ShadowColorMode::Tint;
+    m.shadowColor = glm::vec3(0.45f, 0.45f, 0.65f);
+    m.highlight.enabled = true;
+    m.highlight.threshold = 0.96f;
+    m.highlight.hasColor = true;
+    m.highlight.color = glm::vec3(1.0f);
+    m.rim.enabled = true;
+    m.rim.threshold = 0.25f;
+    m.rim.width = 0.04f;
+    m.rim.color = glm::vec3(1.0f, 0.95f, 0.85f);
+    m.rim.litSideOnly = true;
+    return cel;
+}
+
+// Three bands blended wide, warm shadows, no highlight or rim, the seed's N.V line kept.
+ToonPreset softPreset() {
+    ToonPreset soft;
+    soft.name = "soft";
+    soft.lighting = LightingMode::Point;
+    ToonModel& m = soft.model;
+    m.enabled = true;
+    m.bands = {levelBand(0.0f, 0.3f), levelBand(0.3f, 0.65f), levelBand(0.7f, 1.0f)};
+    m.softness = 0.15f;
+    m.shadowMode = ShadowColorMode::Tint;
+    m.shadowColor = glm::vec3(0.55f, 0.4f, 0.45f);
+    return soft;
+}
+
+}  // namespace
+
 const std::vector<ToonPreset>& builtinPresets() {
     static const std::vector<ToonPreset> presets = [] {
         std::vector<ToonPreset> list;
@@ -12,6 +63,8 @@ const std::vector<ToonPreset>& builtinPresets() {
         point.name = "point";
         point.lighting = LightingMode::Point;
         list.push_back(point);
+        list.push_back(celPreset());
+        list.push_back(softPreset());
         return list;
     }();
     return presets;

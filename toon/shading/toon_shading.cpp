@@ -21,13 +21,21 @@ glm::vec3 lightDirectionView(const glm::vec4& lightView, const glm::vec3& positi
 }
 
 ToonBand bandOf(float intensity, const ToonPreset& preset) {
+    if (preset.model.enabled) {
+        // The general model's bands map onto the three categories: the lowest band, the highlight
+        // when there is one, anything else mid.
+        const ToonHighlight& h = preset.model.highlight;
+        if (h.enabled && intensity > h.threshold) return ToonBand::Highlight;
+        return toonModelBand(preset.model, intensity) == 0 && !usesRamp(preset.model) ? ToonBand::Low : ToonBand::Mid;
+    }
     if (intensity > preset.highlightThreshold) return ToonBand::Highlight;
     // Exactly at the highlight threshold the seed's two tests both fail and the pixel is low band.
     if (intensity > preset.bandThreshold && intensity < preset.highlightThreshold) return ToonBand::Mid;
     return ToonBand::Low;
 }
 
-ToonSample shadeToon(const HitRecord& hit, const Material& material, const ToonPreset& preset) {
+ToonSample shadeToon(const HitRecord& hit, const Material& material, const ToonPreset& preset, const glm::vec3& lightColor) {
+    if (preset.model.enabled) return shadeToonModel(hit, material, preset, lightColor);
     ToonSample out;
     const glm::vec3 normal = safeNormalize(hit.normalView);
     const glm::vec3 lightDir = lightDirectionView(hit.lightView, hit.positionView, preset.lighting);
@@ -48,6 +56,30 @@ ToonSample shadeToon(const HitRecord& hit, const Material& material, const ToonP
         color = aux * preset.lowScale;
     }
     out.color = color;
+    out.intensity = intensity;
+    out.facing = facing;
+    out.band = bandOf(intensity, preset);
+    return out;
+}
+
+ToonSample shadeToonModel(const HitRecord& hit, const Material& material, const ToonPreset& preset, const glm::vec3& lightColor) {
+    ToonSample out;
+    const glm::vec3 normal = safeNormalize(hit.normalView);
+    const glm::vec3 lightDir = lightDirectionView(hit.lightView, hit.positionView, preset.lighting);
+    float intensity = std::fmax(0.0f, glm::dot(normal, lightDir));
+    if (hit.shadowed) intensity = 0.0f;
+    const glm::vec3 viewDir = safeNormalize(-hit.positionView);
+    const float facing = std::fmax(0.0f, glm::dot(normal, viewDir));
+    out.silhouette = facing <= silhouetteCutoff(preset);
+    ToonModelInput in;
+    in.intensity = intensity;
+    in.facing = facing;
+    in.shadowed = hit.shadowed;
+    in.silhouette = out.silhouette;
+    in.ambient = material.ambientColor;
+    in.diffuse = material.diffuseColor;
+    in.lightColor = lightColor;
+    out.color = toonModelColor(preset.model, in);
     out.intensity = intensity;
     out.facing = facing;
     out.band = bandOf(intensity, preset);

@@ -25,7 +25,12 @@ glm::vec3 lightDirectionView(const glm::vec4& lightView, const glm::vec3& positi
 
 ToonBand bandOf(float intensity, const ToonPreset& preset);
 
-ToonSample shadeToon(const HitRecord& hit, const Material& material, const ToonPreset& preset);
+// With the preset's general model on this is shadeToonModel(); lightColor is read by it only.
+ToonSample shadeToon(const HitRecord& hit, const Material& material, const ToonPreset& preset,
+                     const glm::vec3& lightColor = glm::vec3(1.0f));
+
+// The general model (toon_model.hpp) after the same light, normal and N.V computation as the seed.
+ToonSample shadeToonModel(const HitRecord& hit, const Material& material, const ToonPreset& preset, const glm::vec3& lightColor);
 
 // The framebuffer's conversion of one channel: clamp to [0,1], scale to 255, round to nearest.
 unsigned char quantizeUnorm8(float value);

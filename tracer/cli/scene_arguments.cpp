@@ -18,7 +18,7 @@ void addSceneArguments(CLI::App& command, SceneArguments& args) {
     command.add_flag("--flip-normals", args.flipNormals, "reverse the winding and normals of every mesh (meshes wound inward)");
     command.add_flag("--recompute-normals", args.recomputeNormals, "ignore normals stored in mesh files");
     addNormalArguments(command, args.weld, args.smoothAngle);
-    command.add_option("--preset", args.preset, "toon preset (seed, point)");
+    command.add_option("--preset", args.preset, "toon preset (seed, point, cel, soft); cel also turns the feature lines on");
     command.add_option("--lighting", args.lighting, "light direction rule: seed (the report's quirk) or point (normalize(light - P))");
     command.add_option("--background", args.background, "background colour R,G,B in [0, 1] (overrides the scene's image.background)");
     command.add_flag("--lines", args.lines, "draw feature lines (outline, crease, depth, material) with the scene's line style, 2 px wide unless it says otherwise");
@@ -65,6 +65,7 @@ LoadedScene loadSceneWithArguments(const SceneArguments& args, StageTimer& timer
     if (!args.preset.empty()) {
         try {
             scene.toon = presetByName(args.preset);
+            if (scene.toon.featureLines) scene.lines.enabled = true;  // cel draws feature lines
         } catch (const std::invalid_argument& e) {
             throw UsageError(std::string("--preset: ") + e.what());
         }

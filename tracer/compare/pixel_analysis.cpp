@@ -68,8 +68,8 @@ int bandCategory(bool covered, float intensity, const ToonPreset& toon) {
 bool nearThreshold(float value, float threshold, float epsilon) { return std::fabs(value - threshold) <= epsilon; }
 
 // Is either side's value within epsilon of one of its thresholds?
-bool nearAny(float traceValue, float rasterValue, bool coveredT, bool coveredR, std::initializer_list<float> traceThresholds,
-             std::initializer_list<float> rasterThresholds, float epsilon) {
+bool nearAny(float traceValue, float rasterValue, bool coveredT, bool coveredR, const std::vector<float>& traceThresholds,
+             const std::vector<float>& rasterThresholds, float epsilon) {
     for (float t : traceThresholds)
         if (coveredT && nearThreshold(traceValue, t, epsilon)) return true;
     for (float t : rasterThresholds)
@@ -92,6 +92,21 @@ float step(const std::vector<PixelRecord>& records, int x, int y, int width, int
         largest = std::max(largest, std::fabs(n.*value - centre.*value));
     }
     return largest;
+}
+
+// The intensities where a preset's colour jumps: the seed's two thresholds, or the general model's
+// band, highlight and rim edges (toonModelIntensityEdges).
+std::vector<float> intensityEdges(const ToonPreset& toon) {
+    if (toon.model.enabled) return toonModelIntensityEdges(toon.model);
+    return {toon.bandThreshold, toon.highlightThreshold};
+}
+
+// The N.V values where it jumps: the silhouette threshold, and the general model's rim edges.
+std::vector<float> facingEdges(const ToonPreset& toon) {
+    std::vector<float> edges = {toon.silhouetteThreshold};
+    if (toon.model.enabled)
+        for (float e : toonModelFacingEdges(toon.model)) edges.push_back(e);
+    return edges;
 }
 
 double iou(std::size_t a, std::size_t b, std::size_t both) {
@@ -137,6 +152,8 @@ PixelAnalysis analyzePixels(const Image8& raster, const raster::RasterProbe& pro
             rastered.at(x, y) = {probe.object[i], probe.object[i] == kNoHit ? kNoHit : probe.primitive[i]};
         }
 
+    const std::vector<float> traceFacing = facingEdges(settings.traceToon), rasterFacing = facingEdges(settings.rasterToon);
+    const std::vector<float> traceIntensity = intensityEdges(settings.traceToon), rasterIntensity = intensityEdges(settings.rasterToon);
     double sumAbs = 0.0, sumSquares = 0.0;
     for (int y = 0; y < height; ++y) {
         for (int x = 0; x < width; ++x) {
@@ -201,13 +218,10 @@ PixelAnalysis analyzePixels(const Image8& raster, const raster::RasterProbe& pro
                 cls = PixelClass::Line;
             } else if (record.shadowed) {
                 cls = PixelClass::Shadow;
-            } else if (nearAny(record.facing, probe.facing[i], coveredT, coveredR, {settings.traceToon.silhouetteThreshold},
-                               {settings.rasterToon.silhouetteThreshold},
+            } else if (nearAny(record.facing, probe.facing[i], coveredT, coveredR, traceFacing, rasterFacing,
                                settings.silhouetteEpsilon + 0.5f * step(records, x, y, width, height, &PixelRecord::facing))) {
                 cls = PixelClass::SilhouetteBoundary;
-            } else if (nearAny(record.intensity, probe.intensity[i], coveredT, coveredR,
-                               {settings.traceToon.bandThreshold, settings.traceToon.highlightThreshold},
-                               {settings.rasterToon.bandThreshold, settings.rasterToon.highlightThreshold},
+            } else if (nearAny(record.intensity, probe.intensity[i], coveredT, coveredR, traceIntensity, rasterIntensity,
                                settings.bandEpsilon + 0.5f * step(records, x, y, width, height, &PixelRecord::intensity))) {
                 cls = PixelClass::BandBoundary;
             } else if (record.textured && ts == rs &&

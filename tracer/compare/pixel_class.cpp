@@ -17,9 +17,9 @@ const PixelClassInfo& pixelClassInfo(PixelClass c) {
         {"line", "line", "the tracer drew a feature line over this pixel; the raster version draws none", {150, 95, 45}},
         {"shadow", "shadow", "the tracer's shadow ray found the light blocked; the raster program casts no shadows",
          {70, 110, 255}},
-        {"silhouette_boundary", "silhouette boundary", "N.V within epsilon of the silhouette threshold in either back end",
+        {"silhouette_boundary", "silhouette boundary", "N.V within epsilon of the silhouette threshold (or of the general toon model's rim edge) in either back end",
          {255, 0, 255}},
-        {"band_boundary", "band boundary", "the intensity within epsilon of a band threshold in either back end", {0, 230, 255}},
+        {"band_boundary", "band boundary", "the intensity within epsilon of a band threshold (the general toon model's band, highlight and lit-side edges) in either back end", {0, 230, 255}},
         {"texture", "texture",
          "the tracer sampled a texture here and both sides see the same triangle: the two back ends filter the "
          "texture differently (OpenImageIO's trilinear lookup and MIP levels against OpenGL's)",

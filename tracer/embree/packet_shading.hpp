@@ -43,6 +43,7 @@ struct ShadingConstants {
     glm::mat4 view{1.0f};
     glm::vec4 lightView{0.0f};  // view * light position
     ToonPreset toon;            // its lighting mode picks the light direction rule
+    glm::vec3 lightColor{1.0f};  // read by the general toon model only (ToonPreset::model)
 };
 
 // Views of 16 lanes of traversal results. hit[lane] is nonzero where the lane carries a ray that
@@ -110,7 +111,9 @@ struct PacketColor {
     alignas(64) float intensity[kShadeLanes];  // after the shadow test, as ToonSample::intensity
 };
 
-// The toon bands; shadowed[lane] nonzero means a shadow ray found the light blocked.
+// The toon bands; shadowed[lane] nonzero means a shadow ray found the light blocked. With the
+// general model on (constants.toon.model) each hit lane is the scalar toonModelColor(), so the
+// two are equal by construction; the seed's presets keep the vector kernel.
 void toonColor(const ShadingConstants& constants, const PacketSurface& surface, const int* shadowed, PacketColor& out,
                int variant = -1);
 

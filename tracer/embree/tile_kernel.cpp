@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "toon/image/toon_ramp.hpp"
 #include "toon/shading/toon_shading.hpp"
 #include "tracer/embree/lane_kernels.hpp"
 #include "tracer/embree/oct_normal.hpp"
@@ -117,6 +118,8 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
     c.constants.view = view;
     c.constants.lightView = view * scene.light.position;
     c.constants.toon = scene.toon;
+    c.constants.lightColor = scene.light.color;
+    loadToonRamp(c.constants.toon.model);  // the general model's ramp file, read once per render
     c.constants.toon.silhouetteThreshold = silhouetteCutoff(scene.toon);  // the lane kernels read only the cutoff
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const SceneObject& object = scene.objects[i];

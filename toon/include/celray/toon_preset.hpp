@@ -1,8 +1,11 @@
 #pragma once
-// The toon look's free parameters. The "seed" preset is the report's GLSL, quirks included; other
-// presets change only these numbers or the lighting mode, never the shape of the computation.
+// The toon look's free parameters. The "seed" preset is the report's GLSL, quirks included; "point"
+// changes only the lighting mode. "cel" and "soft" turn on the general model (toon_model.hpp), a
+// computation of its own; with it off the seed's computation runs unchanged.
 #include <string>
 #include <vector>
+
+#include <celray/toon_model.hpp>
 
 namespace celray {
 
@@ -26,6 +29,10 @@ struct ToonPreset {
     // The seed's N.V line; false draws no pixel black for facing the other way (feature lines
     // replace it). Both back ends read the cutoff through silhouetteCutoff().
     bool silhouetteLine = true;
+    // The general model (toon_model.hpp); off, the numbers above are the whole look.
+    ToonModel model;
+    // The preset turns the feature lines on unless the scene's "lines" key says otherwise.
+    bool featureLines = false;
 };
 
 // The threshold the shading compares N.V with: the preset's, or -1 (never: N.V is clamped at 0)

@@ -1,0 +1,53 @@
+// Every toon preset on every bundled scene: the raster version (toon_model.frag for the general
+// model) agrees with the tracer as the seed does: >= 99.9 % of pixels within 1/255, none unexplained.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "tests/support/test_support.hpp"
+#include <celray/compare.hpp>
+#include <celray/scene_file.hpp>
+#include <celray/scene_validation.hpp>
+
+using namespace celray;
+using namespace celray::testing;
+
+namespace {
+
+std::vector<std::string> bundledScenes() {
+    std::vector<std::string> scenes;
+    for (const auto& entry : std::filesystem::directory_iterator(sourceDir() + "/scenes"))
+        if (entry.path().extension() == ".json") scenes.push_back(entry.path().string());
+    std::sort(scenes.begin(), scenes.end());
+    return scenes;
+}
+
+}  // namespace
+
+TEST(PresetsCompare, EveryPresetOnEveryBundledSceneMatchesItsRasterVersion) {
+    const std::vector<std::string> scenes = bundledScenes();
+    ASSERT_GE(scenes.size(), 2u);
+    for (const ToonPreset& preset : builtinPresets()) {
+        for (const std::string& path : scenes) {
+            SceneLoadOptions load;
+            load.width = 640;
+            load.height = 360;
+            Scene scene = loadSceneFile(path, load).scene;
+            scene.toon = preset;
+            const std::string what = preset.name + " on " + path;
+            // As the preset draws it (cel turns feature lines on): differences are all explained.
+            if (preset.featureLines) scene.lines.enabled = true;
+            EXPECT_EQ(compare(scene).unexplained, 0u) << what << " with lines " << scene.lines.enabled << ", shadows " << scene.shadows;
+            // Without what the raster version does not draw (shadows, feature lines): pixel agreement.
+            scene.shadows = false;
+            scene.lines.enabled = false;
+            for (SceneObject& object : scene.objects) object.lines.reset();
+            validateScene(scene);
+            const CompareResult result = compare(scene);
+            const CompareMetrics& m = result.analysis.metrics;
+            EXPECT_GE(m.fraction(m.withinOneLevel + m.count(PixelClass::Texture)), 0.999) << what;
+            EXPECT_EQ(m.unexplained(), 0u) << what;
+            EXPECT_TRUE(result.passed()) << what;
+        }
+    }
+}

@@ -1,0 +1,13 @@
+#pragma once
+// The uniforms of toon_model.frag: the general toon model (ToonPreset::model) as flat arrays.
+#include <celray/toon_preset.hpp>
+
+#include "toon/raster/uniform_writer.hpp"
+
+namespace celray::raster {
+
+// Sets every model uniform `program` has (none, for the seed's programs and the probe); the
+// writer's program must be in use. The ramp's texels must be loaded (loadToonRamp).
+void setToonModelUniforms(const UniformWriter& u, const ToonPreset& toon);
+
+}  // namespace celray::raster
