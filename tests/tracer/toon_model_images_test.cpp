@@ -70,8 +70,8 @@ Scene sphereOnAxis() {
 glm::vec3 rgb(const Framebuffer& fb, int x) { return glm::vec3(fb.color[fb.index(x, kSize / 2)]); }
 
 // First pixel walking right from the centre along the middle row whose colour satisfies the test.
-int firstPixel(const Framebuffer& fb, const std::function<bool(const glm::vec3&)>& test) {
-    for (int x = kSize / 2; x < kSize; ++x)
+int firstPixel(const Framebuffer& fb, const std::function<bool(const glm::vec3&)>& test, int from = kSize / 2) {
+    for (int x = from; x < kSize; ++x)
         if (test(rgb(fb, x))) return x;
     return -1;
 }
@@ -99,9 +99,13 @@ TEST(ToonModelImages, SoftnessBlendsOverItsWidthInIntensity) {
     Scene scene = sphereOnAxis();
     scene.toon.model.softness = 0.1f;
     const Framebuffer fb = renderScene(scene);
-    expectEdgeAt(firstPixel(fb, [](const glm::vec3& c) { return c != kTop && c != kMid; }), pixelOfNormalCosine(0.55),
+    // Past the top edge's own blend (0.75 to 0.85), the mid band is flat until 0.55.
+    const int flatMid = int(pixelOfNormalCosine(0.7));
+    ASSERT_EQ(rgb(fb, flatMid), kMid);
+    expectEdgeAt(firstPixel(fb, [](const glm::vec3& c) { return c != kMid; }, flatMid), pixelOfNormalCosine(0.55),
                  "blend start (0.5 + softness / 2)");
-    expectEdgeAt(firstPixel(fb, [](const glm::vec3& c) { return c == kLow; }), pixelOfNormalCosine(0.45), "blend end (0.5 - softness / 2)");
+    expectEdgeAt(firstPixel(fb, [](const glm::vec3& c) { return c == kLow; }, flatMid), pixelOfNormalCosine(0.45),
+                 "blend end (0.5 - softness / 2)");
 }
 
 TEST(ToonModelImages, RimRingStartsWhereNDotVMeetsItsThreshold) {
@@ -120,7 +124,7 @@ TEST(ToonModelImages, LightColourMultipliesTheLitBandsOnly) {
     scene.light.color = glm::vec3(1.0f, 0.5f, 0.25f);
     const Framebuffer fb = renderScene(scene);
     EXPECT_EQ(rgb(fb, kSize / 2), kTop * scene.light.color);
-    EXPECT_EQ(rgb(fb, int(pixelOfNormalCosine(0.2))), kLow);
+    EXPECT_EQ(rgb(fb, int(pixelOfNormalCosine(0.35))), kLow);  // the silhouette is at 1 / kDistance
 }
 
 TEST(ToonModelImages, CelHighlightIsNeverDarkerThanItsMidBand) {

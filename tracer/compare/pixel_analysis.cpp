@@ -103,7 +103,7 @@ std::vector<float> intensityEdges(const ToonPreset& toon) {
 
 // The N.V values where it jumps: the silhouette threshold, and the general model's rim edges.
 std::vector<float> facingEdges(const ToonPreset& toon) {
-    std::vector<float> edges = {toon.silhouetteThreshold};
+    std::vector<float> edges = {silhouetteCutoff(toon)};  // -1, never near, with the N.V line off
     if (toon.model.enabled)
         for (float e : toonModelFacingEdges(toon.model)) edges.push_back(e);
     return edges;

@@ -85,10 +85,10 @@ vec3 bandsColor(float intensity) {
     int b = bandOf(intensity);
     float w = bandSoftness;
     if (w > 0.0) {
-        float half = w * 0.5;
-        if (b >= 1 && intensity < bandAbove[b] + half)
+        float halfWidth = w * 0.5;
+        if (b >= 1 && intensity < bandAbove[b] + halfWidth)
             return blend(bandColor(b - 1), bandColor(b), edgeWeight(intensity, bandAbove[b], w));
-        if (b + 1 < bandCount && intensity > bandAbove[b + 1] - half)
+        if (b + 1 < bandCount && intensity > bandAbove[b + 1] - halfWidth)
             return blend(bandColor(b), bandColor(b + 1), edgeWeight(intensity, bandAbove[b + 1], w));
     }
     return bandColor(b);
