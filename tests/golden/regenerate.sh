@@ -6,6 +6,7 @@
 #   scenes/images/default_lines.png           celray render scenes/default.json --lines --shadows
 #   scenes/images/compare_side_by_side.png    side_by_side.png of celray compare scenes/default.json
 #   scenes/images/gltf_textured.png           celray render BoxTextured.glb (assimp-testmodels) --lines --preset point
+#   scenes/images/presets.png, toon_model.png tests/golden/toon_model_pictures.py (the presets; the toon model's options)
 # Each at the scene's own size. scenes/images/bench.png is a measured plot and is left alone.
 #
 # This is the only way these files change: run it for a deliberate change of the look, look at what
@@ -72,6 +73,7 @@ cp "$work/default.png" scenes/images/default.png
 cp "$work/default_lines.png" scenes/images/default_lines.png
 cp "$work/gltf_textured.png" scenes/images/gltf_textured.png
 cp "$work/compare/side_by_side.png" scenes/images/compare_side_by_side.png
+python3 "$root/tests/golden/toon_model_pictures.py" "$build"
 
 echo "wrote:"
 total=0
