@@ -18,3 +18,4 @@ celray_test(startup_test SOURCES startup_test.cpp LIBS celray_image)
 celray_test(weld_options_test SOURCES weld_options_test.cpp LIBS celray_image celray_oiio nlohmann_json::nlohmann_json)
 # glTF files as bare scenes: the same image as the scene written as JSON, info, --camera.
 celray_test(gltf_scene_test SOURCES gltf_scene_test.cpp LIBS celray_image celray_oiio)
+celray_test(preset_option_test SOURCES preset_option_test.cpp LIBS celray_image celray_oiio)
