@@ -103,7 +103,8 @@ TEST(ToonFields, UnknownKeyListsTheTableNames) {
     } catch (const Error& e) {
         EXPECT_STREQ(e.what(),
                      "scene.json: toon.midscale: unknown key (known keys here: preset, lighting, silhouetteThreshold, "
-                     "bandThreshold, highlightThreshold, midScale, lowScale, silhouetteLine)");
+                     "bandThreshold, highlightThreshold, midScale, lowScale, silhouetteLine, "
+                     "bands, ramp, softness, shadowColor, shadowTint, highlight, rim)");
     }
 }
 
