@@ -15,6 +15,7 @@ printf '{"camera": {"near": 0.1, "far": 1e7}, "objects": [{"mesh": "a.obj"}]}' >
 printf '{"camera": {"eye": [5e11, 1, 1], "far": 1e12, "near": 1}, "shadows": true, "objects": [{"mesh": "a.obj", "scale": 1e10}]}' >"$scenes/far_eye.json"
 printf '{"objects": [{"mesh": "a.obj", "matrix": [1,0,0,1, 0,1,0,1, 0,0,1,1, 0,0,0,1]}]}' >"$scenes/non_affine.json"
 printf '{"image": {"width": 64, "height": 32, "samples": 2, "background": [0, 0, 0]},\n "camera": {"eye": [0, 0, 3], "target": [0, 0, 0], "up": [0, 1, 0], "fovy": 45, "near": 0.1, "far": 10},\n "light": {"position": [1, 2, 3, 0], "color": [1, 1, 1], "ambientStrength": 0.2},\n "toon": {"preset": "point", "lighting": "point", "bandThreshold": 0.3, "highlightThreshold": 0.9},\n "shadows": true,\n "objects": [{"mesh": "m.ply", "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1], "translate": [0, 1, 0], "rotate": [30, 0, 1, 0], "scale": [1, 2, 1], "flipNormals": true,\n              "material": {"diffuseColor": [1, 0, 0], "opacity": 1, "shininess": 2}}]}\n' >"$scenes/every_key.json"
+printf '{"toon": {"preset": "cel", "bands": [{"above": 0, "level": 0.3}, {"above": 0.5, "color": [1, 0.5, 0]}], "softness": 0.1, "shadowTint": [0.5, 0.5, 0.8],\n "highlight": {"threshold": 0.9, "multiplier": 1.4, "softness": 0.02, "allowDarker": false}, "rim": {"threshold": 0.3, "width": 0.05, "color": [1, 1, 1], "litSideOnly": true}},\n "objects": [{"mesh": "a.obj"}]}\n' >"$scenes/toon_model.json"
 
 seed() { # seed NAME SELECTOR-BYTE (file body on stdin)
   { printf "\\x$2"; cat; } >"$meshes/$1"
