@@ -38,12 +38,16 @@ Material randomMaterial(std::mt19937& rng) {
     return m;
 }
 
-Fixture makeFixture(std::mt19937& rng, LightingMode lighting, float lightW, bool slots = false) {
+Fixture makeFixture(std::mt19937& rng, LightingMode lighting, float lightW, bool slots = false, const char* preset = "seed") {
     std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
     Fixture f;
     f.constants.view = glm::lookAt(glm::vec3(unit(rng), 2.0f, 5.0f), glm::vec3(0.0f), glm::vec3(0, 1, 0));
     f.constants.lightView = f.constants.view * glm::vec4(3.0f * unit(rng), 4.0f, 5.0f, lightW);
+    f.constants.toon = presetByName(preset);
     f.constants.toon.lighting = lighting;
+    // As makeShadingContext: the lane kernels read only the N.V line's cutoff.
+    f.constants.toon.silhouetteThreshold = silhouetteCutoff(f.constants.toon);
+    if (f.constants.toon.model.enabled) f.constants.lightColor = glm::vec3(0.9f, 0.7f, 0.5f);
     for (int o = 0; o < 3; ++o) {
         std::vector<glm::vec3> normals(12);
         for (glm::vec3& n : normals) n = glm::normalize(glm::vec3(unit(rng), unit(rng), unit(rng)));
@@ -118,12 +122,13 @@ ToonSample reference(const Fixture& f, const Lanes& l, int i, bool shadowed, Hit
     hit.positionView = glm::vec3(f.constants.view * glm::vec4(world, 1.0f));
     hit.lightView = f.constants.lightView;
     hit.shadowed = shadowed;
-    return shadeToon(hit, triangleMaterial(object, l.primitive[i]), f.constants.toon);
+    return shadeToon(hit, triangleMaterial(object, l.primitive[i]), f.constants.toon, f.constants.lightColor);
 }
 
-void expectPacketMatchesScalar(int variant, LightingMode lighting, float lightW, bool shared, unsigned seed, bool slots = false) {
+void expectPacketMatchesScalar(int variant, LightingMode lighting, float lightW, bool shared, unsigned seed, bool slots = false,
+                               const char* preset = "seed") {
     std::mt19937 rng(seed);
-    const Fixture f = makeFixture(rng, lighting, lightW, slots);
+    const Fixture f = makeFixture(rng, lighting, lightW, slots, preset);
     for (int round = 0; round < 50; ++round) {
         Lanes l = randomLanes(rng, shared);
         // Every other round of a shared packet keeps to slot 0: the one-material broadcast of a slotted object.
@@ -169,6 +174,15 @@ TEST(PacketShading, EveryVariantIsTheScalarShaderBitForBit) {
         expectPacketMatchesScalar(v, LightingMode::Point, 1.0f, true, 4);
         expectPacketMatchesScalar(v, LightingMode::Point, 0.0f, false, 5);  // a directional light
     }
+}
+
+// The general model's presets: the packet colour step is the scalar model per lane.
+TEST(PacketShading, GeneralPresetsAreTheScalarModelBitForBit) {
+    for (int v = 0; v < int(shadingVariants().size()); ++v)
+        for (const char* preset : {"cel", "soft"}) {
+            expectPacketMatchesScalar(v, LightingMode::Point, 1.0f, false, 6, false, preset);
+            expectPacketMatchesScalar(v, LightingMode::Seed, 1.0f, true, 7, false, preset);
+        }
 }
 
 TEST(PacketShading, EveryLaneShadesWithItsTrianglesSlotMaterial) {
