@@ -78,7 +78,10 @@ void printWarnings(const std::vector<std::string>& warnings) {
 void noteIgnoredKeys(const LoadedScene& loaded, bool verbose) {
     if (!verbose || loaded.ignoredKeys.empty()) return;
     std::string keys;
-    for (const std::string& key : loaded.ignoredKeys) keys += (keys.empty() ? "" : ", ") + key;
+    for (const std::string& key : loaded.ignoredKeys)
+        if (!(key == "light.color" && loaded.scene.toon.model.enabled))  // the general toon model reads it (--preset cel)
+            keys += (keys.empty() ? "" : ", ") + key;
+    if (keys.empty()) return;
     ProgressLine::note("note: " + echoed(loaded.scene.source) + ": the " + loaded.scene.toon.name + " preset ignores " + keys +
                        " (later presets may use them)");
 }
