@@ -20,3 +20,4 @@ celray_test(weld_options_test SOURCES weld_options_test.cpp LIBS celray_image ce
 celray_test(gltf_scene_test SOURCES gltf_scene_test.cpp LIBS celray_image celray_oiio)
 # --alpha, --color-space, --filter and their scene keys, in render and raster; their errors.
 celray_test(output_options_test SOURCES output_options_test.cpp LIBS celray_image)
+celray_test(preset_option_test SOURCES preset_option_test.cpp LIBS celray_image celray_oiio)

@@ -12,3 +12,5 @@ celray_test(instancing_test SOURCES instancing_test.cpp)
 celray_test(output_filters_test SOURCES output_filters_test.cpp)
 # Lights beyond the key light: analytic steps, cones, shadows, thread-count identity (issue 12).
 celray_test(fill_lights_test SOURCES fill_lights_test.cpp)
+# The general toon model on an analytic sphere, and its thread-count determinism.
+celray_test(toon_model_images_test SOURCES toon_model_images_test.cpp)

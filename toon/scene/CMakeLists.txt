@@ -7,6 +7,7 @@ celray_library(celray_scene
     scene_json.cpp
     scene_lines.cpp
     scene_lights.cpp
+    scene_toon_model.cpp
     scene_validation.cpp
     camera.cpp
     framing.cpp
