@@ -7,6 +7,8 @@ celray_test(scene_file_test SOURCES scene_file_test.cpp LIBS celray_scene)
 celray_test(image_file_test SOURCES image_file_test.cpp LIBS celray_image celray_oiio)
 # PNG through libspng: the pixels OpenImageIO's writer stored, the vectorised 8-bit conversion, no module loaded.
 celray_test(png_writer_test SOURCES png_writer_test.cpp LIBS celray_image celray_oiio)
+# Cryptomatte: MurmurHash3, the id conversion and the ranking against the specification's numbers.
+celray_test(cryptomatte_test SOURCES cryptomatte_test.cpp LIBS celray_image)
 celray_test(raster_render_test SOURCES raster_render_test.cpp LIBS celray_raster)
 celray_test(toon_fields_test SOURCES toon_fields_test.cpp LIBS celray_shading celray_scene)
 celray_test(framing_test SOURCES framing_test.cpp LIBS celray_scene celray_mesh)

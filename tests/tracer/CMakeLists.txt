@@ -8,3 +8,5 @@ celray_test(feature_lines_test SOURCES feature_lines_test.cpp)
 # Cameras that once aborted in Embree, and the documented coordinate and camera limits (issue 15).
 celray_test(extreme_cameras_test SOURCES extreme_cameras_test.cpp)
 celray_test(instancing_test SOURCES instancing_test.cpp)
+# The render passes (--aov): channels, agreement with the colour image, ids, Cryptomatte.
+celray_test(aov_passes_test SOURCES aov_passes_test.cpp)

@@ -17,12 +17,11 @@
 #include "toon/base/paths.hpp"
 #include "toon/image/image_library.hpp"
 #include "toon/image/png_bytes.hpp"
+#include "toon/image/recorded_date_time.hpp"
 
 namespace celray {
 
 namespace fs = std::filesystem;
-
-namespace {
 
 // The time an image file records (TIFF and EXR store one, and their writers insert the wall clock
 // when none is given, so no two runs would write the same bytes): SOURCE_DATE_EPOCH when set (the
@@ -41,6 +40,8 @@ std::string recordedDateTime() {
     std::strftime(text, sizeof text, "%Y:%m:%d %H:%M:%S", &utc);
     return text;
 }
+
+namespace {
 
 bool isPng(const std::string& path) { return lowerExtension(path) == ".png"; }
 

@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <celray/material.hpp>
@@ -35,7 +36,7 @@ struct TextureImage;   // texture_sampler.hpp
 
 // The module's factory: extern "C" const ImageLibrary* CELRAY_IMAGE_LIBRARY_FACTORY(), the one symbol
 // it exports. The number is the interface's version.
-#define CELRAY_IMAGE_LIBRARY_FACTORY celray_image_library_v2
+#define CELRAY_IMAGE_LIBRARY_FACTORY celray_image_library_v3
 #define CELRAY_IMAGE_LIBRARY_NAME_OF(symbol) #symbol
 #define CELRAY_IMAGE_LIBRARY_NAME(symbol) CELRAY_IMAGE_LIBRARY_NAME_OF(symbol)
 inline constexpr const char* kImageLibraryFactory = CELRAY_IMAGE_LIBRARY_NAME(CELRAY_IMAGE_LIBRARY_FACTORY);
@@ -52,6 +53,25 @@ struct ImageWriteRequest {
     const void* pixels = nullptr;
     std::size_t pixelStride = 0;
     std::string dateTime;         // "YYYY:MM:DD HH:MM:SS", recorded by the formats that store one
+};
+
+// A multi-channel float image (a multi-layer EXR of render passes): `planes[c]` holds channel
+// `names[c]`, width * height floats, top row first; `attributes` are string header attributes.
+struct ChannelImageData {
+    int width = 0;
+    int height = 0;
+    std::vector<std::string> names;
+    std::vector<const float*> planes;  // write: one per name; read: unused (see ChannelImageRead)
+    std::vector<std::pair<std::string, std::string>> attributes;
+    std::string dateTime;  // as ImageWriteRequest::dateTime
+};
+
+struct ChannelImageRead {
+    int width = 0;
+    int height = 0;
+    std::vector<std::string> names;
+    std::vector<std::vector<float>> planes;  // one per name
+    std::vector<std::pair<std::string, std::string>> attributes;  // every string attribute of the header
 };
 
 struct ImageRead8 {
@@ -73,6 +93,11 @@ public:
     virtual std::string write(const ImageWriteRequest& request) const = 0;
     // Empty on success (`image` filled, converted to 8 bits per channel); otherwise the reason.
     virtual std::string read8(const std::string& path, ImageRead8& image) const = 0;
+    // Writes the named float channels to `path` (a temporary, .exr) as one image with those channel
+    // names, in the order given, and the string attributes in its header. Empty on success.
+    virtual std::string writeChannels(const std::string& path, const ChannelImageData& image) const = 0;
+    // Reads every channel of a float image (names as the file orders them) and its string attributes.
+    virtual std::string readChannels(const std::string& path, ChannelImageRead& image) const = 0;
     // Texture sampling through OpenImageIO's TextureSystem, one per TextureSampler (a render's).
     virtual std::unique_ptr<TextureBackend> createTextureBackend() const = 0;
     // A texture's pixels for an upload: empty on success (`image` filled), otherwise the reason.

@@ -17,6 +17,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "toon/image/image_library.hpp"
+#include "toon/image/oiio_channel_image.hpp"
 #include "toon/image/oiio_textures.hpp"
 
 namespace celray {
@@ -163,6 +164,10 @@ public:
         in->close();
         return {};
     }
+    std::string writeChannels(const std::string& path, const ChannelImageData& image) const override {
+        return writeOiioChannels(path, image);
+    }
+    std::string readChannels(const std::string& path, ChannelImageRead& image) const override { return readOiioChannels(path, image); }
     std::unique_ptr<TextureBackend> createTextureBackend() const override { return createOiioTextureBackend(); }
     std::string readTextureImage(const TextureRef& texture, TextureImage& image) const override {
         return readOiioTextureImage(texture, image);

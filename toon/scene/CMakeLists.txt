@@ -4,6 +4,7 @@ celray_library(celray_scene
     gltf_scene.cpp
     scene_json.cpp
     scene_lines.cpp
+    scene_names.cpp
     scene_validation.cpp
     camera.cpp
     framing.cpp

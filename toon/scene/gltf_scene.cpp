@@ -107,6 +107,7 @@ LoadedScene loadGltfScene(const std::string& path, const SceneLoadOptions& optio
             mesh = loaded.mesh;
         }
         SceneObject object;
+        object.name = instance.node;
         object.mesh = mesh;
         object.model = instance.world;
         object.materials = mesh->fileMaterials;

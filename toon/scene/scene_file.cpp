@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 #include <tbb/parallel_for.h>
 
+#include <celray/aov_passes.hpp>
 #include <celray/error.hpp>
 #include <celray/framing.hpp>
 #include "toon/base/input_file.hpp"
@@ -40,12 +41,29 @@ namespace {
 using nlohmann::json;
 
 
+// "aovs": a list of pass names (aov_passes.hpp), each at most once.
+void readAovNames(const ObjectReader& r, std::vector<std::string>& out) {
+    const json& list = r.at("aovs");
+    if (!list.is_array()) r.fail(r.join("aovs"), "expected an array of pass names, got " + ObjectReader::describe(list));
+    std::string known;
+    for (const char* name : kAovPassNames) known += std::string(known.empty() ? "" : ", ") + name;
+    for (std::size_t k = 0; k < list.size(); ++k) {
+        const std::string where = r.join("aovs") + "[" + std::to_string(k) + "]";
+        if (!list[k].is_string()) r.fail(where, "expected a pass name, got " + ObjectReader::describe(list[k]));
+        const std::string name = list[k].get<std::string>();
+        if (!isAovPassName(name)) r.fail(where, "unknown pass \"" + name + "\" (known: " + known + ")");
+        if (std::find(out.begin(), out.end(), name) != out.end()) r.fail(where, "pass \"" + name + "\" is listed twice");
+        out.push_back(name);
+    }
+}
+
 void readImage(const ObjectReader& r, ImageSettings& image) {
     r.integer("width", image.width);
     r.integer("height", image.height);
     r.vec3("background", image.background);
     r.integer("samples", image.samples);
-    r.rejectUnknownKeys({"width", "height", "background", "samples"});
+    if (r.has("aovs")) readAovNames(r, image.aovs);
+    r.rejectUnknownKeys({"width", "height", "background", "samples", "aovs"});
 }
 
 void readCamera(const ObjectReader& r, Camera& camera) {
@@ -251,6 +269,7 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
         obj.string("mesh", mesh);
         if (mesh.empty()) obj.fail(obj.join("mesh"), "missing: each object names a mesh file");
         SceneObject object;
+        obj.string("name", object.name);
         object.model = readModelMatrix(obj);
         if (obj.has("material") && obj.has("materials"))
             obj.fail(obj.join("materials"), "give either \"material\" (one for the whole mesh) or \"materials\" (one per slot), not both");
@@ -273,7 +292,7 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
                 obj.fail(obj.join("smoothAngle"), "expected degrees from 0 to 180, got " + ObjectReader::describe(obj.at("smoothAngle")));
         }
         obj.rejectUnknownKeys(
-            {"mesh", "matrix", "translate", "rotate", "scale", "material", "materials", "flipNormals", "weld", "smoothAngle", "lines"});
+            {"name", "mesh", "matrix", "translate", "rotate", "scale", "material", "materials", "flipNormals", "weld", "smoothAngle", "lines"});
         out.weld.push_back(weld);
         out.smoothAngle.push_back(smoothAngle);
         const std::filesystem::path meshPath(mesh);

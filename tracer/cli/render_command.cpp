@@ -1,36 +1,53 @@
 #include "tracer/cli/render_command.hpp"
 
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <memory>
 
 #include "tracer/cli/scene_arguments.hpp"
 #include "tracer/cli/view_warnings.hpp"
 #include "tracer/cli/usage_error.hpp"
+#include <celray/aovs.hpp>
+#include <celray/channel_image.hpp>
 #include <celray/image_file.hpp>
 #include "tracer/embree/renderer.hpp"
 #include "tracer/embree/worker_count.hpp"
 #include <celray/error.hpp>
 #include <celray/trace.hpp>
+#include "toon/base/paths.hpp"
 #include "toon/base/timing.hpp"
 
 namespace celray::cli {
 
 namespace {
 
+// The passes go to an .exr of their own, never over the colour image.
+void checkWritablePassesPath(const std::string& path, const std::string& output) {
+    if (lowerExtension(path) != ".exr") throw UsageError("--aov " + path + ": the passes are written as one multi-layer OpenEXR file; name it .exr");
+    checkWritableImagePath(path);
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::absolute(path, ec).lexically_normal() == fs::absolute(output, ec).lexically_normal() || fs::equivalent(path, output, ec))
+        throw UsageError("--aov " + path + ": is the colour image's file too (-o); give the passes a file of their own");
+}
+
 struct RenderArguments {
     SceneArguments scene;
     std::string output;
+    std::string aov;  // the passes' multi-layer EXR, when asked for
     int threads = 0;
     std::string quality = "low";
 };
 
 int runRender(const RenderArguments& args) {
     checkWritableImagePath(args.output);
+    if (!args.aov.empty()) checkWritablePassesPath(args.aov, args.output);
     StageTimer timer;
     LoadedScene loaded = loadSceneWithArguments(args.scene, timer);
     const Scene& scene = loaded.scene;
     refuseToOverwriteInputs(args.output, scene);
+    if (!args.aov.empty()) refuseToOverwriteInputs(args.aov, scene);
     throwIfInterrupted();
 
     BuildOptions build;
@@ -45,15 +62,30 @@ int runRender(const RenderArguments& args) {
     options.progress = ProgressLine::fraction("tracing");
     options.cancel = &interruptFlag();
     RenderStats stats;
-    const Image framebuffer = render(scene, traced, options, &stats);
+    Image framebuffer;
+    ChannelImage passes;
+    const auto traceStart = std::chrono::steady_clock::now();
+    if (args.aov.empty()) {
+        framebuffer = render(scene, traced, options, &stats);
+    } else {
+        AovRender rendered = renderWithAovs(scene, traced, options, &stats);
+        framebuffer = std::move(rendered.color);
+        passes = std::move(rendered.passes);
+    }
     ProgressLine::clear();
     timer.add("trace", stats.seconds - stats.lineSeconds);
+    if (!args.aov.empty()) timer.add("passes", secondsSince(traceStart) - stats.seconds);
     if (stats.lineSeconds > 0.0) timer.add("lines", stats.lineSeconds);
     throwIfInterrupted();
 
     const auto writeStart = std::chrono::steady_clock::now();
     writeImage(framebuffer, args.output);
     timer.add("write", secondsSince(writeStart));
+    if (!args.aov.empty()) {
+        const auto passesStart = std::chrono::steady_clock::now();
+        writeChannelImage(passes, args.aov);
+        timer.add("write passes", secondsSince(passesStart));
+    }
     const auto checkStart = std::chrono::steady_clock::now();
     printWarnings(viewWarnings(scene, traced, framebuffer));
     timer.add("view check", secondsSince(checkStart));
@@ -75,6 +107,9 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
     CLI::App* command = app.add_subcommand("render", "ray-trace the toon look of a scene to an image file");
     addSceneArguments(*command, args->scene);
     command->add_option("-o,--output", args->output, "output image; the format follows the extension (.png .exr .tif .jpg)")->required();
+    command->add_option("--aov", args->aov,
+                        "also write the render passes (depth, normal, toon bands, lines, ids, Cryptomatte) to this multi-layer .exr; "
+                        "image.aovs in the scene picks which (default: all)");
     command->add_option("--threads", args->threads, "worker threads (default: all cores); the image does not depend on it")
         ->check(CLI::Range(0, 4096));
     command->add_option("--quality", args->quality, "BVH build quality: low (default: the fastest build, and the fastest still overall), medium or high");

@@ -11,6 +11,7 @@ celray_library(celray_embree
     lane_kernels.cpp
     tile_kernel.cpp
     renderer.cpp
+    aov_render.cpp
     primary_traversal.cpp
     view_check.cpp
     line_features.cpp

@@ -102,6 +102,7 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
         makeShadingContext(scene, TraceSceneAccess::impl(traced), camera, scene.shadows, options.clampSamples, keepRecords);
     // The line pass starts from the pixel-centre hits when it can (featureLinesUseRecords).
     context.keepIds = featureLinesUseRecords(scene);
+    context.aovs = framebufferOptions.aovs;
     if (context.keepIds)
         allocatePlane(framebuffer.lineHits, framebuffer.color.size());
     else
@@ -137,7 +138,8 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
     });
     if (stopped) throw Error("render interrupted");
     LineStats lines;
-    arena.execute([&] { drawFeatureLines(scene, TraceSceneAccess::impl(traced), camera, framebuffer, keepRecords, options, &lines); });
+    arena.execute([&] { drawFeatureLines(scene, TraceSceneAccess::impl(traced), camera, framebuffer,
+                                                 keepRecords || framebufferOptions.aovs, options, &lines); });
     if (stats) {
         stats->lineRays = lines.rays;
         stats->lineSeconds = lines.seconds;

@@ -4,6 +4,7 @@
 #include <celray/scene.hpp>
 #include <celray/trace.hpp>
 #include "toon/image/framebuffer.hpp"
+#include "tracer/embree/aov_samples.hpp"
 
 namespace celray {
 
@@ -15,6 +16,9 @@ enum class TileOrder {
 struct FramebufferOptions {
     bool keepRecords = false;  // fill Framebuffer::records (comparison tools need them)
     TileOrder order = TileOrder::Rows;
+    // When set, the samples the render passes are made of (aov_samples.hpp; allocated by the
+    // caller for the scene's size and samples), and the line planes are kept.
+    AovSamples* aovs = nullptr;
 };
 
 // Throws Error("render interrupted") if cancelled.

@@ -90,6 +90,35 @@ void writeLineHits(const int* valid, const int* hit, const RTCRayHit16& rh, cons
     }
 }
 
+// The passes' samples of one packet (aov_samples.hpp). Lanes without a hit read nothing of the
+// surface or colour, which may hold another packet's values.
+void writeAovSamples(const ToonPreset& toon, const PacketSurface& s, const PacketColor& color, const int* valid, const int* hit, const int* shadowed,
+                     const RTCRayHit16& rh, const unsigned* objects, int bx, int by, int sx, int sy, AovSamples& aov) {
+    const std::size_t perPixel = aov.samplesPerPixel();
+    const std::size_t sample = std::size_t(sy) * std::size_t(aov.samples) + std::size_t(sx);
+    const bool centre = sx == aov.samples / 2 && sy == aov.samples / 2;
+    for (int lane = 0; lane < N; ++lane) {
+        if (!valid[lane]) continue;
+        const std::size_t pixel = std::size_t(by + (lane >> 2)) * std::size_t(aov.width) + std::size_t(bx + (lane & 3));
+        aov.object[pixel * perPixel + sample] = hit[lane] ? objects[lane] : kNoHit;
+        aov.primitive[pixel * perPixel + sample] = hit[lane] ? rh.hit.primID[lane] : kNoHit;
+        if (!centre) continue;
+        if (!hit[lane]) {
+            aov.depth[pixel] = kInf;
+            aov.normalX[pixel] = aov.normalY[pixel] = aov.normalZ[pixel] = aov.intensity[pixel] = 0.0f;
+            aov.band[pixel] = aov.shadowed[pixel] = 0;
+            continue;
+        }
+        aov.depth[pixel] = -s.viewZ[lane];  // the camera looks down -Z in view space
+        aov.normalX[pixel] = s.normalX[lane];
+        aov.normalY[pixel] = s.normalY[lane];
+        aov.normalZ[pixel] = s.normalZ[lane];
+        aov.intensity[pixel] = color.intensity[lane];
+        aov.band[pixel] = std::uint8_t(bandOf(color.intensity[lane], toon));
+        aov.shadowed[pixel] = shadowed[lane] != 0;
+    }
+}
+
 // A packet that saw only background: its pixels' records say "no hit" (nothing of the scratch
 // storage, which still holds another packet's surface, is read).
 void clearRecords(const int* valid, int bx, int by, Framebuffer& fb) {
@@ -284,6 +313,9 @@ void TileRenderer::shade(Pass& pass) {
         if (onlyBackground[p]) {
             if (recordThis) clearRecords(pass.valid[p], pass.bx[p], pass.by[p], fb_);
             if (idsThis) writeLineHits(pass.valid[p], pass.hit[p], pass.rh[p], pass.object[p], pass.bx[p], pass.by[p], fb_);
+            if (c_.aovs)
+                writeAovSamples(c_.constants.toon, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, pass.rh[p], pass.object[p],
+                                pass.bx[p], pass.by[p], pass.sx, pass.sy, *c_.aovs);
             continue;
         }
         std::fill(std::begin(scratch.shadowed), std::end(scratch.shadowed), 0);
@@ -300,6 +332,9 @@ void TileRenderer::shade(Pass& pass) {
             writeRecords(c_, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, scratch.textured, pass.rh[p],
                          pass.object[p], pass.bx[p], pass.by[p], fb_);
         if (idsThis) writeLineHits(pass.valid[p], pass.hit[p], pass.rh[p], pass.object[p], pass.bx[p], pass.by[p], fb_);
+        if (c_.aovs)
+            writeAovSamples(c_.constants.toon, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, pass.rh[p], pass.object[p],
+                            pass.bx[p], pass.by[p], pass.sx, pass.sy, *c_.aovs);
     }
     if (!lastSample) return;
     // What accumulate() makes of a background lane: vec4(0) + clamp(background) * weight.

@@ -14,6 +14,7 @@
 
 #include <celray/material.hpp>
 #include <celray/toon_preset.hpp>
+#include "tracer/embree/aov_samples.hpp"
 #include "tracer/embree/embree_impl.hpp"
 #include "toon/image/framebuffer.hpp"
 #include "tracer/embree/lane_kernels.hpp"
@@ -44,6 +45,7 @@ struct ShadingContext {
     const InstanceTable* instances = nullptr;  // for resolvePacketHits
     // Null unless an object has a textured material and texture coordinates.
     std::shared_ptr<const TextureShading> textures;
+    AovSamples* aovs = nullptr;  // set when the render writes passes (aov_samples.hpp)
 };
 
 ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& traced, const RayCamera& camera,

@@ -21,6 +21,9 @@ struct ImageSettings {
     int height = 720;
     glm::vec3 background{0.0f};
     int samples = 1;  // per pixel along each axis: samples*samples stratified sub-pixel rays
+    // The render passes to write when a render is asked for them (celray render --aov FILE.exr),
+    // by name (aov_passes.hpp); empty: all of them.
+    std::vector<std::string> aovs;
 };
 
 struct SceneObject {
@@ -32,6 +35,9 @@ struct SceneObject {
     std::vector<Material> materials;
     // The object's own line style (its "lines" block merged over the scene's); unset: the scene's.
     std::optional<LineStyle> lines;
+    // What outputs that name objects (Cryptomatte) call it; empty: "object<index>". Last, so
+    // aggregate initialisation {mesh, model, material} keeps working.
+    std::string name;
 
     // Validation (validateScene) refuses a slot beyond a non-empty list; unchecked, one beyond it
     // falls back to `material`.

@@ -1,0 +1,279 @@
+// The render passes (celray render --aov): a scene of three spheres at known places, rendered with
+// its passes, written to a multi-layer EXR and read back. The passes must hold the listed channels,
+// agree with the colour image pixel by pixel, name the objects where they are, and carry
+// Cryptomatte layers that a decoder written here from the specification turns back into mattes.
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <set>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/process.hpp"
+#include "tests/support/test_support.hpp"
+#include <celray/aovs.hpp>
+#include <celray/channel_image.hpp>
+#include <celray/procedural_meshes.hpp>
+#include <celray/trace.hpp>
+
+using namespace celray;
+using namespace celray::testing;
+
+namespace {
+
+constexpr int kWidth = 160, kHeight = 64;
+const float kSphereX[3] = {-3.0f, 0.0f, 3.0f};
+
+// Three unit spheres on the x axis, the camera 10 units in front of the middle one. The first two
+// are named, the third is left to its fallback name.
+Scene threeSpheres(int samples) {
+    Scene scene;
+    scene.source = "three spheres";
+    scene.image.width = kWidth;
+    scene.image.height = kHeight;
+    scene.image.samples = samples;
+    scene.camera.eye = glm::vec3(0.0f, 0.0f, 10.0f);
+    scene.camera.target = glm::vec3(0.0f);
+    scene.camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
+    scene.camera.fovy = 30.0f;
+    scene.light.position = glm::vec4(2.0f, 3.0f, 10.0f, 1.0f);
+    scene.shadows = true;
+    const char* names[3] = {"left", "middle", ""};
+    const glm::vec3 diffuse[3] = {{0.8f, 0.2f, 0.2f}, {0.2f, 0.8f, 0.2f}, {0.2f, 0.2f, 0.8f}};
+    for (int i = 0; i < 3; ++i) {
+        SceneObject object;
+        object.name = names[i];
+        object.mesh = std::make_shared<TriangleMesh>(makeSphere(glm::vec3(kSphereX[i], 0.0f, 0.0f), 1.0f, 96, 48));
+        object.material.diffuseColor = diffuse[i];
+        scene.objects.push_back(object);
+    }
+    return scene;
+}
+
+AovRender renderPasses(const Scene& scene, int threads = 0) {
+    const TraceScene traced(scene);
+    RenderOptions options;
+    options.threads = threads;
+    return renderWithAovs(scene, traced, options);
+}
+
+// The pixel the centre of sphere i projects to (the camera looks straight at the middle one).
+std::pair<int, int> sphereCentrePixel(int i) {
+    const float halfHeight = std::tan(glm::radians(15.0f)) * 10.0f;  // at the spheres' depth
+    const float pixelsPerUnit = float(kHeight) / (2.0f * halfHeight);
+    return {int(std::floor(kWidth / 2.0f + kSphereX[i] * pixelsPerUnit)), kHeight / 2};
+}
+
+const std::vector<float>& plane(const ChannelImage& image, const std::string& name) {
+    const std::vector<float>* p = image.find(name);
+    if (!p) throw std::runtime_error("no channel " + name);
+    return *p;
+}
+
+float floatOfHex(const std::string& hex) {
+    const std::uint32_t bits = std::uint32_t(std::stoul(hex, nullptr, 16));
+    float value;
+    std::memcpy(&value, &bits, sizeof value);
+    return value;
+}
+
+// A Cryptomatte decoder after the specification: find the type's metadata key by its name, read
+// its manifest, and sum the coverage of every rank whose id is the name's.
+struct CryptomatteDecoder {
+    const ChannelImage& image;
+    std::string type;
+    nlohmann::json manifest;
+
+    CryptomatteDecoder(const ChannelImage& i, const std::string& typeName) : image(i), type(typeName) {
+        for (const auto& [key, value] : image.attributes) {
+            const std::string prefix = "cryptomatte/", suffix = "/name";
+            if (key.rfind(prefix, 0) != 0 || value != type || key.size() <= prefix.size() + suffix.size()) continue;
+            const std::string id = key.substr(prefix.size(), key.size() - prefix.size() - suffix.size());
+            EXPECT_LE(id.size(), 7u);
+            EXPECT_EQ(image.attribute(prefix + id + "/hash"), "MurmurHash3_32");
+            EXPECT_EQ(image.attribute(prefix + id + "/conversion"), "uint32_to_float32");
+            manifest = nlohmann::json::parse(image.attribute(prefix + id + "/manifest"));
+        }
+    }
+    std::vector<float> matte(const std::string& name) const {
+        const float id = floatOfHex(manifest.at(name).get<std::string>());
+        std::vector<float> out(std::size_t(image.width) * std::size_t(image.height), 0.0f);
+        for (int layer = 0; image.find(type + (layer < 10 ? "0" : "") + std::to_string(layer) + ".R"); ++layer) {
+            const std::string base = type + (layer < 10 ? "0" : "") + std::to_string(layer) + ".";
+            const auto &r = plane(image, base + "R"), &g = plane(image, base + "G"), &b = plane(image, base + "B"), &a = plane(image, base + "A");
+            for (std::size_t p = 0; p < out.size(); ++p) out[p] += (r[p] == id ? g[p] : 0.0f) + (b[p] == id ? a[p] : 0.0f);
+        }
+        return out;
+    }
+};
+
+}  // namespace
+
+TEST(AovPasses, TheExrHoldsTheListedChannelsAndReadsBackAsRendered) {
+    const AovRender rendered = renderPasses(threeSpheres(1));
+    TempDir dir;
+    writeChannelImage(rendered.passes, dir.file("passes.exr"));
+    const ChannelImage back = readChannelImage(dir.file("passes.exr"));
+    const std::set<std::string> names(back.names.begin(), back.names.end());
+    for (const char* expected : {"R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "intensity", "band", "line", "shadow", "objectId",
+                                 "materialId", "CryptoObject00.R", "CryptoObject02.A", "CryptoMaterial00.R", "CryptoMaterial02.A"})
+        EXPECT_TRUE(names.count(expected)) << expected;
+    ASSERT_EQ(back.width, kWidth);
+    ASSERT_EQ(back.height, kHeight);
+    for (std::size_t c = 0; c < rendered.passes.names.size(); ++c) {
+        const std::vector<float>* read = back.find(rendered.passes.names[c]);
+        ASSERT_NE(read, nullptr) << rendered.passes.names[c];
+        EXPECT_TRUE(std::memcmp(read->data(), rendered.passes.planes[c].data(), read->size() * sizeof(float)) == 0) << rendered.passes.names[c];
+    }
+    // RGB is the colour image itself.
+    const auto& r = plane(back, "R");
+    for (std::size_t p = 0; p < r.size(); ++p) ASSERT_EQ(r[p], rendered.color.color[p].r);
+}
+
+TEST(AovPasses, BandAndIntensityGiveTheColourOfEveryCoveredPixel) {
+    const Scene scene = threeSpheres(1);
+    const AovRender rendered = renderPasses(scene);
+    const ChannelImage& passes = rendered.passes;
+    const auto &band = plane(passes, "band"), &intensity = plane(passes, "intensity"), &object = plane(passes, "objectId"),
+               &alpha = plane(passes, "A");
+    const ToonPreset& toon = scene.toon;
+    int checked = 0, perBand[3] = {0, 0, 0};
+    for (std::size_t p = 0; p < band.size(); ++p) {
+        if (alpha[p] != 1.0f) continue;
+        const Material& m = scene.objects[std::size_t(object[p])].material;
+        const glm::vec3 shown(rendered.color.color[p]);
+        if (shown == glm::vec3(0.0f)) continue;  // the silhouette line: black in any band
+        // The seed's colour of each band at this intensity (toon_shading.cpp's order of operations).
+        const float i = intensity[p];
+        const glm::vec3 base = m.ambientColor + m.diffuseColor * i;
+        const glm::vec3 byBand[3] = {base * toon.lowScale, base * toon.midScale, base * m.shininess * toon.lowScale};
+        const int b = int(band[p]);
+        ASSERT_GE(b, 0);
+        ASSERT_LE(b, 2);
+        const glm::vec3 expected = glm::clamp(byBand[b], 0.0f, 1.0f);
+        ASSERT_LT(glm::length(shown - expected), 1e-6f) << "pixel " << p << " band " << b << " intensity " << i;
+        for (int other = 0; other < 3; ++other)
+            if (other != b && glm::length(glm::clamp(byBand[other], 0.0f, 1.0f) - expected) > 1e-3f) EXPECT_GT(glm::length(shown - glm::clamp(byBand[other], 0.0f, 1.0f)), 1e-4f);
+        ++perBand[b];
+        ++checked;
+    }
+    EXPECT_GT(checked, 1000);
+    for (int b = 0; b < 3; ++b) EXPECT_GT(perBand[b], 20) << "band " << b << " should appear on these spheres";
+}
+
+TEST(AovPasses, IdsDepthAndNormalMatchTheSceneWhereEachObjectIsSeen) {
+    const AovRender rendered = renderPasses(threeSpheres(1));
+    const ChannelImage& passes = rendered.passes;
+    const auto &object = plane(passes, "objectId"), &material = plane(passes, "materialId"), &depth = plane(passes, "Z"),
+               &nz = plane(passes, "N.Z"), &alpha = plane(passes, "A");
+    for (int i = 0; i < 3; ++i) {
+        const auto [x, y] = sphereCentrePixel(i);
+        const std::size_t p = std::size_t(y) * kWidth + std::size_t(x);
+        EXPECT_EQ(object[p], float(i)) << "sphere " << i;
+        EXPECT_EQ(material[p], float(i)) << "each sphere has a material of its own";
+        // The front of a unit sphere 10 units away, seen a little off-axis for the outer ones.
+        EXPECT_NEAR(depth[p], 9.0f, 0.02f) << "sphere " << i;
+        EXPECT_GT(nz[p], 0.9f) << "the normal faces the camera";
+        EXPECT_EQ(alpha[p], 1.0f);
+    }
+    // Between the spheres and in the corners: background.
+    for (const std::size_t p : {std::size_t(0), std::size_t(kWidth - 1), std::size_t(kHeight - 1) * kWidth}) {
+        EXPECT_EQ(object[p], -1.0f);
+        EXPECT_EQ(material[p], -1.0f);
+        EXPECT_TRUE(std::isinf(depth[p]) && depth[p] > 0.0f);
+        EXPECT_EQ(alpha[p], 0.0f);
+    }
+}
+
+TEST(AovPasses, CryptomatteDecodesIntoEachObjectsMatteWithFractionalEdges) {
+    const AovRender rendered = renderPasses(threeSpheres(4));
+    TempDir dir;
+    writeChannelImage(rendered.passes, dir.file("crypto.exr"));
+    const ChannelImage back = readChannelImage(dir.file("crypto.exr"));
+    const CryptomatteDecoder objects(back, "CryptoObject");
+    ASSERT_EQ(objects.manifest.size(), 3u);
+    const char* names[3] = {"left", "middle", "object2"};
+    const auto& alpha = plane(back, "A");
+    const auto& objectId = plane(back, "objectId");
+    std::vector<float> total(alpha.size(), 0.0f);
+    for (int i = 0; i < 3; ++i) {
+        const std::vector<float> matte = objects.matte(names[i]);
+        const auto [cx, cy] = sphereCentrePixel(i);
+        EXPECT_NEAR(matte[std::size_t(cy) * kWidth + std::size_t(cx)], 1.0f, 1e-6f) << names[i];
+        int fractional = 0;
+        for (std::size_t p = 0; p < matte.size(); ++p) {
+            total[p] += matte[p];
+            const int x = int(p % kWidth), y = int(p / kWidth);
+            const float distance = std::hypot(float(x - cx), float(y - cy));
+            if (distance > 25.0f) EXPECT_EQ(matte[p], 0.0f) << names[i] << " far from its sphere at " << x << "," << y;
+            if (matte[p] > 0.0f && matte[p] < 1.0f) ++fractional;
+            // Where the pixel-centre sample sees this object, the object covers part of the pixel at least.
+            if (objectId[p] == float(i)) EXPECT_GT(matte[p], 0.0f);
+        }
+        EXPECT_GT(fractional, 20) << names[i] << ": anti-aliased edges";
+    }
+    // The objects' coverages add up to the pixel's coverage: 1 inside, 0 on the background.
+    for (std::size_t p = 0; p < total.size(); ++p) ASSERT_NEAR(total[p], alpha[p], 1e-5f) << p;
+    // Each sphere has its own material, so the material mattes are the object mattes.
+    const CryptomatteDecoder materials(back, "CryptoMaterial");
+    ASSERT_EQ(materials.manifest.size(), 3u);
+    EXPECT_EQ(objects.matte("middle"), materials.matte("middle/material0"));
+}
+
+TEST(AovPasses, TheSceneFilePicksThePasses) {
+    Scene scene = threeSpheres(1);
+    scene.image.aovs = {"Z", "CryptoObject"};
+    const AovRender rendered = renderPasses(scene);
+    std::vector<std::string> expected = {"R", "G", "B", "A", "Z"};
+    for (const char* layer : {"00", "01", "02"})
+        for (const char* c : {".R", ".G", ".B", ".A"}) expected.push_back(std::string("CryptoObject") + layer + c);
+    EXPECT_EQ(rendered.passes.names, expected);
+}
+
+TEST(AovPasses, LinePassesHoldTheStrengthPerKind) {
+    Scene scene = threeSpheres(1);
+    scene.lines.enabled = true;
+    scene.lines.width = 3.0f;
+    const AovRender rendered = renderPasses(scene);
+    const auto &line = plane(rendered.passes, "line"), &outline = plane(rendered.passes, "line.outline");
+    ASSERT_NE(rendered.passes.find("line.crease"), nullptr);
+    int onOutline = 0;
+    for (std::size_t p = 0; p < line.size(); ++p) {
+        EXPECT_LE(outline[p], line[p]);
+        onOutline += outline[p] > 0.5f;
+    }
+    EXPECT_GT(onOutline, 100) << "the three silhouettes are outlined";
+}
+
+TEST(AovPasses, CommandLineFilesAreByteIdenticalForOneTwoAndSevenThreads) {
+    TempDir dir;
+    std::string reference;
+    for (const int threads : {1, 2, 7}) {
+        const std::string passes = dir.file("p" + std::to_string(threads) + ".exr");
+        const auto r = runShell("exec \"$CELRAY\" render " + sourceDir() + "/scenes/many_objects.json --size 150x97 --samples 2 --shadows --threads " +
+                                std::to_string(threads) + " -o " + dir.file("c.png") + " --aov " + passes);
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        std::ifstream in(passes, std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        ASSERT_GT(bytes.size(), 1000u);
+        if (reference.empty()) reference = bytes;
+        EXPECT_TRUE(bytes == reference) << threads << " threads";
+    }
+}
+
+TEST(AovPasses, BadRequestsFailWithOneLine) {
+    TempDir dir;
+    const std::string scene = sourceDir() + "/scenes/default.json";
+    auto r = runShell("exec \"$CELRAY\" render " + scene + " --size 32x32 -o " + dir.file("c.png") + " --aov " + dir.file("p.png"));
+    EXPECT_NE(r.exitCode, 0);
+    EXPECT_NE(r.output.find("name it .exr"), std::string::npos) << r.output;
+    r = runShell("exec \"$CELRAY\" render " + scene + " --size 32x32 -o " + dir.file("c.exr") + " --aov " + dir.file("c.exr"));
+    EXPECT_NE(r.exitCode, 0);
+    EXPECT_NE(r.output.find("file of their own"), std::string::npos) << r.output;
+    writeText(dir.file("bad.json"), R"({"image": {"aovs": ["Z", "depth"]}, "objects": [{"mesh": ")" + sourceDir() +
+                                         R"(/scenes/meshes/cube.ply"}]})");
+    r = runShell("exec \"$CELRAY\" render " + dir.file("bad.json") + " -o " + dir.file("c.png") + " --aov " + dir.file("p.exr"));
+    EXPECT_NE(r.exitCode, 0);
+    EXPECT_NE(r.output.find("image.aovs[1]: unknown pass \"depth\""), std::string::npos) << r.output;
+}

@@ -1,0 +1,58 @@
+#include <celray/channel_image.hpp>
+
+#include <celray/error.hpp>
+#include "toon/base/atomic_file.hpp"
+#include "toon/base/paths.hpp"
+#include "toon/image/image_library.hpp"
+#include "toon/image/recorded_date_time.hpp"
+
+namespace celray {
+
+const std::vector<float>* ChannelImage::find(const std::string& name) const {
+    for (std::size_t c = 0; c < names.size(); ++c)
+        if (names[c] == name) return &planes[c];
+    return nullptr;
+}
+
+std::string ChannelImage::attribute(const std::string& name) const {
+    for (const auto& [key, value] : attributes)
+        if (key == name) return value;
+    return {};
+}
+
+std::vector<float>& ChannelImage::add(const std::string& name) {
+    names.push_back(name);
+    planes.emplace_back(std::size_t(width) * std::size_t(height), 0.0f);
+    return planes.back();
+}
+
+void writeChannelImage(const ChannelImage& image, const std::string& path) {
+    if (lowerExtension(path) != ".exr") throw fileError(path, "render passes are written as one multi-layer OpenEXR file: name it .exr");
+    ChannelImageData data;
+    data.width = image.width;
+    data.height = image.height;
+    data.names = image.names;
+    for (const std::vector<float>& plane : image.planes) data.planes.push_back(plane.data());
+    data.attributes = image.attributes;
+    data.dateTime = recordedDateTime();
+    const ImageLibrary& library = imageLibrary(path);  // loaded before the temporary exists
+    writeAtomically(path, [&](const std::string& temporary) {
+        const std::string failure = library.writeChannels(temporary, data);
+        if (!failure.empty()) throw fileError(path, failure);
+    });
+}
+
+ChannelImage readChannelImage(const std::string& path) {
+    ChannelImageRead read;
+    const std::string failure = imageLibrary(path).readChannels(path, read);
+    if (!failure.empty()) throw fileError(path, failure);
+    ChannelImage image;
+    image.width = read.width;
+    image.height = read.height;
+    image.names = std::move(read.names);
+    image.planes = std::move(read.planes);
+    image.attributes = std::move(read.attributes);
+    return image;
+}
+
+}  // namespace celray

@@ -1,0 +1,94 @@
+// Multi-channel float images (render passes in one EXR) through OpenImageIO: part of the image
+// module (libcelray_oiio.so) only, like every file that includes OpenImageIO.
+#include "toon/image/oiio_channel_image.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <memory>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+namespace celray {
+
+namespace {
+
+std::string reasonOr(const std::string& reason, const char* fallback) { return reason.empty() ? fallback : reason; }
+
+// OpenImageIO's EXR writer goes through its own file; the bytes must be on the disk before the
+// caller renames the temporary over the target.
+std::string syncFile(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return std::strerror(errno);
+    std::string failure;
+    if (::fsync(fd) != 0) failure = std::strerror(errno);
+    if (::close(fd) != 0 && failure.empty()) failure = std::strerror(errno);
+    return failure;
+}
+
+}  // namespace
+
+std::string writeOiioChannels(const std::string& path, const ChannelImageData& image) {
+    const std::size_t channels = image.names.size();
+    if (channels == 0 || image.planes.size() != channels) return "write failed (no channels to write)";
+    const std::size_t pixels = std::size_t(image.width) * std::size_t(image.height);
+    // OpenImageIO writes interleaved pixels; the passes arrive one plane per channel.
+    std::vector<float> interleaved(pixels * channels);
+    for (std::size_t c = 0; c < channels; ++c)
+        for (std::size_t i = 0; i < pixels; ++i) interleaved[i * channels + c] = image.planes[c][i];
+
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out) return "cannot write this image format (" + OIIO::geterror() + ")";
+    if (!out->supports("channelformats") && std::string(out->format_name()) != "openexr")
+        return "cannot write named channels in this format (use .exr)";
+    OIIO::ImageSpec spec(image.width, image.height, int(channels), OIIO::TypeDesc::FLOAT);
+    spec.channelnames = image.names;
+    spec.alpha_channel = -1;
+    spec.z_channel = -1;
+    for (std::size_t c = 0; c < channels; ++c) {
+        if (image.names[c] == "A") spec.alpha_channel = int(c);
+        if (image.names[c] == "Z") spec.z_channel = int(c);
+    }
+    spec.attribute("DateTime", image.dateTime);  // identical input, identical bytes
+    for (const auto& [name, value] : image.attributes) spec.attribute(name, value);
+    if (!out->open(path, spec)) return "cannot write (" + reasonOr(out->geterror(), "the image library gave no reason") + ")";
+    if (!out->write_image(OIIO::TypeDesc::FLOAT, interleaved.data())) {
+        const std::string reason = out->geterror();
+        out->close();
+        return "write failed (" + reasonOr(reason, "the image library gave no reason") + ")";
+    }
+    if (!out->close()) return "write failed while closing (" + reasonOr(out->geterror(), "the image library gave no reason") + ")";
+    const std::string synced = syncFile(path);
+    if (!synced.empty()) return "write failed (" + synced + ")";
+    // The written file must read back whole (OpenImageIO's own file output does not report every short write).
+    ChannelImageRead back;
+    const std::string failure = readOiioChannels(path, back);
+    if (!failure.empty() || back.width != image.width || back.height != image.height || back.names != image.names)
+        return "write failed (the written file does not read back whole)";
+    return {};
+}
+
+std::string readOiioChannels(const std::string& path, ChannelImageRead& image) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) return "cannot read image (" + OIIO::geterror() + ")";
+    const OIIO::ImageSpec& spec = in->spec();
+    image.width = spec.width;
+    image.height = spec.height;
+    image.names = spec.channelnames;
+    const std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height), channels = std::size_t(spec.nchannels);
+    std::vector<float> interleaved(pixels * channels);
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, interleaved.data()))
+        return "cannot read image (" + reasonOr(in->geterror(), "the image library gave no reason") + ")";
+    in->close();
+    image.planes.assign(channels, std::vector<float>(pixels));
+    for (std::size_t c = 0; c < channels; ++c)
+        for (std::size_t i = 0; i < pixels; ++i) image.planes[c][i] = interleaved[i * channels + c];
+    image.attributes.clear();
+    for (const OIIO::ParamValue& p : spec.extra_attribs)
+        if (p.type() == OIIO::TypeDesc::STRING) image.attributes.emplace_back(p.name().string(), p.get_string());
+    return {};
+}
+
+}  // namespace celray

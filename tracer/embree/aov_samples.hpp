@@ -1,0 +1,27 @@
+#pragma once
+// Private to tracer/: what the tile kernel keeps of each sample for the render passes (AOVs), when
+// a render asks for them (ShadingContext::aovs set; null, the kernel writes nothing and pays one
+// untaken branch per packet). Every value is the one the colour image was shaded from, so the
+// passes agree with the image by construction. Each sample is written by the one worker that
+// traces its tile, into its own slot: no order of workers changes a byte.
+#include <cstdint>
+#include <vector>
+
+namespace celray {
+
+struct AovSamples {
+    int width = 0, height = 0, samples = 1;  // samples per axis, as ImageSettings::samples
+    // Per pixel and sample, at [pixel * samples^2 + sy * samples + sx]: the object hit
+    // (kNoHit: background) and its triangle.
+    std::vector<std::uint32_t> object, primitive;
+    // Per pixel, of the sample nearest the pixel centre (sx = sy = samples / 2, the one
+    // PixelRecord keeps): view-space depth along the view axis, unit view-space normal, the toon
+    // intensity after the shadow test, its band, and whether a shadow ray found the light blocked.
+    std::vector<float> depth, normalX, normalY, normalZ, intensity;
+    std::vector<std::uint8_t> band, shadowed;
+
+    void allocate(int w, int h, int s);
+    std::size_t samplesPerPixel() const { return std::size_t(samples) * std::size_t(samples); }
+};
+
+}  // namespace celray

@@ -1,0 +1,34 @@
+#pragma once
+// A traced render with its passes (AOVs): the colour image, and the same frame's passes as named
+// float channels for one multi-layer OpenEXR file (celray render --aov FILE.exr):
+//
+//     R G B A        the colour image as the render writes it; A = coverage (samples that hit)
+//     Z              view depth of the pixel-centre sample (-z in camera space); +inf: background
+//     N.X N.Y N.Z    its unit view-space shading normal
+//     intensity band shadow    its toon intensity after the shadow test, band (0 low, 1 mid,
+//                    2 highlight), and 1 where a shadow ray found the light blocked
+//     line           feature-line strength; line.<kind> (line.outline ...) per kind the scene draws
+//     objectId materialId      index of the object / material name (-1: background)
+//     CryptoObject00..02.RGBA, CryptoMaterial00..02.RGBA   Cryptomatte (toon/image/cryptomatte.hpp)
+//
+// "The pixel-centre sample" is sample (s/2, s/2) of --samples s, the one the comparison records
+// keep; every pass is taken from the very values the colour image was shaded from. The Cryptomatte
+// coverage counts every sample of the pixel. Scene::image.aovs picks the passes (empty: all).
+// The render without passes (celray::render) does none of this work.
+#include <celray/channel_image.hpp>
+#include <celray/image.hpp>
+#include <celray/scene.hpp>
+#include <celray/trace.hpp>
+
+namespace celray {
+
+struct AovRender {
+    Image color;          // what render() returns for the same scene
+    ChannelImage passes;  // R G B A and the passes, in the order above
+};
+
+// Throws as render() does.
+AovRender renderWithAovs(const Scene& scene, const TraceScene& traced, const RenderOptions& options = {},
+                         RenderStats* stats = nullptr);
+
+}  // namespace celray
