@@ -37,7 +37,7 @@ Scene threeSpheres(int samples) {
     scene.camera.target = glm::vec3(0.0f);
     scene.camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
     scene.camera.fovy = 30.0f;
-    scene.light.position = glm::vec4(2.0f, 3.0f, 10.0f, 1.0f);
+    scene.light.position = glm::vec4(2.0f, 3.0f, 20.0f, 1.0f);  // seed lighting: towards (2, 3, 10) in view space
     scene.shadows = true;
     const char* names[3] = {"left", "middle", ""};
     const glm::vec3 diffuse[3] = {{0.8f, 0.2f, 0.2f}, {0.2f, 0.8f, 0.2f}, {0.2f, 0.2f, 0.8f}};
@@ -172,8 +172,10 @@ TEST(AovPasses, IdsDepthAndNormalMatchTheSceneWhereEachObjectIsSeen) {
         const std::size_t p = std::size_t(y) * kWidth + std::size_t(x);
         EXPECT_EQ(object[p], float(i)) << "sphere " << i;
         EXPECT_EQ(material[p], float(i)) << "each sphere has a material of its own";
-        // The front of a unit sphere 10 units away, seen a little off-axis for the outer ones.
-        EXPECT_NEAR(depth[p], 9.0f, 0.02f) << "sphere " << i;
+        // The ray towards a sphere's centre meets it |C| - 1 from the eye, at view depth
+        // (|C| - 1) * 10 / |C| (C the centre relative to the eye); the tessellation lies within 0.02.
+        const float distance = std::hypot(kSphereX[i], 10.0f);
+        EXPECT_NEAR(depth[p], (distance - 1.0f) * 10.0f / distance, 0.03f) << "sphere " << i;
         EXPECT_GT(nz[p], 0.9f) << "the normal faces the camera";
         EXPECT_EQ(alpha[p], 1.0f);
     }

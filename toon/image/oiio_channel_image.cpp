@@ -2,6 +2,7 @@
 // module (libcelray_oiio.so) only, like every file that includes OpenImageIO.
 #include "toon/image/oiio_channel_image.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <memory>
@@ -65,7 +66,11 @@ std::string writeOiioChannels(const std::string& path, const ChannelImageData& i
     // The written file must read back whole (OpenImageIO's own file output does not report every short write).
     ChannelImageRead back;
     const std::string failure = readOiioChannels(path, back);
-    if (!failure.empty() || back.width != image.width || back.height != image.height || back.names != image.names)
+    // OpenEXR stores the channels sorted by name, so they read back in that order.
+    std::vector<std::string> written = image.names, read = back.names;
+    std::sort(written.begin(), written.end());
+    std::sort(read.begin(), read.end());
+    if (!failure.empty() || back.width != image.width || back.height != image.height || read != written)
         return "write failed (the written file does not read back whole)";
     return {};
 }
