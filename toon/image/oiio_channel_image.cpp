@@ -34,11 +34,11 @@ std::string syncFile(const std::string& path) {
 std::string writeOiioChannels(const std::string& path, const ChannelImageData& image) {
     const std::size_t channels = image.names.size();
     if (channels == 0 || image.planes.size() != channels) return "write failed (no channels to write)";
-    const std::size_t pixels = std::size_t(image.width) * std::size_t(image.height);
-    // OpenImageIO writes interleaved pixels; the passes arrive one plane per channel.
-    std::vector<float> interleaved(pixels * channels);
-    for (std::size_t c = 0; c < channels; ++c)
-        for (std::size_t i = 0; i < pixels; ++i) interleaved[i * channels + c] = image.planes[c][i];
+    // OpenImageIO writes interleaved pixels; the passes arrive one plane per channel. Interleaved a
+    // row at a time: a whole interleaved copy would be as large as all the planes, and fresh memory
+    // costs a page fault per 4 KiB.
+    const std::size_t width = std::size_t(image.width);
+    std::vector<float> row(width * channels);
 
     auto out = OIIO::ImageOutput::create(path);
     if (!out) return "cannot write this image format (" + OIIO::geterror() + ")";
@@ -55,23 +55,30 @@ std::string writeOiioChannels(const std::string& path, const ChannelImageData& i
     spec.attribute("DateTime", image.dateTime);  // identical input, identical bytes
     for (const auto& [name, value] : image.attributes) spec.attribute(name, value);
     if (!out->open(path, spec)) return "cannot write (" + reasonOr(out->geterror(), "the image library gave no reason") + ")";
-    if (!out->write_image(OIIO::TypeDesc::FLOAT, interleaved.data())) {
-        const std::string reason = out->geterror();
-        out->close();
-        return "write failed (" + reasonOr(reason, "the image library gave no reason") + ")";
+    for (int y = 0; y < image.height; ++y) {
+        const std::size_t first = std::size_t(y) * width;
+        for (std::size_t c = 0; c < channels; ++c)
+            for (std::size_t x = 0; x < width; ++x) row[x * channels + c] = image.planes[c][first + x];
+        if (!out->write_scanline(y, 0, OIIO::TypeDesc::FLOAT, row.data())) {
+            const std::string reason = out->geterror();
+            out->close();
+            return "write failed (" + reasonOr(reason, "the image library gave no reason") + ")";
+        }
     }
     if (!out->close()) return "write failed while closing (" + reasonOr(out->geterror(), "the image library gave no reason") + ")";
     const std::string synced = syncFile(path);
     if (!synced.empty()) return "write failed (" + synced + ")";
-    // The written file must read back whole (OpenImageIO's own file output does not report every short write).
-    ChannelImageRead back;
-    const std::string failure = readOiioChannels(path, back);
+    // OpenEXR's writer reports failed writes itself; the header must read back with every channel
+    // (reading the pixels back too would double the cost of a file of some 40 planes).
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) return "write failed (the written file does not read back: " + reasonOr(OIIO::geterror(), "the image library gave no reason") + ")";
     // OpenEXR stores the channels sorted by name, so they read back in that order.
-    std::vector<std::string> written = image.names, read = back.names;
+    std::vector<std::string> written = image.names, read = in->spec().channelnames;
+    const bool whole = in->spec().width == image.width && in->spec().height == image.height;
+    in->close();
     std::sort(written.begin(), written.end());
     std::sort(read.begin(), read.end());
-    if (!failure.empty() || back.width != image.width || back.height != image.height || read != written)
-        return "write failed (the written file does not read back whole)";
+    if (!whole || read != written) return "write failed (the written file does not read back whole)";
     return {};
 }
 
