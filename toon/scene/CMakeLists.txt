@@ -5,6 +5,7 @@ celray_library(celray_scene
     scene_json.cpp
     scene_lines.cpp
     scene_names.cpp
+    scene_aovs.cpp
     scene_validation.cpp
     camera.cpp
     framing.cpp

@@ -22,12 +22,12 @@
 #include <nlohmann/json.hpp>
 #include <tbb/parallel_for.h>
 
-#include <celray/aov_passes.hpp>
 #include <celray/error.hpp>
 #include <celray/framing.hpp>
 #include "toon/base/input_file.hpp"
 #include "toon/scene/gltf_scene.hpp"
 #include "toon/scene/object_reader.hpp"
+#include "toon/scene/scene_aovs.hpp"
 #include "toon/scene/scene_json.hpp"
 #include "toon/scene/scene_lines.hpp"
 #include "toon/base/timing.hpp"
@@ -40,22 +40,6 @@ namespace {
 
 using nlohmann::json;
 
-
-// "aovs": a list of pass names (aov_passes.hpp), each at most once.
-void readAovNames(const ObjectReader& r, std::vector<std::string>& out) {
-    const json& list = r.at("aovs");
-    if (!list.is_array()) r.fail(r.join("aovs"), "expected an array of pass names, got " + ObjectReader::describe(list));
-    std::string known;
-    for (const char* name : kAovPassNames) known += std::string(known.empty() ? "" : ", ") + name;
-    for (std::size_t k = 0; k < list.size(); ++k) {
-        const std::string where = r.join("aovs") + "[" + std::to_string(k) + "]";
-        if (!list[k].is_string()) r.fail(where, "expected a pass name, got " + ObjectReader::describe(list[k]));
-        const std::string name = list[k].get<std::string>();
-        if (!isAovPassName(name)) r.fail(where, "unknown pass \"" + name + "\" (known: " + known + ")");
-        if (std::find(out.begin(), out.end(), name) != out.end()) r.fail(where, "pass \"" + name + "\" is listed twice");
-        out.push_back(name);
-    }
-}
 
 void readImage(const ObjectReader& r, ImageSettings& image) {
     r.integer("width", image.width);
