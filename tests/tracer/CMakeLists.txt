@@ -14,3 +14,5 @@ celray_test(output_filters_test SOURCES output_filters_test.cpp)
 celray_test(fill_lights_test SOURCES fill_lights_test.cpp)
 # The general toon model on an analytic sphere, and its thread-count determinism.
 celray_test(toon_model_images_test SOURCES toon_model_images_test.cpp)
+# The render passes (--aov): channels, agreement with the colour image, ids, Cryptomatte.
+celray_test(aov_passes_test SOURCES aov_passes_test.cpp)

@@ -8,6 +8,8 @@ celray_library(celray_scene
     scene_lines.cpp
     scene_lights.cpp
     scene_toon_model.cpp
+    scene_names.cpp
+    scene_aovs.cpp
     scene_validation.cpp
     camera.cpp
     framing.cpp

@@ -28,6 +28,7 @@
 #include "toon/scene/gltf_scene.hpp"
 #include "toon/scene/object_reader.hpp"
 #include "toon/scene/image_output_keys.hpp"
+#include "toon/scene/scene_aovs.hpp"
 #include "toon/scene/scene_json.hpp"
 #include "toon/scene/scene_lights.hpp"
 #include "toon/scene/scene_lines.hpp"
@@ -42,14 +43,14 @@ namespace {
 
 using nlohmann::json;
 
-
 void readImage(const ObjectReader& r, ImageSettings& image) {
     r.integer("width", image.width);
     r.integer("height", image.height);
     r.vec3("background", image.background);
     r.integer("samples", image.samples);
     readImageOutput(r, image);
-    r.rejectUnknownKeys({"width", "height", "background", "samples", "alpha", "colorSpace", "filter"});
+    if (r.has("aovs")) readAovNames(r, image.aovs);
+    r.rejectUnknownKeys({"width", "height", "background", "samples", "alpha", "colorSpace", "filter", "aovs"});
 }
 
 void readCamera(const ObjectReader& r, Camera& camera) {
@@ -232,7 +233,6 @@ std::vector<std::string> ignoredKeys(const json& root, bool lightColorRead) {
     return out;
 }
 
-
 }  // namespace
 
 SceneDescription parseSceneDescription(const std::string& jsonText, const std::string& source) {
@@ -261,6 +261,7 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
         obj.string("mesh", mesh);
         if (mesh.empty()) obj.fail(obj.join("mesh"), "missing: each object names a mesh file");
         SceneObject object;
+        obj.string("name", object.name);
         object.model = readModelMatrix(obj);
         if (obj.has("material") && obj.has("materials"))
             obj.fail(obj.join("materials"), "give either \"material\" (one for the whole mesh) or \"materials\" (one per slot), not both");
@@ -283,7 +284,7 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
                 obj.fail(obj.join("smoothAngle"), "expected degrees from 0 to 180, got " + ObjectReader::describe(obj.at("smoothAngle")));
         }
         obj.rejectUnknownKeys(
-            {"mesh", "matrix", "translate", "rotate", "scale", "material", "materials", "flipNormals", "weld", "smoothAngle", "lines"});
+            {"name", "mesh", "matrix", "translate", "rotate", "scale", "material", "materials", "flipNormals", "weld", "smoothAngle", "lines"});
         out.weld.push_back(weld);
         out.smoothAngle.push_back(smoothAngle);
         const std::filesystem::path meshPath(mesh);
@@ -393,8 +394,6 @@ LoadedScene loadSceneFile(const std::string& path, const SceneLoadOptions& optio
     return loaded;
 }
 
-Scene loadScene(const std::string& path, const SceneLoadOptions& options) {
-    return loadSceneFile(path, options).scene;
-}
+Scene loadScene(const std::string& path, const SceneLoadOptions& options) { return loadSceneFile(path, options).scene; }
 
 }  // namespace celray

@@ -13,6 +13,7 @@ celray_library(celray_embree
     pixel_filter.cpp
     fill_lighting.cpp
     renderer.cpp
+    aov_render.cpp
     primary_traversal.cpp
     view_check.cpp
     line_features.cpp

@@ -14,6 +14,7 @@
 
 #include <celray/material.hpp>
 #include <celray/toon_preset.hpp>
+#include "tracer/embree/aov_samples.hpp"
 #include "tracer/embree/embree_impl.hpp"
 #include "tracer/embree/fill_lighting.hpp"
 #include "toon/image/framebuffer.hpp"
@@ -50,6 +51,7 @@ struct ShadingContext {
     // Null unless the reconstruction filter is wider than a pixel's box: every sample is also
     // stored there for resolveFilter (pixel_filter.hpp).
     SampleBuffer* sampleBuffer = nullptr;
+    AovSamples* aovs = nullptr;  // set when the render writes passes (aov_samples.hpp)
 };
 
 ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& traced, const RayCamera& camera,
