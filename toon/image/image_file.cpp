@@ -72,24 +72,10 @@ bool isFloatFormat(const std::string& path) {
     return ext == ".exr" || ext == ".hdr" || ext == ".pfm";
 }
 
-void prepareImageFile(const std::string& path) {
-    if (!isPng(path)) preloadImageLibrary();
-}
-
-namespace {
-// Formats every OpenImageIO build writes (their plugins are built in, not optional), so the
-// answer does not wait for a module that is loading in the background.
-bool alwaysWritable(const std::string& ext) {
-    static const char* const formats[] = {".exr", ".hdr", ".pfm", ".tif", ".tiff", ".jpg", ".jpeg", ".bmp", ".tga"};
-    return std::any_of(std::begin(formats), std::end(formats), [&](const char* f) { return ext == f; });
-}
-}  // namespace
-
 void checkWritableImagePath(const std::string& path) {
     const std::string ext = lowerExtension(path);
     if (ext.empty()) throw fileError(path, "output has no extension; name the format, e.g. .png or .exr");
-    const bool answered = isPng(path) || (imageLibraryPreloading() && !imageLibraryLoaded() && alwaysWritable(ext));
-    if (!answered && !imageLibrary(path).checkWritable(path).empty())
+    if (!isPng(path) && !imageLibrary(path).checkWritable(path).empty())
         throw fileError(path, "no image format writes \"" + ext + "\" (try .png, .exr, .tif, .jpg)");
     fs::path folder = fs::path(path).parent_path();
     if (folder.empty()) folder = ".";

@@ -114,13 +114,6 @@ public:
 // Throws Error("<forPath>: ...") in one line naming the module when it cannot be loaded.
 const ImageLibrary& imageLibrary(const std::string& forPath);
 
-// Starts loading the module on a background thread and returns at once (once per process; nothing
-// when it is loaded already). The module's dynamic linking (some 260 libraries, about 0.3 s) then
-// runs beside the scene load, BVH build and trace instead of before them; imageLibrary() waits for
-// it. imageLibraryPreloading() tells whether such a load was started.
-void preloadImageLibrary();
-bool imageLibraryPreloading();
-
 // Whether the module has been loaded in this process, and from where ("" when not): for --verbose
 // and for the tests that hold start-up free of OpenImageIO.
 bool imageLibraryLoaded();

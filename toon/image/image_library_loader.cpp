@@ -5,15 +5,12 @@
 #include <cstdlib>
 #include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <dlfcn.h>
 #include <link.h>
 #include <limits.h>
 #include <unistd.h>
-
-#include <tbb/task_group.h>
 
 #include <celray/error.hpp>
 
@@ -102,55 +99,15 @@ std::atomic<const LoadedModule*> published{nullptr};
 
 const LoadedModule& module() {
     static std::once_flag once;
-    // Never destroyed: a background load (below) may still be filling it while the program's
-    // static destructors run.
-    static LoadedModule* loaded = nullptr;
+    static LoadedModule loaded;
     std::call_once(once, [] {
-        loaded = new LoadedModule(loadModule());
-        published.store(loaded);
+        loaded = loadModule();
+        published.store(&loaded);
     });
-    return *loaded;
-}
-
-// The background load preloadImageLibrary() starts, joined when the program ends.
-class Preloader {
-public:
-    void start() {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (started_ || published.load()) return;
-        started_ = true;
-        // Everything that needs the dynamic loader's lock waits while the module loads. TBB takes
-        // it once, on its first task (it dlopens its allocator): that first task runs here, before
-        // the load, or the scene load beside it would wait for the whole module.
-        tbb::task_group first;
-        first.run([] {});
-        first.wait();
-        thread_ = std::thread([] { module(); });
-    }
-    bool started() {
-        std::lock_guard<std::mutex> lock(mutex_);
-        return started_;
-    }
-    ~Preloader() {
-        if (thread_.joinable()) thread_.join();
-    }
-
-private:
-    std::mutex mutex_;
-    bool started_ = false;
-    std::thread thread_;
-};
-
-Preloader& preloader() {
-    static Preloader instance;
-    return instance;
+    return loaded;
 }
 
 }  // namespace
-
-void preloadImageLibrary() { preloader().start(); }
-
-bool imageLibraryPreloading() { return preloader().started(); }
 
 const ImageLibrary& imageLibrary(const std::string& forPath) {
     const LoadedModule& loaded = module();

@@ -44,7 +44,6 @@ GlPlatform platformArgument(const std::string& name) {
 }
 
 int runRaster(const RasterArguments& args) {
-    prepareImageFile(args.output);
     checkWritableImagePath(args.output);
     const GlPlatform platform = platformArgument(args.platform);
     StageTimer timer;

@@ -43,7 +43,6 @@ struct RenderArguments {
 };
 
 int runRender(const RenderArguments& args) {
-    prepareImageFile(args.output);  // an EXR's image module loads beside the scene and the trace
     checkWritableImagePath(args.output);
     if (!args.aov.empty()) checkWritablePassesPath(args.aov, args.output);
     StageTimer timer;

@@ -4,9 +4,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <memory>
-#include <mutex>
-#include <vector>
 
 #include "toon/image/toon_ramp.hpp"
 #include "toon/shading/toon_shading.hpp"
@@ -241,32 +238,19 @@ struct TileRenderer::Storage {
 namespace {
 // One storage per worker thread, reused by every chunk of tiles and every frame that thread runs:
 // no allocation (and on a virtual machine no fresh page faults) per TBB task.
-//
-// The thread-local parts are plain values on purpose: a thread_local with a destructor registers
-// it on the thread's first use through __cxa_thread_atexit, which takes the dynamic loader's lock,
-// so every worker would wait for a dlopen in progress (the image module's, loading beside the
-// render: about 0.3 s). The storages are owned by a list that lives as long as the program (one per
-// thread that ever rendered; still reachable, so no leak checker reports them).
-thread_local TileRenderer::Storage* threadStorage = nullptr;
-thread_local bool threadStorageInUse = false;
-
-TileRenderer::Storage* newThreadStorage() {
-    static std::mutex mutex;
-    static auto* owners = new std::vector<std::unique_ptr<TileRenderer::Storage>>();
-    auto storage = std::make_unique<TileRenderer::Storage>();
-    TileRenderer::Storage* raw = storage.get();
-    std::lock_guard<std::mutex> lock(mutex);
-    owners->push_back(std::move(storage));
-    return raw;
-}
+struct ThreadStorage {
+    std::unique_ptr<TileRenderer::Storage> storage;
+    bool inUse = false;
+};
+thread_local ThreadStorage threadStorage;
 }  // namespace
 
 TileRenderer::TileRenderer(const ShadingContext& context, Framebuffer& framebuffer, TileCounters& counters)
     : c_(context), fb_(framebuffer), counters_(counters) {
-    if (!threadStorageInUse) {
-        if (!threadStorage) threadStorage = newThreadStorage();
-        threadStorageInUse = true;
-        storage_ = threadStorage;
+    if (!threadStorage.inUse) {
+        if (!threadStorage.storage) threadStorage.storage = std::make_unique<Storage>();
+        threadStorage.inUse = true;
+        storage_ = threadStorage.storage.get();
     } else {  // a second renderer on this thread (a nested render): storage of its own
         owned_ = std::make_unique<Storage>();
         storage_ = owned_.get();
@@ -274,7 +258,7 @@ TileRenderer::TileRenderer(const ShadingContext& context, Framebuffer& framebuff
 }
 
 TileRenderer::~TileRenderer() {
-    if (!owned_) threadStorageInUse = false;
+    if (!owned_) threadStorage.inUse = false;
 }
 
 TileRenderer::Pass& TileRenderer::slot(long long index) { return storage_->passes[index % Storage::kDepth]; }

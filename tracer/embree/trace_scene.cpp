@@ -10,7 +10,6 @@
 #include "tracer/embree/geometry_plan.hpp"
 #include <celray/error.hpp>
 #include "toon/base/timing.hpp"
-#include "toon/image/image_library.hpp"
 
 namespace celray {
 
@@ -165,18 +164,9 @@ std::size_t traceMemoryEstimate(const Scene& scene, const BuildOptions& options)
     return estimateBytes(scene, planGeometry(scene, options.instancing));
 }
 
-namespace {
-bool usesTexture(const SceneObject& o) {
-    const auto textured = [](const Material& m) { return !m.diffuseTexture.empty(); };
-    return textured(o.material) || std::any_of(o.materials.begin(), o.materials.end(), textured);
-}
-}  // namespace
-
 TraceScene::TraceScene(const Scene& scene, const BuildOptions& options) : impl_(std::make_unique<Impl>()) {
     Impl& s = *impl_;
     const auto start = std::chrono::steady_clock::now();
-    // Textures are sampled through the image module: its loading starts now, beside the BVH build.
-    if (std::any_of(scene.objects.begin(), scene.objects.end(), usesTexture)) preloadImageLibrary();
     const GeometryPlan plan = planGeometry(scene, options.instancing);
     s.estimatedBytes = estimateBytes(scene, plan);
     checkMemory(scene, plan, s.estimatedBytes, options.memoryLimit);

@@ -17,15 +17,8 @@ namespace celray {
 // Every other format (.png, .tif, .jpg, ...) is written as 8-bit clamped, rounded values.
 bool isFloatFormat(const std::string& path);
 
-// Starts loading, on a background thread, what reading or writing `path` needs (OpenImageIO's
-// module for any format but PNG), and returns at once; the read or write then finds it loaded.
-// Optional: without it the first read or write loads it.
-void prepareImageFile(const std::string& path);
-
 // Checks the extension names a format celray can write and the folder exists and is writable,
-// before any work. Throws Error("<path>: ..."). After prepareImageFile(path), a format the image
-// module always writes (.exr, .hdr, .pfm, .tif, .tiff, .jpg, .jpeg, .bmp, .tga) is accepted without
-// waiting for the module; a module that then fails to load fails the write, in the same one line.
+// before any work. Throws Error("<path>: ...").
 void checkWritableImagePath(const std::string& path);
 
 // Throws Error("<path>: ...") on failure; the target is then untouched.
