@@ -7,7 +7,7 @@ if(NOT TARGET celray::celray)
   find_package(celray REQUIRED)
 endif()
 
-foreach(example readme quick_start trace_beside_raster make_meshes)
+foreach(example readme quick_start trace_beside_raster make_meshes passes_sheet)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE celray::celray)
   target_compile_options(${example} PRIVATE -Wall -Wextra)

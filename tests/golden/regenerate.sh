@@ -7,6 +7,7 @@
 #   scenes/images/compare_side_by_side.png    side_by_side.png of celray compare scenes/default.json
 #   scenes/images/gltf_textured.png           celray render BoxTextured.glb (assimp-testmodels) --lines --preset point
 #   scenes/images/presets.png, toon_model.png tests/golden/toon_model_pictures.py (the presets; the toon model's options)
+#   scenes/images/filters.png, passes.png     tests/golden/output_pictures.py (the reconstruction filters; the render passes)
 # Each at the scene's own size. scenes/images/bench.png is a measured plot and is left alone.
 #
 # This is the only way these files change: run it for a deliberate change of the look, look at what
@@ -22,8 +23,8 @@ fi
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="$(cd "$1" && pwd)"
 celray="$build/tracer/cli/celray"
-if [[ ! -x $celray ]]; then
-  echo "$0: $celray: not found; build first (ninja -C $1)" >&2
+if [[ ! -x $celray || ! -x $build/examples/passes_sheet ]]; then
+  echo "$0: $celray or $build/examples/passes_sheet: not found; build first (ninja -C $1)" >&2
   exit 1
 fi
 
@@ -74,6 +75,7 @@ cp "$work/default_lines.png" scenes/images/default_lines.png
 cp "$work/gltf_textured.png" scenes/images/gltf_textured.png
 cp "$work/compare/side_by_side.png" scenes/images/compare_side_by_side.png
 python3 "$root/tests/golden/toon_model_pictures.py" "$build"
+python3 "$root/tests/golden/output_pictures.py" "$build"
 
 echo "wrote:"
 total=0

@@ -105,4 +105,17 @@ if(PYTHON)
 endif()
 run("trace_beside_raster" ${WORK}/examples/trace_beside_raster ${WORK}/out/beside.png)
 run("make_meshes" ${WORK}/examples/make_meshes ${WORK}/out)
+# passes_sheet reads the passes back through the public API: every pass of a render with lines,
+# shadows and alpha on gets its tile, in kAovPassNames' order.
+run("render --aov" ${prefix}/bin/celray render ${SOURCE}/scenes/default.json --size 64x36 --alpha --lines --shadows
+    -o ${WORK}/out/passes_beauty.exr --aov ${WORK}/out/passes.exr)
+run("passes_sheet" ${WORK}/examples/passes_sheet ${WORK}/out/passes.exr ${WORK}/out/passes_sheet.png 4)
+if(NOT output STREQUAL "RGBA A Z N intensity band line shadow objectId materialId CryptoObject CryptoMaterial\n")
+  message(FATAL_ERROR "passes_sheet did not lay out every pass: ${output}")
+endif()
+# 4 columns and 3 rows of 64x36 tiles, 4-pixel gaps: 268x116.
+file(READ ${WORK}/out/passes_sheet.png header LIMIT 24 HEX)
+if(NOT header MATCHES "^89504e470d0a1a0a0000000d494844520000010c00000074$")
+  message(FATAL_ERROR "passes_sheet.png is not a 268x116 PNG (header ${header})")
+endif()
 message("package: installed, examples built against it, quick_start: ${output}")
