@@ -32,4 +32,5 @@ celray_test(gltf_test SOURCES gltf_test.cpp LIBS celray_scene celray_mesh)
 # Alpha and colour space of written images: the sRGB curve, straight PNG and premultiplied EXR alpha,
 # the EXR's linear values and tag (image.alpha, image.colorSpace).
 celray_test(image_encoding_test SOURCES image_encoding_test.cpp LIBS celray_image celray_oiio)
+celray_test(image8_encoding_test SOURCES image8_encoding_test.cpp LIBS celray_image TBB::tbb)
 celray_test(toon_model_test SOURCES toon_model_test.cpp LIBS celray_scene celray_image celray_oiio)

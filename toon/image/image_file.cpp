@@ -14,6 +14,7 @@
 
 #include <celray/error.hpp>
 #include "toon/base/atomic_file.hpp"
+#include "toon/image/image8_encoding.hpp"
 #include "toon/base/paths.hpp"
 #include "toon/image/image_library.hpp"
 #include "toon/image/png_bytes.hpp"
@@ -93,9 +94,12 @@ void writeImage(const Image& image, const std::string& path, const ImageEncoding
         writeImage(image, path);  // the seed's bytes
         return;
     }
+    if (!floatFile) {
+        writeImage(encodeImage8(image, encoding), path);
+        return;
+    }
     Image out(image.width, image.height);
-    const bool decode = floatFile && encoding.colorSpace == ColorSpace::Raw;
-    const bool encode = !floatFile && encoding.colorSpace == ColorSpace::Srgb;
+    const bool decode = encoding.colorSpace == ColorSpace::Raw;
     for (std::size_t i = 0; i < image.color.size(); ++i) {
         glm::vec4 c = image.color[i];
         const float a = c.a;
@@ -103,15 +107,10 @@ void writeImage(const Image& image, const std::string& path, const ImageEncoding
         glm::vec3 rgb(c);
         if (encoding.alpha) rgb = a > 0.0f ? rgb / a : glm::vec3(0.0f);
         if (decode) rgb = glm::vec3(srgbDecode(rgb.r), srgbDecode(rgb.g), srgbDecode(rgb.b));
-        if (encode) rgb = glm::vec3(srgbEncode(rgb.r), srgbEncode(rgb.g), srgbEncode(rgb.b));
-        if (encoding.alpha && floatFile) rgb *= a;  // EXR: associated alpha
+        if (encoding.alpha) rgb *= a;  // EXR: associated alpha
         out.color[i] = glm::vec4(rgb, a);
     }
-    if (floatFile) {
-        writeImageTagged(out, path, true);
-        return;
-    }
-    writeImage(toImage8(out, encoding.alpha ? 4 : 3), path);
+    writeImageTagged(out, path, true);
 }
 
 void writeImage(const Image8& image, const std::string& path) {
