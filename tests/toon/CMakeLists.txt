@@ -5,6 +5,10 @@ celray_test(fast_binary_mesh_test SOURCES fast_binary_mesh_test.cpp LIBS celray_
 # ASCII PLY texture coordinates (u v, s t, texture_u texture_v) from the structure walk.
 celray_test(ply_texcoords_test SOURCES ply_texcoords_test.cpp LIBS celray_mesh)
 celray_test(vertex_normals_test SOURCES vertex_normals_test.cpp LIBS celray_mesh TBB::tbb)
+# The parallel counting sort behind the edge map and the normals, and binary PLY loads, in arenas of 1, 2 and 7 workers.
+celray_test(triangle_buckets_test SOURCES triangle_buckets_test.cpp LIBS celray_mesh TBB::tbb)
+# A load that hands over its geometry before the normals and topology summary: the same mesh, stats and warnings once completed.
+celray_test(deferred_analysis_test SOURCES deferred_analysis_test.cpp LIBS celray_mesh celray_scene)
 celray_test(scene_file_test SOURCES scene_file_test.cpp LIBS celray_scene)
 celray_test(scene_lights_test SOURCES scene_lights_test.cpp LIBS celray_scene)
 celray_test(image_file_test SOURCES image_file_test.cpp LIBS celray_image celray_oiio)

@@ -55,8 +55,16 @@ EdgeCounts countEdgeUses(std::size_t vertexCount, const std::vector<glm::uvec3>&
 TopologySummary summarizeTopology(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles) {
     TopologySummary summary;
     // Indices past the vertex array would be filed out of bounds; the loader never passes them.
-    std::size_t vertexCount = positions.size();
-    for (const glm::uvec3& t : triangles) vertexCount = std::max<std::size_t>(vertexCount, std::size_t(std::max({t.x, t.y, t.z})) + 1);
+    const std::size_t vertexCount = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, triangles.size(), 1 << 14), positions.size(),
+        [&](const tbb::blocked_range<std::size_t>& range, std::size_t count) {
+            for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                const glm::uvec3& t = triangles[i];
+                count = std::max<std::size_t>(count, std::size_t(std::max({t.x, t.y, t.z})) + 1);
+            }
+            return count;
+        },
+        [](std::size_t a, std::size_t b) { return std::max(a, b); });
     const EdgeCounts counts = 3 * triangles.size() <= std::numeric_limits<std::uint32_t>::max()
                                   ? countEdgeUses<std::uint32_t>(vertexCount, triangles)
                                   : countEdgeUses<std::size_t>(vertexCount, triangles);
@@ -85,14 +93,20 @@ double signedVolume(const std::vector<glm::vec3>& positions, const std::vector<g
 }
 
 double normalWindingAgreement(const TriangleMesh& mesh) {
-    double agreement = 0.0;
-    for (const glm::uvec3& t : mesh.triangles) {
-        const glm::vec3 p0 = mesh.positions[t.x], p1 = mesh.positions[t.y], p2 = mesh.positions[t.z];
-        const glm::vec3 areaNormal = glm::cross(p1 - p0, p2 - p0);
-        const glm::vec3 n = mesh.normals[t.x] + mesh.normals[t.y] + mesh.normals[t.z];
-        agreement += double(glm::dot(areaNormal, n));
-    }
-    return agreement;
+    // Summed like signedVolume: fixed chunks reduced in order, the same bits for any thread count.
+    return tbb::parallel_deterministic_reduce(
+        tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 1 << 14), 0.0,
+        [&](const tbb::blocked_range<std::size_t>& range, double agreement) {
+            for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                const glm::uvec3 t = mesh.triangles[i];
+                const glm::vec3 p0 = mesh.positions[t.x], p1 = mesh.positions[t.y], p2 = mesh.positions[t.z];
+                const glm::vec3 areaNormal = glm::cross(p1 - p0, p2 - p0);
+                const glm::vec3 n = mesh.normals[t.x] + mesh.normals[t.y] + mesh.normals[t.z];
+                agreement += double(glm::dot(areaNormal, n));
+            }
+            return agreement;
+        },
+        [](double a, double b) { return a + b; });
 }
 
 }  // namespace celray

@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 
 #include "toon/mesh/huge_pages.hpp"
+#include "toon/mesh/triangle_buckets.hpp"
 
 namespace celray {
 
@@ -28,36 +29,19 @@ namespace {
 
 // Each vertex sums the unit normals of its faces in increasing triangle order, which is the order
 // a serial scatter over the triangles adds them in: the sums are bit for bit those of the serial
-// loop, whatever the thread count. The faces of each vertex come from a counting sort (two linear
-// passes), after which every vertex is summed independently, in parallel.
+// loop, whatever the thread count. The faces of each vertex come from a stable counting sort run
+// in parallel (triangle_buckets.hpp), after which every vertex is summed independently, in parallel.
 template <typename Offset>
 void sumFaceNormals(const std::vector<glm::vec3>& faces, const std::vector<glm::uvec3>& triangles,
                     std::vector<glm::vec3>& normals) {
     const std::size_t vertexCount = normals.size();
-    std::vector<Offset> start;
-    resizeOnHugePages(start, vertexCount + 1);  // zeroed
-    for (const glm::uvec3& t : triangles) {
-        ++start[std::size_t(t.x) + 1];
-        ++start[std::size_t(t.y) + 1];
-        ++start[std::size_t(t.z) + 1];
-    }
-    for (std::size_t v = 0; v < vertexCount; ++v) start[v + 1] += start[v];
-    // Every slot is written below: no zero fill.
-    const std::unique_ptr<std::uint32_t[]> incident(new std::uint32_t[std::size_t(start[vertexCount])]);
-    adviseHugePages(incident.get(), std::size_t(start[vertexCount]) * sizeof(std::uint32_t));
-    {
-        std::vector<Offset> next(start.begin(), start.end() - 1);
-        for (std::size_t i = 0; i < triangles.size(); ++i) {
-            const glm::uvec3 t = triangles[i];
-            incident[std::size_t(next[t.x]++)] = std::uint32_t(i);
-            incident[std::size_t(next[t.y]++)] = std::uint32_t(i);
-            incident[std::size_t(next[t.z]++)] = std::uint32_t(i);
-        }
-    }
+    const TriangleBuckets<Offset, std::uint32_t> incident = fileTriangleEntries<Offset, std::uint32_t>(
+        vertexCount, triangles, [](const glm::uvec3& t, int corner) { return std::size_t(t[corner]); },
+        [](const glm::uvec3&, std::size_t i, int) { return std::uint32_t(i); });
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertexCount, 1 << 12), [&](const auto& range) {
         for (std::size_t v = range.begin(); v != range.end(); ++v) {
             glm::vec3 sum(0.0f);
-            for (Offset k = start[v]; k != start[v + 1]; ++k) sum += faces[incident[std::size_t(k)]];
+            for (const std::uint32_t* f = incident.begin(v); f != incident.end(v); ++f) sum += faces[*f];
             const float len = std::sqrt(glm::dot(sum, sum));
             normals[v] = len != 0.0f ? sum / len : sum;
         }

@@ -1,6 +1,7 @@
 # The scene both back ends consume: its file format (strict JSON), validation, camera, framing.
 celray_library(celray_scene
     scene_file.cpp
+    scene_meshes.cpp
     image_output.cpp
     image_output_keys.cpp
     gltf_scene.cpp

@@ -8,6 +8,9 @@
 #include <unordered_map>
 #include <vector>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -71,12 +74,21 @@ struct Bounds {
     glm::vec3 lo{INFINITY}, hi{-INFINITY};
 };
 Bounds meshBounds(const TriangleMesh& mesh) {
-    Bounds b;
-    for (const glm::vec3& p : mesh.positions) {
-        b.lo = glm::min(b.lo, p);
-        b.hi = glm::max(b.hi, p);
-    }
-    return b;
+    // Minima and maxima: exact in any order, so the parallel reduction is the serial one.
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, mesh.positions.size(), 1 << 15), Bounds{},
+        [&](const tbb::blocked_range<std::size_t>& range, Bounds b) {
+            for (std::size_t v = range.begin(); v != range.end(); ++v) {
+                b.lo = glm::min(b.lo, mesh.positions[v]);
+                b.hi = glm::max(b.hi, mesh.positions[v]);
+            }
+            return b;
+        },
+        [](Bounds a, const Bounds& b) {
+            a.lo = glm::min(a.lo, b.lo);
+            a.hi = glm::max(a.hi, b.hi);
+            return a;
+        });
 }
 
 // The largest world coordinate an object reaches: its bounding box's corners under its transform.
@@ -92,7 +104,9 @@ float worldExtent(const SceneObject& object, const Bounds& bounds) {
     return extent;
 }
 
-void validateExtent(const Scene& scene) {
+}  // namespace
+
+void validateGeometry(const Scene& scene) {
     // Each mesh's bounds once, however many objects share it.
     std::unordered_map<const TriangleMesh*, Bounds> bounds;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -115,6 +129,12 @@ void validateExtent(const Scene& scene) {
                                               "; celray traces geometry within +-" + number(kMaxGeometryCoordinate));
         }
     }
+}
+
+namespace {
+
+void validateExtent(const Scene& scene) {
+    validateGeometry(scene);
     const float eye = largestCoordinate(scene.camera.eye);
     if (!(eye <= kMaxViewCoordinate))
         throw fileError(scene.source, "camera: the eye is at coordinate " + number(eye) + "; celray traces from within +-" +

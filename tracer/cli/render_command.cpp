@@ -3,15 +3,18 @@
 #include <chrono>
 #include <filesystem>
 #include <cstdio>
+#include <functional>
 #include <memory>
 
 #include "tracer/cli/output_arguments.hpp"
+#include "tracer/cli/overlapped_build.hpp"
 #include "tracer/cli/scene_arguments.hpp"
 #include "tracer/cli/view_warnings.hpp"
 #include "tracer/cli/usage_error.hpp"
 #include <celray/aovs.hpp>
 #include <celray/channel_image.hpp>
 #include <celray/image_file.hpp>
+#include <celray/scene_validation.hpp>
 #include "tracer/embree/renderer.hpp"
 #include "tracer/embree/worker_count.hpp"
 #include <celray/error.hpp>
@@ -45,19 +48,33 @@ struct RenderArguments {
 int runRender(const RenderArguments& args) {
     checkWritableImagePath(args.output);
     if (!args.aov.empty()) checkWritablePassesPath(args.aov, args.output);
+    BuildOptions build;
+    build.cancel = &interruptFlag();
+    if (!parseBuildQuality(args.quality, build.quality)) throw UsageError("--quality " + args.quality + ": expected low, medium or high");
     StageTimer timer;
-    LoadedScene loaded = loadSceneWithArguments(args.scene, timer);
+    // The BVH starts as soon as the geometry is final, beside the normals, topology and framing;
+    // only geometry the scene checks would pass is handed to it early.
+    OverlappedBuild overlapped(build);
+    const std::function<void(const Scene&)> start = overlapped.starter();
+    LoadedScene loaded = loadSceneWithArguments(args.scene, timer, [&start](const Scene& geometry) {
+        try {
+            validateGeometry(geometry);
+        } catch (const Error&) {
+            return;  // built after the checks instead, which then name the problem
+        }
+        start(geometry);
+    });
     applyOutputArguments(args.encoding, loaded.scene);
     const Scene& scene = loaded.scene;
     refuseToOverwriteInputs(args.output, scene);
     if (!args.aov.empty()) refuseToOverwriteInputs(args.aov, scene);
     throwIfInterrupted();
 
-    BuildOptions build;
-    build.cancel = &interruptFlag();
-    if (!parseBuildQuality(args.quality, build.quality)) throw UsageError("--quality " + args.quality + ": expected low, medium or high");
-    const TraceScene traced(scene, build);
+    double waited = 0.0;
+    const std::unique_ptr<TraceScene> built = overlapped.take(scene, waited);
+    const TraceScene& traced = *built;
     timer.add("bvh", traced.buildSeconds());
+    timer.add("bvh wait", waited);  // of the build above, most of it beside the load
 
     RenderOptions options;
     options.threads = args.threads;

@@ -43,7 +43,7 @@ void checkSmoothAngle(const std::optional<float>& smoothAngle) {
         throw UsageError("--smooth-angle " + (std::ostringstream() << *smoothAngle).str() + ": expected degrees from 0 to 180");
 }
 
-LoadedScene loadSceneWithArguments(const SceneArguments& args, StageTimer& timer) {
+LoadedScene loadSceneWithArguments(const SceneArguments& args, StageTimer& timer, std::function<void(const Scene&)> onGeometryReady) {
     checkSmoothAngle(args.smoothAngle);
     SceneLoadOptions options;
     options.flipNormals = args.flipNormals;
@@ -51,6 +51,7 @@ LoadedScene loadSceneWithArguments(const SceneArguments& args, StageTimer& timer
     options.weld = args.weld;
     options.smoothAngle = args.smoothAngle;
     options.cameraName = args.cameraName;
+    options.onGeometryReady = std::move(onGeometryReady);
     if (!args.size.empty()) parseSize(args.size, options.width, options.height);
     const CameraOverrides camera = parseCameraArguments(args.camera);
     const glm::vec3 background = args.background.empty() ? glm::vec3(0.0f) : parseBackground(args.background);

@@ -1,6 +1,7 @@
 #pragma once
 // The options every scene-consuming subcommand (render, raster, compare, bench) accepts, and how
 // they override the scene file.
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -39,7 +40,8 @@ void addNormalArguments(CLI::App& command, bool& weld, std::optional<float>& smo
 void checkSmoothAngle(const std::optional<float>& smoothAngle);
 
 // Loads the scene, applies the overrides, validates it; prints mesh warnings. Adds "load" and
-// "normals" to the timer.
-LoadedScene loadSceneWithArguments(const SceneArguments& args, StageTimer& timer);
+// "normals" to the timer. `onGeometryReady`: SceneLoadOptions::onGeometryReady.
+LoadedScene loadSceneWithArguments(const SceneArguments& args, StageTimer& timer,
+                                   std::function<void(const Scene&)> onGeometryReady = {});
 
 }  // namespace celray::cli

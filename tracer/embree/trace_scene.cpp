@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include "tracer/embree/embree_impl.hpp"
 #include "tracer/embree/geometry_plan.hpp"
@@ -111,14 +112,19 @@ float attachTriangles(TraceScene::Impl& s, RTCScene scene, const TriangleMesh& m
     auto* vertices = static_cast<glm::vec3*>(rtcSetNewGeometryBuffer(
         geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, sizeof(glm::vec3), mesh.vertexCount()));
     s.check("rtcSetNewGeometryBuffer");
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.vertexCount(), 1 << 14), [&](const auto& range) {
-        for (std::size_t v = range.begin(); v != range.end(); ++v) vertices[v] = glm::vec3(model * glm::vec4(mesh.positions[v], 1.0f));
-    });
-    float scale = 0.0f;
-    for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
-        const glm::vec3 a = glm::abs(vertices[v]);
-        scale = std::fmax(scale, std::fmax(a.x, std::fmax(a.y, a.z)));
-    }
+    // The copy and its largest coordinate in one parallel pass (a maximum: exact in any order).
+    const float scale = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, mesh.vertexCount(), 1 << 14), 0.0f,
+        [&](const tbb::blocked_range<std::size_t>& range, float largest) {
+            for (std::size_t v = range.begin(); v != range.end(); ++v) {
+                const glm::vec3 p = glm::vec3(model * glm::vec4(mesh.positions[v], 1.0f));
+                vertices[v] = p;
+                const glm::vec3 a = glm::abs(p);
+                largest = std::fmax(largest, std::fmax(a.x, std::fmax(a.y, a.z)));
+            }
+            return largest;
+        },
+        [](float a, float b) { return std::fmax(a, b); });
     rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.triangles.data(), 0,
                                sizeof(glm::uvec3), mesh.triangleCount());
     s.check("rtcSetSharedGeometryBuffer");

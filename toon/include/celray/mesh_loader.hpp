@@ -7,6 +7,7 @@
 // OpenMesh's update_normals() rule (see vertex_normals.hpp), so any OpenMesh-based tool gets the
 // same normals.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,6 +28,11 @@ struct MeshLoadOptions {
     // Blender's auto smooth, in degrees from 0 to 180: normals smooth across edges whose faces meet
     // below this angle and hard across the rest (vertices split there); replaces the file's normals.
     std::optional<float> smoothAngle;
+    // Return once the positions and triangles are final (checked, repaired), leaving the normals
+    // and the topology summary (its warnings, the mesh's stats) to completeMeshAnalysis(): a caller
+    // can build a BVH from the geometry meanwhile. Ignored where making the normals changes the
+    // geometry or must come before it (weld, smoothAngle, flipNormals): then all is done at once.
+    bool deferAnalysis = false;
 };
 
 struct LoadedMesh {
@@ -34,6 +40,8 @@ struct LoadedMesh {
     std::vector<std::string> warnings;  // each a full line: "<file>: <what>"
     double readSeconds = 0.0;
     double normalSeconds = 0.0;
+    // What MeshLoadOptions::deferAnalysis left to do; empty when nothing is left.
+    std::function<void(LoadedMesh&)> pendingAnalysis;
 };
 
 // A mesh as a host program holds it. Normals are optional: one per vertex, or none (then they are
@@ -57,6 +65,11 @@ struct MeshArrays {
 // dropped and warned; broken normals are recomputed. `name` starts every message and stands for the
 // file in messages. Throws Error("<name>: <what is wrong>").
 LoadedMesh meshFromArrays(MeshArrays arrays, const std::string& name, const MeshLoadOptions& options = {});
+
+// Runs what deferAnalysis left (normals, topology summary, their warnings and times) on a mesh
+// whose geometry no one is changing; reading its positions and triangles meanwhile is safe. A
+// mesh with nothing pending is left as it is.
+void completeMeshAnalysis(LoadedMesh& mesh);
 
 // The extensions celray reads, lower case with the dot.
 const std::vector<std::string>& supportedMeshExtensions();

@@ -1,5 +1,6 @@
 #pragma once
 // Scene files (JSON, keys documented in scenes/README.md) and bare mesh files to a Scene.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,6 +41,13 @@ struct SceneLoadOptions {
     // A bare glTF scene's camera by name (empty: its first camera in node order). Naming one for
     // any other file, or a name the file lacks, is an error.
     std::string cameraName;
+    // Called once, on the loading thread, when every mesh's positions and triangles are final and
+    // each object has its mesh, before the normals, the topology summaries and a bare mesh's
+    // framing are made: a caller can start the BVH build from a copy of the scene and let it run
+    // beside them. The scene passed is moved and filled in afterwards, and the meshes' normals and
+    // stats are written meanwhile: keep a copy, and read only the objects, their models and the
+    // meshes' positions and triangles. Not called for a glTF scene (its meshes load one by one).
+    std::function<void(const Scene&)> onGeometryReady;
 };
 
 struct LoadedScene {

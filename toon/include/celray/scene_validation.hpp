@@ -45,4 +45,8 @@ void validateLineStyle(const LineStyle& style, const std::string& source, const 
 
 void validateScene(const Scene& scene);
 
+// The part of validateScene that reads only the objects: affine models, and every object's extent
+// within kMaxGeometryCoordinate (what the BVH build may be given).
+void validateGeometry(const Scene& scene);
+
 }  // namespace celray
