@@ -10,8 +10,9 @@ celray_test(scene_lights_test SOURCES scene_lights_test.cpp LIBS celray_scene)
 celray_test(image_file_test SOURCES image_file_test.cpp LIBS celray_image celray_oiio)
 # PNG through libspng: the pixels OpenImageIO's writer stored, the vectorised 8-bit conversion, no module loaded.
 celray_test(png_writer_test SOURCES png_writer_test.cpp LIBS celray_image celray_oiio)
-# Cryptomatte: MurmurHash3, the id conversion and the ranking against the specification's numbers.
-celray_test(cryptomatte_test SOURCES cryptomatte_test.cpp LIBS celray_image)
+# Cryptomatte: MurmurHash3, the id conversion and the ranking against the specification's numbers,
+# and the coverage of wide filters against their weights summed in two dimensions.
+celray_test(cryptomatte_test SOURCES cryptomatte_test.cpp LIBS celray_image celray_scene)
 celray_test(raster_render_test SOURCES raster_render_test.cpp LIBS celray_raster)
 celray_test(toon_fields_test SOURCES toon_fields_test.cpp LIBS celray_shading celray_scene)
 celray_test(framing_test SOURCES framing_test.cpp LIBS celray_scene celray_mesh)

@@ -1,5 +1,10 @@
-// Cryptomatte's ids and ranking against the specification's own numbers.
+// Cryptomatte's ids and ranking against the specification's own numbers, and the coverage of a
+// wide reconstruction filter against the filter's weights summed sample by sample in two
+// dimensions (the ranking sums them separably, row runs first).
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -13,6 +18,54 @@ std::uint32_t bitsOf(float f) {
     std::memcpy(&b, &f, sizeof b);
     return b;
 }
+
+constexpr std::uint32_t kNone = kNoCryptomatteName;
+
+// A fixed pseudo-random frame of names 0..names-1 and background, in blobs (runs along x and y,
+// as objects leave them) with isolated samples in between.
+std::vector<std::uint32_t> blobSamples(int width, int height, int samples, std::uint32_t names) {
+    const int sw = width * samples, sh = height * samples;
+    std::vector<std::uint32_t> keys(std::size_t(sw) * std::size_t(sh));
+    std::uint32_t state = 12345u;
+    for (int y = 0; y < sh; ++y)
+        for (int x = 0; x < sw; ++x) {
+            state = state * 1664525u + 1013904223u;
+            std::uint32_t name = std::uint32_t((x / 5 + 2 * (y / 3)) % int(names + 1));
+            if ((state >> 24) < 40) name = (state >> 8) % (names + 1);
+            const std::size_t pixel = std::size_t(y / samples) * std::size_t(width) + std::size_t(x / samples);
+            const std::size_t k = pixel * std::size_t(samples * samples) + std::size_t(y % samples * samples + x % samples);
+            keys[k] = name == names ? kNone : name;
+        }
+    return keys;
+}
+
+struct Ranks {
+    std::vector<std::pair<float, float>> pairs;  // (id, coverage) by rank, as the layers hold them
+};
+
+Ranks ranksOf(const ChannelImage& image, const std::string& type, std::size_t p) {
+    Ranks out;
+    for (const char* layer : {"00", "01", "02"}) {
+        const std::string base = type + layer + ".";
+        out.pairs.emplace_back((*image.find(base + "R"))[p], (*image.find(base + "G"))[p]);
+        out.pairs.emplace_back((*image.find(base + "B"))[p], (*image.find(base + "A"))[p]);
+    }
+    return out;
+}
+
+// The expected ranks of one pixel from each name's weight: heaviest first, equal weights by id bits.
+Ranks expectedRanks(const std::map<std::uint32_t, double>& weights, const std::vector<std::string>& names) {
+    std::vector<std::pair<double, float>> sorted;
+    for (const auto& [name, w] : weights) sorted.emplace_back(w, cryptomatteId(names[name]));
+    std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) {
+        return a.first != b.first ? a.first > b.first : bitsOf(a.second) < bitsOf(b.second);
+    });
+    Ranks out;
+    for (std::size_t r = 0; r < 6; ++r)
+        out.pairs.emplace_back(r < sorted.size() ? sorted[r].second : 0.0f, r < sorted.size() ? float(sorted[r].first) : 0.0f);
+    return out;
+}
+
 }  // namespace
 
 TEST(Cryptomatte, MurmurHash3MatchesPublishedValues) {
@@ -47,7 +100,8 @@ TEST(Cryptomatte, RanksByCoverageWithBackgroundInTheWeight) {
     const std::vector<std::string> names = {"a", "b", "c"};
     const std::uint32_t none = kNoCryptomatteName;
     // Pixel 0: a, b, b, background. Pixel 1: c four times.
-    addCryptomatte(image, "CryptoTest", names, {0, 1, 1, none, 2, 2, 2, 2}, 4);
+    const std::vector<std::uint32_t> keys = {0, 1, 1, none, 2, 2, 2, 2};
+    addCryptomatte(image, "CryptoTest", names, CryptomatteSamples{2, 1, 2, keys.data(), nullptr}, nullptr);
     ASSERT_EQ(image.names.size(), 12u);
     EXPECT_EQ(image.names[0], "CryptoTest00.R");
     EXPECT_EQ(image.names[11], "CryptoTest02.A");
@@ -68,4 +122,86 @@ TEST(Cryptomatte, RanksByCoverageWithBackgroundInTheWeight) {
     EXPECT_EQ(image.attribute("cryptomatte/" + key + "/name"), "CryptoTest");
     EXPECT_EQ(image.attribute("cryptomatte/" + key + "/hash"), "MurmurHash3_32");
     EXPECT_EQ(image.attribute("cryptomatte/" + key + "/conversion"), "uint32_to_float32");
+}
+
+TEST(Cryptomatte, ThePixelBoxCountsEachPixelsOwnSamplesThroughTheKeyTable) {
+    const int width = 9, height = 7, s = 3;
+    const std::vector<std::string> names = {"n0", "n1", "n2", "n3"};
+    // Keys 0..7 name n(key / 2): the table merges keys as equal object names merge.
+    const std::vector<std::uint32_t> table = {0, 0, 1, 1, 2, 2, 3, 3};
+    std::vector<std::uint32_t> keys = blobSamples(width, height, s, 8);
+    ChannelImage image;
+    image.width = width;
+    image.height = height;
+    addCryptomatte(image, "CryptoBox", names, CryptomatteSamples{width, height, s, keys.data(), table.data()}, nullptr);
+    int mixed = 0;
+    for (std::size_t p = 0; p < std::size_t(width * height); ++p) {
+        std::map<std::uint32_t, double> counts;
+        for (int k = 0; k < s * s; ++k) {
+            const std::uint32_t key = keys[p * std::size_t(s * s) + std::size_t(k)];
+            if (key != kNone) counts[table[key]] += 1.0;
+        }
+        mixed += counts.size() > 1;
+        const Ranks expected = expectedRanks(counts, names), got = ranksOf(image, "CryptoBox", p);
+        for (std::size_t r = 0; r < 6; ++r) {
+            // Exactly count / s^2, as a box filter of the pixel's own samples gives it.
+            const float coverage = r < counts.size() ? float(int(expected.pairs[r].second)) * (1.0f / float(s * s)) : 0.0f;
+            EXPECT_EQ(bitsOf(got.pairs[r].first), bitsOf(expected.pairs[r].first)) << "pixel " << p << " rank " << r;
+            EXPECT_EQ(got.pairs[r].second, coverage) << "pixel " << p << " rank " << r;
+        }
+    }
+    EXPECT_GT(mixed, 10) << "the frame has pixels of several names";
+}
+
+TEST(Cryptomatte, AWideFilterWeighsEverySampleOfItsFootprintAndSumsToOne) {
+    const int width = 11, height = 8, s = 2;
+    const std::vector<std::string> names = {"red", "green", "blue"};
+    const std::vector<std::uint32_t> keys = blobSamples(width, height, s, 3);
+    for (const PixelFilter filter : {PixelFilter{FilterType::Gaussian, 5.0f}, PixelFilter{FilterType::BlackmanHarris, 3.0f},
+                                     PixelFilter{FilterType::Box, 2.0f}}) {
+        const FilterTaps taps = filterTaps(filter, s);
+        ChannelImage image;
+        image.width = width;
+        image.height = height;
+        addCryptomatte(image, "CryptoWide", names, CryptomatteSamples{width, height, s, keys.data(), nullptr}, &taps);
+        int fractional = 0;
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                // The 2-D weight of every sample of the frame for this pixel, straight from the
+                // filter's definition at the sample's offset from the pixel centre.
+                std::map<std::uint32_t, double> weights;
+                double total = 0.0, background = 0.0;
+                for (int sy = 0; sy < height * s; ++sy)
+                    for (int sx = 0; sx < width * s; ++sx) {
+                        const double dx = (sx + 0.5) / s - (x + 0.5), dy = (sy + 0.5) / s - (y + 0.5);
+                        const double w = double(float(filterWeight(filter, dx))) * double(float(filterWeight(filter, dy)));
+                        if (w <= 0.0) continue;
+                        const std::size_t pixel = std::size_t(sy / s) * std::size_t(width) + std::size_t(sx / s);
+                        const std::uint32_t key = keys[pixel * std::size_t(s * s) + std::size_t(sy % s * s + sx % s)];
+                        total += w;
+                        if (key == kNone)
+                            background += w;
+                        else
+                            weights[key] += w;
+                    }
+                for (auto& entry : weights) entry.second /= total;
+                const std::size_t p = std::size_t(y) * std::size_t(width) + std::size_t(x);
+                const Ranks expected = expectedRanks(weights, names), got = ranksOf(image, "CryptoWide", p);
+                double sum = background / total;
+                for (std::size_t r = 0; r < 6; ++r) {
+                    const auto nearTie = [&](std::size_t a, std::size_t b) {
+                        return b < weights.size() && std::abs(expected.pairs[a].second - expected.pairs[b].second) < 1e-6f;
+                    };
+                    if (r < weights.size() && (nearTie(r, r + 1) || (r > 0 && nearTie(r, r - 1)))) continue;  // either order is right
+                    EXPECT_EQ(bitsOf(got.pairs[r].first), bitsOf(expected.pairs[r].first)) << filterTypeName(filter.type) << " pixel " << x << "," << y << " rank " << r;
+                    EXPECT_NEAR(got.pairs[r].second, expected.pairs[r].second, 1e-6f) << filterTypeName(filter.type) << " pixel " << x << "," << y;
+                }
+                for (const auto& pair : got.pairs) sum += pair.second;
+                if (weights.size() <= 6) {
+                    EXPECT_NEAR(sum, 1.0, 1e-6) << "coverages and background make the whole pixel";
+                }
+                fractional += got.pairs[0].second > 0.0f && got.pairs[0].second < 1.0f;
+            }
+        EXPECT_GT(fractional, width * height / 2) << "a wide filter blends neighbouring names";
+    }
 }

@@ -14,6 +14,7 @@
 #include "tests/support/test_support.hpp"
 #include <celray/aovs.hpp>
 #include <celray/channel_image.hpp>
+#include <celray/image_output.hpp>
 #include <celray/procedural_meshes.hpp>
 #include <celray/trace.hpp>
 
@@ -223,6 +224,97 @@ TEST(AovPasses, CryptomatteDecodesIntoEachObjectsMatteWithFractionalEdges) {
     EXPECT_EQ(objects.matte("middle"), materials.matte("middle/material0"));
 }
 
+// With a wide reconstruction filter each sample weighs for the pixel what it weighs in the colour
+// image, so the mattes, the background's share (1 - the colour image's alpha, which the colour
+// filter computes on its own) and nothing else make up every pixel, and edges are softer than the
+// pixel box's.
+TEST(AovPasses, AWideFilterWeighsTheMattesAsTheColourImagesAlpha) {
+    Scene scene = threeSpheres(4);
+    const AovRender box = renderPasses(scene);
+    scene.image.filter = PixelFilter{FilterType::Gaussian, 6.0f};
+    const AovRender rendered = renderPasses(scene);
+    TempDir dir;
+    writeChannelImage(rendered.passes, dir.file("wide.exr"));
+    const ChannelImage back = readChannelImage(dir.file("wide.exr"));
+    const CryptomatteDecoder objects(back, "CryptoObject"), boxObjects(box.passes, "CryptoObject");
+    const auto& alpha = plane(back, "A");
+    std::vector<float> total(alpha.size(), 0.0f);
+    int soft = 0, boxSoft = 0;
+    for (const char* name : {"left", "middle", "object2"}) {
+        const std::vector<float> matte = objects.matte(name), boxMatte = boxObjects.matte(name);
+        for (std::size_t p = 0; p < matte.size(); ++p) {
+            total[p] += matte[p];
+            soft += matte[p] > 0.0f && matte[p] < 1.0f;
+            boxSoft += boxMatte[p] > 0.0f && boxMatte[p] < 1.0f;
+            // The pixel box counts samples: multiples of 1/16, as before filters existed.
+            EXPECT_EQ(boxMatte[p] * 16.0f, std::round(boxMatte[p] * 16.0f)) << name << " pixel " << p;
+        }
+    }
+    for (std::size_t p = 0; p < total.size(); ++p) {
+        const float colourAlpha = rendered.color.color[p].a;
+        ASSERT_EQ(alpha[p], colourAlpha) << "A is the colour image's filtered alpha, pixel " << p;
+        ASSERT_NEAR(total[p] + (1.0f - colourAlpha), 1.0f, 1e-5f) << "objects and background make the pixel, pixel " << p;
+    }
+    // A Gaussian six pixels wide blurs each edge over several pixels; the box over one.
+    EXPECT_GT(soft, 2 * boxSoft) << soft << " soft pixels against the box's " << boxSoft;
+}
+
+// One object over a transparent background: its matte is the image's alpha, pixel for pixel, for
+// every filter (the Cryptomatte specification's coverage: the filtered weight of the id).
+TEST(AovPasses, AOneObjectMatteIsTheImagesAlphaForEveryFilter) {
+    Scene scene = threeSpheres(4);
+    scene.objects.erase(scene.objects.begin() + 2);
+    scene.objects.erase(scene.objects.begin());
+    scene.image.alpha = true;
+    for (const PixelFilter filter : {PixelFilter{FilterType::Gaussian, 8.0f}, PixelFilter{FilterType::BlackmanHarris, 4.0f},
+                                     PixelFilter{FilterType::Box, 1.0f}}) {
+        scene.image.filter = filter;
+        const AovRender rendered = renderPasses(scene);
+        const std::vector<float> matte = CryptomatteDecoder(rendered.passes, "CryptoObject").matte("middle");
+        int fractional = 0;
+        for (std::size_t p = 0; p < matte.size(); ++p) {
+            ASSERT_NEAR(matte[p], rendered.color.color[p].a, 1e-4f) << filterTypeName(filter.type) << " pixel " << p;
+            fractional += matte[p] > 0.0f && matte[p] < 1.0f;
+        }
+        EXPECT_GT(fractional, 50) << filterTypeName(filter.type) << ": the sphere's edge is anti-aliased";
+    }
+}
+
+// An object with material slots: each sample's material comes from the triangle it hit, so the
+// material mattes split the object's matte between its slots (the upper and lower half here).
+TEST(AovPasses, MaterialSlotsSplitTheObjectsMatteByTriangle) {
+    Scene scene = threeSpheres(4);
+    SceneObject& middle = scene.objects[1];
+    auto mesh = std::make_shared<TriangleMesh>(*middle.mesh);
+    for (const glm::uvec3& t : mesh->triangles)
+        mesh->materialSlots.push_back((mesh->positions[t.x] + mesh->positions[t.y] + mesh->positions[t.z]).y > 0.0f ? 1u : 0u);
+    mesh->materialNames = {"lower", "upper"};
+    middle.mesh = mesh;
+    middle.materials = {middle.material, middle.material};
+    const AovRender rendered = renderPasses(scene);
+    const CryptomatteDecoder objects(rendered.passes, "CryptoObject"), materials(rendered.passes, "CryptoMaterial");
+    const std::vector<float> whole = objects.matte("middle"), upper = materials.matte("upper"), lower = materials.matte("lower");
+    const auto& materialId = plane(rendered.passes, "materialId");
+    const auto [cx, cy] = sphereCentrePixel(1);
+    int upperOnly = 0, lowerOnly = 0;
+    for (std::size_t p = 0; p < whole.size(); ++p) {
+        ASSERT_NEAR(upper[p] + lower[p], whole[p], 1e-6f) << "pixel " << p;
+        const int y = int(p / kWidth);
+        if (upper[p] == 1.0f) {
+            ++upperOnly;
+            EXPECT_LT(y, cy + 1) << "the upper half is above the centre (rows count down)";
+        }
+        if (lower[p] == 1.0f) {
+            ++lowerOnly;
+            EXPECT_GT(y, cy - 2);
+        }
+    }
+    EXPECT_GT(upperOnly, 100);
+    EXPECT_GT(lowerOnly, 100);
+    // materialId names the slot of the centre sample's triangle; the two halves differ.
+    EXPECT_NE(materialId[std::size_t(cy - 8) * kWidth + std::size_t(cx)], materialId[std::size_t(cy + 8) * kWidth + std::size_t(cx)]);
+}
+
 TEST(AovPasses, TheSceneFilePicksThePasses) {
     Scene scene = threeSpheres(1);
     scene.image.aovs = {"Z", "CryptoObject"};
@@ -250,17 +342,20 @@ TEST(AovPasses, LinePassesHoldTheStrengthPerKind) {
 
 TEST(AovPasses, CommandLineFilesAreByteIdenticalForOneTwoAndSevenThreads) {
     TempDir dir;
-    std::string reference;
-    for (const int threads : {1, 2, 7}) {
-        const std::string passes = dir.file("p" + std::to_string(threads) + ".exr");
-        const auto r = runShell("exec \"$CELRAY\" render " + sourceDir() + "/scenes/many_objects.json --size 150x97 --samples 2 --shadows --threads " +
-                                std::to_string(threads) + " -o " + dir.file("c.png") + " --aov " + passes);
-        ASSERT_EQ(r.exitCode, 0) << r.output;
-        std::ifstream in(passes, std::ios::binary);
-        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-        ASSERT_GT(bytes.size(), 1000u);
-        if (reference.empty()) reference = bytes;
-        EXPECT_TRUE(bytes == reference) << threads << " threads";
+    // The pixel box, and a wide filter (whose Cryptomatte ranking reads other rows' samples).
+    for (const char* filter : {"box", "gaussian:5"}) {
+        std::string reference;
+        for (const int threads : {1, 2, 7}) {
+            const std::string passes = dir.file("p" + std::to_string(threads) + ".exr");
+            const auto r = runShell("exec \"$CELRAY\" render " + sourceDir() + "/scenes/many_objects.json --size 150x97 --samples 2 --shadows --filter " +
+                                    filter + " --threads " + std::to_string(threads) + " -o " + dir.file("c.png") + " --aov " + passes);
+            ASSERT_EQ(r.exitCode, 0) << r.output;
+            std::ifstream in(passes, std::ios::binary);
+            const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+            ASSERT_GT(bytes.size(), 1000u);
+            if (reference.empty()) reference = bytes;
+            EXPECT_TRUE(bytes == reference) << filter << ", " << threads << " threads";
+        }
     }
 }
 

@@ -2,6 +2,7 @@
 
 #include <celray/error.hpp>
 #include "toon/base/atomic_file.hpp"
+#include "toon/base/fresh_memory.hpp"
 #include "toon/base/paths.hpp"
 #include "toon/image/image_library.hpp"
 #include "toon/image/recorded_date_time.hpp"
@@ -21,8 +22,14 @@ std::string ChannelImage::attribute(const std::string& name) const {
 }
 
 std::vector<float>& ChannelImage::add(const std::string& name) {
+    std::vector<float> plane;
+    allocatePlane(plane, std::size_t(width) * std::size_t(height));  // some 40 planes of fresh pages at 1080p
+    return add(name, std::move(plane));
+}
+
+std::vector<float>& ChannelImage::add(const std::string& name, std::vector<float>&& plane) {
     names.push_back(name);
-    planes.emplace_back(std::size_t(width) * std::size_t(height), 0.0f);
+    planes.push_back(std::move(plane));
     return planes.back();
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <celray/channel_image.hpp>
+#include <celray/image_output.hpp>
 
 namespace celray {
 
@@ -29,13 +30,30 @@ std::string cryptomatteManifest(const std::vector<std::string>& names);
 
 constexpr std::uint32_t kNoCryptomatteName = 0xffffffffu;
 
+// What every sample of a frame saw, for the ranking. Sample (sx, sy) of pixel p (samples x samples
+// per pixel, stratified) is at keys[p * samples^2 + sy * samples + sx]; its name is
+// nameOfKey[key] (the identity when nameOfKey is null: the key is the index into the names), and
+// kNoCryptomatteName is the background. A table instead of a plane of names, so the object layer
+// reads the hit objects as the render stored them, with no copy per sample.
+struct CryptomatteSamples {
+    int width = 0, height = 0;  // pixels
+    int samples = 1;            // per axis
+    const std::uint32_t* keys = nullptr;
+    const std::uint32_t* nameOfKey = nullptr;
+};
+
 // Adds the layers <typeName>00 ... (levels / 2 of them, levels even) and the header attributes to
-// `image`. sampleNames[p * samplesPerPixel + k] is the index into `names` of what sample k of pixel
-// p saw, or kNoCryptomatteName for the background (it takes part in the pixel's weight, so edges
-// get fractional coverage, but is never ranked). Every sample weighs the same (the box filter of
-// the colour image); ties in coverage rank the smaller id bits first, so the layers depend on
+// `image` (of the samples' size). A pixel's coverage of a name is the weight the colour image's
+// reconstruction filter gives the samples that saw it, over the filter's whole weight there:
+// with the pixel box (filter null, the default) each of the pixel's own samples weighs 1/s^2;
+// with the taps of a wider filter (filterTaps(), the 1-D weights of the separable filter) every
+// sample of the footprint weighs taps_x * taps_y, as the colour image weighs it, normalised over
+// the samples inside the image, so a pixel's coverages and its background's sum to 1 and a matte's
+// edge is as soft as the colour image's alpha. The background takes part in the weight but is
+// never ranked. Ties in coverage rank the smaller id bits first. Rows are ranked in parallel (in
+// the caller's task arena), each pixel by one thread in a fixed order: the layers depend on
 // nothing but the samples.
 void addCryptomatte(ChannelImage& image, const std::string& typeName, const std::vector<std::string>& names,
-                    const std::vector<std::uint32_t>& sampleNames, int samplesPerPixel, int levels = 6);
+                    const CryptomatteSamples& samples, const FilterTaps* filter, int levels = 6);
 
 }  // namespace celray

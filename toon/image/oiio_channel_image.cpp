@@ -35,10 +35,15 @@ std::string writeOiioChannels(const std::string& path, const ChannelImageData& i
     const std::size_t channels = image.names.size();
     if (channels == 0 || image.planes.size() != channels) return "write failed (no channels to write)";
     // OpenImageIO writes interleaved pixels; the passes arrive one plane per channel. Interleaved a
-    // row at a time: a whole interleaved copy would be as large as all the planes, and fresh memory
-    // costs a page fault per 4 KiB.
+    // block of rows at a time into one buffer: a whole interleaved copy would be as large as all
+    // the planes (fresh memory costs a page fault per 4 KiB), and a row at a time would hand
+    // OpenEXR one ZIP block (16 rows) at a time, which it can only compress serially. A block of
+    // whole ZIP blocks, under the 16 MiB OpenImageIO splits larger writes at, lets its thread pool
+    // compress them side by side.
     const std::size_t width = std::size_t(image.width);
-    std::vector<float> row(width * channels);
+    const std::size_t rowBytes = width * channels * sizeof(float);
+    const int blockRows = std::max<int>(16, int((std::size_t(16) << 20) / rowBytes) / 16 * 16);
+    std::vector<float> block(width * channels * std::size_t(std::min(blockRows, image.height)));
 
     auto out = OIIO::ImageOutput::create(path);
     if (!out) return "cannot write this image format (" + OIIO::geterror() + ")";
@@ -53,13 +58,21 @@ std::string writeOiioChannels(const std::string& path, const ChannelImageData& i
         if (image.names[c] == "Z") spec.z_channel = int(c);
     }
     spec.attribute("DateTime", image.dateTime);  // identical input, identical bytes
+    // ZIP, as every OpenEXR reader and Cryptomatte expect (lossless, 16-row blocks), at zlib level
+    // 1: deflating some 40 float planes is most of the cost of the file, and level 1 takes about a
+    // third less time than the default level for a file about a tenth larger (README.md, "Render
+    // passes"). The level is the writer's alone; readers see plain ZIP.
+    spec.attribute("compression", "zip:1");
     for (const auto& [name, value] : image.attributes) spec.attribute(name, value);
     if (!out->open(path, spec)) return "cannot write (" + reasonOr(out->geterror(), "the image library gave no reason") + ")";
-    for (int y = 0; y < image.height; ++y) {
-        const std::size_t first = std::size_t(y) * width;
-        for (std::size_t c = 0; c < channels; ++c)
-            for (std::size_t x = 0; x < width; ++x) row[x * channels + c] = image.planes[c][first + x];
-        if (!out->write_scanline(y, 0, OIIO::TypeDesc::FLOAT, row.data())) {
+    for (int y = 0; y < image.height; y += blockRows) {
+        const int rows = std::min(blockRows, image.height - y);
+        const std::size_t first = std::size_t(y) * width, count = std::size_t(rows) * width;
+        for (std::size_t c = 0; c < channels; ++c) {
+            const float* plane = image.planes[c] + first;
+            for (std::size_t i = 0; i < count; ++i) block[i * channels + c] = plane[i];
+        }
+        if (!out->write_scanlines(y, y + rows, 0, OIIO::TypeDesc::FLOAT, block.data())) {
             const std::string reason = out->geterror();
             out->close();
             return "write failed (" + reasonOr(reason, "the image library gave no reason") + ")";

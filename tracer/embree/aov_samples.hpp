@@ -12,7 +12,8 @@ namespace celray {
 struct AovSamples {
     int width = 0, height = 0, samples = 1;  // samples per axis, as ImageSettings::samples
     // Per pixel and sample, at [pixel * samples^2 + sy * samples + sx]: the object hit
-    // (kNoHit: background) and its triangle.
+    // (kNoHit: background) and its triangle. The triangles only where a pass needs them (the
+    // material of an object with material slots); otherwise `primitive` is empty and not written.
     std::vector<std::uint32_t> object, primitive;
     // Per pixel, of the sample nearest the pixel centre (sx = sy = samples / 2, the one
     // PixelRecord keeps): view-space depth along the view axis, unit view-space normal, the toon
@@ -20,7 +21,7 @@ struct AovSamples {
     std::vector<float> depth, normalX, normalY, normalZ, intensity;
     std::vector<std::uint8_t> band, shadowed;
 
-    void allocate(int w, int h, int s);
+    void allocate(int w, int h, int s, bool withPrimitives);
     std::size_t samplesPerPixel() const { return std::size_t(samples) * std::size_t(samples); }
 };
 

@@ -12,7 +12,7 @@
 
 #include <celray/error.hpp>
 #include "toon/base/timing.hpp"
-#include "tracer/embree/fresh_memory.hpp"
+#include "toon/base/fresh_memory.hpp"
 #include "tracer/embree/line_features.hpp"
 
 namespace celray {

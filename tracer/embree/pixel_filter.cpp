@@ -4,7 +4,7 @@
 
 #include <tbb/parallel_for.h>
 
-#include "tracer/embree/fresh_memory.hpp"
+#include "toon/base/fresh_memory.hpp"
 
 namespace celray {
 

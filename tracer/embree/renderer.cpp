@@ -15,7 +15,7 @@
 #include <celray/error.hpp>
 #include <celray/scene_validation.hpp>
 #include "tracer/embree/feature_lines.hpp"
-#include "tracer/embree/fresh_memory.hpp"
+#include "toon/base/fresh_memory.hpp"
 #include "tracer/embree/tile_kernel.hpp"
 #include "tracer/embree/worker_count.hpp"
 #include "toon/base/timing.hpp"

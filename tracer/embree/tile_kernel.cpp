@@ -102,7 +102,7 @@ void writeAovSamples(const ToonPreset& toon, const PacketSurface& s, const Packe
         if (!valid[lane]) continue;
         const std::size_t pixel = std::size_t(by + (lane >> 2)) * std::size_t(aov.width) + std::size_t(bx + (lane & 3));
         aov.object[pixel * perPixel + sample] = hit[lane] ? objects[lane] : kNoHit;
-        aov.primitive[pixel * perPixel + sample] = hit[lane] ? rh.hit.primID[lane] : kNoHit;
+        if (!aov.primitive.empty()) aov.primitive[pixel * perPixel + sample] = hit[lane] ? rh.hit.primID[lane] : kNoHit;
         if (!centre) continue;
         if (!hit[lane]) {
             aov.depth[pixel] = kInf;

@@ -21,6 +21,8 @@ struct ChannelImage {
     // The value of a string attribute, or "" when absent.
     std::string attribute(const std::string& name) const;
     std::vector<float>& add(const std::string& name);  // a new zero plane
+    // A plane made elsewhere, moved in (width * height values); no copy.
+    std::vector<float>& add(const std::string& name, std::vector<float>&& plane);
 };
 
 // Writes an .exr (the only format with named channels here). Throws Error("<path>: ...") on

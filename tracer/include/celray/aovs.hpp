@@ -2,7 +2,8 @@
 // A traced render with its passes (AOVs): the colour image, and the same frame's passes as named
 // float channels for one multi-layer OpenEXR file (celray render --aov FILE.exr):
 //
-//     R G B A        the colour image as the render writes it; A = coverage (samples that hit)
+//     R G B A        the colour image as the render writes it; A = coverage (the share of samples
+//                    that hit; with a wider filter than the pixel box, the colour image's filtered alpha)
 //     Z              view depth of the pixel-centre sample (-z in camera space); +inf: background
 //     N.X N.Y N.Z    its unit view-space shading normal
 //     intensity band shadow    its toon intensity after the shadow test, band (0 low, 1 mid,
@@ -13,7 +14,9 @@
 //
 // "The pixel-centre sample" is sample (s/2, s/2) of --samples s, the one the comparison records
 // keep; every pass is taken from the very values the colour image was shaded from. The Cryptomatte
-// coverage counts every sample of the pixel. Scene::image.aovs picks the passes (empty: all).
+// coverage weighs every sample as the colour image's reconstruction filter does (image.filter: the
+// pixel's own samples for the box, the whole footprint for a wider filter), so a one-object matte
+// is the image's alpha. Scene::image.aovs picks the passes (empty: all).
 // The render without passes (celray::render) does none of this work.
 #include <celray/channel_image.hpp>
 #include <celray/image.hpp>

@@ -1,0 +1,47 @@
+#pragma once
+// Per-pixel planes (a render's framebuffer, its passes) allocated with transparent huge pages. A
+// 1080p plane is megabytes of fresh pages; faulting them in 2 MiB pieces instead of 4 KiB ones
+// costs a fraction of the time (the first touch of new memory is dear on virtual machines).
+#include <algorithm>
+#include <cstdint>
+#include <initializer_list>
+#include <vector>
+
+#include <sys/mman.h>
+
+#include <tbb/parallel_for.h>
+
+namespace celray {
+
+// Makes v hold n value-initialised elements in fresh memory advised for huge pages; keeps the
+// existing storage when it already has exactly n elements (only refilled then).
+template <class T>
+void allocatePlane(std::vector<T>& v, std::size_t n, const T& fill = T()) {
+    if (v.size() == n) {
+        std::fill(v.begin(), v.end(), fill);
+        return;
+    }
+    v = std::vector<T>();
+    v.reserve(n);
+#ifdef MADV_HUGEPAGE
+    constexpr std::uintptr_t kHuge = std::uintptr_t(1) << 21;
+    const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+    const std::uintptr_t end = begin + n * sizeof(T);
+    const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1), last = end & ~(kHuge - 1);
+    if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // advice only
+#endif
+    v.resize(n, fill);
+}
+
+// allocatePlane for several planes at once, side by side on the calling task arena's threads: a
+// fresh plane costs mostly its page faults and the zeroing of its pages, which then run in parallel.
+template <class T>
+void allocatePlanes(const std::vector<std::vector<T>*>& planes, std::size_t n, const T& fill = T()) {
+    tbb::parallel_for(std::size_t(0), planes.size(), [&](std::size_t i) { allocatePlane(*planes[i], n, fill); });
+}
+template <class T>
+void allocatePlanes(std::initializer_list<std::vector<T>*> planes, std::size_t n, const T& fill = T()) {
+    allocatePlanes(std::vector<std::vector<T>*>(planes), n, fill);
+}
+
+}  // namespace celray

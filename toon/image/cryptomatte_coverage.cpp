@@ -1,0 +1,200 @@
+// The Cryptomatte layers: each pixel's names ranked by coverage (cryptomatte.hpp says how coverage
+// is weighed), written as (id, coverage) pairs.
+#include "toon/image/cryptomatte.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "toon/base/fresh_memory.hpp"
+
+namespace celray {
+
+namespace {
+
+// One name's weight in one pixel: a sample count (the pixel box) or a sum of filter weights.
+template <class Weight>
+struct NameWeight {
+    std::uint32_t name;
+    Weight weight;
+};
+
+// The layers' planes and what is needed to fill one pixel of them.
+class RankWriter {
+public:
+    RankWriter(ChannelImage& image, std::size_t firstPlane, const std::vector<std::string>& names, int levels)
+        : ids_(names.size()), idBits_(names.size()), levels_(std::size_t(levels)) {
+        for (std::size_t i = 0; i < names.size(); ++i) {
+            ids_[i] = cryptomatteId(names[i]);
+            std::memcpy(&idBits_[i], &ids_[i], sizeof(float));
+        }
+        // Taken once every plane is added (adding moves the planes' vector).
+        for (std::size_t c = firstPlane; c < image.planes.size(); ++c) planes_.push_back(image.planes[c].data());
+    }
+
+    // Sorts `weights` (heaviest first, equal weights by id bits) and writes the first `levels` of
+    // them to pixel p, coverage = coverage(weight).
+    template <class Weight, class Coverage>
+    void write(std::vector<NameWeight<Weight>>& weights, std::size_t p, const Coverage& coverage) const {
+        std::sort(weights.begin(), weights.end(), [&](const NameWeight<Weight>& a, const NameWeight<Weight>& b) {
+            return a.weight != b.weight ? a.weight > b.weight : idBits_[a.name] < idBits_[b.name];
+        });
+        const std::size_t ranked = std::min(weights.size(), levels_);
+        for (std::size_t rank = 0; rank < ranked; ++rank) {
+            planes_[2 * rank][p] = ids_[weights[rank].name];
+            planes_[2 * rank + 1][p] = coverage(weights[rank].weight);
+        }
+    }
+    // The one name of a pixel whose every sample saw it: coverage 1 without sorting.
+    void writeSole(std::uint32_t name, std::size_t p, float coverage) const {
+        planes_[0][p] = ids_[name];
+        planes_[1][p] = coverage;
+    }
+
+private:
+    std::vector<float> ids_;
+    std::vector<std::uint32_t> idBits_;
+    std::vector<float*> planes_;
+    std::size_t levels_;
+};
+
+// Adds `weight` to the entry of `name` (the background is not ranked; a pixel has a handful of names,
+// so a linear search beats any map).
+template <class Weight>
+void addWeight(std::vector<NameWeight<Weight>>& weights, std::uint32_t name, Weight weight) {
+    if (name == kNoCryptomatteName) return;
+    for (NameWeight<Weight>& entry : weights)
+        if (entry.name == name) {
+            entry.weight += weight;
+            return;
+        }
+    weights.push_back({name, weight});
+}
+
+class NameOf {
+public:
+    explicit NameOf(const CryptomatteSamples& s) : keys_(s.keys), table_(s.nameOfKey) {}
+    std::uint32_t operator()(std::size_t sample) const {
+        const std::uint32_t key = keys_[sample];
+        return table_ == nullptr || key == kNoCryptomatteName ? key : table_[key];
+    }
+
+private:
+    const std::uint32_t* keys_;
+    const std::uint32_t* table_;
+};
+
+// Runs rankRow(y, scratch) over every row, in parallel; each worker keeps one scratch list.
+template <class Weight, class RankRow>
+void forEachRow(int height, const RankRow& rankRow) {
+    tbb::parallel_for(tbb::blocked_range<int>(0, height, 4), [&](const tbb::blocked_range<int>& rows) {
+        std::vector<NameWeight<Weight>> scratch;
+        for (int y = rows.begin(); y != rows.end(); ++y) rankRow(y, scratch);
+    });
+}
+
+// The pixel box: each of the pixel's own s^2 samples weighs 1/s^2.
+void rankPixelBox(const CryptomatteSamples& samples, const RankWriter& writer) {
+    const std::size_t perPixel = std::size_t(samples.samples) * std::size_t(samples.samples);
+    const std::size_t width = std::size_t(samples.width);
+    const float weight = 1.0f / float(perPixel);
+    const NameOf nameOf(samples);
+    forEachRow<int>(samples.height, [&](int y, std::vector<NameWeight<int>>& counts) {
+        for (std::size_t p = std::size_t(y) * width; p < std::size_t(y + 1) * width; ++p) {
+            const std::size_t first = p * perPixel;
+            const std::uint32_t firstName = nameOf(first);
+            std::size_t same = 1;
+            while (same < perPixel && nameOf(first + same) == firstName) ++same;
+            if (same == perPixel) {  // one name throughout (most pixels): nothing to sort
+                if (firstName != kNoCryptomatteName) writer.writeSole(firstName, p, float(int(perPixel)) * weight);
+                continue;
+            }
+            counts.clear();
+            for (std::size_t k = first; k < first + perPixel; ++k) addWeight(counts, nameOf(k), 1);
+            writer.write(counts, p, [&](int count) { return float(count) * weight; });
+        }
+    });
+}
+
+// A filter wider than the pixel, separable as resolveFilter applies it: sample (X, Y) of the
+// supersampled frame weighs taps[X - startX] * taps[Y - startY] for the pixel whose footprint
+// starts at (startX, startY), and the weights are normalised over the samples inside the frame.
+void rankFiltered(const CryptomatteSamples& samples, const FilterTaps& taps, const RankWriter& writer) {
+    const int s = samples.samples;
+    const int sampleWidth = samples.width * s, sampleHeight = samples.height * s;
+    const std::size_t perPixel = std::size_t(s) * std::size_t(s);
+    // Where sample column X and sample row Y put a sample in the per-pixel layout of the keys.
+    std::vector<std::size_t> columnOffset(static_cast<std::size_t>(sampleWidth)), rowOffset(static_cast<std::size_t>(sampleHeight));
+    for (int x = 0; x < sampleWidth; ++x) columnOffset[std::size_t(x)] = std::size_t(x / s) * perPixel + std::size_t(x % s);
+    for (int y = 0; y < sampleHeight; ++y)
+        rowOffset[std::size_t(y)] = std::size_t(y / s) * std::size_t(samples.width) * perPixel + std::size_t(y % s) * std::size_t(s);
+    const int count = int(taps.weights.size());
+    const NameOf nameOf(samples);
+    forEachRow<double>(samples.height, [&](int y, std::vector<NameWeight<double>>& weights) {
+        const int startY = y * s + taps.first;
+        const int rowBegin = std::max(0, -startY), rowEnd = std::min(count, sampleHeight - startY);
+        double totalY = 0.0;
+        for (int j = rowBegin; j < rowEnd; ++j) totalY += double(taps.weights[std::size_t(j)]);
+        for (int x = 0; x < samples.width; ++x) {
+            const int startX = x * s + taps.first;
+            const int columnBegin = std::max(0, -startX), columnEnd = std::min(count, sampleWidth - startX);
+            double totalX = 0.0;
+            for (int i = columnBegin; i < columnEnd; ++i) totalX += double(taps.weights[std::size_t(i)]);
+            weights.clear();
+            for (int j = rowBegin; j < rowEnd; ++j) {
+                const std::size_t row = rowOffset[std::size_t(startY + j)];
+                const double weightY = double(taps.weights[std::size_t(j)]);
+                // Runs of one name along the row add their horizontal weights before the search.
+                std::uint32_t runName = nameOf(row + columnOffset[std::size_t(startX + columnBegin)]);
+                double run = 0.0;
+                for (int i = columnBegin; i < columnEnd; ++i) {
+                    const std::uint32_t name = nameOf(row + columnOffset[std::size_t(startX + i)]);
+                    if (name != runName) {
+                        addWeight(weights, runName, run * weightY);
+                        runName = name;
+                        run = 0.0;
+                    }
+                    run += double(taps.weights[std::size_t(i)]);
+                }
+                addWeight(weights, runName, run * weightY);
+            }
+            const double total = totalX * totalY;  // > 0: every filter weighs the pixel's own samples
+            writer.write(weights, std::size_t(y) * std::size_t(samples.width) + std::size_t(x),
+                         [&](double weight) { return float(weight / total); });
+        }
+    });
+}
+
+}  // namespace
+
+void addCryptomatte(ChannelImage& image, const std::string& typeName, const std::vector<std::string>& names,
+                    const CryptomatteSamples& samples, const FilterTaps* filter, int levels) {
+    const int layers = levels / 2;
+    static const char* const kChannels[4] = {"R", "G", "B", "A"};
+    const std::size_t first = image.planes.size();
+    // The planes allocated side by side (fresh pages are most of their cost), then added in order.
+    std::vector<std::vector<float>> planes(std::size_t(layers) * 4);
+    std::vector<std::vector<float>*> fresh;
+    for (std::vector<float>& plane : planes) fresh.push_back(&plane);
+    allocatePlanes(fresh, std::size_t(image.width) * std::size_t(image.height));
+    for (int layer = 0; layer < layers; ++layer) {
+        char suffix[12];
+        std::snprintf(suffix, sizeof suffix, "%02d", layer);
+        for (int c = 0; c < 4; ++c) image.add(typeName + suffix + "." + kChannels[c], std::move(planes[std::size_t(layer) * 4 + std::size_t(c)]));
+    }
+    const RankWriter writer(image, first, names, levels);
+    if (filter)
+        rankFiltered(samples, *filter, writer);
+    else
+        rankPixelBox(samples, writer);
+    const std::string prefix = "cryptomatte/" + cryptomatteKey(typeName) + "/";
+    image.attributes.emplace_back(prefix + "name", typeName);
+    image.attributes.emplace_back(prefix + "hash", "MurmurHash3_32");
+    image.attributes.emplace_back(prefix + "conversion", "uint32_to_float32");
+    image.attributes.emplace_back(prefix + "manifest", cryptomatteManifest(names));
+}
+
+}  // namespace celray
