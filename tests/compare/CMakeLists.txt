@@ -9,3 +9,5 @@ celray_test(obj_file_compare_test SOURCES obj_file_compare_test.cpp LIBS celray_
 celray_test(textured_box_test SOURCES textured_box_test.cpp LIBS celray_compare celray_raster)
 # Every toon preset (the general model's toon_model.frag included) on every bundled scene.
 celray_test(presets_compare_test SOURCES presets_compare_test.cpp LIBS celray_compare)
+# The key light's intensity and spot cone on both back ends (issue 12).
+celray_test(key_light_test SOURCES key_light_test.cpp LIBS celray_compare celray_raster celray_scene)

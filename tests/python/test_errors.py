@@ -41,6 +41,15 @@ class Errors(ScratchTestCase):
         self.assertCelrayError("Camera: eye: expected 3 numbers, got (1, 2)", celray.Camera, eye=(1, 2))
         self.assertEqual(len(scene.objects), 0)  # nothing half-added
 
+    def test_light_intensity(self):
+        light = celray.Light()
+        self.assertEqual(light.intensity, 1.0)  # the seed's light
+        light.intensity = 0.5
+        self.assertEqual(light.intensity, 0.5)
+        self.assertCelrayError("Light: intensity must be finite and not negative", setattr, light, "intensity", -1.0)
+        self.assertCelrayError("Light: intensity must be finite and not negative", setattr, light, "intensity", float("nan"))
+        self.assertEqual(light.intensity, 0.5)
+
     def test_nan_and_inf(self):
         scene = celray.Scene()
         positions, triangles = QUAD

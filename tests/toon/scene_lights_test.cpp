@@ -2,8 +2,11 @@
 // others fill lights) and the strict reader's one-line errors.
 #include <gtest/gtest.h>
 
+#include "tests/support/test_support.hpp"
 #include <celray/error.hpp>
+#include <celray/procedural_meshes.hpp>
 #include <celray/scene_file.hpp>
+#include <celray/scene_validation.hpp>
 
 using namespace celray;
 
@@ -64,6 +67,65 @@ TEST(SceneLights, OneLightInTheListIsTheSeedsLight) {
     const Scene s = parse(R"([{"type": "point", "position": [3, 4, 5]}])");
     EXPECT_EQ(s.light.position, Light{}.position);
     EXPECT_TRUE(s.fillLights.empty());
+}
+
+TEST(SceneLights, TheKeyLightMayBeASpotOfAnyIntensity) {
+    const Scene s = parse(R"([{"type": "spot", "position": [0, 4, 0], "direction": [0, -2, 0], "intensity": 2.5,
+                               "innerAngle": 12, "outerAngle": 24, "shadows": true},
+                              {"type": "point", "position": [1, 2, 3], "intensity": 0.5}])");
+    EXPECT_EQ(s.light.position, glm::vec4(0, 4, 0, 1));
+    EXPECT_FLOAT_EQ(s.light.intensity, 2.5f);
+    ASSERT_TRUE(s.light.spot.has_value());
+    EXPECT_EQ(s.light.spot->direction, glm::vec3(0, -2, 0));
+    EXPECT_FLOAT_EQ(s.light.spot->innerAngle, 12.0f);
+    EXPECT_FLOAT_EQ(s.light.spot->outerAngle, 24.0f);
+    EXPECT_EQ(s.light.shadows, std::optional<bool>(true));
+    ASSERT_EQ(s.fillLights.size(), 1u);
+    EXPECT_FLOAT_EQ(s.fillLights[0].intensity, 0.5f);
+    // A point or directional key of another intensity has no cone.
+    const Scene dim = parse(R"([{"type": "directional", "direction": [0, -1, 0], "intensity": 0.25}])");
+    EXPECT_EQ(dim.light.position, glm::vec4(0, 1, 0, 0));
+    EXPECT_FLOAT_EQ(dim.light.intensity, 0.25f);
+    EXPECT_FALSE(dim.light.spot.has_value());
+    // Without intensity or cone the key is the seed's light exactly.
+    const Scene seed = parse(R"([{"type": "point", "position": [3, 4, 5]}])");
+    EXPECT_EQ(seed.light.intensity, 1.0f);
+    EXPECT_FALSE(seed.light.spot.has_value());
+}
+
+TEST(SceneLights, BadKeyLightValuesAreOneLineErrors) {
+    expectError(R"([{"type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0], "intensity": -0.5}])",
+                "lights[0].intensity: must not be negative");
+    expectError(R"([{"type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0], "innerAngle": 30, "outerAngle": 30}])",
+                "lights[0].outerAngle: need 0 <= innerAngle < outerAngle <= 90");
+    expectError(R"([{"type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0], "outerAngle": 100}])",
+                "lights[0].outerAngle: need 0 <= innerAngle < outerAngle <= 90");
+    expectError(R"([{"type": "spot", "position": [0, 4, 0], "direction": [0, 0, 0]}])", "lights[0].direction: must not be the zero vector");
+    // A scene built in code gets the same limits from validateScene.
+    const Scene scene = celray::testing::sceneWithMesh(makeSphere(glm::vec3(0.0f), 1.0f, 16, 8), 32, 32);
+    const auto invalid = [&](const Light& light) {
+        Scene s = scene;
+        s.light = light;
+        try {
+            validateScene(s);
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    Light light = scene.light;
+    light.intensity = -1.0f;
+    EXPECT_NE(invalid(light).find("light: intensity must be finite and not negative"), std::string::npos) << invalid(light);
+    light.intensity = 2.0f;
+    light.spot = LightCone{glm::vec3(0, -1, 0), 40.0f, 20.0f};
+    EXPECT_NE(invalid(light).find("light: the spot needs 0 <= innerAngle < outerAngle <= 90"), std::string::npos) << invalid(light);
+    light.spot = LightCone{glm::vec3(0.0f), 10.0f, 20.0f};
+    EXPECT_NE(invalid(light).find("not the zero vector"), std::string::npos) << invalid(light);
+    light.spot = LightCone{glm::vec3(0, -1, 0), 10.0f, 20.0f};
+    light.position.w = 0.0f;
+    EXPECT_NE(invalid(light).find("a spot light needs a position"), std::string::npos) << invalid(light);
+    light.position.w = 1.0f;
+    EXPECT_EQ(invalid(light), "");
 }
 
 TEST(SceneLights, StrictErrors) {

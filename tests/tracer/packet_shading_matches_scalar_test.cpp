@@ -38,11 +38,23 @@ Material randomMaterial(std::mt19937& rng) {
     return m;
 }
 
-Fixture makeFixture(std::mt19937& rng, LightingMode lighting, float lightW, bool slots = false, const char* preset = "seed") {
+// How the key light scales the band intensity (key_light.hpp): not at all (the seed's light), by
+// its intensity, or by its intensity and a spot cone.
+enum class Key { Seed, Intensity, Spot };
+
+Fixture makeFixture(std::mt19937& rng, LightingMode lighting, float lightW, bool slots = false, const char* preset = "seed",
+                    Key key = Key::Seed) {
     std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
     Fixture f;
     f.constants.view = glm::lookAt(glm::vec3(unit(rng), 2.0f, 5.0f), glm::vec3(0.0f), glm::vec3(0, 1, 0));
-    f.constants.lightView = f.constants.view * glm::vec4(3.0f * unit(rng), 4.0f, 5.0f, lightW);
+    Light light;
+    light.position = glm::vec4(3.0f * unit(rng), 4.0f, 5.0f, lightW);
+    f.constants.lightView = f.constants.view * light.position;
+    if (key != Key::Seed) light.intensity = 1.4f;
+    // A cone about the direction to the origin, narrow enough that the random points fall inside,
+    // in its falloff and outside it.
+    if (key == Key::Spot) light.spot = LightCone{-glm::vec3(light.position), 10.0f, 35.0f};
+    f.constants.key = keyLightInView(light, f.constants.view);
     f.constants.toon = presetByName(preset);
     f.constants.toon.lighting = lighting;
     // As makeShadingContext: the lane kernels read only the N.V line's cutoff.
@@ -122,13 +134,13 @@ ToonSample reference(const Fixture& f, const Lanes& l, int i, bool shadowed, Hit
     hit.positionView = glm::vec3(f.constants.view * glm::vec4(world, 1.0f));
     hit.lightView = f.constants.lightView;
     hit.shadowed = shadowed;
-    return shadeToon(hit, triangleMaterial(object, l.primitive[i]), f.constants.toon, f.constants.lightColor);
+    return shadeToon(hit, triangleMaterial(object, l.primitive[i]), f.constants.toon, f.constants.lightColor, f.constants.key);
 }
 
 void expectPacketMatchesScalar(int variant, LightingMode lighting, float lightW, bool shared, unsigned seed, bool slots = false,
-                               const char* preset = "seed") {
+                               const char* preset = "seed", Key key = Key::Seed) {
     std::mt19937 rng(seed);
-    const Fixture f = makeFixture(rng, lighting, lightW, slots, preset);
+    const Fixture f = makeFixture(rng, lighting, lightW, slots, preset, key);
     for (int round = 0; round < 50; ++round) {
         Lanes l = randomLanes(rng, shared);
         // Every other round of a shared packet keeps to slot 0: the one-material broadcast of a slotted object.
@@ -182,6 +194,18 @@ TEST(PacketShading, GeneralPresetsAreTheScalarModelBitForBit) {
         for (const char* preset : {"cel", "soft"}) {
             expectPacketMatchesScalar(v, LightingMode::Point, 1.0f, false, 6, false, preset);
             expectPacketMatchesScalar(v, LightingMode::Seed, 1.0f, true, 7, false, preset);
+        }
+}
+
+// A key light of another intensity, and a spot key, scale every lane's intensity as the scalar
+// shader does, for the seed's colour kernel and the general model alike.
+TEST(PacketShading, AScalingKeyLightIsTheScalarShaderBitForBit) {
+    for (int v = 0; v < int(shadingVariants().size()); ++v)
+        for (const char* preset : {"seed", "point", "cel"}) {
+            expectPacketMatchesScalar(v, LightingMode::Point, 1.0f, false, 21, false, preset, Key::Intensity);
+            expectPacketMatchesScalar(v, LightingMode::Point, 1.0f, true, 22, false, preset, Key::Spot);
+            expectPacketMatchesScalar(v, LightingMode::Seed, 1.0f, false, 23, false, preset, Key::Spot);
+            expectPacketMatchesScalar(v, LightingMode::Point, 0.0f, true, 24, false, preset, Key::Intensity);
         }
 }
 

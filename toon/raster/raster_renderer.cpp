@@ -9,6 +9,7 @@
 #include "toon/image/framebuffer.hpp"
 #include "toon/raster/embedded_shaders.hpp"
 #include "toon/raster/fill_light_uniforms.hpp"
+#include "toon/raster/key_light_uniforms.hpp"
 #include "toon/raster/gl_textures.hpp"
 #include "toon/raster/headless_context.hpp"
 #include "toon/raster/render_target.hpp"
@@ -164,6 +165,7 @@ struct RasterRenderer::Impl {
         u.set("pointLighting", toon.lighting == LightingMode::Point ? 1 : 0);
         u.set("silhouetteThreshold", silhouetteCutoff(toon));  // -1 when the N.V line is off
         forEachFillLightUniform(scene, [&](const std::string& name, const auto& value) { u.set(name.c_str(), value); });
+        forEachKeyLightUniform(scene, [&](const std::string& name, const auto& value) { u.set(name.c_str(), value); });
         setToonModelUniforms(u, toon);
     }
 
@@ -233,7 +235,7 @@ RasterRenderer::RasterRenderer(const Scene& scene, const RasterOptions& options)
     const GlFunctions& gl = s.gl();
 
     start = std::chrono::steady_clock::now();
-    const ShaderPair shaders = options.shaderFolder.empty() ? builtinShaders(scene.toon, !scene.fillLights.empty()) : loadShaderFolder(options.shaderFolder);
+    const ShaderPair shaders = options.shaderFolder.empty() ? builtinShaders(scene.toon, !scene.fillLights.empty() || keyLightScales(scene.light)) : loadShaderFolder(options.shaderFolder);
     s.colorProgram = std::make_unique<ShaderProgram>(gl, shaders.vertex, shaders.fragment);
     s.setup.colorProgram = s.colorProgram->name();
     if (options.probe) {

@@ -24,13 +24,14 @@ bool isSeedShading(const ToonPreset& preset) {
     return !preset.model.enabled && preset.lighting == LightingMode::Seed && preset.silhouetteLine && fieldsEqual(kToonFields, preset, seed);
 }
 
-ShaderPair builtinShaders(const ToonPreset& preset, bool fillLights) {
+ShaderPair builtinShaders(const ToonPreset& preset, bool beyondSeedLight) {
     ShaderPair pair;
     pair.vertex = {"built-in phong.vert", embedded::phong_vert};
-    // The seed's phong.frag has one light; fill lights need the preset program's arrays.
+    // The seed's phong.frag has one light as the seed draws it; fill lights and a scaling key light
+    // need the preset program's uniforms.
     if (preset.model.enabled)
         pair.fragment = {"built-in toon_model.frag", embedded::toon_model_frag};
-    else if (isSeedShading(preset) && !fillLights)
+    else if (isSeedShading(preset) && !beyondSeedLight)
         pair.fragment = {"built-in phong.frag", embedded::phong_frag};
     else
         pair.fragment = {"built-in toon_preset.frag", embedded::toon_preset_frag};

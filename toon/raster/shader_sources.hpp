@@ -23,8 +23,9 @@ struct ShaderPair {
 // True when the preset's numbers and lighting mode are exactly the seed shader's literals.
 bool isSeedShading(const ToonPreset& preset);
 
-// fillLights: the scene has lights beyond the key (the seed's phong.frag draws one light only).
-ShaderPair builtinShaders(const ToonPreset& preset, bool fillLights = false);
+// beyondSeedLight: the scene has lights beyond the key, or a key whose intensity or cone scales the
+// band intensity (the seed's phong.frag draws its one light only).
+ShaderPair builtinShaders(const ToonPreset& preset, bool beyondSeedLight = false);
 
 // The fragment shader of textured draws (with textured.vert): textured.frag, or toon_model.frag
 // with TEXTURED defined when the general model is on.

@@ -85,15 +85,12 @@ void readLights(const ObjectReader& top, Scene& scene) {
     if (key == entries.size()) top.fail("lights", "every light says \"key\": false; one light must drive the bands");
 
     const Entry& k = entries[key];
-    const ObjectReader keyReader(list[key], paths[key], top.source());
-    // The key light is the seed's `light`: its cone and intensity would scale the band intensity,
-    // which the seed's code path does not do yet.
-    if (k.light.type == LightType::Spot)
-        keyReader.fail(paths[key] + ".type", "the key light cannot be a spot yet (make it point or directional, or another light the key)");
-    if (k.light.intensity != 1.0f)
-        keyReader.fail(paths[key] + ".intensity", "the key light's intensity must be 1 (its colour and the bands set its look)");
+    // The key light is the seed's `light`; its intensity and a spot's cone scale the band intensity
+    // (toon/shading/key_light.hpp), and at intensity 1 without a cone it draws what `light` draws.
     scene.light.position = k.light.type == LightType::Directional ? glm::vec4(-glm::normalize(k.light.direction), 0.0f)
                                                                   : glm::vec4(k.light.position, 1.0f);
+    scene.light.intensity = k.light.intensity;
+    if (k.light.type == LightType::Spot) scene.light.spot = LightCone{k.light.direction, k.light.innerAngle, k.light.outerAngle};
     scene.light.color = k.light.color;
     scene.light.ambientStrength = k.ambientStrength;
     scene.light.shadows = k.light.shadows;

@@ -210,6 +210,21 @@ void validateFillLights(const Scene& scene) {
     }
 }
 
+// The key light's intensity and cone (a scene file's "lights" reader names the entry; a scene
+// built in code gets the same limits here).
+void validateKeyLight(const Light& light, const std::string& source) {
+    if (!(std::isfinite(light.intensity) && light.intensity >= 0.0f))
+        throw fileError(source, "light: intensity must be finite and not negative");
+    if (!light.spot) return;
+    const LightCone& cone = *light.spot;
+    if (light.position.w != 1.0f) throw fileError(source, "light: a spot light needs a position (w = 1), not a direction");
+    const glm::vec3& d = cone.direction;
+    if (!(std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.z) && glm::dot(d, d) > 0.0f))
+        throw fileError(source, "light: the spot's direction must be finite and not the zero vector");
+    if (!(cone.innerAngle >= 0.0f && cone.innerAngle < cone.outerAngle && cone.outerAngle <= 90.0f))
+        throw fileError(source, "light: the spot needs 0 <= innerAngle < outerAngle <= 90 (degrees)");
+}
+
 void validateScene(const Scene& scene) {
     validateImageSettings(scene.image, scene.source);
     validateCamera(scene.camera, scene.source);
@@ -220,6 +235,7 @@ void validateScene(const Scene& scene) {
         if (!std::isfinite(light[c])) throw fileError(scene.source, "light: position must be finite");
     if (light.w != 0.0f && light.w != 1.0f)
         throw fileError(scene.source, "light: position w must be 1 (a point) or 0 (a direction)");
+    validateKeyLight(scene.light, scene.source);
     validateExtent(scene);
     validateMaterialSlots(scene);
     validateFillLights(scene);

@@ -30,6 +30,10 @@ float glslSmoothstep(float edge0, float edge1, float x) {
     return t * t * (3.0f - 2.0f * t);
 }
 
+float spotConeWeight(const glm::vec3& towards, const glm::vec3& direction, float cosOuter, float cosInner) {
+    return glslSmoothstep(cosOuter, cosInner, -glm::dot(towards, direction));
+}
+
 float fillLightWeight(const FillLightView& light, const glm::vec3& normalView, const glm::vec3& positionView, float bandThreshold) {
     glm::vec3 towards = -light.direction;
     if (light.type != LightType::Directional) {
@@ -39,7 +43,7 @@ float fillLightWeight(const FillLightView& light, const glm::vec3& normalView, c
         towards = d / std::sqrt(len2);
     }
     float weight = glslSmoothstep(bandThreshold, bandThreshold + kFillStepWidth, glm::dot(normalView, towards));
-    if (light.type == LightType::Spot) weight *= glslSmoothstep(light.cosOuter, light.cosInner, -glm::dot(towards, light.direction));
+    if (light.type == LightType::Spot) weight *= spotConeWeight(towards, light.direction, light.cosOuter, light.cosInner);
     return weight;
 }
 

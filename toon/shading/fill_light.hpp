@@ -35,6 +35,11 @@ FillLightView fillLightInView(const FillLight& light, const glm::mat4& view);
 // GLSL's smoothstep: t = clamp((x - e0) / (e1 - e0), 0, 1), t * t * (3 - 2 * t).
 float glslSmoothstep(float edge0, float edge1, float x);
 
+// A spot's cone for a point whose unit direction towards the light is `towards`, `direction` the
+// spot's unit axis (the way the light travels): smoothstep(cosOuter, cosInner, -dot(towards,
+// direction)). The key light's cone (key_light.hpp) is this same function.
+float spotConeWeight(const glm::vec3& towards, const glm::vec3& direction, float cosOuter, float cosInner);
+
 // step * cone for a point at positionView with unit normal normalView (0 where the light does not
 // reach it); bandThreshold is the preset's.
 float fillLightWeight(const FillLightView& light, const glm::vec3& normalView, const glm::vec3& positionView, float bandThreshold);

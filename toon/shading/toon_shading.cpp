@@ -34,12 +34,14 @@ ToonBand bandOf(float intensity, const ToonPreset& preset) {
     return ToonBand::Low;
 }
 
-ToonSample shadeToon(const HitRecord& hit, const Material& material, const ToonPreset& preset, const glm::vec3& lightColor) {
-    if (preset.model.enabled) return shadeToonModel(hit, material, preset, lightColor);
+ToonSample shadeToon(const HitRecord& hit, const Material& material, const ToonPreset& preset, const glm::vec3& lightColor,
+                     const KeyLightView& key) {
+    if (preset.model.enabled) return shadeToonModel(hit, material, preset, lightColor, key);
     ToonSample out;
     const glm::vec3 normal = safeNormalize(hit.normalView);
     const glm::vec3 lightDir = lightDirectionView(hit.lightView, hit.positionView, preset.lighting);
     float intensity = std::fmax(0.0f, glm::dot(normal, lightDir));
+    if (key.scales) intensity = keyLightIntensity(key, intensity, hit.positionView);
     if (hit.shadowed) intensity = 0.0f;
 
     glm::vec3 color = material.ambientColor + material.diffuseColor * intensity;
@@ -62,11 +64,13 @@ ToonSample shadeToon(const HitRecord& hit, const Material& material, const ToonP
     return out;
 }
 
-ToonSample shadeToonModel(const HitRecord& hit, const Material& material, const ToonPreset& preset, const glm::vec3& lightColor) {
+ToonSample shadeToonModel(const HitRecord& hit, const Material& material, const ToonPreset& preset, const glm::vec3& lightColor,
+                          const KeyLightView& key) {
     ToonSample out;
     const glm::vec3 normal = safeNormalize(hit.normalView);
     const glm::vec3 lightDir = lightDirectionView(hit.lightView, hit.positionView, preset.lighting);
     float intensity = std::fmax(0.0f, glm::dot(normal, lightDir));
+    if (key.scales) intensity = keyLightIntensity(key, intensity, hit.positionView);
     if (hit.shadowed) intensity = 0.0f;
     const glm::vec3 viewDir = safeNormalize(-hit.positionView);
     const float facing = std::fmax(0.0f, glm::dot(normal, viewDir));

@@ -4,6 +4,7 @@
 #include <glm/glm.hpp>
 
 #include "toon/shading/hit_record.hpp"
+#include "toon/shading/key_light.hpp"
 #include <celray/material.hpp>
 #include <celray/toon_preset.hpp>
 
@@ -13,7 +14,7 @@ enum class ToonBand : unsigned char { Low = 0, Mid = 1, Highlight = 2 };
 
 struct ToonSample {
     glm::vec3 color{0.0f};  // unclamped linear output, as fragColor.rgb before the framebuffer clamps it
-    float intensity = 0.0f; // max(0, N.L), zero when shadowed
+    float intensity = 0.0f; // max(0, N.L) (times the key light's intensity and cone), zero when shadowed
     float facing = 0.0f;    // max(0, N.V), the silhouette test's value
     ToonBand band = ToonBand::Low;
     bool silhouette = false;
@@ -25,12 +26,14 @@ glm::vec3 lightDirectionView(const glm::vec4& lightView, const glm::vec3& positi
 
 ToonBand bandOf(float intensity, const ToonPreset& preset);
 
-// With the preset's general model on this is shadeToonModel(); lightColor is read by it only.
+// With the preset's general model on this is shadeToonModel(); lightColor is read by it only. The
+// key light's intensity and cone scale the band intensity (key_light.hpp); the default is the seed's.
 ToonSample shadeToon(const HitRecord& hit, const Material& material, const ToonPreset& preset,
-                     const glm::vec3& lightColor = glm::vec3(1.0f));
+                     const glm::vec3& lightColor = glm::vec3(1.0f), const KeyLightView& key = {});
 
 // The general model (toon_model.hpp) after the same light, normal and N.V computation as the seed.
-ToonSample shadeToonModel(const HitRecord& hit, const Material& material, const ToonPreset& preset, const glm::vec3& lightColor);
+ToonSample shadeToonModel(const HitRecord& hit, const Material& material, const ToonPreset& preset, const glm::vec3& lightColor,
+                          const KeyLightView& key = {});
 
 // The framebuffer's conversion of one channel: clamp to [0,1], scale to 255, round to nearest.
 unsigned char quantizeUnorm8(float value);

@@ -44,6 +44,9 @@ struct ShadingConstants {
     glm::vec4 lightView{0.0f};  // view * light position
     ToonPreset toon;            // its lighting mode picks the light direction rule
     glm::vec3 lightColor{1.0f};  // read by the general toon model only (ToonPreset::model)
+    // The key light's intensity and cone (key_light.hpp); when it scales, shadeSurface applies it
+    // to each hit lane's intensity with the scalar function after the vector kernel.
+    KeyLightView key;
 };
 
 // Views of 16 lanes of traversal results. hit[lane] is nonzero where the lane carries a ray that
@@ -63,7 +66,7 @@ struct PacketSurface {
     alignas(64) float viewX[kShadeLanes], viewY[kShadeLanes], viewZ[kShadeLanes];        // fragPosition
     alignas(64) float worldX[kShadeLanes], worldY[kShadeLanes], worldZ[kShadeLanes];
     alignas(64) float lightX[kShadeLanes], lightY[kShadeLanes], lightZ[kShadeLanes];     // unit light direction, view space
-    alignas(64) float intensity[kShadeLanes];  // max(0, N.L) before the shadow test
+    alignas(64) float intensity[kShadeLanes];  // max(0, N.L) (times the key's intensity and cone) before the shadow test
     alignas(64) float facing[kShadeLanes];     // max(0, N.V)
     alignas(64) int silhouette[kShadeLanes];
     // The lane's material, gathered once.

@@ -158,6 +158,7 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
     c.constants.lightView = view * scene.light.position;
     c.constants.toon = scene.toon;
     c.constants.lightColor = scene.light.color;
+    c.constants.key = keyLightInView(scene.light, view);
     loadToonRamp(c.constants.toon.model);  // the general model's ramp file, read once per render
     c.constants.toon.silhouetteThreshold = silhouetteCutoff(scene.toon);  // the lane kernels read only the cutoff
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {

@@ -2,6 +2,7 @@
 // Each wraps the public C++ struct itself (no copy of its fields), so what Python sets is exactly
 // what the C++ API and a scene file would set; keyword names are the scene file's keys in
 // snake_case, without the seed's "Color" suffixes on materials.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -171,6 +172,13 @@ position is world space; directional=True makes it a direction (w = 0) instead o
         [](Light& l, bool directional) { l.position.w = directional ? 0.0f : 1.0f; }, "True: position is a direction (w = 0).");
     vec3Property<Light>(light, "color", &Light::color, "Light: color", "The seed's lightColor (3 floats).");
     light.def_readwrite("ambient_strength", &Light::ambientStrength, "The seed's ambientStrength.");
+    light.def_property(
+        "intensity", [](const Light& l) { return l.intensity; },
+        [](Light& l, float intensity) {
+            if (!(std::isfinite(intensity) && intensity >= 0.0f)) throw Error("Light: intensity must be finite and not negative");
+            l.intensity = intensity;
+        },
+        "Scales the band intensity the toon shading reads: I = max(0, N.L) * intensity (1, the default, is the seed's light).");
     light.def("__repr__", [](const Light& l) {
         return "celray.Light(position=" + vecText(glm::vec3(l.position)) + ", directional=" + (l.position.w == 0.0f ? "True" : "False") +
                ", color=" + vecText(l.color) + ", ambient_strength=" + py::repr(py::float_(l.ambientStrength)).cast<std::string>() + ")";

@@ -1,8 +1,9 @@
 #pragma once
 // The lights of a scene beyond the seed's one `light`: the scene file's "lights" list. The key
-// light (the one that drives the toon bands) stays Scene::light, drawn by the seed's code path
-// unchanged; every other light is a FillLight, which adds a term of its own after the key light's
-// toon colour (toon/shading/fill_light.hpp has the rule).
+// light (the one that drives the toon bands) stays Scene::light, drawn by the seed's code path, its
+// intensity and a spot's cone scaling the band intensity (toon/shading/key_light.hpp); every other
+// light is a FillLight, which adds a term of its own after the key light's toon colour
+// (toon/shading/fill_light.hpp has the rule).
 #include <optional>
 
 #include <glm/glm.hpp>

@@ -28,6 +28,27 @@ uniform float midScale;
 uniform float lowScale;
 uniform int pointLighting;  // 1: L = normalize(light - P) for a point light (w = 1)
 
+// The key light's intensity and cone (toon/shading/key_light.hpp has the rule this mirrors), view
+// space; keyScales 0 (the seed's light, and GL's default) leaves the intensity as it is.
+uniform int keyScales;
+uniform float keyIntensity;
+uniform int keyIsSpot;
+uniform vec3 keySpotPosition;
+uniform vec3 keySpotDirection;  // unit, the way the light travels
+uniform float keyCosInner;
+uniform float keyCosOuter;
+
+float keyLightIntensity(float intensity) {
+    float scaled = intensity * keyIntensity;
+    if (keyIsSpot != 0) {
+        vec3 d = keySpotPosition - fragPosition;
+        float len2 = dot(d, d);
+        if (!(len2 > 0.0)) return 0.0;
+        scaled *= smoothstep(keyCosOuter, keyCosInner, -dot(d / sqrt(len2), keySpotDirection));
+    }
+    return scaled;
+}
+
 // The lights beyond the key (toon/shading/fill_light.hpp has the rule this mirrors), view space.
 const int kMaxFillLights = 7;
 uniform int fillLightCount;
@@ -64,6 +85,7 @@ void main() {
     vec3 lightDir = normalize(vec3(lightVSPosition));
     if (pointLighting != 0 && lightVSPosition.w != 0.0) {lightDir = normalize(vec3(lightVSPosition) - fragPosition);}
     float intensidad = max(0.0, dot(normalize(fragNormal), lightDir));
+    if (keyScales != 0) {intensidad = keyLightIntensity(intensidad);}
     calcularColor(intensidad);
     vec3 aux=vec3(color);
     vec3 viewDir = normalize(-fragPosition);

@@ -43,6 +43,27 @@ uniform float rimWidth;
 uniform vec3 rimColor;
 uniform int rimLitSideOnly;
 
+// The key light's intensity and cone (toon/shading/key_light.hpp has the rule this mirrors), view
+// space; keyScales 0 (the seed's light, and GL's default) leaves the intensity as it is.
+uniform int keyScales;
+uniform float keyIntensity;
+uniform int keyIsSpot;
+uniform vec3 keySpotPosition;
+uniform vec3 keySpotDirection;  // unit, the way the light travels
+uniform float keyCosInner;
+uniform float keyCosOuter;
+
+float keyLightIntensity(float intensity) {
+    float scaled = intensity * keyIntensity;
+    if (keyIsSpot != 0) {
+        vec3 d = keySpotPosition - fragPosition;
+        float len2 = dot(d, d);
+        if (!(len2 > 0.0)) return 0.0;
+        scaled *= smoothstep(keyCosOuter, keyCosInner, -dot(d / sqrt(len2), keySpotDirection));
+    }
+    return scaled;
+}
+
 // The lights beyond the key, added after the model's colour as toon_preset.frag adds them
 // (toon/shading/fill_light.hpp has the rule); their step sits at the preset's bandThreshold.
 uniform float bandThreshold;
@@ -128,6 +149,7 @@ void main() {
     vec3 lightDir = normalize(vec3(lightVSPosition));
     if (pointLighting != 0 && lightVSPosition.w != 0.0) {lightDir = normalize(vec3(lightVSPosition) - fragPosition);}
     float intensity = max(0.0, dot(normalize(fragNormal), lightDir));
+    if (keyScales != 0) {intensity = keyLightIntensity(intensity);}
     vec3 viewDir = normalize(-fragPosition);
     float facing = max(0.0, dot(normalize(fragNormal), viewDir));
     if (facing <= silhouetteThreshold) {fragColor = vec4(0.0, 0.0, 0.0, 1.0); return;}

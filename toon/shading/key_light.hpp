@@ -1,0 +1,39 @@
+#pragma once
+// What the key light's intensity and cone do to the band intensity, the one value the toon shading
+// reads (bands, highlight, ramp, rim's lit side, shadows):
+//
+//   I    = max(0, N.L) * intensity * cone
+//   cone = smoothstep(cos(outerAngle), cos(innerAngle), dot(-T, direction))   a spot key, else 1
+//
+// L is the key light's direction under the preset's lighting mode (toon_shading.hpp); T, as for a
+// fill light (fill_light.hpp), is always normalize(position - P), the real way to the spot from the
+// point, so a spot key lights its cone in the seed's lighting mode too. One scalar rule that the
+// tracer applies per lane and the GLSL (toon_preset.frag, textured.frag, toon_model.frag,
+// probe.frag: keyLightIntensity) mirrors statement for statement. A key of intensity 1 without a
+// cone is the seed's light: `scales` is false and I is max(0, N.L) untouched, no work added.
+#include <glm/glm.hpp>
+
+#include <celray/material.hpp>
+
+namespace celray {
+
+// The key light as shading uses it: view space, per render.
+struct KeyLightView {
+    bool scales = false;  // intensity != 1 or a cone: the band intensity is scaled
+    float intensity = 1.0f;
+    bool spot = false;
+    glm::vec3 position{0.0f};   // view space (a spot)
+    glm::vec3 direction{0.0f};  // view space, unit, the way the light travels (a spot)
+    float cosInner = 1.0f, cosOuter = 0.0f;
+};
+
+// Whether the light's intensity or cone changes the band intensity (the seed's light does not).
+inline bool keyLightScales(const Light& light) { return light.intensity != 1.0f || light.spot.has_value(); }
+
+KeyLightView keyLightInView(const Light& light, const glm::mat4& view);
+
+// The band intensity from max(0, N.L) at the view-space point: the formula above. Zero at the spot's
+// own position (no direction from it).
+float keyLightIntensity(const KeyLightView& key, float intensity, const glm::vec3& positionView);
+
+}  // namespace celray
