@@ -6,7 +6,10 @@ set(python_tests
     RasterBackend:test_raster_backend
     Errors:test_errors
     Threads:test_threads
-    Compare:test_compare)
+    Compare:test_compare
+    ToonModel:test_toon_model
+    Lights:test_lights
+    Outputs:test_outputs)
 foreach(entry IN LISTS python_tests)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)

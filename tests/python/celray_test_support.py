@@ -3,6 +3,7 @@ meshes written as PLY files (so a scene file can name the same arrays), and imag
 
 CTest sets CELRAY_SOURCE_DIR, CELRAY_EXE and PYTHONPATH (the built module); tests/python/CMakeLists.txt.
 """
+import json
 import os
 import shutil
 import struct
@@ -97,3 +98,72 @@ def within(a, b, levels):
     """The fraction of pixels whose 8-bit RGB channels differ by at most `levels`."""
     d = np.abs(np.asarray(a, dtype=np.int32)[..., :3] - np.asarray(b, dtype=np.int32)[..., :3]).max(axis=-1)
     return float((d <= levels).mean())
+
+
+class TwinScenes(ScratchTestCase):
+    """A sphere on a ground quad built twice: in Python (python_scene) and as a scene file
+    (scene_file, with the same numbers), each given the same extra settings, so that a setting
+    made in Python can be held to the same key in a file. Both name their objects."""
+
+    WIDTH, HEIGHT = 160, 120
+    EYE, TARGET, FOVY = (0.4, 1.3, 4.2), (0.0, 0.1, 0.0), 40.0
+    LIGHT = (2.5, 4.0, 5.0)
+    SPHERE_MATERIAL = dict(diffuse=(0.8, 0.35, 0.2), ambient=(0.1, 0.05, 0.04), shininess=2.5)
+    GROUND_MATERIAL = dict(diffuse=(0.6, 0.7, 0.55), ambient=(0.12, 0.14, 0.1), shininess=1.2)
+
+    def setUp(self):
+        super().setUp()
+        self.sphere = uv_sphere(40, 20, radius=0.8, center=(0.0, 0.25, 0.0))
+        self.ground = (np.array([[-2.5, -0.55, -2.5], [2.5, -0.55, -2.5], [2.5, -0.55, 2.5], [-2.5, -0.55, 2.5]], dtype=np.float32),
+                       np.array([[0, 2, 1], [0, 3, 2]], dtype=np.int32))
+        positions, normals, _, triangles = self.sphere
+        write_ply(self.path("sphere.ply"), positions, triangles, normals=normals)
+        write_ply(self.path("ground.ply"), *self.ground)
+
+    @staticmethod
+    def material_json(m):
+        return {"diffuseColor": list(m["diffuse"]), "ambientColor": list(m["ambient"]), "shininess": m["shininess"]}
+
+    def python_scene(self):
+        import celray
+        scene = celray.Scene(self.WIDTH, self.HEIGHT)
+        scene.background = (0.2, 0.22, 0.25)
+        scene.camera = celray.Camera(eye=self.EYE, target=self.TARGET, fovy=self.FOVY)
+        scene.light = celray.Light(position=self.LIGHT)
+        positions, normals, _, triangles = self.sphere
+        scene.add_object(positions, triangles, normals=normals, material=celray.Material(**self.SPHERE_MATERIAL), name="sphere")
+        scene.add_object(*self.ground, material=celray.Material(**self.GROUND_MATERIAL), name="ground")
+        return scene
+
+    def scene_file(self, name="scene.json", **keys):
+        """Writes the scene file with `keys` merged in (image keys into "image"); returns its path."""
+        image = {"width": self.WIDTH, "height": self.HEIGHT, "background": [0.2, 0.22, 0.25]}
+        image.update(keys.pop("image", {}))
+        scene = {"image": image,
+                 "camera": {"eye": list(self.EYE), "target": list(self.TARGET), "fovy": self.FOVY},
+                 "objects": [{"name": "sphere", "mesh": "sphere.ply", "material": self.material_json(self.SPHERE_MATERIAL)},
+                             {"name": "ground", "mesh": "ground.ply", "material": self.material_json(self.GROUND_MATERIAL)}]}
+        if "lights" not in keys:
+            scene["light"] = {"position": list(self.LIGHT)}
+        scene.update(keys)
+        with open(self.path(name), "w") as f:
+            json.dump(scene, f)
+        return self.path(name)
+
+    def file_message(self, **keys):
+        """What the scene file's reader says about `keys`, after "<file>: "."""
+        import celray
+        path = self.scene_file("bad.json", **keys)
+        with self.assertRaises(celray.Error) as caught:
+            celray.load_scene(path)
+        message = str(caught.exception)
+        self.assertTrue(message.startswith(path + ": "), message)
+        return message[len(path) + 2:]
+
+    def assertSameImage(self, ours, theirs):
+        self.assertEqual(ours.shape, theirs.shape)
+        self.assertTrue(np.array_equal(ours, theirs), f"{int((ours != theirs).any(axis=-1).sum())} pixels differ")
+
+    def assertSameFile(self, a, b):
+        with open(a, "rb") as f1, open(b, "rb") as f2:
+            self.assertTrue(f1.read() == f2.read(), f"{a} and {b} differ")

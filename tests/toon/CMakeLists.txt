@@ -7,6 +7,7 @@ celray_test(ply_texcoords_test SOURCES ply_texcoords_test.cpp LIBS celray_mesh)
 celray_test(vertex_normals_test SOURCES vertex_normals_test.cpp LIBS celray_mesh TBB::tbb)
 celray_test(scene_file_test SOURCES scene_file_test.cpp LIBS celray_scene)
 celray_test(scene_lights_test SOURCES scene_lights_test.cpp LIBS celray_scene)
+celray_test(scene_blocks_test SOURCES scene_blocks_test.cpp LIBS celray_scene)
 celray_test(image_file_test SOURCES image_file_test.cpp LIBS celray_image celray_oiio)
 # PNG through libspng: the pixels OpenImageIO's writer stored, the vectorised 8-bit conversion, no module loaded.
 celray_test(png_writer_test SOURCES png_writer_test.cpp LIBS celray_image celray_oiio)

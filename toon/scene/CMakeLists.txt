@@ -7,7 +7,9 @@ celray_library(celray_scene
     scene_json.cpp
     scene_lines.cpp
     scene_lights.cpp
+    scene_toon.cpp
     scene_toon_model.cpp
+    scene_blocks.cpp
     scene_names.cpp
     scene_aovs.cpp
     scene_validation.cpp

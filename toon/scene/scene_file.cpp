@@ -15,7 +15,6 @@
 #include <set>
 #include <sstream>
 #include <tuple>
-#include <type_traits>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -26,13 +25,14 @@
 #include <celray/framing.hpp>
 #include "toon/base/input_file.hpp"
 #include "toon/scene/gltf_scene.hpp"
+#include "toon/scene/field_reader.hpp"
 #include "toon/scene/object_reader.hpp"
 #include "toon/scene/image_output_keys.hpp"
 #include "toon/scene/scene_aovs.hpp"
 #include "toon/scene/scene_json.hpp"
 #include "toon/scene/scene_lights.hpp"
 #include "toon/scene/scene_lines.hpp"
-#include "toon/scene/scene_toon_model.hpp"
+#include "toon/scene/scene_toon.hpp"
 #include "toon/base/timing.hpp"
 #include "toon/base/paths.hpp"
 #include "toon/shading/toon_fields.hpp"
@@ -71,41 +71,6 @@ void readLight(const ObjectReader& r, Light& light) {
     r.vec3("color", light.color);
     r.number("ambientStrength", light.ambientStrength);
     r.rejectUnknownKeys({"position", "color", "ambientStrength"});
-}
-
-// The numeric fields come from the one table (toon/shading/toon_fields.hpp), read in its order so
-// the first bad key is the one reported.
-template <class T, std::size_t N>
-void readFields(const ObjectReader& r, const std::array<Field<T>, N>& table, T& out) {
-    forEachField(table, out, [&](const char* name, auto& member) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(member)>, float>)
-            r.number(name, member);
-        else
-            r.vec3(name, member);
-    });
-}
-
-void readToon(const ObjectReader& r, ToonPreset& toon) {
-    std::string name = toon.name;
-    r.string("preset", name);
-    try {
-        toon = presetByName(name);
-    } catch (const std::invalid_argument& e) {
-        r.fail(r.join("preset"), e.what());
-    }
-    if (r.has("lighting")) {
-        std::string mode;
-        r.string("lighting", mode);
-        if (!parseLightingMode(mode, toon.lighting)) r.fail(r.join("lighting"), "expected \"seed\" or \"point\", got \"" + mode + "\"");
-    }
-    readFields(r, kToonFields, toon);
-    r.boolean("silhouetteLine", toon.silhouetteLine);
-    readToonModel(r, toon);
-    std::vector<std::string> known = {"preset", "lighting"};
-    for (const std::string& key : fieldNames(kToonFields)) known.push_back(key);
-    known.push_back("silhouetteLine");
-    known.insert(known.end(), toonModelKeys().begin(), toonModelKeys().end());
-    r.rejectUnknownKeys(known);
 }
 
 bool parseTextureWrap(const json& value, TextureWrap& out) {
@@ -246,7 +211,7 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
     if (top.has("camera")) readCamera(ObjectReader(top.at("camera"), "camera", source), scene.camera);
     if (top.has("light")) readLight(ObjectReader(top.at("light"), "light", source), scene.light);
     if (top.has("lights")) readLights(top, scene);
-    if (top.has("toon")) readToon(ObjectReader(top.at("toon"), "toon", source), scene.toon);
+    if (top.has("toon")) readToon(ObjectReader(top.at("toon"), "toon", source), scene.toon, ToonStart::FromPreset);
     top.boolean("shadows", scene.shadows);
     if (top.has("lines")) readLineStyle(top.at("lines"), "lines", source, scene.lines, true);
     else if (scene.toon.featureLines) scene.lines.enabled = true;  // a preset with lines (cel)

@@ -7,13 +7,6 @@ namespace celray {
 
 namespace {
 
-struct Entry {
-    FillLight light;
-    float ambientStrength = 0.1f;
-    bool hasAmbient = false;
-    std::optional<bool> key;
-};
-
 bool parseLightType(const std::string& name, LightType& out) {
     if (name == "point") out = LightType::Point;
     else if (name == "directional") out = LightType::Directional;
@@ -22,8 +15,10 @@ bool parseLightType(const std::string& name, LightType& out) {
     return true;
 }
 
-Entry readEntry(const ObjectReader& r) {
-    Entry e;
+}  // namespace
+
+LightEntry readLightEntry(const ObjectReader& r) {
+    LightEntry e;
     FillLight& l = e.light;
     if (!r.has("type")) r.fail(r.join("type"), "missing: \"point\", \"directional\" or \"spot\"");
     std::string type;
@@ -49,8 +44,7 @@ Entry readEntry(const ObjectReader& r) {
     r.number("outerAngle", l.outerAngle);
     if (l.type == LightType::Spot && !(l.innerAngle >= 0.0f && l.innerAngle < l.outerAngle && l.outerAngle <= 90.0f))
         r.fail(r.join("outerAngle"), "need 0 <= innerAngle < outerAngle <= 90 (degrees)");
-    e.hasAmbient = r.has("ambientStrength");
-    r.number("ambientStrength", e.ambientStrength);
+    if (r.has("ambientStrength")) r.number("ambientStrength", e.ambientStrength.emplace());
     if (r.has("key")) r.boolean("key", e.key.emplace());
     if (r.has("shadows")) r.boolean("shadows", l.shadows.emplace());
     r.rejectUnknownKeys({"type", "position", "direction", "color", "intensity", "innerAngle", "outerAngle", "ambientStrength", "key",
@@ -58,19 +52,17 @@ Entry readEntry(const ObjectReader& r) {
     return e;
 }
 
-}  // namespace
-
 void readLights(const ObjectReader& top, Scene& scene) {
     if (top.has("light")) top.fail("lights", "give either \"light\" (the seed's one light) or \"lights\" (a list), not both");
     const json& list = top.at("lights");
     if (!list.is_array() || list.empty()) top.fail("lights", "expected a non-empty array of lights, got " + ObjectReader::describe(list));
     if (list.size() > std::size_t(kMaxLights))
         top.fail("lights", std::to_string(list.size()) + " lights; celray draws at most " + std::to_string(kMaxLights));
-    std::vector<Entry> entries;
+    std::vector<LightEntry> entries;
     std::vector<std::string> paths;
     for (std::size_t k = 0; k < list.size(); ++k) {
         paths.push_back("lights[" + std::to_string(k) + "]");
-        entries.push_back(readEntry(ObjectReader(list[k], paths.back(), top.source())));
+        entries.push_back(readLightEntry(ObjectReader(list[k], paths.back(), top.source())));
     }
     // The key: the one entry that says "key": true, else the first that does not say false.
     std::size_t key = entries.size();
@@ -84,7 +76,7 @@ void readLights(const ObjectReader& top, Scene& scene) {
         if (!entries[k].key.has_value()) key = k;
     if (key == entries.size()) top.fail("lights", "every light says \"key\": false; one light must drive the bands");
 
-    const Entry& k = entries[key];
+    const LightEntry& k = entries[key];
     const ObjectReader keyReader(list[key], paths[key], top.source());
     // The key light is the seed's `light`: its cone and intensity would scale the band intensity,
     // which the seed's code path does not do yet.
@@ -95,11 +87,11 @@ void readLights(const ObjectReader& top, Scene& scene) {
     scene.light.position = k.light.type == LightType::Directional ? glm::vec4(-glm::normalize(k.light.direction), 0.0f)
                                                                   : glm::vec4(k.light.position, 1.0f);
     scene.light.color = k.light.color;
-    scene.light.ambientStrength = k.ambientStrength;
+    scene.light.ambientStrength = k.ambientStrength.value_or(Light{}.ambientStrength);
     scene.light.shadows = k.light.shadows;
     for (std::size_t i = 0; i < entries.size(); ++i) {
         if (i == key) continue;
-        if (entries[i].hasAmbient)
+        if (entries[i].ambientStrength)
             top.fail(paths[i] + ".ambientStrength", "applies to the key light only (the seed's ambient term)");
         scene.fillLights.push_back(entries[i].light);
     }

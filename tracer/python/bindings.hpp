@@ -8,9 +8,9 @@ namespace celray::python {
 
 namespace py = pybind11;
 
-void bindSettings(py::module_& m);  // Camera, Light, LineStyle, Material, Texture, Toon
+void bindSettings(py::module_& m);  // Camera, Light, LineStyle, Material, Texture, Toon, Band, Highlight, Rim
 void bindScene(py::module_& m);     // Scene, SceneObject, load_scene
-void bindRender(py::module_& m);    // render, compare
-void bindImages(py::module_& m);    // write_image, read_image
+void bindRender(py::module_& m);    // render, render_passes, compare
+void bindImages(py::module_& m);    // write_image, read_image, read_passes
 
 }  // namespace celray::python

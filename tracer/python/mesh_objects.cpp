@@ -66,6 +66,9 @@ void place(PyScene& s, SceneObject& object, const Placement& p, const std::strin
         object.lines = castAs<LineStyle>(p.lines, what + ": lines", "a celray.LineStyle, True, False or None");
         validateLineStyle(*object.lines, s.scene.source, "objects[" + std::to_string(s.scene.objects.size()) + "].lines");
     }
+    // A given name is also the object's name in outputs that name objects (Cryptomatte), as a
+    // scene file's "name" is; without one they call it object<index>.
+    if (!p.name.is_none()) object.name = label;
 }
 
 int addObject(PyScene& s, const py::object& positions, const py::object& triangles, const py::object& normals, const py::object& uvs,
@@ -181,7 +184,7 @@ positions (N, 3) numbers; triangles (M, 3) integers, counter-clockwise seen from
 normals (N, 3) or None (computed by OpenMesh's rule); uvs (N, 2) or None; matrix (4, 4), world =
 matrix @ [x, y, z, 1], default identity; material a celray.Material, or materials one per slot with
 material_slots (M,) integers; lines a LineStyle, False (none of its lines) or None (the scene's);
-name for messages. The arrays get a mesh file's checks: NaN or inf, indices out of range and
+name for messages and the object's name in the passes' Cryptomatte (as a scene file's "name"). The arrays get a mesh file's checks: NaN or inf, indices out of range and
 counts that do not match raise celray.Error; zero-area triangles are dropped with a celray.Warning.)");
     scene.def("add_instance", &addInstance, py::arg("of"), py::arg("matrix") = py::none(), py::arg("material") = py::none(),
               py::arg("materials") = py::none(), py::arg("lines") = py::none(), py::arg("name") = py::none(),

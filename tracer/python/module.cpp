@@ -7,6 +7,7 @@
 #include <celray/version.hpp>
 #include "tracer/python/bindings.hpp"
 #include "tracer/python/python_values.hpp"
+#include "tracer/python/scene_keys.hpp"
 
 namespace py = pybind11;
 
@@ -19,10 +20,14 @@ PYBIND11_MODULE(celray, m) {
     celray.write_image(image, "out.png")
 
 Build a scene in code with Scene(width, height), then scene.camera = Camera(...), scene.light =
-Light(...), scene.add_object(positions, triangles, matrix=..., material=Material(...)).
+Light(...), scene.add_object(positions, triangles, matrix=..., material=Material(...)); scene.toon =
+Toon(preset="cel", rim=Rim(threshold=0.4)) and scene.lights = [Light(type="point", ...), ...] take
+the scene file's toon and lights keys; render_passes(scene) returns the render passes (AOVs).
 render(scene, backend="raster") draws it with the seed's GLSL through OpenGL instead, and
 compare(scene) explains where the two differ. Everything a user can get wrong raises celray.Error,
-whose message is celray's one line ("<file or name>: <what is wrong>"); warnings are celray.Warning.
+whose message is celray's one line ("<file or name>: <what is wrong>"); a setting the scene file's
+reader refuses raises celray.SettingError (also a ValueError) with the file's message; warnings
+are celray.Warning.
 Rendering releases the GIL.)";
     m.attr("__version__") = celray::version();
     // Every image and array is NumPy's: without it, fail at import, not at the first render.
@@ -35,9 +40,16 @@ Rendering releases the GIL.)";
     // Leaked on purpose: a static py::object would be released after the interpreter has finalised.
     static auto* error = new py::exception<celray::Error>(m, "Error", PyExc_Exception);
     error->doc() = "What a user got wrong (a file, a value, a cancelled render): str(e) is celray's one-line message.";
+    // A value the scene file's reader refuses is a ValueError too, as Python code expects of a bad value.
+    static auto* settingError = new py::object(py::reinterpret_steal<py::object>(PyErr_NewExceptionWithDoc(
+        "celray.SettingError", "A setting the scene file's reader refuses (a celray.Error and a ValueError): str(e) is the file's one-line message.",
+        py::make_tuple(*error, py::handle(PyExc_ValueError)).ptr(), nullptr)));
+    m.attr("SettingError") = *settingError;
     py::register_exception_translator([](std::exception_ptr p) {
         try {
             if (p) std::rethrow_exception(p);
+        } catch (const celray::python::SettingError& e) {
+            PyErr_SetString(settingError->ptr(), e.what());
         } catch (const celray::Error& e) {
             (*error)(e.what());
         }

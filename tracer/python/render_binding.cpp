@@ -1,6 +1,7 @@
-// render and compare: the scene is copied while the GIL is held (meshes are shared, not copied),
+// render, render_passes and compare: the scene is copied while the GIL is held (meshes are shared, not copied),
 // then the work runs with the GIL released (BackgroundWork), so another Python thread may change or
 // render the scene meanwhile.
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -9,14 +10,18 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <celray/aovs.hpp>
+#include <celray/channel_image.hpp>
 #include <celray/compare.hpp>
 #include <celray/error.hpp>
+#include <celray/image_file.hpp>
 #include <celray/raster.hpp>
 #include <celray/scene_validation.hpp>
 #include <celray/trace.hpp>
 #include "tracer/python/background_work.hpp"
 #include "tracer/python/bindings.hpp"
 #include "tracer/python/image_binding.hpp"
+#include "tracer/python/image_settings.hpp"
 #include "tracer/python/scene_binding.hpp"
 
 namespace celray::python {
@@ -54,16 +59,33 @@ void fillStats(const py::object& out, const TraceStats& t, double validateSecond
     stats["instances"] = t.instances;
 }
 
+// The scene to render: the Python scene's copy with render's own output settings read over it,
+// as the command line's --alpha and --filter override the file's.
+Scene sceneWith(const PyScene& s, const py::object& alpha, const py::object& filter, const py::object& aovs) {
+    Scene scene = s.scene;
+    py::dict keys;
+    keys["alpha"] = alpha;
+    keys["filter"] = filter.is_none() ? py::object(py::none()) : filterBlock(filter);
+    keys["aovs"] = aovs;
+    readImageKeys(scene.image, scene.source, keys);
+    return scene;
+}
+
+void checkStatsOut(const py::object& statsOut, const std::string& what) {
+    if (!statsOut.is_none() && !py::isinstance<py::dict>(statsOut)) throw py::type_error(what + ": stats: expected None or a dict to fill");
+}
+
 py::array renderScene(const PyScene& s, const std::string& backend, int threads, const py::object& progress, const py::object& cancel,
-                      bool clampSamples, const py::object& shaders, const py::object& statsOut) {
+                      bool clampSamples, const py::object& shaders, const py::object& statsOut, const py::object& alpha,
+                      const py::object& filter) {
     const std::string what = echoed(s.scene.source) + ": render";
     if (backend != "trace" && backend != "raster")
         throw py::value_error(what + ": backend '" + echoed(backend) + "': expected 'trace' or 'raster'");
     checkThreads(threads, what);
     const bool raster = backend == "raster";
     const RasterOptions rasterSettings = rasterOptions(shaders);
-    if (!statsOut.is_none() && !py::isinstance<py::dict>(statsOut)) throw py::type_error(what + ": stats: expected None or a dict to fill");
-    const Scene scene = s.scene;
+    checkStatsOut(statsOut, what);
+    const Scene scene = sceneWith(s, alpha, filter, py::none());
     BackgroundWork background(progress, cancel, what);
     Image image;
     TraceStats stats;
@@ -92,6 +114,53 @@ py::array renderScene(const PyScene& s, const std::string& backend, int threads,
     });
     fillStats(statsOut, stats, validateSeconds);
     return imageToArray(std::move(image));
+}
+
+py::dict renderPasses(const PyScene& s, int threads, const py::object& progress, const py::object& cancel, bool clampSamples,
+                      const py::object& alpha, const py::object& filter, const py::object& aovs, const py::object& path,
+                      const py::object& headerOut, const py::object& statsOut) {
+    const std::string what = echoed(s.scene.source) + ": render_passes";
+    checkThreads(threads, what);
+    checkStatsOut(statsOut, what);
+    if (!headerOut.is_none() && !py::isinstance<py::dict>(headerOut)) throw py::type_error(what + ": header: expected None or a dict to fill");
+    std::string target;
+    if (!path.is_none()) {
+        target = path.cast<std::filesystem::path>().string();
+        std::string extension = std::filesystem::path(target).extension().string();
+        for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+        if (extension != ".exr") throw Error(echoed(target) + ": the passes are written as one multi-layer OpenEXR file; name it .exr");
+        checkWritableImagePath(target);
+    }
+    const Scene scene = sceneWith(s, alpha, filter, aovs);
+    BackgroundWork background(progress, cancel, what);
+    ChannelImage passes;
+    TraceStats stats;
+    double validateSeconds = 0.0;
+    background.run([&] {
+        const auto start = std::chrono::steady_clock::now();
+        validateScene(scene);
+        validateSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        BuildOptions build;
+        build.cancel = background.cancelFlag();
+        const TraceScene traced(scene, build);
+        RenderOptions options;
+        options.threads = threads;
+        options.clampSamples = clampSamples;
+        options.progress = background.progressSink();
+        options.cancel = background.cancelFlag();
+        passes = renderWithAovs(scene, traced, options, &stats.render).passes;
+        stats.buildSeconds = traced.buildSeconds();
+        stats.triangles = traced.triangleCount();
+        stats.instances = traced.instanceCount();
+        // As `celray render --aov FILE.exr` writes them: one multi-layer EXR, atomically.
+        if (!target.empty()) writeChannelImage(passes, target);
+    });
+    fillStats(statsOut, stats, validateSeconds);
+    if (!headerOut.is_none()) {
+        py::dict header = headerOut.cast<py::dict>();
+        for (const auto& [name, value] : passes.attributes) header[py::str(name)] = value;
+    }
+    return passesToDict(std::move(passes));
 }
 
 py::object compareScene(const PyScene& s, const py::object& outDir, int threads, const py::object& progress, const py::object& cancel,
@@ -127,7 +196,7 @@ py::object compareScene(const PyScene& s, const py::object& outDir, int threads,
 void bindRender(py::module_& m) {
     m.def("render", &renderScene, py::arg("scene"), py::arg("backend") = "trace", py::arg("threads") = 0, py::arg("progress") = py::none(),
           py::arg("cancel") = py::none(), py::arg("clamp_samples") = true, py::arg("raster_shaders") = py::none(),
-          py::arg("stats") = py::none(),
+          py::arg("stats") = py::none(), py::kw_only(), py::arg("alpha") = py::none(), py::arg("filter") = py::none(),
           R"(Renders a scene and returns the image: a float32 NumPy array (height, width, 4), rows top-down,
 linear RGBA as the framebuffer holds it (alpha: coverage; the raster back end's is 1).
 
@@ -143,7 +212,32 @@ clamp_samples: clamp each sample to [0, 1] before averaging the samples of a pix
 raster_shaders: for the raster back end, a folder with your own phong.vert and phong.frag.
 stats: None or a dict, filled (traced renders) with validate_seconds, build_seconds (the BVH),
     render_seconds, line_seconds, primary_rays, shadow_rays, line_rays, triangles and instances.
-Raises celray.Error with celray's one-line message for an invalid scene.)");
+alpha, filter: None renders with the scene's alpha and filter (scene.alpha, scene.filter); given,
+    they replace them for this render, as --alpha and --filter do (the filter as scene.filter
+    takes it: "gaussian", "gaussian:2", ("box", 2)). With alpha the background is transparent and
+    the colour premultiplied; write it with write_image(image, path, alpha=True).
+Raises celray.Error with celray's one-line message for an invalid scene (celray.SettingError, a
+ValueError too, for a bad alpha or filter).)");
+    m.def("render_passes", &renderPasses, py::arg("scene"), py::arg("threads") = 0, py::arg("progress") = py::none(),
+          py::arg("cancel") = py::none(), py::arg("clamp_samples") = true, py::kw_only(), py::arg("alpha") = py::none(),
+          py::arg("filter") = py::none(), py::arg("aovs") = py::none(), py::arg("path") = py::none(), py::arg("header") = py::none(),
+          py::arg("stats") = py::none(),
+          R"(Traces the scene once and returns its render passes (AOVs) as a dict: channel name -> float32
+NumPy array of shape (height, width), rows top-down, in the order the render makes them (the
+channels of the multi-layer EXR `celray render --aov` writes; README.md, "Render passes"):
+
+    R G B A        the colour image as render returns it (A: coverage)
+    Z              view depth (+inf on the background)   N.X N.Y N.Z  view-space normal
+    intensity      toon intensity after the shadow test   band  0 low, 1 mid, 2 highlight
+    line, line.<kind>   feature-line strength           shadow  1 where a shadow ray was blocked
+    objectId, materialId   indices (-1 on the background)
+    CryptoObject00.R ... CryptoMaterial02.A   Cryptomatte ranks (names in the header)
+
+aovs: the passes to make, by name (as scene.aovs; None: the scene's, whose default is all).
+alpha, filter, threads, progress, cancel, clamp_samples and stats as for render. path: also write
+the passes there as one multi-layer .exr, the very file `celray render --aov` writes. header:
+None or a dict, filled with the EXR's string attributes (the Cryptomatte names, hashes and
+manifests).)");
     m.def("compare", &compareScene, py::arg("scene"), py::arg("out_dir") = py::none(), py::arg("threads") = 0,
           py::arg("progress") = py::none(), py::arg("cancel") = py::none(), py::arg("raster_shaders") = py::none(),
           R"(Renders the scene with both back ends and explains every pixel where they differ, as `celray compare`.

@@ -7,11 +7,15 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <celray/lights.hpp>
+
 #include <celray/error.hpp>
 #include <celray/framing.hpp>
 #include <celray/scene_file.hpp>
 #include <celray/scene_validation.hpp>
 #include "tracer/python/bindings.hpp"
+#include "tracer/python/image_settings.hpp"
+#include "tracer/python/light_binding.hpp"
 #include "tracer/python/python_values.hpp"
 #include "tracer/python/scene_binding.hpp"
 #include "tracer/python/scene_settings.hpp"
@@ -113,7 +117,8 @@ Render it with celray.render(scene).)");
         "The toon preset's name (\"seed\", \"point\"; celray.presets()); setting it resets the toon numbers to the preset's.");
     scene.def_property(
         "toon", [](const PyScene& s) { return s.scene.toon; }, [](PyScene& s, const ToonPreset& t) { s.scene.toon = t; },
-        "The toon model's numbers as a celray.Toon (a copy: assign it back after changing it).");
+        "The toon look as a celray.Toon, the scene file's toon block: a preset, its numbers and the general toon model "
+        "(a copy: assign it back after changing it).");
     scene.def_property(
         "camera", [](const PyScene& s) { return s.scene.camera; },
         [](PyScene& s, const Camera& c) {
@@ -122,8 +127,16 @@ Render it with celray.render(scene).)");
         },
         "The celray.Camera (a copy: assign it back after changing it).");
     scene.def_property(
-        "light", [](const PyScene& s) { return s.scene.light; }, [](PyScene& s, const Light& l) { s.scene.light = l; },
-        "The celray.Light (a copy: assign it back after changing it).");
+        "light", [](const PyScene& s) { return PyLight{s.scene.light, py::dict(), LightEntry{}}; },
+        [](PyScene& s, const PyLight& l) { s.scene.light = keyLightOf(l, s.scene.source); },
+        "The key light, the one that drives the toon bands, as the seed's celray.Light (a copy: assign it back after "
+        "changing it). A list entry (Light(type=...)) is taken as the key of a one-light list. The fill lights stay.");
+    scene.def_property(
+        "lights", [](const PyScene& s) { return lightsOf(s.scene); }, [](PyScene& s, const py::object& v) { setLights(s.scene, v); },
+                       "Every light, the key light first, as list entries (celray.Light with a type): the scene file's "
+                       "\"lights\". Setting a list (celray.Light or dicts of the file's keys) reads it as the file's list "
+                       "(which is the key, the others fill lights; celray.SettingError with the file's message); None "
+                       "keeps the key light alone.");
     scene.def_property("lines", &linesOf, &setLines,
                        "The scene's feature-line style (celray.LineStyle), the default of every object without its own; "
                        "None draws no lines, True the default style.");
@@ -143,6 +156,7 @@ Render it with celray.render(scene).)");
         return "<celray.Scene " + py::repr(py::str(s.scene.source)).cast<std::string>() + " " + std::to_string(s.scene.image.width) + "x" +
                std::to_string(s.scene.image.height) + ", " + std::to_string(s.scene.objects.size()) + " objects>";
     });
+    bindImageOutput(scene);
     bindObjects(m, scene);
 
     m.def("load_scene", &loadScene, py::arg("path"), py::arg("width") = py::none(), py::arg("height") = py::none(),

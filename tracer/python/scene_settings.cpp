@@ -1,4 +1,5 @@
-// The scene's settings as Python classes: Camera, Light, LineStyle, Material, Texture and Toon.
+// The scene's settings as Python classes: Camera, LineStyle, Material and Texture here, Light
+// (light_binding.cpp) and Toon with its blocks (toon_binding.cpp).
 // Each wraps the public C++ struct itself (no copy of its fields), so what Python sets is exactly
 // what the C++ API and a scene file would set; keyword names are the scene file's keys in
 // snake_case, without the seed's "Color" suffixes on materials.
@@ -147,36 +148,6 @@ given, whatever the image's aspect; near and far are read from it.)");
     });
 }
 
-void bindLight(py::module_& m) {
-    py::class_<Light> light(m, "Light", R"(The light: the seed's lightPosition, lightColor and ambientStrength uniforms.
-
-Light(position=(3, 4, 5), directional=False, color=(1, 1, 1), ambient_strength=0.1)
-position is world space; directional=True makes it a direction (w = 0) instead of a point.)");
-    light.def(py::init([](const py::object& position, bool directional, const py::object& color, float ambientStrength) {
-                  Light l;
-                  l.position = glm::vec4(toVec3(position, "Light: position"), directional ? 0.0f : 1.0f);
-                  l.color = toVec3(color, "Light: color");
-                  l.ambientStrength = ambientStrength;
-                  return l;
-              }),
-              py::arg("position") = py::make_tuple(3.0, 4.0, 5.0), py::arg("directional") = false,
-              py::arg("color") = py::make_tuple(1.0, 1.0, 1.0), py::arg("ambient_strength") = 0.1f,
-              "color and ambient_strength are the seed's declared uniforms; no preset's shading reads them.");
-    light.def_property(
-        "position", [](const Light& l) { return fromVec3(glm::vec3(l.position)); },
-        [](Light& l, const py::object& v) { l.position = glm::vec4(toVec3(v, "Light: position"), l.position.w); },
-        "A point (world space) or, when directional, a direction (3 floats).");
-    light.def_property(
-        "directional", [](const Light& l) { return l.position.w == 0.0f; },
-        [](Light& l, bool directional) { l.position.w = directional ? 0.0f : 1.0f; }, "True: position is a direction (w = 0).");
-    vec3Property<Light>(light, "color", &Light::color, "Light: color", "The seed's lightColor (3 floats).");
-    light.def_readwrite("ambient_strength", &Light::ambientStrength, "The seed's ambientStrength.");
-    light.def("__repr__", [](const Light& l) {
-        return "celray.Light(position=" + vecText(glm::vec3(l.position)) + ", directional=" + (l.position.w == 0.0f ? "True" : "False") +
-               ", color=" + vecText(l.color) + ", ambient_strength=" + py::repr(py::float_(l.ambientStrength)).cast<std::string>() + ")";
-    });
-}
-
 void bindLineStyle(py::module_& m) {
     py::class_<LineStyle> style(m, "LineStyle", R"(A feature-line style (the scene file's "lines" block): lines of a constant width in pixels.
 
@@ -276,51 +247,6 @@ a path, or a celray.Texture.)");
     });
 }
 
-void bindToon(py::module_& m) {
-    py::class_<ToonPreset> toon(m, "Toon", R"(The toon model's numbers (the scene file's "toon" block): a preset and what overrides it.
-
-Toon(preset="seed", lighting=None, silhouette_threshold=None, band_threshold=None,
-     highlight_threshold=None, mid_scale=None, low_scale=None, silhouette_line=None)
-None keeps the preset's value. Presets: celray.presets(). lighting: "seed" or "point".)");
-    toon.def(py::init([](const std::string& preset, const py::object& lighting, const py::object& silhouette, const py::object& band,
-                         const py::object& highlight, const py::object& mid, const py::object& low, const py::object& line) {
-                 ToonPreset t = presetNamed(preset, "Toon: preset");
-                 if (!lighting.is_none()) t.lighting = lightingNamed(lighting.cast<std::string>(), "Toon: lighting");
-                 if (!silhouette.is_none()) t.silhouetteThreshold = silhouette.cast<float>();
-                 if (!band.is_none()) t.bandThreshold = band.cast<float>();
-                 if (!highlight.is_none()) t.highlightThreshold = highlight.cast<float>();
-                 if (!mid.is_none()) t.midScale = mid.cast<float>();
-                 if (!low.is_none()) t.lowScale = low.cast<float>();
-                 if (!line.is_none()) t.silhouetteLine = line.cast<bool>();
-                 return t;
-             }),
-             py::arg("preset") = "seed", py::arg("lighting") = py::none(), py::arg("silhouette_threshold") = py::none(),
-             py::arg("band_threshold") = py::none(), py::arg("highlight_threshold") = py::none(), py::arg("mid_scale") = py::none(),
-             py::arg("low_scale") = py::none(), py::arg("silhouette_line") = py::none());
-    toon.def_readonly("preset", &ToonPreset::name, "The preset the numbers started from.");
-    toon.def_property(
-        "lighting", [](const ToonPreset& t) { return std::string(lightingModeName(t.lighting)); },
-        [](ToonPreset& t, const std::string& name) { t.lighting = lightingNamed(name, "Toon: lighting"); },
-        "\"seed\" (the seed's light direction quirk) or \"point\" (L = normalize(light - P)).");
-    toon.def_readwrite("silhouette_threshold", &ToonPreset::silhouetteThreshold, "N.V at or under this is the black line.");
-    toon.def_readwrite("band_threshold", &ToonPreset::bandThreshold, "Intensity above this (and under the highlight) is the mid band.");
-    toon.def_readwrite("highlight_threshold", &ToonPreset::highlightThreshold, "Intensity above this multiplies by shininess.");
-    toon.def_readwrite("mid_scale", &ToonPreset::midScale, "The mid band's factor.");
-    toon.def_readwrite("low_scale", &ToonPreset::lowScale, "The low band's factor.");
-    toon.def_readwrite("silhouette_line", &ToonPreset::silhouetteLine, "False: no pixel goes black for facing away.");
-    toon.def("__repr__", [](const ToonPreset& t) {
-        return "celray.Toon(preset=" + py::repr(py::str(t.name)).cast<std::string>() + ", lighting='" + lightingModeName(t.lighting) + "')";
-    });
-    m.def(
-        "presets",
-        [] {
-            std::vector<std::string> names;
-            for (const ToonPreset& p : builtinPresets()) names.push_back(p.name);
-            return names;
-        },
-        "The names of the built-in toon presets, the seed's first.");
-}
-
 }  // namespace
 
 TextureRef toTexture(const py::object& value) {
@@ -343,13 +269,6 @@ ToonPreset presetNamed(const std::string& name, const std::string& what) {
         throw Error(what + ": " + e.what());
     }
 }
-
-LightingMode lightingNamed(const std::string& name, const std::string& what) {
-    LightingMode mode;
-    if (!parseLightingMode(name, mode)) throw Error(what + ": '" + echoed(name) + "': expected seed or point");
-    return mode;
-}
-
 
 void bindSettings(py::module_& m) {
     bindCamera(m);

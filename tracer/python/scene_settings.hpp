@@ -13,8 +13,10 @@ namespace py = pybind11;
 
 // None (no texture), a path (str or os.PathLike) or a celray.Texture.
 TextureRef toTexture(const py::object& value);
-// presetByName and parseLightingMode with celray.Error("<what>: ...") for an unknown name.
+// presetByName with celray.Error("<what>: ...") for an unknown name.
 ToonPreset presetNamed(const std::string& name, const std::string& what);
-LightingMode lightingNamed(const std::string& name, const std::string& what);
+
+void bindLight(py::module_& m);  // Light (light_binding.cpp)
+void bindToon(py::module_& m);   // Toon, Band, Highlight, Rim, presets (toon_binding.cpp)
 
 }  // namespace celray::python

@@ -30,4 +30,12 @@ struct FillLight {
 
 const char* lightTypeName(LightType type);
 
+// One entry of a scene file's "lights" list as read, before the list decides which is the key
+// light (scene_blocks.hpp reads one alone).
+struct LightEntry {
+    FillLight light;
+    std::optional<float> ambientStrength;  // given: allowed on the key light only
+    std::optional<bool> key;               // unset: the first entry that does not say false is the key
+};
+
 }  // namespace celray

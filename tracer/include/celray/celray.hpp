@@ -24,6 +24,7 @@
 #include <celray/procedural_meshes.hpp>
 #include <celray/raster.hpp>
 #include <celray/scene.hpp>
+#include <celray/scene_blocks.hpp>
 #include <celray/scene_file.hpp>
 #include <celray/scene_validation.hpp>
 #include <celray/toon_preset.hpp>
