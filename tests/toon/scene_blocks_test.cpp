@@ -69,6 +69,10 @@ TEST(SceneBlocks, AToonBlockWithoutAPresetOverridesTheSettingsItIsReadOver) {
     EXPECT_EQ(toon.name, "soft");
     EXPECT_EQ(toon.model.bands.size(), 3u);
     EXPECT_EQ(toon.model.softness, 0.1f);
+    // Each block reads over what the ones before it set.
+    readToonBlock(R"({"shadowTint": [0.2, 0.3, 0.4]})", toon, "Toon", "");
+    EXPECT_EQ(toon.model.softness, 0.1f);
+    EXPECT_EQ(toon.model.shadowColor, glm::vec3(0.2f, 0.3f, 0.4f));
     // Naming a preset starts again from it.
     readToonBlock(R"({"preset": "soft"})", toon, "Toon", "");
     EXPECT_EQ(toon.model.softness, presetByName("soft").model.softness);
