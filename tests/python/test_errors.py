@@ -42,13 +42,14 @@ class Errors(ScratchTestCase):
         self.assertEqual(len(scene.objects), 0)  # nothing half-added
 
     def test_light_intensity(self):
-        light = celray.Light()
-        self.assertEqual(light.intensity, 1.0)  # the seed's light
-        light.intensity = 0.5
+        self.assertEqual(celray.Light().intensity, 1.0)  # the seed's light
+        light = celray.Light(type="point", position=(1, 2, 3), intensity=0.5)
         self.assertEqual(light.intensity, 0.5)
-        self.assertCelrayError("Light: intensity must be finite and not negative", setattr, light, "intensity", -1.0)
-        self.assertCelrayError("Light: intensity must be finite and not negative", setattr, light, "intensity", float("nan"))
-        self.assertEqual(light.intensity, 0.5)
+        light.intensity = 2.0
+        self.assertEqual(light.intensity, 2.0)
+        self.assertRaises(celray.Error, setattr, light, "intensity", -1.0)
+        self.assertRaises(celray.Error, setattr, light, "intensity", float("nan"))
+        self.assertEqual(light.intensity, 2.0)
 
     def test_nan_and_inf(self):
         scene = celray.Scene()

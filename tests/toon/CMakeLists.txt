@@ -11,6 +11,7 @@ celray_test(triangle_buckets_test SOURCES triangle_buckets_test.cpp LIBS celray_
 celray_test(deferred_analysis_test SOURCES deferred_analysis_test.cpp LIBS celray_mesh celray_scene)
 celray_test(scene_file_test SOURCES scene_file_test.cpp LIBS celray_scene)
 celray_test(scene_lights_test SOURCES scene_lights_test.cpp LIBS celray_scene)
+celray_test(scene_blocks_test SOURCES scene_blocks_test.cpp LIBS celray_scene)
 celray_test(image_file_test SOURCES image_file_test.cpp LIBS celray_image celray_oiio)
 # PNG through libspng: the pixels OpenImageIO's writer stored, the vectorised 8-bit conversion, no module loaded.
 celray_test(png_writer_test SOURCES png_writer_test.cpp LIBS celray_image celray_oiio)
