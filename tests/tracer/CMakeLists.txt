@@ -16,3 +16,5 @@ celray_test(fill_lights_test SOURCES fill_lights_test.cpp)
 celray_test(toon_model_images_test SOURCES toon_model_images_test.cpp)
 # The render passes (--aov): channels, agreement with the colour image, ids, Cryptomatte.
 celray_test(aov_passes_test SOURCES aov_passes_test.cpp)
+# The feature-line pass's quick test never rules out a line its exact test finds.
+celray_test(line_row_surfaces_test SOURCES line_row_surfaces_test.cpp)

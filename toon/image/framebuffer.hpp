@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <celray/image.hpp>
+#include "toon/base/default_init_allocator.hpp"
 #include "toon/shading/toon_shading.hpp"
 
 namespace celray {
@@ -28,12 +29,15 @@ struct PixelRecord {
     bool textured = false;  // the diffuse colour came from a texture (the comparison's "texture" class)
 };
 
+// Trivial (no member initialisers), so a plane of them can be allocated without being filled:
+// the tiles write every pixel's. kNoLineHit is the background's.
 struct LineHit {
-    std::uint32_t object = kNoHit;     // kNoHit: background
-    std::uint32_t primitive = kNoHit;
-    float t = 0.0f;                    // the ray's hit distance, in the ray's own units
-    std::uint32_t normal = 0;          // the geometric normal, world space, octahedral code
+    std::uint32_t object;     // kNoHit: background
+    std::uint32_t primitive;
+    float t;                  // the ray's hit distance, in the ray's own units
+    std::uint32_t normal;     // the geometric normal, world space, octahedral code
 };
+constexpr LineHit kNoLineHit{kNoHit, kNoHit, 0.0f, 0u};
 
 struct Framebuffer : Image {
     std::vector<PixelRecord> records;  // empty unless requested
@@ -41,8 +45,8 @@ struct Framebuffer : Image {
     // covers (0-1, already composited into color) and which kind of line it is (a LineKind bit).
     std::vector<float> lineStrength;
     // Each pixel-centre sample's hit as the feature-line pass starts from it (half the records'
-    // size). Empty unless that pass needs it.
-    std::vector<LineHit> lineHits;
+    // size). Empty unless that pass needs it. Allocated unfilled: every render writes it in full.
+    std::vector<LineHit, DefaultInitAllocator<LineHit>> lineHits;
     std::vector<std::uint8_t> lineKind;
 
     Framebuffer() = default;

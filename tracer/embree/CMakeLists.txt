@@ -17,6 +17,7 @@ celray_library(celray_embree
     primary_traversal.cpp
     view_check.cpp
     line_features.cpp
+    line_row_surfaces.cpp
     feature_lines.cpp
     texture_shading.cpp
     embree_version.cpp)

@@ -14,6 +14,7 @@
 #include "toon/base/timing.hpp"
 #include "tracer/embree/fresh_memory.hpp"
 #include "tracer/embree/line_features.hpp"
+#include "tracer/embree/line_row_surfaces.hpp"
 
 namespace celray {
 
@@ -122,6 +123,9 @@ std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, 
         idsA.object = objectA, idsB.object = objectB;
         idsA.primitive = rowA.primitive(ia), idsB.primitive = rowB.primitive(ib);
     }
+    // Two triangles of one object whose style draws no crease, depth or material line: only
+    // an outline could lie between them, and there is none on one object.
+    if (!surfaces && objectA == objectB) return 0;
     const LineEvent event = features.classify(*a, *b);
     if (!event) return 0;
     const glm::dvec2 pa = rowA.point(ia), pb = rowB.point(ib);
@@ -146,34 +150,66 @@ std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, 
 void findCrossings(Grid& grid, const LineFeatures& features, std::atomic<std::size_t>& rays, const RenderOptions& options) {
     grid.across.assign(std::size_t(grid.height), {});
     grid.down.assign(std::size_t(grid.height), {});
-    tbb::enumerable_thread_specific<std::pair<std::unique_ptr<SampleRow>, std::unique_ptr<SampleRow>>> buffers;
+    // The quick test computes the rays as the exact one does from the camera's rows, so it runs
+    // where the exact test uses them, and where some object draws a line on its own surface.
+    bool quick = features.camera().unprojects();
+    if (quick) {
+        bool anySurfaceKinds = false;
+        for (std::uint32_t object = 0; object < features.objectCount(); ++object) anySurfaceKinds |= features.needsSurfaces(object, object);
+        quick = anySurfaceKinds && grid.height > 0;
+    }
+    std::unique_ptr<GridColumns> columns;
+    auto rayRow = [&](int j) { return features.camera().row(features.imageHeight() - grid.y(j)); };
+    if (quick) {
+        std::vector<double> windowX(std::size_t(grid.width));
+        for (int i = 0; i < grid.width; ++i) windowX[std::size_t(i)] = grid.x(i);
+        columns = std::make_unique<GridColumns>(rayRow(0), windowX);
+    }
+    struct RowBuffers {
+        std::unique_ptr<SampleRow> samples[2];
+        std::unique_ptr<RowSurfaces> surfaces[2];
+    };
+    tbb::enumerable_thread_specific<RowBuffers> buffers;
     // Chunks of 16 rows: the first row of each is sampled twice (once as the last of the chunk above).
     tbb::parallel_for(tbb::blocked_range<int>(0, grid.height, 16), [&](const tbb::blocked_range<int>& rows) {
         checkCancel(options);
         // Each worker keeps its two rows of samples for every chunk it runs: fresh ones per chunk
         // would be megabytes of newly mapped pages per frame (a row of 1920 samples is 140 KiB).
-        auto& rowPair = buffers.local();
-        if (!rowPair.first) rowPair = {std::make_unique<SampleRow>(grid, features), std::make_unique<SampleRow>(grid, features)};
-        SampleRow* current = rowPair.first.get();
-        SampleRow* next = rowPair.second.get();
+        RowBuffers& local = buffers.local();
+        if (!local.samples[0]) {
+            for (int k = 0; k < 2; ++k) {
+                local.samples[k] = std::make_unique<SampleRow>(grid, features);
+                if (quick) local.surfaces[k] = std::make_unique<RowSurfaces>(grid.width);
+            }
+        }
+        SampleRow* current = local.samples[0].get();
+        SampleRow* next = local.samples[1].get();
+        RowSurfaces* currentSurfaces = local.surfaces[0].get();
+        RowSurfaces* nextSurfaces = local.surfaces[1].get();
         std::size_t traced = 0;
         current->reset(rows.begin());
+        if (quick) currentSurfaces->compute(grid.hits + grid.index(0, rows.begin()), rayRow(rows.begin()), *columns, features);
         for (int j = rows.begin(); j != rows.end(); ++j) {
             const bool below = j + 1 < grid.height;
-            if (below) next->reset(j + 1);
+            if (below) {
+                next->reset(j + 1);
+                if (quick) nextSurfaces->compute(grid.hits + grid.index(0, j + 1), rayRow(j + 1), *columns, features);
+            }
             // Most edges join two points on one triangle (or both on the background): a tight scan
             // of the ids skips them before any surface is looked at.
             const LineHit* row = grid.hits + grid.index(0, j);
             const LineHit* rowBelow = below ? row + grid.width : nullptr;
             auto differ = [](const LineHit& a, const LineHit& b) { return a.object != b.object || a.primitive != b.primitive; };
             for (int i = 0; i < grid.width; ++i) {
-                const bool across = i + 1 < grid.width && differ(row[i], row[i + 1]);
-                const bool down = below && differ(row[i], rowBelow[i]);
+                const bool across = i + 1 < grid.width && differ(row[i], row[i + 1]) &&
+                                    !ruledOut(features, row[i], row[i + 1], currentSurfaces, i, currentSurfaces, i + 1);
+                const bool down = below && differ(row[i], rowBelow[i]) && !ruledOut(features, row[i], rowBelow[i], currentSurfaces, i, nextSurfaces, i);
                 if (!across && !down) continue;
                 if (across) traced += findCrossing(features, *current, i, *current, i + 1, grid.across[std::size_t(j)], i);
                 if (down) traced += findCrossing(features, *current, i, *next, i, grid.down[std::size_t(j)], i);
             }
             std::swap(current, next);
+            std::swap(currentSurfaces, nextSurfaces);
         }
         rays += traced;
     });

@@ -7,7 +7,9 @@
 //    hits the renderer has already traced; a grid of pixel/quality spacing otherwise).
 // 2. Between every two neighbouring grid points whose surfaces differ by a feature (another
 //    object or the background, a crease, a depth jump, a material boundary) the exact crossing is
-//    found by bisection with extra rays, to 1/64 of the grid spacing.
+//    found by bisection with extra rays, to 1/64 of the grid spacing. Two points on triangles of
+//    one object first meet a quick test over whole rows (line_row_surfaces.hpp), which rules out
+//    most such pairs without the exact test and never one the exact test would draw a line for.
 // 3. The crossings of each grid cell are joined into segments (a marching-squares contour), and
 //    every pixel's coverage is the exact box-filtered coverage of a band of the style's width
 //    around its nearest segment: anti-aliased, full width at half coverage equal to the width at

@@ -9,15 +9,10 @@
 
 namespace celray {
 
-// Makes v hold n value-initialised elements in fresh memory advised for huge pages; keeps the
-// existing storage when it already has exactly n elements (only refilled then).
-template <class T>
-void allocatePlane(std::vector<T>& v, std::size_t n, const T& fill = T()) {
-    if (v.size() == n) {
-        std::fill(v.begin(), v.end(), fill);
-        return;
-    }
-    v = std::vector<T>();
+// Makes v empty with room for n elements in fresh memory advised for huge pages.
+template <class T, class Allocator>
+void reserveFreshPlane(std::vector<T, Allocator>& v, std::size_t n) {
+    v = std::vector<T, Allocator>();
     v.reserve(n);
 #ifdef MADV_HUGEPAGE
     constexpr std::uintptr_t kHuge = std::uintptr_t(1) << 21;
@@ -26,7 +21,28 @@ void allocatePlane(std::vector<T>& v, std::size_t n, const T& fill = T()) {
     const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1), last = end & ~(kHuge - 1);
     if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // advice only
 #endif
+}
+
+// Makes v hold n value-initialised elements in fresh memory advised for huge pages; keeps the
+// existing storage when it already has exactly n elements (only refilled then).
+template <class T>
+void allocatePlane(std::vector<T>& v, std::size_t n, const T& fill = T()) {
+    if (v.size() == n) {
+        std::fill(v.begin(), v.end(), fill);
+        return;
+    }
+    reserveFreshPlane(v, n);
     v.resize(n, fill);
+}
+
+// The same for a plane its user writes in full before reading it (a DefaultInitAllocator vector
+// of a trivial type): the n elements are left unwritten, so the pages are first touched by the
+// parallel loop that fills them rather than by a serial fill beforehand.
+template <class T, class Allocator>
+void allocateUnfilledPlane(std::vector<T, Allocator>& v, std::size_t n) {
+    if (v.size() == n) return;
+    reserveFreshPlane(v, n);
+    v.resize(n);
 }
 
 }  // namespace celray

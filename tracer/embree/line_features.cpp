@@ -27,6 +27,8 @@ LineFeatures::LineFeatures(const Scene& scene, const TraceScene::Impl& traced, c
         if (style.kinds == kLineNone) style.enabled = false;
         styles_.push_back(style);
         cosCrease_.push_back(float(std::cos(double(style.creaseAngle) * M_PI / 180.0)));
+        slots_.push_back(&object.mesh->materialSlots);
+        anyMaterialSlots_ |= !object.mesh->materialSlots.empty();
         if (!style.enabled) continue;
         anyEnabled_ = true;
         widest_ = std::max(widest_, style.width);
@@ -47,7 +49,7 @@ LineHit LineFeatures::traceHit(double px, double py) const {
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(embree_, &context, &rh);
-    LineHit hit;
+    LineHit hit = kNoLineHit;
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
     const unsigned object = resolveHit(instances_, rh.hit);  // an instance's object; Ng to world space
     if (object >= scene_.objects.size()) return hit;
@@ -73,8 +75,7 @@ LineSample LineFeatures::fromHit(const LineHit& hit, double px, double py, const
     s.normal = n;
     const glm::dvec3 fromOrigin = s.position - origin;
     s.distanceSquared = std::max(glm::dot(fromOrigin, fromOrigin), 1e-300);
-    const TriangleMesh& mesh = *scene_.objects[s.object].mesh;
-    if (s.primitive < mesh.materialSlots.size()) s.material = mesh.materialSlots[s.primitive];
+    s.material = material(s.object, s.primitive);
     return s;
 }
 }  // namespace celray

@@ -58,17 +58,25 @@ public:
     LineEvent classify(const LineSample& a, const LineSample& b) const;
 
     const LineStyle& style(std::uint32_t object) const { return styles_[object]; }
+    std::uint32_t objectCount() const { return std::uint32_t(styles_.size()); }
     bool anyEnabled() const { return anyEnabled_; }
     float widest() const { return widest_; }  // the widest enabled line, pixels
     int quality() const { return quality_; }  // the finest grid any enabled style asks for
+
+    // The material slot fromHit gives a point on this triangle of this object.
+    std::uint32_t material(std::uint32_t object, std::uint32_t primitive) const {
+        const std::vector<std::uint32_t>& slots = *slots_[object];
+        return primitive < slots.size() ? slots[primitive] : 0u;
+    }
+    bool anyMaterialSlots() const { return anyMaterialSlots_; }  // some object's mesh has slots
+    // The cosine classify compares two faces' normals with.
+    double creaseCosine(std::uint32_t object) const { return double(cosCrease_[object]); }
 
     // Whether the pair may hold a line that needs the points' surfaces (crease, depth, material
     // on one object, or an outline tie between two objects): the cheap test before fromHit.
     bool needsSurfaces(std::uint32_t objectA, std::uint32_t objectB) const;
 
 private:
-
-
     const Scene& scene_;
     RTCScene embree_;
     const RayCamera& camera_;
@@ -76,6 +84,8 @@ private:
     const InstanceTable& instances_;
     std::vector<LineStyle> styles_;    // per object, resolved
     std::vector<float> cosCrease_;     // per object, cos(creaseAngle)
+    std::vector<const std::vector<std::uint32_t>*> slots_;  // per object, its mesh's material slots
+    bool anyMaterialSlots_ = false;
     bool anyEnabled_ = false;
     float widest_ = 0.0f;
     int quality_ = 1;

@@ -76,6 +76,36 @@ void allocateFramebuffer(Framebuffer& fb, int width, int height, bool withRecord
     if (withRecords) fb.records.resize(pixels);
 }
 
+// The feature-line pass's pixel-centre hits are scratch of one render, 16 bytes a pixel. Fresh
+// pages for them every frame cost more than writing them (on a virtual machine each first touch
+// is a fault to the host as well), so the plane of the last render is kept for the next one of
+// the same size: one plane per process, taken by one render at a time.
+class SparePixelHits {
+public:
+    using Plane = decltype(Framebuffer::lineHits);
+    // Gives `plane` the kept storage when it has none of n elements and the kept one fits.
+    void take(Plane& plane, std::size_t n) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (plane.size() != n && spare_.size() == n) plane.swap(spare_);
+    }
+    // Keeps the plane's storage (`plane` is left empty), in place of any kept before.
+    void keep(Plane& plane) {
+        Plane old;
+        std::lock_guard<std::mutex> lock(mutex_);
+        old.swap(spare_);  // freed after the lock is released
+        spare_.swap(plane);
+    }
+
+private:
+    std::mutex mutex_;
+    Plane spare_;
+};
+
+SparePixelHits& sparePixelHits() {
+    static SparePixelHits spare;
+    return spare;
+}
+
 }  // namespace
 
 Framebuffer renderFramebuffer(const Scene& scene, const TraceScene& traced, const RenderOptions& options,
@@ -103,9 +133,10 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
     // The line pass starts from the pixel-centre hits when it can (featureLinesUseRecords).
     context.keepIds = featureLinesUseRecords(scene);
     context.aovs = framebufferOptions.aovs;
-    if (context.keepIds)
-        allocatePlane(framebuffer.lineHits, framebuffer.color.size());
-    else
+    if (context.keepIds) {
+        sparePixelHits().take(framebuffer.lineHits, framebuffer.color.size());
+        allocateUnfilledPlane(framebuffer.lineHits, framebuffer.color.size());  // the tiles write every pixel's
+    } else
         framebuffer.lineHits = {};
 
     SampleBuffer samples;  // only for a filter wider than the pixel's box
@@ -147,6 +178,7 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
     LineStats lines;
     arena.execute([&] { drawFeatureLines(scene, TraceSceneAccess::impl(traced), camera, framebuffer,
                                                  keepRecords || framebufferOptions.aovs, options, &lines); });
+    if (context.keepIds) sparePixelHits().keep(framebuffer.lineHits);  // read by nothing after the pass
     if (stats) {
         stats->lineRays = lines.rays;
         stats->lineSeconds = lines.seconds;

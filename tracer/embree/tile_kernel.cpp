@@ -81,7 +81,7 @@ void writeLineHits(const int* valid, const int* hit, const RTCRayHit16& rh, cons
         if (!valid[lane]) continue;
         LineHit& out = fb.lineHits[fb.index(bx + (lane & 3), by + (lane >> 2))];
         if (!hit[lane]) {
-            out = LineHit{};
+            out = kNoLineHit;
             continue;
         }
         out.object = object[lane];
