@@ -46,7 +46,7 @@ class Lights(TwinScenes):
                 self.assertGreater(float(ours[..., :3].sum()), float(alone[..., :3].sum()))
 
     def test_the_key_light_is_chosen_as_in_the_file(self):
-        # The directional light as the key (a key light's intensity is 1, so it gives none).
+        # The directional light as the key, its intensity left at 1.
         lights = python_lights()
         lights[1].intensity = None
         unkeyed = celray.render(self.lit_scene(lights))
@@ -60,6 +60,21 @@ class Lights(TwinScenes):
         scene = self.lit_scene(lights)
         self.assertTrue(scene.light.directional)
         self.assertEqual([light.type for light in scene.lights], ["directional", "point", "spot"])
+
+    def test_a_spot_key_light_of_any_intensity_renders_as_the_scene_file(self):
+        # The key light's intensity and cone scale the band intensity (scenes/README.md, lights).
+        key = {"type": "spot", "position": [0.5, 4.0, 2.0], "direction": [-0.1, -1.0, -0.4], "innerAngle": 15, "outerAngle": 30,
+               "intensity": 1.4}
+        python_key = celray.Light(type="spot", position=(0.5, 4.0, 2.0), direction=(-0.1, -1.0, -0.4), inner_angle=15,
+                                  outer_angle=30, intensity=1.4)
+        ours = celray.render(self.lit_scene([python_key] + python_lights()[1:2]))
+        file = self.scene_file(lights=[key] + LIGHTS[1:2], shadows=True)
+        self.assertSameImage(ours, celray.render(celray.load_scene(file)))
+        plain = celray.render(self.lit_scene([celray.Light(type="point", position=(0.5, 4.0, 2.0))] + python_lights()[1:2]))
+        self.assertFalse(np.array_equal(ours, plain))
+        scene = self.lit_scene([python_key])
+        self.assertEqual(scene.lights[0].type, "spot")
+        self.assertAlmostEqual(scene.lights[0].intensity, 1.4, places=6)
 
     def test_the_lights_read_back_and_render_the_same_again(self):
         scene = self.lit_scene(python_lights())
@@ -111,8 +126,6 @@ class Lights(TwinScenes):
             ([celray.Light(type="point", position=(1, 2, 3), key=True), celray.Light(type="point", position=(3, 2, 1), key=True)],
              [dict(point, key=True), {"type": "point", "position": [3, 2, 1], "key": True}]),
             ([celray.Light(type="point", position=(1, 2, 3), key=False)], [dict(point, key=False)]),
-            ([celray.Light(type="spot", position=(0, 3, 0), direction=(0, -1, 0))], [{"type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0]}]),
-            ([celray.Light(type="point", position=(1, 2, 3), intensity=2)], [dict(point, intensity=2)]),
             ([celray.Light(type="point", position=(1, 2, 3)), celray.Light(type="point", position=(1, 2, 3), ambient_strength=0.3)],
              [point, dict(point, ambientStrength=0.3)]),
             ([], []),

@@ -42,18 +42,25 @@ void setEntryKey(PyLight& l, const char* key, const py::object& value) {
                        ": only a light of the lights list has it (make the Light with type=\"point\", \"directional\" or \"spot\")");
 }
 
-// The seed's light as the lights-list entry that reads back as it: a point at its position, or
-// a directional light travelling away from its direction (w = 0).
+// The key light as the lights-list entry that reads back as it: a spot with its cone, a point at
+// its position, or a directional light travelling away from its direction (w = 0).
 py::dict entryOfKey(const Light& light) {
     py::dict entry;
     const glm::vec3 xyz(light.position);
-    if (light.position.w == 0.0f) {
+    if (light.spot) {
+        entry["type"] = "spot";
+        entry["position"] = fromVec3(xyz);
+        entry["direction"] = fromVec3(light.spot->direction);
+        entry["innerAngle"] = light.spot->innerAngle;
+        entry["outerAngle"] = light.spot->outerAngle;
+    } else if (light.position.w == 0.0f) {
         entry["type"] = "directional";
         entry["direction"] = fromVec3(-xyz);
     } else {
         entry["type"] = "point";
         entry["position"] = fromVec3(xyz);
     }
+    if (light.intensity != 1.0f) entry["intensity"] = light.intensity;
     entry["color"] = fromVec3(light.color);
     entry["ambientStrength"] = light.ambientStrength;
     if (light.shadows) entry["shadows"] = *light.shadows;
