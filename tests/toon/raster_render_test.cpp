@@ -1,5 +1,6 @@
 // The raster version through OpenGL (Mesa llvmpipe here): the seed's program against the shading
 // function, the preset variant against the seed's file, MSAA, and every way GL can refuse.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -8,6 +9,8 @@
 
 #include "tests/support/test_support.hpp"
 #include "toon/raster/raster_renderer.hpp"
+#include "toon/base/atomic_file.hpp"
+#include "toon/base/input_file.hpp"
 #include "toon/raster/shader_sources.hpp"
 #include "toon/shading/toon_shading.hpp"
 #include <celray/error.hpp>
@@ -102,6 +105,37 @@ TEST(Raster, PresetVariantWithTheSeedNumbersWritesTheSeedShadersPixels) {
     std::size_t differing = 0;
     for (std::size_t i = 0; i < a.pixels.size(); ++i) differing += a.pixels[i] != b.pixels[i];
     EXPECT_EQ(differing, 0u);
+}
+
+TEST(Raster, ShaderSnippetsKeepTheFilesLineNumbersAndUnknownIncludesAreRefused) {
+    // The built-in shaders share key_light.glsl and fill_lights.glsl through #include lines that
+    // shader_sources.cpp expands; a compile error after them must still name the file's own line.
+    std::string text = readTextFile(sourceDir() + "/toon/raster/shaders/toon_preset.frag", "shader");
+    const std::size_t mainAt = text.find("void main() {");
+    ASSERT_NE(mainAt, std::string::npos);
+    const int mainLine = int(std::count(text.begin(), text.begin() + std::ptrdiff_t(mainAt), '\n')) + 1;
+    ASSERT_GT(mainLine, 30);  // after both #include lines
+    text.insert(mainAt, "this is not GLSL;\n");
+    TempDir folder;
+    std::filesystem::copy_file(sourceDir() + "/toon/raster/shaders/phong.vert", folder.file("phong.vert"));
+    writeTextFile(folder.file("phong.frag"), text);
+    RasterOptions options;
+    options.shaderFolder = folder.path();
+    const Scene scene = loadAtSize(sourceDir() + "/scenes/default.json", 32, 18);
+    try {
+        raster::RasterRenderer(scene, options).render();
+        FAIL() << "a broken shader compiled";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("0:" + std::to_string(mainLine) + "("), std::string::npos) << e.what();
+    }
+    writeTextFile(folder.file("phong.frag"), "#version 330 core\n#include \"lights.glsl\"\nvoid main() {}\n");
+    try {
+        raster::RasterRenderer(scene, options).render();
+        FAIL() << "an unknown include was accepted";
+    } catch (const Error& e) {
+        EXPECT_EQ(std::string(e.what()), folder.file("phong.frag") +
+                                             ": #include \"lights.glsl\": the shaders can include key_light.glsl and fill_lights.glsl only");
+    }
 }
 
 TEST(Raster, NonSeedPresetsUseTheVariantAndItsThresholds) {

@@ -10,5 +10,7 @@ extern const char probe_frag[];        // the comparison's auxiliary pass
 extern const char textured_vert[];      // phong.vert passing the texture coordinates on
 extern const char textured_frag[];      // toon_preset.frag with diffuseColor * texture
 extern const char toon_model_frag[];    // the general toon model (ToonPreset::model)
+extern const char key_light_glsl[];     // the key light's intensity and cone, #included by the shaders above
+extern const char fill_lights_glsl[];   // the fill lights' uniforms and weight, #included likewise
 
 }  // namespace celray::raster::embedded

@@ -1,11 +1,13 @@
 #include "toon/raster/shader_sources.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <string_view>
 
 #include "toon/raster/embedded_shaders.hpp"
 #include <celray/image_file.hpp>
@@ -16,6 +18,42 @@
 
 namespace celray::raster {
 
+
+namespace {
+
+// The built-in shaders' shared parts (shaders/*.glsl): a line `#include "NAME"` becomes the
+// snippet's text, followed by a #line directive so the compiler's messages still give the
+// including file's own line numbers. GLSL 3.30 has no include of its own. A --raster-shaders
+// file may include them too (it may start as a copy of toon_preset.frag).
+std::string withSnippets(const std::string& text, const std::string& source) {
+    static const std::pair<const char*, const char*> kSnippets[] = {{"key_light.glsl", embedded::key_light_glsl},
+                                                                     {"fill_lights.glsl", embedded::fill_lights_glsl}};
+    const std::string directive = "#include \"";
+    std::string out;
+    out.reserve(text.size() * 2);
+    int line = 0;  // of the including file
+    for (std::size_t begin = 0; begin < text.size();) {
+        const std::size_t end = std::min(text.find('\n', begin), text.size());
+        const std::string_view current(text.data() + begin, end - begin);
+        ++line;
+        begin = end + 1;
+        if (current.compare(0, directive.size(), directive) != 0) {
+            out.append(current).push_back('\n');
+            continue;
+        }
+        const std::string_view rest = current.substr(directive.size());
+        const std::string name(rest.substr(0, rest.find('"')));
+        const char* snippet = nullptr;
+        for (const auto& [known, body] : kSnippets)
+            if (name == known) snippet = body;
+        if (!snippet) throw fileError(source, "#include \"" + name + "\": the shaders can include key_light.glsl and fill_lights.glsl only");
+        // #line N numbers the line after it: the one after the #include.
+        out.append(snippet).append("#line " + std::to_string(line + 1) + "\n");
+    }
+    return out;
+}
+
+}  // namespace
 
 bool isSeedShading(const ToonPreset& preset) {
     // phong.frag's literals are the default ToonPreset's numbers (the "seed" preset), as GLSL reads
@@ -30,20 +68,20 @@ ShaderPair builtinShaders(const ToonPreset& preset, bool beyondSeedLight) {
     // The seed's phong.frag has one light as the seed draws it; fill lights and a scaling key light
     // need the preset program's uniforms.
     if (preset.model.enabled)
-        pair.fragment = {"built-in toon_model.frag", embedded::toon_model_frag};
+        pair.fragment = {"built-in toon_model.frag", withSnippets(embedded::toon_model_frag, "built-in toon_model.frag")};
     else if (isSeedShading(preset) && !beyondSeedLight)
         pair.fragment = {"built-in phong.frag", embedded::phong_frag};
     else
-        pair.fragment = {"built-in toon_preset.frag", embedded::toon_preset_frag};
+        pair.fragment = {"built-in toon_preset.frag", withSnippets(embedded::toon_preset_frag, "built-in toon_preset.frag")};
     return pair;
 }
 
 ShaderSource texturedFragmentShader(const ToonPreset& preset) {
-    if (!preset.model.enabled) return {"built-in textured.frag", embedded::textured_frag};
+    if (!preset.model.enabled) return {"built-in textured.frag", withSnippets(embedded::textured_frag, "built-in textured.frag")};
     // The model's shader with TEXTURED defined: the line after #version is the first it may take.
-    std::string text = embedded::toon_model_frag;
+    std::string text = withSnippets(embedded::toon_model_frag, "built-in toon_model.frag");
     const std::size_t lineEnd = text.find('\n');
-    text.insert(lineEnd + 1, "#define TEXTURED 1\n");
+    text.insert(lineEnd + 1, "#define TEXTURED 1\n#line 2\n");  // the file's own line numbers again
     return {"built-in toon_model.frag (textured)", text};
 }
 
@@ -55,11 +93,11 @@ ShaderPair loadShaderFolder(const std::string& folder) {
     const std::string fragment = (std::filesystem::path(folder) / "phong.frag").string();
     ShaderPair pair;
     pair.vertex = {vertex, readTextFile(vertex, "shader")};
-    pair.fragment = {fragment, readTextFile(fragment, "shader")};
+    pair.fragment = {fragment, withSnippets(readTextFile(fragment, "shader"), fragment)};
     return pair;
 }
 
-ShaderSource probeFragmentShader() { return {"built-in probe.frag", embedded::probe_frag}; }
+ShaderSource probeFragmentShader() { return {"built-in probe.frag", withSnippets(embedded::probe_frag, "built-in probe.frag")}; }
 
 bool declaresSeedOutputs(const ShaderSource& vertex) {
     // Comments out first (a commented-out declaration declares nothing)...

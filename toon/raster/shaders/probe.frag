@@ -13,26 +13,7 @@ uniform int pointLighting;
 uniform uint objectIndex;
 uniform uint primitiveBase;  // the first triangle of this draw in the object's index buffer
 
-// The key light's intensity and cone (toon/shading/key_light.hpp has the rule this mirrors), view
-// space; keyScales 0 (the seed's light, and GL's default) leaves the intensity as it is.
-uniform int keyScales;
-uniform float keyIntensity;
-uniform int keyIsSpot;
-uniform vec3 keySpotPosition;
-uniform vec3 keySpotDirection;  // unit, the way the light travels
-uniform float keyCosInner;
-uniform float keyCosOuter;
-
-float keyLightIntensity(float intensity) {
-    float scaled = intensity * keyIntensity;
-    if (keyIsSpot != 0) {
-        vec3 d = keySpotPosition - fragPosition;
-        float len2 = dot(d, d);
-        if (!(len2 > 0.0)) return 0.0;
-        scaled *= smoothstep(keyCosOuter, keyCosInner, -dot(d / sqrt(len2), keySpotDirection));
-    }
-    return scaled;
-}
+#include "key_light.glsl"
 
 layout(location = 0) out vec4 probeValues;  // intensity, facing, window-space depth, unused
 layout(location = 1) out uvec2 probeIds;    // object + 1, triangle + 1 (0 is "no surface")

@@ -28,50 +28,9 @@ uniform float midScale;
 uniform float lowScale;
 uniform int pointLighting;  // 1: L = normalize(light - P) for a point light (w = 1)
 
-// The key light's intensity and cone (toon/shading/key_light.hpp has the rule this mirrors), view
-// space; keyScales 0 (the seed's light, and GL's default) leaves the intensity as it is.
-uniform int keyScales;
-uniform float keyIntensity;
-uniform int keyIsSpot;
-uniform vec3 keySpotPosition;
-uniform vec3 keySpotDirection;  // unit, the way the light travels
-uniform float keyCosInner;
-uniform float keyCosOuter;
+#include "key_light.glsl"
 
-float keyLightIntensity(float intensity) {
-    float scaled = intensity * keyIntensity;
-    if (keyIsSpot != 0) {
-        vec3 d = keySpotPosition - fragPosition;
-        float len2 = dot(d, d);
-        if (!(len2 > 0.0)) return 0.0;
-        scaled *= smoothstep(keyCosOuter, keyCosInner, -dot(d / sqrt(len2), keySpotDirection));
-    }
-    return scaled;
-}
-
-// The lights beyond the key (toon/shading/fill_light.hpp has the rule this mirrors), view space.
-const int kMaxFillLights = 7;
-uniform int fillLightCount;
-uniform int fillLightType[kMaxFillLights];  // 0 point, 1 directional, 2 spot
-uniform vec3 fillLightPosition[kMaxFillLights];
-uniform vec3 fillLightDirection[kMaxFillLights];  // unit, the way the light travels
-uniform vec3 fillLightRadiance[kMaxFillLights];   // color * intensity
-uniform float fillLightCosInner[kMaxFillLights];
-uniform float fillLightCosOuter[kMaxFillLights];
-const float kFillStepWidth = 0.05;
-
-float fillLightWeight(int i, vec3 normal) {
-    vec3 towards = -fillLightDirection[i];
-    if (fillLightType[i] != 1) {
-        vec3 d = fillLightPosition[i] - fragPosition;
-        float len2 = dot(d, d);
-        if (!(len2 > 0.0)) return 0.0;
-        towards = d / sqrt(len2);
-    }
-    float weight = smoothstep(bandThreshold, bandThreshold + kFillStepWidth, dot(normal, towards));
-    if (fillLightType[i] == 2) weight *= smoothstep(fillLightCosOuter[i], fillLightCosInner[i], -dot(towards, fillLightDirection[i]));
-    return weight;
-}
+#include "fill_lights.glsl"
 
 out vec4 fragColor;
 vec3 color;
