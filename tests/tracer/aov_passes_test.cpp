@@ -155,7 +155,7 @@ TEST(AovPasses, BandAndIntensityGiveTheColourOfEveryCoveredPixel) {
         const glm::vec3 expected = glm::clamp(byBand[b], 0.0f, 1.0f);
         ASSERT_LT(glm::length(shown - expected), 1e-6f) << "pixel " << p << " band " << b << " intensity " << i;
         for (int other = 0; other < 3; ++other)
-            if (other != b && glm::length(glm::clamp(byBand[other], 0.0f, 1.0f) - expected) > 1e-3f) EXPECT_GT(glm::length(shown - glm::clamp(byBand[other], 0.0f, 1.0f)), 1e-4f);
+            if (other != b && glm::length(glm::clamp(byBand[other], 0.0f, 1.0f) - expected) > 1e-3f) { EXPECT_GT(glm::length(shown - glm::clamp(byBand[other], 0.0f, 1.0f)), 1e-4f); }
         ++perBand[b];
         ++checked;
     }
@@ -209,10 +209,10 @@ TEST(AovPasses, CryptomatteDecodesIntoEachObjectsMatteWithFractionalEdges) {
             total[p] += matte[p];
             const int x = int(p % kWidth), y = int(p / kWidth);
             const float distance = std::hypot(float(x - cx), float(y - cy));
-            if (distance > 25.0f) EXPECT_EQ(matte[p], 0.0f) << names[i] << " far from its sphere at " << x << "," << y;
+            if (distance > 25.0f) { EXPECT_EQ(matte[p], 0.0f) << names[i] << " far from its sphere at " << x << "," << y; }
             if (matte[p] > 0.0f && matte[p] < 1.0f) ++fractional;
             // Where the pixel-centre sample sees this object, the object covers part of the pixel at least.
-            if (objectId[p] == float(i)) EXPECT_GT(matte[p], 0.0f);
+            if (objectId[p] == float(i)) { EXPECT_GT(matte[p], 0.0f); }
         }
         EXPECT_GT(fractional, 20) << names[i] << ": anti-aliased edges";
     }
