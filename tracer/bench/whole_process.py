@@ -100,7 +100,7 @@ def main():
         samples = results[name]
         wall = statistics.median(s[0] for s in samples) * 1000
         rss = statistics.median(s[1] for s in samples)
-        keys = [k for k in samples[0][2] if k in ("load", "normals", "bvh", "trace", "write")]
+        keys = [k for k in samples[0][2] if k in ("load", "normals", "bvh", "bvh wait", "trace", "write")]
         stages = ", ".join(f"{k} {statistics.median(s[2][k] for s in samples):.3f}" for k in keys)
         print(f"{name:44} {wall:8.1f} {rss:9.1f}  {stages}")
 
