@@ -178,12 +178,15 @@ TEST(AtomicOutput, NeverWritesOverAnInput) {
 }
 
 // Ctrl-C goes through the ordinary unwinding path, not an immediate exit: the bench's scratch
-// folder (meshes it generated) and the temporary of a mesh being written are removed by their
-// owners. Interrupted while writing the sphere and while measuring it.
+// folders (meshes it generated, the start-up rows' files) and the temporary of a mesh being
+// written are removed by their owners. Interrupted while writing the sphere, while measuring it and
+// (on a quiet machine, where the measuring takes about a second) during the start-up rows, whose
+// children and image writes take longer than the interrupt's grace period unless the stage checks
+// for it between them.
 TEST(AtomicOutput, CtrlCDuringTheBenchRemovesItsScratchFolder) {
     TempDir scratch, out;
     ::setenv("TMPDIR", scratch.path().c_str(), 1);  // the bench's scratch folder goes under TMPDIR
-    for (const int milliseconds : {60, 1500}) {
+    for (const int milliseconds : {60, 700, 1000, 1500}) {
         Background bench({"bench", "--series", "1m", "--repeat", "3", "--size", "640x360", "--csv", out.file("b.csv"),
                           "--plot", out.file("b.png")});
         ASSERT_TRUE(bench.waitUntilCatching(SIGINT, 30));
@@ -192,7 +195,12 @@ TEST(AtomicOutput, CtrlCDuringTheBenchRemovesItsScratchFolder) {
         Outcome r;
         ASSERT_TRUE(bench.wait(20, r));
         EXPECT_EQ(r.signal, 0) << r.output;
-        EXPECT_EQ(r.exitCode, 130) << r.output;
+        // A fast machine may have finished the work by then: that run ends 0 and says so.
+        if (r.output.find("celray: interrupted after the work was complete") == std::string::npos) {
+            EXPECT_EQ(r.exitCode, 130) << "after " << milliseconds << " ms: " << r.output;
+        } else {
+            EXPECT_EQ(r.exitCode, 0) << r.output;
+        }
         EXPECT_NE(r.output.find("celray: interrupted"), std::string::npos) << r.output;
         for (const std::string& name : entries(scratch.path()))  // the test's own logs live there too
             EXPECT_NE(name.rfind("celray-bench-", 0), 0u) << "left behind after " << milliseconds << " ms: " << name;

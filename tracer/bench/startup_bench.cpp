@@ -50,9 +50,10 @@ double runChild(const std::vector<std::string>& arguments) {
     return seconds;
 }
 
-TimingSummary timeWrites(const Image& image, const std::string& path, int repeat) {
+TimingSummary timeWrites(const Image& image, const std::string& path, int repeat, const std::function<void()>& checkpoint) {
     std::vector<double> seconds;
     for (int i = 0; i < repeat; ++i) {
+        checkpoint();
         const Clock::time_point start = Clock::now();
         writeImage(image, path);
         seconds.push_back(secondsSince(start));
@@ -63,7 +64,7 @@ TimingSummary timeWrites(const Image& image, const std::string& path, int repeat
 }  // namespace
 
 StartupRows measureStartup(const std::string& celray, const std::string& scene, int width, int height,
-                           const std::string& folder, int repeat) {
+                           const std::string& folder, int repeat, const std::function<void()>& checkpoint) {
     StartupRows rows;
     std::vector<double> version, firstRay;
     const std::string triangle = folder + "/startup_triangle.obj";
@@ -73,6 +74,7 @@ StartupRows measureStartup(const std::string& celray, const std::string& scene, 
     }
     const std::string pixel = folder + "/startup_pixel.png";
     for (int i = 0; i < repeat; ++i) {
+        checkpoint();
         version.push_back(runChild({celray, "--version"}));
         firstRay.push_back(runChild({celray, "render", triangle, "--size", "1x1", "-o", pixel}));
     }
@@ -82,14 +84,15 @@ StartupRows measureStartup(const std::string& celray, const std::string& scene, 
     SceneLoadOptions load;
     load.width = width;
     load.height = height;
+    checkpoint();
     const Image image = render(loadScene(scene, load));
     rows.width = image.width;
     rows.height = image.height;
     const std::string png = folder + "/startup_write.png", exr = folder + "/startup_write.exr";
-    rows.pngWrite = timeWrites(image, png, repeat);
+    rows.pngWrite = timeWrites(image, png, repeat, checkpoint);
     rows.pngBytes = double(std::filesystem::file_size(png));
-    rows.exrFirstSeconds = timeWrites(image, exr, 1).median;
-    rows.exrWrite = timeWrites(image, exr, repeat);
+    rows.exrFirstSeconds = timeWrites(image, exr, 1, checkpoint).median;
+    rows.exrWrite = timeWrites(image, exr, repeat, checkpoint);
     std::filesystem::remove(png);
     std::filesystem::remove(exr);
     std::filesystem::remove(pixel);
