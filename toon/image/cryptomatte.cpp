@@ -1,8 +1,9 @@
 #include "toon/image/cryptomatte.hpp"
 
+#include <glm/glm.hpp>
+
 #include <algorithm>
 #include <cstdio>
-#include <cstring>
 #include <map>
 #include <utility>
 
@@ -76,15 +77,11 @@ std::uint32_t murmurHash3_x86_32(std::string_view bytes, std::uint32_t seed) {
 float cryptomatteId(std::uint32_t hash) {
     const std::uint32_t exponent = std::clamp<std::uint32_t>((hash >> 23) & 0xffu, 1u, 254u);
     const std::uint32_t bits = (hash & 0x807fffffu) | (exponent << 23);
-    float id;
-    std::memcpy(&id, &bits, sizeof id);
-    return id;
+    return glm::uintBitsToFloat(bits);
 }
 
 std::string cryptomatteHex(float id) {
-    std::uint32_t bits;
-    std::memcpy(&bits, &id, sizeof bits);
-    return hex8(bits);
+    return hex8(glm::floatBitsToUint(id));
 }
 
 std::string cryptomatteKey(const std::string& typeName) { return hex8(murmurHash3_x86_32(typeName)).substr(0, 7); }

@@ -1,8 +1,8 @@
 #include "toon/image/image8_encoding.hpp"
 
 #include <array>
-#include <cstring>
 
+#include <glm/glm.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -12,26 +12,14 @@ namespace celray {
 
 namespace {
 
-float floatOfBits(std::uint32_t bits) {
-    float f;
-    std::memcpy(&f, &bits, sizeof f);
-    return f;
-}
-
-std::uint32_t bitsOfFloat(float f) {
-    std::uint32_t bits;
-    std::memcpy(&bits, &f, sizeof bits);
-    return bits;
-}
-
 // steps[k]: the smallest non-negative float whose encoded byte is at least k (k = 1..255); steps[0]
 // is unused. The byte of a value is monotone in it (srgbEncode and the quantisation both are), and
 // non-negative floats order like their bit patterns, so a binary search over the bits finds each
 // step exactly.
 std::array<float, 256> findSteps() {
     std::array<float, 256> steps{};
-    const auto byteOf = [](std::uint32_t bits) { return quantizeUnorm8(srgbEncode(floatOfBits(bits))); };
-    const std::uint32_t one = bitsOfFloat(1.0f);
+    const auto byteOf = [](std::uint32_t bits) { return quantizeUnorm8(srgbEncode(glm::uintBitsToFloat(bits))); };
+    const std::uint32_t one = glm::floatBitsToUint(1.0f);
     for (int k = 1; k < 256; ++k) {
         std::uint32_t low = 0, high = one;  // byteOf(high) == 255 >= k
         while (low < high) {
@@ -39,7 +27,7 @@ std::array<float, 256> findSteps() {
             if (byteOf(mid) >= k) high = mid;
             else low = mid + 1;
         }
-        steps[std::size_t(k)] = floatOfBits(low);
+        steps[std::size_t(k)] = glm::uintBitsToFloat(low);
     }
     return steps;
 }

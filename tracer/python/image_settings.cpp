@@ -47,42 +47,33 @@ py::object filterBlock(const py::object& value) {
     return value;  // a dict (or anything else, which the reader names)
 }
 
+// One key of the scene's image block, read by the scene file's reader.
+static void setImageKey(PyScene& s, const char* key, const py::object& value) {
+    py::dict keys;
+    keys[key] = value;
+    readImageKeys(s.scene.image, s.scene.source, keys);
+}
+
 void bindImageOutput(SceneClass& scene) {
     scene.def_property(
         "alpha", [](const PyScene& s) { return s.scene.image.alpha; },
-        [](PyScene& s, const py::object& on) {
-            py::dict keys;
-            keys["alpha"] = on;
-            readImageKeys(s.scene.image, s.scene.source, keys);
-        },
+        [](PyScene& s, const py::object& on) { setImageKey(s, "alpha", on); },
         "True: coverage alpha over a transparent background (the colour premultiplied, background not composited); "
         "write_image(..., alpha=True) then writes straight alpha in PNG, premultiplied in EXR (image.alpha).");
     scene.def_property(
         "color_space", [](const PyScene& s) { return std::string(colorSpaceName(s.scene.image.colorSpace)); },
-        [](PyScene& s, const py::object& name) {
-            py::dict keys;
-            keys["colorSpace"] = name;
-            readImageKeys(s.scene.image, s.scene.source, keys);
-        },
+        [](PyScene& s, const py::object& name) { setImageKey(s, "colorSpace", name); },
         "\"raw\" (values written as computed) or \"srgb\" (they are linear light; 8-bit files get the sRGB curve): "
         "what write_image(..., color_space=scene.color_space) encodes; the render is the same (image.colorSpace).");
     scene.def_property(
         "filter", [](const PyScene& s) { return py::make_tuple(filterTypeName(s.scene.image.filter.type), s.scene.image.filter.width); },
-        [](PyScene& s, const py::object& value) {
-            py::dict keys;
-            keys["filter"] = filterBlock(value);
-            readImageKeys(s.scene.image, s.scene.source, keys);
-        },
+        [](PyScene& s, const py::object& value) { setImageKey(s, "filter", filterBlock(value)); },
         "The reconstruction filter of the samples as (type, width): \"box\" (width 1: each pixel's own samples), "
         "\"gaussian\" or \"blackman-harris\" (default width 3), width 1 to 16 pixels. Set it to a name, \"type:width\", "
         "(type, width) or None (the box) (image.filter).");
     scene.def_property(
         "aovs", [](const PyScene& s) { return s.scene.image.aovs; },
-        [](PyScene& s, const py::object& names) {
-            py::dict keys;
-            keys["aovs"] = names.is_none() ? py::object(py::list()) : names;
-            readImageKeys(s.scene.image, s.scene.source, keys);
-        },
+        [](PyScene& s, const py::object& names) { setImageKey(s, "aovs", names.is_none() ? py::object(py::list()) : names); },
         "The render passes render_passes makes beside R G B A, by name (Z, N, intensity, band, line, shadow, objectId, "
         "materialId, CryptoObject, CryptoMaterial); empty or None: all of them (image.aovs).");
 }
