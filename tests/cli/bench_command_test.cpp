@@ -1,5 +1,6 @@
 // `celray bench` end to end on a tiny series (a smoke test: its numbers are not checked), and the
 // series helpers. Timing targets are measured by the bench itself, never asserted in tests.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -96,9 +97,29 @@ TEST(BenchCommand, BadArgumentsAreUsageErrors) {
     EXPECT_EQ(both.exitCode, 2) << both.output;
     EXPECT_EQ(both.lines(), (std::vector<std::string>{"celray: give either a scene or --series, not both", "try: celray bench --help"}))
         << both.output;
-    const auto plot = celray::testing::runCelray("bench --series 1k --csv '' --plot p.png");
-    EXPECT_EQ(plot.exitCode, 2) << plot.output;
-    EXPECT_EQ(plot.lines().front(), "celray: --plot needs the CSV (--csv)") << plot.output;
+}
+
+namespace {
+std::vector<std::string> filesIn(const std::string& folder) {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(folder)) names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+}  // namespace
+
+// Nothing generated where the bench is run: the CSV and the plot are written only where asked, and
+// a plot asked for alone leaves no CSV behind (gnuplot's rows go to a scratch folder).
+TEST(BenchCommand, WritesTheCsvAndPlotOnlyWhereAsked) {
+    TempDir dir;
+    const std::string tiny = "bench --series 1k --size 32x18 --repeat 1 --setup-repeat 1 --no-raster --no-startup";
+    const auto bare = celray::testing::runShell("cd '" + dir.path() + "' && \"$CELRAY\" " + tiny);
+    ASSERT_EQ(bare.exitCode, 0) << bare.output;
+    EXPECT_NE(bare.output.find("render / limit"), std::string::npos) << bare.output;
+    EXPECT_EQ(filesIn(dir.path()), std::vector<std::string>{}) << bare.output;
+    const auto plotOnly = celray::testing::runShell("cd '" + dir.path() + "' && \"$CELRAY\" " + tiny + " --plot p.png");
+    ASSERT_EQ(plotOnly.exitCode, 0) << plotOnly.output;
+    EXPECT_EQ(filesIn(dir.path()), std::vector<std::string>{"p.png"}) << plotOnly.output;  // gnuplot-nox is installed by setup.sh
 }
 
 // A user's own scene: no project targets next to it, and gnuplot's warning about a one-point range
@@ -123,8 +144,9 @@ TEST(BenchCommand, AUsersSceneGetsNoTargetsAndAQuietPlot) {
 TEST(BenchCommand, HelpShowsTheDefaults) {
     const auto result = celray::testing::runCelray("bench --help");
     ASSERT_EQ(result.exitCode, 0) << result.output;
-    for (const char* shown : {"]=5", "]=3", "=low", "=bench.csv", "=bench.png", "10k,100k,1m,10m"})
+    for (const char* shown : {"]=5", "]=3", "=low", "10k,100k,1m,10m", "CSV output, one row per case (default: none)"})
         EXPECT_NE(result.output.find(shown), std::string::npos) << shown << "\n" << result.output;
+    EXPECT_EQ(result.output.find("bench.csv"), std::string::npos) << "no CSV is written unless asked\n" << result.output;
 }
 
 // The many-objects case: one mesh file, every object sharing it, traced as instances of one BVH.

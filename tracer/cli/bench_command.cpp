@@ -45,8 +45,8 @@ struct BenchArguments {
     std::optional<float> smoothAngle;
     bool explore = false;
     bool noStartup = false;
-    std::string csv = "bench.csv";
-    std::string plot = "bench.png";
+    std::string csv;   // written only where asked: a run leaves nothing in the working folder
+    std::string plot;
     std::string meshes;
     std::size_t instances = 0;
 };
@@ -144,7 +144,6 @@ void printStartupRows(const BenchArguments& args, const std::string& firstCase) 
 
 int runBench(const BenchArguments& args) {
     if (args.repeat < 1 || args.setupRepeat < 1) throw UsageError("--repeat and --setup-repeat must be at least 1");
-    if (!args.plot.empty() && args.csv.empty()) throw UsageError("--plot needs the CSV (--csv)");  // before the work, not after it
     checkSmoothAngle(args.smoothAngle);
     // The cases: the scene given, else the generated series (default 1920x1080).
     struct Input {
@@ -230,7 +229,16 @@ int runBench(const BenchArguments& args) {
         ProgressLine::note("wrote " + args.csv);
     }
     if (!args.plot.empty()) {
-        const std::string problem = bench::writePlot(args.plot, args.csv, cases, load);
+        // gnuplot reads the rows from a CSV file: a plot asked for alone gets one in a scratch
+        // folder, removed with it, so only the files named on the command line are left.
+        std::unique_ptr<bench::ScratchFolder> plotScratch;
+        std::string rows = args.csv;
+        if (rows.empty()) {
+            plotScratch = std::make_unique<bench::ScratchFolder>();
+            rows = plotScratch->path() + "/bench.csv";
+            writeTextFile(rows, bench::formatCsv(cases));
+        }
+        const std::string problem = bench::writePlot(args.plot, rows, cases, load);
         ProgressLine::note(problem.empty() ? "wrote " + args.plot : "no plot: " + problem);
     }
     return 0;
@@ -241,7 +249,7 @@ int runBench(const BenchArguments& args) {
 void addBenchCommand(CLI::App& app, int& exitCode) {
     auto args = std::make_shared<BenchArguments>();
     CLI::App* command = app.add_subcommand(
-        "bench", "time every stage of a still against Embree's bare traversal of the same rays; writes a CSV and a plot");
+        "bench", "time every stage of a still against Embree's bare traversal of the same rays (--csv, --plot: also a CSV and a plot)");
     command->option_defaults()->always_capture_default();  // --help shows every default
     command->add_option("scene", args->scene, "scene or mesh file to measure (default: a generated sphere series)");
     command->add_option("--series", args->series, std::string("triangle counts of the generated series (default ") + kDefaultSeries + ")");
@@ -257,8 +265,8 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
     addNormalArguments(*command, args->weld, args->smoothAngle);
     command->add_flag("--explore", args->explore, "compare BVH build qualities and flags and Embree's traversal calls on one scene");
     command->add_flag("--no-startup", args->noStartup, "skip the start-up and image-write rows");
-    command->add_option("--csv", args->csv, "CSV output, one row per case (empty: none)");
-    command->add_option("--plot", args->plot, "PNG plot of frame time against triangle count (empty: none)");
+    command->add_option("--csv", args->csv, "CSV output, one row per case (default: none)");
+    command->add_option("--plot", args->plot, "PNG plot of frame time against triangle count (default: none)");
     command->add_option("--instances", args->instances,
                         "measure N objects sharing one 9k-triangle sphere on a grid (one BVH for the mesh, an instance per object)")
         ->check(CLI::Range(std::size_t(1), std::size_t(1000000)));
