@@ -3,7 +3,7 @@
   scenes/images/filters.png   a corner of scenes/default.json (seed look), 6x enlarged, under each
                               reconstruction filter (scenes/README.md, "Reconstruction filters")
   scenes/images/passes.png    every render pass of scenes/default.json with --alpha, lines and
-                              shadows, laid out by the passes_sheet example (README.md, "Render passes")
+                              shadows, laid out by the passes_sheet example (tracer/cli/README.md, "Render passes")
 Standard library only; PNG reading and writing are toon_model_pictures.py's.
 usage: tests/golden/output_pictures.py BUILD_DIR"""
 import os

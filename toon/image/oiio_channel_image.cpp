@@ -60,8 +60,8 @@ std::string writeOiioChannels(const std::string& path, const ChannelImageData& i
     spec.attribute("DateTime", image.dateTime);  // identical input, identical bytes
     // ZIP, as every OpenEXR reader and Cryptomatte expect (lossless, 16-row blocks), at zlib level
     // 1: deflating some 40 float planes is most of the cost of the file, and level 1 takes about a
-    // third less time than the default level for a file about a tenth larger (README.md, "Render
-    // passes"). The level is the writer's alone; readers see plain ZIP.
+    // third less time than the default level for a file about a tenth larger
+    // (tracer/bench/README.md, "Render passes"). The level is the writer's alone; readers see plain ZIP.
     spec.attribute("compression", "zip:1");
     for (const auto& [name, value] : image.attributes) spec.attribute(name, value);
     if (!out->open(path, spec)) return "cannot write (" + reasonOr(out->geterror(), "the image library gave no reason") + ")";

@@ -224,7 +224,7 @@ ValueError too, for a bad alpha or filter).)");
           py::arg("stats") = py::none(),
           R"(Traces the scene once and returns its render passes (AOVs) as a dict: channel name -> float32
 NumPy array of shape (height, width), rows top-down, in the order the render makes them (the
-channels of the multi-layer EXR `celray render --aov` writes; README.md, "Render passes"):
+channels of the multi-layer EXR `celray render --aov` writes; tracer/cli/README.md, "Render passes"):
 
     R G B A        the colour image as render returns it (A: coverage)
     Z              view depth (+inf on the background)   N.X N.Y N.Z  view-space normal

@@ -1,7 +1,7 @@
 #pragma once
 // The render passes (AOVs) a traced render can write beside its colour image, by the names the
-// scene file's "image": {"aovs": [...]} and the passes' multi-layer EXR use (README.md, "Render
-// passes"). R G B A always come first; each name here adds its channels.
+// scene file's "image": {"aovs": [...]} and the passes' multi-layer EXR use
+// (tracer/cli/README.md, "Render passes"). R G B A always come first; each name here adds its channels.
 #include <array>
 #include <string>
 
