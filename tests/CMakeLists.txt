@@ -1,5 +1,6 @@
 # The test suite, one folder per unit:
 #   layers/      the include check (the layers point one way)
+#   docs/        the documentation: README.md stays short, every relative link resolves
 #   toon/        the toon layer: shading, meshes, scene files, image files, the raster back end
 #   tracer/      the Embree back end: analytic images, the lane kernels against the scalar shader,
 #                determinism, the public API
@@ -32,6 +33,7 @@ target_compile_definitions(test_support PRIVATE
     CELRAY_EXE="$<TARGET_FILE:celray>")
 
 add_subdirectory(layers)
+add_subdirectory(docs)
 add_subdirectory(toon)
 add_subdirectory(tracer)
 add_subdirectory(compare)
