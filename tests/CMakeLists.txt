@@ -1,6 +1,6 @@
 # The test suite, one folder per unit:
 #   layers/      the include check (the layers point one way)
-#   docs/        the documentation: README.md stays short, every relative link resolves
+#   docs/        the documentation: README.md stays short, its one-minute commands run, every link resolves
 #   toon/        the toon layer: shading, meshes, scene files, image files, the raster back end
 #   tracer/      the Embree back end: analytic images, the lane kernels against the scalar shader,
 #                determinism, the public API

@@ -6,3 +6,8 @@ add_test(NAME Docs.ReadmeIsShortAndEveryLinkResolves
 add_test(NAME Docs.TheCheckReportsEveryKindOfBrokenLink
          COMMAND ${CMAKE_COMMAND} -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/check_docs.cmake
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/broken_tree -P ${CMAKE_CURRENT_SOURCE_DIR}/check_docs_test.cmake)
+# The README's one-minute commands, run as written against the built program.
+add_test(NAME Docs.ReadmeOneMinuteCommandsRun
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DCELRAY=$<TARGET_FILE:celray>
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/one_minute -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands_test.cmake)
+set_tests_properties(Docs.ReadmeOneMinuteCommandsRun PROPERTIES TIMEOUT 300)
