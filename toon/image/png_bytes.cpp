@@ -12,10 +12,11 @@ namespace celray {
 
 namespace {
 
-// Measured on a 1920x1080 render of scenes/default.json (README, "Image files"): zlib's fastest level
-// without a row filter writes the frame in about a third of the time of OpenImageIO's defaults (level
-// 6, adaptive filters) for a file about 1.6x the size; the flat bands of a toon image compress well
-// without a filter, and every filter or higher level costs more time than it saves in bytes.
+// Measured on a 1920x1080 render of scenes/default.json (tracer/bench/README.md, "Start-up and image
+// files"): zlib's fastest level without a row filter writes the frame in about a third of the time
+// of OpenImageIO's defaults (level 6, adaptive filters) for a file about 1.6x the size; the flat
+// bands of a toon image compress well without a filter, and every filter or higher level costs more
+// time than it saves in bytes.
 constexpr int kCompressionLevel = 1;
 constexpr int kFilterChoice = SPNG_FILTER_CHOICE_NONE;
 

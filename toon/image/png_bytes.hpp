@@ -10,8 +10,9 @@
 
 namespace celray {
 
-// The settings every PNG is written with, chosen by measurement (README, "Image files"): zlib level 1,
-// no row filter. Throws Error("png: ...") for an image that is not whole (a size of zero, 1-4 channels).
+// The settings every PNG is written with, chosen by measurement (tracer/bench/README.md, "Start-up
+// and image files"): zlib level 1, no row filter. Throws Error("png: ...") for an image that is not
+// whole (a size of zero, 1-4 channels).
 std::vector<std::uint8_t> encodePng(const Image8& image);
 
 // Decodes PNG bytes: 8-bit grey, grey+alpha, RGB and RGBA keep their channels; a palette or 16-bit

@@ -105,7 +105,7 @@ int runExplore(const BenchArguments& args, const std::string& path) {
 }
 
 // What a series run will do and roughly how long it takes, said before it starts. The model is
-// fitted to this project's 2-core machine (README's bench table): per case 0.15 us per triangle to
+// fitted to this project's 2-core machine (tracer/bench/README.md's table): per case 0.15 us per triangle to
 // write the sphere and 0.8 us per triangle for each load and build, plus per timed frame ~0.4 s at
 // 1080p and 0.25 us per triangle; a rough guide, not a promise.
 std::string announcement(const std::vector<std::size_t>& counts, int width, int height, int repeat, int setupRepeat) {
@@ -118,7 +118,7 @@ std::string announcement(const std::vector<std::size_t>& counts, int width, int 
         triangles = std::max(triangles, t);
         list += (list.empty() ? "" : ", ") + bench::countLabel(count);
     }
-    // About 150 bytes a triangle at the peak (mesh arrays, Embree's build, README's bench table).
+    // About 150 bytes a triangle at the peak (mesh arrays, Embree's build, tracer/bench/README.md's table).
     const std::string memory =
         triangles >= 5e6 ? " and " + std::to_string(int(std::ceil(triangles * 150.0 / 1e8)) * 100) + " MB of memory at the largest" : "";
     char text[400];

@@ -13,7 +13,7 @@ Image8 makeDiffImage(const Image8& trace, const std::vector<PixelClass>& classes
 
 // Above the panels of side_by_side.png: a dark strip with each panel's name ("raster", "trace",
 // "difference"), so the picture says what it shows wherever it is looked at (the README, a chat).
-// The 5x7 glyphs are drawn 2x on small panels and larger on wide ones, so that the README's picture,
+// The 5x7 glyphs are drawn 2x on small panels and larger on wide ones, so that the compare README's picture,
 // shown at about a quarter of its width, still reads (1280-pixel panels: 6x, a 66-pixel strip).
 int labelScale(int panelWidth);
 int labelStripHeight(int panelWidth);

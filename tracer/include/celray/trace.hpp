@@ -31,7 +31,7 @@ enum class Instancing { Auto, Never, Always };
 
 struct BuildOptions {
     // Low: for a still the build dominates; medium/high trace ~10 % faster but build 2-3x longer
-    // (numbers from `celray bench --explore` in README.md).
+    // (numbers from `celray bench --explore` in tracer/bench/README.md).
     BuildQuality quality = BuildQuality::Low;
     bool compact = false;  // less memory, slower traversal
     bool robust = true;    // watertight traversal: no ray slips between triangles sharing an edge
