@@ -3,6 +3,7 @@
 #include <celray/error.hpp>
 #include "toon/base/atomic_file.hpp"
 #include "toon/base/fresh_memory.hpp"
+#include "toon/base/input_file.hpp"
 #include "toon/base/paths.hpp"
 #include "toon/image/image_library.hpp"
 #include "toon/image/recorded_date_time.hpp"
@@ -50,6 +51,7 @@ void writeChannelImage(const ChannelImage& image, const std::string& path) {
 }
 
 ChannelImage readChannelImage(const std::string& path) {
+    requireReadableFile(path, "image");  // before the reader opens it (a FIFO, /dev/zero)
     ChannelImageRead read;
     const std::string failure = imageLibrary(path).readChannels(path, read);
     if (!failure.empty()) throw fileError(path, failure);

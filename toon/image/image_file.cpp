@@ -14,6 +14,7 @@
 
 #include <celray/error.hpp>
 #include "toon/base/atomic_file.hpp"
+#include "toon/base/input_file.hpp"
 #include "toon/image/image8_encoding.hpp"
 #include "toon/base/paths.hpp"
 #include "toon/image/image_library.hpp"
@@ -159,13 +160,16 @@ void writeImageTagged(const Image& image, const std::string& path, bool linearTa
 }  // namespace
 
 Image8 readImage8(const std::string& path) {
+    // Before any reader opens it: a FIFO would block the open, a device such as /dev/zero never ends.
+    requireReadableFile(path, "image");
     if (isPng(path)) {
         std::ifstream in(path, std::ios::binary);
         if (!in) throw fileError(path, std::string("cannot read image (") + std::strerror(errno) + ")");
         const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        if (in.bad()) throw fileError(path, "cannot read image (a read error part way)");
         std::string reason;
         Image8 image = decodePng(bytes, reason);
-        if (!reason.empty()) throw fileError(path, "cannot read image (" + reason + ")");
+        if (!reason.empty()) throw fileError(path, "cannot read image: " + reason);
         return image;
     }
     ImageRead8 read;

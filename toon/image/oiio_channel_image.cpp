@@ -5,12 +5,15 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 
 #include <fcntl.h>
 #include <unistd.h>
 
 #include <OpenImageIO/imageio.h>
+
+#include "toon/image/oiio_bounded_read.hpp"
 
 namespace celray {
 
@@ -97,15 +100,21 @@ std::string writeOiioChannels(const std::string& path, const ChannelImageData& i
 
 std::string readOiioChannels(const std::string& path, ChannelImageRead& image) {
     auto in = OIIO::ImageInput::open(path);
-    if (!in) return "cannot read image (" + OIIO::geterror() + ")";
+    if (!in) {
+        const std::string reason = OIIO::geterror();  // geterror() clears it
+        return "cannot read image (" + reasonOr(reason.substr(0, reason.find('\n')), "not an image OpenImageIO reads") + ")";
+    }
+    std::error_code ec;
+    const std::string claim = claimProblem(*in, std::filesystem::file_size(path, ec));
+    if (!claim.empty()) return "cannot read image: " + claim;
     const OIIO::ImageSpec& spec = in->spec();
     image.width = spec.width;
     image.height = spec.height;
     image.names = spec.channelnames;
     const std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height), channels = std::size_t(spec.nchannels);
-    std::vector<float> interleaved(pixels * channels);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, interleaved.data()))
-        return "cannot read image (" + reasonOr(in->geterror(), "the image library gave no reason") + ")";
+    std::vector<float> interleaved;
+    const std::string failure = readPixelsGrowing(*in, interleaved);
+    if (!failure.empty()) return "cannot read image (" + failure + ")";
     in->close();
     image.planes.assign(channels, std::vector<float>(pixels));
     for (std::size_t c = 0; c < channels; ++c)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -17,6 +18,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "toon/image/image_library.hpp"
+#include "toon/image/oiio_bounded_read.hpp"
 #include "toon/image/oiio_channel_image.hpp"
 #include "toon/image/oiio_textures.hpp"
 
@@ -27,6 +29,7 @@ namespace {
 // OpenImageIO's reason for a failure, or a plain statement when it gives none (an empty
 // "write failed ()" tells the user nothing).
 std::string reasonOr(const std::string& reason, const char* fallback) { return reason.empty() ? fallback : reason; }
+std::string firstLineOf(const std::string& message) { return message.substr(0, message.find('\n')); }
 
 // The file OpenImageIO writes through, when the format allows it: every write is checked, and the
 // data is synced before close. OpenImageIO's own stdio output loses short writes for some formats
@@ -160,14 +163,16 @@ public:
 
     std::string read8(const std::string& path, ImageRead8& image) const override {
         auto in = OIIO::ImageInput::open(path);
-        if (!in) return "cannot read image (" + OIIO::geterror() + ")";
+        if (!in) return "cannot read image (" + reasonOr(firstLineOf(OIIO::geterror()), "not an image OpenImageIO reads") + ")";
+        std::error_code ec;
+        const std::string claim = claimProblem(*in, std::filesystem::file_size(path, ec));
+        if (!claim.empty()) return "cannot read image: " + claim;
         const OIIO::ImageSpec& spec = in->spec();
         image.width = spec.width;
         image.height = spec.height;
         image.channels = spec.nchannels;
-        image.pixels.resize(std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(spec.nchannels));
-        if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, image.pixels.data()))
-            return "cannot read image (" + in->geterror() + ")";
+        const std::string failure = readPixelsGrowing(*in, image.pixels);
+        if (!failure.empty()) return "cannot read image (" + failure + ")";
         in->close();
         return {};
     }
@@ -186,6 +191,11 @@ public:
 }  // namespace celray
 
 extern "C" __attribute__((visibility("default"))) const celray::ImageLibrary* CELRAY_IMAGE_LIBRARY_FACTORY() {
+    // OpenImageIO's debug messages ("OIIO DEBUG: ...", e.g. for an image closed with an error not
+    // yet fetched) go to stderr beside celray's one line; every failure celray meets comes back
+    // as a reason instead.
+    static const bool quiet = OIIO::attribute("debug", 0);
+    (void)quiet;
     static const celray::OpenImageIOLibrary library;
     return &library;
 }

@@ -9,6 +9,7 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include "toon/image/oiio_bounded_read.hpp"
 #include "toon/image/oiio_textures.hpp"
 #include "toon/image/texture_source.hpp"
 
@@ -33,13 +34,15 @@ std::string readOiioTextureImage(const TextureRef& texture, TextureImage& out) {
     const OIIO::ImageSpec spec = input->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
         return "cannot read the texture: it has no pixels";
+    const std::string claim = claimProblem(*input, textureFileBytes(texture));
+    if (!claim.empty()) return "cannot read the texture: " + claim;
     const bool eightBit = spec.format == OIIO::TypeDesc::UINT8;
     const bool linear = spec.format.is_floating_point();
     const int channels = spec.nchannels;
     const std::size_t w = std::size_t(spec.width), h = std::size_t(spec.height);
-    std::vector<float> pixels(w * h * std::size_t(channels));
-    if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, pixels.data()))
-        return "cannot read the texture: " + firstLine(input->geterror());
+    std::vector<float> pixels;
+    const std::string failure = readPixelsGrowing(*input, pixels);
+    if (!failure.empty()) return "cannot read the texture: " + failure;
     out = TextureImage{};
     out.width = spec.width;
     out.height = spec.height;

@@ -12,6 +12,7 @@
 #include <OpenImageIO/imagecache.h>
 #include <OpenImageIO/texture.h>
 
+#include "toon/image/image_limits.hpp"
 #include "toon/image/texture_source.hpp"
 
 namespace celray {
@@ -25,6 +26,17 @@ OIIO::TextureOpt::Wrap oiioWrap(TextureWrap wrap) {
         case TextureWrap::Repeat: break;
     }
     return OIIO::TextureOpt::WrapPeriodic;
+}
+
+// The header's claim, checked before the cache allocates for it (image_limits.hpp).
+std::string claimProblem(const OIIO::ImageSpec& spec, OIIO::TextureSystem::TextureHandle* handle, std::uint64_t fileBytes,
+                         OIIO::TextureSystem& system) {
+    std::string problem = claimedSizeProblem(spec.width, spec.height);
+    OIIO::ustring format;
+    if (problem.empty() && system.get_texture_info(handle, nullptr, 0, OIIO::ustring("fileformat"), OIIO::TypeDesc::STRING, &format) &&
+        format == "png")
+        problem = pngContentProblem(spec.width, spec.height, 1, fileBytes);  // 1 bit a pixel: the least a PNG stores
+    return problem;
 }
 
 struct OpenTexture {
@@ -97,6 +109,18 @@ std::string OiioTextureBackend::add(const TextureRef& texture, int& index) {
         return "cannot read the texture: " + (reason.empty() ? std::string("not an image OpenImageIO reads") : reason);
     }
     if (spec->width <= 0 || spec->height <= 0) return "cannot read the texture: it has no pixels";
+    if (const std::string claim = claimProblem(*spec, open.handle, textureFileBytes(texture), *s.system); !claim.empty())
+        return "cannot read the texture: " + claim;
+    // The cache reads a file's pixels on the first lookup, and a failure there only makes the
+    // lookups return the fill colour: a truncated or corrupt texture rendered black with exit 0
+    // while the raster version refused it. One pixel read now makes the cache decode the image
+    // (an untiled file is one tile), so both back ends refuse the file before the render starts.
+    float pixel[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    if (!s.system->imagecache()->get_pixels(name, 0, 0, spec->x, spec->x + 1, spec->y, spec->y + 1, spec->z, spec->z + 1, 0,
+                                            std::min(spec->nchannels, 4), OIIO::TypeDesc::FLOAT, pixel)) {
+        const std::string reason = reasonLine(s.system->imagecache()->geterror(), name.string());
+        return "cannot read the texture: " + (reason.empty() ? std::string("the file ends early or is corrupt") : reason);
+    }
     open.linear = spec->format.is_floating_point();
     open.width = float(spec->width);
     open.height = float(spec->height);

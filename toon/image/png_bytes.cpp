@@ -7,6 +7,7 @@
 #include <zlib.h>
 
 #include <celray/error.hpp>
+#include "toon/image/image_limits.hpp"
 
 namespace celray {
 
@@ -69,11 +70,21 @@ Image8 decodePng(const std::vector<std::uint8_t>& bytes, std::string& reason) {
     }
     spng_ihdr header{};
     int error = spng_set_png_buffer(context.get(), bytes.data(), bytes.size());
+    if (!error) error = spng_set_image_limits(context.get(), std::uint32_t(kMaxImageSide), std::uint32_t(kMaxImageSide));
     if (!error) error = spng_get_ihdr(context.get(), &header);
     if (error) {
-        reason = spng_strerror(error);
+        reason = std::string("the PNG file is truncated or corrupt (") + spng_strerror(error) + ")";
         return image;
     }
+    // The claim is checked before the pixels are allocated (and zero-filled): a header may claim
+    // far more than the file holds.
+    const int storedChannels = header.color_type == SPNG_COLOR_TYPE_GRAYSCALE_ALPHA ? 2
+                               : header.color_type == SPNG_COLOR_TYPE_TRUECOLOR     ? 3
+                               : header.color_type == SPNG_COLOR_TYPE_TRUECOLOR_ALPHA ? 4
+                                                                                      : 1;  // grey, palette index
+    reason = claimedSizeProblem(header.width, header.height);
+    if (reason.empty()) reason = pngContentProblem(header.width, header.height, storedChannels * header.bit_depth, bytes.size());
+    if (!reason.empty()) return image;
     int format = SPNG_FMT_PNG;  // 8-bit grey, grey+alpha, RGB, RGBA: as stored
     int channels = header.color_type == SPNG_COLOR_TYPE_GRAYSCALE         ? 1
                    : header.color_type == SPNG_COLOR_TYPE_GRAYSCALE_ALPHA ? 2
@@ -89,12 +100,25 @@ Image8 decodePng(const std::vector<std::uint8_t>& bytes, std::string& reason) {
     }
     std::size_t size = 0;
     error = spng_decoded_image_size(context.get(), format, &size);
-    if (!error) {
+    const int flags = format == SPNG_FMT_RGBA8 ? SPNG_DECODE_TRNS : 0;
+    if (!error && header.interlace_method == SPNG_INTERLACE_NONE) {
+        // Row by row into a buffer that grows with them: a file that ends early fails with the
+        // memory its real rows took, not the claimed image's zero-filled.
+        const std::size_t rowSize = size / header.height;
+        error = spng_decode_image(context.get(), nullptr, 0, format, flags | SPNG_DECODE_PROGRESSIVE);
+        for (std::size_t y = 0; !error && y < header.height; ++y) {
+            image.pixels.resize((y + 1) * rowSize);
+            error = spng_decode_row(context.get(), image.pixels.data() + y * rowSize, rowSize);
+        }
+        if (error == SPNG_EOI) error = 0;
+    } else if (!error) {
+        // Interlaced: the passes revisit every row, so the image is allocated whole (within the
+        // bound pngContentProblem set on it).
         image.pixels.resize(size);
-        error = spng_decode_image(context.get(), image.pixels.data(), size, format, format == SPNG_FMT_RGBA8 ? SPNG_DECODE_TRNS : 0);
+        error = spng_decode_image(context.get(), image.pixels.data(), size, format, flags);
     }
     if (error) {
-        reason = spng_strerror(error);
+        reason = std::string("the PNG file is truncated or corrupt (") + spng_strerror(error) + ")";
         image.pixels.clear();
         return image;
     }
@@ -102,6 +126,24 @@ Image8 decodePng(const std::vector<std::uint8_t>& bytes, std::string& reason) {
     image.height = int(header.height);
     image.channels = channels;
     return image;
+}
+
+std::string pngDecodeProblem(const std::uint8_t* bytes, std::size_t size) {
+    Context context(spng_ctx_new(0));
+    if (!context) return "out of memory";
+    spng_ihdr header{};
+    int error = spng_set_png_buffer(context.get(), bytes, size);
+    if (!error) error = spng_set_image_limits(context.get(), std::uint32_t(kMaxImageSide), std::uint32_t(kMaxImageSide));
+    if (!error) error = spng_get_ihdr(context.get(), &header);
+    auto damaged = [](int code) { return std::string("the PNG file is truncated or corrupt (") + spng_strerror(code) + ")"; };
+    if (error) return damaged(error);
+    if (std::string problem = claimedSizeProblem(header.width, header.height); !problem.empty()) return problem;
+    if (std::string problem = pngContentProblem(header.width, header.height, 1, size); !problem.empty()) return problem;
+    // Row by row into one row's buffer: every byte inflated and every check made, in one row's memory.
+    std::vector<std::uint8_t> row(std::size_t(header.width) * 8);
+    error = spng_decode_image(context.get(), nullptr, 0, SPNG_FMT_RGBA16, SPNG_DECODE_PROGRESSIVE);
+    while (!error) error = spng_decode_row(context.get(), row.data(), row.size());
+    return error == SPNG_EOI ? std::string() : damaged(error);
 }
 
 std::string pngLibraryVersion() { return std::string(spng_version_string()) + ", zlib " + zlibVersion(); }

@@ -18,6 +18,11 @@ std::vector<std::uint8_t> encodePng(const Image8& image);
 // image becomes 8-bit RGB (RGBA with transparency). Returns empty pixels and sets `reason` on failure.
 Image8 decodePng(const std::vector<std::uint8_t>& bytes, std::string& reason);
 
+// Empty when the PNG bytes decode whole within the size limits (image_limits.hpp); otherwise why
+// not (libspng's reason: a short file, a bad checksum...). Holds one row in memory, not the image:
+// a check for the files another reader (OpenImageIO's, through libpng) decodes afterwards.
+std::string pngDecodeProblem(const std::uint8_t* bytes, std::size_t size);
+
 // "0.7.3, zlib 1.2.13": the libraries PNG goes through, as loaded.
 std::string pngLibraryVersion();
 

@@ -8,9 +8,13 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <set>
+#include <utility>
 
 #include <celray/error.hpp>
+#include "toon/base/input_file.hpp"
 #include "toon/image/image_library.hpp"
+#include "toon/image/png_bytes.hpp"
 #include "toon/image/texture_backend.hpp"
 #include "toon/image/texture_source.hpp"
 
@@ -26,9 +30,42 @@ void checkTextureFile(const std::string& path) {
     if (!in) throw fileError(path, std::string("cannot read the texture: ") + std::strerror(errno));
 }
 
+namespace {
+
+bool startsAsPng(const unsigned char* bytes, std::size_t size) {
+    static const unsigned char magic[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+    return size >= 8 && std::memcmp(bytes, magic, 8) == 0;
+}
+
+// A PNG texture is decoded once through libspng before OpenImageIO reads it. OpenImageIO's PNG
+// reader goes through libpng, whose error handler it lets return, so libpng prints its own
+// "libpng error: ..." line on stderr for a short or corrupt file, beside celray's one line; and
+// its size limits are libpng's, not celray's. A file that passes here decodes cleanly there.
+void checkPngTexture(const TextureRef& texture) {
+    std::string reason;
+    if (texture.encoded) {
+        const std::vector<unsigned char>& bytes = *texture.encoded;
+        if (!startsAsPng(bytes.data(), bytes.size())) return;
+        reason = pngDecodeProblem(bytes.data(), bytes.size());
+    } else {
+        char head[8] = {};
+        {
+            std::ifstream in(texture.path, std::ios::binary);
+            in.read(head, sizeof head);
+            if (!startsAsPng(reinterpret_cast<const unsigned char*>(head), std::size_t(in.gcount()))) return;
+        }
+        const std::string bytes = readTextFile(texture.path, "texture");
+        reason = pngDecodeProblem(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+    }
+    if (!reason.empty()) throw fileError(texture.path, "cannot read the texture: " + reason);
+}
+
+}  // namespace
+
 struct TextureSampler::Impl {
-    std::mutex mutex;  // creating the backend; the backend locks its own add()
+    std::mutex mutex;  // creating the backend, `checked`; the backend locks its own add()
     std::unique_ptr<TextureBackend> backend;
+    std::set<std::pair<std::string, const void*>> checked;  // textures checkPngTexture passed
 };
 
 TextureSampler::TextureSampler() : impl_(std::make_unique<Impl>()) {}
@@ -36,6 +73,17 @@ TextureSampler::~TextureSampler() = default;
 
 int TextureSampler::add(const TextureRef& texture) {
     if (!texture.encoded) checkTextureFile(texture.path);
+    const std::pair<std::string, const void*> key(texture.path, texture.encoded.get());
+    bool checked = false;
+    {
+        std::lock_guard<std::mutex> lock(impl_->mutex);
+        checked = impl_->checked.count(key) != 0;
+    }
+    if (!checked) {
+        checkPngTexture(texture);
+        std::lock_guard<std::mutex> lock(impl_->mutex);
+        impl_->checked.insert(key);
+    }
     TextureBackend* backend = nullptr;
     {
         std::lock_guard<std::mutex> lock(impl_->mutex);
@@ -57,6 +105,7 @@ std::size_t TextureSampler::size() const { return impl_->backend ? impl_->backen
 
 TextureImage readTextureImage(const TextureRef& texture) {
     if (!texture.encoded) checkTextureFile(texture.path);
+    checkPngTexture(texture);
     TextureImage image;
     const std::string reason = imageLibrary(texture.path).readTextureImage(texture, image);
     if (!reason.empty()) throw fileError(texture.path, reason);
