@@ -22,3 +22,5 @@ celray_test(reproducible_output_test SOURCES reproducible_output_test.cpp)
 # The glTF2 folder of the same package, as bare scenes; the outcome of every file is printed.
 celray_test(corpus_gltf_test SOURCES corpus_gltf_test.cpp)
 target_compile_definitions(corpus_gltf_test PRIVATE CELRAY_ASSIMP_MODELS="${CELRAY_ASSIMP_MODELS}")
+# Hostile images: huge claimed sizes, truncated textures, a FIFO or device as a ramp; both back ends.
+celray_test(hostile_image_test SOURCES hostile_image_test.cpp)
