@@ -15,6 +15,8 @@ celray_test(scene_blocks_test SOURCES scene_blocks_test.cpp LIBS celray_scene)
 celray_test(image_file_test SOURCES image_file_test.cpp LIBS celray_image celray_oiio)
 # PNG through libspng: the pixels OpenImageIO's writer stored, the vectorised 8-bit conversion, no module loaded.
 celray_test(png_writer_test SOURCES png_writer_test.cpp LIBS celray_image celray_oiio)
+# Reading images that lie: FIFOs and devices refused, claimed sizes checked, memory that of the real rows.
+celray_test(image_read_limits_test SOURCES image_read_limits_test.cpp LIBS celray_image)
 # Cryptomatte: MurmurHash3, the id conversion and the ranking against the specification's numbers,
 # and the coverage of wide filters against their weights summed in two dimensions.
 celray_test(cryptomatte_test SOURCES cryptomatte_test.cpp LIBS celray_image celray_scene)
