@@ -77,6 +77,12 @@ class Errors(ScratchTestCase):
         self.assertIn("nope.ply", message)
         self.assertCelrayError(self.path("none.obj") + ": ...", celray.Scene().add_mesh, self.path("none.obj"))
         self.assertCelrayError(self.path("x.png") + ": ...", celray.read_image, self.path("x.png"))
+        # Not regular files: refused at once rather than read for ever (/dev/zero) or blocking (a FIFO).
+        os.mkfifo(self.path("fifo.exr"))
+        for path in ("/dev/zero", self.path("fifo.exr")):
+            for read in (celray.read_image, celray.read_passes):
+                message = self.assertCelrayError(path + ": ...", read, path)
+                self.assertIn("is not a regular file", message)
 
     def test_writes(self):
         image = np.zeros((4, 5, 4), dtype=np.float32)

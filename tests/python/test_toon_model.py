@@ -1,6 +1,7 @@
 """The general toon model from Python (celray.Toon with celray.Band, Highlight, Rim, a ramp): a
 scene built in Python renders byte-identical to the same toon block in a scene file, each key
 changes the picture, and a bad value is refused with the scene file's own message."""
+import os
 import unittest
 
 import numpy as np
@@ -81,6 +82,17 @@ class ToonModel(TwinScenes):
         # LIGHT_COLOR's blue is 0.85: the lit pixels' blue drops, their red stays.
         self.assertLess(tinted[..., 2][lit].mean(), plain[..., 2][lit].mean() * 0.95)
         self.assertAlmostEqual(float(tinted[..., 0][lit].mean()), float(plain[..., 0][lit].mean()), delta=0.01)
+
+    def test_a_ramp_that_is_a_fifo_or_a_device_is_refused_at_once(self):
+        # Opening a FIFO with no writer blocks (and would ignore Ctrl-C, Esc in Blender), /dev/zero
+        # never ends: both are refused before anything opens them, as textures are.
+        os.mkfifo(self.path("fifo.png"))
+        os.symlink("/dev/zero", self.path("zero.png"))
+        for name in ("fifo.png", "zero.png"):
+            scene = self.model_scene(celray.Toon(lighting="point", ramp=self.path(name)))
+            with self.assertRaises(celray.Error) as caught:
+                celray.render(scene)
+            self.assertTrue(str(caught.exception).startswith(self.path(name) + ": is not a regular file"), str(caught.exception))
 
     def test_a_preset_with_overrides_and_a_ramp_as_in_the_file(self):
         scene = self.model_scene(celray.Toon(preset="cel", rim=celray.Rim(threshold=0.45), highlight={"multiplier": 1.3}))
