@@ -77,4 +77,13 @@ if [ -n "$gltf" ]; then
   printf '{"asset": {"version": "2.0"}, %s,\n "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2}, "indices": 3, "material": 0}]}],\n "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [1, 0, 0, 1], "baseColorTexture": {"index": 0}}, "emissiveFactor": [0, 0.1, 0], "normalTexture": {"index": 0}}],\n "textures": [{"source": 0, "sampler": 0}], "samplers": [{"wrapS": 33071}], "images": [{"uri": "t.png"}],\n "cameras": [{"type": "perspective", "perspective": {"yfov": 0.7, "znear": 0.1}}],\n "extensionsUsed": ["KHR_lights_punctual"], "extensions": {"KHR_lights_punctual": {"lights": [{"type": "spot"}]}},\n "nodes": [{"mesh": 0, "children": [1], "translation": [1, 2, 3], "rotation": [0, 0.7071, 0, 0.7071], "scale": [1, -1, 1]},\n           {"mesh": 0, "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,5,1]}, {"camera": 0}, {"extensions": {"KHR_lights_punctual": {"light": 0}}}],\n "scenes": [{"nodes": [0, 2, 3]}], "scene": 0}\n' "$buffer" >"$gltf/full.gltf"
   printf '{"asset": {"version": "2.0"}, %s,\n "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}, {"attributes": {"POSITION": 4}, "mode": 5}, {"attributes": {"POSITION": 0}, "mode": 6}, {"attributes": {"POSITION": 0}, "mode": 1}]}],\n "nodes": [{"mesh": 0}]}\n' "$buffer" >"$gltf/modes.gltf"
   printf '{"asset": {"version": "2.0"}, "extensionsRequired": ["KHR_draco_mesh_compression"], %s, "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "nodes": [{"mesh": 0}]}\n' "$buffer" >"$gltf/required.gltf"
+  # Issue 28: an embedded texture whose 69-byte PNG header claims 60000 x 60000 pixels, as a data URI
+  # and in a buffer view of a second buffer (the image callback copies the bytes; the claim is
+  # refused when the texture is read).
+  claim='iVBORw0KGgoAAAANSUhEUgAA6mAAAOpgCAIAAAAPsOIVAAAADElEQVR4nGNgIA4AAAAoAAE1VHKEAAAAAElFTkSuQmCC'
+  textured='"meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2}, "indices": 3, "material": 0}]}],
+ "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}], "textures": [{"source": 0}], "nodes": [{"mesh": 0}]'
+  printf '{"asset": {"version": "2.0"}, %s,\n %s,\n "images": [{"uri": "data:image/png;base64,%s"}]}\n' "$buffer" "$textured" "$claim" >"$gltf/claimed_image_uri.gltf"
+  claimed_buffer=$(printf '%s' "$buffer" | sed 's/AAAA="}],$/AAAA="}, {"byteLength": 69, "uri": "data:application\/octet-stream;base64,'"$claim"'"}],/; s/"byteLength": 8}\]/"byteLength": 8}, {"buffer": 1, "byteOffset": 0, "byteLength": 69}]/')
+  printf '{"asset": {"version": "2.0"}, %s,\n %s,\n "images": [{"bufferView": 5, "mimeType": "image/png"}]}\n' "$claimed_buffer" "$textured" >"$gltf/claimed_image_view.gltf"
 fi
