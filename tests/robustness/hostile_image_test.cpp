@@ -196,4 +196,9 @@ TEST(HostileImages, ARampThatIsAFifoADeviceOrAHugeClaimIsRefused) {
     expectBothRefuse(dir, dir.file("ramp.json"), dir.file("ramp.png"), "claims 20000 x 20000 pixels");
     writeBytes(dir.file("ramp.png"), claimingPng(16000));
     expectBothRefuse(dir, dir.file("ramp.json"), dir.file("ramp.png"), "more than its 69 bytes can hold");
+    // PNG bytes under another name are read as PNG (libspng), not left to libpng's own message.
+    const std::string whole = smallPng();
+    writeBytes(dir.file("ramp.tif"), whole.substr(0, whole.size() / 2));
+    writeText(dir.file("tif.json"), scene("quad.obj", "", R"({"ramp": "ramp.tif"})"));
+    expectBothRefuse(dir, dir.file("tif.json"), dir.file("ramp.tif"), "truncated or corrupt");
 }

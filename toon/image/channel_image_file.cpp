@@ -6,6 +6,7 @@
 #include "toon/base/input_file.hpp"
 #include "toon/base/paths.hpp"
 #include "toon/image/image_library.hpp"
+#include "toon/image/png_bytes.hpp"
 #include "toon/image/recorded_date_time.hpp"
 
 namespace celray {
@@ -52,6 +53,13 @@ void writeChannelImage(const ChannelImage& image, const std::string& path) {
 
 ChannelImage readChannelImage(const std::string& path) {
     requireReadableFile(path, "image");  // before the reader opens it (a FIFO, /dev/zero)
+    if (startsAsPng(path)) {
+        // Checked through libspng first, as textures are: libpng, under OpenImageIO, prints its
+        // own line for a damaged file.
+        const std::string bytes = readTextFile(path, "image");
+        const std::string problem = pngDecodeProblem(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+        if (!problem.empty()) throw fileError(path, "cannot read image: " + problem);
+    }
     ChannelImageRead read;
     const std::string failure = imageLibrary(path).readChannels(path, read);
     if (!failure.empty()) throw fileError(path, failure);

@@ -162,7 +162,9 @@ void writeImageTagged(const Image& image, const std::string& path, bool linearTa
 Image8 readImage8(const std::string& path) {
     // Before any reader opens it: a FIFO would block the open, a device such as /dev/zero never ends.
     requireReadableFile(path, "image");
-    if (isPng(path)) {
+    // PNG bytes by any name go through libspng: OpenImageIO's PNG reader lets libpng print its
+    // own "libpng error" line for a damaged file, and allocates the claimed image first.
+    if (isPng(path) || startsAsPng(path)) {
         std::ifstream in(path, std::ios::binary);
         if (!in) throw fileError(path, std::string("cannot read image (") + std::strerror(errno) + ")");
         const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

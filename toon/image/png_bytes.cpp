@@ -1,6 +1,8 @@
 #include "toon/image/png_bytes.hpp"
 
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <memory>
 
 #include <spng.h>
@@ -144,6 +146,13 @@ std::string pngDecodeProblem(const std::uint8_t* bytes, std::size_t size) {
     error = spng_decode_image(context.get(), nullptr, 0, SPNG_FMT_RGBA16, SPNG_DECODE_PROGRESSIVE);
     while (!error) error = spng_decode_row(context.get(), row.data(), row.size());
     return error == SPNG_EOI ? std::string() : damaged(error);
+}
+
+bool startsAsPng(const std::string& path) {
+    char head[8] = {};
+    std::ifstream in(path, std::ios::binary);
+    in.read(head, sizeof head);
+    return in.gcount() == 8 && std::memcmp(head, "\x89PNG\r\n\x1a\n", 8) == 0;
 }
 
 std::string pngLibraryVersion() { return std::string(spng_version_string()) + ", zlib " + zlibVersion(); }

@@ -23,6 +23,9 @@ Image8 decodePng(const std::vector<std::uint8_t>& bytes, std::string& reason);
 // a check for the files another reader (OpenImageIO's, through libpng) decodes afterwards.
 std::string pngDecodeProblem(const std::uint8_t* bytes, std::size_t size);
 
+// Whether the file starts with PNG's signature (whatever its name); false when it cannot be read.
+bool startsAsPng(const std::string& path);
+
 // "0.7.3, zlib 1.2.13": the libraries PNG goes through, as loaded.
 std::string pngLibraryVersion();
 

@@ -32,9 +32,9 @@ void checkTextureFile(const std::string& path) {
 
 namespace {
 
-bool startsAsPng(const unsigned char* bytes, std::size_t size) {
+bool bytesStartAsPng(const std::vector<unsigned char>& bytes) {
     static const unsigned char magic[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-    return size >= 8 && std::memcmp(bytes, magic, 8) == 0;
+    return bytes.size() >= 8 && std::memcmp(bytes.data(), magic, 8) == 0;
 }
 
 // A PNG texture is decoded once through libspng before OpenImageIO reads it. OpenImageIO's PNG
@@ -45,15 +45,10 @@ void checkPngTexture(const TextureRef& texture) {
     std::string reason;
     if (texture.encoded) {
         const std::vector<unsigned char>& bytes = *texture.encoded;
-        if (!startsAsPng(bytes.data(), bytes.size())) return;
+        if (!bytesStartAsPng(bytes)) return;
         reason = pngDecodeProblem(bytes.data(), bytes.size());
     } else {
-        char head[8] = {};
-        {
-            std::ifstream in(texture.path, std::ios::binary);
-            in.read(head, sizeof head);
-            if (!startsAsPng(reinterpret_cast<const unsigned char*>(head), std::size_t(in.gcount()))) return;
-        }
+        if (!startsAsPng(texture.path)) return;
         const std::string bytes = readTextFile(texture.path, "texture");
         reason = pngDecodeProblem(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
     }
