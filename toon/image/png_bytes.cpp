@@ -143,7 +143,7 @@ std::string pngDecodeProblem(const std::uint8_t* bytes, std::size_t size) {
     if (std::string problem = pngContentProblem(header.width, header.height, 1, size); !problem.empty()) return problem;
     // Row by row into one row's buffer: every byte inflated and every check made, in one row's memory.
     std::vector<std::uint8_t> row(std::size_t(header.width) * 8);
-    error = spng_decode_image(context.get(), nullptr, 0, SPNG_FMT_RGBA16, SPNG_DECODE_PROGRESSIVE);
+    error = spng_decode_image(context.get(), nullptr, 0, SPNG_FMT_PNG, SPNG_DECODE_PROGRESSIVE);  // as stored: no conversion
     while (!error) error = spng_decode_row(context.get(), row.data(), row.size());
     return error == SPNG_EOI ? std::string() : damaged(error);
 }
