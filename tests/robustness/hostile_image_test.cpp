@@ -6,6 +6,9 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -14,6 +17,7 @@
 #include "tests/support/gltf_builder.hpp"
 #include "tests/support/process.hpp"
 #include "tests/support/test_support.hpp"
+#include <celray/image_file.hpp>
 
 using namespace celray::testing;
 
@@ -90,6 +94,7 @@ std::string scene(const std::string& mesh, const std::string& material, const st
 void expectOneLine(const TempDir& dir, const std::string& command, const std::string& sceneFile, const std::string& file,
                    const std::string& fragment) {
     const std::string output = dir.file(command + ".png");
+    std::remove(output.c_str());  // an earlier case's
     const Outcome r = runShell("exec \"$CELRAY\" " + command + " '" + sceneFile + "' -o '" + output + "'", 60);
     SCOPED_TRACE(command + " " + sceneFile);
     EXPECT_EQ(r.signal, 0) << r.output;
@@ -201,4 +206,28 @@ TEST(HostileImages, ARampThatIsAFifoADeviceOrAHugeClaimIsRefused) {
     writeBytes(dir.file("ramp.tif"), whole.substr(0, whole.size() / 2));
     writeText(dir.file("tif.json"), scene("quad.obj", "", R"({"ramp": "ramp.tif"})"));
     expectBothRefuse(dir, dir.file("tif.json"), dir.file("ramp.tif"), "truncated or corrupt");
+}
+
+TEST(HostileImages, ATruncatedExrOrHdrTextureIsRefusedByBothBackEnds) {
+    // These go through OpenImageIO alone; its texture cache reads the pixels on the first lookup and
+    // only returned the fill colour on a failure there (the tracer rendered black with exit 0). A
+    // cut uncompressed TIFF is not among them: OpenImageIO reads its missing rows as zeros in both
+    // back ends alike, with no error to pass on.
+    TempDir dir;
+    writeText(dir.file("quad.obj"), kQuadObj);
+    celray::Image8 noise;
+    noise.width = noise.height = 64;
+    noise.channels = 3;
+    std::uint32_t state = 12345;
+    for (int i = 0; i < 64 * 64 * 3; ++i) noise.pixels.push_back(std::uint8_t((state = state * 1664525u + 1013904223u) >> 24));
+    for (const char* name : {"t.exr", "t.hdr"}) {
+        celray::writeImage(noise, dir.file(name));
+        std::ifstream in(dir.file(name), std::ios::binary);
+        const std::string whole((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        ASSERT_GT(whole.size(), 1000u) << name;
+        const std::string cut = std::string("cut_") + name;
+        writeBytes(dir.file(cut), whole.substr(0, whole.size() * 2 / 3));
+        writeText(dir.file(cut + ".json"), scene("quad.obj", R"({"texture": ")" + cut + "\"}"));
+        expectBothRefuse(dir, dir.file(cut + ".json"), dir.file(cut), "cannot read the texture: ");
+    }
 }
