@@ -6,6 +6,7 @@
 #include <cstring>
 #include <map>
 #include <sstream>
+#include <unordered_set>
 
 #include <sys/stat.h>
 
@@ -56,6 +57,13 @@ std::string readLibrary(const std::string& path, std::string& text) {
     return "";
 }
 
+// The same string for every spelling of one file's path ("a.mtl", "./a.mtl", a link to it).
+std::string libraryIdentity(const std::string& path) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) return "path " + path;
+    return "file " + std::to_string(st.st_dev) + ":" + std::to_string(st.st_ino);
+}
+
 // The names on an "mtllib" line: the whole line when it names a file (names with spaces), else
 // each word, as the format lists several files on one line.
 std::vector<std::string> libraryNames(const std::string& line, const std::string& folder) {
@@ -73,10 +81,13 @@ std::string readMtlText(const std::string& text, const std::string& folder, Name
     std::map<std::string, int> byName;
     std::vector<tinyobj::material_t> read;
     std::string warning, error;
-    std::istringstream in(text);
+    // A UTF-8 byte-order mark (Windows editors write one) would hide the first statement.
+    std::istringstream in(text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? text.substr(3) : text);
     tinyobj::LoadMtl(&byName, &read, &in, &warning, &error);
     for (const tinyobj::material_t& m : read) {
-        if (std::find(known.names.begin(), known.names.end(), m.name) != known.names.end()) continue;  // first definition wins
+        // tinyobjloader ends a library without "newmtl" with an unnamed material: no material at all.
+        if (m.name.empty() && &m == &read.back()) continue;
+        if (!known.indexOf.emplace(m.name, known.names.size()).second) continue;  // first definition wins
         Material material;
         const bool usable = finite3(m.diffuse) && finite3(m.ambient) && finite3(m.specular) && finite3(m.emission) &&
                             std::isfinite(m.shininess) && std::isfinite(m.dissolve);
@@ -107,9 +118,13 @@ std::vector<Material> loadObjMaterials(const std::string& objPath, const std::ve
     const std::string objFolder = folderOf(objPath);
     NamedMaterials known;
     bool anyRead = false;
+    // A library named twice (on one line or two, or by two spellings of its path) is read once: read
+    // again, its materials would all be known already and it would seem to define none.
+    std::unordered_set<std::string> seen;
     for (const std::string& line : libraries) {
         for (const std::string& name : libraryNames(line, objFolder)) {
             const std::string path = !name.empty() && name[0] == '/' ? name : objFolder + name;
+            if (!name.empty() && !seen.insert(libraryIdentity(path)).second) continue;
             std::string text;
             const std::string why = name.empty() ? std::string("no file named") : readLibrary(path, text);
             if (!why.empty()) {
@@ -129,8 +144,8 @@ std::vector<Material> loadObjMaterials(const std::string& objPath, const std::ve
     std::vector<std::string> missing;
     for (std::size_t slot = 0; slot < slotNames.size(); ++slot) {
         if (slotNames[slot].empty()) continue;  // faces before any usemtl: the default material
-        const auto it = std::find(known.names.begin(), known.names.end(), slotNames[slot]);
-        if (it != known.names.end()) perSlot[slot] = known.materials[std::size_t(it - known.names.begin())];
+        const auto it = known.indexOf.find(slotNames[slot]);
+        if (it != known.indexOf.end()) perSlot[slot] = known.materials[it->second];
         else missing.push_back(shownName(slotNames[slot]));
     }
     if (!missing.empty()) {

@@ -2,7 +2,9 @@
 // An OBJ's materials: its "mtllib" files read through tinyobjloader's MTL reader, one Material per
 // slot the faces use. Nothing here fails a load: a library that cannot be read is a warning, and
 // the default materials are used.
+#include <cstddef>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <celray/material.hpp>
@@ -24,6 +26,8 @@ std::string readMtlText(const std::string& text, const std::string& folder, Name
 struct NamedMaterials {
     std::vector<std::string> names;
     std::vector<Material> materials;
+    // Each name's place in `names`: a library of 400,000 materials is read in linear time.
+    std::unordered_map<std::string, std::size_t> indexOf;
     std::vector<std::string> problems;  // one per material whose values could not be used
 };
 

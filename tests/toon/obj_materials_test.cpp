@@ -1,0 +1,78 @@
+// The MTL step of the OBJ reader on hostile libraries: many materials (de-duplicated by name in
+// linear time, first definition winning), a library named twice, a UTF-8 byte-order mark.
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "tests/support/test_support.hpp"
+#include "toon/mesh/obj_materials.hpp"
+#include <celray/mesh_loader.hpp>
+
+using namespace celray;
+using namespace celray::testing;
+
+namespace {
+
+const char* kTriangles = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n";
+
+// Material i has Kd (i / n, 0.5, 0.25); every name is defined twice, the second time white.
+std::string manyMaterials(int n) {
+    std::ostringstream s;
+    for (int copy = 0; copy < 2; ++copy)
+        for (int i = 0; i < n; ++i) s << "newmtl m" << i << "\nKd " << (copy ? 1.0 : double(i) / n) << " 0.5 0.25\n";
+    return s.str();
+}
+
+}  // namespace
+
+TEST(ObjMaterials, ManyMaterialsAreDeduplicatedByNameFirstDefinitionWinning) {
+    const int n = 50000;
+    NamedMaterials known;
+    readMtlText(manyMaterials(n), "", known);
+    ASSERT_EQ(known.names.size(), std::size_t(n));
+    ASSERT_EQ(known.materials.size(), std::size_t(n));
+    ASSERT_EQ(known.indexOf.size(), std::size_t(n));
+    for (int i : {0, 1, n / 2, n - 1}) {
+        const std::size_t at = known.indexOf.at("m" + std::to_string(i));
+        EXPECT_EQ(known.names[at], "m" + std::to_string(i));
+        EXPECT_EQ(known.materials[at].diffuseColor, glm::vec3(float(double(i) / n), 0.5f, 0.25f));
+    }
+
+    TempDir dir;
+    writeText(dir.file("many.mtl"), manyMaterials(n));
+    writeText(dir.file("m.obj"), std::string("mtllib many.mtl\n") + kTriangles + "usemtl m49999\nf 1 2 3\nusemtl m7\nf 2 4 3\n");
+    const LoadedMesh loaded = loadMesh(dir.file("m.obj"));
+    EXPECT_TRUE(loaded.warnings.empty());
+    ASSERT_EQ(loaded.mesh->fileMaterials.size(), 2u);
+    EXPECT_EQ(loaded.mesh->fileMaterials[0].diffuseColor, glm::vec3(float(49999.0 / n), 0.5f, 0.25f));
+    EXPECT_EQ(loaded.mesh->fileMaterials[1].diffuseColor, glm::vec3(float(7.0 / n), 0.5f, 0.25f));
+}
+
+TEST(ObjMaterials, ALibraryNamedTwiceIsReadOnceWithoutAWarning) {
+    TempDir dir;
+    writeText(dir.file("a.mtl"), "newmtl red\nKd 1 0 0\n");
+    writeText(dir.file("b.mtl"), "newmtl blue\nKd 0 0 1\n");
+    const std::string faces = "usemtl red\nf 1 2 3\nusemtl blue\nf 2 4 3\n";
+    for (const char* libraries : {"mtllib a.mtl\nmtllib a.mtl b.mtl\n", "mtllib a.mtl a.mtl b.mtl\n", "mtllib a.mtl ./a.mtl b.mtl b.mtl\n"}) {
+        SCOPED_TRACE(libraries);
+        writeText(dir.file("m.obj"), libraries + std::string(kTriangles) + faces);
+        const LoadedMesh loaded = loadMesh(dir.file("m.obj"));
+        EXPECT_TRUE(loaded.warnings.empty()) << loaded.warnings.front();
+        ASSERT_EQ(loaded.mesh->fileMaterials.size(), 2u);
+        EXPECT_EQ(loaded.mesh->fileMaterials[0].diffuseColor, glm::vec3(1, 0, 0));
+        EXPECT_EQ(loaded.mesh->fileMaterials[1].diffuseColor, glm::vec3(0, 0, 1));
+    }
+    // A library that really defines nothing still says so, once.
+    writeText(dir.file("empty.mtl"), "# nothing\n");
+    writeText(dir.file("e.obj"), "mtllib empty.mtl empty.mtl a.mtl\n" + std::string(kTriangles) + "usemtl red\nf 1 2 3\n");
+    const LoadedMesh loaded = loadMesh(dir.file("e.obj"));
+    ASSERT_EQ(loaded.warnings.size(), 1u);
+    EXPECT_EQ(loaded.warnings[0], dir.file("e.obj") + ": mtllib empty.mtl: defines no materials; default materials used");
+}
+
+TEST(ObjMaterials, AByteOrderMarkDoesNotHideTheFirstMaterial) {
+    NamedMaterials known;
+    readMtlText("\xEF\xBB\xBFnewmtl first\nKd 0 1 0\nnewmtl second\nKd 0 0 1\n", "", known);
+    ASSERT_EQ(known.names, (std::vector<std::string>{"first", "second"}));
+    EXPECT_EQ(known.materials[0].diffuseColor, glm::vec3(0, 1, 0));
+}
