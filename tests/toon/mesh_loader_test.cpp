@@ -252,3 +252,25 @@ TEST(MeshLoader, ErrorsNameTheFile) {
     writeText(dir.file("broken.ply"), "ply\nformat binary_little_endian 1.0\nelement vertex 100\nproperty float x\nend_header\n\x01\x02");
     expectError(dir.file("broken.ply"), "");
 }
+
+// A UTF-8 byte-order mark before the header of each text format celray reads: the same mesh as
+// without it (the readers would not know "OFF", "ply" or "solid" behind it, and OBJ lost its first "v").
+TEST(MeshLoader, AByteOrderMarkBeforeATextHeaderIsSkipped) {
+    TempDir dir;
+    const std::string ply =
+        "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+        "element face 2\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n";
+    const std::pair<const char*, std::string> files[] = {
+        {"m.obj", kCubeObj}, {"m.off", kCubeOff}, {"m.ply", ply}, {"m.stl", kTriangleStlAscii}};
+    for (const auto& [name, text] : files) {
+        SCOPED_TRACE(name);
+        writeText(dir.file(std::string("plain_") + name), text);
+        writeText(dir.file(std::string("marked_") + name), "\xEF\xBB\xBF" + text);
+        const LoadedMesh plain = loadMesh(dir.file(std::string("plain_") + name));
+        const LoadedMesh marked = loadMesh(dir.file(std::string("marked_") + name));
+        EXPECT_TRUE(marked.warnings.empty());
+        EXPECT_EQ(marked.mesh->positions, plain.mesh->positions);
+        EXPECT_EQ(marked.mesh->triangles, plain.mesh->triangles);
+        EXPECT_EQ(marked.mesh->normals, plain.mesh->normals);
+    }
+}

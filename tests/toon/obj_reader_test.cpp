@@ -261,3 +261,32 @@ TEST(ObjReader, FilesWithoutFacesOrVerticesAreRefused) {
     writeText(dir.file("none.obj"), "# nothing\n");
     EXPECT_EQ(errorOf([&] { loadMesh(dir.file("none.obj")); }), dir.file("none.obj") + ": the mesh is empty (no vertices)");
 }
+
+TEST(ObjReader, AByteOrderMarkKeepsTheFirstVertexAndEveryIndex) {
+    const std::string body = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 5 5 5\nf 1 2 3\n";
+    const ObjContents plain = parse(body);
+    const ObjContents marked = parse("\xEF\xBB\xBF" + body);
+    ASSERT_EQ(marked.arrays.positions.size(), 4u);
+    EXPECT_TRUE(sameBytes(marked.arrays.positions, plain.arrays.positions));
+    EXPECT_TRUE(sameBytes(marked.arrays.triangles, plain.arrays.triangles));
+    EXPECT_EQ(marked.arrays.positions[0], glm::vec3(0.0f));
+    // Line numbers are the file's: the mark is on line 1.
+    EXPECT_EQ(parseError("\xEF\xBB\xBFv 0 0 0\nv 1 0\n"), "t.obj: line 2: vertex has fewer than three numbers");
+    TempDir dir;
+    writeText(dir.file("m.obj"), "\xEF\xBB\xBF" + body);
+    EXPECT_EQ(loadMesh(dir.file("m.obj")).mesh->positions.size(), 4u);
+}
+
+TEST(ObjReader, AnIndexTooLargeIsQuotedAsTheFileWritesIt) {
+    const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\n";
+    EXPECT_EQ(parseError(tri + "f 1 2 99999999999999999999\n"),
+              "t.obj: line 6: face 1 references vertex 99999999999999999999, but the file has 3 vertices");
+    EXPECT_EQ(parseError(tri + "f 1/1 2/1 3/1099511627777\n"),
+              "t.obj: line 6: face 1 references texture coordinate 1099511627777, but the file has 1 texture coordinates");
+    EXPECT_EQ(parseError(tri + "f 1//1 2//1 3//-123456789012345678901234567890\n"),
+              "t.obj: line 6: face 1 references normal -123456789012345678901234567890 (counting back from the face), but only 1 normals "
+              "come before it");
+    const std::string digits(300, '7');
+    EXPECT_EQ(parseError(tri + "f 1 2 " + digits + "\n"),
+              "t.obj: line 6: face 1 references vertex " + digits.substr(0, 40) + "..., but the file has 3 vertices");
+}

@@ -49,6 +49,17 @@ void checkStl(const char* data, std::size_t size, const Fail& fail) {
              std::to_string(size) + ")");
 }
 
+// A UTF-8 byte-order mark before a text header: "OFF", "ply", or an ASCII STL's "solid" (a binary
+// STL's 80 header bytes may start with any three bytes, and are left as they are).
+bool startsWithByteOrderMark(const char* data, std::size_t size, const std::string& extension) {
+    if (size < 3 || std::memcmp(data, "\xEF\xBB\xBF", 3) != 0) return false;
+    if (extension == ".off" || extension == ".ply") return true;
+    if (extension != ".stl") return false;
+    std::size_t i = 3;
+    while (i < size && (data[i] == ' ' || (data[i] >= '\t' && data[i] <= '\r'))) ++i;
+    return size - i >= 5 && strncasecmp(data + i, "solid", 5) == 0;
+}
+
 }  // namespace
 
 std::string checkMeshBytes(const char* data, std::size_t size, const std::string& path, const std::string& extension,
@@ -56,6 +67,11 @@ std::string checkMeshBytes(const char* data, std::size_t size, const std::string
     const Fail fail = [&path](const std::string& what) { throw fileError(path, what); };
     if (size >= 2 && ((data[0] == '\xff' && data[1] == '\xfe') || (data[0] == '\xfe' && data[1] == '\xff')))
         fail("is UTF-16 text; celray reads mesh files written in ASCII or UTF-8");
+    if (startsWithByteOrderMark(data, size, extension)) {
+        // The readers would not know the header behind a UTF-8 byte-order mark: they read the rest.
+        const std::string replacement = checkMeshBytes(data + 3, size - 3, path, extension, materials);
+        return replacement.empty() ? std::string(data + 3, size - 3) : replacement;
+    }
     if (extension == ".ply") return checkPlyStructure(data, size, fail, materials);
     if (extension == ".off") checkOffStructure(data, size, fail);
     else if (extension == ".stl") checkStl(data, size, fail);

@@ -85,9 +85,16 @@ struct FillTarget {
     std::size_t positionsInFile, normalsInFile, texcoordsInFile;
 };
 
-// A corner's 1-based (or negative, relative) index as a 0-based one, or a message.
-std::string resolveIndex(long long index, std::size_t above, std::size_t inFile, std::size_t face, const char* what,
-                         const char* plural, std::uint32_t& out) {
+// Part `part` (0 vertex, 1 texture coordinate, 2 normal) of a corner as the file writes it.
+std::string_view indexText(std::string_view corner, int part) {
+    for (int k = 0; k < part; ++k) corner.remove_prefix(std::min(corner.size(), corner.find('/') + 1));
+    return corner.substr(0, corner.find('/'));
+}
+
+// A corner's 1-based (or negative, relative) index as a 0-based one, or a message. `written` is the
+// index as the file has it: the value is saturated at kIndexSaturation, the message quotes the file.
+std::string resolveIndex(long long index, std::string_view written, std::size_t above, std::size_t inFile, std::size_t face,
+                         const char* what, const char* plural, std::uint32_t& out) {
     if (index > 0 && std::size_t(index) <= inFile) {
         out = std::uint32_t(index - 1);
         return "";
@@ -98,10 +105,10 @@ std::string resolveIndex(long long index, std::size_t above, std::size_t inFile,
     }
     const std::string which = "face " + std::to_string(face);
     if (index == 0) return which + " has " + what + " index 0 (OBJ counts " + plural + " from 1)";
-    if (index > 0)
-        return which + " references " + what + " " + std::to_string(index) + ", but the file has " + std::to_string(inFile) + " " + plural;
-    return which + " references " + what + " " + std::to_string(index) + " (counting back from the face), but only " +
-           std::to_string(above) + " " + plural + " come before it";
+    const std::string number = written.size() <= 40 ? std::string(written) : shown(written) + "...";
+    if (index > 0) return which + " references " + what + " " + number + ", but the file has " + std::to_string(inFile) + " " + plural;
+    return which + " references " + what + " " + number + " (counting back from the face), but only " + std::to_string(above) + " " +
+           plural + " come before it";
 }
 
 void fillChunk(const char* begin, const char* end, const ChunkStart& start, std::size_t stopLine, const FillTarget& target,
@@ -113,6 +120,7 @@ void fillChunk(const char* begin, const char* end, const ChunkStart& start, std:
     std::vector<ObjCorner> face;
     std::unordered_set<std::uint32_t> seen;
     std::vector<CornerText> cornerTexts;
+    std::vector<std::string_view> cornerTokens;  // as written, for the messages
     std::vector<ObjCorner> cornersOfFace;
     std::string_view line;
     std::size_t number = 0;
@@ -141,7 +149,9 @@ void fillChunk(const char* begin, const char* end, const ChunkStart& start, std:
             // Vertex indices first, then texture coordinates and normals: the message names the
             // position that is out of range before a missing vt or vn.
             cornerTexts.clear();
+            cornerTokens.clear();
             for (std::string_view token = in.next(); !token.empty(); token = in.next()) {
+                cornerTokens.push_back(token);
                 cornerTexts.emplace_back();
                 readCorner(token, cornerTexts.back());  // well formed: the first pass checked it
             }
@@ -149,7 +159,8 @@ void fillChunk(const char* begin, const char* end, const ChunkStart& start, std:
             cornersOfFace.resize(written);
             for (std::size_t k = 0; k < written; ++k) {
                 const std::string problem =
-                    resolveIndex(cornerTexts[k].index[0], positions, target.positionsInFile, faces, "vertex", "vertices", cornersOfFace[k].position);
+                    resolveIndex(cornerTexts[k].index[0], indexText(cornerTokens[k], 0), positions, target.positionsInFile, faces, "vertex",
+                                 "vertices", cornersOfFace[k].position);
                 if (!problem.empty()) return fail(problem);
             }
             for (std::size_t k = 0; k < written; ++k) {
@@ -158,10 +169,11 @@ void fillChunk(const char* begin, const char* end, const ChunkStart& start, std:
                 c.texcoord = c.normal = kObjNone;
                 std::string problem;
                 if (text.present[1])
-                    problem = resolveIndex(text.index[1], texcoords, target.texcoordsInFile, faces, "texture coordinate",
-                                           "texture coordinates", c.texcoord);
+                    problem = resolveIndex(text.index[1], indexText(cornerTokens[k], 1), texcoords, target.texcoordsInFile, faces,
+                                           "texture coordinate", "texture coordinates", c.texcoord);
                 if (problem.empty() && text.present[2])
-                    problem = resolveIndex(text.index[2], normals, target.normalsInFile, faces, "normal", "normals", c.normal);
+                    problem = resolveIndex(text.index[2], indexText(cornerTokens[k], 2), normals, target.normalsInFile, faces, "normal",
+                                           "normals", c.normal);
                 if (!problem.empty()) return fail(problem);
             }
             for (const ObjCorner& c : cornersOfFace) {
@@ -229,6 +241,12 @@ void checkIndexable(std::size_t count, const char* what, const std::string& name
 }  // namespace
 
 ObjContents parseObj(const char* data, std::size_t size, const std::string& name, std::size_t chunkBytes) {
+    // A UTF-8 byte-order mark (Windows editors write one) would make the first line's keyword
+    // unknown, dropping a "v" and shifting every index after it. It is on line 1: no line moves.
+    if (size >= 3 && std::memcmp(data, "\xEF\xBB\xBF", 3) == 0) {
+        data += 3;
+        size -= 3;
+    }
     const std::vector<std::size_t> starts = chunkStarts(data, size, chunkBytes);
     const std::size_t chunks = starts.size();
     const auto chunkEnd = [&](std::size_t c) { return data + (c + 1 < chunks ? starts[c + 1] : size); };
