@@ -115,6 +115,8 @@ void takeNormalsOfFinalGeometry(std::vector<glm::vec3>& normals, const std::vect
     }
     if (keepFileNormals(normals, name, options, mesh, result))
         mesh.normals = std::move(normals);
+    else if (input.positionOfVertex)
+        mesh.normals = computePositionNormals(positions, triangles, *input.positionOfVertex);
     else
         mesh.normals = computeVertexNormals(positions, triangles);
 }

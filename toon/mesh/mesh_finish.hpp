@@ -5,7 +5,10 @@
 // are none, the optional flip, and the topology summary behind the user's warnings.
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include <celray/mesh_loader.hpp>
 
@@ -18,6 +21,10 @@ struct MeshInput {
     // The reader computed the normals by the same rule, from the surface before it split vertices
     // (an OBJ split by texture coordinates only): kept, also for --recompute-normals.
     bool normalsComputed = false;
+    // Where the reader split file positions into several vertices by their normal or texture
+    // indices (an OBJ's corners), each vertex's position; null where every vertex is its own. Normals
+    // computed from the faces are summed per position, so such splits show no crease.
+    std::shared_ptr<const std::vector<std::uint32_t>> positionOfVertex;
     std::chrono::steady_clock::time_point readStart = std::chrono::steady_clock::now();
 };
 

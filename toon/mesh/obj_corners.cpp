@@ -98,6 +98,11 @@ ObjVertices resolveObjVertices(ObjParsed& parsed) {
             if (c) out.normals[v] = parsed.normals[c->normal];
         }
     }
+    if (!extraCorners.empty()) {
+        out.positionOfVertex.resize(vertexCount);
+        for (std::size_t v = 0; v < vertexCount; ++v)
+            out.positionOfVertex[v] = v < positionCount ? std::uint32_t(v) : extraCorners[v - positionCount].position;
+    }
     out.triangles.resize(parsed.triangles.size());
     for (std::size_t i = 0; i < parsed.triangles.size(); ++i) {
         const glm::uvec3 t = parsed.triangles[i];

@@ -32,6 +32,8 @@ struct ObjVertices {
     std::vector<glm::vec2> texcoords;
     std::vector<glm::uvec3> triangles;
     bool normalsComputed = false;
+    // Each vertex's position in the file, where corners split some (empty where none is split).
+    std::vector<std::uint32_t> positionOfVertex;
 };
 
 // Drops the triangles a face did not fill (kObjNone), keeping their groups alongside.

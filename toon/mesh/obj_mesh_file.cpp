@@ -29,6 +29,8 @@ LoadedMesh loadObjMesh(const std::string& path, const MeshLoadOptions& options, 
     input.repeatedIndexTriangles = contents.repeatedIndexTriangles;
     input.readStart = start;
     input.normalsComputed = contents.normalsComputed;
+    if (!contents.positionOfVertex.empty())
+        input.positionOfVertex = std::make_shared<const std::vector<std::uint32_t>>(std::move(contents.positionOfVertex));
     LoadedMesh loaded = finishMesh(std::move(contents.arrays), path, options, input);
     loaded.warnings.insert(loaded.warnings.begin(), warnings.begin(), warnings.end());
     return loaded;

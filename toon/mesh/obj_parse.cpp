@@ -339,6 +339,7 @@ ObjContents parseObj(const char* data, std::size_t size, const std::string& name
     result.arrays.texcoords = std::move(vertices.texcoords);
     result.arrays.triangles = std::move(vertices.triangles);
     result.normalsComputed = vertices.normalsComputed;
+    result.positionOfVertex = std::move(vertices.positionOfVertex);
     return result;
 }
 

@@ -24,6 +24,9 @@ struct ObjContents {
     // The normals were computed here from the unsplit positions (the file has no normals and its
     // texture coordinates split vertices): smooth across texture seams, as the faces are.
     bool normalsComputed = false;
+    // Each vertex's "v" line (0-based) where face corners split positions into several vertices;
+    // empty where no position is split.
+    std::vector<std::uint32_t> positionOfVertex;
     std::vector<std::string> warnings;  // each starts with `name`
 };
 

@@ -69,4 +69,21 @@ std::vector<glm::vec3> computeVertexNormals(const std::vector<glm::vec3>& positi
     return normals;
 }
 
+std::vector<glm::vec3> computePositionNormals(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles,
+                                              const std::vector<std::uint32_t>& positionOfVertex) {
+    std::vector<glm::uvec3> byPosition(triangles.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 1 << 14), [&](const auto& range) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+            const glm::uvec3 t = triangles[i];
+            byPosition[i] = glm::uvec3(positionOfVertex[t.x], positionOfVertex[t.y], positionOfVertex[t.z]);
+        }
+    });
+    const std::vector<glm::vec3> atPosition = computeVertexNormals(positions, byPosition);
+    std::vector<glm::vec3> normals(positions.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, positions.size(), 1 << 14), [&](const auto& range) {
+        for (std::size_t v = range.begin(); v != range.end(); ++v) normals[v] = atPosition[positionOfVertex[v]];
+    });
+    return normals;
+}
+
 }  // namespace celray
