@@ -40,6 +40,11 @@ printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 1.0 0.0 0.0\n' | seed face_colo
 printf 'OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' | seed counts_on_header.off 02
 printf 'OFF BINARY\n\0\0\0\x03\0\0\0\x01\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x3f\x80\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x3f\x80\0\0\0\0\0\0\0\0\0\x03\0\0\0\0\0\0\0\x01\0\0\0\x02' | seed big_endian.off 02
 printf 'solid t\n facet normal 0 0 1\n  outer loop\n   vertex nan 0 0\n   vertex 1 0 0\n   vertex 0 1 0\n  endloop\n endfacet\nendsolid t\n' | seed nan.stl 03
+# Issue 28: a UTF-8 byte-order mark before each text header.
+printf '\xef\xbb\xbfv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' | seed bom.obj 00
+printf '\xef\xbb\xbfply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' | seed bom.ply 01
+printf '\xef\xbb\xbfOFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' | seed bom.off 02
+printf '\xef\xbb\xbfsolid t\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n   vertex 0 1 0\n  endloop\n endfacet\nendsolid t\n' | seed bom.stl 03
 { head -c 80 /dev/zero; printf '\x01\0\0\0'; printf '\0\0\0\0\0\0\0\0\0\0\x80\x3f'; printf '\0\0\0\0\0\0\0\0\0\0\0\0'; printf '\0\0\x80\x3f\0\0\0\0\0\0\0\0'; printf '\0\0\0\0\0\0\x80\x3f\0\0\0\0'; printf '\0\0'; } | seed binary.stl 03
 # Issue 10: the fast binary path (fast_ply.cpp, fast_stl.cpp): polygons fanned, a repeated corner, normals,
 # texture coordinates and material slots, in both byte orders; binary STL with welded corners and a facet
@@ -57,6 +62,10 @@ if [ -n "$objs" ]; then
   printf "${cube_obj}" >"$objs/cube_no_mtl"
   printf 'v 0 0 0\r\nv 1 \\\r\n 0 0\r\nv 0 1 0\r\nf 1 \\\n2 3\r\n' >"$objs/continuation_crlf"
   printf 'mtllib f.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl missing\nf 1 2 3\n\0newmtl other\nKd 1 1 1\n' >"$objs/missing_name"
+  # Issue 28: byte-order marks on the OBJ and its MTL, a library named twice, an index past 2^40, split normals with a zero one.
+  printf '\xef\xbb\xbfmtllib f.mtl f.mtl\nmtllib ./f.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n\0\xef\xbb\xbfnewmtl a\nKd 1 0 0\nnewmtl a\nKd 0 1 0\n' >"$objs/byte_order_marks"
+  printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999999999999\nf 1/1/-123456789012345678901234 2 3\n' >"$objs/huge_index"
+  printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 1\nvn 0 0 1\nvn 0 0 0\nvt 0 0\nvt 1 1\nf 1/1/1 2/1/1 3/1/1\nf 2/2/2 4/2/2 3/2/2\n' >"$objs/split_zero_normal"
 fi
 
 # glTF seeds for fuzz_gltf: one triangle (positions, normals, texture coordinates, 16-bit indices)
