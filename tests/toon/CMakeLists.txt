@@ -41,6 +41,6 @@ celray_test(image_encoding_test SOURCES image_encoding_test.cpp LIBS celray_imag
 celray_test(image8_encoding_test SOURCES image8_encoding_test.cpp LIBS celray_image TBB::tbb)
 celray_test(toon_model_test SOURCES toon_model_test.cpp LIBS celray_scene celray_image celray_oiio)
 # MTL libraries: many materials de-duplicated in linear time, a library named twice, a byte-order mark.
-celray_test(obj_materials_test SOURCES obj_materials_test.cpp LIBS celray_mesh)
+celray_test(obj_materials_test SOURCES obj_materials_test.cpp LIBS celray_mesh tinyobjloader::tinyobjloader)
 # Recomputed normals of an OBJ split only by normal or texture indices: shared per position, as OpenMesh and Blender compute them.
 celray_test(obj_split_normals_test SOURCES obj_split_normals_test.cpp LIBS celray_mesh)

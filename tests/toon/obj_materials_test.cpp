@@ -1,10 +1,13 @@
 // The MTL step of the OBJ reader on hostile libraries: many materials (de-duplicated by name in
-// linear time, first definition winning), a library named twice, a UTF-8 byte-order mark.
+// linear time, first definition winning, read in pieces that give what one read gives), a library
+// named twice, a UTF-8 byte-order mark.
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include <tiny_obj_loader.h>
 
 #include "tests/support/test_support.hpp"
+#include "toon/mesh/mtl_pieces.hpp"
 #include "toon/mesh/obj_materials.hpp"
 #include <celray/mesh_loader.hpp>
 
@@ -75,4 +78,48 @@ TEST(ObjMaterials, AByteOrderMarkDoesNotHideTheFirstMaterial) {
     readMtlText("\xEF\xBB\xBFnewmtl first\nKd 0 1 0\nnewmtl second\nKd 0 0 1\n", "", known);
     ASSERT_EQ(known.names, (std::vector<std::string>{"first", "second"}));
     EXPECT_EQ(known.materials[0].diffuseColor, glm::vec3(0, 1, 0));
+}
+
+namespace {
+
+std::vector<tinyobj::material_t> tinyobjMaterials(const std::string& text) {
+    std::map<std::string, int> byName;
+    std::vector<tinyobj::material_t> read;
+    std::string warning, error;
+    std::istringstream in(text);
+    tinyobj::LoadMtl(&byName, &read, &in, &warning, &error);
+    return read;
+}
+
+}  // namespace
+
+// Cut every 2 materials, the pieces give the materials of one read: names, values, textures, and the
+// 0.6 grey a map_Kd without Kd gets only before the library's first Kd.
+TEST(ObjMaterials, PiecesGiveWhatOneReadGives) {
+    const std::string text =
+        "# head\nKa 1 1 1\nnewmtl a\nmap_Kd a.png\n  newmtl\tb\r\nd 0.5\rTr 0.5\nnewmtl c\nmap_Kd c.png\n"
+        "newmtl \t\nKd 0.1 0.2 0.3\nnewmtl d\nmap_Kd d.png\nnewmtl e\r\nmap_Kd e.png\nnewmtl f\nKd\t1 0 0\n"
+        "newmtl\nnewmtl g\nNs 5\nnewmtl h\nmap_Kd h.png\n";
+    const std::vector<tinyobj::material_t> whole = tinyobjMaterials(text);
+    const std::vector<std::string> pieces = mtlPieces(text, 2);
+    ASSERT_EQ(pieces.size(), 4u);
+    std::vector<tinyobj::material_t> joined;
+    for (const std::string& piece : pieces)
+        for (const tinyobj::material_t& m : tinyobjMaterials(piece)) joined.push_back(m);
+    ASSERT_EQ(joined.size(), whole.size());
+    for (std::size_t i = 0; i < whole.size(); ++i) {
+        SCOPED_TRACE(whole[i].name);
+        EXPECT_EQ(joined[i].name, whole[i].name);
+        for (int k = 0; k < 3; ++k) {
+            EXPECT_EQ(joined[i].diffuse[k], whole[i].diffuse[k]);
+            EXPECT_EQ(joined[i].ambient[k], whole[i].ambient[k]);
+        }
+        EXPECT_EQ(joined[i].dissolve, whole[i].dissolve);
+        EXPECT_EQ(joined[i].shininess, whole[i].shininess);
+        EXPECT_EQ(joined[i].diffuse_texname, whole[i].diffuse_texname);
+    }
+    EXPECT_EQ(whole[0].diffuse[0], 0.6f);  // "a": map_Kd before any Kd
+    EXPECT_EQ(whole[4].name, "e");
+    EXPECT_EQ(whole[4].diffuse[0], 0.0f);  // "e", in the third piece: a Kd came before
+    EXPECT_EQ(mtlPieces(text, 100), std::vector<std::string>{text});
 }

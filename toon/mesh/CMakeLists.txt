@@ -13,6 +13,7 @@ celray_library(celray_mesh
     obj_parse.cpp
     obj_corners.cpp
     obj_materials.cpp
+    mtl_pieces.cpp
     obj_mesh_file.cpp
     vertex_normals.cpp
     mesh_topology.cpp

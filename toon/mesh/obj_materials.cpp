@@ -13,6 +13,7 @@
 #include <tiny_obj_loader.h>
 
 #include "toon/mesh/mapped_file.hpp"
+#include "toon/mesh/mtl_pieces.hpp"
 
 namespace celray {
 
@@ -75,14 +76,11 @@ std::vector<std::string> libraryNames(const std::string& line, const std::string
     return names;
 }
 
-}  // namespace
-
-std::string readMtlText(const std::string& text, const std::string& folder, NamedMaterials& known) {
+// One piece (mtl_pieces.hpp) through tinyobjloader, its materials added to `known`.
+void readMtlPiece(const std::string& text, const std::string& folder, NamedMaterials& known, std::string& warning, std::string& error) {
     std::map<std::string, int> byName;
     std::vector<tinyobj::material_t> read;
-    std::string warning, error;
-    // A UTF-8 byte-order mark (Windows editors write one) would hide the first statement.
-    std::istringstream in(text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? text.substr(3) : text);
+    std::istringstream in(text);
     tinyobj::LoadMtl(&byName, &read, &in, &warning, &error);
     for (const tinyobj::material_t& m : read) {
         // tinyobjloader ends a library without "newmtl" with an unnamed material: no material at all.
@@ -110,7 +108,20 @@ std::string readMtlText(const std::string& text, const std::string& folder, Name
         known.names.push_back(m.name);
         known.materials.push_back(material);
     }
-    return error.empty() ? warning : error;
+}
+
+}  // namespace
+
+std::string readMtlText(const std::string& text, const std::string& folder, NamedMaterials& known) {
+    // A UTF-8 byte-order mark (Windows editors write one) would hide the first statement.
+    const std::string_view body = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? std::string_view(text).substr(3) : std::string_view(text);
+    std::string said;
+    for (const std::string& piece : mtlPieces(body)) {
+        std::string warning, error;
+        readMtlPiece(piece, folder, known, warning, error);
+        said += error.empty() ? warning : error;
+    }
+    return said;
 }
 
 std::vector<Material> loadObjMaterials(const std::string& objPath, const std::vector<std::string>& libraries,
