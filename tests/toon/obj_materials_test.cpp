@@ -123,3 +123,16 @@ TEST(ObjMaterials, PiecesGiveWhatOneReadGives) {
     EXPECT_EQ(whole[4].diffuse[0], 0.0f);  // "e", in the third piece: a Kd came before
     EXPECT_EQ(mtlPieces(text, 100), std::vector<std::string>{text});
 }
+
+TEST(ObjMaterials, ThousandsOfBrokenMaterialsAreAFewWarnings) {
+    TempDir dir;
+    std::ostringstream mtl;
+    for (int i = 0; i < 3000; ++i) mtl << "newmtl m" << i << "\nKd 1e999 0 0\n";
+    writeText(dir.file("broken.mtl"), mtl.str());
+    writeText(dir.file("m.obj"), std::string("mtllib broken.mtl\n") + kTriangles + "usemtl m2\nf 1 2 3\n");
+    const LoadedMesh loaded = loadMesh(dir.file("m.obj"));
+    ASSERT_EQ(loaded.warnings.size(), 6u);
+    EXPECT_EQ(loaded.warnings[0], dir.file("m.obj") + ": material m0 has a non-finite value; the default material used");
+    EXPECT_EQ(loaded.warnings[5], dir.file("m.obj") + ": 2995 more materials have a non-finite value; the default material used for them");
+    EXPECT_EQ(loaded.mesh->fileMaterials.at(0).diffuseColor, Material{}.diffuseColor);
+}

@@ -149,7 +149,12 @@ std::vector<Material> loadObjMaterials(const std::string& objPath, const std::ve
             anyRead = true;
         }
     }
-    for (const std::string& problem : known.problems) warnings.push_back(objPath + ": " + problem);
+    // A library of thousands of broken materials is a few lines, not one per material.
+    constexpr std::size_t kProblemsShown = 5;
+    for (std::size_t i = 0; i < known.problems.size() && i < kProblemsShown; ++i) warnings.push_back(objPath + ": " + known.problems[i]);
+    if (known.problems.size() > kProblemsShown)
+        warnings.push_back(objPath + ": " + std::to_string(known.problems.size() - kProblemsShown) +
+                           " more materials have a non-finite value; the default material used for them");
     if (!anyRead || slotNames.empty()) return {};
     std::vector<Material> perSlot(slotNames.size());
     std::vector<std::string> missing;
