@@ -6,12 +6,14 @@
 #include <cstring>
 #include <map>
 #include <sstream>
+#include <unordered_set>
 
 #include <sys/stat.h>
 
 #include <tiny_obj_loader.h>
 
 #include "toon/mesh/mapped_file.hpp"
+#include "toon/mesh/mtl_pieces.hpp"
 
 namespace celray {
 
@@ -56,6 +58,13 @@ std::string readLibrary(const std::string& path, std::string& text) {
     return "";
 }
 
+// The same string for every spelling of one file's path ("a.mtl", "./a.mtl", a link to it).
+std::string libraryIdentity(const std::string& path) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) return "path " + path;
+    return "file " + std::to_string(st.st_dev) + ":" + std::to_string(st.st_ino);
+}
+
 // The names on an "mtllib" line: the whole line when it names a file (names with spaces), else
 // each word, as the format lists several files on one line.
 std::vector<std::string> libraryNames(const std::string& line, const std::string& folder) {
@@ -67,16 +76,16 @@ std::vector<std::string> libraryNames(const std::string& line, const std::string
     return names;
 }
 
-}  // namespace
-
-std::string readMtlText(const std::string& text, const std::string& folder, NamedMaterials& known) {
+// One piece (mtl_pieces.hpp) through tinyobjloader, its materials added to `known`.
+void readMtlPiece(const std::string& text, const std::string& folder, NamedMaterials& known, std::string& warning, std::string& error) {
     std::map<std::string, int> byName;
     std::vector<tinyobj::material_t> read;
-    std::string warning, error;
     std::istringstream in(text);
     tinyobj::LoadMtl(&byName, &read, &in, &warning, &error);
     for (const tinyobj::material_t& m : read) {
-        if (std::find(known.names.begin(), known.names.end(), m.name) != known.names.end()) continue;  // first definition wins
+        // tinyobjloader ends a library without "newmtl" with an unnamed material: no material at all.
+        if (m.name.empty() && &m == &read.back()) continue;
+        if (!known.indexOf.emplace(m.name, known.names.size()).second) continue;  // first definition wins
         Material material;
         const bool usable = finite3(m.diffuse) && finite3(m.ambient) && finite3(m.specular) && finite3(m.emission) &&
                             std::isfinite(m.shininess) && std::isfinite(m.dissolve);
@@ -99,7 +108,20 @@ std::string readMtlText(const std::string& text, const std::string& folder, Name
         known.names.push_back(m.name);
         known.materials.push_back(material);
     }
-    return error.empty() ? warning : error;
+}
+
+}  // namespace
+
+std::string readMtlText(const std::string& text, const std::string& folder, NamedMaterials& known) {
+    // A UTF-8 byte-order mark (Windows editors write one) would hide the first statement.
+    const std::string_view body = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? std::string_view(text).substr(3) : std::string_view(text);
+    std::string said;
+    for (const std::string& piece : mtlPieces(body)) {
+        std::string warning, error;
+        readMtlPiece(piece, folder, known, warning, error);
+        said += error.empty() ? warning : error;
+    }
+    return said;
 }
 
 std::vector<Material> loadObjMaterials(const std::string& objPath, const std::vector<std::string>& libraries,
@@ -107,9 +129,13 @@ std::vector<Material> loadObjMaterials(const std::string& objPath, const std::ve
     const std::string objFolder = folderOf(objPath);
     NamedMaterials known;
     bool anyRead = false;
+    // A library named twice (on one line or two, or by two spellings of its path) is read once: read
+    // again, its materials would all be known already and it would seem to define none.
+    std::unordered_set<std::string> seen;
     for (const std::string& line : libraries) {
         for (const std::string& name : libraryNames(line, objFolder)) {
             const std::string path = !name.empty() && name[0] == '/' ? name : objFolder + name;
+            if (!name.empty() && !seen.insert(libraryIdentity(path)).second) continue;
             std::string text;
             const std::string why = name.empty() ? std::string("no file named") : readLibrary(path, text);
             if (!why.empty()) {
@@ -123,14 +149,19 @@ std::vector<Material> loadObjMaterials(const std::string& objPath, const std::ve
             anyRead = true;
         }
     }
-    for (const std::string& problem : known.problems) warnings.push_back(objPath + ": " + problem);
+    // A library of thousands of broken materials is a few lines, not one per material.
+    constexpr std::size_t kProblemsShown = 5;
+    for (std::size_t i = 0; i < known.problems.size() && i < kProblemsShown; ++i) warnings.push_back(objPath + ": " + known.problems[i]);
+    if (known.problems.size() > kProblemsShown)
+        warnings.push_back(objPath + ": " + std::to_string(known.problems.size() - kProblemsShown) +
+                           " more materials have a non-finite value; the default material used for them");
     if (!anyRead || slotNames.empty()) return {};
     std::vector<Material> perSlot(slotNames.size());
     std::vector<std::string> missing;
     for (std::size_t slot = 0; slot < slotNames.size(); ++slot) {
         if (slotNames[slot].empty()) continue;  // faces before any usemtl: the default material
-        const auto it = std::find(known.names.begin(), known.names.end(), slotNames[slot]);
-        if (it != known.names.end()) perSlot[slot] = known.materials[std::size_t(it - known.names.begin())];
+        const auto it = known.indexOf.find(slotNames[slot]);
+        if (it != known.indexOf.end()) perSlot[slot] = known.materials[it->second];
         else missing.push_back(shownName(slotNames[slot]));
     }
     if (!missing.empty()) {
