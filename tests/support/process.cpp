@@ -11,6 +11,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -56,9 +57,12 @@ int spawn(const std::vector<std::string>& arguments, const std::string& log) {
 bool waitFor(int pid, double timeoutSeconds, std::chrono::steady_clock::time_point start, Outcome& outcome) {
     for (;;) {
         int status = 0;
-        const pid_t done = ::waitpid(pid, &status, WNOHANG);
+        struct rusage usage {};
+        // wait4's usage covers the child and the descendants it waited for (the shell's celray).
+        const pid_t done = ::wait4(pid, &status, WNOHANG, &usage);
         if (done == pid) {
             outcome.seconds = since(start);
+            outcome.peakRssBytes = std::size_t(usage.ru_maxrss) * 1024;  // Linux counts kilobytes
             decode(status, outcome);
             return true;
         }

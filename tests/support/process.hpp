@@ -2,6 +2,7 @@
 // The one way the tests run programs: the celray binary the way a user's shell does (under resource
 // limits, as an unprivileged user, or in the background to be interrupted) and other tools. Exit
 // status and signal are told apart from waitpid(), never guessed from a number.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@ struct Outcome {
     int signal = 0;
     double seconds = 0.0;    // wall time
     std::string output;      // stdout and stderr together
+    std::size_t peakRssBytes = 0;  // the largest resident set of the process and what it waited for
     std::vector<std::string> lines() const;
 };
 
