@@ -110,9 +110,38 @@ std::size_t lineOfKey(const std::string& text, std::size_t wanted) {
     return 0;
 }
 
+// The deepest nesting of arrays and objects in the text, and the line where it is first reached;
+// brackets inside strings do not count. Lexical only: the parser judges everything else.
+struct Nesting {
+    std::size_t depth = 0, line = 1;
+};
+Nesting deepestNesting(const std::string& text) {
+    Nesting deepest;
+    std::size_t depth = 0, line = 1;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == '\n') {
+            ++line;
+        } else if (c == '"') {
+            while (++i < text.size() && text[i] != '"') i += text[i] == '\\' ? 1 : 0;
+        } else if (c == '[' || c == '{') {
+            if (++depth > deepest.depth) deepest = {depth, line};
+        } else if ((c == ']' || c == '}') && depth > 0) {
+            --depth;
+        }
+    }
+    return deepest;
+}
+
 }  // namespace
 
 json parseSceneJson(const std::string& text, const std::string& source) {
+    // The key paths the duplicate check keeps grow with the depth, so their memory grows with its
+    // square (80 KB nested 40,000 deep took 2.5 GB): refuse such nesting before either parse.
+    const Nesting nesting = deepestNesting(text);
+    if (nesting.depth > kMaxSceneJsonDepth)
+        throw fileError(source, "JSON nested " + std::to_string(nesting.depth) + " levels deep (line " + std::to_string(nesting.line) +
+                                    "), more than the " + std::to_string(kMaxSceneJsonDepth) + " a scene file may nest");
     DuplicateKeyFinder duplicates;
     json root;
     try {
