@@ -22,3 +22,5 @@ celray_test(reproducible_output_test SOURCES reproducible_output_test.cpp)
 # The glTF2 folder of the same package, as bare scenes; the outcome of every file is printed.
 celray_test(corpus_gltf_test SOURCES corpus_gltf_test.cpp)
 target_compile_definitions(corpus_gltf_test PRIVATE CELRAY_ASSIMP_MODELS="${CELRAY_ASSIMP_MODELS}")
+# Inputs whose memory once grew far past the scene's need (peak resident set measured).
+celray_test(memory_bounds_test SOURCES memory_bounds_test.cpp)

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <sstream>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -41,6 +42,12 @@ glm::mat4 localTransform(const tinygltf::Node& node) {
     }
     if (node.scale.size() == 3) m = glm::scale(m, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
     return glm::mat4(m);
+}
+
+std::string bottomRowText(const glm::mat4& m) {
+    std::ostringstream out;
+    out << m[0][3] << " " << m[1][3] << " " << m[2][3] << " " << m[3][3];
+    return out.str();
 }
 
 void checkExtensions(const tinygltf::Model& model, const std::string& name, GltfContent& out) {
@@ -160,6 +167,12 @@ struct NodeWalk {
         if (node.mesh >= 0) {
             if (std::size_t(node.mesh) >= model.meshes.size())
                 throw fileError(name, nodeName(model, index) + " names mesh " + std::to_string(node.mesh) + ", but the file has " + std::to_string(model.meshes.size()));
+            // glTF allows only affine node matrices; the tracer ignores the bottom row and the
+            // raster divides by it, so the same file would draw two pictures. Refused here, for the
+            // file as a scene and as a scene object's mesh alike.
+            if (world[0][3] != 0.0f || world[1][3] != 0.0f || world[2][3] != 0.0f || world[3][3] != 1.0f)
+                throw fileError(name, nodeName(model, index) + ": the transform is not affine (its bottom row is " + bottomRowText(world) +
+                                          "; celray draws affine transforms only, whose bottom row is 0 0 0 1)");
             // Relative to the columns' lengths, as a scene file's model matrix is judged.
             const glm::dmat3 linear(world);
             const double det = glm::determinant(linear);

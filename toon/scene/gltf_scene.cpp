@@ -2,14 +2,12 @@
 
 #include <chrono>
 #include <cmath>
-#include <map>
-#include <utility>
 
 #include <celray/error.hpp>
 #include <celray/framing.hpp>
 #include "toon/base/timing.hpp"
 #include "toon/mesh/gltf_content.hpp"
-#include "toon/mesh/mesh_finish.hpp"
+#include "toon/scene/gltf_placements.hpp"
 
 namespace celray {
 
@@ -101,32 +99,20 @@ LoadedScene loadGltfScene(const std::string& path, const SceneLoadOptions& optio
     if (options.height > 0) scene.image.height = options.height;
     scene.image.background = kBareMeshBackground;
 
-    // Each glTF mesh is finished once (twice if some instance mirrors it: that copy's winding is
-    // reversed so the model matrix turns it back) and shared by its instances.
-    std::map<std::pair<std::size_t, bool>, std::shared_ptr<const TriangleMesh>> finished;
     MeshLoadOptions meshOptions;
     meshOptions.flipNormals = options.flipNormals;
     meshOptions.recomputeNormals = options.recomputeNormals;
-    for (const GltfInstance& instance : content.instances) {
-        if (content.meshes[instance.mesh].triangles.empty()) continue;
-        const bool mirrored = glm::determinant(glm::mat3(instance.world)) < 0.0f;
-        auto& mesh = finished[{instance.mesh, mirrored}];
-        if (!mesh) {
-            MeshArrays arrays = content.meshes[instance.mesh];
-            if (mirrored)
-                for (glm::uvec3& t : arrays.triangles) std::swap(t.y, t.z);
-            const std::string name = content.meshes.size() == 1 ? path : path + " (mesh \"" + content.summaries[instance.mesh].name + "\")";
-            MeshInput input;
-            LoadedMesh loaded = finishMesh(std::move(arrays), name, meshOptions, input);
-            out.warnings.insert(out.warnings.end(), loaded.warnings.begin(), loaded.warnings.end());
-            out.normalSeconds += loaded.normalSeconds;
-            mesh = loaded.mesh;
-        }
+    FinishedGltf finished = finishGltfPlacements(content, path, meshOptions);
+    for (const LoadedMesh& part : finished.parts) {
+        out.warnings.insert(out.warnings.end(), part.warnings.begin(), part.warnings.end());
+        out.normalSeconds += part.normalSeconds;
+    }
+    for (const GltfPlacement& placement : finished.placements) {
         SceneObject object;
-        object.name = instance.node;
-        object.mesh = mesh;
-        object.model = instance.world;
-        object.materials = mesh->fileMaterials;
+        object.name = placement.node;
+        object.mesh = finished.parts[placement.part].mesh;
+        object.model = placement.world;
+        object.materials = object.mesh->fileMaterials;
         object.material = object.materials.front();
         scene.objects.push_back(std::move(object));
     }

@@ -13,7 +13,9 @@
 #include <tbb/parallel_for.h>
 
 #include <celray/error.hpp>
+#include "toon/base/input_file.hpp"
 #include "toon/base/timing.hpp"
+#include "toon/scene/gltf_placements.hpp"
 
 namespace celray {
 
@@ -36,7 +38,10 @@ LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions
     }
     // With a caller waiting for the geometry, the normals and topology summaries come after it.
     const bool overlap = bool(options.onGeometryReady);
-    std::vector<LoadedMesh> meshes(keys.size());
+    // A glTF file keeps its meshes and the nodes that place them (its parts); any other file is
+    // one part placed once, as the object itself.
+    std::vector<FinishedGltf> files(keys.size());
+    std::vector<char> isGltf(keys.size(), 0);
     std::vector<std::string> errors(keys.size());
     tbb::parallel_for(std::size_t(0), keys.size(), [&](std::size_t k) {
         try {
@@ -46,7 +51,19 @@ LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions
             meshOptions.recomputeNormals = options.recomputeNormals;
             meshOptions.weld = std::get<2>(keys[k]);
             meshOptions.smoothAngle = std::get<3>(keys[k]);
-            meshes[k] = loadMesh(std::get<0>(keys[k]), meshOptions);
+            const std::string& path = std::get<0>(keys[k]);
+            if (isGltfFile(path)) {
+                requireReadableFile(path, "mesh");
+                const GltfContent content = readGltfContent(path);
+                files[k] = finishGltfPlacements(content, path, meshOptions);
+                if (!files[k].parts.empty()) {
+                    LoadedMesh& first = files[k].parts.front();
+                    first.warnings.insert(first.warnings.begin(), content.warnings.begin(), content.warnings.end());
+                }
+                isGltf[k] = 1;
+            } else {
+                files[k].parts.push_back(loadMesh(path, meshOptions));
+            }
         } catch (const std::exception& e) {
             errors[k] = e.what();
         }
@@ -57,23 +74,51 @@ LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions
     LoadedScene out;
     out.scene = std::move(description.scene);
     out.ignoredKeys = std::move(description.ignoredKeys);
-    for (std::size_t i = 0; i < out.scene.objects.size(); ++i) {
-        SceneObject& object = out.scene.objects[i];
-        object.mesh = meshes[objectSlot[i]].mesh;
+    std::vector<SceneObject> described = std::move(out.scene.objects);
+    out.scene.objects.clear();
+    bool expanded = false;
+    for (std::size_t i = 0; i < described.size(); ++i) {
+        const FinishedGltf& file = files[objectSlot[i]];
         const bool given = i < description.materialGiven.size() && description.materialGiven[i];
-        if (!given && !object.mesh->fileMaterials.empty()) {
-            object.materials = object.mesh->fileMaterials;
-            object.material = object.materials.front();
+        // A glTF's nodes become one object each, sharing their meshes (instanced by the tracer as a
+        // bare glTF's are), under the object's own transform, material and lines; they keep its
+        // name (or the one its position gives), so outputs that name objects see the object.
+        std::vector<GltfPlacement> single{GltfPlacement{0, glm::mat4(1.0f), ""}};
+        const std::vector<GltfPlacement>& placements = isGltf[objectSlot[i]] ? file.placements : single;
+        if (placements.size() != 1) expanded = true;
+        for (const GltfPlacement& placement : placements) {
+            SceneObject object = described[i];
+            if (isGltf[objectSlot[i]] && object.name.empty()) object.name = "object" + std::to_string(i);
+            object.mesh = file.parts[placement.part].mesh;
+            if (isGltf[objectSlot[i]]) object.model = described[i].model * placement.world;
+            if (!given && !object.mesh->fileMaterials.empty()) {
+                object.materials = object.mesh->fileMaterials;
+                object.material = object.materials.front();
+            }
+            out.scene.objects.push_back(std::move(object));
+        }
+    }
+    // Objects after a glTF of several nodes moved: their names stay those of their place in the file.
+    if (expanded) {
+        std::size_t i = 0;
+        for (std::size_t d = 0; d < described.size(); ++d) {
+            const std::size_t count = isGltf[objectSlot[d]] ? files[objectSlot[d]].placements.size() : 1;
+            for (std::size_t c = 0; c < count; ++c, ++i)
+                if (out.scene.objects[i].name.empty()) out.scene.objects[i].name = "object" + std::to_string(d);
         }
     }
     if (overlap) {
         options.onGeometryReady(out.scene);
-        tbb::parallel_for(std::size_t(0), meshes.size(), [&](std::size_t k) { completeMeshAnalysis(meshes[k]); });
+        std::vector<LoadedMesh*> all;
+        for (FinishedGltf& file : files)
+            for (LoadedMesh& part : file.parts) all.push_back(&part);
+        tbb::parallel_for(std::size_t(0), all.size(), [&](std::size_t k) { completeMeshAnalysis(*all[k]); });
     }
-    for (const LoadedMesh& m : meshes) {
-        out.warnings.insert(out.warnings.end(), m.warnings.begin(), m.warnings.end());
-        out.normalSeconds += m.normalSeconds;
-    }
+    for (const FinishedGltf& file : files)
+        for (const LoadedMesh& m : file.parts) {
+            out.warnings.insert(out.warnings.end(), m.warnings.begin(), m.warnings.end());
+            out.normalSeconds += m.normalSeconds;
+        }
     for (const SceneObject& o : out.scene.objects) out.triangles += o.mesh->triangleCount();
     out.loadSeconds = secondsSince(start) - out.normalSeconds;
     return out;
