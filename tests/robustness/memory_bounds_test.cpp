@@ -115,3 +115,31 @@ TEST(MemoryBounds, DeepJsonNestingIsRefusedBeforeTheParse) {
     EXPECT_EQ(normal.exitCode, 1) << normal.output;  // the unknown key, named: the parse went through
     EXPECT_NE(normal.output.find("brackets in a string"), std::string::npos) << normal.output;
 }
+
+// The estimate counts the render's planes: 3840x2160 with 4x4 samples and a Gaussian filter keeps
+// a 2.1 GB supersampled plane (2.7 GB peak), which a 1 GB limit passed when only the framebuffer
+// was counted; now refused up front, while the same frame at 640x360 renders under that limit.
+// The passes' planes count too: a 1280x720 frame whose estimate fits alone is refused with --aov.
+TEST(MemoryBounds, EstimateCountsTheFilterPlaneAndThePasses) {
+    TempDir dir;
+    writeText(dir.file("quad.obj"), "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+    writeText(dir.file("scene.json"), "{\"camera\": {\"eye\": [0.5, 0.5, 3], \"target\": [0.5, 0.5, 0], \"up\": [0, 1, 0]},\n"
+                                      " \"objects\": [{\"mesh\": \"quad.obj\"}]}\n");
+    const std::string render = "CELRAY_MEMORY_LIMIT=1G exec \"$CELRAY\" render " + quote(dir.file("scene.json")) + " --samples 4 --filter gaussian ";
+    const Outcome big = runShell(render + "--size 3840x2160 -o " + quote(dir.file("big.png")), 120);
+    expectOneLine(big, "celray: " + dir.file("scene.json") + ": the scene needs about ", "3840x2160 image at 4x4 samples");
+    EXPECT_NE(big.output.find("more than CELRAY_MEMORY_LIMIT, 1.00 GiB"), std::string::npos) << big.output;
+    EXPECT_LT(big.peakRssBytes, 600 * kMiB) << big.peakRssBytes / kMiB << " MiB";
+    EXPECT_FALSE(fileExists(dir.file("big.png")));
+
+    const Outcome small = runShell(render + "--size 640x360 -o " + quote(dir.file("small.png")), 120);
+    EXPECT_EQ(small.exitCode, 0) << small.output;
+    EXPECT_TRUE(fileExists(dir.file("small.png")));
+
+    // 1280x720 at 7x7 samples: 0.9 GB with the filter's planes, 1.4 GB with the passes' ids and planes.
+    const std::string passes = "CELRAY_MEMORY_LIMIT=1G exec \"$CELRAY\" render " + quote(dir.file("scene.json")) +
+                               " --samples 7 --filter gaussian --size 1280x720 -o " + quote(dir.file("passes.png"));
+    const Outcome withPasses = runShell(passes + " --aov " + quote(dir.file("passes.exr")), 120);
+    expectOneLine(withPasses, "celray: " + dir.file("scene.json") + ": the scene needs about ", "samples with its passes");
+    EXPECT_FALSE(fileExists(dir.file("passes.exr")));
+}

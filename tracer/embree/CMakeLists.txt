@@ -4,6 +4,7 @@
 celray_library(celray_embree
     trace_scene.cpp
     geometry_plan.cpp
+    render_memory.cpp
     hit_object.cpp
     ray_camera.cpp
     primary_rays.cpp

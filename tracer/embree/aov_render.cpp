@@ -18,6 +18,7 @@
 #include "toon/base/fresh_memory.hpp"
 #include "toon/image/cryptomatte.hpp"
 #include "toon/scene/scene_names.hpp"
+#include "tracer/embree/render_memory.hpp"
 #include "tracer/embree/renderer.hpp"
 #include "tracer/embree/worker_count.hpp"
 
@@ -122,6 +123,7 @@ struct PixelPlanes {
 
 AovRender renderWithAovs(const Scene& scene, const TraceScene& traced, const RenderOptions& options, RenderStats* stats) {
     const int width = scene.image.width, height = scene.image.height;
+    checkRenderMemory(scene, traced, true);
     tbb::task_arena arena(arenaConcurrency(options.threads));  // the render's thread count, for every pass
     const bool materialPasses = wanted(scene, "materialId") || wanted(scene, "CryptoMaterial");
     const bool slots = std::any_of(scene.objects.begin(), scene.objects.end(), [](const SceneObject& o) { return o.hasMaterialSlots(); });

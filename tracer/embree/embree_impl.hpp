@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include <celray/scene_validation.hpp>
 #include <celray/trace.hpp>
 #include "tracer/embree/hit_object.hpp"
 
@@ -45,6 +46,9 @@ struct TraceScene::Impl {
     InstanceTable instances;
     std::size_t instanceCount = 0;
     std::size_t estimatedBytes = 0;
+    std::size_t geometryBytes = 0;  // of estimatedBytes, what the BVH and objects take (no frame)
+    std::size_t bvhTriangles = 0;   // in the BVHs, each shared mesh once
+    MemoryLimit memoryLimit{0, ""}; // resolved when built: every render is held to it
     EmbreeErrorSink errors;
     EmbreeMemory memory;
     double buildSeconds = 0.0;

@@ -9,6 +9,7 @@
 #include <celray/error.hpp>
 #include <celray/scene_validation.hpp>
 #include "tracer/embree/packet_shading.hpp"
+#include "tracer/embree/render_memory.hpp"
 
 namespace celray {
 
@@ -86,26 +87,30 @@ GeometryPlan planGeometry(const Scene& scene, Instancing rule) {
     return plan;
 }
 
-std::size_t estimateBytes(const Scene& scene, const GeometryPlan& plan) {
+std::size_t geometryBytes(const Scene& scene, const GeometryPlan& plan) {
     const double triangles = double(plan.bakedTriangles) + double(plan.sharedTriangles);
     const double vertices = double(plan.bakedVertices) + double(plan.sharedVertices);
     const double bytes = triangles * kBvhBytesPerTriangle + vertices * kBytesPerVertex +
-                         double(plan.instances) * kBytesPerInstance + double(scene.objects.size()) * kBytesPerObject +
-                         double(framebufferBytes(scene.image.width, scene.image.height));
+                         double(plan.instances) * kBytesPerInstance + double(scene.objects.size()) * kBytesPerObject;
     return bytes < 1.8e19 ? std::size_t(bytes) : SIZE_MAX;
 }
 
-void checkMemory(const Scene& scene, const GeometryPlan& plan, std::size_t need, std::size_t limit) {
-    MemoryLimit have{limit, "the build's memory limit"};
-    if (limit == 0) {
-        if (const char* text = std::getenv("CELRAY_MEMORY_LIMIT"); text && *text) {
-            have = {parseSize(text), "CELRAY_MEMORY_LIMIT"};
-            if (have.bytes == 0)
-                throw Error(std::string("CELRAY_MEMORY_LIMIT: '") + text + "' is not a size (bytes, or a number with K, M, G or T)");
-        } else {
-            have = availableMemory();
-        }
+std::size_t estimateBytes(const Scene& scene, const GeometryPlan& plan) {
+    const double bytes = double(geometryBytes(scene, plan)) + double(renderPlaneBytes(scene, false));
+    return bytes < 1.8e19 ? std::size_t(bytes) : SIZE_MAX;
+}
+
+MemoryLimit resolveMemoryLimit(std::size_t limit) {
+    if (limit != 0) return {limit, "the build's memory limit"};
+    if (const char* text = std::getenv("CELRAY_MEMORY_LIMIT"); text && *text) {
+        const MemoryLimit have{parseSize(text), "CELRAY_MEMORY_LIMIT"};
+        if (have.bytes == 0) throw Error(std::string("CELRAY_MEMORY_LIMIT: '") + text + "' is not a size (bytes, or a number with K, M, G or T)");
+        return have;
     }
+    return availableMemory();
+}
+
+void checkMemory(const Scene& scene, const GeometryPlan& plan, std::size_t need, const MemoryLimit& have) {
     if (need <= have.bytes) return;
     const std::size_t triangles = plan.bakedTriangles + plan.sharedTriangles;
     throw fileError(scene.source, "the scene needs about " + humanBytes(double(need)) + " to trace (" +

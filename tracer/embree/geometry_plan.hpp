@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <celray/scene.hpp>
+#include <celray/scene_validation.hpp>
 #include <celray/trace.hpp>
 
 namespace celray {
@@ -27,11 +28,15 @@ constexpr std::size_t kInstanceFromCopiedTriangles = std::size_t(1) << 18;
 
 GeometryPlan planGeometry(const Scene& scene, Instancing rule);
 
-// The peak bytes building and rendering this plan is expected to take (traceMemoryEstimate).
+// The peak bytes building the plan's BVH and holding its objects is expected to take, and that
+// with one frame's planes (renderPlaneBytes) as traceMemoryEstimate says.
+std::size_t geometryBytes(const Scene& scene, const GeometryPlan& plan);
 std::size_t estimateBytes(const Scene& scene, const GeometryPlan& plan);
 
-// Throws Error("<scene source>: the scene needs about ...") when `need` is over the limit:
-// `limit` if nonzero, else CELRAY_MEMORY_LIMIT, else availableMemory().
-void checkMemory(const Scene& scene, const GeometryPlan& plan, std::size_t need, std::size_t limit);
+// `limit` if nonzero, else CELRAY_MEMORY_LIMIT (Error if it is not a size), else availableMemory().
+MemoryLimit resolveMemoryLimit(std::size_t limit);
+
+// Throws Error("<scene source>: the scene needs about ...") when `need` is over the limit.
+void checkMemory(const Scene& scene, const GeometryPlan& plan, std::size_t need, const MemoryLimit& have);
 
 }  // namespace celray

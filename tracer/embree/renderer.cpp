@@ -15,6 +15,7 @@
 #include <celray/error.hpp>
 #include <celray/scene_validation.hpp>
 #include "tracer/embree/feature_lines.hpp"
+#include "tracer/embree/render_memory.hpp"
 #include "toon/base/fresh_memory.hpp"
 #include "tracer/embree/tile_kernel.hpp"
 #include "tracer/embree/worker_count.hpp"
@@ -111,6 +112,7 @@ SparePixelHits& sparePixelHits() {
 Framebuffer renderFramebuffer(const Scene& scene, const TraceScene& traced, const RenderOptions& options,
                               const FramebufferOptions& framebufferOptions, RenderStats* stats) {
     const auto start = std::chrono::steady_clock::now();
+    if (!framebufferOptions.aovs) checkRenderMemory(scene, traced, false);  // renderWithAovs checked its own
     Framebuffer framebuffer;
     allocateFramebuffer(framebuffer, scene.image.width, scene.image.height, framebufferOptions.keepRecords);
     renderInto(scene, traced, options, framebuffer, framebufferOptions, stats);

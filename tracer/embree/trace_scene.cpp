@@ -175,7 +175,10 @@ TraceScene::TraceScene(const Scene& scene, const BuildOptions& options) : impl_(
     const auto start = std::chrono::steady_clock::now();
     const GeometryPlan plan = planGeometry(scene, options.instancing);
     s.estimatedBytes = estimateBytes(scene, plan);
-    checkMemory(scene, plan, s.estimatedBytes, options.memoryLimit);
+    s.geometryBytes = geometryBytes(scene, plan);
+    s.bvhTriangles = plan.bakedTriangles + plan.sharedTriangles;
+    s.memoryLimit = resolveMemoryLimit(options.memoryLimit);  // each render's planes are checked against it too
+    checkMemory(scene, plan, s.estimatedBytes, s.memoryLimit);
 
     const std::string config = "verbose=0";
     s.device = rtcNewDevice(config.c_str());
