@@ -296,3 +296,31 @@ TEST(Gltf, RefusalsAreOneLineNamingTheFile) {
         EXPECT_EQ(error.find('\n'), std::string::npos) << error;
     }
 }
+
+// As a scene object's mesh, a glTF is placed node by node like a bare glTF scene: one object per
+// node, all sharing the one glTF mesh, at the object's transform times the node's, with the
+// object's material; names stay those of the file's objects (the object after it keeps object1).
+TEST(Gltf, ASceneObjectsGltfIsOneObjectPerNodeSharingItsMesh) {
+    TempDir dir;
+    GltfBuilder b;
+    const int mesh = triangleMesh(b);
+    const int mirrored = b.node({{"mesh", mesh}, {"scale", {-1, 1, 1}}});
+    b.scene({b.node({{"mesh", mesh}, {"translation", {2, 0, 0}}}), b.node({{"mesh", mesh}, {"translation", {0, 3, 0}}}), mirrored});
+    b.writeGltf(dir.file("three.gltf"));
+    writeText(dir.file("tri.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    writeText(dir.file("scene.json"), "{\"objects\": [{\"mesh\": \"three.gltf\", \"translate\": [0, 0, 5], \"material\": {\"diffuseColor\": [1, 0, 0]}},\n"
+                                      "             {\"mesh\": \"tri.obj\"}]}\n");
+    const Scene scene = loadSceneFile(dir.file("scene.json")).scene;
+    ASSERT_EQ(scene.objects.size(), 4u);
+    EXPECT_EQ(scene.objects[0].mesh, scene.objects[1].mesh);  // shared, not copied per node
+    EXPECT_NE(scene.objects[0].mesh, scene.objects[2].mesh);  // the mirrored node's winding is reversed
+    EXPECT_EQ(scene.objects[0].mesh->positions, kTriangle);   // in the mesh's own coordinates
+    expectNear(glm::vec3(scene.objects[0].model * glm::vec4(0, 0, 0, 1)), {2, 0, 5});
+    expectNear(glm::vec3(scene.objects[1].model * glm::vec4(1, 0, 0, 1)), {1, 3, 5});
+    expectNear(glm::vec3(scene.objects[2].model * glm::vec4(1, 0, 0, 1)), {-1, 0, 5});
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_EQ(scene.objects[std::size_t(i)].material.diffuseColor, glm::vec3(1, 0, 0));
+        EXPECT_EQ(scene.objects[std::size_t(i)].name, "object0");
+    }
+    EXPECT_EQ(scene.objects[3].name, "object1");
+}

@@ -76,37 +76,32 @@ LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions
     out.ignoredKeys = std::move(description.ignoredKeys);
     std::vector<SceneObject> described = std::move(out.scene.objects);
     out.scene.objects.clear();
-    bool expanded = false;
+    std::vector<std::size_t> origin;  // per object made: the described object it comes from
     for (std::size_t i = 0; i < described.size(); ++i) {
         const FinishedGltf& file = files[objectSlot[i]];
+        const bool gltf = isGltf[objectSlot[i]];
         const bool given = i < description.materialGiven.size() && description.materialGiven[i];
         // A glTF's nodes become one object each, sharing their meshes (instanced by the tracer as a
-        // bare glTF's are), under the object's own transform, material and lines; they keep its
-        // name (or the one its position gives), so outputs that name objects see the object.
-        std::vector<GltfPlacement> single{GltfPlacement{0, glm::mat4(1.0f), ""}};
-        const std::vector<GltfPlacement>& placements = isGltf[objectSlot[i]] ? file.placements : single;
-        if (placements.size() != 1) expanded = true;
-        for (const GltfPlacement& placement : placements) {
+        // bare glTF's are), under the object's own transform, material and lines.
+        const std::vector<GltfPlacement> single{GltfPlacement{0, glm::mat4(1.0f), ""}};
+        for (const GltfPlacement& placement : gltf ? file.placements : single) {
             SceneObject object = described[i];
-            if (isGltf[objectSlot[i]] && object.name.empty()) object.name = "object" + std::to_string(i);
             object.mesh = file.parts[placement.part].mesh;
-            if (isGltf[objectSlot[i]]) object.model = described[i].model * placement.world;
+            if (gltf) object.model = described[i].model * placement.world;
             if (!given && !object.mesh->fileMaterials.empty()) {
                 object.materials = object.mesh->fileMaterials;
                 object.material = object.materials.front();
             }
             out.scene.objects.push_back(std::move(object));
+            origin.push_back(i);
         }
     }
-    // Objects after a glTF of several nodes moved: their names stay those of their place in the file.
-    if (expanded) {
-        std::size_t i = 0;
-        for (std::size_t d = 0; d < described.size(); ++d) {
-            const std::size_t count = isGltf[objectSlot[d]] ? files[objectSlot[d]].placements.size() : 1;
-            for (std::size_t c = 0; c < count; ++c, ++i)
-                if (out.scene.objects[i].name.empty()) out.scene.objects[i].name = "object" + std::to_string(d);
-        }
-    }
+    // Where a glTF placed several, the objects keep the names of their places in the file (the
+    // default "object<index>" would count the made objects), so outputs that name objects
+    // (Cryptomatte) see the scene file's objects.
+    if (out.scene.objects.size() != described.size())
+        for (std::size_t k = 0; k < out.scene.objects.size(); ++k)
+            if (out.scene.objects[k].name.empty()) out.scene.objects[k].name = "object" + std::to_string(origin[k]);
     if (overlap) {
         options.onGeometryReady(out.scene);
         std::vector<LoadedMesh*> all;
