@@ -24,3 +24,5 @@ celray_test(corpus_gltf_test SOURCES corpus_gltf_test.cpp)
 target_compile_definitions(corpus_gltf_test PRIVATE CELRAY_ASSIMP_MODELS="${CELRAY_ASSIMP_MODELS}")
 # Hostile images: huge claimed sizes, truncated textures, a FIFO or device as a ramp; both back ends.
 celray_test(hostile_image_test SOURCES hostile_image_test.cpp)
+# Inputs whose memory once grew far past the scene's need (peak resident set measured).
+celray_test(memory_bounds_test SOURCES memory_bounds_test.cpp)

@@ -13,7 +13,9 @@
 #include <tbb/parallel_for.h>
 
 #include <celray/error.hpp>
+#include "toon/base/input_file.hpp"
 #include "toon/base/timing.hpp"
+#include "toon/scene/gltf_placements.hpp"
 
 namespace celray {
 
@@ -36,7 +38,10 @@ LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions
     }
     // With a caller waiting for the geometry, the normals and topology summaries come after it.
     const bool overlap = bool(options.onGeometryReady);
-    std::vector<LoadedMesh> meshes(keys.size());
+    // A glTF file keeps its meshes and the nodes that place them (its parts); any other file is
+    // one part placed once, as the object itself.
+    std::vector<FinishedGltf> files(keys.size());
+    std::vector<char> isGltf(keys.size(), 0);
     std::vector<std::string> errors(keys.size());
     tbb::parallel_for(std::size_t(0), keys.size(), [&](std::size_t k) {
         try {
@@ -46,7 +51,19 @@ LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions
             meshOptions.recomputeNormals = options.recomputeNormals;
             meshOptions.weld = std::get<2>(keys[k]);
             meshOptions.smoothAngle = std::get<3>(keys[k]);
-            meshes[k] = loadMesh(std::get<0>(keys[k]), meshOptions);
+            const std::string& path = std::get<0>(keys[k]);
+            if (isGltfFile(path)) {
+                requireReadableFile(path, "mesh");
+                const GltfContent content = readGltfContent(path);
+                files[k] = finishGltfPlacements(content, path, meshOptions);
+                if (!files[k].parts.empty()) {
+                    LoadedMesh& first = files[k].parts.front();
+                    first.warnings.insert(first.warnings.begin(), content.warnings.begin(), content.warnings.end());
+                }
+                isGltf[k] = 1;
+            } else {
+                files[k].parts.push_back(loadMesh(path, meshOptions));
+            }
         } catch (const std::exception& e) {
             errors[k] = e.what();
         }
@@ -57,23 +74,46 @@ LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions
     LoadedScene out;
     out.scene = std::move(description.scene);
     out.ignoredKeys = std::move(description.ignoredKeys);
-    for (std::size_t i = 0; i < out.scene.objects.size(); ++i) {
-        SceneObject& object = out.scene.objects[i];
-        object.mesh = meshes[objectSlot[i]].mesh;
+    std::vector<SceneObject> described = std::move(out.scene.objects);
+    out.scene.objects.clear();
+    std::vector<std::size_t> origin;  // per object made: the described object it comes from
+    for (std::size_t i = 0; i < described.size(); ++i) {
+        const FinishedGltf& file = files[objectSlot[i]];
+        const bool gltf = isGltf[objectSlot[i]];
         const bool given = i < description.materialGiven.size() && description.materialGiven[i];
-        if (!given && !object.mesh->fileMaterials.empty()) {
-            object.materials = object.mesh->fileMaterials;
-            object.material = object.materials.front();
+        // A glTF's nodes become one object each, sharing their meshes (instanced by the tracer as a
+        // bare glTF's are), under the object's own transform, material and lines.
+        const std::vector<GltfPlacement> single{GltfPlacement{0, glm::mat4(1.0f), ""}};
+        for (const GltfPlacement& placement : gltf ? file.placements : single) {
+            SceneObject object = described[i];
+            object.mesh = file.parts[placement.part].mesh;
+            if (gltf) object.model = described[i].model * placement.world;
+            if (!given && !object.mesh->fileMaterials.empty()) {
+                object.materials = object.mesh->fileMaterials;
+                object.material = object.materials.front();
+            }
+            out.scene.objects.push_back(std::move(object));
+            origin.push_back(i);
         }
     }
+    // Where a glTF placed several, the objects keep the names of their places in the file (the
+    // default "object<index>" would count the made objects), so outputs that name objects
+    // (Cryptomatte) see the scene file's objects.
+    if (out.scene.objects.size() != described.size())
+        for (std::size_t k = 0; k < out.scene.objects.size(); ++k)
+            if (out.scene.objects[k].name.empty()) out.scene.objects[k].name = "object" + std::to_string(origin[k]);
     if (overlap) {
         options.onGeometryReady(out.scene);
-        tbb::parallel_for(std::size_t(0), meshes.size(), [&](std::size_t k) { completeMeshAnalysis(meshes[k]); });
+        std::vector<LoadedMesh*> all;
+        for (FinishedGltf& file : files)
+            for (LoadedMesh& part : file.parts) all.push_back(&part);
+        tbb::parallel_for(std::size_t(0), all.size(), [&](std::size_t k) { completeMeshAnalysis(*all[k]); });
     }
-    for (const LoadedMesh& m : meshes) {
-        out.warnings.insert(out.warnings.end(), m.warnings.begin(), m.warnings.end());
-        out.normalSeconds += m.normalSeconds;
-    }
+    for (const FinishedGltf& file : files)
+        for (const LoadedMesh& m : file.parts) {
+            out.warnings.insert(out.warnings.end(), m.warnings.begin(), m.warnings.end());
+            out.normalSeconds += m.normalSeconds;
+        }
     for (const SceneObject& o : out.scene.objects) out.triangles += o.mesh->triangleCount();
     out.loadSeconds = secondsSince(start) - out.normalSeconds;
     return out;
