@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
     addCompareCommand(app, exitCode);
     addBenchCommand(app, exitCode);
     addInfoCommand(app, exitCode);
+    refuseNonFiniteNumbers(app);
     installInterruptHandler();
     // After Ctrl-C whatever stopped the work (the render's cancel, a stage check, a failed write of
     // a removed temporary) is the interrupt; the one line says so.

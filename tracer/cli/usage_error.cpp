@@ -1,6 +1,9 @@
 #include "tracer/cli/usage_error.hpp"
 
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <regex>
 #include <vector>
 
@@ -80,6 +83,16 @@ std::string typeWanted(const CLI::App& owner, const std::string& name) {
     return "";  // text: CLI11 converts any, so no conversion error names such an option
 }
 
+// "0.25..64" from a range-checked option's type name ("FLOAT:FLOAT in [0.25 - 64]", the bounds
+// as written rather than CLI::Range's "0.250000"), or "" for an option without a range.
+std::string rangeOf(const CLI::App& owner, const std::string& name) {
+    const CLI::Option* option = owner.get_option_no_throw(name);
+    const std::string full = option ? option->get_type_name() : "";
+    std::smatch range;
+    if (!std::regex_search(full, range, std::regex("in \\[(\\S+) - (\\S+)\\]"))) return "";
+    return range[1].str() + ".." + range[2].str();
+}
+
 // CLI11's value errors in celray's words, "--samples abc: expected an integer"; anything not
 // recognised keeps CLI11's text after the command's name.
 std::string describeValueError(const CLI::App& owner, const CLI::App* command, const CLI::ParseError& error) {
@@ -90,10 +103,15 @@ std::string describeValueError(const CLI::App& owner, const CLI::App* command, c
         return m[1].str() + " " + m[2].str() + ": expected " + (type.empty() ? "a valid value" : type);
     }
     // CLI::Range says the same of "abc" as of 5000: "expected an integer in 0..4096" covers both.
+    // A non-finite number (the finite check below the range) gets the same words.
     if (dynamic_cast<const CLI::ValidationError*>(&error) &&
-        std::regex_match(text, m, std::regex("(\\S+): Value (.*) not in range (\\S+) to (\\S+)"))) {
+        (std::regex_match(text, m, std::regex("(\\S+): Value (.*) not in range (\\S+) to (\\S+)")) ||
+         std::regex_match(text, m, std::regex("(\\S+): Value (.*) is not finite")))) {
         const std::string type = typeWanted(owner, m[1].str());
-        return m[1].str() + " " + m[2].str() + ": expected " + (type.empty() ? "" : type + " in ") + m[3].str() + ".." + m[4].str();
+        std::string range = rangeOf(owner, m[1].str());
+        if (range.empty() && m.size() == 5) range = m[3].str() + ".." + m[4].str();
+        if (range.empty()) return m[1].str() + " " + m[2].str() + ": expected a finite number";
+        return m[1].str() + " " + m[2].str() + ": expected " + (type.empty() ? "" : type + " in ") + range;
     }
     if (dynamic_cast<const CLI::ArgumentMismatch*>(&error) && std::regex_match(text, m, std::regex("(\\S+): \\d+ required .* missing")))
         return prefixed(command, m[1].str() + " needs a value");
@@ -112,7 +130,27 @@ std::string describeMissing(const CLI::App& app, const CLI::App* command, const 
     return prefixed(command, error.what());
 }
 
+// Text CLI11 would convert to a float that is NaN or infinite ("nan", "inf", "1e39"); anything
+// else is left to CLI11's own conversion, which names a malformed number.
+bool isNonFiniteNumber(const std::string& text) {
+    char* end = nullptr;
+    errno = 0;
+    const double value = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size()) return false;
+    return errno == ERANGE ? std::abs(value) > 1.0 : !std::isfinite(float(value));
+}
+
+void addFiniteCheck(CLI::App& command) {
+    const CLI::Validator finite(
+        [](std::string& text) { return isNonFiniteNumber(text) ? "Value " + text + " is not finite" : std::string(); }, "", "FINITE");
+    for (CLI::Option* option : command.get_options())
+        if (option->get_type_name().rfind("FLOAT", 0) == 0) option->check(finite);
+    for (CLI::App* sub : command.get_subcommands([](CLI::App*) { return true; })) addFiniteCheck(*sub);
+}
+
 }  // namespace
+
+void refuseNonFiniteNumbers(CLI::App& app) { addFiniteCheck(app); }
 
 int reportUsageError(const CLI::App& app, const std::string& what) { return printUsage(currentCommand(app), what); }
 

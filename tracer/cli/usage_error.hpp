@@ -22,6 +22,12 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// Adds to every number option of `app` and its subcommands (all of them floats) a check that
+// refuses a value that is not finite as a float: "nan" passes any range check, and a NaN or
+// infinite width, angle or epsilon quietly disables what it sets. "--line-width nan: expected a
+// number in 0.25..64". Called once, after the commands are added.
+void refuseNonFiniteNumbers(CLI::App& app);
+
 // Prints the two lines for `what`, the help named being that of the subcommand being parsed (or
 // the program's, before one is known); returns kUsageExit.
 int reportUsageError(const CLI::App& app, const std::string& what);
