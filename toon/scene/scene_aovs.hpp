@@ -9,7 +9,7 @@
 namespace celray {
 
 // `r` is the image block; its "aovs" must be an array of known pass names (aov_passes.hpp), each
-// at most once. Fails naming the entry otherwise.
+// at most once, and at least one (an empty list is refused). Fails naming the entry otherwise.
 void readAovNames(const ObjectReader& r, std::vector<std::string>& out);
 
 }  // namespace celray

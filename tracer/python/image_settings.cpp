@@ -10,8 +10,17 @@ namespace celray::python {
 
 void readImageKeys(ImageSettings& image, const std::string& source, const py::dict& keys) {
     py::dict given;
-    for (const auto& item : keys)
-        if (!item.second.is_none()) given[item.first] = item.second;
+    for (const auto& item : keys) {
+        if (item.second.is_none()) continue;
+        // Python's empty selection is every pass, as scene.aovs reports it (so `scene.aovs =
+        // scene.aovs` holds); the scene file refuses "aovs": [], the reader is not asked.
+        if (item.first.cast<std::string>() == "aovs" && py::isinstance<py::sequence>(item.second) &&
+            !py::isinstance<py::str>(item.second) && py::len(item.second) == 0) {
+            image.aovs.clear();
+            continue;
+        }
+        given[item.first] = item.second;
+    }
     if (given.size() == 0) return;
     const std::string json = sceneJson(given, source, "image");
     readSetting([&] { readImageOutputBlock(json, image, source, "image"); });
