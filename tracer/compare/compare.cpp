@@ -34,13 +34,20 @@ private:
 };
 
 // The tracer's record is of the centre sample; with one sample per pixel that sample is the
-// pixel, exactly where OpenGL samples.
-Scene singleSample(const Scene& scene, const char* side, std::vector<std::string>& notes) {
+// pixel, exactly where OpenGL samples. Colour is compared opaque, composited over
+// image.background on both sides: a scene's "alpha": true is turned off for the comparison (the
+// coverage is the silhouette classes' business, and the analysis reads RGB).
+Scene comparableCopy(const Scene& scene, const char* side, std::vector<std::string>& notes) {
     Scene copy = scene;
     if (copy.image.samples != 1) {
         notes.push_back(std::string("the ") + side + "scene asks for " + std::to_string(copy.image.samples) + "x" +
                         std::to_string(copy.image.samples) + " samples; the comparison uses one per pixel on both sides");
         copy.image.samples = 1;
+    }
+    if (copy.image.alpha) {
+        notes.push_back(std::string("the ") + side +
+                        "scene asks for alpha; the comparison is of the opaque colour, over image.background on both sides");
+        copy.image.alpha = false;
     }
     return copy;
 }
@@ -57,9 +64,9 @@ CompareResult compareScenes(const Scene& rasterSceneIn, const Scene& traceSceneI
     CompareRun& run = result.run;
     Stages stages(run, options.log);
     const bool sameScene = &rasterSceneIn == &traceSceneIn;
-    const Scene rasterScene = singleSample(rasterSceneIn, sameScene ? "" : "rastered ", run.notes);
+    const Scene rasterScene = comparableCopy(rasterSceneIn, sameScene ? "" : "rastered ", run.notes);
     std::vector<std::string> traceNotes;
-    const Scene traceScene = singleSample(traceSceneIn, "traced ", sameScene ? traceNotes : run.notes);
+    const Scene traceScene = comparableCopy(traceSceneIn, "traced ", sameScene ? traceNotes : run.notes);
     run.rasterSource = rasterScene.source;
     run.traceSource = traceScene.source;
     run.width = traceScene.image.width;

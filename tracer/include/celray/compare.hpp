@@ -8,6 +8,8 @@
 //
 // Both sides render one sample per pixel (the tracer's sample sits exactly where OpenGL samples),
 // whatever the scene's image.samples says; the report notes it when the scene asks for more.
+// Colour is compared opaque: a scene with image.alpha is compared as if alpha were off (both sides
+// composited over image.background), which the report's notes say.
 #include <atomic>
 #include <cstddef>
 #include <functional>
