@@ -18,14 +18,14 @@
 
 namespace celray::cli {
 
-namespace {
 bool samePath(const std::string& a, const std::string& b) {
     std::error_code ec1, ec2;
     const auto pa = std::filesystem::weakly_canonical(a, ec1);
     const auto pb = std::filesystem::weakly_canonical(b, ec2);
-    return !ec1 && !ec2 && pa == pb;
+    if (!ec1 && !ec2 && pa == pb) return true;
+    std::error_code ec;
+    return std::filesystem::equivalent(a, b, ec);  // two links of one existing file
 }
-}  // namespace
 
 void parseSize(const std::string& text, int& width, int& height) {
     const auto x = text.find_first_of("xX");

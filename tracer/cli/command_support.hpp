@@ -17,6 +17,10 @@ namespace celray::cli {
 // Parses "WxH"; throws UsageError on anything else and on a side above kMaxImageSide.
 void parseSize(const std::string& text, int& width, int& height);
 
+// Whether two paths name one file, existing or not: the folders resolved (symbolic links, "..")
+// with the names compared, or one file reached by two links.
+bool samePath(const std::string& a, const std::string& b);
+
 // Throws Error when the output path is the scene file or one of its meshes.
 void refuseToOverwriteInputs(const std::string& output, const Scene& scene);
 

@@ -30,9 +30,8 @@ namespace {
 void checkWritablePassesPath(const std::string& path, const std::string& output) {
     if (lowerExtension(path) != ".exr") throw UsageError("--aov " + path + ": the passes are written as one multi-layer OpenEXR file; name it .exr");
     checkWritableImagePath(path);
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (fs::absolute(path, ec).lexically_normal() == fs::absolute(output, ec).lexically_normal() || fs::equivalent(path, output, ec))
+    // Resolved, not compared as text: "out/a.exr" and "link-to-out/a.exr" are one file.
+    if (samePath(path, output))
         throw UsageError("--aov " + path + ": is the colour image's file too (-o); give the passes a file of their own");
 }
 
