@@ -1,6 +1,7 @@
 #include <celray/camera.hpp>
 
 #include <cmath>
+#include <cstdio>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -29,6 +30,13 @@ Camera Camera::fromMatrices(const glm::mat4& view, const glm::mat4& projection) 
 
 namespace {
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// The value as given ("-1e-07", "200"), not std::to_string's six decimals ("-0.000000").
+std::string given(float value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", double(value));
+    return text;
+}
 }  // namespace
 
 void validateCamera(const Camera& camera, const std::string& source) {
@@ -50,8 +58,8 @@ void validateCamera(const Camera& camera, const std::string& source) {
     if (glm::length(up) == 0.0) fail("up is the zero vector");
     const double sine = glm::length(glm::cross(glm::normalize(forward), glm::normalize(up)));
     if (!(sine >= 1e-6)) fail("up is parallel to the view direction");
-    if (!(camera.fovy > 0.0f && camera.fovy < 180.0f)) fail("fovy must be in (0, 180) degrees, got " + std::to_string(camera.fovy));
-    if (!(camera.near > 0.0f)) fail("near must be > 0, got " + std::to_string(camera.near));
+    if (!(camera.fovy > 0.0f && camera.fovy < 180.0f)) fail("fovy must be in (0, 180) degrees, got " + given(camera.fovy));
+    if (!(camera.near > 0.0f)) fail("near must be > 0, got " + given(camera.near));
     if (!(camera.far > camera.near)) fail("far must be > near");
     // Both back ends build float matrices from these; values that are each fine can still overflow
     // them (eye and target 1e38 apart, near * far beyond float, a fovy of 1e-40 degrees).

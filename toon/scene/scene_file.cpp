@@ -162,7 +162,10 @@ glm::mat4 readModelMatrix(const ObjectReader& r) {
             const auto v = r.numbers("scale", 3, 3);
             scale = glm::vec3(v[0], v[1], v[2]);
         }
-        if (!std::isfinite(scale.x) || scale.x * scale.y * scale.z == 0.0f) r.fail(r.join("scale"), "must be finite and non-zero");
+        if (!(std::isfinite(scale.x) && std::isfinite(scale.y) && std::isfinite(scale.z)) || scale.x == 0.0f || scale.y == 0.0f || scale.z == 0.0f)
+            r.fail(r.join("scale"), "must be finite and non-zero");
+        // Each factor non-zero, yet their product (the object's volume) can underflow float.
+        if (scale.x * scale.y * scale.z == 0.0f) r.fail(r.join("scale"), "is too small: the product of its factors underflows float");
         model = glm::scale(model, scale);
     }
     // Relative to the columns' lengths, in double: a uniform scale of 1e-5 (det 1e-15) is as

@@ -49,7 +49,7 @@ void readLineStyle(const json& value, const std::string& path, const std::string
     r.number("creaseAngle", style.creaseAngle);
     checkRange(r, "creaseAngle", style.creaseAngle, 0.0f, 180.0f, "must be between 0 and 180 degrees");
     r.number("depthThreshold", style.depthThreshold);
-    checkRange(r, "depthThreshold", style.depthThreshold, 1e-6f, 1e6f, "must be positive (a depth jump relative to the distance from the eye)");
+    checkRange(r, "depthThreshold", style.depthThreshold, 1e-6f, 1e6f, "must be between 1e-6 and 1e6 (a depth jump relative to the distance from the eye)");
     r.integer("quality", style.quality);
     if (style.quality < 1 || style.quality > 4) r.fail(r.join("quality"), "must be 1, 2, 3 or 4");
     std::vector<std::string> known = {"enabled", "width", "color", "kinds", "creaseAngle", "depthThreshold", "quality"};

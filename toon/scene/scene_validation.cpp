@@ -205,7 +205,7 @@ void validateLineStyle(const LineStyle& style, const std::string& source, const 
         if (!(style.color[c] >= 0.0f && style.color[c] <= 1.0f)) fail("color components must be in [0, 1]");
     if (style.kinds & ~kLineAllKinds) fail("kinds holds an unknown kind bit");
     if (!(style.creaseAngle >= 0.0f && style.creaseAngle <= 180.0f)) fail("creaseAngle must be between 0 and 180 degrees");
-    if (!(style.depthThreshold >= 1e-6f && style.depthThreshold <= 1e6f)) fail("depthThreshold must be positive");
+    if (!(style.depthThreshold >= 1e-6f && style.depthThreshold <= 1e6f)) fail("depthThreshold must be between 1e-6 and 1e6");
     if (style.quality < 1 || style.quality > 4) fail("quality must be 1, 2, 3 or 4");
 }
 
