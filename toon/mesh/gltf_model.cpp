@@ -3,6 +3,7 @@
 #include "toon/mesh/gltf_model.hpp"
 
 #include <cstring>
+#include <stdexcept>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -94,6 +95,10 @@ tinygltf::Model parseGltf(const std::string& bytes, const std::string& name, con
         ok = binary ? loader.LoadBinaryFromMemory(&model, &error, &warning, reinterpret_cast<const unsigned char*>(bytes.data()),
                                                   unsigned(bytes.size()), baseDir)
                     : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(), unsigned(bytes.size()), baseDir);
+    } catch (const std::out_of_range&) {
+        // tinygltf takes &data.at(0) of a GLB buffer it sized to its byteLength: 0 throws
+        // vector::_M_range_check, a text that means nothing to the user.
+        throw fileError(name, "not a readable glTF file: a buffer or image holds no bytes (byteLength 0)");
     } catch (const std::exception& e) {  // nlohmann or the allocator, on hostile input
         throw fileError(name, std::string("not a readable glTF file: ") + e.what());
     }
