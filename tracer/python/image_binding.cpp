@@ -135,7 +135,7 @@ void bindImages(py::module_& m) {
 
 image: float (height, width, 4) as render returns it (or 3 channels, alpha 1), or uint8 (height,
 width, 3 or 4). .png .tif .jpg get 8-bit values clamped and rounded exactly as an RGBA8
-framebuffer holds them; .exr keeps the float values (RGBA), .hdr and .pfm float RGB. The file is
+framebuffer holds them; .exr keeps the float values (RGBA), .hdr float RGB. The file is
 written to a temporary beside the target and renamed, so a failed write leaves the old file.
 
 alpha, color_space: None (both) writes the values as given, untagged. Given (a float image), the

@@ -156,4 +156,11 @@ void warnLines(const std::vector<std::string>& lines) {
         if (PyErr_WarnEx(warningCategory().ptr(), line.c_str(), 1) != 0) throw py::error_already_set();
 }
 
+std::string describeValue(const py::handle& value) {
+    const std::string type = Py_TYPE(value.ptr())->tp_name;
+    std::string text = py::repr(value).cast<std::string>();
+    if (text.size() > 60) text = text.substr(0, 57) + "...";
+    return type + " " + echoed(text);
+}
+
 }  // namespace celray::python

@@ -39,6 +39,21 @@ std::vector<glm::vec2> vec2Rows(const py::handle& value, const std::string& what
 std::vector<glm::uvec3> triangleRows(const py::handle& value, const std::string& what);
 std::vector<std::uint32_t> slotValues(const py::handle& value, const std::string& what);
 
+// "str 'yes'": a value's type and (cut) repr, for a message about a value of the wrong kind.
+std::string describeValue(const py::handle& value);
+
+// A property assignment's value as T, or a TypeError naming the property and what it takes,
+// "Scene.lines: expected a celray.LineStyle, True, False or None, got str 'yes'" (pybind's own
+// "Unable to cast ..." or "incompatible function arguments" names neither).
+template <typename T>
+T assignedValue(const py::handle& value, const char* property, const char* expected) {
+    try {
+        return value.cast<T>();
+    } catch (const py::cast_error&) {
+        throw py::type_error(std::string(property) + ": expected " + expected + ", got " + describeValue(value));
+    }
+}
+
 // Issues a Python warning (category celray.Warning) for each line; a warnings filter that turns
 // them into errors raises here.
 void warnLines(const std::vector<std::string>& lines);

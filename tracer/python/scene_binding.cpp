@@ -66,7 +66,7 @@ void setLines(PyScene& s, const py::object& value) {
         return;
     }
     LineStyle style;
-    if (!py::isinstance<py::bool_>(value)) style = value.cast<LineStyle>();
+    if (!py::isinstance<py::bool_>(value)) style = assignedValue<LineStyle>(value, "Scene.lines", "a celray.LineStyle, True, False or None");
     style.enabled = true;
     validateLineStyle(style, s.scene.source, "lines");
     s.scene.lines = style;
@@ -90,14 +90,15 @@ Render it with celray.render(scene).)");
     scene.def_property_readonly("source", [](const PyScene& s) { return s.scene.source; },
                                 "The scene or mesh file it was loaded from, or the name it was given: the start of its messages.");
     scene.def_property(
-        "width", [](const PyScene& s) { return s.scene.image.width; }, [](PyScene& s, int w) { setSize(s, w, s.scene.image.height); },
+        "width", [](const PyScene& s) { return s.scene.image.width; }, [](PyScene& s, const py::object& w) { setSize(s, assignedValue<int>(w, "Scene.width", "an int"), s.scene.image.height); },
         "Image width in pixels (1 to 32768).");
     scene.def_property(
-        "height", [](const PyScene& s) { return s.scene.image.height; }, [](PyScene& s, int h) { setSize(s, s.scene.image.width, h); },
+        "height", [](const PyScene& s) { return s.scene.image.height; }, [](PyScene& s, const py::object& h) { setSize(s, s.scene.image.width, assignedValue<int>(h, "Scene.height", "an int")); },
         "Image height in pixels (1 to 32768).");
     scene.def_property(
         "samples", [](const PyScene& s) { return s.scene.image.samples; },
-        [](PyScene& s, int n) {
+        [](PyScene& s, const py::object& value) {
+            const int n = assignedValue<int>(value, "Scene.samples", "an int");
             if (n < 1 || n > kMaxSamples)
                 throw Error(echoed(s.scene.source) + ": image: samples must be in 1.." + std::to_string(kMaxSamples) + ", got " +
                             std::to_string(n));
@@ -109,26 +110,31 @@ Render it with celray.render(scene).)");
         [](PyScene& s, const py::object& v) { s.scene.image.background = toVec3(v, echoed(s.scene.source) + ": image: background"); },
         "Linear RGB where nothing is hit (3 floats).");
     scene.def_property(
-        "shadows", [](const PyScene& s) { return s.scene.shadows; }, [](PyScene& s, bool on) { s.scene.shadows = on; },
+        "shadows", [](const PyScene& s) { return s.scene.shadows; }, [](PyScene& s, const py::object& on) { s.scene.shadows = assignedValue<bool>(on, "Scene.shadows", "True or False"); },
         "True traces shadow rays: a point that cannot see the light falls to the lowest band.");
     scene.def_property(
         "toon_preset", [](const PyScene& s) { return s.scene.toon.name; },
-        [](PyScene& s, const std::string& name) { s.scene.toon = presetNamed(name, echoed(s.scene.source) + ": toon"); },
+        [](PyScene& s, const py::object& name) {
+            s.scene.toon = presetNamed(assignedValue<std::string>(name, "Scene.toon_preset", "a preset name (str)"), echoed(s.scene.source) + ": toon");
+        },
         "The toon preset's name (\"seed\", \"point\"; celray.presets()); setting it resets the toon numbers to the preset's.");
     scene.def_property(
-        "toon", [](const PyScene& s) { return s.scene.toon; }, [](PyScene& s, const ToonPreset& t) { s.scene.toon = t; },
+        "toon", [](const PyScene& s) { return s.scene.toon; }, [](PyScene& s, const py::object& t) { s.scene.toon = assignedValue<ToonPreset>(t, "Scene.toon", "a celray.Toon"); },
         "The toon look as a celray.Toon, the scene file's toon block: a preset, its numbers and the general toon model "
         "(a copy: assign it back after changing it).");
     scene.def_property(
         "camera", [](const PyScene& s) { return s.scene.camera; },
-        [](PyScene& s, const Camera& c) {
+        [](PyScene& s, const py::object& value) {
+            const Camera c = assignedValue<Camera>(value, "Scene.camera", "a celray.Camera");
             validateCamera(c, s.scene.source);
             s.scene.camera = c;
         },
         "The celray.Camera (a copy: assign it back after changing it).");
     scene.def_property(
         "light", [](const PyScene& s) { return PyLight{s.scene.light, py::dict(), LightEntry{}}; },
-        [](PyScene& s, const PyLight& l) { s.scene.light = keyLightOf(l, s.scene.source); },
+        [](PyScene& s, const py::object& l) {
+            s.scene.light = keyLightOf(assignedValue<PyLight>(l, "Scene.light", "a celray.Light"), s.scene.source);
+        },
         "The key light, the one that drives the toon bands, as the seed's celray.Light (a copy: assign it back after "
         "changing it). A list entry (Light(type=...)) is taken as the key of a one-light list. The fill lights stay.");
     scene.def_property(
