@@ -21,3 +21,6 @@ celray_test(gltf_scene_test SOURCES gltf_scene_test.cpp LIBS celray_image celray
 # --alpha, --color-space, --filter and their scene keys, in render and raster; their errors.
 celray_test(output_options_test SOURCES output_options_test.cpp LIBS celray_image)
 celray_test(preset_option_test SOURCES preset_option_test.cpp LIBS celray_image celray_oiio)
+# Values that slipped through or got a wrong message: non-finite numbers on every float option, an
+# empty aovs list, -o and --aov as one file through a linked folder, depthThreshold, compare with alpha.
+celray_test(hostile_values_test SOURCES hostile_values_test.cpp)

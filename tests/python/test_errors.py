@@ -8,7 +8,7 @@ import warnings
 import numpy as np
 
 import celray
-from celray_test_support import ScratchTestCase
+from celray_test_support import SOURCE_DIR, ScratchTestCase
 
 QUAD = (np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]], dtype=np.float32), np.array([[0, 1, 2], [0, 2, 3]]))
 
@@ -127,6 +127,59 @@ class Errors(ScratchTestCase):
                                celray.Camera.from_matrices(np.eye(4), np.eye(4)), "fovy", 30)
         self.assertCelrayError("scene: add_instance: no object 5 (the scene has 1)", scene.add_instance, 5)
         self.assertTrue(issubclass(celray.Error, Exception))
+
+    def test_setters_of_the_wrong_type_name_the_property(self):
+        scene = celray.Scene()
+        cases = [
+            ("lines", "yes", "Scene.lines: expected a celray.LineStyle, True, False or None, got str 'yes'"),
+            ("lines", 3.5, "Scene.lines: expected a celray.LineStyle, True, False or None, got float 3.5"),
+            ("width", "640", "Scene.width: expected an int, got str '640'"),
+            ("height", 2.5, "Scene.height: expected an int, got float 2.5"),
+            ("samples", "4", "Scene.samples: expected an int, got str '4'"),
+            ("shadows", "yes", "Scene.shadows: expected True or False, got str 'yes'"),
+            ("toon_preset", 3, "Scene.toon_preset: expected a preset name (str), got int 3"),
+            ("toon", "cel", "Scene.toon: expected a celray.Toon, got str 'cel'"),
+            ("camera", (0, 0, 5), "Scene.camera: expected a celray.Camera, got tuple (0, 0, 5)"),
+            ("light", [1, 2, 3], "Scene.light: expected a celray.Light, got list [1, 2, 3]"),
+        ]
+        for name, value, expected in cases:
+            before = getattr(scene, name)
+            with self.assertRaises(TypeError) as caught:
+                setattr(scene, name, value)
+            self.assertEqual(str(caught.exception), expected)
+            self.assertNotIn("Unable to cast", str(caught.exception))
+            self.assertEqual(repr(getattr(scene, name)), repr(before), name)  # unchanged
+        long = "x" * 500
+        with self.assertRaises(TypeError) as caught:
+            scene.lines = long
+        self.assertLess(len(str(caught.exception)), 140)
+        # The right types still pass.
+        scene.lines = True
+        scene.width, scene.samples, scene.shadows = 320, 2, True
+        self.assertEqual((scene.lines.width > 0, scene.width, scene.samples, scene.shadows), (True, 320, 2, True))
+
+    def test_write_image_writes_the_formats_its_docstring_names(self):
+        image = np.full((4, 5, 4), 0.5, dtype=np.float32)
+        doc = celray.write_image.__doc__
+        for ext in (".png", ".tif", ".jpg", ".exr", ".hdr"):
+            self.assertIn(ext, doc)
+            celray.write_image(image, self.path("a" + ext))
+            self.assertTrue(os.path.getsize(self.path("a" + ext)) > 0, ext)
+        self.assertNotIn(".pfm", doc)
+
+    def test_an_empty_aovs_list(self):
+        # In Python the empty selection is every pass (scene.aovs reads [] then), so it round-trips;
+        # a scene file refuses "aovs": [] (tests/cli/hostile_values_test.cpp).
+        scene = celray.Scene()
+        scene.aovs = ["Z"]
+        scene.aovs = []
+        self.assertEqual(scene.aovs, [])
+        scene.aovs = scene.aovs
+        path = self.path("s.json")
+        with open(path, "w") as f:
+            cube = os.path.join(SOURCE_DIR, "scenes", "meshes", "cube.ply")
+            json.dump({"image": {"aovs": []}, "objects": [{"mesh": cube}]}, f)
+        self.assertCelrayError(path + ": image.aovs: empty list; leave the key out for every pass", celray.load_scene, path)
 
     def test_repairs_are_warnings(self):
         scene = celray.Scene()
