@@ -177,34 +177,42 @@ TEST(AtomicOutput, NeverWritesOverAnInput) {
     EXPECT_TRUE(fs::is_symlink(dir.file("out.png")));
 }
 
-// Ctrl-C goes through the ordinary unwinding path, not an immediate exit: the bench's scratch
-// folders (meshes it generated, the start-up rows' files) and the temporary of a mesh being
-// written are removed by their owners. Interrupted while writing the sphere, while measuring it and
-// (on a quiet machine, where the measuring takes about a second) during the start-up rows, whose
-// children and image writes take longer than the interrupt's grace period unless the stage checks
-// for it between them.
+// Ctrl-C goes through the ordinary unwinding path: the bench's scratch folders (meshes it
+// generated, the start-up rows' files) and the temporary of a mesh being written are removed by
+// their owners. Interrupted while writing the sphere, while measuring it and (on a quiet machine,
+// where the measuring takes about a second) during the start-up rows, whose child runs and render
+// are stopped by the interrupt too. The immediate exit (a second Ctrl-C, or a stage outlasting the
+// grace period on a loaded machine) removes the registered scratch folders with their files.
 TEST(AtomicOutput, CtrlCDuringTheBenchRemovesItsScratchFolder) {
     TempDir scratch, out;
     ::setenv("TMPDIR", scratch.path().c_str(), 1);  // the bench's scratch folder goes under TMPDIR
-    for (const int milliseconds : {60, 700, 1000, 1500}) {
-        Background bench({"bench", "--series", "1m", "--repeat", "3", "--size", "640x360", "--csv", out.file("b.csv"),
-                          "--plot", out.file("b.png")});
-        ASSERT_TRUE(bench.waitUntilCatching(SIGINT, 30));
-        std::this_thread::sleep_for(std::chrono::milliseconds(milliseconds));
-        bench.signal(SIGINT);
-        Outcome r;
-        ASSERT_TRUE(bench.wait(20, r));
-        EXPECT_EQ(r.signal, 0) << r.output;
-        // A fast machine may have finished the work by then: that run ends 0 and says so.
-        if (r.output.find("celray: interrupted after the work was complete") == std::string::npos) {
-            EXPECT_EQ(r.exitCode, 130) << "after " << milliseconds << " ms: " << r.output;
-        } else {
-            EXPECT_EQ(r.exitCode, 0) << r.output;
+    // Twice: the second Ctrl-C ends the process at once, the path a slow machine takes when a stage
+    // outlasts the grace period, so the folder must go whatever stage the signals find.
+    for (const int signals : {1, 2})
+        for (const int milliseconds : {60, 700, 1000, 1500}) {
+            const std::string when = std::to_string(signals) + " Ctrl-C after " + std::to_string(milliseconds) + " ms: ";
+            Background bench({"bench", "--series", "1m", "--repeat", "3", "--size", "640x360", "--csv", out.file("b.csv"),
+                              "--plot", out.file("b.png")});
+            ASSERT_TRUE(bench.waitUntilCatching(SIGINT, 30));
+            std::this_thread::sleep_for(std::chrono::milliseconds(milliseconds));
+            bench.signal(SIGINT);
+            if (signals == 2) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(50));  // two, not one pending
+                bench.signal(SIGINT);
+            }
+            Outcome r;
+            ASSERT_TRUE(bench.wait(20, r));
+            EXPECT_EQ(r.signal, 0) << when << r.output;
+            // A fast machine may have finished the work by then: that run ends 0 and says so.
+            if (r.output.find("celray: interrupted after the work was complete") == std::string::npos) {
+                EXPECT_EQ(r.exitCode, 130) << when << r.output;
+            } else {
+                EXPECT_EQ(r.exitCode, 0) << when << r.output;
+            }
+            EXPECT_NE(r.output.find("celray: interrupted"), std::string::npos) << when << r.output;
+            for (const std::string& name : entries(scratch.path()))  // the test's own logs live there too
+                EXPECT_NE(name.rfind("celray-bench-", 0), 0u) << when << "left behind: " << name;
+            // Interrupted late, the CSV may be finished (and whole); never a partial file or temporary.
+            for (const std::string& name : entries(out.path())) EXPECT_EQ(name.find(".celray-tmp-"), std::string::npos) << when << name;
         }
-        EXPECT_NE(r.output.find("celray: interrupted"), std::string::npos) << r.output;
-        for (const std::string& name : entries(scratch.path()))  // the test's own logs live there too
-            EXPECT_NE(name.rfind("celray-bench-", 0), 0u) << "left behind after " << milliseconds << " ms: " << name;
-        // Interrupted late, the CSV may be finished (and whole); never a partial file or temporary.
-        for (const std::string& name : entries(out.path())) EXPECT_EQ(name.find(".celray-tmp-"), std::string::npos) << name;
-    }
 }

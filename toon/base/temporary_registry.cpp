@@ -6,6 +6,8 @@
 #include <cstring>
 #include <filesystem>
 
+#include <fcntl.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 
 namespace celray {
@@ -19,7 +21,7 @@ namespace {
 constexpr int kSlots = 16;
 constexpr std::size_t kSlotPathSize = 4096;
 char slotPaths[kSlots][kSlotPathSize];
-bool slotIsFolder[kSlots];
+RegisteredTemporary::Kind slotKind[kSlots];
 std::atomic<bool> slotClaimed[kSlots];
 std::atomic<bool> slotPublished[kSlots];
 static_assert(std::atomic<bool>::is_always_lock_free, "signal handlers need lock-free flags");
@@ -32,6 +34,36 @@ bool processIsGone(const std::string& digits) {
     return ::kill(pid_t(pid), 0) != 0 && errno == ESRCH;
 }
 
+// The folder, its files and its empty subfolders, with system calls only (open, getdents64,
+// unlinkat, rmdir: no allocation, no lock), so a signal handler may call it. The listing is read
+// again from the start after each pass that removed something, since removing entries while
+// reading may skip some; a file that appears meanwhile (a child still writing) gets a few passes.
+void removeFlatFolderNow(const char* path) {
+    const int folder = ::open(path, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (folder < 0) return;
+    alignas(8) char buffer[4096];
+    for (int pass = 0; pass < 8; ++pass) {
+        bool removed = false;
+        ::lseek(folder, 0, SEEK_SET);
+        for (;;) {
+            const long n = ::syscall(SYS_getdents64, folder, buffer, sizeof buffer);
+            if (n <= 0) break;
+            for (long offset = 0; offset < n;) {
+                // struct linux_dirent64: ino (8), off (8), reclen (2), type (1), name.
+                unsigned short length = 0;
+                std::memcpy(&length, buffer + offset + 16, sizeof length);
+                const char* name = buffer + offset + 19;
+                if (length == 0) break;
+                offset += length;
+                if (std::strcmp(name, ".") == 0 || std::strcmp(name, "..") == 0) continue;
+                if (::unlinkat(folder, name, 0) == 0 || ::unlinkat(folder, name, AT_REMOVEDIR) == 0) removed = true;
+            }
+        }
+        if (::rmdir(path) == 0 || !removed) break;
+    }
+    ::close(folder);
+}
+
 }  // namespace
 
 RegisteredTemporary::RegisteredTemporary(const std::string& path, Kind kind) {
@@ -39,7 +71,7 @@ RegisteredTemporary::RegisteredTemporary(const std::string& path, Kind kind) {
     for (int i = 0; i < kSlots; ++i) {
         if (slotClaimed[i].exchange(true)) continue;
         std::memcpy(slotPaths[i], path.c_str(), path.size() + 1);
-        slotIsFolder[i] = kind == Kind::Folder;
+        slotKind[i] = kind;
         slotPublished[i].store(true);
         slot_ = i;
         return;
@@ -53,10 +85,13 @@ RegisteredTemporary::~RegisteredTemporary() {
 }
 
 void removeTemporaryFilesNow() {
+    using Kind = RegisteredTemporary::Kind;
     for (int i = 0; i < kSlots; ++i)
-        if (slotPublished[i].load() && !slotIsFolder[i]) ::unlink(slotPaths[i]);
+        if (slotPublished[i].load() && slotKind[i] == Kind::File) ::unlink(slotPaths[i]);
     for (int i = 0; i < kSlots; ++i)
-        if (slotPublished[i].load() && slotIsFolder[i]) ::rmdir(slotPaths[i]);
+        if (slotPublished[i].load() && slotKind[i] == Kind::ScratchFolder) removeFlatFolderNow(slotPaths[i]);
+    for (int i = 0; i < kSlots; ++i)
+        if (slotPublished[i].load() && slotKind[i] == Kind::Folder) ::rmdir(slotPaths[i]);
 }
 
 void removeStaleTemporaries(const std::string& folder, const std::string& prefix, const std::string& suffix) {

@@ -10,11 +10,13 @@
 
 namespace celray {
 
-// Registers a path for as long as the object lives: a file to unlink, or an (emptied) folder to
-// remove. With every slot taken or an over-long path, the path is simply not registered.
+// Registers a path for as long as the object lives: a file to unlink, an (emptied) folder to
+// remove, or a scratch folder to remove with the files in it (the program's own, such as the
+// bench's meshes, so the immediate exit of an interrupt leaves none of it). With every slot taken
+// or an over-long path, the path is simply not registered.
 class RegisteredTemporary {
 public:
-    enum class Kind { File, Folder };
+    enum class Kind { File, Folder, ScratchFolder };
     explicit RegisteredTemporary(const std::string& path, Kind kind = Kind::File);
     ~RegisteredTemporary();
     RegisteredTemporary(const RegisteredTemporary&) = delete;
@@ -24,7 +26,8 @@ private:
     int slot_ = -1;
 };
 
-// Removes the temporaries of every write in progress: files first, then folders. Async-signal-safe.
+// Removes the temporaries of every write in progress: files first, then scratch folders with the
+// files (and empty folders) in them, then folders. Async-signal-safe.
 void removeTemporaryFilesNow();
 
 // The marker every temporary's name carries, followed by the writer's process id.

@@ -101,6 +101,7 @@ ScratchFolder::ScratchFolder() {
         std::error_code ec;
         if (fs::create_directory(candidate, ec)) {
             path_ = candidate.string();
+            registered_ = std::make_unique<RegisteredTemporary>(path_, RegisteredTemporary::Kind::ScratchFolder);
             return;
         }
     }

@@ -3,8 +3,11 @@
 // makeSphereWithTriangles, tessellated to each requested triangle count and written as binary PLY
 // with vertex normals, so every case goes through the same loader path a user's mesh does.
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "toon/base/temporary_registry.hpp"
 
 namespace celray::bench {
 
@@ -28,7 +31,9 @@ SeriesMesh writeSeriesMesh(const std::string& folder, std::size_t triangles);
 // sphere-9k.ply and instances-<label>.json into `folder` and returns the scene's path.
 std::string writeInstanceScene(const std::string& folder, std::size_t objects);
 
-// A fresh folder under the system's temporary folder, removed with its files on destruction.
+// A fresh folder under the system's temporary folder, removed with its files on destruction; also
+// registered as a scratch folder (temporary_registry.hpp), so an interrupt that ends the process at
+// once (its grace period over, or a second Ctrl-C) removes it too.
 class ScratchFolder {
 public:
     ScratchFolder();
@@ -39,6 +44,7 @@ public:
 
 private:
     std::string path_;
+    std::unique_ptr<RegisteredTemporary> registered_;
 };
 
 }  // namespace celray::bench

@@ -1,6 +1,8 @@
 #include "tracer/bench/startup_bench.hpp"
 
+#include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +18,7 @@ extern char** environ;
 #include <celray/error.hpp>
 #include <celray/image_file.hpp>
 #include <celray/scene_file.hpp>
+#include <celray/scene_validation.hpp>
 #include <celray/trace.hpp>
 
 namespace celray::bench {
@@ -29,7 +32,9 @@ double secondsSince(Clock::time_point start) { return std::chrono::duration<doub
 // posix_spawn (a vfork: no copy of this process's page tables to time) with output to /dev/null;
 // wall time from before the spawn to after the wait, the whole process as a shell sees it. Its peak
 // RSS is not reported: the kernel counts the spawning process's memory into a child's maximum.
-double runChild(const std::vector<std::string>& arguments) {
+// A Ctrl-C interrupts the wait (the handler has no SA_RESTART): with `cancel` set the child is
+// killed and reaped, then `checkpoint` throws, so the interrupt is not held up by a child's run.
+double runChild(const std::vector<std::string>& arguments, const std::function<void()>& checkpoint, const std::atomic<bool>* cancel) {
     std::vector<char*> argv;
     for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
@@ -44,6 +49,12 @@ double runChild(const std::vector<std::string>& arguments) {
     if (failed) throw Error("bench: cannot start " + arguments.front());
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0) {
+        if (errno != EINTR || !(cancel && cancel->load())) continue;
+        ::kill(pid, SIGKILL);
+        while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+        }
+        checkpoint();
+        throw Error("interrupted");
     }
     const double seconds = secondsSince(start);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw Error("bench: " + arguments.front() + " " + arguments[1] + " failed");
@@ -64,7 +75,8 @@ TimingSummary timeWrites(const Image& image, const std::string& path, int repeat
 }  // namespace
 
 StartupRows measureStartup(const std::string& celray, const std::string& scene, int width, int height,
-                           const std::string& folder, int repeat, const std::function<void()>& checkpoint) {
+                           const std::string& folder, int repeat, const std::function<void()>& checkpoint,
+                           const std::atomic<bool>* cancel) {
     StartupRows rows;
     std::vector<double> version, firstRay;
     const std::string triangle = folder + "/startup_triangle.obj";
@@ -75,8 +87,8 @@ StartupRows measureStartup(const std::string& celray, const std::string& scene, 
     const std::string pixel = folder + "/startup_pixel.png";
     for (int i = 0; i < repeat; ++i) {
         checkpoint();
-        version.push_back(runChild({celray, "--version"}));
-        firstRay.push_back(runChild({celray, "render", triangle, "--size", "1x1", "-o", pixel}));
+        version.push_back(runChild({celray, "--version"}, checkpoint, cancel));
+        firstRay.push_back(runChild({celray, "render", triangle, "--size", "1x1", "-o", pixel}, checkpoint, cancel));
     }
     rows.version = summarize(version);
     rows.firstRay = summarize(firstRay);
@@ -85,7 +97,15 @@ StartupRows measureStartup(const std::string& celray, const std::string& scene, 
     load.width = width;
     load.height = height;
     checkpoint();
-    const Image image = render(loadScene(scene, load));
+    const Scene loaded = loadScene(scene, load);
+    checkpoint();
+    validateScene(loaded);
+    BuildOptions build;
+    build.cancel = cancel;
+    const TraceScene traced(loaded, build);
+    RenderOptions options;
+    options.cancel = cancel;
+    const Image image = render(loaded, traced, options);
     rows.width = image.width;
     rows.height = image.height;
     const std::string png = folder + "/startup_write.png", exr = folder + "/startup_write.exr";

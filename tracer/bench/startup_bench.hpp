@@ -1,6 +1,7 @@
 #pragma once
 // The bench's start-up and image-write rows (issue 10): what a still costs outside the trace. The
 // process start is timed from outside, as a user's shell sees it, by running the celray program.
+#include <atomic>
 #include <functional>
 #include <string>
 
@@ -21,9 +22,12 @@ struct StartupRows {
 // Runs the program at `celray` (the running one: /proc/self/exe) `repeat` times for each start-up
 // row, and times writing a render of `scene` at width x height into `folder`. `checkpoint` is called
 // between any two runs and writes (the command line's throwIfInterrupted): the stage takes seconds,
-// and a Ctrl-C must unwind through the caller's scratch folder rather than wait for it.
+// and a Ctrl-C must unwind through the caller's scratch folder rather than wait for it. `cancel`
+// (the command line's interrupt flag) stops the render's build and trace and ends a child still
+// running (SIGKILL: its files are in `folder`, which the caller removes), so no step outlasts it.
 StartupRows measureStartup(const std::string& celray, const std::string& scene, int width, int height,
-                           const std::string& folder, int repeat, const std::function<void()>& checkpoint = [] {});
+                           const std::string& folder, int repeat, const std::function<void()>& checkpoint = [] {},
+                           const std::atomic<bool>* cancel = nullptr);
 
 // The rows, aligned like the bench table ("start-up: --version (ms) ..." one per line).
 std::string formatStartupRows(const StartupRows& rows);

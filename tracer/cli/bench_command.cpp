@@ -138,7 +138,8 @@ void printStartupRows(const BenchArguments& args, const std::string& firstCase) 
     if (!args.size.empty()) parseSize(args.size, width, height);
     const bench::ScratchFolder scratch;
     const bench::StartupRows rows = bench::measureStartup(std::filesystem::read_symlink("/proc/self/exe").string(), firstCase,
-                                                          width, height, scratch.path(), std::max(args.repeat, 5), throwIfInterrupted);
+                                                          width, height, scratch.path(), std::max(args.repeat, 5), throwIfInterrupted,
+                                                          &interruptFlag());
     std::fputs(bench::formatStartupRows(rows).c_str(), stdout);
 }
 
