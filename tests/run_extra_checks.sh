@@ -44,10 +44,28 @@ export MESA_SHADER_CACHE_DISABLE=true
 # leaked). It stays in the normal suite; here it is left out until that is understood, and every
 # other test that fails is run again alone, up to three times: a real report fails every run.
 sanitizer_skip='^ObjFileCompare\.TwoMtlMaterialsInOneObjShowBothColours$'
-ctest --test-dir build-asan --output-on-failure --timeout 900 -j "$jobs" --repeat until-pass:2 -E "$sanitizer_skip" ||
-  ctest --test-dir build-asan --rerun-failed --output-on-failure --timeout 900 -j 1 --repeat until-pass:3 -E "$sanitizer_skip" ||
+# Both runs are logged, so that every test that failed before it passed is listed at the end
+# ("passed only on a rerun: ..."): such a test passes the checks but is a bug to fix, not noise.
+logs=build-asan/ctest-logs
+rm -rf "$logs"
+mkdir -p "$logs"
+ctest --test-dir build-asan --output-on-failure --timeout 900 -j "$jobs" --repeat until-pass:2 -E "$sanitizer_skip" 2>&1 |
+  tee "$logs/parallel.log" ||
+  ctest --test-dir build-asan --rerun-failed --output-on-failure --timeout 900 -j 1 --repeat until-pass:3 -E "$sanitizer_skip" 2>&1 |
+  tee "$logs/alone.log" ||
   failed="the sanitizer test suite"
 lap "sanitizer tests"
+# The names of the tests with a failed attempt ("***Failed", "***Exception", "***Timeout") and a
+# later passed one, in CTest's result lines "Test #12: Name ....   Passed", each once.
+rerun_passes() {
+  awk '
+    match($0, /Test +#[0-9]+: [^ ]+/) {
+      name = substr($0, RSTART, RLENGTH)
+      sub(/^Test +#[0-9]+: /, "", name)
+      if (index($0, "***")) failed[name] = 1
+      else if ($0 ~ / Passed /) { if ((name in failed) && !(name in listed)) { listed[name] = 1; print name } }
+    }' "$logs"/*.log | paste -sd, - | sed 's/,/, /g'
+}
 
 # --- 2. fuzzers -----------------------------------------------------------------------------------
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -77,6 +95,12 @@ for target in scene_file mesh_loader obj gltf; do
   echo "extra-checks: fuzz_$target: ${runs:-?} executions in ${fuzz_seconds} s, no crash"
 done
 lap "fuzzing ($total_runs executions)"
+reruns=$(rerun_passes)
+if [ -n "$reruns" ]; then
+  echo "extra-checks: passed only on a rerun: $reruns"
+else
+  echo "extra-checks: no test needed a rerun"
+fi
 if [ -n "$failed" ]; then
   echo "extra-checks: FAILED: $failed ($((SECONDS - begin)) s)" >&2
   exit 1
