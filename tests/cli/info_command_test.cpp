@@ -127,7 +127,9 @@ TEST(InfoCommand, ACreaseAngleOutOfRangeIsAUsageError) {
     for (const std::string angle : {"200", "-5", "nan"}) {
         const Outcome r = runCelray("info " + dir.file("cube.obj") + " --crease-angle " + angle);
         EXPECT_EQ(r.exitCode, 2) << r.output;
-        EXPECT_EQ(r.lines(), (std::vector<std::string>{"celray: --crease-angle " + angle + ": expected degrees from 0 to 180",
+        // NaN is refused where every float option's value is parsed, before the command's range.
+        const std::string expected = angle == "nan" ? "a finite number" : "degrees from 0 to 180";
+        EXPECT_EQ(r.lines(), (std::vector<std::string>{"celray: --crease-angle " + angle + ": expected " + expected,
                                                        "try: celray info --help"}))
             << r.output;
     }
