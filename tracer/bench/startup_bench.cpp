@@ -48,13 +48,16 @@ double runChild(const std::vector<std::string>& arguments, const std::function<v
     posix_spawn_file_actions_destroy(&actions);
     if (failed) throw Error("bench: cannot start " + arguments.front());
     int status = 0;
-    while (::waitpid(pid, &status, 0) < 0) {
-        if (errno != EINTR || !(cancel && cancel->load())) continue;
-        ::kill(pid, SIGKILL);
-        while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    for (;;) {
+        if (cancel && cancel->load()) {
+            ::kill(pid, SIGKILL);
+            while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+            }
+            checkpoint();
+            throw Error("interrupted");
         }
-        checkpoint();
-        throw Error("interrupted");
+        if (::waitpid(pid, &status, 0) >= 0) break;
+        if (errno != EINTR) throw Error("bench: cannot wait for " + arguments.front() + " " + arguments[1]);
     }
     const double seconds = secondsSince(start);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw Error("bench: " + arguments.front() + " " + arguments[1] + " failed");
