@@ -21,6 +21,7 @@ celray_library(celray_mesh
     smooth_normals.cpp
     mesh_info.cpp
     gltf_model.cpp
+    gltf_files.cpp
     gltf_accessors.cpp
     gltf_primitives.cpp
     gltf_materials.cpp

@@ -7,6 +7,9 @@ namespace celray {
 
 namespace {
 
+// A sparse-only accessor of up to this many elements is accepted whatever its buffers hold.
+constexpr std::uint64_t kSparseOnlyFloor = 4096;
+
 std::string accessorName(int index) { return "accessor " + std::to_string(index); }
 
 int componentBytes(int type) {
@@ -82,18 +85,18 @@ const unsigned char* checkedRange(const tinygltf::Model& model, int viewIndex, s
         throw GltfFault("buffer view " + std::to_string(viewIndex) + " names buffer " + std::to_string(view.buffer) +
                         ", but the file has " + std::to_string(model.buffers.size()));
     const std::vector<unsigned char>& data = model.buffers[std::size_t(view.buffer)].data;
-    if (count == 0) return data.data();
-    // Counts come from the file: the arithmetic stays far from overflow because a view and a
-    // buffer are at most 2^32 bytes each (the reader caps files at 4 GiB).
-    if (count > (std::uint64_t(1) << 32) || stride > 4096 || view.byteOffset > data.size() || view.byteLength > data.size())
-        throw GltfFault(what + " reaches past the end of buffer " + std::to_string(view.buffer));
-    const std::uint64_t end = offset + stride * (count - 1) + elementBytes;
-    if (end > view.byteLength)
-        throw GltfFault(what + " needs " + std::to_string(end) + " bytes of buffer view " + std::to_string(viewIndex) + ", which has " +
-                        std::to_string(view.byteLength));
-    if (std::uint64_t(view.byteOffset) + view.byteLength > data.size())
-        throw GltfFault("buffer view " + std::to_string(viewIndex) + " reaches past the end of buffer " + std::to_string(view.buffer) +
-                        " (" + std::to_string(data.size()) + " bytes)");
+    // Every comparison is against what remains, never a sum: offsets come from the file and may
+    // be chosen to wrap 64 bits (2^64 - 12 passes "offset + 12 <= length").
+    if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
+        throw GltfFault("buffer view " + std::to_string(viewIndex) + " reaches past the end of buffer " + std::to_string(view.buffer) + " (" +
+                        std::to_string(data.size()) + " bytes)");
+    if (count == 0) return data.data() + view.byteOffset;
+    // count < 2^32 and stride <= 4096 keep the span below 2^45: it cannot wrap.
+    if (count > (std::uint64_t(1) << 32) || stride > 4096) throw GltfFault(what + " reaches past the end of buffer " + std::to_string(view.buffer));
+    const std::uint64_t span = stride * (count - 1) + elementBytes;
+    if (offset > view.byteLength || span > view.byteLength - offset)
+        throw GltfFault(what + " needs " + std::to_string(span) + " bytes of buffer view " + std::to_string(viewIndex) + " (from byte " +
+                        std::to_string(offset) + "), which has " + std::to_string(view.byteLength));
     return data.data() + view.byteOffset + offset;
 }
 
@@ -161,6 +164,14 @@ std::vector<float> readFloatAccessor(const tinygltf::Model& model, int index, in
                 out[i * std::size_t(components) + std::size_t(c)] = component(base + i * stride + std::uint64_t(c * bytes), a.componentType, a.normalized);
     } else {
         if (!a.sparse.isSparse) throw GltfFault(accessorName(index) + " has neither a buffer view nor sparse values");
+        // Its elements are zeros but for the substitutions, so the count costs the file nothing:
+        // it may claim no more elements than its buffers could hold at one byte each, the most a
+        // stored accessor could. (A 1 KB file claiming 2^24 would cost gigabytes downstream.)
+        std::uint64_t fileBytes = 0;
+        for (const tinygltf::Buffer& buffer : model.buffers) fileBytes += buffer.data.size();
+        if (a.count > std::max<std::uint64_t>(fileBytes, kSparseOnlyFloor))
+            throw GltfFault(accessorName(index) + " has no buffer view and claims " + std::to_string(a.count) +
+                            " elements, more than the file's buffers hold (" + std::to_string(fileBytes) + " bytes)");
         out.assign(a.count * std::size_t(components), 0.0f);
     }
     if (a.sparse.isSparse) applySparse(model, a, index, components, out);

@@ -26,6 +26,12 @@ std::string nodeName(const tinygltf::Model& model, int index) {
     return n.empty() ? "node " + std::to_string(index) : "node \"" + n + "\"";
 }
 
+// A node in messages about the hierarchy, by its index (what a user finds in the file) and name.
+std::string nodeLabel(const tinygltf::Model& model, int index) {
+    const std::string& n = model.nodes[std::size_t(index)].name;
+    return "node " + std::to_string(index) + (n.empty() ? "" : " (\"" + echoed(n) + "\")");
+}
+
 glm::mat4 localTransform(const tinygltf::Node& node) {
     if (node.matrix.size() == 16) {
         glm::dmat4 m;
@@ -50,10 +56,10 @@ void checkExtensions(const tinygltf::Model& model, const std::string& name, Gltf
                                      : e == "KHR_texture_basisu"       ? " (KTX2/Basis textures)"
                                      : e == "EXT_meshopt_compression"  ? " (meshopt-compressed buffers)"
                                                                        : "";
-            throw fileError(name, "requires the glTF extension " + e + what + ", which celray does not support");
+            throw fileError(name, "requires the glTF extension " + echoed(e) + what + ", which celray does not support");
         }
     for (const std::string& e : model.extensionsUsed)
-        if (e != "KHR_lights_punctual" && e != "KHR_mesh_quantization") out.ignored.push_back("extension " + e);
+        if (e != "KHR_lights_punctual" && e != "KHR_mesh_quantization") out.ignored.push_back("extension " + echoed(e));
     if (!model.skins.empty()) out.ignored.push_back(std::to_string(model.skins.size()) + " skins (meshes drawn in their bind pose)");
     if (!model.animations.empty()) out.ignored.push_back(std::to_string(model.animations.size()) + " animations (the rest pose is drawn)");
     std::size_t morphed = 0;
@@ -133,6 +139,37 @@ std::vector<int> rootNodes(const tinygltf::Model& model) {
     return roots;
 }
 
+// The file has no scene, so every root node is drawn; a node on a cycle is no root's descendant
+// and would vanish without a word ("no node has a mesh" when all of them are on it). One node of
+// the first cycle, or -1. Iterative, so a chain of a million nodes does not exhaust the stack.
+int nodeOnACycle(const tinygltf::Model& model) {
+    enum : char { kUnseen, kOnPath, kDone };
+    std::vector<char> state(model.nodes.size(), kUnseen);
+    std::vector<std::pair<int, std::size_t>> path;  // node, next child to follow
+    for (std::size_t start = 0; start < model.nodes.size(); ++start) {
+        if (state[start] != kUnseen) continue;
+        path.emplace_back(int(start), 0);
+        state[start] = kOnPath;
+        while (!path.empty()) {
+            auto& [node, next] = path.back();
+            const std::vector<int>& children = model.nodes[std::size_t(node)].children;
+            if (next == children.size()) {
+                state[std::size_t(node)] = kDone;
+                path.pop_back();
+                continue;
+            }
+            const int child = children[next++];
+            if (child < 0 || std::size_t(child) >= model.nodes.size()) continue;  // the walk names it
+            if (state[std::size_t(child)] == kOnPath) return child;
+            if (state[std::size_t(child)] == kUnseen) {
+                state[std::size_t(child)] = kOnPath;
+                path.emplace_back(child, 0);
+            }
+        }
+    }
+    return -1;
+}
+
 int punctualLight(const tinygltf::Node& node) {
     const auto it = node.extensions.find("KHR_lights_punctual");
     if (it == node.extensions.end() || !it->second.IsObject() || !it->second.Has("light")) return -1;
@@ -150,7 +187,7 @@ struct NodeWalk {
     void visit(int index, const glm::mat4& parent, int depth) {
         if (index < 0 || std::size_t(index) >= model.nodes.size())
             throw fileError(name, "a scene or node names node " + std::to_string(index) + ", but the file has " + std::to_string(model.nodes.size()));
-        if (onPath[std::size_t(index)]) throw fileError(name, nodeName(model, index) + " is its own ancestor (the node hierarchy has a cycle)");
+        if (onPath[std::size_t(index)]) throw fileError(name, nodeLabel(model, index) + " is its own ancestor (the node hierarchy has a cycle)");
         // A node reachable along many paths would be drawn once per path: bound the work a small
         // file can ask for.
         if (++visits > 4 * model.nodes.size() + 1024 || depth > 1024)
@@ -159,7 +196,7 @@ struct NodeWalk {
         const glm::mat4 world = parent * localTransform(node);
         if (node.mesh >= 0) {
             if (std::size_t(node.mesh) >= model.meshes.size())
-                throw fileError(name, nodeName(model, index) + " names mesh " + std::to_string(node.mesh) + ", but the file has " + std::to_string(model.meshes.size()));
+                throw fileError(name, nodeLabel(model, index) + " names mesh " + std::to_string(node.mesh) + ", but the file has " + std::to_string(model.meshes.size()));
             // Relative to the columns' lengths, as a scene file's model matrix is judged.
             const glm::dmat3 linear(world);
             const double det = glm::determinant(linear);
@@ -167,7 +204,7 @@ struct NodeWalk {
             if (std::isfinite(det) && std::fabs(det) > 1e-9 * size)
                 out.instances.push_back({std::size_t(node.mesh), world, nodeName(model, index)});
             else
-                out.warnings.push_back(name + ": " + nodeName(model, index) + " has a singular or non-finite transform; its mesh is not drawn");
+                out.warnings.push_back(echoed(name) + ": " + nodeLabel(model, index) + " has a singular or non-finite transform; its mesh is not drawn");
         }
         if (node.camera >= 0 && std::size_t(node.camera) < model.cameras.size()) {
             const tinygltf::Camera& c = model.cameras[std::size_t(node.camera)];
@@ -181,8 +218,8 @@ struct NodeWalk {
                 camera.zfar = float(c.perspective.zfar);
                 out.cameras.push_back(camera);
             } else {
-                out.warnings.push_back(name + ": ignored: " + c.type + " camera \"" + cameraName + "\" (celray draws perspective cameras only)");
-                out.ignored.push_back(c.type + " camera \"" + cameraName + "\"");
+                out.warnings.push_back(echoed(name) + ": ignored: " + echoed(c.type) + " camera \"" + echoed(cameraName) + "\" (celray draws perspective cameras only)");
+                out.ignored.push_back(echoed(c.type) + " camera \"" + echoed(cameraName) + "\"");
             }
         }
         const int light = punctualLight(node);
@@ -193,6 +230,10 @@ struct NodeWalk {
             g.type = l.type;
             g.world = world;
             if (l.color.size() == 3) g.color = glm::vec3(float(l.color[0]), float(l.color[1]), float(l.color[2]));
+            // As a scene file's "lights" list refuses it: a negative colour would darken.
+            if (!(g.color.r >= 0.0f && g.color.g >= 0.0f && g.color.b >= 0.0f))
+                throw fileError(name, "KHR_lights_punctual light " + std::to_string(light) + (l.name.empty() ? "" : " (\"" + echoed(l.name) + "\")") +
+                                          ": color components must not be negative");
             g.innerConeAngle = float(l.spot.innerConeAngle);
             g.outerConeAngle = float(l.spot.outerConeAngle);
             out.lights.push_back(g);
@@ -212,6 +253,9 @@ GltfContent gltfContent(const tinygltf::Model& model, const std::string& name) {
     readGltfMaterials(model, name, out);
     readMeshes(model, name, out);
     NodeWalk walk{model, name, out, std::vector<char>(model.nodes.size(), 0)};
+    if (model.scenes.empty())
+        if (const int cyclic = nodeOnACycle(model); cyclic >= 0)
+            throw fileError(name, nodeLabel(model, cyclic) + " is its own ancestor (the node hierarchy has a cycle)");
     for (const int root : rootNodes(model)) walk.visit(root, glm::mat4(1.0f), 0);
     std::size_t drawn = 0;
     for (const GltfInstance& instance : out.instances) drawn += out.meshes[instance.mesh].triangles.size();

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <filesystem>
 
+#include <celray/error.hpp>
 #include "toon/mesh/gltf_content.hpp"
+#include "toon/mesh/gltf_files.hpp"
 
 namespace celray {
 
@@ -45,7 +47,7 @@ TextureRef textureOf(const tinygltf::Model& model, int textureIndex, const std::
     const tinygltf::Texture& texture = model.textures[std::size_t(textureIndex)];
     if (texture.source < 0 || std::size_t(texture.source) >= model.images.size()) {
         const bool other = !texture.extensions.empty();
-        note = other ? "texture " + std::to_string(textureIndex) + " has only an image of extension " + texture.extensions.begin()->first + " (ignored)"
+        note = other ? "texture " + std::to_string(textureIndex) + " has only an image of extension " + echoed(texture.extensions.begin()->first) + " (ignored)"
                      : "texture " + std::to_string(textureIndex) + " has no image (ignored)";
         return ref;
     }
@@ -55,14 +57,22 @@ TextureRef textureOf(const tinygltf::Model& model, int textureIndex, const std::
         ref.wrapT = wrapOf(model.samplers[std::size_t(texture.sampler)].wrapT);
     }
     if (!image.uri.empty()) {
-        const std::filesystem::path file(decodeUri(image.uri));
-        ref.path = file.is_absolute() ? file.string() : (std::filesystem::path(name).parent_path() / file).lexically_normal().string();
-        note = "base colour texture " + ref.path;
+        // Only the model's folder and the folders under it, as for buffers (a downloaded model
+        // must not show celray's user a file of theirs as a texture).
+        const std::string relative = decodeUri(image.uri);
+        std::string folder = std::filesystem::path(name).parent_path().string();
+        if (folder.empty()) folder = ".";
+        const std::string outside = outsideFolderReason(folder, relative);
+        if (!outside.empty())
+            throw fileError(name, "image " + std::to_string(texture.source) + "'s uri \"" + echoed(image.uri) + "\" " + outside +
+                                      "; celray reads a glTF file's buffers and images from its folder and the folders under it");
+        ref.path = (std::filesystem::path(name).parent_path() / relative).lexically_normal().string();
+        note = "base colour texture " + echoed(ref.path);
     } else if (!image.image.empty()) {
         ref.path = name + "#image" + std::to_string(texture.source);
         ref.encoded = std::make_shared<const std::vector<unsigned char>>(image.image);
-        note = "base colour texture " + ref.path + " (embedded, " + std::to_string(image.image.size()) + " bytes" +
-               (image.mimeType.empty() ? "" : ", " + image.mimeType) + ")";
+        note = "base colour texture " + echoed(ref.path) + " (embedded, " + std::to_string(image.image.size()) + " bytes" +
+               (image.mimeType.empty() ? "" : ", " + echoed(image.mimeType)) + ")";
     } else {
         note = "texture " + std::to_string(textureIndex) + "'s image has no data (ignored)";
     }
@@ -94,8 +104,8 @@ void readGltfMaterials(const tinygltf::Model& model, const std::string& name, Gl
         if (g.normalTexture.index >= 0) unused.push_back("normal texture");
         if (g.occlusionTexture.index >= 0) unused.push_back("occlusion texture");
         if (g.emissiveTexture.index >= 0) unused.push_back("emissive texture");
-        if (g.alphaMode != "OPAQUE" && !g.alphaMode.empty()) unused.push_back("alpha mode " + g.alphaMode);
-        for (const auto& extension : g.extensions) unused.push_back(extension.first);
+        if (g.alphaMode != "OPAQUE" && !g.alphaMode.empty()) unused.push_back("alpha mode " + echoed(g.alphaMode));
+        for (const auto& extension : g.extensions) unused.push_back(echoed(extension.first));
         for (const std::string& u : unused)
             if (std::find(unusedInputs.begin(), unusedInputs.end(), u) == unusedInputs.end()) unusedInputs.push_back(u);
         std::string unusedText;

@@ -23,9 +23,9 @@ const GltfCamera* chooseCamera(const GltfContent& content, const std::string& wa
     std::string names;
     for (const GltfCamera& c : content.cameras) {
         if (c.name == wanted) return &c;
-        names += (names.empty() ? "\"" : ", \"") + c.name + "\"";
+        names += (names.empty() ? "\"" : ", \"") + echoed(c.name) + "\"";
     }
-    throw fileError(path, "has no camera named \"" + wanted + "\"" +
+    throw fileError(path, "has no camera named \"" + echoed(wanted) + "\"" +
                               (names.empty() ? std::string(" (it has no perspective camera)") : " (its cameras: " + names + ")"));
 }
 
@@ -81,7 +81,7 @@ void placeLight(Scene& scene, const GltfContent& content, std::vector<std::strin
         // celray's direction light is given as the direction towards it, as the seed's shader reads it.
         scene.light.position = glm::vec4(-worldDirection(l.world, glm::vec3(0.0f, 0.0f, -1.0f)), 0.0f);
     } else {
-        if (l.type == "spot") warnings.push_back(content.source + ": spot light \"" + l.name + "\" is the key light, drawn as a point light (no cone)");
+        if (l.type == "spot") warnings.push_back(echoed(content.source) + ": spot light \"" + echoed(l.name) + "\" is the key light, drawn as a point light (no cone)");
         scene.light.position = glm::vec4(worldPoint(l.world, glm::vec3(0.0f)), 1.0f);
     }
     scene.light.color = l.color;
@@ -115,7 +115,7 @@ LoadedScene loadGltfScene(const std::string& path, const SceneLoadOptions& optio
             MeshArrays arrays = content.meshes[instance.mesh];
             if (mirrored)
                 for (glm::uvec3& t : arrays.triangles) std::swap(t.y, t.z);
-            const std::string name = content.meshes.size() == 1 ? path : path + " (mesh \"" + content.summaries[instance.mesh].name + "\")";
+            const std::string name = content.meshes.size() == 1 ? path : path + " (mesh \"" + printable(content.summaries[instance.mesh].name) + "\")";
             MeshInput input;
             LoadedMesh loaded = finishMesh(std::move(arrays), name, meshOptions, input);
             out.warnings.insert(out.warnings.end(), loaded.warnings.begin(), loaded.warnings.end());
