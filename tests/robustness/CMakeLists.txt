@@ -3,6 +3,12 @@ celray_test(bad_input_test SOURCES bad_input_test.cpp)
 if(CELRAY_SANITIZE)
   target_compile_definitions(bad_input_test PRIVATE CELRAY_SANITIZED=1)
 endif()
+# Hostile glTF files written in code: wrapped offsets, image views, FIFOs, sparse-only accessors,
+# oversized and outside-the-folder buffers, escape sequences in names, cycles, long data URIs.
+celray_test(hostile_gltf_test SOURCES hostile_gltf_test.cpp)
+if(CELRAY_SANITIZE)
+  target_compile_definitions(hostile_gltf_test PRIVATE CELRAY_SANITIZED=1)
+endif()
 celray_test(atomic_output_test SOURCES atomic_output_test.cpp LIBS celray_mesh)
 # Inputs the fuzzers found (inputs/mesh, inputs/scene), replayed with the refusal each must give.
 celray_test(regression_inputs_test SOURCES regression_inputs_test.cpp)
