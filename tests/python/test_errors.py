@@ -78,6 +78,26 @@ class Errors(ScratchTestCase):
         self.assertCelrayError(self.path("none.obj") + ": ...", celray.Scene().add_mesh, self.path("none.obj"))
         self.assertCelrayError(self.path("x.png") + ": ...", celray.read_image, self.path("x.png"))
 
+    def test_hostile_gltf(self):
+        # An accessor whose byteOffset wraps the bounds check (2^64 - 36 + 36 = 0) once read memory
+        # before the buffer, and took the host process (Blender) down with a segfault.
+        import base64
+        import struct
+        data = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)
+        for offset, view_offset in ((2**64 - 36, 0), (2**64 - 4096, 0), (0, 2**64 - 36)):
+            doc = {"asset": {"version": "2.0"},
+                   "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64," + base64.b64encode(data).decode()}],
+                   "bufferViews": [{"buffer": 0, "byteOffset": view_offset, "byteLength": 36}],
+                   "accessors": [{"bufferView": 0, "byteOffset": offset, "componentType": 5126, "count": 3, "type": "VEC3"}],
+                   "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+                   "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}], "scene": 0}
+            path = self.path("wrapped.gltf")
+            with open(path, "w") as f:
+                json.dump(doc, f)
+            message = self.assertCelrayError(path + ": mesh 0 primitive 0: ...", celray.load_scene, path)
+            self.assertTrue("accessor 0 needs 36 bytes" in message or "reaches past the end of buffer 0" in message, message)
+            self.assertCelrayError(path + ": mesh 0 primitive 0: ...", celray.Scene().add_mesh, path)
+
     def test_writes(self):
         image = np.zeros((4, 5, 4), dtype=np.float32)
         self.assertCelrayError(self.path("no", "such", "folder.png") + ": ...", celray.write_image, image, self.path("no", "such", "folder.png"))
