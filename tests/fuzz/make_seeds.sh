@@ -61,7 +61,8 @@ fi
 
 # glTF seeds for fuzz_gltf: one triangle (positions, normals, texture coordinates, 16-bit indices)
 # in a data-URI buffer, placed by nodes with TRS and matrix transforms, with a material, a
-# texture, a camera and a light; variants without normals, as a strip, with a sparse accessor.
+# texture, a camera and a light; variants without normals, as a strip, with a sparse accessor;
+# sparse-only accessors, wrapped offsets and images in buffer views.
 if [ -n "$gltf" ]; then
   mkdir -p "$gltf"
   buffer='"buffers": [{"byteLength": 104, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAABAAIAAAA="}],
@@ -74,7 +75,24 @@ if [ -n "$gltf" ]; then
                {"bufferView": 3, "componentType": 5123, "count": 3, "type": "SCALAR"},
                {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
                 "sparse": {"count": 1, "indices": {"bufferView": 4, "componentType": 5123}, "values": {"bufferView": 1}}}]'
-  printf '{"asset": {"version": "2.0"}, %s,\n "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2}, "indices": 3, "material": 0}]}],\n "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [1, 0, 0, 1], "baseColorTexture": {"index": 0}}, "emissiveFactor": [0, 0.1, 0], "normalTexture": {"index": 0}}],\n "textures": [{"source": 0, "sampler": 0}], "samplers": [{"wrapS": 33071}], "images": [{"uri": "t.png"}],\n "cameras": [{"type": "perspective", "perspective": {"yfov": 0.7, "znear": 0.1}}],\n "extensionsUsed": ["KHR_lights_punctual"], "extensions": {"KHR_lights_punctual": {"lights": [{"type": "spot"}]}},\n "nodes": [{"mesh": 0, "children": [1], "translation": [1, 2, 3], "rotation": [0, 0.7071, 0, 0.7071], "scale": [1, -1, 1]},\n           {"mesh": 0, "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,5,1]}, {"camera": 0}, {"extensions": {"KHR_lights_punctual": {"light": 0}}}],\n "scenes": [{"nodes": [0, 2, 3]}], "scene": 0}\n' "$buffer" >"$gltf/full.gltf"
+  printf '{"asset": {"version": "2.0"}, %s,\n "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2}, "indices": 3, "material": 0}]}],\n "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [1, 0, 0, 1], "baseColorTexture": {"index": 0}}, "emissiveFactor": [0, 0.1, 0], "normalTexture": {"index": 0}}],\n "textures": [{"source": 0, "sampler": 0}], "samplers": [{"wrapS": 33071}], "images": [{"uri": "t.png"}],\n "cameras": [{"type": "perspective", "perspective": {"yfov": 0.7, "znear": 0.1}}],\n "extensionsUsed": ["KHR_lights_punctual"], "extensions": {"KHR_lights_punctual": {"lights": [{"type": "spot", "spot": {}}]}},\n "nodes": [{"mesh": 0, "children": [1], "translation": [1, 2, 3], "rotation": [0, 0.7071, 0, 0.7071], "scale": [1, -1, 1]},\n           {"mesh": 0, "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,5,1]}, {"camera": 0}, {"extensions": {"KHR_lights_punctual": {"light": 0}}}],\n "scenes": [{"nodes": [0, 2, 3]}], "scene": 0}\n' "$buffer" >"$gltf/full.gltf"
   printf '{"asset": {"version": "2.0"}, %s,\n "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}, {"attributes": {"POSITION": 4}, "mode": 5}, {"attributes": {"POSITION": 0}, "mode": 6}, {"attributes": {"POSITION": 0}, "mode": 1}]}],\n "nodes": [{"mesh": 0}]}\n' "$buffer" >"$gltf/modes.gltf"
   printf '{"asset": {"version": "2.0"}, "extensionsRequired": ["KHR_draco_mesh_compression"], %s, "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "nodes": [{"mesh": 0}]}\n' "$buffer" >"$gltf/required.gltf"
+  # Issue 28: the shapes that once crashed or took gigabytes. Accessor 5 is sparse only (no buffer
+  # view): zeros with vertices 1 and 2 replaced from view 0 (indices 1, 2 of the 16-bit view 4).
+  views="${buffer%%\"accessors\"*}"
+  sparse_only='{"componentType": 5126, "count": %s, "type": "VEC3", "sparse": {"count": 2, "indices": {"bufferView": 4, "byteOffset": 2, "componentType": 5123}, "values": {"bufferView": 0, "byteOffset": 12}}}'
+  accessors='"accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}, {"bufferView": 3, "componentType": 5123, "count": 3, "type": "SCALAR"}'
+  for count in 3 16777216; do
+    printf "{\"asset\": {\"version\": \"2.0\"}, %s %s, ${sparse_only}, ${sparse_only}, ${sparse_only}, ${sparse_only}],\n \"meshes\": [{\"primitives\": [{\"attributes\": {\"POSITION\": 2}}, {\"attributes\": {\"POSITION\": 5}, \"indices\": 1}]}], \"nodes\": [{\"mesh\": 0}]}\n" \
+      "$views" "$accessors" $count $count $count $count >"$gltf/sparse_only_$count.gltf"
+  done
+  # Offsets that wrap "offset + size <= length" (2^64 - 36, 2^64 - 6, a view at 2^64 - 36).
+  printf '{"asset": {"version": "2.0"}, %s "accessors": [{"bufferView": 0, "byteOffset": 18446744073709551580, "componentType": 5126, "count": 3, "type": "VEC3"},\n {"bufferView": 3, "byteOffset": 18446744073709551610, "componentType": 5123, "count": 3, "type": "SCALAR"}, {"bufferView": 5, "componentType": 5126, "count": 3, "type": "VEC3"}],\n "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}, {"attributes": {"POSITION": 2}, "indices": 1}]}], "nodes": [{"mesh": 0}]}\n' \
+    "${views%]*}, {\"buffer\": 0, \"byteOffset\": 18446744073709551580, \"byteLength\": 36}]," >"$gltf/wrapped_offsets.gltf"
+  # Images in buffer views: one inside the buffer, one running 1 MB past it.
+  for length in 8 1000000; do
+    printf '{"asset": {"version": "2.0"}, %s %s, "images": [{"bufferView": 5, "mimeType": "image/png"}], "textures": [{"source": 0}],\n "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}], "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 2}, "material": 0}]}], "nodes": [{"mesh": 0}]}\n' \
+      "${views%]*}, {\"buffer\": 0, \"byteOffset\": 96, \"byteLength\": $length}]," "\"accessors\"${buffer#*\"accessors\"}" >"$gltf/image_view_$length.gltf"
+  done
 fi
