@@ -187,6 +187,12 @@ TEST(HostileGltf, UrisLeadingOutOfTheModelsFolderAreRefusedAndNothingOfTheFileIs
             << r.output;
         EXPECT_EQ(r.output.find("SECRET"), std::string::npos) << r.output;
     }
+    // A symbolic link that stays inside the folder is followed.
+    writeText(dir.file("model/inside.bin"), b.buffer);
+    ASSERT_EQ(::symlink("../inside.bin", dir.file("model/sub/inner.bin").c_str()), 0);
+    writeWithExternalBuffer(b, model, "sub/inner.bin");
+    const Outcome inside = runCelray("info " + quote(model));
+    EXPECT_EQ(inside.exitCode, 0) << inside.output;
     // An image the same way: the texture code would have read it.
     GltfBuilder textured = triangle();
     textured.doc["images"] = {{{"uri", "..%2Fsecret.png"}}};

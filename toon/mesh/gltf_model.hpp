@@ -16,9 +16,11 @@
 namespace celray {
 
 // Parses a .gltf (JSON, buffers external or as data URIs) or .glb (binary) held in memory; the
-// container is told by its magic bytes, not the name. External buffers are read relative to
-// `baseDir` (regular files only); an empty `baseDir` reads none. tinygltf's warnings are appended to `warnings` as full lines "<name>: <what>".
-// Throws Error("<name>: <tinygltf's error on one line>").
+// container is told by its magic bytes, not the name. External buffers are read from `baseDir` and
+// the folders under it only, regular files of their declared size (gltf_files.hpp); an empty
+// `baseDir` reads none. tinygltf's warnings are appended to `warnings` as full lines
+// "<name>: <what>". Throws Error("<name>: <what>"): a refused file, or tinygltf's error on one
+// line, each of its messages cut as quoted input is.
 tinygltf::Model parseGltf(const std::string& bytes, const std::string& name, const std::string& baseDir,
                           std::vector<std::string>& warnings);
 
