@@ -74,7 +74,7 @@ std::string requiredExtensionNote(const std::string& bytes) {
     std::string names;
     for (const auto& e : doc["extensionsRequired"])
         if (e.is_string() && e.get<std::string>() != "KHR_lights_punctual" && e.get<std::string>() != "KHR_mesh_quantization")
-            names += (names.empty() ? "" : ", ") + e.get<std::string>();
+            names += (names.empty() ? "" : ", ") + echoed(e.get<std::string>());
     return names.empty() ? "" : "requires the glTF extension " + names + ", which celray does not support; ";
 }
 
