@@ -90,9 +90,10 @@ if [ -n "$gltf" ]; then
   # Offsets that wrap "offset + size <= length" (2^64 - 36, 2^64 - 6, a view at 2^64 - 36).
   printf '{"asset": {"version": "2.0"}, %s "accessors": [{"bufferView": 0, "byteOffset": 18446744073709551580, "componentType": 5126, "count": 3, "type": "VEC3"},\n {"bufferView": 3, "byteOffset": 18446744073709551610, "componentType": 5123, "count": 3, "type": "SCALAR"}, {"bufferView": 5, "componentType": 5126, "count": 3, "type": "VEC3"}],\n "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}, {"attributes": {"POSITION": 2}, "indices": 1}]}], "nodes": [{"mesh": 0}]}\n' \
     "${views%]*}, {\"buffer\": 0, \"byteOffset\": 18446744073709551580, \"byteLength\": 36}]," >"$gltf/wrapped_offsets.gltf"
-  # Images in buffer views: one inside the buffer, one running 1 MB past it.
-  for length in 8 1000000; do
+  # Images in buffer views: one inside the buffer, one running 1 MB past it, one at 2^64 - 8.
+  for view in "96 8" "96 1000000" "18446744073709551608 16"; do
+    offset=${view% *} length=${view#* }
     printf '{"asset": {"version": "2.0"}, %s %s, "images": [{"bufferView": 5, "mimeType": "image/png"}], "textures": [{"source": 0}],\n "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}], "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 2}, "material": 0}]}], "nodes": [{"mesh": 0}]}\n' \
-      "${views%]*}, {\"buffer\": 0, \"byteOffset\": 96, \"byteLength\": $length}]," "\"accessors\"${buffer#*\"accessors\"}" >"$gltf/image_view_$length.gltf"
+      "${views%]*}, {\"buffer\": 0, \"byteOffset\": $offset, \"byteLength\": $length}]," "\"accessors\"${buffer#*\"accessors\"}" >"$gltf/image_view_${offset}_$length.gltf"
   done
 fi

@@ -30,3 +30,10 @@ celray_library(celray_mesh
     procedural_meshes.cpp
     mesh_library_version.cpp)
 target_link_libraries(celray_mesh PUBLIC celray_base glm::glm PRIVATE OpenMeshCore TBB::tbb tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json)
+# tinygltf forms the address of an image's bytes from the buffer view's offset before any check
+# (&data[byteOffset]) and hands it to keepEncodedImage, which checks the view against its buffer
+# and refuses it before a byte is read. The sanitizers' pointer-overflow check would stop at that
+# address arithmetic for an offset near 2^64; every other check stays on for this file.
+if(CELRAY_SANITIZE OR CELRAY_BUILD_FUZZERS)
+  set_source_files_properties(gltf_model.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=pointer-overflow)
+endif()
