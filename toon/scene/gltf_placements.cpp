@@ -3,6 +3,7 @@
 #include <map>
 #include <utility>
 
+#include <celray/error.hpp>
 #include "toon/mesh/mesh_finish.hpp"
 
 namespace celray {
@@ -18,7 +19,7 @@ FinishedGltf finishGltfPlacements(const GltfContent& content, const std::string&
             MeshArrays arrays = content.meshes[instance.mesh];
             if (mirrored)
                 for (glm::uvec3& t : arrays.triangles) std::swap(t.y, t.z);
-            const std::string name = content.meshes.size() == 1 ? path : path + " (mesh \"" + content.summaries[instance.mesh].name + "\")";
+            const std::string name = content.meshes.size() == 1 ? path : path + " (mesh \"" + printable(content.summaries[instance.mesh].name) + "\")";
             out.parts.push_back(finishMesh(std::move(arrays), name, options, MeshInput()));
         }
         out.placements.push_back({it->second, instance.world, instance.node});
