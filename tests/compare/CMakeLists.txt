@@ -7,7 +7,7 @@ celray_test(line_width_targets_test SOURCES line_width_targets_test.cpp LIBS cel
 celray_test(material_slots_compare_test SOURCES material_slots_compare_test.cpp LIBS celray_compare celray_raster)
 celray_test(obj_file_compare_test SOURCES obj_file_compare_test.cpp LIBS celray_compare celray_raster celray_scene)
 celray_test(textured_box_test SOURCES textured_box_test.cpp LIBS celray_compare celray_raster)
-# Every toon preset (the general model's toon_model.frag included) on every bundled scene.
+# Every toon preset (the general model's toon.frag variant included) on every bundled scene.
 celray_test(presets_compare_test SOURCES presets_compare_test.cpp LIBS celray_compare)
 # The key light's intensity and spot cone on both back ends (issue 12).
 celray_test(key_light_test SOURCES key_light_test.cpp LIBS celray_compare celray_raster celray_scene)

@@ -130,10 +130,10 @@ TEST(KeyLight, TheRasterVersionLeavesTheSeedsProgramOnlyForAScalingKey) {
     Scene scene = sphereOnAxis(1.0f);
     EXPECT_NE(raster::RasterRenderer(scene).setup().colorProgram.find("phong.frag"), std::string::npos);
     scene.light.intensity = 0.8f;
-    EXPECT_NE(raster::RasterRenderer(scene).setup().colorProgram.find("toon_preset.frag"), std::string::npos);
+    EXPECT_NE(raster::RasterRenderer(scene).setup().colorProgram.find("built-in toon.frag"), std::string::npos);
     scene.light.intensity = 1.0f;
     scene.light.spot = LightCone{glm::vec3(0, 0, -1), 10.0f, 40.0f};
-    EXPECT_NE(raster::RasterRenderer(scene).setup().colorProgram.find("toon_preset.frag"), std::string::npos);
+    EXPECT_NE(raster::RasterRenderer(scene).setup().colorProgram.find("built-in toon.frag"), std::string::npos);
 }
 
 namespace {

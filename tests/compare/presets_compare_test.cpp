@@ -1,4 +1,4 @@
-// Every toon preset on every bundled scene: the raster version (toon_model.frag for the general
+// Every toon preset on every bundled scene: the raster version (toon.frag GENERAL_MODEL for the general
 // model) agrees with the tracer as the seed does: >= 99.9 % of pixels within 1/255, none unexplained.
 #include <filesystem>
 

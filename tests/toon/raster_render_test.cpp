@@ -89,11 +89,11 @@ TEST(Raster, CentrePixelIsTheSeedShadingOfThatPoint) {
 }
 
 TEST(Raster, PresetVariantWithTheSeedNumbersWritesTheSeedShadersPixels) {
-    // toon_preset.frag is what any non-seed preset runs; with the seed's numbers as uniforms it must
+    // toon.frag (no variant) is what any non-seed preset runs; with the seed's numbers as uniforms it must
     // be the seed's phong.frag pixel for pixel, which is what makes its other outputs trustworthy.
     TempDir folder;
     std::filesystem::copy_file(sourceDir() + "/toon/raster/shaders/phong.vert", folder.file("phong.vert"));
-    std::filesystem::copy_file(sourceDir() + "/toon/raster/shaders/toon_preset.frag", folder.file("phong.frag"));
+    std::filesystem::copy_file(sourceDir() + "/toon/raster/shaders/toon.frag", folder.file("phong.frag"));
     const Scene scene = loadAtSize(sourceDir() + "/scenes/default.json", 320, 180);
     raster::RasterRenderer seed(scene);
     EXPECT_NE(seed.setup().colorProgram.find("built-in phong.frag"), std::string::npos);
@@ -110,8 +110,9 @@ TEST(Raster, PresetVariantWithTheSeedNumbersWritesTheSeedShadersPixels) {
 TEST(Raster, ShaderSnippetsKeepTheFilesLineNumbersAndUnknownIncludesAreRefused) {
     // The built-in shaders share key_light.glsl and fill_lights.glsl through #include lines that
     // shader_sources.cpp expands; a compile error after them must still name the file's own line.
-    std::string text = readTextFile(sourceDir() + "/toon/raster/shaders/toon_preset.frag", "shader");
-    const std::size_t mainAt = text.find("void main() {");
+    std::string text = readTextFile(sourceDir() + "/toon/raster/shaders/toon.frag", "shader");
+    // Before the default variant's first function (toon.frag's other variants are preprocessed away).
+    const std::size_t mainAt = text.find("void calcularColor(");
     ASSERT_NE(mainAt, std::string::npos);
     const int mainLine = int(std::count(text.begin(), text.begin() + std::ptrdiff_t(mainAt), '\n')) + 1;
     ASSERT_GT(mainLine, 30);  // after both #include lines
@@ -144,7 +145,7 @@ TEST(Raster, NonSeedPresetsUseTheVariantAndItsThresholds) {
     scene.toon.bandThreshold = 0.9f;  // nearly everything falls to the low band
     EXPECT_FALSE(raster::isSeedShading(scene.toon));
     raster::RasterRenderer low(scene);
-    EXPECT_NE(low.setup().colorProgram.find("toon_preset.frag"), std::string::npos);
+    EXPECT_NE(low.setup().colorProgram.find("built-in toon.frag"), std::string::npos);
     const Image8 lowImage = low.render().image;
     const Image8 seedImage = raster::RasterRenderer(sphereScene()).render().image;
     // The centre is mid band for the seed (intensity 0.81) and low band at 0.9.

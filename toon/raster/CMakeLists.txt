@@ -12,11 +12,8 @@ find_path(CELRAY_GLCOREARB_INCLUDE_DIR GL/glcorearb.h REQUIRED)
 set(CELRAY_RASTER_SHADERS
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phong.vert
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phong.frag
-    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/toon_preset.frag
-    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/probe.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/toon.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/textured.vert
-    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/textured.frag
-    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/toon_model.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/key_light.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fill_lights.glsl)
 set(CELRAY_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)

@@ -1,6 +1,6 @@
 #pragma once
-// Private to toon/raster: the uniforms of the scene's fill lights (toon_preset.frag and
-// textured.frag declare them), in view space exactly as the tracer gets them (fillLightInView).
+// Private to toon/raster: the uniforms of the scene's fill lights (toon.frag's colour
+// variants declare them), in view space exactly as the tracer gets them (fillLightInView).
 #include <string>
 
 #include <celray/scene.hpp>

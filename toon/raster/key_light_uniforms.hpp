@@ -1,6 +1,6 @@
 #pragma once
-// Private to toon/raster: the key light's intensity and cone uniforms (toon_preset.frag,
-// textured.frag, toon_model.frag and probe.frag declare them), in view space exactly as the tracer
+// Private to toon/raster: the key light's intensity and cone uniforms (every variant of
+// toon.frag declares them), in view space exactly as the tracer
 // gets them (keyLightInView). A program without them (phong.frag, a user's) skips them.
 #include <string>
 

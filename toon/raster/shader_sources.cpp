@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <initializer_list>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -24,7 +25,7 @@ namespace {
 // The built-in shaders' shared parts (shaders/*.glsl): a line `#include "NAME"` becomes the
 // snippet's text, followed by a #line directive so the compiler's messages still give the
 // including file's own line numbers. GLSL 3.30 has no include of its own. A --raster-shaders
-// file may include them too (it may start as a copy of toon_preset.frag).
+// file may include them too (it may start as a copy of toon.frag).
 std::string withSnippets(const std::string& text, const std::string& source) {
     static const std::pair<const char*, const char*> kSnippets[] = {{"key_light.glsl", embedded::key_light_glsl},
                                                                      {"fill_lights.glsl", embedded::fill_lights_glsl}};
@@ -53,6 +54,22 @@ std::string withSnippets(const std::string& text, const std::string& source) {
     return out;
 }
 
+// toon.frag as one variant: its #defines, and the C++ limits its arrays are sized for, go after
+// #version, then a #line so the compiler's messages keep the file's own line numbers.
+ShaderSource toonShader(std::initializer_list<const char*> variant) {
+    std::string head = "#define CELRAY_MAX_TOON_BANDS " + std::to_string(kMaxToonBands) + "\n#define CELRAY_MAX_RAMP_TEXELS " +
+                       std::to_string(kMaxRampTexels) + "\n";
+    std::string defines;  // for the program's name in messages
+    for (const char* define : variant) {
+        head += std::string("#define ") + define + " 1\n";
+        defines += (defines.empty() ? "" : ", ") + std::string(define);
+    }
+    const std::string name = "built-in toon.frag" + (defines.empty() ? std::string() : " (" + defines + ")");
+    std::string text = withSnippets(embedded::toon_frag, "built-in toon.frag");
+    text.insert(text.find('\n') + 1, head + "#line 2\n");
+    return {name, text};
+}
+
 }  // namespace
 
 bool isSeedShading(const ToonPreset& preset) {
@@ -66,23 +83,18 @@ ShaderPair builtinShaders(const ToonPreset& preset, bool beyondSeedLight) {
     ShaderPair pair;
     pair.vertex = {"built-in phong.vert", embedded::phong_vert};
     // The seed's phong.frag has one light as the seed draws it; fill lights and a scaling key light
-    // need the preset program's uniforms.
+    // need toon.frag's uniforms.
     if (preset.model.enabled)
-        pair.fragment = {"built-in toon_model.frag", withSnippets(embedded::toon_model_frag, "built-in toon_model.frag")};
+        pair.fragment = toonShader({"GENERAL_MODEL"});
     else if (isSeedShading(preset) && !beyondSeedLight)
         pair.fragment = {"built-in phong.frag", embedded::phong_frag};
     else
-        pair.fragment = {"built-in toon_preset.frag", withSnippets(embedded::toon_preset_frag, "built-in toon_preset.frag")};
+        pair.fragment = toonShader({});
     return pair;
 }
 
 ShaderSource texturedFragmentShader(const ToonPreset& preset) {
-    if (!preset.model.enabled) return {"built-in textured.frag", withSnippets(embedded::textured_frag, "built-in textured.frag")};
-    // The model's shader with TEXTURED defined: the line after #version is the first it may take.
-    std::string text = withSnippets(embedded::toon_model_frag, "built-in toon_model.frag");
-    const std::size_t lineEnd = text.find('\n');
-    text.insert(lineEnd + 1, "#define TEXTURED 1\n#line 2\n");  // the file's own line numbers again
-    return {"built-in toon_model.frag (textured)", text};
+    return preset.model.enabled ? toonShader({"TEXTURED", "GENERAL_MODEL"}) : toonShader({"TEXTURED"});
 }
 
 ShaderPair loadShaderFolder(const std::string& folder) {
@@ -97,7 +109,7 @@ ShaderPair loadShaderFolder(const std::string& folder) {
     return pair;
 }
 
-ShaderSource probeFragmentShader() { return {"built-in probe.frag", withSnippets(embedded::probe_frag, "built-in probe.frag")}; }
+ShaderSource probeFragmentShader() { return toonShader({"PROBE"}); }
 
 bool declaresSeedOutputs(const ShaderSource& vertex) {
     // Comments out first (a commented-out declaration declares nothing)...

@@ -1,6 +1,6 @@
 #pragma once
 // Which GLSL the raster version runs. The built-in pair is the seed's phong.vert/phong.frag, byte
-// for byte, whenever the scene's ToonPreset is the seed's; any other preset gets toon_preset.frag,
+// for byte, whenever the scene's ToonPreset is the seed's; any other preset gets toon.frag,
 // the same computation with the preset's numbers (and the point lighting mode) as uniforms. A user's
 // own pair (--raster-shaders DIR) is taken as it is.
 #include <string>
@@ -27,8 +27,8 @@ bool isSeedShading(const ToonPreset& preset);
 // band intensity (the seed's phong.frag draws its one light only).
 ShaderPair builtinShaders(const ToonPreset& preset, bool beyondSeedLight = false);
 
-// The fragment shader of textured draws (with textured.vert): textured.frag, or toon_model.frag
-// with TEXTURED defined when the general model is on.
+// The fragment shader of textured draws (with textured.vert): toon.frag with TEXTURED defined
+// (and GENERAL_MODEL when the general model is on).
 ShaderSource texturedFragmentShader(const ToonPreset& preset);
 
 // DIR/phong.vert and DIR/phong.frag. Throws Error("<file>: ...") when one cannot be read.

@@ -1,5 +1,5 @@
 #pragma once
-// The uniforms of toon_model.frag: the general toon model (ToonPreset::model) as flat arrays.
+// The uniforms of toon.frag's GENERAL_MODEL variant: the general toon model (ToonPreset::model) as flat arrays.
 #include <celray/toon_preset.hpp>
 
 #include "toon/raster/uniform_writer.hpp"

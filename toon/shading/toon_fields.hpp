@@ -1,7 +1,7 @@
 #pragma once
 // The numeric fields of the toon model, declared once. Each field's name is at the same time its
 // scene-file key (toon.<name>, objects[i].material.<name>), its GLSL uniform (phong.frag,
-// toon_preset.frag) and its key in report.json, so a field added here reaches the scene reader, the
+// toon.frag) and its key in report.json, so a field added here reaches the scene reader, the
 // raster uniforms, the report and the seed test together; a field left out of a table reaches none
 // of them (tests/toon/toon_fields_test.cpp counts the fields to catch that).
 //

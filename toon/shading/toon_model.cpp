@@ -7,7 +7,7 @@ namespace celray {
 
 namespace {
 
-// GLSL's mix written out, so toon_model.frag can spell the same operations in the same order.
+// GLSL's mix written out, so toon.frag (GENERAL_MODEL) can spell the same operations in the same order.
 glm::vec3 blend(const glm::vec3& a, const glm::vec3& b, float t) { return a * (1.0f - t) + b * t; }
 
 // The weight of the upper side of an edge at `edge` blended over `width`: a step when the width

@@ -39,7 +39,7 @@ struct ToonRim {
     bool litSideOnly = true;  // only where the light reaches (intensity > 0 after the shadow test)
 };
 
-// The limits the GLSL's uniform arrays are sized for (toon_model.frag).
+// The limits the GLSL's uniform arrays are sized for (toon.frag, which the raster back end compiles with these numbers).
 constexpr int kMaxToonBands = 16;
 constexpr int kMaxRampTexels = 256;
 

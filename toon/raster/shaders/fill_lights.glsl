@@ -1,5 +1,5 @@
-// Shared by the fragment shaders that add the fill lights (toon_preset.frag, textured.frag,
-// toon_model.frag): each says #include "fill_lights.glsl" after declaring fragPosition and
+// Shared by the fragment shaders that add the fill lights (toon.frag, and a user's
+// --raster-shaders phong.frag): each says #include "fill_lights.glsl" after declaring fragPosition and
 // bandThreshold, and toon/raster/shader_sources.cpp puts this text there.
 // The lights beyond the key (toon/shading/fill_light.hpp has the rule this mirrors), view space.
 const int kMaxFillLights = 7;

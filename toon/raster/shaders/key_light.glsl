@@ -1,5 +1,5 @@
-// Shared by the fragment shaders that scale the band intensity (toon_preset.frag, textured.frag,
-// toon_model.frag, probe.frag): each says #include "key_light.glsl" after declaring fragPosition,
+// Shared by the fragment shaders that scale the band intensity (toon.frag, and a user's
+// --raster-shaders phong.frag): each says #include "key_light.glsl" after declaring fragPosition,
 // and toon/raster/shader_sources.cpp puts this text there (GLSL 3.30 has no #include of its own).
 // The key light's intensity and cone (toon/shading/key_light.hpp has the rule this mirrors), view
 // space; keyScales 0 (the seed's light, and GL's default) leaves the intensity as it is.

@@ -1,0 +1,223 @@
+#version 330 core
+// celray's toon fragment shader: every built-in program but the seed's own phong.frag, which stays
+// verbatim as the report's fixture (the seed preset's bit parity with it is the contract). One
+// source, so a change to the look is made once; shader_sources.cpp picks the variant with a
+// #define after #version (and a #line, so messages keep this file's line numbers):
+//   (none)         the seed's computation with its numbers as uniforms (the ToonPreset), the
+//                  "point" lighting mode, the key light's intensity and cone, the fill lights; with
+//                  the seed's numbers it writes phong.frag's pixels, statement for statement
+//   TEXTURED       the diffuse colour times the material's texture (trilinear, from the mipmapped
+//                  image toon/image reads); combines with GENERAL_MODEL
+//   GENERAL_MODEL  the general toon model (toon/shading/toon_model.cpp) in place of the seed's bands
+//   PROBE          the comparison's auxiliary pass: what the shading decides on (the intensity and
+//                  N.V before any threshold), the window-space depth before the 24-bit buffer rounds
+//                  it (so z-fighting can be recognised) and the object and triangle, instead of a colour
+// A --raster-shaders phong.frag may start as a copy of this file (it then runs the first variant).
+
+// ---- The prologue every variant shares: the surface, the key light, the facing -------------------
+in vec3 fragNormal;
+in vec3 fragPosition;
+in vec4 lightVSPosition;
+#ifdef TEXTURED
+in vec2 fragTexcoord;
+uniform sampler2D diffuseTexture;
+#endif
+
+uniform int pointLighting;  // 1: L = normalize(light - P) for a point light (w = 1)
+
+#include "key_light.glsl"
+
+// The band intensity I = max(0, N.L), scaled by the key light's intensity and cone.
+float bandIntensity() {
+    vec3 lightDir = normalize(vec3(lightVSPosition));
+    if (pointLighting != 0 && lightVSPosition.w != 0.0) {lightDir = normalize(vec3(lightVSPosition) - fragPosition);}
+    float intensidad = max(0.0, dot(normalize(fragNormal), lightDir));
+    if (keyScales != 0) {intensidad = keyLightIntensity(intensidad);}
+    return intensidad;
+}
+
+// N.V clamped at 0: the seed's "silueta", which the silhouette threshold cuts.
+float viewFacing() {
+    vec3 viewDir = normalize(-fragPosition);
+    return max(0.0, dot(normalize(fragNormal), viewDir));
+}
+
+#ifdef PROBE
+uniform uint objectIndex;
+uniform uint primitiveBase;  // the first triangle of this draw in the object's index buffer
+
+layout(location = 0) out vec4 probeValues;  // intensity, facing, window-space depth, unused
+layout(location = 1) out uvec2 probeIds;    // object + 1, triangle + 1 (0 is "no surface")
+
+void main() {
+    probeValues = vec4(bandIntensity(), viewFacing(), gl_FragCoord.z, 0.0);
+    probeIds = uvec2(objectIndex + 1u, primitiveBase + uint(gl_PrimitiveID) + 1u);
+}
+#else
+// ---- The colour variants: the material, the lights beyond the key --------------------------------
+uniform vec3 ambientColor;
+uniform vec3 specularColor;
+uniform vec3 diffuseColor;
+uniform vec3 emissionColor;
+uniform float opacity;
+uniform float shininess;
+
+uniform float ambientStrength;
+uniform vec3 lightColor;
+
+uniform float silhouetteThreshold;  // the N.V line's cutoff, -1 when it is off
+uniform float bandThreshold;        // the seed's band step; the fill lights' step sits there too
+
+#include "fill_lights.glsl"
+
+out vec4 fragColor;
+
+// The material's diffuse colour, times its texture on textured draws.
+vec3 surfaceDiffuse() {
+#ifdef TEXTURED
+    return diffuseColor * texture(diffuseTexture, fragTexcoord).rgb;
+#else
+    return diffuseColor;
+#endif
+}
+
+// The fill lights, added after the toon colour (toon/shading/fill_light.hpp has the rule).
+vec3 withFillLights(vec3 color, vec3 diffuse) {
+    for (int i = 0; i < fillLightCount; ++i) color += diffuse * fillLightRadiance[i] * fillLightWeight(i, normalize(fragNormal));
+    return color;
+}
+
+#ifndef GENERAL_MODEL
+// ---- The seed preset's bands: phong.frag with its numbers as uniforms ----------------------------
+uniform float highlightThreshold;
+uniform float midScale;
+uniform float lowScale;
+
+vec3 color;
+
+void calcularColor( float intensidad){
+    color=ambientColor;
+    color+= surfaceDiffuse() * intensidad;
+}
+void main() {
+    float intensidad = bandIntensity();
+    calcularColor(intensidad);
+    vec3 aux=vec3(color);
+    float silueta = viewFacing();
+    if (silueta <= silhouetteThreshold) {aux = vec3(0,0,0);}
+    if (intensidad>highlightThreshold ){aux*=shininess;}
+    if (intensidad>bandThreshold && intensidad<highlightThreshold){color =aux*midScale;}
+    else {color=aux *lowScale;}
+    if (silueta > silhouetteThreshold) {color = withFillLights(color, surfaceDiffuse());}
+    fragColor=vec4(color,1.f);
+}
+#else
+// ---- The general toon model (toon/shading/toon_model.cpp) statement for statement: flat bands or
+// a ramp, band softness, the shadow colour on the lowest band, the highlight and the rim, the
+// light's colour on the lit bands. The raster version casts no shadows: no point is shadowed here.
+// The ToonModel (toon_model_uniforms.cpp sets them). The array sizes are the C++ limits
+// kMaxToonBands and kMaxRampTexels, which shader_sources.cpp defines; the counts are clamped to
+// them, so a host that sets more never reads past an array.
+uniform int bandCount;
+uniform float bandAbove[CELRAY_MAX_TOON_BANDS];
+uniform int bandHasColor[CELRAY_MAX_TOON_BANDS];
+uniform vec3 bandColors[CELRAY_MAX_TOON_BANDS];
+uniform float bandLevel[CELRAY_MAX_TOON_BANDS];
+uniform int rampSize;  // 0: bands
+uniform vec3 rampTexels[CELRAY_MAX_RAMP_TEXELS];
+uniform float bandSoftness;
+uniform int shadowMode;  // 0 none, 1 colour, 2 tint of the diffuse colour
+uniform vec3 shadowColor;
+uniform int highlightOn;
+uniform float highlightAt;
+uniform float highlightSoftness;
+uniform int highlightHasColor;
+uniform vec3 highlightColor;
+uniform float highlightMultiplier;
+uniform int highlightAllowDarker;
+uniform int rimOn;
+uniform float rimThreshold;
+uniform float rimWidth;
+uniform vec3 rimColor;
+uniform int rimLitSideOnly;
+
+vec3 diffuse;
+
+vec3 blend(vec3 a, vec3 b, float t) { return a * (1.0 - t) + b * t; }
+
+float edgeWeight(float value, float edge, float width) {
+    if (!(width > 0.0)) return value > edge ? 1.0 : 0.0;
+    float t = (value - (edge - width * 0.5)) / width;
+    return min(max(t, 0.0), 1.0);
+}
+
+vec3 lowestColor(vec3 own) {
+    if (shadowMode == 1) return shadowColor;
+    if (shadowMode == 2) return diffuse * shadowColor;
+    return own;
+}
+
+vec3 bandColor(int k) {
+    vec3 own = bandHasColor[k] != 0 ? bandColors[k] : ambientColor + diffuse * bandLevel[k];
+    if (k == 0) return lowestColor(own);
+    return own * lightColor;
+}
+
+vec3 rampColor(float intensity) {
+    if (rampSize == 1) return ambientColor + diffuse * rampTexels[0];
+    int size = min(rampSize, CELRAY_MAX_RAMP_TEXELS);
+    float x = min(max(intensity, 0.0), 1.0) * float(size - 1);
+    int i = min(int(floor(x)), size - 2);
+    float t = x - float(i);
+    return ambientColor + diffuse * blend(rampTexels[i], rampTexels[i + 1], t);
+}
+
+int bandOf(float intensity) {
+    int b = 0;
+    for (int i = 1; i < min(bandCount, CELRAY_MAX_TOON_BANDS); ++i)
+        if (intensity > bandAbove[i]) b = i;
+    return b;
+}
+
+vec3 bandsColor(float intensity) {
+    int b = bandOf(intensity);
+    float w = bandSoftness;
+    if (w > 0.0) {
+        float halfWidth = w * 0.5;
+        if (b >= 1 && intensity < bandAbove[b] + halfWidth)
+            return blend(bandColor(b - 1), bandColor(b), edgeWeight(intensity, bandAbove[b], w));
+        if (b + 1 < min(bandCount, CELRAY_MAX_TOON_BANDS) && intensity > bandAbove[b + 1] - halfWidth)
+            return blend(bandColor(b), bandColor(b + 1), edgeWeight(intensity, bandAbove[b + 1], w));
+    }
+    return bandColor(b);
+}
+
+void main() {
+    diffuse = surfaceDiffuse();
+    float intensity = bandIntensity();
+    float facing = viewFacing();
+    if (facing <= silhouetteThreshold) {fragColor = vec4(0.0, 0.0, 0.0, 1.0); return;}
+    vec3 color;
+    if (rampSize > 0) {
+        bool lowest = !(intensity > 0.0);
+        color = lowest && shadowMode != 0 ? lowestColor(vec3(0.0)) : rampColor(intensity);
+        if (!lowest) color = color * lightColor;
+    } else {
+        color = bandsColor(intensity);
+    }
+    if (highlightOn != 0) {
+        float s = edgeWeight(intensity, highlightAt, highlightSoftness);
+        if (s > 0.0) {
+            vec3 spot = highlightHasColor != 0 ? highlightColor : color * highlightMultiplier;
+            if (highlightAllowDarker == 0) spot = max(spot, color);
+            color = s >= 1.0 ? spot : blend(color, spot, s);
+        }
+    }
+    if (rimOn != 0 && (rimLitSideOnly == 0 || intensity > 0.0)) {
+        float s = 1.0 - edgeWeight(facing, rimThreshold, rimWidth);
+        if (s > 0.0) color = s >= 1.0 ? rimColor : blend(color, rimColor, s);
+    }
+    fragColor = vec4(withFillLights(color, diffuse), 1.0);
+}
+#endif
+#endif
