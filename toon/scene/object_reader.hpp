@@ -38,6 +38,7 @@ public:
     const json& at(const char* key) const { return value_.at(key); }
     std::string join(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
     const std::string& source() const { return source_; }
+    const std::string& path() const { return path_; }  // this object's own key path ("" at the top)
 
     void number(const char* key, float& out) const {
         if (!has(key)) return;

@@ -6,28 +6,18 @@ namespace celray {
 
 namespace {
 
-void checkUnitRange(const ObjectReader& r, const std::string& key, float value) {
-    if (!(value >= 0.0f && value <= 1.0f)) r.fail(r.join(key), "must be between 0 and 1");
-}
-
-void checkColor(const ObjectReader& r, const char* key, const glm::vec3& c) {
-    for (int i = 0; i < 3; ++i)
-        if (!(c[i] >= 0.0f)) r.fail(r.join(key), "components must be 0 or more");
-}
-
+// Shape and type only: the model's rules (ranges, order, overlaps) are validateToonModel's, which
+// readToonModel calls once the block is read.
 ToonModelBand readBand(const ObjectReader& r) {
     ToonModelBand band;
     if (!r.has("above")) r.fail(r.join("above"), "missing: each band says above which intensity it starts");
     r.number("above", band.above);
-    checkUnitRange(r, "above", band.above);
     if (r.has("color") == r.has("level")) r.fail(r.join("color"), "give exactly one of \"color\" and \"level\"");
     if (r.has("color")) {
         band.hasColor = true;
         r.vec3("color", band.color);
-        checkColor(r, "color", band.color);
     } else {
         r.number("level", band.level);
-        if (!(band.level >= 0.0f)) r.fail(r.join("level"), "must be 0 or more");
     }
     r.rejectUnknownKeys({"above", "color", "level"});
     return band;
@@ -38,13 +28,8 @@ void readBands(const ObjectReader& r, ToonModel& model) {
     if (!list.is_array() || list.empty() || list.size() > std::size_t(kMaxToonBands))
         r.fail(r.join("bands"), "expected an array of 1 to " + std::to_string(kMaxToonBands) + " bands, got " + ObjectReader::describe(list));
     model.bands.clear();
-    for (std::size_t k = 0; k < list.size(); ++k) {
-        const ObjectReader band(list[k], r.join("bands") + "[" + std::to_string(k) + "]", r.source());
-        model.bands.push_back(readBand(band));
-        if (k == 0 && model.bands[0].above != 0.0f) band.fail(band.join("above"), "the first band starts at 0");
-        if (k > 0 && !(model.bands[k].above > model.bands[k - 1].above))
-            band.fail(band.join("above"), "must be above the previous band's (bands go from dark to bright)");
-    }
+    for (std::size_t k = 0; k < list.size(); ++k)
+        model.bands.push_back(readBand(ObjectReader(list[k], r.join("bands") + "[" + std::to_string(k) + "]", r.source())));
     model.ramp.clear();
     model.rampPath.clear();
 }
@@ -54,18 +39,14 @@ void readHighlight(const ObjectReader& r, ToonHighlight& h) {
     h.enabled = true;
     r.boolean("enabled", h.enabled);
     r.number("threshold", h.threshold);
-    checkUnitRange(r, "threshold", h.threshold);
     r.number("softness", h.softness);
-    checkUnitRange(r, "softness", h.softness);
     if (r.has("color")) {
         h.hasColor = true;
         r.vec3("color", h.color);
-        checkColor(r, "color", h.color);
     }
     if (r.has("multiplier")) {
         h.hasColor = false;
         r.number("multiplier", h.multiplier);
-        if (!(h.multiplier >= 0.0f)) r.fail(r.join("multiplier"), "must be 0 or more");
     }
     r.boolean("allowDarker", h.allowDarker);
     r.rejectUnknownKeys({"enabled", "threshold", "softness", "color", "multiplier", "allowDarker"});
@@ -75,13 +56,8 @@ void readRim(const ObjectReader& r, ToonRim& rim) {
     rim.enabled = true;
     r.boolean("enabled", rim.enabled);
     r.number("threshold", rim.threshold);
-    checkUnitRange(r, "threshold", rim.threshold);
     r.number("width", rim.width);
-    checkUnitRange(r, "width", rim.width);
-    if (r.has("color")) {
-        r.vec3("color", rim.color);
-        checkColor(r, "color", rim.color);
-    }
+    if (r.has("color")) r.vec3("color", rim.color);
     r.boolean("litSideOnly", rim.litSideOnly);
     r.rejectUnknownKeys({"enabled", "threshold", "width", "color", "litSideOnly"});
 }
@@ -110,27 +86,19 @@ void readToonModel(const ObjectReader& r, ToonPreset& toon) {
         model.ramp.clear();
         model.bands.clear();
     }
-    if (model.bands.empty() && model.rampPath.empty())
-        r.fail(r.join("bands"), "the general toon model needs \"bands\" or \"ramp\" (or a preset that has them: cel, soft)");
     r.number("softness", model.softness);
-    checkUnitRange(r, "softness", model.softness);
-    // Neighbouring blends must not overlap: each edge's blend ends before the next one starts.
-    for (std::size_t i = 2; i < model.bands.size(); ++i)
-        if (!(model.bands[i].above - model.bands[i - 1].above >= model.softness))
-            r.fail(r.join("softness"), "is wider than the gap between bands " + std::to_string(i - 1) + " and " + std::to_string(i));
     if (r.has("shadowColor") && r.has("shadowTint")) r.fail(r.join("shadowTint"), "give either \"shadowColor\" or \"shadowTint\", not both");
     if (r.has("shadowColor")) {
         model.shadowMode = ShadowColorMode::Color;
         r.vec3("shadowColor", model.shadowColor);
-        checkColor(r, "shadowColor", model.shadowColor);
     }
     if (r.has("shadowTint")) {
         model.shadowMode = ShadowColorMode::Tint;
         r.vec3("shadowTint", model.shadowColor);
-        checkColor(r, "shadowTint", model.shadowColor);
     }
     if (r.has("highlight")) readHighlight(ObjectReader(r.at("highlight"), r.join("highlight"), r.source()), model.highlight);
     if (r.has("rim")) readRim(ObjectReader(r.at("rim"), r.join("rim"), r.source()), model.rim);
+    validateToonModel(model, r.source(), r.path());
 }
 
 }  // namespace celray

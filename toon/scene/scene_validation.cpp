@@ -133,8 +133,8 @@ void validateGeometry(const Scene& scene) {
 
 namespace {
 
-void validateExtent(const Scene& scene) {
-    validateGeometry(scene);
+// The camera's and the light's reach: what validateExtent checked besides the geometry.
+void validateViewExtent(const Scene& scene) {
     const float eye = largestCoordinate(scene.camera.eye);
     if (!(eye <= kMaxViewCoordinate))
         throw fileError(scene.source, "camera: the eye is at coordinate " + number(eye) + "; celray traces from within +-" +
@@ -245,7 +245,7 @@ void validateKeyLight(const Light& light, const std::string& source) {
         throw fileError(source, "light: the spot needs 0 <= innerAngle < outerAngle <= 90 (degrees)");
 }
 
-void validateScene(const Scene& scene) {
+void validateSettings(const Scene& scene) {
     validateImageSettings(scene.image, scene.source);
     validateCamera(scene.camera, scene.source);
     if (!finiteMatrices(scene.camera, scene.image.width, scene.image.height))
@@ -256,8 +256,7 @@ void validateScene(const Scene& scene) {
     if (light.w != 0.0f && light.w != 1.0f)
         throw fileError(scene.source, "light: position w must be 1 (a point) or 0 (a direction)");
     validateKeyLight(scene.light, scene.source);
-    validateExtent(scene);
-    validateMaterialSlots(scene);
+    validateViewExtent(scene);
     validateFillLights(scene);
     // In double and relative to the points' own size: a scene a millionth of a unit across (and its
     // light, placed beside its eye) is as valid as one a billion units across. A direction has no
@@ -277,10 +276,19 @@ void validateScene(const Scene& scene) {
         throw fileError(scene.source, "toon: need 0 <= bandThreshold < highlightThreshold <= 1");
     if (!std::isfinite(toon.midScale) || !std::isfinite(toon.lowScale))
         throw fileError(scene.source, "toon: midScale and lowScale must be finite");
-    if (scene.objects.empty()) throw fileError(scene.source, "the scene has no objects");
+    validateToonModel(toon.model, scene.source, "toon");
     validateLineStyle(scene.lines, scene.source, "lines");
     for (std::size_t i = 0; i < scene.objects.size(); ++i)
         if (scene.objects[i].lines) validateLineStyle(*scene.objects[i].lines, scene.source, "objects[" + std::to_string(i) + "].lines");
+}
+
+void validateScene(const Scene& scene) {
+    // The geometry first: a mesh beyond the traceable range is the cause, a camera framed that far
+    // out (validateSettings) only its consequence.
+    validateGeometry(scene);
+    validateSettings(scene);
+    if (scene.objects.empty()) throw fileError(scene.source, "the scene has no objects");
+    validateMaterialSlots(scene);
 }
 
 }  // namespace celray

@@ -9,6 +9,7 @@
 #include "tracer/compare/pixel_analysis.hpp"
 #include "tracer/embree/renderer.hpp"
 #include <celray/error.hpp>
+#include <celray/scene_validation.hpp>
 #include <celray/trace.hpp>
 #include "toon/base/timing.hpp"
 
@@ -53,6 +54,8 @@ CompareResult compareScenes(const Scene& rasterSceneIn, const Scene& traceSceneI
                                                  std::to_string(traceSceneIn.image.height) + " but the rastered one " +
                                                  std::to_string(rasterSceneIn.image.width) + "x" +
                                                  std::to_string(rasterSceneIn.image.height));
+    validateScene(rasterSceneIn);
+    if (&rasterSceneIn != &traceSceneIn) validateScene(traceSceneIn);
     CompareResult result;
     CompareRun& run = result.run;
     Stages stages(run, options.log);

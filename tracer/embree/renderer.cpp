@@ -120,6 +120,9 @@ Framebuffer renderFramebuffer(const Scene& scene, const TraceScene& traced, cons
 
 void renderInto(const Scene& scene, const TraceScene& traced, const RenderOptions& options, Framebuffer& framebuffer,
                 const FramebufferOptions& framebufferOptions, RenderStats* stats) {
+    // The settings are read at every render and may have changed since the TraceScene was built
+    // (a host's next frame); the geometry was checked when it was.
+    validateSettings(scene);
     const bool keepRecords = framebufferOptions.keepRecords;
     const auto start = std::chrono::steady_clock::now();
     const int width = scene.image.width, height = scene.image.height;

@@ -10,6 +10,7 @@
 #include "tracer/embree/embree_impl.hpp"
 #include "tracer/embree/geometry_plan.hpp"
 #include <celray/error.hpp>
+#include <celray/scene_validation.hpp>
 #include "toon/base/timing.hpp"
 
 namespace celray {
@@ -173,6 +174,7 @@ std::size_t traceMemoryEstimate(const Scene& scene, const BuildOptions& options)
 TraceScene::TraceScene(const Scene& scene, const BuildOptions& options) : impl_(std::make_unique<Impl>()) {
     Impl& s = *impl_;
     const auto start = std::chrono::steady_clock::now();
+    validateGeometry(scene);  // Embree is given only coordinates it can trace, whoever built the scene
     const GeometryPlan plan = planGeometry(scene, options.instancing);
     s.estimatedBytes = estimateBytes(scene, plan);
     checkMemory(scene, plan, s.estimatedBytes, options.memoryLimit);

@@ -37,12 +37,19 @@ std::size_t framebufferBytes(int width, int height);
 // control group's limit (the message gives the size it would need).
 void validateImageSettings(const ImageSettings& image, const std::string& source);
 
-// Camera, image, light (not at the eye, which leaves the seed's light direction undefined), toon
-// thresholds, and the extent of every object, the eye and the light (kMax...Coordinate).
 // A line style's values within the scene file's limits; `where` names it ("lines",
 // "objects[2].lines"). Throws Error("<source>: <where>: <what>").
 void validateLineStyle(const LineStyle& style, const std::string& source, const std::string& where);
 
+// Everything but the geometry: camera, image, the lights (the key not at the eye, which leaves
+// the seed's light direction undefined; the fill lights), the toon thresholds and model
+// (validateToonModel), the line styles, and the reach of the eye and the light
+// (kMaxViewCoordinate). Cheap, so every render entry point calls it on the Scene it is given: a
+// host that sets 17 bands, a negative line width or a NaN light position gets Error naming the field.
+void validateSettings(const Scene& scene);
+
+// validateGeometry, validateSettings, at least one object, and every material slot a
+// mesh uses present in its object's "materials".
 void validateScene(const Scene& scene);
 
 // The part of validateScene that reads only the objects: affine models, and every object's extent

@@ -55,6 +55,11 @@ struct ToonModel {
     ToonRim rim;
 };
 
+// Throws Error("<source>: <path>.<key>: what is wrong") when the model breaks one of its rules
+// (band count and order, ranges, colours, overlapping blends). A model that is off passes. The
+// scene reader calls it with path "toon"; every render entry point calls it for a Scene built in code.
+void validateToonModel(const ToonModel& model, const std::string& source, const std::string& path = "toon");
+
 // Whether the model shades from a ramp (read or still to be read) rather than bands.
 inline bool usesRamp(const ToonModel& model) { return !model.ramp.empty() || !model.rampPath.empty(); }
 

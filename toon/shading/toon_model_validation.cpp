@@ -1,0 +1,98 @@
+// The general toon model's rules, held by the data rather than by the scene file's reader: the
+// reader checks each key's shape and type and then calls this, and every entry point that takes a
+// Scene built in code (render, TraceScene, renderRaster, compare, the passes) calls it through
+// validateSettings, so a host program meets the same limits and the same messages as a file.
+#include <celray/toon_model.hpp>
+
+#include <cmath>
+#include <string>
+
+#include <celray/error.hpp>
+
+namespace celray {
+
+namespace {
+
+struct ModelChecker {
+    const std::string& source;
+    std::string path;
+
+    std::string join(const std::string& key) const { return path.empty() ? key : path + "." + key; }
+    [[noreturn]] void fail(const std::string& key, const std::string& what) const { throw fileError(source, join(key) + ": " + what); }
+
+    void unitRange(const std::string& key, float value) const {
+        if (!(value >= 0.0f && value <= 1.0f)) fail(key, "must be between 0 and 1");
+    }
+    void notNegative(const std::string& key, float value) const {
+        if (!(value >= 0.0f && std::isfinite(value))) fail(key, "must be 0 or more");
+    }
+    void color(const std::string& key, const glm::vec3& c) const {
+        for (int i = 0; i < 3; ++i)
+            if (!(c[i] >= 0.0f && std::isfinite(c[i]))) fail(key, "components must be 0 or more");
+    }
+};
+
+void checkBands(const ModelChecker& m, const ToonModel& model) {
+    if (model.bands.size() > std::size_t(kMaxToonBands))
+        m.fail("bands", "expected an array of 1 to " + std::to_string(kMaxToonBands) + " bands, got " +
+                            std::to_string(model.bands.size()) + " bands");
+    for (std::size_t k = 0; k < model.bands.size(); ++k) {
+        const ToonModelBand& band = model.bands[k];
+        const ModelChecker b{m.source, m.join("bands") + "[" + std::to_string(k) + "]"};
+        b.unitRange("above", band.above);
+        if (band.hasColor)
+            b.color("color", band.color);
+        else
+            b.notNegative("level", band.level);
+        if (k == 0 && band.above != 0.0f) b.fail("above", "the first band starts at 0");
+        if (k > 0 && !(band.above > model.bands[k - 1].above))
+            b.fail("above", "must be above the previous band's (bands go from dark to bright)");
+    }
+}
+
+void checkRamp(const ModelChecker& m, const ToonModel& model) {
+    if (!model.bands.empty()) m.fail("ramp", "give either \"bands\" or \"ramp\", not both");
+    // The texels are read from rampPath when the scene is loaded; a host may give them directly.
+    if (model.ramp.size() > std::size_t(kMaxRampTexels))
+        m.fail("ramp", "a toon ramp has 1 to " + std::to_string(kMaxRampTexels) + " texels, this one " + std::to_string(model.ramp.size()));
+    for (const glm::vec3& texel : model.ramp) m.color("ramp", texel);
+}
+
+}  // namespace
+
+void validateToonModel(const ToonModel& model, const std::string& source, const std::string& path) {
+    if (!model.enabled) return;
+    const ModelChecker m{source, path};
+    if (model.bands.empty() && !usesRamp(model))
+        m.fail("bands", "the general toon model needs \"bands\" or \"ramp\" (or a preset that has them: cel, soft)");
+    if (usesRamp(model))
+        checkRamp(m, model);
+    else
+        checkBands(m, model);
+    m.unitRange("softness", model.softness);
+    // Neighbouring blends must not overlap: each edge's blend ends before the next one starts.
+    for (std::size_t i = 2; i < model.bands.size(); ++i)
+        if (!(model.bands[i].above - model.bands[i - 1].above >= model.softness))
+            m.fail("softness", "is wider than the gap between bands " + std::to_string(i - 1) + " and " + std::to_string(i));
+    if (model.shadowMode != ShadowColorMode::None)
+        m.color(model.shadowMode == ShadowColorMode::Color ? "shadowColor" : "shadowTint", model.shadowColor);
+    const ToonHighlight& h = model.highlight;
+    if (h.enabled) {
+        const ModelChecker r{source, m.join("highlight")};
+        r.unitRange("threshold", h.threshold);
+        r.unitRange("softness", h.softness);
+        if (h.hasColor)
+            r.color("color", h.color);
+        else
+            r.notNegative("multiplier", h.multiplier);
+    }
+    const ToonRim& rim = model.rim;
+    if (rim.enabled) {
+        const ModelChecker r{source, m.join("rim")};
+        r.unitRange("threshold", rim.threshold);
+        r.unitRange("width", rim.width);
+        r.color("color", rim.color);
+    }
+}
+
+}  // namespace celray
