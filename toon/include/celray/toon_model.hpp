@@ -39,7 +39,7 @@ struct ToonRim {
     bool litSideOnly = true;  // only where the light reaches (intensity > 0 after the shadow test)
 };
 
-// The limits the GLSL's uniform arrays are sized for (toon_model.frag).
+// The limits the GLSL's uniform arrays are sized for (toon.frag, which the raster back end compiles with these numbers).
 constexpr int kMaxToonBands = 16;
 constexpr int kMaxRampTexels = 256;
 
@@ -54,6 +54,11 @@ struct ToonModel {
     ToonHighlight highlight;
     ToonRim rim;
 };
+
+// Throws Error("<source>: <path>.<key>: what is wrong") when the model breaks one of its rules
+// (band count and order, ranges, colours, overlapping blends). A model that is off passes. The
+// scene reader calls it with path "toon"; every render entry point calls it for a Scene built in code.
+void validateToonModel(const ToonModel& model, const std::string& source, const std::string& path = "toon");
 
 // Whether the model shades from a ramp (read or still to be read) rather than bands.
 inline bool usesRamp(const ToonModel& model) { return !model.ramp.empty() || !model.rampPath.empty(); }
