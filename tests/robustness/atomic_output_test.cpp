@@ -61,11 +61,12 @@ TEST(AtomicOutput, CtrlCStopsARenderPromptlyAndLeavesThePreviousFile) {
     Background celray(longRender(output));
     ASSERT_TRUE(celray.waitUntilCatching(SIGINT, 30));
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // well into tracing
-    const auto sent = std::chrono::steady_clock::now();
     celray.signal(SIGINT);
     Outcome r;
     ASSERT_TRUE(celray.wait(20, r)) << "still running 20 s after Ctrl-C";
-    EXPECT_LT(since(sent), 1.0) << "Ctrl-C must stop the render promptly";
+    // Promptly means at the render's next checkpoint, not by the grace period's forced exit: said
+    // by the process itself, so the check holds however loaded the machine is.
+    EXPECT_EQ(r.output.find("grace period"), std::string::npos) << "the render did not stop at a checkpoint: " << r.output;
     expectCleanInterrupt(r, dir.path(), output, "previous image");
 }
 
@@ -79,11 +80,11 @@ TEST(AtomicOutput, InterruptInEveryStageLeavesNoPartialFile) {
         Background celray(longRender(output));
         ASSERT_TRUE(celray.waitUntilCatching(signal, 30));
         std::this_thread::sleep_for(std::chrono::milliseconds(milliseconds));
-        const auto sent = std::chrono::steady_clock::now();
         celray.signal(signal);
         Outcome r;
         ASSERT_TRUE(celray.wait(20, r));
-        EXPECT_LT(since(sent), 1.0) << "signal " << signal << " after " << milliseconds << " ms";
+        EXPECT_EQ(r.output.find("grace period"), std::string::npos)
+            << "signal " << signal << " after " << milliseconds << " ms: no checkpoint stopped the stage: " << r.output;
         expectCleanInterrupt(r, dir.path(), output, "previous image");
     }
 }

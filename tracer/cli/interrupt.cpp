@@ -19,9 +19,9 @@ timer_t graceTimer;
 bool graceTimerReady = false;
 
 // Only async-signal-safe calls: unlink (inside removeTemporaryFilesNow), write and _exit.
-void endNow() {
+// `afterProgress` starts with the newline that ends a status line, skipped when none is shown.
+void endNow(const char* afterProgress) {
     removeTemporaryFilesNow();
-    static const char afterProgress[] = "\ncelray: interrupted\n";
     const char* message = ProgressLine::shownFromSignal() ? afterProgress : afterProgress + 1;
     const ssize_t written = ::write(STDERR_FILENO, message, std::strlen(message));
     (void)written;
@@ -29,18 +29,19 @@ void endNow() {
 }
 
 extern "C" void onInterrupt(int) {
-    if (interrupted.exchange(true)) endNow();  // the second signal: the user means it
+    if (interrupted.exchange(true)) endNow("\ncelray: interrupted\n");  // the second signal: the user means it
     if (graceTimerReady) {
         itimerspec grace{};
         grace.it_value.tv_sec = kInterruptGraceMilliseconds / 1000;
         grace.it_value.tv_nsec = (kInterruptGraceMilliseconds % 1000) * 1000000L;
         timer_settime(graceTimer, 0, &grace, nullptr);  // async-signal-safe
     } else {
-        endNow();
+        endNow("\ncelray: interrupted\n");
     }
 }
 
-extern "C" void onGraceOver(int) { endNow(); }
+// Said apart from a stop at a checkpoint, so a stage that does not check often enough shows.
+extern "C" void onGraceOver(int) { endNow("\ncelray: interrupted (a stage did not stop within the grace period; ended at once)\n"); }
 
 }  // namespace
 
