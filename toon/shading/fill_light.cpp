@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "toon/shading/shade_point.hpp"
+
 namespace celray {
 
 const char* lightTypeName(LightType type) {
@@ -24,27 +26,14 @@ FillLightView fillLightInView(const FillLight& light, const glm::mat4& view) {
     return out;
 }
 
-float glslSmoothstep(float edge0, float edge1, float x) {
-    float t = (x - edge0) / (edge1 - edge0);
-    t = std::fmin(std::fmax(t, 0.0f), 1.0f);
-    return t * t * (3.0f - 2.0f * t);
-}
+float glslSmoothstep(float edge0, float edge1, float x) { return shade::smoothstepLanes(edge0, edge1, x); }
 
 float spotConeWeight(const glm::vec3& towards, const glm::vec3& direction, float cosOuter, float cosInner) {
-    return glslSmoothstep(cosOuter, cosInner, -glm::dot(towards, direction));
+    return shade::spotCone(towards.x, towards.y, towards.z, direction, cosOuter, cosInner);
 }
 
 float fillLightWeight(const FillLightView& light, const glm::vec3& normalView, const glm::vec3& positionView, float bandThreshold) {
-    glm::vec3 towards = -light.direction;
-    if (light.type != LightType::Directional) {
-        const glm::vec3 d = light.position - positionView;
-        const float len2 = glm::dot(d, d);
-        if (!(len2 > 0.0f)) return 0.0f;  // the point is at the light: no direction to it
-        towards = d / std::sqrt(len2);
-    }
-    float weight = glslSmoothstep(bandThreshold, bandThreshold + kFillStepWidth, glm::dot(normalView, towards));
-    if (light.type == LightType::Spot) weight *= spotConeWeight(towards, light.direction, light.cosOuter, light.cosInner);
-    return weight;
+    return shade::fillWeight(light, normalView.x, normalView.y, normalView.z, positionView.x, positionView.y, positionView.z, bandThreshold);
 }
 
 }  // namespace celray

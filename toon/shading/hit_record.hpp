@@ -1,10 +1,10 @@
 #pragma once
 // What the shading needs to know about one visible surface point. The fields are the fragment
 // shader's inputs, in view space, so a hit from Embree and a fragment from OpenGL carry the same
-// numbers. The shading itself exists three times, on purpose: shadeToon() (toon_shading.hpp) is
-// the scalar reference, the tracer's lane kernels are its SIMD twin (proved equal bit for bit by
-// tests/tracer/packet_shading_matches_scalar_test), and the GLSL is the raster version (held to
-// the tracer by celray compare and tests/compare).
+// numbers. The colour rules are one C++ source (shade_point.inc), compiled as the scalar reference
+// shadeToon() (toon_shading.hpp) and as the tracer's lane kernels (held equal bit for bit by
+// tests/tracer/packet_shading_matches_scalar_test); the GLSL is the raster version (held to the
+// tracer by celray compare and tests/compare).
 #include <glm/glm.hpp>
 
 namespace celray {

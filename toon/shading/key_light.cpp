@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "toon/shading/fill_light.hpp"
+#include "toon/shading/shade_point.hpp"
 
 namespace celray {
 
@@ -22,15 +23,7 @@ KeyLightView keyLightInView(const Light& light, const glm::mat4& view) {
 }
 
 float keyLightIntensity(const KeyLightView& key, float intensity, const glm::vec3& positionView) {
-    if (!key.scales) return intensity;
-    float scaled = intensity * key.intensity;
-    if (key.spot) {
-        const glm::vec3 d = key.position - positionView;
-        const float len2 = glm::dot(d, d);
-        if (!(len2 > 0.0f)) return 0.0f;
-        scaled *= spotConeWeight(d / std::sqrt(len2), key.direction, key.cosOuter, key.cosInner);
-    }
-    return scaled;
+    return shade::keyLightScaled(key, intensity, positionView.x, positionView.y, positionView.z);
 }
 
 }  // namespace celray

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "toon/shading/shade_point.hpp"
+
 namespace celray {
 
 namespace {
@@ -44,19 +46,18 @@ ToonSample shadeToon(const HitRecord& hit, const Material& material, const ToonP
     if (key.scales) intensity = keyLightIntensity(key, intensity, hit.positionView);
     if (hit.shadowed) intensity = 0.0f;
 
-    glm::vec3 color = material.ambientColor + material.diffuseColor * intensity;
-    glm::vec3 aux = color;
     const glm::vec3 viewDir = safeNormalize(-hit.positionView);
     const float facing = std::fmax(0.0f, glm::dot(normal, viewDir));
     out.silhouette = facing <= silhouetteCutoff(preset);
-    if (out.silhouette) aux = glm::vec3(0.0f);
-    if (intensity > preset.highlightThreshold) aux *= material.shininess;
-    // The seed's quirk: the highlight band falls into the else branch, so it is shininess * 0.3.
-    if (intensity > preset.bandThreshold && intensity < preset.highlightThreshold) {
-        color = aux * preset.midScale;
-    } else {
-        color = aux * preset.lowScale;
-    }
+    shade::ShadeInput<float, bool> in;
+    in.intensity = intensity;
+    in.facing = facing;
+    in.shadowed = hit.shadowed;
+    in.silhouette = out.silhouette;
+    in.ambient = shade::rgbOf<float>(material.ambientColor);
+    in.diffuse = shade::rgbOf<float>(material.diffuseColor);
+    in.shininess = material.shininess;
+    const glm::vec3 color = shade::toVec3(shade::seedColor(preset, in));
     out.color = color;
     out.intensity = intensity;
     out.facing = facing;

@@ -1,5 +1,8 @@
 #include "tracer/embree/lane_kernels.hpp"
 
+#include "toon/shading/fill_light.hpp"
+#include <celray/toon_model.hpp>
+
 #include <cfloat>
 #include <cmath>
 #include <cstdint>

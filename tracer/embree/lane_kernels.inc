@@ -9,6 +9,9 @@
 // what the scalar code computes.
 
 #include "tracer/embree/lane_vector.inc"
+#define CELRAY_SHADE CELRAY_LANE
+#include "toon/shading/shade_point.inc"
+#undef CELRAY_SHADE
 
 int unproject(const RayBlock& b, RTCRayHit16& packet, int* valid) {
     // Exactly the double operations of PrimaryRayGrid::ray, sixteen lanes at a time.
@@ -116,7 +119,8 @@ void shade(const ShadingConstants& c, const PacketHits& hits, const GatheredLane
         const glm::vec3 fixed = lightDirectionView(c.lightView, glm::vec3(0.0f), c.toon.lighting);
         l = {splat(fixed.x), splat(fixed.y), splat(fixed.z)};
     }
-    const Float intensity = positivePart(n.x * l.x + n.y * l.y + n.z * l.z);
+    // The key light's intensity and cone (key_light.hpp), when it has any, in every lane.
+    const Float intensity = keyLightScaled(c.key, positivePart(n.x * l.x + n.y * l.y + n.z * l.z), px, py, pz);
     const Vec3Lanes toEye = safeNormalize(-px, -py, -pz);
     const Float facing = positivePart(n.x * toEye.x + n.y * toEye.y + n.z * toEye.z);
 
@@ -138,32 +142,20 @@ void shade(const ShadingConstants& c, const PacketHits& hits, const GatheredLane
 }
 
 void color(const ShadingConstants& c, const PacketSurface& s, const int* shadowed, PacketColor& out) {
-    // shadeToon, in its order: colour = ambient + diffuse * I; aux = colour, black on the line,
-    // times shininess in the highlight; the mid band is aux * mid, anything else aux * low.
     const Float zero = splat(0.0f);
-    const Float intensity = select(load(shadowed) != 0, zero, load(s.intensity));
-    const Float r = load(s.ambientR) + load(s.diffuseR) * intensity;
-    const Float g = load(s.ambientG) + load(s.diffuseG) * intensity;
-    const Float b = load(s.ambientB) + load(s.diffuseB) * intensity;
-    const Int line = load(s.silhouette) != 0;
-    Float ar = select(line, zero, r), ag = select(line, zero, g), ab = select(line, zero, b);
-    const Int bright = intensity > c.toon.highlightThreshold;
-    const Float shininess = load(s.shininess);
-    ar = select(bright, ar * shininess, ar);
-    ag = select(bright, ag * shininess, ag);
-    ab = select(bright, ab * shininess, ab);
-    const Int midBand = (intensity > c.toon.bandThreshold) & (intensity < c.toon.highlightThreshold);
-    const Float scale = select(midBand, splat(c.toon.midScale), splat(c.toon.lowScale));
-    store(out.r, ar * scale);
-    store(out.g, ag * scale);
-    store(out.b, ab * scale);
-    store(out.intensity, intensity);
-}
-
-// glm::clamp(x, 0, 1) is min(max(x, 0), 1) with max(a, b) = a < b ? b : a and min(a, b) = b < a ? b : a.
-CELRAY_LANE Float clampUnit(Float x) {
-    const Float low = select(x < 0.0f, splat(0.0f), x);
-    return select(1.0f < low, splat(1.0f), low);
+    ShadeInput<Float, Int> in;
+    in.shadowed = load(shadowed) != 0;
+    in.intensity = select(in.shadowed, zero, load(s.intensity));
+    in.facing = load(s.facing);
+    in.silhouette = load(s.silhouette) != 0;
+    in.ambient = {load(s.ambientR), load(s.ambientG), load(s.ambientB)};
+    in.diffuse = {load(s.diffuseR), load(s.diffuseG), load(s.diffuseB)};
+    in.shininess = load(s.shininess);
+    const Rgb<Float> rgb = seedColor(c.toon, in);
+    store(out.r, rgb.r);
+    store(out.g, rgb.g);
+    store(out.b, rgb.b);
+    store(out.intensity, in.intensity);
 }
 
 void accumulate(const PacketColor& color, const int* hit, const glm::vec4& background, bool clamp, float weight,
@@ -174,10 +166,10 @@ void accumulate(const PacketColor& color, const int* hit, const glm::vec4& backg
     Float b = select(on, load(color.b), splat(background.b));
     Float a = select(on, splat(1.0f), splat(background.a));
     if (clamp) {
-        r = clampUnit(r);
-        g = clampUnit(g);
-        b = clampUnit(b);
-        a = clampUnit(a);
+        r = clampUnitStd(r);
+        g = clampUnitStd(g);
+        b = clampUnitStd(b);
+        a = clampUnitStd(a);
     }
     // The first sample adds to +0, as the scalar accumulator starting at vec4(0) does.
     const Float zero = splat(0.0f);

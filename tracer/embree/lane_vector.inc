@@ -88,8 +88,17 @@ CELRAY_LANE Vec3Lanes glmNormalize(Float x, Float y, Float z) {
     return {x * inverse, y * inverse, z * inverse};
 }
 
-// std::fmax(0.0f, x): NaN and -0 both give +0.
-CELRAY_LANE Float positivePart(Float x) { return select(x > 0.0f, x, splat(0.0f)); }
+// What the shading source (toon/shading/shade_point.inc) asks of its value type beyond these.
+CELRAY_LANE Int maskNot(Int mask) { return ~mask; }
+CELRAY_LANE Float floorLanes(Float x) {
+    Float r;
+    for (int i = 0; i < kShadeLanes; ++i) r[i] = std::floor(x[i]);
+    return r;
+}
+// base[index] where the mask is set, 0 elsewhere; index holds small non-negative integers.
+CELRAY_LANE Float gatherAt(const float* base, Float index, Int mask) {
+    return gatherLanes(base, __builtin_convertvector(index, Int), mask);
+}
 
 // Lane l of a packet is column l % 4 and row l / 4 of its block.
 CELRAY_LANE Double byColumn(const double* v) {

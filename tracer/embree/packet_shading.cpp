@@ -90,13 +90,6 @@ void gather(const ShadingObject* objects, const PacketHits& hits, const PacketTr
     }
 }
 
-// The key light's intensity and cone, lane by lane through the scalar reference (so every variant
-// is the scalar shader by construction); only a scene whose key light scales runs it.
-void scaleByKeyLight(const KeyLightView& key, const PacketHits& hits, PacketSurface& out) {
-    for (int i = 0; i < kShadeLanes; ++i)
-        if (hits.hit[i]) out.intensity[i] = keyLightIntensity(key, out.intensity[i], glm::vec3(out.viewX[i], out.viewY[i], out.viewZ[i]));
-}
-
 }  // namespace
 
 std::vector<std::string> shadingVariants() {
@@ -136,7 +129,6 @@ void shadeSurface(const ShadingConstants& constants, const ShadingObject* object
     GatheredLanes g;
     gather(objects, hits, triangles, g, out);
     variantAt(variant).shade(constants, hits, g, out);
-    if (constants.key.scales) scaleByKeyLight(constants.key, hits, out);
 }
 
 void shadeSurface(const ShadingConstants& constants, const ShadingObject* objects, const PacketHits& hits,

@@ -1,9 +1,11 @@
 #pragma once
-// The seed's shading for a packet of 16 hits at once, in structure-of-arrays form: every step is
+// The toon shading for a packet of 16 hits at once, in structure-of-arrays form: every step is
 // vector code (lane_kernels.hpp). Each lane performs exactly the float operations, in exactly the
 // order, of the scalar path (normal interpolation and transforms as glm evaluates them, then
-// shadeToon), so a packet-shaded pixel is bit for bit the pixel shadeToon gives; the test
-// tests/bench_packet_shading_test.cpp checks that lane by lane for every compiled variant. No
+// shadeToon, both colour rules being one source: toon/shading/shade_point.inc), so a
+// packet-shaded pixel is bit for bit the pixel shadeToon gives; the test
+// tests/tracer/packet_shading_matches_scalar_test.cpp checks that lane by lane for every compiled
+// variant, and packet_shading_analytic_test holds both to values worked out by hand. No
 // Embree type appears here: the tile kernel points the hit views at Embree's arrays, tests at
 // their own.
 #include <cstdint>
@@ -44,8 +46,8 @@ struct ShadingConstants {
     glm::vec4 lightView{0.0f};  // view * light position
     ToonPreset toon;            // its lighting mode picks the light direction rule
     glm::vec3 lightColor{1.0f};  // read by the general toon model only (ToonPreset::model)
-    // The key light's intensity and cone (key_light.hpp); when it scales, shadeSurface applies it
-    // to each hit lane's intensity with the scalar function after the vector kernel.
+    // The key light's intensity and cone (key_light.hpp); when it scales, the lane kernel applies
+    // it to every lane's intensity (toon/shading/shade_point.inc's keyLightScaled).
     KeyLightView key;
 };
 
