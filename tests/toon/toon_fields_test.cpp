@@ -1,5 +1,6 @@
 // The field tables of toon/shading/toon_fields.hpp: complete, unambiguous, and the scene reader
 // really driven by them (the raster uniforms, report.json and isSeedShading use the same tables).
+#include <algorithm>
 #include <set>
 #include <sstream>
 #include <string>
@@ -62,13 +63,89 @@ void expectWellFormed(const std::array<Field<T>, N>& table) {
         }
 }
 
+// Where a member lies in its struct: the table's members and the members the tables leave out on
+// purpose (named in toon_fields.hpp), as byte ranges.
+struct MemberSpan {
+    std::string name;
+    std::size_t offset, size, align;
+};
+
+template <class T, class M>
+MemberSpan spanOf(const char* name, M T::*member) {
+    static const T object{};
+    const auto* base = reinterpret_cast<const unsigned char*>(&object);
+    const auto* at = reinterpret_cast<const unsigned char*>(&(object.*member));
+    return {name, std::size_t(at - base), sizeof(M), alignof(M)};
+}
+
+template <class T, std::size_t N>
+std::vector<MemberSpan> tableSpans(const std::array<Field<T>, N>& table) {
+    std::vector<MemberSpan> spans;
+    for (const Field<T>& f : table)
+        spans.push_back(f.kind == FieldKind::Float ? spanOf(f.name, f.number) : spanOf(f.name, f.vector));
+    return spans;
+}
+
+// Empty when the spans tile T exactly: each member's offset appears once, and between one member's
+// end and the next member's offset there is only the padding the next one's alignment asks for
+// (and after the last, only the padding to sizeof(T)). A member in neither list leaves a hole
+// bigger than padding, or sizeof(T) bigger than the sum; the message names where.
+std::string layoutGaps(std::vector<MemberSpan> spans, std::size_t size, std::size_t align) {
+    std::sort(spans.begin(), spans.end(), [](const MemberSpan& a, const MemberSpan& b) { return a.offset < b.offset; });
+    std::ostringstream out;
+    const auto padded = [](std::size_t at, std::size_t to) { return (at + to - 1) / to * to; };
+    std::size_t end = 0;
+    std::string previous = "the start";
+    for (const MemberSpan& s : spans) {
+        if (s.offset != padded(end, s.align)) out << "bytes " << end << ".." << s.offset << " between " << previous << " and " << s.name << "; ";
+        end = s.offset + s.size;
+        previous = s.name;
+    }
+    if (padded(end, align) != size) out << "bytes " << end << ".." << size << " after " << previous << "; ";
+    return out.str();
+}
+
 TEST(ToonFields, TablesCoverEveryNumericMember) {
-    // A new float or vec3 member of ToonPreset or Material must be added to its table (and then
-    // here): the tables are how the scene file, the GL uniforms and the report learn of it.
-    EXPECT_EQ(kToonFields.size(), 5u);
-    EXPECT_EQ(kMaterialFields.size(), 6u);
+    // A new float or vec3 member of ToonPreset or Material must be added to its table (or, when it
+    // needs parsing of its own, to the members left out below): the tables are how the scene file,
+    // the GL uniforms and the report learn of it.
+    std::vector<MemberSpan> toon = tableSpans(kToonFields);
+    toon.push_back(spanOf("name", &ToonPreset::name));
+    toon.push_back(spanOf("lighting", &ToonPreset::lighting));
+    toon.push_back(spanOf("silhouetteLine", &ToonPreset::silhouetteLine));
+    toon.push_back(spanOf("model", &ToonPreset::model));
+    toon.push_back(spanOf("featureLines", &ToonPreset::featureLines));
+    EXPECT_EQ(layoutGaps(toon, sizeof(ToonPreset), alignof(ToonPreset)), "");
+    std::vector<MemberSpan> material = tableSpans(kMaterialFields);
+    material.push_back(spanOf("diffuseTexture", &Material::diffuseTexture));
+    EXPECT_EQ(layoutGaps(material, sizeof(Material), alignof(Material)), "");
     expectWellFormed(kToonFields);
     expectWellFormed(kMaterialFields);
+}
+
+// The layout check itself fails for a struct with a member its table misses, wherever it sits.
+struct WithExtra {
+    float listed = 0.0f;
+    glm::vec3 missed{0.0f};
+    float alsoListed = 0.0f;
+};
+struct WithExtraAtEnd {
+    glm::vec3 listed{0.0f};
+    float missed = 0.0f;
+};
+
+TEST(ToonFields, TheLayoutCheckSeesAMissingMember) {
+    constexpr std::array<Field<WithExtra>, 2> table = {floatField("listed", &WithExtra::listed),
+                                                       floatField("alsoListed", &WithExtra::alsoListed)};
+    EXPECT_EQ(layoutGaps(tableSpans(table), sizeof(WithExtra), alignof(WithExtra)), "bytes 4..16 between listed and alsoListed; ");
+    constexpr std::array<Field<WithExtraAtEnd>, 1> atEnd = {vec3Field("listed", &WithExtraAtEnd::listed)};
+    EXPECT_EQ(layoutGaps(tableSpans(atEnd), sizeof(WithExtraAtEnd), alignof(WithExtraAtEnd)), "bytes 12..16 after listed; ");
+    constexpr std::array<Field<WithExtraAtEnd>, 0> none = {};
+    EXPECT_NE(layoutGaps(tableSpans(none), sizeof(WithExtraAtEnd), alignof(WithExtraAtEnd)), "");
+    // And passes when the table is complete.
+    std::vector<MemberSpan> all = tableSpans(table);
+    all.push_back(spanOf("missed", &WithExtra::missed));
+    EXPECT_EQ(layoutGaps(all, sizeof(WithExtra), alignof(WithExtra)), "");
 }
 
 TEST(ToonFields, NamesAreUniqueAcrossTablesAndTheOtherKeys) {
