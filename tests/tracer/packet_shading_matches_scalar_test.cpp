@@ -38,6 +38,51 @@ Material randomMaterial(std::mt19937& rng) {
     return m;
 }
 
+// The built-in presets by name, and general models that reach every branch the built-in ones
+// leave out: a ramp with a shadow colour, a highlight from the band colour that may not darken,
+// hard and soft rims on both sides, several soft bands with a colour band.
+ToonPreset testPreset(const std::string& name) {
+    ToonPreset p = presetByName(name == "ramp" || name == "multiplier" || name == "hard" ? "point" : name);
+    ToonModel& m = p.model;
+    if (name == "ramp") {
+        m.enabled = true;
+        m.ramp = {glm::vec3(0.1f, 0.2f, 0.3f), glm::vec3(0.5f, 0.4f, 0.45f), glm::vec3(0.7f, 0.9f, 0.6f), glm::vec3(1.0f, 0.95f, 1.0f)};
+        m.shadowMode = ShadowColorMode::Color;
+        m.shadowColor = glm::vec3(0.2f, 0.1f, 0.3f);
+        m.rim.enabled = true;
+        m.rim.width = 0.1f;
+        m.rim.litSideOnly = false;
+    } else if (name == "multiplier") {
+        m.enabled = true;
+        ToonModelBand a, b, c;
+        a.level = 0.25f;
+        b.above = 0.35f, b.level = 0.7f;
+        c.above = 0.75f, c.hasColor = true, c.color = glm::vec3(0.9f, 0.3f, 0.6f);
+        m.bands = {a, b, c};
+        m.softness = 0.3f;  // the blends about 0.35 and 0.75 overlap
+        m.highlight.enabled = true;
+        m.highlight.threshold = 0.9f;
+        m.highlight.softness = 0.08f;
+        m.highlight.multiplier = 0.6f;  // darker than the band: kept from darkening
+        m.rim.enabled = true;
+        m.rim.threshold = 0.4f;
+        m.rim.width = 0.2f;
+    } else if (name == "hard") {
+        m.enabled = true;
+        ToonModelBand a, b;
+        b.above = 0.5f;
+        m.bands = {a, b};
+        m.shadowMode = ShadowColorMode::Tint;
+        m.shadowColor = glm::vec3(0.5f, 0.6f, 0.9f);
+        m.highlight.enabled = true;
+        m.highlight.multiplier = 0.5f;
+        m.highlight.allowDarker = true;
+        m.rim.enabled = true;
+        m.rim.threshold = 0.5f;  // a hard rim
+    }
+    return p;
+}
+
 // How the key light scales the band intensity (key_light.hpp): not at all (the seed's light), by
 // its intensity, or by its intensity and a spot cone.
 enum class Key { Seed, Intensity, Spot };
@@ -55,7 +100,7 @@ Fixture makeFixture(std::mt19937& rng, LightingMode lighting, float lightW, bool
     // in its falloff and outside it.
     if (key == Key::Spot) light.spot = LightCone{-glm::vec3(light.position), 10.0f, 35.0f};
     f.constants.key = keyLightInView(light, f.constants.view);
-    f.constants.toon = presetByName(preset);
+    f.constants.toon = testPreset(preset);
     f.constants.toon.lighting = lighting;
     // As makeShadingContext: the lane kernels read only the N.V line's cutoff.
     f.constants.toon.silhouetteThreshold = silhouetteCutoff(f.constants.toon);
@@ -188,10 +233,10 @@ TEST(PacketShading, EveryVariantIsTheScalarShaderBitForBit) {
     }
 }
 
-// The general model's presets: the packet colour step is the scalar model per lane.
+// The general model's presets, and models reaching its other branches: every lane is the scalar model.
 TEST(PacketShading, GeneralPresetsAreTheScalarModelBitForBit) {
     for (int v = 0; v < int(shadingVariants().size()); ++v)
-        for (const char* preset : {"cel", "soft"}) {
+        for (const char* preset : {"cel", "soft", "ramp", "multiplier", "hard"}) {
             expectPacketMatchesScalar(v, LightingMode::Point, 1.0f, false, 6, false, preset);
             expectPacketMatchesScalar(v, LightingMode::Seed, 1.0f, true, 7, false, preset);
         }

@@ -151,7 +151,8 @@ void color(const ShadingConstants& c, const PacketSurface& s, const int* shadowe
     in.ambient = {load(s.ambientR), load(s.ambientG), load(s.ambientB)};
     in.diffuse = {load(s.diffuseR), load(s.diffuseG), load(s.diffuseB)};
     in.shininess = load(s.shininess);
-    const Rgb<Float> rgb = seedColor(c.toon, in);
+    // Every lane's intensity lies in [0, 1] (a ramp's texel index stays inside it): all are read.
+    const Rgb<Float> rgb = shadePoint(c.toon, c.lightColor, in, Int{} - 1);
     store(out.r, rgb.r);
     store(out.g, rgb.g);
     store(out.b, rgb.b);

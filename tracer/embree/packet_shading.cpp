@@ -138,34 +138,9 @@ void shadeSurface(const ShadingConstants& constants, const ShadingObject* object
     shadeSurface(constants, objects, hits, triangles, out, variant);
 }
 
-namespace {
-// The general model lane by lane through the scalar reference. Lanes without a hit carry zeros in
-// the surface and are never read downstream beyond their colour.
-void toonModelColors(const ShadingConstants& constants, const PacketSurface& s, const int* shadowed, PacketColor& out) {
-    for (int i = 0; i < kShadeLanes; ++i) {
-        ToonModelInput in;
-        in.shadowed = shadowed[i] != 0;
-        in.intensity = in.shadowed ? 0.0f : s.intensity[i];
-        in.facing = s.facing[i];
-        in.silhouette = s.silhouette[i] != 0;
-        in.ambient = glm::vec3(s.ambientR[i], s.ambientG[i], s.ambientB[i]);
-        in.diffuse = glm::vec3(s.diffuseR[i], s.diffuseG[i], s.diffuseB[i]);
-        in.lightColor = constants.lightColor;
-        const glm::vec3 color = toonModelColor(constants.toon.model, in);
-        out.r[i] = color.r;
-        out.g[i] = color.g;
-        out.b[i] = color.b;
-        out.intensity[i] = in.intensity;
-    }
-}
-}  // namespace
-
 void toonColor(const ShadingConstants& constants, const PacketSurface& surface, const int* shadowed, PacketColor& out,
                int variant) {
-    if (constants.toon.model.enabled)
-        toonModelColors(constants, surface, shadowed, out);
-    else
-        variantAt(variant).color(constants, surface, shadowed, out);
+    variantAt(variant).color(constants, surface, shadowed, out);
 }
 
 }  // namespace celray

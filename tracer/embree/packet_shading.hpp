@@ -116,9 +116,9 @@ struct PacketColor {
     alignas(64) float intensity[kShadeLanes];  // after the shadow test, as ToonSample::intensity
 };
 
-// The toon bands; shadowed[lane] nonzero means a shadow ray found the light blocked. With the
-// general model on (constants.toon.model) each hit lane is the scalar toonModelColor(), so the
-// two are equal by construction; the seed's presets keep the vector kernel.
+// The toon colour (the seed's bands, or the general model when constants.toon.model is on), from
+// the one shading source in every lane; shadowed[lane] nonzero means a shadow ray found the light
+// blocked.
 void toonColor(const ShadingConstants& constants, const PacketSurface& surface, const int* shadowed, PacketColor& out,
                int variant = -1);
 
