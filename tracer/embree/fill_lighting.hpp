@@ -1,7 +1,8 @@
 #pragma once
-// Private to tracer/: the lights of a scene beyond the key light, added lane by lane after the key
-// light's toon colour with the scalar rule of toon/shading/fill_light.hpp, each with a shadow ray
-// of its own where it casts shadows. Nothing here runs for a scene with one light.
+// Private to tracer/: the lights of a scene beyond the key light, added after the key light's toon
+// colour by the lane kernels with the rule of toon/shading/fill_light.hpp (shade_point.inc), each
+// with a shadow ray of its own where it casts shadows, offset as the key light's. Nothing here
+// runs for a scene with one light.
 #include <embree3/rtcore.h>
 
 #include <cstddef>
@@ -9,14 +10,14 @@
 
 #include <celray/scene.hpp>
 #include "toon/shading/fill_light.hpp"
+#include "tracer/embree/lane_kernels.hpp"
 #include "tracer/embree/packet_shading.hpp"
 
 namespace celray {
 
 struct FillLightSetup {
     FillLightView view;
-    glm::vec3 positionWorld{0.0f};  // point and spot lights
-    glm::vec3 towardsWorld{0.0f};   // directional: unit direction towards the light
+    ShadowSetup shadow;  // towards the world position (point, spot) or along the unit direction to the light
     bool shadows = false;
 };
 

@@ -53,7 +53,7 @@ namespace lanes_baseline {
 
 namespace {
 
-#define CELRAY_KERNEL_TABLE(ns, label) LaneKernels{label, ns::unproject, ns::shade, ns::color, ns::accumulate, ns::hitMask, ns::storePixels, ns::fillPixels, ns::shadowRays}
+#define CELRAY_KERNEL_TABLE(ns, label) LaneKernels{label, ns::unproject, ns::shade, ns::color, ns::accumulate, ns::hitMask, ns::storePixels, ns::fillPixels, ns::shadowRays, ns::fillShadowRays, ns::fillWeights, ns::addFill}
 
 std::vector<const LaneKernels*> detectVariants() {
     std::vector<const LaneKernels*> variants;

@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include "toon/shading/fill_light.hpp"
 #include "tracer/embree/packet_shading.hpp"
 #include "tracer/embree/primary_rays.hpp"
 
@@ -22,6 +23,7 @@ struct ShadowSetup {
     glm::vec3 lightWorld{0.0f};
     glm::vec3 fixedDirection{0.0f};  // world direction to the light when it does not depend on the point
     bool towardsPoint = false;       // segments to a point light rather than rays to infinity
+    // (A fill light's rays go towards lightWorld, or along fixedDirection; viewToWorld unread.)
     float epsilon = 0.0f;            // offset along the geometric normal
 };
 
@@ -54,6 +56,13 @@ struct LaneKernels {
     // Returns the number of shadow rays; need[lane] is -1 where one was set up.
     int (*shadowRays)(const ShadowSetup& setup, const PacketSurface& surface, const int* hit, const RTCHit16& hits,
                       RTCRay16& ray, int* need);
+    // A fill light's rays for the lanes where need[lane] is set, by the key light's offset rule.
+    int (*fillShadowRays)(const ShadowSetup& setup, const PacketSurface& surface, const int* need, const RTCHit16& hits,
+                          RTCRay16& ray);
+    // weight[lane] = the fill light's step * cone (fill_light.hpp) where on[lane] is set, else 0.
+    void (*fillWeights)(const FillLightView& light, float bandThreshold, const PacketSurface& surface, const int* on, float* weight);
+    // colour += diffuse * radiance * weight in the lanes of positive weight.
+    void (*addFill)(const FillLightView& light, const PacketSurface& surface, const float* weight, PacketColor& color);
 };
 
 // Orders this thread's streaming stores before whatever it does next (a TBB task's end).

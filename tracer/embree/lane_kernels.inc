@@ -255,48 +255,38 @@ void fillPixels(const glm::vec4& value, glm::vec4* const* rows, int first, int c
 
 #undef CELRAY_SHUFFLE
 
-// Shadow rays for the lanes whose look a blocked light would change: hit, lit and not on the
-// line. Each starts at the hit point offset along the geometric normal, to the side the light is
-// on, by an amount that scales with the scene so it stays above float rounding of the hit point.
-int shadowRays(const ShadowSetup& setup, const PacketSurface& s, const int* hit, const RTCHit16& h, RTCRay16& ray,
-               int* need) {
-    const Int wanted = (load(hit) != 0) & (load(s.silhouette) == 0) & (load(s.intensity) > 0.0f);
-    if (!anyLane(wanted)) return 0;
+// The one offset rule of every shadow ray, the key light's and the fill lights': the hit point
+// moved by epsilon along the unit geometric normal, to the side the ray leaves towards, an amount
+// that scales with the scene so it stays above float rounding of the hit point. Embree's Ng is
+// cross(e1, e0), unnormalised: its squared length overflows float for edges above about 4e9 (and
+// underflows below about 1e-10), which left the offset zero and the ground shadowing itself. Such
+// lanes are scaled by their largest component first; others keep the exact expression they always
+// had (the goldens' shadows depend on it); a zero Ng (no triangle has one) offsets along +z.
+CELRAY_LANE Vec3Lanes shadowOrigin(Int wanted, const RTCHit16& h, Float wx, Float wy, Float wz, const Vec3Lanes& d, float epsilon) {
     const Float zero = splat(0.0f), one = splat(1.0f);
-    const Float inf = splat(std::numeric_limits<float>::infinity());
-    const Float wx = load(s.worldX), wy = load(s.worldY), wz = load(s.worldZ);
-    Vec3Lanes d{splat(setup.fixedDirection.x), splat(setup.fixedDirection.y), splat(setup.fixedDirection.z)};
-    Float tfar = inf;
-    if (setup.towardsPoint) {
-        // normalize(viewToWorld * toLightView), mat3 * vec3 as glm evaluates it.
-        const glm::mat3& M = setup.viewToWorld;
-        const Float lx = load(s.lightX), ly = load(s.lightY), lz = load(s.lightZ);
-        d = glmNormalize(M[0][0] * lx + M[1][0] * ly + M[2][0] * lz, M[0][1] * lx + M[1][1] * ly + M[2][1] * lz,
-                         M[0][2] * lx + M[1][2] * ly + M[2][2] * lz);
-        // A segment to the light, length(light - P) shortened a little: occluders beyond the light
-        // cast no shadow.
-        const glm::vec3 L = setup.lightWorld;
-        const Float ex = L.x - wx, ey = L.y - wy, ez = L.z - wz;
-        tfar = sqrtLanes(ex * ex + ey * ey + ez * ez) * (1.0f - 1e-4f);
-    }
-    // Embree's Ng is cross(e1, e0), unnormalised: its squared length overflows float for edges
-    // above about 4e9 (and underflows below about 1e-10), which left the offset zero and the ground
-    // shadowing itself. Such lanes are scaled by their largest component first; others keep the
-    // exact expression they always had.
     Float gx = select(wanted, load(h.Ng_x), zero), gy = select(wanted, load(h.Ng_y), zero), gz = select(wanted, load(h.Ng_z), one);
     const Float ax = select(gx < 0.0f, -gx, gx), ay = select(gy < 0.0f, -gy, gy), az = select(gz < 0.0f, -gz, gz);
     const Float largest = select(ax > ay, select(ax > az, ax, az), select(ay > az, ay, az));
-    const Int rescale = (largest > 0x1p40f) | (largest < 0x1p-40f);
+    const Int flat = largest == 0.0f;
+    gz = select(flat, one, gz);
+    const Int rescale = (largest > 0x1p40f) | ((largest < 0x1p-40f) & ~flat);
     if (anyLane(rescale & wanted)) {
-        const Float scale = select(rescale & (largest > 0.0f), one / largest, one);
+        const Float scale = select(rescale, one / largest, one);
         gx = gx * scale, gy = gy * scale, gz = gz * scale;
     }
     const Vec3Lanes n = glmNormalize(gx, gy, gz);
     const Float side = select(n.x * d.x + n.y * d.y + n.z * d.z >= 0.0f, one, -one);
-    const Float offset = side * setup.epsilon;
-    store(ray.org_x, select(wanted, wx + n.x * offset, zero));
-    store(ray.org_y, select(wanted, wy + n.y * offset, zero));
-    store(ray.org_z, select(wanted, wz + n.z * offset, zero));
+    const Float offset = side * epsilon;
+    return {wx + n.x * offset, wy + n.y * offset, wz + n.z * offset};
+}
+
+// The rays of the lanes in `wanted` from origin o along d up to tfar; the other lanes inactive.
+CELRAY_LANE int storeShadowRays(Int wanted, const Vec3Lanes& o, const Vec3Lanes& d, Float tfar, RTCRay16& ray, int* need) {
+    const Float zero = splat(0.0f), one = splat(1.0f);
+    const Float inf = splat(std::numeric_limits<float>::infinity());
+    store(ray.org_x, select(wanted, o.x, zero));
+    store(ray.org_y, select(wanted, o.y, zero));
+    store(ray.org_z, select(wanted, o.z, zero));
     store(ray.dir_x, select(wanted, d.x, zero));
     store(ray.dir_y, select(wanted, d.y, zero));
     store(ray.dir_z, select(wanted, d.z, one));
@@ -312,6 +302,66 @@ int shadowRays(const ShadowSetup& setup, const PacketSurface& s, const int* hit,
         active += wanted[lane] != 0;
     }
     return active;
+}
+
+// Shadow rays for the lanes whose look a blocked light would change: hit, lit and not on the line.
+int shadowRays(const ShadowSetup& setup, const PacketSurface& s, const int* hit, const RTCHit16& h, RTCRay16& ray,
+               int* need) {
+    const Int wanted = (load(hit) != 0) & (load(s.silhouette) == 0) & (load(s.intensity) > 0.0f);
+    if (!anyLane(wanted)) return 0;
+    const Float wx = load(s.worldX), wy = load(s.worldY), wz = load(s.worldZ);
+    Vec3Lanes d{splat(setup.fixedDirection.x), splat(setup.fixedDirection.y), splat(setup.fixedDirection.z)};
+    Float tfar = splat(std::numeric_limits<float>::infinity());
+    if (setup.towardsPoint) {
+        // normalize(viewToWorld * toLightView), mat3 * vec3 as glm evaluates it.
+        const glm::mat3& M = setup.viewToWorld;
+        const Float lx = load(s.lightX), ly = load(s.lightY), lz = load(s.lightZ);
+        d = glmNormalize(M[0][0] * lx + M[1][0] * ly + M[2][0] * lz, M[0][1] * lx + M[1][1] * ly + M[2][1] * lz,
+                         M[0][2] * lx + M[1][2] * ly + M[2][2] * lz);
+        // A segment to the light, length(light - P) shortened a little: occluders beyond the light
+        // cast no shadow.
+        const glm::vec3 L = setup.lightWorld;
+        const Float ex = L.x - wx, ey = L.y - wy, ez = L.z - wz;
+        tfar = sqrtLanes(ex * ex + ey * ey + ez * ez) * (1.0f - 1e-4f);
+    }
+    return storeShadowRays(wanted, shadowOrigin(wanted, h, wx, wy, wz, d, setup.epsilon), d, tfar, ray, need);
+}
+
+// A fill light's shadow rays for the lanes in need: towards its world position (a segment, as the
+// key light's) or along its fixed direction.
+int fillShadowRays(const ShadowSetup& setup, const PacketSurface& s, const int* need, const RTCHit16& h, RTCRay16& ray) {
+    const Int wanted = load(need) != 0;
+    const Float wx = load(s.worldX), wy = load(s.worldY), wz = load(s.worldZ);
+    Vec3Lanes d{splat(setup.fixedDirection.x), splat(setup.fixedDirection.y), splat(setup.fixedDirection.z)};
+    Float tfar = splat(std::numeric_limits<float>::infinity());
+    if (setup.towardsPoint) {
+        const glm::vec3 L = setup.lightWorld;
+        const Float ex = L.x - wx, ey = L.y - wy, ez = L.z - wz;
+        const Float length = sqrtLanes(ex * ex + ey * ey + ez * ez);
+        const Int away = length > 0.0f;
+        const Float safe = select(away, length, splat(1.0f));
+        d = {select(away, ex / safe, splat(0.0f)), select(away, ey / safe, splat(0.0f)), select(away, ez / safe, splat(1.0f))};
+        tfar = length * (1.0f - 1e-4f);
+    }
+    alignas(64) int unused[kShadeLanes];
+    return storeShadowRays(wanted, shadowOrigin(wanted, h, wx, wy, wz, d, setup.epsilon), d, tfar, ray, unused);
+}
+
+// weight = a fill light's step * cone (shade_point.inc's fillWeight) in the lanes `on`, else 0.
+void fillWeights(const FillLightView& light, float bandThreshold, const PacketSurface& s, const int* on, float* weight) {
+    const Float w = fillWeight(light, load(s.normalX), load(s.normalY), load(s.normalZ), load(s.viewX), load(s.viewY), load(s.viewZ),
+                               bandThreshold);
+    store(weight, select(load(on) != 0, w, splat(0.0f)));
+}
+
+// colour += diffuse * radiance * weight where the weight is positive (fill_light.hpp's term).
+void addFill(const FillLightView& light, const PacketSurface& s, const float* weight, PacketColor& out) {
+    const Float w = load(weight);
+    const Int adds = w > 0.0f;
+    const Float r = load(out.r), g = load(out.g), b = load(out.b);
+    store(out.r, select(adds, r + load(s.diffuseR) * light.radiance.r * w, r));
+    store(out.g, select(adds, g + load(s.diffuseG) * light.radiance.g * w, g));
+    store(out.b, select(adds, b + load(s.diffuseB) * light.radiance.b * w, b));
 }
 
 #undef CELRAY_LANE
