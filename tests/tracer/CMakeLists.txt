@@ -13,6 +13,8 @@ celray_test(instancing_test SOURCES instancing_test.cpp)
 celray_test(output_filters_test SOURCES output_filters_test.cpp)
 # Lights beyond the key light: analytic steps, cones, shadows, thread-count identity (issue 12).
 celray_test(fill_lights_test SOURCES fill_lights_test.cpp)
+celray_test(fill_light_lanes_test SOURCES fill_light_lanes_test.cpp)
+target_compile_options(fill_light_lanes_test PRIVATE -ffp-contract=off)
 # The general toon model on an analytic sphere, and its thread-count determinism.
 celray_test(toon_model_images_test SOURCES toon_model_images_test.cpp)
 # The render passes (--aov): channels, agreement with the colour image, ids, Cryptomatte.

@@ -1,7 +1,8 @@
 #pragma once
 // The term one fill light (any light of the scene's "lights" but the key) adds to a point's colour,
-// after the key light's toon colour. One scalar rule that the tracer calls per lane and the GLSL
-// (toon_preset.frag, textured.frag) mirrors statement for statement:
+// after the key light's toon colour. One rule, written once in shade_point.inc (fillWeight) for
+// the scalar reference and the tracer's lanes alike, that the GLSL (toon_preset.frag,
+// textured.frag) mirrors statement for statement:
 //
 //   L      = normalize(position - P)                        point and spot lights
 //          = -direction                                     directional lights

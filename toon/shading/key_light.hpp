@@ -7,9 +7,10 @@
 //
 // L is the key light's direction under the preset's lighting mode (toon_shading.hpp); T, as for a
 // fill light (fill_light.hpp), is always normalize(position - P), the real way to the spot from the
-// point, so a spot key lights its cone in the seed's lighting mode too. One scalar rule that the
-// tracer applies per lane and the GLSL (toon_preset.frag, textured.frag, toon_model.frag,
-// probe.frag: keyLightIntensity) mirrors statement for statement. A key of intensity 1 without a
+// point, so a spot key lights its cone in the seed's lighting mode too. One rule, written once in
+// shade_point.inc (keyLightScaled) for the scalar reference and the tracer's lanes alike, that the
+// GLSL (toon_preset.frag, textured.frag, toon_model.frag, probe.frag: keyLightIntensity) mirrors
+// statement for statement. A key of intensity 1 without a
 // cone is the seed's light: `scales` is false and I is max(0, N.L) untouched, no work added.
 #include <glm/glm.hpp>
 
