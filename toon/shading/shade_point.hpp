@@ -2,7 +2,9 @@
 // The scalar instantiation of the one shading source (shade_point.inc): F = float, M = bool. This
 // is the reference every other path is held to: shadeToon, toonModelColor, keyLightIntensity and
 // fillLightWeight are these templates, and the tracer's lane kernels compile the same templates
-// for their lane vectors.
+// for their lane vectors. Included by celray_shading's own sources only, which are compiled with
+// the tracer's floating-point flags (CMakeLists.txt): an inline instantiation elsewhere could round
+// differently.
 #include <cmath>
 #include <cstddef>
 

@@ -14,7 +14,6 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 FillLighting makeFillLighting(const Scene& scene, const glm::mat4& view, float epsilon, bool sceneShadows, bool instances) {
     FillLighting out;
     out.bandThreshold = scene.toon.bandThreshold;
-    out.epsilon = epsilon;
     out.instances = instances;
     for (const FillLight& l : scene.fillLights) {
         FillLightSetup setup;
@@ -22,7 +21,7 @@ FillLighting makeFillLighting(const Scene& scene, const glm::mat4& view, float e
         setup.shadow.towardsPoint = l.type != LightType::Directional;
         setup.shadow.lightWorld = l.position;
         setup.shadow.fixedDirection = -glm::normalize(l.direction);
-        setup.shadow.epsilon = epsilon;
+        setup.shadow.epsilon = epsilon;  // the key light's offset
         setup.shadows = l.castsShadows(sceneShadows);
         out.lights.push_back(setup);
     }

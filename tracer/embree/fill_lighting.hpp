@@ -24,7 +24,6 @@ struct FillLightSetup {
 struct FillLighting {
     std::vector<FillLightSetup> lights;  // in the scene's order: the terms are summed in it
     float bandThreshold = 0.0f;
-    float epsilon = 0.0f;  // shadow-ray offset along the geometric normal, as the key light's
     bool instances = false;  // occlusion lane by lane (hit_object.hpp: occludedByLane)
 };
 
