@@ -3,6 +3,7 @@ celray_test(public_api_test SOURCES public_api_test.cpp LIBS celray_compare celr
 # The lane kernels compute what the scalar shader does, bit for bit: compiled as the kernels are.
 celray_test(packet_shading_matches_scalar_test SOURCES packet_shading_matches_scalar_test.cpp)
 target_compile_options(packet_shading_matches_scalar_test PRIVATE -ffp-contract=off)
+celray_test(packet_shading_analytic_test SOURCES packet_shading_analytic_test.cpp)
 celray_test(determinism_test SOURCES determinism_test.cpp)
 celray_test(feature_lines_test SOURCES feature_lines_test.cpp)
 # Cameras that once aborted in Embree, and the documented coordinate and camera limits (issue 15).
@@ -12,6 +13,8 @@ celray_test(instancing_test SOURCES instancing_test.cpp)
 celray_test(output_filters_test SOURCES output_filters_test.cpp)
 # Lights beyond the key light: analytic steps, cones, shadows, thread-count identity (issue 12).
 celray_test(fill_lights_test SOURCES fill_lights_test.cpp)
+celray_test(fill_light_lanes_test SOURCES fill_light_lanes_test.cpp)
+target_compile_options(fill_light_lanes_test PRIVATE -ffp-contract=off)
 # The general toon model on an analytic sphere, and its thread-count determinism.
 celray_test(toon_model_images_test SOURCES toon_model_images_test.cpp)
 # The render passes (--aov): channels, agreement with the colour image, ids, Cryptomatte.
