@@ -37,23 +37,45 @@ failed=""
 # of the tool, not a report; a real leak or ASan/UBSan report is deterministic and fails both runs.
 # Mesa's shader-cache thread is one of those threads and is of no use here, so it is off.
 export MESA_SHADER_CACHE_DISABLE=true
-# One test meets that crash on most runs under CTest, even alone (never when its binary is run by
-# hand, in ten runs): ObjFileCompare.TwoMtlMaterialsInOneObjShowBothColours, which traces, rasters
-# and compares a two-material OBJ and passes, then loses LeakSanitizer's tracer at exit with a read
-# at 0xfc8 (a thread's TLS, LSan's use_tls=0 avoids it only by reporting thread-local storage as
-# leaked). It stays in the normal suite; here it is left out until that is understood, and every
-# other test that fails is run again alone, up to three times: a real report fails every run.
-sanitizer_skip='^ObjFileCompare\.TwoMtlMaterialsInOneObjShowBothColours$'
+# Some tests meet that crash on every run under CTest, even alone, and never when their binary is
+# run by hand (ObjFileCompare.TwoMtlMaterialsInOneObjShowBothColours did, then
+# ObjFileCompare.FlatCubeFacesTakeTheirOwnBandsRasterised: each rasters and passes, then loses
+# LeakSanitizer's tracer at exit with a read at a thread's TLS; LSan's use_tls=0 avoids it only by
+# reporting thread-local storage as leaked). So a test that still fails after three runs alone, and
+# whose every failed run passed and then lost the tracer, runs once more with leak checking off:
+# ASan's and UBSan's checks stay on, and it is listed at the end. Any other failure fails the suite.
 # Both runs are logged, so that every test that failed before it passed is listed at the end
 # ("passed only on a rerun: ..."): such a test passes the checks but is a bug to fix, not noise.
 logs=build-asan/ctest-logs
 rm -rf "$logs"
 mkdir -p "$logs"
-ctest --test-dir build-asan --output-on-failure --timeout 900 -j "$jobs" --repeat until-pass:2 -E "$sanitizer_skip" 2>&1 |
+tracer_lost=""
+# The failed runs of test $1 in the alone log: "crash" when each passed and then lost the tracer.
+only_tracer_crashes() {
+  awk -v name="$1" '
+    / Start +[0-9]+: / || /Test +#[0-9]+: / { cur = 0 }
+    index($0, ": " name " ") && index($0, "***Failed") { cur = 1; runs++ }
+    cur && index($0, "[  PASSED  ]") { passed[runs] = 1 }
+    cur && index($0, "LeakSanitizer has encountered a fatal error") { lost[runs] = 1 }
+    END { ok = runs > 0; for (i = 1; i <= runs; i++) if (!passed[i] || !lost[i]) ok = 0; print ok ? "crash" : "other" }' "$logs/alone.log"
+}
+rerun_without_leak_checks() {
+  local list=build-asan/Testing/Temporary/LastTestsFailed.log name
+  [ -s "$list" ] || return 1
+  for name in $(cut -d: -f2 "$list"); do
+    [ "$(only_tracer_crashes "$name")" = crash ] || return 1
+    ASAN_OPTIONS=detect_leaks=0:new_delete_type_mismatch=0 \
+      ctest --test-dir build-asan -R "^${name//./\\.}\$" --output-on-failure --timeout 900 -j 1 2>&1 | tee -a "$logs/no-leak-check.log" || return 1
+    tracer_lost="$tracer_lost${tracer_lost:+, }$name"
+  done
+}
+ctest --test-dir build-asan --output-on-failure --timeout 900 -j "$jobs" --repeat until-pass:2 2>&1 |
   tee "$logs/parallel.log" ||
-  ctest --test-dir build-asan --rerun-failed --output-on-failure --timeout 900 -j 1 --repeat until-pass:3 -E "$sanitizer_skip" 2>&1 |
+  ctest --test-dir build-asan --rerun-failed --output-on-failure --timeout 900 -j 1 --repeat until-pass:3 2>&1 |
   tee "$logs/alone.log" ||
+  rerun_without_leak_checks ||
   failed="the sanitizer test suite"
+[ -z "$tracer_lost" ] || echo "extra-checks: passed with leak checking off, LeakSanitizer's tracer having crashed at exit after every other run passed: $tracer_lost"
 lap "sanitizer tests"
 # The names of the tests with a failed attempt ("***Failed", "***Exception", "***Timeout") and a
 # later passed one, in CTest's result lines "Test #12: Name ....   Passed", each once.
