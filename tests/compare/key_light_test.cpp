@@ -12,7 +12,7 @@
 #include "toon/raster/raster_renderer.hpp"
 #include "toon/shading/fill_light.hpp"
 #include "toon/shading/toon_shading.hpp"
-#include "tracer/embree/ray_camera.hpp"
+#include "tracer/embree/kernel/ray_camera.hpp"
 #include <celray/compare.hpp>
 #include <celray/procedural_meshes.hpp>
 #include <celray/scene_file.hpp>

@@ -13,7 +13,7 @@
 
 #include <celray/error.hpp>
 #include <celray/mesh_loader.hpp>
-#include "toon/mesh/gltf_content.hpp"
+#include "toon/mesh/gltf/gltf_content.hpp"
 
 namespace {
 

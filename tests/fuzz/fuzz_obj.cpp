@@ -17,8 +17,8 @@
 
 #include <celray/error.hpp>
 #include <celray/mesh_loader.hpp>
-#include "toon/mesh/obj_materials.hpp"
-#include "toon/mesh/obj_parse.hpp"
+#include "toon/mesh/obj/obj_materials.hpp"
+#include "toon/mesh/obj/obj_parse.hpp"
 
 namespace {
 

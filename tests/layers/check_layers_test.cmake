@@ -14,21 +14,21 @@ write(toon/mesh/up.cpp "#include \"tracer/embree/renderer.hpp\"")
 write(toon/mesh/sideways.cpp "#include \"toon/scene/framing.hpp\"")
 write(toon/scene/tracer_public.cpp "#include <celray/trace.hpp>")
 write(toon/image/embree.cpp "#include <embree3/rtcore.h>")
-write(toon/include/celray/leak.hpp "#include \"toon/mesh/mesh_file_walk.hpp\"")
+write(toon/include/celray/leak.hpp "#include \"toon/mesh/openmesh/mesh_file_walk.hpp\"")
 write(tracer/include/celray/gl.hpp "#include <GL/glcorearb.h>")
 write(toon/image/oiio_module.cpp "#include <OpenImageIO/imageio.h>")
 write(toon/image/version.cpp "#include <OpenImageIO/oiioversion.h>")
 write(toon/image/image_file.cpp "#include <OpenImageIO/imageio.h>")
-write(examples/private.cpp "#include \"tracer/embree/embree_impl.hpp\"")
+write(examples/private.cpp "#include \"tracer/embree/bvh/embree_impl.hpp\"")
 execute_process(COMMAND ${CMAKE_COMMAND} -DROOT=${WORK} -P ${CHECK} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
 set(expected
     "toon/mesh/up.cpp: includes \"tracer/embree/renderer.hpp\": toon/ never includes tracer/"
     "toon/mesh/sideways.cpp: includes \"toon/scene/framing.hpp\": toon/mesh may include only toon/base"
     "toon/scene/tracer_public.cpp: includes <celray/trace.hpp>: toon/ sees only the public headers"
     "toon/image/embree.cpp: includes <embree3/rtcore.h>: embree3 headers belong to tracer/embree only"
-    "toon/include/celray/leak.hpp: includes \"toon/mesh/mesh_file_walk.hpp\": a public header includes only public headers"
+    "toon/include/celray/leak.hpp: includes \"toon/mesh/openmesh/mesh_file_walk.hpp\": a public header includes only public headers"
     "tracer/include/celray/gl.hpp: includes <GL/glcorearb.h>: the public API shows only"
-    "examples/private.cpp: includes \"tracer/embree/embree_impl.hpp\": examples use only the public headers"
+    "examples/private.cpp: includes \"tracer/embree/bvh/embree_impl.hpp\": examples use only the public headers"
     "toon/image/image_file.cpp: includes <OpenImageIO/imageio.h>: OpenImageIO is the image module's"
     "layers: 8 include(s) cross a layer the wrong way")
 if(rc EQUAL 0)

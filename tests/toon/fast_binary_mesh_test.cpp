@@ -15,7 +15,7 @@
 #include "tests/support/test_support.hpp"
 #include <celray/error.hpp>
 #include <celray/mesh_loader.hpp>
-#include "toon/mesh/fast_binary_mesh.hpp"
+#include "toon/mesh/binary/fast_binary_mesh.hpp"
 
 using namespace celray;
 using namespace celray::testing;

@@ -11,7 +11,7 @@
 #include <celray/error.hpp>
 #include <celray/mesh_loader.hpp>
 #include <celray/procedural_meshes.hpp>
-#include "toon/mesh/vertex_normals.hpp"
+#include "toon/mesh/repair/vertex_normals.hpp"
 
 using namespace celray;
 using namespace celray::testing;

@@ -7,8 +7,8 @@
 #include <tiny_obj_loader.h>
 
 #include "tests/support/test_support.hpp"
-#include "toon/mesh/mtl_pieces.hpp"
-#include "toon/mesh/obj_materials.hpp"
+#include "toon/mesh/obj/mtl_pieces.hpp"
+#include "toon/mesh/obj/obj_materials.hpp"
 #include <celray/mesh_loader.hpp>
 
 using namespace celray;

@@ -10,7 +10,7 @@
 #include <tbb/task_arena.h>
 
 #include "tests/support/test_support.hpp"
-#include "toon/mesh/obj_parse.hpp"
+#include "toon/mesh/obj/obj_parse.hpp"
 #include <celray/error.hpp>
 #include <celray/mesh_loader.hpp>
 

@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/test_support.hpp"
-#include "toon/mesh/vertex_normals.hpp"
+#include "toon/mesh/repair/vertex_normals.hpp"
 #include <celray/mesh_loader.hpp>
 
 using namespace celray;

@@ -14,9 +14,9 @@
 #include "tests/support/test_support.hpp"
 #include <celray/mesh_loader.hpp>
 #include <celray/procedural_meshes.hpp>
-#include "toon/mesh/edge_buckets.hpp"
-#include "toon/mesh/mesh_topology.hpp"
-#include "toon/mesh/vertex_normals.hpp"
+#include "toon/mesh/repair/edge_buckets.hpp"
+#include "toon/mesh/repair/mesh_topology.hpp"
+#include "toon/mesh/repair/vertex_normals.hpp"
 
 using namespace celray;
 using namespace celray::testing;

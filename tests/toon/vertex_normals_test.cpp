@@ -9,9 +9,9 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
-#include "toon/mesh/mesh_topology.hpp"
+#include "toon/mesh/repair/mesh_topology.hpp"
 #include <celray/procedural_meshes.hpp>
-#include "toon/mesh/vertex_normals.hpp"
+#include "toon/mesh/repair/vertex_normals.hpp"
 
 using namespace celray;
 

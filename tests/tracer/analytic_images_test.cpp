@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/test_support.hpp"
-#include "tracer/embree/ray_camera.hpp"
+#include "tracer/embree/kernel/ray_camera.hpp"
 #include <celray/procedural_meshes.hpp>
 
 using namespace celray;

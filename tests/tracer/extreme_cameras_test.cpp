@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/test_support.hpp"
-#include "tracer/embree/ray_camera.hpp"
+#include "tracer/embree/kernel/ray_camera.hpp"
 #include <celray/error.hpp>
 #include <celray/procedural_meshes.hpp>
 #include <celray/scene_validation.hpp>

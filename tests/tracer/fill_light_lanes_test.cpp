@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "toon/shading/fill_light.hpp"
-#include "tracer/embree/lane_kernels.hpp"
+#include "tracer/embree/kernel/lane_kernels.hpp"
 
 using namespace celray;
 

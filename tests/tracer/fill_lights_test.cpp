@@ -8,7 +8,7 @@
 
 #include "tests/support/test_support.hpp"
 #include "toon/shading/fill_light.hpp"
-#include "tracer/embree/ray_camera.hpp"
+#include "tracer/embree/kernel/ray_camera.hpp"
 #include <celray/procedural_meshes.hpp>
 
 using namespace celray;

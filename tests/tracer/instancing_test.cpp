@@ -1,4 +1,4 @@
-// Instancing (tracer/embree/geometry_plan.hpp): objects sharing a mesh traced as instances of one
+// Instancing (tracer/embree/bvh/geometry_plan.hpp): objects sharing a mesh traced as instances of one
 // BVH give the image baking them gives, take memory that grows with the meshes rather than with
 // the objects, and a scene too big for the memory limit is refused before anything is built.
 #include <cmath>

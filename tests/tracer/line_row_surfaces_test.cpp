@@ -1,4 +1,4 @@
-// The feature-line pass's quick test (tracer/embree/line_row_surfaces.hpp) against its exact one
+// The feature-line pass's quick test (tracer/embree/lines/line_row_surfaces.hpp) against its exact one
 // (LineFeatures::fromHit and classify) on every pair of neighbouring pixel centres that see two
 // triangles of one object: it never rules out a pair the exact test finds a line between, even
 // with thresholds chosen to put many pairs near them, and on a finely tessellated sphere it rules
@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "tests/tracer/line_scenes.hpp"
-#include "tracer/embree/embree_impl.hpp"
-#include "tracer/embree/line_features.hpp"
-#include "tracer/embree/line_row_surfaces.hpp"
+#include "tracer/embree/bvh/embree_impl.hpp"
+#include "tracer/embree/lines/line_features.hpp"
+#include "tracer/embree/lines/line_row_surfaces.hpp"
 
 using namespace celray;
 using namespace celray::testing;

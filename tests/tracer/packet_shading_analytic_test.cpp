@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tracer/embree/packet_shading.hpp"
+#include "tracer/embree/kernel/packet_shading.hpp"
 
 using namespace celray;
 

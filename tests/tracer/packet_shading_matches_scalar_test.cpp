@@ -8,9 +8,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "toon/shading/toon_shading.hpp"
-#include "tracer/embree/packet_shading.hpp"
-#include "tracer/embree/primary_rays.hpp"
-#include "tracer/embree/ray_camera.hpp"
+#include "tracer/embree/kernel/packet_shading.hpp"
+#include "tracer/embree/kernel/primary_rays.hpp"
+#include "tracer/embree/kernel/ray_camera.hpp"
 
 using namespace celray;
 

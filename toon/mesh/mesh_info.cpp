@@ -8,9 +8,9 @@
 #include <tbb/parallel_for.h>
 
 #include <celray/error.hpp>
-#include "toon/mesh/edge_buckets.hpp"
-#include "toon/mesh/mesh_topology.hpp"
-#include "toon/mesh/vertex_weld.hpp"
+#include "toon/mesh/repair/edge_buckets.hpp"
+#include "toon/mesh/repair/mesh_topology.hpp"
+#include "toon/mesh/repair/vertex_weld.hpp"
 
 // Every edge is classified from an edge map of celray's own (edge_buckets.hpp) rather than from
 // OpenMesh's half-edge mesh: OpenMesh's add_face refuses a face on an edge that already has two

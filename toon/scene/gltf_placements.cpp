@@ -4,7 +4,7 @@
 #include <utility>
 
 #include <celray/error.hpp>
-#include "toon/mesh/mesh_finish.hpp"
+#include "toon/mesh/repair/mesh_finish.hpp"
 
 namespace celray {
 

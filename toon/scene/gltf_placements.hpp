@@ -9,7 +9,7 @@
 #include <glm/glm.hpp>
 
 #include <celray/mesh_loader.hpp>
-#include "toon/mesh/gltf_content.hpp"
+#include "toon/mesh/gltf/gltf_content.hpp"
 
 namespace celray {
 

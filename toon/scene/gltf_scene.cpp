@@ -6,7 +6,7 @@
 #include <celray/error.hpp>
 #include <celray/framing.hpp>
 #include "toon/base/timing.hpp"
-#include "toon/mesh/gltf_content.hpp"
+#include "toon/mesh/gltf/gltf_content.hpp"
 #include "toon/scene/gltf_placements.hpp"
 
 namespace celray {

@@ -13,10 +13,10 @@
 #include "tracer/bench/process_memory.hpp"
 #include "tracer/embree/renderer.hpp"
 #include "tracer/embree/worker_count.hpp"
-#include "toon/mesh/mesh_topology.hpp"
+#include "toon/mesh/repair/mesh_topology.hpp"
 #include <celray/scene_file.hpp>
 #include <celray/scene_validation.hpp>
-#include "toon/mesh/vertex_normals.hpp"
+#include "toon/mesh/repair/vertex_normals.hpp"
 #include "toon/base/timing.hpp"
 
 namespace celray::bench {

@@ -5,8 +5,8 @@
 #include <celray/version.hpp>
 #include "toon/image/image_library_version.hpp"
 #include "toon/image/png_bytes.hpp"
-#include "toon/mesh/mesh_library_version.hpp"
-#include "tracer/embree/embree_version.hpp"
+#include "toon/mesh/openmesh/mesh_library_version.hpp"
+#include "tracer/embree/bvh/embree_version.hpp"
 
 namespace celray::cli {
 

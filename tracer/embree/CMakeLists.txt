@@ -2,26 +2,26 @@
 # shade Embree's ray packets, the tile scheduler, the bare-traversal reference the bench measures
 # against. Embree appears in this folder only.
 celray_library(celray_embree
-    trace_scene.cpp
-    geometry_plan.cpp
-    render_memory.cpp
-    hit_object.cpp
-    ray_camera.cpp
-    primary_rays.cpp
-    packet_shading.cpp
-    lane_kernels.cpp
-    tile_kernel.cpp
-    pixel_filter.cpp
-    fill_lighting.cpp
+    bvh/trace_scene.cpp
+    bvh/geometry_plan.cpp
+    bvh/render_memory.cpp
+    bvh/hit_object.cpp
+    kernel/ray_camera.cpp
+    kernel/primary_rays.cpp
+    kernel/packet_shading.cpp
+    kernel/lane_kernels.cpp
+    kernel/tile_kernel.cpp
+    kernel/pixel_filter.cpp
+    kernel/fill_lighting.cpp
     renderer.cpp
-    aov_render.cpp
+    passes/aov_render.cpp
     primary_traversal.cpp
     view_check.cpp
-    line_features.cpp
-    line_row_surfaces.cpp
-    feature_lines.cpp
-    texture_shading.cpp
-    embree_version.cpp)
+    lines/line_features.cpp
+    lines/line_row_surfaces.cpp
+    lines/feature_lines.cpp
+    kernel/texture_shading.cpp
+    bvh/embree_version.cpp)
 target_link_libraries(celray_embree
     PUBLIC celray_scene celray_image celray_shading glm::glm TBB::tbb
     PRIVATE embree)

@@ -9,10 +9,10 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include "tracer/embree/embree_impl.hpp"
-#include "tracer/embree/lane_kernels.hpp"
-#include "tracer/embree/primary_rays.hpp"
-#include "tracer/embree/tile_kernel.hpp"
+#include "tracer/embree/bvh/embree_impl.hpp"
+#include "tracer/embree/kernel/lane_kernels.hpp"
+#include "tracer/embree/kernel/primary_rays.hpp"
+#include "tracer/embree/kernel/tile_kernel.hpp"
 #include "tracer/embree/worker_count.hpp"
 #include "toon/base/timing.hpp"
 

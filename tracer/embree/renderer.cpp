@@ -14,10 +14,10 @@
 
 #include <celray/error.hpp>
 #include <celray/scene_validation.hpp>
-#include "tracer/embree/feature_lines.hpp"
-#include "tracer/embree/render_memory.hpp"
+#include "tracer/embree/lines/feature_lines.hpp"
+#include "tracer/embree/bvh/render_memory.hpp"
 #include "toon/base/fresh_memory.hpp"
-#include "tracer/embree/tile_kernel.hpp"
+#include "tracer/embree/kernel/tile_kernel.hpp"
 #include "tracer/embree/worker_count.hpp"
 #include "toon/base/timing.hpp"
 

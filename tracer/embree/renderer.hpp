@@ -4,7 +4,7 @@
 #include <celray/scene.hpp>
 #include <celray/trace.hpp>
 #include "toon/image/framebuffer.hpp"
-#include "tracer/embree/aov_samples.hpp"
+#include "tracer/embree/passes/aov_samples.hpp"
 
 namespace celray {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tracer/embree/embree_impl.hpp"
-#include "tracer/embree/ray_camera.hpp"
+#include "tracer/embree/bvh/embree_impl.hpp"
+#include "tracer/embree/kernel/ray_camera.hpp"
 
 namespace celray {
 

@@ -2,7 +2,7 @@
 // Feature lines: outlines, creases, depth and material boundaries drawn at a chosen width in
 // pixels of the output image, whatever the distance, resolution or curvature. The scene's "lines"
 // block sets the defaults; an object's own block overrides any of them (scene_file.hpp). The
-// tracer finds the lines from rays (tracer/embree/feature_lines.hpp); the raster back end has none.
+// tracer finds the lines from rays (tracer/embree/lines/feature_lines.hpp); the raster back end has none.
 #include <cstdint>
 #include <string>
 

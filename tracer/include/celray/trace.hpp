@@ -73,7 +73,7 @@ public:
     struct Impl;
 
 private:
-    friend struct TraceSceneAccess;  // the tracer's own code (tracer/embree/embree_impl.hpp)
+    friend struct TraceSceneAccess;  // the tracer's own code (tracer/embree/bvh/embree_impl.hpp)
     std::unique_ptr<Impl> impl_;
 };
 

@@ -1,0 +1,71 @@
+#pragma once
+// Private to tracer/embree: the Embree handles behind TraceScene.
+#include <embree3/rtcore.h>
+
+#include <atomic>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include <celray/scene_validation.hpp>
+#include <celray/trace.hpp>
+#include "tracer/embree/bvh/hit_object.hpp"
+
+namespace celray {
+
+// Embree reports errors through a callback; it records the first one so the caller can turn it
+// into an exception once the Embree call has returned.
+struct EmbreeErrorSink {
+    std::mutex mutex;
+    std::string message;
+};
+
+struct ObjectShadingData {
+    glm::mat3 normalMatrix;          // mat3(transpose(inverse(view * model))), set per render
+    const glm::vec3* normals;        // object-space vertex normals
+    const glm::uvec3* triangles;
+};
+
+// Embree's memory monitor callback keeps these up to date (from its build threads).
+struct EmbreeMemory {
+    std::atomic<long long> current{0};
+    std::atomic<long long> peak{0};
+};
+
+struct TraceScene::Impl {
+    Impl() = default;
+    ~Impl();  // releases the scene, then the device
+    Impl(const Impl&) = delete;
+    Impl& operator=(const Impl&) = delete;
+
+    RTCDevice device = nullptr;
+    RTCScene scene = nullptr;           // the top level: baked objects and instances
+    std::vector<RTCScene> meshScenes;   // one per instanced mesh, in the mesh's own space
+    InstanceTable instances;
+    std::size_t instanceCount = 0;
+    std::size_t estimatedBytes = 0;
+    std::size_t geometryBytes = 0;  // of estimatedBytes, what the BVH and objects take (no frame)
+    std::size_t bvhTriangles = 0;   // in the BVHs, each shared mesh once
+    MemoryLimit memoryLimit{0, ""}; // resolved when built: every render is held to it
+    EmbreeErrorSink errors;
+    EmbreeMemory memory;
+    double buildSeconds = 0.0;
+    std::size_t triangles = 0;
+    float scale = 1.0f;
+    std::vector<glm::mat4> models;
+    std::vector<const TriangleMesh*> meshes;
+
+    // Throws Error("embree: <call>: <code>: <message>") if Embree reported an error.
+    void check(const char* call);
+};
+
+// The tracer's own way in to a TraceScene's Embree handles (the public class keeps them opaque).
+struct TraceSceneAccess {
+    static const TraceScene::Impl& impl(const TraceScene& traced) { return *traced.impl_; }
+};
+
+const char* embreeErrorName(RTCError code);
+
+}  // namespace celray

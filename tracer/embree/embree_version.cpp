@@ -1,9 +1,0 @@
-#include "tracer/embree/embree_version.hpp"
-
-#include <embree3/rtcore_config.h>
-
-namespace celray {
-
-const char* embreeVersion() { return RTC_VERSION_STRING; }
-
-}  // namespace celray

@@ -1,0 +1,57 @@
+#pragma once
+// Diffuse textures in the traced image: after a packet's surface is shaded, each lane on a
+// textured material of a mesh with texture coordinates gets its diffuse colour multiplied by the
+// texture, filtered over the pixel's footprint. The footprint comes from ray differentials: the
+// rays through the next pixel to the right and the next one up meet the hit triangle's plane at
+// texture coordinates whose differences from the hit's are the derivatives OpenGL's fragment
+// shader takes across its 2x2 quad, so both back ends pick the same MIP levels. A render without
+// a textured object has no TextureShading and pays one null test per packet. Private to tracer/.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include <celray/scene.hpp>
+#include "toon/image/texture_sampler.hpp"
+#include "tracer/embree/kernel/packet_shading.hpp"
+#include "tracer/embree/kernel/ray_camera.hpp"
+
+namespace celray {
+
+class TextureShading {
+public:
+    // Null when no object has both a textured material and texture coordinates. Opens every
+    // texture (Error naming the file when one cannot be read).
+    static std::unique_ptr<TextureShading> make(const Scene& scene, const RayCamera& camera);
+
+    // Lanes of the 4x4 block at (bx, by), sub-pixel sample (sx, sy) of `samples` per side: the
+    // textured ones get diffuse *= texture and textured[lane] = 1, the others textured[lane] = 0.
+    void apply(const PacketHits& hits, int bx, int by, int sx, int sy, int samples, PacketSurface& surface,
+               int* textured) const;
+
+    // The texture coordinate and footprint of a hit at barycentrics (u, v) of `primitive` on
+    // `object`, seen by the ray through window position (wx, wy): for tests.
+    TextureFootprint footprint(std::uint32_t object, std::uint32_t primitive, float u, float v, double wx, double wy) const;
+
+    // A textured lane: the object's texture for this triangle, -1 for none.
+    int textureOf(std::uint32_t object, std::uint32_t primitive) const;
+
+    struct Object {
+        const glm::vec3* positions = nullptr;
+        const glm::vec2* texcoords = nullptr;  // null: the mesh has none, nothing is textured
+        const glm::uvec3* triangles = nullptr;
+        const std::uint32_t* slots = nullptr;  // null: every triangle uses textureOfSlot[0]
+        glm::dmat4 model{1.0};
+        std::vector<int> textureOfSlot;        // TextureSampler index, -1 none
+    };
+
+private:
+    TextureShading(const RayCamera& camera, int height) : camera_(camera), height_(height) {}
+    RayCamera camera_;
+    int height_;
+    TextureSampler sampler_;
+    std::vector<Object> objects_;
+};
+
+}  // namespace celray

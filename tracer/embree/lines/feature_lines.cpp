@@ -1,0 +1,400 @@
+#include "tracer/embree/lines/feature_lines.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+
+#include <memory>
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <celray/error.hpp>
+#include "toon/base/timing.hpp"
+#include "toon/base/fresh_memory.hpp"
+#include "tracer/embree/lines/line_features.hpp"
+#include "tracer/embree/lines/line_row_surfaces.hpp"
+
+namespace celray {
+
+namespace {
+
+// 2^-6 of the grid spacing: the crossing's error is then under 1/128 pixel at quality 1, far
+// below what the 0.25 px width target can see, for six rays per crossing.
+constexpr int kBisectionSteps = 6;
+
+struct Crossing {
+    float t = -1.0f;  // where along the grid edge, 0-1; negative: no line crosses it
+    std::uint8_t kind = kLineNone;
+    std::uint32_t owner = kNoHit;
+};
+
+// A crossing on the grid edge from point (i, j) to (i + 1, j) ("across") or to (i, j + 1) ("down").
+struct EdgeCrossing {
+    int i;
+    Crossing crossing;
+};
+using CrossingRow = std::vector<EdgeCrossing>;  // sorted by i
+
+struct Grid {
+    int width = 0, height = 0, quality = 1;
+    // The hit per grid point: the framebuffer's lineHits at quality 1, traced into `traced`
+    // otherwise.
+    const LineHit* hits = nullptr;
+    std::vector<LineHit> traced;
+    std::vector<CrossingRow> across, down;  // per grid row
+    double x(double i) const { return (i + 0.5) / quality; }  // grid coordinate -> pixel units
+    double y(double j) const { return (j + 0.5) / quality; }
+    std::size_t index(int i, int j) const { return std::size_t(j) * std::size_t(width) + std::size_t(i); }
+    std::uint32_t objectAt(std::size_t k) const { return hits[k].object; }
+    std::uint32_t primitiveAt(std::size_t k) const { return hits[k].primitive; }
+};
+
+const Crossing* find(const CrossingRow& row, int i) {
+    const auto it = std::lower_bound(row.begin(), row.end(), i, [](const EdgeCrossing& e, int v) { return e.i < v; });
+    return it != row.end() && it->i == i ? &it->crossing : nullptr;
+}
+
+class Cancelled {};
+
+void checkCancel(const RenderOptions& options) {
+    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) throw Cancelled();
+}
+
+void traceGrid(Grid& grid, const LineFeatures& features, std::atomic<std::size_t>& rays, const RenderOptions& options) {
+    const std::size_t points = std::size_t(grid.width) * std::size_t(grid.height);
+    grid.traced.resize(points);
+    tbb::parallel_for(tbb::blocked_range<int>(0, grid.height, 4), [&](const tbb::blocked_range<int>& rows) {
+        checkCancel(options);
+        for (int j = rows.begin(); j != rows.end(); ++j)
+            for (int i = 0; i < grid.width; ++i) {
+                grid.traced[grid.index(i, j)] = features.traceHit(grid.x(i), grid.y(j));
+            }
+        rays += std::size_t(rows.size()) * std::size_t(grid.width);
+    });
+    grid.hits = grid.traced.data();
+}
+
+// The grid points of one row, their surfaces computed only when an edge needs them.
+class SampleRow {
+public:
+    SampleRow(const Grid& grid, const LineFeatures& features) : grid_(grid), features_(features), samples_(std::size_t(grid.width)), ready_(std::size_t(grid.width)) {}
+    void reset(int j) {
+        j_ = j;
+        std::fill(ready_.begin(), ready_.end(), 0);
+        useRow_ = features_.camera().unprojects();
+        if (useRow_) row_ = features_.camera().row(features_.imageHeight() - grid_.y(j));
+    }
+    std::uint32_t object(int i) const { return grid_.objectAt(grid_.index(i, j_)); }
+    std::uint32_t primitive(int i) const { return grid_.primitiveAt(grid_.index(i, j_)); }
+    const LineSample& sample(int i) {
+        if (!ready_[std::size_t(i)]) {
+            samples_[std::size_t(i)] = features_.fromHit(grid_.hits[grid_.index(i, j_)], grid_.x(i), grid_.y(j_), useRow_ ? &row_ : nullptr);
+            ready_[std::size_t(i)] = 1;
+        }
+        return samples_[std::size_t(i)];
+    }
+    glm::dvec2 point(int i) const { return {grid_.x(i), grid_.y(j_)}; }
+
+private:
+    const Grid& grid_;
+    const LineFeatures& features_;
+    std::vector<LineSample> samples_;
+    std::vector<std::uint8_t> ready_;
+    RayCamera::Row row_{};
+    bool useRow_ = false;
+    int j_ = 0;
+};
+
+// The line between grid points a and b, and its crossing by bisection: the midpoint joins a's
+// side when it shows no line against a. Returns the rays traced.
+std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, SampleRow& rowB, int ib, CrossingRow& out,
+                         int edge) {
+    const std::uint32_t objectA = rowA.object(ia), objectB = rowB.object(ib);
+    LineSample idsA, idsB;  // an outline whose owner the ids alone decide needs no surfaces
+    const LineSample* a = &idsA;
+    const LineSample* b = &idsB;
+    bool surfaces = features.needsSurfaces(objectA, objectB);
+    if (surfaces) {
+        a = &rowA.sample(ia);  // references into the rows, which do not move while this runs
+        b = &rowB.sample(ib);
+    } else {
+        idsA.object = objectA, idsB.object = objectB;
+        idsA.primitive = rowA.primitive(ia), idsB.primitive = rowB.primitive(ib);
+    }
+    // Two triangles of one object whose style draws no crease, depth or material line: only
+    // an outline could lie between them, and there is none on one object.
+    if (!surfaces && objectA == objectB) return 0;
+    const LineEvent event = features.classify(*a, *b);
+    if (!event) return 0;
+    const glm::dvec2 pa = rowA.point(ia), pb = rowB.point(ib);
+    double low = 0.0, high = 1.0;
+    for (int step = 0; step < kBisectionSteps; ++step) {
+        const double mid = 0.5 * (low + high);
+        const glm::dvec2 p = pa + (pb - pa) * mid;
+        const LineSample m = features.trace(p.x, p.y);
+        if (!surfaces && features.needsSurfaces(objectA, m.object)) {
+            a = &rowA.sample(ia);  // the midpoint met a's object again: compare the surfaces
+            surfaces = true;
+        }
+        if (features.classify(*a, m))
+            high = mid;
+        else
+            low = mid;
+    }
+    out.push_back({edge, {float(0.5 * (low + high)), event.kind, event.owner}});
+    return kBisectionSteps;
+}
+
+void findCrossings(Grid& grid, const LineFeatures& features, std::atomic<std::size_t>& rays, const RenderOptions& options) {
+    grid.across.assign(std::size_t(grid.height), {});
+    grid.down.assign(std::size_t(grid.height), {});
+    // The quick test computes the rays as the exact one does from the camera's rows, so it runs
+    // where the exact test uses them, and where some object draws a line on its own surface.
+    bool quick = features.camera().unprojects();
+    if (quick) {
+        bool anySurfaceKinds = false;
+        for (std::uint32_t object = 0; object < features.objectCount(); ++object) anySurfaceKinds |= features.needsSurfaces(object, object);
+        quick = anySurfaceKinds && grid.height > 0;
+    }
+    std::unique_ptr<GridColumns> columns;
+    auto rayRow = [&](int j) { return features.camera().row(features.imageHeight() - grid.y(j)); };
+    if (quick) {
+        std::vector<double> windowX(std::size_t(grid.width));
+        for (int i = 0; i < grid.width; ++i) windowX[std::size_t(i)] = grid.x(i);
+        columns = std::make_unique<GridColumns>(rayRow(0), windowX);
+    }
+    struct RowBuffers {
+        std::unique_ptr<SampleRow> samples[2];
+        std::unique_ptr<RowSurfaces> surfaces[2];
+    };
+    tbb::enumerable_thread_specific<RowBuffers> buffers;
+    // Chunks of 16 rows: the first row of each is sampled twice (once as the last of the chunk above).
+    tbb::parallel_for(tbb::blocked_range<int>(0, grid.height, 16), [&](const tbb::blocked_range<int>& rows) {
+        checkCancel(options);
+        // Each worker keeps its two rows of samples for every chunk it runs: fresh ones per chunk
+        // would be megabytes of newly mapped pages per frame (a row of 1920 samples is 140 KiB).
+        RowBuffers& local = buffers.local();
+        if (!local.samples[0]) {
+            for (int k = 0; k < 2; ++k) {
+                local.samples[k] = std::make_unique<SampleRow>(grid, features);
+                if (quick) local.surfaces[k] = std::make_unique<RowSurfaces>(grid.width);
+            }
+        }
+        SampleRow* current = local.samples[0].get();
+        SampleRow* next = local.samples[1].get();
+        RowSurfaces* currentSurfaces = local.surfaces[0].get();
+        RowSurfaces* nextSurfaces = local.surfaces[1].get();
+        std::size_t traced = 0;
+        current->reset(rows.begin());
+        if (quick) currentSurfaces->compute(grid.hits + grid.index(0, rows.begin()), rayRow(rows.begin()), *columns, features);
+        for (int j = rows.begin(); j != rows.end(); ++j) {
+            const bool below = j + 1 < grid.height;
+            if (below) {
+                next->reset(j + 1);
+                if (quick) nextSurfaces->compute(grid.hits + grid.index(0, j + 1), rayRow(j + 1), *columns, features);
+            }
+            // Most edges join two points on one triangle (or both on the background): a tight scan
+            // of the ids skips them before any surface is looked at.
+            const LineHit* row = grid.hits + grid.index(0, j);
+            const LineHit* rowBelow = below ? row + grid.width : nullptr;
+            auto differ = [](const LineHit& a, const LineHit& b) { return a.object != b.object || a.primitive != b.primitive; };
+            for (int i = 0; i < grid.width; ++i) {
+                const bool across = i + 1 < grid.width && differ(row[i], row[i + 1]) &&
+                                    !ruledOut(features, row[i], row[i + 1], currentSurfaces, i, currentSurfaces, i + 1);
+                const bool down = below && differ(row[i], rowBelow[i]) && !ruledOut(features, row[i], rowBelow[i], currentSurfaces, i, nextSurfaces, i);
+                if (!across && !down) continue;
+                if (across) traced += findCrossing(features, *current, i, *current, i + 1, grid.across[std::size_t(j)], i);
+                if (down) traced += findCrossing(features, *current, i, *next, i, grid.down[std::size_t(j)], i);
+            }
+            std::swap(current, next);
+            std::swap(currentSurfaces, nextSurfaces);
+        }
+        rays += traced;
+    });
+}
+
+struct ContourPoint {
+    glm::dvec2 p;
+    const Crossing* crossing;
+};
+
+struct Segment {
+    glm::dvec2 a, b;
+    const Crossing* crossing;  // whose kind and owner the segment carries
+};
+
+// The contour of one grid cell from the crossings on its four edges (marching squares): two make
+// a segment, one a point (a line ending inside the cell), three or four a star to their centroid
+// (where lines meet).
+int cellSegments(const Grid& grid, int i, int j, const LineFeatures& features, Segment out[4]) {
+    ContourPoint points[4];
+    int n = 0;
+    const Crossing* top = find(grid.across[std::size_t(j)], i);
+    const Crossing* right = find(grid.down[std::size_t(j)], i + 1);
+    const Crossing* bottom = find(grid.across[std::size_t(j) + 1], i);
+    const Crossing* left = find(grid.down[std::size_t(j)], i);
+    if (top) points[n++] = {{grid.x(i + double(top->t)), grid.y(j)}, top};
+    if (right) points[n++] = {{grid.x(i + 1), grid.y(j + double(right->t))}, right};
+    if (bottom) points[n++] = {{grid.x(i + double(bottom->t)), grid.y(j + 1)}, bottom};
+    if (left) points[n++] = {{grid.x(i), grid.y(j + double(left->t))}, left};
+    if (n == 0) return 0;
+    if (n == 1) {
+        out[0] = {points[0].p, points[0].p, points[0].crossing};
+        return 1;
+    }
+    if (n == 2) {
+        const Crossing* a = points[0].crossing;
+        const Crossing* b = points[1].crossing;
+        const bool bWins = features.style(b->owner).priority > features.style(a->owner).priority;
+        out[0] = {points[0].p, points[1].p, bWins ? b : a};
+        return 1;
+    }
+    glm::dvec2 centre(0.0);
+    for (int k = 0; k < n; ++k) centre += points[k].p;
+    centre /= double(n);
+    for (int k = 0; k < n; ++k) out[k] = {points[k].p, centre, points[k].crossing};
+    return n;
+}
+
+double distanceToSegment(glm::dvec2 p, const Segment& s) {
+    const glm::dvec2 ab = s.b - s.a;
+    const double lengthSquared = glm::dot(ab, ab);
+    const double t = lengthSquared > 0.0 ? std::clamp(glm::dot(p - s.a, ab) / lengthSquared, 0.0, 1.0) : 0.0;
+    return glm::length(p - (s.a + ab * t));
+}
+
+// How much of a pixel (a box one pixel wide across the line) a band of this width covers when its
+// centre line passes at distance d from the pixel's centre: the box filter of the band, so half
+// coverage falls exactly at d = width / 2.
+double bandCoverage(double d, double width) {
+    const double half = 0.5 * width;
+    return std::max(0.0, std::min(d + 0.5, half) - std::max(d - 0.5, -half));
+}
+
+// The cells of cell row j (between grid rows j and j + 1) with a crossing on any edge.
+std::vector<int> activeCells(const Grid& grid, int j) {
+    std::vector<int> cells;
+    for (const EdgeCrossing& e : grid.across[std::size_t(j)]) cells.push_back(e.i);
+    for (const EdgeCrossing& e : grid.across[std::size_t(j) + 1]) cells.push_back(e.i);
+    for (const EdgeCrossing& e : grid.down[std::size_t(j)]) {
+        if (e.i > 0) cells.push_back(e.i - 1);
+        if (e.i + 1 < grid.width) cells.push_back(e.i);
+    }
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    return cells;
+}
+
+void drawCoverage(const Grid& grid, const LineFeatures& features, Framebuffer& fb, bool keepPlanes, bool coverAlpha,
+                  const RenderOptions& options) {
+    const int width = fb.width, height = fb.height;
+    std::vector<std::vector<int>> active(std::size_t(std::max(0, grid.height - 1)));
+    tbb::parallel_for(0, grid.height - 1, [&](int j) { active[std::size_t(j)] = activeCells(grid, j); });
+    const double reach = 0.5 * double(features.widest()) + 0.5;  // beyond it no band covers a pixel
+    const double q = grid.quality;
+    tbb::parallel_for(tbb::blocked_range<int>(0, height, 4), [&](const tbb::blocked_range<int>& rows) {
+        checkCancel(options);
+        std::vector<const Crossing*> owner(static_cast<std::size_t>(width), nullptr);
+        std::vector<float> rowStrength(static_cast<std::size_t>(width));
+        Segment segments[4];
+        for (int y = rows.begin(); y != rows.end(); ++y) {
+            const double py = y + 0.5;
+            float* strength = keepPlanes ? &fb.lineStrength[std::size_t(y) * std::size_t(width)] : rowStrength.data();
+            std::fill(owner.begin(), owner.end(), nullptr);
+            if (!keepPlanes) std::fill(rowStrength.begin(), rowStrength.end(), 0.0f);
+            const int firstRow = std::max(0, int(std::floor((py - reach) * q - 1.5)));
+            const int lastRow = std::min(grid.height - 2, int(std::ceil((py + reach) * q - 0.5)));
+            for (int j = firstRow; j <= lastRow; ++j) {
+                for (const int i : active[std::size_t(j)]) {
+                    const int n = cellSegments(grid, i, j, features, segments);
+                    const int x0 = std::max(0, int(std::floor(grid.x(i) - reach - 0.5)));
+                    const int x1 = std::min(width - 1, int(std::ceil(grid.x(i + 1) + reach - 0.5)));
+                    for (int x = x0; x <= x1; ++x) {
+                        const glm::dvec2 p(x + 0.5, py);
+                        for (int k = 0; k < n; ++k) {
+                            const Crossing* c = segments[k].crossing;
+                            const LineStyle& style = features.style(c->owner);
+                            const float s = float(bandCoverage(distanceToSegment(p, segments[k]), double(style.width)));
+                            if (s <= 0.0f) continue;
+                            const Crossing* held = owner[std::size_t(x)];
+                            if (s > strength[x] || (s == strength[x] && held && style.priority > features.style(held->owner).priority)) {
+                                strength[x] = s;
+                                owner[std::size_t(x)] = c;
+                            }
+                        }
+                    }
+                }
+            }
+            for (int x = 0; x < width; ++x) {
+                const Crossing* c = owner[std::size_t(x)];
+                if (!c) continue;
+                const std::size_t k = std::size_t(y) * std::size_t(width) + std::size_t(x);
+                if (keepPlanes) fb.lineKind[k] = c->kind;
+                const glm::vec3 ink = features.style(c->owner).color;
+                glm::vec4& colour = fb.color[k];
+                // Over a transparent background (alpha output) the ink covers its share of the pixel
+                // too: the "over" operator on premultiplied colour.
+                const float alpha = coverAlpha ? glm::mix(colour.a, 1.0f, strength[x]) : colour.a;
+                colour = glm::vec4(glm::mix(glm::vec3(colour), ink, strength[x]), alpha);
+            }
+        }
+    });
+}
+
+}  // namespace
+
+bool featureLinesUseRecords(const Scene& scene) {
+    if (!sceneDrawsLines(scene) || scene.image.samples % 2 == 0) return false;
+    for (const SceneObject& object : scene.objects) {
+        const LineStyle& style = object.lines ? *object.lines : scene.lines;
+        if (style.enabled && style.quality > 1) return false;
+    }
+    return true;
+}
+
+void drawFeatureLines(const Scene& scene, const TraceScene::Impl& traced, const RayCamera& camera, Framebuffer& fb,
+                      bool keepPlanes, const RenderOptions& options, LineStats* stats) {
+    const auto start = std::chrono::steady_clock::now();
+    const LineFeatures features(scene, traced, camera, fb.height);
+    if (!features.anyEnabled()) {
+        fb.lineStrength = {};
+        fb.lineKind = {};
+        return;
+    }
+    const std::size_t pixels = std::size_t(fb.width) * std::size_t(fb.height);
+    if (keepPlanes) {
+        allocatePlane(fb.lineStrength, pixels);
+        allocatePlane(fb.lineKind, pixels);
+    } else {
+        fb.lineStrength = {};
+        fb.lineKind = {};
+    }
+
+    Grid grid;
+    grid.quality = features.quality();
+    grid.width = fb.width * grid.quality;
+    grid.height = fb.height * grid.quality;
+    const bool fromRecords = grid.quality == 1 && fb.lineHits.size() == pixels && featureLinesUseRecords(scene);
+    std::atomic<std::size_t> rays{0};
+    try {
+        if (fromRecords)
+            grid.hits = fb.lineHits.data();
+        else
+            traceGrid(grid, features, rays, options);
+        findCrossings(grid, features, rays, options);
+        drawCoverage(grid, features, fb, keepPlanes, scene.image.alpha, options);
+    } catch (const Cancelled&) {
+        throw Error("render interrupted");
+    }
+    if (stats) {
+        stats->rays = rays;
+        stats->crossings = 0;
+        for (const CrossingRow& row : grid.across) stats->crossings += row.size();
+        for (const CrossingRow& row : grid.down) stats->crossings += row.size();
+        stats->seconds = secondsSince(start);
+    }
+}
+
+}  // namespace celray

@@ -1,0 +1,142 @@
+#pragma once
+// Private to tracer/embree: what the feature-line pass knows about one point of the image plane
+// (the surface a ray through it sees) and which line, if any, lies between two such points.
+//
+// A point's surface is described by its triangle's geometric (face) normal and the point where the
+// ray meets it, never by the interpolated vertex normals: a crease is where the faces turn, so split
+// or smoothed normals neither move nor split it, and the boundary between two triangles found by
+// bisection is their shared mesh edge.
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include <celray/lines.hpp>
+#include <celray/scene.hpp>
+#include "toon/image/framebuffer.hpp"
+#include "tracer/embree/bvh/embree_impl.hpp"
+#include "tracer/embree/kernel/ray_camera.hpp"
+
+namespace celray {
+
+struct LineSample {
+    std::uint32_t object = kNoHit;  // index into Scene::objects; kNoHit: background
+    std::uint32_t primitive = kNoHit;
+    std::uint32_t material = 0;     // the triangle's material slot
+    glm::dvec3 position{0.0};       // world space, on the triangle's plane
+    glm::dvec3 normal{0.0};         // unit face normal turned towards the eye
+    double distanceSquared = 0.0;   // from the ray's origin (squared: the tests only compare it)
+};
+
+struct LineEvent {
+    std::uint8_t kind = kLineNone;  // one LineKind bit
+    std::uint32_t owner = kNoHit;   // the object whose style draws it
+    explicit operator bool() const { return kind != kLineNone; }
+};
+
+class LineFeatures {
+public:
+    LineFeatures(const Scene& scene, const TraceScene::Impl& traced, const RayCamera& camera, int imageHeight);
+
+    // The hit of the ray through image point (px, py): pixel units, origin at the image's top-left
+    // corner, pixel centres at +0.5.
+    LineHit traceHit(double px, double py) const;
+    // The surface a hit through that point shows: where the ray meets it and its geometric normal,
+    // from the hit alone (no fetch of the triangle).
+    // `row`, when given, is the camera's rays along the point's row (RayCamera::row).
+    LineSample fromHit(const LineHit& hit, double px, double py, const RayCamera::Row* row = nullptr) const;
+    const RayCamera& camera() const { return camera_; }
+    double imageHeight() const { return imageHeight_; }
+    LineSample trace(double px, double py) const { return fromHit(traceHit(px, py), px, py); }
+
+    // The line between two points' surfaces, as the style of its owner draws it (kLineNone when
+    // there is none, or the owner's style does not draw that kind).
+    LineEvent classify(const LineSample& a, const LineSample& b) const;
+
+    const LineStyle& style(std::uint32_t object) const { return styles_[object]; }
+    std::uint32_t objectCount() const { return std::uint32_t(styles_.size()); }
+    bool anyEnabled() const { return anyEnabled_; }
+    float widest() const { return widest_; }  // the widest enabled line, pixels
+    int quality() const { return quality_; }  // the finest grid any enabled style asks for
+
+    // The material slot fromHit gives a point on this triangle of this object.
+    std::uint32_t material(std::uint32_t object, std::uint32_t primitive) const {
+        const std::vector<std::uint32_t>& slots = *slots_[object];
+        return primitive < slots.size() ? slots[primitive] : 0u;
+    }
+    bool anyMaterialSlots() const { return anyMaterialSlots_; }  // some object's mesh has slots
+    // The cosine classify compares two faces' normals with.
+    double creaseCosine(std::uint32_t object) const { return double(cosCrease_[object]); }
+
+    // Whether the pair may hold a line that needs the points' surfaces (crease, depth, material
+    // on one object, or an outline tie between two objects): the cheap test before fromHit.
+    bool needsSurfaces(std::uint32_t objectA, std::uint32_t objectB) const;
+
+private:
+    const Scene& scene_;
+    RTCScene embree_;
+    const RayCamera& camera_;
+    double imageHeight_;
+    const InstanceTable& instances_;
+    std::vector<LineStyle> styles_;    // per object, resolved
+    std::vector<float> cosCrease_;     // per object, cos(creaseAngle)
+    std::vector<const std::vector<std::uint32_t>*> slots_;  // per object, its mesh's material slots
+    bool anyMaterialSlots_ = false;
+    bool anyEnabled_ = false;
+    float widest_ = 0.0f;
+    int quality_ = 1;
+};
+
+// Whether any object of the scene draws feature lines.
+bool sceneDrawsLines(const Scene& scene);
+
+// Inline: the pass asks these for every edge between two different triangles.
+inline bool LineFeatures::needsSurfaces(std::uint32_t a, std::uint32_t b) const {
+    if (a == kNoHit || b == kNoHit) return false;
+    if (a != b) return styles_[a].priority == styles_[b].priority;  // the nearer one draws
+    return styles_[a].enabled && (styles_[a].kinds & (kLineCrease | kLineDepth | kLineMaterial));
+}
+
+inline LineEvent LineFeatures::classify(const LineSample& a, const LineSample& b) const {
+    LineEvent e;
+    if (a.object == kNoHit && b.object == kNoHit) return e;
+    if (a.object != b.object) {
+        e.kind = kLineOutline;
+        if (a.object == kNoHit || b.object == kNoHit) {
+            e.owner = a.object == kNoHit ? b.object : a.object;
+        } else {
+            // On an edge two objects share, the higher priority draws it; then the nearer one.
+            const int pa = styles_[a.object].priority, pb = styles_[b.object].priority;
+            if (pa != pb)
+                e.owner = pa > pb ? a.object : b.object;
+            else if (a.distanceSquared != b.distanceSquared)
+                e.owner = a.distanceSquared < b.distanceSquared ? a.object : b.object;
+            else
+                e.owner = std::min(a.object, b.object);
+        }
+    } else if (a.primitive != b.primitive) {
+        e.owner = a.object;
+        const LineStyle& style = styles_[a.object];
+        // Depth: either point lies off the other's plane by more than the threshold, relative to
+        // its distance from the eye. Symmetric, so both sides of the jump see the same line.
+        const double offA = std::fabs(glm::dot(b.position - a.position, a.normal));
+        const double offB = std::fabs(glm::dot(a.position - b.position, b.normal));
+        const double off = std::max(offA, offB), threshold = double(style.depthThreshold);
+        if (off * off > threshold * threshold * std::min(a.distanceSquared, b.distanceSquared))
+            e.kind = kLineDepth;
+        else if (a.material != b.material)
+            e.kind = kLineMaterial;
+        else if (glm::dot(a.normal, b.normal) < double(cosCrease_[a.object]))
+            e.kind = kLineCrease;
+    }
+    if (e.kind == kLineNone) return e;
+    const LineStyle& style = styles_[e.owner];
+    if (!style.enabled || !(style.kinds & e.kind)) return {};
+    return e;
+}
+
+}  // namespace celray
