@@ -1,4 +1,4 @@
-#include "tracer/cli/bench_command.hpp"
+#include "tracer/cli/commands.hpp"
 
 #include <algorithm>
 #include <cmath>

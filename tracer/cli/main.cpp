@@ -5,12 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "tracer/cli/bench_command.hpp"
 #include "tracer/cli/command_support.hpp"
-#include "tracer/cli/compare_command.hpp"
-#include "tracer/cli/info_command.hpp"
-#include "tracer/cli/raster_command.hpp"
-#include "tracer/cli/render_command.hpp"
+#include "tracer/cli/commands.hpp"
 #include "tracer/cli/usage_error.hpp"
 #include "tracer/cli/version_text.hpp"
 #include <celray/error.hpp>

@@ -1,5 +1,5 @@
 #include "toon/base/timing.hpp"
-#include "tracer/cli/raster_command.hpp"
+#include "tracer/cli/commands.hpp"
 
 #include <chrono>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "tracer/cli/render_command.hpp"
+#include "tracer/cli/commands.hpp"
 
 #include <chrono>
 #include <filesystem>
