@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
         scene.image.height = height;
         scene.image.background = glm::vec3(0.9f);
         scene.camera = Camera::fromMatrices(view, projection);
-        scene.light.position = glm::vec4(3, 6, 9, 1);  // the lightPosition uniform
+        scene.keyLight().position = glm::vec3(3, 6, 9);  // a point light: the seed's lightPosition (3, 6, 9, 1)
 
         SceneObject ground;
         ground.mesh = std::make_shared<TriangleMesh>(makeGroundPlane(3.0f, 0.0f, 4));

@@ -129,7 +129,7 @@ TEST(BareMeshFramingOptions, ViewPutsTheCameraOnThatSideOfAJsonScene) {
     EXPECT_GT(top.camera.eye.y, std::max(std::fabs(top.camera.eye.x), std::fabs(top.camera.eye.z)));
     // The scene's light stays where the scene put it; a JSON scene's camera is framed, not lit.
     const Scene original = loadWith(scene, [](cli::SceneArguments&) {});
-    EXPECT_EQ(top.light.position, original.light.position);
+    EXPECT_EQ(top.keyLight().seedPosition(), original.keyLight().seedPosition());
 }
 
 TEST(BareMeshFramingOptions, EyeTargetUpAndFovyOverrideTheFramedValues) {
@@ -150,7 +150,7 @@ TEST(BareMeshFramingOptions, EyeTargetUpAndFovyOverrideTheFramedValues) {
     EXPECT_GT(s.camera.near, 0.5f * (distance - 1.5f));
     EXPECT_GT(s.camera.far, distance + 1.5f);
     // A bare mesh's light follows its camera.
-    EXPECT_GT(s.light.position.z, 30.0f);
+    EXPECT_GT(s.keyLight().seedPosition().z, 30.0f);
     const Scene aimed = loadWith(mesh, [](cli::SceneArguments& a) {
         a.camera.target = "0,0,0";
         a.camera.up = "1,0,0";

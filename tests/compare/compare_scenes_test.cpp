@@ -71,7 +71,7 @@ TEST(CompareScenes, PointLightingAndDirectionalLightsMatchToo) {
     scene.image.height = 360;
     scene.toon.lighting = LightingMode::Point;
     expectAgreement(compare(scene), "point lighting");
-    scene.light.position = glm::vec4(0.4f, 1.0f, 0.6f, 0.0f);
+    scene.keyLight().setSeedPosition(glm::vec4(0.4f, 1.0f, 0.6f, 0.0f));
     expectAgreement(compare(scene), "directional light");
 }
 
@@ -161,7 +161,7 @@ Scene coplanarQuads() {
     scene.objects.push_back(other);
     scene.camera.eye = glm::vec3(0.4f, 2.5f, 3.0f);
     scene.camera.target = glm::vec3(0.4f, 0.0f, 0.3f);
-    scene.light.position = glm::vec4(0.3f, 1.0f, 0.2f, 0.0f);
+    scene.keyLight().setSeedPosition(glm::vec4(0.3f, 1.0f, 0.2f, 0.0f));
     return scene;
 }
 

@@ -44,8 +44,8 @@ Scene sphereOnAxis(float intensity) {
     scene.camera.fovy = kFovy;
     scene.camera.near = 0.5f;
     scene.camera.far = 20.0f;
-    scene.light.position = glm::vec4(0, 0, kDistance + 10.0f, 1.0f);
-    scene.light.intensity = intensity;
+    scene.keyLight().setSeedPosition(glm::vec4(0, 0, kDistance + 10.0f, 1.0f));
+    scene.keyLight().intensity = intensity;
     validateScene(scene);
     return scene;
 }
@@ -129,10 +129,13 @@ TEST(KeyLight, IntensityMovesTheSpheresBandEdgesOnBothBackEnds) {
 TEST(KeyLight, TheRasterVersionLeavesTheSeedsProgramOnlyForAScalingKey) {
     Scene scene = sphereOnAxis(1.0f);
     EXPECT_NE(raster::RasterRenderer(scene).setup().colorProgram.find("phong.frag"), std::string::npos);
-    scene.light.intensity = 0.8f;
+    scene.keyLight().intensity = 0.8f;
     EXPECT_NE(raster::RasterRenderer(scene).setup().colorProgram.find("built-in toon.frag"), std::string::npos);
-    scene.light.intensity = 1.0f;
-    scene.light.spot = LightCone{glm::vec3(0, 0, -1), 10.0f, 40.0f};
+    scene.keyLight().intensity = 1.0f;
+    scene.keyLight().type = LightType::Spot;
+    scene.keyLight().direction = glm::vec3(0, 0, -1);
+    scene.keyLight().innerAngle = 10.0f;
+    scene.keyLight().outerAngle = 40.0f;
     EXPECT_NE(raster::RasterRenderer(scene).setup().colorProgram.find("built-in toon.frag"), std::string::npos);
 }
 
@@ -151,8 +154,11 @@ Scene planeUnderSpot(float innerAngle, float outerAngle) {
     scene.camera.near = 1.0f;
     scene.camera.far = 30.0f;
     scene.toon.lighting = LightingMode::Point;
-    scene.light.position = glm::vec4(0, float(kSpotHeight), 0, 1);
-    scene.light.spot = LightCone{glm::vec3(0, -1, 0), innerAngle, outerAngle};
+    scene.keyLight().setSeedPosition(glm::vec4(0, float(kSpotHeight), 0, 1));
+    scene.keyLight().type = LightType::Spot;
+    scene.keyLight().direction = glm::vec3(0, -1, 0);
+    scene.keyLight().innerAngle = innerAngle;
+    scene.keyLight().outerAngle = outerAngle;
     validateScene(scene);
     return scene;
 }
@@ -216,7 +222,7 @@ TEST(KeyLight, TheSpotlightSceneIsByteIdenticalForAnyThreadCount) {
     load.width = 320;
     load.height = 180;
     Scene scene = loadSceneFile(sourceDir() + "/scenes/spotlight.json", load).scene;
-    ASSERT_TRUE(scene.light.spot.has_value());
+    ASSERT_EQ(scene.keyLight().type, LightType::Spot);
     ASSERT_TRUE(scene.shadows);
     scene.image.samples = 2;
     const Framebuffer one = renderScene(scene, true, 1);

@@ -38,7 +38,7 @@ Scene twoSlotScene() {
     Scene scene = sceneWithMesh(twoSlotSphere(), kWidth, kHeight);
     scene.camera.eye = glm::vec3(0.0f, 0.0f, 4.0f);
     scene.camera.target = glm::vec3(0.0f);
-    scene.light.position = glm::vec4(0.0f, 0.5f, 6.0f, 1.0f);  // in front: both halves lit alike
+    scene.keyLight().setSeedPosition(glm::vec4(0.0f, 0.5f, 6.0f, 1.0f));  // in front: both halves lit alike
     scene.objects[0].materials = {colored({0.9f, 0.1f, 0.1f}), colored({0.1f, 0.1f, 0.9f})};
     scene.objects[0].material = scene.objects[0].materials[0];
     validateScene(scene);

@@ -38,7 +38,7 @@ Scene flatCubeScene(const TempDir& dir) {
     scene.camera.target = glm::vec3(0.5f);
     scene.camera.near = 0.1f;
     scene.camera.far = 20.0f;
-    scene.light.position = kSeparatingLight;
+    scene.keyLight().setSeedPosition(kSeparatingLight);
     validateScene(scene);
     return scene;
 }

@@ -71,7 +71,7 @@ Scene boxScene(const std::string& texture) {
     Scene scene = sceneWithMesh(mesh, kWidth, kHeight);
     scene.camera.eye = glm::vec3(3.2f, 3.0f, 4.0f);
     scene.camera.target = glm::vec3(0.0f);
-    scene.light.position = glm::vec4(4.0f, 5.0f, 6.0f, 1.0f);
+    scene.keyLight().setSeedPosition(glm::vec4(4.0f, 5.0f, 6.0f, 1.0f));
     Material& m = scene.objects[0].material;
     m.diffuseColor = glm::vec3(1.0f);
     m.ambientColor = glm::vec3(0.0f);

@@ -124,7 +124,7 @@ class Errors(ScratchTestCase):
         scene = celray.Scene(name="mine")
         scene.add_object(*QUAD)
         scene.light = celray.Light(position=scene.camera.eye)
-        self.assertCelrayError("mine: light: position is at the camera eye, which leaves the light direction undefined", celray.render, scene)
+        self.assertCelrayError("mine: lights[0].position: is at the camera eye, which leaves the key light's direction undefined", celray.render, scene)
         self.assertCelrayError("Camera.from_matrices: camera: the view and projection matrices must be finite and invertible",
                                celray.Camera.from_matrices, np.zeros((4, 4)), np.eye(4))
         self.assertCelrayError("mine: image: ...", setattr, scene, "width", 0)

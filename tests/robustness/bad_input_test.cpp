@@ -290,7 +290,7 @@ TEST(BadInput, LightAtTheCameraIsRefused) {
     TempDir dir;
     writeText(dir.file("cube.obj"), kCubeObj);
     writeText(dir.file("s.json"), sceneWith(kGoodCamera, R"({"position": [2, 2, 3, 1]})"));
-    expectRefusal(dir, dir.file("s.json"), "", "light: position is at the camera eye");
+    expectRefusal(dir, dir.file("s.json"), "", "lights[0].position: is at the camera eye");
 }
 
 TEST(BadInput, MalformedJsonGivesLineAndColumn) {

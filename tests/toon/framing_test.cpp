@@ -244,8 +244,8 @@ TEST(Framing, LightSitsBehindTheEyeUpperRight) {
     Scene scene = sceneOf(makeBox({2, 2, 2}), 640, 480);
     frameScene(scene);
     placeLightBehindEye(scene);
-    const glm::vec3 light = glm::vec3(scene.camera.view() * scene.light.position);
+    const glm::vec3 light = glm::vec3(scene.camera.view() * scene.keyLight().seedPosition());
     const glm::vec3 direction = glm::normalize(light);
     EXPECT_NEAR(glm::distance(direction, glm::normalize(glm::vec3(0.4f, 0.5f, 0.77f))), 0.0f, 1e-4f);
-    EXPECT_EQ(scene.light.position.w, 1.0f);
+    EXPECT_EQ(scene.keyLight().seedPosition().w, 1.0f);
 }

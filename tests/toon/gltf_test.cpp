@@ -217,13 +217,13 @@ TEST(Gltf, ABareSceneTakesTheFileCameraAndLightAndOneObjectPerNode) {
     EXPECT_FLOAT_EQ(s.camera.far, 50.0f);
     EXPECT_LT(s.camera.target.z, s.camera.eye.z);  // looking along -Z
     // Directional: w = 0, the direction towards the light (+Y for a light shining down).
-    EXPECT_EQ(s.light.position.w, 0.0f);
-    expectNear(glm::vec3(s.light.position), {0, 1, 0});
-    EXPECT_EQ(s.light.color, glm::vec3(1, 0.5f, 0.25f));
+    EXPECT_EQ(s.keyLight().seedPosition().w, 0.0f);
+    expectNear(glm::vec3(s.keyLight().seedPosition()), {0, 1, 0});
+    EXPECT_EQ(s.keyLight().color, glm::vec3(1, 0.5f, 0.25f));
     // Every further light is a fill light (the first stays the key).
-    ASSERT_EQ(s.fillLights.size(), 1u);
-    EXPECT_EQ(s.fillLights[0].type, LightType::Point);
-    expectNear(s.fillLights[0].position, {1, 2, 3});
+    ASSERT_EQ(s.fillLightCount(), 1u);
+    EXPECT_EQ(s.lights[1].type, LightType::Point);
+    expectNear(s.lights[1].position, {1, 2, 3});
     // The mirrored instance's mesh is wound the other way, so the model matrix turns it back.
     const TriangleMesh& mirrored = *s.objects[1].mesh;
     const glm::vec3 world[3] = {glm::vec3(s.objects[1].model * glm::vec4(mirrored.positions[mirrored.triangles[0].x], 1)),

@@ -27,7 +27,7 @@ Scene sphereScene(int width = 160, int height = 120) {
     Scene scene = sceneWithMesh(makeSphere(glm::vec3(0.0f), 1.0f, 64, 32), width, height);
     scene.camera.eye = glm::vec3(0.0f, 0.0f, 4.0f);
     scene.camera.target = glm::vec3(0.0f);
-    scene.light.position = glm::vec4(2.0f, 3.0f, 9.0f, 1.0f);  // in view space (2, 3, 5): N.L = 0.81 at the centre
+    scene.keyLight().setSeedPosition(glm::vec4(2.0f, 3.0f, 9.0f, 1.0f));  // in view space (2, 3, 5): N.L = 0.81 at the centre
     scene.image.background = glm::vec3(0.2f, 0.4f, 0.6f);
     return scene;
 }
@@ -81,7 +81,7 @@ TEST(Raster, CentrePixelIsTheSeedShadingOfThatPoint) {
     const glm::mat4 view = scene.camera.view();
     hit.normalView = glm::mat3(view) * glm::vec3(0, 0, 1);
     hit.positionView = glm::vec3(view * glm::vec4(0, 0, 1, 1));
-    hit.lightView = view * scene.light.position;
+    hit.lightView = view * scene.keyLight().seedPosition();
     const ToonSample expected = shadeToon(hit, scene.objects[0].material, scene.toon);
     const std::uint8_t* centre = image.at(80, 60);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(int(centre[c]), int(quantizeUnorm8(expected.color[c])), 1) << "channel " << c;
@@ -183,7 +183,7 @@ TEST(Raster, ProbeReportsTheObjectTriangleIntensityAndFacing) {
     EXPECT_EQ(probe.object[centre], 0u);
     EXPECT_LT(probe.primitive[centre], scene.objects[0].mesh->triangleCount());
     EXPECT_NEAR(probe.facing[centre], 1.0f, 1e-3f);
-    const glm::vec3 l = glm::normalize(glm::vec3(scene.camera.view() * scene.light.position));
+    const glm::vec3 l = glm::normalize(glm::vec3(scene.camera.view() * scene.keyLight().seedPosition()));
     EXPECT_NEAR(probe.intensity[centre], std::fmax(0.0f, l.z), 2e-3f);
     EXPECT_EQ(probe.object[0], kNoHit);
     EXPECT_EQ(probe.primitive[0], kNoHit);

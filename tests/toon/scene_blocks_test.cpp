@@ -97,31 +97,30 @@ TEST(SceneBlocks, ALightsListReadsAsTheFilesAndReplacesTheFillLights) {
                            {"type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0], "outerAngle": 25, "intensity": 0.5}])";
     Scene scene;
     scene.source = "scene";
-    scene.fillLights.resize(3);
+    scene.lights.resize(4);
     readLightsBlock(list, scene);
     const Scene file = parseFile(std::string("\"lights\": ") + list);
-    EXPECT_EQ(scene.light.position, file.light.position);
-    EXPECT_EQ(scene.light.color, file.light.color);
-    EXPECT_EQ(scene.light.shadows, file.light.shadows);
-    ASSERT_EQ(scene.fillLights.size(), 1u);
-    EXPECT_EQ(scene.fillLights[0].type, LightType::Spot);
-    EXPECT_EQ(scene.fillLights[0].outerAngle, 25.0f);
-    EXPECT_EQ(scene.fillLights[0].intensity, 0.5f);
+    EXPECT_EQ(scene.keyLight().seedPosition(), file.keyLight().seedPosition());
+    EXPECT_EQ(scene.keyLight().color, file.keyLight().color);
+    EXPECT_EQ(scene.keyLight().shadows, file.keyLight().shadows);
+    ASSERT_EQ(scene.fillLightCount(), 1u);
+    EXPECT_EQ(scene.lights[1].type, LightType::Spot);
+    EXPECT_EQ(scene.lights[1].outerAngle, 25.0f);
+    EXPECT_EQ(scene.lights[1].intensity, 0.5f);
 
     const std::string twoKeys = R"([{"type": "point", "position": [1, 2, 3], "key": true}, {"type": "point", "position": [3, 2, 1], "key": true}])";
     const Scene kept = scene;
     EXPECT_EQ(errorOf([&] { readLightsBlock(twoKeys, scene); }),
               "scene: lights[1].key: two key lights (lights[0] is one); only one light drives the bands");
     EXPECT_EQ(fileError("\"lights\": " + twoKeys), "scene.json: lights[1].key: two key lights (lights[0] is one); only one light drives the bands");
-    EXPECT_EQ(scene.light.position, kept.light.position);
-    EXPECT_EQ(scene.fillLights.size(), 1u);
+    EXPECT_EQ(scene.keyLight().seedPosition(), kept.keyLight().seedPosition());
+    EXPECT_EQ(scene.fillLightCount(), 1u);
 }
 
 TEST(SceneBlocks, OneLightEntryAloneGetsTheEntryChecks) {
-    const LightEntry spot = readLightEntry(R"({"type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0], "key": false})", "Light", "");
-    EXPECT_EQ(spot.light.type, LightType::Spot);
-    EXPECT_EQ(spot.key, std::optional<bool>(false));
-    EXPECT_FALSE(spot.ambientStrength.has_value());
+    const Light spot = readLightEntry(R"({"type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0], "key": false})", "Light", "");
+    EXPECT_EQ(spot.type, LightType::Spot);
+    EXPECT_EQ(spot.direction, glm::vec3(0, -1, 0));
     EXPECT_EQ(errorOf([] { readLightEntry(R"({"type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0], "innerAngle": 40})", "Light", ""); }),
               "Light: outerAngle: need 0 <= innerAngle < outerAngle <= 90 (degrees)");
     EXPECT_EQ(errorOf([] { readLightEntry(R"({"type": "directional", "position": [0, 1, 0]})", "Light", ""); }),

@@ -80,17 +80,17 @@ TEST(ScaleAwareChecks, ALightAtTheEyeIsRefusedAndADirectionNeverIs) {
     scene.camera.target = glm::vec3(0.0f);
     scene.camera.near = 1e-8f;
     scene.camera.far = 1e-5f;
-    scene.light.position = glm::vec4(scene.camera.eye, 1.0f);
-    EXPECT_NE(refusal(scene).find("light: position is at the camera eye"), std::string::npos) << refusal(scene);
-    scene.light.position = glm::vec4(scene.camera.eye + glm::vec3(1e-8f, 0.0f, 0.0f), 1.0f);  // 2% of the eye's distance
+    scene.keyLight().setSeedPosition(glm::vec4(scene.camera.eye, 1.0f));
+    EXPECT_NE(refusal(scene).find("lights[0].position: is at the camera eye"), std::string::npos) << refusal(scene);
+    scene.keyLight().setSeedPosition(glm::vec4(scene.camera.eye + glm::vec3(1e-8f, 0.0f, 0.0f), 1.0f));  // 2% of the eye's distance
     EXPECT_EQ(refusal(scene), "");
     // A direction has no position: an eye a billion units out says nothing about it.
     scene.camera.eye = glm::vec3(0.0f, 0.0f, 1e9f);
     scene.camera.far = 2e9f;
-    scene.light.position = glm::vec4(0.3f, 1.0f, 0.2f, 0.0f);
+    scene.keyLight().setSeedPosition(glm::vec4(0.3f, 1.0f, 0.2f, 0.0f));
     EXPECT_EQ(refusal(scene), "");
-    scene.light.position = glm::vec4(0.0f);
-    EXPECT_NE(refusal(scene).find("needs a non-zero direction"), std::string::npos);
+    scene.keyLight().setSeedPosition(glm::vec4(0.0f));
+    EXPECT_NE(refusal(scene).find("lights[0].direction: must not be the zero vector"), std::string::npos);
 }
 
 TEST(ModelMatrix, ANonAffineModelMatrixBuiltInCodeIsRefusedNamingTheObject) {

@@ -50,8 +50,8 @@ TEST(SceneFile, TheIssuesExampleParsesToTheseValues) {
     EXPECT_EQ(s.camera.eye, glm::vec3(0, 1, 4));
     EXPECT_EQ(s.camera.fovy, 45.0f);
     EXPECT_EQ(s.camera.near, 0.1f);
-    EXPECT_EQ(s.light.position, glm::vec4(3, 4, 5, 1));
-    EXPECT_EQ(s.light.ambientStrength, 0.1f);
+    EXPECT_EQ(s.keyLight().seedPosition(), glm::vec4(3, 4, 5, 1));
+    EXPECT_EQ(s.keyLight().ambientStrength, 0.1f);
     EXPECT_EQ(s.toon.name, "seed");
     EXPECT_FALSE(s.shadows);
     ASSERT_EQ(s.objects.size(), 1u);
@@ -82,7 +82,7 @@ TEST(SceneFile, MatrixIsColumnMajorAndTransformsCompose) {
 
 TEST(SceneFile, ThreeNumberLightPositionIsAPoint) {
     const auto d = parseSceneDescription(R"({"light": {"position": [1, 2, 3]}, "objects": [{"mesh": "m.obj"}]})", "s.json");
-    EXPECT_EQ(d.scene.light.position, glm::vec4(1, 2, 3, 1));
+    EXPECT_EQ(d.scene.keyLight().seedPosition(), glm::vec4(1, 2, 3, 1));
 }
 
 TEST(SceneFile, ToonOverridesAndPointLighting) {
@@ -188,7 +188,7 @@ TEST(SceneFile, BareMeshIsFramedByItsProjectedBounds) {
     EXPECT_LT(s.camera.near, distance - 2.0f);
     EXPECT_GT(s.camera.far, distance + 2.0f);
     // The light is behind the eye, upper right, in view space.
-    const glm::vec3 light = glm::normalize(glm::vec3(s.camera.view() * s.light.position));
+    const glm::vec3 light = glm::normalize(glm::vec3(s.camera.view() * s.keyLight().seedPosition()));
     EXPECT_GT(light.x, 0.0f);
     EXPECT_GT(light.y, 0.0f);
     EXPECT_GT(light.z, 0.0f);

@@ -199,37 +199,40 @@ TEST(ToonShading, TheKeyLightsIntensityAndConeScaleTheBandIntensity) {
     Light light;
     light.intensity = 0.3f;  // 0.5 * 0.3 = 0.15: below the band threshold
     const glm::mat4 identity(1.0f);
-    const ToonSample dim = shadeToon(hit, m, seed, glm::vec3(1.0f), keyLightInView(light, identity));
+    const ToonSample dim = shadeToon(hit, m, seed, glm::vec3(1.0f), lightInView(light, identity));
     EXPECT_NEAR(dim.intensity, 0.15f, 1e-6f);
     EXPECT_EQ(dim.band, ToonBand::Low);
     expectColor(dim.color, (m.ambientColor + m.diffuseColor * dim.intensity) * 0.3f);
     light.intensity = 2.0f;  // 1.0: the highlight
-    EXPECT_EQ(shadeToon(hit, m, seed, glm::vec3(1.0f), keyLightInView(light, identity)).band, ToonBand::Highlight);
+    EXPECT_EQ(shadeToon(hit, m, seed, glm::vec3(1.0f), lightInView(light, identity)).band, ToonBand::Highlight);
     // A spot at the seed light's view-space position, its axis through the shaded point: inside the
     // inner cone the cone is 1; turned 40 degrees away it is 0 (outside a 30 degree cone), and
     // halfway through the falloff it is smoothstep's 0.5.
     const glm::vec3 spotAt(hit.lightView), towardsPoint = glm::normalize(hit.positionView - spotAt);
     light.intensity = 1.0f;
-    light.position = glm::vec4(spotAt, 1.0f);
-    light.spot = LightCone{towardsPoint, 10.0f, 30.0f};
-    const ToonSample full = shadeToon(hit, m, seed, glm::vec3(1.0f), keyLightInView(light, identity));
+    light.position = spotAt;
+    light.type = LightType::Spot;
+    light.direction = towardsPoint;
+    light.innerAngle = 10.0f;
+    light.outerAngle = 30.0f;
+    const ToonSample full = shadeToon(hit, m, seed, glm::vec3(1.0f), lightInView(light, identity));
     EXPECT_NEAR(full.intensity, shadeToon(hit, m, seed).intensity, 1e-6f);
     const glm::vec3 side = glm::normalize(glm::cross(towardsPoint, glm::vec3(0, 1, 0)));
     const auto turned = [&](float degrees) {
         const float a = glm::radians(degrees);
         return std::cos(a) * towardsPoint + std::sin(a) * side;
     };
-    light.spot->direction = turned(40.0f);
-    const ToonSample outside = shadeToon(hit, m, seed, glm::vec3(1.0f), keyLightInView(light, identity));
+    light.direction = turned(40.0f);
+    const ToonSample outside = shadeToon(hit, m, seed, glm::vec3(1.0f), lightInView(light, identity));
     EXPECT_EQ(outside.intensity, 0.0f);
     EXPECT_EQ(outside.band, ToonBand::Low);
-    light.spot->direction = turned(std::acos(0.5f * (std::cos(glm::radians(10.0f)) + std::cos(glm::radians(30.0f)))) * 180.0f / 3.14159265f);
-    EXPECT_NEAR(shadeToon(hit, m, seed, glm::vec3(1.0f), keyLightInView(light, identity)).intensity, 0.5f * 0.5f, 1e-4f);
+    light.direction = turned(std::acos(0.5f * (std::cos(glm::radians(10.0f)) + std::cos(glm::radians(30.0f)))) * 180.0f / 3.14159265f);
+    EXPECT_NEAR(shadeToon(hit, m, seed, glm::vec3(1.0f), lightInView(light, identity)).intensity, 0.5f * 0.5f, 1e-4f);
     // The general model reads the same scaled intensity.
-    light.spot.reset();
+    light.type = LightType::Point;
     light.intensity = 0.3f;
     const ToonPreset cel = presetByName("cel");
-    EXPECT_EQ(shadeToon(hit, m, cel, glm::vec3(1.0f), keyLightInView(light, identity)).intensity, shadeToon(hit, m, cel).intensity * 0.3f);
+    EXPECT_EQ(shadeToon(hit, m, cel, glm::vec3(1.0f), lightInView(light, identity)).intensity, shadeToon(hit, m, cel).intensity * 0.3f);
     // The seed's light leaves the intensity bit for bit as it was.
-    EXPECT_FALSE(keyLightInView(Light{}, identity).scales);
+    EXPECT_FALSE(lightInView(Light{}, identity).scales);
 }

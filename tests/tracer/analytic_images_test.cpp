@@ -51,7 +51,7 @@ Scene sphereOnAxis() {
     scene.camera.far = 20.0f;
     // Behind the eye on the view axis: in the seed's lighting the view-space light position (0, 0, 10)
     // is the direction (0, 0, 1), so intensity is the normal's view-space z.
-    scene.light.position = glm::vec4(0, 0, kDistance + 10.0f, 1.0f);
+    scene.keyLight().setSeedPosition(glm::vec4(0, 0, kDistance + 10.0f, 1.0f));
     return scene;
 }
 
@@ -129,7 +129,7 @@ Scene sphereAbovePlane(const ShadowSetup& setup, const glm::vec4& light, Lightin
     scene.camera.fovy = 40.0f;
     scene.camera.near = 0.5f;
     scene.camera.far = 30.0f;
-    scene.light.position = light;
+    scene.keyLight().setSeedPosition(light);
     scene.toon.lighting = lighting;
     return scene;
 }

@@ -38,7 +38,7 @@ Scene threeSpheres(int samples) {
     scene.camera.target = glm::vec3(0.0f);
     scene.camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
     scene.camera.fovy = 30.0f;
-    scene.light.position = glm::vec4(2.0f, 3.0f, 20.0f, 1.0f);  // seed lighting: towards (2, 3, 10) in view space
+    scene.keyLight().setSeedPosition(glm::vec4(2.0f, 3.0f, 20.0f, 1.0f));  // seed lighting: towards (2, 3, 10) in view space
     scene.shadows = true;
     const char* names[3] = {"left", "middle", ""};
     const glm::vec3 diffuse[3] = {{0.8f, 0.2f, 0.2f}, {0.2f, 0.8f, 0.2f}, {0.2f, 0.2f, 0.8f}};

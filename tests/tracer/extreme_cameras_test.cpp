@@ -35,7 +35,7 @@ Camera lookingAtOrigin(double distance, float near, float far) {
 Scene sphereScene(float radius, const Camera& camera) {
     Scene scene = sceneWithMesh(makeSphere(glm::vec3(0.0f), radius, 32, 16), 48, 32);
     scene.camera = camera;
-    scene.light.position = glm::vec4(0.3f, 1.0f, 0.6f, 0.0f);  // a direction: no coordinate limit applies
+    scene.keyLight().setSeedPosition(glm::vec4(0.3f, 1.0f, 0.6f, 0.0f));  // a direction: no coordinate limit applies
     return scene;
 }
 
@@ -166,15 +166,15 @@ TEST(DocumentedLimits, TheEyeRendersAtTheLimitAndIsRefusedPastIt) {
 
 TEST(DocumentedLimits, APointLightRendersAtTheLimitAndIsRefusedPastIt) {
     Scene scene = sphereScene(1.0f, lookingAtOrigin(4.0, 0.1f, 100.0f));
-    scene.light.position = glm::vec4(kMaxViewCoordinate, kMaxViewCoordinate, -kMaxViewCoordinate, 1.0f);
+    scene.keyLight().setSeedPosition(glm::vec4(kMaxViewCoordinate, kMaxViewCoordinate, -kMaxViewCoordinate, 1.0f));
     validateScene(scene);
     expectFiniteImage(renderScene(scene, /*shadows=*/true));
-    scene.light.position.x *= 1.001f;
+    scene.keyLight().position.x *= 1.001f;
     try {
         validateScene(scene);
         FAIL() << "expected a refusal";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("light: position coordinate"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("lights[0].position: coordinate"), std::string::npos) << e.what();
     }
 }
 
@@ -205,7 +205,7 @@ TEST(DocumentedLimits, ShadowsAtTheLimitsMatchTheOrdinaryScale) {
         for (SceneObject& object : s.objects) object.model = glm::scale(glm::mat4(1.0f), glm::vec3(scale * 0.99f));
         s.camera = lookingAtOrigin(0.0, 0.1f * scale, 10.0f * scale);
         s.camera.eye = glm::vec3(0.0f, 1.5f, 2.5f) * scale;
-        s.light.position = glm::vec4(0.0f, 9.0f * scale, 0.0f, 1.0f);
+        s.keyLight().setSeedPosition(glm::vec4(0.0f, 9.0f * scale, 0.0f, 1.0f));
         s.toon.lighting = LightingMode::Point;
         return s;
     };

@@ -17,8 +17,8 @@ constexpr int N = kShadeLanes;
 
 bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-FillLightView lightOf(LightType type) {
-    FillLight light;
+LightView lightOf(LightType type) {
+    Light light;
     light.type = type;
     light.position = glm::vec3(1.0f, 2.0f, 1.5f);
     light.direction = glm::vec3(-0.4f, -1.0f, -0.3f);
@@ -26,7 +26,7 @@ FillLightView lightOf(LightType type) {
     light.intensity = 0.7f;
     light.innerAngle = 15.0f;
     light.outerAngle = 40.0f;
-    return fillLightInView(light, glm::mat4(1.0f));
+    return lightInView(light, glm::mat4(1.0f));
 }
 
 void randomSurface(std::mt19937& rng, PacketSurface& s, int* on) {
@@ -50,7 +50,7 @@ TEST(FillLightLanes, EveryVariantIsTheScalarRuleBitForBit) {
         SCOPED_TRACE(kernels->name);
         std::mt19937 rng(5);
         for (const LightType type : {LightType::Point, LightType::Directional, LightType::Spot}) {
-            const FillLightView light = lightOf(type);
+            const LightView light = lightOf(type);
             for (int round = 0; round < 40; ++round) {
                 PacketSurface s;
                 alignas(64) int on[N];
@@ -77,12 +77,12 @@ TEST(FillLightLanes, EveryVariantIsTheScalarRuleBitForBit) {
 // A directional light straight along the normal: N.L = 1, far past the step, full weight, and the
 // term is diffuse * colour * intensity; against the normal, nothing.
 TEST(FillLightLanes, KnownWeightsAlongAndAgainstTheNormal) {
-    FillLight along;
+    Light along;
     along.type = LightType::Directional;
     along.direction = glm::vec3(0.0f, 0.0f, -1.0f);  // travelling down -z: lights normals facing +z
     along.color = glm::vec3(0.5f, 1.0f, 0.25f);
     along.intensity = 2.0f;
-    const FillLightView light = fillLightInView(along, glm::mat4(1.0f));
+    const LightView light = lightInView(along, glm::mat4(1.0f));
     for (const LaneKernels* kernels : laneKernelVariants()) {
         PacketSurface s{};
         alignas(64) int on[N];

@@ -28,7 +28,7 @@ Scene sphereOnAxis() {
     scene.camera.fovy = kFovy;
     scene.camera.near = 0.5f;
     scene.camera.far = 20.0f;
-    scene.light.position = glm::vec4(0, 0, kDistance + 10.0f, 1.0f);
+    scene.keyLight().setSeedPosition(glm::vec4(0, 0, kDistance + 10.0f, 1.0f));
     return scene;
 }
 
@@ -39,8 +39,8 @@ double pixelOfNormalX(double nx) {
     return ((x / depth) / std::tan(glm::radians(double(kFovy)) / 2.0) + 1.0) / 2.0 * kSize;
 }
 
-FillLight sideLight() {
-    FillLight fill;
+Light sideLight() {
+    Light fill;
     fill.type = LightType::Directional;
     fill.direction = glm::vec3(-1, 0, 0);  // travelling towards -x: it lights the +x side
     fill.color = glm::vec3(0.25f, 0.5f, 1.0f);
@@ -57,7 +57,7 @@ glm::vec3 added(const Framebuffer& with, const Framebuffer& without, int x, int 
 TEST(FillLights, SideLightLightsTheHemispherePartPastTheBandThreshold) {
     Scene scene = sphereOnAxis();
     const Framebuffer without = renderScene(scene);
-    scene.fillLights.push_back(sideLight());
+    scene.lights.push_back(sideLight());
     const Framebuffer with = renderScene(scene);
     const glm::vec3 full = scene.objects[0].material.diffuseColor * sideLight().color * sideLight().intensity;
     const float b = scene.toon.bandThreshold;
@@ -97,7 +97,7 @@ Scene planeFromAbove() {
     scene.camera.fovy = 30.0f;
     scene.camera.near = 1.0f;
     scene.camera.far = 30.0f;
-    scene.light.position = glm::vec4(0, 1, 0, 0);
+    scene.keyLight().setSeedPosition(glm::vec4(0, 1, 0, 0));
     return scene;
 }
 
@@ -113,14 +113,14 @@ glm::dvec2 planePoint(const RayCamera& camera, const Framebuffer& fb, int x, int
 TEST(FillLights, SpotConeEdgesLieAtThePredictedRadii) {
     Scene scene = planeFromAbove();
     const Framebuffer without = renderScene(scene);
-    FillLight spot;
+    Light spot;
     spot.type = LightType::Spot;
     spot.position = glm::vec3(0, 2, 0);
     spot.direction = glm::vec3(0, -1, 0);
     spot.innerAngle = 20.0f;
     spot.outerAngle = 30.0f;
     spot.color = glm::vec3(0.0f, 1.0f, 0.0f);
-    scene.fillLights.push_back(spot);
+    scene.lights.push_back(spot);
     const Framebuffer with = renderScene(scene);
     const RayCamera camera(scene.camera, scene.image.width, scene.image.height);
     const double height = 2.0, inner = height * std::tan(glm::radians(20.0)), outer = height * std::tan(glm::radians(30.0));
@@ -163,13 +163,13 @@ Scene sphereAbovePlaneWithFill() {
     scene.camera.eye = glm::vec3(0.0f, 5.0f, 4.0f);
     scene.camera.target = glm::vec3(0.0f, 0.0f, 0.5f);
     scene.camera.up = glm::vec3(0, 1, 0);
-    scene.light.position = glm::vec4(1, 1, 1, 0);
-    scene.light.shadows = false;  // the key light casts none here
-    FillLight down;
+    scene.keyLight().setSeedPosition(glm::vec4(1, 1, 1, 0));
+    scene.keyLight().shadows = false;  // the key light casts none here
+    Light down;
     down.type = LightType::Directional;
     down.direction = glm::vec3(0, -1, 0);
     down.color = glm::vec3(0.0f, 0.0f, 1.0f);
-    scene.fillLights.push_back(down);
+    scene.lights.push_back(down);
     return scene;
 }
 
@@ -204,15 +204,15 @@ TEST(FillLights, BlockedFillLightShadowsTheDiscUnderTheSphere) {
 
 TEST(FillLights, ImagesAreByteIdenticalForAnyThreadCount) {
     Scene scene = sphereAbovePlaneWithFill();
-    scene.light.shadows.reset();  // every light casts shadows
+    scene.keyLight().shadows.reset();  // every light casts shadows
     scene.image.samples = 2;
-    scene.fillLights.push_back(sideLight());
-    FillLight spot;
+    scene.lights.push_back(sideLight());
+    Light spot;
     spot.type = LightType::Spot;
     spot.position = glm::vec3(1, 3, 1);
     spot.direction = glm::vec3(-1, -3, -1);
     spot.color = glm::vec3(1.0f, 0.5f, 0.0f);
-    scene.fillLights.push_back(spot);
+    scene.lights.push_back(spot);
     const Framebuffer one = renderScene(scene, true, 1);
     for (int threads : {2, 3, 8}) {
         const Framebuffer many = renderScene(scene, true, threads);

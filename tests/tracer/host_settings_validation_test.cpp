@@ -84,8 +84,47 @@ TEST(HostSettingsValidation, ANegativeLineWidthIsRefused) {
 
 TEST(HostSettingsValidation, ANaNLightPositionIsRefused) {
     Scene scene = smallSphere();
-    scene.light.position.y = std::nanf("");
-    expectEveryEntryPointRefuses(scene, "host scene: light: position must be finite");
+    scene.keyLight().position.y = std::nanf("");
+    expectEveryEntryPointRefuses(scene, "host scene: lights[0].position: must be finite");
+}
+
+// Every light of Scene::lights is held to the rules of the file's "lights" entries, named by its
+// index in the list (the key light is lights[0]).
+TEST(HostSettingsValidation, EveryLightIsValidatedNamingItsIndexAndField) {
+    Scene scene = smallSphere();
+    Light fill;
+    fill.type = LightType::Point;
+    fill.position = glm::vec3(0.0f, 3.0f, 0.0f);
+    scene.lights.push_back(fill);
+    for (const std::string& e : errorsAtEveryEntryPoint(scene)) EXPECT_EQ(e, "");
+    scene.lights[1].position.x = std::numeric_limits<float>::quiet_NaN();
+    expectEveryEntryPointRefuses(scene, "host scene: lights[1].position: must be finite");
+    scene.lights[1] = fill;
+    scene.lights[1].intensity = -0.5f;
+    expectEveryEntryPointRefuses(scene, "host scene: lights[1].intensity: must not be negative");
+    scene.lights[1] = fill;
+    scene.lights[1].color = glm::vec3(1.0f, -0.1f, 1.0f);
+    expectEveryEntryPointRefuses(scene, "host scene: lights[1].color: components must not be negative");
+    scene.lights[1] = fill;
+    scene.lights[1].type = LightType::Spot;
+    scene.lights[1].direction = glm::vec3(0.0f, -1.0f, 0.0f);
+    scene.lights[1].innerAngle = 35.0f;  // above the outer 30
+    expectEveryEntryPointRefuses(scene, "host scene: lights[1].outerAngle: need 0 <= innerAngle < outerAngle <= 90 (degrees)");
+    scene.lights[1].innerAngle = 10.0f;
+    scene.lights[1].direction = glm::vec3(0.0f);
+    expectEveryEntryPointRefuses(scene, "host scene: lights[1].direction: must not be the zero vector");
+    // A direction the light does not use is not read: a point light's may be anything.
+    scene.lights[1] = fill;
+    scene.lights[1].direction = glm::vec3(0.0f);
+    for (const std::string& e : errorsAtEveryEntryPoint(scene)) EXPECT_EQ(e, "");
+}
+
+TEST(HostSettingsValidation, TheListNeedsAKeyLightAndAtMostEightLights) {
+    Scene scene = smallSphere();
+    scene.lights.clear();
+    expectEveryEntryPointRefuses(scene, "host scene: lights: empty; the first light is the key light, and one must drive the bands");
+    scene.lights.assign(std::size_t(kMaxLights) + 1, Light{});
+    expectEveryEntryPointRefuses(scene, "host scene: lights: 9 lights; celray draws at most 8");
 }
 
 TEST(HostSettingsValidation, ABuiltTraceSceneRefusesGeometryItCannotTrace) {

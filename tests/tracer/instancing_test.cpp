@@ -49,7 +49,7 @@ Scene sphereGrid(int side, int width, int height, bool rotate, int segments = 24
     scene.camera.fovy = 45.0f;
     scene.camera.near = 0.1f;
     scene.camera.far = 10.0f * extent;
-    scene.light.position = glm::vec4(-extent, 2.0f * extent, 0.5f * extent, 1.0f);
+    scene.keyLight().setSeedPosition(glm::vec4(-extent, 2.0f * extent, 0.5f * extent, 1.0f));
     scene.shadows = true;
     return scene;
 }
@@ -112,12 +112,12 @@ TEST(Instancing, ManyObjectsSharingAMeshRenderAlikeInstancedOrBaked) {
 // scene has instances: the shadows it casts match the baked scene's.
 TEST(Instancing, FillLightShadowsMatchInstancedOrBaked) {
     Scene scene = sphereGrid(6, 320, 240, true);
-    scene.light.shadows = false;  // only the fill light casts shadows
-    FillLight side;
+    scene.keyLight().shadows = false;  // only the fill light casts shadows
+    Light side;
     side.type = LightType::Directional;
     side.direction = glm::vec3(-1.0f, -0.6f, 0.2f);
     side.color = glm::vec3(0.2f, 0.4f, 0.9f);
-    scene.fillLights.push_back(side);
+    scene.lights.push_back(side);
     const Framebuffer baked = renderWith(scene, Instancing::Never);
     const Framebuffer instances = renderWith(scene, Instancing::Always);
     const Difference d = compare(baked, instances);

@@ -45,7 +45,7 @@ inline Scene lineScene(const std::vector<TriangleMesh>& meshes, int width, int h
     scene.camera.fovy = 40.0f;
     scene.camera.near = 0.05f;
     scene.camera.far = 200.0f;
-    scene.light.position = glm::vec4(eye + glm::vec3(2.0f, 3.0f, 1.0f), 1.0f);  // off the eye: the seed lighting needs a direction
+    scene.keyLight().setSeedPosition(glm::vec4(eye + glm::vec3(2.0f, 3.0f, 1.0f), 1.0f));  // off the eye: the seed lighting needs a direction
     scene.toon.silhouetteLine = false;
     scene.lines.enabled = true;
     scene.lines.width = lineWidth;

@@ -21,7 +21,7 @@ Scene sphere(int samples) {
     scene.camera.eye = glm::vec3(0, 0, 5);
     scene.camera.target = glm::vec3(0);
     scene.camera.fovy = 30.0f;
-    scene.light.position = glm::vec4(2, 3, 10, 1);
+    scene.keyLight().setSeedPosition(glm::vec4(2, 3, 10, 1));
     scene.image.background = glm::vec3(0.2f, 0.4f, 0.6f);
     scene.image.samples = samples;
     return scene;

@@ -107,9 +107,9 @@ TEST(PacketShadingAnalytic, KeyLightIntensityScalesTheBand) {
     for (int variant = 0; variant < int(shadingVariants().size()); ++variant) {
         Scene scene(kCosines, presetByName("point"));
         Light key;
-        key.position = glm::vec4(0.0f, 0.0f, 1.0f, 0.0f);
+        key.setSeedPosition(glm::vec4(0.0f, 0.0f, 1.0f, 0.0f));
         key.intensity = 0.5f;
-        scene.constants.key = keyLightInView(key, glm::mat4(1.0f));
+        scene.constants.key = lightInView(key, glm::mat4(1.0f));
         PacketSurface surface;
         PacketColor color;
         scene.shade(variant, surface, color);

@@ -93,13 +93,18 @@ Fixture makeFixture(std::mt19937& rng, LightingMode lighting, float lightW, bool
     Fixture f;
     f.constants.view = glm::lookAt(glm::vec3(unit(rng), 2.0f, 5.0f), glm::vec3(0.0f), glm::vec3(0, 1, 0));
     Light light;
-    light.position = glm::vec4(3.0f * unit(rng), 4.0f, 5.0f, lightW);
-    f.constants.lightView = f.constants.view * light.position;
+    light.setSeedPosition(glm::vec4(3.0f * unit(rng), 4.0f, 5.0f, lightW));
+    f.constants.lightView = f.constants.view * light.seedPosition();
     if (key != Key::Seed) light.intensity = 1.4f;
     // A cone about the direction to the origin, narrow enough that the random points fall inside,
     // in its falloff and outside it.
-    if (key == Key::Spot) light.spot = LightCone{-glm::vec3(light.position), 10.0f, 35.0f};
-    f.constants.key = keyLightInView(light, f.constants.view);
+    if (key == Key::Spot) {
+        light.type = LightType::Spot;
+        light.direction = -glm::vec3(light.position);
+        light.innerAngle = 10.0f;
+        light.outerAngle = 35.0f;
+    }
+    f.constants.key = lightInView(light, f.constants.view);
     f.constants.toon = testPreset(preset);
     f.constants.toon.lighting = lighting;
     // As makeShadingContext: the lane kernels read only the N.V line's cutoff.

@@ -58,7 +58,7 @@ Scene sphereOnAxis() {
     scene.camera.fovy = kFovy;
     scene.camera.near = 0.5f;
     scene.camera.far = 20.0f;
-    scene.light.position = glm::vec4(0, 0, 1, 0);
+    scene.keyLight().setSeedPosition(glm::vec4(0, 0, 1, 0));
     scene.toon.lighting = LightingMode::Point;
     scene.toon.silhouetteLine = false;
     ToonModel& m = scene.toon.model;
@@ -121,17 +121,17 @@ TEST(ToonModelImages, RimRingStartsWhereNDotVMeetsItsThreshold) {
 
 TEST(ToonModelImages, LightColourMultipliesTheLitBandsOnly) {
     Scene scene = sphereOnAxis();
-    scene.light.color = glm::vec3(1.0f, 0.5f, 0.25f);
+    scene.keyLight().color = glm::vec3(1.0f, 0.5f, 0.25f);
     const Framebuffer fb = renderScene(scene);
-    EXPECT_EQ(rgb(fb, kSize / 2), kTop * scene.light.color);
+    EXPECT_EQ(rgb(fb, kSize / 2), kTop * scene.keyLight().color);
     EXPECT_EQ(rgb(fb, int(pixelOfNormalCosine(0.35))), kLow);  // the silhouette is at 1 / kDistance
 }
 
 TEST(ToonModelImages, CelHighlightIsNeverDarkerThanItsMidBand) {
     Scene scene = sphereOnAxis();
-    const glm::vec4 light = scene.light.position;
+    const glm::vec4 light = scene.keyLight().seedPosition();
     scene.toon = presetByName("cel");
-    scene.light.position = light;
+    scene.keyLight().setSeedPosition(light);
     for (const float shininess : {0.5f, 1.0f, 32.0f}) {
         scene.objects[0].material.shininess = shininess;
         scene.objects[0].material.diffuseColor = glm::vec3(0.8f, 0.3f, 0.2f);

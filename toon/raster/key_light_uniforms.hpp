@@ -1,7 +1,7 @@
 #pragma once
 // Private to toon/raster: the key light's intensity and cone uniforms (every variant of
 // toon.frag declares them), in view space exactly as the tracer
-// gets them (keyLightInView). A program without them (phong.frag, a user's) skips them.
+// gets them (lightInView). A program without them (phong.frag, a user's) skips them.
 #include <string>
 
 #include <celray/scene.hpp>
@@ -12,10 +12,10 @@ namespace celray::raster {
 // Calls set(name, value) for every key light uniform, value an int, a float or a glm::vec3.
 template <class Set>
 void forEachKeyLightUniform(const Scene& scene, Set&& set) {
-    const KeyLightView key = keyLightInView(scene.light, scene.camera.view());
+    const LightView key = lightInView(scene.keyLight(), scene.camera.view());
     set(std::string("keyScales"), key.scales ? 1 : 0);
     set(std::string("keyIntensity"), key.intensity);
-    set(std::string("keyIsSpot"), key.spot ? 1 : 0);
+    set(std::string("keyIsSpot"), key.type == LightType::Spot ? 1 : 0);
     set(std::string("keySpotPosition"), key.position);
     set(std::string("keySpotDirection"), key.direction);
     set(std::string("keyCosInner"), key.cosInner);

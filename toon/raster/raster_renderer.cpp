@@ -156,9 +156,9 @@ struct RasterRenderer::Impl {
         const int w = scene.image.width, h = scene.image.height;
         u.set("viewMatrix", scene.camera.view());
         u.set("projectionMatrix", scene.camera.projection(w, h));
-        u.set("lightPosition", scene.light.position);
-        u.set("lightColor", scene.light.color);
-        u.set("ambientStrength", scene.light.ambientStrength);
+        u.set("lightPosition", scene.keyLight().seedPosition());
+        u.set("lightColor", scene.keyLight().color);
+        u.set("ambientStrength", scene.keyLight().ambientStrength);
         const ToonPreset& toon = scene.toon;
         // Each table field's uniform has the field's name (toon/shading/toon_fields.hpp).
         forEachField(kToonFields, toon, [&](const char* name, const auto& value) { u.set(name, value); });
@@ -235,7 +235,7 @@ RasterRenderer::RasterRenderer(const Scene& scene, const RasterOptions& options)
     const GlFunctions& gl = s.gl();
 
     start = std::chrono::steady_clock::now();
-    const ShaderPair shaders = options.shaderFolder.empty() ? builtinShaders(scene.toon, !scene.fillLights.empty() || keyLightScales(scene.light)) : loadShaderFolder(options.shaderFolder);
+    const ShaderPair shaders = options.shaderFolder.empty() ? builtinShaders(scene.toon, scene.fillLightCount() > 0 || keyLightScales(scene.keyLight())) : loadShaderFolder(options.shaderFolder);
     s.colorProgram = std::make_unique<ShaderProgram>(gl, shaders.vertex, shaders.fragment);
     s.setup.colorProgram = s.colorProgram->name();
     if (options.probe) {

@@ -15,6 +15,7 @@ celray_library(celray_scene
     scene_names.cpp
     scene_aovs.cpp
     scene_validation.cpp
+    light_validation.cpp
     camera.cpp
     framing.cpp
     principal_axes.cpp)

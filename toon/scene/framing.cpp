@@ -191,7 +191,9 @@ void placeLightBehindEye(Scene& scene) {
     const glm::vec3 right = glm::normalize(glm::cross(-back, camera.up));
     const glm::vec3 up = glm::cross(right, -back);
     // In view space the seed's light direction is then (0.4, 0.5, 0.77): from the upper right, in front.
-    scene.light.position = glm::vec4(camera.eye + (0.4f * right + 0.5f * up + 0.77f * back) * distance, 1.0f);
+    Light& key = scene.keyLight();
+    if (key.type == LightType::Directional) key.type = LightType::Point;  // the seed's w = 1: a spot stays one
+    key.position = camera.eye + (0.4f * right + 0.5f * up + 0.77f * back) * distance;
 }
 
 }  // namespace celray

@@ -58,8 +58,8 @@ void placeCamera(Scene& scene, const GltfCamera& c) {
 
 // The first light is the key light, as before; every other one (up to celray's maximum) is a
 // fill light. glTF's intensity is photometric (candela, lux) and has no toon meaning: unused.
-FillLight fillLightOf(const GltfLight& l) {
-    FillLight f;
+Light fillLightOf(const GltfLight& l) {
+    Light f;
     f.type = l.type == "directional" ? LightType::Directional : l.type == "spot" ? LightType::Spot : LightType::Point;
     f.position = worldPoint(l.world, glm::vec3(0.0f));
     f.direction = worldDirection(l.world, glm::vec3(0.0f, 0.0f, -1.0f));
@@ -77,13 +77,14 @@ void placeLight(Scene& scene, const GltfContent& content, std::vector<std::strin
                            std::to_string(kMaxLights) + " are used");
     if (l.type == "directional") {
         // celray's direction light is given as the direction towards it, as the seed's shader reads it.
-        scene.light.position = glm::vec4(-worldDirection(l.world, glm::vec3(0.0f, 0.0f, -1.0f)), 0.0f);
+        scene.keyLight().type = LightType::Directional;
+        scene.keyLight().direction = worldDirection(l.world, glm::vec3(0.0f, 0.0f, -1.0f));
     } else {
         if (l.type == "spot") warnings.push_back(echoed(content.source) + ": spot light \"" + echoed(l.name) + "\" is the key light, drawn as a point light (no cone)");
-        scene.light.position = glm::vec4(worldPoint(l.world, glm::vec3(0.0f)), 1.0f);
+        scene.keyLight().position = worldPoint(l.world, glm::vec3(0.0f));
     }
-    scene.light.color = l.color;
-    for (std::size_t i = 1; i < content.lights.size() && i < std::size_t(kMaxLights); ++i) scene.fillLights.push_back(fillLightOf(content.lights[i]));
+    scene.keyLight().color = l.color;
+    for (std::size_t i = 1; i < content.lights.size() && i < std::size_t(kMaxLights); ++i) scene.lights.push_back(fillLightOf(content.lights[i]));
 }
 
 }  // namespace

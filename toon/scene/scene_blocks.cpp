@@ -18,9 +18,9 @@ void readToonBlock(const std::string& jsonText, ToonPreset& toon, const std::str
     toon = std::move(read);
 }
 
-LightEntry readLightEntry(const std::string& jsonText, const std::string& source, const std::string& where) {
+Light readLightEntry(const std::string& jsonText, const std::string& source, const std::string& where) {
     const json entry = parseSceneJson(jsonText, source);
-    return readLightEntry(ObjectReader(entry, where, source));
+    return readLightEntry(ObjectReader(entry, where, source)).light;
 }
 
 void readLightsBlock(const std::string& jsonText, Scene& scene) {
@@ -30,8 +30,7 @@ void readLightsBlock(const std::string& jsonText, Scene& scene) {
     Scene read;
     read.source = scene.source;
     readLights(ObjectReader(top, "", scene.source), read);
-    scene.light = read.light;
-    scene.fillLights = std::move(read.fillLights);
+    scene.lights = std::move(read.lights);
 }
 
 void readImageOutputBlock(const std::string& jsonText, ImageSettings& image, const std::string& source, const std::string& where) {

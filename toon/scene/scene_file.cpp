@@ -63,10 +63,13 @@ void readCamera(const ObjectReader& r, Camera& camera) {
     r.rejectUnknownKeys({"eye", "target", "up", "fovy", "near", "far"});
 }
 
+// The seed's one light, its three uniforms (lightPosition with its w), as the key light.
 void readLight(const ObjectReader& r, Light& light) {
     if (r.has("position")) {
         const auto p = r.numbers("position", 3, 4);
-        light.position = glm::vec4(p[0], p[1], p[2], p.size() == 4 ? p[3] : 1.0f);
+        const float w = p.size() == 4 ? p[3] : 1.0f;
+        if (w != 0.0f && w != 1.0f) r.fail(r.join("position"), "w must be 1 (a point) or 0 (a direction)");
+        light.setSeedPosition(glm::vec4(p[0], p[1], p[2], w));
     }
     r.vec3("color", light.color);
     r.number("ambientStrength", light.ambientStrength);
@@ -212,7 +215,7 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
     const ObjectReader top(root, "", source);
     if (top.has("image")) readImage(ObjectReader(top.at("image"), "image", source), scene.image);
     if (top.has("camera")) readCamera(ObjectReader(top.at("camera"), "camera", source), scene.camera);
-    if (top.has("light")) readLight(ObjectReader(top.at("light"), "light", source), scene.light);
+    if (top.has("light")) readLight(ObjectReader(top.at("light"), "light", source), scene.keyLight());
     if (top.has("lights")) readLights(top, scene);
     if (top.has("toon")) readToon(ObjectReader(top.at("toon"), "toon", source), scene.toon, ToonStart::FromPreset);
     top.boolean("shadows", scene.shadows);

@@ -19,36 +19,32 @@ bool parseLightType(const std::string& name, LightType& out) {
 
 LightEntry readLightEntry(const ObjectReader& r) {
     LightEntry e;
-    FillLight& l = e.light;
+    Light& l = e.light;
     if (!r.has("type")) r.fail(r.join("type"), "missing: \"point\", \"directional\" or \"spot\"");
     std::string type;
     r.string("type", type);
     if (!parseLightType(type, l.type)) r.fail(r.join("type"), "expected \"point\", \"directional\" or \"spot\", got \"" + type + "\"");
-    const bool positioned = l.type != LightType::Directional, aimed = l.type != LightType::Point;
-    if (positioned && !r.has("position")) r.fail(r.join("position"), "missing: a " + type + " light needs a position [x, y, z]");
-    if (!positioned && r.has("position")) r.fail(r.join("position"), "a directional light has no position (give \"direction\")");
-    if (aimed && !r.has("direction")) r.fail(r.join("direction"), "missing: a " + type + " light needs a direction [x, y, z]");
-    if (!aimed && r.has("direction")) r.fail(r.join("direction"), "a point light shines every way (no \"direction\"; use type \"spot\")");
+    if (l.positioned() && !r.has("position")) r.fail(r.join("position"), "missing: a " + type + " light needs a position [x, y, z]");
+    if (!l.positioned() && r.has("position")) r.fail(r.join("position"), "a directional light has no position (give \"direction\")");
+    if (l.aimed() && !r.has("direction")) r.fail(r.join("direction"), "missing: a " + type + " light needs a direction [x, y, z]");
+    if (!l.aimed() && r.has("direction")) r.fail(r.join("direction"), "a point light shines every way (no \"direction\"; use type \"spot\")");
     r.vec3("position", l.position);
     r.vec3("direction", l.direction);
-    if (aimed && !(glm::dot(l.direction, l.direction) > 0.0f)) r.fail(r.join("direction"), "must not be the zero vector");
     r.vec3("color", l.color);
-    if (!(l.color.r >= 0.0f && l.color.g >= 0.0f && l.color.b >= 0.0f)) r.fail(r.join("color"), "components must not be negative");
     r.number("intensity", l.intensity);
-    if (!(l.intensity >= 0.0f)) r.fail(r.join("intensity"), "must not be negative");
     if (l.type != LightType::Spot) {
         for (const char* key : {"innerAngle", "outerAngle"})
             if (r.has(key)) r.fail(r.join(key), "only a spot light has a cone");
     }
     r.number("innerAngle", l.innerAngle);
     r.number("outerAngle", l.outerAngle);
-    if (l.type == LightType::Spot && !(l.innerAngle >= 0.0f && l.innerAngle < l.outerAngle && l.outerAngle <= 90.0f))
-        r.fail(r.join("outerAngle"), "need 0 <= innerAngle < outerAngle <= 90 (degrees)");
-    if (r.has("ambientStrength")) r.number("ambientStrength", e.ambientStrength.emplace());
+    e.givesAmbient = r.has("ambientStrength");
+    r.number("ambientStrength", l.ambientStrength);
     if (r.has("key")) r.boolean("key", e.key.emplace());
     if (r.has("shadows")) r.boolean("shadows", l.shadows.emplace());
     r.rejectUnknownKeys({"type", "position", "direction", "color", "intensity", "innerAngle", "outerAngle", "ambientStrength", "key",
                          "shadows"});
+    validateLight(l, r.source(), r.path());
     return e;
 }
 
@@ -76,21 +72,18 @@ void readLights(const ObjectReader& top, Scene& scene) {
         if (!entries[k].key.has_value()) key = k;
     if (key == entries.size()) top.fail("lights", "every light says \"key\": false; one light must drive the bands");
 
-    const LightEntry& k = entries[key];
-    // The key light is the seed's `light`; its intensity and a spot's cone scale the band intensity
-    // (toon/shading/key_light.hpp), and at intensity 1 without a cone it draws what `light` draws.
-    scene.light.position = k.light.type == LightType::Directional ? glm::vec4(-glm::normalize(k.light.direction), 0.0f)
-                                                                  : glm::vec4(k.light.position, 1.0f);
-    scene.light.intensity = k.light.intensity;
-    if (k.light.type == LightType::Spot) scene.light.spot = LightCone{k.light.direction, k.light.innerAngle, k.light.outerAngle};
-    scene.light.color = k.light.color;
-    scene.light.ambientStrength = k.ambientStrength.value_or(Light{}.ambientStrength);
-    scene.light.shadows = k.light.shadows;
+    scene.lights.clear();
+    scene.lights.push_back(entries[key].light);
+    // The key light is the seed's `light`: a directional key's seed lightPosition has always been
+    // the unit vector towards it, so the key keeps its direction normalised (its images stay
+    // bit for bit what they were).
+    Light& k = scene.lights.front();
+    if (k.type == LightType::Directional) k.direction = glm::normalize(k.direction);
     for (std::size_t i = 0; i < entries.size(); ++i) {
         if (i == key) continue;
-        if (entries[i].ambientStrength)
+        if (entries[i].givesAmbient)
             top.fail(paths[i] + ".ambientStrength", "applies to the key light only (the seed's ambient term)");
-        scene.fillLights.push_back(entries[i].light);
+        scene.lights.push_back(entries[i].light);
     }
 }
 

@@ -133,7 +133,7 @@ void validateGeometry(const Scene& scene) {
 
 namespace {
 
-// The camera's and the light's reach: what validateExtent checked besides the geometry.
+// The camera's reach: what validateExtent checked besides the geometry (a light's: validateLight).
 void validateViewExtent(const Scene& scene) {
     const float eye = largestCoordinate(scene.camera.eye);
     if (!(eye <= kMaxViewCoordinate))
@@ -142,10 +142,6 @@ void validateViewExtent(const Scene& scene) {
                                                                                 scene.objects[0].mesh->source == scene.source
                                                                             ? " (framing this mesh puts the camera that far out)"
                                                                             : ""));
-    const glm::vec4& light = scene.light.position;
-    if (light.w != 0.0f && !(largestCoordinate(glm::vec3(light)) <= kMaxViewCoordinate))
-        throw fileError(scene.source, "light: position coordinate " + number(largestCoordinate(glm::vec3(light))) +
-                                          " is beyond +-" + number(kMaxViewCoordinate));
 }
 // Every slot a mesh uses needs an entry in its object's "materials" (an empty list: one material for all).
 void validateMaterialSlots(const Scene& scene) {
@@ -209,55 +205,14 @@ void validateLineStyle(const LineStyle& style, const std::string& source, const 
     if (style.quality < 1 || style.quality > 4) fail("quality must be 1, 2, 3 or 4");
 }
 
-// The scene file's reader checks each entry; a scene built in code gets the same limits here.
-void validateFillLights(const Scene& scene) {
-    if (scene.fillLights.size() > std::size_t(kMaxLights - 1))
-        throw fileError(scene.source, "lights: " + std::to_string(scene.fillLights.size() + 1) + " lights; celray draws at most " +
-                                          std::to_string(kMaxLights));
-    for (std::size_t i = 0; i < scene.fillLights.size(); ++i) {
-        const FillLight& l = scene.fillLights[i];
-        const std::string name = "fill light " + std::to_string(i);
-        const auto finite3 = [](const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
-        const bool finite = finite3(l.position) && finite3(l.direction) && finite3(l.color) && std::isfinite(l.intensity);
-        if (!finite) throw fileError(scene.source, name + ": position, direction, color and intensity must be finite");
-        if (l.type != LightType::Directional && !(largestCoordinate(l.position) <= kMaxViewCoordinate))
-            throw fileError(scene.source, name + ": position coordinate " + number(largestCoordinate(l.position)) + " is beyond +-" +
-                                              number(kMaxViewCoordinate));
-        if (l.type != LightType::Point && !(glm::dot(l.direction, l.direction) > 0.0f))
-            throw fileError(scene.source, name + ": direction must not be the zero vector");
-        if (l.type == LightType::Spot && !(l.innerAngle >= 0.0f && l.innerAngle < l.outerAngle && l.outerAngle <= 90.0f))
-            throw fileError(scene.source, name + ": need 0 <= innerAngle < outerAngle <= 90 (degrees)");
-    }
-}
-
-// The key light's intensity and cone (a scene file's "lights" reader names the entry; a scene
-// built in code gets the same limits here).
-void validateKeyLight(const Light& light, const std::string& source) {
-    if (!(std::isfinite(light.intensity) && light.intensity >= 0.0f))
-        throw fileError(source, "light: intensity must be finite and not negative");
-    if (!light.spot) return;
-    const LightCone& cone = *light.spot;
-    if (light.position.w != 1.0f) throw fileError(source, "light: a spot light needs a position (w = 1), not a direction");
-    const glm::vec3& d = cone.direction;
-    if (!(std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.z) && glm::dot(d, d) > 0.0f))
-        throw fileError(source, "light: the spot's direction must be finite and not the zero vector");
-    if (!(cone.innerAngle >= 0.0f && cone.innerAngle < cone.outerAngle && cone.outerAngle <= 90.0f))
-        throw fileError(source, "light: the spot needs 0 <= innerAngle < outerAngle <= 90 (degrees)");
-}
-
 void validateSettings(const Scene& scene) {
     validateImageSettings(scene.image, scene.source);
     validateCamera(scene.camera, scene.source);
     if (!finiteMatrices(scene.camera, scene.image.width, scene.image.height))
         throw fileError(scene.source, "camera: the projection overflows float at this image's aspect ratio");
-    const glm::vec4& light = scene.light.position;
-    for (int c = 0; c < 4; ++c)
-        if (!std::isfinite(light[c])) throw fileError(scene.source, "light: position must be finite");
-    if (light.w != 0.0f && light.w != 1.0f)
-        throw fileError(scene.source, "light: position w must be 1 (a point) or 0 (a direction)");
-    validateKeyLight(scene.light, scene.source);
     validateViewExtent(scene);
-    validateFillLights(scene);
+    validateLights(scene.lights, scene.source);
+    const glm::vec4 light = scene.keyLight().seedPosition();
     // In double and relative to the points' own size: a scene a millionth of a unit across (and its
     // light, placed beside its eye) is as valid as one a billion units across. A direction has no
     // position, so the eye's distance from the origin says nothing about it.
@@ -267,8 +222,8 @@ void validateSettings(const Scene& scene) {
     const bool directionMatters = scene.toon.lighting == LightingMode::Seed || light.w == 0.0f;
     if (directionMatters && !(separation > 1e-6 * size))
         throw fileError(scene.source, light.w != 0.0f
-                                          ? "light: position is at the camera eye, which leaves the light direction undefined"
-                                          : "light: a directional light (w = 0) needs a non-zero direction");
+                                          ? "lights[0].position: is at the camera eye, which leaves the key light's direction undefined"
+                                          : "lights[0].direction: must not be the zero vector");
     const ToonPreset& toon = scene.toon;
     if (!(toon.silhouetteThreshold >= 0.0f && toon.silhouetteThreshold < 1.0f))
         throw fileError(scene.source, "toon: silhouetteThreshold must be in [0, 1)");

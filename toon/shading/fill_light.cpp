@@ -1,7 +1,5 @@
 #include "toon/shading/fill_light.hpp"
 
-#include <cmath>
-
 #include "toon/shading/shade_point.hpp"
 
 namespace celray {
@@ -15,24 +13,13 @@ const char* lightTypeName(LightType type) {
     return "point";
 }
 
-FillLightView fillLightInView(const FillLight& light, const glm::mat4& view) {
-    FillLightView out;
-    out.type = light.type;
-    out.position = glm::vec3(view * glm::vec4(light.position, 1.0f));
-    out.direction = glm::normalize(glm::mat3(view) * light.direction);
-    out.radiance = light.color * light.intensity;
-    out.cosInner = std::cos(glm::radians(light.innerAngle));
-    out.cosOuter = std::cos(glm::radians(light.outerAngle));
-    return out;
-}
-
 float glslSmoothstep(float edge0, float edge1, float x) { return shade::smoothstepLanes(edge0, edge1, x); }
 
 float spotConeWeight(const glm::vec3& towards, const glm::vec3& direction, float cosOuter, float cosInner) {
     return shade::spotCone(towards.x, towards.y, towards.z, direction, cosOuter, cosInner);
 }
 
-float fillLightWeight(const FillLightView& light, const glm::vec3& normalView, const glm::vec3& positionView, float bandThreshold) {
+float fillLightWeight(const LightView& light, const glm::vec3& normalView, const glm::vec3& positionView, float bandThreshold) {
     return shade::fillWeight(light, normalView.x, normalView.y, normalView.z, positionView.x, positionView.y, positionView.z, bandThreshold);
 }
 

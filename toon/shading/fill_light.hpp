@@ -17,21 +17,11 @@
 #include <glm/glm.hpp>
 
 #include <celray/lights.hpp>
+#include "toon/shading/light_view.hpp"
 
 namespace celray {
 
 inline constexpr float kFillStepWidth = 0.05f;
-
-// A fill light as shading uses it: view space, per render.
-struct FillLightView {
-    LightType type = LightType::Point;
-    glm::vec3 position{0.0f};   // view space (point, spot)
-    glm::vec3 direction{0.0f};  // view space, unit, the way the light travels (directional, spot)
-    glm::vec3 radiance{0.0f};   // color * intensity
-    float cosInner = 1.0f, cosOuter = 0.0f;
-};
-
-FillLightView fillLightInView(const FillLight& light, const glm::mat4& view);
 
 // GLSL's smoothstep: t = clamp((x - e0) / (e1 - e0), 0, 1), t * t * (3 - 2 * t).
 float glslSmoothstep(float edge0, float edge1, float x);
@@ -43,10 +33,10 @@ float spotConeWeight(const glm::vec3& towards, const glm::vec3& direction, float
 
 // step * cone for a point at positionView with unit normal normalView (0 where the light does not
 // reach it); bandThreshold is the preset's.
-float fillLightWeight(const FillLightView& light, const glm::vec3& normalView, const glm::vec3& positionView, float bandThreshold);
+float fillLightWeight(const LightView& light, const glm::vec3& normalView, const glm::vec3& positionView, float bandThreshold);
 
 // diffuse * radiance * weight, the colour the light adds.
-inline glm::vec3 fillLightTerm(const FillLightView& light, const glm::vec3& diffuse, float weight) {
+inline glm::vec3 fillLightTerm(const LightView& light, const glm::vec3& diffuse, float weight) {
     return diffuse * light.radiance * weight;
 }
 

@@ -13,27 +13,16 @@
 // intensity 1 without a cone is the seed's light: `scales` is false and I is max(0, N.L) untouched, no work added.
 #include <glm/glm.hpp>
 
-#include <celray/material.hpp>
+#include <celray/lights.hpp>
+#include "toon/shading/light_view.hpp"
 
 namespace celray {
 
-// The key light as shading uses it: view space, per render.
-struct KeyLightView {
-    bool scales = false;  // intensity != 1 or a cone: the band intensity is scaled
-    float intensity = 1.0f;
-    bool spot = false;
-    glm::vec3 position{0.0f};   // view space (a spot)
-    glm::vec3 direction{0.0f};  // view space, unit, the way the light travels (a spot)
-    float cosInner = 1.0f, cosOuter = 0.0f;
-};
-
 // Whether the light's intensity or cone changes the band intensity (the seed's light does not).
-inline bool keyLightScales(const Light& light) { return light.intensity != 1.0f || light.spot.has_value(); }
-
-KeyLightView keyLightInView(const Light& light, const glm::mat4& view);
+inline bool keyLightScales(const Light& light) { return light.intensity != 1.0f || light.type == LightType::Spot; }
 
 // The band intensity from max(0, N.L) at the view-space point: the formula above. Zero at the spot's
 // own position (no direction from it).
-float keyLightIntensity(const KeyLightView& key, float intensity, const glm::vec3& positionView);
+float keyLightIntensity(const LightView& key, float intensity, const glm::vec3& positionView);
 
 }  // namespace celray

@@ -77,10 +77,10 @@ CELRAY_SHADE F spotCone(F tx, F ty, F tz, const glm::vec3& direction, float cosO
 
 // The key light's band intensity (key_light.hpp): I * intensity * cone, 0 at a spot's own position.
 template <class F>
-CELRAY_SHADE F keyLightScaled(const KeyLightView& key, F intensity, F px, F py, F pz) {
+CELRAY_SHADE F keyLightScaled(const LightView& key, F intensity, F px, F py, F pz) {
     if (!key.scales) return intensity;
     F scaled = intensity * key.intensity;
-    if (key.spot) {
+    if (key.type == LightType::Spot) {
         const F dx = key.position.x - px, dy = key.position.y - py, dz = key.position.z - pz;
         const F len2 = dx * dx + dy * dy + dz * dz;
         const auto reaches = len2 > 0.0f;
@@ -93,7 +93,7 @@ CELRAY_SHADE F keyLightScaled(const KeyLightView& key, F intensity, F px, F py, 
 
 // A fill light's step * cone (fill_light.hpp) at a point with unit normal n.
 template <class F>
-CELRAY_SHADE F fillWeight(const FillLightView& light, F nx, F ny, F nz, F px, F py, F pz, float bandThreshold) {
+CELRAY_SHADE F fillWeight(const LightView& light, F nx, F ny, F nz, F px, F py, F pz, float bandThreshold) {
     F tx = splat(-light.direction.x), ty = splat(-light.direction.y), tz = splat(-light.direction.z);
     F reaches = splat(1.0f);
     if (light.type != LightType::Directional) {

@@ -37,7 +37,7 @@ ToonBand bandOf(float intensity, const ToonPreset& preset) {
 }
 
 ToonSample shadeToon(const HitRecord& hit, const Material& material, const ToonPreset& preset, const glm::vec3& lightColor,
-                     const KeyLightView& key) {
+                     const LightView& key) {
     if (preset.model.enabled) return shadeToonModel(hit, material, preset, lightColor, key);
     ToonSample out;
     const glm::vec3 normal = safeNormalize(hit.normalView);
@@ -66,7 +66,7 @@ ToonSample shadeToon(const HitRecord& hit, const Material& material, const ToonP
 }
 
 ToonSample shadeToonModel(const HitRecord& hit, const Material& material, const ToonPreset& preset, const glm::vec3& lightColor,
-                          const KeyLightView& key) {
+                          const LightView& key) {
     ToonSample out;
     const glm::vec3 normal = safeNormalize(hit.normalView);
     const glm::vec3 lightDir = lightDirectionView(hit.lightView, hit.positionView, preset.lighting);

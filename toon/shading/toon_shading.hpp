@@ -29,11 +29,11 @@ ToonBand bandOf(float intensity, const ToonPreset& preset);
 // With the preset's general model on this is shadeToonModel(); lightColor is read by it only. The
 // key light's intensity and cone scale the band intensity (key_light.hpp); the default is the seed's.
 ToonSample shadeToon(const HitRecord& hit, const Material& material, const ToonPreset& preset,
-                     const glm::vec3& lightColor = glm::vec3(1.0f), const KeyLightView& key = {});
+                     const glm::vec3& lightColor = glm::vec3(1.0f), const LightView& key = {});
 
 // The general model (toon_model.hpp) after the same light, normal and N.V computation as the seed.
 ToonSample shadeToonModel(const HitRecord& hit, const Material& material, const ToonPreset& preset, const glm::vec3& lightColor,
-                          const KeyLightView& key = {});
+                          const LightView& key = {});
 
 // The framebuffer's conversion of one channel: clamp to [0,1], scale to 255, round to nearest.
 unsigned char quantizeUnorm8(float value);

@@ -15,9 +15,10 @@ FillLighting makeFillLighting(const Scene& scene, const glm::mat4& view, float e
     FillLighting out;
     out.bandThreshold = scene.toon.bandThreshold;
     out.instances = instances;
-    for (const FillLight& l : scene.fillLights) {
+    for (std::size_t i = 1; i < scene.lights.size(); ++i) {
+        const Light& l = scene.lights[i];
         FillLightSetup setup;
-        setup.view = fillLightInView(l, view);
+        setup.view = lightInView(l, view);
         setup.shadow.towardsPoint = l.type != LightType::Directional;
         setup.shadow.lightWorld = l.position;
         setup.shadow.fixedDirection = -glm::normalize(l.direction);

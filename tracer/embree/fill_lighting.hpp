@@ -16,7 +16,7 @@
 namespace celray {
 
 struct FillLightSetup {
-    FillLightView view;
+    LightView view;
     ShadowSetup shadow;  // towards the world position (point, spot) or along the unit direction to the light
     bool shadows = false;
 };

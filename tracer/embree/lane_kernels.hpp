@@ -60,9 +60,9 @@ struct LaneKernels {
     int (*fillShadowRays)(const ShadowSetup& setup, const PacketSurface& surface, const int* need, const RTCHit16& hits,
                           RTCRay16& ray);
     // weight[lane] = the fill light's step * cone (fill_light.hpp) where on[lane] is set, else 0.
-    void (*fillWeights)(const FillLightView& light, float bandThreshold, const PacketSurface& surface, const int* on, float* weight);
+    void (*fillWeights)(const LightView& light, float bandThreshold, const PacketSurface& surface, const int* on, float* weight);
     // colour += diffuse * radiance * weight in the lanes of positive weight.
-    void (*addFill)(const FillLightView& light, const PacketSurface& surface, const float* weight, PacketColor& color);
+    void (*addFill)(const LightView& light, const PacketSurface& surface, const float* weight, PacketColor& color);
 };
 
 // Orders this thread's streaming stores before whatever it does next (a TBB task's end).

@@ -348,14 +348,14 @@ int fillShadowRays(const ShadowSetup& setup, const PacketSurface& s, const int* 
 }
 
 // weight = a fill light's step * cone (shade_point.inc's fillWeight) in the lanes `on`, else 0.
-void fillWeights(const FillLightView& light, float bandThreshold, const PacketSurface& s, const int* on, float* weight) {
+void fillWeights(const LightView& light, float bandThreshold, const PacketSurface& s, const int* on, float* weight) {
     const Float w = fillWeight(light, load(s.normalX), load(s.normalY), load(s.normalZ), load(s.viewX), load(s.viewY), load(s.viewZ),
                                bandThreshold);
     store(weight, select(load(on) != 0, w, splat(0.0f)));
 }
 
 // colour += diffuse * radiance * weight where the weight is positive (fill_light.hpp's term).
-void addFill(const FillLightView& light, const PacketSurface& s, const float* weight, PacketColor& out) {
+void addFill(const LightView& light, const PacketSurface& s, const float* weight, PacketColor& out) {
     const Float w = load(weight);
     const Int adds = w > 0.0f;
     const Float r = load(out.r), g = load(out.g), b = load(out.b);

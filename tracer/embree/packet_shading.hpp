@@ -48,7 +48,7 @@ struct ShadingConstants {
     glm::vec3 lightColor{1.0f};  // read by the general toon model only (ToonPreset::model)
     // The key light's intensity and cone (key_light.hpp); when it scales, the lane kernel applies
     // it to every lane's intensity (toon/shading/shade_point.inc's keyLightScaled).
-    KeyLightView key;
+    LightView key;
 };
 
 // Views of 16 lanes of traversal results. hit[lane] is nonzero where the lane carries a ray that

@@ -155,10 +155,10 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
     ShadingContext c{traced.scene, PrimaryRayGrid(camera, scene.image.width, scene.image.height, scene.image.samples)};
     const glm::mat4 view = camera.view();
     c.constants.view = view;
-    c.constants.lightView = view * scene.light.position;
+    c.constants.lightView = view * scene.keyLight().seedPosition();
     c.constants.toon = scene.toon;
-    c.constants.lightColor = scene.light.color;
-    c.constants.key = keyLightInView(scene.light, view);
+    c.constants.lightColor = scene.keyLight().color;
+    c.constants.key = lightInView(scene.keyLight(), view);
     loadToonRamp(c.constants.toon.model);  // the general model's ramp file, read once per render
     c.constants.toon.silhouetteThreshold = silhouetteCutoff(scene.toon);  // the lane kernels read only the cutoff
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -180,7 +180,7 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
     }
     ShadowSetup& shadow = c.shadowSetup;
     shadow.viewToWorld = glm::inverse(glm::mat3(view));  // a user's view matrix need not be rigid
-    shadow.lightWorld = glm::vec3(scene.light.position);
+    shadow.lightWorld = glm::vec3(scene.keyLight().seedPosition());
     shadow.towardsPoint = scene.toon.lighting == LightingMode::Point && c.constants.lightView.w != 0.0f;
     // In seed mode, or for a directional light, every point sees the light in the same direction.
     const glm::vec3 toLightView = lightDirectionView(c.constants.lightView, glm::vec3(0.0f), scene.toon.lighting);
@@ -190,7 +190,7 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
     // With alpha the background is transparent: what a sample that hit nothing adds is zero, and
     // the accumulated colour is premultiplied by the coverage.
     c.background = scene.image.alpha ? glm::vec3(0.0f) : scene.image.background;
-    c.shadows = scene.light.shadows.value_or(shadows);
+    c.shadows = scene.keyLight().castsShadows(shadows);
     c.fills = makeFillLighting(scene, view, shadow.epsilon, shadows, traced.instances.any);
     c.width = scene.image.width;
     c.height = scene.image.height;

@@ -1,4 +1,4 @@
-// celray.Light: the seed's one light (the scene file's "light" block, scene.light), or, made with
+// celray.Light: the seed's one light (the scene file's "light" block, the key light), or, made with
 // type=, an entry of the "lights" list (scene.lights): a point, directional or spot light with its
 // colour, intensity, cone, shadows and whether it is the key light. A list entry is written as the
 // entry's JSON and read by the library's own reader (readLightEntry on its own, readLightsBlock
@@ -23,7 +23,7 @@ bool isTyped(const PyLight& l) { return l.entry.size() > 0; }
 // The entry's keys read by the file's entry reader; `l` changes only when they are valid.
 void readEntry(PyLight& l, const py::dict& entry) {
     const std::string json = sceneJson(entry, "Light", "");
-    l.read = readSetting([&] { return readLightEntry(json, "Light", ""); });
+    l.light = readSetting([&] { return readLightEntry(json, "Light", ""); });
     l.entry = copied(entry);
 }
 
@@ -42,45 +42,31 @@ void setEntryKey(PyLight& l, const char* key, const py::object& value) {
                        ": only a light of the lights list has it (make the Light with type=\"point\", \"directional\" or \"spot\")");
 }
 
-// The key light as the lights-list entry that reads back as it: a spot with its cone, a point at
-// its position, or a directional light travelling away from its direction (w = 0).
-py::dict entryOfKey(const Light& light) {
-    py::dict entry;
-    const glm::vec3 xyz(light.position);
-    if (light.spot) {
-        entry["type"] = "spot";
-        entry["position"] = fromVec3(xyz);
-        entry["direction"] = fromVec3(light.spot->direction);
-        entry["innerAngle"] = light.spot->innerAngle;
-        entry["outerAngle"] = light.spot->outerAngle;
-    } else if (light.position.w == 0.0f) {
-        entry["type"] = "directional";
-        entry["direction"] = fromVec3(-xyz);
-    } else {
-        entry["type"] = "point";
-        entry["position"] = fromVec3(xyz);
-    }
-    if (light.intensity != 1.0f) entry["intensity"] = light.intensity;
-    entry["color"] = fromVec3(light.color);
-    entry["ambientStrength"] = light.ambientStrength;
-    if (light.shadows) entry["shadows"] = *light.shadows;
-    return entry;
-}
-
-py::dict entryOfFill(const FillLight& light) {
+// A light as the lights-list entry that reads back as it. The key light's entry gives its
+// ambientStrength and its intensity only when it scales (the seed's light has none); a fill
+// light's gives its intensity.
+py::dict entryOfLight(const Light& light, bool key) {
     py::dict entry;
     entry["type"] = lightTypeName(light.type);
-    if (light.type != LightType::Directional) entry["position"] = fromVec3(light.position);
-    if (light.type != LightType::Point) entry["direction"] = fromVec3(light.direction);
-    entry["color"] = fromVec3(light.color);
-    entry["intensity"] = light.intensity;
+    if (light.positioned()) entry["position"] = fromVec3(light.position);
+    if (light.aimed()) entry["direction"] = fromVec3(light.direction);
+    if (!key || light.intensity != 1.0f) entry["intensity"] = light.intensity;
     if (light.type == LightType::Spot) {
         entry["innerAngle"] = light.innerAngle;
         entry["outerAngle"] = light.outerAngle;
     }
+    entry["color"] = fromVec3(light.color);
+    if (key) entry["ambientStrength"] = light.ambientStrength;
     if (light.shadows) entry["shadows"] = *light.shadows;
     return entry;
 }
+
+// The seed's form of a light: its lightPosition uniform, w = 0 a direction towards the light.
+glm::vec4 seedPositionOf(const PyLight& l) { return l.light.seedPosition(); }
+
+void setSeedPosition(PyLight& l, const glm::vec3& xyz, bool directional) { l.light.setSeedPosition(glm::vec4(xyz, directional ? 0.0f : 1.0f)); }
+
+py::object entryValue(const PyLight& l, const char* key) { return l.entry.contains(key) ? py::object(l.entry[key]) : py::object(py::none()); }
 
 PyLight typedLight(const py::dict& entry) {
     PyLight l;
@@ -94,7 +80,7 @@ py::dict entryOf(const py::handle& value, std::size_t index) {
         throw py::type_error("lights[" + std::to_string(index) + "]: expected a celray.Light or a dict of the file's keys, got " +
                              py::type::of(value).attr("__name__").cast<std::string>());
     const PyLight& l = value.cast<const PyLight&>();
-    return isTyped(l) ? copied(l.entry) : entryOfKey(l.seed);
+    return isTyped(l) ? copied(l.entry) : entryOfLight(l.light, true);
 }
 
 std::string vecText(const glm::vec3& v) { return py::repr(fromVec3(v)).cast<std::string>(); }
@@ -109,26 +95,25 @@ py::object optionalValue(const std::optional<T>& v) {
 }  // namespace
 
 Light keyLightOf(const PyLight& light, const std::string& source) {
-    if (!isTyped(light)) return light.seed;
+    if (!isTyped(light)) return light.light;
     py::list one;
     one.append(light.entry);
     Scene read;
     read.source = source;
     const std::string json = sceneJson(one, source, "lights");
     readSetting([&] { readLightsBlock(json, read); });
-    return read.light;
+    return read.keyLight();
 }
 
 py::list lightsOf(const Scene& scene) {
     py::list lights;
-    lights.append(py::cast(typedLight(entryOfKey(scene.light))));
-    for (const FillLight& fill : scene.fillLights) lights.append(py::cast(typedLight(entryOfFill(fill))));
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) lights.append(py::cast(typedLight(entryOfLight(scene.lights[i], i == 0))));
     return lights;
 }
 
 void setLights(Scene& scene, const py::object& value) {
     if (value.is_none()) {
-        scene.fillLights.clear();
+        scene.lights.resize(1);
         return;
     }
     if (!py::isinstance<py::list>(value) && !py::isinstance<py::tuple>(value))
@@ -164,11 +149,11 @@ Light(type="point" | "directional" | "spot", position=None, direction=None, colo
                       if (!inner.is_none()) listOnly("inner_angle");
                       if (!outer.is_none()) listOnly("outer_angle");
                       if (!key.is_none()) listOnly("key");
-                      if (!position.is_none()) l.seed.position = glm::vec4(toVec3(position, "Light: position"), 1.0f);
-                      if (!directional.is_none() && directional.cast<bool>()) l.seed.position.w = 0.0f;
-                      if (!color.is_none()) l.seed.color = toVec3(color, "Light: color");
-                      if (!ambient.is_none()) l.seed.ambientStrength = ambient.cast<float>();
-                      if (!shadows.is_none()) l.seed.shadows = shadows.cast<bool>();
+                      const glm::vec3 xyz = position.is_none() ? glm::vec3(seedPositionOf(l)) : toVec3(position, "Light: position");
+                      setSeedPosition(l, xyz, !directional.is_none() && directional.cast<bool>());
+                      if (!color.is_none()) l.light.color = toVec3(color, "Light: color");
+                      if (!ambient.is_none()) l.light.ambientStrength = ambient.cast<float>();
+                      if (!shadows.is_none()) l.light.shadows = shadows.cast<bool>();
                       return l;
                   }
                   if (!directional.is_none())
@@ -192,42 +177,42 @@ Light(type="point" | "directional" | "spot", position=None, direction=None, colo
               "The seed's light without type (color and ambient_strength are its declared uniforms: only the general toon "
               "model reads color), a list entry with it.");
     light.def_property_readonly(
-        "type", [](const PyLight& l) { return isTyped(l) ? py::object(py::str(lightTypeName(l.read.light.type))) : py::object(py::none()); },
+        "type", [](const PyLight& l) { return isTyped(l) ? py::object(py::str(lightTypeName(l.light.type))) : py::object(py::none()); },
         "\"point\", \"directional\" or \"spot\" for a list entry; None for the seed's light.");
     light.def_property(
         "position",
         [](const PyLight& l) {
-            if (!isTyped(l)) return py::object(fromVec3(glm::vec3(l.seed.position)));
-            return optionalVec(l.read.light.type != LightType::Directional, l.read.light.position);
+            if (!isTyped(l)) return py::object(fromVec3(glm::vec3(seedPositionOf(l))));
+            return optionalVec(l.light.type != LightType::Directional, l.light.position);
         },
         [](PyLight& l, const py::object& v) {
             if (isTyped(l)) return setEntryKey(l, "position", v);
-            l.seed.position = glm::vec4(toVec3(v, "Light: position"), l.seed.position.w);
+            setSeedPosition(l, toVec3(v, "Light: position"), seedPositionOf(l).w == 0.0f);
         },
         "A point (world space) or, for the seed's directional light, a direction towards it (3 floats); None for a directional entry.");
     light.def_property(
-        "directional", [](const PyLight& l) { return isTyped(l) ? l.read.light.type == LightType::Directional : l.seed.position.w == 0.0f; },
+        "directional", [](const PyLight& l) { return isTyped(l) ? l.light.type == LightType::Directional : seedPositionOf(l).w == 0.0f; },
         [](PyLight& l, bool directional) {
             if (isTyped(l)) throw SettingError("Light: directional: a light of the lights list says type=\"directional\" instead");
-            l.seed.position.w = directional ? 0.0f : 1.0f;
+            setSeedPosition(l, glm::vec3(seedPositionOf(l)), directional);
         },
         "True: a directional light (the seed's: position is a direction, w = 0).");
     light.def_property(
-        "direction", [](const PyLight& l) { return optionalVec(isTyped(l) && l.read.light.type != LightType::Point, l.read.light.direction); },
+        "direction", [](const PyLight& l) { return optionalVec(isTyped(l) && l.light.type != LightType::Point, l.light.direction); },
         [](PyLight& l, const py::object& v) {
             if (!isTyped(l)) listOnly("direction");
             setEntryKey(l, "direction", v);
         },
         "The way a directional or spot light travels, world space (3 floats); None otherwise.");
     light.def_property(
-        "color", [](const PyLight& l) { return fromVec3(isTyped(l) ? l.read.light.color : l.seed.color); },
+        "color", [](const PyLight& l) { return fromVec3(l.light.color); },
         [](PyLight& l, const py::object& v) {
             if (isTyped(l)) return setEntryKey(l, "color", v);
-            l.seed.color = toVec3(v, "Light: color");
+            l.light.color = toVec3(v, "Light: color");
         },
         "The light's colour (3 floats): the seed's lightColor, read by the general toon model and by fill lights.");
     light.def_property(
-        "intensity", [](const PyLight& l) { return isTyped(l) ? l.read.light.intensity : 1.0f; },
+        "intensity", [](const PyLight& l) { return l.light.intensity; },
         [](PyLight& l, const py::object& v) {
             if (!isTyped(l)) listOnly("intensity");
             setEntryKey(l, "intensity", v);
@@ -236,7 +221,7 @@ Light(type="point" | "directional" | "spot", position=None, direction=None, colo
     light.def_property(
         "inner_angle",
         [](const PyLight& l) {
-            return isTyped(l) && l.read.light.type == LightType::Spot ? py::object(py::float_(l.read.light.innerAngle)) : py::object(py::none());
+            return isTyped(l) && l.light.type == LightType::Spot ? py::object(py::float_(l.light.innerAngle)) : py::object(py::none());
         },
         [](PyLight& l, const py::object& v) {
             if (!isTyped(l)) listOnly("inner_angle");
@@ -246,7 +231,7 @@ Light(type="point" | "directional" | "spot", position=None, direction=None, colo
     light.def_property(
         "outer_angle",
         [](const PyLight& l) {
-            return isTyped(l) && l.read.light.type == LightType::Spot ? py::object(py::float_(l.read.light.outerAngle)) : py::object(py::none());
+            return isTyped(l) && l.light.type == LightType::Spot ? py::object(py::float_(l.light.outerAngle)) : py::object(py::none());
         },
         [](PyLight& l, const py::object& v) {
             if (!isTyped(l)) listOnly("outer_angle");
@@ -255,33 +240,33 @@ Light(type="point" | "directional" | "spot", position=None, direction=None, colo
         "A spot's cone, degrees from its axis: no light outside it; None for other lights.");
     light.def_property(
         "ambient_strength",
-        [](const PyLight& l) { return isTyped(l) ? optionalValue(l.read.ambientStrength) : py::object(py::float_(l.seed.ambientStrength)); },
+        [](const PyLight& l) { return isTyped(l) ? entryValue(l, "ambientStrength") : py::object(py::float_(l.light.ambientStrength)); },
         [](PyLight& l, const py::object& v) {
             if (isTyped(l)) return setEntryKey(l, "ambientStrength", v);
-            l.seed.ambientStrength = v.cast<float>();
+            l.light.ambientStrength = v.cast<float>();
         },
         "The seed's ambientStrength (the key light's only; None on an entry that does not give it).");
     light.def_property(
-        "key", [](const PyLight& l) { return isTyped(l) ? optionalValue(l.read.key) : py::object(py::none()); },
+        "key", [](const PyLight& l) { return isTyped(l) ? entryValue(l, "key") : py::object(py::none()); },
         [](PyLight& l, const py::object& v) {
             if (!isTyped(l)) listOnly("key");
             setEntryKey(l, "key", v);
         },
         "True: the key light of its list; False: never; None: the first entry not saying False is.");
     light.def_property(
-        "shadows", [](const PyLight& l) { return optionalValue(isTyped(l) ? l.read.light.shadows : l.seed.shadows); },
+        "shadows", [](const PyLight& l) { return optionalValue(l.light.shadows); },
         [](PyLight& l, const py::object& v) {
             if (isTyped(l)) return setEntryKey(l, "shadows", v);
-            l.seed.shadows = v.is_none() ? std::nullopt : std::optional<bool>(v.cast<bool>());
+            l.light.shadows = v.is_none() ? std::nullopt : std::optional<bool>(v.cast<bool>());
         },
         "Whether this light's shadow rays are traced; None: the scene's shadows.");
-    light.def("scene_keys", [](const PyLight& l) { return isTyped(l) ? copied(l.entry) : entryOfKey(l.seed); },
+    light.def("scene_keys", [](const PyLight& l) { return isTyped(l) ? copied(l.entry) : entryOfLight(l.light, true); },
               "The light as an entry of the scene file's \"lights\" list (a dict of its keys).");
     light.def("__repr__", [](const PyLight& l) {
         if (!isTyped(l))
-            return "celray.Light(position=" + vecText(glm::vec3(l.seed.position)) + ", directional=" +
-                   (l.seed.position.w == 0.0f ? "True" : "False") + ", color=" + vecText(l.seed.color) +
-                   ", ambient_strength=" + py::repr(py::float_(l.seed.ambientStrength)).cast<std::string>() + ")";
+            return "celray.Light(position=" + vecText(glm::vec3(seedPositionOf(l))) + ", directional=" +
+                   (seedPositionOf(l).w == 0.0f ? "True" : "False") + ", color=" + vecText(l.light.color) +
+                   ", ambient_strength=" + py::repr(py::float_(l.light.ambientStrength)).cast<std::string>() + ")";
         std::string text = "celray.Light(";
         bool first = true;
         for (const auto& item : l.entry) {

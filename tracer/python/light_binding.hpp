@@ -5,17 +5,17 @@
 #include <pybind11/pybind11.h>
 
 #include <celray/lights.hpp>
-#include <celray/material.hpp>
 #include <celray/scene.hpp>
 
 namespace celray::python {
 
 namespace py = pybind11;
 
+// One class for both forms: the light itself, and, for a list entry (made with type), the keys
+// it was given (the scene file's names: what "key" and an unset ambient_strength read from).
 struct PyLight {
-    Light seed;        // the seed's light (made without type)
-    py::dict entry;    // a list entry (made with type): its keys as given, the scene file's names
-    LightEntry read;   // that entry as the file's reader read it
+    Light light;       // the seed's light (made without type) or the entry as the file's reader read it
+    py::dict entry;    // a list entry's keys as given; empty: the seed's form
 };
 
 // The key light a celray.Light makes: the seed's light as it is, a list entry by the list's key

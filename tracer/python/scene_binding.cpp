@@ -18,6 +18,7 @@
 #include "tracer/python/light_binding.hpp"
 #include "tracer/python/python_values.hpp"
 #include "tracer/python/scene_binding.hpp"
+#include "tracer/python/scene_keys.hpp"
 #include "tracer/python/scene_settings.hpp"
 
 namespace celray::python {
@@ -131,9 +132,11 @@ Render it with celray.render(scene).)");
         },
         "The celray.Camera (a copy: assign it back after changing it).");
     scene.def_property(
-        "light", [](const PyScene& s) { return PyLight{s.scene.light, py::dict(), LightEntry{}}; },
+        "light", [](const PyScene& s) { return PyLight{s.scene.keyLight(), py::dict()}; },
         [](PyScene& s, const py::object& l) {
-            s.scene.light = keyLightOf(assignedValue<PyLight>(l, "Scene.light", "a celray.Light"), s.scene.source);
+            const Light key = keyLightOf(assignedValue<PyLight>(l, "Scene.light", "a celray.Light"), s.scene.source);
+            readSetting([&] { validateLight(key, s.scene.source, "lights[0]"); });  // the seed's form is not read by the file's reader
+            s.scene.keyLight() = key;
         },
         "The key light, the one that drives the toon bands, as the seed's celray.Light (a copy: assign it back after "
         "changing it). A list entry (Light(type=...)) is taken as the key of a one-light list. The fill lights stay.");

@@ -1,6 +1,6 @@
 #pragma once
-// Material and light exactly as the seed's uniforms name them, so a scene file, the GLSL program
-// and the tracer all speak of the same numbers.
+// Material exactly as the seed's uniforms name it, so a scene file, the GLSL program and the
+// tracer all speak of the same numbers (the light: celray/lights.hpp).
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,26 +34,6 @@ struct Material {
     // Multiplies diffuseColor where the mesh has texture coordinates (not a seed uniform: the seed
     // has no textures, so an empty reference keeps its look exact).
     TextureRef diffuseTexture;
-};
-
-// The cone of a spot key light (Light::spot), in world space.
-struct LightCone {
-    glm::vec3 direction{0.0f, 0.0f, -1.0f};  // the way the light travels; not the zero vector
-    float innerAngle = 0.0f;   // degrees from the axis: full light inside
-    float outerAngle = 30.0f;  // degrees: no light outside, a smooth falloff between
-};
-
-struct Light {
-    // The seed's lightPosition uniform: world space, w = 1 a point, w = 0 a direction.
-    glm::vec4 position{3.0f, 4.0f, 5.0f, 1.0f};
-    glm::vec3 color{1.0f, 1.0f, 1.0f};
-    float ambientStrength = 0.1f;
-    // Whether this light casts shadows; unset: the scene's "shadows" (set by a "lights" entry).
-    std::optional<bool> shadows;
-    // Not seed uniforms: the band intensity becomes max(0, N.L) * intensity * cone
-    // (toon/shading/key_light.hpp). With intensity 1 and no cone, the seed's own computation runs.
-    float intensity = 1.0f;          // not negative
-    std::optional<LightCone> spot;  // set: a spot light at `position` (w = 1), lighting its cone only
 };
 
 }  // namespace celray

@@ -58,13 +58,17 @@ struct Scene {
     std::string source;  // the scene or mesh file, for messages
     ImageSettings image;
     Camera camera;
-    Light light;  // the key light: it drives the toon bands
-    // The scene file's "lights" other than the key, each adding its own term (toon/shading/fill_light.hpp).
-    std::vector<FillLight> fillLights;
+    // The key light first (it drives the toon bands; the seed's one light), then the fill lights,
+    // each adding its own term (toon/shading/fill_light.hpp). Never empty (validateLights).
+    std::vector<Light> lights{Light{}};
     ToonPreset toon;
     bool shadows = false;
     LineStyle lines;  // the default style of every object without its own
     std::vector<SceneObject> objects;
+
+    Light& keyLight() { return lights.front(); }
+    const Light& keyLight() const { return lights.front(); }
+    std::size_t fillLightCount() const { return lights.empty() ? 0 : lights.size() - 1; }
 };
 
 }  // namespace celray

@@ -19,12 +19,12 @@ namespace celray {
 // folder. `where` names the block in messages ("toon"; "" for a block standing alone).
 void readToonBlock(const std::string& jsonText, ToonPreset& toon, const std::string& source, const std::string& where);
 
-// One entry of a "lights" list alone, with the checks every entry gets; the key light's own rules
-// (point or directional, intensity 1) come with the list.
-LightEntry readLightEntry(const std::string& jsonText, const std::string& source, const std::string& where);
+// One entry of a "lights" list alone, with the checks every entry gets (validateLight); which
+// entry is the key ("key", "ambientStrength" on the key only) comes with the list.
+Light readLightEntry(const std::string& jsonText, const std::string& source, const std::string& where);
 
-// A "lights" list (`jsonText` is its array): the key light into scene.light, the others replace
-// scene.fillLights. Messages start with scene.source and name "lights[i]", as a file's do.
+// A "lights" list (`jsonText` is its array) replaces scene.lights, the key light first. Messages
+// start with scene.source and name "lights[i]" (the file's index), as a file's do.
 void readLightsBlock(const std::string& jsonText, Scene& scene);
 
 // The output keys of an "image" block present in `jsonText` over `image`: "alpha", "colorSpace",

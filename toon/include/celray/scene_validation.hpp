@@ -41,8 +41,8 @@ void validateImageSettings(const ImageSettings& image, const std::string& source
 // "objects[2].lines"). Throws Error("<source>: <where>: <what>").
 void validateLineStyle(const LineStyle& style, const std::string& source, const std::string& where);
 
-// Everything but the geometry: camera, image, the lights (the key not at the eye, which leaves
-// the seed's light direction undefined; the fill lights), the toon thresholds and model
+// Everything but the geometry: camera, image, the lights (validateLights, celray/lights.hpp; the
+// key not at the eye, which leaves the seed's light direction undefined), the toon thresholds and model
 // (validateToonModel), the line styles, and the reach of the eye and the light
 // (kMaxViewCoordinate). Cheap, so every render entry point calls it on the Scene it is given: a
 // host that sets 17 bands, a negative line width or a NaN light position gets Error naming the field.
