@@ -185,7 +185,7 @@ TEST(ToonPresets, UnknownPresetNamesTheKnownOnes) {
     try {
         presetByName("anime");
         FAIL();
-    } catch (const std::invalid_argument& e) {
+    } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("seed"), std::string::npos);
     }
 }

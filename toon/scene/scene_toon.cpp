@@ -1,8 +1,9 @@
 #include "toon/scene/scene_toon.hpp"
 
-#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <celray/error.hpp>
 
 #include "toon/scene/field_reader.hpp"
 #include "toon/scene/scene_toon_model.hpp"
@@ -15,7 +16,7 @@ void readToon(const ObjectReader& r, ToonPreset& toon, ToonStart start) {
     if (start == ToonStart::FromPreset || r.has("preset")) {
         try {
             toon = presetByName(name);
-        } catch (const std::invalid_argument& e) {
+        } catch (const Error& e) {
             r.fail(r.join("preset"), e.what());
         }
     }

@@ -1,6 +1,6 @@
 #include <celray/toon_preset.hpp>
 
-#include <stdexcept>
+#include <celray/error.hpp>
 
 namespace celray {
 
@@ -76,7 +76,7 @@ ToonPreset presetByName(const std::string& name) {
         if (preset.name == name) return preset;
         known += (known.empty() ? "" : ", ") + preset.name;
     }
-    throw std::invalid_argument("unknown toon preset \"" + name + "\" (known: " + known + ")");
+    throw Error("unknown toon preset \"" + echoed(name) + "\" (known: " + known + ")");
 }
 
 const char* lightingModeName(LightingMode mode) {

@@ -67,7 +67,7 @@ LoadedScene loadSceneWithArguments(const SceneArguments& args, StageTimer& timer
         try {
             scene.toon = presetByName(args.preset);
             if (scene.toon.featureLines) scene.lines.enabled = true;  // cel draws feature lines
-        } catch (const std::invalid_argument& e) {
+        } catch (const Error& e) {
             throw UsageError(std::string("--preset: ") + e.what());
         }
     }

@@ -266,7 +266,7 @@ TextureRef toTexture(const py::object& value) {
 ToonPreset presetNamed(const std::string& name, const std::string& what) {
     try {
         return presetByName(name);
-    } catch (const std::invalid_argument& e) {
+    } catch (const Error& e) {
         throw Error(what + ": " + e.what());
     }
 }

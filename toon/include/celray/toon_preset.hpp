@@ -42,7 +42,8 @@ inline float silhouetteCutoff(const ToonPreset& toon) { return toon.silhouetteLi
 // The seed preset first; the returned list is the documented set of names.
 const std::vector<ToonPreset>& builtinPresets();
 
-// Throws std::invalid_argument naming the unknown preset and the known ones.
+// Throws Error("unknown toon preset \"<name>\" (known: seed, ...)"); callers put the file or
+// option it came from in front.
 ToonPreset presetByName(const std::string& name);
 
 const char* lightingModeName(LightingMode mode);
