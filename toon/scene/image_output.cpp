@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "toon/scene/image_output_names.hpp"
+
 namespace celray {
 
 bool parseColorSpace(const std::string& name, ColorSpace& out) {

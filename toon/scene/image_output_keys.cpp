@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "toon/scene/image_output_names.hpp"
+
 namespace celray {
 
 // "alpha", "colorSpace" and "filter" of the image block (celray/image_output.hpp).

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include <celray/error.hpp>
+#include "toon/scene/image_output_names.hpp"
 
 namespace celray {
 

@@ -1,5 +1,6 @@
 #include "tracer/cli/output_arguments.hpp"
 
+#include "toon/scene/image_output_names.hpp"
 #include "tracer/cli/usage_error.hpp"
 
 namespace celray::cli {

@@ -25,21 +25,9 @@ struct PixelFilter {
 inline constexpr float kMinFilterWidth = 1.0f;
 inline constexpr float kMaxFilterWidth = 16.0f;
 
-// "raw" / "srgb"; false for any other name.
-bool parseColorSpace(const std::string& name, ColorSpace& out);
+// The scene file's names: "raw" / "srgb"; "box", "gaussian", "blackman-harris".
 const char* colorSpaceName(ColorSpace space);
-
-// "box", "gaussian", "blackman-harris"; false for any other name.
-bool parseFilterType(const std::string& name, FilterType& out);
 const char* filterTypeName(FilterType type);
-// The width a filter type has when none is given: box 1, gaussian 3 (sigma 0.5 px), blackman-harris 3.
-float defaultFilterWidth(FilterType type);
-
-// "TYPE" or "TYPE:WIDTH" (the --filter option). Returns an empty string on success, otherwise what
-// is wrong ("unknown filter \"x\" (expected box, gaussian or blackman-harris)").
-std::string parsePixelFilter(const std::string& text, PixelFilter& out);
-// Empty when the width is in [kMinFilterWidth, kMaxFilterWidth], otherwise why not.
-std::string checkFilterWidth(float width);
 
 // The filter's 1-D weight at `offset` pixels from a pixel's centre (0 outside its support); the
 // 2-D filter is the product of two of them (separable). Not normalised.
