@@ -11,6 +11,7 @@
 
 #include "tests/support/test_support.hpp"
 #include "toon/scene/principal_axes.hpp"
+#include "toon/scene/view_names.hpp"
 #include <celray/framing.hpp>
 #include <celray/mesh_loader.hpp>
 #include <celray/procedural_meshes.hpp>

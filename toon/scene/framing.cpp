@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "toon/scene/principal_axes.hpp"
+#include "toon/scene/view_names.hpp"
 #include "toon/scene/world_geometry.hpp"
 
 namespace celray {

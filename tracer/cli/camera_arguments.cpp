@@ -7,6 +7,7 @@
 
 #include <celray/error.hpp>
 #include <celray/framing.hpp>
+#include "toon/scene/view_names.hpp"
 #include "tracer/cli/usage_error.hpp"
 
 namespace celray::cli {

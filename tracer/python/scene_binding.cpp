@@ -50,6 +50,16 @@ std::shared_ptr<PyScene> loadScene(const std::filesystem::path& path, const py::
     return result;
 }
 
+// frame(view=...) by the names --view takes (viewName), in the order a message lists them.
+View viewNamed(const std::string& name, const std::string& source) {
+    std::string known;
+    for (const View view : {View::Front, View::Back, View::Left, View::Right, View::Top, View::ThreeQuarter}) {
+        if (name == viewName(view)) return view;
+        known += (known.empty() ? "" : ", ") + std::string(viewName(view));
+    }
+    throw Error(echoed(source) + ": view '" + echoed(name) + "': expected " + known);
+}
+
 void setSize(PyScene& s, int width, int height) {
     ImageSettings image = s.scene.image;
     image.width = width;
@@ -150,7 +160,7 @@ Render it with celray.render(scene).)");
         "frame",
         [](PyScene& s, const std::string& view, const py::object& up) {
             FramingOptions options;
-            if (!parseView(view, options.view)) throw Error(echoed(s.scene.source) + ": view '" + echoed(view) + "': expected " + viewNames());
+            options.view = viewNamed(view, s.scene.source);
             options.up = toVec3(up, echoed(s.scene.source) + ": frame: up");
             if (s.scene.objects.empty()) throw Error(echoed(s.scene.source) + ": the scene has no objects to frame");
             frameScene(s.scene, options);

@@ -27,11 +27,8 @@ namespace celray {
 
 enum class View { ThreeQuarter, Front, Back, Left, Right, Top };
 
-// "three-quarter", "front", ...; parseView returns false for any other name.
+// "three-quarter", "front", ...: the names of --view and of the Python module's frame().
 const char* viewName(View view);
-bool parseView(const std::string& name, View& out);
-// "front, back, left, right, top, three-quarter": the names for a message.
-std::string viewNames();
 
 struct FramingOptions {
     View view = View::ThreeQuarter;
