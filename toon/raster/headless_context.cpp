@@ -11,6 +11,7 @@
 
 #include <celray/error.hpp>
 #include "toon/raster/egl_library.hpp"
+#include "toon/raster/gl_platform_names.hpp"
 
 namespace celray::raster {
 

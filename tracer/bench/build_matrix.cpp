@@ -4,6 +4,7 @@
 #include <memory>
 #include <sstream>
 
+#include "tracer/embree/build_quality_names.hpp"
 #include "tracer/embree/primary_traversal.hpp"
 #include "tracer/embree/renderer.hpp"
 

@@ -17,6 +17,7 @@
 #include "tracer/cli/command_support.hpp"
 #include "tracer/cli/scene_arguments.hpp"
 #include "tracer/cli/usage_error.hpp"
+#include "tracer/embree/build_quality_names.hpp"
 #include <celray/image_file.hpp>
 #include <celray/error.hpp>
 #include <celray/scene_file.hpp>

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include <celray/compare.hpp>
+#include "toon/raster/gl_platform_names.hpp"
 #include "tracer/cli/scene_arguments.hpp"
 #include "tracer/cli/usage_error.hpp"
 #include "tracer/compare/percent.hpp"

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "toon/raster/gl_platform_names.hpp"
 #include "toon/raster/raster_renderer.hpp"
 #include "toon/raster/shader_sources.hpp"
 #include "tracer/cli/output_arguments.hpp"

@@ -15,6 +15,7 @@
 #include <celray/channel_image.hpp>
 #include <celray/image_file.hpp>
 #include <celray/scene_validation.hpp>
+#include "tracer/embree/build_quality_names.hpp"
 #include "tracer/embree/renderer.hpp"
 #include "tracer/embree/worker_count.hpp"
 #include <celray/error.hpp>

@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
+#include "tracer/embree/build_quality_names.hpp"
 #include "tracer/embree/embree_impl.hpp"
 #include "tracer/embree/geometry_plan.hpp"
 #include <celray/error.hpp>

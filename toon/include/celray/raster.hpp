@@ -20,9 +20,6 @@ enum class GlPlatform {
     Surfaceless,  // Mesa's surfaceless platform only
 };
 
-bool parseGlPlatform(const std::string& name, GlPlatform& out);
-const char* glPlatformName(GlPlatform platform);
-
 struct RasterOptions {
     GlPlatform platform = GlPlatform::Auto;
     // A folder with phong.vert and phong.frag of the seed's interface; empty: the built-in shaders

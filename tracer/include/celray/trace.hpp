@@ -43,9 +43,6 @@ struct BuildOptions {
     std::size_t memoryLimit = 0;
 };
 
-const char* buildQualityName(BuildQuality quality);
-bool parseBuildQuality(const std::string& name, BuildQuality& out);
-
 // The Embree side of a scene: device, geometry and BVH. It keeps pointers to the scene's meshes
 // (and copies their positions), so the meshes must outlive it; the camera, light, material and toon
 // settings are read at each render, so one TraceScene serves any number of frames of the same
