@@ -2,6 +2,8 @@
 
 #include <set>
 
+#include "toon/shading/setting_names.hpp"
+
 namespace celray {
 
 namespace {

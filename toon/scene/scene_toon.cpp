@@ -7,6 +7,7 @@
 
 #include "toon/scene/field_reader.hpp"
 #include "toon/scene/scene_toon_model.hpp"
+#include "toon/shading/setting_names.hpp"
 
 namespace celray {
 

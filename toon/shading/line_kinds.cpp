@@ -1,5 +1,7 @@
 #include <celray/lines.hpp>
 
+#include "toon/shading/setting_names.hpp"
+
 namespace celray {
 
 namespace {

@@ -1,6 +1,7 @@
 #include <celray/toon_preset.hpp>
 
 #include <celray/error.hpp>
+#include "toon/shading/setting_names.hpp"
 
 namespace celray {
 

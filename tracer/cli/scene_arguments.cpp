@@ -5,6 +5,7 @@
 #include <celray/error.hpp>
 #include <celray/mesh_loader.hpp>
 #include <celray/scene_validation.hpp>
+#include "toon/shading/setting_names.hpp"
 #include "tracer/cli/usage_error.hpp"
 
 namespace celray::cli {

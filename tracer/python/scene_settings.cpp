@@ -65,7 +65,9 @@ TextureWrap parseWrap(const std::string& name, const char* what) {
 std::uint8_t parseKinds(const std::vector<std::string>& names) {
     std::uint8_t kinds = kLineNone;
     for (const std::string& name : names) {
-        const LineKind kind = parseLineKind(name);
+        std::uint8_t kind = kLineNone;
+        for (std::uint8_t bit = 1; bit <= kLineMaterial; bit <<= 1)
+            if (name == lineKindName(LineKind(bit))) kind = bit;
         if (kind == kLineNone) throw Error("LineStyle: kinds: unknown kind '" + echoed(name) + "' (outline, crease, depth, material)");
         kinds |= kind;
     }

@@ -22,8 +22,6 @@ enum LineKind : std::uint8_t {
 
 // The scene-file names of the kinds, in bit order ("outline", "crease", "depth", "material").
 const char* lineKindName(LineKind kind);
-// Returns kLineNone for an unknown name.
-LineKind parseLineKind(const std::string& name);
 
 struct LineStyle {
     bool enabled = false;               // "lines": false, or no block at all, draws nothing

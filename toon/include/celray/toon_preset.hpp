@@ -46,8 +46,7 @@ const std::vector<ToonPreset>& builtinPresets();
 // option it came from in front.
 ToonPreset presetByName(const std::string& name);
 
+// "seed" / "point": the scene file's "lighting".
 const char* lightingModeName(LightingMode mode);
-// Returns false when the name is not a lighting mode.
-bool parseLightingMode(const std::string& name, LightingMode& out);
 
 }  // namespace celray
