@@ -12,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "tests/support/test_support.hpp"
+#include "toon/scene/memory_limit.hpp"
 #include "tracer/embree/renderer.hpp"
 #include <celray/error.hpp>
 #include <celray/procedural_meshes.hpp>

@@ -16,6 +16,7 @@
 
 #include <celray/error.hpp>
 #include "toon/scene/image_output_names.hpp"
+#include "toon/scene/memory_limit.hpp"
 
 namespace celray {
 

@@ -11,6 +11,7 @@
 
 #include <celray/scene_validation.hpp>
 #include <celray/trace.hpp>
+#include "toon/scene/memory_limit.hpp"
 #include "tracer/embree/hit_object.hpp"
 
 namespace celray {

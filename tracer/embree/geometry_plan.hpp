@@ -7,6 +7,7 @@
 #include <celray/scene.hpp>
 #include <celray/scene_validation.hpp>
 #include <celray/trace.hpp>
+#include "toon/scene/memory_limit.hpp"
 
 namespace celray {
 

@@ -4,6 +4,7 @@
 
 #include <celray/error.hpp>
 #include <celray/scene_validation.hpp>
+#include "toon/scene/memory_limit.hpp"
 #include "tracer/embree/embree_impl.hpp"
 #include "tracer/embree/line_features.hpp"
 

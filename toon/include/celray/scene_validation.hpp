@@ -20,18 +20,6 @@ constexpr int kMaxSamples = 16;
 constexpr float kMaxGeometryCoordinate = 1e11f;
 constexpr float kMaxViewCoordinate = 1e12f;
 
-// The memory this process may use: the least of the machine's memory, its address-space limit
-// (ulimit -v) and its control group's limit (a container), with the name of the one that binds.
-struct MemoryLimit {
-    std::size_t bytes;
-    std::string what;
-};
-MemoryLimit availableMemory();
-std::string humanBytes(double bytes);  // "3.2 GiB", "512 MiB"
-
-// Bytes the tracer's framebuffer and per-pixel records need for an image of this size.
-std::size_t framebufferBytes(int width, int height);
-
 // Throws Error("<source>: image: ...") for a size of 0 or less, a side above kMaxImageSide, or a
 // framebuffer larger than half the memory celray may use: the machine's, or less under ulimit -v or a
 // control group's limit (the message gives the size it would need).
