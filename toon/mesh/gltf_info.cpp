@@ -7,6 +7,7 @@
 #include <celray/lights.hpp>
 #include <celray/mesh_info.hpp>
 #include "toon/mesh/gltf_content.hpp"
+#include "toon/mesh/mesh_file_contents.hpp"
 
 namespace celray {
 

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "toon/base/timing.hpp"
+#include "toon/mesh/mesh_file_contents.hpp"
 #include "tracer/cli/command_support.hpp"
 #include "tracer/cli/scene_arguments.hpp"
 #include "tracer/cli/usage_error.hpp"
