@@ -11,7 +11,9 @@
 #include "toon/shading/toon_fields.hpp"
 #include "tracer/compare/base64.hpp"
 #include "tracer/compare/line_width_plot.hpp"
+#include "tracer/compare/line_widths.hpp"
 #include "tracer/compare/percent.hpp"
+#include "tracer/compare/pixel_analysis.hpp"
 #include "tracer/compare/pixel_crops.hpp"
 
 namespace celray {

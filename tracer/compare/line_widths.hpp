@@ -27,6 +27,9 @@
 
 namespace celray {
 
+// report.json's key of each LineWidthReport series: "silhouette", "outline", "crease", "depth", "material".
+const char* lineWidthSeriesName(int series);
+
 struct LineWidthOptions {
     // Marches longer than this find no opposite side: a filled region, not a line.
     float maxWidth = 64.0f;

@@ -12,6 +12,9 @@
 
 namespace celray {
 
+// report.json's and report.html's name of a BandCategory row or column ("background", ...).
+const char* bandCategoryName(int category);
+
 // Images are RGB8 of the same size; records and probe hold one entry per pixel. meshes[i] is the
 // mesh of object i (the traced scene's), used to tell whether two triangles touch; without it two
 // triangles of one object count as touching only where each side sees the other's triangle next to

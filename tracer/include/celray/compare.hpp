@@ -55,7 +55,7 @@ struct CompareResult {
     Image8 raster, trace, diff, sideBySide;
     PixelAnalysis analysis;
     // The traced image's line widths: the seed's N.V line (from the per-pixel records) and each
-    // feature line kind (from the line planes), in lineWidthSeriesName order.
+    // feature line kind (from the line planes), in the order of LineWidthReport.
     LineWidthReport lineWidths;
     CompareRun run;
     std::size_t unexplained = 0;  // pixels no class explains (analysis.metrics.unexplained())

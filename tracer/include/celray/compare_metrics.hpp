@@ -92,7 +92,6 @@ constexpr float kDepthSnapFraction = 1.0f / 256.0f;
 // Rows and columns of the band confusion matrix.
 enum class BandCategory { Background = 0, Low = 1, Mid = 2, Highlight = 3 };
 constexpr int kBandCategoryCount = 4;
-const char* bandCategoryName(int category);
 
 struct AnalysisSettings {
     ToonPreset rasterToon;  // thresholds the raster side's values are measured against

@@ -20,7 +20,5 @@ struct LineWidthStats {
 // LineKind bit order (outline, crease, depth, material).
 constexpr int kLineWidthSeriesCount = 5;
 using LineWidthReport = std::array<LineWidthStats, kLineWidthSeriesCount>;
-// "silhouette", "outline", "crease", "depth", "material": report.json's keys.
-const char* lineWidthSeriesName(int series);
 
 }  // namespace celray
