@@ -4,7 +4,7 @@
 // marked and labelled.
 #include <string>
 
-#include <celray/line_width_stats.hpp>
+#include <celray/compare_metrics.hpp>
 
 namespace celray {
 

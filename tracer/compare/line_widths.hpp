@@ -21,7 +21,7 @@
 #include <cstdint>
 #include <vector>
 
-#include <celray/line_width_stats.hpp>
+#include <celray/compare_metrics.hpp>
 #include <celray/lines.hpp>
 #include "toon/image/framebuffer.hpp"
 

@@ -19,7 +19,6 @@
 
 #include <celray/compare_metrics.hpp>
 #include <celray/image.hpp>
-#include <celray/line_width_stats.hpp>
 #include <celray/raster.hpp>
 #include <celray/scene.hpp>
 
