@@ -1,10 +1,9 @@
-// The scene file's blocks read one at a time (celray/scene_blocks.hpp): the same settings as the
+// The scene file's blocks read one at a time (celray/scene_file.hpp): the same settings as the
 // same keys in a file, the file's one-line messages (after "<source>: " and the block's path), and
 // nothing changed when the block is refused.
 #include <gtest/gtest.h>
 
 #include <celray/error.hpp>
-#include <celray/scene_blocks.hpp>
 #include <celray/scene_file.hpp>
 
 using namespace celray;

@@ -1,4 +1,4 @@
-#include <celray/scene_blocks.hpp>
+#include <celray/scene_file.hpp>
 
 #include <nlohmann/json.hpp>
 

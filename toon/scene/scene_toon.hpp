@@ -7,7 +7,7 @@ namespace celray {
 
 // Where a "toon" block's keys start from: a file's block always from its preset ("preset", else
 // the settings' own name: a fresh scene's is the seed's), a block read over settings already made
-// (scene_blocks.hpp) from those settings unless it names a preset.
+// (readToonBlock, celray/scene_file.hpp) from those settings unless it names a preset.
 enum class ToonStart { FromPreset, FromSettings };
 
 // Reads the block's keys over `toon`: the preset, "lighting", the numbers, "silhouetteLine" and

@@ -3,7 +3,7 @@
 #include <pybind11/stl.h>
 
 #include <celray/image_output.hpp>
-#include <celray/scene_blocks.hpp>
+#include <celray/scene_file.hpp>
 #include "tracer/python/scene_keys.hpp"
 
 namespace celray::python {

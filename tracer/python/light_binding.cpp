@@ -9,7 +9,7 @@
 #include <celray/error.hpp>
 #include <celray/lights.hpp>
 #include <celray/material.hpp>
-#include <celray/scene_blocks.hpp>
+#include <celray/scene_file.hpp>
 #include "tracer/python/light_binding.hpp"
 #include "tracer/python/python_values.hpp"
 #include "tracer/python/scene_keys.hpp"

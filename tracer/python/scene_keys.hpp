@@ -1,7 +1,7 @@
 #pragma once
 // Python values as a scene file's keys. The module writes what it is given (keyword arguments,
 // dicts, celray.Band and the other blocks) as the JSON of one scene-file block and has the
-// library's own block reader read it (<celray/scene_blocks.hpp>), so a setting made in Python is
+// library's own block reader read it (<celray/scene_file.hpp>), so a setting made in Python is
 // checked as the same key in a file is, and a bad one is refused with the file's one-line message.
 #include <initializer_list>
 #include <string>

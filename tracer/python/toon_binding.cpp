@@ -8,7 +8,7 @@
 
 #include <pybind11/stl.h>
 
-#include <celray/scene_blocks.hpp>
+#include <celray/scene_file.hpp>
 #include <celray/toon_preset.hpp>
 #include "tracer/python/python_values.hpp"
 #include "tracer/python/scene_keys.hpp"

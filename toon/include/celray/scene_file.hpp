@@ -5,8 +5,10 @@
 #include <string>
 #include <vector>
 
+#include <celray/lights.hpp>
 #include <celray/mesh_loader.hpp>
 #include <celray/scene.hpp>
+#include <celray/toon_preset.hpp>
 
 namespace celray {
 
@@ -73,5 +75,31 @@ Scene loadScene(const std::string& path, const SceneLoadOptions& options = {});
 
 // Reads the meshes a description names (each distinct file once, in parallel).
 LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions& options = {});
+
+// Blocks of a scene file read one at a time by the scene file's own reader: the same keys, defaults,
+// checks and one-line messages ("<source>: <where>.<key>: <what is wrong>"; scenes/README.md).
+// For a host that takes these settings in another form and should refuse what a file refuses, in
+// the file's words: the Python module writes its arguments as the block's JSON and reads it here.
+// Each function changes its target only when the whole block is valid.
+
+// The keys of a "toon" block present in `jsonText` over `toon`, each overriding what `toon` has as
+// a file's keys override its preset: "preset" (when given, the settings start again from that
+// preset), "lighting", the numbers, "silhouetteLine", and the general model's keys (bands, ramp,
+// softness, shadowColor, shadowTint, highlight, rim). A ramp's file is relative to `source`'s
+// folder. `where` names the block in messages ("toon"; "" for a block standing alone).
+void readToonBlock(const std::string& jsonText, ToonPreset& toon, const std::string& source, const std::string& where);
+
+// One entry of a "lights" list alone, with the checks every entry gets; the key light's own rules
+// (point or directional, intensity 1) come with the list.
+LightEntry readLightEntry(const std::string& jsonText, const std::string& source, const std::string& where);
+
+// A "lights" list (`jsonText` is its array): the key light into scene.light, the others replace
+// scene.fillLights. Messages start with scene.source and name "lights[i]", as a file's do.
+void readLightsBlock(const std::string& jsonText, Scene& scene);
+
+// The output keys of an "image" block present in `jsonText` over `image`: "alpha", "colorSpace",
+// "filter" (a filter without "width" gets its type's default) and "aovs" (replacing the list).
+// The image's other keys (size, samples, background) are not read here.
+void readImageOutputBlock(const std::string& jsonText, ImageSettings& image, const std::string& source, const std::string& where);
 
 }  // namespace celray

@@ -24,7 +24,6 @@
 #include <celray/procedural_meshes.hpp>
 #include <celray/raster.hpp>
 #include <celray/scene.hpp>
-#include <celray/scene_blocks.hpp>
 #include <celray/scene_file.hpp>
 #include <celray/scene_validation.hpp>
 #include <celray/toon_preset.hpp>
