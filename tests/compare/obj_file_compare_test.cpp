@@ -80,7 +80,7 @@ TEST(ObjFileCompare, FlatCubeFacesTakeTheirOwnBandsTraced) {
     TempDir dir;
     const Scene scene = flatCubeScene(dir);
     const Framebuffer fb = renderScene(scene);
-    const Image8 image = toImage8(fb);
+    const Image8 image = toImage8(fb.image());
     const TriangleMesh& mesh = *scene.objects[0].mesh;
     FaceColours faces;
     std::map<int, std::map<ToonBand, std::size_t>> bands;
@@ -140,7 +140,7 @@ TEST(ObjFileCompare, TwoMtlMaterialsInOneObjShowBothColours) {
     EXPECT_TRUE(loaded.warnings.empty());
     const Scene& scene = loaded.scene;
     ASSERT_EQ(scene.objects[0].materials.size(), 2u);
-    const Image8 traced = toImage8(renderScene(scene));
+    const Image8 traced = toImage8(renderScene(scene).image());
     const Image8 raster = toImage8(renderRaster(scene));
     for (const Image8* image : {&traced, &raster}) {
         SCOPED_TRACE(image == &traced ? "trace" : "raster");

@@ -134,7 +134,7 @@ void expectCheckerSquares(const Scene& scene, const Image8& image, const char* w
     for (int face : {1, 3, 5}) EXPECT_EQ(checked[face], 0) << "face " << face;
 }
 
-Image8 tracedImage(const Scene& scene, int threads = 0) { return toImage8(Image(renderScene(scene, false, threads))); }
+Image8 tracedImage(const Scene& scene, int threads = 0) { return toImage8(renderScene(scene, false, threads).image()); }
 
 }  // namespace
 

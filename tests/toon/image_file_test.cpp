@@ -15,8 +15,8 @@ using namespace celray;
 using namespace celray::testing;
 
 namespace {
-Framebuffer gradient() {
-    Framebuffer fb(7, 3, false);
+Image gradient() {
+    Image fb(7, 3);
     for (int y = 0; y < fb.height; ++y)
         for (int x = 0; x < fb.width; ++x)
             fb.color[fb.index(x, y)] = glm::vec4(x / 4.0f, y * 0.37f, -0.5f + x * 0.3f, 1.0f);  // beyond [0, 1] on purpose
@@ -26,7 +26,7 @@ Framebuffer gradient() {
 
 TEST(ImageFile, EightBitFormatsHoldClampedRoundedValuesTopRowFirst) {
     TempDir dir;
-    const Framebuffer fb = gradient();
+    const Image fb = gradient();
     for (const char* name : {"a.png", "a.tif"}) {
         writeImage(fb, dir.file(name));
         const Image8 back = readImage8(dir.file(name));
@@ -48,7 +48,7 @@ TEST(ImageFile, JpegIsWrittenAndReadable) {
 
 TEST(ImageFile, ExrKeepsUnclampedLinearValues) {
     TempDir dir;
-    const Framebuffer fb = gradient();
+    const Image fb = gradient();
     writeImage(fb, dir.file("a.exr"));
     auto in = OIIO::ImageInput::open(dir.file("a.exr"));
     ASSERT_TRUE(in);
@@ -64,7 +64,7 @@ TEST(ImageFile, ExrKeepsUnclampedLinearValues) {
 TEST(ImageFile, HdrHoldsFloatRgb) {
     // Radiance HDR has no alpha channel: the RGB of each pixel is written, unclamped above 1.
     TempDir dir;
-    const Framebuffer fb = gradient();
+    const Image fb = gradient();
     for (const char* name : {"a.hdr"}) {
         writeImage(fb, dir.file(name));
         auto in = OIIO::ImageInput::open(dir.file(name));
@@ -114,7 +114,7 @@ TEST(ImageFile, FailedWriteLeavesThePreviousFileAndNoTemporary) {
     TempDir dir;
     const std::string target = dir.file("keep.png");
     writeText(target, "previous contents");
-    Framebuffer empty;  // a zero-size image cannot be written
+    Image empty;  // a zero-size image cannot be written
     EXPECT_THROW(writeImage(empty, target), Error);
     std::ifstream in(target);
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -23,8 +23,8 @@ using namespace celray::testing;
 namespace {
 
 // A render-like image: flat bands, a gradient, values beyond [0, 1], NaN and infinities.
-Framebuffer testImage(int width, int height) {
-    Framebuffer fb(width, height, false);
+Image testImage(int width, int height) {
+    Image fb(width, height);
     std::mt19937 random(7);
     std::uniform_real_distribution<float> any(-0.25f, 1.25f);
     for (int y = 0; y < height; ++y)
@@ -70,7 +70,7 @@ void writeWithOpenImageIO(const Image8& image, const std::string& path) {
 
 TEST(PngWriter, StoresThePixelsGivenAndWhatOpenImageIOStoredForRgb) {
     TempDir dir;
-    const Framebuffer fb = testImage(67, 45);
+    const Image fb = testImage(67, 45);
     for (int channels = 1; channels <= 4; ++channels) {
         const Image8 image = toImage8(fb, channels);
         const std::string ours = dir.file("ours" + std::to_string(channels) + ".png");

@@ -2,6 +2,7 @@
 // without shadows: every pixel depends only on its own rays, and nothing is summed across tiles.
 #include <cstring>
 #include <fstream>
+#include <type_traits>
 
 #include <gtest/gtest.h>
 
@@ -25,7 +26,29 @@ std::string readBytes(const std::string& path) {
     return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+// A framebuffer is not an Image: passing or returning one where an Image is expected would copy
+// the colour and silently drop the records and line planes, so it has to say image() or takeImage().
+static_assert(!std::is_convertible_v<Framebuffer, Image>, "a Framebuffer must not slice into an Image");
+static_assert(!std::is_convertible_v<Framebuffer&, const Image&>, "a Framebuffer must not bind to an Image");
+
 }  // namespace
+
+TEST(Determinism, TakingTheImageKeepsEveryPixelAndLeavesTheRecords) {
+    Scene scene = loadScene(sourceDir() + "/scenes/default.json", SceneLoadOptions{});
+    scene.image.width = 40;
+    scene.image.height = 24;
+    const TraceScene traced(scene);
+    FramebufferOptions records;
+    records.keepRecords = true;
+    Framebuffer framebuffer = renderFramebuffer(scene, traced, RenderOptions{}, records);
+    const std::string colour = bytesOf(framebuffer.color);
+    const Image image = framebuffer.takeImage();
+    EXPECT_EQ(image.width, 40);
+    EXPECT_EQ(image.height, 24);
+    EXPECT_TRUE(bytesOf(image.color) == colour);
+    EXPECT_TRUE(bytesOf(render(scene, traced).color) == colour);
+    EXPECT_EQ(framebuffer.records.size(), std::size_t(40 * 24));  // the records stay with the framebuffer
+}
 
 TEST(Determinism, ThreadsAndTileOrderDoNotChangeASingleBit) {
     SceneLoadOptions load;

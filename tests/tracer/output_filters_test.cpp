@@ -47,7 +47,7 @@ int edgeWidth(const Framebuffer& fb) {
     return count;
 }
 
-bool sameBytes(const Image& a, const Image& b) {
+bool sameBytes(const Framebuffer& a, const Framebuffer& b) {
     return a.color.size() == b.color.size() && std::memcmp(a.color.data(), b.color.data(), a.color.size() * sizeof(glm::vec4)) == 0;
 }
 

@@ -3,6 +3,7 @@
 // sample nearest each pixel centre.
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include <celray/image.hpp>
@@ -39,7 +40,16 @@ struct LineHit {
 };
 constexpr LineHit kNoLineHit{kNoHit, kNoHit, 0.0f, 0u};
 
-struct Framebuffer : Image {
+// The colour image is a private base: its members read as the framebuffer's own (width, color,
+// at()), but a Framebuffer never converts to an Image by itself, so none is sliced on the way out
+// (a copy that silently drops the records). image() lends the colour image; takeImage() moves it out.
+struct Framebuffer : private Image {
+    using Image::at;
+    using Image::color;
+    using Image::height;
+    using Image::index;
+    using Image::width;
+
     std::vector<PixelRecord> records;  // empty unless requested
     // Feature lines, per pixel, empty when the scene draws none: how much of the pixel the line
     // covers (0-1, already composited into color) and which kind of line it is (a LineKind bit).
@@ -52,6 +62,10 @@ struct Framebuffer : Image {
     Framebuffer() = default;
     Framebuffer(int w, int h, bool withRecords)
         : Image(w, h), records(withRecords ? std::size_t(w) * std::size_t(h) : 0) {}
+
+    const Image& image() const { return *this; }
+    // The colour image alone (what render() returns); the framebuffer's colour is left empty.
+    Image takeImage() { return Image(std::move(static_cast<Image&>(*this))); }
 };
 
 }  // namespace celray

@@ -117,7 +117,7 @@ CompareResult compareScenes(const Scene& rasterSceneIn, const Scene& traceSceneI
     records.keepRecords = true;
     const Framebuffer framebuffer = renderFramebuffer(traceScene, traced, renderOptions, records, &stats);
     stages.add("trace", stats.seconds);
-    result.trace = toImage8(framebuffer, 3);
+    result.trace = toImage8(framebuffer.image(), 3);
 
     const auto start = std::chrono::steady_clock::now();
     std::vector<const TriangleMesh*> meshes;

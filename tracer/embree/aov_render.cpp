@@ -231,7 +231,7 @@ AovRender renderWithAovs(const Scene& scene, const TraceScene& traced, const Ren
         if (wanted(scene, "CryptoMaterial"))
             addCryptomatte(passes, "CryptoMaterial", materials.names, sampleMaterials.cryptomatte(samples), filter);
     });
-    out.color = std::move(static_cast<Image&>(framebuffer));
+    out.color = framebuffer.takeImage();
     return out;
 }
 

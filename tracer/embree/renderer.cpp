@@ -194,7 +194,7 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
 }
 
 Image render(const Scene& scene, const TraceScene& traced, const RenderOptions& options, RenderStats* stats) {
-    return renderFramebuffer(scene, traced, options, {}, stats);
+    return renderFramebuffer(scene, traced, options, {}, stats).takeImage();
 }
 
 Image render(const Scene& scene, const RenderOptions& options) {
