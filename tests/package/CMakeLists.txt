@@ -7,3 +7,10 @@ add_test(NAME Package.InstalledExamplesBuildAndRun
 set_tests_properties(Package.InstalledExamplesBuildAndRun PROPERTIES TIMEOUT 600)
 add_test(NAME Package.ReadmeProgramIsAnExample
          COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_program_test.cmake)
+# The public API's shape: every public header in <celray/celray.hpp> and the library's README, and no
+# name parser or error convention but celray::Error in them; and a check of the check.
+add_test(NAME Package.PublicHeadersAreListedAndThrowError
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_public_headers.cmake)
+add_test(NAME Package.PublicHeaderCheckReportsEachProblem
+         COMMAND ${CMAKE_COMMAND} -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/check_public_headers.cmake
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/public_headers_tree -P ${CMAKE_CURRENT_SOURCE_DIR}/check_public_headers_test.cmake)

@@ -9,23 +9,37 @@
 //     celray::CompareResult result = celray::compare(scene);   // result.unexplained, result.passed()
 //
 // Every function reports what a user got wrong as celray::Error, whose message is one line that
-// starts with the file it is about.
-#include <celray/camera.hpp>
-#include <celray/compare.hpp>
-#include <celray/compare_metrics.hpp>
+// starts with the file it is about. The headers, one concept each, are listed in
+// tracer/library/README.md; tests/package checks that this one includes all of them.
 #include <celray/error.hpp>
+#include <celray/version.hpp>
+
+// The scene: its data, where it comes from, and its checks.
+#include <celray/camera.hpp>
 #include <celray/framing.hpp>
-#include <celray/image.hpp>
-#include <celray/image_file.hpp>
+#include <celray/lights.hpp>
+#include <celray/lines.hpp>
 #include <celray/material.hpp>
 #include <celray/mesh.hpp>
 #include <celray/mesh_info.hpp>
 #include <celray/mesh_loader.hpp>
 #include <celray/procedural_meshes.hpp>
-#include <celray/raster.hpp>
 #include <celray/scene.hpp>
 #include <celray/scene_file.hpp>
 #include <celray/scene_validation.hpp>
+#include <celray/toon_model.hpp>
 #include <celray/toon_preset.hpp>
+
+// Outputs.
+#include <celray/aov_passes.hpp>
+#include <celray/channel_image.hpp>
+#include <celray/image.hpp>
+#include <celray/image_file.hpp>
+#include <celray/image_output.hpp>
+
+// The back ends, their comparison and the render passes.
+#include <celray/aovs.hpp>
+#include <celray/compare.hpp>
+#include <celray/compare_metrics.hpp>
+#include <celray/raster.hpp>
 #include <celray/trace.hpp>
-#include <celray/version.hpp>
