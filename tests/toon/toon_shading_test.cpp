@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "toon/shading/toon_shading.hpp"
+#include <celray/error.hpp>
 
 using namespace celray;
 
