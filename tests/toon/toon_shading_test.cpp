@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "toon/shading/toon_shading.hpp"
+#include <celray/error.hpp>
 
 using namespace celray;
 
@@ -185,7 +186,7 @@ TEST(ToonPresets, UnknownPresetNamesTheKnownOnes) {
     try {
         presetByName("anime");
         FAIL();
-    } catch (const std::invalid_argument& e) {
+    } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("seed"), std::string::npos);
     }
 }

@@ -15,6 +15,8 @@
 #include <unistd.h>
 
 #include <celray/error.hpp>
+#include "toon/scene/image_output_names.hpp"
+#include "toon/scene/memory_limit.hpp"
 
 namespace celray {
 

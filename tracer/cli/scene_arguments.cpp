@@ -5,6 +5,7 @@
 #include <celray/error.hpp>
 #include <celray/mesh_loader.hpp>
 #include <celray/scene_validation.hpp>
+#include "toon/shading/setting_names.hpp"
 #include "tracer/cli/usage_error.hpp"
 
 namespace celray::cli {
@@ -67,7 +68,7 @@ LoadedScene loadSceneWithArguments(const SceneArguments& args, StageTimer& timer
         try {
             scene.toon = presetByName(args.preset);
             if (scene.toon.featureLines) scene.lines.enabled = true;  // cel draws feature lines
-        } catch (const std::invalid_argument& e) {
+        } catch (const Error& e) {
             throw UsageError(std::string("--preset: ") + e.what());
         }
     }

@@ -21,11 +21,14 @@
 #include <cstdint>
 #include <vector>
 
-#include <celray/line_width_stats.hpp>
+#include <celray/compare_metrics.hpp>
 #include <celray/lines.hpp>
 #include "toon/image/framebuffer.hpp"
 
 namespace celray {
+
+// report.json's key of each LineWidthReport series: "silhouette", "outline", "crease", "depth", "material".
+const char* lineWidthSeriesName(int series);
 
 struct LineWidthOptions {
     // Marches longer than this find no opposite side: a filled region, not a line.

@@ -7,6 +7,8 @@
 #include <celray/lights.hpp>
 #include <celray/mesh_info.hpp>
 #include "toon/mesh/gltf/gltf_content.hpp"
+#include "toon/mesh/mesh_file_contents.hpp"
+#include "toon/mesh/gltf/gltf_content.hpp"
 
 namespace celray {
 

@@ -11,6 +11,8 @@
 
 #include <celray/scene_validation.hpp>
 #include <celray/trace.hpp>
+#include "toon/scene/memory_limit.hpp"
+#include "tracer/embree/bvh/hit_object.hpp"
 #include "tracer/embree/bvh/hit_object.hpp"
 
 namespace celray {

@@ -4,6 +4,9 @@
 
 #include <celray/error.hpp>
 #include <celray/scene_validation.hpp>
+#include "toon/scene/memory_limit.hpp"
+#include "tracer/embree/bvh/embree_impl.hpp"
+#include "tracer/embree/lines/line_features.hpp"
 #include "tracer/embree/bvh/embree_impl.hpp"
 #include "tracer/embree/lines/line_features.hpp"
 
