@@ -4,7 +4,9 @@
 // costs a fraction of the time (the first touch of new memory is dear on virtual machines).
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <initializer_list>
+#include <type_traits>
 #include <vector>
 
 #include <sys/mman.h>
@@ -27,16 +29,32 @@ void reserveFreshPlane(std::vector<T, Allocator>& v, std::size_t n) {
 #endif
 }
 
-// Makes v hold n value-initialised elements in fresh memory advised for huge pages; keeps the
-// existing storage when it already has exactly n elements (only refilled then).
+// Makes v hold n copies of `fill` in fresh memory advised for huge pages; keeps the existing
+// storage when it already has exactly n elements (only refilled then).
 template <class T>
-void allocatePlane(std::vector<T>& v, std::size_t n, const T& fill = T()) {
+void allocatePlane(std::vector<T>& v, std::size_t n, const T& fill) {
     if (v.size() == n) {
         std::fill(v.begin(), v.end(), fill);
         return;
     }
     reserveFreshPlane(v, n);
     v.resize(n, fill);
+}
+
+// The same with value-initialised (for a trivial type: zero) elements, which the library writes
+// with memset. Copying a fill value element by element took eight times as long for a 1080p
+// colour plane (8.7 ms against 1.0 ms of one thread's time, once per frame before any tile ran).
+template <class T>
+void allocatePlane(std::vector<T>& v, std::size_t n) {
+    if (v.size() == n) {
+        if constexpr (std::is_trivial_v<T>)
+            std::memset(static_cast<void*>(v.data()), 0, n * sizeof(T));
+        else
+            std::fill(v.begin(), v.end(), T());
+        return;
+    }
+    reserveFreshPlane(v, n);
+    v.resize(n);
 }
 
 // The same for a plane its user writes in full before reading it (a DefaultInitAllocator vector
@@ -52,12 +70,20 @@ void allocateUnfilledPlane(std::vector<T, Allocator>& v, std::size_t n) {
 // allocatePlane for several planes at once, side by side on the calling task arena's threads: a
 // fresh plane costs mostly its page faults and the zeroing of its pages, which then run in parallel.
 template <class T>
-void allocatePlanes(const std::vector<std::vector<T>*>& planes, std::size_t n, const T& fill = T()) {
+void allocatePlanes(const std::vector<std::vector<T>*>& planes, std::size_t n, const T& fill) {
     tbb::parallel_for(std::size_t(0), planes.size(), [&](std::size_t i) { allocatePlane(*planes[i], n, fill); });
 }
 template <class T>
-void allocatePlanes(std::initializer_list<std::vector<T>*> planes, std::size_t n, const T& fill = T()) {
+void allocatePlanes(std::initializer_list<std::vector<T>*> planes, std::size_t n, const T& fill) {
     allocatePlanes(std::vector<std::vector<T>*>(planes), n, fill);
+}
+template <class T>
+void allocatePlanes(const std::vector<std::vector<T>*>& planes, std::size_t n) {
+    tbb::parallel_for(std::size_t(0), planes.size(), [&](std::size_t i) { allocatePlane(*planes[i], n); });
+}
+template <class T>
+void allocatePlanes(std::initializer_list<std::vector<T>*> planes, std::size_t n) {
+    allocatePlanes(std::vector<std::vector<T>*>(planes), n);
 }
 
 }  // namespace celray
