@@ -29,6 +29,27 @@ void reserveFreshPlane(std::vector<T, Allocator>& v, std::size_t n) {
 #endif
 }
 
+// Faults in the pages of [data, data + bytes) on the calling task arena's threads, a huge page
+// at a time, without writing them (MADV_POPULATE_WRITE, Linux 5.14): on a virtual machine the
+// first touch of a fresh 1080p colour plane costs more than writing it, and the zeroing below
+// would pay it on one thread. Advice only: elsewhere the zeroing faults them in as before.
+inline void populateInParallel(void* data, std::size_t bytes) {
+#ifdef MADV_POPULATE_WRITE
+    constexpr std::uintptr_t kHuge = std::uintptr_t(1) << 21, kPage = 4096;
+    if (bytes < 2 * kHuge) return;
+    const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kPage - 1) & ~(kPage - 1);
+    const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kPage - 1);
+    if (end <= begin) return;
+    const std::uintptr_t firstHuge = begin / kHuge, lastHuge = (end - 1) / kHuge;
+    tbb::parallel_for(firstHuge, lastHuge + 1, [&](std::uintptr_t h) {
+        const std::uintptr_t from = std::max(begin, h * kHuge), to = std::min(end, (h + 1) * kHuge);
+        ::madvise(reinterpret_cast<void*>(from), to - from, MADV_POPULATE_WRITE);
+    });
+#else
+    (void)data, (void)bytes;
+#endif
+}
+
 // Makes v hold n copies of `fill` in fresh memory advised for huge pages; keeps the existing
 // storage when it already has exactly n elements (only refilled then).
 template <class T>
@@ -54,6 +75,7 @@ void allocatePlane(std::vector<T>& v, std::size_t n) {
         return;
     }
     reserveFreshPlane(v, n);
+    populateInParallel(v.data(), n * sizeof(T));
     v.resize(n);
 }
 

@@ -113,8 +113,7 @@ Framebuffer renderFramebuffer(const Scene& scene, const TraceScene& traced, cons
                               const FramebufferOptions& framebufferOptions, RenderStats* stats) {
     const auto start = std::chrono::steady_clock::now();
     if (!framebufferOptions.aovs) checkRenderMemory(scene, traced, false);  // renderWithAovs checked its own
-    Framebuffer framebuffer;
-    allocateFramebuffer(framebuffer, scene.image.width, scene.image.height, framebufferOptions.keepRecords);
+    Framebuffer framebuffer;  // allocated by renderInto, on the render's threads
     renderInto(scene, traced, options, framebuffer, framebufferOptions, stats);
     if (stats) stats->seconds = secondsSince(start);
     return framebuffer;
@@ -128,10 +127,11 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
     const bool keepRecords = framebufferOptions.keepRecords;
     const auto start = std::chrono::steady_clock::now();
     const int width = scene.image.width, height = scene.image.height;
+    tbb::task_arena arena(arenaConcurrency(options.threads));
     if (framebuffer.width != width || framebuffer.height != height ||
         framebuffer.color.size() != std::size_t(width) * std::size_t(height) ||
         framebuffer.records.empty() != !keepRecords)
-        allocateFramebuffer(framebuffer, width, height, keepRecords);
+        arena.execute([&] { allocateFramebuffer(framebuffer, width, height, keepRecords); });
     const RayCamera camera(scene.camera, width, height);
     ShadingContext context =
         makeShadingContext(scene, TraceSceneAccess::impl(traced), camera, scene.shadows, options.clampSamples, keepRecords);
@@ -158,7 +158,6 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
     std::atomic<std::size_t> primary{0}, shadow{0};
     std::atomic<bool> stopped{false};
 
-    tbb::task_arena arena(arenaConcurrency(options.threads));
     arena.execute([&] {
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, order.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
             setFlushToZero();
