@@ -40,6 +40,7 @@ struct FrameSamples {
     std::vector<double> single, limit, render, renderReused, shadows, limitOne, limitTwo, renderOne, renderTwo;
     std::vector<double> singleCpu, limitCpu, renderCpu, shadowsCpu;
     std::vector<double> lines, linesCpu;
+    std::vector<double> general, generalCpu;
 };
 
 double processCpuSeconds() {
@@ -80,6 +81,19 @@ double linesSeconds(const Scene& scene, const TraceScene& traced, int threads, R
     options.threads = threads;
     render(withLines, traced, options, keep);
     return keep->seconds;
+}
+
+// The frame shaded by the general model (the "cel" preset's bands, softness, shadow tint,
+// highlight and rim) without its feature lines: the model's cost against the seed's frame.
+double generalSeconds(const Scene& scene, const TraceScene& traced, int threads) {
+    Scene general = scene;
+    general.toon = presetByName("cel");
+    general.toon.featureLines = false;
+    RenderOptions options;
+    options.threads = threads;
+    RenderStats stats;
+    render(general, traced, options, &stats);
+    return stats.seconds;
 }
 
 }  // namespace
@@ -164,6 +178,7 @@ BenchCase runBenchCase(const std::string& path, const std::string& label, const 
         out.shadowRays = stats.shadowRays;
         timed(s.lines, s.linesCpu, [&] { return linesSeconds(scene, *traced, options.threads, &stats); });
         out.lineRays = stats.lineRays;
+        timed(s.general, s.generalCpu, [&] { return generalSeconds(scene, *traced, options.threads); });
         s.limitOne.push_back(tracePrimaryRays(scene, *traced, TraversalMode::Packet16, 1).seconds);
         s.limitTwo.push_back(tracePrimaryRays(scene, *traced, TraversalMode::Packet16, 2).seconds);
         s.renderOne.push_back(renderSeconds(scene, *traced, 1, false));
@@ -180,6 +195,8 @@ BenchCase runBenchCase(const std::string& path, const std::string& label, const 
     out.shadowsCpu = summarize(s.shadowsCpu);
     out.lines = summarize(s.lines);
     out.linesCpu = summarize(s.linesCpu);
+    out.general = summarize(s.general);
+    out.generalCpu = summarize(s.generalCpu);
     out.limitOne = summarize(s.limitOne);
     out.limitTwo = summarize(s.limitTwo);
     out.renderOne = summarize(s.renderOne);

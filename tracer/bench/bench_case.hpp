@@ -43,6 +43,7 @@ struct BenchCase {
     TimingSummary renderReused;           // renderInto() a kept framebuffer
     TimingSummary shadows;                // render() with shadow rays
     TimingSummary lines, linesCpu;        // render() with feature lines of every kind, 2 px wide
+    TimingSummary general, generalCpu;    // render() with the "cel" preset's general model, lines off
     // The process's CPU time (all threads) for the same frames: on a machine others are using,
     // wall time includes waiting for a core, CPU time mostly does not.
     TimingSummary singleCpu, limitCpu, renderCpu, shadowsCpu;
