@@ -19,6 +19,7 @@ celray_library(celray_embree
     view_check.cpp
     line_features.cpp
     line_row_surfaces.cpp
+    line_coverage.cpp
     feature_lines.cpp
     texture_shading.cpp
     embree_version.cpp)

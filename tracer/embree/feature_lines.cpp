@@ -13,7 +13,9 @@
 #include <celray/error.hpp>
 #include "toon/base/timing.hpp"
 #include "toon/base/fresh_memory.hpp"
+#include "tracer/embree/line_coverage.hpp"
 #include "tracer/embree/line_features.hpp"
+#include "tracer/embree/line_grid.hpp"
 #include "tracer/embree/line_row_surfaces.hpp"
 
 namespace celray {
@@ -24,45 +26,11 @@ namespace {
 // below what the 0.25 px width target can see, for six rays per crossing.
 constexpr int kBisectionSteps = 6;
 
-struct Crossing {
-    float t = -1.0f;  // where along the grid edge, 0-1; negative: no line crosses it
-    std::uint8_t kind = kLineNone;
-    std::uint32_t owner = kNoHit;
-};
-
-// A crossing on the grid edge from point (i, j) to (i + 1, j) ("across") or to (i, j + 1) ("down").
-struct EdgeCrossing {
-    int i;
-    Crossing crossing;
-};
-using CrossingRow = std::vector<EdgeCrossing>;  // sorted by i
-
-struct Grid {
-    int width = 0, height = 0, quality = 1;
-    // The hit per grid point: the framebuffer's lineHits at quality 1, traced into `traced`
-    // otherwise.
-    const LineHit* hits = nullptr;
-    std::vector<LineHit> traced;
-    std::vector<CrossingRow> across, down;  // per grid row
-    double x(double i) const { return (i + 0.5) / quality; }  // grid coordinate -> pixel units
-    double y(double j) const { return (j + 0.5) / quality; }
-    std::size_t index(int i, int j) const { return std::size_t(j) * std::size_t(width) + std::size_t(i); }
-    std::uint32_t objectAt(std::size_t k) const { return hits[k].object; }
-    std::uint32_t primitiveAt(std::size_t k) const { return hits[k].primitive; }
-};
-
-const Crossing* find(const CrossingRow& row, int i) {
-    const auto it = std::lower_bound(row.begin(), row.end(), i, [](const EdgeCrossing& e, int v) { return e.i < v; });
-    return it != row.end() && it->i == i ? &it->crossing : nullptr;
-}
-
-class Cancelled {};
-
 void checkCancel(const RenderOptions& options) {
-    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) throw Cancelled();
+    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) throw LinesCancelled();
 }
 
-void traceGrid(Grid& grid, const LineFeatures& features, std::atomic<std::size_t>& rays, const RenderOptions& options) {
+void traceGrid(LineGrid& grid, const LineFeatures& features, std::atomic<std::size_t>& rays, const RenderOptions& options) {
     const std::size_t points = std::size_t(grid.width) * std::size_t(grid.height);
     grid.traced.resize(points);
     tbb::parallel_for(tbb::blocked_range<int>(0, grid.height, 4), [&](const tbb::blocked_range<int>& rows) {
@@ -79,7 +47,7 @@ void traceGrid(Grid& grid, const LineFeatures& features, std::atomic<std::size_t
 // The grid points of one row, their surfaces computed only when an edge needs them.
 class SampleRow {
 public:
-    SampleRow(const Grid& grid, const LineFeatures& features) : grid_(grid), features_(features), samples_(std::size_t(grid.width)), ready_(std::size_t(grid.width)) {}
+    SampleRow(const LineGrid& grid, const LineFeatures& features) : grid_(grid), features_(features), samples_(std::size_t(grid.width)), ready_(std::size_t(grid.width)) {}
     void reset(int j) {
         j_ = j;
         std::fill(ready_.begin(), ready_.end(), 0);
@@ -98,7 +66,7 @@ public:
     glm::dvec2 point(int i) const { return {grid_.x(i), grid_.y(j_)}; }
 
 private:
-    const Grid& grid_;
+    const LineGrid& grid_;
     const LineFeatures& features_;
     std::vector<LineSample> samples_;
     std::vector<std::uint8_t> ready_;
@@ -147,7 +115,7 @@ std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, 
     return kBisectionSteps;
 }
 
-void findCrossings(Grid& grid, const LineFeatures& features, std::atomic<std::size_t>& rays, const RenderOptions& options) {
+void findCrossings(LineGrid& grid, const LineFeatures& features, std::atomic<std::size_t>& rays, const RenderOptions& options) {
     grid.across.assign(std::size_t(grid.height), {});
     grid.down.assign(std::size_t(grid.height), {});
     // The quick test computes the rays as the exact one does from the camera's rows, so it runs
@@ -215,134 +183,6 @@ void findCrossings(Grid& grid, const LineFeatures& features, std::atomic<std::si
     });
 }
 
-struct ContourPoint {
-    glm::dvec2 p;
-    const Crossing* crossing;
-};
-
-struct Segment {
-    glm::dvec2 a, b;
-    const Crossing* crossing;  // whose kind and owner the segment carries
-};
-
-// The contour of one grid cell from the crossings on its four edges (marching squares): two make
-// a segment, one a point (a line ending inside the cell), three or four a star to their centroid
-// (where lines meet).
-int cellSegments(const Grid& grid, int i, int j, const LineFeatures& features, Segment out[4]) {
-    ContourPoint points[4];
-    int n = 0;
-    const Crossing* top = find(grid.across[std::size_t(j)], i);
-    const Crossing* right = find(grid.down[std::size_t(j)], i + 1);
-    const Crossing* bottom = find(grid.across[std::size_t(j) + 1], i);
-    const Crossing* left = find(grid.down[std::size_t(j)], i);
-    if (top) points[n++] = {{grid.x(i + double(top->t)), grid.y(j)}, top};
-    if (right) points[n++] = {{grid.x(i + 1), grid.y(j + double(right->t))}, right};
-    if (bottom) points[n++] = {{grid.x(i + double(bottom->t)), grid.y(j + 1)}, bottom};
-    if (left) points[n++] = {{grid.x(i), grid.y(j + double(left->t))}, left};
-    if (n == 0) return 0;
-    if (n == 1) {
-        out[0] = {points[0].p, points[0].p, points[0].crossing};
-        return 1;
-    }
-    if (n == 2) {
-        const Crossing* a = points[0].crossing;
-        const Crossing* b = points[1].crossing;
-        const bool bWins = features.style(b->owner).priority > features.style(a->owner).priority;
-        out[0] = {points[0].p, points[1].p, bWins ? b : a};
-        return 1;
-    }
-    glm::dvec2 centre(0.0);
-    for (int k = 0; k < n; ++k) centre += points[k].p;
-    centre /= double(n);
-    for (int k = 0; k < n; ++k) out[k] = {points[k].p, centre, points[k].crossing};
-    return n;
-}
-
-double distanceToSegment(glm::dvec2 p, const Segment& s) {
-    const glm::dvec2 ab = s.b - s.a;
-    const double lengthSquared = glm::dot(ab, ab);
-    const double t = lengthSquared > 0.0 ? std::clamp(glm::dot(p - s.a, ab) / lengthSquared, 0.0, 1.0) : 0.0;
-    return glm::length(p - (s.a + ab * t));
-}
-
-// How much of a pixel (a box one pixel wide across the line) a band of this width covers when its
-// centre line passes at distance d from the pixel's centre: the box filter of the band, so half
-// coverage falls exactly at d = width / 2.
-double bandCoverage(double d, double width) {
-    const double half = 0.5 * width;
-    return std::max(0.0, std::min(d + 0.5, half) - std::max(d - 0.5, -half));
-}
-
-// The cells of cell row j (between grid rows j and j + 1) with a crossing on any edge.
-std::vector<int> activeCells(const Grid& grid, int j) {
-    std::vector<int> cells;
-    for (const EdgeCrossing& e : grid.across[std::size_t(j)]) cells.push_back(e.i);
-    for (const EdgeCrossing& e : grid.across[std::size_t(j) + 1]) cells.push_back(e.i);
-    for (const EdgeCrossing& e : grid.down[std::size_t(j)]) {
-        if (e.i > 0) cells.push_back(e.i - 1);
-        if (e.i + 1 < grid.width) cells.push_back(e.i);
-    }
-    std::sort(cells.begin(), cells.end());
-    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-    return cells;
-}
-
-void drawCoverage(const Grid& grid, const LineFeatures& features, Framebuffer& fb, bool keepPlanes, bool coverAlpha,
-                  const RenderOptions& options) {
-    const int width = fb.width, height = fb.height;
-    std::vector<std::vector<int>> active(std::size_t(std::max(0, grid.height - 1)));
-    tbb::parallel_for(0, grid.height - 1, [&](int j) { active[std::size_t(j)] = activeCells(grid, j); });
-    const double reach = 0.5 * double(features.widest()) + 0.5;  // beyond it no band covers a pixel
-    const double q = grid.quality;
-    tbb::parallel_for(tbb::blocked_range<int>(0, height, 4), [&](const tbb::blocked_range<int>& rows) {
-        checkCancel(options);
-        std::vector<const Crossing*> owner(static_cast<std::size_t>(width), nullptr);
-        std::vector<float> rowStrength(static_cast<std::size_t>(width));
-        Segment segments[4];
-        for (int y = rows.begin(); y != rows.end(); ++y) {
-            const double py = y + 0.5;
-            float* strength = keepPlanes ? &fb.lineStrength[std::size_t(y) * std::size_t(width)] : rowStrength.data();
-            std::fill(owner.begin(), owner.end(), nullptr);
-            if (!keepPlanes) std::fill(rowStrength.begin(), rowStrength.end(), 0.0f);
-            const int firstRow = std::max(0, int(std::floor((py - reach) * q - 1.5)));
-            const int lastRow = std::min(grid.height - 2, int(std::ceil((py + reach) * q - 0.5)));
-            for (int j = firstRow; j <= lastRow; ++j) {
-                for (const int i : active[std::size_t(j)]) {
-                    const int n = cellSegments(grid, i, j, features, segments);
-                    const int x0 = std::max(0, int(std::floor(grid.x(i) - reach - 0.5)));
-                    const int x1 = std::min(width - 1, int(std::ceil(grid.x(i + 1) + reach - 0.5)));
-                    for (int x = x0; x <= x1; ++x) {
-                        const glm::dvec2 p(x + 0.5, py);
-                        for (int k = 0; k < n; ++k) {
-                            const Crossing* c = segments[k].crossing;
-                            const LineStyle& style = features.style(c->owner);
-                            const float s = float(bandCoverage(distanceToSegment(p, segments[k]), double(style.width)));
-                            if (s <= 0.0f) continue;
-                            const Crossing* held = owner[std::size_t(x)];
-                            if (s > strength[x] || (s == strength[x] && held && style.priority > features.style(held->owner).priority)) {
-                                strength[x] = s;
-                                owner[std::size_t(x)] = c;
-                            }
-                        }
-                    }
-                }
-            }
-            for (int x = 0; x < width; ++x) {
-                const Crossing* c = owner[std::size_t(x)];
-                if (!c) continue;
-                const std::size_t k = std::size_t(y) * std::size_t(width) + std::size_t(x);
-                if (keepPlanes) fb.lineKind[k] = c->kind;
-                const glm::vec3 ink = features.style(c->owner).color;
-                glm::vec4& colour = fb.color[k];
-                // Over a transparent background (alpha output) the ink covers its share of the pixel
-                // too: the "over" operator on premultiplied colour.
-                const float alpha = coverAlpha ? glm::mix(colour.a, 1.0f, strength[x]) : colour.a;
-                colour = glm::vec4(glm::mix(glm::vec3(colour), ink, strength[x]), alpha);
-            }
-        }
-    });
-}
-
 }  // namespace
 
 bool featureLinesUseRecords(const Scene& scene) {
@@ -372,7 +212,7 @@ void drawFeatureLines(const Scene& scene, const TraceScene::Impl& traced, const 
         fb.lineKind = {};
     }
 
-    Grid grid;
+    LineGrid grid;
     grid.quality = features.quality();
     grid.width = fb.width * grid.quality;
     grid.height = fb.height * grid.quality;
@@ -384,8 +224,8 @@ void drawFeatureLines(const Scene& scene, const TraceScene::Impl& traced, const 
         else
             traceGrid(grid, features, rays, options);
         findCrossings(grid, features, rays, options);
-        drawCoverage(grid, features, fb, keepPlanes, scene.image.alpha, options);
-    } catch (const Cancelled&) {
+        drawLineCoverage(grid, features, fb, keepPlanes, scene.image.alpha, options);
+    } catch (const LinesCancelled&) {
         throw Error("render interrupted");
     }
     if (stats) {

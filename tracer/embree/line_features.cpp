@@ -36,8 +36,14 @@ LineFeatures::LineFeatures(const Scene& scene, const TraceScene::Impl& traced, c
     }
 }
 
-LineHit LineFeatures::traceHit(double px, double py) const {
-    const PrimaryRay ray = camera_.ray(px, imageHeight_ - py);
+LineHit LineFeatures::traceHit(double px, double py) const { return hitAlong(camera_.ray(px, imageHeight_ - py)); }
+
+LineSample LineFeatures::trace(double px, double py) const {
+    const PrimaryRay ray = camera_.ray(px, imageHeight_ - py);  // made once for the trace and the sample
+    return sampleAlong(hitAlong(ray), ray);
+}
+
+LineHit LineFeatures::hitAlong(const PrimaryRay& ray) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     RTCRayHit rh{};
@@ -63,11 +69,15 @@ LineHit LineFeatures::traceHit(double px, double py) const {
 // In double from the hit's float distance: the plane offsets the depth test compares stay well
 // above rounding even for a ground plane seen at a grazing angle.
 LineSample LineFeatures::fromHit(const LineHit& hit, double px, double py, const RayCamera::Row* row) const {
+    if (hit.object == kNoHit || hit.object >= scene_.objects.size()) return LineSample();
+    return sampleAlong(hit, row ? RayCamera::rayInRow(*row, px) : camera_.ray(px, imageHeight_ - py));
+}
+
+LineSample LineFeatures::sampleAlong(const LineHit& hit, const PrimaryRay& ray) const {
     LineSample s;
     if (hit.object == kNoHit || hit.object >= scene_.objects.size()) return s;
     s.object = hit.object;
     s.primitive = hit.primitive;
-    const PrimaryRay ray = row ? RayCamera::rayInRow(*row, px) : camera_.ray(px, imageHeight_ - py);
     const glm::dvec3 origin(ray.origin), direction(ray.direction);
     glm::dvec3 n = decodeOctNormal(hit.normal);
     if (glm::dot(n, direction) > 0.0) n = -n;  // towards the eye, whatever the winding

@@ -51,7 +51,8 @@ public:
     LineSample fromHit(const LineHit& hit, double px, double py, const RayCamera::Row* row = nullptr) const;
     const RayCamera& camera() const { return camera_; }
     double imageHeight() const { return imageHeight_; }
-    LineSample trace(double px, double py) const { return fromHit(traceHit(px, py), px, py); }
+    // fromHit(traceHit(px, py), px, py), the ray made once.
+    LineSample trace(double px, double py) const;
 
     // The line between two points' surfaces, as the style of its owner draws it (kLineNone when
     // there is none, or the owner's style does not draw that kind).
@@ -77,6 +78,9 @@ public:
     bool needsSurfaces(std::uint32_t objectA, std::uint32_t objectB) const;
 
 private:
+    LineHit hitAlong(const PrimaryRay& ray) const;
+    LineSample sampleAlong(const LineHit& hit, const PrimaryRay& ray) const;
+
     const Scene& scene_;
     RTCScene embree_;
     const RayCamera& camera_;

@@ -1,0 +1,201 @@
+#include "tracer/embree/line_coverage.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+namespace celray {
+
+namespace {
+
+struct ContourPoint {
+    glm::dvec2 p;
+    const Crossing* crossing;
+};
+
+struct Segment {
+    glm::dvec2 a, b;
+    const Crossing* crossing;  // whose kind and owner the segment carries
+};
+
+// The contour of one grid cell from the crossings on its four edges (marching squares): two make
+// a segment, one a point (a line ending inside the cell), three or four a star to their centroid
+// (where lines meet).
+int cellSegments(const LineGrid& grid, int i, int j, const LineFeatures& features, Segment out[4]) {
+    ContourPoint points[4];
+    int n = 0;
+    const Crossing* top = findCrossing(grid.across[std::size_t(j)], i);
+    const Crossing* right = findCrossing(grid.down[std::size_t(j)], i + 1);
+    const Crossing* bottom = findCrossing(grid.across[std::size_t(j) + 1], i);
+    const Crossing* left = findCrossing(grid.down[std::size_t(j)], i);
+    if (top) points[n++] = {{grid.x(i + double(top->t)), grid.y(j)}, top};
+    if (right) points[n++] = {{grid.x(i + 1), grid.y(j + double(right->t))}, right};
+    if (bottom) points[n++] = {{grid.x(i + double(bottom->t)), grid.y(j + 1)}, bottom};
+    if (left) points[n++] = {{grid.x(i), grid.y(j + double(left->t))}, left};
+    if (n == 0) return 0;
+    if (n == 1) {
+        out[0] = {points[0].p, points[0].p, points[0].crossing};
+        return 1;
+    }
+    if (n == 2) {
+        const Crossing* a = points[0].crossing;
+        const Crossing* b = points[1].crossing;
+        const bool bWins = features.style(b->owner).priority > features.style(a->owner).priority;
+        out[0] = {points[0].p, points[1].p, bWins ? b : a};
+        return 1;
+    }
+    glm::dvec2 centre(0.0);
+    for (int k = 0; k < n; ++k) centre += points[k].p;
+    centre /= double(n);
+    for (int k = 0; k < n; ++k) out[k] = {points[k].p, centre, points[k].crossing};
+    return n;
+}
+
+// The coverage (bandCoverage) of pixels x0..x1 of rows y0..y1 by a band of half-width `half`
+// around the segment from a to a + ab, into out (row after row): the arithmetic of
+// distanceToSegment and bandCoverage, operation for operation, in a loop that vectorises. Each
+// lane rounds as the scalar code does (no fused multiply-add, exact division and square root), so
+// the values are the same bits; it is compiled for AVX2 too. `zero` and `one` are 0 and 1 passed
+// in: GCC if-converts the selects (std::min, std::max, std::clamp) against a variable but not
+// against a literal 0.
+__attribute__((target_clones("avx2", "default"))) void blockCoverage(double ax, double ay, double abx, double aby, double half,
+                                                                     double zero, double one, int x0, int x1, int y0, int y1,
+                                                                     float* __restrict out) {
+    const double lengthSquared = abx * abx + aby * aby;
+    const bool along = lengthSquared > 0.0;  // a point otherwise: t = 0
+    for (int y = y0; y <= y1; ++y) {
+        const double py = y + 0.5, dy = py - ay;
+        float* __restrict row = out + std::size_t(y - y0) * std::size_t(x1 - x0 + 1);
+        for (int x = x0; x <= x1; ++x) {
+            const double px = x + 0.5;
+            const double projection = ((px - ax) * abx + dy * aby) / lengthSquared;
+            const double t = along ? std::clamp(projection, zero, one) : zero;
+            const double ex = px - (ax + abx * t), ey = py - (ay + aby * t);
+            const double d = std::sqrt(ex * ex + ey * ey);
+            row[x - x0] = float(std::max(zero, std::min(d + 0.5, half) - std::max(d - 0.5, -half)));
+        }
+    }
+}
+
+// The cells of cell row j (between grid rows j and j + 1) with a crossing on any edge.
+std::vector<int> activeCells(const LineGrid& grid, int j) {
+    std::vector<int> cells;
+    for (const EdgeCrossing& e : grid.across[std::size_t(j)]) cells.push_back(e.i);
+    for (const EdgeCrossing& e : grid.across[std::size_t(j) + 1]) cells.push_back(e.i);
+    for (const EdgeCrossing& e : grid.down[std::size_t(j)]) {
+        if (e.i > 0) cells.push_back(e.i - 1);
+        if (e.i + 1 < grid.width) cells.push_back(e.i);
+    }
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    return cells;
+}
+
+// Which pixels a band can cover: beyond half its width plus half a pixel from the segment its
+// coverage is zero. The margin is far wider than the rounding of distanceToSegment, so every pixel
+// left out is one whose coverage computes to exactly zero.
+constexpr double kReachMargin = 1e-6;
+
+// Per pixel of a band of image rows: the strongest line so far and its priority (ties go to the
+// higher priority, then to the first in the order cell row, cell, segment).
+struct RowBand {
+    std::vector<const Crossing*> owner;
+    std::vector<int> priority;
+    std::vector<float> strength;  // when the framebuffer keeps no plane
+    std::vector<int> firstRow, lastRow;
+    std::vector<float> span;  // one segment's coverage of the pixels it may reach
+};
+
+}  // namespace
+
+void drawLineCoverage(const LineGrid& grid, const LineFeatures& features, Framebuffer& fb, bool keepPlanes, bool coverAlpha,
+                      const RenderOptions& options) {
+    const int width = fb.width, height = fb.height;
+    std::vector<std::vector<int>> active(std::size_t(std::max(0, grid.height - 1)));
+    tbb::parallel_for(0, grid.height - 1, [&](int j) { active[std::size_t(j)] = activeCells(grid, j); });
+    const double reach = 0.5 * double(features.widest()) + 0.5;  // beyond it no band covers a pixel
+    const double q = grid.quality;
+    // The cell rows a pixel row looks at: those within the widest reach.
+    auto firstRowOf = [&](int y) { return std::max(0, int(std::floor((y + 0.5 - reach) * q - 1.5))); };
+    auto lastRowOf = [&](int y) { return std::min(grid.height - 2, int(std::ceil((y + 0.5 + reach) * q - 0.5))); };
+    tbb::enumerable_thread_specific<RowBand> bands;
+    // Bands of image rows: each cell row's segments are made once per band and each spreads its
+    // coverage over the pixels it reaches, in the order a pixel-by-pixel scan would meet them, so
+    // every pixel sees the same comparisons whatever the bands are.
+    tbb::parallel_for(tbb::blocked_range<int>(0, height, 16), [&](const tbb::blocked_range<int>& rows) {
+        if (options.cancel && options.cancel->load(std::memory_order_relaxed)) throw LinesCancelled();
+        const int y0 = rows.begin(), y1 = rows.end();
+        const std::size_t count = std::size_t(y1 - y0) * std::size_t(width);
+        RowBand& band = bands.local();
+        band.owner.assign(count, nullptr);
+        band.priority.resize(count);
+        if (!keepPlanes) band.strength.assign(count, 0.0f);
+        float* strength = keepPlanes ? &fb.lineStrength[std::size_t(y0) * std::size_t(width)] : band.strength.data();
+        band.firstRow.resize(std::size_t(y1 - y0));
+        band.lastRow.resize(std::size_t(y1 - y0));
+        for (int y = y0; y < y1; ++y) band.firstRow[std::size_t(y - y0)] = firstRowOf(y), band.lastRow[std::size_t(y - y0)] = lastRowOf(y);
+        Segment segments[4];
+        for (int j = firstRowOf(y0); j <= lastRowOf(y1 - 1); ++j) {
+            for (const int i : active[std::size_t(j)]) {
+                const int n = cellSegments(grid, i, j, features, segments);
+                const int cellX0 = std::max(0, int(std::floor(grid.x(i) - reach - 0.5)));
+                const int cellX1 = std::min(width - 1, int(std::ceil(grid.x(i + 1) + reach - 0.5)));
+                for (int k = 0; k < n; ++k) {
+                    const Segment& segment = segments[k];
+                    const Crossing* c = segment.crossing;
+                    const LineStyle& style = features.style(c->owner);
+                    const double lineWidth = double(style.width);
+                    const int priority = style.priority;
+                    const double half = 0.5 * lineWidth, r = half + 0.5 + kReachMargin;
+                    const glm::dvec2 ab = segment.b - segment.a;
+                    const int x0 = std::max(cellX0, int(std::floor(std::min(segment.a.x, segment.b.x) - r - 0.5)));
+                    const int x1 = std::min(cellX1, int(std::ceil(std::max(segment.a.x, segment.b.x) + r - 0.5)));
+                    const int rowLow = std::max(y0, int(std::floor(std::min(segment.a.y, segment.b.y) - r - 0.5)));
+                    const int rowHigh = std::min(y1 - 1, int(std::ceil(std::max(segment.a.y, segment.b.y) + r - 0.5)));
+                    if (x1 < x0 || rowHigh < rowLow) continue;
+                    const std::size_t columns = std::size_t(x1 - x0 + 1);
+                    band.span.resize(std::max(band.span.size(), columns * std::size_t(rowHigh - rowLow + 1)));
+                    blockCoverage(segment.a.x, segment.a.y, ab.x, ab.y, half, 0.0, 1.0, x0, x1, rowLow, rowHigh, band.span.data());
+                    for (int y = rowLow; y <= rowHigh; ++y) {
+                        const std::size_t rowIndex = std::size_t(y - y0);
+                        if (j < band.firstRow[rowIndex] || j > band.lastRow[rowIndex]) continue;
+                        const float* coverage = band.span.data() + std::size_t(y - rowLow) * columns;
+                        float* rowStrength = strength + rowIndex * std::size_t(width);
+                        const Crossing** owner = band.owner.data() + rowIndex * std::size_t(width);
+                        int* held = band.priority.data() + rowIndex * std::size_t(width);
+                        for (int x = x0; x <= x1; ++x) {
+                            // Branch-free: most pixels a band reaches are covered, and at random.
+                            // A zero coverage never wins (a held line has a positive one).
+                            const float s = coverage[x - x0], old = rowStrength[x];
+                            const bool wins = s > old || (s == old && owner[x] != nullptr && priority > held[x]);
+                            rowStrength[x] = wins ? s : old;
+                            owner[x] = wins ? c : owner[x];
+                            held[x] = wins ? priority : held[x];
+                        }
+                    }
+                }
+            }
+        }
+        for (int y = y0; y < y1; ++y) {
+            const float* rowStrength = strength + std::size_t(y - y0) * std::size_t(width);
+            const Crossing* const* owner = band.owner.data() + std::size_t(y - y0) * std::size_t(width);
+            for (int x = 0; x < width; ++x) {
+                const Crossing* c = owner[x];
+                if (!c) continue;
+                const std::size_t k = std::size_t(y) * std::size_t(width) + std::size_t(x);
+                if (keepPlanes) fb.lineKind[k] = c->kind;
+                const glm::vec3 ink = features.style(c->owner).color;
+                glm::vec4& colour = fb.color[k];
+                // Over a transparent background (alpha output) the ink covers its share of the pixel
+                // too: the "over" operator on premultiplied colour.
+                const float alpha = coverAlpha ? glm::mix(colour.a, 1.0f, rowStrength[x]) : colour.a;
+                colour = glm::vec4(glm::mix(glm::vec3(colour), ink, rowStrength[x]), alpha);
+            }
+        }
+    });
+}
+
+}  // namespace celray

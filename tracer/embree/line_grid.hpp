@@ -1,0 +1,46 @@
+#pragma once
+// Private to tracer/embree: the grid the feature-line pass searches (feature_lines.hpp) and the
+// crossings it finds on the grid's edges, which line_coverage.hpp turns into pixel coverage.
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <celray/lines.hpp>
+#include "toon/image/framebuffer.hpp"
+
+namespace celray {
+
+struct Crossing {
+    float t = -1.0f;  // where along the grid edge, 0-1; negative: no line crosses it
+    std::uint8_t kind = kLineNone;
+    std::uint32_t owner = kNoHit;
+};
+
+// A crossing on the grid edge from point (i, j) to (i + 1, j) ("across") or to (i, j + 1) ("down").
+struct EdgeCrossing {
+    int i;
+    Crossing crossing;
+};
+using CrossingRow = std::vector<EdgeCrossing>;  // sorted by i
+
+struct LineGrid {
+    int width = 0, height = 0, quality = 1;
+    // The hit per grid point: the framebuffer's lineHits at quality 1, traced into `traced`
+    // otherwise.
+    const LineHit* hits = nullptr;
+    std::vector<LineHit> traced;
+    std::vector<CrossingRow> across, down;  // per grid row
+    double x(double i) const { return (i + 0.5) / quality; }  // grid coordinate -> pixel units
+    double y(double j) const { return (j + 0.5) / quality; }
+    std::size_t index(int i, int j) const { return std::size_t(j) * std::size_t(width) + std::size_t(i); }
+    std::uint32_t objectAt(std::size_t k) const { return hits[k].object; }
+    std::uint32_t primitiveAt(std::size_t k) const { return hits[k].primitive; }
+};
+
+inline const Crossing* findCrossing(const CrossingRow& row, int i) {
+    const auto it = std::lower_bound(row.begin(), row.end(), i, [](const EdgeCrossing& e, int v) { return e.i < v; });
+    return it != row.end() && it->i == i ? &it->crossing : nullptr;
+}
+
+}  // namespace celray
