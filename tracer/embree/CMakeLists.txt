@@ -19,6 +19,7 @@ celray_library(celray_embree
     view_check.cpp
     lines/line_features.cpp
     lines/line_row_surfaces.cpp
+    lines/line_coverage.cpp
     lines/feature_lines.cpp
     kernel/texture_shading.cpp
     bvh/embree_version.cpp)

@@ -7,7 +7,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
-#include "tracer/embree/build_quality_names.hpp"
+#include "tracer/embree/bvh/build_quality_names.hpp"
 #include "tracer/embree/bvh/embree_impl.hpp"
 #include "tracer/embree/bvh/geometry_plan.hpp"
 #include "tracer/embree/bvh/embree_impl.hpp"
