@@ -9,9 +9,11 @@ import numpy as np
 import celray
 from celray_test_support import TwinScenes, run_celray
 
+# One Cryptomatte layer of each type: the scene's pixels see at most two names (a sphere over the
+# ground), and only the layers some pixel's ranks fill are written.
 ALL_PASSES = ["R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "intensity", "band", "line", "line.outline", "line.crease",
               "line.depth", "line.material", "shadow", "objectId", "materialId"] + [
-    f"Crypto{kind}{rank:02d}.{c}" for kind in ("Object", "Material") for rank in range(3) for c in "RGBA"]
+    f"Crypto{kind}{layer:02d}.{c}" for kind in ("Object", "Material") for layer in range(1) for c in "RGBA"]
 
 
 class Outputs(TwinScenes):

@@ -3,6 +3,7 @@
 // dimensions (the ranking sums them separably, row runs first).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
 
@@ -43,15 +44,37 @@ struct Ranks {
     std::vector<std::pair<float, float>> pairs;  // (id, coverage) by rank, as the layers hold them
 };
 
+// Six ranks of pixel p; a layer the image does not have reads as empty ranks, as a reader takes it.
 Ranks ranksOf(const ChannelImage& image, const std::string& type, std::size_t p) {
     Ranks out;
     for (const char* layer : {"00", "01", "02"}) {
         const std::string base = type + layer + ".";
-        out.pairs.emplace_back((*image.find(base + "R"))[p], (*image.find(base + "G"))[p]);
-        out.pairs.emplace_back((*image.find(base + "B"))[p], (*image.find(base + "A"))[p]);
+        const auto at = [&](const char* channel) {
+            const std::vector<float>* plane = image.find(base + channel);
+            return plane ? (*plane)[p] : 0.0f;
+        };
+        out.pairs.emplace_back(at("R"), at("G"));
+        out.pairs.emplace_back(at("B"), at("A"));
     }
     return out;
 }
+
+// The layers <type>00, 01, ... the image has, each with all four channels (0 if a channel is missing).
+int layersOf(const ChannelImage& image, const std::string& type) {
+    int layers = 0;
+    while (true) {
+        char suffix[4];
+        std::snprintf(suffix, sizeof suffix, "%02d", layers);
+        int channels = 0;
+        for (const char* c : {".R", ".G", ".B", ".A"}) channels += image.find(type + suffix + c) != nullptr;
+        if (channels == 0) return layers;
+        if (channels != 4) return 0;
+        ++layers;
+    }
+}
+
+// The layers Cryptomatte needs for pixels of at most `ranks` names: two ranks a layer, at least one.
+int layersFor(std::size_t ranks) { return std::max(1, int(std::min<std::size_t>(ranks, 6) + 1) / 2); }
 
 // The expected ranks of one pixel from each name's weight: heaviest first, equal weights by id bits.
 Ranks expectedRanks(const std::map<std::uint32_t, double>& weights, const std::vector<std::string>& names) {
@@ -101,10 +124,11 @@ TEST(Cryptomatte, RanksByCoverageWithBackgroundInTheWeight) {
     const std::uint32_t none = kNoCryptomatteName;
     // Pixel 0: a, b, b, background. Pixel 1: c four times.
     const std::vector<std::uint32_t> keys = {0, 1, 1, none, 2, 2, 2, 2};
-    addCryptomatte(image, "CryptoTest", names, CryptomatteSamples{2, 1, 2, keys.data(), nullptr}, nullptr);
-    ASSERT_EQ(image.names.size(), 12u);
+    // No pixel has more than two names: one layer, no planes of empty ranks.
+    EXPECT_EQ(addCryptomatte(image, "CryptoTest", names, CryptomatteSamples{2, 1, 2, keys.data(), nullptr}, nullptr), 1);
+    ASSERT_EQ(image.names.size(), 4u);
     EXPECT_EQ(image.names[0], "CryptoTest00.R");
-    EXPECT_EQ(image.names[11], "CryptoTest02.A");
+    EXPECT_EQ(image.names[3], "CryptoTest00.A");
     const auto& r = *image.find("CryptoTest00.R");
     const auto& g = *image.find("CryptoTest00.G");
     const auto& b = *image.find("CryptoTest00.B");
@@ -122,6 +146,27 @@ TEST(Cryptomatte, RanksByCoverageWithBackgroundInTheWeight) {
     EXPECT_EQ(image.attribute("cryptomatte/" + key + "/name"), "CryptoTest");
     EXPECT_EQ(image.attribute("cryptomatte/" + key + "/hash"), "MurmurHash3_32");
     EXPECT_EQ(image.attribute("cryptomatte/" + key + "/conversion"), "uint32_to_float32");
+    EXPECT_EQ(image.attribute("cryptomatte/" + key + "/manifest"), cryptomatteManifest(names));  // every name, ranked or not
+}
+
+TEST(Cryptomatte, WritesAsManyLayersAsThePixelsNeedRanks) {
+    const std::uint32_t none = kNoCryptomatteName;
+    const std::vector<std::string> names = {"a", "b", "c", "d", "e", "f", "g", "h", "i"};
+    // One pixel of 3x3 samples holding `distinct` names (the rest background); the others empty.
+    for (std::uint32_t distinct = 0; distinct <= 9; ++distinct) {
+        std::vector<std::uint32_t> keys(9 * 3, none);
+        for (std::uint32_t k = 0; k < distinct; ++k) keys[9 + k] = k;
+        ChannelImage image;
+        image.width = 3;
+        image.height = 1;
+        const int layers = addCryptomatte(image, "CryptoCount", names, CryptomatteSamples{3, 1, 3, keys.data(), nullptr}, nullptr);
+        EXPECT_EQ(layers, layersFor(distinct)) << distinct << " names";
+        EXPECT_EQ(layersOf(image, "CryptoCount"), layers) << distinct << " names";
+        EXPECT_EQ(image.names.size(), std::size_t(layers) * 4) << distinct << " names";
+        const Ranks ranks = ranksOf(image, "CryptoCount", 1);
+        for (std::size_t r = 0; r < 6; ++r) EXPECT_EQ(ranks.pairs[r].second, r < distinct ? 1.0f / 9.0f : 0.0f) << distinct << " rank " << r;
+        EXPECT_EQ(image.attribute("cryptomatte/" + cryptomatteKey("CryptoCount") + "/manifest"), cryptomatteManifest(names));
+    }
 }
 
 TEST(Cryptomatte, ThePixelBoxCountsEachPixelsOwnSamplesThroughTheKeyTable) {
@@ -133,8 +178,9 @@ TEST(Cryptomatte, ThePixelBoxCountsEachPixelsOwnSamplesThroughTheKeyTable) {
     ChannelImage image;
     image.width = width;
     image.height = height;
-    addCryptomatte(image, "CryptoBox", names, CryptomatteSamples{width, height, s, keys.data(), table.data()}, nullptr);
+    const int layers = addCryptomatte(image, "CryptoBox", names, CryptomatteSamples{width, height, s, keys.data(), table.data()}, nullptr);
     int mixed = 0;
+    std::size_t mostNames = 0;
     for (std::size_t p = 0; p < std::size_t(width * height); ++p) {
         std::map<std::uint32_t, double> counts;
         for (int k = 0; k < s * s; ++k) {
@@ -142,6 +188,7 @@ TEST(Cryptomatte, ThePixelBoxCountsEachPixelsOwnSamplesThroughTheKeyTable) {
             if (key != kNone) counts[table[key]] += 1.0;
         }
         mixed += counts.size() > 1;
+        mostNames = std::max(mostNames, counts.size());
         const Ranks expected = expectedRanks(counts, names), got = ranksOf(image, "CryptoBox", p);
         for (std::size_t r = 0; r < 6; ++r) {
             // Exactly count / s^2, as a box filter of the pixel's own samples gives it.
@@ -151,6 +198,8 @@ TEST(Cryptomatte, ThePixelBoxCountsEachPixelsOwnSamplesThroughTheKeyTable) {
         }
     }
     EXPECT_GT(mixed, 10) << "the frame has pixels of several names";
+    EXPECT_EQ(layers, layersFor(mostNames));
+    EXPECT_EQ(layersOf(image, "CryptoBox"), layers);
 }
 
 TEST(Cryptomatte, AWideFilterWeighsEverySampleOfItsFootprintAndSumsToOne) {
@@ -163,8 +212,9 @@ TEST(Cryptomatte, AWideFilterWeighsEverySampleOfItsFootprintAndSumsToOne) {
         ChannelImage image;
         image.width = width;
         image.height = height;
-        addCryptomatte(image, "CryptoWide", names, CryptomatteSamples{width, height, s, keys.data(), nullptr}, &taps);
+        const int layers = addCryptomatte(image, "CryptoWide", names, CryptomatteSamples{width, height, s, keys.data(), nullptr}, &taps);
         int fractional = 0;
+        std::size_t mostNames = 0;
         for (int y = 0; y < height; ++y)
             for (int x = 0; x < width; ++x) {
                 // The 2-D weight of every sample of the frame for this pixel, straight from the
@@ -185,6 +235,7 @@ TEST(Cryptomatte, AWideFilterWeighsEverySampleOfItsFootprintAndSumsToOne) {
                             weights[key] += w;
                     }
                 for (auto& entry : weights) entry.second /= total;
+                mostNames = std::max(mostNames, weights.size());
                 const std::size_t p = std::size_t(y) * std::size_t(width) + std::size_t(x);
                 const Ranks expected = expectedRanks(weights, names), got = ranksOf(image, "CryptoWide", p);
                 double sum = background / total;
@@ -203,5 +254,7 @@ TEST(Cryptomatte, AWideFilterWeighsEverySampleOfItsFootprintAndSumsToOne) {
                 fractional += got.pairs[0].second > 0.0f && got.pairs[0].second < 1.0f;
             }
         EXPECT_GT(fractional, width * height / 2) << "a wide filter blends neighbouring names";
+        EXPECT_EQ(layers, layersFor(mostNames)) << filterTypeName(filter.type);
+        EXPECT_EQ(layersOf(image, "CryptoWide"), layers) << filterTypeName(filter.type);
     }
 }

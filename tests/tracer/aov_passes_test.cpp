@@ -2,6 +2,7 @@
 // its passes, written to a multi-layer EXR and read back. The passes must hold the listed channels,
 // agree with the colour image pixel by pixel, name the objects where they are, and carry
 // Cryptomatte layers that a decoder written here from the specification turns back into mattes.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -111,6 +112,21 @@ struct CryptomatteDecoder {
 
 }  // namespace
 
+// The channels the file stores as half: values whose 11 significant bits are enough (unit
+// normals, [0, 1] fractions, small integers); the colour, depth and ids stay 32-bit float.
+bool storedAsHalf(const std::string& name) {
+    for (const char* half : {"A", "N.X", "N.Y", "N.Z", "intensity", "band", "line", "shadow"})
+        if (name == half) return true;
+    return name.rfind("line.", 0) == 0;
+}
+
+// |a - b| within half's rounding of b: half of its last place (2^-11 relative for normal halves,
+// 2^-25 absolute below the smallest normal half, 2^-14).
+bool withinHalfPrecision(float a, float b) {
+    if (a == b) return true;
+    return std::abs(double(a) - double(b)) <= std::max(std::abs(double(b)) * std::ldexp(1.0, -11), std::ldexp(1.0, -25));
+}
+
 TEST(AovPasses, TheExrHoldsTheListedChannelsAndReadsBackAsRendered) {
     const AovRender rendered = renderPasses(threeSpheres(1));
     TempDir dir;
@@ -118,15 +134,36 @@ TEST(AovPasses, TheExrHoldsTheListedChannelsAndReadsBackAsRendered) {
     const ChannelImage back = readChannelImage(dir.file("passes.exr"));
     const std::set<std::string> names(back.names.begin(), back.names.end());
     for (const char* expected : {"R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "intensity", "band", "line", "shadow", "objectId",
-                                 "materialId", "CryptoObject00.R", "CryptoObject02.A", "CryptoMaterial00.R", "CryptoMaterial02.A"})
+                                 "materialId", "CryptoObject00.R", "CryptoObject00.A", "CryptoMaterial00.R", "CryptoMaterial00.A"})
         EXPECT_TRUE(names.count(expected)) << expected;
+    // One sample a pixel: no pixel has two names, so one layer of each type (ranks 0 and 1), not three.
+    EXPECT_EQ(names.count("CryptoObject01.R") + names.count("CryptoMaterial01.R"), 0u);
     ASSERT_EQ(back.width, kWidth);
     ASSERT_EQ(back.height, kHeight);
+    ASSERT_EQ(back.formats.size(), back.names.size());
+    int halves = 0;
     for (std::size_t c = 0; c < rendered.passes.names.size(); ++c) {
-        const std::vector<float>* read = back.find(rendered.passes.names[c]);
-        ASSERT_NE(read, nullptr) << rendered.passes.names[c];
-        EXPECT_TRUE(std::memcmp(read->data(), rendered.passes.planes[c].data(), read->size() * sizeof(float)) == 0) << rendered.passes.names[c];
+        const std::string& name = rendered.passes.names[c];
+        const auto at = std::find(back.names.begin(), back.names.end(), name);
+        ASSERT_NE(at, back.names.end()) << name;
+        const std::size_t read = std::size_t(at - back.names.begin());
+        const std::vector<float>& got = back.planes[read];
+        const std::vector<float>& made = rendered.passes.planes[c];
+        ASSERT_EQ(got.size(), made.size()) << name;
+        const ChannelFormat expected = storedAsHalf(name) ? ChannelFormat::Half : ChannelFormat::Float;
+        EXPECT_EQ(rendered.passes.format(c), expected) << name;
+        EXPECT_EQ(back.formats[read], expected) << name << ": the file's type";
+        if (expected == ChannelFormat::Float) {
+            EXPECT_TRUE(std::memcmp(got.data(), made.data(), got.size() * sizeof(float)) == 0) << name;
+            continue;
+        }
+        ++halves;
+        for (std::size_t p = 0; p < got.size(); ++p) ASSERT_TRUE(withinHalfPrecision(got[p], made[p])) << name << " pixel " << p << ": " << got[p] << " for " << made[p];
     }
+    EXPECT_EQ(halves, 8) << "A, N.X, N.Y, N.Z, intensity, band, line and shadow";
+    // Small integers and the sample fractions of one sample are exact in half.
+    for (const char* exact : {"band", "shadow", "A"})
+        EXPECT_EQ(plane(back, exact), plane(rendered.passes, exact)) << exact;
     // RGB is the colour image itself.
     const auto& r = plane(back, "R");
     for (std::size_t p = 0; p < r.size(); ++p) ASSERT_EQ(r[p], rendered.color.color[p].r);
@@ -252,7 +289,8 @@ TEST(AovPasses, AWideFilterWeighsTheMattesAsTheColourImagesAlpha) {
     }
     for (std::size_t p = 0; p < total.size(); ++p) {
         const float colourAlpha = rendered.color.color[p].a;
-        ASSERT_EQ(alpha[p], colourAlpha) << "A is the colour image's filtered alpha, pixel " << p;
+        // Stored as half: the filtered alpha to half's precision (a box's sample fractions are exact).
+        ASSERT_TRUE(withinHalfPrecision(alpha[p], colourAlpha)) << "A is the colour image's filtered alpha, pixel " << p;
         ASSERT_NEAR(total[p] + (1.0f - colourAlpha), 1.0f, 1e-5f) << "objects and background make the pixel, pixel " << p;
     }
     // A Gaussian six pixels wide blurs each edge over several pixels; the box over one.
@@ -319,9 +357,9 @@ TEST(AovPasses, TheSceneFilePicksThePasses) {
     Scene scene = threeSpheres(1);
     scene.image.aovs = {"Z", "CryptoObject"};
     const AovRender rendered = renderPasses(scene);
+    // One sample: one Cryptomatte layer (the frame has no pixel of two names).
     std::vector<std::string> expected = {"R", "G", "B", "A", "Z"};
-    for (const char* layer : {"00", "01", "02"})
-        for (const char* c : {".R", ".G", ".B", ".A"}) expected.push_back(std::string("CryptoObject") + layer + c);
+    for (const char* c : {".R", ".G", ".B", ".A"}) expected.push_back(std::string("CryptoObject00") + c);
     EXPECT_EQ(rendered.passes.names, expected);
 }
 
@@ -356,6 +394,45 @@ TEST(AovPasses, CommandLineFilesAreByteIdenticalForOneTwoAndSevenThreads) {
             if (reference.empty()) reference = bytes;
             EXPECT_TRUE(bytes == reference) << filter << ", " << threads << " threads";
         }
+    }
+}
+
+// Cryptomatte writes the layers the frame's ranks fill and no more: over 26 objects at 4x4 samples
+// (pixels where the ground and two or more objects meet), the most ranks any pixel fills is one of
+// the two the last layer holds, and every id written is in the manifest.
+TEST(AovPasses, CryptomatteLayersAreTheRanksTheFrameNeeds) {
+    TempDir dir;
+    const auto r = runShell("exec \"$CELRAY\" render " + sourceDir() + "/scenes/many_objects.json --size 240x135 --samples 4 -o " +
+                            dir.file("c.png") + " --aov " + dir.file("p.exr"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const ChannelImage back = readChannelImage(dir.file("p.exr"));
+    for (const char* type : {"CryptoObject", "CryptoMaterial"}) {
+        const CryptomatteDecoder decoder(back, type);
+        std::set<float> manifestIds;
+        for (const auto& entry : decoder.manifest.items()) manifestIds.insert(floatOfHex(entry.value().get<std::string>()));
+        int layers = 0;
+        while (back.find(std::string(type) + "0" + std::to_string(layers) + ".R")) ++layers;
+        ASSERT_GE(layers, 2) << type << ": some pixel ranks three names";
+        ASSERT_LE(layers, 3) << type;
+        std::size_t mostRanks = 0;
+        for (std::size_t p = 0; p < back.planes[0].size(); ++p) {
+            std::size_t ranks = 0;
+            for (int layer = 0; layer < layers; ++layer) {
+                const std::string base = std::string(type) + "0" + std::to_string(layer) + ".";
+                for (const auto& [id, coverage] : {std::pair<const char*, const char*>{"R", "G"}, {"B", "A"}}) {
+                    const float value = plane(back, base + coverage)[p];
+                    if (value == 0.0f) continue;
+                    ++ranks;
+                    EXPECT_TRUE(manifestIds.count(plane(back, base + id)[p])) << type << " pixel " << p << ": an id of the manifest";
+                }
+                for (const char* channel : {"R", "G", "B", "A"}) {
+                    const auto at = std::find(back.names.begin(), back.names.end(), base + channel);
+                    EXPECT_EQ(back.formats[std::size_t(at - back.names.begin())], ChannelFormat::Float) << base << channel;
+                }
+            }
+            mostRanks = std::max(mostRanks, ranks);
+        }
+        EXPECT_TRUE(mostRanks == std::size_t(2 * layers - 1) || mostRanks == std::size_t(2 * layers)) << type << ": " << layers << " layers for at most " << mostRanks << " ranks";
     }
 }
 

@@ -23,13 +23,15 @@ std::string ChannelImage::attribute(const std::string& name) const {
     return {};
 }
 
-std::vector<float>& ChannelImage::add(const std::string& name) {
+std::vector<float>& ChannelImage::add(const std::string& name, ChannelFormat format) {
     std::vector<float> plane;
-    allocatePlane(plane, std::size_t(width) * std::size_t(height));  // some 40 planes of fresh pages at 1080p
-    return add(name, std::move(plane));
+    allocatePlane(plane, std::size_t(width) * std::size_t(height));
+    return add(name, std::move(plane), format);
 }
 
-std::vector<float>& ChannelImage::add(const std::string& name, std::vector<float>&& plane) {
+std::vector<float>& ChannelImage::add(const std::string& name, std::vector<float>&& plane, ChannelFormat format) {
+    formats.resize(names.size(), ChannelFormat::Float);  // channels pushed without add() are Float
+    formats.push_back(format);
     names.push_back(name);
     planes.push_back(std::move(plane));
     return planes.back();
@@ -41,7 +43,10 @@ void writeChannelImage(const ChannelImage& image, const std::string& path) {
     data.width = image.width;
     data.height = image.height;
     data.names = image.names;
-    for (const std::vector<float>& plane : image.planes) data.planes.push_back(plane.data());
+    for (std::size_t c = 0; c < image.planes.size(); ++c) {
+        data.planes.push_back(image.planes[c].data());
+        data.half.push_back(image.format(c) == ChannelFormat::Half);
+    }
     data.attributes = image.attributes;
     data.dateTime = recordedDateTime();
     const ImageLibrary& library = imageLibrary(path);  // loaded before the temporary exists
@@ -49,6 +54,13 @@ void writeChannelImage(const ChannelImage& image, const std::string& path) {
         const std::string failure = library.writeChannels(temporary, data);
         if (!failure.empty()) throw fileError(path, failure);
     });
+}
+
+void prepareChannelImageWrite(const std::string& path) noexcept {
+    try {
+        imageLibrary(path);
+    } catch (...) {  // reported by the write
+    }
 }
 
 ChannelImage readChannelImage(const std::string& path) {
@@ -68,6 +80,7 @@ ChannelImage readChannelImage(const std::string& path) {
     image.height = read.height;
     image.names = std::move(read.names);
     image.planes = std::move(read.planes);
+    for (const bool half : read.half) image.formats.push_back(half ? ChannelFormat::Half : ChannelFormat::Float);
     image.attributes = std::move(read.attributes);
     return image;
 }

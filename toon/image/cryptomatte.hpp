@@ -42,9 +42,12 @@ struct CryptomatteSamples {
     const std::uint32_t* nameOfKey = nullptr;
 };
 
-// Adds the layers <typeName>00 ... (levels / 2 of them, levels even) and the header attributes to
-// `image` (of the samples' size). A pixel's coverage of a name is the weight the colour image's
-// reconstruction filter gives the samples that saw it, over the filter's whole weight there:
+// Adds the layers <typeName>00 ... and the header attributes to `image` (of the samples' size):
+// as many layers as the frame's pixels need ranks (ceil(r / 2) for the most names r any pixel
+// ranks, at most levels / 2, levels even; at least one layer), since a reader takes a rank no
+// layer holds for an empty one. Returns the number of layers. The layers' channels are 32-bit
+// float in the file: ids are float bit patterns, and the specification stores the layers whole.
+// A pixel's coverage of a name is the weight the colour image's reconstruction filter gives the samples that saw it, over the filter's whole weight there:
 // with the pixel box (filter null, the default) each of the pixel's own samples weighs 1/s^2;
 // with the taps of a wider filter (filterTaps(), the 1-D weights of the separable filter) every
 // sample of the footprint weighs taps_x * taps_y, as the colour image weighs it, normalised over
@@ -53,7 +56,7 @@ struct CryptomatteSamples {
 // never ranked. Ties in coverage rank the smaller id bits first. Rows are ranked in parallel (in
 // the caller's task arena), each pixel by one thread in a fixed order: the layers depend on
 // nothing but the samples.
-void addCryptomatte(ChannelImage& image, const std::string& typeName, const std::vector<std::string>& names,
-                    const CryptomatteSamples& samples, const FilterTaps* filter, int levels = 6);
+int addCryptomatte(ChannelImage& image, const std::string& typeName, const std::vector<std::string>& names,
+                   const CryptomatteSamples& samples, const FilterTaps* filter, int levels = 6);
 
 }  // namespace celray

@@ -22,30 +22,43 @@ struct NameWeight {
     Weight weight;
 };
 
-// The layers' planes and what is needed to fill one pixel of them.
+// A rank past the first layer's two: rare (the pixels where three or more names meet), so kept
+// per row until the ranking knows how many layers the frame needs.
+struct ExtraRank {
+    std::size_t pixel;
+    std::uint32_t rank;
+    float id, coverage;
+};
+using ExtraRanks = std::vector<ExtraRank>;
+
+// The first layer's planes (ranks 0 and 1) and what is needed to fill one pixel of them.
 class RankWriter {
 public:
-    RankWriter(ChannelImage& image, std::size_t firstPlane, const std::vector<std::string>& names, int levels)
-        : ids_(names.size()), idBits_(names.size()), levels_(std::size_t(levels)) {
+    RankWriter(const std::vector<std::string>& names, const std::vector<float*>& firstLayer, int levels)
+        : ids_(names.size()), idBits_(names.size()), planes_(firstLayer), levels_(std::size_t(levels)) {
         for (std::size_t i = 0; i < names.size(); ++i) {
             ids_[i] = cryptomatteId(names[i]);
             std::memcpy(&idBits_[i], &ids_[i], sizeof(float));
         }
-        // Taken once every plane is added (adding moves the planes' vector).
-        for (std::size_t c = firstPlane; c < image.planes.size(); ++c) planes_.push_back(image.planes[c].data());
     }
 
     // Sorts `weights` (heaviest first, equal weights by id bits) and writes the first `levels` of
-    // them to pixel p, coverage = coverage(weight).
+    // them to pixel p, coverage = coverage(weight): ranks 0 and 1 to the first layer, the others
+    // to `extra` (the pixel's row's).
     template <class Weight, class Coverage>
-    void write(std::vector<NameWeight<Weight>>& weights, std::size_t p, const Coverage& coverage) const {
+    void write(std::vector<NameWeight<Weight>>& weights, std::size_t p, ExtraRanks& extra, const Coverage& coverage) const {
         std::sort(weights.begin(), weights.end(), [&](const NameWeight<Weight>& a, const NameWeight<Weight>& b) {
             return a.weight != b.weight ? a.weight > b.weight : idBits_[a.name] < idBits_[b.name];
         });
         const std::size_t ranked = std::min(weights.size(), levels_);
         for (std::size_t rank = 0; rank < ranked; ++rank) {
-            planes_[2 * rank][p] = ids_[weights[rank].name];
-            planes_[2 * rank + 1][p] = coverage(weights[rank].weight);
+            const float id = ids_[weights[rank].name], value = coverage(weights[rank].weight);
+            if (rank < 2) {
+                planes_[2 * rank][p] = id;
+                planes_[2 * rank + 1][p] = value;
+            } else {
+                extra.push_back({p, std::uint32_t(rank), id, value});
+            }
         }
     }
     // The one name of a pixel whose every sample saw it: coverage 1 without sorting.
@@ -87,22 +100,22 @@ private:
     const std::uint32_t* table_;
 };
 
-// Runs rankRow(y, scratch) over every row, in parallel; each worker keeps one scratch list.
+// Runs rankRow(y, scratch, extra[y]) over every row, in parallel; each worker keeps one scratch list.
 template <class Weight, class RankRow>
-void forEachRow(int height, const RankRow& rankRow) {
+void forEachRow(int height, std::vector<ExtraRanks>& extra, const RankRow& rankRow) {
     tbb::parallel_for(tbb::blocked_range<int>(0, height, 4), [&](const tbb::blocked_range<int>& rows) {
         std::vector<NameWeight<Weight>> scratch;
-        for (int y = rows.begin(); y != rows.end(); ++y) rankRow(y, scratch);
+        for (int y = rows.begin(); y != rows.end(); ++y) rankRow(y, scratch, extra[std::size_t(y)]);
     });
 }
 
 // The pixel box: each of the pixel's own s^2 samples weighs 1/s^2.
-void rankPixelBox(const CryptomatteSamples& samples, const RankWriter& writer) {
+void rankPixelBox(const CryptomatteSamples& samples, const RankWriter& writer, std::vector<ExtraRanks>& extra) {
     const std::size_t perPixel = std::size_t(samples.samples) * std::size_t(samples.samples);
     const std::size_t width = std::size_t(samples.width);
     const float weight = 1.0f / float(perPixel);
     const NameOf nameOf(samples);
-    forEachRow<int>(samples.height, [&](int y, std::vector<NameWeight<int>>& counts) {
+    forEachRow<int>(samples.height, extra, [&](int y, std::vector<NameWeight<int>>& counts, ExtraRanks& rowExtra) {
         for (std::size_t p = std::size_t(y) * width; p < std::size_t(y + 1) * width; ++p) {
             const std::size_t first = p * perPixel;
             const std::uint32_t firstName = nameOf(first);
@@ -114,7 +127,7 @@ void rankPixelBox(const CryptomatteSamples& samples, const RankWriter& writer) {
             }
             counts.clear();
             for (std::size_t k = first; k < first + perPixel; ++k) addWeight(counts, nameOf(k), 1);
-            writer.write(counts, p, [&](int count) { return float(count) * weight; });
+            writer.write(counts, p, rowExtra, [&](int count) { return float(count) * weight; });
         }
     });
 }
@@ -122,7 +135,7 @@ void rankPixelBox(const CryptomatteSamples& samples, const RankWriter& writer) {
 // A filter wider than the pixel, separable as resolveFilter applies it: sample (X, Y) of the
 // supersampled frame weighs taps[X - startX] * taps[Y - startY] for the pixel whose footprint
 // starts at (startX, startY), and the weights are normalised over the samples inside the frame.
-void rankFiltered(const CryptomatteSamples& samples, const FilterTaps& taps, const RankWriter& writer) {
+void rankFiltered(const CryptomatteSamples& samples, const FilterTaps& taps, const RankWriter& writer, std::vector<ExtraRanks>& extra) {
     const int s = samples.samples;
     const int sampleWidth = samples.width * s, sampleHeight = samples.height * s;
     const std::size_t perPixel = std::size_t(s) * std::size_t(s);
@@ -133,7 +146,7 @@ void rankFiltered(const CryptomatteSamples& samples, const FilterTaps& taps, con
         rowOffset[std::size_t(y)] = std::size_t(y / s) * std::size_t(samples.width) * perPixel + std::size_t(y % s) * std::size_t(s);
     const int count = int(taps.weights.size());
     const NameOf nameOf(samples);
-    forEachRow<double>(samples.height, [&](int y, std::vector<NameWeight<double>>& weights) {
+    forEachRow<double>(samples.height, extra, [&](int y, std::vector<NameWeight<double>>& weights, ExtraRanks& rowExtra) {
         const int startY = y * s + taps.first;
         const int rowBegin = std::max(0, -startY), rowEnd = std::min(count, sampleHeight - startY);
         double totalY = 0.0;
@@ -162,7 +175,7 @@ void rankFiltered(const CryptomatteSamples& samples, const FilterTaps& taps, con
                 addWeight(weights, runName, run * weightY);
             }
             const double total = totalX * totalY;  // > 0: every filter weighs the pixel's own samples
-            writer.write(weights, std::size_t(y) * std::size_t(samples.width) + std::size_t(x),
+            writer.write(weights, std::size_t(y) * std::size_t(samples.width) + std::size_t(x), rowExtra,
                          [&](double weight) { return float(weight / total); });
         }
     });
@@ -170,31 +183,45 @@ void rankFiltered(const CryptomatteSamples& samples, const FilterTaps& taps, con
 
 }  // namespace
 
-void addCryptomatte(ChannelImage& image, const std::string& typeName, const std::vector<std::string>& names,
-                    const CryptomatteSamples& samples, const FilterTaps* filter, int levels) {
-    const int layers = levels / 2;
+int addCryptomatte(ChannelImage& image, const std::string& typeName, const std::vector<std::string>& names,
+                   const CryptomatteSamples& samples, const FilterTaps* filter, int levels) {
     static const char* const kChannels[4] = {"R", "G", "B", "A"};
-    const std::size_t first = image.planes.size();
-    // The planes allocated side by side (fresh pages are most of their cost), then added in order.
-    std::vector<std::vector<float>> planes(std::size_t(layers) * 4);
+    const std::size_t pixels = std::size_t(image.width) * std::size_t(image.height);
+    // The first layer (ranks 0 and 1) is ranked into; ranks past it are kept per row, and their
+    // layers made once the ranking knows how many the frame needs: a layer of ranks no pixel has
+    // would be four planes of zeros (at one sample, two of every three layers).
+    std::vector<std::vector<float>> planes(4);
+    allocatePlanes({&planes[0], &planes[1], &planes[2], &planes[3]}, pixels);
+    std::vector<ExtraRanks> extra(std::size_t(std::max(image.height, 0)));
+    const RankWriter writer(names, {planes[0].data(), planes[1].data(), planes[2].data(), planes[3].data()}, levels);
+    if (filter)
+        rankFiltered(samples, *filter, writer, extra);
+    else
+        rankPixelBox(samples, writer, extra);
+    std::uint32_t ranks = 2;
+    for (const ExtraRanks& row : extra)
+        for (const ExtraRank& entry : row) ranks = std::max(ranks, entry.rank + 1);
+    const int layers = int((ranks + 1) / 2);
+    planes.resize(std::size_t(layers) * 4);
     std::vector<std::vector<float>*> fresh;
-    for (std::vector<float>& plane : planes) fresh.push_back(&plane);
-    allocatePlanes(fresh, std::size_t(image.width) * std::size_t(image.height));
+    for (std::size_t c = 4; c < planes.size(); ++c) fresh.push_back(&planes[c]);
+    allocatePlanes(fresh, pixels);
+    for (const ExtraRanks& row : extra)
+        for (const ExtraRank& entry : row) {
+            planes[2 * entry.rank][entry.pixel] = entry.id;
+            planes[2 * entry.rank + 1][entry.pixel] = entry.coverage;
+        }
     for (int layer = 0; layer < layers; ++layer) {
         char suffix[12];
         std::snprintf(suffix, sizeof suffix, "%02d", layer);
         for (int c = 0; c < 4; ++c) image.add(typeName + suffix + "." + kChannels[c], std::move(planes[std::size_t(layer) * 4 + std::size_t(c)]));
     }
-    const RankWriter writer(image, first, names, levels);
-    if (filter)
-        rankFiltered(samples, *filter, writer);
-    else
-        rankPixelBox(samples, writer);
     const std::string prefix = "cryptomatte/" + cryptomatteKey(typeName) + "/";
     image.attributes.emplace_back(prefix + "name", typeName);
     image.attributes.emplace_back(prefix + "hash", "MurmurHash3_32");
     image.attributes.emplace_back(prefix + "conversion", "uint32_to_float32");
     image.attributes.emplace_back(prefix + "manifest", cryptomatteManifest(names));
+    return layers;
 }
 
 }  // namespace celray

@@ -65,6 +65,7 @@ struct ChannelImageData {
     int height = 0;
     std::vector<std::string> names;
     std::vector<const float*> planes;  // write: one per name; read: unused (see ChannelImageRead)
+    std::vector<bool> half;            // one per name: stored as 16-bit half (else 32-bit float)
     std::vector<std::pair<std::string, std::string>> attributes;
     std::string dateTime;  // as ImageWriteRequest::dateTime
 };
@@ -74,6 +75,7 @@ struct ChannelImageRead {
     int height = 0;
     std::vector<std::string> names;
     std::vector<std::vector<float>> planes;  // one per name
+    std::vector<bool> half;                  // one per name: the file stores it as half
     std::vector<std::pair<std::string, std::string>> attributes;  // every string attribute of the header
 };
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -11,7 +12,9 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <OpenImageIO/half.h>
 #include <OpenImageIO/imageio.h>
+#include <OpenImageIO/parallel.h>
 
 #include "toon/image/oiio_bounded_read.hpp"
 
@@ -20,6 +23,8 @@ namespace celray {
 namespace {
 
 std::string reasonOr(const std::string& reason, const char* fallback) { return reason.empty() ? fallback : reason; }
+
+bool isHalf(const ChannelImageData& image, std::size_t c) { return c < image.half.size() && image.half[c]; }
 
 // OpenImageIO's EXR writer goes through its own file; the bytes must be on the disk before the
 // caller renames the temporary over the target.
@@ -37,16 +42,22 @@ std::string syncFile(const std::string& path) {
 std::string writeOiioChannels(const std::string& path, const ChannelImageData& image) {
     const std::size_t channels = image.names.size();
     if (channels == 0 || image.planes.size() != channels) return "write failed (no channels to write)";
-    // OpenImageIO writes interleaved pixels; the passes arrive one plane per channel. Interleaved a
-    // block of rows at a time into one buffer: a whole interleaved copy would be as large as all
-    // the planes (fresh memory costs a page fault per 4 KiB), and a row at a time would hand
-    // OpenEXR one ZIP block (16 rows) at a time, which it can only compress serially. A block of
-    // whole ZIP blocks, under the 16 MiB OpenImageIO splits larger writes at, lets its thread pool
-    // compress them side by side.
+    // OpenImageIO writes interleaved pixels in the file's own per-channel types; the passes arrive
+    // one float plane per channel. Interleaved and converted (half where asked) a block of rows at a
+    // time into one buffer: a whole interleaved copy would be as large as all the planes (fresh
+    // memory costs a page fault per 4 KiB), and a row at a time would hand OpenEXR one chunk at a
+    // time, which it can only compress serially. A block of whole chunks, under the 16 MiB
+    // OpenImageIO splits larger writes at, lets its thread pool compress them side by side.
     const std::size_t width = std::size_t(image.width);
-    const std::size_t rowBytes = width * channels * sizeof(float);
-    const int blockRows = std::max<int>(16, int((std::size_t(16) << 20) / rowBytes) / 16 * 16);
-    std::vector<float> block(width * channels * std::size_t(std::min(blockRows, image.height)));
+    std::vector<std::size_t> offset(channels);
+    std::size_t pixelBytes = 0;
+    for (std::size_t c = 0; c < channels; ++c) {
+        offset[c] = pixelBytes;
+        pixelBytes += isHalf(image, c) ? sizeof(Imath::half) : sizeof(float);
+    }
+    const std::size_t rowBytes = width * pixelBytes;
+    const int blockRows = std::max<int>(32, int((std::size_t(16) << 20) / rowBytes) / 32 * 32);
+    std::vector<unsigned char> block(rowBytes * std::size_t(std::min(blockRows, image.height)));
 
     auto out = OIIO::ImageOutput::create(path);
     if (!out) return "cannot write this image format (" + OIIO::geterror() + ")";
@@ -54,6 +65,7 @@ std::string writeOiioChannels(const std::string& path, const ChannelImageData& i
         return "cannot write named channels in this format (use .exr)";
     OIIO::ImageSpec spec(image.width, image.height, int(channels), OIIO::TypeDesc::FLOAT);
     spec.channelnames = image.names;
+    for (std::size_t c = 0; c < channels; ++c) spec.channelformats.push_back(isHalf(image, c) ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
     spec.alpha_channel = -1;
     spec.z_channel = -1;
     for (std::size_t c = 0; c < channels; ++c) {
@@ -70,12 +82,25 @@ std::string writeOiioChannels(const std::string& path, const ChannelImageData& i
     if (!out->open(path, spec)) return "cannot write (" + reasonOr(out->geterror(), "the image library gave no reason") + ")";
     for (int y = 0; y < image.height; y += blockRows) {
         const int rows = std::min(blockRows, image.height - y);
-        const std::size_t first = std::size_t(y) * width, count = std::size_t(rows) * width;
-        for (std::size_t c = 0; c < channels; ++c) {
-            const float* plane = image.planes[c] + first;
-            for (std::size_t i = 0; i < count; ++i) block[i * channels + c] = plane[i];
-        }
-        if (!out->write_scanlines(y, y + rows, 0, OIIO::TypeDesc::FLOAT, block.data())) {
+        const std::size_t first = std::size_t(y) * width;
+        // Rows side by side on OpenImageIO's pool (each writes only its own bytes).
+        OIIO::parallel_for(int64_t(0), int64_t(rows), [&](int64_t row) {
+            unsigned char* pixels = block.data() + std::size_t(row) * rowBytes;
+            const std::size_t begin = first + std::size_t(row) * width;
+            for (std::size_t c = 0; c < channels; ++c) {
+                const float* plane = image.planes[c] + begin;
+                unsigned char* to = pixels + offset[c];
+                if (isHalf(image, c)) {
+                    for (std::size_t i = 0; i < width; ++i, to += pixelBytes) {
+                        const Imath::half h(plane[i]);
+                        std::memcpy(to, &h, sizeof h);
+                    }
+                } else {
+                    for (std::size_t i = 0; i < width; ++i, to += pixelBytes) std::memcpy(to, plane + i, sizeof(float));
+                }
+            }
+        });
+        if (!out->write_scanlines(y, y + rows, 0, OIIO::TypeDesc::UNKNOWN, block.data(), OIIO::stride_t(pixelBytes))) {
             const std::string reason = out->geterror();
             out->close();
             return "write failed (" + reasonOr(reason, "the image library gave no reason") + ")";
@@ -116,6 +141,8 @@ std::string readOiioChannels(const std::string& path, ChannelImageRead& image) {
     const std::string failure = readPixelsGrowing(*in, interleaved);
     if (!failure.empty()) return "cannot read image (" + failure + ")";
     in->close();
+    image.half.clear();
+    for (std::size_t c = 0; c < channels; ++c) image.half.push_back(spec.channelformat(int(c)) == OIIO::TypeDesc::HALF);
     image.planes.assign(channels, std::vector<float>(pixels));
     for (std::size_t c = 0; c < channels; ++c)
         for (std::size_t i = 0; i < pixels; ++i) image.planes[c][i] = interleaved[i * channels + c];

@@ -143,38 +143,49 @@ AovRender renderWithAovs(const Scene& scene, const TraceScene& traced, const Ren
     passes.height = height;
     // Every plane is listed first, in the documented order: the planes of the tile kernel's values
     // moved in, the others allocated side by side (their fresh pages are most of their cost), then
-    // filled in one sweep.
-    std::vector<std::pair<std::string, std::vector<float>>> listed;
+    // filled in one sweep. Half in the file where 11 significant bits hold the value (the passes'
+    // doc says which and why): unit normals, [0, 1] fractions and the small integers of band and
+    // shadow; 32-bit float for the colour (as -o writes it), depth and the ids.
+    struct Listed {
+        std::string name;
+        std::vector<float> plane;
+        ChannelFormat format;
+    };
+    std::vector<Listed> listed;
     std::vector<std::vector<float>*> fresh;
-    const auto add = [&](const std::string& name) { listed.emplace_back(name, std::vector<float>()); };
-    const auto addMoved = [&](const std::string& name, std::vector<float>& plane) { listed.emplace_back(name, std::move(plane)); };
-    for (const char* name : {"R", "G", "B", "A"}) add(name);
-    if (wanted(scene, "Z")) addMoved("Z", samples.depth);
+    constexpr ChannelFormat kFloat = ChannelFormat::Float, kHalf = ChannelFormat::Half;
+    const auto add = [&](const std::string& name, ChannelFormat format) { listed.push_back({name, std::vector<float>(), format}); };
+    const auto addMoved = [&](const std::string& name, std::vector<float>& plane, ChannelFormat format) {
+        listed.push_back({name, std::move(plane), format});
+    };
+    for (const char* name : {"R", "G", "B"}) add(name, kFloat);
+    add("A", kHalf);
+    if (wanted(scene, "Z")) addMoved("Z", samples.depth, kFloat);
     if (wanted(scene, "N")) {
-        addMoved("N.X", samples.normalX);
-        addMoved("N.Y", samples.normalY);
-        addMoved("N.Z", samples.normalZ);
+        addMoved("N.X", samples.normalX, kHalf);
+        addMoved("N.Y", samples.normalY, kHalf);
+        addMoved("N.Z", samples.normalZ, kHalf);
     }
-    if (wanted(scene, "intensity")) addMoved("intensity", samples.intensity);
-    if (wanted(scene, "band")) add("band");
+    if (wanted(scene, "intensity")) addMoved("intensity", samples.intensity, kHalf);
+    if (wanted(scene, "band")) add("band", kHalf);
     const std::size_t pixels = std::size_t(width) * std::size_t(height);
     const bool linesDrawn = framebuffer.lineStrength.size() == pixels;
     const std::vector<LineKind> lineKinds = linesDrawn ? drawnLineKinds(scene) : std::vector<LineKind>();
     if (wanted(scene, "line")) {
         if (linesDrawn)
-            addMoved("line", framebuffer.lineStrength);
+            addMoved("line", framebuffer.lineStrength, kHalf);
         else
-            add("line");
+            add("line", kHalf);
         // The per-kind channels whenever a style draws lines (zero where none was drawn).
-        for (const LineKind kind : drawnLineKinds(scene)) add(std::string("line.") + lineKindName(kind));
+        for (const LineKind kind : drawnLineKinds(scene)) add(std::string("line.") + lineKindName(kind), kHalf);
     }
-    if (wanted(scene, "shadow")) add("shadow");
-    if (wanted(scene, "objectId")) add("objectId");
-    if (wanted(scene, "materialId")) add("materialId");
-    for (auto& [name, plane] : listed)
-        if (plane.size() != pixels) fresh.push_back(&plane);
+    if (wanted(scene, "shadow")) add("shadow", kHalf);
+    if (wanted(scene, "objectId")) add("objectId", kFloat);
+    if (wanted(scene, "materialId")) add("materialId", kFloat);
+    for (Listed& entry : listed)
+        if (entry.plane.size() != pixels) fresh.push_back(&entry.plane);
     arena.execute([&] { allocatePlanes(fresh, pixels); });
-    for (auto& [name, plane] : listed) passes.add(name, std::move(plane));
+    for (Listed& entry : listed) passes.add(entry.name, std::move(entry.plane), entry.format);
     const auto planeOf = [&](const std::string& name) -> float* {
         for (std::size_t c = 0; c < passes.names.size(); ++c)
             if (passes.names[c] == name) return passes.planes[c].data();

@@ -2,12 +2,18 @@
 // A float image of named channels, such as the render passes (AOVs) of one frame in one
 // multi-layer OpenEXR file. Channel names follow OpenEXR's convention: "layer.channel" ("N.X",
 // "CryptoObject00.R"), a bare name for the default layer ("R", "Z"). Written and read through the
-// image module (OpenImageIO), atomically like every celray output.
+// image module (OpenImageIO), atomically like every celray output. The planes hold floats in
+// memory whatever the file stores; each channel's format says what the file stores (OpenEXR keeps
+// a type per channel), so a pass that needs no 32 bits is written as half.
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace celray {
+
+// How a channel is stored in the file: 32-bit float, or 16-bit half (1 sign, 5 exponent, 10
+// mantissa bits: integers to 2048 exact, about 3 significant digits).
+enum class ChannelFormat { Float, Half };
 
 struct ChannelImage {
     int width = 0;
@@ -15,21 +21,31 @@ struct ChannelImage {
     std::vector<std::string> names;          // one per channel, in file order
     std::vector<std::vector<float>> planes;  // planes[c]: width * height values of names[c], top row first
     std::vector<std::pair<std::string, std::string>> attributes;  // string header attributes
+    // One per channel (as read; as written by add()); a channel past its end is Float.
+    std::vector<ChannelFormat> formats;
 
     // The plane of a channel, or null when there is none of that name.
     const std::vector<float>* find(const std::string& name) const;
     // The value of a string attribute, or "" when absent.
     std::string attribute(const std::string& name) const;
-    std::vector<float>& add(const std::string& name);  // a new zero plane
+    // How channel c is stored in the file.
+    ChannelFormat format(std::size_t c) const { return c < formats.size() ? formats[c] : ChannelFormat::Float; }
+    std::vector<float>& add(const std::string& name, ChannelFormat format = ChannelFormat::Float);  // a new zero plane
     // A plane made elsewhere, moved in (width * height values); no copy.
-    std::vector<float>& add(const std::string& name, std::vector<float>&& plane);
+    std::vector<float>& add(const std::string& name, std::vector<float>&& plane, ChannelFormat format = ChannelFormat::Float);
 };
 
 // Writes an .exr (the only format with named channels here). Throws Error("<path>: ...") on
 // failure; the target is then untouched.
 void writeChannelImage(const ChannelImage& image, const std::string& path);
 
-// Reads every channel and string attribute of a float image file. Throws Error("<path>: ...").
+// Loads what writeChannelImage needs for `path` (the image module: OpenImageIO and its some 260
+// libraries, a few tenths of a second of one core) so that a caller can have it done beside other
+// work. Thread-safe; never throws (writeChannelImage reports a module that does not load).
+void prepareChannelImageWrite(const std::string& path) noexcept;
+
+// Reads every channel (as floats, with the format the file stores it in) and string attribute of a
+// float image file. Throws Error("<path>: ...").
 ChannelImage readChannelImage(const std::string& path);
 
 }  // namespace celray
