@@ -56,13 +56,6 @@ void writeChannelImage(const ChannelImage& image, const std::string& path) {
     });
 }
 
-void prepareChannelImageWrite(const std::string& path) noexcept {
-    try {
-        imageLibrary(path);
-    } catch (...) {  // reported by the write
-    }
-}
-
 ChannelImage readChannelImage(const std::string& path) {
     requireReadableFile(path, "image");  // before the reader opens it (a FIFO, /dev/zero)
     if (startsAsPng(path)) {

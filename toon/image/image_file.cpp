@@ -79,10 +79,6 @@ void checkWritableImagePath(const std::string& path) {
     if (ext.empty()) throw fileError(path, "output has no extension; name the format, e.g. .png or .exr");
     if (!isPng(path) && !imageLibrary(path).checkWritable(path).empty())
         throw fileError(path, "no image format writes \"" + ext + "\" (try .png, .exr, .tif, .jpg)");
-    checkWritableImageFolder(path);
-}
-
-void checkWritableImageFolder(const std::string& path) {
     fs::path folder = fs::path(path).parent_path();
     if (folder.empty()) folder = ".";
     std::error_code ec;

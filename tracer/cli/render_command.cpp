@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
-#include <thread>
 
 #include "tracer/cli/output_arguments.hpp"
 #include "tracer/cli/overlapped_build.hpp"
@@ -27,33 +26,14 @@ namespace celray::cli {
 
 namespace {
 
-// The passes go to an .exr of their own, never over the colour image. The image library that
-// writes it is loaded beside the render (PassesWriterLoad), not here.
+// The passes go to an .exr of their own, never over the colour image.
 void checkWritablePassesPath(const std::string& path, const std::string& output) {
     if (lowerExtension(path) != ".exr") throw UsageError("--aov " + path + ": the passes are written as one multi-layer OpenEXR file; name it .exr");
-    checkWritableImageFolder(path);
+    checkWritableImagePath(path);
     // Resolved, not compared as text: "out/a.exr" and "link-to-out/a.exr" are one file.
     if (samePath(path, output))
         throw UsageError("--aov " + path + ": is the colour image's file too (-o); give the passes a file of their own");
 }
-
-// Loading OpenImageIO for the passes' EXR costs a few tenths of a second of one core, about three
-// times a 1080p frame of the default scene without passes: done on a thread of its own from the
-// start, beside the scene's load, the BVH and the render, and waited for before the write (on every
-// way out, so no thread outlives the command).
-class PassesWriterLoad {
-public:
-    explicit PassesWriterLoad(const std::string& path) {
-        if (!path.empty()) thread_ = std::thread([path] { prepareChannelImageWrite(path); });
-    }
-    ~PassesWriterLoad() { wait(); }
-    void wait() {
-        if (thread_.joinable()) thread_.join();
-    }
-
-private:
-    std::thread thread_;
-};
 
 struct RenderArguments {
     SceneArguments scene;
@@ -67,7 +47,6 @@ struct RenderArguments {
 int runRender(const RenderArguments& args) {
     checkWritableImagePath(args.output);
     if (!args.aov.empty()) checkWritablePassesPath(args.aov, args.output);
-    PassesWriterLoad passesWriter(args.aov);
     BuildOptions build;
     build.cancel = &interruptFlag();
     if (!parseBuildQuality(args.quality, build.quality)) throw UsageError("--quality " + args.quality + ": expected low, medium or high");
@@ -123,7 +102,6 @@ int runRender(const RenderArguments& args) {
     timer.add("write", secondsSince(writeStart));
     if (!args.aov.empty()) {
         const auto passesStart = std::chrono::steady_clock::now();
-        passesWriter.wait();
         writeChannelImage(passes, args.aov);
         timer.add("write passes", secondsSince(passesStart));
     }

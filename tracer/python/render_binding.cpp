@@ -231,11 +231,12 @@ channels of the multi-layer EXR `celray render --aov` writes; tracer/cli/README.
     intensity      toon intensity after the shadow test   band  0 low, 1 mid, 2 highlight
     line, line.<kind>   feature-line strength           shadow  1 where a shadow ray was blocked
     objectId, materialId   indices (-1 on the background)
-    CryptoObject00.R ... CryptoMaterial02.A   Cryptomatte ranks (names in the header)
+    CryptoObject00.R ... CryptoMaterial00.A (01, 02 where pixels rank more names)   Cryptomatte ranks
 
 aovs: the passes to make, by name (as scene.aovs; None: the scene's, whose default is all).
 alpha, filter, threads, progress, cancel, clamp_samples and stats as for render. path: also write
-the passes there as one multi-layer .exr, the very file `celray render --aov` writes. header:
+the passes there as one multi-layer .exr, the very file `celray render --aov` writes (A, N,
+intensity, band, line and shadow stored as half; the arrays hold the float values). header:
 None or a dict, filled with the EXR's string attributes (the Cryptomatte names, hashes and
 manifests).)");
     m.def("compare", &compareScene, py::arg("scene"), py::arg("out_dir") = py::none(), py::arg("threads") = 0,

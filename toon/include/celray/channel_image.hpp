@@ -39,11 +39,6 @@ struct ChannelImage {
 // failure; the target is then untouched.
 void writeChannelImage(const ChannelImage& image, const std::string& path);
 
-// Loads what writeChannelImage needs for `path` (the image module: OpenImageIO and its some 260
-// libraries, a few tenths of a second of one core) so that a caller can have it done beside other
-// work. Thread-safe; never throws (writeChannelImage reports a module that does not load).
-void prepareChannelImageWrite(const std::string& path) noexcept;
-
 // Reads every channel (as floats, with the format the file stores it in) and string attribute of a
 // float image file. Throws Error("<path>: ...").
 ChannelImage readChannelImage(const std::string& path);

@@ -20,9 +20,6 @@ bool isFloatFormat(const std::string& path);
 // Checks the extension names a format celray can write and the folder exists and is writable,
 // before any work. Throws Error("<path>: ...").
 void checkWritableImagePath(const std::string& path);
-// Only the folder's part of that check (it exists, is writable, and the path is no folder): for a
-// caller that loads the image library beside other work (loading OpenImageIO takes a while).
-void checkWritableImageFolder(const std::string& path);
 
 // Throws Error("<path>: ...") on failure; the target is then untouched.
 void writeImage(const Image& image, const std::string& path);

@@ -10,8 +10,12 @@
 //                    2 highlight), and 1 where a shadow ray found the light blocked
 //     line           feature-line strength; line.<kind> (line.outline ...) per kind the scene draws
 //     objectId materialId      index of the object / material name (-1: background)
-//     CryptoObject00..02.RGBA, CryptoMaterial00..02.RGBA   Cryptomatte (toon/image/cryptomatte.hpp)
+//     CryptoObject00.RGBA, CryptoMaterial00.RGBA, and 01, 02 where some pixel ranks three or five
+//                    names: Cryptomatte (toon/image/cryptomatte.hpp)
 //
+// In the file (passes.formats): A, N, intensity, band, line and shadow are half (their values
+// fit 11 significant bits: unit vectors, [0, 1] fractions, small integers); the colour, Z, the ids
+// and Cryptomatte 32-bit float (tracer/cli/README.md, "Render passes", says why).
 // "The pixel-centre sample" is sample (s/2, s/2) of --samples s, the one the comparison records
 // keep; every pass is taken from the very values the colour image was shaded from. The Cryptomatte
 // coverage weighs every sample as the colour image's reconstruction filter does (image.filter: the
