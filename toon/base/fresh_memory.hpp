@@ -62,9 +62,10 @@ void allocatePlane(std::vector<T>& v, std::size_t n, const T& fill) {
     v.resize(n, fill);
 }
 
-// The same with value-initialised (for a trivial type: zero) elements, which the library writes
-// with memset. Copying a fill value element by element took eight times as long for a 1080p
-// colour plane (8.7 ms against 1.0 ms of one thread's time, once per frame before any tile ran).
+// The same with value-initialised (for a trivial type: zero) elements, which the standard library
+// zeroes in one vectorised pass. Copying a fill value element by element took eight times as long
+// for a 1080p colour plane (8.7 ms against 1.0 ms of one thread's time, each frame, before any
+// tile ran).
 template <class T>
 void allocatePlane(std::vector<T>& v, std::size_t n) {
     if (v.size() == n) {
