@@ -140,9 +140,9 @@ std::string readOiioChannels(const std::string& path, ChannelImageRead& image) {
     std::vector<float> interleaved;
     const std::string failure = readPixelsGrowing(*in, interleaved);
     if (!failure.empty()) return "cannot read image (" + failure + ")";
-    in->close();
     image.half.clear();
     for (std::size_t c = 0; c < channels; ++c) image.half.push_back(spec.channelformat(int(c)) == OIIO::TypeDesc::HALF);
+    in->close();
     image.planes.assign(channels, std::vector<float>(pixels));
     for (std::size_t c = 0; c < channels; ++c)
         for (std::size_t i = 0; i < pixels; ++i) image.planes[c][i] = interleaved[i * channels + c];
