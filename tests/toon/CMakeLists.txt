@@ -34,6 +34,8 @@ find_path(CELRAY_ASSIMP_MODELS_SMOOTH NAMES PLY/Wuson.ply PATHS /usr/share/assim
           DOC "models folder of Debian's assimp-testmodels package")
 celray_test(smooth_normals_test SOURCES smooth_normals_test.cpp LIBS celray_mesh celray_scene TBB::tbb)
 target_compile_definitions(smooth_normals_test PRIVATE CELRAY_ASSIMP_MODELS="${CELRAY_ASSIMP_MODELS_SMOOTH}")
+# The parallel smooth fans against OpenMesh's, bit for bit; both welds on any thread count.
+celray_test(smooth_fans_test SOURCES smooth_fans_test.cpp LIBS celray_mesh TBB::tbb)
 celray_test(texture_sampler_test SOURCES texture_sampler_test.cpp LIBS celray_image)
 celray_test(scene_texture_keys_test SOURCES scene_texture_keys_test.cpp LIBS celray_scene)
 celray_test(gltf_test SOURCES gltf_test.cpp LIBS celray_scene celray_mesh)

@@ -20,6 +20,8 @@ celray_library(celray_mesh
     vertex_weld.cpp
     mesh_weld.cpp
     smooth_normals.cpp
+    smooth_fans.cpp
+    smooth_fans_openmesh.cpp
     mesh_info.cpp
     gltf_model.cpp
     gltf_files.cpp

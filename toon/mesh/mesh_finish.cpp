@@ -131,7 +131,10 @@ void takeNormals(MeshArrays& arrays, const std::string& name, const MeshLoadOpti
     const bool fileNormals = keepFileNormals(arrays.normals, name, options, mesh, result);
     if (options.weld) weldMeshVertices(arrays, fileNormals);
     if (options.smoothAngle)
-        autoSmoothNormals(arrays, *options.smoothAngle);
+        // Welded by position alone (no texture coordinates, no file normals to keep apart), the
+        // positions are distinct and auto smooth need not weld them again.
+        autoSmoothNormals(arrays, *options.smoothAngle, SmoothFanBuilder::Fastest,
+                          options.weld && arrays.texcoords.empty() && !fileNormals);
     else if (!fileNormals && !arrays.texcoords.empty())
         arrays.normals = normalsAcrossSeams(arrays.positions, arrays.triangles);
     else if (!fileNormals)

@@ -2,7 +2,11 @@
 
 #include <cstdint>
 #include <cstring>
-#include <limits>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "toon/mesh/equal_groups.hpp"
 
 #include "toon/mesh/vertex_normals.hpp"
 #include "toon/mesh/vertex_weld.hpp"
@@ -46,26 +50,12 @@ struct VertexKey {
 std::size_t weldMeshVertices(MeshArrays& arrays, bool matchNormals) {
     const std::size_t count = arrays.positions.size();
     const VertexKey key{arrays, !arrays.texcoords.empty(), matchNormals && !arrays.normals.empty()};
-    // One serial pass with an open-addressing table of the first vertex of each group, as
-    // weldByPosition does: linear, and the order of first appearance comes for free.
-    std::size_t capacity = 16;
-    while (capacity < 2 * count) capacity *= 2;
-    constexpr std::uint32_t kEmpty = std::numeric_limits<std::uint32_t>::max();
-    std::vector<std::uint32_t> table(capacity, kEmpty);  // an input vertex, the first of its group
-    std::vector<std::uint32_t> newIndex(count);
-    std::vector<std::uint32_t> kept;  // input vertex of each output vertex
-    kept.reserve(count);
-    for (std::size_t v = 0; v < count; ++v) {
-        std::size_t slot = std::size_t(key.hash(v)) & (capacity - 1);
-        while (table[slot] != kEmpty && !key.equal(table[slot], v)) slot = (slot + 1) & (capacity - 1);
-        if (table[slot] == kEmpty) {
-            table[slot] = std::uint32_t(v);
-            newIndex[v] = std::uint32_t(kept.size());
-            kept.push_back(std::uint32_t(v));
-        } else {
-            newIndex[v] = newIndex[table[slot]];
-        }
-    }
+    // Open addressing, linear, filled in parallel with the order of first appearance kept
+    // (equal_groups.hpp), as weldByPosition does.
+    const EqualGroups groups =
+        groupEqualItems(count, [&](std::size_t v) { return key.hash(v); }, [&](std::size_t a, std::size_t b) { return key.equal(a, b); });
+    const std::vector<std::uint32_t>& newIndex = groups.groupOf;
+    const std::vector<std::uint32_t>& kept = groups.first;  // input vertex of each output vertex
     const std::size_t merged = count - kept.size();
     if (merged == 0) return 0;
     // Compacting in place is safe: kept[i] >= i, so no entry is overwritten before it is read.
@@ -77,7 +67,12 @@ std::size_t weldMeshVertices(MeshArrays& arrays, bool matchNormals) {
     arrays.positions.resize(kept.size());
     if (!arrays.texcoords.empty()) arrays.texcoords.resize(kept.size());
     if (!arrays.normals.empty()) arrays.normals.resize(kept.size());
-    for (glm::uvec3& t : arrays.triangles) t = glm::uvec3(newIndex[t.x], newIndex[t.y], newIndex[t.z]);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, arrays.triangles.size(), 1 << 14), [&](const auto& range) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+            const glm::uvec3 t = arrays.triangles[i];
+            arrays.triangles[i] = glm::uvec3(newIndex[t.x], newIndex[t.y], newIndex[t.z]);
+        }
+    });
     return merged;
 }
 

@@ -23,6 +23,12 @@ struct AutoSmoothResult {
 // a polygon was cut into triangles. Edges that are non-manifold (three or more faces, or two
 // faces wound against each other) count as sharp. `angleDegrees` must lie in [0, 180].
 // Deterministic: per-vertex work runs in parallel but each sum has a fixed order.
-AutoSmoothResult autoSmoothNormals(MeshArrays& arrays, float angleDegrees);
+// `builder` picks what builds the smooth fans (smooth_fans.hpp); both give the same bits: Fastest
+// is the parallel one wherever the surface allows it, OpenMesh always the half-edge mesh (the
+// reference the tests hold the other to). `positionsDistinct` says no two vertices share a
+// position (a weld by position alone just ran), which saves welding them again.
+enum class SmoothFanBuilder { Fastest, OpenMesh };
+AutoSmoothResult autoSmoothNormals(MeshArrays& arrays, float angleDegrees, SmoothFanBuilder builder = SmoothFanBuilder::Fastest,
+                                   bool positionsDistinct = false);
 
 }  // namespace celray

@@ -1,7 +1,12 @@
 #include "toon/mesh/vertex_weld.hpp"
 
 #include <cstring>
-#include <limits>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "toon/mesh/equal_groups.hpp"
+#include "toon/mesh/huge_pages.hpp"
 
 namespace celray {
 
@@ -31,25 +36,18 @@ std::uint64_t hashOf(const PositionBits& b) {
 }  // namespace
 
 WeldedVertices weldByPosition(const std::vector<glm::vec3>& positions) {
-    // One serial pass with an open-addressing table of the first vertex at each position: linear
-    // time (a sort of the positions took four times as long on a 1M-triangle sphere), and the
-    // order of first appearance comes for free.
-    std::size_t capacity = 16;
-    while (capacity < 2 * positions.size()) capacity *= 2;
-    constexpr std::uint32_t kEmpty = std::numeric_limits<std::uint32_t>::max();
-    std::vector<std::uint32_t> table(capacity, kEmpty);  // welded index, or empty
+    // Open addressing, linear in the vertices (a sort of the positions took four times as long on
+    // a 1M-triangle sphere), filled in parallel with the order of first appearance kept
+    // (equal_groups.hpp).
+    EqualGroups groups = groupEqualItems(
+        positions.size(), [&](std::size_t v) { return hashOf(bitsOf(positions[v])); },
+        [&](std::size_t a, std::size_t b) { return positions[a] == positions[b]; });
     WeldedVertices welded;
-    welded.index.resize(positions.size());
-    for (std::size_t v = 0; v < positions.size(); ++v) {
-        const glm::vec3& p = positions[v];
-        std::size_t slot = std::size_t(hashOf(bitsOf(p))) & (capacity - 1);
-        while (table[slot] != kEmpty && welded.positions[table[slot]] != p) slot = (slot + 1) & (capacity - 1);
-        if (table[slot] == kEmpty) {
-            table[slot] = std::uint32_t(welded.positions.size());
-            welded.positions.push_back(p);
-        }
-        welded.index[v] = table[slot];
-    }
+    resizeOnHugePages(welded.positions, groups.first.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, groups.first.size(), 1 << 14), [&](const auto& range) {
+        for (std::size_t g = range.begin(); g != range.end(); ++g) welded.positions[g] = positions[groups.first[g]];
+    });
+    welded.index = std::move(groups.groupOf);
     return welded;
 }
 
