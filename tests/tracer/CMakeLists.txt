@@ -3,6 +3,9 @@ celray_test(public_api_test SOURCES public_api_test.cpp LIBS celray_compare celr
 # The lane kernels compute what the scalar shader does, bit for bit: compiled as the kernels are.
 celray_test(packet_shading_matches_scalar_test SOURCES packet_shading_matches_scalar_test.cpp)
 target_compile_options(packet_shading_matches_scalar_test PRIVATE -ffp-contract=off)
+# A whole sample with fill lights, a spot key and a texture colour: lanes against shadePixel.
+celray_test(pixel_shading_matches_scalar_test SOURCES pixel_shading_matches_scalar_test.cpp)
+target_compile_options(pixel_shading_matches_scalar_test PRIVATE -ffp-contract=off)
 celray_test(packet_shading_analytic_test SOURCES packet_shading_analytic_test.cpp)
 celray_test(determinism_test SOURCES determinism_test.cpp)
 celray_test(feature_lines_test SOURCES feature_lines_test.cpp)

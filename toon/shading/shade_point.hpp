@@ -5,6 +5,7 @@
 // for their lane vectors. Included by celray_shading's own sources only, which are compiled with
 // the tracer's floating-point flags (CMakeLists.txt): an inline instantiation elsewhere could round
 // differently.
+#include <cfloat>
 #include <cmath>
 #include <cstddef>
 

@@ -271,3 +271,5 @@ CELRAY_SHADE Rgb<F> shadePoint(const ToonPreset& preset, const glm::vec3& lightC
     if (preset.model.enabled) return modelColor(preset.model, in, lightColor, lanes);
     return seedColor(preset, in);
 }
+
+#include "toon/shading/shade_geometry.inc"

@@ -1,25 +1,44 @@
 #include "toon/shading/toon_shading.hpp"
 
 #include <cmath>
+#include <cstddef>
 
 #include "toon/shading/shade_point.hpp"
 
 namespace celray {
 
 namespace {
-// GLSL's normalize of a zero vector is undefined; returning zero keeps the result finite so it
-// lands in the silhouette branch instead of poisoning a float image with NaN.
-glm::vec3 safeNormalize(const glm::vec3& v) {
-    const float len2 = glm::dot(v, v);
-    if (!(len2 > 0.0f) || !std::isfinite(len2)) return glm::vec3(0.0f);
-    return v / std::sqrt(len2);
+
+shade::Xyz<float> xyz(const glm::vec3& v) { return {v.x, v.y, v.z}; }
+
+// The geometry stage (shade_geometry.inc), the one the tracer's lanes run, for one hit record.
+shade::LitPoint<float, bool> litPointOf(const HitRecord& hit, const ToonPreset& preset, const KeyLightView& key) {
+    return shade::litPoint<float, bool>(hit.lightView, preset.lighting, key, silhouetteCutoff(preset), xyz(hit.normalView),
+                                        xyz(hit.positionView));
 }
+
+// The colour's inputs after the shadow test, and the sample's other fields.
+shade::ShadeInput<float, bool> colourInput(const shade::LitPoint<float, bool>& lit, const HitRecord& hit, const Material& material,
+                                           const glm::vec3& diffuse, ToonSample& out) {
+    out.intensity = hit.shadowed ? 0.0f : lit.intensity;
+    out.facing = lit.facing;
+    out.silhouette = lit.silhouette;
+    shade::ShadeInput<float, bool> in;
+    in.intensity = out.intensity;
+    in.facing = lit.facing;
+    in.shadowed = hit.shadowed;
+    in.silhouette = lit.silhouette;
+    in.ambient = shade::rgbOf<float>(material.ambientColor);
+    in.diffuse = shade::rgbOf<float>(diffuse);
+    in.shininess = material.shininess;
+    return in;
+}
+
 }  // namespace
 
 glm::vec3 lightDirectionView(const glm::vec4& lightView, const glm::vec3& positionView, LightingMode mode) {
-    const glm::vec3 light(lightView);
-    if (mode == LightingMode::Point && lightView.w != 0.0f) return safeNormalize(light - positionView);
-    return safeNormalize(light);
+    const shade::Xyz<float> l = shade::towardsKeyLight(lightView, mode, xyz(positionView));
+    return glm::vec3(l.x, l.y, l.z);
 }
 
 ToonBand bandOf(float intensity, const ToonPreset& preset) {
@@ -38,56 +57,41 @@ ToonBand bandOf(float intensity, const ToonPreset& preset) {
 
 ToonSample shadeToon(const HitRecord& hit, const Material& material, const ToonPreset& preset, const glm::vec3& lightColor,
                      const KeyLightView& key) {
-    if (preset.model.enabled) return shadeToonModel(hit, material, preset, lightColor, key);
     ToonSample out;
-    const glm::vec3 normal = safeNormalize(hit.normalView);
-    const glm::vec3 lightDir = lightDirectionView(hit.lightView, hit.positionView, preset.lighting);
-    float intensity = std::fmax(0.0f, glm::dot(normal, lightDir));
-    if (key.scales) intensity = keyLightIntensity(key, intensity, hit.positionView);
-    if (hit.shadowed) intensity = 0.0f;
-
-    const glm::vec3 viewDir = safeNormalize(-hit.positionView);
-    const float facing = std::fmax(0.0f, glm::dot(normal, viewDir));
-    out.silhouette = facing <= silhouetteCutoff(preset);
-    shade::ShadeInput<float, bool> in;
-    in.intensity = intensity;
-    in.facing = facing;
-    in.shadowed = hit.shadowed;
-    in.silhouette = out.silhouette;
-    in.ambient = shade::rgbOf<float>(material.ambientColor);
-    in.diffuse = shade::rgbOf<float>(material.diffuseColor);
-    in.shininess = material.shininess;
-    const glm::vec3 color = shade::toVec3(shade::seedColor(preset, in));
-    out.color = color;
-    out.intensity = intensity;
-    out.facing = facing;
-    out.band = bandOf(intensity, preset);
+    const shade::ShadeInput<float, bool> in = colourInput(litPointOf(hit, preset, key), hit, material, material.diffuseColor, out);
+    out.color = shade::toVec3(shade::shadePoint(preset, lightColor, in, true));
+    out.band = bandOf(out.intensity, preset);
     return out;
 }
 
 ToonSample shadeToonModel(const HitRecord& hit, const Material& material, const ToonPreset& preset, const glm::vec3& lightColor,
                           const KeyLightView& key) {
     ToonSample out;
-    const glm::vec3 normal = safeNormalize(hit.normalView);
-    const glm::vec3 lightDir = lightDirectionView(hit.lightView, hit.positionView, preset.lighting);
-    float intensity = std::fmax(0.0f, glm::dot(normal, lightDir));
-    if (key.scales) intensity = keyLightIntensity(key, intensity, hit.positionView);
-    if (hit.shadowed) intensity = 0.0f;
-    const glm::vec3 viewDir = safeNormalize(-hit.positionView);
-    const float facing = std::fmax(0.0f, glm::dot(normal, viewDir));
-    out.silhouette = facing <= silhouetteCutoff(preset);
-    ToonModelInput in;
-    in.intensity = intensity;
-    in.facing = facing;
-    in.shadowed = hit.shadowed;
-    in.silhouette = out.silhouette;
-    in.ambient = material.ambientColor;
-    in.diffuse = material.diffuseColor;
-    in.lightColor = lightColor;
-    out.color = toonModelColor(preset.model, in);
-    out.intensity = intensity;
-    out.facing = facing;
-    out.band = bandOf(intensity, preset);
+    const shade::ShadeInput<float, bool> in = colourInput(litPointOf(hit, preset, key), hit, material, material.diffuseColor, out);
+    out.color = shade::toVec3(shade::modelColor(preset.model, in, lightColor, true));
+    out.band = bandOf(out.intensity, preset);
+    return out;
+}
+
+ToonSample shadePixel(const HitRecord& hit, const Material& material, const glm::vec3& textureColor, const ToonPreset& preset,
+                      const glm::vec3& lightColor, const KeyLightView& key, const std::vector<FillLightView>& fills,
+                      const std::vector<bool>& fillBlocked) {
+    ToonSample out;
+    const shade::LitPoint<float, bool> lit = litPointOf(hit, preset, key);
+    const glm::vec3 diffuse = material.diffuseColor * textureColor;  // the texture's one product
+    const shade::ShadeInput<float, bool> in = colourInput(lit, hit, material, diffuse, out);
+    shade::Rgb<float> colour = shade::shadePoint(preset, lightColor, in, true);
+    if (!lit.silhouette) {
+        for (std::size_t i = 0; i < fills.size(); ++i) {
+            const bool blocked = i < fillBlocked.size() && fillBlocked[i];
+            const float weight = blocked ? 0.0f
+                                         : shade::fillWeight(fills[i], lit.normal.x, lit.normal.y, lit.normal.z, hit.positionView.x,
+                                                             hit.positionView.y, hit.positionView.z, preset.bandThreshold);
+            colour = shade::withFillTerm(colour, in.diffuse, fills[i].radiance, weight);
+        }
+    }
+    out.color = shade::toVec3(colour);
+    out.band = bandOf(out.intensity, preset);
     return out;
 }
 

@@ -1,8 +1,11 @@
 #pragma once
 // The seed's fragment shader as a pure function. Every value is float, in the order GLSL computes
 // it, so that a traced pixel and a rasterised one round the same way.
+#include <vector>
+
 #include <glm/glm.hpp>
 
+#include "toon/shading/fill_light.hpp"
 #include "toon/shading/hit_record.hpp"
 #include "toon/shading/key_light.hpp"
 #include <celray/material.hpp>
@@ -34,6 +37,16 @@ ToonSample shadeToon(const HitRecord& hit, const Material& material, const ToonP
 // The general model (toon_model.hpp) after the same light, normal and N.V computation as the seed.
 ToonSample shadeToonModel(const HitRecord& hit, const Material& material, const ToonPreset& preset, const glm::vec3& lightColor,
                           const KeyLightView& key = {});
+
+// A whole sample's colour, as the tracer's lanes compute it, through the same templates: the key
+// light's toon colour (seed or general model; intensity, spot cone, hit.shadowed) with the diffuse
+// colour times `textureColor` (the diffuse texture at the point; white when untextured), then each
+// fill light's term in list order unless the N.V line covers the point (fill_light.hpp), none
+// where fillBlocked[i] (its shadow ray was blocked; missing entries are not). The other fields are
+// shadeToon's.
+ToonSample shadePixel(const HitRecord& hit, const Material& material, const glm::vec3& textureColor, const ToonPreset& preset,
+                      const glm::vec3& lightColor, const KeyLightView& key, const std::vector<FillLightView>& fills,
+                      const std::vector<bool>& fillBlocked = {});
 
 // The framebuffer's conversion of one channel: clamp to [0,1], scale to 255, round to nearest.
 unsigned char quantizeUnorm8(float value);

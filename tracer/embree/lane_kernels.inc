@@ -71,10 +71,7 @@ void shade(const ShadingConstants& c, const PacketHits& hits, const GatheredLane
         u = load(g.u);
         v = load(g.v);
     }
-    const Float w = 1.0f - u - v;
-    const Float gx = w * nv[0] + u * nv[3] + v * nv[6];
-    const Float gy = w * nv[1] + u * nv[4] + v * nv[7];
-    const Float gz = w * nv[2] + u * nv[5] + v * nv[8];
+    const Xyz<Float> interpolated = interpolatedNormal(u, v, nv);
 
     // fragNormal = normalMatrix * n, as glm: m[0][r] * x + m[1][r] * y + m[2][r] * z. A packet on
     // one object broadcasts its matrix, and on one material that material; a mixed one gathered
@@ -96,33 +93,18 @@ void shade(const ShadingConstants& c, const PacketHits& hits, const GatheredLane
         store(out.diffuseB, splat(material.diffuseColor.b));
         store(out.shininess, splat(material.shininess));
     }
-    const Vec3Lanes n = safeNormalize(m[0] * gx + m[3] * gy + m[6] * gz, m[1] * gx + m[4] * gy + m[7] * gz,
-                                      m[2] * gx + m[5] * gy + m[8] * gz);
+    const Xyz<Float> normalView = normalToView(m, interpolated);
 
-    // The hit point origin + t * direction; fragPosition = (V[0] * x + V[1] * y) + (V[2] * z + V[3]).
+    // The hit point and fragPosition; then the stage every path shares (shade_geometry.inc).
     const Float t = select(hit, load(hits.t), zero);
-    const Float wx = load(hits.orgX) + t * load(hits.dirX);
-    const Float wy = load(hits.orgY) + t * load(hits.dirY);
-    const Float wz = load(hits.orgZ) + t * load(hits.dirZ);
-    const glm::mat4& V = c.view;
-    const Float px = (V[0][0] * wx + V[1][0] * wy) + (V[2][0] * wz + V[3][0]);
-    const Float py = (V[0][1] * wx + V[1][1] * wy) + (V[2][1] * wz + V[3][1]);
-    const Float pz = (V[0][2] * wx + V[1][2] * wy) + (V[2][2] * wz + V[3][2]);
-
-    // lightDirectionView: towards a point light from the shaded point, or one fixed direction.
-    const glm::vec3 light(c.lightView);
-    Vec3Lanes l;
-    if (c.toon.lighting == LightingMode::Point && c.lightView.w != 0.0f) {
-        l = safeNormalize(light.x - px, light.y - py, light.z - pz);
-    } else {
-        // One direction for every lane: the scalar shader's own function, same operations.
-        const glm::vec3 fixed = lightDirectionView(c.lightView, glm::vec3(0.0f), c.toon.lighting);
-        l = {splat(fixed.x), splat(fixed.y), splat(fixed.z)};
-    }
-    // The key light's intensity and cone (key_light.hpp), when it has any, in every lane.
-    const Float intensity = keyLightScaled(c.key, positivePart(n.x * l.x + n.y * l.y + n.z * l.z), px, py, pz);
-    const Vec3Lanes toEye = safeNormalize(-px, -py, -pz);
-    const Float facing = positivePart(n.x * toEye.x + n.y * toEye.y + n.z * toEye.z);
+    const Xyz<Float> world =
+        pointOnRay<Float>({load(hits.orgX), load(hits.orgY), load(hits.orgZ)}, t, {load(hits.dirX), load(hits.dirY), load(hits.dirZ)});
+    const Xyz<Float> p = pointToView<Float>(c.view, world);
+    const LitPoint<Float, Int> lit = litPoint<Float, Int>(c.lightView, c.toon.lighting, c.key, c.toon.silhouetteThreshold, normalView, p);
+    const Xyz<Float>& n = lit.normal;
+    const Xyz<Float>& l = lit.light;
+    const Float wx = world.x, wy = world.y, wz = world.z, px = p.x, py = p.y, pz = p.z;
+    const Float intensity = lit.intensity, facing = lit.facing;
 
     store(out.normalX, select(hit, n.x, zero));
     store(out.normalY, select(hit, n.y, zero));
@@ -138,7 +120,7 @@ void shade(const ShadingConstants& c, const PacketHits& hits, const GatheredLane
     store(out.lightZ, l.z);
     store(out.intensity, select(hit, intensity, zero));
     store(out.facing, select(hit, facing, zero));
-    store(out.silhouette, hit & (facing <= c.toon.silhouetteThreshold));
+    store(out.silhouette, hit & lit.silhouette);
 }
 
 void color(const ShadingConstants& c, const PacketSurface& s, const int* shadowed, PacketColor& out) {
@@ -354,14 +336,13 @@ void fillWeights(const FillLightView& light, float bandThreshold, const PacketSu
     store(weight, select(load(on) != 0, w, splat(0.0f)));
 }
 
-// colour += diffuse * radiance * weight where the weight is positive (fill_light.hpp's term).
+// colour += diffuse * radiance * weight where the weight is positive (shade_geometry.inc's withFillTerm).
 void addFill(const FillLightView& light, const PacketSurface& s, const float* weight, PacketColor& out) {
-    const Float w = load(weight);
-    const Int adds = w > 0.0f;
-    const Float r = load(out.r), g = load(out.g), b = load(out.b);
-    store(out.r, select(adds, r + load(s.diffuseR) * light.radiance.r * w, r));
-    store(out.g, select(adds, g + load(s.diffuseG) * light.radiance.g * w, g));
-    store(out.b, select(adds, b + load(s.diffuseB) * light.radiance.b * w, b));
+    const Rgb<Float> sum = withFillTerm<Float>({load(out.r), load(out.g), load(out.b)}, {load(s.diffuseR), load(s.diffuseG), load(s.diffuseB)},
+                                               light.radiance, load(weight));
+    store(out.r, sum.r);
+    store(out.g, sum.g);
+    store(out.b, sum.b);
 }
 
 #undef CELRAY_LANE

@@ -72,16 +72,6 @@ struct Vec3Lanes {
     Float x, y, z;
 };
 
-// safeNormalize of toon_shading.cpp: zero for a zero or non-finite length. The division runs in
-// every lane and the result is selected afterwards.
-CELRAY_LANE Vec3Lanes safeNormalize(Float x, Float y, Float z) {
-    const Float len2 = x * x + y * y + z * z;
-    const Int ok = (len2 > 0.0f) & (len2 <= FLT_MAX);
-    const Float len = sqrtLanes(select(ok, len2, splat(1.0f)));
-    const Float zero = splat(0.0f);
-    return {select(ok, x / len, zero), select(ok, y / len, zero), select(ok, z / len, zero)};
-}
-
 // glm::normalize(v): v * (1 / sqrt(dot(v, v))).
 CELRAY_LANE Vec3Lanes glmNormalize(Float x, Float y, Float z) {
     const Float inverse = splat(1.0f) / sqrtLanes(x * x + y * y + z * z);
