@@ -16,7 +16,7 @@ struct AutoSmoothResult {
 
 // Replaces arrays.normals (any file normals are ignored) and splits vertices; positions, texture
 // coordinates and slots stay as they were per corner. The topology is that of the positions
-// welded exactly (vertex_weld.hpp), built as an OpenMesh half-edge mesh, so vertices a file split
+// welded exactly (vertex_weld.hpp), read as OpenMesh's half-edge mesh would read it (smooth_fans.hpp), so vertices a file split
 // along UV seams or hard edges are still neighbours. Each corner's normal is the angle-weighted
 // sum of the unit face normals in its smooth fan (the faces around the vertex reached without
 // crossing a sharp edge or a border), normalised: Blender's weighting, which does not depend on how
