@@ -20,6 +20,8 @@ celray_library(celray_mesh
     repair/vertex_weld.cpp
     repair/mesh_weld.cpp
     repair/smooth_normals.cpp
+    repair/smooth_fans.cpp
+    repair/smooth_fans_openmesh.cpp
     mesh_info.cpp
     gltf/gltf_model.cpp
     gltf/gltf_files.cpp
