@@ -12,8 +12,8 @@
 //    most such pairs without the exact test and never one the exact test would draw a line for.
 // 3. The crossings of each grid cell are joined into segments (a marching-squares contour), and
 //    every pixel's coverage is the exact box-filtered coverage of a band of the style's width
-//    around its nearest segment: anti-aliased, full width at half coverage equal to the width at
-//    any distance, resolution or curvature.
+//    around its nearest segment (line_coverage.hpp): anti-aliased, full width at half coverage
+//    equal to the width at any distance, resolution or curvature.
 // Every value depends only on the scene and the grid, so the image is the same for any thread
 // count.
 #include <cstddef>
