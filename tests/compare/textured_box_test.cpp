@@ -1,7 +1,8 @@
 // A box whose six faces each carry a 4x4 checker texture (texture coordinates made in code, the
 // texture written by the test through the image writer), seen from a corner: both back ends show
 // the checker squares where ray-box intersection in the test says they are, a white texture
-// changes no pixel, the traced image does not depend on the thread count, and compare explains
+// changes no pixel, the traced image does not depend on the thread count, anisotropic filtering
+// keeps more of the squares' contrast on a grazing face, and compare explains
 // every pixel that differs.
 #include <cmath>
 
@@ -192,4 +193,30 @@ TEST(TexturedBox, AMissingTextureIsOneLineNamingIt) {
             EXPECT_EQ(std::string(e.what()), dir.file("gone.png") + ": cannot read the texture: no such file");
         }
     }
+}
+
+TEST(TexturedBox, AnisotropicFilteringChangesOnlyTexturedPixelsAndCompareExplainsThem) {
+    TempDir dir;
+    writeChecker(dir.file("checker.png"));
+    Scene trilinear = boxScene(dir.file("checker.png"));
+    // A grazing view of the top face: footprints long across the view, short along it.
+    trilinear.camera.eye = glm::vec3(5.0f, 2.0f, 0.8f);
+    Scene anisotropic = trilinear;
+    anisotropic.objects[0].material.diffuseTexture.filter = TextureFilter::Anisotropic;
+    anisotropic.objects[0].material.diffuseTexture.maxAnisotropy = 8;
+    const Image8 a = tracedImage(anisotropic, 1), t = tracedImage(trilinear);
+    EXPECT_EQ(a.pixels, tracedImage(anisotropic, 2).pixels);  // any thread count
+    // The squares' contrast on the grazing face: anisotropic keeps more of it.
+    std::size_t changed = 0;
+    long contrastA = 0, contrastT = 0;
+    for (std::size_t i = 0; i + 2 < a.pixels.size(); i += 3) {
+        if (a.pixels[i] != t.pixels[i] || a.pixels[i + 1] != t.pixels[i + 1]) ++changed;
+        contrastA += std::abs(int(a.pixels[i]) - int(a.pixels[i + 1]));
+        contrastT += std::abs(int(t.pixels[i]) - int(t.pixels[i + 1]));
+    }
+    EXPECT_GT(changed, 100u);
+    EXPECT_GT(contrastA, contrastT);
+    const CompareResult result = compare(anisotropic);
+    EXPECT_EQ(result.analysis.metrics.unexplained(), 0u);
+    EXPECT_TRUE(result.passed());
 }

@@ -35,6 +35,8 @@ find_path(CELRAY_ASSIMP_MODELS_SMOOTH NAMES PLY/Wuson.ply PATHS /usr/share/assim
 celray_test(smooth_normals_test SOURCES smooth_normals_test.cpp LIBS celray_mesh celray_scene TBB::tbb)
 target_compile_definitions(smooth_normals_test PRIVATE CELRAY_ASSIMP_MODELS="${CELRAY_ASSIMP_MODELS_SMOOTH}")
 celray_test(texture_sampler_test SOURCES texture_sampler_test.cpp LIBS celray_image)
+# The tracer's MIP pyramid: levels, analytic box and trilinear values, anisotropic, wrap modes, threads.
+celray_test(texture_pyramid_test SOURCES texture_pyramid_test.cpp LIBS celray_image TBB::tbb)
 celray_test(scene_texture_keys_test SOURCES scene_texture_keys_test.cpp LIBS celray_scene)
 celray_test(gltf_test SOURCES gltf_test.cpp LIBS celray_scene celray_mesh)
 # Alpha and colour space of written images: the sRGB curve, straight PNG and premultiplied EXR alpha,

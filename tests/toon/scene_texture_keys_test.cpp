@@ -1,4 +1,4 @@
-// The material keys "texture" and "textureWrap": paths relative to the scene file, the wrap
+// The material keys "texture", "textureWrap" and "textureFilter": paths relative to the scene file, the wrap
 // modes one for both directions or [s, t], and strict errors naming the key.
 #include <gtest/gtest.h>
 
@@ -63,4 +63,26 @@ TEST(SceneTextureKeys, BadValuesNameTheKey) {
     EXPECT_NE(errorOf(R"({"textureWrap": "clamp"})").find("needs \"texture\""), std::string::npos);
     EXPECT_NE(errorOf(R"({"texture": "t.png", "textureMode": "x"})").find("unknown key"), std::string::npos);
     EXPECT_EQ(errorOf(R"({"texture": "t.png", "textureWrap": "clamp"})"), "");
+}
+
+TEST(SceneTextureKeys, FilterTrilinearByDefaultAnisotropicOnRequest) {
+    EXPECT_EQ(materialOf(R"({"texture": "t.png"})").diffuseTexture.filter, TextureFilter::Trilinear);
+    EXPECT_EQ(materialOf(R"({"texture": "t.png", "textureFilter": "trilinear"})").diffuseTexture.filter, TextureFilter::Trilinear);
+    const TextureRef a = materialOf(R"({"texture": "t.png", "textureFilter": "anisotropic"})").diffuseTexture;
+    EXPECT_EQ(a.filter, TextureFilter::Anisotropic);
+    EXPECT_EQ(a.maxAnisotropy, 16);
+    EXPECT_EQ(materialOf(R"({"texture": "t.png", "textureFilter": "anisotropic", "textureMaxAnisotropy": 4})").diffuseTexture.maxAnisotropy, 4);
+}
+
+TEST(SceneTextureKeys, BadFilterValuesNameTheKey) {
+    EXPECT_NE(errorOf(R"({"texture": "t.png", "textureFilter": "bilinear"})").find("objects[0].material.textureFilter: expected \"trilinear\" or \"anisotropic\""),
+              std::string::npos);
+    EXPECT_NE(errorOf(R"({"texture": "t.png", "textureFilter": 2})").find("textureFilter"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"texture": "t.png", "textureMaxAnisotropy": 4})").find("needs \"textureFilter\": \"anisotropic\""), std::string::npos);
+    for (const char* bad : {"0", "17", "2.5", "\"8\""})
+        EXPECT_NE(errorOf(std::string(R"({"texture": "t.png", "textureFilter": "anisotropic", "textureMaxAnisotropy": )") + bad + "}")
+                      .find("textureMaxAnisotropy"),
+                  std::string::npos)
+            << bad;
+    EXPECT_NE(errorOf(R"({"textureFilter": "anisotropic"})").find("needs \"texture\""), std::string::npos);
 }

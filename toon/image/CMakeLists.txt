@@ -6,7 +6,7 @@ pkg_check_modules(CELRAY_SPNG REQUIRED IMPORTED_TARGET spng)
 find_package(ZLIB REQUIRED)
 
 # The module: every file that includes OpenImageIO beyond its version header (oiio_*.cpp).
-add_library(celray_oiio_module MODULE oiio_image_library.cpp oiio_texture_sampler.cpp oiio_texture_image.cpp
+add_library(celray_oiio_module MODULE oiio_image_library.cpp oiio_texture_image.cpp
     oiio_channel_image.cpp)
 set_target_properties(celray_oiio_module PROPERTIES OUTPUT_NAME celray_oiio PREFIX lib
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
@@ -16,7 +16,7 @@ target_include_directories(celray_oiio_module PRIVATE ${PROJECT_SOURCE_DIR}/toon
 install(TARGETS celray_oiio_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 celray_library(celray_image image.cpp image_file.cpp image8_encoding.cpp image_library_loader.cpp image_library_version.cpp png_bytes.cpp
-    texture_sampler.cpp toon_ramp.cpp channel_image_file.cpp cryptomatte.cpp cryptomatte_coverage.cpp)
+    texture_sampler.cpp texture_pyramid.cpp toon_ramp.cpp channel_image_file.cpp cryptomatte.cpp cryptomatte_coverage.cpp)
 target_link_libraries(celray_image PUBLIC celray_shading PRIVATE PkgConfig::CELRAY_SPNG ZLIB::ZLIB TBB::tbb ${CMAKE_DL_LIBS})
 # OpenImageIO's version header, for --version without loading the library; nothing here links it.
 target_include_directories(celray_image SYSTEM PRIVATE ${OIIO_INCLUDE_DIR})

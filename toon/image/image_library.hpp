@@ -9,7 +9,7 @@
 // OpenImageIO and shows no OpenImageIO type: what crosses the boundary is standard C++ only, and a
 // failure comes back as a reason string (the caller turns it into celray::Error with the file name).
 //
-// Giving the module another OpenImageIO function (e.g. texture sampling through TextureSystem):
+// Giving the module another OpenImageIO function:
 //   1. Declare it here as a pure virtual member of ImageLibrary taking and returning standard types
 //      (or as a factory for another interface with no OpenImageIO in it, such as
 //      `virtual std::unique_ptr<TextureSampler> createTextureSampler(const TextureOptions&) = 0;`
@@ -31,12 +31,11 @@
 
 namespace celray {
 
-class TextureBackend;  // texture_backend.hpp
-struct TextureImage;   // texture_sampler.hpp
+struct TextureImage;  // texture_sampler.hpp
 
 // The module's factory: extern "C" const ImageLibrary* CELRAY_IMAGE_LIBRARY_FACTORY(), the one symbol
 // it exports. The number is the interface's version.
-#define CELRAY_IMAGE_LIBRARY_FACTORY celray_image_library_v4
+#define CELRAY_IMAGE_LIBRARY_FACTORY celray_image_library_v5
 #define CELRAY_IMAGE_LIBRARY_NAME_OF(symbol) #symbol
 #define CELRAY_IMAGE_LIBRARY_NAME(symbol) CELRAY_IMAGE_LIBRARY_NAME_OF(symbol)
 inline constexpr const char* kImageLibraryFactory = CELRAY_IMAGE_LIBRARY_NAME(CELRAY_IMAGE_LIBRARY_FACTORY);
@@ -101,9 +100,7 @@ public:
     virtual std::string writeChannels(const std::string& path, const ChannelImageData& image) const = 0;
     // Reads every channel of a float image (names as the file orders them) and its string attributes.
     virtual std::string readChannels(const std::string& path, ChannelImageRead& image) const = 0;
-    // Texture sampling through OpenImageIO's TextureSystem, one per TextureSampler (a render's).
-    virtual std::unique_ptr<TextureBackend> createTextureBackend() const = 0;
-    // A texture's pixels for an upload: empty on success (`image` filled), otherwise the reason.
+    // A texture's pixels (for the raster version's upload and the tracer's pyramid): empty on success (`image` filled), otherwise the reason.
     virtual std::string readTextureImage(const TextureRef& texture, TextureImage& image) const = 0;
 };
 

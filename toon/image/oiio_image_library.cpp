@@ -180,7 +180,6 @@ public:
         return writeOiioChannels(path, image);
     }
     std::string readChannels(const std::string& path, ChannelImageRead& image) const override { return readOiioChannels(path, image); }
-    std::unique_ptr<TextureBackend> createTextureBackend() const override { return createOiioTextureBackend(); }
     std::string readTextureImage(const TextureRef& texture, TextureImage& image) const override {
         return readOiioTextureImage(texture, image);
     }

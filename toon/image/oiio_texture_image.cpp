@@ -18,7 +18,7 @@ namespace celray {
 std::string readOiioTextureImage(const TextureRef& texture, TextureImage& out) {
     std::unique_ptr<OIIO::Filesystem::IOMemReader> reader;
     OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);  // as the sampler reads it
+    config.attribute("oiio:UnassociatedAlpha", 1);  // colours as stored, not multiplied by alpha
     std::string name = texture.path;
     if (texture.encoded) {
         reader = std::make_unique<OIIO::Filesystem::IOMemReader>(texture.encoded->data(), texture.encoded->size());
@@ -52,7 +52,7 @@ std::string readOiioTextureImage(const TextureRef& texture, TextureImage& out) {
         const float* row = &pixels[(h - 1 - y) * w * std::size_t(channels)];  // OpenGL's rows run bottom first
         for (std::size_t x = 0; x < w; ++x) {
             const float* p = row + x * std::size_t(channels);
-            // One or two channels: grey (and alpha), as the sampler's gray_to_rgb reads them.
+            // One or two channels: grey (and alpha) in all three, as the PNG path (texture_sampler.cpp) gives them.
             const float rgb[3] = {p[0], channels >= 3 ? p[1] : p[0], channels >= 3 ? p[2] : p[0]};
             for (int c = 0; c < 4; ++c) {
                 float v = c < 3 ? rgb[c] : 1.0f;

@@ -1,6 +1,7 @@
 #pragma once
-// Diffuse textures for both back ends, behind an interface that names no OpenImageIO type (all of
-// that stays in texture_sampler.cpp and texture_image.cpp, so it can move into a module of its own).
+// Diffuse textures for both back ends, behind an interface that names no OpenImageIO type: an 8-bit
+// PNG (the common case) is decoded by libspng, any other format by the image module
+// (oiio_texture_image.cpp), so a render with PNG textures never loads OpenImageIO.
 //
 // Texture coordinates are a mesh's (u, v with v up, as OBJ and OpenGL count them); u = 0 is the
 // image's left column, v = 0 its bottom row. Colours come back as display values, the values
@@ -29,10 +30,11 @@ struct TextureFootprint {
 // The sRGB transfer function (linear light -> display value), negative values as 0.
 float encodeSrgb(float linear);
 
-// The textures of one render, sampled through OpenImageIO's TextureSystem (cached, a MIP pyramid
-// built in memory, any format it reads), trilinear by OpenGL's rule (texture_sampler.cpp). Its
-// own TextureSystem, not the process's shared one, so renders do not see each other's state. sample() is thread-safe and a
-// function of its arguments only: the same footprint gives the same colour on any thread.
+// The textures of one render, each a MIP pyramid celray holds (texture_pyramid.hpp: the file read
+// as readTextureImage reads it for the raster version, the levels made by OpenGL's rule) and
+// samples by OpenGL's trilinear rule, or anisotropically where the texture asks for it. sample()
+// is thread-safe and a function of its arguments only: the same footprint gives the same colour
+// on any thread.
 class TextureSampler {
 public:
     TextureSampler();
@@ -40,8 +42,9 @@ public:
     TextureSampler(const TextureSampler&) = delete;
     TextureSampler& operator=(const TextureSampler&) = delete;
 
-    // Opens the texture and returns its index; the same file with the same wrap modes gives the
-    // same index. Throws Error "FILE: cannot read the texture: REASON" when it cannot be read.
+    // Reads the texture and returns its index; the same file with the same wrap modes and filter
+    // gives the same index (and a file is read once whatever its settings). Throws Error
+    // "FILE: cannot read the texture: REASON" when it cannot be read. Not concurrent with sample().
     int add(const TextureRef& texture);
     glm::vec3 sample(int texture, const TextureFootprint& footprint) const;
     std::size_t size() const;
@@ -61,7 +64,8 @@ struct TextureImage {
     std::vector<float> floats;        // 4 * width * height otherwise
 };
 
-// Throws Error as TextureSampler::add does.
+// Throws Error as TextureSampler::add does. A PNG of at most 8 bits a channel through libspng,
+// anything else (16-bit PNG included: its precision is kept as floats) through the image module.
 TextureImage readTextureImage(const TextureRef& texture);
 
 }  // namespace celray

@@ -15,6 +15,9 @@ GLint glWrap(TextureWrap wrap) {
     return GL_REPEAT;
 }
 
+// GL 4.6's GL_TEXTURE_MAX_ANISOTROPY (EXT_texture_filter_anisotropic's value), not in every header.
+constexpr GLenum kMaxAnisotropy = 0x84FE;
+
 }  // namespace
 
 GlTextures::~GlTextures() {
@@ -22,7 +25,9 @@ GlTextures::~GlTextures() {
 }
 
 GLuint GlTextures::get(const TextureRef& texture) {
-    const auto key = std::make_tuple(texture.path, static_cast<const void*>(texture.encoded.get()), texture.wrapS, texture.wrapT);
+    const int anisotropy = texture.filter == TextureFilter::Anisotropic ? texture.maxAnisotropy : 1;
+    const auto key = std::make_tuple(texture.path, static_cast<const void*>(texture.encoded.get()), texture.wrapS, texture.wrapT,
+                                     texture.filter, anisotropy);
     if (const auto it = textures_.find(key); it != textures_.end()) return it->second;
     const TextureImage image = readTextureImage(texture);
     GLuint id = 0;
@@ -40,8 +45,14 @@ GLuint GlTextures::get(const TextureRef& texture) {
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(texture.wrapS));
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(texture.wrapT));
-    gl_.BindTexture(GL_TEXTURE_2D, 0);
     gl_.check("texture setup (glGenerateMipmap, glTexParameteri)");
+    if (anisotropy > 1) {
+        // A driver without anisotropic filtering answers GL_INVALID_ENUM: it filters trilinearly.
+        gl_.TexParameteri(GL_TEXTURE_2D, kMaxAnisotropy, anisotropy);
+        for (int k = 0; k < 8 && gl_.GetError() != GL_NO_ERROR; ++k) {
+        }
+    }
+    gl_.BindTexture(GL_TEXTURE_2D, 0);
     return id;
 }
 

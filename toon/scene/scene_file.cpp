@@ -84,13 +84,28 @@ bool parseTextureWrap(const json& value, TextureWrap& out) {
 }
 
 // "texture": an image file, relative to the scene file; "textureWrap": one mode for both
-// directions or [s, t]. The file is opened when a render starts (both back ends, one error).
+// directions or [s, t]; "textureFilter": "trilinear" or "anisotropic", and with "anisotropic"
+// "textureMaxAnisotropy" (1 to 16). The file is opened when a render starts (both back ends, one error).
 void readTexture(const ObjectReader& r, TextureRef& texture) {
     std::string file;
     r.string("texture", file);
     if (file.empty()) r.fail(r.join("texture"), "expected the name of an image file, got an empty string");
     const std::filesystem::path path(file);
     texture.path = path.is_absolute() ? file : (std::filesystem::path(r.source()).parent_path() / path).lexically_normal().string();
+    if (r.has("textureFilter")) {
+        std::string filter;
+        r.string("textureFilter", filter);
+        if (filter == "trilinear") texture.filter = TextureFilter::Trilinear;
+        else if (filter == "anisotropic") texture.filter = TextureFilter::Anisotropic;
+        else r.fail(r.join("textureFilter"), "expected \"trilinear\" or \"anisotropic\", got \"" + echoed(filter) + "\"");
+    }
+    if (r.has("textureMaxAnisotropy")) {
+        if (texture.filter != TextureFilter::Anisotropic)
+            r.fail(r.join("textureMaxAnisotropy"), "needs \"textureFilter\": \"anisotropic\"");
+        r.integer("textureMaxAnisotropy", texture.maxAnisotropy);
+        if (texture.maxAnisotropy < 1 || texture.maxAnisotropy > 16)
+            r.fail(r.join("textureMaxAnisotropy"), "must be from 1 to 16, got " + std::to_string(texture.maxAnisotropy));
+    }
     if (!r.has("textureWrap")) return;
     const json& wrap = r.at("textureWrap");
     const bool ok = wrap.is_array() ? wrap.size() == 2 && parseTextureWrap(wrap[0], texture.wrapS) && parseTextureWrap(wrap[1], texture.wrapT)
@@ -105,8 +120,11 @@ void readMaterial(const ObjectReader& r, Material& m) {
     readFields(r, kMaterialFields, m);
     if (r.has("texture")) readTexture(r, m.diffuseTexture);
     else if (r.has("textureWrap")) r.fail(r.join("textureWrap"), "needs \"texture\" (the image it wraps)");
+    else
+        for (const char* key : {"textureFilter", "textureMaxAnisotropy"})
+            if (r.has(key)) r.fail(r.join(key), "needs \"texture\" (the image it filters)");
     std::vector<std::string> known = fieldNames(kMaterialFields);
-    known.insert(known.end(), {"texture", "textureWrap"});
+    known.insert(known.end(), {"texture", "textureWrap", "textureFilter", "textureMaxAnisotropy"});
     r.rejectUnknownKeys(known);
 }
 

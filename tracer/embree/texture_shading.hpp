@@ -4,8 +4,12 @@
 // texture, filtered over the pixel's footprint. The footprint comes from ray differentials: the
 // rays through the next pixel to the right and the next one up meet the hit triangle's plane at
 // texture coordinates whose differences from the hit's are the derivatives OpenGL's fragment
-// shader takes across its 2x2 quad, so both back ends pick the same MIP levels. A render without
-// a textured object has no TextureShading and pays one null test per packet. Private to tracer/.
+// shader takes across its 2x2 quad, so both back ends pick the same MIP levels. Where the camera's
+// rays are unprojected (RayCamera::unprojects(), every ordinary camera), the texture coordinate on
+// a triangle's plane is a ratio of two linear functions of the window position, set up once per
+// triangle a packet meets (TriangleMap): the three rays then cost a few multiply-adds and divides.
+// The texture is a pyramid celray holds (TextureSampler). A render without a textured object has
+// no TextureShading and pays one null test per packet. Private to tracer/.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -31,11 +35,24 @@ public:
                int* textured) const;
 
     // The texture coordinate and footprint of a hit at barycentrics (u, v) of `primitive` on
-    // `object`, seen by the ray through window position (wx, wy): for tests.
+    // `object`, seen by the ray through window position (wx, wy), from the camera's rays: the path
+    // for any camera (its rays direct, see RayCamera), and the reference for the maps.
     TextureFootprint footprint(std::uint32_t object, std::uint32_t primitive, float u, float v, double wx, double wy) const;
 
     // A textured lane: the object's texture for this triangle, -1 for none.
     int textureOf(std::uint32_t object, std::uint32_t primitive) const;
+
+    // The texture coordinate on one triangle's plane as a function of the window position (wx, wy):
+    // (u, v) = (u_num . w, v_num . w) / (den . w) with w = (wx, wy, 1). Null `valid` where the plane
+    // is seen edge on (or the mesh has no texture coordinates there).
+    struct TriangleMap {
+        glm::dvec3 uNum{0.0}, vNum{0.0}, den{0.0};
+        glm::vec2 texcoord[3];
+        bool valid = false;
+    };
+    TriangleMap triangleMap(std::uint32_t object, std::uint32_t primitive) const;
+    // The footprint from a triangle's map: the same as footprint() to rounding.
+    static TextureFootprint footprint(const TriangleMap& map, float u, float v, double wx, double wy);
 
     struct Object {
         const glm::vec3* positions = nullptr;
@@ -47,9 +64,10 @@ public:
     };
 
 private:
-    TextureShading(const RayCamera& camera, int height) : camera_(camera), height_(height) {}
+    TextureShading(const RayCamera& camera, int width, int height);
     RayCamera camera_;
     int height_;
+    glm::dmat4 windowToWorld_;  // homogeneous window position (wx, wy, ndc z, 1) -> world, as the rays unproject
     TextureSampler sampler_;
     std::vector<Object> objects_;
 };

@@ -13,11 +13,17 @@ namespace celray {
 // How texture coordinates outside [0, 1] map into the image (glTF's sampler wrap modes).
 enum class TextureWrap { Repeat, Clamp, Mirror };
 
+// How a pixel's footprint is filtered: trilinear by OpenGL's rule (GL_LINEAR_MIPMAP_LINEAR), or
+// anisotropic (several trilinear samples along the footprint's long axis, for grazing faces).
+enum class TextureFilter { Trilinear, Anisotropic };
+
 // An image file that gives a material's diffuse colour at each texture coordinate. Empty path: none.
 struct TextureRef {
     std::string path;  // absolute, or relative to the working folder (loaders resolve it against their file)
     TextureWrap wrapS = TextureWrap::Repeat;
     TextureWrap wrapT = TextureWrap::Repeat;
+    TextureFilter filter = TextureFilter::Trilinear;
+    int maxAnisotropy = 16;  // Anisotropic: at most this many samples along the long axis (1 to 16)
     // The encoded file (PNG, JPEG...) when the image is embedded in its mesh file (a glTF .glb or
     // data URI) rather than a file of its own; `path` then names it for messages and caches.
     std::shared_ptr<const std::vector<unsigned char>> encoded;
