@@ -37,6 +37,8 @@ target_compile_definitions(smooth_normals_test PRIVATE CELRAY_ASSIMP_MODELS="${C
 # The parallel smooth fans against OpenMesh's, bit for bit; both welds on any thread count.
 celray_test(smooth_fans_test SOURCES smooth_fans_test.cpp LIBS celray_mesh TBB::tbb)
 celray_test(texture_sampler_test SOURCES texture_sampler_test.cpp LIBS celray_image)
+# The tracer's MIP pyramid: levels, analytic box and trilinear values, anisotropic, wrap modes, threads.
+celray_test(texture_pyramid_test SOURCES texture_pyramid_test.cpp LIBS celray_image TBB::tbb)
 celray_test(scene_texture_keys_test SOURCES scene_texture_keys_test.cpp LIBS celray_scene)
 celray_test(gltf_test SOURCES gltf_test.cpp LIBS celray_scene celray_mesh)
 # Alpha and colour space of written images: the sRGB curve, straight PNG and premultiplied EXR alpha,
