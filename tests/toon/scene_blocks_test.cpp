@@ -49,17 +49,17 @@ TEST(SceneBlocks, AToonBlockReadsAsTheFileReadsIt) {
     EXPECT_EQ(toon.name, "cel");
     EXPECT_EQ(toon.lighting, file.lighting);
     EXPECT_EQ(toon.silhouetteLine, file.silhouetteLine);
-    expectSameBands(toon.model, file.model);
-    EXPECT_EQ(toon.model.softness, 0.05f);
-    EXPECT_EQ(toon.model.shadowMode, file.model.shadowMode);
-    EXPECT_EQ(toon.model.shadowColor, file.model.shadowColor);
+    expectSameBands(*toon.model, *file.model);
+    EXPECT_EQ(toon.model->softness, 0.05f);
+    EXPECT_EQ(toon.model->shadowMode, file.model->shadowMode);
+    EXPECT_EQ(toon.model->shadowColor, file.model->shadowColor);
     // A block key overrides the preset's key by key: the rim keeps cel's width and colour.
-    EXPECT_EQ(toon.model.rim.threshold, 0.4f);
-    EXPECT_EQ(toon.model.rim.width, file.model.rim.width);
-    EXPECT_EQ(toon.model.rim.color, file.model.rim.color);
-    EXPECT_FALSE(toon.model.highlight.hasColor);
-    EXPECT_EQ(toon.model.highlight.multiplier, 2.0f);
-    EXPECT_EQ(toon.model.highlight.threshold, file.model.highlight.threshold);
+    EXPECT_EQ(toon.model->rim.threshold, 0.4f);
+    EXPECT_EQ(toon.model->rim.width, file.model->rim.width);
+    EXPECT_EQ(toon.model->rim.color, file.model->rim.color);
+    EXPECT_FALSE(toon.model->highlight.hasColor);
+    EXPECT_EQ(toon.model->highlight.multiplier, 2.0f);
+    EXPECT_EQ(toon.model->highlight.threshold, file.model->highlight.threshold);
 }
 
 TEST(SceneBlocks, AToonBlockWithoutAPresetOverridesTheSettingsItIsReadOver) {
@@ -67,15 +67,15 @@ TEST(SceneBlocks, AToonBlockWithoutAPresetOverridesTheSettingsItIsReadOver) {
     readToonBlock(R"({"preset": "soft"})", toon, "Toon", "");
     readToonBlock(R"({"softness": 0.1})", toon, "Toon", "");
     EXPECT_EQ(toon.name, "soft");
-    EXPECT_EQ(toon.model.bands.size(), 3u);
-    EXPECT_EQ(toon.model.softness, 0.1f);
+    EXPECT_EQ(toon.model->bands.size(), 3u);
+    EXPECT_EQ(toon.model->softness, 0.1f);
     // Each block reads over what the ones before it set.
     readToonBlock(R"({"shadowTint": [0.2, 0.3, 0.4]})", toon, "Toon", "");
-    EXPECT_EQ(toon.model.softness, 0.1f);
-    EXPECT_EQ(toon.model.shadowColor, glm::vec3(0.2f, 0.3f, 0.4f));
+    EXPECT_EQ(toon.model->softness, 0.1f);
+    EXPECT_EQ(toon.model->shadowColor, glm::vec3(0.2f, 0.3f, 0.4f));
     // Naming a preset starts again from it.
     readToonBlock(R"({"preset": "soft"})", toon, "Toon", "");
-    EXPECT_EQ(toon.model.softness, presetByName("soft").model.softness);
+    EXPECT_EQ(toon.model->softness, presetByName("soft").model->softness);
 }
 
 TEST(SceneBlocks, ABadToonBlockGetsTheFilesMessageAndChangesNothing) {
@@ -88,8 +88,8 @@ TEST(SceneBlocks, ABadToonBlockGetsTheFilesMessageAndChangesNothing) {
     EXPECT_EQ(fileError("\"toon\": " + bands), "scene.json: toon.bands[1].above: must be above the previous band's (bands go from dark to bright)");
     EXPECT_EQ(errorOf([&] { readToonBlock(R"({"rim": {"threshold": 2}})", toon, "Toon", ""); }), "Toon: rim.threshold: must be between 0 and 1");
     EXPECT_EQ(errorOf([&] { readToonBlock(R"({"colour": 1})", toon, "Toon", ""); }).rfind("Toon: colour: unknown key (known keys here: preset, ", 0), 0u);
-    expectSameBands(toon.model, before.model);
-    EXPECT_EQ(toon.model.rim.threshold, before.model.rim.threshold);
+    expectSameBands(*toon.model, *before.model);
+    EXPECT_EQ(toon.model->rim.threshold, before.model->rim.threshold);
 }
 
 TEST(SceneBlocks, ALightsListReadsAsTheFilesAndReplacesTheFillLights) {

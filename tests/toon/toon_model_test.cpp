@@ -27,7 +27,6 @@ ToonModelBand colorBand(float above, const glm::vec3& color) {
 
 ToonModel threeBands(float softness = 0.0f) {
     ToonModel m;
-    m.enabled = true;
     m.bands = {colorBand(0.0f, kLow), colorBand(0.4f, kMid), colorBand(0.8f, kTop)};
     m.softness = softness;
     return m;
@@ -71,7 +70,6 @@ TEST(ToonModel, SoftnessBlendsLinearlyOverItsWidthAndNowhereElse) {
 
 TEST(ToonModel, LevelBandsUseTheMaterialAndTheLightColourOnLitBandsOnly) {
     ToonModel m;
-    m.enabled = true;
     ToonModelBand low, high;
     low.level = 0.2f;
     high.above = 0.5f;
@@ -131,7 +129,6 @@ TEST(ToonModel, RimShowsBelowItsFacingThresholdOnTheLitSideOnly) {
 
 TEST(ToonModel, RampIsReadLinearlyByIntensity) {
     ToonModel m;
-    m.enabled = true;
     m.ramp = {glm::vec3(0.0f), glm::vec3(0.5f), glm::vec3(1.0f, 0.0f, 0.0f)};
     ToonModelInput in = at(0.25f);
     const glm::vec3 c = toonModelColor(m, in);
@@ -141,15 +138,15 @@ TEST(ToonModel, RampIsReadLinearlyByIntensity) {
 }
 
 TEST(ToonModel, TheSeedPresetDoesNotUseTheModelAndTheOthersDo) {
-    EXPECT_FALSE(presetByName("seed").model.enabled);
-    EXPECT_FALSE(presetByName("point").model.enabled);
+    EXPECT_FALSE(presetByName("seed").model.has_value());
+    EXPECT_FALSE(presetByName("point").model.has_value());
     const ToonPreset cel = presetByName("cel");
-    EXPECT_TRUE(cel.model.enabled);
+    EXPECT_TRUE(cel.model.has_value());
     EXPECT_TRUE(cel.featureLines);
     EXPECT_FALSE(cel.silhouetteLine);
-    EXPECT_TRUE(cel.model.highlight.enabled && cel.model.rim.enabled);
-    EXPECT_NE(cel.model.shadowMode, ShadowColorMode::None);
-    EXPECT_TRUE(presetByName("soft").model.enabled);
+    EXPECT_TRUE(cel.model->highlight.enabled && cel.model->rim.enabled);
+    EXPECT_NE(cel.model->shadowMode, ShadowColorMode::None);
+    EXPECT_TRUE(presetByName("soft").model.has_value());
 }
 
 TEST(ToonModel, SceneKeysOverrideThePresetAndCelTurnsLinesOn) {
@@ -157,7 +154,7 @@ TEST(ToonModel, SceneKeysOverrideThePresetAndCelTurnsLinesOn) {
         sceneWithToon(R"({"preset": "cel", "softness": 0.05, "rim": {"threshold": 0.4, "litSideOnly": false},
                          "highlight": {"multiplier": 1.3}, "shadowColor": [0.1, 0, 0.2]})"),
         "s.json");
-    const ToonModel& m = d.scene.toon.model;
+    const ToonModel& m = *d.scene.toon.model;
     EXPECT_EQ(m.softness, 0.05f);
     EXPECT_EQ(m.rim.threshold, 0.4f);
     EXPECT_FALSE(m.rim.litSideOnly);
@@ -170,10 +167,10 @@ TEST(ToonModel, SceneKeysOverrideThePresetAndCelTurnsLinesOn) {
     EXPECT_FALSE(noLines.scene.lines.enabled);
     const SceneDescription bands = parseSceneDescription(
         sceneWithToon(R"({"bands": [{"above": 0, "level": 0.2}, {"above": 0.5, "color": [1, 0, 0]}]})"), "s.json");
-    ASSERT_EQ(bands.scene.toon.model.bands.size(), 2u);
-    EXPECT_TRUE(bands.scene.toon.model.enabled);
-    EXPECT_TRUE(bands.scene.toon.model.bands[1].hasColor);
-    EXPECT_EQ(bands.scene.toon.model.bands[0].level, 0.2f);
+    ASSERT_TRUE(bands.scene.toon.model.has_value());
+    ASSERT_EQ(bands.scene.toon.model->bands.size(), 2u);
+    EXPECT_TRUE(bands.scene.toon.model->bands[1].hasColor);
+    EXPECT_EQ(bands.scene.toon.model->bands[0].level, 0.2f);
 }
 
 TEST(ToonModel, BadKeysAreOneLineErrorsNamingTheKey) {
@@ -205,7 +202,7 @@ TEST(ToonModel, RampFilesAreReadOnceAndBadOnesAreOneLineErrors) {
     ramp.pixels = {0, 0, 0, 255, 128, 0, 255, 255, 255};
     writeImage(ramp, dir.file("ramp.png"));
     const SceneDescription d = parseSceneDescription(sceneWithToon(R"({"ramp": "ramp.png"})"), dir.file("s.json"));
-    ToonModel m = d.scene.toon.model;
+    ToonModel m = *d.scene.toon.model;
     EXPECT_EQ(m.rampPath, dir.file("ramp.png"));
     loadToonRamp(m);
     ASSERT_EQ(m.ramp.size(), 3u);

@@ -41,8 +41,8 @@ void expectEveryEntryPointRefuses(const Scene& broken, const std::string& messag
 
 Scene generalModel(std::size_t bands) {
     Scene scene = smallSphere();
-    scene.toon.model.enabled = true;
-    for (std::size_t k = 0; k < bands; ++k) scene.toon.model.bands.push_back({float(k) / float(bands + 1), false, {}, 0.5f});
+    scene.toon.model.emplace();
+    for (std::size_t k = 0; k < bands; ++k) scene.toon.model->bands.push_back({float(k) / float(bands + 1), false, {}, 0.5f});
     return scene;
 }
 
@@ -60,14 +60,14 @@ TEST(HostSettingsValidation, SeventeenBandsAreRefusedNamingTheField) {
 
 TEST(HostSettingsValidation, BandsOutOfOrderOrRangeAreRefused) {
     Scene scene = generalModel(3);
-    scene.toon.model.bands[2].above = scene.toon.model.bands[1].above;
+    scene.toon.model->bands[2].above = scene.toon.model->bands[1].above;
     expectEveryEntryPointRefuses(scene, "host scene: toon.bands[2].above: must be above the previous band's (bands go from dark to bright)");
     scene = generalModel(3);
-    scene.toon.model.bands[1].level = -1.0f;
+    scene.toon.model->bands[1].level = -1.0f;
     expectEveryEntryPointRefuses(scene, "host scene: toon.bands[1].level: must be 0 or more");
     scene = generalModel(3);
-    scene.toon.model.rim.enabled = true;
-    scene.toon.model.rim.width = std::numeric_limits<float>::quiet_NaN();
+    scene.toon.model->rim.enabled = true;
+    scene.toon.model->rim.width = std::numeric_limits<float>::quiet_NaN();
     expectEveryEntryPointRefuses(scene, "host scene: toon.rim.width: must be between 0 and 1");
 }
 

@@ -127,14 +127,14 @@ TEST(PacketShadingAnalytic, KeyLightIntensityScalesTheBand) {
 // the lowest band; with softness an intensity exactly on an edge is the two bands' mean.
 TEST(PacketShadingAnalytic, GeneralModelBandsAtKnownIntensities) {
     ToonPreset preset = presetByName("point");
-    preset.model.enabled = true;
+    preset.model.emplace();
     ToonModelBand low, mid, top;
     low.above = 0.0f, low.level = 0.2f;
     mid.above = 0.4f, mid.level = 0.6f;
     top.above = 0.8f, top.hasColor = true, top.color = glm::vec3(1.0f, 0.0f, 0.5f);
-    preset.model.bands = {low, mid, top};
+    preset.model->bands = {low, mid, top};
     for (const float softness : {0.0f, 0.2f}) {
-        preset.model.softness = softness;
+        preset.model->softness = softness;
         // Without softness a point exactly on the edge at 0.4 is either band, by a rounding: 0.45 there.
         const std::vector<double> cosines = {0.1, 0.3, 0.5, 0.7, 0.95, -0.2, 0.6, softness > 0.0f ? 0.4 : 0.45};
         for (int variant = 0; variant < int(shadingVariants().size()); ++variant) {

@@ -43,9 +43,9 @@ Material randomMaterial(std::mt19937& rng) {
 // hard and soft rims on both sides, several soft bands with a colour band.
 ToonPreset testPreset(const std::string& name) {
     ToonPreset p = presetByName(name == "ramp" || name == "multiplier" || name == "hard" ? "point" : name);
-    ToonModel& m = p.model;
+    if (name != "ramp" && name != "multiplier" && name != "hard") return p;
+    ToonModel& m = p.model.emplace();  // the point preset's look, with a general model of these
     if (name == "ramp") {
-        m.enabled = true;
         m.ramp = {glm::vec3(0.1f, 0.2f, 0.3f), glm::vec3(0.5f, 0.4f, 0.45f), glm::vec3(0.7f, 0.9f, 0.6f), glm::vec3(1.0f, 0.95f, 1.0f)};
         m.shadowMode = ShadowColorMode::Color;
         m.shadowColor = glm::vec3(0.2f, 0.1f, 0.3f);
@@ -53,7 +53,6 @@ ToonPreset testPreset(const std::string& name) {
         m.rim.width = 0.1f;
         m.rim.litSideOnly = false;
     } else if (name == "multiplier") {
-        m.enabled = true;
         ToonModelBand a, b, c;
         a.level = 0.25f;
         b.above = 0.35f, b.level = 0.7f;
@@ -68,7 +67,6 @@ ToonPreset testPreset(const std::string& name) {
         m.rim.threshold = 0.4f;
         m.rim.width = 0.2f;
     } else if (name == "hard") {
-        m.enabled = true;
         ToonModelBand a, b;
         b.above = 0.5f;
         m.bands = {a, b};
@@ -109,7 +107,7 @@ Fixture makeFixture(std::mt19937& rng, LightingMode lighting, float lightW, bool
     f.constants.toon.lighting = lighting;
     // As makeShadingContext: the lane kernels read only the N.V line's cutoff.
     f.constants.toon.silhouetteThreshold = silhouetteCutoff(f.constants.toon);
-    if (f.constants.toon.model.enabled) f.constants.lightColor = glm::vec3(0.9f, 0.7f, 0.5f);
+    if (f.constants.toon.model) f.constants.lightColor = glm::vec3(0.9f, 0.7f, 0.5f);
     for (int o = 0; o < 3; ++o) {
         std::vector<glm::vec3> normals(12);
         for (glm::vec3& n : normals) n = glm::normalize(glm::vec3(unit(rng), unit(rng), unit(rng)));

@@ -61,8 +61,7 @@ Scene sphereOnAxis() {
     scene.keyLight().setSeedPosition(glm::vec4(0, 0, 1, 0));
     scene.toon.lighting = LightingMode::Point;
     scene.toon.silhouetteLine = false;
-    ToonModel& m = scene.toon.model;
-    m.enabled = true;
+    ToonModel& m = scene.toon.model.emplace();
     m.bands = {colorBand(0.0f, kLow), colorBand(0.5f, kMid), colorBand(0.8f, kTop)};
     return scene;
 }
@@ -97,7 +96,7 @@ TEST(ToonModelImages, FlatBandsChangeAtThePredictedRadii) {
 
 TEST(ToonModelImages, SoftnessBlendsOverItsWidthInIntensity) {
     Scene scene = sphereOnAxis();
-    scene.toon.model.softness = 0.1f;
+    scene.toon.model->softness = 0.1f;
     const Framebuffer fb = renderScene(scene);
     // Past the top edge's own blend (0.75 to 0.85), the mid band is flat until 0.55.
     const int flatMid = int(pixelOfNormalCosine(0.7));
@@ -110,7 +109,7 @@ TEST(ToonModelImages, SoftnessBlendsOverItsWidthInIntensity) {
 
 TEST(ToonModelImages, RimRingStartsWhereNDotVMeetsItsThreshold) {
     Scene scene = sphereOnAxis();
-    ToonRim& rim = scene.toon.model.rim;
+    ToonRim& rim = scene.toon.model->rim;
     rim.enabled = true;
     rim.threshold = 0.3f;
     rim.color = glm::vec3(1.0f, 0.0f, 1.0f);

@@ -227,7 +227,7 @@ struct RasterRenderer::Impl {
 RasterRenderer::RasterRenderer(const Scene& scene, const RasterOptions& options) : impl_(std::make_unique<Impl>()) {
     Impl& s = *impl_;
     s.scene = scene;
-    loadToonRamp(s.scene.toon.model);  // before any GL work: a bad ramp file is the first error
+    if (s.scene.toon.model) loadToonRamp(*s.scene.toon.model);  // before any GL work: a bad ramp file is the first error
     s.options = options;
     auto start = std::chrono::steady_clock::now();
     s.context = std::make_unique<HeadlessContext>(options.platform);

@@ -76,7 +76,7 @@ bool isSeedShading(const ToonPreset& preset) {
     // phong.frag's literals are the default ToonPreset's numbers (the "seed" preset), as GLSL reads
     // them (float constants); every table field must match for the seed's own shader to stand in.
     static const ToonPreset seed{};
-    return !preset.model.enabled && preset.lighting == LightingMode::Seed && preset.silhouetteLine && fieldsEqual(kToonFields, preset, seed);
+    return !preset.model && preset.lighting == LightingMode::Seed && preset.silhouetteLine && fieldsEqual(kToonFields, preset, seed);
 }
 
 ShaderPair builtinShaders(const ToonPreset& preset, bool beyondSeedLight) {
@@ -84,7 +84,7 @@ ShaderPair builtinShaders(const ToonPreset& preset, bool beyondSeedLight) {
     pair.vertex = {"built-in phong.vert", embedded::phong_vert};
     // The seed's phong.frag has one light as the seed draws it; fill lights and a scaling key light
     // need toon.frag's uniforms.
-    if (preset.model.enabled)
+    if (preset.model)
         pair.fragment = toonShader({"GENERAL_MODEL"});
     else if (isSeedShading(preset) && !beyondSeedLight)
         pair.fragment = {"built-in phong.frag", embedded::phong_frag};
@@ -94,7 +94,7 @@ ShaderPair builtinShaders(const ToonPreset& preset, bool beyondSeedLight) {
 }
 
 ShaderSource texturedFragmentShader(const ToonPreset& preset) {
-    return preset.model.enabled ? toonShader({"TEXTURED", "GENERAL_MODEL"}) : toonShader({"TEXTURED"});
+    return preset.model ? toonShader({"TEXTURED", "GENERAL_MODEL"}) : toonShader({"TEXTURED"});
 }
 
 ShaderPair loadShaderFolder(const std::string& folder) {

@@ -6,8 +6,8 @@
 namespace celray::raster {
 
 void setToonModelUniforms(const UniformWriter& u, const ToonPreset& toon) {
-    const ToonModel& m = toon.model;
-    if (!m.enabled || !u.has("bandSoftness")) return;
+    if (!toon.model || !u.has("bandSoftness")) return;
+    const ToonModel& m = *toon.model;
     std::vector<float> above, level;
     std::vector<int> hasColor;
     std::vector<glm::vec3> colors;

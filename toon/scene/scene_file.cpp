@@ -265,7 +265,7 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
         scene.objects.push_back(std::move(object));
     }
     top.rejectUnknownKeys({"image", "camera", "light", "lights", "toon", "shadows", "lines", "objects"});
-    out.ignoredKeys = ignoredKeys(root, scene.toon.model.enabled);
+    out.ignoredKeys = ignoredKeys(root, scene.toon.model.has_value());
     return out;
 }
 

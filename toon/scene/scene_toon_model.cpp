@@ -70,11 +70,10 @@ const std::vector<std::string>& toonModelKeys() {
 }
 
 void readToonModel(const ObjectReader& r, ToonPreset& toon) {
-    ToonModel& model = toon.model;
     bool any = false;
     for (const std::string& key : toonModelKeys()) any = any || r.has(key.c_str());
     if (!any) return;
-    model.enabled = true;
+    ToonModel& model = toon.model ? *toon.model : toon.model.emplace();
     if (r.has("bands") && r.has("ramp")) r.fail(r.join("ramp"), "give either \"bands\" or \"ramp\", not both");
     if (r.has("bands")) readBands(r, model);
     if (r.has("ramp")) {

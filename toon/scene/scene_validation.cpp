@@ -231,7 +231,7 @@ void validateSettings(const Scene& scene) {
         throw fileError(scene.source, "toon: need 0 <= bandThreshold < highlightThreshold <= 1");
     if (!std::isfinite(toon.midScale) || !std::isfinite(toon.lowScale))
         throw fileError(scene.source, "toon: midScale and lowScale must be finite");
-    validateToonModel(toon.model, scene.source, "toon");
+    if (toon.model) validateToonModel(*toon.model, scene.source, "toon");
     validateLineStyle(scene.lines, scene.source, "lines");
     for (std::size_t i = 0; i < scene.objects.size(); ++i)
         if (scene.objects[i].lines) validateLineStyle(*scene.objects[i].lines, scene.source, "objects[" + std::to_string(i) + "].lines");

@@ -264,10 +264,10 @@ CELRAY_SHADE Rgb<F> modelColor(const ToonModel& model, const ShadeInput<F, M>& i
     return selectRgb(in.silhouette, black, color);
 }
 
-// The colour of one point (or lanes): the general model when the preset turns it on, else the
+// The colour of one point (or lanes): the general model when the preset has one, else the
 // seed's bands. lightColor is read by the general model only.
 template <class F, class M>
 CELRAY_SHADE Rgb<F> shadePoint(const ToonPreset& preset, const glm::vec3& lightColor, const ShadeInput<F, M>& in, M lanes) {
-    if (preset.model.enabled) return modelColor(preset.model, in, lightColor, lanes);
+    if (preset.model) return modelColor(*preset.model, in, lightColor, lanes);
     return seedColor(preset, in);
 }

@@ -61,7 +61,6 @@ void checkRamp(const ModelChecker& m, const ToonModel& model) {
 }  // namespace
 
 void validateToonModel(const ToonModel& model, const std::string& source, const std::string& path) {
-    if (!model.enabled) return;
     const ModelChecker m{source, path};
     if (model.bands.empty() && !usesRamp(model))
         m.fail("bands", "the general toon model needs \"bands\" or \"ramp\" (or a preset that has them: cel, soft)");

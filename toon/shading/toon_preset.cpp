@@ -21,8 +21,7 @@ ToonPreset celPreset() {
     cel.lighting = LightingMode::Point;
     cel.silhouetteLine = false;
     cel.featureLines = true;
-    ToonModel& m = cel.model;
-    m.enabled = true;
+    ToonModel& m = cel.model.emplace();
     m.bands = {levelBand(0.0f, 1.0f), levelBand(0.3f, 1.0f)};
     m.softness = 0.02f;
     m.shadowMode = ShadowColorMode::Tint;
@@ -44,8 +43,7 @@ ToonPreset softPreset() {
     ToonPreset soft;
     soft.name = "soft";
     soft.lighting = LightingMode::Point;
-    ToonModel& m = soft.model;
-    m.enabled = true;
+    ToonModel& m = soft.model.emplace();
     m.bands = {levelBand(0.0f, 0.3f), levelBand(0.3f, 0.65f), levelBand(0.7f, 1.0f)};
     m.softness = 0.15f;
     m.shadowMode = ShadowColorMode::Tint;

@@ -23,12 +23,12 @@ glm::vec3 lightDirectionView(const glm::vec4& lightView, const glm::vec3& positi
 }
 
 ToonBand bandOf(float intensity, const ToonPreset& preset) {
-    if (preset.model.enabled) {
+    if (preset.model) {
         // The general model's bands map onto the three categories: the lowest band, the highlight
         // when there is one, anything else mid.
-        const ToonHighlight& h = preset.model.highlight;
+        const ToonHighlight& h = preset.model->highlight;
         if (h.enabled && intensity > h.threshold) return ToonBand::Highlight;
-        return toonModelBand(preset.model, intensity) == 0 && !usesRamp(preset.model) ? ToonBand::Low : ToonBand::Mid;
+        return toonModelBand(*preset.model, intensity) == 0 && !usesRamp(*preset.model) ? ToonBand::Low : ToonBand::Mid;
     }
     if (intensity > preset.highlightThreshold) return ToonBand::Highlight;
     // Exactly at the highlight threshold the seed's two tests both fail and the pixel is low band.
@@ -38,7 +38,7 @@ ToonBand bandOf(float intensity, const ToonPreset& preset) {
 
 ToonSample shadeToon(const HitRecord& hit, const Material& material, const ToonPreset& preset, const glm::vec3& lightColor,
                      const LightView& key) {
-    if (preset.model.enabled) return shadeToonModel(hit, material, preset, lightColor, key);
+    if (preset.model) return shadeToonModel(hit, material, preset, lightColor, key);
     ToonSample out;
     const glm::vec3 normal = safeNormalize(hit.normalView);
     const glm::vec3 lightDir = lightDirectionView(hit.lightView, hit.positionView, preset.lighting);
@@ -84,7 +84,7 @@ ToonSample shadeToonModel(const HitRecord& hit, const Material& material, const 
     in.ambient = material.ambientColor;
     in.diffuse = material.diffuseColor;
     in.lightColor = lightColor;
-    out.color = toonModelColor(preset.model, in);
+    out.color = toonModelColor(*preset.model, in);
     out.intensity = intensity;
     out.facing = facing;
     out.band = bandOf(intensity, preset);

@@ -79,7 +79,7 @@ void noteIgnoredKeys(const LoadedScene& loaded, bool verbose) {
     if (!verbose || loaded.ignoredKeys.empty()) return;
     std::string keys;
     for (const std::string& key : loaded.ignoredKeys)
-        if (!(key == "light.color" && loaded.scene.toon.model.enabled))  // the general toon model reads it (--preset cel)
+        if (!(key == "light.color" && loaded.scene.toon.model))  // the general toon model reads it (--preset cel)
             keys += (keys.empty() ? "" : ", ") + key;
     if (keys.empty()) return;
     ProgressLine::note("note: " + echoed(loaded.scene.source) + ": the " + loaded.scene.toon.name + " preset ignores " + keys +

@@ -97,15 +97,15 @@ float step(const std::vector<PixelRecord>& records, int x, int y, int width, int
 // The intensities where a preset's colour jumps: the seed's two thresholds, or the general model's
 // band, highlight and rim edges (toonModelIntensityEdges).
 std::vector<float> intensityEdges(const ToonPreset& toon) {
-    if (toon.model.enabled) return toonModelIntensityEdges(toon.model);
+    if (toon.model) return toonModelIntensityEdges(*toon.model);
     return {toon.bandThreshold, toon.highlightThreshold};
 }
 
 // The N.V values where it jumps: the silhouette threshold, and the general model's rim edges.
 std::vector<float> facingEdges(const ToonPreset& toon) {
     std::vector<float> edges = {silhouetteCutoff(toon)};  // -1, never near, with the N.V line off
-    if (toon.model.enabled)
-        for (float e : toonModelFacingEdges(toon.model)) edges.push_back(e);
+    if (toon.model)
+        for (float e : toonModelFacingEdges(*toon.model)) edges.push_back(e);
     return edges;
 }
 

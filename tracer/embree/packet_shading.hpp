@@ -116,7 +116,7 @@ struct PacketColor {
     alignas(64) float intensity[kShadeLanes];  // after the shadow test, as ToonSample::intensity
 };
 
-// The toon colour (the seed's bands, or the general model when constants.toon.model is on), from
+// The toon colour (the seed's bands, or the general model when constants.toon has one), from
 // the one shading source in every lane; shadowed[lane] nonzero means a shadow ray found the light
 // blocked.
 void toonColor(const ShadingConstants& constants, const PacketSurface& surface, const int* shadowed, PacketColor& out,

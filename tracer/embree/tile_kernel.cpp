@@ -159,7 +159,7 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
     c.constants.toon = scene.toon;
     c.constants.lightColor = scene.keyLight().color;
     c.constants.key = lightInView(scene.keyLight(), view);
-    loadToonRamp(c.constants.toon.model);  // the general model's ramp file, read once per render
+    if (c.constants.toon.model) loadToonRamp(*c.constants.toon.model);  // the general model's ramp file, read once per render
     c.constants.toon.silhouetteThreshold = silhouetteCutoff(scene.toon);  // the lane kernels read only the cutoff
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const SceneObject& object = scene.objects[i];

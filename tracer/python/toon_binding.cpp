@@ -139,7 +139,7 @@ void setToonBlock(ToonPreset& toon, const char* key, const py::object& value) {
 // until another is given), anything else is read as the key.
 void setShadow(ToonPreset& toon, const char* key, ShadowColorMode mode, const py::object& value) {
     if (!value.is_none()) return setToonKey(toon, key, value);
-    if (toon.model.shadowMode == mode) toon.model.shadowMode = ShadowColorMode::None;
+    if (toon.model && toon.model->shadowMode == mode) toon.model->shadowMode = ShadowColorMode::None;
 }
 
 void bindBlocks(py::module_& m) {
@@ -235,7 +235,7 @@ on, over the preset's (cel and soft have one). Presets: celray.presets().)");
     toon.def_readwrite("mid_scale", &ToonPreset::midScale, "The mid band's factor.");
     toon.def_readwrite("low_scale", &ToonPreset::lowScale, "The low band's factor.");
     toon.def_readwrite("silhouette_line", &ToonPreset::silhouetteLine, "False: no pixel goes black for facing away.");
-    toon.def_property_readonly("general_model", [](const ToonPreset& t) { return t.model.enabled; },
+    toon.def_property_readonly("general_model", [](const ToonPreset& t) { return t.model.has_value(); },
                                "True when the general toon model shades (any of its keys given, or the cel and soft presets); "
                                "False: the seed's computation with the numbers above.");
     toon.def_property_readonly("feature_lines", [](const ToonPreset& t) { return t.featureLines; },
@@ -244,42 +244,42 @@ on, over the preset's (cel and soft have one). Presets: celray.presets().)");
     toon.def_property(
         "bands",
         [](const ToonPreset& t) -> py::object {
-            if (!t.model.enabled || usesRamp(t.model)) return py::none();
+            if (!t.model || usesRamp(*t.model)) return py::none();
             py::list bands;
-            for (const ToonModelBand& band : t.model.bands) bands.append(py::cast(bandOf(band)));
+            for (const ToonModelBand& band : t.model->bands) bands.append(py::cast(bandOf(band)));
             return std::move(bands);
         },
         [](ToonPreset& t, const py::object& v) { setToonKey(t, "bands", v); },
         "The general model's bands, dark to bright, as celray.Band (None when the model is off or shades from a ramp). "
         "Setting them (celray.Band or dicts) replaces a ramp.");
     toon.def_property(
-        "ramp", [](const ToonPreset& t) { return t.model.rampPath.empty() ? py::object(py::none()) : py::object(py::str(t.model.rampPath)); },
+        "ramp", [](const ToonPreset& t) { return !t.model || t.model->rampPath.empty() ? py::object(py::none()) : py::object(py::str(t.model->rampPath)); },
         [](ToonPreset& t, const py::object& v) { setToonKey(t, "ramp", v); },
         "A 1-D image file (N x 1 or 1 x N, N <= 256) indexed by intensity instead of bands, or None; read when a render starts.");
     toon.def_property(
-        "softness", [](const ToonPreset& t) { return t.model.softness; }, [](ToonPreset& t, const py::object& v) { setToonKey(t, "softness", v); },
+        "softness", [](const ToonPreset& t) { return t.model ? t.model->softness : ToonModel{}.softness; }, [](ToonPreset& t, const py::object& v) { setToonKey(t, "softness", v); },
         "Blend width in intensity across each band edge, in [0, 1], at most the gap between two edges.");
     toon.def_property(
         "shadow_color",
-        [](const ToonPreset& t) { return t.model.shadowMode == ShadowColorMode::Color ? py::object(fromVec3(t.model.shadowColor)) : py::object(py::none()); },
+        [](const ToonPreset& t) { return t.model && t.model->shadowMode == ShadowColorMode::Color ? py::object(fromVec3(t.model->shadowColor)) : py::object(py::none()); },
         [](ToonPreset& t, const py::object& v) { setShadow(t, "shadowColor", ShadowColorMode::Color, v); },
         "The colour of the lowest band and of shadowed points (3 numbers), or None.");
     toon.def_property(
         "shadow_tint",
-        [](const ToonPreset& t) { return t.model.shadowMode == ShadowColorMode::Tint ? py::object(fromVec3(t.model.shadowColor)) : py::object(py::none()); },
+        [](const ToonPreset& t) { return t.model && t.model->shadowMode == ShadowColorMode::Tint ? py::object(fromVec3(t.model->shadowColor)) : py::object(py::none()); },
         [](ToonPreset& t, const py::object& v) { setShadow(t, "shadowTint", ShadowColorMode::Tint, v); },
         "The same as diffuse x tint (3 numbers), or None; one of shadow_color and shadow_tint.");
     toon.def_property(
-        "highlight", [](const ToonPreset& t) { return t.model.enabled ? highlightOf(t.model.highlight) : py::object(py::none()); },
+        "highlight", [](const ToonPreset& t) { return t.model ? highlightOf(t.model->highlight) : py::object(py::none()); },
         [](ToonPreset& t, const py::object& v) { setToonBlock(t, "highlight", v); },
         "The stylized highlight as a celray.Highlight, or None (none). Setting one overrides the current one key by key.");
     toon.def_property(
-        "rim", [](const ToonPreset& t) { return t.model.enabled ? rimOf(t.model.rim) : py::object(py::none()); },
+        "rim", [](const ToonPreset& t) { return t.model ? rimOf(t.model->rim) : py::object(py::none()); },
         [](ToonPreset& t, const py::object& v) { setToonBlock(t, "rim", v); },
         "The rim light as a celray.Rim, or None (none). Setting one overrides the current one key by key.");
     toon.def("__repr__", [](const ToonPreset& t) {
         return "celray.Toon(preset=" + py::repr(py::str(t.name)).cast<std::string>() + ", lighting='" + lightingModeName(t.lighting) + "'" +
-               (t.model.enabled ? ", general_model=True" : "") + ")";
+               (t.model ? ", general_model=True" : "") + ")";
     });
     m.def(
         "presets",

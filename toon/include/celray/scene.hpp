@@ -60,7 +60,7 @@ struct Scene {
     Camera camera;
     // The key light first (it drives the toon bands; the seed's one light), then the fill lights,
     // each adding its own term (toon/shading/fill_light.hpp). Never empty (validateLights).
-    std::vector<Light> lights{Light{}};
+    std::vector<Light> lights = std::vector<Light>(1);
     ToonPreset toon;
     bool shadows = false;
     LineStyle lines;  // the default style of every object without its own

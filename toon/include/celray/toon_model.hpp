@@ -1,7 +1,7 @@
 #pragma once
 // The general toon model: flat bands or a ramp, band softness, a shadow colour, a stylized
-// highlight and a rim, with the light's colour on the lit bands. It is off in the "seed" and
-// "point" presets, whose shading stays the seed's own computation (toon_shading.cpp); the scene
+// highlight and a rim, with the light's colour on the lit bands. The "seed" and "point" presets
+// have none (ToonPreset::model is empty), their shading the seed's own computation; the scene
 // file's keys and the formulas are documented in scenes/README.md ("The general toon model").
 #include <string>
 #include <vector>
@@ -44,7 +44,6 @@ constexpr int kMaxToonBands = 16;
 constexpr int kMaxRampTexels = 256;
 
 struct ToonModel {
-    bool enabled = false;
     std::vector<ToonModelBand> bands;  // ascending `above`, the first at 0; empty when a ramp is set
     std::string rampPath;              // the ramp's image file, for messages and the report
     std::vector<glm::vec3> ramp;       // the ramp's texels (levels per channel), left to right
@@ -56,8 +55,8 @@ struct ToonModel {
 };
 
 // Throws Error("<source>: <path>.<key>: what is wrong") when the model breaks one of its rules
-// (band count and order, ranges, colours, overlapping blends). A model that is off passes. The
-// scene reader calls it with path "toon"; every render entry point calls it for a Scene built in code.
+// (band count and order, ranges, colours, overlapping blends). The scene reader calls it with path
+// "toon"; every render entry point calls it for a Scene built in code (when the preset has a model).
 void validateToonModel(const ToonModel& model, const std::string& source, const std::string& path = "toon");
 
 // Whether the model shades from a ramp (read or still to be read) rather than bands.

@@ -1,7 +1,8 @@
 #pragma once
 // The toon look's free parameters. The "seed" preset is the report's GLSL, quirks included; "point"
-// changes only the lighting mode. "cel" and "soft" turn on the general model (toon_model.hpp), a
-// computation of its own; with it off the seed's computation runs unchanged.
+// changes only the lighting mode. "cel" and "soft" have the general model (toon_model.hpp), a
+// computation of its own; without one the seed's computation runs unchanged.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,8 +30,12 @@ struct ToonPreset {
     // The seed's N.V line; false draws no pixel black for facing the other way (feature lines
     // replace it). Both back ends read the cutoff through silhouetteCutoff().
     bool silhouetteLine = true;
-    // The general model (toon_model.hpp); off, the numbers above are the whole look.
-    ToonModel model;
+    // The look is the seed's or the general model's: empty, the numbers above are the whole look
+    // (the seed's computation, bit for bit); set, the general model (toon_model.hpp) draws the
+    // bands, reading the thresholds above only where it says so. An optional rather than a variant
+    // of two looks because both share every number above (lighting, the N.V line, the fill lights'
+    // bandThreshold): a host writes `toon.model.emplace()` or `if (toon.model) toon.model->rim...`.
+    std::optional<ToonModel> model;
     // The preset turns the feature lines on unless the scene's "lines" key says otherwise.
     bool featureLines = false;
 };
