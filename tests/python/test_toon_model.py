@@ -85,13 +85,13 @@ class ToonModel(TwinScenes):
 
     def test_a_ramp_that_is_a_fifo_or_a_device_is_refused_at_once(self):
         # Opening a FIFO with no writer blocks (and would ignore Ctrl-C, Esc in Blender), /dev/zero
-        # never ends: both are refused before anything opens them, as textures are.
+        # never ends: both are refused before anything opens them, as textures are. A ramp is
+        # loaded data: read when the Toon is made, not at each render.
         os.mkfifo(self.path("fifo.png"))
         os.symlink("/dev/zero", self.path("zero.png"))
         for name in ("fifo.png", "zero.png"):
-            scene = self.model_scene(celray.Toon(lighting="point", ramp=self.path(name)))
             with self.assertRaises(celray.Error) as caught:
-                celray.render(scene)
+                celray.Toon(lighting="point", ramp=self.path(name))
             self.assertTrue(str(caught.exception).startswith(self.path(name) + ": is not a regular file"), str(caught.exception))
 
     def test_a_preset_with_overrides_and_a_ramp_as_in_the_file(self):

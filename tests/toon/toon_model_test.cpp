@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/test_support.hpp"
-#include "toon/image/toon_ramp.hpp"
+#include <celray/toon_ramp.hpp>
 #include "toon/shading/toon_shading.hpp"
 #include <celray/error.hpp>
 #include <celray/image_file.hpp>

@@ -2,6 +2,7 @@
 // softness width and the rim ring of a sphere lit along the view axis; the cel preset's highlight
 // against its mid band; byte-identical images for any thread count.
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <functional>
 
@@ -9,8 +10,10 @@
 
 #include "tests/support/test_support.hpp"
 #include "tracer/embree/renderer.hpp"
+#include <celray/image_file.hpp>
 #include <celray/procedural_meshes.hpp>
 #include <celray/scene_file.hpp>
+#include <celray/toon_ramp.hpp>
 #include <celray/trace.hpp>
 
 using namespace celray;
@@ -162,4 +165,45 @@ TEST(ToonModelImages, GeneralPresetsAreByteIdenticalForAnyThreadCount) {
             EXPECT_EQ(0, std::memcmp(image.data(), reference.data(), image.size() * sizeof(glm::vec4))) << preset << ", " << threads;
         }
     }
+}
+
+// A ramp is loaded data: read once (setToonRamp, or the scene loader) and held as texels, so a
+// render reads no file: the image is the same after the file is gone. A model naming a ramp file
+// whose texels were never read is refused naming the field, not read behind the host's back.
+TEST(ToonModelImages, ARampIsReadOnceAndRendersWithoutItsFile) {
+    TempDir dir;
+    Image8 ramp;
+    ramp.width = 4;
+    ramp.height = 1;
+    ramp.channels = 3;
+    ramp.pixels = {30, 20, 60, 120, 90, 140, 220, 200, 180, 255, 250, 235};
+    writeImage(ramp, dir.file("ramp.png"));
+    Scene scene = sphereOnAxis();
+    const Framebuffer bands = renderScene(scene);
+    setToonRamp(*scene.toon.model, dir.file("ramp.png"));
+    ASSERT_EQ(scene.toon.model->ramp.size(), 4u);
+    EXPECT_TRUE(scene.toon.model->bands.empty());
+    EXPECT_EQ(scene.toon.model->ramp[1], glm::vec3(120.0f, 90.0f, 140.0f) / 255.0f);
+    const Framebuffer before = renderScene(scene);
+    ASSERT_EQ(std::remove(dir.file("ramp.png").c_str()), 0);
+    const Framebuffer after = renderScene(scene);
+    EXPECT_TRUE(before.color == after.color);
+    EXPECT_FALSE(before.color == bands.color);  // the ramp, not the bands, shades it
+
+    // The scene loader reads it once too: a loaded scene renders after its ramp file is gone.
+    writeImage(ramp, dir.file("ramp.png"));
+    writeText(dir.file("s.json"), R"({"toon": {"lighting": "point", "ramp": "ramp.png"}, "objects": [{"mesh": ")" + sourceDir() +
+                                      R"(/scenes/meshes/sphere.ply"}]})");
+    SceneLoadOptions load;
+    load.width = 64;
+    load.height = 64;
+    Scene loaded = loadSceneFile(dir.file("s.json"), load).scene;
+    ASSERT_TRUE(loaded.toon.model.has_value());
+    EXPECT_EQ(loaded.toon.model->ramp, scene.toon.model->ramp);
+    ASSERT_EQ(std::remove(dir.file("ramp.png").c_str()), 0);
+    EXPECT_NO_THROW(renderScene(loaded));
+
+    scene.toon.model->ramp.clear();
+    EXPECT_NE(errorOf([&] { renderScene(scene); }).find("toon.ramp: the ramp's texels are not read"), std::string::npos)
+        << errorOf([&] { renderScene(scene); });
 }

@@ -18,7 +18,6 @@
 #include "toon/raster/slot_ranges.hpp"
 #include "toon/raster/toon_model_uniforms.hpp"
 #include "toon/raster/uniform_writer.hpp"
-#include "toon/image/toon_ramp.hpp"
 #include <celray/error.hpp>
 #include "toon/base/timing.hpp"
 #include "toon/shading/toon_fields.hpp"
@@ -227,7 +226,6 @@ struct RasterRenderer::Impl {
 RasterRenderer::RasterRenderer(const Scene& scene, const RasterOptions& options) : impl_(std::make_unique<Impl>()) {
     Impl& s = *impl_;
     s.scene = scene;
-    if (s.scene.toon.model) loadToonRamp(*s.scene.toon.model);  // before any GL work: a bad ramp file is the first error
     s.options = options;
     auto start = std::chrono::steady_clock::now();
     s.context = std::make_unique<HeadlessContext>(options.platform);

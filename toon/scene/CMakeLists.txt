@@ -19,4 +19,4 @@ celray_library(celray_scene
     camera.cpp
     framing.cpp
     principal_axes.cpp)
-target_link_libraries(celray_scene PUBLIC celray_mesh celray_shading PRIVATE nlohmann_json::nlohmann_json TBB::tbb)
+target_link_libraries(celray_scene PUBLIC celray_mesh celray_shading PRIVATE celray_image nlohmann_json::nlohmann_json TBB::tbb)

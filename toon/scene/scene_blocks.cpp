@@ -1,4 +1,5 @@
 #include <celray/scene_blocks.hpp>
+#include <celray/toon_ramp.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +16,7 @@ void readToonBlock(const std::string& jsonText, ToonPreset& toon, const std::str
     const json block = parseSceneJson(jsonText, source);
     ToonPreset read = toon;
     readToon(ObjectReader(block, where, source), read, ToonStart::FromSettings);
+    if (read.model) loadToonRamp(*read.model);  // a ramp is loaded data: read with the block, not at each render
     toon = std::move(read);
 }
 

@@ -23,6 +23,7 @@
 
 #include <celray/error.hpp>
 #include <celray/framing.hpp>
+#include <celray/toon_ramp.hpp>
 #include "toon/base/input_file.hpp"
 #include "toon/scene/gltf_scene.hpp"
 #include "toon/scene/field_reader.hpp"
@@ -303,6 +304,8 @@ LoadedScene loadSceneFile(const std::string& path, const SceneLoadOptions& optio
                                   "\" (celray reads scene files .json and .gltf/.glb, and meshes .obj, .ply, .off, .stl)");
     const auto start = std::chrono::steady_clock::now();
     SceneDescription description = parseSceneDescription(readTextFile(path, "scene"), path);
+    // The ramp is loaded data: read once here, before the meshes (a bad file is the first error).
+    if (description.scene.toon.model) loadToonRamp(*description.scene.toon.model);
     applySizeOverride(description.scene, options);
     const double parseSeconds = secondsSince(start);
     LoadedScene loaded = loadSceneMeshes(std::move(description), options);

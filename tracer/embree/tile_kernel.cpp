@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <limits>
 
-#include "toon/image/toon_ramp.hpp"
 #include "toon/shading/toon_shading.hpp"
 #include "tracer/embree/lane_kernels.hpp"
 #include "tracer/embree/oct_normal.hpp"
@@ -159,7 +158,6 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
     c.constants.toon = scene.toon;
     c.constants.lightColor = scene.keyLight().color;
     c.constants.key = lightInView(scene.keyLight(), view);
-    if (c.constants.toon.model) loadToonRamp(*c.constants.toon.model);  // the general model's ramp file, read once per render
     c.constants.toon.silhouetteThreshold = silhouetteCutoff(scene.toon);  // the lane kernels read only the cutoff
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const SceneObject& object = scene.objects[i];

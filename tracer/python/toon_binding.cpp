@@ -255,7 +255,7 @@ on, over the preset's (cel and soft have one). Presets: celray.presets().)");
     toon.def_property(
         "ramp", [](const ToonPreset& t) { return !t.model || t.model->rampPath.empty() ? py::object(py::none()) : py::object(py::str(t.model->rampPath)); },
         [](ToonPreset& t, const py::object& v) { setToonKey(t, "ramp", v); },
-        "A 1-D image file (N x 1 or 1 x N, N <= 256) indexed by intensity instead of bands, or None; read when a render starts.");
+        "A 1-D image file (N x 1 or 1 x N, N <= 256) indexed by intensity instead of bands, or None; read once, when set.");
     toon.def_property(
         "softness", [](const ToonPreset& t) { return t.model ? t.model->softness : ToonModel{}.softness; }, [](ToonPreset& t, const py::object& v) { setToonKey(t, "softness", v); },
         "Blend width in intensity across each band edge, in [0, 1], at most the gap between two edges.");

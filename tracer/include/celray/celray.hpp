@@ -28,5 +28,6 @@
 #include <celray/scene_file.hpp>
 #include <celray/scene_validation.hpp>
 #include <celray/toon_preset.hpp>
+#include <celray/toon_ramp.hpp>
 #include <celray/trace.hpp>
 #include <celray/version.hpp>
