@@ -232,6 +232,9 @@ void validateSettings(const Scene& scene) {
     if (!std::isfinite(toon.midScale) || !std::isfinite(toon.lowScale))
         throw fileError(scene.source, "toon: midScale and lowScale must be finite");
     if (toon.model) validateToonModel(*toon.model, scene.source, "toon");
+    // A ramp is loaded data (celray/toon_ramp.hpp): a render reads its texels, never its file.
+    if (toon.model && !toon.model->rampPath.empty() && toon.model->ramp.empty())
+        throw fileError(scene.source, "toon.ramp: the ramp's texels are not read (set a ramp file with setToonRamp, celray/toon_ramp.hpp)");
     validateLineStyle(scene.lines, scene.source, "lines");
     for (std::size_t i = 0; i < scene.objects.size(); ++i)
         if (scene.objects[i].lines) validateLineStyle(*scene.objects[i].lines, scene.source, "objects[" + std::to_string(i) + "].lines");

@@ -53,8 +53,7 @@ void checkBands(const ModelChecker& m, const ToonModel& model) {
 void checkRamp(const ModelChecker& m, const ToonModel& model) {
     if (!model.bands.empty()) m.fail("ramp", "give either \"bands\" or \"ramp\", not both");
     // The texels are read from rampPath when the scene is loaded (or by setToonRamp); a host may
-    // give them directly. Renders only read them.
-    if (model.ramp.empty()) m.fail("ramp", "the ramp's texels are not read (set a ramp file with setToonRamp, celray/toon_ramp.hpp)");
+    // give them directly. Renders only read them (validateSettings refuses a ramp never read).
     if (model.ramp.size() > std::size_t(kMaxRampTexels))
         m.fail("ramp", "a toon ramp has 1 to " + std::to_string(kMaxRampTexels) + " texels, this one " + std::to_string(model.ramp.size()));
     for (const glm::vec3& texel : model.ramp) m.color("ramp", texel);
