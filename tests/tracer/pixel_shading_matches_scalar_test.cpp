@@ -87,7 +87,7 @@ void expectLanesAreTheScalarPixel(int variant, const char* presetName, unsigned 
     c.toon = presetByName(presetName);
     c.toon.lighting = LightingMode::Point;
     c.toon.silhouetteThreshold = silhouetteCutoff(c.toon);
-    if (c.toon.model.enabled) c.lightColor = glm::vec3(0.9f, 0.7f, 0.5f);
+    if (c.toon.model) c.lightColor = glm::vec3(0.9f, 0.7f, 0.5f);
     const Objects objects = makeObjects(rng, c.view);
     const std::vector<LightView> fills = fillLights(c.view);
     const LaneKernels& kernels = *laneKernelVariants()[std::size_t(variant)];

@@ -2,6 +2,7 @@
 // softness width and the rim ring of a sphere lit along the view axis; the cel preset's highlight
 // against its mid band; byte-identical images for any thread count.
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <functional>
 
@@ -9,8 +10,10 @@
 
 #include "tests/support/test_support.hpp"
 #include "tracer/embree/renderer.hpp"
+#include <celray/image_file.hpp>
 #include <celray/procedural_meshes.hpp>
 #include <celray/scene_file.hpp>
+#include <celray/toon_ramp.hpp>
 #include <celray/trace.hpp>
 
 using namespace celray;
@@ -61,8 +64,7 @@ Scene sphereOnAxis() {
     scene.keyLight().setSeedPosition(glm::vec4(0, 0, 1, 0));
     scene.toon.lighting = LightingMode::Point;
     scene.toon.silhouetteLine = false;
-    ToonModel& m = scene.toon.model;
-    m.enabled = true;
+    ToonModel& m = scene.toon.model.emplace();
     m.bands = {colorBand(0.0f, kLow), colorBand(0.5f, kMid), colorBand(0.8f, kTop)};
     return scene;
 }
@@ -97,7 +99,7 @@ TEST(ToonModelImages, FlatBandsChangeAtThePredictedRadii) {
 
 TEST(ToonModelImages, SoftnessBlendsOverItsWidthInIntensity) {
     Scene scene = sphereOnAxis();
-    scene.toon.model.softness = 0.1f;
+    scene.toon.model->softness = 0.1f;
     const Framebuffer fb = renderScene(scene);
     // Past the top edge's own blend (0.75 to 0.85), the mid band is flat until 0.55.
     const int flatMid = int(pixelOfNormalCosine(0.7));
@@ -110,7 +112,7 @@ TEST(ToonModelImages, SoftnessBlendsOverItsWidthInIntensity) {
 
 TEST(ToonModelImages, RimRingStartsWhereNDotVMeetsItsThreshold) {
     Scene scene = sphereOnAxis();
-    ToonRim& rim = scene.toon.model.rim;
+    ToonRim& rim = scene.toon.model->rim;
     rim.enabled = true;
     rim.threshold = 0.3f;
     rim.color = glm::vec3(1.0f, 0.0f, 1.0f);
@@ -163,4 +165,45 @@ TEST(ToonModelImages, GeneralPresetsAreByteIdenticalForAnyThreadCount) {
             EXPECT_EQ(0, std::memcmp(image.data(), reference.data(), image.size() * sizeof(glm::vec4))) << preset << ", " << threads;
         }
     }
+}
+
+// A ramp is loaded data: read once (setToonRamp, or the scene loader) and held as texels, so a
+// render reads no file: the image is the same after the file is gone. A model naming a ramp file
+// whose texels were never read is refused naming the field, not read behind the host's back.
+TEST(ToonModelImages, ARampIsReadOnceAndRendersWithoutItsFile) {
+    TempDir dir;
+    Image8 ramp;
+    ramp.width = 4;
+    ramp.height = 1;
+    ramp.channels = 3;
+    ramp.pixels = {30, 20, 60, 120, 90, 140, 220, 200, 180, 255, 250, 235};
+    writeImage(ramp, dir.file("ramp.png"));
+    Scene scene = sphereOnAxis();
+    const Framebuffer bands = renderScene(scene);
+    setToonRamp(*scene.toon.model, dir.file("ramp.png"));
+    ASSERT_EQ(scene.toon.model->ramp.size(), 4u);
+    EXPECT_TRUE(scene.toon.model->bands.empty());
+    EXPECT_EQ(scene.toon.model->ramp[1], glm::vec3(120.0f, 90.0f, 140.0f) / 255.0f);
+    const Framebuffer before = renderScene(scene);
+    ASSERT_EQ(std::remove(dir.file("ramp.png").c_str()), 0);
+    const Framebuffer after = renderScene(scene);
+    EXPECT_TRUE(before.color == after.color);
+    EXPECT_FALSE(before.color == bands.color);  // the ramp, not the bands, shades it
+
+    // The scene loader reads it once too: a loaded scene renders after its ramp file is gone.
+    writeImage(ramp, dir.file("ramp.png"));
+    writeText(dir.file("s.json"), R"({"toon": {"lighting": "point", "ramp": "ramp.png"}, "objects": [{"mesh": ")" + sourceDir() +
+                                      R"(/scenes/meshes/sphere.ply"}]})");
+    SceneLoadOptions load;
+    load.width = 64;
+    load.height = 64;
+    Scene loaded = loadSceneFile(dir.file("s.json"), load).scene;
+    ASSERT_TRUE(loaded.toon.model.has_value());
+    EXPECT_EQ(loaded.toon.model->ramp, scene.toon.model->ramp);
+    ASSERT_EQ(std::remove(dir.file("ramp.png").c_str()), 0);
+    EXPECT_NO_THROW(renderScene(loaded));
+
+    scene.toon.model->ramp.clear();
+    EXPECT_NE(errorOf([&] { renderScene(scene); }).find("toon.ramp: the ramp's texels are not read"), std::string::npos)
+        << errorOf([&] { renderScene(scene); });
 }

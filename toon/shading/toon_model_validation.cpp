@@ -52,7 +52,8 @@ void checkBands(const ModelChecker& m, const ToonModel& model) {
 
 void checkRamp(const ModelChecker& m, const ToonModel& model) {
     if (!model.bands.empty()) m.fail("ramp", "give either \"bands\" or \"ramp\", not both");
-    // The texels are read from rampPath when the scene is loaded; a host may give them directly.
+    // The texels are read from rampPath when the scene is loaded (or by setToonRamp); a host may
+    // give them directly. Renders only read them (validateSettings refuses a ramp never read).
     if (model.ramp.size() > std::size_t(kMaxRampTexels))
         m.fail("ramp", "a toon ramp has 1 to " + std::to_string(kMaxRampTexels) + " texels, this one " + std::to_string(model.ramp.size()));
     for (const glm::vec3& texel : model.ramp) m.color("ramp", texel);
@@ -61,7 +62,6 @@ void checkRamp(const ModelChecker& m, const ToonModel& model) {
 }  // namespace
 
 void validateToonModel(const ToonModel& model, const std::string& source, const std::string& path) {
-    if (!model.enabled) return;
     const ModelChecker m{source, path};
     if (model.bands.empty() && !usesRamp(model))
         m.fail("bands", "the general toon model needs \"bands\" or \"ramp\" (or a preset that has them: cel, soft)");

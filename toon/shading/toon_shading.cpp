@@ -42,12 +42,12 @@ glm::vec3 lightDirectionView(const glm::vec4& lightView, const glm::vec3& positi
 }
 
 ToonBand bandOf(float intensity, const ToonPreset& preset) {
-    if (preset.model.enabled) {
+    if (preset.model) {
         // The general model's bands map onto the three categories: the lowest band, the highlight
         // when there is one, anything else mid.
-        const ToonHighlight& h = preset.model.highlight;
+        const ToonHighlight& h = preset.model->highlight;
         if (h.enabled && intensity > h.threshold) return ToonBand::Highlight;
-        return toonModelBand(preset.model, intensity) == 0 && !usesRamp(preset.model) ? ToonBand::Low : ToonBand::Mid;
+        return toonModelBand(*preset.model, intensity) == 0 && !usesRamp(*preset.model) ? ToonBand::Low : ToonBand::Mid;
     }
     if (intensity > preset.highlightThreshold) return ToonBand::Highlight;
     // Exactly at the highlight threshold the seed's two tests both fail and the pixel is low band.
@@ -68,7 +68,7 @@ ToonSample shadeToonModel(const HitRecord& hit, const Material& material, const 
                           const LightView& key) {
     ToonSample out;
     const shade::ShadeInput<float, bool> in = colourInput(litPointOf(hit, preset, key), hit, material, material.diffuseColor, out);
-    out.color = shade::toVec3(shade::modelColor(preset.model, in, lightColor, true));
+    out.color = shade::toVec3(shade::modelColor(*preset.model, in, lightColor, true));
     out.band = bandOf(out.intensity, preset);
     return out;
 }

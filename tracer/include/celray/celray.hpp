@@ -29,6 +29,7 @@
 #include <celray/scene_validation.hpp>
 #include <celray/toon_model.hpp>
 #include <celray/toon_preset.hpp>
+#include <celray/toon_ramp.hpp>
 
 // Outputs.
 #include <celray/aov_passes.hpp>
