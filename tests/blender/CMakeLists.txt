@@ -13,7 +13,8 @@ set(blender_tests
     FactoryCube:test_factory_cube.py
     CommandLine:test_command_line.py
     SceneMatchesJson:test_scene_matches_json.py
-    EvaluatedGeometry:test_evaluated_geometry.py)
+    EvaluatedGeometry:test_evaluated_geometry.py
+    ToonSettings:test_toon_settings.py)
 foreach(entry IN LISTS blender_tests)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)

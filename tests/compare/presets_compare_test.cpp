@@ -8,6 +8,7 @@
 #include <celray/compare.hpp>
 #include <celray/scene_file.hpp>
 #include <celray/scene_validation.hpp>
+#include <celray/trace.hpp>
 
 using namespace celray;
 using namespace celray::testing;
@@ -49,5 +50,33 @@ TEST(PresetsCompare, EveryPresetOnEveryBundledSceneMatchesItsRasterVersion) {
             EXPECT_EQ(m.unexplained(), 0u) << what;
             EXPECT_TRUE(result.passed()) << what;
         }
+    }
+}
+
+// A rim whose falloff is raised to a power (toon.rim.power) draws the same in toon.frag as in the
+// shading source: the raster version agrees with the tracer as the presets do.
+TEST(PresetsCompare, ARimWithAPowerMatchesItsRasterVersion) {
+    for (const std::string& path : bundledScenes()) {
+        SceneLoadOptions load;
+        load.width = 640;
+        load.height = 360;
+        Scene scene = loadSceneFile(path, load).scene;
+        scene.toon = presetByName("cel");
+        scene.toon.model.rim.threshold = 0.5f;
+        scene.toon.model.rim.width = 0.5f;
+        scene.toon.model.rim.power = 3.0f;
+        scene.shadows = false;
+        scene.lines.enabled = false;
+        for (SceneObject& object : scene.objects) object.lines.reset();
+        validateScene(scene);
+        const CompareResult result = compare(scene);
+        const CompareMetrics& m = result.analysis.metrics;
+        EXPECT_GE(m.fraction(m.withinOneLevel + m.count(PixelClass::Texture)), 0.999) << path;
+        EXPECT_EQ(m.unexplained(), 0u) << path;
+        EXPECT_TRUE(result.passed()) << path;
+        // And the power shows: the same scene with the linear rim traces otherwise.
+        Scene linear = scene;
+        linear.toon.model.rim.power = 1.0f;
+        EXPECT_NE(render(scene).color, render(linear).color) << path;
     }
 }

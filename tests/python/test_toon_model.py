@@ -187,5 +187,39 @@ class ToonModelErrors(TwinScenes):
             celray.Toon(preset="cel", rim=celray.Material())
 
 
+class RimPower(unittest.TestCase):
+    """The rim's power, declared once in the library, is a keyword, a property and a schema entry."""
+
+    def test_power_is_a_rim_keyword_read_back_and_checked(self):
+        toon = celray.Toon(preset="cel", rim=celray.Rim(power=2))
+        self.assertEqual(toon.rim.power, 2.0)
+        self.assertEqual(celray.Toon(preset="cel").rim.power, 1.0)
+        toon.rim = {"power": 0.5}
+        self.assertEqual(toon.rim.power, 0.5)
+        with self.assertRaises(celray.SettingError) as caught:
+            celray.Toon(preset="cel", rim=celray.Rim(power=0))
+        self.assertEqual(str(caught.exception), "Toon: rim.power: must be in (0, 16]")
+        with self.assertRaises(TypeError):
+            celray.Rim(powr=2)
+
+    def test_schema_lists_every_key_with_its_default_and_range(self):
+        schema = {entry["key"]: entry for entry in celray.schema()}
+        power = schema["toon.rim.power"]
+        self.assertEqual(power["type"], "float")
+        self.assertEqual(power["default"], 1.0)
+        self.assertEqual((power["min"], power["max"], power["min_open"], power["max_open"]), (0.0, 16.0, True, False))
+        self.assertEqual(power["uniform"], "model.rim.power")
+        self.assertEqual(schema["toon.preset"]["choices"], celray.presets())
+        self.assertEqual(schema["toon.lighting"]["choices"], ["seed", "point"])
+        self.assertEqual(schema["lines.width"]["default"], 2.0)
+        self.assertEqual(schema["image.samples"]["default"], 1)
+        # Every key of the rim and the highlight is a keyword of its class (snake_case).
+        for block, cls in (("toon.rim.", celray.Rim), ("toon.highlight.", celray.Highlight)):
+            for key in schema:
+                if key.startswith(block):
+                    name = "".join("_" + c.lower() if c.isupper() else c for c in key[len(block):])
+                    self.assertTrue(hasattr(cls, name), f"{cls.__name__}.{name}")
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -67,7 +67,7 @@ TEST(SceneLines, BadValuesAreErrorsNamingTheKey) {
               std::string::npos);
     EXPECT_NE(errorOf(R"({"lines": {"kinds": ["crease", "crease"]})" + object).find("listed twice"), std::string::npos);
     EXPECT_NE(errorOf(R"({"lines": {"kinds": "outline"})" + object).find("lines.kinds: expected an array"), std::string::npos);
-    EXPECT_NE(errorOf(R"({"lines": {"quality": 5})" + object).find("lines.quality: must be 1, 2, 3 or 4"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"lines": {"quality": 5})" + object).find("lines.quality: must be between 1 and 4"), std::string::npos);
     EXPECT_NE(errorOf(R"({"lines": {"creaseAngle": 200})" + object).find("lines.creaseAngle"), std::string::npos);
     EXPECT_NE(errorOf(R"({"lines": {"depthThreshold": -1})" + object).find("lines.depthThreshold"), std::string::npos);
     EXPECT_NE(errorOf(R"({"lines": {"color": [2, 0, 0]})" + object).find("lines.color"), std::string::npos);
@@ -84,6 +84,6 @@ TEST(SceneLines, ValidationHoldsScenesBuiltInCodeToTheSameLimits) {
         validateLineStyle(scene.lines, "code", "lines");
         FAIL() << "quality 0 accepted";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("lines: quality must be 1, 2, 3 or 4"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("code: lines.quality: must be between 1 and 4"), std::string::npos);
     }
 }

@@ -129,6 +129,29 @@ TEST(ToonModel, RimShowsBelowItsFacingThresholdOnTheLitSideOnly) {
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(half[c], 0.5f * (kMid[c] + m.rim.color[c]), 1e-6f);
 }
 
+TEST(ToonModel, RimPowerRaisesTheFalloffWeightAndOneKeepsTheLinearRim) {
+    ToonModel m = threeBands();
+    m.rim.enabled = true;
+    m.rim.threshold = 0.3f;
+    m.rim.width = 0.2f;
+    m.rim.color = glm::vec3(1.0f, 0.0f, 1.0f);
+    // N.V = 0.25: t = (0.25 - 0.2) / 0.2 = 0.25 across the blend, so the rim's weight is 0.75,
+    // and 0.75^2 = 0.5625 with power 2.
+    const ToonModelInput in = at(0.6f, 0.25f);
+    const glm::vec3 linear = toonModelColor(m, in);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(linear[c], 0.25f * kMid[c] + 0.75f * m.rim.color[c], 1e-6f);
+    m.rim.power = 2.0f;
+    const glm::vec3 squared = toonModelColor(m, in);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(squared[c], 0.4375f * kMid[c] + 0.5625f * m.rim.color[c], 1e-6f);
+    // Power 1 is the rim as it was: the same bits as a model that never heard of a power.
+    m.rim.power = 1.0f;
+    EXPECT_EQ(toonModelColor(m, in), linear);
+    // Inside the threshold's hard part (weight 1) and outside (0), any power leaves the colour.
+    m.rim.power = 3.0f;
+    EXPECT_EQ(toonModelColor(m, at(0.6f, 0.1f)), m.rim.color);
+    EXPECT_EQ(toonModelColor(m, at(0.6f, 0.5f)), kMid);
+}
+
 TEST(ToonModel, RampIsReadLinearlyByIntensity) {
     ToonModel m;
     m.enabled = true;
@@ -193,6 +216,8 @@ TEST(ToonModel, BadKeysAreOneLineErrorsNamingTheKey) {
     expectError(R"({"preset": "soft", "softness": 0.5})", "toon.softness: is wider than the gap");
     expectError(R"({"preset": "cel", "highlight": {"size": 2}})", "toon.highlight.size: unknown key");
     expectError(R"({"preset": "cel", "rim": {"threshold": 2}})", "toon.rim.threshold: must be between 0 and 1");
+    expectError(R"({"preset": "cel", "rim": {"power": 0}})", "toon.rim.power: must be in (0, 16]");
+    expectError(R"({"preset": "cel", "rim": {"power": "2"}})", "toon.rim.power: expected a number, got a string");
     expectError(R"({"preset": "cel", "shadowColor": [0, 0, 0], "shadowTint": [1, 1, 1]})", "toon.shadowTint: give either");
 }
 

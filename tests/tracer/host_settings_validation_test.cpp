@@ -79,7 +79,7 @@ TEST(HostSettingsValidation, TheGeneralModelWithoutBandsOrRampIsRefused) {
 TEST(HostSettingsValidation, ANegativeLineWidthIsRefused) {
     Scene scene = smallSphere();
     scene.lines.width = -2.0f;
-    expectEveryEntryPointRefuses(scene, "host scene: lines: width must be between 0.25 and 64 pixels");
+    expectEveryEntryPointRefuses(scene, "host scene: lines.width: must be between 0.25 and 64 pixels");
 }
 
 TEST(HostSettingsValidation, ANaNLightPositionIsRefused) {

@@ -42,7 +42,7 @@ Material randomMaterial(std::mt19937& rng) {
 // leave out: a ramp with a shadow colour, a highlight from the band colour that may not darken,
 // hard and soft rims on both sides, several soft bands with a colour band.
 ToonPreset testPreset(const std::string& name) {
-    ToonPreset p = presetByName(name == "ramp" || name == "multiplier" || name == "hard" ? "point" : name);
+    ToonPreset p = presetByName(name == "ramp" || name == "multiplier" || name == "hard" ? "point" : name == "powered" ? "cel" : name);
     ToonModel& m = p.model;
     if (name == "ramp") {
         m.enabled = true;
@@ -79,6 +79,10 @@ ToonPreset testPreset(const std::string& name) {
         m.highlight.allowDarker = true;
         m.rim.enabled = true;
         m.rim.threshold = 0.5f;  // a hard rim
+    } else if (name == "powered") {
+        m.rim.threshold = 0.45f;  // a wide soft rim whose weight is raised to a power
+        m.rim.width = 0.4f;
+        m.rim.power = 2.5f;
     }
     return p;
 }
@@ -236,7 +240,7 @@ TEST(PacketShading, EveryVariantIsTheScalarShaderBitForBit) {
 // The general model's presets, and models reaching its other branches: every lane is the scalar model.
 TEST(PacketShading, GeneralPresetsAreTheScalarModelBitForBit) {
     for (int v = 0; v < int(shadingVariants().size()); ++v)
-        for (const char* preset : {"cel", "soft", "ramp", "multiplier", "hard"}) {
+        for (const char* preset : {"cel", "soft", "ramp", "multiplier", "hard", "powered"}) {
             expectPacketMatchesScalar(v, LightingMode::Point, 1.0f, false, 6, false, preset);
             expectPacketMatchesScalar(v, LightingMode::Seed, 1.0f, true, 7, false, preset);
         }

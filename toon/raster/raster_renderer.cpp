@@ -21,7 +21,7 @@
 #include "toon/image/toon_ramp.hpp"
 #include <celray/error.hpp>
 #include "toon/base/timing.hpp"
-#include "toon/shading/toon_fields.hpp"
+#include "toon/shading/material_fields.hpp"
 
 namespace celray::raster {
 
@@ -160,8 +160,9 @@ struct RasterRenderer::Impl {
         u.set("lightColor", scene.light.color);
         u.set("ambientStrength", scene.light.ambientStrength);
         const ToonPreset& toon = scene.toon;
-        // Each table field's uniform has the field's name (toon/shading/toon_fields.hpp).
-        forEachField(kToonFields, toon, [&](const char* name, const auto& value) { u.set(name, value); });
+        // The seed's numbers are uniforms under their keys (the table in celray/toon_preset.hpp).
+        for (const Field<ToonPreset>& f : kToonPresetFields)
+            if (f.number) u.set(f.key, toon.*f.number);
         u.set("pointLighting", toon.lighting == LightingMode::Point ? 1 : 0);
         u.set("silhouetteThreshold", silhouetteCutoff(toon));  // -1 when the N.V line is off
         forEachFillLightUniform(scene, [&](const std::string& name, const auto& value) { u.set(name.c_str(), value); });
@@ -170,7 +171,7 @@ struct RasterRenderer::Impl {
     }
 
     static void setMaterial(const UniformWriter& u, const Material& material) {
-        forEachField(kMaterialFields, material, [&](const char* name, const auto& value) { u.set(name, value); });
+        forEachMember(kMaterialFields, material, [&](const Field<Material>& f, const auto& value) { u.set(f.key, value); });
     }
 
     // textured: the colour pass, whose textured draws switch to the textured program (the probe

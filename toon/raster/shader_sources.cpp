@@ -11,11 +11,11 @@
 #include <string_view>
 
 #include "toon/raster/embedded_shaders.hpp"
+#include "toon/raster/toon_model_uniforms.hpp"
 #include <celray/image_file.hpp>
 #include <celray/error.hpp>
 #include "toon/base/atomic_file.hpp"
 #include "toon/base/input_file.hpp"
-#include "toon/shading/toon_fields.hpp"
 
 namespace celray::raster {
 
@@ -63,6 +63,8 @@ ShaderSource toonShader(std::initializer_list<const char*> variant) {
     for (const char* define : variant) {
         head += std::string("#define ") + define + " 1\n";
         defines += (defines.empty() ? "" : ", ") + std::string(define);
+        // The model's uniform struct, generated from its field tables (toon_model_uniforms.cpp).
+        if (std::string_view(define) == "GENERAL_MODEL") head += toonModelUniformDeclaration();
     }
     const std::string name = "built-in toon.frag" + (defines.empty() ? std::string() : " (" + defines + ")");
     std::string text = withSnippets(embedded::toon_frag, "built-in toon.frag");
@@ -76,7 +78,7 @@ bool isSeedShading(const ToonPreset& preset) {
     // phong.frag's literals are the default ToonPreset's numbers (the "seed" preset), as GLSL reads
     // them (float constants); every table field must match for the seed's own shader to stand in.
     static const ToonPreset seed{};
-    return !preset.model.enabled && preset.lighting == LightingMode::Seed && preset.silhouetteLine && fieldsEqual(kToonFields, preset, seed);
+    return !preset.model.enabled && preset.lighting == LightingMode::Seed && preset.silhouetteLine && fieldsEqual(kToonPresetFields, preset, seed);
 }
 
 ShaderPair builtinShaders(const ToonPreset& preset, bool beyondSeedLight) {

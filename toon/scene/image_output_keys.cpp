@@ -2,27 +2,24 @@
 
 #include <string>
 
+#include "toon/scene/field_reader.hpp"
+
 namespace celray {
 
-// "alpha", "colorSpace" and "filter" of the image block (celray/image_output.hpp).
+// The generic keys of the image block (the table in celray/scene.hpp) and its "filter" block
+// (celray/image_output.hpp); the size and samples keys appear only in a scene file's block.
 void readImageOutput(const ObjectReader& r, ImageSettings& image) {
-    r.boolean("alpha", image.alpha);
-    if (r.has("colorSpace")) {
-        std::string name;
-        r.string("colorSpace", name);
-        if (!parseColorSpace(name, image.colorSpace)) r.fail(r.join("colorSpace"), "expected \"raw\" or \"srgb\", got \"" + name + "\"");
-    }
+    readFields(r, kImageFields, image);
     if (!r.has("filter")) return;
     const ObjectReader f(r.at("filter"), r.join("filter"), r.source());
-    std::string type = "box";
-    f.string("type", type);
-    if (!parseFilterType(type, image.filter.type))
-        f.fail(f.join("type"), "expected \"box\", \"gaussian\" or \"blackman-harris\", got \"" + type + "\"");
-    image.filter.width = defaultFilterWidth(image.filter.type);
-    f.number("width", image.filter.width);
-    const std::string bad = checkFilterWidth(image.filter.width);
+    PixelFilter filter;  // a block given starts from box, whatever was set before
+    readField(f, kFilterFields[0], filter);
+    filter.width = defaultFilterWidth(filter.type);
+    readField(f, kFilterFields[1], filter);
+    const std::string bad = checkFilterWidth(filter.width);
     if (!bad.empty()) f.fail(f.join("width"), bad);
-    f.rejectUnknownKeys({"type", "width"});
+    f.rejectUnknownKeys(fieldKeys(kFilterFields));
+    image.filter = filter;
 }
 
 }  // namespace celray

@@ -35,7 +35,7 @@
 #include "toon/scene/scene_toon.hpp"
 #include "toon/base/timing.hpp"
 #include "toon/base/paths.hpp"
-#include "toon/shading/toon_fields.hpp"
+#include "toon/shading/material_fields.hpp"
 
 namespace celray {
 
@@ -44,13 +44,9 @@ namespace {
 using nlohmann::json;
 
 void readImage(const ObjectReader& r, ImageSettings& image) {
-    r.integer("width", image.width);
-    r.integer("height", image.height);
-    r.vec3("background", image.background);
-    r.integer("samples", image.samples);
     readImageOutput(r, image);
     if (r.has("aovs")) readAovNames(r, image.aovs);
-    r.rejectUnknownKeys({"width", "height", "background", "samples", "alpha", "colorSpace", "filter", "aovs"});
+    r.rejectUnknownKeys(fieldKeys(kImageFields));
 }
 
 void readCamera(const ObjectReader& r, Camera& camera) {
@@ -105,7 +101,7 @@ void readMaterial(const ObjectReader& r, Material& m) {
     readFields(r, kMaterialFields, m);
     if (r.has("texture")) readTexture(r, m.diffuseTexture);
     else if (r.has("textureWrap")) r.fail(r.join("textureWrap"), "needs \"texture\" (the image it wraps)");
-    std::vector<std::string> known = fieldNames(kMaterialFields);
+    std::vector<std::string> known = fieldKeys(kMaterialFields);
     known.insert(known.end(), {"texture", "textureWrap"});
     r.rejectUnknownKeys(known);
 }

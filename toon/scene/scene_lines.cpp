@@ -2,6 +2,9 @@
 
 #include <set>
 
+#include <celray/scene_validation.hpp>
+#include "toon/scene/field_reader.hpp"
+
 namespace celray {
 
 namespace {
@@ -23,10 +26,6 @@ void readKinds(const ObjectReader& r, LineStyle& style) {
     style.kinds = kinds;
 }
 
-void checkRange(const ObjectReader& r, const char* key, float value, float low, float high, const char* what) {
-    if (!(value >= low && value <= high)) r.fail(r.join(key), what);
-}
-
 }  // namespace
 
 void readLineStyle(const json& value, const std::string& path, const std::string& source, LineStyle& style,
@@ -38,25 +37,13 @@ void readLineStyle(const json& value, const std::string& path, const std::string
     if (!value.is_object()) throw fileError(source, path + ": expected true, false or an object of line settings, got " + ObjectReader::typeName(value));
     const ObjectReader r(value, path, source);
     style.enabled = true;
-    r.boolean("enabled", style.enabled);
-    r.number("width", style.width);
-    checkRange(r, "width", style.width, 0.25f, 64.0f, "must be between 0.25 and 64 pixels");
-    if (r.has("color")) {
-        r.vec3("color", style.color);
-        for (int i = 0; i < 3; ++i) checkRange(r, "color", style.color[i], 0.0f, 1.0f, "components must be in [0, 1]");
-    }
+    // Shape and type here; the ranges are validateLineStyle's, the same for a scene built in code.
+    for (const Field<LineStyle>& f : kLineFields)
+        if (f.role == FieldRole::Key && (allowPriority || std::string(f.key) != "priority")) readField(r, f, style);
     readKinds(r, style);
-    r.number("creaseAngle", style.creaseAngle);
-    checkRange(r, "creaseAngle", style.creaseAngle, 0.0f, 180.0f, "must be between 0 and 180 degrees");
-    r.number("depthThreshold", style.depthThreshold);
-    checkRange(r, "depthThreshold", style.depthThreshold, 1e-6f, 1e6f, "must be between 1e-6 and 1e6 (a depth jump relative to the distance from the eye)");
-    r.integer("quality", style.quality);
-    if (style.quality < 1 || style.quality > 4) r.fail(r.join("quality"), "must be 1, 2, 3 or 4");
-    std::vector<std::string> known = {"enabled", "width", "color", "kinds", "creaseAngle", "depthThreshold", "quality"};
-    if (allowPriority) {
-        r.integer("priority", style.priority);
-        known.push_back("priority");
-    }
+    std::vector<std::string> known = fieldKeys(kLineFields);
+    if (!allowPriority) known.pop_back();  // priority, the table's last
+    validateLineStyle(style, source, path);
     r.rejectUnknownKeys(known);
 }
 

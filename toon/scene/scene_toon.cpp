@@ -19,18 +19,10 @@ void readToon(const ObjectReader& r, ToonPreset& toon, ToonStart start) {
             r.fail(r.join("preset"), e.what());
         }
     }
-    if (r.has("lighting")) {
-        std::string mode;
-        r.string("lighting", mode);
-        if (!parseLightingMode(mode, toon.lighting)) r.fail(r.join("lighting"), "expected \"seed\" or \"point\", got \"" + mode + "\"");
-    }
-    readFields(r, kToonFields, toon);
-    r.boolean("silhouetteLine", toon.silhouetteLine);
+    readFields(r, kToonPresetFields, toon);
     readToonModel(r, toon);
-    std::vector<std::string> known = {"preset", "lighting"};
-    for (const std::string& key : fieldNames(kToonFields)) known.push_back(key);
-    known.push_back("silhouetteLine");
-    known.insert(known.end(), toonModelKeys().begin(), toonModelKeys().end());
+    std::vector<std::string> known = fieldKeys(kToonPresetFields);
+    for (const std::string& key : fieldKeys(kToonModelFields)) known.push_back(key);
     r.rejectUnknownKeys(known);
 }
 

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "toon/scene/field_reader.hpp"
+
 namespace celray {
 
 namespace {
@@ -11,15 +13,13 @@ namespace {
 ToonModelBand readBand(const ObjectReader& r) {
     ToonModelBand band;
     if (!r.has("above")) r.fail(r.join("above"), "missing: each band says above which intensity it starts");
-    r.number("above", band.above);
     if (r.has("color") == r.has("level")) r.fail(r.join("color"), "give exactly one of \"color\" and \"level\"");
+    readFields(r, kBandFields, band);
     if (r.has("color")) {
         band.hasColor = true;
         r.vec3("color", band.color);
-    } else {
-        r.number("level", band.level);
     }
-    r.rejectUnknownKeys({"above", "color", "level"});
+    r.rejectUnknownKeys(fieldKeys(kBandFields));
     return band;
 }
 
@@ -37,35 +37,25 @@ void readBands(const ObjectReader& r, ToonModel& model) {
 void readHighlight(const ObjectReader& r, ToonHighlight& h) {
     if (r.has("color") && r.has("multiplier")) r.fail(r.join("multiplier"), "give either \"color\" or \"multiplier\", not both");
     h.enabled = true;
-    r.boolean("enabled", h.enabled);
-    r.number("threshold", h.threshold);
-    r.number("softness", h.softness);
+    readFields(r, kHighlightFields, h);
     if (r.has("color")) {
         h.hasColor = true;
         r.vec3("color", h.color);
     }
-    if (r.has("multiplier")) {
-        h.hasColor = false;
-        r.number("multiplier", h.multiplier);
-    }
-    r.boolean("allowDarker", h.allowDarker);
-    r.rejectUnknownKeys({"enabled", "threshold", "softness", "color", "multiplier", "allowDarker"});
+    if (r.has("multiplier")) h.hasColor = false;
+    r.rejectUnknownKeys(fieldKeys(kHighlightFields));
 }
 
 void readRim(const ObjectReader& r, ToonRim& rim) {
     rim.enabled = true;
-    r.boolean("enabled", rim.enabled);
-    r.number("threshold", rim.threshold);
-    r.number("width", rim.width);
-    if (r.has("color")) r.vec3("color", rim.color);
-    r.boolean("litSideOnly", rim.litSideOnly);
-    r.rejectUnknownKeys({"enabled", "threshold", "width", "color", "litSideOnly"});
+    readFields(r, kRimFields, rim);
+    r.rejectUnknownKeys(fieldKeys(kRimFields));
 }
 
 }  // namespace
 
 const std::vector<std::string>& toonModelKeys() {
-    static const std::vector<std::string> keys = {"bands", "ramp", "softness", "shadowColor", "shadowTint", "highlight", "rim"};
+    static const std::vector<std::string> keys = fieldKeys(kToonModelFields);
     return keys;
 }
 
@@ -86,7 +76,7 @@ void readToonModel(const ObjectReader& r, ToonPreset& toon) {
         model.ramp.clear();
         model.bands.clear();
     }
-    r.number("softness", model.softness);
+    readFields(r, kToonModelFields, model);
     if (r.has("shadowColor") && r.has("shadowTint")) r.fail(r.join("shadowTint"), "give either \"shadowColor\" or \"shadowTint\", not both");
     if (r.has("shadowColor")) {
         model.shadowMode = ShadowColorMode::Color;

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include <celray/error.hpp>
+#include "toon/shading/field_check.hpp"
 
 namespace celray {
 
@@ -168,6 +169,8 @@ std::size_t framebufferBytes(int width, int height) {
     return std::size_t(width) * std::size_t(height) * kBytesPerPixel;
 }
 
+static_assert(kMaxImageSide == 32768 && kMaxSamples == 16, "kImageFields (celray/scene.hpp) declares these ranges");
+
 void validateImageSettings(const ImageSettings& image, const std::string& source) {
     auto fail = [&](const std::string& what) { throw fileError(source, "image: " + what); };
     if (image.width <= 0 || image.height <= 0)
@@ -199,14 +202,11 @@ void validateImageSettings(const ImageSettings& image, const std::string& source
 
 // The same limits the scene reader applies (scene_lines.cpp), for scenes built in code.
 void validateLineStyle(const LineStyle& style, const std::string& source, const std::string& where) {
-    auto fail = [&](const std::string& what) { throw fileError(source, where + ": " + what); };
-    if (!(style.width >= 0.25f && style.width <= 64.0f)) fail("width must be between 0.25 and 64 pixels");
-    for (int c = 0; c < 3; ++c)
-        if (!(style.color[c] >= 0.0f && style.color[c] <= 1.0f)) fail("color components must be in [0, 1]");
-    if (style.kinds & ~kLineAllKinds) fail("kinds holds an unknown kind bit");
-    if (!(style.creaseAngle >= 0.0f && style.creaseAngle <= 180.0f)) fail("creaseAngle must be between 0 and 180 degrees");
-    if (!(style.depthThreshold >= 1e-6f && style.depthThreshold <= 1e6f)) fail("depthThreshold must be between 1e-6 and 1e6");
-    if (style.quality < 1 || style.quality > 4) fail("quality must be 1, 2, 3 or 4");
+    // The ranges are the table's (celray/lines.hpp), in its order.
+    for (const Field<LineStyle>& f : kLineFields) {
+        checkField(f, style, source, where);
+        if (std::string(f.key) == "kinds" && (style.kinds & ~kLineAllKinds)) throw fileError(source, where + ".kinds: holds an unknown kind bit");
+    }
 }
 
 // The scene file's reader checks each entry; a scene built in code gets the same limits here.

@@ -21,6 +21,7 @@ inline float splat(float x) { return x; }
 inline float select(bool mask, float a, float b) { return mask ? a : b; }
 inline float sqrtLanes(float x) { return std::sqrt(x); }
 inline float floorLanes(float x) { return std::floor(x); }
+inline float powLanes(float x, float y) { return std::pow(x, y); }
 inline float gatherAt(const float* base, float index, bool mask) { return mask ? base[int(index)] : 0.0f; }
 inline bool maskNot(bool mask) { return !mask; }
 

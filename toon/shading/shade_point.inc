@@ -14,6 +14,7 @@
 //   F select(M, F, F)               mask ? a : b lane by lane
 //   F sqrtLanes(F)                  correctly rounded square root
 //   F floorLanes(F)                 std::floor
+//   F powLanes(F, float)            std::pow, lane by lane
 //   F gatherAt(const float*, F, M)  base[index] where the mask is set (index holds small integers)
 //   M maskNot(M)
 // and F's + - * / and comparisons with F and with float (comparisons give M; M's & and |).
@@ -254,7 +255,9 @@ CELRAY_SHADE Rgb<F> modelColor(const ToonModel& model, const ShadeInput<F, M>& i
     const ToonRim& r = model.rim;
     if (r.enabled) {
         // The rim's weight rises as N.V falls below the threshold.
-        const F s = 1.0f - edgeWeight(in.facing, r.threshold, r.width);
+        F s = 1.0f - edgeWeight(in.facing, r.threshold, r.width);
+        // The falloff's exponent; 1 skips it, so the linear rim stays bit for bit what it was.
+        if (r.power != 1.0f) s = powLanes(s, r.power);
         const Rgb<F> rim = rgbOf<F>(r.color);
         const Rgb<F> rimmed = selectRgb(s >= 1.0f, rim, blendRgb(color, rim, s));
         M on = s > 0.0f;

@@ -38,7 +38,8 @@ std::vector<float> toonModelIntensityEdges(const ToonModel& model) {
     };
     for (std::size_t i = 1; i < model.bands.size(); ++i) addEdge(model.bands[i].above, model.softness);
     if (model.highlight.enabled) addEdge(model.highlight.threshold, model.highlight.softness);
-    if (usesRamp(model) || (model.rim.enabled && model.rim.litSideOnly)) edges.push_back(0.0f);
+    // A ramp's lowest band, and a rim kept to the lit side, start where the intensity leaves 0.
+    if (usesRamp(model) || model.rim.enabled) edges.push_back(0.0f);
     return edges;
 }
 

@@ -1,4 +1,5 @@
 // The general toon model's rules, held by the data rather than by the scene file's reader: the
+// ranges are the field tables' (toon_model.hpp), the rules between fields are written here. The
 // reader checks each key's shape and type and then calls this, and every entry point that takes a
 // Scene built in code (render, TraceScene, renderRaster, compare, the passes) calls it through
 // validateSettings, so a host program meets the same limits and the same messages as a file.
@@ -8,6 +9,7 @@
 #include <string>
 
 #include <celray/error.hpp>
+#include "toon/shading/field_check.hpp"
 
 namespace celray {
 
@@ -20,12 +22,6 @@ struct ModelChecker {
     std::string join(const std::string& key) const { return path.empty() ? key : path + "." + key; }
     [[noreturn]] void fail(const std::string& key, const std::string& what) const { throw fileError(source, join(key) + ": " + what); }
 
-    void unitRange(const std::string& key, float value) const {
-        if (!(value >= 0.0f && value <= 1.0f)) fail(key, "must be between 0 and 1");
-    }
-    void notNegative(const std::string& key, float value) const {
-        if (!(value >= 0.0f && std::isfinite(value))) fail(key, "must be 0 or more");
-    }
     void color(const std::string& key, const glm::vec3& c) const {
         for (int i = 0; i < 3; ++i)
             if (!(c[i] >= 0.0f && std::isfinite(c[i]))) fail(key, "components must be 0 or more");
@@ -39,11 +35,7 @@ void checkBands(const ModelChecker& m, const ToonModel& model) {
     for (std::size_t k = 0; k < model.bands.size(); ++k) {
         const ToonModelBand& band = model.bands[k];
         const ModelChecker b{m.source, m.join("bands") + "[" + std::to_string(k) + "]"};
-        b.unitRange("above", band.above);
-        if (band.hasColor)
-            b.color("color", band.color);
-        else
-            b.notNegative("level", band.level);
+        checkFields(kBandFields, band, b.source, b.path);
         if (k == 0 && band.above != 0.0f) b.fail("above", "the first band starts at 0");
         if (k > 0 && !(band.above > model.bands[k - 1].above))
             b.fail("above", "must be above the previous band's (bands go from dark to bright)");
@@ -69,30 +61,17 @@ void validateToonModel(const ToonModel& model, const std::string& source, const 
         checkRamp(m, model);
     else
         checkBands(m, model);
-    m.unitRange("softness", model.softness);
+    for (const Field<ToonModel>& f : kToonModelFields)
+        if (f.number) checkField(f, model, source, path);
     // Neighbouring blends must not overlap: each edge's blend ends before the next one starts.
     for (std::size_t i = 2; i < model.bands.size(); ++i)
         if (!(model.bands[i].above - model.bands[i - 1].above >= model.softness))
             m.fail("softness", "is wider than the gap between bands " + std::to_string(i - 1) + " and " + std::to_string(i));
+    // shadowColor and shadowTint share one member; the message names the key that set it.
     if (model.shadowMode != ShadowColorMode::None)
-        m.color(model.shadowMode == ShadowColorMode::Color ? "shadowColor" : "shadowTint", model.shadowColor);
-    const ToonHighlight& h = model.highlight;
-    if (h.enabled) {
-        const ModelChecker r{source, m.join("highlight")};
-        r.unitRange("threshold", h.threshold);
-        r.unitRange("softness", h.softness);
-        if (h.hasColor)
-            r.color("color", h.color);
-        else
-            r.notNegative("multiplier", h.multiplier);
-    }
-    const ToonRim& rim = model.rim;
-    if (rim.enabled) {
-        const ModelChecker r{source, m.join("rim")};
-        r.unitRange("threshold", rim.threshold);
-        r.unitRange("width", rim.width);
-        r.color("color", rim.color);
-    }
+        checkField(kToonModelFields[3], model, source, path, model.shadowMode == ShadowColorMode::Color ? "shadowColor" : "shadowTint");
+    if (model.highlight.enabled) checkFields(kHighlightFields, model.highlight, source, m.join("highlight"));
+    if (model.rim.enabled) checkFields(kRimFields, model.rim, source, m.join("rim"));
 }
 
 }  // namespace celray

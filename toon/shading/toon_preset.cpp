@@ -13,8 +13,8 @@ ToonModelBand levelBand(float above, float level) {
     return band;
 }
 
-// Flat two-tone bands with cool tinted shadows, a hard white highlight and a lit-side rim; the
-// feature lines draw the outline instead of the seed's N.V line.
+// Flat two-tone bands with cool tinted shadows, a hard white highlight and a rim (on the lit side
+// only, the rim's default); the feature lines draw the outline instead of the seed's N.V line.
 ToonPreset celPreset() {
     ToonPreset cel;
     cel.name = "cel";
@@ -35,7 +35,6 @@ ToonPreset celPreset() {
     m.rim.threshold = 0.25f;
     m.rim.width = 0.04f;
     m.rim.color = glm::vec3(1.0f, 0.95f, 0.85f);
-    m.rim.litSideOnly = true;
     return cel;
 }
 

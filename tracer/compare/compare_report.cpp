@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 
 #include "toon/image/png_bytes.hpp"
-#include "toon/shading/toon_fields.hpp"
 #include "tracer/compare/base64.hpp"
 #include "tracer/compare/line_width_plot.hpp"
 #include "tracer/compare/percent.hpp"
@@ -25,15 +24,11 @@ using nlohmann::json;
 constexpr std::size_t kListedPixels = 1000;
 constexpr std::size_t kCroppedPixels = 24;
 
-// preset and lighting, then the numeric fields under their table names (toon/shading/toon_fields.hpp).
+// preset and lighting, then the seed's numbers under their keys (the table in celray/toon_preset.hpp).
 json toonJson(const ToonPreset& toon) {
     json out = {{"preset", toon.name}, {"lighting", lightingModeName(toon.lighting)}};
-    forEachField(kToonFields, toon, [&](const char* name, const auto& value) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(value)>, float>)
-            out[name] = value;
-        else
-            out[name] = {value.x, value.y, value.z};
-    });
+    for (const Field<ToonPreset>& f : kToonPresetFields)
+        if (f.number) out[f.key] = toon.*f.number;
     return out;
 }
 

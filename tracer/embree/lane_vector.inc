@@ -95,6 +95,12 @@ CELRAY_LANE Float floorLanes(Float x) {
     for (int i = 0; i < kShadeLanes; ++i) r[i] = std::floor(x[i]);
     return r;
 }
+// std::pow lane by lane: the scalar reference's own function, so the lanes agree with it bit for bit.
+CELRAY_LANE Float powLanes(Float x, float y) {
+    Float r;
+    for (int i = 0; i < kShadeLanes; ++i) r[i] = std::pow(x[i], y);
+    return r;
+}
 // base[index] where the mask is set, 0 elsewhere; index holds small non-negative integers.
 CELRAY_LANE Float gatherAt(const float* base, Float index, Int mask) {
     return gatherLanes(base, __builtin_convertvector(index, Int), mask);

@@ -277,6 +277,7 @@ void bindSettings(py::module_& m) {
     bindLineStyle(m);
     bindMaterial(m);
     bindToon(m);
+    bindSchema(m);
 }
 
 }  // namespace celray::python

@@ -18,5 +18,6 @@ ToonPreset presetNamed(const std::string& name, const std::string& what);
 
 void bindLight(py::module_& m);  // Light (light_binding.cpp)
 void bindToon(py::module_& m);   // Toon, Band, Highlight, Rim, presets (toon_binding.cpp)
+void bindSchema(py::module_& m); // schema() (schema_binding.cpp)
 
 }  // namespace celray::python

@@ -2,7 +2,13 @@
 // celray.Highlight and celray.Rim. Toon wraps the C++ ToonPreset itself; everything given to it is
 // written as the block's JSON and read by the library's toon reader (readToonBlock), so a setting
 // means what the same key means in a file (a preset's keys overridden key by key) and a bad one is
-// refused with the file's message. The model's blocks keep their keys as given until then.
+// refused with the file's message. The model's blocks keep their keys as given until then. Every
+// keyword, property and docstring of a key comes from the field tables (celray/toon_model.hpp,
+// celray/toon_preset.hpp): the Python name is the key in snake_case, so a field declared there is
+// a keyword here without a line of its own.
+#include <cctype>
+#include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -24,10 +30,80 @@ struct Rim : KeyBlock {};
 
 // One keyword of a block: its Python name, its scene-file key, its docstring.
 struct BlockKey {
-    const char* name;
-    const char* key;
-    const char* doc;
+    std::string name;
+    std::string key;
+    std::string doc;
 };
+
+// A member as Python has it: float, int, bool, a colour tuple, an enum's name.
+template <class T>
+py::object fieldValue(const Field<T>& f, const T& object) {
+    if (f.number) return py::float_(object.*f.number);
+    if (f.integer) return py::int_(object.*f.integer);
+    if (f.flag) return py::bool_(object.*f.flag);
+    if (f.vector) return fromVec3(object.*f.vector);
+    if (f.getChoice) return py::str(f.choices[f.getChoice(object)]);
+    return py::none();
+}
+
+// A default as the docstring shows it: 0.3, not the float's 0.30000001192092896.
+template <class T>
+std::string defaultText(const Field<T>& f, const T& object) {
+    const auto number = [](float v) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%g", double(v));
+        return std::string(text);
+    };
+    if (f.number) return number(object.*f.number);
+    if (f.vector) {
+        const glm::vec3& v = object.*f.vector;
+        return "(" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + ")";
+    }
+    return std::string(py::str(py::repr(fieldValue(f, object))));
+}
+
+// The Python name of a key: its snake_case (shadowTint -> shadow_tint).
+std::string snakeCase(const std::string& key) {
+    std::string out;
+    for (char c : key) {
+        if (std::isupper(static_cast<unsigned char>(c))) {
+            out += '_';
+            out += char(std::tolower(static_cast<unsigned char>(c)));
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
+
+std::string rangeDoc(const FieldRange& r) {
+    const auto text = [](double v) {
+        std::string t = std::to_string(v);
+        while (t.size() > 1 && t.back() == '0') t.pop_back();
+        if (t.back() == '.') t.pop_back();
+        return t;
+    };
+    const bool lo = std::isfinite(r.min), hi = std::isfinite(r.max);
+    if (lo && hi) return std::string(" In ") + (r.minOpen ? "(" : "[") + text(r.min) + ", " + text(r.max) + (r.maxOpen ? ")." : "].");
+    if (lo) return (r.minOpen ? " Above " : " At least ") + text(r.min) + ".";
+    return "";
+}
+
+// The block's keywords from its field table, in the table's order with "enabled" last (where the
+// positional arguments have always had it).
+template <class T, std::size_t N>
+std::vector<BlockKey> tableKeys(const std::array<Field<T>, N>& table) {
+    std::vector<BlockKey> keys;
+    std::vector<BlockKey> enabled;
+    for (const Field<T>& f : table) {
+        if (f.role == FieldRole::Derived) continue;
+        std::string doc = std::string(f.doc) + "." + rangeDoc(f.range);
+        doc[0] = char(std::toupper(static_cast<unsigned char>(doc[0])));
+        (std::string(f.key) == "enabled" ? enabled : keys).push_back({snakeCase(f.key), f.key, doc});
+    }
+    keys.insert(keys.end(), enabled.begin(), enabled.end());
+    return keys;
+}
 
 std::string keyNames(const std::vector<BlockKey>& keys) {
     std::string names;
@@ -37,16 +113,26 @@ std::string keyNames(const std::vector<BlockKey>& keys) {
 
 // A block class: Block(*args, **kwargs) takes its keys by position (in the table's order) or by
 // name; each is a property, None when not given. Nothing is checked until a Toon reads it.
-template <class Block>
-void bindBlock(py::module_& m, const char* name, const char* doc, const std::vector<BlockKey>& keys) {
-    py::class_<Block, KeyBlock> cls(m, name, doc);
+template <class Block, class T, std::size_t N>
+void bindBlock(py::module_& m, const char* name, const std::string& about, const std::array<Field<T>, N>& table, const T& defaults) {
+    const std::vector<BlockKey> keys = tableKeys(table);
+    // The signature and the defaults, from the table and the struct.
+    std::string signature, defaultsText;
+    for (const BlockKey& k : keys) {
+        signature += (signature.empty() ? "" : ", ") + k.name + "=None";
+        for (const Field<T>& f : table)
+            if (k.key == f.key && f.role == FieldRole::Key)
+                defaultsText += (defaultsText.empty() ? "" : ", ") + k.name + " " + defaultText(f, defaults);
+    }
+    const std::string doc = about + "\n\n" + name + "(" + signature + ")\nDefaults: " + defaultsText + ".";
+    py::class_<Block, KeyBlock> cls(m, name, doc.c_str());  // pybind11 copies the docstring
     const std::string className = name;
     cls.def(py::init([keys, className](const py::args& args, const py::kwargs& kwargs) {
         if (args.size() > keys.size())
             throw py::type_error(className + "() takes at most " + std::to_string(keys.size()) + " positional arguments (" + keyNames(keys) + ")");
         Block block;
         for (std::size_t i = 0; i < args.size(); ++i)
-            if (!args[i].is_none()) block.keys[keys[i].key] = args[i];
+            if (!args[i].is_none()) block.keys[keys[i].key.c_str()] = args[i];
         for (const auto& item : kwargs) {
             const std::string given = item.first.cast<std::string>();
             const BlockKey* known = nullptr;
@@ -54,14 +140,14 @@ void bindBlock(py::module_& m, const char* name, const char* doc, const std::vec
                 if (given == k.name) known = &k;
             if (!known) throw py::type_error(className + "() got an unexpected keyword argument '" + given + "' (known: " + keyNames(keys) + ")");
             if (block.keys.contains(known->key)) throw py::type_error(className + "() got two values for '" + given + "'");
-            if (!item.second.is_none()) block.keys[known->key] = item.second;
+            if (!item.second.is_none()) block.keys[known->key.c_str()] = item.second;
         }
         return block;
     }));
     for (const BlockKey& k : keys) {
         const std::string key = k.key;
         cls.def_property(
-            k.name, [key](const Block& b) { return b.keys.contains(key) ? py::object(b.keys[key.c_str()]) : py::object(py::none()); },
+            k.name.c_str(), [key](const Block& b) { return b.keys.contains(key) ? py::object(b.keys[key.c_str()]) : py::object(py::none()); },
             [key](Block& b, const py::object& value) {
                 b.keys = copied(b.keys);  // its own dict: a copy of the block keeps what it had
                 if (value.is_none()) {
@@ -70,48 +156,53 @@ void bindBlock(py::module_& m, const char* name, const char* doc, const std::vec
                     b.keys[key.c_str()] = value;
                 }
             },
-            k.doc);
+            k.doc.c_str());
     }
     cls.def("__repr__", [keys, className](const Block& b) {
         std::string text = "celray." + className + "(";
         bool first = true;
         for (const BlockKey& k : keys) {
             if (!b.keys.contains(k.key)) continue;
-            text += std::string(first ? "" : ", ") + k.name + "=" + py::repr(py::object(b.keys[k.key])).cast<std::string>();
+            text += std::string(first ? "" : ", ") + k.name + "=" + py::repr(py::object(b.keys[k.key.c_str()])).cast<std::string>();
             first = false;
         }
         return text + ")";
     });
 }
 
-py::tuple colorTuple(const glm::vec3& c) { return fromVec3(c); }
+// The block's generically read keys (not "enabled": a block that is off reads back as None).
+template <class T, std::size_t N>
+void putFields(KeyBlock& block, const std::array<Field<T>, N>& table, const T& object) {
+    for (const Field<T>& f : table)
+        if (f.role == FieldRole::Key && std::string(f.key) != "enabled") block.keys[f.key] = fieldValue(f, object);
+}
+
+// A colour of its own or the other key (a band's level, a highlight's multiplier), as the file says it.
+void colorOrOther(KeyBlock& block, bool hasColor, const glm::vec3& color, const char* other) {
+    if (!hasColor) return;
+    if (block.keys.contains(other)) PyDict_DelItemString(block.keys.ptr(), other);
+    block.keys["color"] = fromVec3(color);
+}
 
 Band bandOf(const ToonModelBand& band) {
     Band b;
-    b.keys["above"] = band.above;
-    if (band.hasColor) b.keys["color"] = colorTuple(band.color);
-    else b.keys["level"] = band.level;
+    putFields(b, kBandFields, band);
+    colorOrOther(b, band.hasColor, band.color, "level");
     return b;
 }
 
 py::object highlightOf(const ToonHighlight& h) {
     if (!h.enabled) return py::none();
     Highlight out;
-    out.keys["threshold"] = h.threshold;
-    out.keys["softness"] = h.softness;
-    if (h.hasColor) out.keys["color"] = colorTuple(h.color);
-    else out.keys["multiplier"] = h.multiplier;
-    out.keys["allowDarker"] = h.allowDarker;
+    putFields(out, kHighlightFields, h);
+    colorOrOther(out, h.hasColor, h.color, "multiplier");
     return py::cast(out);
 }
 
 py::object rimOf(const ToonRim& r) {
     if (!r.enabled) return py::none();
     Rim out;
-    out.keys["threshold"] = r.threshold;
-    out.keys["width"] = r.width;
-    out.keys["color"] = colorTuple(r.color);
-    out.keys["litSideOnly"] = r.litSideOnly;
+    putFields(out, kRimFields, r);
     return py::cast(out);
 }
 
@@ -149,92 +240,65 @@ own reader. A dict with the file's own keys is accepted wherever one of these is
         .def("scene_keys", [](const KeyBlock& b) { return copied(b.keys); }, "The block as the scene file writes it: a dict of its keys.");
     bindBlock<Band>(m, "Band", R"(One band of the general toon model (the toon block's "bands" entries): every intensity above
 `above` (up to the next band's) shades flat with `color`, or with ambient + diffuse * `level`.
-
-Band(above, color=None, level=None): give exactly one of color and level. Bands go from dark to
-bright, the first above 0.)",
-                    {{"above", "above", "The intensity in [0, 1] above which the band starts (the first band's is 0)."},
-                     {"color", "color", "A flat colour (3 numbers, 0 or more), or None."},
-                     {"level", "level", "The seed's formula at one intensity: ambient + diffuse * level (0 or more), or None."}});
+Give exactly one of color and level. Bands go from dark to bright, the first above 0.)",
+                    kBandFields, ToonModelBand{});
     bindBlock<Highlight>(m, "Highlight", R"(The general model's highlight (the toon block's "highlight"): where the intensity is above
 `threshold` (blended over `softness`) the colour becomes `color`, or the band colour times
-`multiplier`; never darker than the band under it unless `allow_darker`.
-
-Highlight(threshold=None, softness=None, color=None, multiplier=None, allow_darker=None, enabled=None)
-None leaves a key to what it was (the preset's) or its default: threshold 0.95, softness 0,
-multiplier 1.5, allow_darker False. Give color or multiplier, not both.)",
-                         {{"threshold", "threshold", "Intensity in [0, 1] above which the highlight shows: its size."},
-                          {"softness", "softness", "Blend width in intensity around the threshold, in [0, 1]: its edge's shape."},
-                          {"color", "color", "A colour of its own (3 numbers, 0 or more)."},
-                          {"multiplier", "multiplier", "The band colour times this (0 or more), instead of a colour."},
-                          {"allow_darker", "allowDarker", "True lets the highlight be darker than the band under it."},
-                          {"enabled", "enabled", "False: no highlight (what Toon(highlight=None) reads back as)."}});
+`multiplier` (give one of the two). None leaves a key to what it was (the preset's) or its default.)",
+                         kHighlightFields, ToonHighlight{});
     bindBlock<Rim>(m, "Rim", R"(The general model's rim light (the toon block's "rim"): where N.V is at or under `threshold`
-(blended over `width`) the colour becomes `color`; with lit_side_only only where the light reaches.
-
-Rim(threshold=None, width=None, color=None, lit_side_only=None, enabled=None)
-None leaves a key to what it was (the preset's) or its default: threshold 0.3, width 0,
-color (1, 1, 1), lit_side_only True.)",
-                   {{"threshold", "threshold", "N.V in [0, 1] at or under which the rim shows."},
-                    {"width", "width", "Blend width in N.V around the threshold, in [0, 1]."},
-                    {"color", "color", "The rim's colour (3 numbers, 0 or more)."},
-                    {"lit_side_only", "litSideOnly", "True: only where the intensity after the shadow test is above 0."},
-                    {"enabled", "enabled", "False: no rim."}});
+(blended over `width`, the weight raised to `power`) the colour becomes `color`. None leaves a
+key to what it was (the preset's) or its default.)",
+                   kRimFields, ToonRim{});
 }
 
 }  // namespace
 
 void bindToon(py::module_& m) {
     bindBlocks(m);
-    py::class_<ToonPreset> toon(m, "Toon", R"(The toon look: the scene file's "toon" block, a preset and the keys that override it.
+    // Toon's keywords: the toon block's keys (the preset's table, then the model's), snake_case.
+    std::vector<BlockKey> keywords = tableKeys(kToonPresetFields);
+    keywords.erase(keywords.begin());  // preset: the one positional argument
+    for (const BlockKey& k : tableKeys(kToonModelFields)) keywords.push_back(k);
+    std::string signature = "Toon(preset=\"seed\"";
+    for (const BlockKey& k : keywords) signature += ", " + k.name + "=None";
+    const std::string doc = R"(The toon look: the scene file's "toon" block, a preset and the keys that override it.
 
-Toon(preset="seed", lighting=None, silhouette_threshold=None, band_threshold=None,
-     highlight_threshold=None, mid_scale=None, low_scale=None, silhouette_line=None,
-     bands=None, ramp=None, softness=None, shadow_color=None, shadow_tint=None,
-     highlight=None, rim=None)
+)" + signature + R"()
 Each keyword is the block's key in snake_case, read by the scene file's own reader: None keeps the
 preset's value, anything else means what the key means in a file (scenes/README.md, "toon" and
 "The general toon model"), and a bad value raises celray.SettingError with the file's message.
 bands (a list of celray.Band), ramp (an image file), softness, shadow_color or shadow_tint,
 highlight (celray.Highlight) and rim (celray.Rim) are the general toon model: any of them turns it
-on, over the preset's (cel and soft have one). Presets: celray.presets().)");
-    toon.def(py::init([](const std::string& preset, const py::object& lighting, const py::object& silhouette, const py::object& band,
-                         const py::object& highlightThreshold, const py::object& mid, const py::object& low, const py::object& line,
-                         const py::object& bands, const py::object& ramp, const py::object& softness, const py::object& shadowColor,
-                         const py::object& shadowTint, const py::object& highlight, const py::object& rim) {
+on, over the preset's (cel and soft have one). Presets: celray.presets().)";
+    py::class_<ToonPreset> toon(m, "Toon", doc.c_str());
+    toon.def(py::init([keywords](const std::string& preset, const py::kwargs& kwargs) {
+                 py::dict keys;
+                 keys["preset"] = py::str(preset);
+                 for (const auto& item : kwargs) {
+                     const std::string given = item.first.cast<std::string>();
+                     const BlockKey* known = nullptr;
+                     for (const BlockKey& k : keywords)
+                         if (given == k.name) known = &k;
+                     if (!known) throw py::type_error("Toon() got an unexpected keyword argument '" + given + "' (known: preset, " + keyNames(keywords) + ")");
+                     if (!item.second.is_none()) keys[known->key.c_str()] = item.second;
+                 }
                  ToonPreset t;
-                 readToonKeys(t, givenKeys({{"preset", py::str(preset)},
-                                            {"lighting", lighting},
-                                            {"silhouetteThreshold", silhouette},
-                                            {"bandThreshold", band},
-                                            {"highlightThreshold", highlightThreshold},
-                                            {"midScale", mid},
-                                            {"lowScale", low},
-                                            {"silhouetteLine", line},
-                                            {"bands", bands},
-                                            {"ramp", ramp},
-                                            {"softness", softness},
-                                            {"shadowColor", shadowColor},
-                                            {"shadowTint", shadowTint},
-                                            {"highlight", highlight},
-                                            {"rim", rim}}));
+                 readToonKeys(t, keys);
                  return t;
              }),
-             py::arg("preset") = "seed", py::arg("lighting") = py::none(), py::arg("silhouette_threshold") = py::none(),
-             py::arg("band_threshold") = py::none(), py::arg("highlight_threshold") = py::none(), py::arg("mid_scale") = py::none(),
-             py::arg("low_scale") = py::none(), py::arg("silhouette_line") = py::none(), py::arg("bands") = py::none(),
-             py::arg("ramp") = py::none(), py::arg("softness") = py::none(), py::arg("shadow_color") = py::none(),
-             py::arg("shadow_tint") = py::none(), py::arg("highlight") = py::none(), py::arg("rim") = py::none());
+             py::arg("preset") = "seed");
     toon.def_readonly("preset", &ToonPreset::name, "The preset the numbers started from.");
-    toon.def_property(
-        "lighting", [](const ToonPreset& t) { return std::string(lightingModeName(t.lighting)); },
-        [](ToonPreset& t, const py::object& name) { setToonKey(t, "lighting", name); },
-        "\"seed\" (the seed's light direction quirk) or \"point\" (L = normalize(light - P)).");
-    toon.def_readwrite("silhouette_threshold", &ToonPreset::silhouetteThreshold, "N.V at or under this is the black line.");
-    toon.def_readwrite("band_threshold", &ToonPreset::bandThreshold, "Intensity above this (and under the highlight) is the mid band.");
-    toon.def_readwrite("highlight_threshold", &ToonPreset::highlightThreshold, "Intensity above this multiplies by shininess.");
-    toon.def_readwrite("mid_scale", &ToonPreset::midScale, "The mid band's factor.");
-    toon.def_readwrite("low_scale", &ToonPreset::lowScale, "The low band's factor.");
-    toon.def_readwrite("silhouette_line", &ToonPreset::silhouetteLine, "False: no pixel goes black for facing away.");
+    // The preset's numbers, its line flag and its lighting mode, each set through the reader.
+    for (const Field<ToonPreset>& f : kToonPresetFields) {
+        if (f.role != FieldRole::Key) continue;
+        const std::string key = f.key;
+        std::string help = std::string(f.doc) + "." + rangeDoc(f.range);
+        help[0] = char(std::toupper(static_cast<unsigned char>(help[0])));
+        toon.def_property(
+            snakeCase(f.key).c_str(), [f](const ToonPreset& t) { return fieldValue(f, t); },
+            [key](ToonPreset& t, const py::object& v) { setToonKey(t, key.c_str(), v); }, help.c_str());
+    }
     toon.def_property_readonly("general_model", [](const ToonPreset& t) { return t.model.enabled; },
                                "True when the general toon model shades (any of its keys given, or the cel and soft presets); "
                                "False: the seed's computation with the numbers above.");

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <celray/parameter_table.hpp>
+
 namespace celray {
 
 // raw: the values a render computes are written as they are (the seed's RGBA8 framebuffer, no
@@ -24,6 +26,16 @@ struct PixelFilter {
 
 inline constexpr float kMinFilterWidth = 1.0f;
 inline constexpr float kMaxFilterWidth = 16.0f;
+
+inline constexpr const char* kColorSpaceNames[] = {"raw", "srgb"};
+inline constexpr const char* kFilterTypeNames[] = {"box", "gaussian", "blackman-harris"};
+
+// The keys of image.filter (parameter_table.hpp); the width's default is the type's.
+inline constexpr std::array<Field<PixelFilter>, 2> kFilterFields = {
+    fields::choice<&PixelFilter::type>("type", kFilterTypeNames, "the reconstruction filter of the samples"),
+    fields::number("width", &PixelFilter::width, between(kMinFilterWidth, kMaxFilterWidth),
+                   "the diameter of the filter's support (box 1, gaussian and blackman-harris 3 when not given)", "pixels"),
+};
 
 // "raw" / "srgb"; false for any other name.
 bool parseColorSpace(const std::string& name, ColorSpace& out);

@@ -8,6 +8,8 @@
 
 #include <glm/glm.hpp>
 
+#include <celray/parameter_table.hpp>
+
 namespace celray {
 
 // Bit flags: a style draws the kinds whose bits are set in LineStyle::kinds.
@@ -34,6 +36,19 @@ struct LineStyle {
     float depthThreshold = 0.05f;       // relative to the distance from the eye
     int quality = 1;                    // 1-4: the edge search runs on a grid of pixel/quality spacing
     int priority = 0;                   // on an edge two styles share, the higher priority draws it
+};
+
+// The keys of a "lines" block (parameter_table.hpp); priority only in an object's own block.
+inline constexpr std::array<Field<LineStyle>, 8> kLineFields = {
+    fields::flag("enabled", &LineStyle::enabled, "false draws no lines (a block given turns them on)"),
+    fields::number("width", &LineStyle::width, between(0.25, 64), "full width in pixels of the output image", "pixels"),
+    fields::color("color", &LineStyle::color, between(0, 1), "the line's colour; it covers the shading by its coverage"),
+    fields::custom<LineStyle>("kinds", FieldType::List, "which lines: any of outline, crease, depth, material"),
+    fields::number("creaseAngle", &LineStyle::creaseAngle, between(0, 180), "degrees between face normals that make a crease", "degrees"),
+    fields::number("depthThreshold", &LineStyle::depthThreshold, between(1e-6, 1e6), "a depth jump relative to the distance from the eye",
+                   "(a depth jump relative to the distance from the eye)"),
+    fields::integer("quality", &LineStyle::quality, between(1, 4), "the edge search runs on a grid of pixel/quality spacing"),
+    fields::integer("priority", &LineStyle::priority, anyFinite(), "an object's own block: on an edge two styles share, the higher draws it"),
 };
 
 }  // namespace celray

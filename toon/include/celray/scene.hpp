@@ -34,6 +34,19 @@ struct ImageSettings {
     std::vector<std::string> aovs;
 };
 
+// The keys of the "image" block (parameter_table.hpp); the ranges are validateImageSettings's
+// (scene_validation.hpp, which also bounds the memory a size needs).
+inline constexpr std::array<Field<ImageSettings>, 8> kImageFields = {
+    fields::integer("width", &ImageSettings::width, between(1, 32768), "the output image's width", "pixels"),
+    fields::integer("height", &ImageSettings::height, between(1, 32768), "the output image's height", "pixels"),
+    fields::color("background", &ImageSettings::background, anyFinite(), "the colour where no surface is (not composited with alpha)"),
+    fields::integer("samples", &ImageSettings::samples, between(1, 16), "samples x samples stratified rays per pixel"),
+    fields::flag("alpha", &ImageSettings::alpha, "coverage alpha over a transparent background (the colour premultiplied)"),
+    fields::choice<&ImageSettings::colorSpace>("colorSpace", kColorSpaceNames, "raw: values as computed (the seed's); srgb: linear values, 8-bit outputs sRGB-encoded"),
+    fields::custom<ImageSettings>("filter", FieldType::Block, "the reconstruction filter: {type, width} (image.filter.*)"),
+    fields::custom<ImageSettings>("aovs", FieldType::List, "the render passes to write, by name (all when not given)"),
+};
+
 struct SceneObject {
     std::shared_ptr<const TriangleMesh> mesh;
     glm::mat4 model{1.0f};

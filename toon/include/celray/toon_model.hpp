@@ -8,6 +8,8 @@
 
 #include <glm/glm.hpp>
 
+#include <celray/parameter_table.hpp>
+
 namespace celray {
 
 // One band: every intensity above `above` (up to the next band's `above`) shades flat, either
@@ -37,6 +39,7 @@ struct ToonRim {
     float width = 0.0f;      // blend width in N.V around the threshold
     glm::vec3 color{1.0f};
     bool litSideOnly = true;  // only where the light reaches (intensity > 0 after the shadow test)
+    float power = 1.0f;       // exponent on the rim's falloff weight: above 1 it hugs the silhouette
 };
 
 // The limits the GLSL's uniform arrays are sized for (toon.frag, which the raster back end compiles with these numbers).
@@ -53,6 +56,48 @@ struct ToonModel {
     glm::vec3 shadowColor{0.0f};  // the colour (Color) or the diffuse colour's tint (Tint)
     ToonHighlight highlight;
     ToonRim rim;
+};
+
+// The fields of the blocks above (parameter_table.hpp): the keys of toon.bands[i], toon.highlight
+// and toon.rim, in the order the scene file documents them.
+inline constexpr std::array<Field<ToonModelBand>, 4> kBandFields = {
+    fields::number("above", &ToonModelBand::above, between(0, 1), "the intensity above which the band starts (the first band's is 0)"),
+    fields::color("color", &ToonModelBand::color, atLeast(0), "a flat colour; give exactly one of color and level", false, FieldRole::Custom),
+    fields::number("level", &ToonModelBand::level, atLeast(0), "the seed's formula at one intensity: ambient + diffuse * level"),
+    fields::flag("hasColor", &ToonModelBand::hasColor, "the band has a colour of its own", false, FieldRole::Derived),
+};
+
+inline constexpr std::array<Field<ToonHighlight>, 7> kHighlightFields = {
+    fields::flag("enabled", &ToonHighlight::enabled, "false: no highlight (a block given turns it on)", true),
+    fields::number("threshold", &ToonHighlight::threshold, between(0, 1), "intensity above which the highlight shows: its size", "", true),
+    fields::number("softness", &ToonHighlight::softness, between(0, 1), "blend width in intensity around the threshold: its edge's shape", "", true),
+    fields::color("color", &ToonHighlight::color, atLeast(0), "a colour of its own (else the band colour times multiplier)", true, FieldRole::Custom),
+    fields::number("multiplier", &ToonHighlight::multiplier, atLeast(0), "the band colour times this, instead of a colour", "", true),
+    fields::flag("allowDarker", &ToonHighlight::allowDarker, "true lets the highlight be darker than the band under it", true),
+    fields::flag("hasColor", &ToonHighlight::hasColor, "color was given (multiplier otherwise)", true, FieldRole::Derived),
+};
+
+inline constexpr std::array<Field<ToonRim>, 6> kRimFields = {
+    fields::flag("enabled", &ToonRim::enabled, "false: no rim (a block given turns it on)", true),
+    fields::number("threshold", &ToonRim::threshold, between(0, 1), "N.V at or under which the rim shows", "", true),
+    fields::number("width", &ToonRim::width, between(0, 1), "blend width in N.V around the threshold", "", true),
+    fields::color("color", &ToonRim::color, atLeast(0), "the rim's colour", true),
+    fields::flag("litSideOnly", &ToonRim::litSideOnly, "only where the intensity after the shadow test is above 0", true),
+    fields::number("power", &ToonRim::power, FieldRange{0, 16, true, false}, "exponent on the rim's weight: above 1 it thins toward the silhouette, 1 is linear", "", true),
+};
+
+inline constexpr const char* kShadowModeNames[] = {"none", "color", "tint"};
+
+// The model's own keys in the toon block (after the preset's, toon_preset.hpp).
+inline constexpr std::array<Field<ToonModel>, 8> kToonModelFields = {
+    fields::custom<ToonModel>("bands", FieldType::List, "flat bands, dark to bright: each {above, color or level}"),
+    fields::custom<ToonModel>("ramp", FieldType::String, "a 1-D image (N x 1 or 1 x N, N <= 256) indexed by intensity instead of bands"),
+    fields::number("softness", &ToonModel::softness, between(0, 1), "blend width in intensity across each band edge", "", true),
+    fields::color("shadowColor", &ToonModel::shadowColor, atLeast(0), "the colour of the lowest band and of shadowed points", true, FieldRole::Custom),
+    fields::color("shadowTint", &ToonModel::shadowColor, atLeast(0), "the same as diffuse x tint; one of shadowColor and shadowTint", false, FieldRole::Custom),
+    fields::custom<ToonModel>("highlight", FieldType::Block, "the stylized highlight (toon.highlight.*)"),
+    fields::custom<ToonModel>("rim", FieldType::Block, "the rim light (toon.rim.*)"),
+    fields::choice<&ToonModel::shadowMode>("shadowMode", kShadowModeNames, "which of shadowColor and shadowTint was given", true, FieldRole::Derived),
 };
 
 // Throws Error("<source>: <path>.<key>: what is wrong") when the model breaks one of its rules

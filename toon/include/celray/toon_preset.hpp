@@ -35,6 +35,22 @@ struct ToonPreset {
     bool featureLines = false;
 };
 
+inline constexpr const char* kLightingModeNames[] = {"seed", "point"};
+
+// The toon block's own keys (parameter_table.hpp), the model's (toon_model.hpp) after them. The
+// five numbers are the seed's uniforms under their own names (phong.frag, toon.frag).
+inline constexpr std::array<Field<ToonPreset>, 8> kToonPresetFields = {
+    fields::custom<ToonPreset>("preset", FieldType::Enum, "the built-in look the other keys override"),
+    fields::choice<&ToonPreset::lighting>("lighting", kLightingModeNames,
+                                          "seed: the light's view-space position as a direction from the eye (the seed's quirk); point: L = normalize(light - P)"),
+    fields::number("silhouetteThreshold", &ToonPreset::silhouetteThreshold, fromBelow(0, 1), "N.V at or under this is the black line"),
+    fields::number("bandThreshold", &ToonPreset::bandThreshold, fromBelow(0, 1), "intensity above this (and under highlightThreshold) is the mid band"),
+    fields::number("highlightThreshold", &ToonPreset::highlightThreshold, between(0, 1), "intensity above this multiplies by shininess"),
+    fields::number("midScale", &ToonPreset::midScale, anyFinite(), "the mid band's factor"),
+    fields::number("lowScale", &ToonPreset::lowScale, anyFinite(), "the low band's factor"),
+    fields::flag("silhouetteLine", &ToonPreset::silhouetteLine, "the seed's N.V line; false draws no pixel black for facing away"),
+};
+
 // The threshold the shading compares N.V with: the preset's, or -1 (never: N.V is clamped at 0)
 // when the silhouette line is off.
 inline float silhouetteCutoff(const ToonPreset& toon) { return toon.silhouetteLine ? toon.silhouetteThreshold : -1.0f; }

@@ -115,31 +115,10 @@ void main() {
 // ---- The general toon model (toon/shading/toon_model.cpp) statement for statement: flat bands or
 // a ramp, band softness, the shadow colour on the lowest band, the highlight and the rim, the
 // light's colour on the lit bands. The raster version casts no shadows: no point is shadowed here.
-// The ToonModel (toon_model_uniforms.cpp sets them). The array sizes are the C++ limits
-// kMaxToonBands and kMaxRampTexels, which shader_sources.cpp defines; the counts are clamped to
-// them, so a host that sets more never reads past an array.
-uniform int bandCount;
-uniform float bandAbove[CELRAY_MAX_TOON_BANDS];
-uniform int bandHasColor[CELRAY_MAX_TOON_BANDS];
-uniform vec3 bandColors[CELRAY_MAX_TOON_BANDS];
-uniform float bandLevel[CELRAY_MAX_TOON_BANDS];
-uniform int rampSize;  // 0: bands
-uniform vec3 rampTexels[CELRAY_MAX_RAMP_TEXELS];
-uniform float bandSoftness;
-uniform int shadowMode;  // 0 none, 1 colour, 2 tint of the diffuse colour
-uniform vec3 shadowColor;
-uniform int highlightOn;
-uniform float highlightAt;
-uniform float highlightSoftness;
-uniform int highlightHasColor;
-uniform vec3 highlightColor;
-uniform float highlightMultiplier;
-uniform int highlightAllowDarker;
-uniform int rimOn;
-uniform float rimThreshold;
-uniform float rimWidth;
-uniform vec3 rimColor;
-uniform int rimLitSideOnly;
+// The ToonModel is one uniform struct, `model`, declared in this file's prologue from the C++
+// field tables (toon_model_uniforms.cpp generates and fills it): model.softness, model.rim.power.
+// The array sizes are the C++ limits kMaxToonBands and kMaxRampTexels, which shader_sources.cpp
+// defines; the counts are clamped to them, so a host that sets more never reads past an array.
 
 vec3 diffuse;
 
@@ -152,42 +131,42 @@ float edgeWeight(float value, float edge, float width) {
 }
 
 vec3 lowestColor(vec3 own) {
-    if (shadowMode == 1) return shadowColor;
-    if (shadowMode == 2) return diffuse * shadowColor;
+    if (model.shadowMode == 1) return model.shadowColor;
+    if (model.shadowMode == 2) return diffuse * model.shadowColor;
     return own;
 }
 
 vec3 bandColor(int k) {
-    vec3 own = bandHasColor[k] != 0 ? bandColors[k] : ambientColor + diffuse * bandLevel[k];
+    vec3 own = model.bandHasColor[k] ? model.bandColors[k] : ambientColor + diffuse * model.bandLevel[k];
     if (k == 0) return lowestColor(own);
     return own * lightColor;
 }
 
 vec3 rampColor(float intensity) {
-    if (rampSize == 1) return ambientColor + diffuse * rampTexels[0];
-    int size = min(rampSize, CELRAY_MAX_RAMP_TEXELS);
+    if (model.rampSize == 1) return ambientColor + diffuse * model.rampTexels[0];
+    int size = min(model.rampSize, CELRAY_MAX_RAMP_TEXELS);
     float x = min(max(intensity, 0.0), 1.0) * float(size - 1);
     int i = min(int(floor(x)), size - 2);
     float t = x - float(i);
-    return ambientColor + diffuse * blend(rampTexels[i], rampTexels[i + 1], t);
+    return ambientColor + diffuse * blend(model.rampTexels[i], model.rampTexels[i + 1], t);
 }
 
 int bandOf(float intensity) {
     int b = 0;
-    for (int i = 1; i < min(bandCount, CELRAY_MAX_TOON_BANDS); ++i)
-        if (intensity > bandAbove[i]) b = i;
+    for (int i = 1; i < min(model.bandCount, CELRAY_MAX_TOON_BANDS); ++i)
+        if (intensity > model.bandAbove[i]) b = i;
     return b;
 }
 
 vec3 bandsColor(float intensity) {
     int b = bandOf(intensity);
-    float w = bandSoftness;
+    float w = model.softness;
     if (w > 0.0) {
         float halfWidth = w * 0.5;
-        if (b >= 1 && intensity < bandAbove[b] + halfWidth)
-            return blend(bandColor(b - 1), bandColor(b), edgeWeight(intensity, bandAbove[b], w));
-        if (b + 1 < min(bandCount, CELRAY_MAX_TOON_BANDS) && intensity > bandAbove[b + 1] - halfWidth)
-            return blend(bandColor(b), bandColor(b + 1), edgeWeight(intensity, bandAbove[b + 1], w));
+        if (b >= 1 && intensity < model.bandAbove[b] + halfWidth)
+            return blend(bandColor(b - 1), bandColor(b), edgeWeight(intensity, model.bandAbove[b], w));
+        if (b + 1 < min(model.bandCount, CELRAY_MAX_TOON_BANDS) && intensity > model.bandAbove[b + 1] - halfWidth)
+            return blend(bandColor(b), bandColor(b + 1), edgeWeight(intensity, model.bandAbove[b + 1], w));
     }
     return bandColor(b);
 }
@@ -198,24 +177,25 @@ void main() {
     float facing = viewFacing();
     if (facing <= silhouetteThreshold) {fragColor = vec4(0.0, 0.0, 0.0, 1.0); return;}
     vec3 color;
-    if (rampSize > 0) {
+    if (model.rampSize > 0) {
         bool lowest = !(intensity > 0.0);
-        color = lowest && shadowMode != 0 ? lowestColor(vec3(0.0)) : rampColor(intensity);
+        color = lowest && model.shadowMode != 0 ? lowestColor(vec3(0.0)) : rampColor(intensity);
         if (!lowest) color = color * lightColor;
     } else {
         color = bandsColor(intensity);
     }
-    if (highlightOn != 0) {
-        float s = edgeWeight(intensity, highlightAt, highlightSoftness);
+    if (model.highlight.enabled) {
+        float s = edgeWeight(intensity, model.highlight.threshold, model.highlight.softness);
         if (s > 0.0) {
-            vec3 spot = highlightHasColor != 0 ? highlightColor : color * highlightMultiplier;
-            if (highlightAllowDarker == 0) spot = max(spot, color);
+            vec3 spot = model.highlight.hasColor ? model.highlight.color : color * model.highlight.multiplier;
+            if (!model.highlight.allowDarker) spot = max(spot, color);
             color = s >= 1.0 ? spot : blend(color, spot, s);
         }
     }
-    if (rimOn != 0 && (rimLitSideOnly == 0 || intensity > 0.0)) {
-        float s = 1.0 - edgeWeight(facing, rimThreshold, rimWidth);
-        if (s > 0.0) color = s >= 1.0 ? rimColor : blend(color, rimColor, s);
+    if (model.rim.enabled && (!model.rim.litSideOnly || intensity > 0.0)) {
+        float s = 1.0 - edgeWeight(facing, model.rim.threshold, model.rim.width);
+        if (model.rim.power != 1.0) s = pow(s, model.rim.power);
+        if (s > 0.0) color = s >= 1.0 ? model.rim.color : blend(color, model.rim.color, s);
     }
     fragColor = vec4(withFillLights(color, diffuse), 1.0);
 }

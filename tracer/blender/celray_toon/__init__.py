@@ -13,10 +13,10 @@ bl_info = {
 
 if "bpy" in locals():
     import importlib
-    for _module in (properties, camera_export, mesh_export, scene_export, engine, ui):  # noqa: F821
+    for _module in (toon_schema, properties, camera_export, mesh_export, scene_export, engine, ui):  # noqa: F821
         importlib.reload(_module)
 else:
-    from . import properties, camera_export, mesh_export, scene_export, engine, ui
+    from . import toon_schema, properties, camera_export, mesh_export, scene_export, engine, ui
 
 import bpy  # noqa: E402  (after the reload test above, which looks for it)
 

@@ -1,5 +1,8 @@
 """celray's settings stored in .blend files: the scene's render settings and each material's toon
-uniforms (the seed's names: ambient, diffuse, specular, emission, shininess, opacity)."""
+uniforms (the seed's names: ambient, diffuse, specular, emission, shininess, opacity). The toon
+look's properties come from the celray module's parameter declaration at registration."""
+
+import warnings
 
 import bpy
 from bpy.props import (BoolProperty, EnumProperty, FloatProperty, FloatVectorProperty,
@@ -25,20 +28,8 @@ class CelraySceneSettings(bpy.types.PropertyGroup):
         name="Back end", default='trace',
         items=[('trace', "Traced", "celray's Embree ray tracer"),
                ('raster', "Raster", "the seed's GLSL through OpenGL (no shadows, no lines)")])
-    toon_preset: EnumProperty(
-        name="Toon preset", default='seed',
-        items=[('seed', "Seed", "the report's GLSL exactly (light direction from the view origin)"),
-               ('point', "Point", "the same with the light direction taken from each point")])
-    silhouette_line: BoolProperty(
-        name="Silhouette line", default=True,
-        description="The seed's black N.V line where the surface turns away (feature lines can replace it)")
-    use_custom_toon: BoolProperty(name="Custom bands", default=False,
-                                  description="Set the toon model's thresholds and band factors instead of the preset's")
-    silhouette_threshold: FloatProperty(name="Silhouette threshold", default=0.2, min=0.0, max=1.0)
-    band_threshold: FloatProperty(name="Band threshold", default=0.2, min=0.0, max=1.0)
-    highlight_threshold: FloatProperty(name="Highlight threshold", default=0.97, min=0.0, max=1.0)
-    mid_scale: FloatProperty(name="Mid band factor", default=0.7, min=0.0, soft_max=2.0)
-    low_scale: FloatProperty(name="Low band factor", default=0.3, min=0.0, soft_max=2.0)
+    # The toon look's properties (preset, silhouette line, the seed's numbers, the general model,
+    # its highlight and rim) are added by register() from celray.schema(): toon_schema.py.
     shadows: BoolProperty(name="Shadows", default=False,
                           description="Trace shadow rays: a point that cannot see the light is in the lowest band")
     samples: IntProperty(name="Samples", default=1, min=1, max=16,
@@ -112,9 +103,27 @@ def material_uniforms(material):
 
 classes = (CelrayPreferences, CelraySceneSettings, CelrayMaterialSettings)
 
+# The toon properties registered from celray.schema() (toon_schema.ToonProperty), for the panel
+# and the export; empty when the module could not be imported at registration.
+TOON_PROPERTIES = []
+
+
+def _add_toon_properties():
+    from . import engine, toon_schema
+    try:
+        schema = engine.import_celray().schema()
+    except (ImportError, AttributeError) as error:
+        warnings.warn(f"celray: the toon settings need the celray module ({error}); only the preset's look is available")
+        return
+    TOON_PROPERTIES[:] = toon_schema.toon_properties(schema)
+    for name, definition in toon_schema.annotations(TOON_PROPERTIES).items():
+        CelraySceneSettings.__annotations__[name] = definition
+
 
 def register():
-    for cls in classes:
+    bpy.utils.register_class(CelrayPreferences)
+    _add_toon_properties()
+    for cls in classes[1:]:
         bpy.utils.register_class(cls)
     bpy.types.Scene.celray = PointerProperty(type=CelraySceneSettings)
     bpy.types.Material.celray = PointerProperty(type=CelrayMaterialSettings)
@@ -125,3 +134,6 @@ def unregister():
     del bpy.types.Scene.celray
     for cls in reversed(classes):
         bpy.utils.unregister_class(cls)
+    for p in TOON_PROPERTIES:
+        CelraySceneSettings.__annotations__.pop(p.attribute, None)
+    TOON_PROPERTIES.clear()

@@ -7,6 +7,7 @@ celray side is a small "scene from arrays" builder over the module's public API.
 import numpy as np
 
 from . import camera_export, mesh_export
+from . import properties, toon_schema
 from .properties import material_uniforms
 
 GEOMETRY_TYPES = {'MESH', 'CURVE', 'SURFACE', 'FONT', 'META'}
@@ -144,11 +145,8 @@ def build_celray_scene(celray, description, settings):
     scene = celray.Scene(width=description.width, height=description.height)
     scene.samples = settings.samples
     scene.shadows = bool(settings.shadows)
-    custom = {}
-    if settings.use_custom_toon:
-        custom = {name: getattr(settings, name) for name in (
-            "silhouette_threshold", "band_threshold", "highlight_threshold", "mid_scale", "low_scale")}
-    scene.toon = celray.Toon(preset=settings.toon_preset, silhouette_line=settings.silhouette_line, **custom)
+    # The toon keywords from the properties celray.schema() declared (toon_schema.py).
+    scene.toon = celray.Toon(**toon_schema.toon_keywords(properties.TOON_PROPERTIES, settings))
     scene.background = tuple(float(c) for c in description.background)
     scene.camera = celray.Camera.from_matrices(description.view, description.projection)
     light = description.light

@@ -3,6 +3,8 @@ Blender's own panels (output size, camera, lights, material slots) shown while C
 
 import bpy
 
+from . import properties, toon_schema
+
 ENGINE = 'CELRAY'
 # Blender's panels that only make sense for its own engines' shading systems stay hidden.
 SKIPPED_PANELS = {
@@ -31,12 +33,19 @@ class RENDER_PT_celray(CelrayPanel, bpy.types.Panel):
         layout = self.layout
         layout.use_property_split = True
         layout.prop(settings, "backend")
-        layout.prop(settings, "toon_preset")
-        layout.prop(settings, "silhouette_line")
-        layout.prop(settings, "use_custom_toon")
-        if settings.use_custom_toon:
-            for name in ("silhouette_threshold", "band_threshold", "highlight_threshold", "mid_scale", "low_scale"):
-                layout.prop(settings, name)
+        # The toon rows, made from celray.schema() at registration (toon_schema.py): the preset and
+        # the always-sent keys, then each group's toggle and, when on, its keys.
+        toon = properties.TOON_PROPERTIES
+        for p in toon:
+            if p.group is None:
+                layout.prop(settings, p.attribute)
+        for _, toggle, _ in toon_schema.GROUPS:
+            if hasattr(settings, toggle):
+                layout.prop(settings, toggle)
+                if getattr(settings, toggle):
+                    for p in toon:
+                        if p.group == toggle:
+                            layout.prop(settings, p.attribute)
         column = layout.column()
         column.active = settings.backend == 'trace'
         column.prop(settings, "shadows")
