@@ -247,7 +247,7 @@ Give exactly one of color and level. Bands go from dark to bright, the first abo
 `multiplier` (give one of the two). None leaves a key to what it was (the preset's) or its default.)",
                          kHighlightFields, ToonHighlight{});
     bindBlock<Rim>(m, "Rim", R"(The general model's rim light (the toon block's "rim"): where N.V is at or under `threshold`
-(blended over `width`, the weight raised to `power`) the colour becomes `color`. None leaves a
+(blended over `width`) the colour becomes `color`. None leaves a
 key to what it was (the preset's) or its default.)",
                    kRimFields, ToonRim{});
 }
