@@ -42,9 +42,9 @@ Material randomMaterial(std::mt19937& rng) {
 // leave out: a ramp with a shadow colour, a highlight from the band colour that may not darken,
 // hard and soft rims on both sides, several soft bands with a colour band.
 ToonPreset testPreset(const std::string& name) {
-    ToonPreset p = presetByName(name == "ramp" || name == "multiplier" || name == "hard" ? "point" : name);
-    if (name != "ramp" && name != "multiplier" && name != "hard") return p;
-    ToonModel& m = p.model.emplace();  // the point preset's look, with a general model of these
+    ToonPreset p = presetByName(name == "ramp" || name == "multiplier" || name == "hard" ? "point" : name == "powered" ? "cel" : name);
+    if (name != "ramp" && name != "multiplier" && name != "hard" && name != "powered") return p;
+    ToonModel& m = p.model ? *p.model : p.model.emplace();  // the point preset's look (cel's for powered), with a general model of these
     if (name == "ramp") {
         m.ramp = {glm::vec3(0.1f, 0.2f, 0.3f), glm::vec3(0.5f, 0.4f, 0.45f), glm::vec3(0.7f, 0.9f, 0.6f), glm::vec3(1.0f, 0.95f, 1.0f)};
         m.shadowMode = ShadowColorMode::Color;
@@ -77,6 +77,10 @@ ToonPreset testPreset(const std::string& name) {
         m.highlight.allowDarker = true;
         m.rim.enabled = true;
         m.rim.threshold = 0.5f;  // a hard rim
+    } else if (name == "powered") {
+        m.rim.threshold = 0.45f;  // a wide soft rim whose weight is raised to a power
+        m.rim.width = 0.4f;
+        m.rim.power = 2.5f;
     }
     return p;
 }
@@ -239,7 +243,7 @@ TEST(PacketShading, EveryVariantIsTheScalarShaderBitForBit) {
 // The general model's presets, and models reaching its other branches: every lane is the scalar model.
 TEST(PacketShading, GeneralPresetsAreTheScalarModelBitForBit) {
     for (int v = 0; v < int(shadingVariants().size()); ++v)
-        for (const char* preset : {"cel", "soft", "ramp", "multiplier", "hard"}) {
+        for (const char* preset : {"cel", "soft", "ramp", "multiplier", "hard", "powered"}) {
             expectPacketMatchesScalar(v, LightingMode::Point, 1.0f, false, 6, false, preset);
             expectPacketMatchesScalar(v, LightingMode::Seed, 1.0f, true, 7, false, preset);
         }

@@ -36,7 +36,7 @@
 #include "toon/scene/scene_toon.hpp"
 #include "toon/base/timing.hpp"
 #include "toon/base/paths.hpp"
-#include "toon/shading/toon_fields.hpp"
+#include "toon/shading/material_fields.hpp"
 
 namespace celray {
 
@@ -45,13 +45,9 @@ namespace {
 using nlohmann::json;
 
 void readImage(const ObjectReader& r, ImageSettings& image) {
-    r.integer("width", image.width);
-    r.integer("height", image.height);
-    r.vec3("background", image.background);
-    r.integer("samples", image.samples);
     readImageOutput(r, image);
     if (r.has("aovs")) readAovNames(r, image.aovs);
-    r.rejectUnknownKeys({"width", "height", "background", "samples", "alpha", "colorSpace", "filter", "aovs"});
+    r.rejectUnknownKeys(fieldKeys(kImageFields));
 }
 
 void readCamera(const ObjectReader& r, Camera& camera) {
@@ -127,7 +123,7 @@ void readMaterial(const ObjectReader& r, Material& m) {
     else
         for (const char* key : {"textureFilter", "textureMaxAnisotropy"})
             if (r.has(key)) r.fail(r.join(key), "needs \"texture\" (the image it filters)");
-    std::vector<std::string> known = fieldNames(kMaterialFields);
+    std::vector<std::string> known = fieldKeys(kMaterialFields);
     known.insert(known.end(), {"texture", "textureWrap", "textureFilter", "textureMaxAnisotropy"});
     r.rejectUnknownKeys(known);
 }

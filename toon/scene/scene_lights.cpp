@@ -3,47 +3,29 @@
 #include <string>
 #include <vector>
 
+#include "toon/scene/field_reader.hpp"
+
 namespace celray {
-
-namespace {
-
-bool parseLightType(const std::string& name, LightType& out) {
-    if (name == "point") out = LightType::Point;
-    else if (name == "directional") out = LightType::Directional;
-    else if (name == "spot") out = LightType::Spot;
-    else return false;
-    return true;
-}
-
-}  // namespace
 
 LightEntry readLightEntry(const ObjectReader& r) {
     LightEntry e;
     Light& l = e.light;
     if (!r.has("type")) r.fail(r.join("type"), "missing: \"point\", \"directional\" or \"spot\"");
-    std::string type;
-    r.string("type", type);
-    if (!parseLightType(type, l.type)) r.fail(r.join("type"), "expected \"point\", \"directional\" or \"spot\", got \"" + type + "\"");
+    readField(r, fieldOf(kLightFields, "type"), l);
+    const std::string type = kLightTypeNames[int(l.type)];
     if (l.positioned() && !r.has("position")) r.fail(r.join("position"), "missing: a " + type + " light needs a position [x, y, z]");
     if (!l.positioned() && r.has("position")) r.fail(r.join("position"), "a directional light has no position (give \"direction\")");
     if (l.aimed() && !r.has("direction")) r.fail(r.join("direction"), "missing: a " + type + " light needs a direction [x, y, z]");
     if (!l.aimed() && r.has("direction")) r.fail(r.join("direction"), "a point light shines every way (no \"direction\"; use type \"spot\")");
-    r.vec3("position", l.position);
-    r.vec3("direction", l.direction);
-    r.vec3("color", l.color);
-    r.number("intensity", l.intensity);
     if (l.type != LightType::Spot) {
         for (const char* key : {"innerAngle", "outerAngle"})
             if (r.has(key)) r.fail(r.join(key), "only a spot light has a cone");
     }
-    r.number("innerAngle", l.innerAngle);
-    r.number("outerAngle", l.outerAngle);
+    readFields(r, kLightFields, l);
     e.givesAmbient = r.has("ambientStrength");
-    r.number("ambientStrength", l.ambientStrength);
     if (r.has("key")) r.boolean("key", e.key.emplace());
     if (r.has("shadows")) r.boolean("shadows", l.shadows.emplace());
-    r.rejectUnknownKeys({"type", "position", "direction", "color", "intensity", "innerAngle", "outerAngle", "ambientStrength", "key",
-                         "shadows"});
+    r.rejectUnknownKeys(fieldKeys(kLightFields));
     validateLight(l, r.source(), r.path());
     return e;
 }

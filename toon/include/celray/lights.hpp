@@ -10,6 +10,8 @@
 
 #include <glm/glm.hpp>
 
+#include <celray/parameter_table.hpp>
+
 namespace celray {
 
 enum class LightType { Point, Directional, Spot };
@@ -50,6 +52,26 @@ struct Light {
             position = glm::vec3(lightPosition);
         }
     }
+};
+
+inline constexpr const char* kLightTypeNames[] = {"point", "directional", "spot"};
+
+// A "lights" entry's keys (parameter_table.hpp), in the order its reader reads them. The reader
+// checks which keys a type needs or forbids; validateLight checks the ranges and the rules that
+// join two fields (inner below outer, a direction not zero, a position within reach).
+inline constexpr std::array<Field<Light>, 10> kLightFields = {
+    fields::choice<&Light::type>("type", kLightTypeNames, "required: a point, a direction (the sun) or a spot's cone"),
+    fields::vec3("position", &Light::position, anyFinite(), "world space; required for point and spot lights, none for a directional one"),
+    fields::vec3("direction", &Light::direction, anyFinite(),
+                 "world space, the way the light travels (not the way to it), not zero; required for directional and spot lights"),
+    fields::color("color", &Light::color, atLeast(0), "the light's colour"),
+    fields::number("intensity", &Light::intensity, atLeast(0), "a fill light's scales its colour, the key light's the band intensity"),
+    fields::number("innerAngle", &Light::innerAngle, between(0, 90), "spot only: full light inside this angle from the axis", "degrees"),
+    fields::number("outerAngle", &Light::outerAngle, between(0, 90),
+                   "spot only: no light outside this angle, a smooth falloff from innerAngle (which must be smaller)", "degrees"),
+    fields::number("ambientStrength", &Light::ambientStrength, anyFinite(), "the key light only: the seed's ambientStrength uniform (declared, unused)"),
+    fields::custom<Light>("key", FieldType::Bool, "true on one entry makes it the key light, the one that drives the toon bands (default: the first entry not saying false)"),
+    fields::custom<Light>("shadows", FieldType::Bool, "whether this light's shadow rays are traced (default: the scene's \"shadows\")"),
 };
 
 const char* lightTypeName(LightType type);

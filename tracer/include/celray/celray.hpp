@@ -27,6 +27,8 @@
 #include <celray/scene.hpp>
 #include <celray/scene_file.hpp>
 #include <celray/scene_validation.hpp>
+#include <celray/parameter_table.hpp>
+#include <celray/parameters.hpp>
 #include <celray/toon_model.hpp>
 #include <celray/toon_preset.hpp>
 #include <celray/toon_ramp.hpp>
