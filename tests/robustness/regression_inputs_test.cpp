@@ -50,6 +50,9 @@ const std::map<std::string, std::string> kExpected = {
     {"off_face_colour.off", "face 0: 3 more numbers follow its 3 vertex indices on the same line (a face colour?)"},
     {"off_counts_on_header_line.off", "the OFF reader takes the vertex, face and edge counts from the next line"},
     {"stl_ascii_vertex_nan.stl", "vertex 0 has a non-finite coordinate"},
+    // behind a byte-order mark, a first line that is not OFF reached OpenMesh's binary OFF reader,
+    // which allocated 2 GB for a face's corners (mesh fuzzer)
+    {"off_bom_without_header.off", "is not an OFF header"},
     // the vertex-list rewrite recursed until the stack overflowed (mesh fuzzer)
     {"ply_two_vertex_elements.ply", "has a vertex element whose list properties cannot be separated"},
     // Issue 15: the tracer ignored a projective bottom row that the raster divides by (exit 0, IoU 0.23 and 0).

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include <celray/error.hpp>
 #include "toon/mesh/openmesh/mesh_file_walk.hpp"
 
 namespace celray {
@@ -148,7 +149,10 @@ void checkOffStructure(const char* data, std::size_t size, const Fail& fail) {
     std::string_view first = in.line();
     while (!first.empty() && (first.back() == '\n' || first.back() == '\r')) first.remove_suffix(1);
     OffHeader header;
-    if (!parseHeaderLine(first, header, fail)) return;  // the reader refuses it itself
+    // Not left to the reader: behind a byte-order mark the file reaches OpenMesh as a stream, which
+    // it reads by its extension alone, with the header options of whatever file it checked last.
+    if (!parseHeaderLine(first, header, fail))
+        fail("the first line \"" + echoed(first.substr(0, 40)) + "\" is not an OFF header ([ST][C][N]OFF, then BINARY or nothing)");
     if (header.binary) walkBinary(in.position(), data + size, header, fail);
     else walkAscii(in, header, fail);
 }
