@@ -23,6 +23,20 @@ std::vector<std::string> bundledScenes() {
     return scenes;
 }
 
+// Without what the raster version does not draw (shadows, feature lines), the two back ends agree
+// pixel for pixel but for explained differences.
+void expectRasterAgreementWithoutShadowsAndLines(Scene& scene, const std::string& what) {
+    scene.shadows = false;
+    scene.lines.enabled = false;
+    for (SceneObject& object : scene.objects) object.lines.reset();
+    validateScene(scene);
+    const CompareResult result = compare(scene);
+    const CompareMetrics& m = result.analysis.metrics;
+    EXPECT_GE(m.fraction(m.withinOneLevel + m.count(PixelClass::Texture)), 0.999) << what;
+    EXPECT_EQ(m.unexplained(), 0u) << what;
+    EXPECT_TRUE(result.passed()) << what;
+}
+
 }  // namespace
 
 TEST(PresetsCompare, EveryPresetOnEveryBundledSceneMatchesItsRasterVersion) {
@@ -39,16 +53,7 @@ TEST(PresetsCompare, EveryPresetOnEveryBundledSceneMatchesItsRasterVersion) {
             // As the preset draws it (cel turns feature lines on): differences are all explained.
             if (preset.featureLines) scene.lines.enabled = true;
             EXPECT_EQ(compare(scene).unexplained, 0u) << what << " with lines " << scene.lines.enabled << ", shadows " << scene.shadows;
-            // Without what the raster version does not draw (shadows, feature lines): pixel agreement.
-            scene.shadows = false;
-            scene.lines.enabled = false;
-            for (SceneObject& object : scene.objects) object.lines.reset();
-            validateScene(scene);
-            const CompareResult result = compare(scene);
-            const CompareMetrics& m = result.analysis.metrics;
-            EXPECT_GE(m.fraction(m.withinOneLevel + m.count(PixelClass::Texture)), 0.999) << what;
-            EXPECT_EQ(m.unexplained(), 0u) << what;
-            EXPECT_TRUE(result.passed()) << what;
+            expectRasterAgreementWithoutShadowsAndLines(scene, what);
         }
     }
 }
@@ -65,15 +70,7 @@ TEST(PresetsCompare, ARimWithAPowerMatchesItsRasterVersion) {
         scene.toon.model->rim.threshold = 0.5f;
         scene.toon.model->rim.width = 0.5f;
         scene.toon.model->rim.power = 3.0f;
-        scene.shadows = false;
-        scene.lines.enabled = false;
-        for (SceneObject& object : scene.objects) object.lines.reset();
-        validateScene(scene);
-        const CompareResult result = compare(scene);
-        const CompareMetrics& m = result.analysis.metrics;
-        EXPECT_GE(m.fraction(m.withinOneLevel + m.count(PixelClass::Texture)), 0.999) << path;
-        EXPECT_EQ(m.unexplained(), 0u) << path;
-        EXPECT_TRUE(result.passed()) << path;
+        expectRasterAgreementWithoutShadowsAndLines(scene, path);
         // And the power shows: the same scene with the linear rim traces otherwise.
         Scene linear = scene;
         linear.toon.model->rim.power = 1.0f;

@@ -73,13 +73,9 @@ int TextureShading::textureOf(std::uint32_t object, std::uint32_t primitive) con
 TextureFootprint TextureShading::footprint(std::uint32_t object, std::uint32_t primitive, float u, float v, double wx,
                                            double wy) const {
     const Object& o = objects_[object];
-    const glm::uvec3 tri = o.triangles[primitive];
     glm::dvec3 p[3];
     glm::dvec2 t[3];
-    for (int k = 0; k < 3; ++k) {
-        p[k] = glm::dvec3(o.model * glm::dvec4(glm::dvec3(o.positions[tri[k]]), 1.0));
-        t[k] = glm::dvec2(o.texcoords[tri[k]]);
-    }
+    o.worldTriangle(primitive, p, t);
     TextureFootprint f;
     const glm::dvec2 at = interpolate(t, glm::dvec2(u, v));
     f.uv = glm::vec2(at);
@@ -102,14 +98,11 @@ TextureShading::TriangleMap TextureShading::triangleMap(std::uint32_t object, st
     TriangleMap map;
     const Object& o = objects_[object];
     if (!o.texcoords) return map;
-    const glm::uvec3 tri = o.triangles[primitive];
     glm::dvec3 p[3];
     glm::dvec2 t[3];
-    for (int k = 0; k < 3; ++k) {
-        p[k] = glm::dvec3(o.model * glm::dvec4(glm::dvec3(o.positions[tri[k]]), 1.0));
-        t[k] = glm::dvec2(o.texcoords[tri[k]]);
-        map.texcoord[k] = o.texcoords[tri[k]];
-    }
+    o.worldTriangle(primitive, p, t);
+    const glm::uvec3 tri = o.triangles[primitive];
+    for (int k = 0; k < 3; ++k) map.texcoord[k] = o.texcoords[tri[k]];
     // The barycentrics of a point P of the plane are g1.(P - p0) and g2.(P - p0) (planeBarycentrics'
     // arithmetic), so the texture coordinate is affine in P: (au, av) . (P, 1).
     const glm::dvec3 e1 = p[1] - p[0], e2 = p[2] - p[0];

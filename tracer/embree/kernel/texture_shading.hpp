@@ -61,6 +61,16 @@ public:
         const std::uint32_t* slots = nullptr;  // null: every triangle uses textureOfSlot[0]
         glm::dmat4 model{1.0};
         std::vector<int> textureOfSlot;        // TextureSampler index, -1 none
+
+        // A triangle's corners in world space and its texture coordinates, in double: what both
+        // the footprint and the per-triangle map start from.
+        void worldTriangle(std::uint32_t primitive, glm::dvec3 p[3], glm::dvec2 t[3]) const {
+            const glm::uvec3 tri = triangles[primitive];
+            for (int k = 0; k < 3; ++k) {
+                p[k] = glm::dvec3(model * glm::dvec4(glm::dvec3(positions[tri[k]]), 1.0));
+                t[k] = glm::dvec2(texcoords[tri[k]]);
+            }
+        }
     };
 
 private:
