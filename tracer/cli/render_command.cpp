@@ -19,6 +19,7 @@
 #include "tracer/embree/renderer.hpp"
 #include "tracer/embree/worker_count.hpp"
 #include <celray/error.hpp>
+#include <celray/strokes.hpp>
 #include <celray/trace.hpp>
 #include "toon/base/paths.hpp"
 #include "toon/base/timing.hpp"
@@ -36,11 +37,19 @@ void checkWritablePassesPath(const std::string& path, const std::string& output)
         throw UsageError("--aov " + path + ": is the colour image's file too (-o); give the passes a file of their own");
 }
 
+// The strokes go to a file of their own, named .svg, never over the image or the passes.
+void checkWritableSvgPath(const std::string& path, const std::string& output, const std::string& aov) {
+    if (lowerExtension(path) != ".svg") throw UsageError("--svg " + path + ": the strokes are written as SVG; name the file .svg");
+    if (samePath(path, output) || (!aov.empty() && samePath(path, aov)))
+        throw UsageError("--svg " + path + ": is another output's file too; give the strokes a file of their own");
+}
+
 struct RenderArguments {
     SceneArguments scene;
     OutputArguments encoding;  // --alpha, --color-space, --filter
     std::string output;
     std::string aov;  // the passes' multi-layer EXR, when asked for
+    std::string svg;  // the visible lines as vector strokes, when asked for
     int threads = 0;
     std::string quality = "low";
 };
@@ -48,6 +57,7 @@ struct RenderArguments {
 int runRender(const RenderArguments& args) {
     checkWritableImagePath(args.output);
     if (!args.aov.empty()) checkWritablePassesPath(args.aov, args.output);
+    if (!args.svg.empty()) checkWritableSvgPath(args.svg, args.output, args.aov);
     BuildOptions build;
     build.cancel = &interruptFlag();
     if (!parseBuildQuality(args.quality, build.quality)) throw UsageError("--quality " + args.quality + ": expected low, medium or high");
@@ -68,6 +78,7 @@ int runRender(const RenderArguments& args) {
     const Scene& scene = loaded.scene;
     refuseToOverwriteInputs(args.output, scene);
     if (!args.aov.empty()) refuseToOverwriteInputs(args.aov, scene);
+    if (!args.svg.empty()) refuseToOverwriteInputs(args.svg, scene);
     throwIfInterrupted();
 
     double waited = 0.0;
@@ -106,6 +117,17 @@ int runRender(const RenderArguments& args) {
         writeChannelImage(passes, args.aov);
         timer.add("write passes", secondsSince(passesStart));
     }
+    if (!args.svg.empty()) {
+        StrokeStats strokeStats;
+        const std::vector<Stroke> strokes = visibleStrokes(scene, traced, options, &strokeStats);
+        timer.add("svg strokes", strokeStats.seconds);
+        const auto svgStart = std::chrono::steady_clock::now();
+        writeSvg(scene, strokes, args.svg);
+        timer.add("write svg", secondsSince(svgStart));
+        if (args.scene.verbose)
+            std::fprintf(stderr, "celray: svg: %zu edges in %zu chains, %zu occlusion rays, %zu strokes\n", strokeStats.edges,
+                         strokeStats.chains, strokeStats.rays, strokes.size());
+    }
     const auto checkStart = std::chrono::steady_clock::now();
     printWarnings(viewWarnings(scene, traced, framebuffer));
     timer.add("view check", secondsSince(checkStart));
@@ -131,6 +153,9 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
     command->add_option("--aov", args->aov,
                         "also write the render passes (depth, normal, toon bands, lines, ids, Cryptomatte) to this multi-layer .exr; "
                         "image.aovs in the scene picks which (default: all)");
+    command->add_option("--svg", args->svg,
+                        "also write the visible lines as vector strokes to this .svg: contour, crease, border and material edges "
+                        "of the meshes, one group per kind, width and colour from the line style");
     command->add_option("--threads", args->threads, "worker threads (default: all cores); the image does not depend on it")
         ->check(CLI::Range(0, 4096));
     command->add_option("--quality", args->quality, "BVH build quality: low (default: the fastest build, and the fastest still overall), medium or high");

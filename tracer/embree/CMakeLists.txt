@@ -21,6 +21,10 @@ celray_library(celray_embree
     lines/line_row_surfaces.cpp
     lines/line_coverage.cpp
     lines/feature_lines.cpp
+    lines/mesh_strokes.cpp
+    lines/stroke_visibility.cpp
+    lines/visible_strokes.cpp
+    lines/svg_document.cpp
     kernel/texture_shading.cpp
     bvh/embree_version.cpp)
 target_link_libraries(celray_embree

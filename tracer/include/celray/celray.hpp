@@ -46,3 +46,4 @@
 #include <celray/compare_metrics.hpp>
 #include <celray/raster.hpp>
 #include <celray/trace.hpp>
+#include <celray/strokes.hpp>
