@@ -12,5 +12,6 @@ void bindSettings(py::module_& m);  // Camera, Light, LineStyle, Material, Textu
 void bindScene(py::module_& m);     // Scene, SceneObject, load_scene
 void bindRender(py::module_& m);    // render, render_passes, compare
 void bindImages(py::module_& m);    // write_image, read_image, read_passes
+void bindSvg(py::module_& m);       // render_svg
 
 }  // namespace celray::python

@@ -63,4 +63,5 @@ Rendering releases the GIL.)";
     celray::python::bindScene(m);
     celray::python::bindRender(m);
     celray::python::bindImages(m);
+    celray::python::bindSvg(m);
 }
