@@ -24,3 +24,5 @@ celray_test(preset_option_test SOURCES preset_option_test.cpp LIBS celray_image 
 # Values that slipped through or got a wrong message: non-finite numbers on every float option, an
 # empty aovs list, -o and --aov as one file through a linked folder, depthThreshold, compare with alpha.
 celray_test(hostile_values_test SOURCES hostile_values_test.cpp)
+# --svg FILE: the strokes beside the image, the same for any thread count, bad file names refused first.
+celray_test(svg_option_test SOURCES svg_option_test.cpp)

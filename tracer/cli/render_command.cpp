@@ -42,6 +42,12 @@ void checkWritableSvgPath(const std::string& path, const std::string& output, co
     if (lowerExtension(path) != ".svg") throw UsageError("--svg " + path + ": the strokes are written as SVG; name the file .svg");
     if (samePath(path, output) || (!aov.empty() && samePath(path, aov)))
         throw UsageError("--svg " + path + ": is another output's file too; give the strokes a file of their own");
+    // Checked before the render, so a missing folder does not cost the whole render first.
+    std::filesystem::path folder = std::filesystem::path(path).parent_path();
+    if (folder.empty()) folder = ".";
+    std::error_code ec;
+    if (!std::filesystem::is_directory(folder, ec)) throw Error(path + ": the folder " + folder.string() + " does not exist");
+    if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a folder, not an SVG file");
 }
 
 struct RenderArguments {
