@@ -4,6 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "tracer/embree/bvh/hit_object.hpp"
+#include <cstdio>
+#include <cstdlib>
+
 namespace celray {
 
 namespace {
@@ -13,12 +17,24 @@ constexpr double kSceneOffset = 1e-6;     // of the scene's largest coordinate
 constexpr double kSampleSpacing = 1.0;    // pixels between the samples of an edge
 constexpr int kBisections = 8;
 constexpr int kMostSamples = 1 << 14;
+constexpr int kMostSkips = 16;          // own-surface hits passed along one ray
+constexpr double kLocalDistance = 0.01; // the own surface skipped: within this part of the distance from the eye
+constexpr double kGrazing = 0.1;        // and met at a cosine below this (within about 6 degrees)
+
+// The near plane's distance along the view axis, from the projection (explicit matrices have no
+// near of their own): where the clip volume's depth is -1, for a perspective or a parallel one.
+double nearPlane(const glm::dmat4& p) {
+    return p[3][3] == 0.0 ? p[3][2] / (p[2][2] - 1.0) : (p[3][2] + 1.0) / p[2][2];
+}
 
 }  // namespace
 
-StrokeVisibility::StrokeVisibility(RTCScene scene, const Camera& camera, int width, int height, double sceneScale)
+StrokeVisibility::StrokeVisibility(RTCScene scene, const InstanceTable& instances, const Camera& camera, int width, int height, double sceneScale)
     : scene_(scene),
-      camera_(camera, width, height),
+      instances_(instances),
+      facing_(CameraFacing::of(camera, width, height)),
+      view_(camera.view()),
+      near_(nearPlane(glm::dmat4(camera.projection(width, height)))),
       viewProjection_(glm::dmat4(camera.projection(width, height)) * glm::dmat4(camera.view())),
       width_(width),
       height_(height),
@@ -29,35 +45,61 @@ glm::dvec2 StrokeVisibility::project(const glm::dvec3& point) const {
     return {(clip.x / clip.w + 1.0) * 0.5 * width_, (1.0 - clip.y / clip.w) * 0.5 * height_};
 }
 
-bool StrokeVisibility::visible(const glm::dvec3& point) const {
+bool StrokeVisibility::visible(const glm::dvec3& point, std::uint32_t object, double localRadius) const {
     const glm::dvec4 clip = viewProjection_ * glm::dvec4(point, 1.0);
     if (!(clip.w > 0.0) || clip.z < -clip.w || clip.z > clip.w) return false;
     const glm::dvec2 pixel = project(point);
     if (!(pixel.x >= 0.0 && pixel.x <= width_ && pixel.y >= 0.0 && pixel.y <= height_)) return false;
-    const PrimaryRay ray = camera_.ray(pixel.x, height_ - pixel.y);  // window coordinates: origin bottom-left
-    if (!(ray.tfar > -std::numeric_limits<float>::infinity())) return false;
-    const glm::dvec3 origin(ray.origin), direction(ray.direction);
-    const double lengthSquared = glm::dot(direction, direction);
-    if (!(lengthSquared > 0.0)) return false;
-    const double t = glm::dot(point - origin, direction) / lengthSquared;
+    // The ray is made here in double straight at the point, not through the camera's unprojection
+    // of its pixel: that float ray runs from the near to the far plane and misses a point by up to
+    // 1e-7 of the far distance, which at a contour (the ray grazing both faces) is enough to pass
+    // through one of the point's own faces.
+    const double depth = -(view_ * glm::dvec4(point, 1.0)).z;  // along the view axis
+    if (!(depth > near_)) return false;
+    glm::dvec3 origin, direction;
+    double tnear, t;
+    if (facing_.perspective) {
+        origin = facing_.eye, direction = point - facing_.eye;
+        tnear = near_ / depth, t = 1.0;
+    } else {
+        direction = facing_.direction;
+        origin = point - direction * (depth - near_);
+        tnear = 0.0, t = depth - near_;
+    }
     const double offset = kRelativeOffset * glm::length(point - origin) + kSceneOffset * sceneScale_;
-    const double tfar = t - offset / std::sqrt(lengthSquared);
-    if (tfar <= double(ray.tnear)) return true;  // nothing fits between the near plane and the point
+    const double tfar = t - offset / glm::length(direction);
+    if (tfar <= tnear) return true;  // nothing fits between the near plane and the point
 
+    // The first surface along the ray hides the point, unless it is the point's own surface close
+    // by and met at a grazing angle: near a contour the ray grazes the faces around the edge, and on
+    // a fine mesh (or in the float rounding of nearly coplanar faces) it passes under the next few
+    // of them: a fold too small to see. A face met at a steeper angle hides the point however near it is (a hidden
+    // edge that ends at a corner of the outline stays hidden up to the corner).
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    RTCRay r{};
-    r.org_x = ray.origin.x, r.org_y = ray.origin.y, r.org_z = ray.origin.z;
-    r.dir_x = ray.direction.x, r.dir_y = ray.direction.y, r.dir_z = ray.direction.z;
-    r.tnear = ray.tnear;
-    r.tfar = float(tfar);
-    r.mask = 0xFFFFFFFFu;
-    rtcOccluded1(scene_, &context, &r);
-    return r.tfar >= 0.0f;  // Embree sets tfar to -inf when something is in the way
+    float from = float(tnear);
+    for (int skipped = 0; skipped < kMostSkips; ++skipped) {
+        RTCRayHit rh{};
+        rh.ray.org_x = float(origin.x), rh.ray.org_y = float(origin.y), rh.ray.org_z = float(origin.z);
+        rh.ray.dir_x = float(direction.x), rh.ray.dir_y = float(direction.y), rh.ray.dir_z = float(direction.z);
+        rh.ray.tnear = from;
+        rh.ray.tfar = float(tfar);
+        rh.ray.mask = 0xFFFFFFFFu;
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(scene_, &context, &rh);
+        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return true;
+        const glm::dvec3 hit = origin + direction * double(rh.ray.tfar);
+        if (resolveHit(instances_, rh.hit) != object || glm::length(hit - point) > localRadius) return false;
+        const glm::dvec3 normal(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+        if (std::fabs(glm::dot(normal, direction)) > kGrazing * glm::length(normal) * glm::length(direction)) return false;
+        from = std::nextafter(rh.ray.tfar, std::numeric_limits<float>::infinity());
+    }
+    return true;
 }
 
 std::vector<std::pair<double, double>> StrokeVisibility::visibleIntervals(const glm::dvec3& a, const glm::dvec3& b,
-                                                                          std::size_t& rays) const {
+                                                                          std::uint32_t object, std::size_t& rays) const {
     std::vector<std::pair<double, double>> intervals;
     // The part in front of the near plane and behind the far one: clip z + w and w - z are linear in u.
     const glm::dvec4 ca = viewProjection_ * glm::dvec4(a, 1.0), cb = viewProjection_ * glm::dvec4(b, 1.0);
@@ -69,6 +111,10 @@ std::vector<std::pair<double, double>> StrokeVisibility::visibleIntervals(const 
     }
     if (!(lo < hi)) return intervals;
     auto at = [&a, &b](double u) { return a + (b - a) * u; };
+    // The point's own surface is skipped within a small part of the distance from the eye: met at a
+    // grazing angle, such a face lies within a thousandth of the distance of the point, under a pixel.
+    const double radius = kLocalDistance * glm::length(at(0.5) - facing_.eye);
+    auto seen = [&](double u) { return visible(at(u), object, radius); };
     const double pixels = glm::length(project(at(lo)) - project(at(hi)));
     const int n = int(std::clamp(std::ceil(pixels / kSampleSpacing), 1.0, double(kMostSamples)));
     auto sampleU = [&](int i) { return lo + (hi - lo) * (i + 0.5) / n; };
@@ -78,25 +124,25 @@ std::vector<std::pair<double, double>> StrokeVisibility::visibleIntervals(const 
     bool previous = false;
     for (int i = 0; i < n; ++i) {
         const double u = sampleU(i);
-        const bool seen = visible(at(u));
+        const bool isSeen = seen(u);
         ++rays;
         if (i == 0) {
-            previous = seen;
-            if (seen) open = true, start = lo;
+            previous = isSeen;
+            if (isSeen) open = true, start = lo;
             continue;
         }
-        if (seen != previous) {
+        if (isSeen != previous) {
             // The change lies between the two samples: bisect to where it is.
             double u0 = sampleU(i - 1), u1 = u;
             for (int step = 0; step < kBisections; ++step) {
                 const double mid = 0.5 * (u0 + u1);
-                (visible(at(mid)) == previous ? u0 : u1) = mid;
+                (seen(mid) == previous ? u0 : u1) = mid;
                 ++rays;
             }
             const double change = 0.5 * (u0 + u1);
             if (open) intervals.push_back({start, change}), open = false;
             else open = true, start = change;
-            previous = seen;
+            previous = isSeen;
         }
     }
     if (open) intervals.push_back({start, hi});

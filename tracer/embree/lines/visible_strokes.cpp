@@ -78,7 +78,7 @@ std::vector<Stroke> visibleStrokes(const Scene& scene, const TraceScene& traced,
     arena.execute([&] {
         const std::vector<EdgeChain> chains = meshEdgeChains(scene, CameraFacing::of(scene.camera, width, height), edgeCount);
         chainCount = chains.size();
-        const StrokeVisibility visibility(impl.scene, scene.camera, width, height, double(traced.sceneScale()));
+        const StrokeVisibility visibility(impl.scene, impl.instances, scene.camera, width, height, double(traced.sceneScale()));
         // Every edge of every chain, in order: the rays run in parallel, each edge's result in its own slot.
         std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;  // (chain, segment)
         for (std::uint32_t c = 0; c < chains.size(); ++c) {
@@ -96,7 +96,8 @@ std::vector<Stroke> visibleStrokes(const Scene& scene, const TraceScene& traced,
             for (std::size_t i = range.begin(); i != range.end(); ++i) {
                 const EdgeChain& chain = chains[edges[i].first];
                 const std::uint32_t s = edges[i].second;
-                intervals[i] = visibility.visibleIntervals(chain.points[s], chain.points[(s + 1) % chain.points.size()], edgeRays[i]);
+                intervals[i] = visibility.visibleIntervals(chain.points[s], chain.points[(s + 1) % chain.points.size()], chain.object,
+                                                           edgeRays[i]);
             }
         });
         if (cancelled) throw Error("render interrupted");
