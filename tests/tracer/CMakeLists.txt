@@ -24,4 +24,6 @@ celray_test(toon_model_images_test SOURCES toon_model_images_test.cpp)
 celray_test(aov_passes_test SOURCES aov_passes_test.cpp)
 # The feature-line pass's quick test never rules out a line its exact test finds.
 celray_test(line_row_surfaces_test SOURCES line_row_surfaces_test.cpp)
+# The line pass reaches one welded adjacency per traced mesh, made only where a style needs it.
+celray_test(line_adjacency_test SOURCES line_adjacency_test.cpp)
 celray_test(host_settings_validation_test SOURCES host_settings_validation_test.cpp LIBS celray_compare celray_raster)

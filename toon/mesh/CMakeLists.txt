@@ -22,6 +22,7 @@ celray_library(celray_mesh
     repair/smooth_normals.cpp
     repair/smooth_fans.cpp
     repair/smooth_fans_openmesh.cpp
+    repair/triangle_adjacency.cpp
     mesh_info.cpp
     gltf/gltf_model.cpp
     gltf/gltf_files.cpp

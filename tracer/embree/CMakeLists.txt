@@ -6,6 +6,7 @@ celray_library(celray_embree
     bvh/geometry_plan.cpp
     bvh/render_memory.cpp
     bvh/hit_object.cpp
+    bvh/mesh_adjacency.cpp
     kernel/ray_camera.cpp
     kernel/primary_rays.cpp
     kernel/packet_shading.cpp

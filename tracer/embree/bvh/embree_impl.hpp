@@ -3,6 +3,7 @@
 #include <embree3/rtcore.h>
 
 #include <atomic>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 
 #include <celray/scene_validation.hpp>
 #include <celray/trace.hpp>
+#include "toon/mesh/repair/triangle_adjacency.hpp"
 #include "toon/scene/memory_limit.hpp"
 #include "tracer/embree/bvh/hit_object.hpp"
 #include "tracer/embree/bvh/hit_object.hpp"
@@ -61,6 +63,18 @@ struct TraceScene::Impl {
 
     // Throws Error("embree: <call>: <code>: <message>") if Embree reported an error.
     void check(const char* call);
+
+    // The welded adjacency of one of `meshes`, built the first time a render asks for it (only a
+    // style that draws contour or crease lines does) and kept for every later render of the scene.
+    // Safe to call from several renders at once.
+    const TriangleAdjacency& adjacency(const TriangleMesh& mesh) const;
+
+private:
+    struct AdjacencyCache {
+        std::mutex mutex;
+        std::vector<std::pair<const TriangleMesh*, std::unique_ptr<const TriangleAdjacency>>> built;
+    };
+    mutable AdjacencyCache adjacencies_;
 };
 
 // The tracer's own way in to a TraceScene's Embree handles (the public class keeps them opaque).

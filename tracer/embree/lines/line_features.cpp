@@ -29,6 +29,9 @@ LineFeatures::LineFeatures(const Scene& scene, const TraceScene::Impl& traced, c
         cosCrease_.push_back(float(std::cos(double(style.creaseAngle) * M_PI / 180.0)));
         slots_.push_back(&object.mesh->materialSlots);
         anyMaterialSlots_ |= !object.mesh->materialSlots.empty();
+        const std::size_t index = styles_.size() - 1;
+        const bool needsTopology = style.enabled && (style.kinds & kLineCrease) && index < traced.meshes.size();
+        adjacency_.push_back(needsTopology ? &traced.adjacency(*traced.meshes[index]) : nullptr);
         if (!style.enabled) continue;
         anyEnabled_ = true;
         widest_ = std::max(widest_, style.width);

@@ -70,6 +70,8 @@ public:
         return primitive < slots.size() ? slots[primitive] : 0u;
     }
     bool anyMaterialSlots() const { return anyMaterialSlots_; }  // some object's mesh has slots
+    // The welded adjacency of the object's mesh where its style draws contour or crease lines, else null.
+    const TriangleAdjacency* adjacency(std::uint32_t object) const { return adjacency_[object]; }
     // The cosine classify compares two faces' normals with.
     double creaseCosine(std::uint32_t object) const { return double(cosCrease_[object]); }
 
@@ -89,6 +91,7 @@ private:
     std::vector<LineStyle> styles_;    // per object, resolved
     std::vector<float> cosCrease_;     // per object, cos(creaseAngle)
     std::vector<const std::vector<std::uint32_t>*> slots_;  // per object, its mesh's material slots
+    std::vector<const TriangleAdjacency*> adjacency_;       // per object, or null (adjacency())
     bool anyMaterialSlots_ = false;
     bool anyEnabled_ = false;
     float widest_ = 0.0f;
