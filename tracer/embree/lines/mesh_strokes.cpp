@@ -2,20 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <map>
-#include <numeric>
 
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_sort.h>
+
+#include "toon/mesh/repair/vertex_weld.hpp"
 
 namespace celray {
 
 namespace {
 
 // One edge of a mesh welded by position: its welded end points, a vertex of each end (for the
-// position), the triangle on each side (t1 = kBorder: none) and whether the shading is smooth across.
-constexpr std::uint32_t kBorder = 0xffffffffu;
+// position), the triangle on each side (t1 = kNoTriangle: none, a border or a non-manifold edge) and
+// whether the shading is smooth across.
 struct WeldedEdge {
     std::uint32_t weldA, weldB;
     std::uint32_t vertexA, vertexB;
@@ -25,85 +24,38 @@ struct WeldedEdge {
 
 struct MeshTopology {
     std::vector<std::uint32_t> weld;  // per vertex: the index of its position among the distinct ones
-    std::vector<WeldedEdge> edges;    // sorted by welded end points
+    std::vector<WeldedEdge> edges;    // in triangle order: each edge once, under its lower triangle
 };
 
-// A position's bits, with -0 read as 0 so the two weld together.
-std::uint32_t positionBits(float value) {
-    if (value == 0.0f) value = 0.0f;
-    std::uint32_t bits;
-    std::memcpy(&bits, &value, sizeof bits);
-    return bits;
-}
-
-std::vector<std::uint32_t> weldByPosition(const TriangleMesh& mesh) {
-    const std::size_t n = mesh.positions.size();
-    std::vector<std::uint32_t> order(n);
-    std::iota(order.begin(), order.end(), 0u);
-    auto key = [&mesh](std::uint32_t v) {
-        const glm::vec3& p = mesh.positions[v];
-        return std::array<std::uint32_t, 4>{positionBits(p.x), positionBits(p.y), positionBits(p.z), v};
-    };
-    // The vertex index breaks ties, so the order (and every id) is the same for any thread count.
-    tbb::parallel_sort(order.begin(), order.end(), [&key](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
-    std::vector<std::uint32_t> weld(n);
-    std::uint32_t id = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (i > 0 && mesh.positions[order[i]] != mesh.positions[order[i - 1]]) ++id;
-        weld[order[i]] = id;
-    }
-    return weld;
-}
-
-struct HalfEdge {
-    std::uint64_t key;  // (low weld << 32) | high weld
-    std::uint32_t triangle, corner;
-    bool operator<(const HalfEdge& o) const {
-        return key != o.key ? key < o.key : triangle != o.triangle ? triangle < o.triangle : corner < o.corner;
-    }
-};
-
-bool sameNormal(const TriangleMesh& mesh, std::uint32_t a, std::uint32_t b) {
-    return a == b || (a < mesh.normals.size() && b < mesh.normals.size() && mesh.normals[a] == mesh.normals[b]);
-}
-
-MeshTopology topologyOf(const TriangleMesh& mesh) {
+// The edges from the traced scene's adjacency (shared with the line pass): an edge between two
+// triangles once, from the lower-numbered one; a border edge from its triangle.
+MeshTopology topologyOf(const TriangleMesh& mesh, const TriangleAdjacency& adjacency) {
     MeshTopology topology;
-    topology.weld = weldByPosition(mesh);
+    topology.weld = weldByPosition(mesh.positions).index;
     const std::vector<std::uint32_t>& weld = topology.weld;
     const std::size_t triangles = mesh.triangles.size();
-    std::vector<HalfEdge> half(triangles * 3);
+    // Per triangle, how many edges it files: counted in parallel, then filled in order.
+    std::vector<std::uint32_t> first(triangles + 1, 0);
+    auto files = [&](std::size_t t, std::uint32_t k) {
+        const glm::uvec3& tri = mesh.triangles[t];
+        const std::uint32_t other = adjacency.across[t][k];
+        return weld[tri[k]] != weld[tri[(k + 1) % 3]] && (other == kNoTriangle || t < other);
+    };
+    tbb::parallel_for(std::size_t(0), triangles, [&](std::size_t t) {
+        first[t + 1] = std::uint32_t(files(t, 0)) + std::uint32_t(files(t, 1)) + std::uint32_t(files(t, 2));
+    });
+    for (std::size_t t = 0; t < triangles; ++t) first[t + 1] += first[t];
+    topology.edges.resize(first[triangles]);
     tbb::parallel_for(std::size_t(0), triangles, [&](std::size_t t) {
         const glm::uvec3& tri = mesh.triangles[t];
+        std::uint32_t at = first[t];
         for (std::uint32_t k = 0; k < 3; ++k) {
-            std::uint64_t a = weld[tri[k]], b = weld[tri[(k + 1) % 3]];
-            if (a > b) std::swap(a, b);
-            half[t * 3 + k] = HalfEdge{(a << 32) | b, std::uint32_t(t), k};
+            if (!files(t, k)) continue;
+            const std::uint32_t a = tri[k], b = tri[(k + 1) % 3];
+            topology.edges[at++] = WeldedEdge{weld[a], weld[b], a, b, std::uint32_t(t), adjacency.across[t][k],
+                                              bool((adjacency.smoothAcross[t] >> k) & 1u)};
         }
     });
-    tbb::parallel_sort(half.begin(), half.end());
-    for (std::size_t i = 0; i < half.size();) {
-        std::size_t j = i + 1;
-        while (j < half.size() && half[j].key == half[i].key) ++j;
-        const HalfEdge& h = half[i];
-        const glm::uvec3& tri = mesh.triangles[h.triangle];
-        WeldedEdge edge{weld[tri[h.corner]], weld[tri[(h.corner + 1) % 3]], tri[h.corner], tri[(h.corner + 1) % 3],
-                        h.triangle, kBorder, false};
-        if (edge.weldA != edge.weldB) {
-            if (j - i == 2) {
-                // The same welded corners on the other triangle, in its own order.
-                const HalfEdge& o = half[i + 1];
-                const glm::uvec3& other = mesh.triangles[o.triangle];
-                std::uint32_t oa = other[o.corner], ob = other[(o.corner + 1) % 3];
-                if (weld[oa] != edge.weldA) std::swap(oa, ob);
-                edge.t1 = o.triangle;
-                edge.smooth = sameNormal(mesh, edge.vertexA, oa) && sameNormal(mesh, edge.vertexB, ob);
-            }
-            // One triangle: a border; more than two: a non-manifold edge, drawn as a border too.
-            topology.edges.push_back(edge);
-        }
-        i = j;
-    }
     return topology;
 }
 
@@ -180,7 +132,8 @@ unsigned strokeKindsDrawn(const LineStyle& style) {
     return kinds;
 }
 
-std::vector<EdgeChain> meshEdgeChains(const Scene& scene, const CameraFacing& facing, std::size_t& edgeCount) {
+std::vector<EdgeChain> meshEdgeChains(const Scene& scene, const TraceScene::Impl& traced, const CameraFacing& facing,
+                                      std::size_t& edgeCount) {
     std::map<const TriangleMesh*, MeshTopology> topologies;  // a mesh several objects share, once
     std::vector<EdgeChain> chains;
     for (std::uint32_t o = 0; o < scene.objects.size(); ++o) {
@@ -190,7 +143,7 @@ std::vector<EdgeChain> meshEdgeChains(const Scene& scene, const CameraFacing& fa
         if (!kinds || !object.mesh || object.mesh->triangles.empty()) continue;
         const TriangleMesh& mesh = *object.mesh;
         auto found = topologies.find(&mesh);
-        if (found == topologies.end()) found = topologies.emplace(&mesh, topologyOf(mesh)).first;
+        if (found == topologies.end()) found = topologies.emplace(&mesh, topologyOf(mesh, traced.adjacency(mesh))).first;
         const MeshTopology& topology = found->second;
 
         const glm::dmat4 model(object.model);
@@ -209,7 +162,7 @@ std::vector<EdgeChain> meshEdgeChains(const Scene& scene, const CameraFacing& fa
         tbb::parallel_for(std::size_t(0), topology.edges.size(), [&](std::size_t i) {
             const WeldedEdge& e = topology.edges[i];
             auto drawn = [kinds](StrokeKind k) { return (kinds >> unsigned(k)) & 1u; };
-            if (e.t1 == kBorder) {
+            if (e.t1 == kNoTriangle) {
                 if (drawn(StrokeKind::Border)) kindOf[i] = std::uint8_t(StrokeKind::Border);
             } else if (front[e.t0] != front[e.t1]) {
                 if (drawn(StrokeKind::Contour)) kindOf[i] = std::uint8_t(StrokeKind::Contour);

@@ -14,6 +14,7 @@
 
 #include <celray/scene.hpp>
 #include <celray/strokes.hpp>
+#include "tracer/embree/bvh/embree_impl.hpp"
 
 namespace celray {
 
@@ -43,6 +44,8 @@ unsigned strokeKindsDrawn(const LineStyle& style);
 
 // Every object's chains in a fixed order (object, kind, then the lowest edge of the chain); the
 // edge count, before chaining, adds to `edges`.
-std::vector<EdgeChain> meshEdgeChains(const Scene& scene, const CameraFacing& facing, std::size_t& edges);
+// `traced` keeps each mesh's welded adjacency (built on first use, shared with the line pass).
+std::vector<EdgeChain> meshEdgeChains(const Scene& scene, const TraceScene::Impl& traced, const CameraFacing& facing,
+                                      std::size_t& edges);
 
 }  // namespace celray

@@ -76,7 +76,7 @@ std::vector<Stroke> visibleStrokes(const Scene& scene, const TraceScene& traced,
     std::size_t chainCount = 0;
     tbb::task_arena arena(arenaConcurrency(options.threads));
     arena.execute([&] {
-        const std::vector<EdgeChain> chains = meshEdgeChains(scene, CameraFacing::of(scene.camera, width, height), edgeCount);
+        const std::vector<EdgeChain> chains = meshEdgeChains(scene, impl, CameraFacing::of(scene.camera, width, height), edgeCount);
         chainCount = chains.size();
         const StrokeVisibility visibility(impl.scene, impl.instances, scene.camera, width, height, double(traced.sceneScale()));
         // Every edge of every chain, in order: the rays run in parallel, each edge's result in its own slot.
