@@ -1,62 +1,49 @@
 #include "tracer/embree/lines/mesh_strokes.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <map>
+#include <cstring>
 
 #include <tbb/parallel_for.h>
 
-#include "toon/mesh/repair/vertex_weld.hpp"
 
 namespace celray {
 
 namespace {
 
-// One edge of a mesh welded by position: its welded end points, a vertex of each end (for the
-// position), the triangle on each side (t1 = kNoTriangle: none, a border or a non-manifold edge) and
-// whether the shading is smooth across.
-struct WeldedEdge {
-    std::uint32_t weldA, weldB;
+// A drawn edge as the classification files it: its kind and the vertices at its two ends.
+struct DrawnEdge {
+    std::uint8_t kind;
     std::uint32_t vertexA, vertexB;
-    std::uint32_t t0, t1;
-    bool smooth;
 };
 
-struct MeshTopology {
-    std::vector<std::uint32_t> weld;  // per vertex: the index of its position among the distinct ones
-    std::vector<WeldedEdge> edges;    // in triangle order: each edge once, under its lower triangle
-};
+// A position's bits, with -0 read as 0 so the two weld together (as weldByPosition does).
+std::array<std::uint32_t, 3> positionKey(const glm::vec3& p) {
+    std::array<std::uint32_t, 3> key{};
+    for (int c = 0; c < 3; ++c) {
+        const float v = p[c] == 0.0f ? 0.0f : p[c];
+        std::memcpy(&key[std::size_t(c)], &v, sizeof(float));
+    }
+    return key;
+}
 
-// The edges from the traced scene's adjacency (shared with the line pass): an edge between two
-// triangles once, from the lower-numbered one; a border edge from its triangle.
-MeshTopology topologyOf(const TriangleMesh& mesh, const TriangleAdjacency& adjacency) {
-    MeshTopology topology;
-    topology.weld = weldByPosition(mesh.positions).index;
-    const std::vector<std::uint32_t>& weld = topology.weld;
-    const std::size_t triangles = mesh.triangles.size();
-    // Per triangle, how many edges it files: counted in parallel, then filled in order.
-    std::vector<std::uint32_t> first(triangles + 1, 0);
-    auto files = [&](std::size_t t, std::uint32_t k) {
-        const glm::uvec3& tri = mesh.triangles[t];
-        const std::uint32_t other = adjacency.across[t][k];
-        return weld[tri[k]] != weld[tri[(k + 1) % 3]] && (other == kNoTriangle || t < other);
-    };
-    tbb::parallel_for(std::size_t(0), triangles, [&](std::size_t t) {
-        first[t + 1] = std::uint32_t(files(t, 0)) + std::uint32_t(files(t, 1)) + std::uint32_t(files(t, 2));
-    });
-    for (std::size_t t = 0; t < triangles; ++t) first[t + 1] += first[t];
-    topology.edges.resize(first[triangles]);
-    tbb::parallel_for(std::size_t(0), triangles, [&](std::size_t t) {
-        const glm::uvec3& tri = mesh.triangles[t];
-        std::uint32_t at = first[t];
-        for (std::uint32_t k = 0; k < 3; ++k) {
-            if (!files(t, k)) continue;
-            const std::uint32_t a = tri[k], b = tri[(k + 1) % 3];
-            topology.edges[at++] = WeldedEdge{weld[a], weld[b], a, b, std::uint32_t(t), adjacency.across[t][k],
-                                              bool((adjacency.smoothAcross[t] >> k) & 1u)};
-        }
-    });
-    return topology;
+// Welded ids for the end points of the drawn edges only (a small part of a big mesh's vertices),
+// exactly by position, in a fixed order.
+std::vector<std::uint32_t> weldEnds(const TriangleMesh& mesh, const std::vector<DrawnEdge>& edges) {
+    std::vector<std::pair<std::array<std::uint32_t, 3>, std::uint32_t>> ends(2 * edges.size());  // (position, end)
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+        ends[2 * e] = {positionKey(mesh.positions[edges[e].vertexA]), std::uint32_t(2 * e)};
+        ends[2 * e + 1] = {positionKey(mesh.positions[edges[e].vertexB]), std::uint32_t(2 * e + 1)};
+    }
+    std::sort(ends.begin(), ends.end());
+    std::vector<std::uint32_t> weld(ends.size());
+    std::uint32_t id = 0;
+    for (std::size_t i = 0; i < ends.size(); ++i) {
+        if (i > 0 && ends[i].first != ends[i - 1].first) ++id;
+        weld[ends[i].second] = id;
+    }
+    return weld;
 }
 
 struct KindEdge {
@@ -134,7 +121,6 @@ unsigned strokeKindsDrawn(const LineStyle& style) {
 
 std::vector<EdgeChain> meshEdgeChains(const Scene& scene, const TraceScene::Impl& traced, const CameraFacing& facing,
                                       std::size_t& edgeCount) {
-    std::map<const TriangleMesh*, MeshTopology> topologies;  // a mesh several objects share, once
     std::vector<EdgeChain> chains;
     for (std::uint32_t o = 0; o < scene.objects.size(); ++o) {
         const SceneObject& object = scene.objects[o];
@@ -142,45 +128,60 @@ std::vector<EdgeChain> meshEdgeChains(const Scene& scene, const TraceScene::Impl
         const unsigned kinds = strokeKindsDrawn(style);
         if (!kinds || !object.mesh || object.mesh->triangles.empty()) continue;
         const TriangleMesh& mesh = *object.mesh;
-        auto found = topologies.find(&mesh);
-        if (found == topologies.end()) found = topologies.emplace(&mesh, topologyOf(mesh, traced.adjacency(mesh))).first;
-        const MeshTopology& topology = found->second;
+        const TriangleAdjacency& adjacency = traced.adjacency(mesh);
+        const std::size_t triangles = mesh.triangles.size();
 
         const glm::dmat4 model(object.model);
-        std::vector<glm::dvec3> world(mesh.positions.size());
-        tbb::parallel_for(std::size_t(0), world.size(),
-                          [&](std::size_t v) { world[v] = glm::dvec3(model * glm::dvec4(glm::dvec3(mesh.positions[v]), 1.0)); });
-        std::vector<glm::dvec3> normal(mesh.triangles.size());
-        std::vector<std::uint8_t> front(mesh.triangles.size());
-        tbb::parallel_for(std::size_t(0), normal.size(), [&](std::size_t t) {
+        auto world = [&](std::uint32_t v) { return glm::dvec3(model * glm::dvec4(glm::dvec3(mesh.positions[v]), 1.0)); };
+        auto faceNormal = [&](std::size_t t) {
             const glm::uvec3& tri = mesh.triangles[t];
-            normal[t] = glm::cross(world[tri[1]] - world[tri[0]], world[tri[2]] - world[tri[0]]);
-            front[t] = facing.front(normal[t], world[tri[0]]);
+            const glm::dvec3 p0 = world(tri[0]);
+            return std::pair{glm::cross(world(tri[1]) - p0, world(tri[2]) - p0), p0};
+        };
+        std::vector<std::uint8_t> front(triangles);
+        tbb::parallel_for(std::size_t(0), triangles, [&](std::size_t t) {
+            const auto [normal, point] = faceNormal(t);
+            front[t] = facing.front(normal, point);
         });
         const double cosCrease = std::cos(double(style.creaseAngle) * 3.14159265358979323846 / 180.0);
-        std::vector<std::uint8_t> kindOf(topology.edges.size(), 0xff);
-        tbb::parallel_for(std::size_t(0), topology.edges.size(), [&](std::size_t i) {
-            const WeldedEdge& e = topology.edges[i];
-            auto drawn = [kinds](StrokeKind k) { return (kinds >> unsigned(k)) & 1u; };
-            if (e.t1 == kNoTriangle) {
-                if (drawn(StrokeKind::Border)) kindOf[i] = std::uint8_t(StrokeKind::Border);
-            } else if (front[e.t0] != front[e.t1]) {
-                if (drawn(StrokeKind::Contour)) kindOf[i] = std::uint8_t(StrokeKind::Contour);
-            } else if (mesh.slotOf(e.t0) != mesh.slotOf(e.t1) && drawn(StrokeKind::Material)) {
-                kindOf[i] = std::uint8_t(StrokeKind::Material);
-            } else if (!e.smooth && drawn(StrokeKind::Crease)) {
-                const glm::dvec3 &a = normal[e.t0], &b = normal[e.t1];
-                if (glm::dot(a, b) < cosCrease * glm::length(a) * glm::length(b)) kindOf[i] = std::uint8_t(StrokeKind::Crease);
+        auto drawn = [kinds](StrokeKind k) { return (kinds >> unsigned(k)) & 1u; };
+        // The kind edge k of triangle t is drawn as, or none. An edge between two triangles is
+        // classified once, from the lower-numbered one; a border from its triangle.
+        auto kindOf = [&](std::size_t t, std::uint32_t k) -> int {
+            const glm::uvec3& tri = mesh.triangles[t];
+            if (mesh.positions[tri[k]] == mesh.positions[tri[(k + 1) % 3]]) return -1;
+            const std::uint32_t other = adjacency.across[t][k];
+            if (other == kNoTriangle) return drawn(StrokeKind::Border) ? int(StrokeKind::Border) : -1;
+            if (other < t) return -1;
+            if (front[t] != front[other]) return drawn(StrokeKind::Contour) ? int(StrokeKind::Contour) : -1;
+            if (mesh.slotOf(t) != mesh.slotOf(other) && drawn(StrokeKind::Material)) return int(StrokeKind::Material);
+            if (!drawn(StrokeKind::Crease) || ((adjacency.smoothAcross[t] >> k) & 1u)) return -1;
+            const glm::dvec3 a = faceNormal(t).first, b = faceNormal(other).first;
+            return glm::dot(a, b) < cosCrease * glm::length(a) * glm::length(b) ? int(StrokeKind::Crease) : -1;
+        };
+        // Counted per triangle in parallel, then filed in triangle order: the same list for any thread count.
+        std::vector<std::uint32_t> first(triangles + 1, 0);
+        tbb::parallel_for(std::size_t(0), triangles, [&](std::size_t t) {
+            first[t + 1] = std::uint32_t(kindOf(t, 0) >= 0) + std::uint32_t(kindOf(t, 1) >= 0) + std::uint32_t(kindOf(t, 2) >= 0);
+        });
+        for (std::size_t t = 0; t < triangles; ++t) first[t + 1] += first[t];
+        std::vector<DrawnEdge> edges(first[triangles]);
+        tbb::parallel_for(std::size_t(0), triangles, [&](std::size_t t) {
+            std::uint32_t at = first[t];
+            if (at == first[t + 1]) return;
+            const glm::uvec3& tri = mesh.triangles[t];
+            for (std::uint32_t k = 0; k < 3; ++k) {
+                const int kind = kindOf(t, k);
+                if (kind >= 0) edges[at++] = DrawnEdge{std::uint8_t(kind), tri[k], tri[(k + 1) % 3]};
             }
         });
+        edgeCount += edges.size();
+        const std::vector<std::uint32_t> weld = weldEnds(mesh, edges);
         for (int k = 0; k < kStrokeKindCount; ++k) {
             std::vector<KindEdge> ofKind;
-            for (std::size_t i = 0; i < topology.edges.size(); ++i) {
-                if (kindOf[i] != k) continue;
-                const WeldedEdge& e = topology.edges[i];
-                ofKind.push_back(KindEdge{e.weldA, e.weldB, world[e.vertexA], world[e.vertexB]});
-            }
-            edgeCount += ofKind.size();
+            for (std::size_t e = 0; e < edges.size(); ++e)
+                if (edges[e].kind == k)
+                    ofKind.push_back(KindEdge{weld[2 * e], weld[2 * e + 1], world(edges[e].vertexA), world(edges[e].vertexB)});
             chainEdges(ofKind, StrokeKind(k), o, chains);
         }
     }
