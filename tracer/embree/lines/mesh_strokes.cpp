@@ -55,14 +55,17 @@ struct KindEdge {
 // that start at an end (a vertex of another degree), then the loops left over.
 void chainEdges(const std::vector<KindEdge>& edges, StrokeKind kind, std::uint32_t object, std::vector<EdgeChain>& out) {
     const std::size_t n = edges.size();
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> ends;  // (welded vertex, edge), sorted
-    ends.reserve(2 * n);
-    for (std::uint32_t e = 0; e < n; ++e) ends.push_back({edges[e].weldA, e}), ends.push_back({edges[e].weldB, e});
-    std::sort(ends.begin(), ends.end());
-    auto range = [&ends](std::uint32_t vertex) {
-        return std::equal_range(ends.begin(), ends.end(), std::make_pair(vertex, 0u),
-                                [](const auto& x, const auto& y) { return x.first < y.first; });
-    };
+    // The edges at each welded vertex (the ids are dense: weldEnds numbers them from 0).
+    std::uint32_t vertices = 0;
+    for (const KindEdge& e : edges) vertices = std::max({vertices, e.weldA + 1, e.weldB + 1});
+    std::vector<std::uint32_t> start(vertices + 1, 0), incident(2 * n);
+    for (const KindEdge& e : edges) ++start[e.weldA + 1], ++start[e.weldB + 1];
+    for (std::uint32_t v = 0; v < vertices; ++v) start[v + 1] += start[v];
+    {
+        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        for (std::uint32_t e = 0; e < n; ++e) incident[fill[edges[e].weldA]++] = e, incident[fill[edges[e].weldB]++] = e;
+    }
+    auto degree = [&start](std::uint32_t vertex) { return start[vertex + 1] - start[vertex]; };
     std::vector<bool> used(n, false);
     auto walk = [&](std::uint32_t first, std::uint32_t from) {
         EdgeChain chain{kind, object, {}, false};
@@ -72,14 +75,13 @@ void chainEdges(const std::vector<KindEdge>& edges, StrokeKind kind, std::uint32
             used[edge] = true;
             const bool forward = edges[edge].weldA == at;
             at = forward ? edges[edge].weldB : edges[edge].weldA;
-            const auto [lo, hi] = range(at);
-            if (at == from && hi - lo == 2) {
+            if (at == from && degree(at) == 2) {
                 chain.closed = true;  // back at the start of a loop: the first point closes it
                 break;
             }
             chain.points.push_back(forward ? edges[edge].b : edges[edge].a);
-            if (hi - lo != 2) break;
-            const std::uint32_t next = lo->second == edge ? (lo + 1)->second : lo->second;
+            if (degree(at) != 2) break;
+            const std::uint32_t next = incident[start[at]] == edge ? incident[start[at] + 1] : incident[start[at]];
             if (used[next]) break;
             edge = next;
         }
@@ -88,8 +90,7 @@ void chainEdges(const std::vector<KindEdge>& edges, StrokeKind kind, std::uint32
     for (std::uint32_t e = 0; e < n; ++e) {
         for (const std::uint32_t end : {edges[e].weldA, edges[e].weldB}) {
             if (used[e]) break;
-            const auto [lo, hi] = range(end);
-            if (hi - lo != 2) walk(e, end);
+            if (degree(end) != 2) walk(e, end);
         }
     }
     for (std::uint32_t e = 0; e < n; ++e)

@@ -14,8 +14,8 @@ namespace {
 
 constexpr double kRelativeOffset = 1e-4;  // of the distance along the ray
 constexpr double kSceneOffset = 1e-6;     // of the scene's largest coordinate
-constexpr double kSampleSpacing = 1.0;    // pixels between the samples of an edge
-constexpr int kBisections = 8;
+constexpr double kSampleSpacing = 2.0;    // pixels between the samples of an edge
+constexpr int kBisections = 7;
 constexpr int kMostSamples = 1 << 14;
 constexpr int kMostSkips = 16;          // own-surface hits passed along one ray
 constexpr double kLocalDistance = 0.01; // the own surface skipped: within this part of the distance from the eye
@@ -75,9 +75,22 @@ bool StrokeVisibility::visible(const glm::dvec3& point, std::uint32_t object, do
     // a fine mesh (or in the float rounding of nearly coplanar faces) it passes under the next few
     // of them: a fold too small to see. A face met at a steeper angle hides the point however near it is (a hidden
     // edge that ends at a corner of the outline stays hidden up to the corner).
+    // Beyond the radius any surface hides the point: one occlusion ray there, which stops at its
+    // first hit; only the short stretch within the radius needs the nearest hits one by one.
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    float from = float(tnear);
+    const double local = std::max(tnear, tfar - localRadius / glm::length(direction));
+    if (local > tnear) {
+        RTCRay r{};
+        r.org_x = float(origin.x), r.org_y = float(origin.y), r.org_z = float(origin.z);
+        r.dir_x = float(direction.x), r.dir_y = float(direction.y), r.dir_z = float(direction.z);
+        r.tnear = float(tnear);
+        r.tfar = float(local);
+        r.mask = 0xFFFFFFFFu;
+        rtcOccluded1(scene_, &context, &r);
+        if (!(r.tfar >= 0.0f)) return false;  // Embree sets tfar to -inf when something is in the way
+    }
+    float from = float(local);
     for (int skipped = 0; skipped < kMostSkips; ++skipped) {
         RTCRayHit rh{};
         rh.ray.org_x = float(origin.x), rh.ray.org_y = float(origin.y), rh.ray.org_z = float(origin.z);
