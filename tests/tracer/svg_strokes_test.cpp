@@ -199,3 +199,52 @@ TEST(SvgStrokes, TheDocumentIsTheSameForAnyThreadCount) {
     EXPECT_NE(one.find("viewBox=\"0 0 320 240\""), std::string::npos);
     for (const int threads : {2, 3, 8}) EXPECT_EQ(svgDocument(scene, strokesOf(scene, threads)), one) << threads << " threads";
 }
+
+TEST(SvgStrokes, InstancedObjectsDrawWhatBakedOnesDo) {
+    // Three objects sharing one mesh, the middle one in front of another: as instances of one BVH or
+    // baked into the top level, the same strokes (hits on an instance name its object), the ends cut
+    // by an occluder to float rounding (an instance's rays meet it in the mesh's own space).
+    const auto cube = std::make_shared<TriangleMesh>(flatCube(0.4f));
+    Scene scene = lineScene({}, 320, 240, glm::vec3(2.0f, 1.5f, 4.0f), 2.0f);
+    for (const glm::vec3 at : {glm::vec3(-1.0f, 0.0f, 0.0f), glm::vec3(0.2f, 0.1f, 0.9f), glm::vec3(0.0f, 0.0f, 0.0f)}) {
+        SceneObject object;
+        object.mesh = cube;
+        object.model = glm::translate(glm::mat4(1.0f), at);
+        scene.objects.push_back(object);
+    }
+    std::vector<Stroke> strokes[2];
+    int k = 0;
+    for (const Instancing instancing : {Instancing::Never, Instancing::Always}) {
+        BuildOptions build;
+        build.instancing = instancing;
+        const TraceScene traced(scene, build);
+        EXPECT_EQ(traced.instanceCount(), instancing == Instancing::Always ? 3u : 0u);
+        strokes[k++] = visibleStrokes(scene, traced);
+    }
+    ASSERT_EQ(strokes[0].size(), strokes[1].size());
+    EXPECT_GT(strokes[0].size(), 5u);
+    for (std::size_t i = 0; i < strokes[0].size(); ++i) {
+        const Stroke &a = strokes[0][i], &b = strokes[1][i];
+        EXPECT_EQ(a.kind, b.kind);
+        EXPECT_EQ(a.object, b.object);
+        EXPECT_EQ(a.closed, b.closed);
+        ASSERT_EQ(a.points.size(), b.points.size()) << i;
+        for (std::size_t p = 0; p < a.points.size(); ++p) EXPECT_LT(glm::length(a.points[p] - b.points[p]), 0.05) << i << " " << p;
+    }
+}
+
+TEST(SvgStrokes, AParallelCameraSeesTheSameNineEdges) {
+    Scene scene = lineScene({flatCube(1.0f)}, 300, 300, glm::vec3(3.2f, 2.6f, 4.0f), 2.0f);
+    scene.camera = Camera::fromMatrices(glm::lookAt(glm::vec3(3.2f, 2.6f, 4.0f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f)),
+                                        glm::ortho(-2.0f, 2.0f, -2.0f, 2.0f, 0.1f, 20.0f));
+    const std::vector<Stroke> strokes = strokesOf(scene);
+    // In a parallel view the contour is a hexagon and the creases meet at the near corner's image.
+    double crease = 0.0, contour = 0.0;
+    for (const Stroke& s : strokes) (s.kind == StrokeKind::Crease ? crease : contour) += strokeLength(s);
+    const glm::dvec2 corner = toPixel(scene, glm::vec3(1.0f));
+    double expected = 0.0;
+    for (const glm::vec3 end : {glm::vec3(-1, 1, 1), glm::vec3(1, -1, 1), glm::vec3(1, 1, -1)})
+        expected += glm::length(toPixel(scene, end) - corner);
+    EXPECT_NEAR(crease, expected, 0.01);
+    EXPECT_NEAR(contour, 2.0 * expected, 0.02);  // each contour edge is parallel to a crease of the same length
+}
