@@ -69,6 +69,13 @@ class Run(unittest.TestCase):
         self.assertEqual(len(one), 4)
         self.assertTrue(all(float(row[outline]) > 10.0 for row in one[1:]), one)
 
+    def test_a_limit_fails_the_run_and_names_the_channels_over_it(self):
+        run = subprocess.run([sys.executable, SCRIPT, "--frames", "3", "--size", "160x90", "--kinds", "outline",
+                              "--limit", "0"], capture_output=True, text=True, timeout=240)
+        self.assertEqual(run.returncode, 1, run.stdout + run.stderr)
+        self.assertIn("above 0 %: line ", run.stderr)
+        self.assertIn("line.outline", run.stderr)
+
     def test_an_unknown_kind_is_one_line(self):
         run = subprocess.run([sys.executable, SCRIPT, "--kinds", "outline,wiggle", "--frames", "3",
                               "--size", "32x18"], capture_output=True, text=True, timeout=240)

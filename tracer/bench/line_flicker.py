@@ -15,6 +15,9 @@ changes smoothly, its second difference nearly zero whatever the ink's slope.
 
     PYTHONPATH=BUILD/python python3 tracer/bench/line_flicker.py [--mesh FILE] [--frames 12]
         [--step 0.5] [--size 960x540] [--kinds outline,crease,...] [--threads 0] [--csv FILE]
+        [--limit PERCENT]
+
+With --limit it exits 1 when some channel's figure is above PERCENT (the issue's 1), naming them.
 
 Needs NumPy and the celray module; the scene (the mesh welded, `weld: true`) is written to a
 temporary folder. Deterministic: the same figures for any thread count.
@@ -115,6 +118,7 @@ def arguments():
     parser.add_argument("--kinds", help="comma-separated line kinds (default: every kind the module knows)")
     parser.add_argument("--threads", type=int, default=0)
     parser.add_argument("--csv", help="also write every frame's ink per channel to this CSV file")
+    parser.add_argument("--limit", type=float, help="exit 1 when a channel's figure is above this many percent")
     options = parser.parse_args()
     if options.frames < 3:
         parser.error("--frames: at least 3 (a second difference needs three frames)")
@@ -136,10 +140,13 @@ def main():
     print(f"{os.path.basename(options.mesh)} welded, {width}x{height}, {options.frames} frames "
           f"turning {options.step:g} degrees a frame, kinds {','.join(kinds)}")
     print(f"{'channel':<16} {'mean ink':>12} {'largest 2nd diff':>17}  frame")
+    over = []
     for channel in sorted(inks, key=lambda c: (c != "line", c)):
         ink = inks[channel]
         worst, frame = largest_second_difference(ink)
         print(f"{channel:<16} {np.mean(ink):12.1f} {100.0 * worst:16.2f} %  {frame if frame is not None else '-'}")
+        if options.limit is not None and 100.0 * worst > options.limit:
+            over.append(f"{channel} {100.0 * worst:.2f} %")
     if options.csv:
         channels = sorted(inks)
         with open(options.csv, "w", newline="") as out:
@@ -147,6 +154,8 @@ def main():
             writer.writerow(["frame", "degrees"] + channels)
             for frame in range(options.frames):
                 writer.writerow([frame, options.step * frame] + [f"{inks[c][frame]:.3f}" for c in channels])
+    if over:
+        sys.exit(f"line_flicker.py: above {options.limit:g} %: " + ", ".join(over))
 
 
 if __name__ == "__main__":
