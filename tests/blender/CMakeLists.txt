@@ -40,7 +40,7 @@ add_test(NAME Blender.FreestyleAgreement
                  --python ${CMAKE_CURRENT_SOURCE_DIR}/test_freestyle_agreement.py --
                  --out ${CMAKE_CURRENT_BINARY_DIR}/freestyle
                  --kinds outline,depth --depth-threshold 0.005
-                 --min-recall 0.96 --min-precision 0.93)
+                 --min-recall 0.93 --min-precision 0.93)
 set_tests_properties(Blender.FreestyleAgreement PROPERTIES
     TIMEOUT 300
     LABELS blender

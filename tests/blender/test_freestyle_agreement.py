@@ -42,15 +42,20 @@ REPOSITORY = os.path.normpath(os.path.join(here, "..", ".."))
 LINE_WIDTH = 2.0   # pixels, both renderers
 TOLERANCE = 2.0    # pixels, the issue's
 
-# Cameras picked from celray's three-quarter framing of each bare mesh (`celray render MESH`),
-# rounded; near and far enclose the model with a margin.
+WUSON = "/usr/share/assimp/models/OBJ/WusonOBJ.obj"
+BUNNY = os.path.join(REPOSITORY, "scenes", "meshes", "bunny.ply")
+# Two views of each: one from above at three-quarters (as celray's framing of the bare mesh looks),
+# one low from the other side, where Wuson's legs, chin and horns fold over themselves.
+# near and far enclose the model with a margin.
 MODELS = {
-    "wuson": dict(mesh="/usr/share/assimp/models/OBJ/WusonOBJ.obj",
-                  camera=dict(eye=(1.45, 1.35, -2.45), target=(0.0, 0.65, -0.15), up=(0.0, 1.0, 0.0),
-                              fovy=45.0, near=0.5, far=10.0)),
-    "bunny": dict(mesh=os.path.join(REPOSITORY, "scenes", "meshes", "bunny.ply"),
-                  camera=dict(eye=(9.2, 11.2, 11.4), target=(-0.66, 4.3, 0.41), up=(0.0, 1.0, 0.0),
-                              fovy=45.0, near=5.0, far=50.0)),
+    "wuson": dict(mesh=WUSON, camera=dict(eye=(1.45, 1.35, -2.45), target=(0.0, 0.65, -0.15), up=(0.0, 1.0, 0.0),
+                                          fovy=45.0, near=0.5, far=10.0)),
+    "wuson_low": dict(mesh=WUSON, camera=dict(eye=(-2.3, 0.45, -1.9), target=(0.0, 0.6, -0.25), up=(0.0, 1.0, 0.0),
+                                              fovy=45.0, near=0.5, far=10.0)),
+    "bunny": dict(mesh=BUNNY, camera=dict(eye=(9.2, 11.2, 11.4), target=(-0.66, 4.3, 0.41), up=(0.0, 1.0, 0.0),
+                                          fovy=45.0, near=5.0, far=50.0)),
+    "bunny_low": dict(mesh=BUNNY, camera=dict(eye=(-14.5, 3.5, -10.5), target=(0.0, 4.9, 0.0), up=(0.0, 1.0, 0.0),
+                                              fovy=45.0, near=5.0, far=50.0)),
 }
 
 
