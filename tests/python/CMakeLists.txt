@@ -10,7 +10,8 @@ set(python_tests
     ToonModel:test_toon_model
     Lights:test_lights
     Outputs:test_outputs
-    Svg:test_svg)
+    Svg:test_svg
+    LineFlicker:test_line_flicker)
 foreach(entry IN LISTS python_tests)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)
