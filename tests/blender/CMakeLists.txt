@@ -14,7 +14,8 @@ set(blender_tests
     CommandLine:test_command_line.py
     SceneMatchesJson:test_scene_matches_json.py
     EvaluatedGeometry:test_evaluated_geometry.py
-    ToonSettings:test_toon_settings.py)
+    ToonSettings:test_toon_settings.py
+    MaterialsLights:test_materials_lights.py)
 foreach(entry IN LISTS blender_tests)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)

@@ -14,7 +14,7 @@ from mathutils import Vector
 
 sys.path.insert(0, os.path.dirname(__file__))
 import blender_support as support  # noqa: E402
-from celray_toon import camera_export, mesh_export, scene_export  # noqa: E402
+from celray_toon import light_export, camera_export, mesh_export, scene_export  # noqa: E402
 
 
 def loop_data(mesh):
@@ -106,34 +106,50 @@ for fit, width, height, shift, aspect in cases:
                       f"{fit} {width}x{height} shift {shift} aspect {aspect}: {tuple(point)} at {got}, "
                       f"Blender: {tuple(expected)[:2]}")
 
-# Lights: a sun is the direction towards it (its local +Z), the first point or sun light by name
-# is the one light, a spot is a point light only without either, the rest are warned about.
-def exported_light():
+# Lights: a sun is a direction (its local -Z), a spot keeps its cone, every light is exported, the
+# brightest is the key light unless one is toggled as the key, an area light is a spot with a warning.
+def exported_lights():
     depsgraph = bpy.context.evaluated_depsgraph_get()
-    description = scene_export.SceneDescription()
-    scene_export.export_light(depsgraph, description, np.identity(4))
-    return description.light, description.warnings
+    warnings = []
+    return light_export.export_lights(depsgraph, (0.0, 0.0, 0.0), np.identity(4), warnings), warnings
 
 
 for obj in [o for o in bpy.data.objects if o.type == 'LIGHT']:
     bpy.data.objects.remove(obj)
-light, warnings = exported_light()
-support.check(not light["directional"] and len(warnings) == 1 and "no point or sun" in warnings[0],
-              f"no light: {light}, {warnings}")
+lights, warnings = exported_lights()
+support.check(len(lights) == 1 and lights[0]["type"] == "point" and "no light" in warnings[0],
+              f"no light: {lights}, {warnings}")
 spot = bpy.data.objects.new("b spot", bpy.data.lights.new("spot", 'SPOT'))
 scene.collection.objects.link(spot)
-spot.location = (1.0, 2.0, 3.0)
+spot.location = (1.0, 2.0, 2.0)
+spot.data.energy = 900.0
+spot.data.spot_size = np.radians(60.0)
+spot.data.spot_blend = 0.5
 bpy.context.view_layer.update()
-light, warnings = exported_light()
-support.check(np.allclose(light["position"], (1, 2, 3)) and "point light" in warnings[0], f"spot: {light}, {warnings}")
+lights, warnings = exported_lights()
+expected = 900.0 / (4 * np.pi ** 2 * 9.0) / light_export.REFERENCE_VALUE
+support.check(len(lights) == 1 and not warnings and lights[0]["type"] == "spot"
+              and np.allclose(lights[0]["position"], (1, 2, 2)) and np.allclose(lights[0]["direction"], (0, 0, -1))
+              and abs(lights[0]["outer_angle"] - 30.0) < 1e-6 and abs(lights[0]["inner_angle"] - 15.0) < 1e-6
+              and abs(lights[0]["intensity"] - expected) < 1e-9, f"spot: {lights}, {warnings}")
 sun = bpy.data.objects.new("c sun", bpy.data.lights.new("sun", 'SUN'))
 scene.collection.objects.link(sun)
-sun.rotation_euler = (0.5, 0.0, 0.0)   # about X: +Z turns towards -Y
+sun.rotation_euler = (0.5, 0.0, 0.0)   # about X: -Z turns towards +Y
+sun.data.energy = 3.0  # a sun's Strength
 bpy.context.view_layer.update()
-light, warnings = exported_light()
-support.check(light["directional"] and np.allclose(light["position"], (0.0, -np.sin(0.5), np.cos(0.5)), atol=1e-6),
-              f"sun: {light}")
-support.check(len(warnings) == 1 and "b spot" in warnings[0], f"sun with a spot: {warnings}")
+lights, warnings = exported_lights()
+support.check(len(lights) == 2 and lights[0]["type"] == "directional" and lights[0]["key"]
+              and np.allclose(lights[0]["direction"], (0.0, np.sin(0.5), -np.cos(0.5)), atol=1e-6)
+              and "key" not in lights[1], f"sun, the brightest, is the key light: {lights}")
+spot.data.celray.key = True
+bpy.context.view_layer.update()
+lights, warnings = exported_lights()
+support.check(lights[0]["type"] == "spot" and lights[0]["key"], f"the toggled key light comes first: {lights}")
+area = bpy.data.objects.new("d area", bpy.data.lights.new("area", 'AREA'))
+scene.collection.objects.link(area)
+bpy.context.view_layer.update()
+lights, warnings = exported_lights()
+support.check(len(lights) == 3 and any("area light 'd area'" in w for w in warnings), f"area: {lights} {warnings}")
 
 camera.data.type = 'ORTHO'
 try:

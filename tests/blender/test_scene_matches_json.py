@@ -124,6 +124,7 @@ scene.render.film_transparent = False
 scene.world.color = BACKGROUND
 scene.celray.shadows = True
 scene.celray.toon_preset = 'seed'
+scene.celray.lines = False  # a new scene's default draws them (the cel look's)
 
 json_objects = []
 meshes = {"sphere": sphere(), "cube": flat_cube(), "ground": ground()}
@@ -140,7 +141,7 @@ json_objects.append({"mesh": "cube.ply", **place(cube, (1.2, -0.4, 0.5), 30.0, (
 ball = blender_object("sphere", *meshes["sphere"], smooth=True)
 red = bpy.data.materials.new("red")
 red.diffuse_color = (0.1, 0.1, 0.9, 1.0)     # overridden by the panel's own colours
-red.celray.use_viewport_color = False
+red.celray.source = 'PANEL'
 red.celray.diffuse = (0.8, 0.3, 0.2)
 red.celray.ambient = (0.1, 0.05, 0.05)
 red.celray.shininess = 4.0
@@ -168,12 +169,22 @@ scene.camera = camera
 light = bpy.data.objects.new("light", bpy.data.lights.new("light", 'POINT'))
 scene.collection.objects.link(light)
 light.location = LIGHT
+light.data.energy = 2000.0
+bpy.context.view_layer.update()
+
+# celray's intensity by the README's rule, worked out here from Blender's own bounding boxes: the
+# value Power / (4 pi^2 d^2) at the centre of the objects' box, over the factory light's 1000 W at
+# its distance from the factory cube.
+corners = [obj.matrix_world @ Vector(c) for obj in (cube, ball, floor) for c in obj.bound_box]
+centre = Vector([(min(c[i] for c in corners) + max(c[i] for c in corners)) / 2 for i in range(3)])
+factory = Vector((4.076245307922363, 1.0054539442062378, 5.903861999511719))
+intensity = (2000.0 / (Vector(LIGHT) - centre).length_squared) / (1000.0 / factory.length_squared)
 
 json_scene = {
     "image": {"width": WIDTH, "height": HEIGHT, "background": list(BACKGROUND)},
     "camera": {"eye": list(EYE), "target": list(TARGET), "up": [0, 0, 1], "fovy": FOVY,
                "near": 0.1, "far": 50.0},
-    "light": {"position": [*LIGHT, 1]},
+    "lights": [{"type": "point", "position": list(LIGHT), "intensity": intensity}],
     "toon": {"preset": "seed"},
     "shadows": True,
     "objects": json_objects,
@@ -204,7 +215,7 @@ support.check(within >= 0.999, f"only {within * 100:.3f} % of pixels within 1/25
 scene.celray.lines = True
 scene.celray.line_width = 1.5
 scene.celray.line_kinds = {'outline', 'crease'}
-scene.celray.crease_angle = 40.0
+scene.celray.line_crease_angle = 40.0
 scene.celray.silhouette_line = False
 scene.celray.use_custom_toon = True
 scene.celray.band_threshold = 0.35

@@ -73,7 +73,7 @@ void place(PyScene& s, SceneObject& object, const Placement& p, const std::strin
 
 int addObject(PyScene& s, const py::object& positions, const py::object& triangles, const py::object& normals, const py::object& uvs,
               const py::object& matrix, const py::object& material, const py::object& materials, const py::object& slots,
-              const py::object& lines, const py::object& name) {
+              const py::object& lines, const py::object& name, const py::object& materialNames) {
     const std::string label = objectLabel(s, name);
     const std::string what = echoed(label);
     MeshArrays arrays;
@@ -82,6 +82,9 @@ int addObject(PyScene& s, const py::object& positions, const py::object& triangl
     if (!normals.is_none()) arrays.normals = vec3Rows(normals, what + ": normals");
     if (!uvs.is_none()) arrays.texcoords = vec2Rows(uvs, what + ": uvs");
     if (!slots.is_none()) arrays.materialSlots = slotValues(slots, what + ": material_slots");
+    // The slots' names, as a mesh file's materials name them (the passes' Cryptomatte names).
+    if (!materialNames.is_none())
+        arrays.materialNames = castAs<std::vector<std::string>>(materialNames, what + ": material_names", "a list of str");
     SceneObject object;
     place(s, object, Placement{matrix, material, materials, lines, name}, label, nullptr);
     LoadedMesh loaded;
@@ -177,14 +180,15 @@ void bindObjects(py::module_& m, SceneClass& scene) {
     scene.def("add_object", &addObject, py::arg("positions"), py::arg("triangles"), py::arg("normals") = py::none(),
               py::arg("uvs") = py::none(), py::arg("matrix") = py::none(), py::arg("material") = py::none(),
               py::arg("materials") = py::none(), py::arg("material_slots") = py::none(), py::arg("lines") = py::none(),
-              py::arg("name") = py::none(),
+              py::arg("name") = py::none(), py::arg("material_names") = py::none(),
               R"(Adds a mesh from arrays and returns its index.
 
 positions (N, 3) numbers; triangles (M, 3) integers, counter-clockwise seen from the front;
 normals (N, 3) or None (computed by OpenMesh's rule); uvs (N, 2) or None; matrix (4, 4), world =
 matrix @ [x, y, z, 1], default identity; material a celray.Material, or materials one per slot with
 material_slots (M,) integers; lines a LineStyle, False (none of its lines) or None (the scene's);
-name for messages and the object's name in the passes' Cryptomatte (as a scene file's "name"). The arrays get a mesh file's checks: NaN or inf, indices out of range and
+name for messages and the object's name in the passes' Cryptomatte (as a scene file's "name");
+material_names one str per slot, the materials' names there (else "<name>/material<slot>"). The arrays get a mesh file's checks: NaN or inf, indices out of range and
 counts that do not match raise celray.Error; zero-area triangles are dropped with a celray.Warning.)");
     scene.def("add_instance", &addInstance, py::arg("of"), py::arg("matrix") = py::none(), py::arg("material") = py::none(),
               py::arg("materials") = py::none(), py::arg("lines") = py::none(), py::arg("name") = py::none(),

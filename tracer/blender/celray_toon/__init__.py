@@ -13,10 +13,12 @@ bl_info = {
 
 if "bpy" in locals():
     import importlib
-    for _module in (toon_schema, properties, camera_export, mesh_export, scene_export, engine, ui):  # noqa: F821
+    for _module in (toon_schema, scene_settings, object_settings, view_layer_passes, properties, camera_export,
+                    material_export, light_export, mesh_export, scene_export, engine, ui):  # noqa: F821
         importlib.reload(_module)
 else:
-    from . import toon_schema, properties, camera_export, mesh_export, scene_export, engine, ui
+    from . import (toon_schema, scene_settings, object_settings, view_layer_passes, properties, camera_export,
+                   material_export, light_export, mesh_export, scene_export, engine, ui)
 
 import bpy  # noqa: E402  (after the reload test above, which looks for it)
 

@@ -2,14 +2,16 @@
 
 import importlib
 import os
+import shutil
 import sys
+import tempfile
 import time
 import warnings
 
 import bpy
 import numpy as np
 
-from . import camera_export, scene_export
+from . import camera_export, material_export, scene_export, view_layer_passes
 
 # What the last render exported and how long each part took (read by scripts and the tests).
 last_render_stats = {}
@@ -72,14 +74,23 @@ class CelrayRenderEngine(bpy.types.RenderEngine):
                        "add-on's preferences or install it with the project")
             return
         settings = depsgraph.scene.celray
-        self.update_stats("", "celray: exporting")
+        folder = tempfile.mkdtemp(prefix="celray-textures-")  # the textures Blender holds in memory
         try:
-            description = scene_export.export_scene(depsgraph, self.resolution_x, self.resolution_y)
+            self._render(celray, depsgraph, settings, started, folder)
+        finally:
+            shutil.rmtree(folder, ignore_errors=True)
+
+    def update_render_passes(self, scene=None, renderlayer=None):
+        view_layer_passes.register_passes(self, scene, renderlayer)
+
+    def _render(self, celray, depsgraph, settings, started, folder):
+        self.update_stats("", "celray: exporting")
+        textures = material_export.TextureWriter(folder, celray.write_image, settings.color_output == 'RAW')
+        try:
+            description = scene_export.export_scene(depsgraph, self.resolution_x, self.resolution_y, textures)
         except camera_export.CameraExportError as error:
             self._fail(str(error))
             return
-        for warning in description.warnings:
-            self.report({'WARNING'}, f"celray: {warning}")
         if self.test_break():
             return
         try:
@@ -92,23 +103,45 @@ class CelrayRenderEngine(bpy.types.RenderEngine):
             return
         for warning in caught:
             description.warnings.append(str(warning.message))
-            self.report({'WARNING'}, f"celray: {warning.message}")
+        for warning in description.warnings:
+            self.report({'WARNING'}, f"celray: {warning}")
+            if bpy.app.background:
+                print(f"celray: warning: {warning}", file=sys.stderr)
         exported = time.perf_counter()
         self.update_stats("", f"celray: rendering {description.triangle_count:,} triangles")
+        view_layer = depsgraph.view_layer
+        passes = view_layer_passes.enabled_passes(view_layer) if settings.backend == 'trace' else []
+        header = {}
         try:
-            image = celray.render(scene, backend=settings.backend, threads=settings.threads,
-                                  progress=self.update_progress, cancel=self.test_break)
+            if passes:
+                channels = celray.render_passes(scene, threads=settings.threads, progress=self.update_progress,
+                                                cancel=self.test_break, aovs=view_layer_passes.wanted_aovs(passes),
+                                                header=header)
+                image = np.stack([channels[c] for c in "RGBA"], axis=-1)
+            else:
+                image = celray.render(scene, backend=settings.backend, threads=settings.threads,
+                                      progress=self.update_progress, cancel=self.test_break)
         except celray.Error as error:
             if not self.test_break():
                 self._fail(str(error))
             return
         rendered = time.perf_counter()
 
-        result = self.begin_result(0, 0, self.resolution_x, self.resolution_y,
-                                   layer=depsgraph.view_layer.name)
+        result = self.begin_result(0, 0, self.resolution_x, self.resolution_y, layer=view_layer.name)
+        layer = result.layers[0]
         # foreach_set takes the (H * W, 4) array whole: about ten times faster than assigning rect.
-        result.layers[0].passes["Combined"].rect.foreach_set(
+        layer.passes["Combined"].rect.foreach_set(
             result_pixels(image, description.transparent, settings.color_output))
+        context = {"view": description.view, "object_pass_index": description.object_pass_index,
+                   "material_pass_index": description.material_pass_index}
+        for p in passes:
+            target = layer.passes.find_pass(p.name, "")
+            if target is None:
+                continue
+            values = view_layer_passes.pass_values(p, channels, context)
+            target.rect.foreach_set(np.ascontiguousarray(values[::-1], dtype=np.float32).reshape(-1, p.channels))
+        for field, value in view_layer_passes.cryptomatte_metadata(header, view_layer.name).items():
+            result.stamp_data_add_field(field, value)
         self.end_result(result)
         finished = time.perf_counter()
 
@@ -118,7 +151,9 @@ class CelrayRenderEngine(bpy.types.RenderEngine):
             celray_triangles=sum(o.triangle_count for o in scene.objects),
             width=self.resolution_x, height=self.resolution_y,
             export_seconds=exported - started, render_seconds=rendered - exported,
-            result_seconds=finished - rendered, warnings=list(description.warnings))
+            result_seconds=finished - rendered, warnings=list(description.warnings),
+            passes=[p.name for p in passes], metadata=view_layer_passes.cryptomatte_metadata(header, view_layer.name),
+            lights=list(description.lights))
         line = (f"celray: {len(description.objects)} objects, {description.triangle_count} triangles; "
                 f"export {exported - started:.3f} s, render {rendered - exported:.3f} s, "
                 f"result {finished - rendered:.3f} s")

@@ -89,8 +89,9 @@ def _loop_normals(mesh, loop_vertex, loop_polygon, polygon_count):
     return np.where(smooth[loop_polygon, None], vertex_normals[loop_vertex], face_normals[loop_polygon])
 
 
-def mesh_arrays(mesh, with_uvs=True):
-    """The loop triangles of an evaluated mesh with split normals and (with_uvs) the active UV map.
+def mesh_arrays(mesh, with_uvs=True, uv_map=None):
+    """The loop triangles of an evaluated mesh with split normals and (with_uvs) a UV map (uv_map,
+    else the active one).
 
     Index arrays are read as uint32, the type Blender stores, which keeps foreach_get on its raw
     copy path instead of converting element by element."""
@@ -116,7 +117,8 @@ def mesh_arrays(mesh, with_uvs=True):
                           np.zeros((0, 2), np.float32) if with_uvs and mesh.uv_layers.active else None, slots)
 
     loop_normals = _loop_normals(mesh, loop_vertex, loop_polygon, polygon_count)
-    uv_layer = mesh.uv_layers.active if with_uvs else None
+    # A texture's own UV map (an Image Texture fed by a UV Map node) when named, else the active one.
+    uv_layer = (mesh.uv_layers.get(uv_map) or mesh.uv_layers.active if uv_map else mesh.uv_layers.active) if with_uvs else None
     uvs = None
     corner_data = loop_normals
     if uv_layer is not None:

@@ -1,6 +1,7 @@
 """celray's settings stored in .blend files: the scene's render settings and each material's toon
 uniforms (the seed's names: ambient, diffuse, specular, emission, shininess, opacity). The toon
-look's properties come from the celray module's parameter declaration at registration."""
+look's, the lines' and the per-object properties come from the celray module's parameter
+declaration at registration (toon_schema.py, scene_settings.py, object_settings.py)."""
 
 import warnings
 
@@ -8,7 +9,6 @@ import bpy
 from bpy.props import (BoolProperty, EnumProperty, FloatProperty, FloatVectorProperty,
                        IntProperty, PointerProperty, StringProperty)
 
-LINE_KINDS = ("outline", "crease", "depth", "material")
 
 
 class CelrayPreferences(bpy.types.AddonPreferences):
@@ -46,28 +46,19 @@ class CelraySceneSettings(bpy.types.PropertyGroup):
                ('DISPLAY', "As celray's PNG",
                 "celray's values are taken as display (sRGB) values, so the Standard view transform "
                 "shows exactly what celray's own PNG holds")])
-    lines: BoolProperty(name="Feature lines", default=False,
-                        description="Draw outlines, creases, depth and material lines at a constant width")
-    line_width: FloatProperty(name="Width", default=2.0, min=0.25, max=64.0, description="Line width in pixels")
-    line_color: FloatVectorProperty(name="Colour", subtype='COLOR', size=3, min=0.0, max=1.0,
-                                    default=(0.0, 0.0, 0.0))
-    line_kinds: EnumProperty(
-        name="Kinds", options={'ENUM_FLAG'}, default=set(LINE_KINDS),
-        items=[('outline', "Outline", "an object against the background or another object"),
-               ('crease', "Crease", "faces meeting at more than the crease angle"),
-               ('depth', "Depth", "an object in front of itself"),
-               ('material', "Material", "two materials of one mesh meet")])
-    crease_angle: FloatProperty(name="Crease angle", default=30.0, min=0.0, max=180.0,
-                                description="Degrees between face normals that make a crease")
+    # The feature lines (`lines` and every lines.* key) and the filter come from celray.schema()
+    # at registration too: scene_settings.py.
 
 
 class CelrayMaterialSettings(bpy.types.PropertyGroup):
-    use_viewport_color: BoolProperty(
-        name="From viewport colour", default=True,
-        description="Diffuse from the material's viewport display colour, ambient a fraction of it, "
-                    "opacity from its alpha")
+    source: EnumProperty(
+        name="Colour from", default='NODES',
+        items=[('NODES', "Shader nodes", "the Principled BSDF's Base Color (or its Image Texture), Emission and "
+                "Alpha; the viewport colour where the nodes cannot be mapped (README: Materials)"),
+               ('VIEWPORT', "Viewport colour", "the material's viewport display colour and alpha"),
+               ('PANEL', "This panel", "the seed's uniforms as set below")])
     ambient_factor: FloatProperty(name="Ambient factor", default=0.125, min=0.0, max=1.0,
-                                  description="Ambient colour as a fraction of the viewport colour")
+                                  description="Ambient colour as a fraction of the diffuse colour")
     diffuse: FloatVectorProperty(name="Diffuse", subtype='COLOR', size=3, min=0.0, soft_max=1.0,
                                  default=(0.8, 0.3, 0.2))
     ambient: FloatVectorProperty(name="Ambient", subtype='COLOR', size=3, min=0.0, soft_max=1.0,
@@ -81,26 +72,6 @@ class CelrayMaterialSettings(bpy.types.PropertyGroup):
     opacity: FloatProperty(name="Opacity", default=1.0, min=0.0, max=1.0)
 
 
-def material_uniforms(material):
-    """The seed's uniforms of a Blender material (None: Blender's default grey surface)."""
-    if material is None:
-        viewport, settings = (0.8, 0.8, 0.8, 1.0), None
-    else:
-        viewport, settings = tuple(material.diffuse_color), material.celray
-    if settings is None or settings.use_viewport_color:
-        factor = 0.125 if settings is None else settings.ambient_factor
-        diffuse = tuple(viewport[:3])
-        ambient = tuple(factor * c for c in diffuse)
-        opacity = float(viewport[3])
-    else:
-        diffuse, ambient, opacity = tuple(settings.diffuse), tuple(settings.ambient), settings.opacity
-    specular = (1.0, 1.0, 1.0) if settings is None else tuple(settings.specular)
-    emission = (0.0, 0.0, 0.0) if settings is None else tuple(settings.emission)
-    shininess = 2.5 if settings is None else settings.shininess
-    return {"diffuse": diffuse, "ambient": ambient, "specular": specular, "emission": emission,
-            "shininess": float(shininess), "opacity": float(opacity)}
-
-
 classes = (CelrayPreferences, CelraySceneSettings, CelrayMaterialSettings)
 
 # The toon properties registered from celray.schema() (toon_schema.ToonProperty), for the panel
@@ -109,7 +80,7 @@ TOON_PROPERTIES = []
 
 
 def _add_toon_properties():
-    from . import engine, toon_schema
+    from . import engine, object_settings, scene_settings, toon_schema
     try:
         schema = engine.import_celray().schema()
     except (ImportError, AttributeError) as error:
@@ -118,6 +89,9 @@ def _add_toon_properties():
     TOON_PROPERTIES[:] = toon_schema.toon_properties(schema)
     for name, definition in toon_schema.annotations(TOON_PROPERTIES).items():
         CelraySceneSettings.__annotations__[name] = definition
+    for name, definition in scene_settings.annotations(schema).items():
+        CelraySceneSettings.__annotations__[name] = definition
+    object_settings.add_annotations(schema, object_settings.CelrayObjectSettings, CelrayMaterialSettings)
 
 
 def register():
@@ -127,9 +101,15 @@ def register():
         bpy.utils.register_class(cls)
     bpy.types.Scene.celray = PointerProperty(type=CelraySceneSettings)
     bpy.types.Material.celray = PointerProperty(type=CelrayMaterialSettings)
+    from . import object_settings, view_layer_passes
+    object_settings.register()
+    view_layer_passes.register()
 
 
 def unregister():
+    from . import object_settings, scene_settings, view_layer_passes
+    view_layer_passes.unregister()
+    object_settings.unregister()
     del bpy.types.Material.celray
     del bpy.types.Scene.celray
     for cls in reversed(classes):
@@ -137,3 +117,5 @@ def unregister():
     for p in TOON_PROPERTIES:
         CelraySceneSettings.__annotations__.pop(p.attribute, None)
     TOON_PROPERTIES.clear()
+    for p in scene_settings.LINE_PROPERTIES + scene_settings.IMAGE_PROPERTIES:
+        CelraySceneSettings.__annotations__.pop(p.attribute, None)

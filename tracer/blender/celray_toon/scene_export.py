@@ -6,20 +6,19 @@ celray side is a small "scene from arrays" builder over the module's public API.
 
 import numpy as np
 
-from . import camera_export, mesh_export
-from . import properties, toon_schema
-from .properties import material_uniforms
+from . import camera_export, light_export, material_export, mesh_export, object_settings
+from . import scene_settings
 
 GEOMETRY_TYPES = {'MESH', 'CURVE', 'SURFACE', 'FONT', 'META'}
-# The seed light direction in view space that celray's bare-mesh framing uses (up, right, behind).
-HEADLIGHT_DIRECTION = (0.4, 0.5, 0.77)
 
 
 class ExportedObject:
-    __slots__ = ("name", "arrays", "matrix", "materials")
+    __slots__ = ("name", "arrays", "matrix", "materials", "pass_index", "lines")
 
-    def __init__(self, name, arrays, matrix, materials):
+    def __init__(self, name, arrays, matrix, materials, pass_index=0, lines=None):
         self.name, self.arrays, self.matrix, self.materials = name, arrays, matrix, materials
+        self.pass_index = pass_index  # Blender's Object Index pass value
+        self.lines = lines            # the object's own lines keywords, False (none) or None (the scene's)
 
 
 class SceneDescription:
@@ -28,7 +27,8 @@ class SceneDescription:
     def __init__(self):
         self.width = self.height = 0
         self.view = self.projection = None
-        self.light = None          # dict: position (3), directional, color
+        self.lights = []           # celray.Light keywords, the key light first (light_export.py)
+        self.centre = (0.0, 0.0, 0.0)
         self.background = (0.05, 0.05, 0.05)
         self.transparent = False
         self.objects = []          # ExportedObject
@@ -39,81 +39,86 @@ class SceneDescription:
         return sum(o.arrays.triangle_count for o in self.objects)
 
 
-def _object_materials(obj):
+def _object_materials(obj, textures, warn):
     slots = obj.material_slots
     if len(slots) == 0:
-        return [material_uniforms(None)]
-    return [material_uniforms(slot.material) for slot in slots]
+        return [material_export.material_export(None, textures, warn)]
+    return [material_export.material_export(slot.material, textures, warn) for slot in slots]
 
 
-def _evaluated_arrays(obj, with_uvs):
+def _evaluated_arrays(obj, with_uvs, uv_map):
     mesh = obj.to_mesh()
     try:
-        return mesh_export.mesh_arrays(mesh, with_uvs)
+        return mesh_export.mesh_arrays(mesh, with_uvs, uv_map)
     finally:
         obj.to_mesh_clear()
 
 
-def export_geometry(depsgraph, description, with_uvs=True):
+def _uv_map_of(obj, materials, description):
+    """The UV map the object's textures read (one per mesh in celray: the first textured slot's)."""
+    wanted = [m.uv_map for m in materials if m.texture is not None]
+    if len(set(wanted)) > 1:
+        description.warnings.append(f"object '{obj.name}': its textures read different UV maps; "
+                                    f"all use '{wanted[0] or 'the active one'}'")
+    return wanted[0] if wanted else None
+
+
+class _Warner:
+    """Each distinct warning once (a material shared by many objects is named once)."""
+
+    def __init__(self, warnings):
+        self.warnings, self.seen = warnings, set()
+
+    def __call__(self, message):
+        if message not in self.seen:
+            self.seen.add(message)
+            self.warnings.append(message)
+
+
+def export_geometry(depsgraph, description, with_uvs=True, textures=None):
     """Every visible mesh object and instance of the evaluated depsgraph, modifiers applied."""
     cache = {}
+    warn = _Warner(description.warnings)
     for instance in depsgraph.object_instances:
         obj = instance.object
         if obj.type not in GEOMETRY_TYPES:
             continue
         if not instance.is_instance and not instance.show_self:
             continue  # an instancer that hides itself in renders
+        materials = _object_materials(obj, textures, warn)
+        uv_map = _uv_map_of(obj, materials, description)
         data = obj.data
-        key = (obj.name, data.as_pointer() if data is not None else 0)
+        key = (obj.name, data.as_pointer() if data is not None else 0, uv_map)
         arrays = cache.get(key)
         if arrays is None:
-            arrays = _evaluated_arrays(obj, with_uvs)
+            arrays = _evaluated_arrays(obj, with_uvs or uv_map is not None
+                                       or any(m.texture is not None for m in materials), uv_map)
             cache[key] = arrays
         if arrays.triangle_count == 0:
             continue
         name = obj.name if not instance.is_instance else f"{instance.parent.name}/{obj.name}"
+        original = obj.original if hasattr(obj, "original") else obj
         description.objects.append(ExportedObject(
-            name, arrays, np.array(instance.matrix_world, dtype=np.float64), _object_materials(obj)))
+            name, arrays, np.array(instance.matrix_world, dtype=np.float64), materials,
+            int(obj.pass_index), object_settings.object_lines(original)))
 
 
-def export_light(depsgraph, description, camera_view):
-    """celray has one light: the first point or sun light (a spot only when there is neither)."""
-    lights = [i.object for i in depsgraph.object_instances if i.object.type == 'LIGHT']
-    lights.sort(key=lambda o: o.name)  # a stable choice whatever the depsgraph's order
-    usable = [o for o in lights if o.data.type in {'POINT', 'SUN'}]
-    spots = [o for o in lights if o.data.type == 'SPOT']
-    chosen = usable[0] if usable else (spots[0] if spots else None)
-    for o in lights:
-        if o is chosen:
+def scene_centre(objects):
+    """The centre of the objects' world bounding box (each mesh's box corners transformed)."""
+    low, high = np.full(3, np.inf), np.full(3, -np.inf)
+    for obj in objects:
+        positions = obj.arrays.positions
+        if positions.shape[0] == 0:
             continue
-        description.warnings.append(
-            f"light '{o.name}' ({o.data.type.lower()}) is ignored: celray renders one light, '{chosen.name}'"
-            if chosen is not None else f"light '{o.name}' ({o.data.type.lower()}) is ignored")
-    if chosen is None:
-        # A light behind the camera, up and to the right, so that every band shows.
-        camera_world = np.linalg.inv(camera_view)
-        point = camera_world @ np.array([*HEADLIGHT_DIRECTION, 1.0])
-        description.light = {"position": tuple(point[:3]), "directional": False, "color": (1.0, 1.0, 1.0)}
-        description.warnings.append("the scene has no point or sun light: a light behind the camera is used")
-        return
-    if chosen.data.type == 'SPOT':
-        description.warnings.append(f"spot light '{chosen.name}' is rendered as a point light (no cone)")
-    matrix = chosen.matrix_world
-    color = tuple(chosen.data.color)
-    if chosen.data.type == 'SUN':
-        # A sun shines down its local -Z: the direction towards it is +Z.
-        towards = matrix.to_3x3().normalized() @ _z_axis()
-        description.light = {"position": tuple(towards.normalized()), "directional": True, "color": color}
-    else:
-        description.light = {"position": tuple(matrix.translation), "directional": False, "color": color}
+        box = np.array([[x, y, z, 1.0] for x in (positions[:, 0].min(), positions[:, 0].max())
+                        for y in (positions[:, 1].min(), positions[:, 1].max())
+                        for z in (positions[:, 2].min(), positions[:, 2].max())])
+        world = (obj.matrix @ box.T).T[:, :3]
+        low, high = np.minimum(low, world.min(axis=0)), np.maximum(high, world.max(axis=0))
+    return tuple((low + high) / 2.0) if np.all(np.isfinite(low)) else (0.0, 0.0, 0.0)
 
 
-def _z_axis():
-    from mathutils import Vector
-    return Vector((0.0, 0.0, 1.0))
-
-
-def export_scene(depsgraph, width=None, height=None):
+def export_scene(depsgraph, width=None, height=None, textures=None):
     """The depsgraph's scene as a SceneDescription at width x height (default: the render size);
     camera problems raise CameraExportError."""
     scene = depsgraph.scene
@@ -129,51 +134,66 @@ def export_scene(depsgraph, width=None, height=None):
         description.background = tuple(scene.world.color)
     if description.transparent:
         description.background = (0.0, 0.0, 0.0)
-    export_geometry(depsgraph, description, scene.celray.export_uvs)
-    export_light(depsgraph, description, description.view)
+    export_geometry(depsgraph, description, scene.celray.export_uvs, textures)
+    description.centre = scene_centre(description.objects)
+    description.lights = light_export.export_lights(depsgraph, description.centre, description.view,
+                                                    description.warnings)
     return description
 
 
-def _celray_material(celray, uniforms):
-    return celray.Material(diffuse=uniforms["diffuse"], ambient=uniforms["ambient"],
-                           specular=uniforms["specular"], emission=uniforms["emission"],
-                           shininess=uniforms["shininess"], opacity=uniforms["opacity"])
+def _celray_material(celray, exported):
+    u = exported.uniforms
+    texture = None
+    if exported.texture is not None:
+        path, wrap = exported.texture
+        texture = celray.Texture(path, wrap_s=wrap, wrap_t=wrap)
+    return celray.Material(diffuse=u["diffuse"], ambient=u["ambient"], specular=u["specular"],
+                           emission=u["emission"], shininess=u["shininess"], opacity=u["opacity"],
+                           texture=texture)
+
+
+def _slot_names(obj, slot_count):
+    """The names celray gives the slots of an object's mesh (its Cryptomatte material names)."""
+    names = [m.name or f"{obj.name}/material{i}" for i, m in enumerate(obj.materials)]
+    return (names + [names[-1]] * slot_count)[:slot_count]
 
 
 def build_celray_scene(celray, description, settings):
     """A celray.Scene from a SceneDescription and the scene's celray settings (CelraySceneSettings)."""
     scene = celray.Scene(width=description.width, height=description.height)
-    scene.samples = settings.samples
-    scene.shadows = bool(settings.shadows)
-    # The toon keywords from the properties celray.schema() declared (toon_schema.py).
-    scene.toon = celray.Toon(**toon_schema.toon_keywords(properties.TOON_PROPERTIES, settings))
+    scene_settings.apply(celray, scene, settings, description.warnings)
     scene.background = tuple(float(c) for c in description.background)
     scene.camera = celray.Camera.from_matrices(description.view, description.projection)
-    light = description.light
-    scene.light = celray.Light(position=light["position"], directional=light["directional"],
-                               color=light["color"])
-    if settings.lines:
-        scene.lines = celray.LineStyle(width=settings.line_width, color=tuple(settings.line_color),
-                                       kinds=[k for k in ("outline", "crease", "depth", "material")
-                                              if k in settings.line_kinds],
-                                       crease_angle=settings.crease_angle)
-    else:
-        scene.lines = None
+    scene.lights = [celray.Light(**entry) for entry in description.lights]
     materials_cache = {}
     first_use = {}  # id of a mesh's arrays -> the object that holds them in celray
+    mesh_names, material_index = {}, {}
+    description.object_pass_index, description.material_pass_index = [], []
     for obj in description.objects:
         arrays = obj.arrays
         materials = []
-        for uniforms in obj.materials:
-            key = tuple(sorted((k, tuple(v) if isinstance(v, tuple) else v) for k, v in uniforms.items()))
+        for exported in obj.materials:
+            key = exported.key()
             if key not in materials_cache:
-                materials_cache[key] = _celray_material(celray, uniforms)
+                materials_cache[key] = _celray_material(celray, exported)
             materials.append(materials_cache[key])
         # One entry per slot the mesh uses: Blender gives a face whose index is past the object's
         # last material that last material, and ignores materials past the mesh's slots.
         slot_count = int(arrays.slots.max()) + 1 if arrays.slots.shape[0] else 1
         materials = (materials + [materials[-1]] * slot_count)[:slot_count]
         chosen = {"material": materials[0]} if slot_count == 1 else {"materials": materials}
+        if id(arrays) not in first_use:
+            mesh_names[id(arrays)] = list(zip(_slot_names(obj, slot_count),
+                                              [m.pass_index for m in obj.materials] + [0] * slot_count))
+        lines = scene_settings.object_line_style(celray, scene, obj.lines)
+        if lines is not None:
+            chosen["lines"] = lines
+        description.object_pass_index.append(obj.pass_index)
+        # celray names an instance's slots by its mesh's names: the passes' material table follows.
+        for name, pass_index in mesh_names[id(arrays)]:
+            if name not in material_index:
+                material_index[name] = len(description.material_pass_index)
+                description.material_pass_index.append(pass_index)
         shared = first_use.get(id(arrays))
         if shared is not None:
             # Linked duplicates and instances share one mesh in celray too.
@@ -181,7 +201,8 @@ def build_celray_scene(celray, description, settings):
             continue
         if slot_count > 1:
             chosen["material_slots"] = arrays.slots
+        names = _slot_names(obj, slot_count)
         first_use[id(arrays)] = scene.add_object(arrays.positions, arrays.triangles, normals=arrays.normals,
-                                                 uvs=arrays.uvs, matrix=obj.matrix, name=obj.name, **chosen)
+                                                 uvs=arrays.uvs, matrix=obj.matrix, name=obj.name,
+                                                 material_names=names, **chosen)
     return scene
-

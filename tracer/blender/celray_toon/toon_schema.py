@@ -32,6 +32,7 @@ def group_of(entry):
 # Shown on their own, always sent (not part of a group).
 ALWAYS = ("toon.silhouetteLine",)
 PRESET_KEY = "toon.preset"
+NEW_SCENE_PRESET = "cel"
 
 
 def snake_case(key):
@@ -45,10 +46,11 @@ def _label(key):
 
 def _number_limits(entry):
     limits = {}
+    cast = int if entry["type"] == "int" else float  # the schema gives every limit as a float
     if entry["min"] is not None:
-        limits["min"] = entry["min"]
+        limits["min"] = cast(entry["min"])
     if entry["max"] is not None:
-        limits["max"] = entry["max"]
+        limits["max"] = cast(entry["max"])
     elif entry["type"] == "float":
         limits["soft_max"] = max(2.0, 2.0 * float(entry["default"]))
     return limits
@@ -89,8 +91,10 @@ def toon_properties(schema):
         key = entry["key"]
         block, last = key.rsplit(".", 1)
         if key == PRESET_KEY:
+            # A new scene starts with the cel look (flat bands and its lines); seed stays selectable.
+            default = NEW_SCENE_PRESET if NEW_SCENE_PRESET in entry["choices"] else entry["default"]
             found.append(ToonProperty(key, "toon_preset", None, EnumProperty(
-                name="Toon preset", description=entry["doc"], default=entry["default"],
+                name="Toon preset", description=entry["doc"], default=default,
                 items=[(c, c.capitalize(), c) for c in entry["choices"]])))
             continue
         if entry["custom"]:

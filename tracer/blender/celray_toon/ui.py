@@ -3,7 +3,7 @@ Blender's own panels (output size, camera, lights, material slots) shown while C
 
 import bpy
 
-from . import properties, toon_schema
+from . import object_settings, properties, scene_settings, toon_schema
 
 ENGINE = 'CELRAY'
 # Blender's panels that only make sense for its own engines' shading systems stay hidden.
@@ -50,6 +50,12 @@ class RENDER_PT_celray(CelrayPanel, bpy.types.Panel):
         column.active = settings.backend == 'trace'
         column.prop(settings, "shadows")
         column.prop(settings, "samples")
+        if scene_settings.IMAGE_PROPERTIES:
+            column.prop(settings, "use_filter")
+            sub = column.column()
+            sub.active = settings.use_filter
+            for p in scene_settings.IMAGE_PROPERTIES:
+                sub.prop(settings, p.attribute)
         layout.prop(settings, "threads")
         layout.prop(settings, "export_uvs")
         layout.prop(settings, "color_output")
@@ -68,10 +74,12 @@ class RENDER_PT_celray_lines(CelrayPanel, bpy.types.Panel):
         layout = self.layout
         layout.use_property_split = True
         layout.active = settings.lines and settings.backend == 'trace'
-        layout.prop(settings, "line_width")
-        layout.prop(settings, "line_color")
-        layout.prop(settings, "crease_angle")
-        layout.column().prop(settings, "line_kinds")
+        # Every lines.* key of celray.schema() (scene_settings.py).
+        for p in scene_settings.LINE_PROPERTIES:
+            if p.key == "lines.kinds":
+                layout.column().prop(settings, p.attribute)
+            else:
+                layout.prop(settings, p.attribute)
 
 
 class MATERIAL_PT_celray(CelrayPanel, bpy.types.Panel):
@@ -87,9 +95,10 @@ class MATERIAL_PT_celray(CelrayPanel, bpy.types.Panel):
         settings = material.celray
         layout = self.layout
         layout.use_property_split = True
-        layout.prop(settings, "use_viewport_color")
-        if settings.use_viewport_color:
+        layout.prop(settings, "source")
+        if settings.source == 'VIEWPORT':
             layout.prop(material, "diffuse_color", text="Viewport colour")
+        if settings.source != 'PANEL':
             layout.prop(settings, "ambient_factor")
         else:
             layout.prop(settings, "diffuse")
@@ -98,9 +107,68 @@ class MATERIAL_PT_celray(CelrayPanel, bpy.types.Panel):
         layout.prop(settings, "specular")
         layout.prop(settings, "emission")
         layout.prop(settings, "shininess")
+        object_settings.draw_overrides(layout, settings, object_settings.MATERIAL_OVERRIDES)
 
 
-classes = (RENDER_PT_celray, RENDER_PT_celray_lines, MATERIAL_PT_celray)
+class OBJECT_PT_celray(CelrayPanel, bpy.types.Panel):
+    bl_label = "celray"
+    bl_context = "object"
+
+    @classmethod
+    def poll(cls, context):
+        return context.engine == ENGINE and context.object is not None and context.object.type != 'LIGHT'
+
+    def draw(self, context):
+        settings = context.object.celray
+        layout = self.layout
+        layout.use_property_split = True
+        layout.prop(settings, "lines_mode")
+        if settings.lines_mode == 'OWN':
+            for p in object_settings.OBJECT_LINE_PROPERTIES:
+                layout.prop(settings, p.attribute)
+        object_settings.draw_overrides(layout, settings, object_settings.OBJECT_OVERRIDES)
+
+
+class DATA_PT_celray_light(CelrayPanel, bpy.types.Panel):
+    bl_label = "celray"
+    bl_context = "data"
+
+    @classmethod
+    def poll(cls, context):
+        return context.engine == ENGINE and context.light is not None
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        layout.prop(context.light.celray, "key")
+        layout.prop(context.light, "use_shadow", text="Shadows")
+
+
+class VIEWLAYER_PT_celray_passes(CelrayPanel, bpy.types.Panel):
+    bl_label = "Passes"
+    bl_context = "view_layer"
+
+    def draw(self, context):
+        view_layer = context.view_layer
+        layout = self.layout
+        layout.use_property_split = True
+        column = layout.column(heading="Data")
+        for toggle in ("use_pass_combined", "use_pass_z", "use_pass_normal", "use_pass_object_index",
+                       "use_pass_material_index", "use_pass_shadow"):
+            column.prop(view_layer, toggle)
+        column = layout.column(heading="Toon")
+        own = view_layer.celray
+        for toggle in ("use_pass_line", "use_pass_band", "use_pass_intensity"):
+            column.prop(own, toggle)
+        layout.column().prop(own, "line_kinds")
+        column = layout.column(heading="Cryptomatte")
+        column.prop(view_layer, "use_pass_cryptomatte_object", text="Object")
+        column.prop(view_layer, "use_pass_cryptomatte_material", text="Material")
+        column.prop(view_layer, "pass_cryptomatte_depth", text="Levels")
+
+
+classes = (RENDER_PT_celray, RENDER_PT_celray_lines, MATERIAL_PT_celray, OBJECT_PT_celray, DATA_PT_celray_light,
+           VIEWLAYER_PT_celray_passes)
 
 
 def _builtin_panels():
