@@ -15,7 +15,9 @@ set(blender_tests
     SceneMatchesJson:test_scene_matches_json.py
     EvaluatedGeometry:test_evaluated_geometry.py
     ToonSettings:test_toon_settings.py
-    MaterialsLights:test_materials_lights.py)
+    MaterialsLights:test_materials_lights.py
+    Passes:test_passes.py
+    CelPreset:test_cel_preset.py)
 foreach(entry IN LISTS blender_tests)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)

@@ -135,14 +135,17 @@ class CelrayRenderEngine(bpy.types.RenderEngine):
         context = {"view": description.view, "object_pass_index": description.object_pass_index,
                    "material_pass_index": description.material_pass_index}
         for p in passes:
-            target = layer.passes.find_pass(p.name, "")
+            target = layer.passes.find_by_name(p.name, "")
             if target is None:
                 continue
             values = view_layer_passes.pass_values(p, channels, context)
             target.rect.foreach_set(np.ascontiguousarray(values[::-1], dtype=np.float32).reshape(-1, p.channels))
-        for field, value in view_layer_passes.cryptomatte_metadata(header, view_layer.name).items():
-            result.stamp_data_add_field(field, value)
         self.end_result(result)
+        # The manifests go on the engine's whole render result, as Cycles puts them (a tile's result
+        # keeps no metadata): the EXR's header and the compositor's Cryptomatte node read them there.
+        whole = self.get_result()
+        for field, value in view_layer_passes.cryptomatte_metadata(header, view_layer.name).items():
+            whole.stamp_data_add_field(field, value)
         finished = time.perf_counter()
 
         last_render_stats.clear()
