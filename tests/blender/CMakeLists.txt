@@ -17,7 +17,8 @@ set(blender_tests
     ToonSettings:test_toon_settings.py
     MaterialsLights:test_materials_lights.py
     Passes:test_passes.py
-    CelPreset:test_cel_preset.py)
+    CelPreset:test_cel_preset.py
+    Panels:test_panels.py)
 foreach(entry IN LISTS blender_tests)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)
