@@ -38,3 +38,23 @@ support.check(toon.rim.power == 2.0 and abs(toon.rim.threshold - 0.4) < 1e-6, f"
 settings.use_custom_rim = False
 support.check("rim" not in toon_schema.toon_keywords(properties.TOON_PROPERTIES, settings), "a group that is off is sent")
 print(f"toon settings: {len(properties.TOON_PROPERTIES)} properties from celray.schema()")
+
+# The override panels are table-driven: a key the schema lists per object or per material becomes
+# a property with a toggle (made here from entries shaped as celray.schema()'s), and a lines.kinds
+# entry's choices become the kinds offered (a new kind needs no line of the add-on's own).
+from celray_toon import object_settings, scene_settings  # noqa: E402
+template = next(e for e in schema if e["key"] == "toon.bandThreshold")
+synthetic = [dict(template, key="objects[].toon.bandThreshold"), dict(template, key="materials[].rimWidth"),
+             dict(template, key="toon.midScale")]
+per_object = object_settings.override_properties(synthetic, object_settings.OBJECT_PREFIXES)
+per_material = object_settings.override_properties(synthetic, object_settings.MATERIAL_PREFIXES)
+support.check([(p.attribute, p.toggle) for p in per_object] == [("toon_band_threshold", "use_toon_band_threshold")],
+              f"per-object overrides {[(p.attribute, p.toggle) for p in per_object]}")
+support.check([p.attribute for p in per_material] == ["rim_width"], f"per-material {[p.attribute for p in per_material]}")
+kinds_entry = next(e for e in schema if e["key"] == "lines.kinds")
+support.check(scene_settings.line_kinds(dict(kinds_entry, choices=["outline", "contour"])) == ["outline", "contour"],
+              "the schema's kinds are not the ones offered")
+support.check(set(scene_settings.line_kinds(kinds_entry)) >= {"outline", "crease", "depth", "material"},
+              f"kinds {scene_settings.line_kinds(kinds_entry)}")
+offered = {i.identifier for i in type(settings).bl_rna.properties["line_kinds"].enum_items}
+support.check(offered == set(scene_settings.line_kinds(kinds_entry)), f"the lines panel offers {offered}")

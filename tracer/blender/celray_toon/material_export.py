@@ -9,6 +9,8 @@ import os
 
 import numpy as np
 
+from . import object_settings
+
 # Blender's Image Texture extension -> celray's texture wrap (CLIP has no celray equivalent: the
 # edge texel, as EXTEND, documented).
 WRAP_OF_EXTENSION = {'REPEAT': "repeat", 'EXTEND': "clamp", 'CLIP': "clamp", 'MIRROR': "mirror"}
@@ -19,15 +21,16 @@ class MaterialExport:
     """What one Blender material gives celray: its uniforms, an optional texture and the UV map
     that texture reads (None: the mesh's active one)."""
 
-    __slots__ = ("uniforms", "texture", "uv_map", "name", "pass_index")
+    __slots__ = ("uniforms", "texture", "uv_map", "name", "pass_index", "overrides")
 
-    def __init__(self, uniforms, texture=None, uv_map=None, name="", pass_index=0):
+    def __init__(self, uniforms, texture=None, uv_map=None, name="", pass_index=0, overrides=None):
         self.uniforms, self.texture, self.uv_map = uniforms, texture, uv_map
         self.name, self.pass_index = name, pass_index
+        self.overrides = overrides or {}  # the schema's per-material keys set in the panel
 
     def key(self):
         return (tuple(sorted((k, tuple(v) if isinstance(v, tuple) else v) for k, v in self.uniforms.items())),
-                self.texture)
+                self.texture, repr(sorted(self.overrides.items())))
 
 
 def _viewport_uniforms(viewport, settings):
@@ -137,7 +140,8 @@ def material_export(material, textures, warn):
         return MaterialExport(_common(None, _viewport_uniforms(DEFAULT_GREY, None)))
     material = getattr(material, "original", material)  # the settings as the user set them
     settings = material.celray
-    meta = {"name": material.name, "pass_index": int(material.pass_index)}
+    meta = {"name": material.name, "pass_index": int(material.pass_index),
+            "overrides": object_settings.overrides(material, object_settings.MATERIAL_OVERRIDES)}
     if settings.source == 'PANEL':
         uniforms = {"diffuse": tuple(settings.diffuse), "ambient": tuple(settings.ambient),
                     "opacity": float(settings.opacity)}

@@ -101,9 +101,9 @@ def register():
         bpy.utils.register_class(cls)
     bpy.types.Scene.celray = PointerProperty(type=CelraySceneSettings)
     bpy.types.Material.celray = PointerProperty(type=CelrayMaterialSettings)
-    from . import object_settings, view_layer_passes
+    from . import object_settings, scene_settings, view_layer_passes
     object_settings.register()
-    view_layer_passes.register()
+    view_layer_passes.register(scene_settings.LINE_KINDS_FOUND or None)
 
 
 def unregister():

@@ -13,10 +13,11 @@ GEOMETRY_TYPES = {'MESH', 'CURVE', 'SURFACE', 'FONT', 'META'}
 
 
 class ExportedObject:
-    __slots__ = ("name", "arrays", "matrix", "materials", "pass_index", "lines")
+    __slots__ = ("name", "arrays", "matrix", "materials", "pass_index", "lines", "overrides")
 
-    def __init__(self, name, arrays, matrix, materials, pass_index=0, lines=None):
+    def __init__(self, name, arrays, matrix, materials, pass_index=0, lines=None, overrides=None):
         self.name, self.arrays, self.matrix, self.materials = name, arrays, matrix, materials
+        self.overrides = overrides or {}  # the schema's per-object keys set in the panel
         self.pass_index = pass_index  # Blender's Object Index pass value
         self.lines = lines            # the object's own lines keywords, False (none) or None (the scene's)
 
@@ -100,7 +101,8 @@ def export_geometry(depsgraph, description, with_uvs=True, textures=None):
         original = obj.original if hasattr(obj, "original") else obj
         description.objects.append(ExportedObject(
             name, arrays, np.array(instance.matrix_world, dtype=np.float64), materials,
-            int(obj.pass_index), object_settings.object_lines(original)))
+            int(obj.pass_index), object_settings.object_lines(original),
+            object_settings.overrides(original, object_settings.OBJECT_OVERRIDES)))
 
 
 def scene_centre(objects):
@@ -141,15 +143,16 @@ def export_scene(depsgraph, width=None, height=None, textures=None):
     return description
 
 
-def _celray_material(celray, exported):
+def _celray_material(celray, exported, warnings):
     u = exported.uniforms
     texture = None
     if exported.texture is not None:
         path, wrap = exported.texture
         texture = celray.Texture(path, wrap_s=wrap, wrap_t=wrap)
+    extra = scene_settings.supported(celray.Material.__init__, exported.overrides, "per-material", warnings)
     return celray.Material(diffuse=u["diffuse"], ambient=u["ambient"], specular=u["specular"],
                            emission=u["emission"], shininess=u["shininess"], opacity=u["opacity"],
-                           texture=texture)
+                           texture=texture, **extra)
 
 
 def _slot_names(obj, slot_count):
@@ -175,7 +178,7 @@ def build_celray_scene(celray, description, settings):
         for exported in obj.materials:
             key = exported.key()
             if key not in materials_cache:
-                materials_cache[key] = _celray_material(celray, exported)
+                materials_cache[key] = _celray_material(celray, exported, description.warnings)
             materials.append(materials_cache[key])
         # One entry per slot the mesh uses: Blender gives a face whose index is past the object's
         # last material that last material, and ignores materials past the mesh's slots.
@@ -188,6 +191,8 @@ def build_celray_scene(celray, description, settings):
         lines = scene_settings.object_line_style(celray, scene, obj.lines)
         if lines is not None:
             chosen["lines"] = lines
+        if obj.overrides:
+            chosen.update(scene_settings.supported(scene.add_object, obj.overrides, "per-object", description.warnings))
         description.object_pass_index.append(obj.pass_index)
         # celray names an instance's slots by its mesh's names: the passes' material table follows.
         for name, pass_index in mesh_names[id(arrays)]:

@@ -52,7 +52,8 @@ def line_properties(schema, prefix="line_"):
         last = key.split(".", 1)[1]
         attribute = prefix + toon_schema.snake_case(last)
         if key == "lines.kinds":
-            found.append(SchemaProperty(key, attribute, kinds_property(line_kinds(entry))))
+            LINE_KINDS_FOUND[:] = line_kinds(entry)
+            found.append(SchemaProperty(key, attribute, kinds_property(LINE_KINDS_FOUND)))
             continue
         definition = toon_schema.blender_property(entry)
         if definition is not None:
@@ -73,6 +74,7 @@ def image_properties(schema):
 
 LINE_PROPERTIES = []
 IMAGE_PROPERTIES = []
+LINE_KINDS_FOUND = []  # the kinds the schema's lines.kinds lists (the passes' "Line per kind" too)
 
 
 def annotations(schema):
@@ -90,10 +92,25 @@ def annotations(schema):
     return result
 
 
-def _accepted_keywords(cls):
-    """The keyword names a pybind11 class's constructor takes (from its signature line)."""
-    signature = (cls.__init__.__doc__ or "").split("\n", 1)[0]
+def accepted_keywords(function):
+    """The keyword names a pybind11 function or constructor takes (from its signature line)."""
+    signature = (function.__doc__ or "").split("\n", 1)[0]
     return set(re.findall(r"(\w+): ", signature)) - {"self"}
+
+
+def _accepted_keywords(cls):
+    return accepted_keywords(cls.__init__)
+
+
+def supported(function, keywords, what, warnings):
+    """The keywords `function` takes; the others are named in one warning."""
+    accepted = accepted_keywords(function)
+    unknown = sorted(set(keywords) - accepted)
+    if unknown:
+        message = f"this celray module takes no {what} {', '.join(unknown)} yet: not applied"
+        if message not in warnings:
+            warnings.append(message)
+    return {k: v for k, v in keywords.items() if k in accepted}
 
 
 def line_keywords(settings, properties, prefix="line_", use=None):

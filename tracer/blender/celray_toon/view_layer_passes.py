@@ -14,15 +14,20 @@ import bpy
 import numpy as np
 from bpy.props import BoolProperty, EnumProperty, PointerProperty
 
-LINE_KINDS = ("outline", "crease", "depth", "material")
+# The kinds a "Line per kind" pass can show: the schema's (scene_settings.line_kinds), set by register().
+LINE_KINDS = ["outline", "crease", "depth", "material"]
 BACKGROUND_DEPTH = 1e10  # what Cycles writes where no surface is
+
+
+def _kinds_property():
+    return EnumProperty(name="Line per kind", options={'ENUM_FLAG'}, default=set(),
+                        items=[(k, k.replace("-", " ").capitalize(), f"coverage of the {k} lines alone")
+                               for k in LINE_KINDS])
 
 
 class CelrayViewLayerSettings(bpy.types.PropertyGroup):
     use_pass_line: BoolProperty(name="Line", default=False, description="Feature-line coverage, all kinds")
-    line_kinds: EnumProperty(
-        name="Line per kind", options={'ENUM_FLAG'}, default=set(),
-        items=[(k, k.capitalize(), f"coverage of the {k} lines alone") for k in LINE_KINDS])
+    line_kinds: _kinds_property()
     use_pass_band: BoolProperty(name="Band", default=False, description="The toon band: 0 low, 1 mid, 2 highlight")
     use_pass_intensity: BoolProperty(name="Intensity", default=False,
                                      description="The toon intensity max(0, N.L) after the shadow test")
@@ -57,7 +62,7 @@ def enabled_passes(view_layer):
         passes.append(BlenderPass("Line", 1, "X", 'VALUE', "line"))
     for kind in LINE_KINDS:
         if kind in own.line_kinds:
-            passes.append(BlenderPass(f"Line {kind.capitalize()}", 1, "X", 'VALUE', "line"))
+            passes.append(BlenderPass(f"Line {kind.capitalize()}", 1, "X", 'VALUE', "line." + kind))
     if own.use_pass_band:
         passes.append(BlenderPass("Band", 1, "X", 'VALUE', "band"))
     if own.use_pass_intensity:
@@ -77,7 +82,7 @@ def register_passes(engine, scene, view_layer):
 
 
 def wanted_aovs(passes):
-    return sorted({p.aov for p in passes})
+    return sorted({p.aov.split(".", 1)[0] for p in passes})
 
 
 def _plane(channels, name, shape):
@@ -104,8 +109,6 @@ def pass_values(p, channels, context):
         ids = _plane(channels, "materialId", shape).astype(np.int64)
         table = np.asarray(context["material_pass_index"] + [0], dtype=np.float32)
         return table[np.clip(ids, -1, len(table) - 2)][..., None]
-    if p.name.startswith("Line "):
-        return _plane(channels, "line." + p.name.split(" ", 1)[1].lower(), shape)[..., None]
     if p.aov in ("CryptoObject", "CryptoMaterial"):
         level = p.name[len(p.aov):]
         return np.stack([_plane(channels, f"{p.aov}{level}.{c}", shape) for c in "RGBA"], axis=-1)
@@ -158,7 +161,10 @@ def manifest_names(fields):
     return names
 
 
-def register():
+def register(kinds=None):
+    if kinds:
+        LINE_KINDS[:] = kinds
+        CelrayViewLayerSettings.__annotations__["line_kinds"] = _kinds_property()
     bpy.utils.register_class(CelrayViewLayerSettings)
     bpy.types.ViewLayer.celray = PointerProperty(type=CelrayViewLayerSettings)
 
