@@ -94,6 +94,28 @@ celray.read_passes(path, header=header)
 in_file = manifest_names({k: v for k, v in header.items() if k.startswith("cryptomatte/")})
 support.check(in_file == manifests, f"the EXR's Cryptomatte attributes {in_file}, the render's {manifests}")
 
+# The compositor's own Cryptomatte node picks the cube by its name from these passes and manifests:
+# its matte covers the pixels the Object Index pass gives the cube.
+cube_pixels = index == 7
+tree = scene.node_tree
+composite = next(n for n in tree.nodes if n.bl_idname == 'CompositorNodeComposite')
+matte_node = tree.nodes.new('CompositorNodeCryptomatteV2')
+matte_node.source, matte_node.scene, matte_node.matte_id = 'RENDER', scene, "Cube"
+tree.links.new(render_layers.outputs["Image"], matte_node.inputs["Image"])
+tree.links.new(matte_node.outputs["Matte"], composite.inputs["Image"])
+matte_path = support.temporary_path("matte.exr")
+settings.file_format = 'OPEN_EXR'
+scene.render.filepath = matte_path
+support.check(bpy.ops.render.render(write_still=True) == {'FINISHED'}, "render failed")
+matte = support.read_image(matte_path)[..., 0]
+agree = float(np.mean((matte > 0.5) == cube_pixels))
+support.check(cube_pixels.sum() > 100 and agree > 0.99,
+              f"the Cryptomatte node's matte agrees with the cube's pixels on {agree * 100:.2f} %")
+tree.nodes.remove(matte_node)
+tree.links.new(render_layers.outputs["Image"], composite.inputs["Image"])
+settings.file_format = 'OPEN_EXR_MULTILAYER'
+scene.render.filepath = path
+
 # Blender's own toggle switches its pass off.
 layer.use_pass_normal = False
 layer.celray.use_pass_band = False
