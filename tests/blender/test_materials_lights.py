@@ -106,6 +106,46 @@ redish = lambda c: c[0] > 3 * c[2] and c[0] > 0.05  # noqa: E731
 support.check(blue(samples["bottom-left"]) and blue(samples["top-right"]) and redish(samples["bottom-right"])
               and redish(samples["top-left"]), f"the checker does not show: {samples}")
 
+# Without the UV Map node the texture reads the map active for render (as Blender's renders do),
+# not the one active for editing: here "other", all zeros, so one texel (blue) covers the plane.
+links.remove(uv_node.outputs["UV"].links[0])
+plane.data.uv_layers["checker uv"].active_render = False
+plane.data.uv_layers["other"].active_render = True
+for loop_uv in plane.data.uv_layers["other"].data:
+    loop_uv.uv = (0.0, 0.0)
+single = support.render_image(scene, "render_uv.exr")
+support.check(all(blue(single[int(top + fy * (bottom - top)), int(left + fx * (right - left)), :3])
+                  for fy in (0.25, 0.75) for fx in (0.25, 0.75)), "the texture did not read the render UV map")
+# The texture's alpha feeding the BSDF's Alpha: one warning (celray's textures are opaque).
+links.new(texture_node.outputs["Alpha"], nodes["Principled BSDF"].inputs["Alpha"])
+support.render_image(scene, "alpha.exr")
+warnings = support.engine_stats()["warnings"]
+support.check(len(warnings) == 1 and "'Checker'" in warnings[0] and "alpha" in warnings[0], f"warnings {warnings}")
+links.remove(nodes["Principled BSDF"].inputs["Alpha"].links[0])
+
+# Emission (times its strength) and Alpha reach celray's material uniforms.
+from celray_toon import engine, scene_export  # noqa: E402
+celray = engine.import_celray()
+bsdf = red.node_tree.nodes["Principled BSDF"]
+red.node_tree.links.remove(bsdf.inputs["Base Color"].links[0])
+bsdf.inputs["Emission"].default_value = (0.2, 0.4, 0.6, 1.0)
+bsdf.inputs["Emission Strength"].default_value = 2.0
+bsdf.inputs["Alpha"].default_value = 0.5
+holder = bpy.data.objects.new("holder", bpy.data.meshes["Cube"] if "Cube" in bpy.data.meshes else plane.data.copy())
+scene.collection.objects.link(holder)
+holder.data = holder.data.copy()
+holder.data.materials.clear()
+holder.data.materials.append(red)
+bpy.context.view_layer.update()
+from celray_toon import material_export  # noqa: E402
+writer = material_export.TextureWriter(support.temporary_path(""), celray.write_image, True)
+description = scene_export.export_scene(bpy.context.evaluated_depsgraph_get(), 32, 24, writer)
+built = scene_export.build_celray_scene(celray, description, scene.celray)
+held = next(o for o in built.objects if o.name == "holder").material
+support.check(np.allclose(held.emission, (0.4, 0.8, 1.2)) and abs(held.opacity - 0.5) < 1e-6
+              and np.allclose(held.diffuse, (0.8, 0.02, 0.02)), f"uniforms {held.emission} {held.opacity} {held.diffuse}")
+bpy.data.objects.remove(holder)
+
 # 4. Two coloured lights both count: a red point light on the left, a blue one on the right, a
 # white plane between: its left half reddish, its right half bluish; without the blue light the
 # right half loses its blue.

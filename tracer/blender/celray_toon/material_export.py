@@ -15,11 +15,13 @@ from . import object_settings
 # edge texel, as EXTEND, documented).
 WRAP_OF_EXTENSION = {'REPEAT': "repeat", 'EXTEND': "clamp", 'CLIP': "clamp", 'MIRROR': "mirror"}
 DEFAULT_GREY = (0.8, 0.8, 0.8, 1.0)
+# The UV map an unlinked texture reads in Blender's renders: the one marked active for render.
+RENDER_UV_MAP = ""
 
 
 class MaterialExport:
     """What one Blender material gives celray: its uniforms, an optional texture and the UV map
-    that texture reads (None: the mesh's active one)."""
+    that texture reads (RENDER_UV_MAP: the mesh's active render one; None: no texture)."""
 
     __slots__ = ("uniforms", "texture", "uv_map", "name", "pass_index", "overrides")
 
@@ -102,14 +104,16 @@ def _principled(material, node, textures, warn):
     elif source.bl_idname == 'ShaderNodeTexImage' and socket.name == "Color" and source.image is not None:
         vector, vector_socket = _linked_from(source.inputs["Vector"])
         if vector is None or (vector.bl_idname == 'ShaderNodeTexCoord' and vector_socket.name == "UV"):
-            uv_map = None
+            uv_map = RENDER_UV_MAP
         elif vector.bl_idname == 'ShaderNodeUVMap':
-            uv_map = vector.uv_map or None
+            uv_map = vector.uv_map or RENDER_UV_MAP
         else:
             warn(f"material '{material.name}': the image texture's Vector comes from a {vector.bl_label} node "
                  "(celray reads a UV map only): the viewport colour is used")
             return None
         try:
+            if textures is None:
+                raise ValueError("no texture folder was given to the export")
             path = textures.path_of(source.image)
         except ValueError as error:
             warn(f"material '{material.name}': {error}: the viewport colour is used")
@@ -118,7 +122,7 @@ def _principled(material, node, textures, warn):
         texture = (path, wrap)
         diffuse = (1.0, 1.0, 1.0)  # celray multiplies the texture by the diffuse colour
         alpha_node, _ = _linked_from(node.inputs["Alpha"])
-        if alpha_node is source:
+        if alpha_node is not None and alpha_node == source:
             warn(f"material '{material.name}': the texture's alpha is not rendered (celray's textures are opaque)")
     else:
         warn(f"material '{material.name}': Base Color comes from a {source.bl_label} node "

@@ -90,8 +90,8 @@ def _loop_normals(mesh, loop_vertex, loop_polygon, polygon_count):
 
 
 def mesh_arrays(mesh, with_uvs=True, uv_map=None):
-    """The loop triangles of an evaluated mesh with split normals and (with_uvs) a UV map (uv_map,
-    else the active one).
+    """The loop triangles of an evaluated mesh with split normals and (with_uvs) a UV map: uv_map
+    by name, "" the one active for render, None the active one.
 
     Index arrays are read as uint32, the type Blender stores, which keeps foreach_get on its raw
     copy path instead of converting element by element."""
@@ -117,8 +117,15 @@ def mesh_arrays(mesh, with_uvs=True, uv_map=None):
                           np.zeros((0, 2), np.float32) if with_uvs and mesh.uv_layers.active else None, slots)
 
     loop_normals = _loop_normals(mesh, loop_vertex, loop_polygon, polygon_count)
-    # A texture's own UV map (an Image Texture fed by a UV Map node) when named, else the active one.
-    uv_layer = (mesh.uv_layers.get(uv_map) or mesh.uv_layers.active if uv_map else mesh.uv_layers.active) if with_uvs else None
+    # A texture's own UV map (an Image Texture fed by a UV Map node) when named, the one active for
+    # render for a texture without one (as Blender renders it), else the active one.
+    uv_layer = None
+    if with_uvs:
+        if uv_map:
+            uv_layer = mesh.uv_layers.get(uv_map)
+        elif uv_map is not None:
+            uv_layer = next((layer for layer in mesh.uv_layers if layer.active_render), None)
+        uv_layer = uv_layer or mesh.uv_layers.active
     uvs = None
     corner_data = loop_normals
     if uv_layer is not None:

@@ -60,7 +60,7 @@ def _uv_map_of(obj, materials, description):
     wanted = [m.uv_map for m in materials if m.texture is not None]
     if len(set(wanted)) > 1:
         description.warnings.append(f"object '{obj.name}': its textures read different UV maps; "
-                                    f"all use '{wanted[0] or 'the active one'}'")
+                                    f"all use '{wanted[0] or 'the render one'}'")
     return wanted[0] if wanted else None
 
 
