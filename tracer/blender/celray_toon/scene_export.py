@@ -40,11 +40,17 @@ class SceneDescription:
         return sum(o.arrays.triangle_count for o in self.objects)
 
 
-def _object_materials(obj, textures, warn):
+def _object_materials(obj, textures, warn, cache):
+    """One MaterialExport per slot, each Blender material mapped once per export (instances share)."""
+    def exported(material):
+        key = material.as_pointer() if material is not None else 0
+        if key not in cache:
+            cache[key] = material_export.material_export(material, textures, warn)
+        return cache[key]
     slots = obj.material_slots
     if len(slots) == 0:
-        return [material_export.material_export(None, textures, warn)]
-    return [material_export.material_export(slot.material, textures, warn) for slot in slots]
+        return [exported(None)]
+    return [exported(slot.material) for slot in slots]
 
 
 def _evaluated_arrays(obj, with_uvs, uv_map):
@@ -78,7 +84,7 @@ class _Warner:
 
 def export_geometry(depsgraph, description, with_uvs=True, textures=None):
     """Every visible mesh object and instance of the evaluated depsgraph, modifiers applied."""
-    cache = {}
+    cache, material_cache = {}, {}
     warn = _Warner(description.warnings)
     for instance in depsgraph.object_instances:
         obj = instance.object
@@ -86,7 +92,7 @@ def export_geometry(depsgraph, description, with_uvs=True, textures=None):
             continue
         if not instance.is_instance and not instance.show_self:
             continue  # an instancer that hides itself in renders
-        materials = _object_materials(obj, textures, warn)
+        materials = _object_materials(obj, textures, warn, material_cache)
         uv_map = _uv_map_of(obj, materials, description)
         data = obj.data
         key = (obj.name, data.as_pointer() if data is not None else 0, uv_map)
