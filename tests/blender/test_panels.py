@@ -64,4 +64,5 @@ for source in ('NODES', 'VIEWPORT', 'PANEL'):
 support.check(drawn["OBJECT_PT_celray"] > len(object_settings.OBJECT_LINE_PROPERTIES), f"object panel rows {drawn}")
 support.check(drawn["RENDER_PT_celray_lines"] >= 7, f"lines panel rows {drawn}")
 support.check(drawn["VIEWLAYER_PT_celray_passes"] >= 12, f"passes panel rows {drawn}")
+support.check(drawn["DATA_PT_celray_light"] >= 4, f"the light panel lacks colour and energy: {drawn}")
 print(f"panels: {drawn}")

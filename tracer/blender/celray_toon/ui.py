@@ -138,10 +138,17 @@ class DATA_PT_celray_light(CelrayPanel, bpy.types.Panel):
         return context.engine == ENGINE and context.light is not None
 
     def draw(self, context):
+        light = context.light
         layout = self.layout
         layout.use_property_split = True
-        layout.prop(context.light.celray, "key")
-        layout.prop(context.light, "use_shadow", text="Shadows")
+        # Blender's own Light panel shows only the type under an engine of its own: colour and
+        # energy are here (celray's intensity from them: README, Lights); Spot/Area Shape are Blender's.
+        layout.prop(light, "color")
+        layout.prop(light, "energy", text="Strength" if light.type == 'SUN' else "Power")
+        if light.type == 'AREA':
+            layout.prop(light, "spread")
+        layout.prop(light.celray, "key")
+        layout.prop(light, "use_shadow", text="Shadows")
 
 
 class VIEWLAYER_PT_celray_passes(CelrayPanel, bpy.types.Panel):
