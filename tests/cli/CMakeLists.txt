@@ -24,3 +24,6 @@ celray_test(preset_option_test SOURCES preset_option_test.cpp LIBS celray_image 
 # Values that slipped through or got a wrong message: non-finite numbers on every float option, an
 # empty aovs list, -o and --aov as one file through a linked folder, depthThreshold, compare with alpha.
 celray_test(hostile_values_test SOURCES hostile_values_test.cpp)
+# Sequences: --frame, --frames, output patterns, --turntable and camera.turntable, --skip-existing;
+# each frame of a sequence byte for byte the frame rendered alone (render and raster).
+celray_test(frames_test SOURCES frames_test.cpp)

@@ -17,6 +17,7 @@ celray_library(celray_scene
     scene_validation.cpp
     light_validation.cpp
     camera.cpp
+    turntable.cpp
     framing.cpp
     principal_axes.cpp)
 target_link_libraries(celray_scene PUBLIC celray_mesh celray_shading PRIVATE celray_image nlohmann_json::nlohmann_json TBB::tbb)

@@ -41,6 +41,9 @@ std::string given(float value) {
 
 void validateCamera(const Camera& camera, const std::string& source) {
     auto fail = [&](const std::string& what) { throw fileError(source, "camera: " + what); };
+    if (camera.turntable < 0 || camera.turntable > kMaxTurntableFrames)
+        fail("turntable must be 0 (none) or the frames of a revolution, 1 to " + std::to_string(kMaxTurntableFrames) + ", got " +
+             std::to_string(camera.turntable));
     if (camera.explicitMatrices) {
         const float dv = glm::determinant(camera.viewMatrix), dp = glm::determinant(camera.projectionMatrix);
         if (!std::isfinite(dv) || !std::isfinite(dp) || dv == 0.0f || dp == 0.0f)

@@ -57,7 +57,8 @@ void readCamera(const ObjectReader& r, Camera& camera) {
     r.number("fovy", camera.fovy);
     r.number("near", camera.near);
     r.number("far", camera.far);
-    r.rejectUnknownKeys({"eye", "target", "up", "fovy", "near", "far"});
+    r.integer("turntable", camera.turntable);
+    r.rejectUnknownKeys({"eye", "target", "up", "fovy", "near", "far", "turntable"});
 }
 
 // The seed's one light, its three uniforms (lightPosition with its w), as the key light.

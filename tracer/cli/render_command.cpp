@@ -5,7 +5,10 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <utility>
+#include <vector>
 
+#include "tracer/cli/frame_loop.hpp"
 #include "tracer/cli/output_arguments.hpp"
 #include "tracer/cli/overlapped_build.hpp"
 #include "tracer/cli/scene_arguments.hpp"
@@ -21,6 +24,7 @@
 #include <celray/error.hpp>
 #include <celray/trace.hpp>
 #include "toon/base/paths.hpp"
+#include <celray/mesh_loader.hpp>
 #include "toon/base/timing.hpp"
 
 namespace celray::cli {
@@ -43,11 +47,19 @@ struct RenderArguments {
     std::string aov;  // the passes' multi-layer EXR, when asked for
     int threads = 0;
     std::string quality = "low";
+    FrameArguments frames;  // --frame, --frames, --turntable, --skip-existing
 };
+
+std::vector<std::pair<std::string, std::string>> outputOptions(const RenderArguments& args) {
+    std::vector<std::pair<std::string, std::string>> outputs{{"-o", args.output}};
+    if (!args.aov.empty()) outputs.emplace_back("--aov", args.aov);
+    return outputs;
+}
 
 int runRender(const RenderArguments& args) {
     checkWritableImagePath(args.output);
     if (!args.aov.empty()) checkWritablePassesPath(args.aov, args.output);
+    checkFrameArguments(args.frames);
     BuildOptions build;
     build.cancel = &interruptFlag();
     if (!parseBuildQuality(args.quality, build.quality)) throw UsageError("--quality " + args.quality + ": expected low, medium or high");
@@ -76,38 +88,65 @@ int runRender(const RenderArguments& args) {
     timer.add("bvh", traced.buildSeconds());
     timer.add("bvh wait", waited);  // of the build above, most of it beside the load
 
+    const FramePlan plan = planFrames(args.frames, scene.camera.turntable, outputOptions(args));
+    const bool bareMesh = isMeshFile(args.scene.scene);
     RenderOptions options;
     options.threads = args.threads;
     options.clampSamples = !isFloatFormat(args.output);
-    options.progress = ProgressLine::fraction("tracing");
     options.cancel = &interruptFlag();
-    RenderStats stats;
-    Image framebuffer;
-    ChannelImage passes;
-    const auto traceStart = std::chrono::steady_clock::now();
-    if (args.aov.empty()) {
-        framebuffer = render(scene, traced, options, &stats);
-    } else {
-        AovRender rendered = renderWithAovs(scene, traced, options, &stats);
-        framebuffer = std::move(rendered.color);
-        passes = std::move(rendered.passes);
-    }
-    ProgressLine::clear();
-    timer.add("trace", stats.seconds - stats.lineSeconds);
-    if (!args.aov.empty()) timer.add("passes", secondsSince(traceStart) - stats.seconds);
-    if (stats.lineSeconds > 0.0) timer.add("lines", stats.lineSeconds);
-    throwIfInterrupted();
+    RenderStats total;
+    double passesSeconds = 0.0, writeSeconds = 0.0, writePassesSeconds = 0.0;
+    // The first frame rendered, for the warnings about what the camera sees.
+    Scene warned;
+    Image warnedImage;
+    Scene frameScene = scene;
+    std::vector<std::string> patterns{args.output};
+    if (!args.aov.empty()) patterns.push_back(args.aov);
+    runFrames(plan, args.frames.skipExisting, patterns, [&](int frame, const std::vector<std::string>& paths, const std::string& label) {
+        applyFrame(plan, frame, scene, bareMesh, frameScene);
+        for (const std::string& path : paths) refuseToOverwriteInputs(path, scene);
+        options.progress = ProgressLine::fraction(plan.sequence ? label + ", tracing" : "tracing");
+        RenderStats stats;
+        Image framebuffer;
+        ChannelImage passes;
+        const auto traceStart = std::chrono::steady_clock::now();
+        if (args.aov.empty()) {
+            framebuffer = render(frameScene, traced, options, &stats);
+        } else {
+            AovRender rendered = renderWithAovs(frameScene, traced, options, &stats);
+            framebuffer = std::move(rendered.color);
+            passes = std::move(rendered.passes);
+        }
+        ProgressLine::clear();
+        if (!args.aov.empty()) passesSeconds += secondsSince(traceStart) - stats.seconds;
+        total.seconds += stats.seconds;
+        total.lineSeconds += stats.lineSeconds;
+        total.primaryRays += stats.primaryRays;
+        total.shadowRays += stats.shadowRays;
+        total.lineRays += stats.lineRays;
+        throwIfInterrupted();
 
-    const auto writeStart = std::chrono::steady_clock::now();
-    writeImage(framebuffer, args.output, imageEncoding(scene));
-    timer.add("write", secondsSince(writeStart));
-    if (!args.aov.empty()) {
-        const auto passesStart = std::chrono::steady_clock::now();
-        writeChannelImage(passes, args.aov);
-        timer.add("write passes", secondsSince(passesStart));
-    }
+        const auto writeStart = std::chrono::steady_clock::now();
+        writeImage(framebuffer, paths[0], imageEncoding(frameScene));
+        writeSeconds += secondsSince(writeStart);
+        if (!args.aov.empty()) {
+            const auto passesStart = std::chrono::steady_clock::now();
+            writeChannelImage(passes, paths[1]);
+            writePassesSeconds += secondsSince(passesStart);
+        }
+        if (warnedImage.width == 0) {
+            warned = frameScene;
+            warnedImage = std::move(framebuffer);
+        }
+    });
+    const RenderStats& stats = total;
+    timer.add("trace", stats.seconds - stats.lineSeconds);
+    if (!args.aov.empty()) timer.add("passes", passesSeconds);
+    if (stats.lineSeconds > 0.0) timer.add("lines", stats.lineSeconds);
+    timer.add("write", writeSeconds);
+    if (!args.aov.empty()) timer.add("write passes", writePassesSeconds);
     const auto checkStart = std::chrono::steady_clock::now();
-    printWarnings(viewWarnings(scene, traced, framebuffer));
+    if (warnedImage.width > 0) printWarnings(viewWarnings(warned, traced, warnedImage));
     timer.add("view check", secondsSince(checkStart));
     timer.print(args.scene.verbose);
     if (args.scene.verbose) {
@@ -134,6 +173,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
     command->add_option("--threads", args->threads, "worker threads (default: all cores); the image does not depend on it")
         ->check(CLI::Range(0, 4096));
     command->add_option("--quality", args->quality, "BVH build quality: low (default: the fastest build, and the fastest still overall), medium or high");
+    addFrameArguments(*command, args->frames);
     command->callback([args, &exitCode] { exitCode = runRender(*args); });
 }
 

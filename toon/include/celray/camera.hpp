@@ -6,6 +6,9 @@
 
 namespace celray {
 
+// The most frames a turntable revolution may have (a 0.001° step).
+inline constexpr int kMaxTurntableFrames = 360000;
+
 struct Camera {
     glm::vec3 eye{0.0f, 1.0f, 4.0f};
     glm::vec3 target{0.0f, 0.0f, 0.0f};
@@ -13,6 +16,10 @@ struct Camera {
     float fovy = 45.0f;   // vertical, degrees
     float near = 0.1f;
     float far = 100.0f;
+    // Frames a revolution of a turntable (the scene file's camera.turntable; 0: none): frame K of a
+    // sequence is turntableCamera(camera, K, turntable) (<celray/turntable.hpp>). Not read by
+    // view()/projection(): this camera is frame 1.
+    int turntable = 0;
 
     // A program that plugs celray in beside its own raster back end hands over the exact matrices
     // it uploads; then eye/target/up/fovy are ignored and near/far are read from the projection.
@@ -27,7 +34,8 @@ struct Camera {
 };
 
 // Throws Error("<source>: camera: ...") for eye = target, up parallel to the view direction,
-// fovy outside (0, 180), near <= 0, far <= near or non-finite values.
+// fovy outside (0, 180), near <= 0, far <= near, non-finite values or turntable outside
+// [0, kMaxTurntableFrames].
 void validateCamera(const Camera& camera, const std::string& source);
 
 // True when view() and projection(width, height) hold only finite values.

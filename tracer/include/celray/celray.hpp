@@ -17,6 +17,7 @@
 // The scene: its data, where it comes from, and its checks.
 #include <celray/camera.hpp>
 #include <celray/framing.hpp>
+#include <celray/turntable.hpp>
 #include <celray/lights.hpp>
 #include <celray/lines.hpp>
 #include <celray/material.hpp>
