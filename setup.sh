@@ -16,6 +16,7 @@ PACKAGES=(
   assimp-testmodels gnuplot-nox chromium
   pybind11-dev python3-pybind11 python3-numpy python3-dev
   blender
+  slurm-wlm munge
 )
 
 install_missing() {

@@ -27,3 +27,8 @@ celray_test(hostile_values_test SOURCES hostile_values_test.cpp)
 # Sequences: --frame, --frames, output patterns, --turntable and camera.turntable, --skip-existing;
 # each frame of a sequence byte for byte the frame rendered alone (render and raster).
 celray_test(frames_test SOURCES frames_test.cpp)
+# Slurm.FrameArray: a one-node Slurm started on localhost in a temporary folder runs an 8-frame
+# turntable through examples/slurm (a job array and its dependent finish step), each frame byte for
+# byte the frame rendered alone, and a rerun renders only the missing frames.
+add_test(NAME Slurm.FrameArray COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:celray> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Slurm.FrameArray PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
