@@ -25,3 +25,5 @@ celray_test(aov_passes_test SOURCES aov_passes_test.cpp)
 # The feature-line pass's quick test never rules out a line its exact test finds.
 celray_test(line_row_surfaces_test SOURCES line_row_surfaces_test.cpp)
 celray_test(host_settings_validation_test SOURCES host_settings_validation_test.cpp LIBS celray_compare celray_raster)
+# A kept TraceScene updated for moved objects renders as a fresh build, bit for bit.
+celray_test(trace_scene_update_test SOURCES trace_scene_update_test.cpp)

@@ -3,6 +3,8 @@
 # against. Embree appears in this folder only.
 celray_library(celray_embree
     bvh/trace_scene.cpp
+    bvh/trace_scene_update.cpp
+    bvh/world_geometry.cpp
     bvh/geometry_plan.cpp
     bvh/render_memory.cpp
     bvh/hit_object.cpp

@@ -1,6 +1,7 @@
 // A scene's objects from Python: meshes from NumPy arrays (through meshFromArrays, so they get the
 // checks and repairs a mesh file gets), from mesh files, instances sharing another object's mesh,
-// and a read-only view of what the scene holds.
+// and a view of what the scene holds (matrices settable).
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -136,44 +137,61 @@ int addMesh(PyScene& s, const std::filesystem::path& path, const py::object& mat
     return int(s.scene.objects.size() - 1);
 }
 
-// One object as the objects view shows it: a snapshot, so changing it cannot bypass the checks.
-struct ObjectInfo {
-    std::string name;
-    std::size_t triangles = 0, vertices = 0;
-    glm::mat4 model{1.0f};
-    Material material;
-    std::vector<Material> materials;
-    std::optional<LineStyle> lines;
+// One object of a scene as scene.objects shows it: a view of the scene's object by index, so it
+// reads what the scene holds now; its matrix can be set (checked as add_object checks it), the
+// rest is read-only (materials and lines are given when the object is added).
+struct ObjectView {
+    std::shared_ptr<PyScene> scene;
+    std::size_t index = 0;
+    const SceneObject& object() const { return scene->scene.objects.at(index); }
 };
 
-py::tuple objectsOf(const PyScene& s) {
-    py::tuple objects(s.scene.objects.size());
-    for (std::size_t i = 0; i < s.scene.objects.size(); ++i) {
-        const SceneObject& o = s.scene.objects[i];
-        objects[i] = py::cast(ObjectInfo{s.names[i], o.mesh ? o.mesh->triangleCount() : 0, o.mesh ? o.mesh->vertexCount() : 0, o.model,
-                                         o.material, o.materials, o.lines});
-    }
+py::tuple objectsOf(const std::shared_ptr<PyScene>& s) {
+    py::tuple objects(s->scene.objects.size());
+    for (std::size_t i = 0; i < s->scene.objects.size(); ++i) objects[i] = py::cast(ObjectView{s, i});
     return objects;
+}
+
+// A copy marked read-only: `scene.objects[i].matrix[0, 3] = x` raises instead of editing a copy.
+py::array readOnlyMatrix(const glm::mat4& model) {
+    py::array matrix = fromMat4(model);
+    matrix.attr("setflags")(py::arg("write") = false);
+    return matrix;
 }
 
 }  // namespace
 
 void bindObjects(py::module_& m, SceneClass& scene) {
-    py::class_<ObjectInfo> info(m, "SceneObject", "One object of a scene, read-only (scene.objects[i]): a snapshot taken when it was read.");
-    info.def_readonly("name", &ObjectInfo::name, "The name it was given (or its mesh file, or \"objects[i]\").");
-    info.def_readonly("triangle_count", &ObjectInfo::triangles, "Triangles after the mesh checks (zero-area ones are dropped).");
-    info.def_readonly("vertex_count", &ObjectInfo::vertices, "Vertices of its mesh.");
-    info.def_property_readonly("matrix", [](const ObjectInfo& o) { return fromMat4(o.model); },
-                               "The (4, 4) model matrix, world = matrix @ [x, y, z, 1].");
-    info.def_readonly("material", &ObjectInfo::material, "Its material (the first of materials when it has several).");
-    info.def_readonly("materials", &ObjectInfo::materials, "One material per material slot, or empty: material for every slot.");
+    py::class_<ObjectView> info(m, "SceneObject",
+                                "One object of a scene (scene.objects[i]): a view of the scene's object; its matrix can be set, the rest is read-only.");
+    info.def_property_readonly("name", [](const ObjectView& o) { return o.scene->names.at(o.index); },
+                               "The name it was given (or its mesh file, or \"objects[i]\").");
+    info.def_property_readonly("triangle_count", [](const ObjectView& o) { return o.object().mesh ? o.object().mesh->triangleCount() : 0; },
+                               "Triangles after the mesh checks (zero-area ones are dropped).");
+    info.def_property_readonly("vertex_count", [](const ObjectView& o) { return o.object().mesh ? o.object().mesh->vertexCount() : 0; },
+                               "Vertices of its mesh.");
+    info.def_property(
+        "matrix", [](const ObjectView& o) { return readOnlyMatrix(o.object().model); },
+        [](ObjectView& o, const py::object& matrix) {
+            const glm::mat4 model = toMat4(matrix, echoed(o.scene->names.at(o.index)) + ": matrix");
+            o.scene->scene.objects.at(o.index).model = model;
+        },
+        "The (4, 4) model matrix, world = matrix @ [x, y, z, 1]. Set it to move the object (a TraceScene then needs "
+        "traced.update(scene)); the array read is a read-only copy, so editing it in place raises.");
+    info.def_property_readonly("material", [](const ObjectView& o) { return o.object().material; },
+                               "Its material (the first of materials when it has several), a copy.");
+    info.def_property_readonly("materials", [](const ObjectView& o) { return o.object().materials; },
+                               "One material per material slot, or empty: material for every slot (copies).");
     info.def_property_readonly(
-        "lines", [](const ObjectInfo& o) { return o.lines ? py::cast(*o.lines) : py::none(); }, "Its own LineStyle, or None: the scene's.");
-    info.def("__repr__", [](const ObjectInfo& o) {
-        return "<celray.SceneObject " + py::repr(py::str(o.name)).cast<std::string>() + ", " + std::to_string(o.triangles) + " triangles>";
+        "lines", [](const ObjectView& o) { return o.object().lines ? py::cast(*o.object().lines) : py::none(); },
+        "Its own LineStyle (a copy), or None: the scene's.");
+    info.def("__repr__", [](const ObjectView& o) {
+        return "<celray.SceneObject " + py::repr(py::str(o.scene->names.at(o.index))).cast<std::string>() + ", " +
+               std::to_string(o.object().mesh ? o.object().mesh->triangleCount() : 0) + " triangles>";
     });
 
-    scene.def_property_readonly("objects", &objectsOf, "The objects, a tuple of read-only celray.SceneObject snapshots.");
+    scene.def_property_readonly("objects", &objectsOf,
+                                "The objects, a tuple of celray.SceneObject views (scene.objects[i].matrix = M moves one).");
     scene.def("add_object", &addObject, py::arg("positions"), py::arg("triangles"), py::arg("normals") = py::none(),
               py::arg("uvs") = py::none(), py::arg("matrix") = py::none(), py::arg("material") = py::none(),
               py::arg("materials") = py::none(), py::arg("material_slots") = py::none(), py::arg("lines") = py::none(),

@@ -8,6 +8,7 @@
 #include "tracer/python/bindings.hpp"
 #include "tracer/python/python_values.hpp"
 #include "tracer/python/scene_keys.hpp"
+#include "tracer/python/trace_scene_binding.hpp"
 
 namespace py = pybind11;
 
@@ -24,7 +25,8 @@ Light(...), scene.add_object(positions, triangles, matrix=..., material=Material
 Toon(preset="cel", rim=Rim(threshold=0.4)) and scene.lights = [Light(type="point", ...), ...] take
 the scene file's toon and lights keys; render_passes(scene) returns the render passes (AOVs).
 render(scene, backend="raster") draws it with the seed's GLSL through OpenGL instead, and
-compare(scene) explains where the two differ. Everything a user can get wrong raises celray.Error,
+compare(scene) explains where the two differ; TraceScene(scene) keeps the BVH between frames
+(render(scene, traced=...), traced.update(scene) once objects moved). Everything a user can get wrong raises celray.Error,
 whose message is celray's one line ("<file or name>: <what is wrong>"); a setting the scene file's
 reader refuses raises celray.SettingError (also a ValueError) with the file's message; warnings
 are celray.Warning.
@@ -61,6 +63,7 @@ Rendering releases the GIL.)";
 
     celray::python::bindSettings(m);
     celray::python::bindScene(m);
+    celray::python::bindTraceScene(m);
     celray::python::bindRender(m);
     celray::python::bindImages(m);
 }

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <mutex>
+#include <shared_mutex>
 #include <string>
 
 #include <pybind11/stl.h>
@@ -23,6 +25,7 @@
 #include "tracer/python/image_binding.hpp"
 #include "tracer/python/image_settings.hpp"
 #include "tracer/python/scene_binding.hpp"
+#include "tracer/python/trace_scene_binding.hpp"
 
 namespace celray::python {
 
@@ -71,18 +74,33 @@ Scene sceneWith(const PyScene& s, const py::object& alpha, const py::object& fil
     return scene;
 }
 
+// A render through a kept TraceScene: refused when the scene's objects moved since it was built or
+// updated, as it would draw them where they were.
+template <typename Render>
+void withTraced(PyTraceScene& kept, const Scene& scene, const std::string& what, TraceStats& stats, const Render& draw) {
+    std::shared_lock<std::shared_mutex> shared(kept.lock);
+    if (!kept.traced->matches(scene))
+        throw Error(what + ": the scene's objects changed since `traced` was built or updated: call traced.update(scene) first");
+    draw(*kept.traced);
+    stats.buildSeconds = 0.0;  // nothing was built for this frame
+    stats.triangles = kept.traced->triangleCount();
+    stats.instances = kept.traced->instanceCount();
+}
+
 void checkStatsOut(const py::object& statsOut, const std::string& what) {
     if (!statsOut.is_none() && !py::isinstance<py::dict>(statsOut)) throw py::type_error(what + ": stats: expected None or a dict to fill");
 }
 
 py::array renderScene(const PyScene& s, const std::string& backend, int threads, const py::object& progress, const py::object& cancel,
                       bool clampSamples, const py::object& shaders, const py::object& statsOut, const py::object& alpha,
-                      const py::object& filter) {
+                      const py::object& filter, const py::object& keptArgument) {
     const std::string what = echoed(s.scene.source) + ": render";
     if (backend != "trace" && backend != "raster")
         throw py::value_error(what + ": backend '" + echoed(backend) + "': expected 'trace' or 'raster'");
     checkThreads(threads, what);
     const bool raster = backend == "raster";
+    if (raster && !keptArgument.is_none()) throw py::value_error(what + ": traced is for the trace back end, not 'raster'");
+    PyTraceScene* kept = keptArgument.is_none() ? nullptr : &tracedArgument(keptArgument, what);
     const RasterOptions rasterSettings = rasterOptions(shaders);
     checkStatsOut(statsOut, what);
     const Scene scene = sceneWith(s, alpha, filter, py::none());
@@ -98,15 +116,19 @@ py::array renderScene(const PyScene& s, const std::string& backend, int threads,
             image = renderRaster(scene, rasterSettings);
             return;
         }
-        // As `celray render` does: a build the cancel flag can stop, then the render.
-        BuildOptions build;
-        build.cancel = background.cancelFlag();
-        const TraceScene traced(scene, build);
         RenderOptions options;
         options.threads = threads;
         options.clampSamples = clampSamples;
         options.progress = background.progressSink();
         options.cancel = background.cancelFlag();
+        if (kept) {
+            withTraced(*kept, scene, what, stats, [&](const TraceScene& t) { image = render(scene, t, options, &stats.render); });
+            return;
+        }
+        // As `celray render` does: a build the cancel flag can stop, then the render.
+        BuildOptions build;
+        build.cancel = background.cancelFlag();
+        const TraceScene traced(scene, build);
         image = render(scene, traced, options, &stats.render);
         stats.buildSeconds = traced.buildSeconds();
         stats.triangles = traced.triangleCount();
@@ -118,8 +140,9 @@ py::array renderScene(const PyScene& s, const std::string& backend, int threads,
 
 py::dict renderPasses(const PyScene& s, int threads, const py::object& progress, const py::object& cancel, bool clampSamples,
                       const py::object& alpha, const py::object& filter, const py::object& aovs, const py::object& path,
-                      const py::object& headerOut, const py::object& statsOut) {
+                      const py::object& headerOut, const py::object& statsOut, const py::object& keptArgument) {
     const std::string what = echoed(s.scene.source) + ": render_passes";
+    PyTraceScene* kept = keptArgument.is_none() ? nullptr : &tracedArgument(keptArgument, what);
     checkThreads(threads, what);
     checkStatsOut(statsOut, what);
     if (!headerOut.is_none() && !py::isinstance<py::dict>(headerOut)) throw py::type_error(what + ": header: expected None or a dict to fill");
@@ -140,18 +163,22 @@ py::dict renderPasses(const PyScene& s, int threads, const py::object& progress,
         const auto start = std::chrono::steady_clock::now();
         validateScene(scene);
         validateSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        BuildOptions build;
-        build.cancel = background.cancelFlag();
-        const TraceScene traced(scene, build);
         RenderOptions options;
         options.threads = threads;
         options.clampSamples = clampSamples;
         options.progress = background.progressSink();
         options.cancel = background.cancelFlag();
-        passes = renderWithAovs(scene, traced, options, &stats.render).passes;
-        stats.buildSeconds = traced.buildSeconds();
-        stats.triangles = traced.triangleCount();
-        stats.instances = traced.instanceCount();
+        if (kept) {
+            withTraced(*kept, scene, what, stats, [&](const TraceScene& t) { passes = renderWithAovs(scene, t, options, &stats.render).passes; });
+        } else {
+            BuildOptions build;
+            build.cancel = background.cancelFlag();
+            const TraceScene traced(scene, build);
+            passes = renderWithAovs(scene, traced, options, &stats.render).passes;
+            stats.buildSeconds = traced.buildSeconds();
+            stats.triangles = traced.triangleCount();
+            stats.instances = traced.instanceCount();
+        }
         // As `celray render --aov FILE.exr` writes them: one multi-layer EXR, atomically.
         if (!target.empty()) writeChannelImage(passes, target);
     });
@@ -197,6 +224,7 @@ void bindRender(py::module_& m) {
     m.def("render", &renderScene, py::arg("scene"), py::arg("backend") = "trace", py::arg("threads") = 0, py::arg("progress") = py::none(),
           py::arg("cancel") = py::none(), py::arg("clamp_samples") = true, py::arg("raster_shaders") = py::none(),
           py::arg("stats") = py::none(), py::kw_only(), py::arg("alpha") = py::none(), py::arg("filter") = py::none(),
+          py::arg("traced") = py::none(),
           R"(Renders a scene and returns the image: a float32 NumPy array (height, width, 4), rows top-down,
 linear RGBA as the framebuffer holds it (alpha: coverage; the raster back end's is 1).
 
@@ -216,12 +244,15 @@ alpha, filter: None renders with the scene's alpha and filter (scene.alpha, scen
     they replace them for this render, as --alpha and --filter do (the filter as scene.filter
     takes it: "gaussian", "gaussian:2", ("box", 2)). With alpha the background is transparent and
     the colour premultiplied; write it with write_image(image, path, alpha=True).
+traced: None builds the BVH for this render; a celray.TraceScene of the scene renders with its
+    kept BVH (the same image bit for bit; build_seconds 0). Objects moved since it was built or
+    updated raise celray.Error: call traced.update(scene) first.
 Raises celray.Error with celray's one-line message for an invalid scene (celray.SettingError, a
 ValueError too, for a bad alpha or filter).)");
     m.def("render_passes", &renderPasses, py::arg("scene"), py::arg("threads") = 0, py::arg("progress") = py::none(),
           py::arg("cancel") = py::none(), py::arg("clamp_samples") = true, py::kw_only(), py::arg("alpha") = py::none(),
           py::arg("filter") = py::none(), py::arg("aovs") = py::none(), py::arg("path") = py::none(), py::arg("header") = py::none(),
-          py::arg("stats") = py::none(),
+          py::arg("stats") = py::none(), py::arg("traced") = py::none(),
           R"(Traces the scene once and returns its render passes (AOVs) as a dict: channel name -> float32
 NumPy array of shape (height, width), rows top-down, in the order the render makes them (the
 channels of the multi-layer EXR `celray render --aov` writes; tracer/cli/README.md, "Render passes"):
@@ -234,7 +265,7 @@ channels of the multi-layer EXR `celray render --aov` writes; tracer/cli/README.
     CryptoObject00.R ... CryptoMaterial00.A (01, 02 where pixels rank more names)   Cryptomatte ranks
 
 aovs: the passes to make, by name (as scene.aovs; None: the scene's, whose default is all).
-alpha, filter, threads, progress, cancel, clamp_samples and stats as for render. path: also write
+alpha, filter, threads, progress, cancel, clamp_samples, stats and traced as for render. path: also write
 the passes there as one multi-layer .exr, the very file `celray render --aov` writes (A, N,
 intensity, band, line and shadow stored as half; the arrays hold the float values). header:
 None or a dict, filled with the EXR's string attributes (the Cryptomatte names, hashes and

@@ -13,7 +13,7 @@
 #include <celray/trace.hpp>
 #include "toon/scene/memory_limit.hpp"
 #include "tracer/embree/bvh/hit_object.hpp"
-#include "tracer/embree/bvh/hit_object.hpp"
+#include "tracer/embree/bvh/world_geometry.hpp"
 
 namespace celray {
 
@@ -56,12 +56,25 @@ struct TraceScene::Impl {
     double buildSeconds = 0.0;
     std::size_t triangles = 0;
     float scale = 1.0f;
-    std::vector<glm::mat4> models;
-    std::vector<const TriangleMesh*> meshes;
+    std::vector<glm::mat4> models;            // per object, as traced now
+    std::vector<const TriangleMesh*> meshes;  // per object
+
+    // What TraceScene::update needs to refit rather than rebuild.
+    BuildOptions options;                     // as built, without the cancel flag
+    const std::atomic<bool>* cancel = nullptr;  // the running build's or update's, read by Embree's progress callback
+    std::vector<int> sharedSlot;              // per object: its shared mesh, or -1 when baked (GeometryPlan)
+    std::vector<float> objectScales;          // per object: its largest absolute world coordinate
+    std::vector<std::pair<glm::vec3, glm::vec3>> sharedBounds;  // per shared mesh: its bounding box
+    std::vector<std::pair<const TriangleMesh*, MeshFingerprint>> fingerprints;  // each distinct mesh once
+    bool interrupted = false;  // an update's commit was cancelled: the BVH is unusable until the next update
 
     // Throws Error("embree: <call>: <code>: <message>") if Embree reported an error.
     void check(const char* call);
 };
+// Throws Error when `scene` cannot be rendered with this TraceScene: another number of objects than
+// it traces, or an update that was interrupted (called by every render before it traces).
+void checkTracedScene(const Scene& scene, const TraceScene::Impl& traced);
+
 
 // The tracer's own way in to a TraceScene's Embree handles (the public class keeps them opaque).
 struct TraceSceneAccess {

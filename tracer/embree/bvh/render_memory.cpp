@@ -40,6 +40,7 @@ std::size_t renderPlaneBytes(const Scene& scene, bool withPasses) {
 
 void checkRenderMemory(const Scene& scene, const TraceScene& traced, bool withPasses) {
     const TraceScene::Impl& s = TraceSceneAccess::impl(traced);
+    checkTracedScene(scene, s);
     const double planes = double(renderPlaneBytes(scene, withPasses));
     const double need = double(s.geometryBytes) + planes;
     if (need <= double(s.memoryLimit.bytes)) return;

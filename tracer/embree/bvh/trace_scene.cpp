@@ -10,8 +10,7 @@
 #include "tracer/embree/bvh/build_quality_names.hpp"
 #include "tracer/embree/bvh/embree_impl.hpp"
 #include "tracer/embree/bvh/geometry_plan.hpp"
-#include "tracer/embree/bvh/embree_impl.hpp"
-#include "tracer/embree/bvh/geometry_plan.hpp"
+#include "tracer/embree/bvh/world_geometry.hpp"
 #include <celray/error.hpp>
 #include <celray/scene_validation.hpp>
 #include "toon/base/timing.hpp"
@@ -34,8 +33,12 @@ bool onEmbreeMemory(void* user, ssize_t bytes, bool) {
     return true;  // never refuse: the monitor only measures
 }
 
-// Embree asks during the build whether to go on; a cancelled build fails with RTC_ERROR_CANCELLED.
-bool continueBuild(void* cancel, double) { return !static_cast<const std::atomic<bool>*>(cancel)->load(std::memory_order_relaxed); }
+// Embree asks during a build or an update's commit whether to go on; a cancelled one fails with
+// RTC_ERROR_CANCELLED. The flag is the running call's (Impl::cancel), never one that has gone.
+bool continueBuild(void* impl, double) {
+    const std::atomic<bool>* cancel = static_cast<const TraceScene::Impl*>(impl)->cancel;
+    return !cancel || !cancel->load(std::memory_order_relaxed);
+}
 
 struct GeometryReference {
     RTCGeometry geometry;
@@ -100,7 +103,7 @@ RTCScene newScene(TraceScene::Impl& s, const BuildOptions& options) {
     if (options.robust) flags |= RTC_SCENE_FLAG_ROBUST;
     rtcSetSceneFlags(scene, RTCSceneFlags(flags));
     rtcSetSceneBuildQuality(scene, toEmbree(options.quality));
-    if (options.cancel) rtcSetSceneProgressMonitorFunction(scene, continueBuild, const_cast<std::atomic<bool>*>(options.cancel));
+    rtcSetSceneProgressMonitorFunction(scene, continueBuild, &s);
     return scene;
 }
 
@@ -116,19 +119,7 @@ float attachTriangles(TraceScene::Impl& s, RTCScene scene, const TriangleMesh& m
     auto* vertices = static_cast<glm::vec3*>(rtcSetNewGeometryBuffer(
         geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, sizeof(glm::vec3), mesh.vertexCount()));
     s.check("rtcSetNewGeometryBuffer");
-    // The copy and its largest coordinate in one parallel pass (a maximum: exact in any order).
-    const float scale = tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, mesh.vertexCount(), 1 << 14), 0.0f,
-        [&](const tbb::blocked_range<std::size_t>& range, float largest) {
-            for (std::size_t v = range.begin(); v != range.end(); ++v) {
-                const glm::vec3 p = glm::vec3(model * glm::vec4(mesh.positions[v], 1.0f));
-                vertices[v] = p;
-                const glm::vec3 a = glm::abs(p);
-                largest = std::fmax(largest, std::fmax(a.x, std::fmax(a.y, a.z)));
-            }
-            return largest;
-        },
-        [](float a, float b) { return std::fmax(a, b); });
+    const float scale = copyWorldVertices(mesh, model, vertices);
     rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.triangles.data(), 0,
                                sizeof(glm::uvec3), mesh.triangleCount());
     s.check("rtcSetSharedGeometryBuffer");
@@ -153,21 +144,6 @@ void attachInstance(TraceScene::Impl& s, RTCScene meshScene, const glm::mat4& mo
     s.check("rtcAttachGeometryByID");
 }
 
-// The largest absolute world coordinate of an instanced object: its mesh's bounding box corners
-// under its model. For a model without rotation that is exactly what baking gives (each world
-// coordinate then follows one mesh coordinate, monotonically); with rotation it is an upper bound.
-float instanceScale(const glm::vec3& lo, const glm::vec3& hi, const glm::mat4& model) {
-    float scale = 0.0f;
-    for (int corner = 0; corner < 8; ++corner) {
-        const glm::vec3 p((corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z);
-        const glm::vec3 a = glm::abs(glm::vec3(model * glm::vec4(p, 1.0f)));
-        scale = std::fmax(scale, std::fmax(a.x, std::fmax(a.y, a.z)));
-    }
-    return scale;
-}
-
-// The cofactor matrix of m: cof(m) * cross(a, b) = cross(m * a, m * b).
-glm::mat3 cofactor(const glm::mat3& m) { return glm::mat3(glm::cross(m[1], m[2]), glm::cross(m[2], m[0]), glm::cross(m[0], m[1])); }
 }  // namespace
 
 std::size_t traceMemoryEstimate(const Scene& scene, const BuildOptions& options) {
@@ -185,6 +161,10 @@ TraceScene::TraceScene(const Scene& scene, const BuildOptions& options) : impl_(
     s.memoryLimit = resolveMemoryLimit(options.memoryLimit);  // each render's planes are checked against it too
     checkMemory(scene, plan, s.estimatedBytes, s.memoryLimit);
 
+    s.options = options;
+    s.options.cancel = nullptr;  // the caller's flag may not outlive this call
+    s.cancel = options.cancel;
+    s.sharedSlot = plan.sharedSlot;
     const std::string config = "verbose=0";
     s.device = rtcNewDevice(config.c_str());
     if (!s.device) throw Error(std::string("embree: rtcNewDevice: ") + embreeErrorName(rtcGetDeviceError(nullptr)));
@@ -203,6 +183,7 @@ TraceScene::TraceScene(const Scene& scene, const BuildOptions& options) : impl_(
         for (const glm::vec3& p : mesh->positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
         bounds.emplace_back(lo, hi);
     }
+    s.sharedBounds = bounds;
 
     s.instances.any = plan.instances > 0;
     if (s.instances.any) s.instances.normalToWorld.assign(scene.objects.size(), glm::mat3(1.0f));
@@ -210,13 +191,16 @@ TraceScene::TraceScene(const Scene& scene, const BuildOptions& options) : impl_(
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const SceneObject& object = scene.objects[i];
         const int slot = plan.sharedSlot[i];
+        float objectScale = 0.0f;
         if (slot < 0) {
-            scale = std::fmax(scale, attachTriangles(s, s.scene, *object.mesh, object.model, unsigned(i), options));
+            objectScale = attachTriangles(s, s.scene, *object.mesh, object.model, unsigned(i), options);
         } else {
             attachInstance(s, s.meshScenes[std::size_t(slot)], object.model, unsigned(i));
             s.instances.normalToWorld[i] = cofactor(glm::mat3(object.model));
-            scale = std::fmax(scale, instanceScale(bounds[std::size_t(slot)].first, bounds[std::size_t(slot)].second, object.model));
+            objectScale = instanceScale(bounds[std::size_t(slot)].first, bounds[std::size_t(slot)].second, object.model);
         }
+        scale = std::fmax(scale, objectScale);
+        s.objectScales.push_back(objectScale);
         s.triangles += object.mesh->triangleCount();
         s.models.push_back(object.model);
         s.meshes.push_back(object.mesh.get());
@@ -224,7 +208,9 @@ TraceScene::TraceScene(const Scene& scene, const BuildOptions& options) : impl_(
     s.instanceCount = plan.instances;
     rtcCommitScene(s.scene);
     s.check("rtcCommitScene");
+    s.cancel = nullptr;
     s.scale = scale > 0.0f ? scale : 1.0f;
+    s.fingerprints = fingerprintMeshes(s.meshes);
     s.buildSeconds = secondsSince(start);
 }
 

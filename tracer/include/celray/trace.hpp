@@ -8,6 +8,9 @@
 //     celray::TraceScene traced(scene);                      // or keep the BVH for several frames
 //     for (...) { scene.camera = ...; celray::Image frame = celray::render(scene, traced); }
 //
+//     scene.objects[2].model = ...;                          // objects moved: refit, not rebuilt
+//     traced.update(scene);
+//
 // What the scene asks for (shadows, samples, size, toon model) comes from the Scene alone;
 // RenderOptions only say how to run (threads, progress, cancel).
 #include <atomic>
@@ -43,10 +46,18 @@ struct BuildOptions {
     std::size_t memoryLimit = 0;
 };
 
+// What TraceScene::update did.
+enum class TraceUpdate {
+    Kept,     // the same objects, meshes and models: nothing to do
+    Refit,    // only models changed: the moved objects' instance transforms set, or their world-space
+              // vertices re-copied, and the top-level BVH recommitted over the same geometries
+    Rebuilt,  // objects added or removed, another mesh, or a mesh whose numbers changed: a new build
+};
+
 // The Embree side of a scene: device, geometry and BVH. It keeps pointers to the scene's meshes
 // (and copies their positions), so the meshes must outlive it; the camera, light, material and toon
 // settings are read at each render, so one TraceScene serves any number of frames of the same
-// geometry. Moving or re-shaping objects needs a new TraceScene.
+// geometry. Objects that move are brought up to date by update().
 class TraceScene {
 public:
     // Throws Error naming the Embree call and its error code on failure, and Error("<source>: the
@@ -56,6 +67,25 @@ public:
     ~TraceScene();
     TraceScene(const TraceScene&) = delete;
     TraceScene& operator=(const TraceScene&) = delete;
+
+    // Brings the BVH to `scene`'s objects; afterwards it renders exactly what a TraceScene built
+    // fresh from `scene` with the same BuildOptions renders, bit for bit. Detected, per object:
+    // its model (compared exactly) and its mesh (the same TriangleMesh object, the same vertex and
+    // triangle counts, the triangle array where it was, and a hash of positions and triangles, so
+    // a mesh edited in place is seen; ~5 ms per 1M triangles). Models alone changed: an instanced
+    // object gets its new transform; a baked one (Instancing::Auto bakes a mesh used once) has its
+    // world-space vertices re-copied into Embree's buffer; then the top-level BVH is recommitted
+    // over the same geometries, which for baked triangles costs about what their build cost (the
+    // device, geometries and buffers are kept). For objects that move every frame, build with
+    // Instancing::Always: a move then costs only the top level over the instances (milliseconds).
+    // Anything else changed: rebuilt from `scene`, the old BVH kept until the new one is built.
+    // `cancel` stops the recommit or rebuild (Error "render interrupted"; the next update rebuilds).
+    TraceUpdate update(const Scene& scene, const std::atomic<bool>* cancel = nullptr);
+
+    // Whether this TraceScene traces `scene`'s objects as they are now: the same number, each with
+    // the mesh object and model it was built or last updated with (no hash: the meshes' numbers are
+    // not compared). Rendering a scene that does not match draws its objects where they were.
+    bool matches(const Scene& scene) const;
 
     double buildSeconds() const;
     // Bytes Embree holds for this scene (vertex copies and BVH) once built, and the most it held
