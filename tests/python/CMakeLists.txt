@@ -11,7 +11,8 @@ set(python_tests
     Lights:test_lights
     Outputs:test_outputs
     Svg:test_svg
-    LineFlicker:test_line_flicker)
+    LineFlicker:test_line_flicker
+    TraceScene:test_trace_scene)
 foreach(entry IN LISTS python_tests)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)

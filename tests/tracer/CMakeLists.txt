@@ -29,3 +29,5 @@ celray_test(line_adjacency_test SOURCES line_adjacency_test.cpp)
 celray_test(host_settings_validation_test SOURCES host_settings_validation_test.cpp LIBS celray_compare celray_raster)
 # The SVG strokes (--svg): exact cube edges, a sphere's contour, occlusion, the raster lines, threads.
 celray_test(svg_strokes_test SOURCES svg_strokes_test.cpp)
+# A kept TraceScene updated for moved objects renders as a fresh build, bit for bit.
+celray_test(trace_scene_update_test SOURCES trace_scene_update_test.cpp)
