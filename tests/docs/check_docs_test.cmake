@@ -1,5 +1,6 @@
 # A check of the documentation check: a tree with one problem of each kind (a long README, a
-# missing file, a missing image, an anchor no heading has, an anchor on a file that is not Markdown)
+# missing file, a missing image, an anchor no heading has, an anchor on a file that is not Markdown,
+# a merge's conflict markers)
 # beside links that are right (a heading with code and punctuation, a link inside a code block,
 # text with semicolons and brackets) must report exactly the problems.
 #
@@ -23,6 +24,7 @@ echo [inside](inside.md)
 ```
 [not markdown](../../CMakeLists.txt#L1) [web](https://example.com/x.md)
 ")
+file(WRITE ${WORK}/scenes/README.md "# Scenes\n<<<<<<< HEAD\nours\n=======\ntheirs\n>>>>>>> branch\n")
 execute_process(COMMAND ${CMAKE_COMMAND} -DROOT=${WORK} -P ${CHECK} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
 if(rc EQUAL 0)
   message(FATAL_ERROR "the check passed a tree with problems:\n${out}")
@@ -33,7 +35,8 @@ foreach(expected
     "toon/a/README.md: ../../README.md#nothing: no heading with that anchor"
     "toon/a/README.md: ../../scenes/x.png: no such file"
     "toon/a/README.md: ../../CMakeLists.txt#L1: an anchor on a file that is not Markdown"
-    "5 documentation problems in 2 files")
+    "scenes/README.md: holds a merge's conflict markers"
+    "6 documentation problems in 3 files")
   string(FIND "${out}" "${expected}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "expected \"${expected}\" in:\n${out}")
