@@ -248,3 +248,22 @@ TEST(SvgStrokes, AParallelCameraSeesTheSameNineEdges) {
     EXPECT_NEAR(crease, expected, 0.01);
     EXPECT_NEAR(contour, 2.0 * expected, 0.02);  // each contour edge is parallel to a crease of the same length
 }
+
+TEST(SvgStrokes, AMaterialBoundaryIsItsOwnKind) {
+    // The cube's +x face in slot 1: its two seen edges to the +y and +z faces are material
+    // boundaries, the third crease stays a crease, the outline stays the contour.
+    TriangleMesh cube = flatCube(1.0f);
+    cube.materialSlots.assign(cube.triangles.size(), 0u);
+    cube.materialSlots[2] = cube.materialSlots[3] = 1u;  // the +x face (axis 0, side +1)
+    Scene scene = lineScene({cube}, 400, 300, glm::vec3(3.2f, 2.6f, 4.0f), 2.0f);
+    scene.objects[0].materials = {Material(), Material()};
+    const std::vector<Stroke> strokes = strokesOf(scene);
+    const glm::dvec2 corner = toPixel(scene, glm::vec3(1.0f));
+    auto edge = [&](glm::vec3 end) { return glm::length(toPixel(scene, end) - corner); };
+    EXPECT_NEAR(lengthOfKind(strokes, StrokeKind::Material), edge({1, -1, 1}) + edge({1, 1, -1}), 0.01);
+    EXPECT_NEAR(lengthOfKind(strokes, StrokeKind::Crease), edge({-1, 1, 1}), 0.01);
+    scene.lines.kinds = kLineOutline | kLineCrease;  // material lines off: those edges are creases again
+    const std::vector<Stroke> without = strokesOf(scene);
+    EXPECT_EQ(lengthOfKind(without, StrokeKind::Material), 0.0);
+    EXPECT_NEAR(lengthOfKind(without, StrokeKind::Crease), edge({1, -1, 1}) + edge({1, 1, -1}) + edge({-1, 1, 1}), 0.01);
+}
