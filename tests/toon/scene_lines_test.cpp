@@ -26,7 +26,7 @@ TEST(SceneLines, TheIssuesExampleParsesToTheseValues) {
         "creaseAngle": 30, "depthThreshold": 0.05, "quality": 1}, "objects": [{"mesh": "m.obj"}]})", "s.json").scene;
     EXPECT_TRUE(s.lines.enabled);
     EXPECT_EQ(s.lines.width, 2.0f);
-    EXPECT_EQ(s.lines.kinds, kLineAllKinds);
+    EXPECT_EQ(s.lines.kinds, kLineDefaultKinds);
     EXPECT_EQ(s.lines.creaseAngle, 30.0f);
     EXPECT_EQ(s.lines.depthThreshold, 0.05f);
     EXPECT_EQ(s.lines.quality, 1);

@@ -26,4 +26,6 @@ celray_test(aov_passes_test SOURCES aov_passes_test.cpp)
 celray_test(line_row_surfaces_test SOURCES line_row_surfaces_test.cpp)
 # The line pass reaches one welded adjacency per traced mesh, made only where a style needs it.
 celray_test(line_adjacency_test SOURCES line_adjacency_test.cpp)
+# The contour kind: the outline on a sphere, folds inside a torus and a sine sheet, any thread count, the cel preset.
+celray_test(contour_lines_test SOURCES contour_lines_test.cpp)
 celray_test(host_settings_validation_test SOURCES host_settings_validation_test.cpp LIBS celray_compare celray_raster)

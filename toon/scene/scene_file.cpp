@@ -234,6 +234,7 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
     if (top.has("lights")) readLights(top, scene);
     if (top.has("toon")) readToon(ObjectReader(top.at("toon"), "toon", source), scene.toon, ToonStart::FromPreset);
     top.boolean("shadows", scene.shadows);
+    if (scene.toon.featureLines) scene.lines.kinds = scene.toon.lineKinds;  // a lines block without "kinds" keeps the preset's
     if (top.has("lines")) readLineStyle(top.at("lines"), "lines", source, scene.lines, true);
     else if (scene.toon.featureLines) scene.lines.enabled = true;  // a preset with lines (cel)
     if (!top.has("objects")) top.fail("objects", "missing: a scene needs at least one object");

@@ -14,13 +14,13 @@ void readKinds(const ObjectReader& r, LineStyle& style) {
     if (!r.has("kinds")) return;
     const json& v = r.at("kinds");
     const std::string path = r.join("kinds");
-    const std::string expected = "expected an array of line kinds (outline, crease, depth, material)";
+    const std::string expected = "expected an array of line kinds (outline, crease, depth, material, contour)";
     if (!v.is_array()) r.fail(path, expected + ", got " + ObjectReader::typeName(v));
     std::uint8_t kinds = kLineNone;
     for (const json& e : v) {
         if (!e.is_string()) r.fail(path, expected + ", got an element that is " + ObjectReader::typeName(e));
         const LineKind kind = parseLineKind(e.get<std::string>());
-        if (kind == kLineNone) r.fail(path, "unknown line kind \"" + e.get<std::string>() + "\" (known: outline, crease, depth, material)");
+        if (kind == kLineNone) r.fail(path, "unknown line kind \"" + e.get<std::string>() + "\" (known: outline, crease, depth, material, contour)");
         if (kinds & kind) r.fail(path, "\"" + e.get<std::string>() + "\" is listed twice");
         kinds = std::uint8_t(kinds | kind);
     }

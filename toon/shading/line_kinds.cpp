@@ -14,6 +14,7 @@ constexpr KindName kKindNames[] = {
     {kLineCrease, "crease"},
     {kLineDepth, "depth"},
     {kLineMaterial, "material"},
+    {kLineContour, "contour"},
 };
 }  // namespace
 

@@ -22,6 +22,7 @@ ToonPreset celPreset() {
     cel.lighting = LightingMode::Point;
     cel.silhouetteLine = false;
     cel.featureLines = true;
+    cel.lineKinds = kLineDefaultKinds | kLineContour;
     ToonModel& m = cel.model.emplace();
     m.bands = {levelBand(0.0f, 1.0f), levelBand(0.3f, 1.0f)};
     m.softness = 0.02f;

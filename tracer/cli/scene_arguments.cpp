@@ -67,6 +67,7 @@ LoadedScene loadSceneWithArguments(const SceneArguments& args, StageTimer& timer
     if (!args.preset.empty()) {
         try {
             scene.toon = presetByName(args.preset);
+            if (scene.toon.featureLines && !scene.lines.enabled) scene.lines.kinds = scene.toon.lineKinds;  // lines it turns on draw its kinds
             if (scene.toon.featureLines) scene.lines.enabled = true;  // cel draws feature lines
         } catch (const Error& e) {
             throw UsageError(std::string("--preset: ") + e.what());

@@ -66,9 +66,9 @@ std::uint8_t parseKinds(const std::vector<std::string>& names) {
     std::uint8_t kinds = kLineNone;
     for (const std::string& name : names) {
         std::uint8_t kind = kLineNone;
-        for (std::uint8_t bit = 1; bit <= kLineMaterial; bit <<= 1)
+        for (std::uint8_t bit = 1; bit <= kLineContour; bit <<= 1)
             if (name == lineKindName(LineKind(bit))) kind = bit;
-        if (kind == kLineNone) throw Error("LineStyle: kinds: unknown kind '" + echoed(name) + "' (outline, crease, depth, material)");
+        if (kind == kLineNone) throw Error("LineStyle: kinds: unknown kind '" + echoed(name) + "' (outline, crease, depth, material, contour)");
         kinds |= kind;
     }
     return kinds;
@@ -76,7 +76,7 @@ std::uint8_t parseKinds(const std::vector<std::string>& names) {
 
 std::vector<std::string> kindNames(std::uint8_t kinds) {
     std::vector<std::string> names;
-    for (std::uint8_t bit = 1; bit <= kLineMaterial; bit <<= 1)
+    for (std::uint8_t bit = 1; bit <= kLineContour; bit <<= 1)
         if (kinds & bit) names.emplace_back(lineKindName(LineKind(bit)));
     return names;
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Feature lines: outlines, creases, depth and material boundaries drawn at a chosen width in
+// Feature lines: outlines, creases, depth and material boundaries and contours drawn at a chosen width in
 // pixels of the output image, whatever the distance, resolution or curvature. The scene's "lines"
 // block sets the defaults; an object's own block overrides any of them (scene_file.hpp). The
 // tracer finds the lines from rays (tracer/embree/lines/feature_lines.hpp); the raster back end has none.
@@ -19,17 +19,26 @@ enum LineKind : std::uint8_t {
     kLineCrease = 2,    // the faces on either side meet at more than creaseAngle degrees
     kLineDepth = 4,     // the same object in front of itself (a relative depth jump)
     kLineMaterial = 8,  // two materials of the same object meet
-    kLineAllKinds = 15,
+    // The visible boundary between surface facing the eye and surface facing away, at a mesh edge
+    // (welded by position) whose two faces lie on one side of it in the image: inside an object where
+    // it folds behind itself, with or without a depth jump, and at its outline. Where a crossing is
+    // both, contour takes it from depth; depth keeps the other occlusions (an open border in front of
+    // the surface, parts of one mesh that pass through each other).
+    kLineContour = 16,
+    kLineAllKinds = 31,
+    // A style's kinds unless it names them: every kind but contour, as before contour existed (the
+    // cel preset adds it, ToonPreset::lineKinds).
+    kLineDefaultKinds = kLineOutline | kLineCrease | kLineDepth | kLineMaterial,
 };
 
-// The scene-file names of the kinds, in bit order ("outline", "crease", "depth", "material").
+// The scene-file names of the kinds, in bit order ("outline", "crease", "depth", "material", "contour").
 const char* lineKindName(LineKind kind);
 
 struct LineStyle {
     bool enabled = false;               // "lines": false, or no block at all, draws nothing
     float width = 2.0f;                 // full width in pixels of the output image
     glm::vec3 color{0.0f};
-    std::uint8_t kinds = kLineAllKinds;
+    std::uint8_t kinds = kLineDefaultKinds;
     float creaseAngle = 30.0f;          // degrees between face normals
     float depthThreshold = 0.05f;       // relative to the distance from the eye
     int quality = 1;                    // 1-4: the edge search runs on a grid of pixel/quality spacing
@@ -41,7 +50,7 @@ inline constexpr std::array<Field<LineStyle>, 8> kLineFields = {
     fields::flag("enabled", &LineStyle::enabled, "false draws no lines (a block given turns them on)"),
     fields::number("width", &LineStyle::width, between(0.25, 64), "full width in pixels of the output image", "pixels"),
     fields::color("color", &LineStyle::color, between(0, 1), "the line's colour; it covers the shading by its coverage"),
-    fields::custom<LineStyle>("kinds", FieldType::List, "which lines: any of outline, crease, depth, material"),
+    fields::custom<LineStyle>("kinds", FieldType::List, "which lines: any of outline, crease, depth, material, contour"),
     fields::number("creaseAngle", &LineStyle::creaseAngle, between(0, 180), "degrees between face normals that make a crease", "degrees"),
     fields::number("depthThreshold", &LineStyle::depthThreshold, between(1e-6, 1e6), "a depth jump relative to the distance from the eye",
                    "(a depth jump relative to the distance from the eye)"),

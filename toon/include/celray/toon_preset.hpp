@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <celray/lines.hpp>
 #include <celray/toon_model.hpp>
 
 namespace celray {
@@ -38,6 +39,8 @@ struct ToonPreset {
     std::optional<ToonModel> model;
     // The preset turns the feature lines on unless the scene's "lines" key says otherwise.
     bool featureLines = false;
+    // The kinds those lines draw where the scene's "lines" block names none (cel adds contour).
+    std::uint8_t lineKinds = kLineDefaultKinds;
 };
 
 inline constexpr const char* kLightingModeNames[] = {"seed", "point"};

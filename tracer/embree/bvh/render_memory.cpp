@@ -20,11 +20,11 @@ constexpr double kOutputBytesPerPixel = 4 * sizeof(float);
 constexpr double kLineBytesPerPixel = 16 + sizeof(float) + 1;
 // Per sample of the passes' render: the object and primitive ids (aov_samples.hpp). Per pixel:
 // its depth, normal and intensity floats and band and shadow bytes, then the pass planes, floats:
-// R G B A, band, line and its four kinds, shadow, objectId, materialId, and two Cryptomatte
+// R G B A, band, line and its five kinds, shadow, objectId, materialId, and two Cryptomatte
 // passes of three RGBA layers.
 constexpr double kPassBytesPerSample = 2 * sizeof(std::uint32_t);
 constexpr double kPassSampleBytesPerPixel = 5 * sizeof(float) + 2;
-constexpr double kPassPlanes = 4 + 1 + 1 + 4 + 1 + 1 + 1 + 2 * 12;
+constexpr double kPassPlanes = 4 + 1 + 1 + 5 + 1 + 1 + 1 + 2 * 12;
 }  // namespace
 
 std::size_t renderPlaneBytes(const Scene& scene, bool withPasses) {

@@ -13,11 +13,10 @@
 #include <celray/error.hpp>
 #include "toon/base/timing.hpp"
 #include "toon/base/fresh_memory.hpp"
+#include "tracer/embree/lines/contour_edges.hpp"
 #include "tracer/embree/lines/line_coverage.hpp"
 #include "tracer/embree/lines/line_features.hpp"
 #include "tracer/embree/lines/line_grid.hpp"
-#include "tracer/embree/lines/line_row_surfaces.hpp"
-#include "tracer/embree/lines/line_features.hpp"
 #include "tracer/embree/lines/line_row_surfaces.hpp"
 
 namespace celray {
@@ -58,6 +57,7 @@ public:
     }
     std::uint32_t object(int i) const { return grid_.objectAt(grid_.index(i, j_)); }
     std::uint32_t primitive(int i) const { return grid_.primitiveAt(grid_.index(i, j_)); }
+    const LineHit& hit(int i) const { return grid_.hits[grid_.index(i, j_)]; }
     const LineSample& sample(int i) {
         if (!ready_[std::size_t(i)]) {
             samples_[std::size_t(i)] = features_.fromHit(grid_.hits[grid_.index(i, j_)], grid_.x(i), grid_.y(j_), useRow_ ? &row_ : nullptr);
@@ -78,10 +78,24 @@ private:
 };
 
 // The line between grid points a and b, and its crossing by bisection: the midpoint joins a's
-// side when it shows no line against a. Returns the rays traced.
+// side when it shows no line against a. Where `contours` is given (a contour edge of either
+// point's object is filed near), a visible contour edge between them takes the crossing first,
+// from every kind but a drawn outline (contour_edges.hpp). `exact`: the quick test left the pair
+// to the exact one. Returns the rays traced.
 std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, SampleRow& rowB, int ib, CrossingRow& out,
-                         int edge) {
+                         int edge, bool exact, const ContourEdges* contours) {
     const std::uint32_t objectA = rowA.object(ia), objectB = rowB.object(ib);
+    std::size_t rays = 0;
+    auto contour = [&](LineEvent& event) {
+        if (!contours || (event.kind == kLineOutline)) return false;
+        double t = 0.0;
+        std::uint32_t owner = kNoHit;
+        if (!contours->crossing(rowA.point(ia), rowB.point(ib), rowA.hit(ia), rowB.hit(ib), t, owner, rays)) return false;
+        out.push_back({edge, {float(t), kLineContour, owner}});
+        return true;
+    };
+    LineEvent none;
+    if (!exact) return contour(none) ? rays : 0;
     LineSample idsA, idsB;  // an outline whose owner the ids alone decide needs no surfaces
     const LineSample* a = &idsA;
     const LineSample* b = &idsB;
@@ -95,8 +109,9 @@ std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, 
     }
     // Two triangles of one object whose style draws no crease, depth or material line: only
     // an outline could lie between them, and there is none on one object.
-    if (!surfaces && objectA == objectB) return 0;
-    const LineEvent event = features.classify(*a, *b);
+    if (!surfaces && objectA == objectB) return contour(none) ? rays : 0;
+    LineEvent event = features.classify(*a, *b);
+    if (contour(event)) return rays;
     if (!event) return 0;
     const glm::dvec2 pa = rowA.point(ia), pb = rowB.point(ib);
     double low = 0.0, high = 1.0;
@@ -114,10 +129,11 @@ std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, 
             low = mid;
     }
     out.push_back({edge, {float(0.5 * (low + high)), event.kind, event.owner}});
-    return kBisectionSteps;
+    return rays + kBisectionSteps;
 }
 
-void findCrossings(LineGrid& grid, const LineFeatures& features, std::atomic<std::size_t>& rays, const RenderOptions& options) {
+void findCrossings(LineGrid& grid, const LineFeatures& features, const ContourEdges* contours, std::atomic<std::size_t>& rays,
+                   const RenderOptions& options) {
     grid.across.assign(std::size_t(grid.height), {});
     grid.down.assign(std::size_t(grid.height), {});
     // The quick test computes the rays as the exact one does from the camera's rows, so it runs
@@ -171,12 +187,20 @@ void findCrossings(LineGrid& grid, const LineFeatures& features, std::atomic<std
             const LineHit* rowBelow = below ? row + grid.width : nullptr;
             auto differ = [](const LineHit& a, const LineHit& b) { return a.object != b.object || a.primitive != b.primitive; };
             for (int i = 0; i < grid.width; ++i) {
-                const bool across = i + 1 < grid.width && differ(row[i], row[i + 1]) &&
-                                    !ruledOut(features, row[i], row[i + 1], currentSurfaces, i, currentSurfaces, i + 1);
-                const bool down = below && differ(row[i], rowBelow[i]) && !ruledOut(features, row[i], rowBelow[i], currentSurfaces, i, nextSurfaces, i);
-                if (!across && !down) continue;
-                if (across) traced += findCrossing(features, *current, i, *current, i + 1, grid.across[std::size_t(j)], i);
-                if (down) traced += findCrossing(features, *current, i, *next, i, grid.down[std::size_t(j)], i);
+                const bool differsAcross = i + 1 < grid.width && differ(row[i], row[i + 1]);
+                const bool differsDown = below && differ(row[i], rowBelow[i]);
+                if (!differsAcross && !differsDown) continue;
+                const bool across = differsAcross && !ruledOut(features, row[i], row[i + 1], currentSurfaces, i, currentSurfaces, i + 1);
+                const bool down = differsDown && !ruledOut(features, row[i], rowBelow[i], currentSurfaces, i, nextSurfaces, i);
+                // A contour edge of either point's object filed near the point: the pair may hold a contour.
+                const bool contourNear = contours && (contours->near(current->point(i), row[i].object) ||
+                                                      (differsAcross && contours->near(current->point(i), row[i + 1].object)) ||
+                                                      (differsDown && contours->near(current->point(i), rowBelow[i].object)));
+                const ContourEdges* nearby = contourNear ? contours : nullptr;
+                if (across || (differsAcross && nearby))
+                    traced += findCrossing(features, *current, i, *current, i + 1, grid.across[std::size_t(j)], i, across, nearby);
+                if (down || (differsDown && nearby))
+                    traced += findCrossing(features, *current, i, *next, i, grid.down[std::size_t(j)], i, down, nearby);
             }
             std::swap(current, next);
             std::swap(currentSurfaces, nextSurfaces);
@@ -225,7 +249,14 @@ void drawFeatureLines(const Scene& scene, const TraceScene::Impl& traced, const 
             grid.hits = fb.lineHits.data();
         else
             traceGrid(grid, features, rays, options);
-        findCrossings(grid, features, rays, options);
+        // Contour edges only where some style draws them: otherwise the pass is what it was.
+        std::unique_ptr<ContourEdges> contours;
+        for (std::uint32_t object = 0; object < features.objectCount(); ++object)
+            if (features.style(object).enabled && (features.style(object).kinds & kLineContour)) {
+                contours = std::make_unique<ContourEdges>(scene, traced, features, fb.width, fb.height);
+                break;
+            }
+        findCrossings(grid, features, contours && contours->any() ? contours.get() : nullptr, rays, options);
         drawLineCoverage(grid, features, fb, keepPlanes, scene.image.alpha, options);
     } catch (const LinesCancelled&) {
         throw Error("render interrupted");

@@ -30,7 +30,7 @@ LineFeatures::LineFeatures(const Scene& scene, const TraceScene::Impl& traced, c
         slots_.push_back(&object.mesh->materialSlots);
         anyMaterialSlots_ |= !object.mesh->materialSlots.empty();
         const std::size_t index = styles_.size() - 1;
-        const bool needsTopology = style.enabled && (style.kinds & kLineCrease) && index < traced.meshes.size();
+        const bool needsTopology = style.enabled && (style.kinds & (kLineCrease | kLineContour)) && index < traced.meshes.size();
         adjacency_.push_back(needsTopology ? &traced.adjacency(*traced.meshes[index]) : nullptr);
         if (!style.enabled) continue;
         anyEnabled_ = true;

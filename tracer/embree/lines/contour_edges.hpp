@@ -1,0 +1,57 @@
+#pragma once
+// Private to tracer/embree: the contour kind of the feature-line pass. A contour is the visible
+// boundary between surface that faces the eye and surface that faces away: at an object's outline,
+// and inside it where the surface folds behind itself (a horn, a chin, a leg in front of the body),
+// whether or not the surface behind the fold is far enough to make a depth jump.
+//
+// The contour is taken on the mesh's edges (the faces on either side of a welded edge, adjacency
+// from TriangleAdjacency, lie on the same side of it in the image: the surface turns back there),
+// not on the zero set of the interpolated normals: the occlusion the rays see ends exactly at
+// such an edge, so the line lies where the visible triangle changes, and it needs no visibility of
+// its own beyond one ray. (The interpolated contour lies inside the front triangles, off the
+// occlusion by up to a triangle, and would need its own visibility test; tracer/bench/README.md
+// gives the steadiness measured.)
+//
+// Per render the contour edges of every object whose style draws contour are projected and filed
+// by 8-pixel tile. The pass asks, for two neighbouring grid points that see different triangles,
+// whether a contour edge of either point's object crosses the segment between them where nothing
+// lies in front of it: the crossing is then exact (the projected edge), with no bisection.
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "tracer/embree/lines/line_features.hpp"
+
+namespace celray {
+
+class ContourEdges {
+public:
+    ContourEdges(const Scene& scene, const TraceScene::Impl& traced, const LineFeatures& features, int width, int height);
+    bool any() const { return !edges_.empty(); }
+    std::size_t size() const { return edges_.size(); }
+
+    // Whether some contour edge of `object` is filed in the tile of pixel point p.
+    bool near(glm::dvec2 p, std::uint32_t object) const;
+    // The visible contour edge of the object of hit a or b (at p and q) that crosses the segment
+    // from p to q nearest the eye: where along it (0-1) and whose object. False if none; `rays`
+    // counts the visibility rays traced.
+    bool crossing(glm::dvec2 p, glm::dvec2 q, const LineHit& a, const LineHit& b, double& t, std::uint32_t& owner, std::size_t& rays) const;
+
+private:
+    struct Edge {
+        glm::dvec2 a, b;        // pixel units, origin top-left
+        double wa, wb;          // the clip w of each end (perspective-correct interpolation)
+        glm::dvec3 worldA, worldB;
+        std::uint32_t object;
+    };
+    int tile(glm::dvec2 p) const;
+
+    const LineFeatures& features_;
+    std::vector<Edge> edges_;
+    std::vector<std::uint32_t> tileStart_, tileEdges_;  // tile k's edges: tileEdges_[tileStart_[k], tileStart_[k + 1])
+    std::vector<std::uint8_t> objectHas_;               // per object: it has contour edges
+    int tilesX_ = 0, tilesY_ = 0;
+};
+
+}  // namespace celray
