@@ -2,12 +2,14 @@
 // on a torus seen from above it also runs inside the object where the tube folds behind itself,
 // on every fold the depth kind finds and on more (where the jump is below its threshold); a sine
 // sheet seen at a grazing angle gets one along each visible crest and a flat sheet none; it is
-// the same for any thread count; and the cel preset draws it where other styles keep their kinds.
+// the same for any thread count; its render pass line.contour holds it; and the cel preset draws
+// it where other styles keep their kinds.
 #include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
 
+#include <celray/aovs.hpp>
 #include <celray/scene_file.hpp>
 #include <celray/toon_preset.hpp>
 #include "tests/tracer/line_scenes.hpp"
@@ -149,4 +151,24 @@ TEST(ContourLines, TheCelPresetDrawsContoursAndOtherStylesKeepTheirKinds) {
     EXPECT_EQ(plain.scene.lines.kinds, kLineDefaultKinds);
     const auto listed = parseSceneDescription(R"({"lines": {"kinds": ["contour", "outline"]}, "objects": [{"mesh": "m.obj"}]})", "s.json");
     EXPECT_EQ(listed.scene.lines.kinds, kLineContour | kLineOutline);
+}
+
+TEST(ContourLines, ItsRenderPassHoldsTheContourStrength) {
+    Scene scene = lineScene({makeTorus(glm::vec3(0.0f), 1.0f, 0.4f, 64, 32)}, 160, 120, glm::vec3(0.0f, 1.6f, 3.2f), 2.0f);
+    scene.lines.kinds = kLineOutline | kLineContour;
+    const TraceScene traced(scene);
+    const AovRender rendered = renderWithAovs(scene, traced);
+    const std::vector<float>* contour = rendered.passes.find("line.contour");
+    const std::vector<float>* line = rendered.passes.find("line");
+    ASSERT_NE(contour, nullptr);
+    ASSERT_NE(line, nullptr);
+    EXPECT_EQ(rendered.passes.find("line.depth"), nullptr) << "a kind no style draws has no pass";
+    const Framebuffer fb = renderLines(scene);
+    int strong = 0;
+    for (std::size_t k = 0; k < contour->size(); ++k) {
+        EXPECT_LE((*contour)[k], (*line)[k]);
+        strong += (*contour)[k] > 0.5f;
+        if (fb.lineKind[k] == kLineContour) EXPECT_FLOAT_EQ((*contour)[k], fb.lineStrength[k]) << k;
+    }
+    EXPECT_GT(strong, 50);
 }
