@@ -180,13 +180,18 @@ TEST(SvgStrokes, StrokesLieOnTheRasterLinePassOfRealMeshes) {
         const LoadedMesh loaded = loadMesh(sourceDir() + "/scenes/meshes/" + name);
         Scene scene = lineScene({*loaded.mesh}, 640, 480, glm::vec3(0.0f, 0.0f, 1.0f), 2.0f);
         frameScene(scene, View::ThreeQuarter);
-        const std::vector<Stroke> strokes = strokesOf(scene);
-        const double share = shareOverLinePixels(renderLines(scene), strokes);
-        double length = 0.0;
-        for (const Stroke& s : strokes) length += strokeLength(s);
-        EXPECT_GT(length, 500.0) << name;
-        EXPECT_GE(share, 0.9) << name;
-        std::printf("%s: %zu strokes, %.0f px, %.1f %% over line pixels\n", name.c_str(), strokes.size(), length, 100.0 * share);
+        // The default kinds (the raster finds interior contours as depth lines), then with the contour kind.
+        for (const std::uint8_t kinds : {std::uint8_t(kLineDefaultKinds), std::uint8_t(kLineAllKinds)}) {
+            scene.lines.kinds = kinds;
+            const std::vector<Stroke> strokes = strokesOf(scene);
+            const double share = shareOverLinePixels(renderLines(scene), strokes);
+            double length = 0.0;
+            for (const Stroke& s : strokes) length += strokeLength(s);
+            EXPECT_GT(length, 500.0) << name;
+            EXPECT_GE(share, 0.9) << name << " kinds " << int(kinds);
+            std::printf("%s, kinds %d: %zu strokes, %.0f px, %.1f %% over line pixels\n", name.c_str(), int(kinds), strokes.size(), length,
+                        100.0 * share);
+        }
     }
 }
 

@@ -113,7 +113,7 @@ CameraFacing CameraFacing::of(const Camera& camera, int width, int height) {
 unsigned strokeKindsDrawn(const LineStyle& style) {
     if (!style.enabled) return 0;
     unsigned kinds = 0;
-    if (style.kinds & (kLineOutline | kLineDepth)) kinds |= 1u << unsigned(StrokeKind::Contour);
+    if (style.kinds & (kLineOutline | kLineDepth | kLineContour)) kinds |= 1u << unsigned(StrokeKind::Contour);
     if (style.kinds & kLineOutline) kinds |= 1u << unsigned(StrokeKind::Border);
     if (style.kinds & kLineCrease) kinds |= 1u << unsigned(StrokeKind::Crease);
     if (style.kinds & kLineMaterial) kinds |= 1u << unsigned(StrokeKind::Material);

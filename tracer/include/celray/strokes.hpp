@@ -8,8 +8,8 @@
 //     std::vector<celray::Stroke> strokes = celray::visibleStrokes(scene, traced);
 //     celray::writeSvg(scene, strokes, "lines.svg");
 //
-// Each object's line style decides which kinds it draws (outline or depth: contour; outline:
-// border; crease; material), their width and colour. The strokes depend only on the scene, never on
+// Each object's line style decides which kinds it draws (contour, outline or depth: contour;
+// outline: border; crease; material), their width and colour. The strokes depend only on the scene, never on
 // the thread count.
 #include <cstddef>
 #include <cstdint>
