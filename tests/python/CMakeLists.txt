@@ -9,7 +9,8 @@ set(python_tests
     Compare:test_compare
     ToonModel:test_toon_model
     Lights:test_lights
-    Outputs:test_outputs)
+    Outputs:test_outputs
+    Frames:test_frames)
 foreach(entry IN LISTS python_tests)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)

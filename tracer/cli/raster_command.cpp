@@ -50,7 +50,7 @@ GlPlatform platformArgument(const std::string& name) {
 int runRaster(const RasterArguments& args) {
     checkWritableImagePath(args.output);
     const GlPlatform platform = platformArgument(args.platform);
-    checkFrameArguments(args.frames);
+    planFrames(args.frames, 0, {{"-o", args.output}});  // the options' mistakes before the load
     StageTimer timer;
     LoadedScene loaded = loadSceneWithArguments(args.scene, timer);
     applyOutputArguments(args.encoding, loaded.scene);

@@ -59,7 +59,7 @@ std::vector<std::pair<std::string, std::string>> outputOptions(const RenderArgum
 int runRender(const RenderArguments& args) {
     checkWritableImagePath(args.output);
     if (!args.aov.empty()) checkWritablePassesPath(args.aov, args.output);
-    checkFrameArguments(args.frames);
+    planFrames(args.frames, 0, outputOptions(args));  // the options' mistakes before a long load
     BuildOptions build;
     build.cancel = &interruptFlag();
     if (!parseBuildQuality(args.quality, build.quality)) throw UsageError("--quality " + args.quality + ": expected low, medium or high");

@@ -15,6 +15,7 @@
 #include <celray/scene_validation.hpp>
 #include <celray/material.hpp>
 #include <celray/toon_preset.hpp>
+#include <celray/turntable.hpp>
 #include "tracer/python/bindings.hpp"
 #include "tracer/python/python_values.hpp"
 #include "tracer/python/scene_settings.hpp"
@@ -143,6 +144,15 @@ given, whatever the image's aspect; near and far are read from it.)");
     camera.def("view", [](const Camera& c) { return fromMat4(c.view()); }, "The (4, 4) view matrix (column-vector convention).");
     camera.def("projection", [](const Camera& c, int width, int height) { return fromMat4(c.projection(width, height)); },
                py::arg("width"), py::arg("height"), "The (4, 4) projection matrix for an image of this size.");
+    camera.def("turntable", [](const Camera& c, int frame, int frames) {
+                   if (frames < 1 || frames > kMaxTurntableFrames)
+                       throw Error("Camera.turntable: frames must be 1 to " + std::to_string(kMaxTurntableFrames) + ", got " + std::to_string(frames));
+                   return turntableCamera(c, frame, frames);
+               },
+               py::arg("frame"), py::arg("frames"),
+               "The camera of frame `frame` (1-based) of a turntable of `frames` frames a revolution: the eye turned about the "
+               "target's up axis by 360 * (frame - 1) / frames degrees; frame 1 is this camera. The command line's --turntable "
+               "and the scene file's camera.turntable, the same camera bit for bit.");
     camera.def("__repr__", [](const Camera& c) {
         if (c.explicitMatrices) return std::string("celray.Camera.from_matrices(...)");
         return "celray.Camera(eye=" + vecText(c.eye) + ", target=" + vecText(c.target) + ", up=" + vecText(c.up) +
