@@ -12,7 +12,8 @@ set(python_tests
     Outputs:test_outputs
     Svg:test_svg
     LineFlicker:test_line_flicker
-    TraceScene:test_trace_scene)
+    TraceScene:test_trace_scene
+    Frames:test_frames)
 foreach(entry IN LISTS python_tests)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)

@@ -76,7 +76,7 @@ int runRender(const RenderArguments& args) {
     checkWritableImagePath(args.output);
     if (!args.aov.empty()) checkWritablePassesPath(args.aov, args.output);
     if (!args.svg.empty()) checkWritableSvgPath(args.svg, args.output, args.aov);
-    checkFrameArguments(args.frames);
+    planFrames(args.frames, 0, outputOptions(args));  // the options' mistakes before a long load
     BuildOptions build;
     build.cancel = &interruptFlag();
     if (!parseBuildQuality(args.quality, build.quality)) throw UsageError("--quality " + args.quality + ": expected low, medium or high");
