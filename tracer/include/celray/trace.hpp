@@ -80,6 +80,8 @@ public:
     // Instancing::Always: a move then costs only the top level over the instances (milliseconds).
     // Anything else changed: rebuilt from `scene`, the old BVH kept until the new one is built.
     // `cancel` stops the recommit or rebuild (Error "render interrupted"; the next update rebuilds).
+    // Not while a render of this TraceScene runs on another thread (renders may share it; an update
+    // needs it alone: the Python binding holds a reader-writer lock for that).
     TraceUpdate update(const Scene& scene, const std::atomic<bool>* cancel = nullptr);
 
     // Whether this TraceScene traces `scene`'s objects as they are now: the same number, each with
