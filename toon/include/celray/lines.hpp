@@ -21,9 +21,9 @@ enum LineKind : std::uint8_t {
     kLineMaterial = 8,  // two materials of the same object meet
     // The visible boundary between surface facing the eye and surface facing away, at a mesh edge
     // (welded by position) whose two faces lie on one side of it in the image: inside an object where
-    // it folds behind itself, with or without a depth jump, and at its outline. Where a crossing is
-    // both, contour takes it from depth; depth keeps the other occlusions (an open border in front of
-    // the surface, parts of one mesh that pass through each other).
+    // it folds behind itself, with or without a depth jump, and at its outline. A crossing that is
+    // a contour is one whatever else it is, but a drawn outline; depth keeps the other occlusions
+    // (an open border in front of the surface, parts of one mesh that pass through each other).
     kLineContour = 16,
     kLineAllKinds = 31,
     // A style's kinds unless it names them: every kind but contour, as before contour existed (the
