@@ -11,3 +11,5 @@ celray_test(textured_box_test SOURCES textured_box_test.cpp LIBS celray_compare 
 celray_test(presets_compare_test SOURCES presets_compare_test.cpp LIBS celray_compare)
 # The key light's intensity and spot cone on both back ends (issue 12).
 celray_test(key_light_test SOURCES key_light_test.cpp LIBS celray_compare celray_raster celray_scene)
+# Issue 23 item 5: the N.V line and the rim bounded to curved shading; cel's three bands.
+celray_test(flat_faces_test SOURCES flat_faces_test.cpp LIBS celray_compare)

@@ -70,6 +70,8 @@ TEST(PresetsCompare, ARimWithAPowerMatchesItsRasterVersion) {
         scene.toon.model->rim.threshold = 0.5f;
         scene.toon.model->rim.width = 0.5f;
         scene.toon.model->rim.power = 3.0f;
+        // On flat faces too (lowpoly and textured are flat shaded): the power is what is tested here.
+        scene.toon.grazingFlat = true;
         expectRasterAgreementWithoutShadowsAndLines(scene, path);
         // And the power shows: the same scene with the linear rim traces otherwise.
         Scene linear = scene;

@@ -246,7 +246,7 @@ TEST(ToonFields, UnknownKeyListsTheTableKeys) {
     } catch (const Error& e) {
         EXPECT_STREQ(e.what(),
                      "scene.json: toon.midscale: unknown key (known keys here: preset, lighting, silhouetteThreshold, "
-                     "bandThreshold, highlightThreshold, midScale, lowScale, silhouetteLine, "
+                     "bandThreshold, highlightThreshold, midScale, lowScale, silhouetteLine, grazingFlat, "
                      "bands, ramp, softness, shadowColor, shadowTint, highlight, rim)");
     }
     try {

@@ -117,6 +117,7 @@ Fixture makeFixture(std::mt19937& rng, LightingMode lighting, float lightW, bool
         for (glm::vec3& n : normals) n = glm::normalize(glm::vec3(unit(rng), unit(rng), unit(rng)));
         normals[0] = glm::vec3(0.0f);  // a zero normal: the silhouette branch, no NaN
         normals[1] = -normals[2];      // opposite normals interpolate to zero halfway
+        normals[7] = normals[8] = normals[6];  // triangle 6 flat: the presets' bound of the N.V line and the rim
         std::vector<glm::uvec3> triangles;
         for (unsigned t = 0; t < 10; ++t) triangles.emplace_back(t, t + 1, t + 2);
         triangles.emplace_back(1, 2, 0);
@@ -186,6 +187,7 @@ ToonSample reference(const Fixture& f, const Lanes& l, int i, bool shadowed, Hit
     hit.positionView = glm::vec3(f.constants.view * glm::vec4(world, 1.0f));
     hit.lightView = f.constants.lightView;
     hit.shadowed = shadowed;
+    hit.flat = flatShading(object.normals[tri.x], object.normals[tri.y], object.normals[tri.z]);
     return shadeToon(hit, triangleMaterial(object, l.primitive[i]), f.constants.toon, f.constants.lightColor, f.constants.key);
 }
 
@@ -216,6 +218,7 @@ void expectPacketMatchesScalar(int variant, LightingMode lighting, float lightW,
             EXPECT_TRUE(sameBits(surface.intensity[i], unshadowed.intensity));
             EXPECT_TRUE(sameBits(surface.facing[i], sample.facing));
             EXPECT_EQ(surface.silhouette[i] != 0, sample.silhouette);
+            EXPECT_EQ(surface.spared[i] != 0, hit.flat && !f.constants.toon.grazingFlat);
             EXPECT_TRUE(sameBits(surface.viewX[i], hit.positionView.x));
             EXPECT_TRUE(sameBits(surface.viewZ[i], hit.positionView.z));
             const glm::vec3 toLight = lightDirectionView(hit.lightView, hit.positionView, lighting);

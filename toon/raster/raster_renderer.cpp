@@ -164,6 +164,7 @@ struct RasterRenderer::Impl {
             if (f.number) u.set(f.key, toon.*f.number);
         u.set("pointLighting", toon.lighting == LightingMode::Point ? 1 : 0);
         u.set("silhouetteThreshold", silhouetteCutoff(toon));  // -1 when the N.V line is off
+        u.set("grazingFlat", toon.grazingFlat ? 1 : 0);
         forEachFillLightUniform(scene, [&](const std::string& name, const auto& value) { u.set(name.c_str(), value); });
         forEachKeyLightUniform(scene, [&](const std::string& name, const auto& value) { u.set(name.c_str(), value); });
         setToonModelUniforms(u, toon);

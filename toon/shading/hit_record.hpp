@@ -14,6 +14,7 @@ struct HitRecord {
     glm::vec3 positionView{0.0f};  // fragPosition
     glm::vec4 lightView{0.0f};     // lightVSPosition = viewMatrix * lightPosition
     bool shadowed = false;         // a shadow ray found the light blocked
+    bool flat = false;             // the triangle's three vertex normals are parallel (flatShading)
 };
 
 }  // namespace celray

@@ -62,26 +62,47 @@ CELRAY_SHADE Xyz<F> towardsKeyLight(const glm::vec4& lightView, LightingMode lig
     return normalizeOrZero(splat(light.x), splat(light.y), splat(light.z));
 }
 
+// Whether a triangle's shading is flat: its three vertex normals (n as in interpolatedNormal)
+// are parallel, so the interpolated normal is the same over the whole triangle and no smooth
+// surface turns away under it. At such a point a low N.V is the face's own grazing angle, not a
+// silhouette the shading approximates: the presets that bound the N.V line and the rim to curved
+// surfaces (ToonPreset::grazingFlat false) leave it alone. dot(a, b)^2 >= (1 - 1e-6) |a|^2 |b|^2,
+// with a positive dot: within about 0.06 degrees, wide enough for the rounding of a loader's
+// normalised normals and narrow enough that a million-triangle smooth mesh still curves.
+template <class F, class M>
+CELRAY_SHADE M flatTriangle(const F* n) {
+    const F a2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+    const F b2 = n[3] * n[3] + n[4] * n[4] + n[5] * n[5];
+    const F c2 = n[6] * n[6] + n[7] * n[7] + n[8] * n[8];
+    const F ab = n[0] * n[3] + n[1] * n[4] + n[2] * n[5];
+    const F ac = n[0] * n[6] + n[1] * n[7] + n[2] * n[8];
+    constexpr float kParallel = 1.0f - 1e-6f;
+    return M((ab > 0.0f) & (ac > 0.0f) & (ab * ab >= kParallel * a2 * b2) & (ac * ac >= kParallel * a2 * c2));
+}
+
 // A visible point's inputs to the colour before the shadow test: the unit normal, the direction
 // to the key light, the key's band intensity max(0, N.L) scaled by its intensity and cone, the
-// silhouette test's max(0, N.V) and the test itself (the N.V line covers the point).
+// silhouette test's max(0, N.V) and the test itself (the N.V line covers the point). spared: the
+// lanes on a flat triangle where the preset bounds the N.V line and the rim (flatTriangle); the
+// N.V line is already left off there, the rim reads it.
 template <class F, class M>
 struct LitPoint {
     Xyz<F> normal, light;
     F intensity, facing;
-    M silhouette;
+    M silhouette, spared;
 };
 
 template <class F, class M>
 CELRAY_SHADE LitPoint<F, M> litPoint(const glm::vec4& lightView, LightingMode lighting, const LightView& key, float silhouetteCutoff,
-                                      const Xyz<F>& normalView, const Xyz<F>& p) {
+                                      const Xyz<F>& normalView, const Xyz<F>& p, M spared) {
     LitPoint<F, M> out;
+    out.spared = spared;
     out.normal = normalizeOrZero(normalView.x, normalView.y, normalView.z);
     out.light = towardsKeyLight(lightView, lighting, p);
     out.intensity = keyLightScaled(key, positivePart(dotXyz(out.normal, out.light)), p.x, p.y, p.z);
     const Xyz<F> toEye = normalizeOrZero(-p.x, -p.y, -p.z);
     out.facing = positivePart(dotXyz(out.normal, toEye));
-    out.silhouette = out.facing <= silhouetteCutoff;
+    out.silhouette = (out.facing <= silhouetteCutoff) & maskNot(spared);
     return out;
 }
 

@@ -117,6 +117,7 @@ struct ShadeInput {
     F facing;     // max(0, N.V)
     M shadowed;
     M silhouette;  // the seed's N.V line covers the point
+    M spared;      // a flat triangle where the preset bounds the rim and the N.V line (LitPoint)
     Rgb<F> ambient, diffuse;  // the material's (diffuse already textured)
     F shininess;
 };
@@ -262,6 +263,7 @@ CELRAY_SHADE Rgb<F> modelColor(const ToonModel& model, const ShadeInput<F, M>& i
         const Rgb<F> rimmed = selectRgb(s >= 1.0f, rim, blendRgb(color, rim, s));
         M on = s > 0.0f;
         if (r.litSideOnly) on = on & (in.intensity > 0.0f);
+        on = on & maskNot(in.spared);
         color = selectRgb(on, rimmed, color);
     }
     return selectRgb(in.silhouette, black, color);

@@ -22,8 +22,11 @@ ToonPreset celPreset() {
     cel.lighting = LightingMode::Point;
     cel.silhouetteLine = false;
     cel.featureLines = true;
+    cel.grazingFlat = false;
     ToonModel& m = cel.model.emplace();
-    m.bands = {levelBand(0.0f, 1.0f), levelBand(0.3f, 1.0f)};
+    // Shadow (the tint), a half-lit band and the full one: a lit cube shows three faces, not one
+    // lit colour twice.
+    m.bands = {levelBand(0.0f, 1.0f), levelBand(0.3f, 0.75f), levelBand(0.7f, 1.0f)};
     m.softness = 0.02f;
     m.shadowMode = ShadowColorMode::Tint;
     m.shadowColor = glm::vec3(0.45f, 0.45f, 0.65f);
@@ -43,6 +46,7 @@ ToonPreset softPreset() {
     ToonPreset soft;
     soft.name = "soft";
     soft.lighting = LightingMode::Point;
+    soft.grazingFlat = false;
     ToonModel& m = soft.model.emplace();
     m.bands = {levelBand(0.0f, 0.3f), levelBand(0.3f, 0.65f), levelBand(0.7f, 1.0f)};
     m.softness = 0.15f;
@@ -60,6 +64,7 @@ const std::vector<ToonPreset>& builtinPresets() {
         ToonPreset point;
         point.name = "point";
         point.lighting = LightingMode::Point;
+        point.grazingFlat = false;  // the N.V line on curved shading only
         list.push_back(point);
         list.push_back(celPreset());
         list.push_back(softPreset());

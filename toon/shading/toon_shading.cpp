@@ -14,7 +14,7 @@ shade::Xyz<float> xyz(const glm::vec3& v) { return {v.x, v.y, v.z}; }
 // The geometry stage (shade_geometry.inc), the one the tracer's lanes run, for one hit record.
 shade::LitPoint<float, bool> litPointOf(const HitRecord& hit, const ToonPreset& preset, const LightView& key) {
     return shade::litPoint<float, bool>(hit.lightView, preset.lighting, key, silhouetteCutoff(preset), xyz(hit.normalView),
-                                        xyz(hit.positionView));
+                                        xyz(hit.positionView), hit.flat && !preset.grazingFlat);
 }
 
 // The colour's inputs after the shadow test, and the sample's other fields.
@@ -28,6 +28,7 @@ shade::ShadeInput<float, bool> colourInput(const shade::LitPoint<float, bool>& l
     in.facing = lit.facing;
     in.shadowed = hit.shadowed;
     in.silhouette = lit.silhouette;
+    in.spared = lit.spared;
     in.ambient = shade::rgbOf<float>(material.ambientColor);
     in.diffuse = shade::rgbOf<float>(diffuse);
     in.shininess = material.shininess;
@@ -39,6 +40,11 @@ shade::ShadeInput<float, bool> colourInput(const shade::LitPoint<float, bool>& l
 glm::vec3 lightDirectionView(const glm::vec4& lightView, const glm::vec3& positionView, LightingMode mode) {
     const shade::Xyz<float> l = shade::towardsKeyLight(lightView, mode, xyz(positionView));
     return glm::vec3(l.x, l.y, l.z);
+}
+
+bool flatShading(const glm::vec3& n0, const glm::vec3& n1, const glm::vec3& n2) {
+    const float n[9] = {n0.x, n0.y, n0.z, n1.x, n1.y, n1.z, n2.x, n2.y, n2.z};
+    return shade::flatTriangle<float, bool>(n);
 }
 
 ToonBand bandOf(float intensity, const ToonPreset& preset) {

@@ -29,6 +29,10 @@ glm::vec3 lightDirectionView(const glm::vec4& lightView, const glm::vec3& positi
 
 ToonBand bandOf(float intensity, const ToonPreset& preset);
 
+// A triangle's shading is flat: its vertex normals are parallel (shade_geometry.inc's flatTriangle,
+// the test the tracer's lanes make), so HitRecord::flat.
+bool flatShading(const glm::vec3& n0, const glm::vec3& n1, const glm::vec3& n2);
+
 // With the preset's general model on this is shadeToonModel(); lightColor is read by it only. The
 // key light's intensity and cone scale the band intensity (key_light.hpp); the default is the seed's.
 ToonSample shadeToon(const HitRecord& hit, const Material& material, const ToonPreset& preset,

@@ -30,6 +30,10 @@ struct ToonPreset {
     // The seed's N.V line; false draws no pixel black for facing the other way (feature lines
     // replace it). Both back ends read the cutoff through silhouetteCutoff().
     bool silhouetteLine = true;
+    // The N.V line and the general model's rim paint flat triangles too (a ground plane seen at a
+    // grazing angle turns black or rim-coloured): the seed's look. The other presets bound both to
+    // curved shading, where a low N.V is a surface turning away rather than a face's own slant.
+    bool grazingFlat = true;
     // The look is the seed's or the general model's: empty, the numbers above are the whole look
     // (the seed's computation, bit for bit); set, the general model (toon_model.hpp) draws the
     // bands, reading the thresholds above only where it says so. An optional rather than a variant
@@ -44,7 +48,7 @@ inline constexpr const char* kLightingModeNames[] = {"seed", "point"};
 
 // The toon block's own keys (parameter_table.hpp), the model's (toon_model.hpp) after them. The
 // five numbers are the seed's uniforms under their own names (phong.frag, toon.frag).
-inline constexpr std::array<Field<ToonPreset>, 8> kToonPresetFields = {
+inline constexpr std::array<Field<ToonPreset>, 9> kToonPresetFields = {
     fields::custom<ToonPreset>("preset", FieldType::Enum, "the built-in look the other keys override"),
     fields::choice<&ToonPreset::lighting>("lighting", kLightingModeNames,
                                           "seed: the light's view-space position as a direction from the eye (the seed's quirk); point: L = normalize(light - P)"),
@@ -54,6 +58,9 @@ inline constexpr std::array<Field<ToonPreset>, 8> kToonPresetFields = {
     fields::number("midScale", &ToonPreset::midScale, anyFinite(), "the mid band's factor"),
     fields::number("lowScale", &ToonPreset::lowScale, anyFinite(), "the low band's factor"),
     fields::flag("silhouetteLine", &ToonPreset::silhouetteLine, "the seed's N.V line; false draws no pixel black for facing away"),
+    fields::flag("grazingFlat", &ToonPreset::grazingFlat,
+                 "the N.V line and the rim also paint flat triangles (all three vertex normals parallel) seen at a grazing angle; "
+                 "true in seed only"),
 };
 
 // The threshold the shading compares N.V with: the preset's, or -1 (never: N.V is clamped at 0)

@@ -42,6 +42,18 @@ float viewFacing() {
     return max(0.0, dot(normalize(fragNormal), viewDir));
 }
 
+// The flat-triangle bound of the N.V line and the rim (toon/shading/shade_geometry.inc's
+// flatTriangle): 0 under the presets that have it. The tracer tests the triangle's three vertex
+// normals for parallel; a fragment sees only the interpolated one, whose screen-space change is
+// zero up to rounding (about 1e-7 a pixel) on such a triangle and at least about 1 / (the
+// surface's radius of curvature in pixels) on a curved one: 1e-5 a pixel stands between the two.
+uniform int grazingFlat;
+
+bool sparedFlat() {
+    vec3 n = normalize(fragNormal);
+    return grazingFlat == 0 && length(dFdx(n)) + length(dFdy(n)) < 1e-5;
+}
+
 #ifdef PROBE
 uniform uint objectIndex;
 uniform uint primitiveBase;  // the first triangle of this draw in the object's index buffer
@@ -100,15 +112,16 @@ void calcularColor( float intensidad){
     color+= surfaceDiffuse() * intensidad;
 }
 void main() {
+    bool spared = sparedFlat();
     float intensidad = bandIntensity();
     calcularColor(intensidad);
     vec3 aux=vec3(color);
     float silueta = viewFacing();
-    if (silueta <= silhouetteThreshold) {aux = vec3(0,0,0);}
+    if (silueta <= silhouetteThreshold && !spared) {aux = vec3(0,0,0);}
     if (intensidad>highlightThreshold ){aux*=shininess;}
     if (intensidad>bandThreshold && intensidad<highlightThreshold){color =aux*midScale;}
     else {color=aux *lowScale;}
-    if (silueta > silhouetteThreshold) {color = withFillLights(color, surfaceDiffuse());}
+    if (silueta > silhouetteThreshold || spared) {color = withFillLights(color, surfaceDiffuse());}
     fragColor=vec4(color,1.f);
 }
 #else
@@ -172,10 +185,11 @@ vec3 bandsColor(float intensity) {
 }
 
 void main() {
+    bool spared = sparedFlat();
     diffuse = surfaceDiffuse();
     float intensity = bandIntensity();
     float facing = viewFacing();
-    if (facing <= silhouetteThreshold) {fragColor = vec4(0.0, 0.0, 0.0, 1.0); return;}
+    if (facing <= silhouetteThreshold && !spared) {fragColor = vec4(0.0, 0.0, 0.0, 1.0); return;}
     vec3 color;
     if (model.rampSize > 0) {
         bool lowest = !(intensity > 0.0);
@@ -192,7 +206,7 @@ void main() {
             color = s >= 1.0 ? spot : blend(color, spot, s);
         }
     }
-    if (model.rim.enabled && (!model.rim.litSideOnly || intensity > 0.0)) {
+    if (model.rim.enabled && (!model.rim.litSideOnly || intensity > 0.0) && !spared) {
         float s = 1.0 - edgeWeight(facing, model.rim.threshold, model.rim.width);
         if (model.rim.power != 1.0) s = pow(s, model.rim.power);
         if (s > 0.0) color = s >= 1.0 ? model.rim.color : blend(color, model.rim.color, s);

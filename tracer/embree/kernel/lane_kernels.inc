@@ -100,7 +100,10 @@ void shade(const ShadingConstants& c, const PacketHits& hits, const GatheredLane
     const Xyz<Float> world =
         pointOnRay<Float>({load(hits.orgX), load(hits.orgY), load(hits.orgZ)}, t, {load(hits.dirX), load(hits.dirY), load(hits.dirZ)});
     const Xyz<Float> p = pointToView<Float>(c.view, world);
-    const LitPoint<Float, Int> lit = litPoint<Float, Int>(c.lightView, c.toon.lighting, c.key, c.toon.silhouetteThreshold, normalView, p);
+    // The flat-triangle bound of the N.V line and the rim, for the presets that have it.
+    const Int spared = c.toon.grazingFlat ? Int{} : hit & flatTriangle<Float, Int>(nv);
+    const LitPoint<Float, Int> lit =
+        litPoint<Float, Int>(c.lightView, c.toon.lighting, c.key, c.toon.silhouetteThreshold, normalView, p, spared);
     const Xyz<Float>& n = lit.normal;
     const Xyz<Float>& l = lit.light;
     const Float wx = world.x, wy = world.y, wz = world.z, px = p.x, py = p.y, pz = p.z;
@@ -121,6 +124,7 @@ void shade(const ShadingConstants& c, const PacketHits& hits, const GatheredLane
     store(out.intensity, select(hit, intensity, zero));
     store(out.facing, select(hit, facing, zero));
     store(out.silhouette, hit & lit.silhouette);
+    store(out.spared, lit.spared);
 }
 
 void color(const ShadingConstants& c, const PacketSurface& s, const int* shadowed, PacketColor& out) {
@@ -130,6 +134,7 @@ void color(const ShadingConstants& c, const PacketSurface& s, const int* shadowe
     in.intensity = select(in.shadowed, zero, load(s.intensity));
     in.facing = load(s.facing);
     in.silhouette = load(s.silhouette) != 0;
+    in.spared = load(s.spared) != 0;
     in.ambient = {load(s.ambientR), load(s.ambientG), load(s.ambientB)};
     in.diffuse = {load(s.diffuseR), load(s.diffuseG), load(s.diffuseB)};
     in.shininess = load(s.shininess);

@@ -71,6 +71,7 @@ struct PacketSurface {
     alignas(64) float intensity[kShadeLanes];  // max(0, N.L) (times the key's intensity and cone) before the shadow test
     alignas(64) float facing[kShadeLanes];     // max(0, N.V)
     alignas(64) int silhouette[kShadeLanes];
+    alignas(64) int spared[kShadeLanes];  // a flat triangle where the preset bounds the N.V line and the rim
     // The lane's material, gathered once.
     alignas(64) float ambientR[kShadeLanes], ambientG[kShadeLanes], ambientB[kShadeLanes];
     alignas(64) float diffuseR[kShadeLanes], diffuseG[kShadeLanes], diffuseB[kShadeLanes];
