@@ -78,12 +78,13 @@ ToonPreset presetByHand() {
     p.midScale = distinctValue(5, 0);
     p.lowScale = distinctValue(6, 0);
     p.silhouetteLine = !p.silhouetteLine;
+    p.grazingFlat = !p.grazingFlat;
     return p;
 }
 bool samePresetFields(const ToonPreset& a, const ToonPreset& b) {
     return a.lighting == b.lighting && a.silhouetteThreshold == b.silhouetteThreshold && a.bandThreshold == b.bandThreshold &&
            a.highlightThreshold == b.highlightThreshold && a.midScale == b.midScale && a.lowScale == b.lowScale &&
-           a.silhouetteLine == b.silhouetteLine;
+           a.silhouetteLine == b.silhouetteLine && a.grazingFlat == b.grazingFlat;
 }
 
 LineStyle linesByHand() {
@@ -94,12 +95,17 @@ LineStyle linesByHand() {
     s.creaseAngle = distinctValue(4, 0);
     s.depthThreshold = distinctValue(5, 0);
     s.quality = 6 + 2;
-    s.priority = 7 + 2;
+    s.farWidth = distinctValue(7, 0);
+    s.nearDistance = distinctValue(8, 0);
+    s.farDistance = distinctValue(9, 0);
+    s.taper = distinctValue(10, 0);
+    s.priority = 11 + 2;
     return s;
 }
 bool sameLines(const LineStyle& a, const LineStyle& b) {
     return a.enabled == b.enabled && a.width == b.width && a.color == b.color && a.kinds == b.kinds && a.creaseAngle == b.creaseAngle &&
-           a.depthThreshold == b.depthThreshold && a.quality == b.quality && a.priority == b.priority;
+           a.depthThreshold == b.depthThreshold && a.quality == b.quality && a.farWidth == b.farWidth && a.nearDistance == b.nearDistance &&
+           a.farDistance == b.farDistance && a.taper == b.taper && a.priority == b.priority;
 }
 
 // Where a member lies in its struct, as a byte range: the table's members and the members left

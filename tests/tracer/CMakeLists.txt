@@ -24,4 +24,6 @@ celray_test(toon_model_images_test SOURCES toon_model_images_test.cpp)
 celray_test(aov_passes_test SOURCES aov_passes_test.cpp)
 # The feature-line pass's quick test never rules out a line its exact test finds.
 celray_test(line_row_surfaces_test SOURCES line_row_surfaces_test.cpp)
+# Issue 23 item 4: the width by depth, the taper and the chain step they read (line_strokes.hpp).
+celray_test(line_styling_test SOURCES line_styling_test.cpp)
 celray_test(host_settings_validation_test SOURCES host_settings_validation_test.cpp LIBS celray_compare celray_raster)

@@ -33,11 +33,27 @@ struct LineStyle {
     float creaseAngle = 30.0f;          // degrees between face normals
     float depthThreshold = 0.05f;       // relative to the distance from the eye
     int quality = 1;                    // 1-4: the edge search runs on a grid of pixel/quality spacing
+    // The width by depth (Pencil+'s reduction): `width` up to nearDistance from the eye, farWidth
+    // from farDistance on, linear between (a step at nearDistance when farDistance is not beyond
+    // it). farWidth 0: `width` at every depth.
+    float farWidth = 0.0f;
+    float nearDistance = 0.0f;
+    float farDistance = 0.0f;
+    float taper = 0.0f;  // pixels along a stroke over which it narrows to nothing at a free end; 0: none
     int priority = 0;                   // on an edge two styles share, the higher priority draws it
+
+    bool reducesWithDepth() const { return farWidth > 0.0f; }
+    // The full width, pixels, of a line whose surface lies `distance` from the eye.
+    float widthAt(float distance) const {
+        if (!reducesWithDepth() || distance <= nearDistance) return width;
+        if (distance >= farDistance) return farWidth;
+        return width + (farWidth - width) * ((distance - nearDistance) / (farDistance - nearDistance));
+    }
+    float widest() const { return farWidth > width ? farWidth : width; }
 };
 
 // The keys of a "lines" block (parameter_table.hpp); priority only in an object's own block.
-inline constexpr std::array<Field<LineStyle>, 8> kLineFields = {
+inline constexpr std::array<Field<LineStyle>, 12> kLineFields = {
     fields::flag("enabled", &LineStyle::enabled, "false draws no lines (a block given turns them on)"),
     fields::number("width", &LineStyle::width, between(0.25, 64), "full width in pixels of the output image", "pixels"),
     fields::color("color", &LineStyle::color, between(0, 1), "the line's colour; it covers the shading by its coverage"),
@@ -46,6 +62,14 @@ inline constexpr std::array<Field<LineStyle>, 8> kLineFields = {
     fields::number("depthThreshold", &LineStyle::depthThreshold, between(1e-6, 1e6), "a depth jump relative to the distance from the eye",
                    "(a depth jump relative to the distance from the eye)"),
     fields::integer("quality", &LineStyle::quality, between(1, 4), "the edge search runs on a grid of pixel/quality spacing"),
+    fields::number("farWidth", &LineStyle::farWidth, between(0, 64),
+                   "the width at farDistance and beyond (the width by depth); 0 keeps width at every depth", "pixels"),
+    fields::number("nearDistance", &LineStyle::nearDistance, between(0, 1e9), "up to this distance from the eye the width is width",
+                   "scene units"),
+    fields::number("farDistance", &LineStyle::farDistance, between(0, 1e9), "from this distance from the eye on the width is farWidth",
+                   "scene units"),
+    fields::number("taper", &LineStyle::taper, between(0, 10000), "length along a stroke over which it narrows to nothing at a free end",
+                   "pixels"),
     fields::integer("priority", &LineStyle::priority, anyFinite(), "an object's own block: on an edge two styles share, the higher draws it"),
 };
 

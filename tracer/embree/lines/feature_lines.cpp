@@ -113,7 +113,11 @@ std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, 
         else
             low = mid;
     }
-    out.push_back({edge, {float(0.5 * (low + high)), event.kind, event.owner}});
+    // The width by depth reads how far the owner's surface lies, at its grid point.
+    float distance = 0.0f;
+    if (features.style(event.owner).reducesWithDepth())
+        distance = float(features.eyeDistance(event.owner == objectA ? rowA.sample(ia) : rowB.sample(ib)));
+    out.push_back({edge, {float(0.5 * (low + high)), event.kind, event.owner, distance}});
     return kBisectionSteps;
 }
 

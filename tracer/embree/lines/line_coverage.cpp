@@ -7,6 +7,8 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include "tracer/embree/lines/line_strokes.hpp"
+
 namespace celray {
 
 namespace {
@@ -80,6 +82,29 @@ __attribute__((target_clones("avx2", "default"))) void blockCoverage(double ax, 
     }
 }
 
+// blockCoverage for a band whose half-width runs from halfA at a to halfB at b, read at each
+// pixel's nearest point of the segment: the styled strokes (width by depth, taper).
+__attribute__((target_clones("avx2", "default"))) void blockCoverageVarying(double ax, double ay, double abx, double aby, double halfA,
+                                                                            double halfB, double zero, double one, int x0, int x1,
+                                                                            int y0, int y1, float* __restrict out) {
+    const double lengthSquared = abx * abx + aby * aby;
+    const bool along = lengthSquared > 0.0;
+    const double change = halfB - halfA;
+    for (int y = y0; y <= y1; ++y) {
+        const double py = y + 0.5, dy = py - ay;
+        float* __restrict row = out + std::size_t(y - y0) * std::size_t(x1 - x0 + 1);
+        for (int x = x0; x <= x1; ++x) {
+            const double px = x + 0.5;
+            const double projection = ((px - ax) * abx + dy * aby) / lengthSquared;
+            const double t = along ? std::clamp(projection, zero, one) : zero;
+            const double ex = px - (ax + abx * t), ey = py - (ay + aby * t);
+            const double d = std::sqrt(ex * ex + ey * ey);
+            const double half = halfA + change * t;
+            row[x - x0] = float(std::max(zero, std::min(d + 0.5, half) - std::max(d - 0.5, -half)));
+        }
+    }
+}
+
 // The cells of cell row j (between grid rows j and j + 1) with a crossing on any edge.
 std::vector<int> activeCells(const LineGrid& grid, int j) {
     std::vector<int> cells;
@@ -109,6 +134,45 @@ struct RowBand {
     std::vector<float> span;  // one segment's coverage of the pixels it may reach
 };
 
+// The half-width at both ends of every segment, for styles whose width varies along a stroke:
+// the segments of all cells, in the order the coverage meets them (cell row, cell, segment),
+// chained into strokes (line_strokes.hpp). rowFirst[j]: cell row j's first segment.
+struct StrokeWidths {
+    std::vector<std::size_t> rowFirst;
+    std::vector<double> halfA, halfB;
+};
+
+StrokeWidths strokeWidths(const LineGrid& grid, const LineFeatures& features, const std::vector<std::vector<int>>& active, int width,
+                          int height) {
+    StrokeWidths out;
+    std::vector<StrokeSegment> segments;
+    std::vector<const Crossing*> crossings;
+    Segment cell[4];
+    out.rowFirst.resize(active.size() + 1);
+    for (std::size_t j = 0; j < active.size(); ++j) {
+        out.rowFirst[j] = segments.size();
+        for (const int i : active[j]) {
+            const int n = cellSegments(grid, i, int(j), features, cell);
+            for (int k = 0; k < n; ++k) segments.push_back({cell[k].a, cell[k].b}), crossings.push_back(cell[k].crossing);
+        }
+    }
+    out.rowFirst[active.size()] = segments.size();
+    // A stroke that leaves the frame ends in the outermost cells, within 1.5 grid spacings of
+    // the border: the frame cuts it there, which is no end to taper.
+    const StrokeChains chains = chainStrokes(segments, width, height, 1.5 / grid.quality + 1e-9);
+    out.halfA.resize(segments.size());
+    out.halfB.resize(segments.size());
+    for (std::size_t s = 0; s < segments.size(); ++s) {
+        const LineStyle& style = features.style(crossings[s]->owner);
+        const double half = 0.5 * double(style.widthAt(crossings[s]->distance));
+        // The taper: the width grows linearly over `taper` pixels from nothing at a free end.
+        auto tapered = [&](double toEnd) { return style.taper > 0.0f ? half * std::min(1.0, toEnd / double(style.taper)) : half; };
+        out.halfA[s] = tapered(chains.toEndA[s]);
+        out.halfB[s] = tapered(chains.toEndB[s]);
+    }
+    return out;
+}
+
 }  // namespace
 
 void drawLineCoverage(const LineGrid& grid, const LineFeatures& features, Framebuffer& fb, bool keepPlanes, bool coverAlpha,
@@ -117,6 +181,8 @@ void drawLineCoverage(const LineGrid& grid, const LineFeatures& features, Frameb
     std::vector<std::vector<int>> active(std::size_t(std::max(0, grid.height - 1)));
     tbb::parallel_for(0, grid.height - 1, [&](int j) { active[std::size_t(j)] = activeCells(grid, j); });
     const double reach = 0.5 * double(features.widest()) + 0.5;  // beyond it no band covers a pixel
+    const bool styled = features.anyStyledWidth();
+    const StrokeWidths strokes = styled ? strokeWidths(grid, features, active, width, height) : StrokeWidths{};
     const double q = grid.quality;
     // The cell rows a pixel row looks at: those within the widest reach.
     auto firstRowOf = [&](int y) { return std::max(0, int(std::floor((y + 0.5 - reach) * q - 1.5))); };
@@ -139,6 +205,7 @@ void drawLineCoverage(const LineGrid& grid, const LineFeatures& features, Frameb
         for (int y = y0; y < y1; ++y) band.firstRow[std::size_t(y - y0)] = firstRowOf(y), band.lastRow[std::size_t(y - y0)] = lastRowOf(y);
         Segment segments[4];
         for (int j = firstRowOf(y0); j <= lastRowOf(y1 - 1); ++j) {
+            std::size_t next = styled ? strokes.rowFirst[std::size_t(j)] : 0;  // the segment's index in strokes
             for (const int i : active[std::size_t(j)]) {
                 const int n = cellSegments(grid, i, j, features, segments);
                 const int cellX0 = std::max(0, int(std::floor(grid.x(i) - reach - 0.5)));
@@ -147,9 +214,11 @@ void drawLineCoverage(const LineGrid& grid, const LineFeatures& features, Frameb
                     const Segment& segment = segments[k];
                     const Crossing* c = segment.crossing;
                     const LineStyle& style = features.style(c->owner);
-                    const double lineWidth = double(style.width);
+                    const std::size_t index = next++;
+                    const double halfA = styled ? strokes.halfA[index] : 0.5 * double(style.width);
+                    const double halfB = styled ? strokes.halfB[index] : halfA;
                     const int priority = style.priority;
-                    const double half = 0.5 * lineWidth, r = half + 0.5 + kReachMargin;
+                    const double half = std::max(halfA, halfB), r = half + 0.5 + kReachMargin;
                     const glm::dvec2 ab = segment.b - segment.a;
                     const int x0 = std::max(cellX0, int(std::floor(std::min(segment.a.x, segment.b.x) - r - 0.5)));
                     const int x1 = std::min(cellX1, int(std::ceil(std::max(segment.a.x, segment.b.x) + r - 0.5)));
@@ -158,7 +227,11 @@ void drawLineCoverage(const LineGrid& grid, const LineFeatures& features, Frameb
                     if (x1 < x0 || rowHigh < rowLow) continue;
                     const std::size_t columns = std::size_t(x1 - x0 + 1);
                     band.span.resize(std::max(band.span.size(), columns * std::size_t(rowHigh - rowLow + 1)));
-                    blockCoverage(segment.a.x, segment.a.y, ab.x, ab.y, half, 0.0, 1.0, x0, x1, rowLow, rowHigh, band.span.data());
+                    if (styled)
+                        blockCoverageVarying(segment.a.x, segment.a.y, ab.x, ab.y, halfA, halfB, 0.0, 1.0, x0, x1, rowLow, rowHigh,
+                                             band.span.data());
+                    else
+                        blockCoverage(segment.a.x, segment.a.y, ab.x, ab.y, half, 0.0, 1.0, x0, x1, rowLow, rowHigh, band.span.data());
                     for (int y = rowLow; y <= rowHigh; ++y) {
                         const std::size_t rowIndex = std::size_t(y - y0);
                         if (j < band.firstRow[rowIndex] || j > band.lastRow[rowIndex]) continue;

@@ -22,6 +22,7 @@ bool sceneDrawsLines(const Scene& scene) {
 
 LineFeatures::LineFeatures(const Scene& scene, const TraceScene::Impl& traced, const RayCamera& camera, int imageHeight)
     : scene_(scene), embree_(traced.scene), camera_(camera), imageHeight_(imageHeight), instances_(traced.instances) {
+    eye_ = glm::dvec3(scene.camera.eye);
     for (const SceneObject& object : scene.objects) {
         LineStyle style = resolvedStyle(scene, object);
         if (style.kinds == kLineNone) style.enabled = false;
@@ -31,7 +32,8 @@ LineFeatures::LineFeatures(const Scene& scene, const TraceScene::Impl& traced, c
         anyMaterialSlots_ |= !object.mesh->materialSlots.empty();
         if (!style.enabled) continue;
         anyEnabled_ = true;
-        widest_ = std::max(widest_, style.width);
+        widest_ = std::max(widest_, style.widest());
+        anyStyledWidth_ |= style.reducesWithDepth() || style.taper > 0.0f;
         quality_ = std::max(quality_, style.quality);
     }
 }

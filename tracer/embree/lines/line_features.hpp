@@ -62,6 +62,10 @@ public:
     std::uint32_t objectCount() const { return std::uint32_t(styles_.size()); }
     bool anyEnabled() const { return anyEnabled_; }
     float widest() const { return widest_; }  // the widest enabled line, pixels
+    // Some enabled style's width varies along its strokes (by depth, or a taper): the coverage
+    // then chains the segments and gives each end its own width.
+    bool anyStyledWidth() const { return anyStyledWidth_; }
+    double eyeDistance(const LineSample& s) const { return glm::length(s.position - eye_); }
     int quality() const { return quality_; }  // the finest grid any enabled style asks for
 
     // The material slot fromHit gives a point on this triangle of this object.
@@ -91,6 +95,8 @@ private:
     std::vector<const std::vector<std::uint32_t>*> slots_;  // per object, its mesh's material slots
     bool anyMaterialSlots_ = false;
     bool anyEnabled_ = false;
+    bool anyStyledWidth_ = false;
+    glm::dvec3 eye_{0.0};
     float widest_ = 0.0f;
     int quality_ = 1;
 };
