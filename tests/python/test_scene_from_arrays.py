@@ -172,6 +172,12 @@ class SceneFromArrays(ScratchTestCase):
         scene.lines = celray.LineStyle(width=3.0, kinds=["outline", "crease"])
         self.assertEqual(scene.lines.kinds, ["outline", "crease"])
         lined = celray.render(scene)
+        # The styled strokes' keys: the width by depth and the taper change the drawn lines.
+        styled = celray.LineStyle(width=3.0, kinds=["outline", "crease"])
+        styled.far_width, styled.near_distance, styled.far_distance, styled.taper = 1.0, 4.0, 7.0, 20.0
+        scene.lines = styled
+        self.assertEqual((scene.lines.far_width, scene.lines.taper), (1.0, 20.0))
+        self.assertFalse(np.array_equal(lined, celray.render(scene)))
         scene.lines = None
         self.assertIsNone(scene.lines)
         self.assertFalse(np.array_equal(lined, celray.render(scene)))

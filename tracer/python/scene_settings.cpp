@@ -186,6 +186,10 @@ Set scene.lines to one (None draws no lines), or pass one as add_object(lines=..
     style.def_readwrite("depth_threshold", &LineStyle::depthThreshold, "Relative depth jump that makes a depth line.");
     style.def_readwrite("quality", &LineStyle::quality, "1 to 4: the edge search grid's spacing is 1/quality pixel.");
     style.def_readwrite("priority", &LineStyle::priority, "On an edge two styles share, the higher priority draws it.");
+    style.def_readwrite("far_width", &LineStyle::farWidth, "The width from far_distance on (the width by depth); 0: width at every depth.");
+    style.def_readwrite("near_distance", &LineStyle::nearDistance, "Up to this distance from the eye the width is width.");
+    style.def_readwrite("far_distance", &LineStyle::farDistance, "From this distance from the eye on the width is far_width.");
+    style.def_readwrite("taper", &LineStyle::taper, "Pixels along a stroke over which it narrows to nothing at a free end; 0: none.");
     style.def("__repr__", [](const LineStyle& s) {
         return "celray.LineStyle(width=" + py::repr(py::float_(s.width)).cast<std::string>() + ", color=" + vecText(s.color) +
                ", kinds=" + py::repr(py::cast(kindNames(s.kinds))).cast<std::string>() + ", enabled=" + (s.enabled ? "True" : "False") + ")";
