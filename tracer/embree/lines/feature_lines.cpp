@@ -86,12 +86,17 @@ std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, 
                          int edge, bool exact, const ContourEdges* contours) {
     const std::uint32_t objectA = rowA.object(ia), objectB = rowB.object(ib);
     std::size_t rays = 0;
+    // The width by depth reads how far the owner's surface lies, at its grid point.
+    auto ownerDistance = [&](std::uint32_t owner) {
+        if (!features.style(owner).reducesWithDepth()) return 0.0f;
+        return float(features.eyeDistance(owner == objectA ? rowA.sample(ia) : rowB.sample(ib)));
+    };
     auto contour = [&](LineEvent& event) {
         if (!contours || (event.kind == kLineOutline)) return false;
         double t = 0.0;
         std::uint32_t owner = kNoHit;
         if (!contours->crossing(rowA.point(ia), rowB.point(ib), rowA.hit(ia), rowB.hit(ib), t, owner, rays)) return false;
-        out.push_back({edge, {float(t), kLineContour, owner}});
+        out.push_back({edge, {float(t), kLineContour, owner, ownerDistance(owner)}});
         return true;
     };
     LineEvent none;
@@ -128,7 +133,7 @@ std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, 
         else
             low = mid;
     }
-    out.push_back({edge, {float(0.5 * (low + high)), event.kind, event.owner}});
+    out.push_back({edge, {float(0.5 * (low + high)), event.kind, event.owner, ownerDistance(event.owner)}});
     return rays + kBisectionSteps;
 }
 
