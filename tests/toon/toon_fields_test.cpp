@@ -94,12 +94,15 @@ LineStyle linesByHand() {
     s.creaseAngle = distinctValue(4, 0);
     s.depthThreshold = distinctValue(5, 0);
     s.quality = 6 + 2;
-    s.priority = 7 + 2;
+    s.creaseOnSmooth = !s.creaseOnSmooth;
+    s.minLength = distinctValue(8, 0);
+    s.priority = 9 + 2;
     return s;
 }
 bool sameLines(const LineStyle& a, const LineStyle& b) {
     return a.enabled == b.enabled && a.width == b.width && a.color == b.color && a.kinds == b.kinds && a.creaseAngle == b.creaseAngle &&
-           a.depthThreshold == b.depthThreshold && a.quality == b.quality && a.priority == b.priority;
+           a.depthThreshold == b.depthThreshold && a.quality == b.quality && a.creaseOnSmooth == b.creaseOnSmooth &&
+           a.minLength == b.minLength && a.priority == b.priority;
 }
 
 // Where a member lies in its struct, as a byte range: the table's members and the members left

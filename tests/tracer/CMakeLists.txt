@@ -9,6 +9,8 @@ target_compile_options(pixel_shading_matches_scalar_test PRIVATE -ffp-contract=o
 celray_test(packet_shading_analytic_test SOURCES packet_shading_analytic_test.cpp)
 celray_test(determinism_test SOURCES determinism_test.cpp)
 celray_test(feature_lines_test SOURCES feature_lines_test.cpp)
+# Creases that follow the shading, short strokes dropped, a scan's normals smoothed (issue 23).
+celray_test(line_cleanup_test SOURCES line_cleanup_test.cpp)
 # Cameras that once aborted in Embree, and the documented coordinate and camera limits (issue 15).
 celray_test(extreme_cameras_test SOURCES extreme_cameras_test.cpp)
 celray_test(instancing_test SOURCES instancing_test.cpp)

@@ -49,6 +49,9 @@ inline Scene lineScene(const std::vector<TriangleMesh>& meshes, int width, int h
     scene.toon.silhouetteLine = false;
     scene.lines.enabled = true;
     scene.lines.width = lineWidth;
+    // The cube's 8 corners are shared (smooth-shaded): the tests of where a crease lies draw them by
+    // face angle alone; line_cleanup_test.cpp tests the default, creases where the shading breaks.
+    scene.lines.creaseOnSmooth = true;
     for (const TriangleMesh& mesh : meshes) {
         SceneObject object;
         object.mesh = std::make_shared<TriangleMesh>(mesh);

@@ -16,6 +16,7 @@ celray_library(celray_mesh
     obj/mtl_pieces.cpp
     obj/obj_mesh_file.cpp
     repair/vertex_normals.cpp
+    repair/normal_smoothing.cpp
     repair/mesh_topology.cpp
     repair/vertex_weld.cpp
     repair/mesh_weld.cpp

@@ -269,8 +269,16 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
             if (!(*smoothAngle >= 0.0f && *smoothAngle <= 180.0f))
                 obj.fail(obj.join("smoothAngle"), "expected degrees from 0 to 180, got " + ObjectReader::describe(obj.at("smoothAngle")));
         }
-        obj.rejectUnknownKeys(
-            {"name", "mesh", "matrix", "translate", "rotate", "scale", "material", "materials", "flipNormals", "weld", "smoothAngle", "lines"});
+        int smoothNormals = 0;
+        if (obj.has("smoothNormals")) {
+            obj.integer("smoothNormals", smoothNormals);
+            if (smoothNormals < 0 || smoothNormals > kMaxNormalSmoothingSteps)
+                obj.fail(obj.join("smoothNormals"), "expected steps from 0 to " + std::to_string(kMaxNormalSmoothingSteps) + ", got " +
+                                                        ObjectReader::describe(obj.at("smoothNormals")));
+        }
+        obj.rejectUnknownKeys({"name", "mesh", "matrix", "translate", "rotate", "scale", "material", "materials", "flipNormals", "weld",
+                               "smoothAngle", "smoothNormals", "lines"});
+        out.smoothNormals.push_back(smoothNormals);
         out.weld.push_back(weld);
         out.smoothAngle.push_back(smoothAngle);
         const std::filesystem::path meshPath(mesh);

@@ -1,4 +1,4 @@
-// The meshes a scene description names, each distinct (file, flip, weld, smooth angle) read once
+// The meshes a scene description names, each distinct (file, flip, weld, smooth angle, normal smoothing) read once
 // and all of them in parallel; with SceneLoadOptions::onGeometryReady, the caller hears when their
 // geometry is final, before their normals and topology summaries are made.
 #include <celray/scene_file.hpp>
@@ -23,7 +23,7 @@ LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions
     const auto start = std::chrono::steady_clock::now();
     // Each distinct (file, flip, weld, smooth angle) is read once and shared by every object that
     // uses it; an object's own "weld" and "smoothAngle" override the options.
-    using MeshKey = std::tuple<std::string, bool, bool, std::optional<float>>;
+    using MeshKey = std::tuple<std::string, bool, bool, std::optional<float>, int>;
     std::map<MeshKey, std::size_t> slotOf;
     std::vector<MeshKey> keys;
     std::vector<std::size_t> objectSlot;
@@ -31,7 +31,7 @@ LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions
         const std::optional<bool> weld = i < description.weld.size() ? description.weld[i] : std::nullopt;
         const std::optional<float> angle = i < description.smoothAngle.size() ? description.smoothAngle[i] : std::nullopt;
         const MeshKey key(description.meshPaths[i], description.flipNormals[i] != options.flipNormals, weld.value_or(options.weld),
-                          angle ? angle : options.smoothAngle);
+                          angle ? angle : options.smoothAngle, i < description.smoothNormals.size() ? description.smoothNormals[i] : 0);
         auto [it, inserted] = slotOf.emplace(key, keys.size());
         if (inserted) keys.push_back(key);
         objectSlot.push_back(it->second);
@@ -51,6 +51,7 @@ LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions
             meshOptions.recomputeNormals = options.recomputeNormals;
             meshOptions.weld = std::get<2>(keys[k]);
             meshOptions.smoothAngle = std::get<3>(keys[k]);
+            meshOptions.smoothNormals = std::get<4>(keys[k]);
             const std::string& path = std::get<0>(keys[k]);
             if (isGltfFile(path)) {
                 requireReadableFile(path, "mesh");

@@ -21,6 +21,7 @@ celray_library(celray_embree
     lines/line_features.cpp
     lines/line_row_surfaces.cpp
     lines/line_coverage.cpp
+    lines/line_strokes.cpp
     lines/feature_lines.cpp
     kernel/texture_shading.cpp
     bvh/embree_version.cpp)

@@ -34,10 +34,14 @@ struct LineStyle {
     float depthThreshold = 0.05f;       // relative to the distance from the eye
     int quality = 1;                    // 1-4: the edge search runs on a grid of pixel/quality spacing
     int priority = 0;                   // on an edge two styles share, the higher priority draws it
+    // A crease where the faces turn also on edges the shading is smooth across (today's creases by
+    // face angle alone); false: only where the shading normal breaks (a hard edge, split normals).
+    bool creaseOnSmooth = false;
+    float minLength = 3.0f;             // strokes shorter than this, in pixels along the stroke, are dropped
 };
 
 // The keys of a "lines" block (parameter_table.hpp); priority only in an object's own block.
-inline constexpr std::array<Field<LineStyle>, 8> kLineFields = {
+inline constexpr std::array<Field<LineStyle>, 10> kLineFields = {
     fields::flag("enabled", &LineStyle::enabled, "false draws no lines (a block given turns them on)"),
     fields::number("width", &LineStyle::width, between(0.25, 64), "full width in pixels of the output image", "pixels"),
     fields::color("color", &LineStyle::color, between(0, 1), "the line's colour; it covers the shading by its coverage"),
@@ -46,6 +50,9 @@ inline constexpr std::array<Field<LineStyle>, 8> kLineFields = {
     fields::number("depthThreshold", &LineStyle::depthThreshold, between(1e-6, 1e6), "a depth jump relative to the distance from the eye",
                    "(a depth jump relative to the distance from the eye)"),
     fields::integer("quality", &LineStyle::quality, between(1, 4), "the edge search runs on a grid of pixel/quality spacing"),
+    fields::flag("creaseOnSmooth", &LineStyle::creaseOnSmooth,
+                 "creases by face angle on smooth-shaded edges too; false: only where the shading normal breaks"),
+    fields::number("minLength", &LineStyle::minLength, between(0, 1e6), "strokes shorter than this along the stroke are dropped", "pixels"),
     fields::integer("priority", &LineStyle::priority, anyFinite(), "an object's own block: on an edge two styles share, the higher draws it"),
 };
 

@@ -17,6 +17,10 @@
 
 namespace celray {
 
+// The most steps of normal smoothing (MeshLoadOptions::smoothNormals) a scene may ask for: far
+// beyond what a scan's noise needs, and each step costs a pass over the mesh.
+inline constexpr int kMaxNormalSmoothingSteps = 100;
+
 struct MeshLoadOptions {
     bool flipNormals = false;      // reverse winding and normals of a mesh wound inward
     bool recomputeNormals = false; // ignore normals in the file
@@ -28,10 +32,13 @@ struct MeshLoadOptions {
     // Blender's auto smooth, in degrees from 0 to 180: normals smooth across edges whose faces meet
     // below this angle and hard across the rest (vertices split there); replaces the file's normals.
     std::optional<float> smoothAngle;
+    // Steps of smoothing of the shading normals (normal_smoothing.hpp, up to 100), after they are
+    // made: a noisy scan's bands and highlight stop speckling; the positions do not move. 0: none.
+    int smoothNormals = 0;
     // Return once the positions and triangles are final (checked, repaired), leaving the normals
     // and the topology summary (its warnings, the mesh's stats) to completeMeshAnalysis(): a caller
     // can build a BVH from the geometry meanwhile. Ignored where making the normals changes the
-    // geometry or must come before it (weld, smoothAngle, flipNormals): then all is done at once.
+    // geometry or must come before it (weld, smoothAngle, smoothNormals, flipNormals): then all is done at once.
     bool deferAnalysis = false;
 };
 

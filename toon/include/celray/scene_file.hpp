@@ -25,6 +25,7 @@ struct SceneDescription {
     // and "smoothAngle", which override SceneLoadOptions for that object's mesh.
     std::vector<std::optional<bool>> weld;
     std::vector<std::optional<float>> smoothAngle;
+    std::vector<int> smoothNormals;  // one per object (missing: 0): MeshLoadOptions::smoothNormals
     // Key paths the file sets that no preset's shading reads ("light.color",
     // "objects[2].material.specularColor"): the seed declares them, so they are accepted.
     std::vector<std::string> ignoredKeys;

@@ -13,6 +13,7 @@
 #include "toon/base/timing.hpp"
 #include "toon/mesh/repair/mesh_topology.hpp"
 #include "toon/mesh/repair/mesh_weld.hpp"
+#include "toon/mesh/repair/normal_smoothing.hpp"
 #include "toon/mesh/repair/smooth_normals.hpp"
 #include "toon/mesh/repair/vertex_normals.hpp"
 
@@ -169,6 +170,9 @@ LoadedMesh finishMesh(MeshArrays arrays, const std::string& name, const MeshLoad
     mesh->stats.inputFaces = input.faces ? input.faces : arrays.triangles.size() + input.repeatedIndexTriangles;
     if (options.smoothAngle && !(*options.smoothAngle >= 0.0f && *options.smoothAngle <= 180.0f))  // NaN fails too
         throw fileError(name, "smooth angle " + (std::ostringstream() << *options.smoothAngle).str() + ": expected degrees from 0 to 180");
+    if (options.smoothNormals < 0 || options.smoothNormals > kMaxNormalSmoothingSteps)
+        throw fileError(name, "normal smoothing of " + std::to_string(options.smoothNormals) + " steps: expected 0 to " +
+                                  std::to_string(kMaxNormalSmoothingSteps));
     if (arrays.positions.empty()) throw fileError(name, "the mesh is empty (no vertices)");
     if (arrays.triangles.empty() && input.repeatedIndexTriangles == 0)
         throw fileError(name, "has " + count(arrays.positions.size(), "vertices") + " but no triangles");
@@ -237,11 +241,12 @@ LoadedMesh finishMesh(MeshArrays arrays, const std::string& name, const MeshLoad
     // Deferred, the normals and the summary wait for completeMeshAnalysis(), the positions and
     // triangles being final now; not where the normals step changes them (weld, auto smooth) or
     // the flip must follow it.
-    const bool deferred = options.deferAnalysis && !options.weld && !options.smoothAngle && !options.flipNormals;
+    const bool deferred = options.deferAnalysis && !options.weld && !options.smoothAngle && !options.smoothNormals && !options.flipNormals;
     const auto normalStart = std::chrono::steady_clock::now();
     if (!deferred) takeNormals(arrays, name, options, input, *mesh, result);
     mesh->positions = std::move(arrays.positions);
     mesh->triangles = std::move(tris);
+    if (!deferred) smoothShadingNormals(mesh->normals, mesh->triangles, options.smoothNormals);
     // All slot 0 says no more than no slots, and the back ends take their fast path for the latter.
     if (std::any_of(slots.begin(), slots.end(), [](std::uint32_t s) { return s != 0; })) mesh->materialSlots = std::move(slots);
     mesh->materialNames = std::move(arrays.materialNames);

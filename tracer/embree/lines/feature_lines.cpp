@@ -17,8 +17,7 @@
 #include "tracer/embree/lines/line_features.hpp"
 #include "tracer/embree/lines/line_grid.hpp"
 #include "tracer/embree/lines/line_row_surfaces.hpp"
-#include "tracer/embree/lines/line_features.hpp"
-#include "tracer/embree/lines/line_row_surfaces.hpp"
+#include "tracer/embree/lines/line_strokes.hpp"
 
 namespace celray {
 
@@ -226,6 +225,8 @@ void drawFeatureLines(const Scene& scene, const TraceScene::Impl& traced, const 
         else
             traceGrid(grid, features, rays, options);
         findCrossings(grid, features, rays, options);
+        checkCancel(options);
+        dropShortStrokes(grid, features);
         drawLineCoverage(grid, features, fb, keepPlanes, scene.image.alpha, options);
     } catch (const LinesCancelled&) {
         throw Error("render interrupted");

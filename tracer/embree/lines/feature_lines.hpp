@@ -10,6 +10,8 @@
 //    found by bisection with extra rays, to 1/64 of the grid spacing. Two points on triangles of
 //    one object first meet a quick test over whole rows (line_row_surfaces.hpp), which rules out
 //    most such pairs without the exact test and never one the exact test would draw a line for.
+//    Strokes (the crossings chained as step 3 joins them) shorter than their style's minLength
+//    are dropped (line_strokes.hpp).
 // 3. The crossings of each grid cell are joined into segments (a marching-squares contour), and
 //    every pixel's coverage is the exact box-filtered coverage of a band of the style's width
 //    around its nearest segment (line_coverage.hpp): anti-aliased, full width at half coverage

@@ -27,10 +27,12 @@ struct Segment {
 int cellSegments(const LineGrid& grid, int i, int j, const LineFeatures& features, Segment out[4]) {
     ContourPoint points[4];
     int n = 0;
-    const Crossing* top = findCrossing(grid.across[std::size_t(j)], i);
-    const Crossing* right = findCrossing(grid.down[std::size_t(j)], i + 1);
-    const Crossing* bottom = findCrossing(grid.across[std::size_t(j) + 1], i);
-    const Crossing* left = findCrossing(grid.down[std::size_t(j)], i);
+    // A crossing of a stroke too short to draw (line_strokes.hpp) is as if it were not there.
+    auto kept = [](const Crossing* c) { return c && !c->dropped ? c : nullptr; };
+    const Crossing* top = kept(findCrossing(grid.across[std::size_t(j)], i));
+    const Crossing* right = kept(findCrossing(grid.down[std::size_t(j)], i + 1));
+    const Crossing* bottom = kept(findCrossing(grid.across[std::size_t(j) + 1], i));
+    const Crossing* left = kept(findCrossing(grid.down[std::size_t(j)], i));
     if (top) points[n++] = {{grid.x(i + double(top->t)), grid.y(j)}, top};
     if (right) points[n++] = {{grid.x(i + 1), grid.y(j + double(right->t))}, right};
     if (bottom) points[n++] = {{grid.x(i + double(bottom->t)), grid.y(j + 1)}, bottom};

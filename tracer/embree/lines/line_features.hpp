@@ -3,12 +3,14 @@
 // (the surface a ray through it sees) and which line, if any, lies between two such points.
 //
 // A point's surface is described by its triangle's geometric (face) normal and the point where the
-// ray meets it, never by the interpolated vertex normals: a crease is where the faces turn, so split
-// or smoothed normals neither move nor split it, and the boundary between two triangles found by
-// bisection is their shared mesh edge.
+// ray meets it, never by the interpolated vertex normals: a crease is where the faces turn, so
+// smoothed normals never move it, and the boundary between two triangles found by bisection is
+// their shared mesh edge. Whether it is drawn follows the shading: only where the shading normal
+// breaks across that edge (a hard edge, split normals), unless the style's creaseOnSmooth.
 #include <embree3/rtcore.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -72,6 +74,11 @@ public:
     bool anyMaterialSlots() const { return anyMaterialSlots_; }  // some object's mesh has slots
     // The welded adjacency of the object's mesh where its style draws contour or crease lines, else null.
     const TriangleAdjacency* adjacency(std::uint32_t object) const { return adjacency_[object]; }
+    // Whether the shading normal is continuous from triangle ta to triangle tb of the object, so
+    // that a crease between them is drawn only with creaseOnSmooth. Neighbours answer by their
+    // shared edge; triangles further apart (a mesh finer than the grid) are smooth unless both
+    // border a hard edge, so a flat-shaded mesh keeps every crease. Without an adjacency, never.
+    bool shadedSmoothly(std::uint32_t object, std::uint32_t ta, std::uint32_t tb) const;
     // The cosine classify compares two faces' normals with.
     double creaseCosine(std::uint32_t object) const { return double(cosCrease_[object]); }
 
@@ -108,6 +115,20 @@ inline bool LineFeatures::needsSurfaces(std::uint32_t a, std::uint32_t b) const 
     return styles_[a].enabled && (styles_[a].kinds & (kLineCrease | kLineDepth | kLineMaterial));
 }
 
+inline bool LineFeatures::shadedSmoothly(std::uint32_t object, std::uint32_t ta, std::uint32_t tb) const {
+    const TriangleAdjacency* adjacency = adjacency_[object];
+    if (!adjacency || ta >= adjacency->across.size() || tb >= adjacency->across.size()) return false;
+    const std::array<std::uint32_t, 3>& sides = adjacency->across[ta];
+    for (int k = 0; k < 3; ++k)
+        if (sides[k] == tb) return (adjacency->smoothAcross[ta] >> k) & 1u;
+    auto bordersHardEdge = [&](std::uint32_t t) {
+        for (int k = 0; k < 3; ++k)
+            if (adjacency->across[t][k] != kNoTriangle && !((adjacency->smoothAcross[t] >> k) & 1u)) return true;
+        return false;
+    };
+    return !(bordersHardEdge(ta) && bordersHardEdge(tb));
+}
+
 inline LineEvent LineFeatures::classify(const LineSample& a, const LineSample& b) const {
     LineEvent e;
     if (a.object == kNoHit && b.object == kNoHit) return e;
@@ -137,7 +158,8 @@ inline LineEvent LineFeatures::classify(const LineSample& a, const LineSample& b
             e.kind = kLineDepth;
         else if (a.material != b.material)
             e.kind = kLineMaterial;
-        else if (glm::dot(a.normal, b.normal) < double(cosCrease_[a.object]))
+        else if (glm::dot(a.normal, b.normal) < double(cosCrease_[a.object]) &&
+                 (style.creaseOnSmooth || !shadedSmoothly(a.object, a.primitive, b.primitive)))
             e.kind = kLineCrease;
     }
     if (e.kind == kLineNone) return e;

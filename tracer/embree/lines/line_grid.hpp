@@ -15,6 +15,7 @@ struct Crossing {
     float t = -1.0f;  // where along the grid edge, 0-1; negative: no line crosses it
     std::uint8_t kind = kLineNone;
     std::uint32_t owner = kNoHit;
+    bool dropped = false;  // on a stroke shorter than its style's minLength (line_strokes.hpp)
 };
 
 // A crossing on the grid edge from point (i, j) to (i + 1, j) ("across") or to (i, j + 1) ("down").
