@@ -86,9 +86,7 @@ std::size_t dropShortStrokes(LineGrid& grid, const LineFeatures& features) {
             for (int k = 0; k < n; ++k) {
                 // Two crossings make one segment, half of it each; more, each its spoke to the centre.
                 length[points[k].id] += n == 2 ? 0.5 * glm::length(points[1].p - points[0].p) : glm::length(points[k].p - centre);
-                for (int m = k + 1; m < n; ++m)
-                    if (points[k].crossing->kind == points[m].crossing->kind && points[k].crossing->owner == points[m].crossing->owner)
-                        strokes.join(points[k].id, points[m].id);
+                if (k > 0) strokes.join(points[0].id, points[k].id);
             }
         }
     }
