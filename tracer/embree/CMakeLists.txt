@@ -24,6 +24,7 @@ celray_library(celray_embree
     lines/line_row_surfaces.cpp
     lines/line_coverage.cpp
     lines/contour_edges.cpp
+    lines/short_strokes.cpp
     lines/line_strokes.cpp
     lines/feature_lines.cpp
     lines/mesh_strokes.cpp

@@ -50,6 +50,10 @@ struct LineStyle {
     float farDistance = 0.0f;
     float taper = 0.0f;  // pixels along a stroke over which it narrows to nothing at a free end; 0: none
     int priority = 0;                   // on an edge two styles share, the higher priority draws it
+    // A crease where the faces turn also on edges the shading is smooth across (today's creases by
+    // face angle alone); false: only where the shading normal breaks (a hard edge, split normals).
+    bool creaseOnSmooth = false;
+    float minLength = 3.0f;             // strokes shorter than this, in pixels along the stroke, are dropped
 
     bool reducesWithDepth() const { return farWidth > 0.0f; }
     // The full width, pixels, of a line whose surface lies `distance` from the eye.
@@ -62,7 +66,7 @@ struct LineStyle {
 };
 
 // The keys of a "lines" block (parameter_table.hpp); priority only in an object's own block.
-inline constexpr std::array<Field<LineStyle>, 12> kLineFields = {
+inline constexpr std::array<Field<LineStyle>, 14> kLineFields = {
     fields::flag("enabled", &LineStyle::enabled, "false draws no lines (a block given turns them on)"),
     fields::number("width", &LineStyle::width, between(0.25, 64), "full width in pixels of the output image", "pixels"),
     fields::color("color", &LineStyle::color, between(0, 1), "the line's colour; it covers the shading by its coverage"),
@@ -79,6 +83,9 @@ inline constexpr std::array<Field<LineStyle>, 12> kLineFields = {
                    "scene units"),
     fields::number("taper", &LineStyle::taper, between(0, 10000), "length along a stroke over which it narrows to nothing at a free end",
                    "pixels"),
+    fields::flag("creaseOnSmooth", &LineStyle::creaseOnSmooth,
+                 "creases by face angle on smooth-shaded edges too; false: only where the shading normal breaks"),
+    fields::number("minLength", &LineStyle::minLength, between(0, 1e6), "strokes shorter than this along the stroke are dropped", "pixels"),
     fields::integer("priority", &LineStyle::priority, anyFinite(), "an object's own block: on an edge two styles share, the higher draws it"),
 };
 

@@ -18,6 +18,7 @@
 #include "tracer/embree/lines/line_features.hpp"
 #include "tracer/embree/lines/line_grid.hpp"
 #include "tracer/embree/lines/line_row_surfaces.hpp"
+#include "tracer/embree/lines/short_strokes.hpp"
 
 namespace celray {
 
@@ -262,6 +263,8 @@ void drawFeatureLines(const Scene& scene, const TraceScene::Impl& traced, const 
                 break;
             }
         findCrossings(grid, features, contours && contours->any() ? contours.get() : nullptr, rays, options);
+        checkCancel(options);
+        dropShortStrokes(grid, features);
         drawLineCoverage(grid, features, fb, keepPlanes, scene.image.alpha, options);
     } catch (const LinesCancelled&) {
         throw Error("render interrupted");

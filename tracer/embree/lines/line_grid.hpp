@@ -16,6 +16,7 @@ struct Crossing {
     std::uint8_t kind = kLineNone;
     std::uint32_t owner = kNoHit;
     float distance = 0.0f;  // the owner's surface from the eye, when its style's width follows the depth
+    bool dropped = false;  // on a stroke shorter than its style's minLength (short_strokes.hpp)
 };
 
 // A crossing on the grid edge from point (i, j) to (i + 1, j) ("across") or to (i, j + 1) ("down").
