@@ -5,8 +5,6 @@
 #include <limits>
 
 #include "tracer/embree/bvh/hit_object.hpp"
-#include <cstdio>
-#include <cstdlib>
 
 namespace celray {
 

@@ -6,8 +6,8 @@
 // ray from the eye straight at it meets nothing between the near plane and a little short of the point
 // (the margin relative to the distance, plus a small part of the scene's extent for the float
 // rounding of the vertices) but the point's own object met at a grazing angle close by (the faces a
-// ray to a contour grazes). An edge is sampled about once a pixel; between two samples
-// that differ the change is found by bisection, to 1/256 of the sample spacing.
+// ray to a contour grazes). An edge is sampled every two pixels; between two samples
+// that differ the change is found by bisection, to 1/128 of the spacing (1/64 px).
 #include <cstddef>
 #include <cstdint>
 #include <utility>
