@@ -58,6 +58,13 @@ char processState(int pid) {
     return close == std::string::npos || close + 2 >= text.size() ? ' ' : text[close + 2];
 }
 
+// An environment variable set for the processes a test starts, removed again when it ends.
+struct ScopedEnvironment {
+    ScopedEnvironment(const char* name, const char* value) : name_(name) { ::setenv(name, value, 1); }
+    ~ScopedEnvironment() { ::unsetenv(name_); }
+    const char* name_;
+};
+
 }  // namespace
 
 TEST(Signals, AFileSizeLimitIsAWriteErrorWithItsReasonInEveryFormat) {
@@ -111,6 +118,10 @@ TEST(Signals, AnInterruptWhileWritingThatLetsTheFileFinishExitsZero) {
     const int watch = ::inotify_init1(IN_CLOEXEC);
     ASSERT_GE(watch, 0);
     ASSERT_GE(::inotify_add_watch(watch, dir.path().c_str(), IN_CREATE), 0);
+    // The grace period is wall time: on a machine loaded far past its cores the PNG's encoding may
+    // outlast the default 2 s, and then the run rightly ends at once. This test is about a write
+    // that finishes within it, so it gives the write a minute.
+    ScopedEnvironment grace("CELRAY_INTERRUPT_GRACE", "60");
     Background celray({"render", defaultScene(), "--size", "2000x1500", "-o", output});
     ASSERT_TRUE(celray.waitUntilCatching(SIGINT, 30));
     bool writing = false;

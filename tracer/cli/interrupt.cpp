@@ -1,6 +1,7 @@
 #include "tracer/cli/interrupt.hpp"
 
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 
@@ -17,6 +18,18 @@ namespace {
 std::atomic<bool> interrupted{false};
 timer_t graceTimer;
 bool graceTimerReady = false;
+long graceMilliseconds = kInterruptGraceMilliseconds;  // read once at install: the handler may not call getenv
+
+// CELRAY_INTERRUPT_GRACE=SECONDS (0.1 to 3600) for a write that needs longer than the default, say
+// to a slow network disk or on a machine loaded far past its cores; anything else keeps 2 s.
+long graceFromEnvironment() {
+    const char* text = std::getenv("CELRAY_INTERRUPT_GRACE");
+    if (!text || !*text) return kInterruptGraceMilliseconds;
+    char* end = nullptr;
+    const double seconds = std::strtod(text, &end);
+    if (*end != '\0' || !(seconds >= 0.1 && seconds <= 3600.0)) return kInterruptGraceMilliseconds;
+    return long(seconds * 1000.0);
+}
 
 // Only async-signal-safe calls: unlink (inside removeTemporaryFilesNow), write and _exit.
 // `afterProgress` starts with the newline that ends a status line, skipped when none is shown.
@@ -32,8 +45,8 @@ extern "C" void onInterrupt(int) {
     if (interrupted.exchange(true)) endNow("\ncelray: interrupted\n");  // the second signal: the user means it
     if (graceTimerReady) {
         itimerspec grace{};
-        grace.it_value.tv_sec = kInterruptGraceMilliseconds / 1000;
-        grace.it_value.tv_nsec = (kInterruptGraceMilliseconds % 1000) * 1000000L;
+        grace.it_value.tv_sec = graceMilliseconds / 1000;
+        grace.it_value.tv_nsec = (graceMilliseconds % 1000) * 1000000L;
         timer_settime(graceTimer, 0, &grace, nullptr);  // async-signal-safe
     } else {
         endNow("\ncelray: interrupted\n");
@@ -46,6 +59,7 @@ extern "C" void onGraceOver(int) { endNow("\ncelray: interrupted (a stage did no
 }  // namespace
 
 void installInterruptHandler() {
+    graceMilliseconds = graceFromEnvironment();
     struct sigaction grace {};
     grace.sa_handler = onGraceOver;
     sigemptyset(&grace.sa_mask);
