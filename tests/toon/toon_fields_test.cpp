@@ -184,6 +184,7 @@ TEST(ToonFields, TablesCoverEveryMember) {
     EXPECT_EQ(layoutGaps(rim, sizeof(ToonRim), alignof(ToonRim)), "");
     EXPECT_EQ(layoutGaps(tableSpans(kHighlightFields), sizeof(ToonHighlight), alignof(ToonHighlight)), "");
     EXPECT_EQ(layoutGaps(tableSpans(kBandFields), sizeof(ToonModelBand), alignof(ToonModelBand)), "");
+    EXPECT_EQ(layoutGaps(tableSpans(kAmbientOcclusionFields), sizeof(ToonAmbientOcclusion), alignof(ToonAmbientOcclusion)), "");
     std::vector<MemberSpan> model = tableSpans(kToonModelFields);
     model.push_back(spanOf("bands", &ToonModel::bands));
     model.push_back(spanOf("rampPath", &ToonModel::rampPath));
@@ -191,6 +192,7 @@ TEST(ToonFields, TablesCoverEveryMember) {
     model.push_back(spanOf("shadowMode", &ToonModel::shadowMode));
     model.push_back(spanOf("highlight", &ToonModel::highlight));
     model.push_back(spanOf("rim", &ToonModel::rim));
+    model.push_back(spanOf("ao", &ToonModel::ao));
     EXPECT_EQ(layoutGaps(model, sizeof(ToonModel), alignof(ToonModel)), "");
     std::vector<MemberSpan> toon = tableSpans(kToonPresetFields);
     toon.push_back(spanOf("name", &ToonPreset::name));

@@ -20,6 +20,8 @@ celray_test(fill_light_lanes_test SOURCES fill_light_lanes_test.cpp)
 target_compile_options(fill_light_lanes_test PRIVATE -ffp-contract=off)
 # The general toon model on an analytic sphere, and its thread-count determinism.
 celray_test(toon_model_images_test SOURCES toon_model_images_test.cpp)
+# Stepped ambient occlusion (toon.ao): only the steps appear, the rest unchanged, any thread count.
+celray_test(ambient_occlusion_test SOURCES ambient_occlusion_test.cpp)
 # The render passes (--aov): channels, agreement with the colour image, ids, Cryptomatte.
 celray_test(aov_passes_test SOURCES aov_passes_test.cpp)
 # The feature-line pass's quick test never rules out a line its exact test finds.

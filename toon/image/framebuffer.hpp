@@ -28,6 +28,7 @@ struct PixelRecord {
     bool silhouette = false;
     bool shadowed = false;
     bool textured = false;  // the diffuse colour came from a texture (the comparison's "texture" class)
+    bool occluded = false;  // stepped ambient occlusion darkened it (toon.ao: the comparison's trace-only class)
 };
 
 // Trivial (no member initialisers), so a plane of them can be allocated without being filled:

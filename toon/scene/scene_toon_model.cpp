@@ -52,6 +52,12 @@ void readRim(const ObjectReader& r, ToonRim& rim) {
     r.rejectUnknownKeys(fieldKeys(kRimFields));
 }
 
+void readAmbientOcclusion(const ObjectReader& r, ToonAmbientOcclusion& ao) {
+    ao.enabled = true;
+    readFields(r, kAmbientOcclusionFields, ao);
+    r.rejectUnknownKeys(fieldKeys(kAmbientOcclusionFields));
+}
+
 }  // namespace
 
 const std::vector<std::string>& toonModelKeys() {
@@ -87,6 +93,7 @@ void readToonModel(const ObjectReader& r, ToonPreset& toon) {
     }
     if (r.has("highlight")) readHighlight(ObjectReader(r.at("highlight"), r.join("highlight"), r.source()), model.highlight);
     if (r.has("rim")) readRim(ObjectReader(r.at("rim"), r.join("rim"), r.source()), model.rim);
+    if (r.has("ao")) readAmbientOcclusion(ObjectReader(r.at("ao"), r.join("ao"), r.source()), model.ao);
     validateToonModel(model, r.source(), r.path());
 }
 

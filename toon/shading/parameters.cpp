@@ -57,6 +57,7 @@ std::vector<Parameter> allParameters() {
     for (Parameter& p : list) if (p.key.rfind("toon.bands[].", 0) == 0) p.uniform.clear();
     addTable(list, "toon.highlight", kHighlightFields, ToonHighlight{}, "model.highlight.");
     addTable(list, "toon.rim", kRimFields, ToonRim{}, "model.rim.");
+    addTable(list, "toon.ao", kAmbientOcclusionFields, ToonAmbientOcclusion{}, "");
     addTable(list, "lights[]", kLightFields, Light{}, "");
     addTable(list, "lines", kLineFields, LineStyle{}, "");
     addTable(list, "image", kImageFields, ImageSettings{}, "");

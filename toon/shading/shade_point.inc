@@ -276,3 +276,4 @@ CELRAY_SHADE Rgb<F> shadePoint(const ToonPreset& preset, const glm::vec3& lightC
 }
 
 #include "toon/shading/shade_geometry.inc"
+#include "toon/shading/shade_occlusion.inc"

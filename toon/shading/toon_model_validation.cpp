@@ -72,6 +72,7 @@ void validateToonModel(const ToonModel& model, const std::string& source, const 
         checkField(kToonModelFields[3], model, source, path, model.shadowMode == ShadowColorMode::Color ? "shadowColor" : "shadowTint");
     if (model.highlight.enabled) checkFields(kHighlightFields, model.highlight, source, m.join("highlight"));
     if (model.rim.enabled) checkFields(kRimFields, model.rim, source, m.join("rim"));
+    if (model.ao.enabled) validateAmbientOcclusion(model.ao, source, m.join("ao"));
 }
 
 }  // namespace celray

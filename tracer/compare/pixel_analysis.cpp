@@ -218,6 +218,8 @@ PixelAnalysis analyzePixels(const Image8& raster, const raster::RasterProbe& pro
                 cls = PixelClass::Line;
             } else if (record.shadowed) {
                 cls = PixelClass::Shadow;
+            } else if (record.occluded) {
+                cls = PixelClass::AmbientOcclusion;
             } else if (nearAny(record.facing, probe.facing[i], coveredT, coveredR, traceFacing, rasterFacing,
                                settings.silhouetteEpsilon + 0.5f * step(records, x, y, width, height, &PixelRecord::facing))) {
                 cls = PixelClass::SilhouetteBoundary;

@@ -16,6 +16,7 @@ celray_library(celray_embree
     kernel/tile_kernel.cpp
     kernel/pixel_filter.cpp
     kernel/fill_lighting.cpp
+    kernel/ambient_occlusion.cpp
     renderer.cpp
     passes/aov_render.cpp
     primary_traversal.cpp

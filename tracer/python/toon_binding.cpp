@@ -269,7 +269,7 @@ Each keyword is the block's key in snake_case, read by the scene file's own read
 preset's value, anything else means what the key means in a file (scenes/README.md, "toon" and
 "The general toon model"), and a bad value raises celray.SettingError with the file's message.
 bands (a list of celray.Band), ramp (an image file), softness, shadow_color or shadow_tint,
-highlight (celray.Highlight) and rim (celray.Rim) are the general toon model: any of them turns it
+highlight (celray.Highlight), rim (celray.Rim) and ao (a dict, stepped ambient occlusion) are the general toon model: any of them turns it
 on, over the preset's (cel and soft have one). Presets: celray.presets().)";
     py::class_<ToonPreset> toon(m, "Toon", doc.c_str());
     toon.def(py::init([keywords](const std::string& preset, const py::kwargs& kwargs) {
@@ -341,6 +341,23 @@ on, over the preset's (cel and soft have one). Presets: celray.presets().)";
         "rim", [](const ToonPreset& t) { return t.model ? rimOf(t.model->rim) : py::object(py::none()); },
         [](ToonPreset& t, const py::object& v) { setToonBlock(t, "rim", v); },
         "The rim light as a celray.Rim, or None (none). Setting one overrides the current one key by key.");
+    toon.def_property(
+        "ao",
+        [](const ToonPreset& t) -> py::object {
+            if (!t.model || !t.model->ao.enabled) return py::none();
+            const ToonAmbientOcclusion& ao = t.model->ao;
+            py::dict out;  // the scene file's keys (toon.ao)
+            out["enabled"] = true;
+            out["distance"] = ao.distance;
+            out["samples"] = ao.samples;
+            out["steps"] = ao.steps;
+            out["threshold"] = ao.threshold;
+            out["strength"] = ao.strength;
+            return std::move(out);
+        },
+        [](ToonPreset& t, const py::object& v) { setToonBlock(t, "ao", v); },
+        "Stepped ambient occlusion (traced only) as a dict of the scene file's toon.ao keys, or None (off). "
+        "Setting a dict overrides the current one key by key.");
     toon.def("__repr__", [](const ToonPreset& t) {
         return "celray.Toon(preset=" + py::repr(py::str(t.name)).cast<std::string>() + ", lighting='" + lightingModeName(t.lighting) + "'" +
                (t.model ? ", general_model=True" : "") + ")";

@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include <celray/parameter_table.hpp>
+#include <celray/toon_ao.hpp>
 
 namespace celray {
 
@@ -55,6 +56,7 @@ struct ToonModel {
     glm::vec3 shadowColor{0.0f};  // the colour (Color) or the diffuse colour's tint (Tint)
     ToonHighlight highlight;
     ToonRim rim;
+    ToonAmbientOcclusion ao;  // stepped ambient occlusion (toon_ao.hpp), traced only
 };
 
 // The fields of the blocks above (parameter_table.hpp): the keys of toon.bands[i], toon.highlight
@@ -88,7 +90,7 @@ inline constexpr std::array<Field<ToonRim>, 6> kRimFields = {
 inline constexpr const char* kShadowModeNames[] = {"none", "color", "tint"};
 
 // The model's own keys in the toon block (after the preset's, toon_preset.hpp).
-inline constexpr std::array<Field<ToonModel>, 8> kToonModelFields = {
+inline constexpr std::array<Field<ToonModel>, 9> kToonModelFields = {
     fields::custom<ToonModel>("bands", FieldType::List, "flat bands, dark to bright: each {above, color or level}"),
     fields::custom<ToonModel>("ramp", FieldType::String, "a 1-D image (N x 1 or 1 x N, N <= 256) indexed by intensity instead of bands"),
     fields::number("softness", &ToonModel::softness, between(0, 1), "blend width in intensity across each band edge", "", true),
@@ -96,6 +98,7 @@ inline constexpr std::array<Field<ToonModel>, 8> kToonModelFields = {
     fields::color("shadowTint", &ToonModel::shadowColor, atLeast(0), "the same as diffuse x tint; one of shadowColor and shadowTint", false, FieldRole::Custom),
     fields::custom<ToonModel>("highlight", FieldType::Block, "the stylized highlight (toon.highlight.*)"),
     fields::custom<ToonModel>("rim", FieldType::Block, "the rim light (toon.rim.*)"),
+    fields::custom<ToonModel>("ao", FieldType::Block, "stepped ambient occlusion, traced only (toon.ao.*)"),
     fields::choice<&ToonModel::shadowMode>("shadowMode", kShadowModeNames, "which of shadowColor and shadowTint was given", true, FieldRole::Derived),
 };
 

@@ -50,8 +50,8 @@ float windowDepth(const ShadingContext& c, const RTCRay16& ray, int lane) {
 }
 
 void writeRecords(const ShadingContext& c, const PacketSurface& s, const PacketColor& color, const int* valid,
-                  const int* hit, const int* shadowed, const int* textured, const RTCRayHit16& rh, const unsigned* objects,
-                  int bx, int by, Framebuffer& fb) {
+                  const int* hit, const int* shadowed, const int* textured, const int* occluded, const RTCRayHit16& rh,
+                  const unsigned* objects, int bx, int by, Framebuffer& fb) {
     const RTCHit16& h = rh.hit;
     for (int lane = 0; lane < N; ++lane) {
         if (!valid[lane]) continue;
@@ -67,6 +67,7 @@ void writeRecords(const ShadingContext& c, const PacketSurface& s, const PacketC
         record.band = bandOf(color.intensity[lane], c.constants.toon);
         record.silhouette = s.silhouette[lane] != 0;
         record.shadowed = shadowed[lane] != 0;
+        record.occluded = occluded[lane] != 0;
         record.textured = textured[lane] != 0;
         record.intensityUnshadowed = s.intensity[lane];
         record.depth = windowDepth(c, rh.ray, lane);
@@ -190,6 +191,7 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
     c.background = scene.image.alpha ? glm::vec3(0.0f) : scene.image.background;
     c.shadows = scene.keyLight().castsShadows(shadows);
     c.fills = makeFillLighting(scene, view, shadow.epsilon, shadows, traced.instances.any);
+    c.occlusion = makeOcclusionSetup(scene, shadow.viewToWorld, shadow.epsilon, traced.instances.any);
     c.width = scene.image.width;
     c.height = scene.image.height;
     c.samples = scene.image.samples;
@@ -232,6 +234,7 @@ struct TileRenderer::Storage {
     PacketPixels sample;  // one sample's values, for the sample buffer of a wide filter
     alignas(64) int shadowed[N];
     alignas(64) int textured[N];
+    alignas(64) int occluded[N];
 };
 
 namespace {
@@ -336,6 +339,7 @@ void TileRenderer::shade(Pass& pass) {
         }
         std::fill(std::begin(scratch.shadowed), std::end(scratch.shadowed), 0);
         if (recordThis) std::fill(std::begin(scratch.textured), std::end(scratch.textured), 0);
+        std::fill(std::begin(scratch.occluded), std::end(scratch.occluded), 0);
         if (pass.anyHit[p]) {
             shadeSurface(c_.constants, c_.objects.data(), pass.hits(p), pass.triangles[p], scratch.surface);
             if (c_.textures)
@@ -346,6 +350,10 @@ void TileRenderer::shade(Pass& pass) {
             if (!c_.fills.lights.empty())
                 counters_.shadowRays +=
                     addFillLights(c_.fills, c_.scene, scratch.surface, pass.hit[p], pass.rh[p].hit, scratch.color, scratch.shadowed);
+            // Last: the occlusion darkens the whole lit colour, fills included.
+            if (c_.occlusion.enabled)
+                counters_.occlusionRays +=
+                    applyOcclusion(c_.occlusion, c_.scene, scratch.surface, pass.hit[p], scratch.color, scratch.occluded);
         }
         kernels.accumulate(scratch.color, pass.hit[p], background, c_.clampSamples, weight, firstSample, scratch.pixels[p]);
         if (c_.sampleBuffer) {
@@ -354,8 +362,8 @@ void TileRenderer::shade(Pass& pass) {
             storeSamples(scratch.sample, pass.bx[p], pass.by[p], pass.sx, pass.sy, c_.width, c_.height, *c_.sampleBuffer);
         }
         if (recordThis)
-            writeRecords(c_, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, scratch.textured, pass.rh[p],
-                         pass.object[p], pass.bx[p], pass.by[p], fb_);
+            writeRecords(c_, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, scratch.textured, scratch.occluded,
+                         pass.rh[p], pass.object[p], pass.bx[p], pass.by[p], fb_);
         if (idsThis) writeLineHits(pass.valid[p], pass.hit[p], pass.rh[p], pass.object[p], pass.bx[p], pass.by[p], fb_);
         if (c_.aovs)
             writeAovSamples(c_.constants.toon, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, pass.rh[p], pass.object[p],

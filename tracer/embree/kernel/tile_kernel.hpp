@@ -22,6 +22,7 @@
 #include "tracer/embree/kernel/packet_shading.hpp"
 #include "tracer/embree/kernel/pixel_filter.hpp"
 #include "tracer/embree/kernel/primary_rays.hpp"
+#include "tracer/embree/kernel/ambient_occlusion.hpp"
 #include "tracer/embree/kernel/ray_camera.hpp"
 #include "tracer/embree/kernel/texture_shading.hpp"
 
@@ -36,6 +37,7 @@ struct ShadingContext {
     std::vector<ShadingObject> objects;
     ShadowSetup shadowSetup;
     FillLighting fills;  // the lights beyond the key; none in a one-light scene
+    OcclusionSetup occlusion;  // toon.ao; not enabled for most scenes
     glm::vec3 background;
     bool shadows;
     int width, height, samples;
@@ -60,6 +62,7 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
 struct TileCounters {
     std::size_t primaryRays = 0;
     std::size_t shadowRays = 0;
+    std::size_t occlusionRays = 0;
 };
 
 // Where the tile grid starts (-3 to 0): blocks of four pixels then begin on 64-byte boundaries of

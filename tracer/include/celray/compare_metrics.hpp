@@ -51,13 +51,14 @@ enum class PixelClass : std::uint8_t {
     DepthPrecision,
     Line,
     Shadow,
+    AmbientOcclusion,
     SilhouetteBoundary,
     BandBoundary,
     Texture,
     Unexplained,
 };
 
-constexpr int kPixelClassCount = 10;
+constexpr int kPixelClassCount = 11;
 
 struct PixelClassInfo {
     const char* key;          // report.json key
