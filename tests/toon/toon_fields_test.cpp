@@ -249,7 +249,7 @@ TEST(ToonFields, UnknownKeyListsTheTableKeys) {
         EXPECT_STREQ(e.what(),
                      "scene.json: toon.midscale: unknown key (known keys here: preset, lighting, silhouetteThreshold, "
                      "bandThreshold, highlightThreshold, midScale, lowScale, silhouetteLine, "
-                     "bands, ramp, softness, shadowColor, shadowTint, highlight, rim)");
+                     "bands, ramp, softness, shadowColor, shadowTint, highlight, rim, ao)");
     }
     try {
         parseSceneDescription(R"({"toon": {"preset": "cel", "rim": {"powr": 2}}, "objects": [{"mesh": "m.obj"}]})", "scene.json");
