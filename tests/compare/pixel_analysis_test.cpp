@@ -156,6 +156,18 @@ TEST(PixelAnalysis, ShadowedTracedPixelsAreShadow) {
     EXPECT_EQ(c.classAt(1, 1), PixelClass::Shadow);
 }
 
+// The tracer's stepped ambient occlusion (toon.ao) darkened the point; the raster traces none.
+// After shadow (a shadowed point is that first), before the boundaries.
+TEST(PixelAnalysis, OccludedTracedPixelsAreAmbientOcclusion) {
+    Case c(3, 3);
+    c.records[c.at(1, 1)].occluded = true;
+    c.setTrace(1, 1, 40);
+    EXPECT_EQ(c.classAt(1, 1), PixelClass::AmbientOcclusion);
+    EXPECT_STREQ(pixelClassInfo(PixelClass::AmbientOcclusion).label, "ambient occlusion (trace only)");
+    c.records[c.at(1, 1)].shadowed = true;
+    EXPECT_EQ(c.classAt(1, 1), PixelClass::Shadow);
+}
+
 TEST(PixelAnalysis, DifferingPixelsUnderATracedLineAreLine) {
     // The raster version draws no feature lines: a traced line over the shading is "line", never
     // "unexplained", however dark, and however little of the pixel it covers.
