@@ -193,6 +193,7 @@ TEST(ToonFields, TablesCoverEveryMember) {
     EXPECT_EQ(layoutGaps(rim, sizeof(ToonRim), alignof(ToonRim)), "");
     EXPECT_EQ(layoutGaps(tableSpans(kHighlightFields), sizeof(ToonHighlight), alignof(ToonHighlight)), "");
     EXPECT_EQ(layoutGaps(tableSpans(kBandFields), sizeof(ToonModelBand), alignof(ToonModelBand)), "");
+    EXPECT_EQ(layoutGaps(tableSpans(kAmbientOcclusionFields), sizeof(ToonAmbientOcclusion), alignof(ToonAmbientOcclusion)), "");
     std::vector<MemberSpan> model = tableSpans(kToonModelFields);
     model.push_back(spanOf("bands", &ToonModel::bands));
     model.push_back(spanOf("rampPath", &ToonModel::rampPath));
@@ -200,6 +201,7 @@ TEST(ToonFields, TablesCoverEveryMember) {
     model.push_back(spanOf("shadowMode", &ToonModel::shadowMode));
     model.push_back(spanOf("highlight", &ToonModel::highlight));
     model.push_back(spanOf("rim", &ToonModel::rim));
+    model.push_back(spanOf("ao", &ToonModel::ao));
     EXPECT_EQ(layoutGaps(model, sizeof(ToonModel), alignof(ToonModel)), "");
     std::vector<MemberSpan> toon = tableSpans(kToonPresetFields);
     toon.push_back(spanOf("name", &ToonPreset::name));
@@ -256,7 +258,7 @@ TEST(ToonFields, UnknownKeyListsTheTableKeys) {
         EXPECT_STREQ(e.what(),
                      "scene.json: toon.midscale: unknown key (known keys here: preset, lighting, silhouetteThreshold, "
                      "bandThreshold, highlightThreshold, midScale, lowScale, silhouetteLine, grazingFlat, "
-                     "bands, ramp, softness, shadowColor, shadowTint, highlight, rim)");
+                     "bands, ramp, softness, shadowColor, shadowTint, highlight, rim, ao)");
     }
     try {
         parseSceneDescription(R"({"toon": {"preset": "cel", "rim": {"powr": 2}}, "objects": [{"mesh": "m.obj"}]})", "scene.json");
