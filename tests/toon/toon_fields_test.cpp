@@ -100,8 +100,8 @@ LineStyle linesByHand() {
     s.farDistance = distinctValue(9, 0);
     s.taper = distinctValue(10, 0);
     s.creaseOnSmooth = !s.creaseOnSmooth;
-    s.minLength = distinctValue(11, 0);
-    s.priority = 12 + 2;
+    s.minLength = distinctValue(12, 0);
+    s.priority = 13 + 2;
     return s;
 }
 bool sameLines(const LineStyle& a, const LineStyle& b) {

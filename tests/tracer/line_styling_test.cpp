@@ -65,6 +65,9 @@ Scene fadingFold() {
     scene.camera.target = glm::vec3(-0.5f, 0.0f, 0.0f);
     scene.camera.up = glm::vec3(0.0f, 0.0f, -1.0f);
     scene.lines.kinds = kLineCrease;
+    // Where the fold's angle nears creaseAngle the crease breaks into dashes, which minLength
+    // would drop; this measures the taper of the stroke as the line pass finds it.
+    scene.lines.minLength = 0.0f;
     return scene;
 }
 

@@ -168,8 +168,15 @@ LineStyle(width=2.0, color=(0, 0, 0), kinds=["outline", "crease", "depth", "mate
           crease_angle=30, depth_threshold=0.05, quality=1, priority=0, enabled=True)
 Set scene.lines to one (None draws no lines), or pass one as add_object(lines=...).)");
     style.def(py::init([](float width, const py::object& color, const std::vector<std::string>& kinds, float creaseAngle,
-                          float depthThreshold, int quality, int priority, bool enabled) {
+                          float depthThreshold, int quality, int priority, bool enabled, float farWidth, float nearDistance,
+                          float farDistance, float taper, bool creaseOnSmooth, float minLength) {
                   LineStyle s;
+                  s.farWidth = farWidth;
+                  s.nearDistance = nearDistance;
+                  s.farDistance = farDistance;
+                  s.taper = taper;
+                  s.creaseOnSmooth = creaseOnSmooth;
+                  s.minLength = minLength;
                   s.enabled = enabled;
                   s.width = width;
                   s.color = toVec3(color, "LineStyle: color");
@@ -184,6 +191,9 @@ Set scene.lines to one (None draws no lines), or pass one as add_object(lines=..
               py::arg("width") = 2.0f, py::arg("color") = py::make_tuple(0.0, 0.0, 0.0),
               py::arg("kinds") = std::vector<std::string>{"outline", "crease", "depth", "material"}, py::arg("crease_angle") = 30.0f,
               py::arg("depth_threshold") = 0.05f, py::arg("quality") = 1, py::arg("priority") = 0, py::arg("enabled") = true,
+              py::arg("far_width") = LineStyle{}.farWidth, py::arg("near_distance") = LineStyle{}.nearDistance,
+              py::arg("far_distance") = LineStyle{}.farDistance, py::arg("taper") = LineStyle{}.taper,
+              py::arg("crease_on_smooth") = LineStyle{}.creaseOnSmooth, py::arg("min_length") = LineStyle{}.minLength,
               "Values within the scene file's limits (scenes/README.md, \"lines\"), else celray.Error.");
     style.def_readwrite("enabled", &LineStyle::enabled, "False keeps the settings but draws nothing.");
     style.def_readwrite("width", &LineStyle::width, "Full width in pixels, 0.25 to 64.");
@@ -191,7 +201,7 @@ Set scene.lines to one (None draws no lines), or pass one as add_object(lines=..
     style.def_property(
         "kinds", [](const LineStyle& s) { return kindNames(s.kinds); },
         [](LineStyle& s, const std::vector<std::string>& kinds) { s.kinds = parseKinds(kinds); },
-        "The kinds drawn: a list of \"outline\", \"crease\", \"depth\", \"material\".");
+        "The kinds drawn: a list of \"outline\", \"crease\", \"depth\", \"material\", \"contour\".");
     style.def_readwrite("crease_angle", &LineStyle::creaseAngle, "Degrees between face normals above which an edge is a crease.");
     style.def_readwrite("depth_threshold", &LineStyle::depthThreshold, "Relative depth jump that makes a depth line.");
     style.def_readwrite("quality", &LineStyle::quality, "1 to 4: the edge search grid's spacing is 1/quality pixel.");
@@ -200,6 +210,9 @@ Set scene.lines to one (None draws no lines), or pass one as add_object(lines=..
     style.def_readwrite("near_distance", &LineStyle::nearDistance, "Up to this distance from the eye the width is width.");
     style.def_readwrite("far_distance", &LineStyle::farDistance, "From this distance from the eye on the width is far_width.");
     style.def_readwrite("taper", &LineStyle::taper, "Pixels along a stroke over which it narrows to nothing at a free end; 0: none.");
+    style.def_readwrite("crease_on_smooth", &LineStyle::creaseOnSmooth,
+                        "Creases by face angle on smooth-shaded edges too; False: only where the shading normal breaks.");
+    style.def_readwrite("min_length", &LineStyle::minLength, "Strokes shorter than this many pixels along the stroke are dropped.");
     style.def("__repr__", [](const LineStyle& s) {
         return "celray.LineStyle(width=" + py::repr(py::float_(s.width)).cast<std::string>() + ", color=" + vecText(s.color) +
                ", kinds=" + py::repr(py::cast(kindNames(s.kinds))).cast<std::string>() + ", enabled=" + (s.enabled ? "True" : "False") + ")";

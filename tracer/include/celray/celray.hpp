@@ -30,6 +30,7 @@
 #include <celray/scene_validation.hpp>
 #include <celray/parameter_table.hpp>
 #include <celray/parameters.hpp>
+#include <celray/toon_ao.hpp>
 #include <celray/toon_model.hpp>
 #include <celray/toon_preset.hpp>
 #include <celray/toon_ramp.hpp>
