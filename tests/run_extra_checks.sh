@@ -41,23 +41,24 @@ export MESA_SHADER_CACHE_DISABLE=true
 # run by hand (ObjFileCompare.TwoMtlMaterialsInOneObjShowBothColours did, then
 # ObjFileCompare.FlatCubeFacesTakeTheirOwnBandsRasterised: each rasters and passes, then loses
 # LeakSanitizer's tracer at exit with a read at a thread's TLS; LSan's use_tls=0 avoids it only by
-# reporting thread-local storage as leaked). So a test that still fails after three runs alone, and
-# whose every failed run passed and then lost the tracer, runs once more with leak checking off:
-# ASan's and UBSan's checks stay on, and it is listed at the end. Any other failure fails the suite.
+# reporting thread-local storage as leaked); a test that runs `celray raster` meets it in the child
+# (RasterCommand.WritesTheImageAndReportsTimesWithVerbose: the child's exit status is then 1). So a
+# test that still fails after three runs alone, and whose every failed run lost the tracer, runs
+# once more with leak checking off: ASan's and UBSan's checks stay on, that run must pass, and it is
+# listed at the end. Any other failure fails the suite.
 # Both runs are logged, so that every test that failed before it passed is listed at the end
 # ("passed only on a rerun: ..."): such a test passes the checks but is a bug to fix, not noise.
 logs=build-asan/ctest-logs
 rm -rf "$logs"
 mkdir -p "$logs"
 tracer_lost=""
-# The failed runs of test $1 in the alone log: "crash" when each passed and then lost the tracer.
+# The failed runs of test $1 in the alone log: "crash" when each lost the tracer.
 only_tracer_crashes() {
   awk -v name="$1" '
     / Start +[0-9]+: / || /Test +#[0-9]+: / { cur = 0 }
     index($0, ": " name " ") && index($0, "***Failed") { cur = 1; runs++ }
-    cur && index($0, "[  PASSED  ]") { passed[runs] = 1 }
     cur && index($0, "LeakSanitizer has encountered a fatal error") { lost[runs] = 1 }
-    END { ok = runs > 0; for (i = 1; i <= runs; i++) if (!passed[i] || !lost[i]) ok = 0; print ok ? "crash" : "other" }' "$logs/alone.log"
+    END { ok = runs > 0; for (i = 1; i <= runs; i++) if (!lost[i]) ok = 0; print ok ? "crash" : "other" }' "$logs/alone.log"
 }
 rerun_without_leak_checks() {
   local list=build-asan/Testing/Temporary/LastTestsFailed.log name

@@ -20,6 +20,7 @@ glm::vec3 toonModelColor(const ToonModel& model, const ToonModelInput& in) {
     point.facing = in.facing;
     point.shadowed = in.shadowed;
     point.silhouette = in.silhouette;
+    point.spared = false;  // a point handed in alone has no triangle to be flat: the rim is never bounded here
     point.ambient = shade::rgbOf<float>(in.ambient);
     point.diffuse = shade::rgbOf<float>(in.diffuse);
     point.shininess = 0.0f;  // the seed's highlight factor; the model has its own highlight
