@@ -136,10 +136,19 @@ support.check(light["directional"] and np.allclose(light["position"], (0.0, -np.
 support.check(len(warnings) == 1 and "b spot" in warnings[0], f"sun with a spot: {warnings}")
 
 camera.data.type = 'ORTHO'
+camera.data.ortho_scale = 5.0
+depsgraph = bpy.context.evaluated_depsgraph_get()
+_, ortho = camera_export.camera_matrices(depsgraph, camera, 320, 180)
+blender_ortho = np.array(camera.calc_matrix_camera(depsgraph, x=320, y=180), dtype=np.float64)
+support.check(np.allclose(ortho, blender_ortho) and np.allclose(ortho[3], (0, 0, 0, 1)),
+              f"orthographic projection differs from Blender's: {ortho}")
+# AUTO sensor fit: ortho_scale spans the wider side, here the width (2 / P[0][0] world units).
+support.check(abs(2.0 / ortho[0, 0] - 5.0) < 1e-4, f"ortho_scale not the view's width: {ortho}")
+camera.data.type = 'PANO'
 try:
     camera_export.camera_matrices(bpy.context.evaluated_depsgraph_get(), camera, 320, 180)
 except camera_export.CameraExportError as error:
-    support.check("perspective" in str(error), f"unclear message: {error}")
+    support.check("perspective and orthographic" in str(error), f"unclear message: {error}")
 else:
-    raise AssertionError("an orthographic camera was accepted")
+    raise AssertionError("a panoramic camera was accepted")
 print(f"export arrays: meshes split exactly, camera matches Blender in {len(cases)} frames")

@@ -11,3 +11,5 @@ celray_test(textured_box_test SOURCES textured_box_test.cpp LIBS celray_compare 
 celray_test(presets_compare_test SOURCES presets_compare_test.cpp LIBS celray_compare)
 # The key light's intensity and spot cone on both back ends (issue 12).
 celray_test(key_light_test SOURCES key_light_test.cpp LIBS celray_compare celray_raster celray_scene)
+# Orthographic cameras: raster and trace agree, parallel rays, the scene file's type and size.
+celray_test(orthographic_camera_test SOURCES orthographic_camera_test.cpp LIBS celray_compare celray_raster celray_scene)

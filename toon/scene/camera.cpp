@@ -13,6 +13,10 @@ glm::mat4 Camera::view() const { return explicitMatrices ? viewMatrix : glm::loo
 
 glm::mat4 Camera::projection(int width, int height) const {
     if (explicitMatrices) return projectionMatrix;
+    if (type == CameraType::Orthographic) {
+        const float halfHeight = 0.5f * size, halfWidth = halfHeight * (float(width) / float(height));
+        return glm::ortho(-halfWidth, halfWidth, -halfHeight, halfHeight, near, far);
+    }
     return glm::perspective(glm::radians(fovy), float(width) / float(height), near, far);
 }
 
@@ -59,6 +63,8 @@ void validateCamera(const Camera& camera, const std::string& source) {
     const double sine = glm::length(glm::cross(glm::normalize(forward), glm::normalize(up)));
     if (!(sine >= 1e-6)) fail("up is parallel to the view direction");
     if (!(camera.fovy > 0.0f && camera.fovy < 180.0f)) fail("fovy must be in (0, 180) degrees, got " + given(camera.fovy));
+    if (camera.type == CameraType::Orthographic && !(std::isfinite(camera.size) && camera.size > 0.0f))
+        fail("size (an orthographic camera's view height) must be > 0, got " + given(camera.size));
     if (!(camera.near > 0.0f)) fail("near must be > 0, got " + given(camera.near));
     if (!(camera.far > camera.near)) fail("far must be > near");
     // Both back ends build float matrices from these; values that are each fine can still overflow

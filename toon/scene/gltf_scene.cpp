@@ -46,6 +46,8 @@ void placeCamera(Scene& scene, const GltfCamera& c) {
     // Only the direction matters to the view; the distance keeps the light rule's scale.
     camera.target = camera.eye + worldDirection(c.world, glm::vec3(0.0f, 0.0f, -1.0f)) * float(distanceToContent(scene, camera.eye));
     camera.fovy = c.yfovDegrees;
+    camera.type = c.orthographic ? CameraType::Orthographic : CameraType::Perspective;
+    camera.size = 2.0f * c.ymag;  // glTF's ymag is half the view's height
     if (c.zfar > 0.0f) {
         camera.near = c.znear;
         camera.far = c.zfar;
@@ -54,6 +56,8 @@ void placeCamera(Scene& scene, const GltfCamera& c) {
         camera.near = c.znear;
         if (!(camera.far > camera.near)) camera.far = camera.near * 1000.0f;
     }
+    // glTF allows an orthographic znear of 0; celray's near plane must be in front of the eye.
+    if (c.orthographic && !(camera.near > 0.0f)) camera.near = camera.far * 1e-6f;
 }
 
 // The first light is the key light, as before; every other one (up to celray's maximum) is a

@@ -57,7 +57,15 @@ void readCamera(const ObjectReader& r, Camera& camera) {
     r.number("fovy", camera.fovy);
     r.number("near", camera.near);
     r.number("far", camera.far);
-    r.rejectUnknownKeys({"eye", "target", "up", "fovy", "near", "far"});
+    if (r.has("type")) {
+        std::string type;
+        r.string("type", type);
+        if (type == "perspective") camera.type = CameraType::Perspective;
+        else if (type == "orthographic") camera.type = CameraType::Orthographic;
+        else r.fail(r.join("type"), "'" + echoed(type) + "': expected perspective or orthographic");
+    }
+    r.number("size", camera.size);
+    r.rejectUnknownKeys({"eye", "target", "up", "fovy", "near", "far", "type", "size"});
 }
 
 // The seed's one light, its three uniforms (lightPosition with its w), as the key light.

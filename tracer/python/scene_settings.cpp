@@ -86,9 +86,15 @@ void bindCamera(py::module_& m) {
 near, far), the matrices the raster version uploads (the scene file's "camera" block).
 
 Camera(eye=(0, 1, 4), target=(0, 0, 0), up=(0, 1, 0), fovy=45, near=0.1, far=100)
+Camera(..., type="orthographic", size=4)   glm::ortho over a view 4 units high (the file's type, size)
 Camera.from_matrices(view, projection) takes a host program's own 4x4 matrices instead.)");
-    camera.def(py::init([](const py::object& eye, const py::object& target, const py::object& up, float fovy, float near, float far) {
+    camera.def(py::init([](const py::object& eye, const py::object& target, const py::object& up, float fovy, float near, float far,
+                          const std::string& type, float size) {
                    Camera c;
+                   if (type == "orthographic") c.type = CameraType::Orthographic;
+                   else if (type != "perspective")
+                       throw py::value_error("Camera: type '" + echoed(type) + "': expected 'perspective' or 'orthographic'");
+                   c.size = size;
                    c.eye = toVec3(eye, "Camera: eye");
                    c.target = toVec3(target, "Camera: target");
                    c.up = toVec3(up, "Camera: up");
@@ -100,8 +106,9 @@ Camera.from_matrices(view, projection) takes a host program's own 4x4 matrices i
                }),
                py::arg("eye") = py::make_tuple(0.0, 1.0, 4.0), py::arg("target") = py::make_tuple(0.0, 0.0, 0.0),
                py::arg("up") = py::make_tuple(0.0, 1.0, 0.0), py::arg("fovy") = 45.0f, py::arg("near") = 0.1f, py::arg("far") = 100.0f,
+               py::kw_only(), py::arg("type") = "perspective", py::arg("size") = 2.0f,
                "A look-at camera: world-space eye, target and up; fovy the vertical field of view in degrees, in (0, 180); "
-               "0 < near < far. Raises celray.Error for eye = target, up along the view and the like.");
+               "0 < near < far; type 'orthographic' with size, the view's height in world units (> 0), replaces fovy. Raises celray.Error for eye = target, up along the view and the like.");
     camera.def_static(
         "from_matrices",
         [](const py::object& view, const py::object& projection) {
@@ -138,6 +145,9 @@ given, whatever the image's aspect; near and far are read from it.)");
             c.far = v;
         },
         "Far clip plane distance.");
+    camera.def_property_readonly("type", [](const Camera& c) { return c.type == CameraType::Orthographic ? "orthographic" : "perspective"; },
+                                 "'perspective' or 'orthographic' (a camera from matrices: its projection decides).");
+    camera.def_property_readonly("size", [](const Camera& c) { return c.size; }, "An orthographic camera's view height, world units.");
     camera.def_property_readonly("from_host_matrices", [](const Camera& c) { return c.explicitMatrices; },
                                  "True for a camera made by from_matrices (eye, target and up are then read from its view matrix).");
     camera.def("view", [](const Camera& c) { return fromMat4(c.view()); }, "The (4, 4) view matrix (column-vector convention).");
@@ -147,7 +157,8 @@ given, whatever the image's aspect; near and far are read from it.)");
         if (c.explicitMatrices) return std::string("celray.Camera.from_matrices(...)");
         return "celray.Camera(eye=" + vecText(c.eye) + ", target=" + vecText(c.target) + ", up=" + vecText(c.up) +
                ", fovy=" + py::repr(py::float_(c.fovy)).cast<std::string>() + ", near=" + py::repr(py::float_(c.near)).cast<std::string>() +
-               ", far=" + py::repr(py::float_(c.far)).cast<std::string>() + ")";
+               ", far=" + py::repr(py::float_(c.far)).cast<std::string>() +
+               (c.type == CameraType::Orthographic ? ", type='orthographic', size=" + py::repr(py::float_(c.size)).cast<std::string>() : std::string()) + ")";
     });
 }
 

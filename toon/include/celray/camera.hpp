@@ -1,10 +1,13 @@
 #pragma once
-// The camera is exactly glm::lookAt and glm::perspective, the matrices the raster version uploads.
+// The camera is exactly glm::lookAt and glm::perspective (or glm::ortho), the matrices the raster
+// version uploads.
 #include <string>
 
 #include <glm/glm.hpp>
 
 namespace celray {
+
+enum class CameraType { Perspective, Orthographic };
 
 struct Camera {
     glm::vec3 eye{0.0f, 1.0f, 4.0f};
@@ -13,6 +16,10 @@ struct Camera {
     float fovy = 45.0f;   // vertical, degrees
     float near = 0.1f;
     float far = 100.0f;
+    // Orthographic: glm::ortho over a view `size` world units high (its width size * width / height),
+    // centred on the line from eye to target; fovy is then unused.
+    CameraType type = CameraType::Perspective;
+    float size = 2.0f;
 
     // A program that plugs celray in beside its own raster back end hands over the exact matrices
     // it uploads; then eye/target/up/fovy are ignored and near/far are read from the projection.
@@ -27,7 +34,7 @@ struct Camera {
 };
 
 // Throws Error("<source>: camera: ...") for eye = target, up parallel to the view direction,
-// fovy outside (0, 180), near <= 0, far <= near or non-finite values.
+// fovy outside (0, 180), near <= 0, far <= near, an orthographic size <= 0 or non-finite values.
 void validateCamera(const Camera& camera, const std::string& source);
 
 // True when view() and projection(width, height) hold only finite values.

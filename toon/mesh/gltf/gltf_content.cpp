@@ -230,8 +230,18 @@ struct NodeWalk {
                 camera.znear = float(c.perspective.znear);
                 camera.zfar = float(c.perspective.zfar);
                 out.cameras.push_back(camera);
+            } else if (c.type == "orthographic" && c.orthographic.ymag > 0.0 && c.orthographic.zfar > c.orthographic.znear) {
+                GltfCamera camera;
+                camera.name = cameraName;
+                camera.world = world;
+                camera.orthographic = true;
+                camera.ymag = float(c.orthographic.ymag);
+                camera.znear = float(c.orthographic.znear);
+                camera.zfar = float(c.orthographic.zfar);
+                out.cameras.push_back(camera);
             } else {
-                out.warnings.push_back(echoed(name) + ": ignored: " + echoed(c.type) + " camera \"" + echoed(cameraName) + "\" (celray draws perspective cameras only)");
+                out.warnings.push_back(echoed(name) + ": ignored: " + echoed(c.type) + " camera \"" + echoed(cameraName) +
+                                       "\" (celray draws perspective cameras and orthographic ones with ymag > 0 and zfar > znear)");
                 out.ignored.push_back(echoed(c.type) + " camera \"" + echoed(cameraName) + "\"");
             }
         }

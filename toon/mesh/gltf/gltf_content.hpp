@@ -27,6 +27,8 @@ struct GltfCamera {
     float yfovDegrees = 45.0f;
     float znear = 0.1f;
     float zfar = 0.0f;     // 0: infinite (the loader picks a far plane from the scene's size)
+    bool orthographic = false;  // then ymag (half the view's height) replaces yfovDegrees
+    float ymag = 1.0f;
 };
 
 struct GltfLight {
@@ -56,7 +58,7 @@ struct GltfContent {
     std::vector<Material> materials;
     std::vector<std::string> materialNames;
     std::vector<std::string> materialNotes;  // per material: its texture and the inputs the toon model ignores
-    std::vector<GltfCamera> cameras;         // perspective cameras in node order
+    std::vector<GltfCamera> cameras;         // perspective and orthographic cameras in node order
     std::vector<GltfLight> lights;           // KHR_lights_punctual lights in node order
     std::vector<std::string> ignored;        // what the file has that celray ignores, one phrase each
     std::vector<std::string> warnings;       // full lines "<file>: <what>"

@@ -46,7 +46,8 @@ MeshFileContents describeMeshFileContents(const std::string& path) {
     }
     for (const GltfCamera& c : content.cameras) {
         const glm::vec3 eye(c.world * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
-        out.cameras.push_back(printable(echoed(c.name) + ": perspective, yfov " + number(c.yfovDegrees) + " degrees, znear " + number(c.znear) +
+        const std::string projection = c.orthographic ? "orthographic, ymag " + number(c.ymag) : "perspective, yfov " + number(c.yfovDegrees) + " degrees";
+        out.cameras.push_back(printable(echoed(c.name) + ": " + projection + ", znear " + number(c.znear) +
                               (c.zfar > 0.0f ? ", zfar " + number(c.zfar) : std::string(", infinite")) + ", at " + triple(eye)));
     }
     for (std::size_t k = 0; k < content.lights.size(); ++k) {

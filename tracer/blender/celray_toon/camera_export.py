@@ -26,9 +26,10 @@ def camera_matrices(depsgraph, camera_object, width, height):
     if camera_object.type != 'CAMERA':
         raise CameraExportError(f"the active camera '{camera_object.name}' is not a camera object")
     data = camera_object.data
-    if data.type != 'PERSP':
+    # Blender's own projection for both: an orthographic one's ortho_scale and sensor fit included.
+    if data.type not in ('PERSP', 'ORTHO'):
         raise CameraExportError(
-            f"camera '{camera_object.name}': only perspective cameras are supported (this one is {data.type})")
+            f"camera '{camera_object.name}': only perspective and orthographic cameras are supported (this one is {data.type})")
     render = depsgraph.scene.render
     projection = camera_object.calc_matrix_camera(
         depsgraph, x=width, y=height,

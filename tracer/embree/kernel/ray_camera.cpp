@@ -36,7 +36,8 @@ RayCamera::RayCamera(const Camera& camera, int width, int height)
     eye_ = glm::dvec3(camera.eye);
     forward_ = glm::normalize(glm::dvec3(camera.target) - eye_);
     const glm::dvec3 right = glm::normalize(glm::cross(forward_, glm::dvec3(camera.up)));
-    const double halfHeight = std::tan(glm::radians(double(camera.fovy)) / 2.0);
+    orthographic_ = !camera.explicitMatrices && camera.type == CameraType::Orthographic;
+    const double halfHeight = orthographic_ ? 0.5 * double(camera.size) : std::tan(glm::radians(double(camera.fovy)) / 2.0);
     right_ = right * (halfHeight * double(float(width) / float(height)));
     up_ = glm::cross(right, forward_) * halfHeight;
     near_ = camera.near;
@@ -65,6 +66,10 @@ PrimaryRay RayCamera::unprojected(double ndcX, double ndcY) const {
 }
 
 PrimaryRay RayCamera::direct(double ndcX, double ndcY) const {
+    if (orthographic_) {
+        const glm::dvec3 origin = eye_ + ndcX * right_ + ndcY * up_;
+        return PrimaryRay{glm::vec3(origin), glm::vec3(forward_), finiteDistance(near_), finiteDistance(far_)};
+    }
     if (!explicitMatrices_) {
         const glm::dvec3 d = forward_ + ndcX * right_ + ndcY * up_;  // unit depth along the view direction
         const double length = glm::length(d);
@@ -103,11 +108,18 @@ bool RayCamera::unprojectionHolds() const {
         if (explicitMatrices_) continue;
         // Finite is not enough: an eye at 1e12 gives finite rays that point anywhere. They must be
         // the camera's own rays, within what float matrices can hold (the raster draws with those).
-        const glm::dvec3 d = forward_ + ndcX * right_ + ndcY * up_;
+        const glm::dvec3 d = orthographic_ ? forward_ : forward_ + ndcX * right_ + ndcY * up_;
         const double length = glm::length(d);
         const glm::dvec3 direction = d / length;
         const double tnear = near_ * length, tfar = far_ * length;
         const glm::dvec3 segment = f - n;
+        if (orthographic_) {  // parallel rays from the view's rectangle on the near plane
+            if (!(glm::length(segment) > 0.0) || glm::dot(glm::normalize(segment), forward_) < 1.0 - 1e-8) return false;
+            const glm::dvec3 start = eye_ + ndcX * right_ + ndcY * up_ + near_ * forward_;
+            if (glm::length(n - start) > 1e-3 * (near_ + glm::length(right_) + glm::length(up_)) + 1e-6 * largestComponent(eye_)) return false;
+            if (!(std::fabs(glm::length(segment) - (far_ - near_)) <= 1e-2 * (far_ - near_))) return false;
+            continue;
+        }
         const double segmentLength = glm::length(segment);
         if (!(segmentLength > 0.0) || glm::dot(segment / segmentLength, direction) < 1.0 - 1e-8) return false;
         if (glm::length(n - (eye_ + tnear * direction)) > 1e-3 * tnear + 1e-6 * largestComponent(eye_)) return false;

@@ -76,6 +76,9 @@ private:
     // The direct rays of a lookAt / perspective camera, in double.
     glm::dvec3 eye_, forward_, right_, up_;  // right_ and up_ scaled by the half-extent of the view at depth 1
     double near_, far_;
+    // Orthographic: every ray runs along forward_ from eye_ + ndcX right_ + ndcY up_ (then right_
+    // and up_ are the view's half-extents in world units).
+    bool orthographic_ = false;
     bool unprojects_ = true;
 };
 
