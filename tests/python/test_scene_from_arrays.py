@@ -139,6 +139,23 @@ class SceneFromArrays(ScratchTestCase):
         self.assertTrue(scene.camera.from_host_matrices)
         self.assertTrue(np.array_equal(celray.render(scene), looked))
 
+    def test_orthographic_camera(self):
+        # type="orthographic": glm.ortho over `size` units high; its matrices render the same picture.
+        scene = self.build_in_code()
+        scene.camera = celray.Camera(eye=(0, 1, 4), target=(0, 0, 0), type="orthographic", size=3.0)
+        self.assertEqual((scene.camera.type, scene.camera.size), ("orthographic", 3.0))
+        self.assertIn("type='orthographic', size=3.0", repr(scene.camera))
+        p = scene.camera.projection(WIDTH, HEIGHT)
+        self.assertAlmostEqual(p[1, 1], 2.0 / 3.0, places=6)
+        self.assertEqual(p[3, 3], 1.0)
+        ortho = celray.render(scene)
+        scene.camera = celray.Camera.from_matrices(scene.camera.view(), p)
+        self.assertEqual(scene.camera.type, "orthographic")
+        differing = np.mean(np.any(np.abs(celray.render(scene) - ortho) > 1.0 / 255.0, axis=-1))
+        self.assertLess(differing, 0.01)  # the same picture up to the rays' rounding (unprojected there)
+        with self.assertRaises(ValueError):
+            celray.Camera(type="fisheye")
+
     def test_camera_matrices_in_the_column_vector_convention(self):
         # A point projected with numpy's P @ V @ [x, y, z, 1] lands where the sphere's centre is drawn.
         scene = celray.Scene(WIDTH, HEIGHT)

@@ -237,3 +237,19 @@ TEST(ToonShading, TheKeyLightsIntensityAndConeScaleTheBandIntensity) {
     // The seed's light leaves the intensity bit for bit as it was.
     EXPECT_FALSE(lightInView(Light{}, identity).scales);
 }
+
+TEST(ToonShading, AParallelViewReadsNDotVAlongTheViewAxisNotTowardsTheOrigin) {
+    // A point off the view axis whose normal faces along +z: a perspective eye at the origin sees it
+    // at an angle (N.V = 3/5 from (4, 0, -3)), a parallel view head on (N.V = 1).
+    HitRecord hit = axisHit(glm::vec3(0, 0, 1), glm::vec3(0, 0, 1));
+    hit.positionView = glm::vec3(4.0f, 0.0f, -3.0f);
+    const Material m = testMaterial();
+    EXPECT_NEAR(shadeToon(hit, m, presetByName("seed")).facing, 0.6f, 1e-6f);
+    hit.parallelView = true;
+    EXPECT_EQ(shadeToon(hit, m, presetByName("seed")).facing, 1.0f);
+    // A grazing normal: the perspective eye sees it face on, the parallel view on its silhouette.
+    hit.normalView = glm::vec3(-1, 0, 0);
+    EXPECT_TRUE(shadeToon(hit, m, presetByName("seed")).silhouette);
+    hit.parallelView = false;
+    EXPECT_FALSE(shadeToon(hit, m, presetByName("seed")).silhouette);
+}

@@ -172,3 +172,21 @@ TEST(ContourLines, ItsRenderPassHoldsTheContourStrength) {
     }
     EXPECT_GT(strong, 50);
 }
+
+TEST(ContourLines, UnderAnOrthographicCameraTheSphereContourIsStillTheOutline) {
+    // The contour test is made in the image (clip w = 1 under a parallel projection): the same
+    // outline as the outline kind, on the circle of the sphere's radius across the view.
+    Scene scene = lineScene({makeSphere(glm::vec3(0.0f), 1.0f, 64, 32)}, 200, 150, glm::vec3(0.3f, 0.8f, 4.0f), 2.0f);
+    scene.camera.type = CameraType::Orthographic;
+    scene.camera.size = 3.0f;
+    const Framebuffer contour = withKinds(scene, kLineContour), outline = withKinds(scene, kLineOutline);
+    double sumContour = 0.0, sumOutline = 0.0, weighted = 0.0;
+    for (std::size_t k = 0; k < contour.lineStrength.size(); ++k) {
+        sumContour += contour.lineStrength[k], sumOutline += outline.lineStrength[k];
+        const double x = double(k % std::size_t(contour.width)) + 0.5, y = double(k / std::size_t(contour.width)) + 0.5;
+        weighted += contour.lineStrength[k] * std::hypot(x - 100.0, y - 75.0);
+    }
+    ASSERT_GT(sumOutline, 300.0);
+    EXPECT_NEAR(sumContour / sumOutline, 1.0, 0.02);
+    EXPECT_NEAR(weighted / sumContour, 150.0 / 3.0, 1.5) << "the line's mean distance from the centre: radius / size of the height";
+}

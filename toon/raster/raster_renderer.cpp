@@ -165,6 +165,7 @@ struct RasterRenderer::Impl {
         u.set("pointLighting", toon.lighting == LightingMode::Point ? 1 : 0);
         u.set("silhouetteThreshold", silhouetteCutoff(toon));  // -1 when the N.V line is off
         u.set("grazingFlat", toon.grazingFlat ? 1 : 0);
+        u.set("parallelView", scene.camera.parallel() ? 1 : 0);
         forEachFillLightUniform(scene, [&](const std::string& name, const auto& value) { u.set(name.c_str(), value); });
         forEachKeyLightUniform(scene, [&](const std::string& name, const auto& value) { u.set(name.c_str(), value); });
         setToonModelUniforms(u, toon);
@@ -235,7 +236,7 @@ RasterRenderer::RasterRenderer(const Scene& scene, const RasterOptions& options)
     const GlFunctions& gl = s.gl();
 
     start = std::chrono::steady_clock::now();
-    const ShaderPair shaders = options.shaderFolder.empty() ? builtinShaders(scene.toon, scene.fillLightCount() > 0 || keyLightScales(scene.keyLight())) : loadShaderFolder(options.shaderFolder);
+    const ShaderPair shaders = options.shaderFolder.empty() ? builtinShaders(scene.toon, scene.fillLightCount() > 0 || keyLightScales(scene.keyLight()) || scene.camera.parallel()) : loadShaderFolder(options.shaderFolder);
     s.colorProgram = std::make_unique<ShaderProgram>(gl, shaders.vertex, shaders.fragment);
     s.setup.colorProgram = s.colorProgram->name();
     if (options.probe) {

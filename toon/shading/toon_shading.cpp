@@ -14,7 +14,7 @@ shade::Xyz<float> xyz(const glm::vec3& v) { return {v.x, v.y, v.z}; }
 // The geometry stage (shade_geometry.inc), the one the tracer's lanes run, for one hit record.
 shade::LitPoint<float, bool> litPointOf(const HitRecord& hit, const ToonPreset& preset, const LightView& key) {
     return shade::litPoint<float, bool>(hit.lightView, preset.lighting, key, silhouetteCutoff(preset), xyz(hit.normalView),
-                                        xyz(hit.positionView), hit.flat && !preset.grazingFlat);
+                                        xyz(hit.positionView), hit.flat && !preset.grazingFlat, hit.parallelView);
 }
 
 // The colour's inputs after the shadow test, and the sample's other fields.

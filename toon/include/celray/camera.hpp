@@ -1,5 +1,6 @@
 #pragma once
-// The camera is exactly glm::lookAt and glm::perspective, the matrices the raster version uploads.
+// The camera is exactly glm::lookAt and glm::perspective (or glm::ortho), the matrices the raster
+// version uploads.
 #include <string>
 
 #include <glm/glm.hpp>
@@ -8,6 +9,8 @@ namespace celray {
 
 // The most frames a turntable revolution may have (a 0.001° step).
 inline constexpr int kMaxTurntableFrames = 360000;
+
+enum class CameraType { Perspective, Orthographic };
 
 struct Camera {
     glm::vec3 eye{0.0f, 1.0f, 4.0f};
@@ -20,6 +23,10 @@ struct Camera {
     // sequence is turntableCamera(camera, K, turntable) (<celray/turntable.hpp>). Not read by
     // view()/projection(): this camera is frame 1.
     int turntable = 0;
+    // Orthographic: glm::ortho over a view `size` world units high (its width size * width / height),
+    // centred on the line from eye to target; fovy is then unused.
+    CameraType type = CameraType::Perspective;
+    float size = 2.0f;
 
     // A program that plugs celray in beside its own raster back end hands over the exact matrices
     // it uploads; then eye/target/up/fovy are ignored and near/far are read from the projection.
@@ -29,13 +36,16 @@ struct Camera {
 
     glm::mat4 view() const;
     glm::mat4 projection(int width, int height) const;
+    // The rays are parallel (an orthographic type, or explicit matrices whose projection keeps
+    // w = 1): the direction towards the eye is view space's +z at every point, not -fragPosition.
+    bool parallel() const;
 
     static Camera fromMatrices(const glm::mat4& view, const glm::mat4& projection);
 };
 
 // Throws Error("<source>: camera: ...") for eye = target, up parallel to the view direction,
-// fovy outside (0, 180), near <= 0, far <= near, non-finite values or turntable outside
-// [0, kMaxTurntableFrames].
+// fovy outside (0, 180), near <= 0, far <= near, an orthographic size <= 0, non-finite values or
+// turntable outside [0, kMaxTurntableFrames].
 void validateCamera(const Camera& camera, const std::string& source);
 
 // True when view() and projection(width, height) hold only finite values.

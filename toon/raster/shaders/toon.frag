@@ -36,9 +36,12 @@ float bandIntensity() {
     return intensidad;
 }
 
-// N.V clamped at 0: the seed's "silueta", which the silhouette threshold cuts.
+// N.V clamped at 0: the seed's "silueta", which the silhouette threshold cuts. Towards the eye is
+// -fragPosition under a perspective camera (the seed's formula), view space's +z under a parallel one.
+uniform int parallelView;
+
 float viewFacing() {
-    vec3 viewDir = normalize(-fragPosition);
+    vec3 viewDir = parallelView != 0 ? vec3(0.0, 0.0, 1.0) : normalize(-fragPosition);
     return max(0.0, dot(normalize(fragNormal), viewDir));
 }
 

@@ -103,7 +103,7 @@ void shade(const ShadingConstants& c, const PacketHits& hits, const GatheredLane
     // The flat-triangle bound of the N.V line and the rim, for the presets that have it.
     const Int spared = c.toon.grazingFlat ? Int{} : hit & flatTriangle<Float, Int>(nv);
     const LitPoint<Float, Int> lit =
-        litPoint<Float, Int>(c.lightView, c.toon.lighting, c.key, c.toon.silhouetteThreshold, normalView, p, spared);
+        litPoint<Float, Int>(c.lightView, c.toon.lighting, c.key, c.toon.silhouetteThreshold, normalView, p, spared, c.parallelView);
     const Xyz<Float>& n = lit.normal;
     const Xyz<Float>& l = lit.light;
     const Float wx = world.x, wy = world.y, wz = world.z, px = p.x, py = p.y, pz = p.z;
