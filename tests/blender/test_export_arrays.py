@@ -153,6 +153,11 @@ support.check(len(lights) == 3 and any("area light 'd area'" in w for w in warni
 
 camera.data.type = 'ORTHO'
 camera.data.ortho_scale = 5.0
+# The frame loop above left a shift, a sensor fit and a pixel aspect set: back to the plain camera.
+camera.data.sensor_fit = 'AUTO'
+camera.data.shift_x = camera.data.shift_y = 0.0
+scene.render.resolution_x, scene.render.resolution_y = 320, 180
+scene.render.pixel_aspect_x = scene.render.pixel_aspect_y = 1.0
 depsgraph = bpy.context.evaluated_depsgraph_get()
 _, ortho = camera_export.camera_matrices(depsgraph, camera, 320, 180)
 blender_ortho = np.array(camera.calc_matrix_camera(depsgraph, x=320, y=180), dtype=np.float64)
