@@ -13,3 +13,5 @@ celray_test(presets_compare_test SOURCES presets_compare_test.cpp LIBS celray_co
 celray_test(key_light_test SOURCES key_light_test.cpp LIBS celray_compare celray_raster celray_scene)
 # Issue 23 item 5: the N.V line and the rim bounded to curved shading; cel's three bands.
 celray_test(flat_faces_test SOURCES flat_faces_test.cpp LIBS celray_compare)
+# Orthographic cameras: raster and trace agree, parallel rays, the scene file's type and size.
+celray_test(orthographic_camera_test SOURCES orthographic_camera_test.cpp LIBS celray_compare celray_raster celray_scene)

@@ -272,3 +272,40 @@ TEST(SvgStrokes, AMaterialBoundaryIsItsOwnKind) {
     EXPECT_EQ(lengthOfKind(without, StrokeKind::Material), 0.0);
     EXPECT_NEAR(lengthOfKind(without, StrokeKind::Crease), edge({1, -1, 1}) + edge({1, 1, -1}) + edge({-1, 1, 1}), 0.01);
 }
+
+TEST(SvgStrokes, AnOrthographicCameraDrawsWhatItsMatricesDo) {
+    // camera.type "orthographic" (the ray camera's own parallel rays) against the same view handed
+    // over as matrices: the nine edges, the same strokes.
+    Scene scene = lineScene({flatCube(1.0f)}, 300, 300, glm::vec3(3.2f, 2.6f, 4.0f), 2.0f);
+    scene.camera.type = CameraType::Orthographic;
+    scene.camera.size = 4.0f;
+    const std::vector<Stroke> own = strokesOf(scene);
+    Scene matrices = scene;
+    matrices.camera = Camera::fromMatrices(scene.camera.view(), scene.camera.projection(300, 300));
+    const std::vector<Stroke> handed = strokesOf(matrices);
+    const glm::dvec2 corner = toPixel(scene, glm::vec3(1.0f));
+    double expected = 0.0;
+    for (const glm::vec3 end : {glm::vec3(-1, 1, 1), glm::vec3(1, -1, 1), glm::vec3(1, 1, -1)})
+        expected += glm::length(toPixel(scene, end) - corner);
+    EXPECT_NEAR(lengthOfKind(own, StrokeKind::Crease), expected, 0.01);
+    EXPECT_NEAR(lengthOfKind(own, StrokeKind::Contour), 2.0 * expected, 0.02);
+    EXPECT_NEAR(lengthOfKind(handed, StrokeKind::Contour), lengthOfKind(own, StrokeKind::Contour), 0.01);
+    EXPECT_NEAR(lengthOfKind(handed, StrokeKind::Crease), lengthOfKind(own, StrokeKind::Crease), 0.01);
+}
+
+TEST(SvgStrokes, AnOrthographicSphereContourIsTheCircleOfItsRadius) {
+    // Parallel rays: the outline is the great circle across the view, radius / size of the image's
+    // height whatever the distance (a perspective eye would see a smaller circle, and farther round).
+    Scene scene = lineScene({makeSphere(glm::vec3(0.0f), 1.0f, 64, 32)}, 300, 300, glm::vec3(0.3f, 0.8f, 4.0f), 2.0f);
+    scene.camera.type = CameraType::Orthographic;
+    scene.camera.size = 3.0f;
+    const std::vector<Stroke> strokes = strokesOf(scene);
+    ASSERT_EQ(strokes.size(), 1u);
+    const Stroke& contour = strokes.front();
+    EXPECT_EQ(contour.kind, StrokeKind::Contour);
+    EXPECT_TRUE(contour.closed);
+    const double radius = 1.0 / 3.0 * scene.image.height;
+    const glm::dvec2 centre(scene.image.width / 2.0, scene.image.height / 2.0);
+    for (const glm::dvec2& p : contour.points) EXPECT_NEAR(glm::length(p - centre), radius, 0.01 * radius);
+    EXPECT_NEAR(strokeLength(contour), 2.0 * kPi * radius, 0.01 * 2.0 * kPi * radius);
+}

@@ -23,8 +23,9 @@ struct ShaderPair {
 // True when the preset's numbers and lighting mode are exactly the seed shader's literals.
 bool isSeedShading(const ToonPreset& preset);
 
-// beyondSeedLight: the scene has lights beyond the key, or a key whose intensity or cone scales the
-// band intensity (the seed's phong.frag draws its one light only).
+// beyondSeedLight: the scene has lights beyond the key, a key whose intensity or cone scales the
+// band intensity (the seed's phong.frag draws its one light only) or a parallel camera (phong.frag's
+// N.V is the perspective one).
 ShaderPair builtinShaders(const ToonPreset& preset, bool beyondSeedLight = false);
 
 // The fragment shader of textured draws (with textured.vert): toon.frag with TEXTURED defined

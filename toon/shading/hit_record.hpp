@@ -15,6 +15,7 @@ struct HitRecord {
     glm::vec4 lightView{0.0f};     // lightVSPosition = viewMatrix * lightPosition
     bool shadowed = false;         // a shadow ray found the light blocked
     bool flat = false;             // the triangle's three vertex normals are parallel (flatShading)
+    bool parallelView = false;     // an orthographic camera: N.V reads the view direction +z, not -fragPosition
 };
 
 }  // namespace celray

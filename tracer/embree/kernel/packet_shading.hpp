@@ -49,6 +49,7 @@ struct ShadingConstants {
     // The key light's intensity and cone (key_light.hpp); when it scales, the lane kernel applies
     // it to every lane's intensity (toon/shading/shade_point.inc's keyLightScaled).
     LightView key;
+    bool parallelView = false;  // an orthographic camera (Camera::parallel): N.V reads +z
 };
 
 // Views of 16 lanes of traversal results. hit[lane] is nonzero where the lane carries a ray that

@@ -156,6 +156,7 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
     const glm::mat4 view = camera.view();
     c.constants.view = view;
     c.constants.lightView = view * scene.keyLight().seedPosition();
+    c.constants.parallelView = camera.projection()[3][3] != 0.0f;  // Camera::parallel: a projection that keeps w = 1
     c.constants.toon = scene.toon;
     c.constants.lightColor = scene.keyLight().color;
     c.constants.key = lightInView(scene.keyLight(), view);
