@@ -109,6 +109,21 @@ TEST(ModelMatrix, ANonAffineModelMatrixBuiltInCodeIsRefusedNamingTheObject) {
     }
 }
 
+TEST(ModelMatrix, ANonFiniteTranslationOrAxisBuiltInCodeIsRefusedNamingTheObject) {
+    Scene scene = sceneWithMesh(*meshFromArrays(tetrahedron(1.0f), "tetrahedron").mesh, 16, 16);
+    scene.objects.push_back(scene.objects[0]);
+    for (const float bad : {NAN, INFINITY}) {
+        for (const int column : {0, 3}) {  // an axis, the translation
+            glm::mat4 model(1.0f);
+            model[column][1] = bad;
+            scene.objects[1].model = model;
+            const std::string message = refusal(scene);
+            EXPECT_NE(message.find("objects[1]: the model matrix holds"), std::string::npos) << message;
+            EXPECT_NE(message.find("column " + std::to_string(column) + ", row 1"), std::string::npos) << message;
+        }
+    }
+}
+
 TEST(ModelMatrix, SingularIsRelativeToTheMatrixSize) {
     TempDir dir;
     const std::string mesh = sourceDir() + "/scenes/meshes/sphere.ply";

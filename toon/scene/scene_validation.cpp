@@ -121,6 +121,13 @@ void validateGeometry(const Scene& scene) {
             throw fileError(scene.source, "objects[" + std::to_string(i) + "]: the model matrix is not affine (its bottom row is " +
                                               number(m[0][3]) + " " + number(m[1][3]) + " " + number(m[2][3]) + " " + number(m[3][3]) +
                                               ", celray draws only 0 0 0 1)");
+        // Checked apart from the extent: that takes fmax over corners, which passes a NaN over.
+        for (int column = 0; column < 4; ++column)
+            for (int row = 0; row < 3; ++row)
+                if (!std::isfinite(m[column][row]))
+                    throw fileError(scene.source, "objects[" + std::to_string(i) + "]: the model matrix holds " + number(m[column][row]) +
+                                                      " (column " + std::to_string(column) + ", row " + std::to_string(row) +
+                                                      "); celray draws only finite transforms");
         if (!object.mesh || object.mesh->positions.empty()) continue;
         auto [it, fresh] = bounds.try_emplace(object.mesh.get());
         if (fresh) it->second = meshBounds(*object.mesh);
