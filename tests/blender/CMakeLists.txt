@@ -18,7 +18,9 @@ set(blender_tests
     MaterialsLights:test_materials_lights.py
     Passes:test_passes.py
     CelPreset:test_cel_preset.py
-    Panels:test_panels.py)
+    Panels:test_panels.py
+    Viewport:test_viewport.py
+    Animation:test_animation.py)
 foreach(entry IN LISTS blender_tests)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)

@@ -1,8 +1,15 @@
-"""Times a still of a 1M-triangle Blender scene with CELRAY against Blender's own Cycles (CPU).
+"""Times a still of a 1M-triangle Blender scene with CELRAY against Blender's own Cycles (CPU), or
+against EEVEE with a Line Art object (--against eevee).
 
     BLENDER_USER_SCRIPTS=build/tracer/blender/scripts PYTHONPATH=build/python \
       blender -b --factory-startup --python-use-system-env --addons celray_toon \
               --python tracer/blender/benchmark.py -- [--segments 1000] [--repeat 5] [--cycles-samples 16]
+              [--against eevee --eevee-samples 1]
+
+With --against eevee the scene gets a Grease Pencil object with a Line Art modifier over the whole
+scene (Blender's own feature lines, computed at each render) and EEVEE renders it with
+--eevee-samples anti-aliasing samples (1 by default: EEVEE at its cheapest); CELRAY renders `cel`
+with its lines (the add-on's defaults).
 
 The scene is one smooth UV sphere without UVs (segments x segments/2: 998,000 triangles at 1000,
 the same count as `celray bench`'s 1m case), the factory camera and light, 1920 x 1080. Each engine renders
@@ -26,6 +33,8 @@ def arguments():
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--cycles-samples", type=int, default=16)
     parser.add_argument("--cycles-repeat", type=int, default=None, help="default: --repeat")
+    parser.add_argument("--against", choices=("cycles", "eevee"), default="cycles")
+    parser.add_argument("--eevee-samples", type=int, default=1)
     return parser.parse_args(argv)
 
 
@@ -100,24 +109,62 @@ def main():
         stats = engine.last_render_stats
         if not stats:
             raise SystemExit("benchmark: the CELRAY render failed")
-        splits.append((stats["export_seconds"], stats["render_seconds"], stats["result_seconds"]))
+        sync = stats["sync_seconds"]
+        splits.append((sync["export"], sync["scene"] + sync["bvh"] + stats["render_seconds"], stats["result_seconds"]))
     export, render, result = (statistics.median(s[i] for s in splits) for i in range(3))
 
-    scene.render.engine = 'CYCLES'
-    scene.cycles.device = 'CPU'
-    scene.cycles.samples = options.cycles_samples
-    scene.cycles.use_denoising = False
-    scene.cycles.use_adaptive_sampling = False
-    cycles_times = time_renders(scene, options.cycles_repeat or options.repeat)
+    print(f"CELRAY  F12 median {statistics.median(celray_times):.3f} s over {len(celray_times)} "
+          f"(Blender export {export:.3f} s, celray scene + BVH + render {render:.3f} s, result {result:.3f} s); all: "
+          + ", ".join(f"{t:.3f}" for t in celray_times), flush=True)
+    if options.against == 'eevee':
+        add_line_art(scene)
+        scene.render.engine = 'BLENDER_EEVEE'
+        scene.eevee.taa_render_samples = options.eevee_samples
+        other = 'BLENDER_EEVEE'
+        described = f"EEVEE + Line Art ({options.eevee_samples} samples, GPU: {gpu_name()})"
+    else:
+        scene.render.engine = 'CYCLES'
+        scene.cycles.device = 'CPU'
+        scene.cycles.samples = options.cycles_samples
+        scene.cycles.use_denoising = False
+        scene.cycles.use_adaptive_sampling = False
+        other = 'CYCLES'
+        described = f"Cycles (CPU, {options.cycles_samples} samples, no denoising, no adaptive sampling)"
+    other_times = time_renders(scene, options.cycles_repeat or options.repeat)
 
     cpu = {engine_name: statistics.median(values) for engine_name, values in cpu_times.items()}
-    print(f"CPU seconds per render, median: CELRAY {cpu['CELRAY']:.3f}, Cycles {cpu['CYCLES']:.3f}")
-    print(f"CELRAY  F12 median {statistics.median(celray_times):.3f} s over {len(celray_times)} "
-          f"(export {export:.3f} s, celray render {render:.3f} s, result {result:.3f} s); all: "
-          + ", ".join(f"{t:.3f}" for t in celray_times))
-    print(f"Cycles  F12 median {statistics.median(cycles_times):.3f} s over {len(cycles_times)} "
-          f"(CPU, {options.cycles_samples} samples, no denoising, no adaptive sampling); all: "
-          + ", ".join(f"{t:.3f}" for t in cycles_times))
+    print(f"CPU seconds per render, median: CELRAY {cpu['CELRAY']:.3f}, {other} {cpu[other]:.3f}")
+    print(f"{described} F12 median {statistics.median(other_times):.3f} s over {len(other_times)}; all: "
+          + ", ".join(f"{t:.3f}" for t in other_times))
+    print(f"ratio {other} / CELRAY: {statistics.median(other_times) / statistics.median(celray_times):.2f}")
 
 
-main()
+def add_line_art(scene):
+    """A Grease Pencil object whose Line Art modifier draws the whole scene's feature lines (what
+    Blender's "Scene Line Art" menu entry makes), with a black stroke material."""
+    data = bpy.data.grease_pencils.new("Line Art")
+    layer = data.layers.new("Lines")
+    layer.frames.new(scene.frame_current)
+    material = bpy.data.materials.new("Line Art")
+    bpy.data.materials.create_gpencil_data(material)
+    material.grease_pencil.color = (0.0, 0.0, 0.0, 1.0)
+    data.materials.append(material)
+    holder = bpy.data.objects.new("Line Art", data)
+    scene.collection.objects.link(holder)
+    modifier = holder.grease_pencil_modifiers.new("Line Art", 'GP_LINEART')
+    modifier.source_type = 'SCENE'
+    modifier.target_layer = layer.info
+    modifier.target_material = material
+    return holder
+
+
+def gpu_name():
+    try:
+        import gpu
+        return gpu.platform.renderer_get()
+    except Exception as error:  # noqa: BLE001 (only a label)
+        return f"unknown ({error})"
+
+
+if __name__ == "__main__":
+    main()

@@ -14,11 +14,13 @@ bl_info = {
 if "bpy" in locals():
     import importlib
     for _module in (toon_schema, scene_settings, object_settings, view_layer_passes, properties, camera_export,
-                    material_export, light_export, mesh_export, scene_export, engine, ui):  # noqa: F821
+                    material_export, light_export, mesh_export, scene_export, kept_scene, viewport, viewport_draw,
+                    engine, ui):  # noqa: F821
         importlib.reload(_module)
 else:
     from . import (toon_schema, scene_settings, object_settings, view_layer_passes, properties, camera_export,
-                   material_export, light_export, mesh_export, scene_export, engine, ui)
+                   material_export, light_export, mesh_export, scene_export, kept_scene, viewport, viewport_draw,
+                   engine, ui)
 
 import bpy  # noqa: E402  (after the reload test above, which looks for it)
 

@@ -11,7 +11,7 @@ import warnings
 import bpy
 import numpy as np
 
-from . import camera_export, material_export, scene_export, view_layer_passes
+from . import camera_export, kept_scene, material_export, scene_export, view_layer_passes, viewport_draw
 
 # What the last render exported and how long each part took (read by scripts and the tests).
 last_render_stats = {}
@@ -54,6 +54,28 @@ def result_pixels(image, transparent, color_output):
     return pixels.reshape(-1, 4)
 
 
+# The kept scene of each scene's render job (by scene name) and the job's texture folder.
+_job_scenes = {}
+_job_textures = []
+
+
+def _job_folder():
+    if not _job_textures:
+        _job_textures.append(tempfile.mkdtemp(prefix="celray-textures-"))
+    return _job_textures[0]
+
+
+@bpy.app.handlers.persistent
+def _end_job(*_arguments):
+    """render_init, render_complete, render_cancel: a job's kept scenes and textures go."""
+    _job_scenes.clear()
+    while _job_textures:
+        shutil.rmtree(_job_textures.pop(), ignore_errors=True)
+
+
+_JOB_HANDLERS = ("render_init", "render_complete", "render_cancel")
+
+
 class CelrayRenderEngine(bpy.types.RenderEngine):
     bl_idname = 'CELRAY'
     bl_label = "celray (toon)"
@@ -74,20 +96,46 @@ class CelrayRenderEngine(bpy.types.RenderEngine):
                        "add-on's preferences or install it with the project")
             return
         settings = depsgraph.scene.celray
-        folder = tempfile.mkdtemp(prefix="celray-textures-")  # the textures Blender holds in memory
-        try:
-            self._render(celray, depsgraph, settings, started, folder)
-        finally:
+        # Blender makes an engine per frame (unless Persistent Data is on), so the kept scene of
+        # one render job (every frame of a `blender -a`) lives here, from render_init to
+        # render_complete: frame to frame it refits where only matrices changed.
+        linear = settings.color_output == 'RAW'
+        kept = _job_scenes.get(depsgraph.scene.name)
+        if kept is None or kept.celray is not celray or kept.textures.linear != linear:
+            kept = _job_scenes[depsgraph.scene.name] = kept_scene.KeptScene(celray, material_export.TextureWriter(
+                _job_folder(), celray.write_image, linear))
+        if not self._render(celray, depsgraph, settings, started, kept):
+            _job_scenes.pop(depsgraph.scene.name, None)  # half-synced or cancelled: the next frame starts afresh
+
+    def _texture_folder(self):
+        """The textures Blender holds in memory, written once for the viewport's renders."""
+        folder = getattr(self, "_folder", None)
+        if folder is None:
+            folder = self._folder = tempfile.mkdtemp(prefix="celray-textures-")
+        return folder
+
+    def __del__(self):
+        folder = getattr(self, "_folder", None)
+        if folder is not None:
             shutil.rmtree(folder, ignore_errors=True)
+        session = getattr(self, "_viewport", None)
+        if session is not None:
+            session.stop()
+
+    # -- the live viewport (viewport.py, viewport_draw.py) ---------------------------------------
+    def view_update(self, context, depsgraph):
+        viewport_draw.view_update(self, context, depsgraph)
+
+    def view_draw(self, context, depsgraph):
+        viewport_draw.view_draw(self, context, depsgraph)
 
     def update_render_passes(self, scene=None, renderlayer=None):
         view_layer_passes.register_passes(self, scene, renderlayer)
 
-    def _render(self, celray, depsgraph, settings, started, folder):
+    def _render(self, celray, depsgraph, settings, started, kept):
         self.update_stats("", "celray: exporting")
-        textures = material_export.TextureWriter(folder, celray.write_image, settings.color_output == 'RAW')
         try:
-            description = scene_export.export_scene(depsgraph, self.resolution_x, self.resolution_y, textures)
+            view, projection = kept_scene.camera_view(depsgraph, self.resolution_x, self.resolution_y)
         except camera_export.CameraExportError as error:
             self._fail(str(error))
             return
@@ -97,10 +145,12 @@ class CelrayRenderEngine(bpy.types.RenderEngine):
             # celray.Warning: repairs such as dropped zero-area triangles, passed on to Blender.
             with warnings.catch_warnings(record=True) as caught:
                 warnings.simplefilter("always", celray.Warning)
-                scene = scene_export.build_celray_scene(celray, description, settings)
+                update = kept.sync(depsgraph, settings, self.resolution_x, self.resolution_y, view, projection,
+                                   persistent=depsgraph.scene.render.use_persistent_data)
         except (celray.Error, ValueError, TypeError) as error:
             self._fail(str(error))
-            return
+            return False
+        description, scene = kept.description, kept.scene
         for warning in caught:
             description.warnings.append(str(warning.message))
         for warning in description.warnings:
@@ -114,13 +164,15 @@ class CelrayRenderEngine(bpy.types.RenderEngine):
         header = {}
         try:
             if passes:
-                channels = celray.render_passes(scene, threads=settings.threads, progress=self.update_progress,
+                channels = celray.render_passes(scene, traced=kept.traced, threads=settings.threads,
+                                                progress=self.update_progress,
                                                 cancel=self.test_break, aovs=view_layer_passes.wanted_aovs(passes),
                                                 header=header)
                 image = np.stack([channels[c] for c in "RGBA"], axis=-1)
             else:
+                traced = {"traced": kept.traced} if settings.backend == 'trace' else {}
                 image = celray.render(scene, backend=settings.backend, threads=settings.threads,
-                                      progress=self.update_progress, cancel=self.test_break)
+                                      progress=self.update_progress, cancel=self.test_break, **traced)
         except celray.Error as error:
             if not self.test_break():
                 self._fail(str(error))
@@ -156,18 +208,29 @@ class CelrayRenderEngine(bpy.types.RenderEngine):
             export_seconds=exported - started, render_seconds=rendered - exported,
             result_seconds=finished - rendered, warnings=list(description.warnings),
             passes=[p.name for p in passes], metadata=view_layer_passes.cryptomatte_metadata(header, view_layer.name),
-            lights=list(description.lights))
-        line = (f"celray: {len(description.objects)} objects, {description.triangle_count} triangles; "
-                f"export {exported - started:.3f} s, render {rendered - exported:.3f} s, "
+            lights=list(description.lights), update=update, exported_meshes=kept.exported_meshes,
+            sync_seconds=dict(kept.seconds))
+        line = (f"celray: {len(description.objects)} objects, {description.triangle_count} triangles "
+                f"({update}, {kept.exported_meshes} meshes exported); "
+                f"export {exported - started:.3f} s (Blender {kept.seconds['export']:.3f}, scene "
+                f"{kept.seconds['scene']:.3f}, BVH {kept.seconds['bvh']:.3f}), render {rendered - exported:.3f} s, "
                 f"result {finished - rendered:.3f} s")
         self.update_stats("", line)
         if bpy.app.background:
             print(line)
+        return True
 
 
 def register():
     bpy.utils.register_class(CelrayRenderEngine)
+    for name in _JOB_HANDLERS:
+        getattr(bpy.app.handlers, name).append(_end_job)
 
 
 def unregister():
+    for name in _JOB_HANDLERS:
+        handlers = getattr(bpy.app.handlers, name)
+        if _end_job in handlers:
+            handlers.remove(_end_job)
+    _end_job()
     bpy.utils.unregister_class(CelrayRenderEngine)

@@ -53,7 +53,7 @@ def _object_materials(obj, textures, warn, cache):
     return [exported(slot.material) for slot in slots]
 
 
-def _evaluated_arrays(obj, with_uvs, uv_map):
+def _evaluated_arrays(obj, uv_map, with_uvs):
     mesh = obj.to_mesh()
     try:
         return mesh_export.mesh_arrays(mesh, with_uvs, uv_map)
@@ -82,9 +82,12 @@ class _Warner:
             self.warnings.append(message)
 
 
-def export_geometry(depsgraph, description, with_uvs=True, textures=None):
-    """Every visible mesh object and instance of the evaluated depsgraph, modifiers applied."""
+def export_geometry(depsgraph, description, with_uvs=True, textures=None, mesh_source=None):
+    """Every visible mesh object and instance of the evaluated depsgraph, modifiers applied.
+    mesh_source(obj, uv_map, with_uvs) gives an object's MeshArrays (default: exported now); a kept
+    scene (kept_scene.py) passes its own, which reuses the arrays of meshes that did not change."""
     cache, material_cache = {}, {}
+    mesh_source = mesh_source or _evaluated_arrays
     warn = _Warner(description.warnings)
     for instance in depsgraph.object_instances:
         obj = instance.object
@@ -98,8 +101,8 @@ def export_geometry(depsgraph, description, with_uvs=True, textures=None):
         key = (obj.name, data.as_pointer() if data is not None else 0, uv_map)
         arrays = cache.get(key)
         if arrays is None:
-            arrays = _evaluated_arrays(obj, with_uvs or uv_map is not None
-                                       or any(m.texture is not None for m in materials), uv_map)
+            arrays = mesh_source(obj, uv_map, with_uvs or uv_map is not None
+                                 or any(m.texture is not None for m in materials))
             cache[key] = arrays
         if arrays.triangle_count == 0:
             continue
@@ -126,9 +129,9 @@ def scene_centre(objects):
     return tuple((low + high) / 2.0) if np.all(np.isfinite(low)) else (0.0, 0.0, 0.0)
 
 
-def export_scene(depsgraph, width=None, height=None, textures=None):
+def export_scene(depsgraph, width=None, height=None, textures=None, mesh_source=None):
     """The depsgraph's scene as a SceneDescription at width x height (default: the render size);
-    camera problems raise CameraExportError."""
+    camera problems raise CameraExportError. mesh_source: as for export_geometry."""
     scene = depsgraph.scene
     description = SceneDescription()
     if width is None or height is None:
@@ -142,7 +145,7 @@ def export_scene(depsgraph, width=None, height=None, textures=None):
         description.background = tuple(scene.world.color)
     if description.transparent:
         description.background = (0.0, 0.0, 0.0)
-    export_geometry(depsgraph, description, scene.celray.export_uvs, textures)
+    export_geometry(depsgraph, description, scene.celray.export_uvs, textures, mesh_source)
     description.centre = scene_centre(description.objects)
     description.lights = light_export.export_lights(depsgraph, description.centre, description.view,
                                                     description.warnings)
