@@ -173,3 +173,33 @@ except camera_export.CameraExportError as error:
 else:
     raise AssertionError("a panoramic camera was accepted")
 print(f"export arrays: meshes split exactly, camera matches Blender in {len(cases)} frames")
+
+# The smooth-mesh shortcut (no per-corner arrays) gives the per-corner path's arrays exactly, and
+# is refused where corners may differ (a flat face) or a vertex is loose.
+bpy.ops.mesh.primitive_uv_sphere_add(segments=24, ring_count=12, location=(0.0, 0.0, 5.0))
+ball = bpy.context.object
+bpy.ops.object.shade_smooth()
+while ball.data.uv_layers:
+    ball.data.uv_layers.remove(ball.data.uv_layers[0])
+ball.data.materials.append(bpy.data.materials.new("second"))
+ball.data.materials.append(bpy.data.materials.new("third"))
+ball.data.polygons[5].material_index = 1
+bpy.context.view_layer.update()
+evaluated = ball.evaluated_get(bpy.context.evaluated_depsgraph_get()).data
+shortcut = mesh_export.mesh_arrays(evaluated, True, None)
+general = mesh_export.mesh_arrays(evaluated, True, None, shortcut=False)
+for field in ("positions", "triangles", "normals", "slots"):
+    a, b = getattr(shortcut, field), getattr(general, field)
+    support.check(a.dtype == b.dtype and a.shape == b.shape and np.array_equal(a, b),
+                  f"smooth shortcut's {field} differ from the per-corner path's")
+support.check(shortcut.uvs is None and general.uvs is None, "uvs without a UV map")
+support.check(mesh_export._smooth_without_corners(evaluated, True, None, len(evaluated.vertices),
+                                                  len(evaluated.loop_triangles)) is not None, "shortcut not taken")
+ball.data.polygons[3].use_smooth = False
+ball.data.vertices.add(1)  # a loose vertex too
+bpy.context.view_layer.update()
+evaluated = ball.evaluated_get(bpy.context.evaluated_depsgraph_get()).data
+evaluated.calc_loop_triangles()
+support.check(mesh_export._smooth_without_corners(evaluated, True, None, len(evaluated.vertices),
+                                                  len(evaluated.loop_triangles)) is None, "shortcut taken on a flat face")
+print("export arrays: the smooth shortcut equals the per-corner path")

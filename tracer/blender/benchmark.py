@@ -121,7 +121,9 @@ def main():
         scene.render.engine = 'BLENDER_EEVEE'
         scene.eevee.taa_render_samples = options.eevee_samples
         other = 'BLENDER_EEVEE'
-        described = f"EEVEE + Line Art ({options.eevee_samples} samples, GPU: {gpu_name()})"
+        # Blender's GPU module cannot be asked in background mode (it crashes): the GL here is
+        # whatever EGL gives, Mesa's llvmpipe on the project's machine.
+        described = f"EEVEE + Line Art ({options.eevee_samples} samples)"
     else:
         scene.render.engine = 'CYCLES'
         scene.cycles.device = 'CPU'
@@ -156,14 +158,6 @@ def add_line_art(scene):
     modifier.target_layer = layer.info
     modifier.target_material = material
     return holder
-
-
-def gpu_name():
-    try:
-        import gpu
-        return gpu.platform.renderer_get()
-    except Exception as error:  # noqa: BLE001 (only a label)
-        return f"unknown ({error})"
 
 
 if __name__ == "__main__":

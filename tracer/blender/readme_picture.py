@@ -62,12 +62,15 @@ def build_scene():
     bpy.context.object.modifiers.new("smooth", 'SUBSURF').render_levels = 1
     place(bpy.context.object, principled("White", (0.85, 0.85, 0.85)))
     bpy.ops.object.light_add(type='SUN', location=(3.0, -4.0, 6.0), rotation=(math.radians(40), 0.0, math.radians(35)))
-    bpy.context.object.data.energy = 3.0
+    bpy.context.object.data.energy = 0.6  # celray intensity 1.24 by the add-on's light rule
     bpy.ops.object.camera_add(location=(0.0, -7.5, 4.2), rotation=(math.radians(63), 0.0, 0.0))
     scene.camera = bpy.context.object
     scene.render.resolution_x, scene.render.resolution_y, scene.render.resolution_percentage = WIDTH, HEIGHT, 100
     scene.view_settings.view_transform = 'Standard'
-    scene.world.color = (0.75, 0.8, 0.9)
+    scene.world.color = (0.75, 0.8, 0.9)  # celray's background
+    scene.world.use_nodes = True         # EEVEE's: the same colour, lighting the scene as a sky
+    scene.world.node_tree.nodes["Background"].inputs["Color"].default_value = (0.75, 0.8, 0.9, 1.0)
+    scene.celray.shadows = True
     return scene
 
 

@@ -48,8 +48,18 @@ def turned(view, degrees):
     return view @ rotation
 
 
-def rate(seconds):
-    return f"{len(seconds) / sum(seconds):.1f} redraws/s (median {statistics.median(seconds) * 1000:.0f} ms)"
+def rate(seconds, cpu=None):
+    line = f"{len(seconds) / sum(seconds):.1f} redraws/s (median {statistics.median(seconds) * 1000:.0f} ms)"
+    if cpu:
+        # What the process's threads used: on an otherwise idle machine of CORES cores a redraw
+        # takes about cpu / CORES of wall time (celray's render is parallel), a figure a
+        # saturated machine disturbs less than wall time.
+        per = sum(cpu) / len(cpu)
+        line += f"; CPU {per * 1000:.0f} ms a redraw, {CORES / per:.1f} redraws/s on {CORES} idle cores"
+    return line
+
+
+CORES = os.cpu_count() or 1
 
 
 def main():
@@ -76,12 +86,13 @@ def main():
     first = time.perf_counter() - started
     print(f"first frame {first:.3f} s (sync {session.kept.seconds}, then the coarse and full passes)")
 
-    full, coarse, worker = [], [], []
+    full, full_cpu, coarse, worker = [], [], [], []
     for i in range(1, options.redraws + 1):
-        started = time.perf_counter()
+        started, cpu_started = time.perf_counter(), time.process_time()
         (frame,) = session.render_now(width, height, turned(view, i), projection, coarse_pass=False)
         viewport_draw.display_pixels(frame, settings.color_output)
         full.append(time.perf_counter() - started)
+        full_cpu.append(time.process_time() - cpu_started)
     for i in range(1, options.redraws + 1):
         request = viewport.Request(width, height, turned(view, -i), projection, 0, session.settings_serial)
         started = time.perf_counter()
@@ -105,7 +116,7 @@ def main():
     started = time.perf_counter()
     kind = session.sync(bpy.context.evaluated_depsgraph_get(), settings, width, height, view, projection)
     refit = time.perf_counter() - started
-    print(f"full pass + texture buffer, a new view each: {rate(full)}")
+    print(f"full pass + texture buffer, a new view each: {rate(full, full_cpu)}")
     print(f"coarse pass ({width // viewport.COARSE_DIVISOR}x{height // viewport.COARSE_DIVISOR}) alone: {rate(coarse)}")
     print(f"worker thread, coarse then full, a new view each: {rate(worker)}")
     print(f"sphere moved: {kind} in {refit:.3f} s (meshes exported: {session.kept.exported_meshes}; {session.kept.seconds})")

@@ -54,6 +54,10 @@ def _object_materials(obj, textures, warn, cache):
 
 
 def _evaluated_arrays(obj, uv_map, with_uvs):
+    if obj.type == 'MESH' and obj.data is not None and obj.is_evaluated:
+        # An evaluated mesh object's data is its evaluated mesh (modifiers, shape keys applied):
+        # read in place, without to_mesh's copy (0.4 s at a million triangles).
+        return mesh_export.mesh_arrays(obj.data, with_uvs, uv_map)
     mesh = obj.to_mesh()
     try:
         return mesh_export.mesh_arrays(mesh, with_uvs, uv_map)
