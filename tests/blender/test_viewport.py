@@ -126,6 +126,10 @@ support.check(session.error is None, f"worker error: {session.error}")
 session.ask(width, height, turned, projection)  # the same view again: no new render
 time.sleep(0.2)
 support.check(len(published) == 2, "asking for the view already shown rendered again")
+deadline = time.monotonic() + 10.0
+while session.busy() and time.monotonic() < deadline:
+    time.sleep(0.01)
+support.check(not session.busy(), "the worker thread did not end once its view was shown")
 session.stop()
 bpy.app.handlers.depsgraph_update_post.remove(on_update)
 print(f"viewport: full pass = F12 after build, move (refit), mesh edit (rebuilt), toon edit; "

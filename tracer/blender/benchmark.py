@@ -102,7 +102,7 @@ def main():
 
     scene.render.engine = 'CELRAY'
     from celray_toon import engine
-    splits = []
+    splits, export_cpu = [], []
     celray_times = []
     for _ in range(options.repeat):
         celray_times += time_renders(scene, 1)
@@ -110,11 +110,12 @@ def main():
         if not stats:
             raise SystemExit("benchmark: the CELRAY render failed")
         sync = stats["sync_seconds"]
+        export_cpu.append(sync["export_cpu"])
         splits.append((sync["export"], sync["scene"] + sync["bvh"] + stats["render_seconds"], stats["result_seconds"]))
     export, render, result = (statistics.median(s[i] for s in splits) for i in range(3))
 
     print(f"CELRAY  F12 median {statistics.median(celray_times):.3f} s over {len(celray_times)} "
-          f"(Blender export {export:.3f} s, celray scene + BVH + render {render:.3f} s, result {result:.3f} s); all: "
+          f"(Blender export {export:.3f} s, CPU {statistics.median(export_cpu):.3f} s, celray scene + BVH + render {render:.3f} s, result {result:.3f} s); all: "
           + ", ".join(f"{t:.3f}" for t in celray_times), flush=True)
     if options.against == 'eevee':
         add_line_art(scene)

@@ -20,7 +20,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(__file__))
 import benchmark  # noqa: E402  (add_line_art)
 
-WIDTH, HEIGHT = 480, 300
+WIDTH, HEIGHT = 400, 250
 
 
 def arguments():

@@ -212,7 +212,8 @@ class CelrayRenderEngine(bpy.types.RenderEngine):
             sync_seconds=dict(kept.seconds))
         line = (f"celray: {len(description.objects)} objects, {description.triangle_count} triangles "
                 f"({update}, {kept.exported_meshes} meshes exported); "
-                f"export {exported - started:.3f} s (Blender {kept.seconds['export']:.3f}, scene "
+                f"export {exported - started:.3f} s (Blender {kept.seconds['export']:.3f}, "
+                f"CPU {kept.seconds['export_cpu']:.3f}, scene "
                 f"{kept.seconds['scene']:.3f}, BVH {kept.seconds['bvh']:.3f}), render {rendered - exported:.3f} s, "
                 f"result {finished - rendered:.3f} s")
         self.update_stats("", line)

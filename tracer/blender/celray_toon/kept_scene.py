@@ -114,7 +114,7 @@ class KeptScene:
         Persistent Data), so its updates say which meshes changed; otherwise each mesh's
         fingerprint does (a new depsgraph may even come back at the old one's address)."""
         celray = self.celray
-        started = time.perf_counter()
+        started, cpu_started = time.perf_counter(), time.process_time()
         same_depsgraph = persistent and self._depsgraph == depsgraph.as_pointer()
         self._depsgraph = depsgraph.as_pointer()
         self.exported_meshes = 0
@@ -135,7 +135,7 @@ class KeptScene:
         description.centre = scene_export.scene_centre(description.objects)
         description.lights = light_export.export_lights(depsgraph, description.centre, view, description.warnings)
         structure = self._structure_of(description)
-        exported = time.perf_counter()
+        exported, export_cpu = time.perf_counter(), time.process_time() - cpu_started
         if self.scene is not None and structure == self._structure:
             for i, obj in enumerate(description.objects):
                 self.scene.objects[i].matrix = obj.matrix
@@ -154,7 +154,8 @@ class KeptScene:
         else:
             self.last_update = self.traced.update(self.scene)
         # Blender's side (the depsgraph walk and the meshes exported), the celray.Scene, the BVH.
-        self.seconds = {"export": exported - started, "scene": made - exported, "bvh": time.perf_counter() - made}
+        # (export_cpu: the process's CPU seconds for the export, a figure load disturbs less.)
+        self.seconds = {"export": exported - started, "export_cpu": export_cpu, "scene": made - exported, "bvh": time.perf_counter() - made}
         return self.last_update
 
     # -- what changes without touching the BVH ---------------------------------------------------

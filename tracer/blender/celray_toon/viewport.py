@@ -91,6 +91,11 @@ class ViewportSession:
                 self._worker.start()
             self._state.notify_all()
 
+    def busy(self):
+        """Whether a pass is under way or waiting (the worker thread is running)."""
+        with self._state:
+            return self._worker is not None and self._worker.is_alive()
+
     def newest_frame(self):
         with self._state:
             return self.frame

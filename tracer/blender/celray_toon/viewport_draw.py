@@ -96,14 +96,13 @@ def _poll_for_frame(engine, session):
             drawn = getattr(engine, "_drawn", None)
             frame = session.newest_frame()
             if frame is not None and (drawn is None or drawn.frame is not frame):
-                engine.tag_redraw()
-                engine._polling = False
-                return None
-            if getattr(engine, "_viewport", None) is not session:
-                return None
-            return POLL_SECONDS
+                engine.tag_redraw()  # view_draw draws it and polls again while passes remain
+            elif getattr(engine, "_viewport", None) is session and session.busy():
+                return POLL_SECONDS
+            engine._polling = False
         except ReferenceError:  # the engine was freed (viewport closed)
-            return None
+            pass
+        return None
     if not getattr(engine, "_polling", False):
         engine._polling = True
         bpy.app.timers.register(poll, first_interval=POLL_SECONDS)
