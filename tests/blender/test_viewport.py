@@ -49,10 +49,15 @@ def update_and_sync():
     return synced[-1]
 
 
-def viewport_frames():
+def viewport_frames(expected_update=None):
+    """The passes of the camera's view; the BVH work the last sync left them is expected_update."""
     depsgraph = bpy.context.evaluated_depsgraph_get()
     view, projection = kept_scene.camera_view(depsgraph, width, height)
-    return session.render_now(width, height, view, projection)
+    frames = session.render_now(width, height, view, projection)
+    if expected_update is not None:
+        support.check(session.kept.last_update == expected_update,
+                      f"the BVH did '{session.kept.last_update}', not '{expected_update}'")
+    return frames
 
 
 def as_render_result(image):
@@ -76,7 +81,8 @@ view, projection = kept_scene.camera_view(depsgraph, width, height)
 support.check(session.sync(depsgraph, settings, width, height, view, projection) == "built", "first sync")
 support.check(session.kept.exported_meshes == 2, f"first sync exported {session.kept.exported_meshes} meshes")
 bpy.app.handlers.depsgraph_update_post.append(on_update)
-coarse, full = viewport_frames()
+support.check(session.kept.traced is None, "the BVH was built on Blender's thread, not left to the passes")
+coarse, full = viewport_frames("built")
 support.check(coarse.coarse and coarse.image.shape == (height // 4, width // 4, 4), f"coarse pass {coarse.image.shape}")
 support.check(not full.coarse and full.image.shape == (height, width, 4), f"full pass {full.image.shape}")
 f12 = check_equals_f12(full, "first frame")
@@ -90,7 +96,7 @@ cube.location.x += 0.6
 kind, exported = update_and_sync()
 support.check(kind == "refit", f"moving the cube gave '{kind}', not 'refit'")
 support.check(exported == 0, f"moving the cube exported {exported} meshes")
-_, moved = viewport_frames()
+_, moved = viewport_frames("refit")
 support.check(np.count_nonzero(np.any(moved.image != full.image, axis=-1)) > 100, "the moved cube did not move")
 check_equals_f12(moved, "after the move")
 
@@ -100,14 +106,14 @@ cube.data.update()
 kind, exported = update_and_sync()
 support.check(kind == "rebuilt", f"editing the cube's mesh gave '{kind}', not 'rebuilt'")
 support.check(exported == 1, f"editing the cube's mesh exported {exported} meshes, not 1")
-_, edited = viewport_frames()
+_, edited = viewport_frames("rebuilt")
 check_equals_f12(edited, "after the mesh edit")
 
 # A toon-panel edit: the BVH kept, the next redraw different.
 settings.toon_preset = 'seed' if settings.toon_preset != 'seed' else 'cel'
 kind, exported = update_and_sync()
 support.check(kind == "kept" and exported == 0, f"a toon edit gave '{kind}' with {exported} meshes exported")
-_, restyled = viewport_frames()
+_, restyled = viewport_frames("kept")
 changed = np.count_nonzero(np.any(np.abs(restyled.image - edited.image) > 1e-3, axis=-1))
 support.check(changed > 500, f"the toon edit changed only {changed} pixels of the next redraw")
 check_equals_f12(restyled, "after the toon edit")

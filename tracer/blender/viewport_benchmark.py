@@ -115,11 +115,13 @@ def main():
     bpy.context.view_layer.update()
     started = time.perf_counter()
     kind = session.sync(bpy.context.evaluated_depsgraph_get(), settings, width, height, view, projection)
+    synced = time.perf_counter() - started
+    session.kept.bring_bvh()  # what the worker does before its next pass
     refit = time.perf_counter() - started
     print(f"full pass + texture buffer, a new view each: {rate(full, full_cpu)}")
     print(f"coarse pass ({width // viewport.COARSE_DIVISOR}x{height // viewport.COARSE_DIVISOR}) alone: {rate(coarse)}")
     print(f"worker thread, coarse then full, a new view each: {rate(worker)}")
-    print(f"sphere moved: {kind} in {refit:.3f} s (meshes exported: {session.kept.exported_meshes}; {session.kept.seconds})")
+    print(f"sphere moved: {kind} in {refit:.3f} s, {synced:.3f} s of it on Blender's thread (meshes exported: {session.kept.exported_meshes}; {session.kept.seconds})")
     print(f"load average after: {os.getloadavg()[0]:.1f}")
 
 

@@ -65,6 +65,9 @@ def geometry_updates(depsgraph):
     return changed
 
 
+_OWED = {None: 0, "kept": 0, "refit": 1, "rebuilt": 2, "built": 3}
+
+
 class KeptScene:
     """The celray.Scene, its TraceScene and every exported mesh's arrays, kept between syncs."""
 
@@ -78,6 +81,7 @@ class KeptScene:
         self.exported_meshes = 0   # meshes the last sync exported (the others were kept)
         self.warnings = []
         self.seconds = {}          # the last sync's parts (see the end of sync)
+        self._pending = None       # what the BVH owes the scene: None, "kept", "refit", "rebuilt", "built"
 
     # -- geometry ---------------------------------------------------------------------------
     def _mesh_source(self, changed, fingerprints):
@@ -107,9 +111,13 @@ class KeptScene:
         return tuple((o.name, o.arrays, tuple(m.key() for m in o.materials), repr(o.lines),
                       repr(sorted(o.overrides.items())), o.pass_index) for o in description.objects)
 
-    def sync(self, depsgraph, settings, width, height, view, projection, transparent=None, persistent=False):
+    def sync(self, depsgraph, settings, width, height, view, projection, transparent=None, persistent=False,
+             defer_bvh=False):
         """Brings the kept scene to the depsgraph at width x height seen through (view, projection)
         (numpy 4x4, column vectors); returns the update kind. celray.Error / ValueError propagate.
+        defer_bvh: leave the BVH's build or refit to bring_bvh (the viewport's worker thread does
+        it, so Blender's thread does not wait for it); the kind returned is then what the scene's
+        change calls for, and last_update says what the BVH did once brought.
         persistent: the depsgraph lives on between syncs (the viewport's; a render's with
         Persistent Data), so its updates say which meshes changed; otherwise each mesh's
         fingerprint does (a new depsgraph may even come back at the old one's address)."""
@@ -137,25 +145,48 @@ class KeptScene:
         structure = self._structure_of(description)
         exported, export_cpu = time.perf_counter(), time.process_time() - cpu_started
         if self.scene is not None and structure == self._structure:
+            moved = False
             for i, obj in enumerate(description.objects):
+                moved = moved or not np.array_equal(obj.matrix, self.description.objects[i].matrix)
                 self.scene.objects[i].matrix = obj.matrix
+            kind = "refit" if moved else "kept"
             # The passes' index tables are the kept scene's (the same objects and materials).
             description.object_pass_index = self.description.object_pass_index
             description.material_pass_index = self.description.material_pass_index
         else:
             self.scene = scene_export.build_celray_scene(celray, description, settings)
             self._structure = structure
+            kind = "built" if self.traced is None else "rebuilt"
         self.description = description
         self.apply_view(settings, width, height, view, projection)
         made = time.perf_counter()
-        if self.traced is None:
-            self.traced = celray.TraceScene(self.scene)
-            self.last_update = "built"
-        else:
-            self.last_update = self.traced.update(self.scene)
         # Blender's side (the depsgraph walk and the meshes exported), the celray.Scene, the BVH.
         # (export_cpu: the process's CPU seconds for the export, a figure load disturbs less.)
-        self.seconds = {"export": exported - started, "export_cpu": export_cpu, "scene": made - exported, "bvh": time.perf_counter() - made}
+        self.seconds = {"export": exported - started, "export_cpu": export_cpu, "scene": made - exported, "bvh": 0.0}
+        # What the BVH owes: the most any sync since it was brought called for (a rebuild still
+        # owed stays owed through a later refit); "kept" owes nothing.
+        if _OWED[kind] > _OWED[self._pending]:
+            self._pending = kind
+        if self._pending is None:
+            self.last_update = "kept"
+        if defer_bvh:
+            return kind
+        return self.bring_bvh()
+
+    def bring_bvh(self, cancel=None):
+        """The BVH brought to the kept scene (built, refit or rebuilt as the last syncs call for;
+        nothing when it is there already); returns what it did. Any thread: the caller keeps
+        syncs out meanwhile. A cancelled update raises celray.Error and leaves it owed."""
+        if self._pending is None:
+            return self.last_update
+        started = time.perf_counter()
+        if self.traced is None:
+            self.traced = self.celray.TraceScene(self.scene, cancel=cancel)
+            self.last_update = "built"
+        else:
+            self.last_update = self.traced.update(self.scene, cancel=cancel)
+        self._pending = None
+        self.seconds["bvh"] = time.perf_counter() - started
         return self.last_update
 
     # -- what changes without touching the BVH ---------------------------------------------------

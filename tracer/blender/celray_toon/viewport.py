@@ -64,6 +64,7 @@ class ViewportSession:
         self._serial = 0
         self._worker = None
         self._stopping = False
+        self._syncing = False
         self.on_frame = None                  # called (on the worker) when a frame is published
         self.frames_rendered = 0
         self.error = self.failed = None       # the last failed render's message and request
@@ -74,8 +75,13 @@ class ViewportSession:
         with self._state:
             self._serial += 1  # cancels the pass under way
             self.settings_serial += 1
-        with self.lock:
-            return self.kept.sync(depsgraph, settings, width, height, view, projection, persistent=True)
+            self._syncing = True  # and a BVH build under way: the scene is about to change again
+        try:
+            with self.lock:
+                return self.kept.sync(depsgraph, settings, width, height, view, projection, persistent=True,
+                                      defer_bvh=True)
+        finally:
+            self._syncing = False
 
     def ask(self, width, height, view, projection):
         """view_draw: the view shown now; starts a render when it differs from the last request."""
@@ -114,6 +120,9 @@ class ViewportSession:
         width, height = coarse_size(request.width, request.height) if coarse else (request.width, request.height)
         started = time.perf_counter()
         with self.lock:
+            # The build or refit the last sync left to this thread. A newer view does not cancel it
+            # (it needs the BVH too), a sync or stop does.
+            self.kept.bring_bvh(lambda: self._syncing or self._stopping)
             self.kept.set_view(width, height, request.view, request.projection)
             image = self.celray.render(self.kept.scene, traced=self.kept.traced, threads=self.threads, cancel=cancel)
         self.frames_rendered += 1
