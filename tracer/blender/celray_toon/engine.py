@@ -1,4 +1,8 @@
-"""The CELRAY render engine: export the evaluated depsgraph, render it with celray, fill the result."""
+"""The CELRAY render engine: export the evaluated depsgraph, render it with celray, fill the result.
+
+F12 and every frame of an animation go through one kept scene per render job (kept_scene.py), so a
+`blender -a` refits where only matrices changed; the live viewport (view_update, view_draw) is in
+viewport_draw.py and viewport.py."""
 
 import importlib
 import os
@@ -11,7 +15,7 @@ import warnings
 import bpy
 import numpy as np
 
-from . import camera_export, kept_scene, material_export, scene_export, view_layer_passes, viewport_draw
+from . import camera_export, kept_scene, material_export, view_layer_passes, viewport_draw
 
 # What the last render exported and how long each part took (read by scripts and the tests).
 last_render_stats = {}
