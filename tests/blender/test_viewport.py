@@ -136,6 +136,24 @@ deadline = time.monotonic() + 10.0
 while session.busy() and time.monotonic() < deadline:
     time.sleep(0.01)
 support.check(not session.busy(), "the worker thread did not end once its view was shown")
+
+# A sync while the worker renders: the pass is cancelled and the worker ends (it does not spin on
+# the stale request); the next ask renders the new state.
+session.ask(width, height, view, projection)
+cube.location.y += 0.3
+kind, _ = update_and_sync()
+support.check(kind == "refit", f"moving the cube while the worker runs gave '{kind}'")
+deadline = time.monotonic() + 30.0
+while session.busy() and time.monotonic() < deadline:
+    time.sleep(0.01)
+support.check(not session.busy(), "the worker kept running on a request the sync made stale")
+published.clear()
+session.ask(width, height, view, projection)
+deadline = time.monotonic() + 120.0
+while (not published or published[-1].coarse) and time.monotonic() < deadline:
+    time.sleep(0.01)
+support.check(published and not published[-1].coarse and session.kept.last_update == "refit",
+              "the ask after the sync did not render the refit scene")
 session.stop()
 bpy.app.handlers.depsgraph_update_post.remove(on_update)
 print(f"viewport: full pass = F12 after build, move (refit), mesh edit (rebuilt), toon edit; "

@@ -143,7 +143,10 @@ class ViewportSession:
             with self._state:
                 # Decided under the state lock, so that an ask() racing with this exit starts a
                 # new worker rather than leaving its request unrendered.
-                if self._stopping or self.request is None or self._done(self.request):
+                # A request a sync made stale (its serial passed) waits for the next ask, which
+                # view_update's redraw brings: rendering it would only be cancelled again.
+                if (self._stopping or self.request is None or self._done(self.request)
+                        or self.request.serial != self._serial):
                     self._worker = None
                     return
                 request = self.request
