@@ -11,12 +11,13 @@ seconds go. Then:
   kept arrays of the unchanged meshes and the new arrays of the changed ones, and the TraceScene
   rebuilds ("rebuilt"; "built" for the first sync).
 
-Whether a mesh changed comes from the depsgraph's updates when the depsgraph is the one the last
-sync saw (the viewport's, or a render's with Persistent Data), else from a fingerprint of the
-evaluated mesh (its counts and a hash of its vertex positions, face corners, polygon sizes,
-smooth flags and material indices: raw foreach_get copies, about 30 ms for a million triangles
-against seconds for the export), as a `blender -a` without Persistent Data gets a new depsgraph
-for every frame.
+Whether a mesh changed comes from a fingerprint of the evaluated mesh (its counts and a hash of
+its vertex positions, face corners, polygon sizes, smooth flags and material indices: raw
+foreach_get copies: 65 CPU-milliseconds for a million-triangle smooth sphere, against its export's
+140 with the smooth shortcut and 540 or more through the per-corner arrays). It is
+taken for every mesh when the depsgraph is new (a `blender -a` without Persistent Data gets one
+every frame, and it may come back at the old one's address), else only for the meshes the
+depsgraph's updates name (the viewport's depsgraph, a render's with Persistent Data).
 """
 
 import hashlib
@@ -85,18 +86,18 @@ class KeptScene:
 
     # -- geometry ---------------------------------------------------------------------------
     def _mesh_source(self, changed, fingerprints):
+        """fingerprints: compare every mesh's; else only those the depsgraph's updates name (an
+        update may be conservative: an animated shape key tags its mesh every frame, whether or
+        not its value moved)."""
         def source(obj, uv_map, with_uvs):
             key = (obj.name, uv_map, bool(with_uvs))
             kept = self._meshes.get(key)
-            if fingerprints:
-                fingerprint = mesh_fingerprint(obj)
-                fresh = kept is not None and fingerprint is not None and kept[0] == fingerprint
-            else:
-                data = obj.original.data if obj.original is not None else None
-                fingerprint = None
-                fresh = (kept is not None and ("Object", obj.name) not in changed
-                         and (data is None or ("Mesh", data.name) not in changed))
-            if fresh:
+            data = obj.original.data if obj.original is not None else None
+            named = ("Object", obj.name) in changed or (data is not None and ("Mesh", data.name) in changed)
+            if kept is not None and not fingerprints and not named:
+                return kept[1]
+            fingerprint = mesh_fingerprint(obj)
+            if kept is not None and fingerprint is not None and kept[0] == fingerprint:
                 return kept[1]
             arrays = scene_export._evaluated_arrays(obj, uv_map, with_uvs)
             self._meshes[key] = (fingerprint, arrays)
