@@ -19,6 +19,9 @@ celray_test(png_writer_test SOURCES png_writer_test.cpp LIBS celray_image celray
 celray_test(image_read_limits_test SOURCES image_read_limits_test.cpp LIBS celray_image)
 # Cryptomatte: MurmurHash3, the id conversion and the ranking against the specification's numbers,
 # and the coverage of wide filters against their weights summed in two dimensions.
+# celray's own EXR writer of the passes: read back by OpenImageIO bit for bit, half as Imath rounds,
+# the same bytes for 1/2/7 threads, bad channel lists refused.
+celray_test(exr_channel_writer_test SOURCES exr_channel_writer_test.cpp LIBS celray_image celray_oiio TBB::tbb)
 celray_test(cryptomatte_test SOURCES cryptomatte_test.cpp LIBS celray_image celray_scene)
 celray_test(raster_render_test SOURCES raster_render_test.cpp LIBS celray_raster)
 celray_test(toon_fields_test SOURCES toon_fields_test.cpp LIBS celray_shading celray_scene)

@@ -1,10 +1,15 @@
 #include <celray/channel_image.hpp>
 
+#include <filesystem>
+
+#include <unistd.h>
+
 #include <celray/error.hpp>
 #include "toon/base/atomic_file.hpp"
 #include "toon/base/fresh_memory.hpp"
 #include "toon/base/input_file.hpp"
 #include "toon/base/paths.hpp"
+#include "toon/image/exr_channel_writer.hpp"
 #include "toon/image/image_library.hpp"
 #include "toon/image/png_bytes.hpp"
 #include "toon/image/recorded_date_time.hpp"
@@ -37,23 +42,32 @@ std::vector<float>& ChannelImage::add(const std::string& name, std::vector<float
     return planes.back();
 }
 
-void writeChannelImage(const ChannelImage& image, const std::string& path) {
+void checkWritableChannelImagePath(const std::string& path) {
     if (lowerExtension(path) != ".exr") throw fileError(path, "render passes are written as one multi-layer OpenEXR file: name it .exr");
+    std::filesystem::path folder = std::filesystem::path(path).parent_path();
+    if (folder.empty()) folder = ".";
+    std::error_code ec;
+    if (!std::filesystem::is_directory(folder, ec)) throw fileError(path, "the folder " + folder.string() + " does not exist");
+    if (::access(folder.c_str(), W_OK) != 0) throw fileError(path, "the folder " + folder.string() + " is not writable");
+    if (std::filesystem::is_directory(path, ec)) throw fileError(path, "is a folder, not an image file");
+}
+
+void writeChannelImage(const ChannelImage& image, const std::string& path) {
+    checkWritableChannelImagePath(path);
     ChannelImageData data;
     data.width = image.width;
     data.height = image.height;
     data.names = image.names;
     for (std::size_t c = 0; c < image.planes.size(); ++c) {
+        if (image.planes[c].size() != std::size_t(image.width) * std::size_t(image.height))
+            throw fileError(path, "write failed (channel \"" + image.names[c] + "\" does not hold width x height values)");
         data.planes.push_back(image.planes[c].data());
         data.half.push_back(image.format(c) == ChannelFormat::Half);
     }
     data.attributes = image.attributes;
     data.dateTime = recordedDateTime();
-    const ImageLibrary& library = imageLibrary(path);  // loaded before the temporary exists
-    writeAtomically(path, [&](const std::string& temporary) {
-        const std::string failure = library.writeChannels(temporary, data);
-        if (!failure.empty()) throw fileError(path, failure);
-    });
+    // Written by celray itself (exr_channel_writer.hpp says why): no OpenImageIO to load.
+    writeAtomically(path, [&](const std::string& temporary) { writeExrChannels(path, temporary, data); });
 }
 
 ChannelImage readChannelImage(const std::string& path) {

@@ -35,7 +35,7 @@ namespace {
 // The passes go to an .exr of their own, never over the colour image.
 void checkWritablePassesPath(const std::string& path, const std::string& output) {
     if (lowerExtension(path) != ".exr") throw UsageError("--aov " + path + ": the passes are written as one multi-layer OpenEXR file; name it .exr");
-    checkWritableImagePath(path);
+    checkWritableChannelImagePath(path);  // celray writes the EXR itself: OpenImageIO is not loaded for it
     // Resolved, not compared as text: "out/a.exr" and "link-to-out/a.exr" are one file.
     if (samePath(path, output))
         throw UsageError("--aov " + path + ": is the colour image's file too (-o); give the passes a file of their own");

@@ -1,8 +1,8 @@
 #pragma once
 // A float image of named channels, such as the render passes (AOVs) of one frame in one
 // multi-layer OpenEXR file. Channel names follow OpenEXR's convention: "layer.channel" ("N.X",
-// "CryptoObject00.R"), a bare name for the default layer ("R", "Z"). Written and read through the
-// image module (OpenImageIO), atomically like every celray output. The planes hold floats in
+// "CryptoObject00.R"), a bare name for the default layer ("R", "Z"). Written by celray itself and
+// read through the image module (OpenImageIO), atomically like every celray output. The planes hold floats in
 // memory whatever the file stores; each channel's format says what the file stores (OpenEXR keeps
 // a type per channel), so a pass that needs no 32 bits is written as half.
 #include <string>
@@ -35,9 +35,14 @@ struct ChannelImage {
     std::vector<float>& add(const std::string& name, std::vector<float>&& plane, ChannelFormat format = ChannelFormat::Float);
 };
 
-// Writes an .exr (the only format with named channels here). Throws Error("<path>: ...") on
+// Writes an .exr (the only format with named channels here), by celray itself: single-part
+// scanlines, ZIP, each channel half or float as its format says. Throws Error("<path>: ...") on
 // failure; the target is then untouched.
 void writeChannelImage(const ChannelImage& image, const std::string& path);
+
+// Throws Error("<path>: ...") unless `path` can take the passes: named .exr, in a writable folder,
+// not a folder itself. Checked before a render, so a bad path does not cost the render first.
+void checkWritableChannelImagePath(const std::string& path);
 
 // Reads every channel (as floats, with the format the file stores it in) and string attribute of a
 // float image file. Throws Error("<path>: ...").

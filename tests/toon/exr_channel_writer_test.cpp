@@ -1,0 +1,174 @@
+// celray's own EXR writer for the render passes, checked against OpenImageIO (which reads the
+// files back) and Imath (whose half rounding it must match bit for bit).
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+// Imath's half without its lookup table (a library this test does not link): the same values.
+#define IMATH_HALF_NO_LOOKUP_TABLE
+#include <Imath/half.h>
+
+#include <celray/channel_image.hpp>
+#include <celray/error.hpp>
+#include "tests/support/test_support.hpp"
+#include "toon/image/exr_channel_writer.hpp"
+
+using namespace celray;
+using celray::testing::TempDir;
+
+namespace {
+
+std::uint32_t bitsOf(float f) {
+    std::uint32_t b;
+    std::memcpy(&b, &f, sizeof b);
+    return b;
+}
+float floatOf(std::uint32_t b) {
+    float f;
+    std::memcpy(&f, &b, sizeof f);
+    return f;
+}
+float halfRounded(float f) { return float(Imath::half(f)); }
+
+std::string bytesOf(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Channels in no sorted order, half and float, smooth ramps (which compress), noise (which does
+// not: its chunks are stored raw), and values half rounds, overflows or flushes.
+ChannelImage testImage(int width, int height) {
+    ChannelImage image;
+    image.width = width;
+    image.height = height;
+    std::uint32_t state = 7u;
+    const auto noise = [&] {
+        state = state * 1664525u + 1013904223u;
+        return floatOf((state & 0x807fffffu) | (std::uint32_t(100 + (state >> 24) % 50) << 23));
+    };
+    for (const char* name : {"Z", "N.Y", "A", "CryptoObject00.R", "N.X", "band", "noise", "noise.half"}) {
+        const bool half = std::string(name).find('N') == 0 || std::string(name) == "A" || std::string(name) == "band" ||
+                          std::string(name) == "noise.half";
+        std::vector<float>& plane = image.add(name, half ? ChannelFormat::Half : ChannelFormat::Float);
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                const std::size_t p = std::size_t(y) * std::size_t(width) + std::size_t(x);
+                plane[p] = std::string(name).find("noise") == 0 ? noise() : std::sin(0.01f * float(x * (y + 3))) * float(y + 1);
+            }
+    }
+    std::vector<float>& edge = image.planes[1];  // N.Y: values at half's edges
+    const float edges[] = {65504.0f, 65519.0f, 65520.0f, 1e9f, -1e9f, 6.0e-8f, 2.9e-8f, 3.0e-8f, -0.0f, 1e-30f,
+                           std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN(), 0.1f, 1.0f / 3.0f};
+    for (std::size_t i = 0; i < std::size(edges); ++i) edge[i] = edges[i];
+    image.attributes.emplace_back("cryptomatte/0123456/manifest", "{\"a\":\"3f800000\"}");
+    image.attributes.emplace_back("a.header.attribute.name.longer.than.thirty.one.bytes", "long names set the flag");
+    return image;
+}
+
+}  // namespace
+
+TEST(ExrChannelWriter, HalfRoundsAsImathDoes) {
+    // Every 2^32 / 65521 th float bit pattern and the neighbours of every half's rounding edge.
+    std::size_t checked = 0;
+    for (std::uint64_t b = 0; b < (std::uint64_t(1) << 32); b += 65521) {
+        const float f = floatOf(std::uint32_t(b));
+        const Imath::half h(f);
+        if (std::isnan(f)) {
+            EXPECT_TRUE(h.isNan()) << "Imath keeps NaN";
+            EXPECT_EQ(halfBits(f) & 0x7c00u, 0x7c00u);
+            EXPECT_NE(halfBits(f) & 0x3ffu, 0u) << "NaN stays NaN";
+        } else {
+            ASSERT_EQ(halfBits(f), h.bits()) << "float bits " << std::hex << b;
+        }
+        ++checked;
+    }
+    for (std::uint32_t h = 0; h < 0x7c00u; ++h)
+        for (const float sign : {1.0f, -1.0f}) {
+            Imath::half exact;
+            exact.setBits(std::uint16_t(h));
+            const float value = sign * float(exact);
+            for (const std::uint32_t bits : {bitsOf(value) - 1u, bitsOf(value), bitsOf(value) + 1u, bitsOf(value) + 0x1000u, bitsOf(value) + 0xfffu}) {
+                if (std::isnan(floatOf(bits))) continue;
+                ASSERT_EQ(halfBits(floatOf(bits)), Imath::half(floatOf(bits)).bits()) << "float bits " << std::hex << bits;
+                ++checked;
+            }
+        }
+    EXPECT_GT(checked, 300000u);
+}
+
+TEST(ExrChannelWriter, OpenImageIoReadsEveryChannelAndAttributeBack) {
+    TempDir dir;
+    // 37 rows: two whole 16-row chunks and a short one; wide enough for several chunks per step.
+    const ChannelImage written = testImage(301, 37);
+    writeChannelImage(written, dir.file("a.exr"));
+    const ChannelImage read = readChannelImage(dir.file("a.exr"));
+    ASSERT_EQ(read.width, 301);
+    ASSERT_EQ(read.height, 37);
+    std::vector<std::string> names = written.names, readNames = read.names;
+    std::sort(names.begin(), names.end());
+    std::sort(readNames.begin(), readNames.end());
+    EXPECT_EQ(readNames, names) << "every channel, by its name (OpenImageIO orders them its own way)";
+    for (std::size_t c = 0; c < written.names.size(); ++c) {
+        const std::vector<float>* got = read.find(written.names[c]);
+        ASSERT_NE(got, nullptr) << written.names[c];
+        const std::size_t at = std::size_t(std::find(read.names.begin(), read.names.end(), written.names[c]) - read.names.begin());
+        EXPECT_EQ(read.format(at), written.format(c)) << written.names[c];
+        const bool isHalf = written.format(c) == ChannelFormat::Half;
+        for (std::size_t p = 0; p < got->size(); ++p) {
+            const float expected = isHalf ? halfRounded(written.planes[c][p]) : written.planes[c][p];
+            if (std::isnan(expected)) {
+                ASSERT_TRUE(std::isnan((*got)[p])) << written.names[c] << " pixel " << p;
+                continue;
+            }
+            ASSERT_EQ(bitsOf((*got)[p]), bitsOf(expected)) << written.names[c] << " pixel " << p << ": " << (*got)[p] << " for " << expected;
+        }
+    }
+    EXPECT_EQ(read.attribute("cryptomatte/0123456/manifest"), "{\"a\":\"3f800000\"}");
+    EXPECT_EQ(read.attribute("a.header.attribute.name.longer.than.thirty.one.bytes"), "long names set the flag");
+    EXPECT_FALSE(read.attribute("DateTime").empty()) << "capDate reads back as OpenImageIO's DateTime";
+}
+
+TEST(ExrChannelWriter, BytesDoNotDependOnTheThreadCountAndLargeFramesStream) {
+    TempDir dir;
+    // 1024 x 700, 8 channels: 94 KiB of rows a chunk, 44 chunks, over several steps of chunks.
+    const ChannelImage image = testImage(1024, 700);
+    std::string first;
+    for (const int threads : {1, 2, 7}) {
+        const std::string path = dir.file("t" + std::to_string(threads) + ".exr");
+        tbb::task_arena(threads).execute([&] { writeChannelImage(image, path); });
+        const std::string bytes = bytesOf(path);
+        if (first.empty()) first = bytes;
+        EXPECT_EQ(bytes, first) << threads << " threads";
+    }
+    EXPECT_EQ(readChannelImage(dir.file("t2.exr")).planes[0].size(), std::size_t(1024 * 700));
+}
+
+TEST(ExrChannelWriter, RefusesWhatItCannotWriteAndLeavesNoFile) {
+    TempDir dir;
+    ChannelImage twice = testImage(4, 4);
+    twice.names[1] = twice.names[0];
+    try {
+        writeChannelImage(twice, dir.file("twice.exr"));
+        FAIL() << "a repeated channel name was written";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("twice.exr: write failed (channel name \"Z\""), std::string::npos) << e.what();
+    }
+    ChannelImage shortPlane = testImage(4, 4);
+    shortPlane.planes[2].pop_back();
+    EXPECT_THROW(writeChannelImage(shortPlane, dir.file("short.exr")), Error);
+    ChannelImage reserved = testImage(4, 4);
+    reserved.attributes.emplace_back("channels", "x");
+    EXPECT_THROW(writeChannelImage(reserved, dir.file("reserved.exr")), Error);
+    EXPECT_THROW(writeChannelImage(testImage(4, 4), dir.file("a.png")), Error);
+    EXPECT_THROW(writeChannelImage(testImage(4, 4), dir.file("no/such/folder/a.exr")), Error);
+    for (const char* name : {"twice.exr", "short.exr", "reserved.exr"})
+        EXPECT_FALSE(std::ifstream(dir.file(name)).good()) << name << " left behind";
+}

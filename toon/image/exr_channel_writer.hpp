@@ -1,0 +1,33 @@
+#pragma once
+// Private to the image module: the render passes' multi-channel OpenEXR file, written by celray
+// itself, as PNG is. Loading OpenImageIO (some 260 shared libraries) cost a passes run about three
+// plain frames of CPU before a single pass was written; a single-part scanline EXR with per-channel
+// half or float and ZIP compression is a few hundred bytes of header and zlib, so it needs none of
+// it (tracer/bench/README.md, "Render passes"). Reading the passes back stays with OpenImageIO.
+//
+// What is written (OpenEXR 2 file layout, version 2, single part, scanlines): the required header
+// attributes (channels sorted by name, as OpenEXR stores them; compression ZIP; data and display
+// window; increasing-y line order; pixel aspect 1; screen window centre 0, width 1), `capDate` from
+// the date (OpenImageIO's "DateTime"), then the caller's string attributes; the offset table; the
+// chunks of 16 rows, each zlib-compressed after OpenEXR's byte split and delta predictor (any
+// OpenEXR reader decodes them), or stored raw where compression would not make it smaller, as
+// OpenEXR's own writer does.
+#include <cstdint>
+#include <string>
+
+#include "toon/image/image_library.hpp"
+
+namespace celray {
+
+// Writes `image` to `file` (created or truncated; every write checked, synced before close).
+// Throws Error("<target>: ...") naming what is wrong (an empty, duplicated or over-long channel
+// name, a failed write). Chunks are compressed in parallel in the caller's task arena, each by one
+// thread from its own rows only, so the bytes are the same for any thread count. At most a few
+// MiB of chunks are held at a time, whatever the image's size.
+void writeExrChannels(const std::string& target, const std::string& file, const ChannelImageData& image);
+
+// The 16-bit half nearest `value` (ties to even; overflow to infinity; NaN stays NaN), as
+// OpenEXR's half type rounds.
+std::uint16_t halfBits(float value);
+
+}  // namespace celray
