@@ -54,7 +54,7 @@ TEST(BenchCommand, RunsATinySeriesAndWritesTheTableCsvAndPlot) {
     for (const char* row : {"render / limit", "intersect1 / intersect16", "raster frame", "peak RSS", "load + normals + bvh",
                             "start-up: celray --version (ms)", "start-up: to the first traced ray (ms)", "image write: PNG (ms)",
                             "image write: PNG, RGB8 (MB/s)", "image write: EXR, first: module (ms)",
-                            "load, mesh files (MB/s)", "load (M triangles/s)"})
+                            "load, mesh files (MB/s)", "load (M triangles/s)", "--aov frame+files / plain"})
         EXPECT_NE(result.output.find(row), std::string::npos) << row << "\n" << result.output;
     const std::string table = readAll(csv);
     std::istringstream lines(table);

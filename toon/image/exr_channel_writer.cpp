@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <numeric>
+#include <memory>
 #include <set>
 
 #include <fcntl.h>
@@ -12,6 +13,7 @@
 #include <zlib.h>
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <celray/error.hpp>
 
@@ -46,9 +48,10 @@ namespace {
 constexpr int kRowsPerChunk = 16;  // ZIP's block of scanlines
 constexpr std::uint8_t kZipCompression = 3;
 constexpr int kHalfType = 1, kFloatType = 2;
-// Chunks compressed per step: enough to keep every worker busy, few enough that the buffers stay
-// at a few MiB however large the frame (reused from step to step: no fresh pages per step).
-constexpr std::size_t kStepBytes = std::size_t(24) << 20;
+// Chunks compressed per step: two per worker keep every worker busy; at most some 16 MiB of rows,
+// so the buffers stay small however large the frame (reused from step to step: no fresh pages
+// after the first).
+constexpr std::size_t kStepBytes = std::size_t(16) << 20;
 
 void putInt(std::string& out, std::int32_t value) {
     const auto u = std::uint32_t(value);
@@ -75,10 +78,29 @@ std::string box(int width, int height) {
 
 bool isHalf(const ChannelImageData& image, std::size_t c) { return c < image.half.size() && image.half[c]; }
 
+// A byte buffer that keeps its storage from chunk to chunk and, unlike a vector, does not zero
+// what it allocates: every byte is written before it is read, and zeroing tens of MiB of fresh
+// pages was a tenth of a passes run.
+class Bytes {
+public:
+    unsigned char* ensure(std::size_t size) {
+        if (size > capacity_) {
+            data_.reset(new unsigned char[size]);
+            capacity_ = size;
+        }
+        return data_.get();
+    }
+    unsigned char* data() const { return data_.get(); }
+
+private:
+    std::unique_ptr<unsigned char[]> data_;
+    std::size_t capacity_ = 0;
+};
+
 // One chunk being made: its rows interleaved as OpenEXR lays them out (row by row, each row every
 // channel in name order), reordered for the predictor, and compressed.
 struct ChunkBuffers {
-    std::vector<unsigned char> raw, predicted, packed;
+    Bytes raw, predicted, packed;
     std::size_t packedSize = 0;
     bool stored = false;  // compression did not make it smaller: the raw bytes are written
 };
@@ -93,8 +115,8 @@ public:
     void make(int firstRow, ChunkBuffers& chunk) const {
         const int rows = std::min(kRowsPerChunk, image_.height - firstRow);
         const std::size_t size = rowBytes_ * std::size_t(rows);
-        chunk.raw.resize(size);
-        chunk.predicted.resize(size);
+        chunk.raw.ensure(size);
+        chunk.predicted.ensure(size);
         interleave(firstRow, rows, chunk.raw.data());
         // OpenEXR's ZIP filter: the even bytes, then the odd ones (the low and high bytes of the
         // values apart), then each byte as the difference from the one before, plus 128. Split
@@ -114,9 +136,12 @@ public:
         if (size) differences[0] = split[0];
         for (std::size_t i = 1; i < size; ++i) differences[i] = static_cast<unsigned char>(split[i] - split[i - 1] + 128u);
         uLongf packed = compressBound(uLong(size));
-        chunk.packed.resize(packed);
-        // Level 1: deflating the planes is most of the file's cost, and level 1 takes about a third
-        // less time than the default for a file about a tenth larger; readers see plain ZIP.
+        chunk.packed.ensure(packed);
+        // Level 1, default strategy: deflating the planes is most of the file's cost; level 1 takes
+        // about a third less time than the default level for a file about a tenth larger, and
+        // zlib's run-length and Huffman-only strategies were slower still (their larger output
+        // costs more than the matching they skip: 28 and 43 MB against 7 MB at 1080p).
+        // Readers see plain ZIP.
         const bool packedOk = compress2(chunk.packed.data(), &packed, differences, uLong(size), 1) == Z_OK;
         chunk.stored = !packedOk || packed >= size;
         chunk.packedSize = chunk.stored ? size : std::size_t(packed);
@@ -259,7 +284,9 @@ void writeExrChannels(const std::string& target, const std::string& file, const 
     const Chunker chunker(image, order);
     const int chunks = (image.height + kRowsPerChunk - 1) / kRowsPerChunk;
     const std::size_t chunkBytes = chunker.rowBytes() * kRowsPerChunk;
-    const int perStep = int(std::clamp<std::size_t>(kStepBytes / std::max<std::size_t>(chunkBytes, 1), 1, std::size_t(chunks)));
+    const std::size_t workers = std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
+    const std::size_t byBytes = std::max<std::size_t>(kStepBytes / std::max<std::size_t>(chunkBytes, 1), 1);
+    const int perStep = int(std::min({byBytes, 2 * workers, std::size_t(chunks)}));
 
     FileOut out(target, file);
     const std::string head = header(image, order);

@@ -6,6 +6,7 @@ celray_library(celray_bench
     bench_series.cpp
     raster_frame.cpp
     bench_case.cpp
+    passes_frame.cpp
     build_matrix.cpp
     bench_report.cpp
     startup_bench.cpp)

@@ -10,6 +10,7 @@
 #include <sys/resource.h>
 
 #include "tracer/embree/primary_traversal.hpp"
+#include "tracer/bench/passes_frame.hpp"
 #include "tracer/bench/process_memory.hpp"
 #include "tracer/embree/renderer.hpp"
 #include "tracer/embree/worker_count.hpp"
@@ -41,6 +42,7 @@ struct FrameSamples {
     std::vector<double> singleCpu, limitCpu, renderCpu, shadowsCpu;
     std::vector<double> lines, linesCpu;
     std::vector<double> general, generalCpu;
+    std::vector<double> plainFrame, passesFrame, plainFrameCpu, passesFrameCpu;
 };
 
 double processCpuSeconds() {
@@ -162,6 +164,7 @@ BenchCase runBenchCase(const std::string& path, const std::string& label, const 
 
     FrameSamples s;
     Framebuffer kept;
+    const PassesFrame passesFrame;
     const int repeat = std::max(1, options.repeat);
     for (int r = 0; r < repeat; ++r) {
         stage(ofTotal("frames", r, repeat));
@@ -183,6 +186,8 @@ BenchCase runBenchCase(const std::string& path, const std::string& label, const 
         s.limitTwo.push_back(tracePrimaryRays(scene, *traced, TraversalMode::Packet16, 2).seconds);
         s.renderOne.push_back(renderSeconds(scene, *traced, 1, false));
         s.renderTwo.push_back(renderSeconds(scene, *traced, 2, false));
+        timed(s.plainFrame, s.plainFrameCpu, [&] { return passesFrame.plain(scene, *traced, options.threads); });
+        timed(s.passesFrame, s.passesFrameCpu, [&] { return passesFrame.passes(scene, *traced, options.threads); });
     }
     out.single = summarize(s.single);
     out.limit = summarize(s.limit);
@@ -201,6 +206,10 @@ BenchCase runBenchCase(const std::string& path, const std::string& label, const 
     out.limitTwo = summarize(s.limitTwo);
     out.renderOne = summarize(s.renderOne);
     out.renderTwo = summarize(s.renderTwo);
+    out.plainFrame = summarize(s.plainFrame);
+    out.passesFrame = summarize(s.passesFrame);
+    out.plainFrameCpu = summarize(s.plainFrameCpu);
+    out.passesFrameCpu = summarize(s.passesFrameCpu);
 
     if (options.raster) {
         stage("raster");

@@ -49,6 +49,8 @@ struct BenchCase {
     TimingSummary singleCpu, limitCpu, renderCpu, shadowsCpu;
     TimingSummary limitOne, limitTwo;     // the limit with one and two threads
     TimingSummary renderOne, renderTwo;   // render() with one and two threads
+    // A frame and its files without and with the passes (passes_frame.hpp), wall and CPU time.
+    TimingSummary plainFrame, passesFrame, plainFrameCpu, passesFrameCpu;
     std::size_t primaryRays = 0, shadowRays = 0, lineRays = 0;
     RasterTiming raster;
 

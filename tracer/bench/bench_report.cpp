@@ -83,6 +83,8 @@ std::vector<Row> tableRows() {
         {"  same, CPU time", [](const BenchCase& c) { return ratio(c.singleCpu.median, c.limitCpu.median); }, ""},
         {"raster / render", [](const BenchCase& c) { return c.raster.available ? ratio(rasterSeconds(c), c.render.median) : "n/a"; },
          ">= 10 at 1m"},
+        {"--aov frame+files / plain", [](const BenchCase& c) { return ratio(c.passesFrame.median, c.plainFrame.median); }, "<= 2.5"},
+        {"  same, CPU time", [](const BenchCase& c) { return ratio(c.passesFrameCpu.median, c.plainFrameCpu.median); }, ""},
         {"limit: 1 thread / 2 threads", [](const BenchCase& c) { return ratio(c.limitOne.median, c.limitTwo.median); }, ""},
         {"render: 1 thread / 2 threads", [](const BenchCase& c) { return ratio(c.renderOne.median, c.renderTwo.median); }, ">= 1.90 at 1m"},
         {"Mrays/s, limit", [](const BenchCase& c) { return mrays(c.primaryRays, c.limit.median); }, ""},
