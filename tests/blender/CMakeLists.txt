@@ -17,6 +17,7 @@ set(blender_tests
     ToonSettings:test_toon_settings.py
     MaterialsLights:test_materials_lights.py
     Passes:test_passes.py
+    AovFile:test_aov_file.py
     CelPreset:test_cel_preset.py
     Panels:test_panels.py)
 foreach(entry IN LISTS blender_tests)
