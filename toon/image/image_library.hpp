@@ -35,7 +35,7 @@ struct TextureImage;  // texture_sampler.hpp
 
 // The module's factory: extern "C" const ImageLibrary* CELRAY_IMAGE_LIBRARY_FACTORY(), the one symbol
 // it exports. The number is the interface's version.
-#define CELRAY_IMAGE_LIBRARY_FACTORY celray_image_library_v5
+#define CELRAY_IMAGE_LIBRARY_FACTORY celray_image_library_v6
 #define CELRAY_IMAGE_LIBRARY_NAME_OF(symbol) #symbol
 #define CELRAY_IMAGE_LIBRARY_NAME(symbol) CELRAY_IMAGE_LIBRARY_NAME_OF(symbol)
 inline constexpr const char* kImageLibraryFactory = CELRAY_IMAGE_LIBRARY_NAME(CELRAY_IMAGE_LIBRARY_FACTORY);
@@ -59,6 +59,7 @@ struct ImageWriteRequest {
 
 // A multi-channel float image (a multi-layer EXR of render passes): `planes[c]` holds channel
 // `names[c]`, width * height floats, top row first; `attributes` are string header attributes.
+// Written by celray itself (exr_channel_writer.hpp), read by the module (readChannels).
 struct ChannelImageData {
     int width = 0;
     int height = 0;
@@ -97,9 +98,6 @@ public:
     virtual std::string write(const ImageWriteRequest& request) const = 0;
     // Empty on success (`image` filled, converted to 8 bits per channel); otherwise the reason.
     virtual std::string read8(const std::string& path, ImageRead8& image) const = 0;
-    // Writes the named float channels to `path` (a temporary, .exr) as one image with those channel
-    // names, in the order given, and the string attributes in its header. Empty on success.
-    virtual std::string writeChannels(const std::string& path, const ChannelImageData& image) const = 0;
     // Reads every channel of a float image (names as the file orders them) and its string attributes.
     virtual std::string readChannels(const std::string& path, ChannelImageRead& image) const = 0;
     // A texture's pixels (for the raster version's upload and the tracer's pyramid): empty on success (`image` filled), otherwise the reason.

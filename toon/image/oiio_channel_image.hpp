@@ -1,12 +1,12 @@
 #pragma once
-// Private to the image module (libcelray_oiio.so): named float channels to and from an EXR.
+// Private to the image module (libcelray_oiio.so): named float channels from an EXR (celray writes
+// them itself: exr_channel_writer.hpp).
 #include <string>
 
 #include "toon/image/image_library.hpp"
 
 namespace celray {
 
-std::string writeOiioChannels(const std::string& path, const ChannelImageData& image);
 std::string readOiioChannels(const std::string& path, ChannelImageRead& image);
 
 }  // namespace celray

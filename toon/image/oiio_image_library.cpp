@@ -176,9 +176,6 @@ public:
         in->close();
         return {};
     }
-    std::string writeChannels(const std::string& path, const ChannelImageData& image) const override {
-        return writeOiioChannels(path, image);
-    }
     std::string readChannels(const std::string& path, ChannelImageRead& image) const override { return readOiioChannels(path, image); }
     std::string readTextureImage(const TextureRef& texture, TextureImage& image) const override {
         return readOiioTextureImage(texture, image);
