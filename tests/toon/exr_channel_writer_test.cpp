@@ -172,3 +172,25 @@ TEST(ExrChannelWriter, RefusesWhatItCannotWriteAndLeavesNoFile) {
     for (const char* name : {"twice.exr", "short.exr", "reserved.exr"})
         EXPECT_FALSE(std::ifstream(dir.file(name)).good()) << name << " left behind";
 }
+
+TEST(ExrChannelWriter, ChunksDeflateCannotShrinkAreStoredRawAndReadBack) {
+    TempDir dir;
+    ChannelImage image;
+    image.width = 64;
+    image.height = 20;  // a whole chunk and a short one
+    std::uint32_t state = 99u;
+    std::vector<float>& plane = image.add("noise");
+    for (float& value : plane) {
+        state = state * 1664525u + 1013904223u;
+        const std::uint32_t bits = state ^ (state >> 13) * 2654435761u;
+        value = floatOf((bits & 0x7f800000u) == 0x7f800000u ? bits & 0xbfffffffu : bits);  // no NaN or infinity
+    }
+    writeChannelImage(image, dir.file("raw.exr"));
+    const std::string bytes = bytesOf(dir.file("raw.exr"));
+    // Stored, not deflated: the first row's bytes are in the file as they lie in memory.
+    const std::string firstRow(reinterpret_cast<const char*>(plane.data()), 64 * sizeof(float));
+    EXPECT_NE(bytes.find(firstRow), std::string::npos) << "the incompressible chunk was not stored raw";
+    const ChannelImage read = readChannelImage(dir.file("raw.exr"));
+    ASSERT_EQ(read.planes.size(), 1u);
+    for (std::size_t p = 0; p < plane.size(); ++p) ASSERT_EQ(bitsOf(read.planes[0][p]), bitsOf(plane[p])) << "pixel " << p;
+}
