@@ -1,0 +1,30 @@
+#include "tracer/bench/passes_frame.hpp"
+
+#include <chrono>
+
+#include <celray/aovs.hpp>
+#include <celray/channel_image.hpp>
+#include <celray/image_file.hpp>
+#include "toon/base/timing.hpp"
+
+namespace celray::bench {
+
+double PassesFrame::plain(const Scene& scene, const TraceScene& traced, int threads) const {
+    RenderOptions options;
+    options.threads = threads;
+    const auto start = std::chrono::steady_clock::now();
+    writeImage(render(scene, traced, options), scratch_.path() + "/plain.png");
+    return secondsSince(start);
+}
+
+double PassesFrame::passes(const Scene& scene, const TraceScene& traced, int threads) const {
+    RenderOptions options;
+    options.threads = threads;
+    const auto start = std::chrono::steady_clock::now();
+    AovRender rendered = renderWithAovs(scene, traced, options);
+    writeImage(rendered.color, scratch_.path() + "/passes.png");
+    writeChannelImage(rendered.passes, scratch_.path() + "/passes.exr");
+    return secondsSince(start);
+}
+
+}  // namespace celray::bench
