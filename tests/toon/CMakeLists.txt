@@ -36,6 +36,7 @@ celray_test(smooth_normals_test SOURCES smooth_normals_test.cpp LIBS celray_mesh
 target_compile_definitions(smooth_normals_test PRIVATE CELRAY_ASSIMP_MODELS="${CELRAY_ASSIMP_MODELS_SMOOTH}")
 # The parallel smooth fans against OpenMesh's, bit for bit; both welds on any thread count.
 celray_test(smooth_fans_test SOURCES smooth_fans_test.cpp LIBS celray_mesh TBB::tbb)
+celray_test(smooth_reference_test SOURCES smooth_reference_test.cpp LIBS celray_mesh TBB::tbb)
 celray_test(triangle_adjacency_test SOURCES triangle_adjacency_test.cpp LIBS celray_mesh TBB::tbb)
 celray_test(texture_sampler_test SOURCES texture_sampler_test.cpp LIBS celray_image)
 # The tracer's MIP pyramid: levels, analytic box and trilinear values, anisotropic, wrap modes, threads.

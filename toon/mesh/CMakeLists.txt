@@ -22,6 +22,8 @@ celray_library(celray_mesh
     repair/mesh_weld.cpp
     repair/smooth_normals.cpp
     repair/smooth_fans.cpp
+    repair/smooth_ring.cpp
+    repair/smooth_distinct.cpp
     repair/smooth_fans_openmesh.cpp
     repair/triangle_adjacency.cpp
     mesh_info.cpp

@@ -59,6 +59,9 @@ std::vector<Row> tableRows() {
         {"  of which topology summary", [](const BenchCase& c) { return milliseconds(c.topology); }, ""},
         {"normals, loader (ms)", [](const BenchCase& c) { return milliseconds(c.normals); }, ""},
         {"normals, computed (ms)", [](const BenchCase& c) { return milliseconds(c.normalsComputed); }, ""},
+        // With --weld --smooth-angle the loader's normals are the weld and auto smooth (issue target: 3x).
+        {"  normals, loader / computed", [](const BenchCase& c) { return ratio(c.normals.median, c.normalsComputed); },
+         "<= 3 at 1m (--weld --smooth-angle)"},
         {"bvh build (ms)", [](const BenchCase& c) { return milliseconds(c.bvh); }, ""},
         {"load + normals (ms)", [](const BenchCase& c) { return milliseconds(c.load.median + c.normals.median); }, "<= 500 at 1m"},
         {"load + normals + bvh (ms)",
@@ -75,7 +78,7 @@ std::vector<Row> tableRows() {
         {"render kept fb / limit", [](const BenchCase& c) { return ratio(c.renderReused.median, c.limit.median); }, ""},
         {"shadows / limit", [](const BenchCase& c) { return ratio(c.shadows.median, c.limit.median); }, "<= 2.2"},
         {"  same, CPU time", [](const BenchCase& c) { return ratio(c.shadowsCpu.median, c.limitCpu.median); }, ""},
-        {"lines / render", [](const BenchCase& c) { return ratio(c.lines.median, c.render.median); }, "<= 1.6 at 1m"},
+        {"lines / render", [](const BenchCase& c) { return ratio(c.lines.median, c.render.median); }, "<= 1.6 at 1m, <= 2.5 at 100k objects"},
         {"  same, CPU time", [](const BenchCase& c) { return ratio(c.linesCpu.median, c.renderCpu.median); }, ""},
         {"general model / seed", [](const BenchCase& c) { return ratio(c.general.median, c.render.median); }, "<= 1.05 at 1m"},
         {"  same, CPU time", [](const BenchCase& c) { return ratio(c.generalCpu.median, c.renderCpu.median); }, ""},

@@ -9,8 +9,7 @@
 #include "toon/mesh/huge_pages.hpp"
 #include "toon/mesh/repair/smooth_fans.hpp"
 #include "toon/mesh/repair/triangle_buckets.hpp"
-#include "toon/mesh/repair/vertex_normals.hpp"
-#include "toon/mesh/repair/vertex_weld.hpp"
+#include "toon/mesh/repair/smooth_distinct.hpp"
 #include "toon/mesh/repair/vertex_normals.hpp"
 #include "toon/mesh/repair/vertex_weld.hpp"
 
@@ -18,6 +17,9 @@ namespace celray {
 
 AutoSmoothResult autoSmoothNormals(MeshArrays& arrays, float angleDegrees, SmoothFanBuilder builder, bool positionsDistinct) {
     AutoSmoothResult result;
+    const double limit = double(angleDegrees) * (3.14159265358979323846 / 180.0);
+    // Distinct positions (the usual welded mesh) take one pass for fans and split together.
+    if (positionsDistinct && builder == SmoothFanBuilder::Fastest && autoSmoothDistinctPositions(arrays, limit, result)) return result;
     const std::vector<glm::vec3>& positions = arrays.positions;
     const std::vector<glm::uvec3>& triangles = arrays.triangles;
     const std::size_t triangleCount = triangles.size();
@@ -32,7 +34,6 @@ AutoSmoothResult autoSmoothNormals(MeshArrays& arrays, float angleDegrees, Smoot
 
     SmoothFans fans;
     {
-        const double limit = double(angleDegrees) * (3.14159265358979323846 / 180.0);
         WeldedVertices welded;  // distinct positions are their own welded vertices, which the parallel builder does not read
         if (!positionsDistinct) welded = weldByPosition(positions);
         const std::size_t weldedCount = positionsDistinct ? positions.size() : welded.positions.size();
