@@ -43,10 +43,23 @@ EqualGroups groupEqualItems(std::size_t count, Hash hash, Equal equal) {
     EqualGroups groups;
     resizeOnHugePages(groups.groupOf, count);
     std::vector<std::uint32_t>& slotOf = groups.groupOf;  // first the slot of each item's group
+    // The compare-exchange waits for its cache line and lets no later load start meanwhile, so
+    // each item would wait out one miss into the table in turn (at 5M items, 64 MB: most of the
+    // weld). The slots of the items a few places ahead are fetched first, their misses overlapping.
+    constexpr std::size_t kAhead = 16;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, kGrain), [&](const auto& range) {
+        std::size_t ahead[kAhead];
+        for (std::size_t i = range.begin(); i != std::min(range.end(), range.begin() + kAhead); ++i) {
+            ahead[i % kAhead] = std::size_t(hash(i)) & mask;
+            __builtin_prefetch(&table[ahead[i % kAhead]]);
+        }
         for (std::size_t i = range.begin(); i != range.end(); ++i) {
             const std::uint32_t item = std::uint32_t(i);
-            std::size_t slot = std::size_t(hash(i)) & mask;
+            std::size_t slot = ahead[i % kAhead];
+            if (i + kAhead < range.end()) {
+                ahead[i % kAhead] = std::size_t(hash(i + kAhead)) & mask;
+                __builtin_prefetch(&table[ahead[i % kAhead]]);
+            }
             for (;;) {
                 std::uint32_t held = table[slot].load(std::memory_order_relaxed);
                 if (held == kEmpty) {

@@ -20,8 +20,8 @@
 // normals a vertex keeps are numbered in its own ring walk; the first stays in a per-vertex array
 // (the result itself where nothing splits), the others and the corners that use them go to lists
 // kept per fixed block of vertices, so what is written, and where, depends on no thread count.
-// Face normals are made again in each ring (three times per face) rather than kept in an array:
-// the arithmetic is cheaper than the 12 MB of fresh pages at 1M triangles.
+// The face normals are made once, in parallel, into an array: making them again in each ring
+// (three times per face) measured 5 % slower at 1M triangles.
 
 namespace celray {
 
@@ -47,6 +47,14 @@ bool autoSmoothDistinctPositions(MeshArrays& arrays, double limitRadians, AutoSm
         vertexCount, triangles, [](const glm::uvec3& t, int corner) { return std::size_t(t[corner]); },
         [](const glm::uvec3&, std::size_t i, int corner) { return std::uint32_t(3 * i + std::size_t(corner)); });
 
+    std::vector<glm::vec3> faceNormals;
+    resizeOnHugePages(faceNormals, triangleCount);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangleCount, 1 << 14), [&](const auto& range) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+            const glm::uvec3 t = triangles[i];
+            faceNormals[i] = faceNormal(positions[t.x], positions[t.y], positions[t.z]);
+        }
+    });
     std::vector<glm::vec3> firstNormal;
     resizeOnHugePages(firstNormal, vertexCount);
     std::vector<std::uint32_t> copies;  // per vertex, its copies after the split (0: no triangle uses it)
@@ -75,10 +83,7 @@ bool autoSmoothDistinctPositions(MeshArrays& arrays, double limitRadians, AutoSm
             const SmoothRingCorners at{std::uint32_t(vertex), first, n, positions, triangles, limitRadians, cosLimit};
             gatherSmoothRing(ring, at, triangles);
             ring.faces.resize(std::size_t(n));
-            for (int j = 0; j < n; ++j) {
-                const glm::uvec3& t = triangles[first[j] / 3];
-                ring.faces[std::size_t(j)] = faceNormal(positions[t.x], positions[t.y], positions[t.z]);
-            }
+            for (int j = 0; j < n; ++j) ring.faces[std::size_t(j)] = faceNormals[first[j] / 3];
             if (!smoothRingNormals(ring, at, sharp)) {
                 manifold.store(false, std::memory_order_relaxed);
                 return;

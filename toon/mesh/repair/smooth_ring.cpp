@@ -120,10 +120,12 @@ bool smoothRingNormals(SmoothRing& ring, const SmoothRingCorners& at, std::size_
             j = ring.succ[std::size_t(j)];
         } while (j >= 0 && j != start && !ring.breaks[std::size_t(j)]);
         const double length = glm::length(sum);
+        const bool cancelled = !(length > 0.0);
+        const glm::vec3 normal = cancelled ? glm::vec3(0.0f) : glm::vec3(sum / length);  // once per fan, not per corner
         j = start;
         do {
             // Faces folded flat onto each other cancel; the corner then keeps its face's normal.
-            ring.normals[std::size_t(j)] = length > 0.0 ? glm::vec3(sum / length) : ring.faces[std::size_t(j)];
+            ring.normals[std::size_t(j)] = cancelled ? ring.faces[std::size_t(j)] : normal;
             j = ring.succ[std::size_t(j)];
         } while (j >= 0 && j != start && !ring.breaks[std::size_t(j)]);
     };
