@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 namespace celray {
@@ -24,53 +27,120 @@ int oppositeCorner(const TriangleMesh& mesh, const glm::uvec3& u, const glm::vec
     return -1;
 }
 
+// A joined edge of a mesh, once, from its lower triangle: its ends, the far corner of that
+// triangle and the far corner of the one across. A property of the mesh and its adjacency alone,
+// so instances of one mesh share the list (at 100k instances of a 9k-triangle sphere, finding
+// them again per instance was most of the contour's cost).
+struct JoinedEdge {
+    std::uint32_t a, b, o, p;
+};
+
+std::vector<JoinedEdge> joinedEdges(const TriangleMesh& mesh, const TriangleAdjacency& adjacency) {
+    const std::size_t chunks = (mesh.triangleCount() + kChunk - 1) / kChunk;
+    std::vector<std::vector<JoinedEdge>> found(chunks);
+    tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t chunk) {
+        const std::size_t end = std::min(mesh.triangleCount(), (chunk + 1) * kChunk);
+        for (std::size_t t = chunk * kChunk; t != end; ++t) {
+            const glm::uvec3& tri = mesh.triangles[t];
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t u = adjacency.across[t][std::size_t(k)];
+                if (u == kNoTriangle || u < t) continue;  // each joined edge once, from its lower triangle
+                const std::uint32_t ia = tri[k], ib = tri[(k + 1) % 3], io = tri[(k + 2) % 3];
+                const int opposite = oppositeCorner(mesh, mesh.triangles[u], mesh.positions[ia], mesh.positions[ib]);
+                if (opposite >= 0) found[chunk].push_back({ia, ib, io, mesh.triangles[u][opposite]});
+            }
+        }
+    });
+    std::vector<JoinedEdge> edges;
+    for (const std::vector<JoinedEdge>& part : found) edges.insert(edges.end(), part.begin(), part.end());
+    return edges;
+}
+
 }  // namespace
 
 ContourEdges::ContourEdges(const Scene& scene, const TraceScene::Impl& traced, const LineFeatures& features, int width, int height)
     : features_(features) {
     const RayCamera& camera = features.camera();
     const glm::dmat4 viewProjection = glm::dmat4(camera.projection()) * glm::dmat4(camera.view());
+    const std::size_t objects = std::min<std::size_t>(features.objectCount(), traced.meshes.size());
     objectHas_.assign(features.objectCount(), 0);
-    for (std::uint32_t object = 0; object < features.objectCount() && object < traced.meshes.size(); ++object) {
+    std::map<std::pair<const TriangleMesh*, const TriangleAdjacency*>, std::vector<JoinedEdge>> joinedOf;
+    std::vector<const std::vector<JoinedEdge>*> joined(objects, nullptr);
+    for (std::uint32_t object = 0; object < objects; ++object) {
         const LineStyle& style = features.style(object);
         const TriangleAdjacency* adjacency = features.adjacency(object);
         if (!style.enabled || !(style.kinds & kLineContour) || !adjacency) continue;
+        const TriangleMesh* mesh = traced.meshes[object];
+        auto it = joinedOf.find({mesh, adjacency});
+        if (it == joinedOf.end()) it = joinedOf.emplace(std::make_pair(mesh, adjacency), joinedEdges(*mesh, *adjacency)).first;
+        joined[object] = &it->second;
+    }
+
+    // One object's contour edges, in the order of its joined edges: each vertex in the image
+    // once (pixel position and clip w; w <= 0: behind the eye), then each edge whose two faces lie
+    // on one side of it in the image. `parallel` splits a large mesh's work in fixed chunks.
+    auto contourOf = [&](std::uint32_t object, std::vector<Edge>& out, std::vector<glm::dvec3>& image, bool parallel) {
         const TriangleMesh& mesh = *traced.meshes[object];
-        const glm::dmat4 toClip = viewProjection * glm::dmat4(traced.models[object]);
-        // Each vertex in the image once: pixel position and clip w (w <= 0: behind the eye).
-        std::vector<glm::dvec3> image(mesh.vertexCount());
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.vertexCount(), 1 << 14), [&](const auto& range) {
-            for (std::size_t v = range.begin(); v != range.end(); ++v) {
+        const std::vector<JoinedEdge>& edges = *joined[object];
+        const glm::mat4& model = traced.models[object];
+        const glm::dmat4 toClip = viewProjection * glm::dmat4(model);
+        image.resize(mesh.vertexCount());
+        auto project = [&](std::size_t begin, std::size_t end) {
+            for (std::size_t v = begin; v != end; ++v) {
                 const glm::dvec4 c = toClip * glm::dvec4(glm::dvec3(mesh.positions[v]), 1.0);
                 const double w = c.w > 0.0 ? c.w : 0.0;
                 image[v] = w > 0.0 ? glm::dvec3((c.x / w + 1.0) * 0.5 * width, (1.0 - c.y / w) * 0.5 * height, w) : glm::dvec3(0.0);
             }
-        });
-        const std::size_t chunks = (mesh.triangleCount() + kChunk - 1) / kChunk;
-        std::vector<std::vector<Edge>> found(chunks);
-        tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t chunk) {
-            const std::size_t end = std::min(mesh.triangleCount(), (chunk + 1) * kChunk);
-            for (std::size_t t = chunk * kChunk; t != end; ++t) {
-                const glm::uvec3& tri = mesh.triangles[t];
-                for (int k = 0; k < 3; ++k) {
-                    const std::uint32_t u = adjacency->across[t][std::size_t(k)];
-                    if (u == kNoTriangle || u < t) continue;  // each joined edge once, from its lower triangle
-                    const std::uint32_t ia = tri[k], ib = tri[(k + 1) % 3], io = tri[(k + 2) % 3];
-                    const int opposite = oppositeCorner(mesh, mesh.triangles[u], mesh.positions[ia], mesh.positions[ib]);
-                    if (opposite < 0) continue;
-                    const glm::dvec3 &a = image[ia], &b = image[ib], &o = image[io], &p = image[mesh.triangles[u][opposite]];
-                    if (a.z <= 0.0 || b.z <= 0.0 || o.z <= 0.0 || p.z <= 0.0) continue;
-                    // Both faces on one side of the edge in the image: the surface turns back here,
-                    // whichever way either face is wound.
-                    const glm::dvec2 ab = glm::dvec2(b) - glm::dvec2(a);
-                    const double sideO = cross2(ab, glm::dvec2(o) - glm::dvec2(a)), sideP = cross2(ab, glm::dvec2(p) - glm::dvec2(a));
-                    if (!(sideO * sideP > 0.0)) continue;
-                    found[chunk].push_back({glm::dvec2(a), glm::dvec2(b), a.z, b.z, glm::dvec3(traced.models[object] * glm::vec4(mesh.positions[ia], 1.0f)),
-                                            glm::dvec3(traced.models[object] * glm::vec4(mesh.positions[ib], 1.0f)), object});
-                }
+        };
+        auto test = [&](std::size_t begin, std::size_t end, std::vector<Edge>& into) {
+            for (std::size_t i = begin; i != end; ++i) {
+                const JoinedEdge& e = edges[i];
+                const glm::dvec3 &a = image[e.a], &b = image[e.b], &o = image[e.o], &p = image[e.p];
+                if (a.z <= 0.0 || b.z <= 0.0 || o.z <= 0.0 || p.z <= 0.0) continue;
+                // Both faces on one side of the edge in the image: the surface turns back here,
+                // whichever way either face is wound.
+                const glm::dvec2 ab = glm::dvec2(b) - glm::dvec2(a);
+                const double sideO = cross2(ab, glm::dvec2(o) - glm::dvec2(a)), sideP = cross2(ab, glm::dvec2(p) - glm::dvec2(a));
+                if (!(sideO * sideP > 0.0)) continue;
+                into.push_back({glm::dvec2(a), glm::dvec2(b), a.z, b.z, glm::dvec3(model * glm::vec4(mesh.positions[e.a], 1.0f)),
+                                glm::dvec3(model * glm::vec4(mesh.positions[e.b], 1.0f)), object});
             }
-        });
-        for (const std::vector<Edge>& edges : found) edges_.insert(edges_.end(), edges.begin(), edges.end());
+        };
+        if (!parallel) {
+            project(0, mesh.vertexCount());
+            test(0, edges.size(), out);
+            return;
+        }
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.vertexCount(), 1 << 14),
+                          [&](const auto& range) { project(range.begin(), range.end()); });
+        const std::size_t chunks = (edges.size() + kChunk - 1) / kChunk;
+        std::vector<std::vector<Edge>> found(chunks);
+        tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t chunk) { test(chunk * kChunk, std::min(edges.size(), (chunk + 1) * kChunk), found[chunk]); });
+        for (const std::vector<Edge>& part : found) out.insert(out.end(), part.begin(), part.end());
+    };
+    // Large meshes one at a time, each in parallel; the many small ones (instances) in parallel
+    // with each other. Either way every object's edges are its own list, joined in object order.
+    std::vector<std::vector<Edge>> perObject(objects);
+    std::vector<std::uint32_t> small;
+    std::vector<glm::dvec3> image;
+    for (std::uint32_t object = 0; object < objects; ++object) {
+        if (!joined[object]) continue;
+        if (joined[object]->size() > kChunk)
+            contourOf(object, perObject[object], image, true);
+        else
+            small.push_back(object);
+    }
+    tbb::enumerable_thread_specific<std::vector<glm::dvec3>> images;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, small.size(), 64), [&](const auto& range) {
+        std::vector<glm::dvec3>& local = images.local();
+        for (std::size_t i = range.begin(); i != range.end(); ++i) contourOf(small[i], perObject[small[i]], local, false);
+    });
+    std::size_t total = 0;
+    for (const std::vector<Edge>& edges : perObject) total += edges.size();
+    edges_.reserve(total);  // one allocation: growing a vector of a million edges copied it many times over
+    for (std::vector<Edge>& edges : perObject) {
+        edges_.insert(edges_.end(), edges.begin(), edges.end());
+        std::vector<Edge>().swap(edges);
     }
 
     // Filed by tile: each edge in every tile its box, one pixel wider, touches, so a grid point
