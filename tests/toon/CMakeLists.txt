@@ -51,3 +51,5 @@ celray_test(toon_model_test SOURCES toon_model_test.cpp LIBS celray_scene celray
 celray_test(obj_materials_test SOURCES obj_materials_test.cpp LIBS celray_mesh tinyobjloader::tinyobjloader)
 # Recomputed normals of an OBJ split only by normal or texture indices: shared per position, as OpenMesh and Blender compute them.
 celray_test(obj_split_normals_test SOURCES obj_split_normals_test.cpp LIBS celray_mesh)
+# Styles per object and per material in the scene file: the merge order and the errors (issue 23 item 4).
+celray_test(scene_overrides_test SOURCES scene_overrides_test.cpp LIBS celray_scene)

@@ -218,6 +218,8 @@ TEST(ToonFields, TablesCoverEveryMember) {
     EXPECT_EQ(layoutGaps(light, sizeof(Light), alignof(Light)), "");
     std::vector<MemberSpan> material = tableSpans(kMaterialFields);
     material.push_back(spanOf("diffuseTexture", &Material::diffuseTexture));
+    material.push_back(spanOf("lines", &Material::lines));  // the material's own styles (its "lines" and "toon" blocks)
+    material.push_back(spanOf("toon", &Material::toon));
     EXPECT_EQ(layoutGaps(material, sizeof(Material), alignof(Material)), "");
 }
 

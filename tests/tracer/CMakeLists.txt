@@ -39,3 +39,5 @@ celray_test(host_settings_validation_test SOURCES host_settings_validation_test.
 celray_test(svg_strokes_test SOURCES svg_strokes_test.cpp)
 # A kept TraceScene updated for moved objects renders as a fresh build, bit for bit.
 celray_test(trace_scene_update_test SOURCES trace_scene_update_test.cpp)
+# Styles per object and per material: widths, colours, kinds, on/off, toon models of their own (issue 23 item 4).
+celray_test(style_overrides_test SOURCES style_overrides_test.cpp)

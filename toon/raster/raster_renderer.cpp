@@ -189,6 +189,10 @@ struct RasterRenderer::Impl {
         gl().check("glUseProgram");
         setFrameUniforms(plain);
         const ShaderProgram* current = &program;
+        // The model each program's uniforms hold: the scene's, until a draw whose object or
+        // material has its own (Scene::toonModelOf) sets that one.
+        const ToonModel* sceneModel = scene.toon.model ? &*scene.toon.model : nullptr;
+        const ToonModel* modelSet[2] = {sceneModel, sceneModel};  // program, texturedProgram
         for (std::size_t i = 0; i < scene.objects.size(); ++i) {
             const SceneObject& object = scene.objects[i];
             const GpuMesh& mesh = meshes[meshOfObject[i]];
@@ -210,6 +214,12 @@ struct RasterRenderer::Impl {
                     gl().BindTexture(GL_TEXTURE_2D, texture);
                 }
                 setMaterial(u, object.materialFor(slot));
+                const ToonModel* model = scene.toonModelOf(object, slot);
+                const ToonModel*& held = modelSet[&use == texturedProgram.get() ? 1 : 0];
+                if (model && model != held) {
+                    setToonModelUniforms(u, *model);
+                    held = model;
+                }
                 // gl_PrimitiveID counts from 0 in each draw; the probe adds where the range starts.
                 u.set("primitiveBase", first);
                 gl().DrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, reinterpret_cast<const void*>(std::uintptr_t(first) * sizeof(glm::uvec3)));

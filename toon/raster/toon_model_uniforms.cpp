@@ -58,8 +58,11 @@ std::string toonModelUniformDeclaration() {
 }
 
 void setToonModelUniforms(const UniformWriter& u, const ToonPreset& toon) {
-    if (!toon.model || !u.has("model.softness")) return;
-    const ToonModel& m = *toon.model;
+    if (toon.model) setToonModelUniforms(u, *toon.model);
+}
+
+void setToonModelUniforms(const UniformWriter& u, const ToonModel& m) {
+    if (!u.has("model.softness")) return;
     std::vector<float> above, level;
     std::vector<int> hasColor;
     std::vector<glm::vec3> colors;

@@ -18,5 +18,7 @@ std::string toonModelUniformDeclaration();
 // Sets every model uniform `program` has (none, for the seed's programs and the probe); the
 // writer's program must be in use. The ramp's texels must be loaded (loadToonRamp).
 void setToonModelUniforms(const UniformWriter& u, const ToonPreset& toon);
+// The same for one model (an object's or a material's own, Scene::toonModelOf), set per draw.
+void setToonModelUniforms(const UniformWriter& u, const ToonModel& model);
 
 }  // namespace celray::raster

@@ -8,6 +8,7 @@ celray_library(celray_scene
     gltf_placements.cpp
     scene_json.cpp
     scene_lines.cpp
+    scene_overrides.cpp
     scene_lights.cpp
     scene_toon.cpp
     scene_toon_model.cpp

@@ -33,6 +33,7 @@
 #include "toon/scene/scene_json.hpp"
 #include "toon/scene/scene_lights.hpp"
 #include "toon/scene/scene_lines.hpp"
+#include "toon/scene/scene_overrides.hpp"
 #include "toon/scene/scene_toon.hpp"
 #include "toon/base/timing.hpp"
 #include "toon/base/paths.hpp"
@@ -125,15 +126,17 @@ void readTexture(const ObjectReader& r, TextureRef& texture) {
     if (!wrap.is_array()) texture.wrapT = texture.wrapS;
 }
 
-void readMaterial(const ObjectReader& r, Material& m) {
+// `scene` and `object` give the styles the material's own "lines" and "toon" blocks override.
+void readMaterial(const ObjectReader& r, const Scene& scene, const SceneObject& object, Material& m) {
     readFields(r, kMaterialFields, m);
+    readMaterialStyles(r, scene, object, m);
     if (r.has("texture")) readTexture(r, m.diffuseTexture);
     else if (r.has("textureWrap")) r.fail(r.join("textureWrap"), "needs \"texture\" (the image it wraps)");
     else
         for (const char* key : {"textureFilter", "textureMaxAnisotropy"})
             if (r.has(key)) r.fail(r.join(key), "needs \"texture\" (the image it filters)");
     std::vector<std::string> known = fieldKeys(kMaterialFields);
-    known.insert(known.end(), {"texture", "textureWrap", "textureFilter", "textureMaxAnisotropy"});
+    known.insert(known.end(), {"texture", "textureWrap", "textureFilter", "textureMaxAnisotropy", "lines", "toon"});
     r.rejectUnknownKeys(known);
 }
 
@@ -144,13 +147,13 @@ std::string affineRowText(const std::vector<float>& m) {
 }
 
 // "materials": [{...}, ...], one material per mesh slot, each read as "material" is.
-void readMaterials(const ObjectReader& obj, SceneObject& object) {
+void readMaterials(const ObjectReader& obj, const Scene& scene, SceneObject& object) {
     const json& list = obj.at("materials");
     if (!list.is_array() || list.empty())
         obj.fail(obj.join("materials"), "expected a non-empty array of materials (one per slot), got " + ObjectReader::describe(list));
     for (std::size_t k = 0; k < list.size(); ++k) {
         Material m;
-        readMaterial(ObjectReader(list[k], obj.join("materials") + "[" + std::to_string(k) + "]", obj.source()), m);
+        readMaterial(ObjectReader(list[k], obj.join("materials") + "[" + std::to_string(k) + "]", obj.source()), scene, object, m);
         object.materials.push_back(m);
     }
     object.material = object.materials.front();  // what readers of the one material see
@@ -261,14 +264,9 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
         object.model = readModelMatrix(obj);
         if (obj.has("material") && obj.has("materials"))
             obj.fail(obj.join("materials"), "give either \"material\" (one for the whole mesh) or \"materials\" (one per slot), not both");
-        if (obj.has("material")) readMaterial(ObjectReader(obj.at("material"), obj.join("material"), source), object.material);
-        if (obj.has("materials")) readMaterials(obj, object);
-        if (obj.has("lines")) {
-            // The object's block overrides the scene's style key by key.
-            LineStyle style = scene.lines;
-            readLineStyle(obj.at("lines"), obj.join("lines"), source, style, true);
-            object.lines = style;
-        }
+        readObjectStyles(obj, scene, object);  // before the materials, whose own blocks override the object's
+        if (obj.has("material")) readMaterial(ObjectReader(obj.at("material"), obj.join("material"), source), scene, object, object.material);
+        if (obj.has("materials")) readMaterials(obj, scene, object);
         bool flip = false;
         obj.boolean("flipNormals", flip);
         std::optional<bool> weld;
@@ -287,7 +285,7 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
                                                         ObjectReader::describe(obj.at("smoothNormals")));
         }
         obj.rejectUnknownKeys({"name", "mesh", "matrix", "translate", "rotate", "scale", "material", "materials", "flipNormals", "weld",
-                               "smoothAngle", "smoothNormals", "lines"});
+                               "smoothAngle", "smoothNormals", "lines", "toon"});
         out.smoothNormals.push_back(smoothNormals);
         out.weld.push_back(weld);
         out.smoothAngle.push_back(smoothAngle);

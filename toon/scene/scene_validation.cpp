@@ -18,6 +18,7 @@
 #include "toon/shading/field_check.hpp"
 #include "toon/scene/image_output_names.hpp"
 #include "toon/scene/memory_limit.hpp"
+#include "toon/scene/scene_overrides.hpp"
 
 namespace celray {
 
@@ -238,8 +239,18 @@ void validateSettings(const Scene& scene) {
     if (toon.model && !toon.model->rampPath.empty() && toon.model->ramp.empty())
         throw fileError(scene.source, "toon.ramp: the ramp's texels are not read (set a ramp file with setToonRamp, celray/toon_ramp.hpp)");
     validateLineStyle(scene.lines, scene.source, "lines");
-    for (std::size_t i = 0; i < scene.objects.size(); ++i)
-        if (scene.objects[i].lines) validateLineStyle(*scene.objects[i].lines, scene.source, "objects[" + std::to_string(i) + "].lines");
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const SceneObject& object = scene.objects[i];
+        const std::string where = "objects[" + std::to_string(i) + "]";
+        if (object.lines) validateLineStyle(*object.lines, scene.source, where + ".lines");
+        if (object.toon) validateToonOverride(scene, *object.toon, where);
+        auto material = [&](const Material& m, const std::string& path) {
+            if (m.lines) validateLineStyle(*m.lines, scene.source, path + ".lines");
+            if (m.toon) validateToonOverride(scene, *m.toon, path);
+        };
+        if (object.materials.empty()) material(object.material, where + ".material");
+        for (std::size_t k = 0; k < object.materials.size(); ++k) material(object.materials[k], where + ".materials[" + std::to_string(k) + "]");
+    }
 }
 
 void validateScene(const Scene& scene) {

@@ -36,6 +36,24 @@ void addTable(std::vector<Parameter>& out, const std::string& block, const std::
     }
 }
 
+// The general model's keys an object's or a material's "toon" block may set (kToonOverrideKeys),
+// under `block` ("objects[].toon"); no uniforms of their own (the model's uniforms, set per draw).
+void addToonOverrides(std::vector<Parameter>& out, const std::string& block) {
+    std::vector<Parameter> model;
+    addTable(model, block, kToonModelFields, ToonModel{}, "");
+    for (Parameter& p : model)
+        for (const char* key : kToonOverrideKeys)
+            if (p.key == block + "." + key) out.push_back(std::move(p));
+    addTable(model, block + ".highlight", kHighlightFields, ToonHighlight{}, "");
+    addTable(model, block + ".rim", kRimFields, ToonRim{}, "");
+    for (Parameter& p : model) {
+        if (p.key.find('.', block.size() + 1) == std::string::npos) continue;  // the model's own keys: taken above
+        out.push_back(std::move(p));
+    }
+    for (Parameter& p : out)
+        if (p.key.rfind(block + ".", 0) == 0) p.uniform.clear();
+}
+
 Parameter& findIn(std::vector<Parameter>& list, const std::string& key) {
     for (Parameter& p : list)
         if (p.key == key) return p;
@@ -60,6 +78,11 @@ std::vector<Parameter> allParameters() {
     addTable(list, "toon.ao", kAmbientOcclusionFields, ToonAmbientOcclusion{}, "");
     addTable(list, "lights[]", kLightFields, Light{}, "");
     addTable(list, "lines", kLineFields, LineStyle{}, "");
+    // Styles per object and per material (scenes/README.md): an object's own "lines" block takes
+    // the lines table above; a material's, and either's "toon" block, are declared here.
+    addToonOverrides(list, "objects[].toon");
+    addTable(list, "materials[].lines", kLineFields, LineStyle{}, "");
+    addToonOverrides(list, "materials[].toon");
     addTable(list, "image", kImageFields, ImageSettings{}, "");
     addTable(list, "image.filter", kFilterFields, PixelFilter{}, "");
     return list;

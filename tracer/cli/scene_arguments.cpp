@@ -79,8 +79,12 @@ LoadedScene loadSceneWithArguments(const SceneArguments& args, StageTimer& timer
     if (args.lines || args.lineWidth > 0.0f) scene.lines.enabled = true;
     if (args.lineWidth > 0.0f) {
         scene.lines.width = args.lineWidth;
-        for (SceneObject& object : scene.objects)
+        for (SceneObject& object : scene.objects) {
             if (object.lines) object.lines->width = args.lineWidth;
+            if (object.material.lines) object.material.lines->width = args.lineWidth;
+            for (Material& material : object.materials)
+                if (material.lines) material.lines->width = args.lineWidth;
+        }
     }
     applyCameraOverrides(camera, scene, isMeshFile(args.scene));
     noteIgnoredKeys(loaded, args.verbose);

@@ -14,6 +14,7 @@ celray_library(celray_embree
     kernel/packet_shading.cpp
     kernel/lane_kernels.cpp
     kernel/tile_kernel.cpp
+    kernel/toon_looks.cpp
     kernel/pixel_filter.cpp
     kernel/fill_lighting.cpp
     kernel/ambient_occlusion.cpp

@@ -8,6 +8,9 @@
 
 #include <glm/glm.hpp>
 
+#include <celray/lines.hpp>
+#include <celray/toon_model.hpp>
+
 namespace celray {
 
 // How texture coordinates outside [0, 1] map into the image (glTF's sampler wrap modes).
@@ -40,6 +43,11 @@ struct Material {
     // Multiplies diffuseColor where the mesh has texture coordinates (not a seed uniform: the seed
     // has no textures, so an empty reference keeps its look exact).
     TextureRef diffuseTexture;
+    // The material's own styles for its triangles (a scene file's "lines" and "toon" blocks of the
+    // material, merged key by key over its object's): material over object over scene. Unset: the
+    // object's. Held resolved, so a back end looks one up per object and slot, never merges.
+    std::optional<LineStyle> lines;
+    std::optional<ToonModel> toon;  // only under a preset with the general model (cel, soft)
 };
 
 }  // namespace celray

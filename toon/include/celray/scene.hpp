@@ -56,6 +56,9 @@ struct SceneObject {
     std::vector<Material> materials;
     // The object's own line style (its "lines" block merged over the scene's); unset: the scene's.
     std::optional<LineStyle> lines;
+    // The object's own general toon model (its "toon" block merged over the scene's model: the
+    // keys kToonOverrideKeys lists, toon_model.hpp); unset: the scene's. A material's own wins over it.
+    std::optional<ToonModel> toon;
     // What outputs that name objects (Cryptomatte) call it; empty: "object<index>". Last, so
     // aggregate initialisation {mesh, model, material} keeps working.
     std::string name;
@@ -65,6 +68,11 @@ struct SceneObject {
     const Material& materialFor(std::uint32_t slot) const { return slot < materials.size() ? materials[slot] : material; }
     // Whether the triangles can differ in material: the back ends' per-slot paths, else one material.
     bool hasMaterialSlots() const { return materials.size() > 1 && mesh && !mesh->materialSlots.empty(); }
+    // The material the back ends shade triangles of this slot with (materialFor(0) throughout
+    // when the object has no slots).
+    const Material& surfaceMaterial(std::uint32_t slot) const { return hasMaterialSlots() ? materialFor(slot) : materialFor(0); }
+    // How many slots can differ in their styles: materials.size() with slots, else 1.
+    std::uint32_t styleSlots() const { return hasMaterialSlots() ? std::uint32_t(materials.size()) : 1u; }
 };
 
 struct Scene {
@@ -78,6 +86,27 @@ struct Scene {
     bool shadows = false;
     LineStyle lines;  // the default style of every object without its own
     std::vector<SceneObject> objects;
+
+    // The line style and the general toon model of slot `slot` of `object`: the material's own,
+    // else the object's, else the scene's (the model: null when the preset has none).
+    const LineStyle& lineStyleOf(const SceneObject& object, std::uint32_t slot) const {
+        const Material& m = object.surfaceMaterial(slot);
+        return m.lines ? *m.lines : object.lines ? *object.lines : lines;
+    }
+    const ToonModel* toonModelOf(const SceneObject& object, std::uint32_t slot) const {
+        const Material& m = object.surfaceMaterial(slot);
+        return m.toon ? &*m.toon : object.toon ? &*object.toon : toon.model ? &*toon.model : nullptr;
+    }
+    // Whether some object or material has a toon model of its own.
+    bool anyToonOverrides() const {
+        for (const SceneObject& object : objects) {
+            if (object.toon) return true;
+            if (object.material.toon) return true;
+            for (const Material& m : object.materials)
+                if (m.toon) return true;
+        }
+        return false;
+    }
 
     Light& keyLight() { return lights.front(); }
     const Light& keyLight() const { return lights.front(); }

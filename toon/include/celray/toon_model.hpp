@@ -89,6 +89,12 @@ inline constexpr std::array<Field<ToonRim>, 6> kRimFields = {
 
 inline constexpr const char* kShadowModeNames[] = {"none", "color", "tint"};
 
+// The model's keys an object's or a material's own "toon" block may set, over the scene's model
+// (both back ends switch the model per object and slot: the lanes of a packet, the raster's
+// draws). Not the ramp (loaded data, one per scene) nor ao (its rays are the scene's), nor the
+// preset's own keys (the lighting rule and the seed's numbers hold for the whole image).
+inline constexpr const char* kToonOverrideKeys[] = {"bands", "softness", "shadowColor", "shadowTint", "highlight", "rim"};
+
 // The model's own keys in the toon block (after the preset's, toon_preset.hpp).
 inline constexpr std::array<Field<ToonModel>, 9> kToonModelFields = {
     fields::custom<ToonModel>("bands", FieldType::List, "flat bands, dark to bright: each {above, color or level}"),

@@ -1,5 +1,7 @@
 #include "tracer/embree/kernel/tile_kernel.hpp"
 
+#include "tracer/embree/kernel/toon_looks.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -7,6 +9,7 @@
 
 #include "toon/shading/toon_shading.hpp"
 #include "tracer/embree/kernel/lane_kernels.hpp"
+#include "tracer/embree/kernel/toon_looks.hpp"
 #include "tracer/embree/lines/oct_normal.hpp"
 
 namespace celray {
@@ -51,7 +54,7 @@ float windowDepth(const ShadingContext& c, const RTCRay16& ray, int lane) {
 
 void writeRecords(const ShadingContext& c, const PacketSurface& s, const PacketColor& color, const int* valid,
                   const int* hit, const int* shadowed, const int* textured, const int* occluded, const RTCRayHit16& rh,
-                  const unsigned* objects, int bx, int by, Framebuffer& fb) {
+                  const unsigned* objects, const std::uint32_t* looks, int bx, int by, Framebuffer& fb) {
     const RTCHit16& h = rh.hit;
     for (int lane = 0; lane < N; ++lane) {
         if (!valid[lane]) continue;
@@ -64,7 +67,7 @@ void writeRecords(const ShadingContext& c, const PacketSurface& s, const PacketC
         record.primitive = h.primID[lane];
         record.intensity = color.intensity[lane];
         record.facing = s.facing[lane];
-        record.band = bandOf(color.intensity[lane], c.constants.toon);
+        record.band = bandOf(color.intensity[lane], laneToon(c, looks, lane));
         record.silhouette = s.silhouette[lane] != 0;
         record.shadowed = shadowed[lane] != 0;
         record.occluded = occluded[lane] != 0;
@@ -93,8 +96,9 @@ void writeLineHits(const int* valid, const int* hit, const RTCRayHit16& rh, cons
 
 // The passes' samples of one packet (aov_samples.hpp). Lanes without a hit read nothing of the
 // surface or colour, which may hold another packet's values.
-void writeAovSamples(const ToonPreset& toon, const PacketSurface& s, const PacketColor& color, const int* valid, const int* hit, const int* shadowed,
-                     const RTCRayHit16& rh, const unsigned* objects, int bx, int by, int sx, int sy, AovSamples& aov) {
+void writeAovSamples(const ShadingContext& c, const std::uint32_t* looks, const PacketSurface& s, const PacketColor& color, const int* valid,
+                     const int* hit, const int* shadowed, const RTCRayHit16& rh, const unsigned* objects, int bx, int by, int sx, int sy,
+                     AovSamples& aov) {
     const std::size_t perPixel = aov.samplesPerPixel();
     const std::size_t sample = std::size_t(sy) * std::size_t(aov.samples) + std::size_t(sx);
     const bool centre = sx == aov.samples / 2 && sy == aov.samples / 2;
@@ -115,7 +119,7 @@ void writeAovSamples(const ToonPreset& toon, const PacketSurface& s, const Packe
         aov.normalY[pixel] = s.normalY[lane];
         aov.normalZ[pixel] = s.normalZ[lane];
         aov.intensity[pixel] = color.intensity[lane];
-        aov.band[pixel] = std::uint8_t(bandOf(color.intensity[lane], toon));
+        aov.band[pixel] = std::uint8_t(bandOf(color.intensity[lane], laneToon(c, looks, lane)));
         aov.shadowed[pixel] = shadowed[lane] != 0;
     }
 }
@@ -178,6 +182,7 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
         }
         c.objects.push_back(std::move(data));
     }
+    addToonLooks(scene, c);
     ShadowSetup& shadow = c.shadowSetup;
     shadow.viewToWorld = glm::inverse(glm::mat3(view));  // a user's view matrix need not be rigid
     shadow.lightWorld = glm::vec3(scene.keyLight().seedPosition());
@@ -236,6 +241,8 @@ struct TileRenderer::Storage {
     alignas(64) int shadowed[N];
     alignas(64) int textured[N];
     alignas(64) int occluded[N];
+    alignas(64) std::uint32_t look[N];  // each lane's toon look (ShadingContext::looks), when there are several
+    PacketColor lookColor;              // one further look's colours, merged lane by lane
 };
 
 namespace {
@@ -334,7 +341,7 @@ void TileRenderer::shade(Pass& pass) {
             if (recordThis) clearRecords(pass.valid[p], pass.bx[p], pass.by[p], fb_);
             if (idsThis) writeLineHits(pass.valid[p], pass.hit[p], pass.rh[p], pass.object[p], pass.bx[p], pass.by[p], fb_);
             if (c_.aovs)
-                writeAovSamples(c_.constants.toon, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, pass.rh[p], pass.object[p],
+                writeAovSamples(c_, scratch.look, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, pass.rh[p], pass.object[p],
                                 pass.bx[p], pass.by[p], pass.sx, pass.sy, *c_.aovs);
             continue;
         }
@@ -346,7 +353,10 @@ void TileRenderer::shade(Pass& pass) {
             if (c_.textures)
                 c_.textures->apply(pass.hits(p), pass.bx[p], pass.by[p], pass.sx, pass.sy, s, scratch.surface, scratch.textured);
             if (c_.shadows) traceShadows(c_, scratch.surface, pass.hit[p], pass.rh[p].hit, scratch.shadowed, counters_);
-            toonColor(c_.constants, scratch.surface, scratch.shadowed, scratch.color);
+            if (c_.looks.empty())
+                toonColor(c_.constants, scratch.surface, scratch.shadowed, scratch.color);
+            else
+                toonColorByLook(c_, pass.hits(p), scratch.surface, scratch.shadowed, scratch.look, scratch.lookColor, scratch.color);
             // After the key light's colour; a blocked fill light marks the lane shadowed too.
             if (!c_.fills.lights.empty())
                 counters_.shadowRays +=
@@ -364,10 +374,10 @@ void TileRenderer::shade(Pass& pass) {
         }
         if (recordThis)
             writeRecords(c_, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, scratch.textured, scratch.occluded,
-                         pass.rh[p], pass.object[p], pass.bx[p], pass.by[p], fb_);
+                         pass.rh[p], pass.object[p], scratch.look, pass.bx[p], pass.by[p], fb_);
         if (idsThis) writeLineHits(pass.valid[p], pass.hit[p], pass.rh[p], pass.object[p], pass.bx[p], pass.by[p], fb_);
         if (c_.aovs)
-            writeAovSamples(c_.constants.toon, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, pass.rh[p], pass.object[p],
+            writeAovSamples(c_, scratch.look, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, pass.rh[p], pass.object[p],
                             pass.bx[p], pass.by[p], pass.sx, pass.sy, *c_.aovs);
     }
     if (!lastSample) return;

@@ -35,6 +35,12 @@ struct ShadingContext {
     PrimaryRayGrid grid;
     ShadingConstants constants;
     std::vector<ShadingObject> objects;
+    // The toon models objects and materials have of their own (Scene::toonModelOf), resolved
+    // per object and slot: looks[k] is `constants` with look k's model, objectLooks[object][slot]
+    // the look of that slot (one entry for an object without slots). Empty when no object or
+    // material has its own model: every lane then shades with `constants`, as always.
+    std::vector<ShadingConstants> looks;
+    std::vector<std::vector<std::uint32_t>> objectLooks;
     ShadowSetup shadowSetup;
     FillLighting fills;  // the lights beyond the key; none in a one-light scene
     OcclusionSetup occlusion;  // toon.ao; not enabled for most scenes

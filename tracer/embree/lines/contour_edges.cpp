@@ -26,15 +26,14 @@ int oppositeCorner(const TriangleMesh& mesh, const glm::uvec3& u, const glm::vec
 
 }  // namespace
 
-ContourEdges::ContourEdges(const Scene& scene, const TraceScene::Impl& traced, const LineFeatures& features, int width, int height)
+ContourEdges::ContourEdges(const TraceScene::Impl& traced, const LineFeatures& features, int width, int height)
     : features_(features) {
     const RayCamera& camera = features.camera();
     const glm::dmat4 viewProjection = glm::dmat4(camera.projection()) * glm::dmat4(camera.view());
     objectHas_.assign(features.objectCount(), 0);
     for (std::uint32_t object = 0; object < features.objectCount() && object < traced.meshes.size(); ++object) {
-        const LineStyle& style = features.style(object);
         const TriangleAdjacency* adjacency = features.adjacency(object);
-        if (!style.enabled || !(style.kinds & kLineContour) || !adjacency) continue;
+        if (!features.objectDraws(object, kLineContour) || !adjacency) continue;
         const TriangleMesh& mesh = *traced.meshes[object];
         const glm::dmat4 toClip = viewProjection * glm::dmat4(traced.models[object]);
         // Each vertex in the image once: pixel position and clip w (w <= 0: behind the eye).
@@ -65,8 +64,11 @@ ContourEdges::ContourEdges(const Scene& scene, const TraceScene::Impl& traced, c
                     const glm::dvec2 ab = glm::dvec2(b) - glm::dvec2(a);
                     const double sideO = cross2(ab, glm::dvec2(o) - glm::dvec2(a)), sideP = cross2(ab, glm::dvec2(p) - glm::dvec2(a));
                     if (!(sideO * sideP > 0.0)) continue;
+                    // The style of the edge's first face's slot (the faces of a contour share one as a rule).
+                    const std::uint32_t style = features.styleId(object, features.material(object, std::uint32_t(t)));
+                    if (!(features.style(style).enabled && (features.style(style).kinds & kLineContour))) continue;
                     found[chunk].push_back({glm::dvec2(a), glm::dvec2(b), a.z, b.z, glm::dvec3(traced.models[object] * glm::vec4(mesh.positions[ia], 1.0f)),
-                                            glm::dvec3(traced.models[object] * glm::vec4(mesh.positions[ib], 1.0f)), object});
+                                            glm::dvec3(traced.models[object] * glm::vec4(mesh.positions[ib], 1.0f)), object, style});
                 }
             }
         });
@@ -164,7 +166,7 @@ bool ContourEdges::crossing(glm::dvec2 p, glm::dvec2 q, const LineHit& hitA, con
         ++rays;
         if (hit.object == kNoHit || double(hit.t) >= candidates[j].rayT - candidates[j].tolerance) {
             t = candidates[j].s;
-            owner = edges_[candidates[j].edge].object;
+            owner = edges_[candidates[j].edge].style;
             return true;
         }
     }

@@ -27,7 +27,7 @@ namespace celray {
 
 class ContourEdges {
 public:
-    ContourEdges(const Scene& scene, const TraceScene::Impl& traced, const LineFeatures& features, int width, int height);
+    ContourEdges(const TraceScene::Impl& traced, const LineFeatures& features, int width, int height);
     bool any() const { return !edges_.empty(); }
     std::size_t size() const { return edges_.size(); }
 
@@ -44,6 +44,7 @@ private:
         double wa, wb;          // the clip w of each end (perspective-correct interpolation)
         glm::dvec3 worldA, worldB;
         std::uint32_t object;
+        std::uint32_t style;  // LineFeatures::styleId of the edge's object and slot
     };
     int tile(glm::dvec2 p) const;
 

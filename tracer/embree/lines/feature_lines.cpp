@@ -88,16 +88,16 @@ std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, 
     const std::uint32_t objectA = rowA.object(ia), objectB = rowB.object(ib);
     std::size_t rays = 0;
     // The width by depth reads how far the owner's surface lies, at its grid point.
-    auto ownerDistance = [&](std::uint32_t owner) {
+    auto ownerDistance = [&](std::uint32_t owner, int side) {
         if (!features.style(owner).reducesWithDepth()) return 0.0f;
-        return float(features.eyeDistance(owner == objectA ? rowA.sample(ia) : rowB.sample(ib)));
+        return float(features.eyeDistance(side == 0 ? rowA.sample(ia) : rowB.sample(ib)));
     };
     auto contour = [&](LineEvent& event) {
         if (!contours || (event.kind == kLineOutline)) return false;
         double t = 0.0;
         std::uint32_t owner = kNoHit;
         if (!contours->crossing(rowA.point(ia), rowB.point(ib), rowA.hit(ia), rowB.hit(ib), t, owner, rays)) return false;
-        out.push_back({edge, {float(t), kLineContour, owner, ownerDistance(owner)}});
+        out.push_back({edge, {float(t), kLineContour, owner, ownerDistance(owner, features.styleObject(owner) == objectA ? 0 : 1)}});
         return true;
     };
     LineEvent none;
@@ -112,6 +112,9 @@ std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, 
     } else {
         idsA.object = objectA, idsB.object = objectB;
         idsA.primitive = rowA.primitive(ia), idsB.primitive = rowB.primitive(ib);
+        // The slot picks the style (its priority): one lookup per pair, only where slots have styles.
+        if (objectA != kNoHit) idsA.material = features.material(objectA, idsA.primitive);
+        if (objectB != kNoHit) idsB.material = features.material(objectB, idsB.primitive);
     }
     // Two triangles of one object whose style draws no crease, depth or material line: only
     // an outline could lie between them, and there is none on one object.
@@ -134,7 +137,7 @@ std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, 
         else
             low = mid;
     }
-    out.push_back({edge, {float(0.5 * (low + high)), event.kind, event.owner, ownerDistance(event.owner)}});
+    out.push_back({edge, {float(0.5 * (low + high)), event.kind, event.owner, ownerDistance(event.owner, event.side)}});
     return rays + kBisectionSteps;
 }
 
@@ -219,10 +222,11 @@ void findCrossings(LineGrid& grid, const LineFeatures& features, const ContourEd
 
 bool featureLinesUseRecords(const Scene& scene) {
     if (!sceneDrawsLines(scene) || scene.image.samples % 2 == 0) return false;
-    for (const SceneObject& object : scene.objects) {
-        const LineStyle& style = object.lines ? *object.lines : scene.lines;
-        if (style.enabled && style.quality > 1) return false;
-    }
+    for (const SceneObject& object : scene.objects)
+        for (std::uint32_t slot = 0; slot < object.styleSlots(); ++slot) {
+            const LineStyle& style = scene.lineStyleOf(object, slot);
+            if (style.enabled && style.quality > 1) return false;
+        }
     return true;
 }
 
@@ -258,8 +262,8 @@ void drawFeatureLines(const Scene& scene, const TraceScene::Impl& traced, const 
         // Contour edges only where some style draws them: otherwise the pass is what it was.
         std::unique_ptr<ContourEdges> contours;
         for (std::uint32_t object = 0; object < features.objectCount(); ++object)
-            if (features.style(object).enabled && (features.style(object).kinds & kLineContour)) {
-                contours = std::make_unique<ContourEdges>(scene, traced, features, fb.width, fb.height);
+            if (features.objectDraws(object, kLineContour)) {
+                contours = std::make_unique<ContourEdges>(traced, features, fb.width, fb.height);
                 break;
             }
         findCrossings(grid, features, contours && contours->any() ? contours.get() : nullptr, rays, options);

@@ -10,34 +10,60 @@ namespace celray {
 
 namespace {
 
-const LineStyle& resolvedStyle(const Scene& scene, const SceneObject& object) { return object.lines ? *object.lines : scene.lines; }
+// Whether some slot of the object has a line style of its own (then each slot gets an entry).
+bool slotsDiffer(const SceneObject& object) {
+    for (std::uint32_t slot = 0; slot < object.styleSlots(); ++slot)
+        if (object.surfaceMaterial(slot).lines) return true;
+    return false;
+}
 
 }  // namespace
 
 bool sceneDrawsLines(const Scene& scene) {
     for (const SceneObject& object : scene.objects)
-        if (resolvedStyle(scene, object).enabled && resolvedStyle(scene, object).kinds != kLineNone) return true;
+        for (std::uint32_t slot = 0; slot < object.styleSlots(); ++slot) {
+            const LineStyle& style = scene.lineStyleOf(object, slot);
+            if (style.enabled && style.kinds != kLineNone) return true;
+        }
     return false;
 }
 
 LineFeatures::LineFeatures(const Scene& scene, const TraceScene::Impl& traced, const RayCamera& camera, int imageHeight)
     : scene_(scene), embree_(traced.scene), camera_(camera), imageHeight_(imageHeight), instances_(traced.instances) {
     eye_ = glm::dvec3(scene.camera.eye);
-    for (const SceneObject& object : scene.objects) {
-        LineStyle style = resolvedStyle(scene, object);
-        if (style.kinds == kLineNone) style.enabled = false;
-        styles_.push_back(style);
-        cosCrease_.push_back(float(std::cos(double(style.creaseAngle) * M_PI / 180.0)));
+    for (std::uint32_t index = 0; index < scene.objects.size(); ++index) {
+        const SceneObject& object = scene.objects[index];
+        const std::uint32_t slots = slotsDiffer(object) ? object.styleSlots() : 1u;
+        styleBase_.push_back(std::uint32_t(styles_.size()));
+        styleSlots_.push_back(slots);
+        std::uint8_t kinds = kLineNone;
+        double depthThreshold = HUGE_VAL, cosCrease = -1.0;
+        bool mixed = false;
+        for (std::uint32_t slot = 0; slot < slots; ++slot) {
+            LineStyle style = scene.lineStyleOf(object, slot);
+            if (style.kinds == kLineNone) style.enabled = false;
+            styles_.push_back(style);
+            styleObject_.push_back(index);
+            cosCrease_.push_back(float(std::cos(double(style.creaseAngle) * M_PI / 180.0)));
+            depthThreshold = std::min(depthThreshold, double(style.depthThreshold));
+            cosCrease = std::max(cosCrease, double(cosCrease_.back()));
+            mixed |= style.priority != styles_[styleBase_.back()].priority;
+            if (!style.enabled) continue;
+            kinds = std::uint8_t(kinds | style.kinds);
+            anyEnabled_ = true;
+            widest_ = std::max(widest_, style.widest());
+            anyStyledWidth_ |= style.reducesWithDepth() || style.taper > 0.0f;
+            quality_ = std::max(quality_, style.quality);
+        }
+        objectKinds_.push_back(kinds);
+        objectDepthThreshold_.push_back(depthThreshold);
+        objectCosCrease_.push_back(cosCrease);
+        objectPriority_.push_back(styles_[styleBase_.back()].priority);
+        mixedPriority_.push_back(mixed ? 1 : 0);
         slots_.push_back(&object.mesh->materialSlots);
         anyMaterialSlots_ |= !object.mesh->materialSlots.empty();
-        const std::size_t index = styles_.size() - 1;
-        const bool needsTopology = style.enabled && (style.kinds & (kLineCrease | kLineContour)) && index < traced.meshes.size();
+        const bool needsTopology = (kinds & (kLineCrease | kLineContour)) && index < traced.meshes.size();
         adjacency_.push_back(needsTopology ? &traced.adjacency(*traced.meshes[index]) : nullptr);
-        if (!style.enabled) continue;
-        anyEnabled_ = true;
-        widest_ = std::max(widest_, style.widest());
-        anyStyledWidth_ |= style.reducesWithDepth() || style.taper > 0.0f;
-        quality_ = std::max(quality_, style.quality);
     }
 }
 

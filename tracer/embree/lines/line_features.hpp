@@ -36,7 +36,8 @@ struct LineSample {
 
 struct LineEvent {
     std::uint8_t kind = kLineNone;  // one LineKind bit
-    std::uint32_t owner = kNoHit;   // the object whose style draws it
+    std::uint32_t owner = kNoHit;   // the style that draws it (LineFeatures::style): its surface's object and slot
+    std::uint8_t side = 0;          // 0: the first point's surface owns it, 1: the second's
     explicit operator bool() const { return kind != kLineNone; }
 };
 
@@ -60,8 +61,22 @@ public:
     // there is none, or the owner's style does not draw that kind).
     LineEvent classify(const LineSample& a, const LineSample& b) const;
 
-    const LineStyle& style(std::uint32_t object) const { return styles_[object]; }
-    std::uint32_t objectCount() const { return std::uint32_t(styles_.size()); }
+    // The styles are resolved once per object and material slot (material over object over
+    // scene) into one small table: a line's owner is an index into it, so the pass never looks a
+    // style up by key. An object without material styles has one entry.
+    const LineStyle& style(std::uint32_t id) const { return styles_[id]; }
+    std::uint32_t styleCount() const { return std::uint32_t(styles_.size()); }
+    std::uint32_t styleId(std::uint32_t object, std::uint32_t slot) const {
+        return styleBase_[object] + (slot < styleSlots_[object] ? slot : 0u);
+    }
+    std::uint32_t styleId(const LineSample& s) const { return styleId(s.object, s.material); }
+    std::uint32_t styleObject(std::uint32_t id) const { return styleObject_[id]; }
+    std::uint32_t objectCount() const { return std::uint32_t(styleBase_.size()); }
+    // Whether some enabled style of the object draws one of these kinds.
+    bool objectDraws(std::uint32_t object, std::uint8_t kinds) const { return (objectKinds_[object] & kinds) != 0; }
+    // The most demanding of the object's styles, for the quick test that must never rule out a
+    // line one of them draws: the smallest depth threshold, the cosine of the smallest crease angle.
+    double objectDepthThreshold(std::uint32_t object) const { return objectDepthThreshold_[object]; }
     bool anyEnabled() const { return anyEnabled_; }
     float widest() const { return widest_; }  // the widest enabled line, pixels
     // Some enabled style's width varies along its strokes (by depth, or a taper): the coverage
@@ -83,8 +98,8 @@ public:
     // shared edge; triangles further apart (a mesh finer than the grid) are smooth unless both
     // border a hard edge, so a flat-shaded mesh keeps every crease. Without an adjacency, never.
     bool shadedSmoothly(std::uint32_t object, std::uint32_t ta, std::uint32_t tb) const;
-    // The cosine classify compares two faces' normals with.
-    double creaseCosine(std::uint32_t object) const { return double(cosCrease_[object]); }
+    // The cosine the quick test compares two faces' normals with (the largest of the object's styles').
+    double creaseCosine(std::uint32_t object) const { return double(objectCosCrease_[object]); }
 
     // Whether the pair may hold a line that needs the points' surfaces (crease, depth, material
     // on one object, or an outline tie between two objects): the cheap test before fromHit.
@@ -99,8 +114,14 @@ private:
     const RayCamera& camera_;
     double imageHeight_;
     const InstanceTable& instances_;
-    std::vector<LineStyle> styles_;    // per object, resolved
-    std::vector<float> cosCrease_;     // per object, cos(creaseAngle)
+    std::vector<LineStyle> styles_;    // per style id (styleId), resolved
+    std::vector<float> cosCrease_;     // per style id, cos(creaseAngle)
+    std::vector<std::uint32_t> styleObject_;  // per style id, its object
+    std::vector<std::uint32_t> styleBase_, styleSlots_;  // per object: its first style id, how many slots have one
+    std::vector<std::uint8_t> objectKinds_;  // per object: the kinds its enabled styles draw
+    std::vector<double> objectDepthThreshold_, objectCosCrease_;
+    std::vector<int> objectPriority_;        // per object: its styles' priority, when they share one
+    std::vector<std::uint8_t> mixedPriority_;  // per object: its styles' priorities differ
     std::vector<const std::vector<std::uint32_t>*> slots_;  // per object, its mesh's material slots
     std::vector<const TriangleAdjacency*> adjacency_;       // per object, or null (adjacency())
     bool anyMaterialSlots_ = false;
@@ -117,8 +138,9 @@ bool sceneDrawsLines(const Scene& scene);
 // Inline: the pass asks these for every edge between two different triangles.
 inline bool LineFeatures::needsSurfaces(std::uint32_t a, std::uint32_t b) const {
     if (a == kNoHit || b == kNoHit) return false;
-    if (a != b) return styles_[a].priority == styles_[b].priority;  // the nearer one draws
-    return styles_[a].enabled && (styles_[a].kinds & (kLineCrease | kLineDepth | kLineMaterial));
+    // The nearer one draws on a tie; which slot a point shows decides its priority when they differ.
+    if (a != b) return mixedPriority_[a] || mixedPriority_[b] || objectPriority_[a] == objectPriority_[b];
+    return objectDraws(a, kLineCrease | kLineDepth | kLineMaterial);
 }
 
 inline bool LineFeatures::shadedSmoothly(std::uint32_t object, std::uint32_t ta, std::uint32_t tb) const {
@@ -135,38 +157,49 @@ inline bool LineFeatures::shadedSmoothly(std::uint32_t object, std::uint32_t ta,
     return !(bordersHardEdge(ta) && bordersHardEdge(tb));
 }
 
+// Between two surfaces of different styles the line is drawn by: the higher priority; then, for
+// an outline or a depth line, the nearer surface (the one in front, whose edge the line is); for a
+// material line, the lower slot (the same all along the boundary, whichever side is nearer).
 inline LineEvent LineFeatures::classify(const LineSample& a, const LineSample& b) const {
     LineEvent e;
     if (a.object == kNoHit && b.object == kNoHit) return e;
+    const std::uint32_t ia = a.object == kNoHit ? kNoHit : styleId(a), ib = b.object == kNoHit ? kNoHit : styleId(b);
+    auto ownedBy = [&](int side) {
+        e.side = std::uint8_t(side);
+        e.owner = side == 0 ? ia : ib;
+    };
+    auto nearer = [&]() {
+        const int pa = styles_[ia].priority, pb = styles_[ib].priority;
+        if (pa != pb) return pa > pb ? 0 : 1;
+        if (a.distanceSquared != b.distanceSquared) return a.distanceSquared < b.distanceSquared ? 0 : 1;
+        return a.object != b.object ? (a.object < b.object ? 0 : 1) : (ia <= ib ? 0 : 1);
+    };
     if (a.object != b.object) {
         e.kind = kLineOutline;
-        if (a.object == kNoHit || b.object == kNoHit) {
-            e.owner = a.object == kNoHit ? b.object : a.object;
-        } else {
-            // On an edge two objects share, the higher priority draws it; then the nearer one.
-            const int pa = styles_[a.object].priority, pb = styles_[b.object].priority;
-            if (pa != pb)
-                e.owner = pa > pb ? a.object : b.object;
-            else if (a.distanceSquared != b.distanceSquared)
-                e.owner = a.distanceSquared < b.distanceSquared ? a.object : b.object;
-            else
-                e.owner = std::min(a.object, b.object);
-        }
+        if (a.object == kNoHit || b.object == kNoHit)
+            ownedBy(a.object == kNoHit ? 1 : 0);
+        else
+            ownedBy(nearer());  // on an edge two objects share, the higher priority draws it; then the nearer one
     } else if (a.primitive != b.primitive) {
-        e.owner = a.object;
-        const LineStyle& style = styles_[a.object];
         // Depth: either point lies off the other's plane by more than the threshold, relative to
-        // its distance from the eye. Symmetric, so both sides of the jump see the same line.
+        // its distance from the eye. Symmetric, so both sides of the jump see the same line; the
+        // threshold is the style's that would draw it.
+        const int front = ia == ib ? 0 : nearer();
         const double offA = std::fabs(glm::dot(b.position - a.position, a.normal));
         const double offB = std::fabs(glm::dot(a.position - b.position, b.normal));
-        const double off = std::max(offA, offB), threshold = double(style.depthThreshold);
-        if (off * off > threshold * threshold * std::min(a.distanceSquared, b.distanceSquared))
+        const double off = std::max(offA, offB), threshold = double(styles_[front == 0 ? ia : ib].depthThreshold);
+        if (off * off > threshold * threshold * std::min(a.distanceSquared, b.distanceSquared)) {
             e.kind = kLineDepth;
-        else if (a.material != b.material)
+            ownedBy(front);
+        } else if (a.material != b.material) {
             e.kind = kLineMaterial;
-        else if (glm::dot(a.normal, b.normal) < double(cosCrease_[a.object]) &&
-                 (style.creaseOnSmooth || !shadedSmoothly(a.object, a.primitive, b.primitive)))
-            e.kind = kLineCrease;
+            const int pa = styles_[ia].priority, pb = styles_[ib].priority;
+            ownedBy(ia == ib || pa == pb ? (ia == ib || a.material < b.material ? 0 : 1) : (pa > pb ? 0 : 1));
+        } else if (glm::dot(a.normal, b.normal) < double(cosCrease_[ia]) &&
+                   (styles_[ia].creaseOnSmooth || !shadedSmoothly(a.object, a.primitive, b.primitive))) {
+            e.kind = kLineCrease;  // one slot on both sides: one style
+            ownedBy(0);
+        }
     }
     if (e.kind == kLineNone) return e;
     const LineStyle& style = styles_[e.owner];

@@ -14,7 +14,7 @@ namespace celray {
 struct Crossing {
     float t = -1.0f;  // where along the grid edge, 0-1; negative: no line crosses it
     std::uint8_t kind = kLineNone;
-    std::uint32_t owner = kNoHit;
+    std::uint32_t owner = kNoHit;  // the style that draws it (LineFeatures::style)
     float distance = 0.0f;  // the owner's surface from the eye, when its style's width follows the depth
     bool dropped = false;  // on a stroke shorter than its style's minLength (short_strokes.hpp)
 };

@@ -106,7 +106,7 @@ bool RowSurfaces::mayHaveLine(int i, const RowSurfaces& other, int k, std::uint3
     const double offB = std::fabs(ex * other.nx_[b] + ey * other.ny_[b] + ez * other.nz_[b]);
     const double slack = 1e-12 * (magnitude_[a] + other.magnitude_[b]);
     const double off = std::max(offA, offB) + slack;
-    const double threshold = double(features.style(object).depthThreshold);
+    const double threshold = features.objectDepthThreshold(object);
     const double limit = threshold * threshold * std::min(distanceSquared_[a], other.distanceSquared_[b]) * (1.0 - 1e-6);
     return !(off * off < limit);
 }

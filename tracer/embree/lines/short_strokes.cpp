@@ -45,8 +45,8 @@ bool crossingAt(CrossingRow& row, std::size_t base, int i, std::size_t& id, Cros
 
 std::size_t dropShortStrokes(LineGrid& grid, const LineFeatures& features) {
     bool anyMinimum = false;
-    for (std::uint32_t object = 0; object < features.objectCount(); ++object)
-        anyMinimum |= features.style(object).enabled && features.style(object).minLength > 0.0f;
+    for (std::uint32_t id = 0; id < features.styleCount(); ++id)
+        anyMinimum |= features.style(id).enabled && features.style(id).minLength > 0.0f;
     if (!anyMinimum || grid.height < 2) return 0;
     const std::size_t rows = std::size_t(grid.height);
     std::vector<std::size_t> acrossBase(rows + 1, 0), downBase(rows + 1, 0);

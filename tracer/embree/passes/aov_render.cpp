@@ -48,10 +48,11 @@ bool wanted(const Scene& scene, const char* pass) {
 // The line kinds some drawn style asks for, in bit order.
 std::vector<LineKind> drawnLineKinds(const Scene& scene) {
     std::uint8_t kinds = 0;
-    for (const SceneObject& object : scene.objects) {
-        const LineStyle& style = object.lines ? *object.lines : scene.lines;
-        if (style.enabled) kinds |= style.kinds;
-    }
+    for (const SceneObject& object : scene.objects)
+        for (std::uint32_t slot = 0; slot < object.styleSlots(); ++slot) {
+            const LineStyle& style = scene.lineStyleOf(object, slot);
+            if (style.enabled) kinds |= style.kinds;
+        }
     std::vector<LineKind> out;
     for (int bit = 1; bit <= kLineAllKinds; bit <<= 1)
         if (kinds & bit) out.push_back(LineKind(bit));
