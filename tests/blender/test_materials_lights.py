@@ -144,6 +144,20 @@ built = scene_export.build_celray_scene(celray, description, scene.celray)
 held = next(o for o in built.objects if o.name == "holder").material
 support.check(np.allclose(held.emission, (0.4, 0.8, 1.2)) and abs(held.opacity - 0.5) < 1e-6
               and np.allclose(held.diffuse, (0.8, 0.02, 0.02)), f"uniforms {held.emission} {held.opacity} {held.diffuse}")
+support.check(held.lines is None and held.toon is None, f"styles nobody set: {held.lines} {held.toon}")
+# The material's own line and toon rows (materials[].lines.*, materials[].toon.* of the schema)
+# reach celray.Material's lines= and toon=, over the scene's style and preset.
+red.celray.use_lines_width, red.celray.lines_width = True, 4.0
+red.celray.use_lines_color, red.celray.lines_color = True, (1.0, 0.0, 0.0)
+red.celray.use_toon_rim_enabled, red.celray.toon_rim_enabled = True, False
+description = scene_export.export_scene(bpy.context.evaluated_depsgraph_get(), 32, 24, writer)
+built = scene_export.build_celray_scene(celray, description, scene.celray)
+held = next(o for o in built.objects if o.name == "holder").material
+support.check(held.lines is not None and held.lines.width == 4.0 and tuple(held.lines.color) == (1.0, 0.0, 0.0),
+              f"the material's lines {held.lines}")
+support.check(held.toon is not None and held.toon.rim is None, f"the material's toon {held.toon}")
+support.check(not [w for w in description.warnings if "per-material" in w], f"warnings {description.warnings}")
+red.celray.use_lines_width = red.celray.use_lines_color = red.celray.use_toon_rim_enabled = False
 bpy.data.objects.remove(holder)
 
 # 4. Two coloured lights both count: a red point light on the left, a blue one on the right, a

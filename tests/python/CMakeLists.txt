@@ -13,7 +13,8 @@ set(python_tests
     Svg:test_svg
     LineFlicker:test_line_flicker
     TraceScene:test_trace_scene
-    Frames:test_frames)
+    Frames:test_frames
+    StyleOverrides:test_style_overrides)
 foreach(entry IN LISTS python_tests)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)

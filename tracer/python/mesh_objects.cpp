@@ -35,6 +35,7 @@ struct Placement {
     const py::object& materials;
     const py::object& lines;
     const py::object& name;
+    const py::object& toon;  // None, or a celray.Toon whose general model is the object's own
 };
 
 std::string objectLabel(const PyScene& s, const py::object& name) {
@@ -67,6 +68,13 @@ void place(PyScene& s, SceneObject& object, const Placement& p, const std::strin
         object.lines = castAs<LineStyle>(p.lines, what + ": lines", "a celray.LineStyle, True, False or None");
         validateLineStyle(*object.lines, s.scene.source, "objects[" + std::to_string(s.scene.objects.size()) + "].lines");
     }
+    if (p.toon.is_none()) {
+        object.toon.reset();
+    } else {
+        const ToonPreset toon = castAs<ToonPreset>(p.toon, what + ": toon", "a celray.Toon or None");
+        if (!toon.model) throw Error(what + ": toon: the celray.Toon has no general toon model (use cel, soft, or give bands)");
+        object.toon = *toon.model;
+    }
     // A given name is also the object's name in outputs that name objects (Cryptomatte), as a
     // scene file's "name" is; without one they call it object<index>.
     if (!p.name.is_none()) object.name = label;
@@ -74,7 +82,7 @@ void place(PyScene& s, SceneObject& object, const Placement& p, const std::strin
 
 int addObject(PyScene& s, const py::object& positions, const py::object& triangles, const py::object& normals, const py::object& uvs,
               const py::object& matrix, const py::object& material, const py::object& materials, const py::object& slots,
-              const py::object& lines, const py::object& name, const py::object& materialNames) {
+              const py::object& lines, const py::object& name, const py::object& materialNames, const py::object& toon) {
     const std::string label = objectLabel(s, name);
     const std::string what = echoed(label);
     MeshArrays arrays;
@@ -87,7 +95,7 @@ int addObject(PyScene& s, const py::object& positions, const py::object& triangl
     if (!materialNames.is_none())
         arrays.materialNames = castAs<std::vector<std::string>>(materialNames, what + ": material_names", "a list of str");
     SceneObject object;
-    place(s, object, Placement{matrix, material, materials, lines, name}, label, nullptr);
+    place(s, object, Placement{matrix, material, materials, lines, name, toon}, label, nullptr);
     LoadedMesh loaded;
     {
         py::gil_scoped_release release;  // normals of a large mesh take a while
@@ -101,14 +109,14 @@ int addObject(PyScene& s, const py::object& positions, const py::object& triangl
 }
 
 int addInstance(PyScene& s, int of, const py::object& matrix, const py::object& material, const py::object& materials,
-                const py::object& lines, const py::object& name) {
+                const py::object& lines, const py::object& name, const py::object& toon) {
     if (of < 0 || std::size_t(of) >= s.scene.objects.size())
         throw Error(echoed(s.scene.source) + ": add_instance: no object " + std::to_string(of) + " (the scene has " +
                     std::to_string(s.scene.objects.size()) + ")");
     const std::string label = objectLabel(s, name);
     SceneObject object;
     const SceneObject source = s.scene.objects[std::size_t(of)];
-    place(s, object, Placement{matrix, material, materials, lines, name}, label, &source);
+    place(s, object, Placement{matrix, material, materials, lines, name, toon}, label, &source);
     object.mesh = source.mesh;
     s.scene.objects.push_back(std::move(object));
     s.names.push_back(label);
@@ -116,7 +124,7 @@ int addInstance(PyScene& s, int of, const py::object& matrix, const py::object& 
 }
 
 int addMesh(PyScene& s, const std::filesystem::path& path, const py::object& matrix, const py::object& material,
-            const py::object& materials, const py::object& lines, const py::object& name, bool flipNormals) {
+            const py::object& materials, const py::object& lines, const py::object& name, bool flipNormals, const py::object& toon) {
     MeshLoadOptions options;
     options.flipNormals = flipNormals;
     LoadedMesh loaded;
@@ -133,7 +141,7 @@ int addMesh(PyScene& s, const std::filesystem::path& path, const py::object& mat
         fileMaterials.materials = loaded.mesh->fileMaterials;
         fileMaterials.material = fileMaterials.materials.front();
     }
-    place(s, object, Placement{matrix, material, materials, lines, name}, label, &fileMaterials);
+    place(s, object, Placement{matrix, material, materials, lines, name, toon}, label, &fileMaterials);
     object.mesh = std::move(loaded.mesh);
     s.scene.objects.push_back(std::move(object));
     s.names.push_back(label);
@@ -198,7 +206,7 @@ void bindObjects(py::module_& m, SceneClass& scene) {
     scene.def("add_object", &addObject, py::arg("positions"), py::arg("triangles"), py::arg("normals") = py::none(),
               py::arg("uvs") = py::none(), py::arg("matrix") = py::none(), py::arg("material") = py::none(),
               py::arg("materials") = py::none(), py::arg("material_slots") = py::none(), py::arg("lines") = py::none(),
-              py::arg("name") = py::none(), py::arg("material_names") = py::none(),
+              py::arg("name") = py::none(), py::arg("material_names") = py::none(), py::arg("toon") = py::none(),
               R"(Adds a mesh from arrays and returns its index.
 
 positions (N, 3) numbers; triangles (M, 3) integers, counter-clockwise seen from the front;
@@ -206,15 +214,16 @@ normals (N, 3) or None (computed by OpenMesh's rule); uvs (N, 2) or None; matrix
 matrix @ [x, y, z, 1], default identity; material a celray.Material, or materials one per slot with
 material_slots (M,) integers; lines a LineStyle, False (none of its lines) or None (the scene's);
 name for messages and the object's name in the passes' Cryptomatte (as a scene file's "name");
-material_names one str per slot, the materials' names there (else "<name>/material<slot>"). The arrays get a mesh file's checks: NaN or inf, indices out of range and
+material_names one str per slot, the materials' names there (else "<name>/material<slot>"); toon None (the scene's model)
+or a celray.Toon whose general model shades this object (a material's own wins). The arrays get a mesh file's checks: NaN or inf, indices out of range and
 counts that do not match raise celray.Error; zero-area triangles are dropped with a celray.Warning.)");
     scene.def("add_instance", &addInstance, py::arg("of"), py::arg("matrix") = py::none(), py::arg("material") = py::none(),
-              py::arg("materials") = py::none(), py::arg("lines") = py::none(), py::arg("name") = py::none(),
+              py::arg("materials") = py::none(), py::arg("lines") = py::none(), py::arg("name") = py::none(), py::arg("toon") = py::none(),
               "Adds an object that shares object `of`'s mesh (one copy in memory however many use it; the tracer instances it "
               "when that pays) with its own matrix, and its own materials or, when none are given, `of`'s. Returns its index.");
     scene.def("add_mesh", &addMesh, py::arg("path"), py::arg("matrix") = py::none(), py::arg("material") = py::none(),
               py::arg("materials") = py::none(), py::arg("lines") = py::none(), py::arg("name") = py::none(),
-              py::arg("flip_normals") = false,
+              py::arg("flip_normals") = false, py::arg("toon") = py::none(),
               "Adds a mesh file (.obj .ply .off .stl ...) as an object; without material(s) it takes the file's own materials "
               "if it defines any, else the default Material. Returns its index.");
 }

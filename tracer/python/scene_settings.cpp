@@ -230,6 +230,30 @@ Set scene.lines to one (None draws no lines), or pass one as add_object(lines=..
     });
 }
 
+void setMaterialLines(Material& mat, const py::object& value) {
+    if (value.is_none()) {
+        mat.lines.reset();
+    } else if (py::isinstance<py::bool_>(value)) {
+        LineStyle style;  // True: the default style, drawn; False: none of its lines
+        style.enabled = value.cast<bool>();
+        mat.lines = style;
+    } else {
+        if (!py::isinstance<LineStyle>(value)) throw Error("Material: lines: expected a celray.LineStyle, True, False or None");
+        const LineStyle style = value.cast<LineStyle>();
+        validateLineStyle(style, "Material", "lines");
+        mat.lines = style;
+    }
+}
+
+void setMaterialToon(Material& mat, const py::object& value) {
+    if (value.is_none()) return mat.toon.reset();
+    if (!py::isinstance<ToonPreset>(value)) throw Error("Material: toon: expected a celray.Toon or None");
+    const ToonPreset toon = value.cast<ToonPreset>();
+    if (!toon.model) throw Error("Material: toon: the celray.Toon has no general toon model (use cel, soft, or give bands)");
+    validateToonModel(*toon.model, "Material", "toon");
+    mat.toon = *toon.model;
+}
+
 void bindMaterial(py::module_& m) {
     py::class_<TextureRef> texture(m, "Texture", R"(An image file whose colour multiplies a material's diffuse colour where the mesh has UVs.
 
@@ -254,12 +278,15 @@ Texture(path, wrap_s="repeat", wrap_t="repeat"); wrap modes "repeat", "clamp", "
     py::class_<Material> material(m, "Material", R"(A material: the seed's uniforms (the scene file's "material" block).
 
 Material(diffuse=(0.8, 0.3, 0.2), ambient=(0.1, 0.05, 0.05), specular=(1, 1, 1), emission=(0, 0, 0),
-         shininess=2.5, opacity=1.0, texture=None)
+         shininess=2.5, opacity=1.0, texture=None, lines=None, toon=None)
 The toon shading reads ambient, diffuse and shininess (the highlight band is shininess * 0.3);
 specular, emission and opacity are the seed's declared uniforms, kept but unused. texture: None,
-a path, or a celray.Texture.)");
+a path, or a celray.Texture. lines: None (the object's), False (none) or a celray.LineStyle: the
+line style of this material's triangles; toon: None (the object's) or a celray.Toon whose general
+model (cel, soft, or bands given) shades them (scenes/README.md, "Styles per object and per material").)");
     material.def(py::init([](const py::object& diffuse, const py::object& ambient, const py::object& specular, const py::object& emission,
-                             float shininess, float opacity, const py::object& textureValue) {
+                             float shininess, float opacity, const py::object& textureValue, const py::object& lines,
+                             const py::object& toon) {
                      Material mat;
                      mat.diffuseColor = toVec3(diffuse, "Material: diffuse");
                      mat.ambientColor = toVec3(ambient, "Material: ambient");
@@ -268,11 +295,26 @@ a path, or a celray.Texture.)");
                      mat.shininess = shininess;
                      mat.opacity = opacity;
                      mat.diffuseTexture = toTexture(textureValue);
+                     setMaterialLines(mat, lines);
+                     setMaterialToon(mat, toon);
                      return mat;
                  }),
                  py::arg("diffuse") = py::make_tuple(0.8, 0.3, 0.2), py::arg("ambient") = py::make_tuple(0.1, 0.05, 0.05),
                  py::arg("specular") = py::make_tuple(1.0, 1.0, 1.0), py::arg("emission") = py::make_tuple(0.0, 0.0, 0.0),
-                 py::arg("shininess") = 2.5f, py::arg("opacity") = 1.0f, py::arg("texture") = py::none());
+                 py::arg("shininess") = 2.5f, py::arg("opacity") = 1.0f, py::arg("texture") = py::none(), py::arg("lines") = py::none(),
+                 py::arg("toon") = py::none());
+    material.def_property(
+        "lines", [](const Material& mat) { return mat.lines ? py::cast(*mat.lines) : py::none(); }, &setMaterialLines,
+        "None (the object's style), or this material's celray.LineStyle (False sets one that draws nothing).");
+    material.def_property(
+        "toon",
+        [](const Material& mat) {
+            if (!mat.toon) return py::object(py::none());
+            ToonPreset t = presetByName("cel");  // a Toon holding the model (its preset's own keys are the scene's)
+            t.model = *mat.toon;
+            return py::cast(t);
+        },
+        &setMaterialToon, "None (the object's model), or a celray.Toon whose general toon model shades this material.");
     vec3Property<Material>(material, "diffuse", &Material::diffuseColor, "Material: diffuse", "The seed's diffuseColor (3 floats).");
     vec3Property<Material>(material, "ambient", &Material::ambientColor, "Material: ambient", "The seed's ambientColor (3 floats).");
     vec3Property<Material>(material, "specular", &Material::specularColor, "Material: specular", "The seed's specularColor (unused).");

@@ -149,13 +149,50 @@ def export_scene(depsgraph, width=None, height=None, textures=None):
     return description
 
 
-def _celray_material(celray, exported, warnings):
+# The LineStyle keywords a material's line overrides are merged over (its other keys: the scene's).
+_LINE_KEYWORDS = ("width", "color", "kinds", "crease_angle", "depth_threshold", "quality", "priority", "enabled", "far_width",
+                  "near_distance", "far_distance", "taper", "crease_on_smooth", "min_length")
+
+
+def _material_styles(celray, scene, extra, warnings):
+    """A material's override rows (nested dicts) as Material's lines= and toon= values: the line
+    keys over the scene's style, the toon keys over the scene's preset (cel or soft)."""
+    if isinstance(extra.get("lines"), dict):
+        base = scene.lines if scene.lines is not None else celray.LineStyle()
+        keywords = {name: getattr(base, name) for name in _LINE_KEYWORDS if hasattr(base, name)}
+        keywords.update(extra["lines"])
+        extra["lines"] = celray.LineStyle(**keywords)
+    return _toon_override(celray, scene, extra, warnings)
+
+
+def _toon_override(celray, scene, extra, warnings):
+    """An object's or a material's toon rows (a nested dict) as a celray.Toon over the scene's preset."""
+    if not isinstance(extra.get("toon"), dict):
+        return extra
+    keys = dict(extra.pop("toon"))
+    for block, cls in (("rim", celray.Rim), ("highlight", celray.Highlight)):
+        if isinstance(keys.get(block), dict):
+            keys[block] = cls(**keys[block])
+    if scene.toon.preset not in ("cel", "soft"):
+        message = "toon overrides need the cel or soft preset: not applied"
+        if message not in warnings:
+            warnings.append(message)
+    else:
+        extra["toon"] = celray.Toon(scene.toon.preset, **keys)
+    return extra
+
+
+def _celray_material(celray, exported, warnings, scene=None):
     u = exported.uniforms
     texture = None
     if exported.texture is not None:
         path, wrap = exported.texture
         texture = celray.Texture(path, wrap_s=wrap, wrap_t=wrap)
     extra = scene_settings.supported(celray.Material.__init__, exported.overrides, "per-material", warnings)
+    if scene is not None:
+        extra = _material_styles(celray, scene, dict(extra), warnings)
+    else:
+        extra = {k: v for k, v in extra.items() if k not in ("lines", "toon")}
     return celray.Material(diffuse=u["diffuse"], ambient=u["ambient"], specular=u["specular"],
                            emission=u["emission"], shininess=u["shininess"], opacity=u["opacity"],
                            texture=texture, **extra)
@@ -184,7 +221,7 @@ def build_celray_scene(celray, description, settings):
         for exported in obj.materials:
             key = exported.key()
             if key not in materials_cache:
-                materials_cache[key] = _celray_material(celray, exported, description.warnings)
+                materials_cache[key] = _celray_material(celray, exported, description.warnings, scene)
             materials.append(materials_cache[key])
         # One entry per slot the mesh uses: Blender gives a face whose index is past the object's
         # last material that last material, and ignores materials past the mesh's slots.
@@ -198,7 +235,8 @@ def build_celray_scene(celray, description, settings):
         if lines is not None:
             chosen["lines"] = lines
         if obj.overrides:
-            chosen.update(scene_settings.supported(scene.add_object, obj.overrides, "per-object", description.warnings))
+            chosen.update(_toon_override(celray, scene, scene_settings.supported(scene.add_object, obj.overrides, "per-object",
+                                                                                 description.warnings), description.warnings))
         description.object_pass_index.append(obj.pass_index)
         # celray names an instance's slots by its mesh's names: the passes' material table follows.
         for name, pass_index in mesh_names[id(arrays)]:
