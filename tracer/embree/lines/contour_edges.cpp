@@ -33,6 +33,7 @@ int oppositeCorner(const TriangleMesh& mesh, const glm::uvec3& u, const glm::vec
 // them again per instance was most of the contour's cost).
 struct JoinedEdge {
     std::uint32_t a, b, o, p;
+    std::uint32_t triangle;  // the lower triangle: its slot picks the edge's style
 };
 
 std::vector<JoinedEdge> joinedEdges(const TriangleMesh& mesh, const TriangleAdjacency& adjacency) {
@@ -47,7 +48,7 @@ std::vector<JoinedEdge> joinedEdges(const TriangleMesh& mesh, const TriangleAdja
                 if (u == kNoTriangle || u < t) continue;  // each joined edge once, from its lower triangle
                 const std::uint32_t ia = tri[k], ib = tri[(k + 1) % 3], io = tri[(k + 2) % 3];
                 const int opposite = oppositeCorner(mesh, mesh.triangles[u], mesh.positions[ia], mesh.positions[ib]);
-                if (opposite >= 0) found[chunk].push_back({ia, ib, io, mesh.triangles[u][opposite]});
+                if (opposite >= 0) found[chunk].push_back({ia, ib, io, mesh.triangles[u][opposite], std::uint32_t(t)});
             }
         }
     });
@@ -58,7 +59,7 @@ std::vector<JoinedEdge> joinedEdges(const TriangleMesh& mesh, const TriangleAdja
 
 }  // namespace
 
-ContourEdges::ContourEdges(const Scene& scene, const TraceScene::Impl& traced, const LineFeatures& features, int width, int height)
+ContourEdges::ContourEdges(const TraceScene::Impl& traced, const LineFeatures& features, int width, int height)
     : features_(features) {
     const RayCamera& camera = features.camera();
     const glm::dmat4 viewProjection = glm::dmat4(camera.projection()) * glm::dmat4(camera.view());
@@ -67,9 +68,8 @@ ContourEdges::ContourEdges(const Scene& scene, const TraceScene::Impl& traced, c
     std::map<std::pair<const TriangleMesh*, const TriangleAdjacency*>, std::vector<JoinedEdge>> joinedOf;
     std::vector<const std::vector<JoinedEdge>*> joined(objects, nullptr);
     for (std::uint32_t object = 0; object < objects; ++object) {
-        const LineStyle& style = features.style(object);
         const TriangleAdjacency* adjacency = features.adjacency(object);
-        if (!style.enabled || !(style.kinds & kLineContour) || !adjacency) continue;
+        if (!features.objectDraws(object, kLineContour) || !adjacency) continue;
         const TriangleMesh* mesh = traced.meshes[object];
         auto it = joinedOf.find({mesh, adjacency});
         if (it == joinedOf.end()) it = joinedOf.emplace(std::make_pair(mesh, adjacency), joinedEdges(*mesh, *adjacency)).first;
@@ -102,8 +102,11 @@ ContourEdges::ContourEdges(const Scene& scene, const TraceScene::Impl& traced, c
                 const glm::dvec2 ab = glm::dvec2(b) - glm::dvec2(a);
                 const double sideO = cross2(ab, glm::dvec2(o) - glm::dvec2(a)), sideP = cross2(ab, glm::dvec2(p) - glm::dvec2(a));
                 if (!(sideO * sideP > 0.0)) continue;
+                // The style of the edge's first face's slot (the faces of a contour share one as a rule).
+                const std::uint32_t style = features.styleId(object, features.material(object, e.triangle));
+                if (!(features.style(style).enabled && (features.style(style).kinds & kLineContour))) continue;
                 into.push_back({glm::dvec2(a), glm::dvec2(b), a.z, b.z, glm::dvec3(model * glm::vec4(mesh.positions[e.a], 1.0f)),
-                                glm::dvec3(model * glm::vec4(mesh.positions[e.b], 1.0f)), object});
+                                glm::dvec3(model * glm::vec4(mesh.positions[e.b], 1.0f)), object, style});
             }
         };
         if (!parallel) {
@@ -234,7 +237,7 @@ bool ContourEdges::crossing(glm::dvec2 p, glm::dvec2 q, const LineHit& hitA, con
         ++rays;
         if (hit.object == kNoHit || double(hit.t) >= candidates[j].rayT - candidates[j].tolerance) {
             t = candidates[j].s;
-            owner = edges_[candidates[j].edge].object;
+            owner = edges_[candidates[j].edge].style;
             return true;
         }
     }
