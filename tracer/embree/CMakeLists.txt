@@ -17,6 +17,8 @@ celray_library(celray_embree
     kernel/pixel_filter.cpp
     kernel/fill_lighting.cpp
     kernel/ambient_occlusion.cpp
+    kernel/shade_hits.cpp
+    kernel/transparency.cpp
     renderer.cpp
     passes/aov_render.cpp
     primary_traversal.cpp

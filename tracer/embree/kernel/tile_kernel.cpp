@@ -7,6 +7,8 @@
 
 #include "toon/shading/toon_shading.hpp"
 #include "tracer/embree/kernel/lane_kernels.hpp"
+#include "tracer/embree/kernel/shade_hits.hpp"
+#include "tracer/embree/kernel/transparency.hpp"
 #include "tracer/embree/lines/oct_normal.hpp"
 
 namespace celray {
@@ -21,22 +23,6 @@ RTCIntersectContext coherentContext() {
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     return context;
-}
-
-// Occluded lanes come back with tfar = -inf.
-void traceShadows(const ShadingContext& c, const PacketSurface& s, const int* hit, const RTCHit16& h, int* shadowed,
-                  TileCounters& counters) {
-    alignas(64) RTCRay16 ray;
-    alignas(64) int need[N];
-    const int active = laneKernels().shadowRays(c.shadowSetup, s, hit, h, ray, need);
-    if (active == 0) return;
-    RTCIntersectContext context = coherentContext();
-    if (c.instances->any)
-        occludedByLane(c.scene, need, ray);
-    else
-        rtcOccluded16(need, c.scene, &context, &ray);
-    counters.shadowRays += std::size_t(active);
-    for (int i = 0; i < N; ++i) shadowed[i] = need[i] && ray.tfar[i] == -kInf;
 }
 
 // The window-space depth OpenGL would give the hit point: clip = projection * view * p, NDC z =
@@ -202,6 +188,7 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
     c.depthProjection = glm::dmat4(camera.projection()) * glm::dmat4(view);
     c.instances = &traced.instances;
     c.textures = TextureShading::make(scene, camera);
+    c.transparent = anyTransparent(c.objects);
     return c;
 }
 
@@ -338,29 +325,24 @@ void TileRenderer::shade(Pass& pass) {
                                 pass.bx[p], pass.by[p], pass.sx, pass.sy, *c_.aovs);
             continue;
         }
-        std::fill(std::begin(scratch.shadowed), std::end(scratch.shadowed), 0);
-        if (recordThis) std::fill(std::begin(scratch.textured), std::end(scratch.textured), 0);
-        std::fill(std::begin(scratch.occluded), std::end(scratch.occluded), 0);
-        if (pass.anyHit[p]) {
-            shadeSurface(c_.constants, c_.objects.data(), pass.hits(p), pass.triangles[p], scratch.surface);
-            if (c_.textures)
-                c_.textures->apply(pass.hits(p), pass.bx[p], pass.by[p], pass.sx, pass.sy, s, scratch.surface, scratch.textured);
-            if (c_.shadows) traceShadows(c_, scratch.surface, pass.hit[p], pass.rh[p].hit, scratch.shadowed, counters_);
-            toonColor(c_.constants, scratch.surface, scratch.shadowed, scratch.color);
-            // After the key light's colour; a blocked fill light marks the lane shadowed too.
-            if (!c_.fills.lights.empty())
-                counters_.shadowRays +=
-                    addFillLights(c_.fills, c_.scene, scratch.surface, pass.hit[p], pass.rh[p].hit, scratch.color, scratch.shadowed);
-            // Last: the occlusion darkens the whole lit colour, fills included.
-            if (c_.occlusion.enabled)
-                counters_.occlusionRays +=
-                    applyOcclusion(c_.occlusion, c_.scene, scratch.surface, pass.hit[p], scratch.color, scratch.occluded);
-        }
-        kernels.accumulate(scratch.color, pass.hit[p], background, c_.clampSamples, weight, firstSample, scratch.pixels[p]);
-        if (c_.sampleBuffer) {
-            // The sample alone: what the accumulator adds with weight 1 to zero.
-            kernels.accumulate(scratch.color, pass.hit[p], background, c_.clampSamples, 1.0f, true, scratch.sample);
-            storeSamples(scratch.sample, pass.bx[p], pass.by[p], pass.sx, pass.sy, c_.width, c_.height, *c_.sampleBuffer);
+        if (pass.anyHit[p])
+            shadeHits(c_, pass.hits(p), pass.triangles[p], pass.rh[p], pass.bx[p], pass.by[p], pass.sx, pass.sy, scratch.surface,
+                      scratch.color, scratch.shadowed, scratch.textured, scratch.occluded, counters_);
+        else
+            for (int* lanes : {scratch.shadowed, scratch.textured, scratch.occluded}) std::fill(lanes, lanes + N, 0);
+        if (c_.transparent && pass.anyHit[p]) {
+            // Layers behind semi-transparent hits (transparency.hpp), composited per sample.
+            compositeLayers(c_, pass.rh[p], pass.hit[p], pass.object[p], scratch.color, c_.clampSamples, pass.bx[p], pass.by[p],
+                            pass.sx, pass.sy, scratch.sample, counters_);
+            accumulateComposite(scratch.sample, weight, firstSample, scratch.pixels[p]);
+            if (c_.sampleBuffer) storeSamples(scratch.sample, pass.bx[p], pass.by[p], pass.sx, pass.sy, c_.width, c_.height, *c_.sampleBuffer);
+        } else {
+            kernels.accumulate(scratch.color, pass.hit[p], background, c_.clampSamples, weight, firstSample, scratch.pixels[p]);
+            if (c_.sampleBuffer) {
+                // The sample alone: what the accumulator adds with weight 1 to zero.
+                kernels.accumulate(scratch.color, pass.hit[p], background, c_.clampSamples, 1.0f, true, scratch.sample);
+                storeSamples(scratch.sample, pass.bx[p], pass.by[p], pass.sx, pass.sy, c_.width, c_.height, *c_.sampleBuffer);
+            }
         }
         if (recordThis)
             writeRecords(c_, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, scratch.textured, scratch.occluded,

@@ -54,6 +54,9 @@ struct ShadingContext {
     // stored there for resolveFilter (pixel_filter.hpp).
     SampleBuffer* sampleBuffer = nullptr;
     AovSamples* aovs = nullptr;  // set when the render writes passes (aov_samples.hpp)
+    // Some material has opacity < 1: semi-transparent hits are composited with what lies behind
+    // (transparency.hpp). False keeps the plain kernel, bit for bit.
+    bool transparent = false;
 };
 
 ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& traced, const RayCamera& camera,

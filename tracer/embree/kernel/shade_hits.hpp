@@ -1,0 +1,22 @@
+#pragma once
+// Private to tracer/: the toon colour of one packet of resolved hits, every light and test the
+// scene asks for in their fixed order (surface, textures, the key light's shadow rays, the toon
+// model, fill lights, ambient occlusion). The tile kernel runs it for the primary hits and the
+// transparency layers (transparency.hpp) for each surface behind a semi-transparent one, so every
+// layer is shaded by the one model.
+#include <embree3/rtcore.h>
+
+#include "tracer/embree/kernel/packet_shading.hpp"
+
+namespace celray {
+
+struct ShadingContext;
+struct TileCounters;
+
+// (bx, by): the 4x4 block, (sx, sy) the sub-pixel sample (the textures' footprint). shadowed,
+// textured and occluded are set per lane (0 or nonzero) for the records and passes.
+void shadeHits(const ShadingContext& c, const PacketHits& hits, const PacketTriangles& triangles, const RTCRayHit16& rh,
+               int bx, int by, int sx, int sy, PacketSurface& surface, PacketColor& color, int* shadowed, int* textured,
+               int* occluded, TileCounters& counters);
+
+}  // namespace celray
