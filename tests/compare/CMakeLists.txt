@@ -15,3 +15,5 @@ celray_test(key_light_test SOURCES key_light_test.cpp LIBS celray_compare celray
 celray_test(flat_faces_test SOURCES flat_faces_test.cpp LIBS celray_compare)
 # Orthographic cameras: raster and trace agree, parallel rays, the scene file's type and size.
 celray_test(orthographic_camera_test SOURCES orthographic_camera_test.cpp LIBS celray_compare celray_raster celray_scene)
+# The material's opacity on the raster back end: panes' composite, the order, raster vs trace.
+celray_test(transparency_compare_test SOURCES transparency_compare_test.cpp LIBS celray_compare celray_raster celray_scene)

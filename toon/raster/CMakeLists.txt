@@ -34,6 +34,9 @@ celray_library(celray_raster
     render_target.cpp
     raster_renderer.cpp
     slot_ranges.cpp
+    transparent_order.cpp
+    blended_pass.cpp
+    frame_uniforms.cpp
     gl_textures.cpp
     toon_model_uniforms.cpp
     ${CELRAY_EMBEDDED_SHADERS})

@@ -18,6 +18,9 @@
     X(PFNGLENABLEPROC, Enable)                                                   \
     X(PFNGLDISABLEPROC, Disable)                                                 \
     X(PFNGLDEPTHFUNCPROC, DepthFunc)                                             \
+    X(PFNGLDEPTHMASKPROC, DepthMask)                                             \
+    X(PFNGLBLENDCOLORPROC, BlendColor)                                           \
+    X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)                             \
     X(PFNGLFINISHPROC, Finish)                                                   \
     X(PFNGLPIXELSTOREIPROC, PixelStorei)                                         \
     X(PFNGLREADBUFFERPROC, ReadBuffer)                                           \

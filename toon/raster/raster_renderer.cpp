@@ -8,7 +8,6 @@
 
 #include "toon/image/framebuffer.hpp"
 #include "toon/raster/embedded_shaders.hpp"
-#include "toon/raster/fill_light_uniforms.hpp"
 #include "toon/raster/key_light_uniforms.hpp"
 #include "toon/raster/gl_textures.hpp"
 #include "toon/raster/headless_context.hpp"
@@ -16,7 +15,8 @@
 #include "toon/raster/shader_program.hpp"
 #include "toon/raster/shader_sources.hpp"
 #include "toon/raster/slot_ranges.hpp"
-#include "toon/raster/toon_model_uniforms.hpp"
+#include "toon/raster/blended_pass.hpp"
+#include "toon/raster/frame_uniforms.hpp"
 #include "toon/raster/uniform_writer.hpp"
 #include <celray/error.hpp>
 #include "toon/base/timing.hpp"
@@ -50,6 +50,7 @@ struct RasterRenderer::Impl {
     std::vector<std::size_t> meshOfObject;
     std::vector<GLuint> colorVaos, probeVaos;  // one per mesh
     std::unique_ptr<RenderTarget> colorTarget, probeTarget;
+    std::vector<GLuint> sortedIndices;  // per mesh, the blended pass's triangles (0: none yet)
     RasterSetup setup;
 
     const GlFunctions& gl() const { return context->gl(); }
@@ -151,34 +152,38 @@ struct RasterRenderer::Impl {
         texturedVaos = makeVertexArrays(*texturedProgram);
     }
 
-    void setFrameUniforms(const UniformWriter& u) const {
-        const int w = scene.image.width, h = scene.image.height;
-        u.set("viewMatrix", scene.camera.view());
-        u.set("projectionMatrix", scene.camera.projection(w, h));
-        u.set("lightPosition", scene.keyLight().seedPosition());
-        u.set("lightColor", scene.keyLight().color);
-        u.set("ambientStrength", scene.keyLight().ambientStrength);
-        const ToonPreset& toon = scene.toon;
-        // The seed's numbers are uniforms under their keys (the table in celray/toon_preset.hpp).
-        for (const Field<ToonPreset>& f : kToonPresetFields)
-            if (f.number) u.set(f.key, toon.*f.number);
-        u.set("pointLighting", toon.lighting == LightingMode::Point ? 1 : 0);
-        u.set("silhouetteThreshold", silhouetteCutoff(toon));  // -1 when the N.V line is off
-        u.set("grazingFlat", toon.grazingFlat ? 1 : 0);
-        u.set("parallelView", scene.camera.parallel() ? 1 : 0);
-        forEachFillLightUniform(scene, [&](const std::string& name, const auto& value) { u.set(name.c_str(), value); });
-        forEachKeyLightUniform(scene, [&](const std::string& name, const auto& value) { u.set(name.c_str(), value); });
-        setToonModelUniforms(u, toon);
-    }
-
+    void setFrameUniforms(const UniformWriter& u) const { setSceneUniforms(u, scene); }
     static void setMaterial(const UniformWriter& u, const Material& material) {
         forEachMember(kMaterialFields, material, [&](const Field<Material>& f, const auto& value) { u.set(f.key, value); });
     }
 
-    // textured: the colour pass, whose textured draws switch to the textured program (the probe
-    // pass draws everything with its own).
-    void drawObjects(const ShaderProgram& program, const std::vector<GLuint>& vaos, bool textured = false) const {
-        const UniformWriter plain(gl(), program);
+    // `count` triangles of object i's slot from triangle `first` of its mesh's index buffer (or of `elements`).
+    void drawRange(const ShaderProgram& program, const std::vector<GLuint>& vaos, bool textured, const ShaderProgram*& current,
+                   std::size_t i, std::uint32_t slot, std::uint32_t first, GLsizei count, GLuint elements = 0) const {
+        const SceneObject& object = scene.objects[i];
+        const GLuint texture = textured && slot < objectTextures[i].size() ? objectTextures[i][slot] : 0;
+        const ShaderProgram& use = texture ? *texturedProgram : program;
+        if (&use != current) {
+            gl().UseProgram(use.id());
+            current = &use;
+        }
+        const UniformWriter u(gl(), use);
+        u.set("modelMatrix", object.model);
+        u.set("objectIndex", unsigned(i));
+        gl().BindVertexArray((texture ? texturedVaos : vaos)[meshOfObject[i]]);
+        if (elements) gl().BindBuffer(GL_ELEMENT_ARRAY_BUFFER, elements);
+        if (texture) {
+            gl().ActiveTexture(GL_TEXTURE0);
+            gl().BindTexture(GL_TEXTURE_2D, texture);
+        }
+        setMaterial(u, object.materialFor(slot));
+        // gl_PrimitiveID counts from 0 in each draw; the probe adds where the range starts.
+        u.set("primitiveBase", first);
+        gl().DrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, reinterpret_cast<const void*>(std::uintptr_t(first) * sizeof(glm::uvec3)));
+        gl().check("glDrawElements");
+    }
+
+    const ShaderProgram* beginDraws(const ShaderProgram& program, bool textured) const {
         if (textured && texturedProgram) {
             gl().UseProgram(texturedProgram->id());
             const UniformWriter t(gl(), *texturedProgram);
@@ -187,42 +192,48 @@ struct RasterRenderer::Impl {
         }
         gl().UseProgram(program.id());
         gl().check("glUseProgram");
-        setFrameUniforms(plain);
-        const ShaderProgram* current = &program;
+        setFrameUniforms(UniformWriter(gl(), program));
+        return &program;
+    }
+
+    // textured: the colour pass, whose textured draws switch to the textured program (the probe
+    // pass draws everything with its own). opaqueOnly: the colour pass leaves semi-transparent
+    // materials to the blended pass (drawTransparent); the probe sees the nearest surface of any.
+    void drawObjects(const ShaderProgram& program, const std::vector<GLuint>& vaos, bool textured = false, bool opaqueOnly = false) const {
+        const ShaderProgram* current = beginDraws(program, textured);
         for (std::size_t i = 0; i < scene.objects.size(); ++i) {
             const SceneObject& object = scene.objects[i];
             const GpuMesh& mesh = meshes[meshOfObject[i]];
             if (mesh.indexCount == 0) continue;
-            // One draw: the whole mesh (one material, as before slots) or one slot's range.
-            auto draw = [&](std::uint32_t slot, std::uint32_t first, GLsizei count) {
-                const GLuint texture = textured && slot < objectTextures[i].size() ? objectTextures[i][slot] : 0;
-                const ShaderProgram& use = texture ? *texturedProgram : program;
-                if (&use != current) {
-                    gl().UseProgram(use.id());
-                    current = &use;
-                }
-                const UniformWriter u(gl(), use);
-                u.set("modelMatrix", object.model);
-                u.set("objectIndex", unsigned(i));
-                gl().BindVertexArray((texture ? texturedVaos : vaos)[meshOfObject[i]]);
-                if (texture) {
-                    gl().ActiveTexture(GL_TEXTURE0);
-                    gl().BindTexture(GL_TEXTURE_2D, texture);
-                }
-                setMaterial(u, object.materialFor(slot));
-                // gl_PrimitiveID counts from 0 in each draw; the probe adds where the range starts.
-                u.set("primitiveBase", first);
-                gl().DrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, reinterpret_cast<const void*>(std::uintptr_t(first) * sizeof(glm::uvec3)));
-                gl().check("glDrawElements");
-            };
+            const auto drawn = [&](std::uint32_t slot) { return !opaqueOnly || !(object.materialFor(slot).opacity < 1.0f); };
             if (!object.hasMaterialSlots()) {
-                draw(0, 0, mesh.indexCount);
+                if (drawn(0)) drawRange(program, vaos, textured, current, i, 0, 0, mesh.indexCount);
                 continue;
             }
-            for (const SlotRange& range : mesh.ranges) draw(range.slot, range.first, GLsizei(range.count * 3));
+            for (const SlotRange& range : mesh.ranges)
+                if (drawn(range.slot)) drawRange(program, vaos, textured, current, i, range.slot, range.first, GLsizei(range.count * 3));
         }
         gl().BindVertexArray(0);
         gl().BindTexture(GL_TEXTURE_2D, 0);
+    }
+
+    void drawTransparent() {
+        const ShaderProgram* current = nullptr;
+        const auto draw = [&](const TransparentDraw& d, GLuint elements) {
+            if (!current) current = beginDraws(*colorProgram, true);
+            drawRange(*colorProgram, colorVaos, true, current, d.object, d.slot, d.first, GLsizei(d.count * 3), elements);
+        };
+        // The element buffer belongs to each vertex array: give every one its mesh's own back.
+        const auto restore = [&] {
+            for (const std::vector<GLuint>* vaos : {&colorVaos, &texturedVaos})
+                for (std::size_t m = 0; m < vaos->size(); ++m) {
+                    gl().BindVertexArray((*vaos)[m]);
+                    gl().BindBuffer(GL_ELEMENT_ARRAY_BUFFER, meshes[m].indices);
+                }
+            gl().BindVertexArray(0);
+            gl().BindTexture(GL_TEXTURE_2D, 0);
+        };
+        drawBlendedPass(gl(), sortTransparentTriangles(scene, scene.camera.view(), meshOfObject, meshes.size()), sortedIndices, draw, restore);
     }
 };
 
@@ -303,6 +314,8 @@ RasterRenderer::~RasterRenderer() {
     if (!s.colorVaos.empty()) gl.DeleteVertexArrays(GLsizei(s.colorVaos.size()), s.colorVaos.data());
     if (!s.probeVaos.empty()) gl.DeleteVertexArrays(GLsizei(s.probeVaos.size()), s.probeVaos.data());
     if (!s.texturedVaos.empty()) gl.DeleteVertexArrays(GLsizei(s.texturedVaos.size()), s.texturedVaos.data());
+    for (GLuint b : s.sortedIndices)
+        if (b) gl.DeleteBuffers(1, &b);
     for (const GpuMesh& m : s.meshes) {
         const GLuint buffers[] = {m.positions, m.normals, m.indices};
         gl.DeleteBuffers(3, buffers);
@@ -321,7 +334,9 @@ RasterFrame RasterRenderer::render() {
     auto start = std::chrono::steady_clock::now();
     const bool alpha = s.scene.image.alpha;  // transparent background: premultiplied colour, alpha = coverage
     s.colorTarget->begin(alpha ? glm::vec3(0.0f) : s.scene.image.background, alpha ? 0.0f : 1.0f);
-    s.drawObjects(*s.colorProgram, s.colorVaos, true);
+    const bool blended = hasTransparency(s.scene);
+    s.drawObjects(*s.colorProgram, s.colorVaos, true, blended);
+    if (blended) s.drawTransparent();
     s.gl().Finish();
     s.gl().check("glFinish");
     frame.drawSeconds = secondsSince(start);
