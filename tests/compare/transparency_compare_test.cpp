@@ -5,6 +5,7 @@
 // (`compare` explains every pixel).
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -124,7 +125,24 @@ TEST(RasterTransparency, RasterAndTraceAgreeOnTheDefaultSceneWithASemiTransparen
     validateScene(scene);
     const CompareResult result = compare(scene);
     const CompareMetrics& m = result.analysis.metrics;
-    EXPECT_GE(m.fraction(m.withinOneLevel), 0.99);
+    EXPECT_GE(m.fraction(m.withinOneLevel), 0.999);  // 0.99999 measured
     EXPECT_EQ(m.unexplained(), 0u);
     EXPECT_EQ(result.unexplained, 0u);
+    std::cout << "default scene, sphere at opacity 0.5: within one level " << m.fraction(m.withinOneLevel) << ", transparent layers "
+              << m.count(PixelClass::TransparentLayers) << " of " << m.pixels << "\n";
+}
+
+TEST(RasterTransparency, IntersectingPanesAreTheTransparentLayersClassNotUnexplained) {
+    // Two panes crossing in an X seen from above at an angle: each triangle lies partly in front
+    // of the other, so no order of whole triangles is the per-pixel order on both sides of the
+    // crossing line. The tracer composites per pixel; the raster's sort gets one side wrong.
+    Scene scene = panes({Pane{0.0f, glm::vec3(0.9f, 0.1f, 0.1f), 0.5f}, Pane{0.0f, glm::vec3(0.1f, 0.2f, 0.9f), 0.5f}});
+    scene.objects[0].model = glm::mat4(glm::mat3(glm::vec3(1, 0, 0), glm::vec3(0, 0.8f, 0.6f), glm::vec3(0, -0.6f, 0.8f)));
+    scene.objects[1].model = glm::mat4(glm::mat3(glm::vec3(1, 0, 0), glm::vec3(0, 0.8f, -0.6f), glm::vec3(0, 0.6f, 0.8f)));
+    scene.image.alpha = false;
+    validateScene(scene);
+    const CompareResult result = compare(scene);
+    const CompareMetrics& m = result.analysis.metrics;
+    EXPECT_GT(m.count(PixelClass::TransparentLayers), 100u);
+    EXPECT_EQ(m.unexplained(), 0u);
 }

@@ -53,6 +53,28 @@ Scene comparableCopy(const Scene& scene, const char* side, std::vector<std::stri
     return copy;
 }
 
+// Per pixel, whether the surface either side sees first has a semi-transparent material: the
+// colour there blends layers behind it (the "transparent layers" class). Empty without any.
+std::vector<std::uint8_t> semiTransparentPixels(const Scene& scene, const std::vector<PixelRecord>& records,
+                                                const raster::RasterProbe& probe) {
+    bool any = false;
+    for (const SceneObject& o : scene.objects) {
+        any = any || o.material.opacity < 1.0f;
+        for (const Material& m : o.materials) any = any || m.opacity < 1.0f;
+    }
+    if (!any) return {};
+    const auto semi = [&](std::uint32_t object, std::uint32_t primitive) {
+        if (object >= scene.objects.size()) return false;
+        const SceneObject& o = scene.objects[object];
+        const std::uint32_t slot = o.hasMaterialSlots() && primitive < o.mesh->materialSlots.size() ? o.mesh->materialSlots[primitive] : 0;
+        return o.materialFor(slot).opacity < 1.0f;
+    };
+    std::vector<std::uint8_t> out(records.size(), 0);
+    for (std::size_t i = 0; i < records.size() && i < probe.object.size(); ++i)
+        out[i] = semi(records[i].object, records[i].primitive) || semi(probe.object[i], probe.primitive[i]);
+    return out;
+}
+
 }  // namespace
 
 CompareResult compareScenes(const Scene& rasterSceneIn, const Scene& traceSceneIn, const CompareOptions& options) {
@@ -122,8 +144,8 @@ CompareResult compareScenes(const Scene& rasterSceneIn, const Scene& traceSceneI
     const auto start = std::chrono::steady_clock::now();
     std::vector<const TriangleMesh*> meshes;
     for (const SceneObject& o : traceScene.objects) meshes.push_back(o.mesh.get());
-    result.analysis =
-        analyzePixels(result.raster, probe, result.trace, framebuffer.records, run.settings, meshes, framebuffer.lineStrength);
+    result.analysis = analyzePixels(result.raster, probe, result.trace, framebuffer.records, run.settings, meshes,
+                                    framebuffer.lineStrength, semiTransparentPixels(traceScene, framebuffer.records, probe));
     result.diff = makeDiffImage(result.trace, result.analysis.classes);
     result.sideBySide = makeSideBySide(result.raster, result.trace, result.diff);
     result.unexplained = result.analysis.metrics.unexplained();

@@ -123,7 +123,8 @@ const char* bandCategoryName(int category) {
 
 PixelAnalysis analyzePixels(const Image8& raster, const raster::RasterProbe& probe, const Image8& trace,
                             const std::vector<PixelRecord>& records, const AnalysisSettings& settings,
-                            const std::vector<const TriangleMesh*>& meshes, const std::vector<float>& lineStrength) {
+                            const std::vector<const TriangleMesh*>& meshes, const std::vector<float>& lineStrength,
+                            const std::vector<std::uint8_t>& layered) {
     const int width = trace.width, height = trace.height;
     const std::size_t n = std::size_t(width) * std::size_t(height);
     if (raster.width != width || raster.height != height || probe.width != width || probe.height != height)
@@ -231,6 +232,8 @@ PixelAnalysis analyzePixels(const Image8& raster, const raster::RasterProbe& pro
                            bandCategory(coveredR, probe.intensity[i], settings.rasterToon)) {
                 // Same surface, same band: only the texture's filtered colour can differ.
                 cls = PixelClass::Texture;
+            } else if (!layered.empty() && layered[i]) {
+                cls = PixelClass::TransparentLayers;
             } else {
                 cls = PixelClass::Unexplained;
             }

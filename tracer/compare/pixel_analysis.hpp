@@ -23,6 +23,7 @@ const char* bandCategoryName(int category);
 PixelAnalysis analyzePixels(const Image8& raster, const raster::RasterProbe& probe, const Image8& trace,
                             const std::vector<PixelRecord>& records, const AnalysisSettings& settings,
                             const std::vector<const TriangleMesh*>& meshes = {},
-                            const std::vector<float>& lineStrength = {});
+                            const std::vector<float>& lineStrength = {},
+                            const std::vector<std::uint8_t>& layered = {});
 
 }  // namespace celray

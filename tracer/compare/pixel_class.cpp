@@ -27,6 +27,12 @@ const PixelClassInfo& pixelClassInfo(PixelClass c) {
          "the tracer sampled a texture here and both sides see the same triangle: the two back ends filter the "
          "texture differently (OpenImageIO's trilinear lookup and MIP levels against OpenGL's)",
          {255, 150, 200}},
+        {"transparent_layers", "transparent layers",
+         "the first surface here is semi-transparent (material opacity < 1) in either back end: the colour blends what lies "
+         "behind it, whose bands, edges and shadows no record holds, and the raster blends its triangles sorted back to front "
+         "by their centroids where the tracer orders each pixel's layers exactly (they differ where semi-transparent "
+         "triangles intersect or overlap out of centroid order)",
+         {255, 255, 150}},
         {"unexplained", "unexplained", "none of the above: the two pictures really disagree here", {255, 0, 0}},
     }};
     return table[static_cast<int>(c)];

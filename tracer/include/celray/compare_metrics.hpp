@@ -55,10 +55,11 @@ enum class PixelClass : std::uint8_t {
     SilhouetteBoundary,
     BandBoundary,
     Texture,
+    TransparentLayers,
     Unexplained,
 };
 
-constexpr int kPixelClassCount = 11;
+constexpr int kPixelClassCount = 12;
 
 struct PixelClassInfo {
     const char* key;          // report.json key
