@@ -166,7 +166,7 @@ TEST(UsageErrors, VerboseNamesTheKeysTheSeedPresetIgnores) {
         "light": {"position": [3, 4, 5, 1], "color": [1, 0.5, 0.5]},
         "objects": [{"mesh": "cube.obj"}, {"mesh": "cube.obj", "material": {"diffuseColor": [1, 0, 0], "specularColor": [1, 1, 1], "opacity": 0.5}}]})");
     const std::string note = "celray: note: " + scene +
-                             ": the seed preset ignores light.color, objects[1].material.specularColor, objects[1].material.opacity "
+                             ": the seed preset ignores light.color, objects[1].material.specularColor "
                              "(later presets may use them)";
     Outcome r = runCelray("render " + scene + " -v -o " + dir.file("a.png"));
     EXPECT_EQ(r.exitCode, 0) << r.output;

@@ -135,8 +135,11 @@ TEST(SceneFile, KeysTheShadingNeverReadsAreListed) {
                         {"mesh": "b.obj", "material": {"specularColor": [1, 1, 1], "emissionColor": [0, 0, 0], "opacity": 1}}]})",
         "scene.json");
     EXPECT_EQ(d.ignoredKeys, (std::vector<std::string>{"light.color", "light.ambientStrength", "objects[1].material.specularColor",
-                                                       "objects[1].material.emissionColor", "objects[1].material.opacity"}));
+                                                       "objects[1].material.emissionColor"}));
     EXPECT_TRUE(parseSceneDescription(withObject(R"({"mesh": "a.obj"})"), "scene.json").ignoredKeys.empty());
+    // The opacity is read (both back ends blend it), within [0, 1].
+    EXPECT_NE(errorOf(withObject(R"({"mesh": "a.obj", "material": {"opacity": 1.5}})")).find("objects[0].material.opacity"), std::string::npos);
+    EXPECT_NE(errorOf(withObject(R"({"mesh": "a.obj", "material": {"opacity": -0.1}})")).find("objects[0].material.opacity"), std::string::npos);
 }
 
 TEST(SceneFile, MalformedJsonGivesLineAndColumn) {

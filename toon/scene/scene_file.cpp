@@ -127,6 +127,9 @@ void readTexture(const ObjectReader& r, TextureRef& texture) {
 
 void readMaterial(const ObjectReader& r, Material& m) {
     readFields(r, kMaterialFields, m);
+    // Both back ends blend by it: a share of the light, in [0, 1] (the field table's range).
+    if (!(m.opacity >= 0.0f && m.opacity <= 1.0f))
+        r.fail(r.join("opacity"), "must be between 0 (invisible) and 1 (opaque), got " + r.at("opacity").dump());
     if (r.has("texture")) readTexture(r, m.diffuseTexture);
     else if (r.has("textureWrap")) r.fail(r.join("textureWrap"), "needs \"texture\" (the image it wraps)");
     else
@@ -205,7 +208,8 @@ glm::mat4 readModelMatrix(const ObjectReader& r) {
 }
 
 // Keys the seed's phong.frag declares as uniforms but never reads (and no preset reads: presets
-// change numbers, not the computation). Accepted, since a scene written for the seed sets them; the
+// change numbers, not the computation). The seed's opacity is not one of them: both back ends
+// blend it (its phong.frag declares it; celray composites what its alpha would let through). Accepted, since a scene written for the seed sets them; the
 // command line's --verbose names the ones a file set. Called after the reads, so the types are right.
 std::vector<std::string> ignoredKeys(const json& root, bool lightColorRead) {
     std::vector<std::string> out;
@@ -219,11 +223,11 @@ std::vector<std::string> ignoredKeys(const json& root, bool lightColorRead) {
     const json& objects = root.at("objects");
     for (std::size_t i = 0; i < objects.size(); ++i) {
         const std::string path = "objects[" + std::to_string(i) + "].material";
-        if (objects[i].contains("material")) collect(objects[i].at("material"), path, {"specularColor", "emissionColor", "opacity"});
+        if (objects[i].contains("material")) collect(objects[i].at("material"), path, {"specularColor", "emissionColor"});
         if (!objects[i].contains("materials")) continue;
         const json& list = objects[i].at("materials");
         for (std::size_t k = 0; k < list.size(); ++k)
-            collect(list[k], path + "s[" + std::to_string(k) + "]", {"specularColor", "emissionColor", "opacity"});
+            collect(list[k], path + "s[" + std::to_string(k) + "]", {"specularColor", "emissionColor"});
     }
     return out;
 }

@@ -14,7 +14,8 @@ inline constexpr std::array<Field<Material>, 6> kMaterialFields = {
     fields::color("diffuseColor", &Material::diffuseColor, anyFinite(), "the seed's diffuse colour (times the texture)"),
     fields::color("specularColor", &Material::specularColor, anyFinite(), "the seed's specular colour (unused by its formula)"),
     fields::color("emissionColor", &Material::emissionColor, anyFinite(), "the seed's emission colour (unused by its formula)"),
-    fields::number("opacity", &Material::opacity, anyFinite(), "the seed's opacity (unused by its formula)"),
+    fields::number("opacity", &Material::opacity, between(0, 1),
+                   "the share of the light the surface stops: 1 opaque, 0 invisible; below 1 blended over what lies behind, in depth order"),
     fields::number("shininess", &Material::shininess, anyFinite(), "the highlight band multiplies the colour by this"),
 };
 

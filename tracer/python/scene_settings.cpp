@@ -256,7 +256,8 @@ Texture(path, wrap_s="repeat", wrap_t="repeat"); wrap modes "repeat", "clamp", "
 Material(diffuse=(0.8, 0.3, 0.2), ambient=(0.1, 0.05, 0.05), specular=(1, 1, 1), emission=(0, 0, 0),
          shininess=2.5, opacity=1.0, texture=None)
 The toon shading reads ambient, diffuse and shininess (the highlight band is shininess * 0.3);
-specular, emission and opacity are the seed's declared uniforms, kept but unused. texture: None,
+specular and emission are the seed's declared uniforms, kept but unused; opacity (0 to 1) is blended
+over what lies behind, in depth order, by both back ends. texture: None,
 a path, or a celray.Texture.)");
     material.def(py::init([](const py::object& diffuse, const py::object& ambient, const py::object& specular, const py::object& emission,
                              float shininess, float opacity, const py::object& textureValue) {
@@ -278,7 +279,7 @@ a path, or a celray.Texture.)");
     vec3Property<Material>(material, "specular", &Material::specularColor, "Material: specular", "The seed's specularColor (unused).");
     vec3Property<Material>(material, "emission", &Material::emissionColor, "Material: emission", "The seed's emissionColor (unused).");
     material.def_readwrite("shininess", &Material::shininess, "Multiplies the colour in the highlight band.");
-    material.def_readwrite("opacity", &Material::opacity, "The seed's opacity (unused).");
+    material.def_readwrite("opacity", &Material::opacity, "The share of the light the surface stops (1 opaque; below 1 blended in depth order).");
     material.def_property(
         "texture", [](const Material& mat) { return mat.diffuseTexture.empty() ? py::none() : py::cast(mat.diffuseTexture); },
         [](Material& mat, const py::object& t) { mat.diffuseTexture = toTexture(t); }, "None or a celray.Texture (a path is accepted too).");
