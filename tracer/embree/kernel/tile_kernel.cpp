@@ -330,7 +330,8 @@ void TileRenderer::shade(Pass& pass) {
                       scratch.color, scratch.shadowed, scratch.textured, scratch.occluded, counters_);
         else
             for (int* lanes : {scratch.shadowed, scratch.textured, scratch.occluded}) std::fill(lanes, lanes + N, 0);
-        if (c_.transparent && pass.anyHit[p]) {
+        if (c_.transparent && pass.anyHit[p] &&
+            anyLaneTransparent(c_.objects.data(), pass.object[p], pass.rh[p].hit.primID, pass.hit[p])) {
             // Layers behind semi-transparent hits (transparency.hpp), composited per sample.
             compositeLayers(c_, pass.rh[p], pass.hit[p], pass.object[p], scratch.color, c_.clampSamples, pass.bx[p], pass.by[p],
                             pass.sx, pass.sy, scratch.sample, counters_);

@@ -75,6 +75,12 @@ void laneOpacity(const ShadingObject* objects, const std::uint32_t* object, cons
         opacity[lane] = hit[lane] ? std::clamp(triangleMaterial(objects[object[lane]], primitive[lane]).opacity, 0.0f, 1.0f) : 1.0f;
 }
 
+bool anyLaneTransparent(const ShadingObject* objects, const std::uint32_t* object, const std::uint32_t* primitive, const int* hit) {
+    for (int lane = 0; lane < N; ++lane)
+        if (hit[lane] && triangleMaterial(objects[object[lane]], primitive[lane]).opacity < 1.0f) return true;
+    return false;
+}
+
 bool anyTransparent(const std::vector<ShadingObject>& objects) {
     for (const ShadingObject& object : objects) {
         if (object.material.opacity < 1.0f) return true;
@@ -110,6 +116,7 @@ void compositeLayers(const ShadingContext& c, const RTCRayHit16& first, const in
     alignas(64) int valid[N];
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // the packet's neighbouring pixels, still
     for (int depth = 1; depth < kMaxLayers && anyLane(live); ++depth) {
         // The primary rays again, bit for bit, each live lane starting beyond its last hit.
         fillPrimaryPacket(kernels, c.grid, bx, by, sx, sy, layer.rh, valid);

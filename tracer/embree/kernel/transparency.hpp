@@ -33,6 +33,9 @@ constexpr float kShadowTransmittance = 0.5f;
 void laneOpacity(const ShadingObject* objects, const std::uint32_t* object, const std::uint32_t* primitive,
                  const int* hit, float* opacity);
 
+// Whether any hit lane shows a semi-transparent surface: only such packets are composited.
+bool anyLaneTransparent(const ShadingObject* objects, const std::uint32_t* object, const std::uint32_t* primitive, const int* hit);
+
 // Whether any material of the scene's objects is less than opaque.
 bool anyTransparent(const std::vector<ShadingObject>& objects);
 
