@@ -13,7 +13,9 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/test_support.hpp"
+#include <celray/image_file.hpp>
 #include <celray/procedural_meshes.hpp>
+#include <celray/trace.hpp>
 
 using namespace celray;
 using namespace celray::testing;
@@ -216,4 +218,21 @@ TEST(Transparency, ByteIdenticalForOneTwoAndSevenThreads) {
     const Framebuffer one = renderScene(scene, true, 1);
     EXPECT_TRUE(sameBytes(one, renderScene(scene, true, 2)));
     EXPECT_TRUE(sameBytes(one, renderScene(scene, true, 7)));
+}
+
+TEST(Transparency, APixelSeeingOnlyPanesOverTheBackgroundHasTheirAlphaInPngAndExr) {
+    // Red 0.5 over green 0.25 over nothing: alpha 1 - 0.5 * 0.75 = 0.625 at the centre.
+    const Image image = render(panes({kRed, kGreen}, true));
+    TempDir dir;
+    for (const char* name : {"panes.png", "panes.exr"}) {
+        const std::string path = dir.file(name);
+        ImageEncoding encoding;
+        encoding.alpha = true;  // what image.alpha asks the command line for
+        writeImage(image, path, encoding);
+        const Image8 read = readImage8(path);
+        ASSERT_EQ(read.channels, 4) << name;
+        const std::uint8_t alpha = read.at(kSize / 2, kSize / 2)[3];
+        EXPECT_NEAR(int(alpha), 159, 1) << name;  // 0.625 * 255 = 159.4
+        EXPECT_EQ(int(read.at(0, 0)[3]), 0) << name;  // the background alone
+    }
 }
