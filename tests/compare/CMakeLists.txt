@@ -17,3 +17,5 @@ celray_test(flat_faces_test SOURCES flat_faces_test.cpp LIBS celray_compare)
 celray_test(orthographic_camera_test SOURCES orthographic_camera_test.cpp LIBS celray_compare celray_raster celray_scene)
 # Toon models per object and per material on the raster back end agree with the tracer (issue 23 item 4).
 celray_test(style_overrides_compare_test SOURCES style_overrides_compare_test.cpp LIBS celray_compare celray_raster)
+# The material's opacity on the raster back end: panes' composite, the order, raster vs trace.
+celray_test(transparency_compare_test SOURCES transparency_compare_test.cpp LIBS celray_compare celray_raster celray_scene)

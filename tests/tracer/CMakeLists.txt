@@ -41,3 +41,5 @@ celray_test(svg_strokes_test SOURCES svg_strokes_test.cpp)
 celray_test(trace_scene_update_test SOURCES trace_scene_update_test.cpp)
 # Styles per object and per material: widths, colours, kinds, on/off, toon models of their own (issue 23 item 4).
 celray_test(style_overrides_test SOURCES style_overrides_test.cpp)
+# The material's opacity: stacked panes' analytic composite, the blend order, shadows through panes, threads.
+celray_test(transparency_test SOURCES transparency_test.cpp)
