@@ -29,6 +29,9 @@ celray_test(svg_option_test SOURCES svg_option_test.cpp)
 # Sequences: --frame, --frames, output patterns, --turntable and camera.turntable, --skip-existing;
 # each frame of a sequence byte for byte the frame rendered alone (render and raster).
 celray_test(frames_test SOURCES frames_test.cpp)
+# glTF animation in sequences: a moving object, camera and light; each frame the frame alone (render
+# and raster); the BVH refit, not rebuilt; --animation, --fps, `celray info`'s animations.
+celray_test(gltf_animation_frames_test SOURCES gltf_animation_frames_test.cpp LIBS celray_image celray_oiio)
 # Slurm.FrameArray: a one-node Slurm started on localhost in a temporary folder runs an 8-frame
 # turntable through examples/slurm (a job array and its dependent finish step), each frame byte for
 # byte the frame rendered alone, and a rerun renders only the missing frames.

@@ -51,6 +51,8 @@ int GltfBuilder::append(const void* data, std::size_t bytes, int componentType, 
 int GltfBuilder::positions(const std::vector<glm::vec3>& v) { return append(v.data(), v.size() * 12, 5126, "VEC3", v.size(), true, &v); }
 int GltfBuilder::vec3s(const std::vector<glm::vec3>& v) { return append(v.data(), v.size() * 12, 5126, "VEC3", v.size(), false, nullptr); }
 int GltfBuilder::vec2s(const std::vector<glm::vec2>& v) { return append(v.data(), v.size() * 8, 5126, "VEC2", v.size(), false, nullptr); }
+int GltfBuilder::scalars(const std::vector<float>& v) { return append(v.data(), v.size() * 4, 5126, "SCALAR", v.size(), false, nullptr); }
+int GltfBuilder::vec4s(const std::vector<glm::vec4>& v) { return append(v.data(), v.size() * 16, 5126, "VEC4", v.size(), false, nullptr); }
 int GltfBuilder::indices(const std::vector<std::uint32_t>& v) { return append(v.data(), v.size() * 4, 5125, "SCALAR", v.size(), false, nullptr); }
 int GltfBuilder::indices16(const std::vector<std::uint16_t>& v) { return append(v.data(), v.size() * 2, 5123, "SCALAR", v.size(), false, nullptr); }
 

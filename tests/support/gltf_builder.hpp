@@ -21,6 +21,8 @@ public:
     int positions(const std::vector<glm::vec3>& values);
     int vec3s(const std::vector<glm::vec3>& values);
     int vec2s(const std::vector<glm::vec2>& values);
+    int scalars(const std::vector<float>& values);  // FLOAT SCALAR (animation key times)
+    int vec4s(const std::vector<glm::vec4>& values);
     int indices(const std::vector<std::uint32_t>& values);  // UNSIGNED_INT
     int indices16(const std::vector<std::uint16_t>& values);
     // Raw bytes as a buffer view; returns the view's index.

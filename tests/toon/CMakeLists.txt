@@ -42,6 +42,9 @@ celray_test(texture_sampler_test SOURCES texture_sampler_test.cpp LIBS celray_im
 celray_test(texture_pyramid_test SOURCES texture_pyramid_test.cpp LIBS celray_image TBB::tbb)
 celray_test(scene_texture_keys_test SOURCES scene_texture_keys_test.cpp LIBS celray_scene)
 celray_test(gltf_test SOURCES gltf_test.cpp LIBS celray_scene celray_mesh)
+# glTF animation: each interpolation's value at given times (worked by hand from the spec), the
+# hierarchy, the camera and lights following their nodes, names, broken channels refused.
+celray_test(gltf_animation_test SOURCES gltf_animation_test.cpp LIBS celray_scene celray_mesh)
 # Alpha and colour space of written images: the sRGB curve, straight PNG and premultiplied EXR alpha,
 # the EXR's linear values and tag (image.alpha, image.colorSpace).
 celray_test(image_encoding_test SOURCES image_encoding_test.cpp LIBS celray_image celray_oiio)

@@ -39,3 +39,5 @@ celray_test(host_settings_validation_test SOURCES host_settings_validation_test.
 celray_test(svg_strokes_test SOURCES svg_strokes_test.cpp)
 # A kept TraceScene updated for moved objects renders as a fresh build, bit for bit.
 celray_test(trace_scene_update_test SOURCES trace_scene_update_test.cpp)
+# A glTF animation's frames refit one kept TraceScene and render as a fresh build, bit for bit.
+celray_test(gltf_animation_refit_test SOURCES gltf_animation_refit_test.cpp)

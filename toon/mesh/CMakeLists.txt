@@ -31,6 +31,7 @@ celray_library(celray_mesh
     gltf/gltf_primitives.cpp
     gltf/gltf_materials.cpp
     gltf/gltf_content.cpp
+    gltf/gltf_animation.cpp
     gltf/gltf_info.cpp
     procedural_meshes.cpp
     openmesh/mesh_library_version.cpp)

@@ -14,6 +14,7 @@ struct MeshFileContents {
     std::vector<std::string> materials;  // "name: diffuse r g b, texture PATH; unused by the toon model: ..."
     std::vector<std::string> cameras;
     std::vector<std::string> lights;
+    std::vector<std::string> animations; // "name: 2.5 s, 3 channels (translation, rotation), LINEAR" (the first is played by default)
     std::vector<std::string> ignored;    // extensions, skins, animations, morph targets, other primitive modes
 };
 MeshFileContents describeMeshFileContents(const std::string& path);

@@ -6,6 +6,7 @@ celray_library(celray_scene
     image_output_keys.cpp
     gltf_scene.cpp
     gltf_placements.cpp
+    scene_animation.cpp
     scene_json.cpp
     scene_lines.cpp
     scene_lights.cpp

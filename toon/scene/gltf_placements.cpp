@@ -22,7 +22,7 @@ FinishedGltf finishGltfPlacements(const GltfContent& content, const std::string&
             const std::string name = content.meshes.size() == 1 ? path : path + " (mesh \"" + printable(content.summaries[instance.mesh].name) + "\")";
             out.parts.push_back(finishMesh(std::move(arrays), name, options, MeshInput()));
         }
-        out.placements.push_back({it->second, instance.world, instance.node});
+        out.placements.push_back({it->second, instance.world, instance.node, instance.visit});
     }
     return out;
 }

@@ -17,6 +17,7 @@ struct GltfPlacement {
     std::size_t part = 0;   // into FinishedGltf::parts
     glm::mat4 world{1.0f};  // the node's transform in the file's coordinates
     std::string node;       // the node's name, or "node N"
+    std::size_t visit = 0;  // GltfInstance::visit
 };
 
 struct FinishedGltf {

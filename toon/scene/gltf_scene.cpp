@@ -8,6 +8,7 @@
 #include "toon/base/timing.hpp"
 #include "toon/mesh/gltf/gltf_content.hpp"
 #include "toon/scene/gltf_placements.hpp"
+#include "toon/scene/scene_animation.hpp"
 
 namespace celray {
 
@@ -74,24 +75,37 @@ Light fillLightOf(const GltfLight& l) {
     return f;
 }
 
-void placeLight(Scene& scene, const GltfContent& content, std::vector<std::string>& warnings) {
-    const GltfLight& l = content.lights.front();
-    if (content.lights.size() > std::size_t(kMaxLights))
-        warnings.push_back(content.source + ": " + std::to_string(content.lights.size()) + " lights, only the first " +
-                           std::to_string(kMaxLights) + " are used");
+}  // namespace
+
+void aimGltfCamera(Scene& scene, const GltfCamera& c, const glm::mat4& world, float distance) {
+    Camera& camera = scene.camera;
+    camera.eye = worldPoint(world, glm::vec3(0.0f));
+    camera.up = worldDirection(world, glm::vec3(0.0f, 1.0f, 0.0f));
+    camera.target = camera.eye + worldDirection(world, glm::vec3(0.0f, 0.0f, -1.0f)) * distance;
+    if (c.zfar > 0.0f) return;
+    fitClipPlanes(scene);
+    camera.near = c.znear;
+    if (!(camera.far > camera.near)) camera.far = camera.near * 1000.0f;
+    if (c.orthographic && !(camera.near > 0.0f)) camera.near = camera.far * 1e-6f;
+}
+
+void placeGltfLights(Scene& scene, const std::vector<GltfLight>& lights, const std::string& source, std::vector<std::string>* warnings) {
+    const GltfLight& l = lights.front();
+    if (warnings && lights.size() > std::size_t(kMaxLights))
+        warnings->push_back(source + ": " + std::to_string(lights.size()) + " lights, only the first " + std::to_string(kMaxLights) + " are used");
+    scene.lights.resize(1);
     if (l.type == "directional") {
         // celray's direction light is given as the direction towards it, as the seed's shader reads it.
         scene.keyLight().type = LightType::Directional;
         scene.keyLight().direction = worldDirection(l.world, glm::vec3(0.0f, 0.0f, -1.0f));
     } else {
-        if (l.type == "spot") warnings.push_back(echoed(content.source) + ": spot light \"" + echoed(l.name) + "\" is the key light, drawn as a point light (no cone)");
+        if (warnings && l.type == "spot")
+            warnings->push_back(echoed(source) + ": spot light \"" + echoed(l.name) + "\" is the key light, drawn as a point light (no cone)");
         scene.keyLight().position = worldPoint(l.world, glm::vec3(0.0f));
     }
     scene.keyLight().color = l.color;
-    for (std::size_t i = 1; i < content.lights.size() && i < std::size_t(kMaxLights); ++i) scene.lights.push_back(fillLightOf(content.lights[i]));
+    for (std::size_t i = 1; i < lights.size() && i < std::size_t(kMaxLights); ++i) scene.lights.push_back(fillLightOf(lights[i]));
 }
-
-}  // namespace
 
 LoadedScene loadGltfScene(const std::string& path, const SceneLoadOptions& options) {
     const auto start = std::chrono::steady_clock::now();
@@ -112,7 +126,11 @@ LoadedScene loadGltfScene(const std::string& path, const SceneLoadOptions& optio
         out.warnings.insert(out.warnings.end(), part.warnings.begin(), part.warnings.end());
         out.normalSeconds += part.normalSeconds;
     }
+    const std::optional<std::size_t> played = chooseGltfAnimation(content.rig, options.animationName, path);
+    auto animation = std::make_shared<SceneAnimation>();
+    animation->files.resize(1);
     for (const GltfPlacement& placement : finished.placements) {
+        animation->files[0].objects.push_back({scene.objects.size(), placement.visit, glm::mat4(1.0f)});
         SceneObject object;
         object.name = placement.node;
         object.mesh = finished.parts[placement.part].mesh;
@@ -123,16 +141,32 @@ LoadedScene loadGltfScene(const std::string& path, const SceneLoadOptions& optio
     }
     for (const SceneObject& o : scene.objects) out.triangles += o.mesh->triangleCount();
 
-    if (const GltfCamera* camera = chooseCamera(content, options.cameraName, path)) {
+    const GltfCamera* camera = chooseCamera(content, options.cameraName, path);
+    if (camera) {
         placeCamera(scene, *camera);
     } else {
         scene.camera.fovy = 45.0f;
         frameScene(scene);
     }
     if (!content.lights.empty())
-        placeLight(scene, content, out.warnings);
+        placeGltfLights(scene, content.lights, content.source, &out.warnings);
     else
         placeLightBehindEye(scene);
+    if (played) {
+        AnimatedGltf& file = animation->files[0];
+        file.source = path;
+        file.rig = std::move(content.rig);
+        file.animation = *played;
+        animation->name = file.rig.animations[*played].name;
+        animation->duration = file.rig.animations[*played].duration;
+        animation->bareScene = true;
+        if (camera) animation->camera = *camera;
+        animation->restCamera = scene.camera;
+        animation->cameraDistance = glm::length(scene.camera.target - scene.camera.eye);
+        animation->lights = content.lights;
+        animation->lightBehindEye = content.lights.empty();
+        out.animation = std::move(animation);
+    }
     out.loadSeconds = secondsSince(start) - out.normalSeconds;
     return out;
 }

@@ -314,6 +314,8 @@ LoadedScene loadSceneFile(const std::string& path, const SceneLoadOptions& optio
     if (isGltfFile(path)) return loadGltfScene(path, options);
     if (!options.cameraName.empty())
         throw fileError(path, "a camera is chosen by name (--camera) in glTF scenes only; this file has no named cameras");
+    if (!options.animationName.empty())
+        throw fileError(path, "an animation is chosen by name (--animation) in glTF scenes only; this file has no animations");
     if (isMeshFile(path)) {
         SceneDescription description;
         description.scene.source = path;

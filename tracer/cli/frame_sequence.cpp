@@ -8,6 +8,7 @@
 
 #include <celray/framing.hpp>
 #include <celray/turntable.hpp>
+#include "toon/scene/scene_animation.hpp"
 #include "tracer/cli/usage_error.hpp"
 
 namespace celray::cli {
@@ -95,6 +96,8 @@ void addFrameArguments(CLI::App& command, FrameArguments& args) {
                        "orbit the camera about its target's up axis, N frames a revolution, frame 1 the scene's camera "
                        "(camera.turntable; 0: none); alone it renders frames 1 to N")
         ->check(CLI::Range(0, kMaxTurntableFrames));
+    command.add_option("--fps", args.fps, "frames a second of a glTF animation (default 24): frame K shows time (K-1)/fps")
+        ->check(CLI::Range(0.001, 100000.0));
     command.add_flag("--skip-existing", args.skipExisting, "skip the frames whose output files exist (outputs are only ever written whole)");
 }
 
@@ -104,12 +107,15 @@ void checkFrameArguments(const FrameArguments& args) {
         throw UsageError("--frame " + args.frame + ": expected a frame number, 0 to " + std::to_string(kMaxFrameNumber));
     if (!args.frames.empty()) parseRange(args.frames);
     if (!args.frame.empty() && !args.frames.empty()) throw UsageError("--frame and --frames: give one of them");
+    // Written to fail for NaN, which passes CLI11's range check.
+    if (!(args.fps >= 0.001 && args.fps <= 100000.0)) throw UsageError("--fps: expected frames a second, 0.001 to 100000");
 }
 
 FramePlan planFrames(const FrameArguments& args, int sceneTurntable, const std::vector<std::pair<std::string, std::string>>& outputs) {
     checkFrameArguments(args);
     FramePlan plan;
     plan.turntable = args.turntable >= 0 ? args.turntable : sceneTurntable;
+    plan.fps = args.fps;
     Range range;
     if (!args.frame.empty()) {
         parseFrameNumber(args.frame, range.first);
@@ -143,9 +149,17 @@ std::string framePath(const std::string& pattern, int frame) {
     return pattern.substr(0, found.front().begin) + number + pattern.substr(found.front().end);
 }
 
+double frameSeconds(const FramePlan& plan, int frame) { return double(frame - 1) / plan.fps; }
+
 void applyFrame(const FramePlan& plan, int frame, const Scene& base, bool bareMesh, Scene& out) {
-    out.camera = plan.turntable > 0 ? turntableCamera(base.camera, frame, plan.turntable) : base.camera;
+    out.camera = base.camera;
     out.lights = base.lights;
+    Camera posed = base.camera;
+    if (plan.animation) {
+        poseScene(*plan.animation, frameSeconds(plan, frame), base, out);
+        posed = out.camera;
+    }
+    if (plan.turntable > 0) out.camera = turntableCamera(posed, frame, plan.turntable);
     // Frame 1 keeps the scene's light as it is (bit for bit the still).
     if (bareMesh && out.camera.eye != base.camera.eye) placeLightBehindEye(out);
 }

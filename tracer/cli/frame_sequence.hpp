@@ -4,12 +4,14 @@
 // zero-padded to the run of #) or `out.%04d.png` (printf's %d / %0Nd). What a frame shows comes
 // from its number alone (the turntable's angle, <celray/turntable.hpp>), so frame K of a sequence
 // is byte for byte frame K rendered alone: a farm can split a sequence anywhere.
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include <celray/scene.hpp>
+#include <celray/scene_file.hpp>
 
 namespace celray::cli {
 
@@ -18,6 +20,7 @@ struct FrameArguments {
     std::string frames;    // --frames A-B[:STEP]
     int turntable = -1;    // --turntable N; -1: the scene's camera.turntable
     bool skipExisting = false;
+    double fps = 24.0;     // --fps: frame K of an animation shows time (K-1)/fps
 };
 
 void addFrameArguments(CLI::App& command, FrameArguments& args);
@@ -31,7 +34,13 @@ struct FramePlan {
     bool sequence = false;       // frames were asked for: per-frame lines, patterns expanded
     int last = 1;                // the range's last frame ("frame 3 of 9")
     int turntable = 0;           // frames a revolution; 0: the camera stays
+    double fps = 24.0;
+    // The scene's glTF animation (LoadedScene::animation); null: nothing moves but a turntable's camera.
+    std::shared_ptr<const SceneAnimation> animation;
 };
+
+// The seconds frame `frame` shows: (frame - 1) / fps.
+double frameSeconds(const FramePlan& plan, int frame);
 
 // Checks the options' syntax before anything is loaded; throws UsageError naming the option.
 void checkFrameArguments(const FrameArguments& args);
@@ -47,8 +56,10 @@ bool hasFramePattern(const std::string& path);
 // The path with its frame pattern replaced by the frame number; a path without one unchanged.
 std::string framePath(const std::string& pattern, int frame);
 
-// The scene of frame `frame`: its camera turned by the turntable (a bare mesh's light follows it,
-// as the framing rule promises). Only the camera and light change, so one TraceScene serves all.
+// The scene of frame `frame`: posed at time (frame - 1) / fps of its animation (the objects' models,
+// a glTF scene's camera and lights), then its camera turned by the turntable (a bare mesh's light
+// follows it, as the framing rule promises). The meshes never change, so one TraceScene serves all
+// (refit where models moved: TraceScene::update).
 void applyFrame(const FramePlan& plan, int frame, const Scene& base, bool bareMesh, Scene& out);
 
 // With --skip-existing: whether every one of this frame's files is there already. Outputs are

@@ -55,6 +55,7 @@ void printContents(const MeshFileContents& c) {
     printSection("materials", c.materials);
     printSection("cameras", c.cameras);
     printSection("lights", c.lights);
+    printSection("animations", c.animations);
     printSection("ignored", c.ignored);
 }
 
@@ -121,6 +122,7 @@ void printJson(const std::string& file, const MeshInfo& info, const TriangleMesh
         whole["meshes"] = c.meshes;
         whole["materials"] = c.materials;
         whole["cameras"] = c.cameras;
+        whole["animations"] = c.animations;
         whole["lights"] = c.lights;
         whole["ignored"] = c.ignored;
     }
@@ -160,7 +162,7 @@ int runInfo(const InfoArguments& args) {
 void addInfoCommand(CLI::App& app, int& exitCode) {
     auto args = std::make_shared<InfoArguments>();
     CLI::App* command = app.add_subcommand(
-        "info", "print a mesh file's vertices, triangles, border, non-manifold and crease edges, closedness, volume, bounds, texture coordinates and materials (for glTF also its meshes, cameras, lights and what is ignored)");
+        "info", "print a mesh file's vertices, triangles, border, non-manifold and crease edges, closedness, volume, bounds, texture coordinates and materials (for glTF also its meshes, cameras, lights, animations and what is ignored)");
     command->add_option("mesh", args->mesh, "mesh file (.obj .ply .off .stl .gltf .glb)")->required();
     command->add_option("--crease-angle", args->creaseAngle,
                         "an edge is a crease where its two face normals differ by more than this, in degrees (default 30)");

@@ -60,7 +60,8 @@ int runRaster(const RasterArguments& args) {
     if (!scene.image.filter.isPixelBox())
         std::fprintf(stderr, "celray: note: the raster version resolves its multisamples with OpenGL's box; image.filter applies to render\n");
 
-    const FramePlan plan = planFrames(args.frames, scene.camera.turntable, {{"-o", args.output}});
+    FramePlan plan = planFrames(args.frames, scene.camera.turntable, {{"-o", args.output}});
+    plan.animation = loaded.animation;
     const bool bareMesh = isMeshFile(args.scene.scene);
     RasterOptions options;
     options.platform = platform;

@@ -27,6 +27,7 @@
 #include "toon/base/paths.hpp"
 #include <celray/mesh_loader.hpp>
 #include "toon/base/timing.hpp"
+#include "toon/scene/scene_animation.hpp"
 
 namespace celray::cli {
 
@@ -106,7 +107,10 @@ int runRender(const RenderArguments& args) {
     timer.add("bvh", traced.buildSeconds());
     timer.add("bvh wait", waited);  // of the build above, most of it beside the load
 
-    const FramePlan plan = planFrames(args.frames, scene.camera.turntable, outputOptions(args));
+    FramePlan plan = planFrames(args.frames, scene.camera.turntable, outputOptions(args));
+    plan.animation = loaded.animation;
+    std::size_t kept = 0, refits = 0, rebuilds = 0;
+    double refitSeconds = 0.0;
     const bool bareMesh = isMeshFile(args.scene.scene);
     RenderOptions options;
     options.threads = args.threads;
@@ -123,6 +127,15 @@ int runRender(const RenderArguments& args) {
     if (!args.svg.empty()) patterns.push_back(args.svg);
     runFrames(plan, args.frames.skipExisting, patterns, [&](int frame, const std::vector<std::string>& paths, const std::string& label) {
         applyFrame(plan, frame, scene, bareMesh, frameScene);
+        if (plan.animation) {
+            // Only node transforms move: the kept BVH is refit to them, never built again.
+            const auto updateStart = std::chrono::steady_clock::now();
+            const TraceUpdate update = built->update(frameScene, &interruptFlag());
+            kept += update == TraceUpdate::Kept;
+            refits += update == TraceUpdate::Refit;
+            rebuilds += update == TraceUpdate::Rebuilt;
+            refitSeconds += secondsSince(updateStart);
+        }
         for (const std::string& path : paths) refuseToOverwriteInputs(path, scene);
         options.progress = ProgressLine::fraction(plan.sequence ? label + ", tracing" : "tracing");
         RenderStats stats;
@@ -170,6 +183,7 @@ int runRender(const RenderArguments& args) {
         }
     });
     const RenderStats& stats = total;
+    if (plan.animation) timer.add("bvh refit", refitSeconds);
     timer.add("trace", stats.seconds - stats.lineSeconds);
     if (!args.aov.empty()) timer.add("passes", passesSeconds);
     if (stats.lineSeconds > 0.0) timer.add("lines", stats.lineSeconds);
@@ -183,6 +197,9 @@ int runRender(const RenderArguments& args) {
     if (warnedImage.width > 0) printWarnings(viewWarnings(warned, traced, warnedImage));
     timer.add("view check", secondsSince(checkStart));
     timer.print(args.scene.verbose);
+    if (args.scene.verbose && plan.animation)
+        std::fprintf(stderr, "celray: animation \"%s\" (%.3g s) at %g fps: bvh built once, %zu refits, %zu kept, %zu rebuilds\n",
+                     printable(plan.animation->name).c_str(), plan.animation->duration, plan.fps, refits, kept, rebuilds);
     if (args.scene.verbose) {
         const double mrays = double(stats.primaryRays + stats.shadowRays + stats.lineRays) / stats.seconds * 1e-6;
         // The tracer's arena ran this many workers (--threads N runs N whatever the CPU set).

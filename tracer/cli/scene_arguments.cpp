@@ -27,6 +27,8 @@ void addSceneArguments(CLI::App& command, SceneArguments& args) {
         ->check(CLI::Range(0.25f, 64.0f));
     addCameraArguments(command, args.camera);
     command.add_option("--camera", args.cameraName, "a glTF scene's camera by name (default: its first camera in node order)");
+    command.add_option("--animation", args.animationName,
+                       "a glTF scene's animation by name (default: its first); frame K shows time (K-1)/fps, --fps");
     command.add_flag("-v,--verbose", args.verbose, "print the time of each stage");
 }
 
@@ -52,6 +54,7 @@ LoadedScene loadSceneWithArguments(const SceneArguments& args, StageTimer& timer
     options.weld = args.weld;
     options.smoothAngle = args.smoothAngle;
     options.cameraName = args.cameraName;
+    options.animationName = args.animationName;
     options.onGeometryReady = std::move(onGeometryReady);
     if (!args.size.empty()) parseSize(args.size, options.width, options.height);
     const CameraOverrides camera = parseCameraArguments(args.camera);

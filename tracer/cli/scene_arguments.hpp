@@ -27,6 +27,7 @@ struct SceneArguments {
     std::string background;    // "R,G,B"
     CameraArguments camera;    // --view, --eye, --target, --up, --fovy
     std::string cameraName;    // --camera: a glTF scene's camera by name
+    std::string animationName; // --animation: a glTF scene's animation by name
     bool lines = false;        // --lines: the scene's default line style on
     float lineWidth = 0.0f;    // 0: the scene's value
     bool verbose = false;

@@ -1,6 +1,7 @@
 #pragma once
 // Scene files (JSON, keys documented in scenes/README.md) and bare mesh files to a Scene.
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,8 @@
 #include <celray/toon_preset.hpp>
 
 namespace celray {
+
+struct SceneAnimation;
 
 // A parsed scene file before its meshes are read: what the fuzzer exercises, and what tools that
 // only inspect a scene need.
@@ -44,6 +47,9 @@ struct SceneLoadOptions {
     // A bare glTF scene's camera by name (empty: its first camera in node order). Naming one for
     // any other file, or a name the file lacks, is an error.
     std::string cameraName;
+    // The glTF animation to play by name (empty: each glTF file's first, where it has one). A name
+    // no glTF file of the scene has is an error that lists the ones it has.
+    std::string animationName;
     // Called once, on the loading thread, when every mesh's positions and triangles are final and
     // each object has its mesh, before the normals, the topology summaries and a bare mesh's
     // framing are made: a caller can start the BVH build from a copy of the scene and let it run
@@ -60,6 +66,9 @@ struct LoadedScene {
     double normalSeconds = 0.0;   // normals, summed over meshes
     std::size_t triangles = 0;
     std::vector<std::string> ignoredKeys;  // SceneDescription::ignoredKeys
+    // The glTF animation the scene plays (what moves, and how, at any time); null when nothing is
+    // animated. The scene above is the rest pose: a host poses a time of it (toon/scene/scene_animation.hpp).
+    std::shared_ptr<const SceneAnimation> animation;
 };
 
 // The background of a bare mesh file: light and neutral, so the black outline and every band of

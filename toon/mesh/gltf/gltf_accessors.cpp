@@ -146,9 +146,13 @@ void applySparse(const tinygltf::Model& model, const tinygltf::Accessor& a, int 
 
 std::vector<float> readFloatAccessor(const tinygltf::Model& model, int index, int components) {
     const tinygltf::Accessor& a = accessorAt(model, index);
-    const int wantType = components == 2 ? TINYGLTF_TYPE_VEC2 : components == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_SCALAR;
+    const int wantType = components == 2   ? TINYGLTF_TYPE_VEC2
+                         : components == 3 ? TINYGLTF_TYPE_VEC3
+                         : components == 4 ? TINYGLTF_TYPE_VEC4
+                                           : TINYGLTF_TYPE_SCALAR;
     if (a.type != wantType)
-        throw GltfFault(accessorName(index) + " has type " + std::to_string(a.type) + ", expected VEC" + std::to_string(components));
+        throw GltfFault(accessorName(index) + " has type " + std::to_string(a.type) + ", expected " +
+                        (components == 1 ? std::string("SCALAR") : "VEC" + std::to_string(components)));
     const int bytes = componentBytes(a.componentType);
     if (bytes == 0 || a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
         throw GltfFault(accessorName(index) + " has component type " + std::to_string(a.componentType) + ", not one for vertex data");

@@ -15,7 +15,7 @@ struct GltfFault : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// Accessor `index` as `components` floats per element (2 for VEC2, 3 for VEC3), integer components
+// Accessor `index` as `components` floats per element (1 for SCALAR, 2 for VEC2, 3 for VEC3, 4 for VEC4), integer components
 // converted as the spec's `normalized` rule says. A sparse accessor's substitutions are applied; an
 // accessor without a buffer view reads as zeros, as the spec says. Throws GltfFault.
 std::vector<float> readFloatAccessor(const tinygltf::Model& model, int index, int components);

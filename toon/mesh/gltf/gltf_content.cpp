@@ -33,23 +33,6 @@ std::string nodeLabel(const tinygltf::Model& model, int index) {
     return "node " + std::to_string(index) + (n.empty() ? "" : " (\"" + echoed(n) + "\")");
 }
 
-glm::mat4 localTransform(const tinygltf::Node& node) {
-    if (node.matrix.size() == 16) {
-        glm::dmat4 m;
-        std::copy(node.matrix.begin(), node.matrix.end(), glm::value_ptr(m));  // column-major, as glTF stores it
-        return glm::mat4(m);
-    }
-    glm::dmat4 m(1.0);
-    if (node.translation.size() == 3) m = glm::translate(m, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
-    if (node.rotation.size() == 4) {
-        glm::dquat q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);  // glTF stores x, y, z, w
-        const double length = glm::length(q);
-        if (length > 0.0 && std::isfinite(length)) m = m * glm::mat4_cast(q / length);
-    }
-    if (node.scale.size() == 3) m = glm::scale(m, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
-    return glm::mat4(m);
-}
-
 std::string bottomRowText(const glm::mat4& m) {
     std::ostringstream out;
     out << m[0][3] << " " << m[1][3] << " " << m[2][3] << " " << m[3][3];
@@ -68,7 +51,6 @@ void checkExtensions(const tinygltf::Model& model, const std::string& name, Gltf
     for (const std::string& e : model.extensionsUsed)
         if (e != "KHR_lights_punctual" && e != "KHR_mesh_quantization") out.ignored.push_back("extension " + echoed(e));
     if (!model.skins.empty()) out.ignored.push_back(std::to_string(model.skins.size()) + " skins (meshes drawn in their bind pose)");
-    if (!model.animations.empty()) out.ignored.push_back(std::to_string(model.animations.size()) + " animations (the rest pose is drawn)");
     std::size_t morphed = 0;
     for (const tinygltf::Mesh& mesh : model.meshes)
         for (const tinygltf::Primitive& p : mesh.primitives) morphed += p.targets.empty() ? 0 : 1;
@@ -191,7 +173,7 @@ struct NodeWalk {
     std::vector<char> onPath;
     std::size_t visits = 0;
 
-    void visit(int index, const glm::mat4& parent, int depth) {
+    void visit(int index, const glm::mat4& parent, int depth, int parentVisit) {
         if (index < 0 || std::size_t(index) >= model.nodes.size())
             throw fileError(name, "a scene or node names node " + std::to_string(index) + ", but the file has " + std::to_string(model.nodes.size()));
         if (onPath[std::size_t(index)]) throw fileError(name, nodeLabel(model, index) + " is its own ancestor (the node hierarchy has a cycle)");
@@ -200,7 +182,9 @@ struct NodeWalk {
         if (++visits > 4 * model.nodes.size() + 1024 || depth > 1024)
             throw fileError(name, "the node hierarchy reaches nodes along too many paths (each node should have one parent)");
         const tinygltf::Node& node = model.nodes[std::size_t(index)];
-        const glm::mat4 world = parent * localTransform(node);
+        const glm::mat4 world = parent * gltfLocalMatrix(out.rig.rests[std::size_t(index)]);
+        const std::size_t visitIndex = out.rig.visits.size();
+        out.rig.visits.push_back({index, parentVisit});
         if (node.mesh >= 0) {
             if (std::size_t(node.mesh) >= model.meshes.size())
                 throw fileError(name, nodeLabel(model, index) + " names mesh " + std::to_string(node.mesh) + ", but the file has " + std::to_string(model.meshes.size()));
@@ -215,7 +199,7 @@ struct NodeWalk {
             const double det = glm::determinant(linear);
             const double size = glm::length(linear[0]) * glm::length(linear[1]) * glm::length(linear[2]);
             if (std::isfinite(det) && std::fabs(det) > 1e-9 * size)
-                out.instances.push_back({std::size_t(node.mesh), world, nodeName(model, index)});
+                out.instances.push_back({std::size_t(node.mesh), world, nodeName(model, index), visitIndex});
             else
                 out.warnings.push_back(echoed(name) + ": " + nodeLabel(model, index) + " has a singular or non-finite transform; its mesh is not drawn");
         }
@@ -226,6 +210,7 @@ struct NodeWalk {
                 GltfCamera camera;
                 camera.name = cameraName;
                 camera.world = world;
+                camera.visit = visitIndex;
                 camera.yfovDegrees = float(c.perspective.yfov * 180.0 / 3.14159265358979323846);
                 camera.znear = float(c.perspective.znear);
                 camera.zfar = float(c.perspective.zfar);
@@ -234,6 +219,7 @@ struct NodeWalk {
                 GltfCamera camera;
                 camera.name = cameraName;
                 camera.world = world;
+                camera.visit = visitIndex;
                 camera.orthographic = true;
                 camera.ymag = float(c.orthographic.ymag);
                 camera.znear = float(c.orthographic.znear);
@@ -252,6 +238,7 @@ struct NodeWalk {
             g.name = l.name.empty() ? "light " + std::to_string(light) : l.name;
             g.type = l.type;
             g.world = world;
+            g.visit = visitIndex;
             if (l.color.size() == 3) g.color = glm::vec3(float(l.color[0]), float(l.color[1]), float(l.color[2]));
             // As a scene file's "lights" list refuses it: a negative colour would darken.
             if (!(g.color.r >= 0.0f && g.color.g >= 0.0f && g.color.b >= 0.0f))
@@ -262,7 +249,7 @@ struct NodeWalk {
             out.lights.push_back(g);
         }
         onPath[std::size_t(index)] = 1;
-        for (const int child : node.children) visit(child, world, depth + 1);
+        for (const int child : node.children) visit(child, world, depth + 1, int(visitIndex));
         onPath[std::size_t(index)] = 0;
     }
 };
@@ -275,11 +262,13 @@ GltfContent gltfContent(const tinygltf::Model& model, const std::string& name) {
     checkExtensions(model, name, out);
     readGltfMaterials(model, name, out);
     readMeshes(model, name, out);
+    out.rig.rests = gltfNodeRests(model);
+    out.rig.animations = readGltfAnimations(model, name, out.warnings);
     NodeWalk walk{model, name, out, std::vector<char>(model.nodes.size(), 0)};
     if (model.scenes.empty())
         if (const int cyclic = nodeOnACycle(model); cyclic >= 0)
             throw fileError(name, nodeLabel(model, cyclic) + " is its own ancestor (the node hierarchy has a cycle)");
-    for (const int root : rootNodes(model)) walk.visit(root, glm::mat4(1.0f), 0);
+    for (const int root : rootNodes(model)) walk.visit(root, glm::mat4(1.0f), 0, -1);
     std::size_t drawn = 0;
     for (const GltfInstance& instance : out.instances) drawn += out.meshes[instance.mesh].triangles.size();
     if (drawn == 0) {
@@ -295,6 +284,16 @@ GltfContent readGltfContent(const std::string& path) {
     GltfContent content = gltfContent(model, path);
     content.warnings.insert(content.warnings.begin(), warnings.begin(), warnings.end());
     return content;
+}
+
+std::vector<glm::mat4> gltfVisitWorlds(const GltfRig& rig, const std::vector<glm::mat4>& locals) {
+    std::vector<glm::mat4> worlds(rig.visits.size());
+    for (std::size_t v = 0; v < rig.visits.size(); ++v) {
+        const GltfVisit& visit = rig.visits[v];
+        // As the walk composed them: the parent's world (identity at a root) times the local.
+        worlds[v] = (visit.parent < 0 ? glm::mat4(1.0f) : worlds[std::size_t(visit.parent)]) * locals[std::size_t(visit.node)];
+    }
+    return worlds;
 }
 
 MeshArrays flattenGltf(const GltfContent& content) {

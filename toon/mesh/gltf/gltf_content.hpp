@@ -12,6 +12,7 @@
 #include <celray/material.hpp>
 #include <celray/mesh_loader.hpp>
 #include "toon/mesh/gltf/gltf_accessors.hpp"
+#include "toon/mesh/gltf/gltf_animation.hpp"
 
 namespace celray {
 
@@ -19,11 +20,30 @@ struct GltfInstance {
     std::size_t mesh = 0;  // into GltfContent::meshes
     glm::mat4 world{1.0f};
     std::string node;      // the node's name, or "node N"
+    std::size_t visit = 0; // into GltfRig::visits: where the walk met the node
 };
+
+// The scene's node hierarchy as the walk met it, so a pose can be composed again: a node reached
+// along two paths is two visits (each with its own world transform), as it is drawn twice.
+struct GltfVisit {
+    int node = 0;
+    int parent = -1;  // the visit of its parent, always earlier; -1 for a root
+};
+
+struct GltfRig {
+    std::vector<GltfNodeRest> rests;  // per node
+    std::vector<GltfVisit> visits;    // parents before children
+    std::vector<GltfAnimation> animations;
+};
+
+// The world transform of every visit for the nodes' local transforms `locals` (gltfPose): with
+// the rest pose, exactly the worlds the walk gave the instances, cameras and lights.
+std::vector<glm::mat4> gltfVisitWorlds(const GltfRig& rig, const std::vector<glm::mat4>& locals);
 
 struct GltfCamera {
     std::string name;      // the camera's name, or "camera N"
     glm::mat4 world{1.0f}; // of the node that holds it: the camera looks along its -Z, up +Y
+    std::size_t visit = 0;
     float yfovDegrees = 45.0f;
     float znear = 0.1f;
     float zfar = 0.0f;     // 0: infinite (the loader picks a far plane from the scene's size)
@@ -35,6 +55,7 @@ struct GltfLight {
     std::string name;
     std::string type;      // "point", "directional" or "spot"
     glm::mat4 world{1.0f}; // of the node that holds it: directional and spot lights shine along -Z
+    std::size_t visit = 0;
     glm::vec3 color{1.0f};
     float innerConeAngle = 0.0f, outerConeAngle = 0.7853982f;  // radians, spot lights (glTF's defaults)
 };
@@ -60,6 +81,7 @@ struct GltfContent {
     std::vector<std::string> materialNotes;  // per material: its texture and the inputs the toon model ignores
     std::vector<GltfCamera> cameras;         // perspective and orthographic cameras in node order
     std::vector<GltfLight> lights;           // KHR_lights_punctual lights in node order
+    GltfRig rig;                             // the hierarchy and the animations, to pose the file again
     std::vector<std::string> ignored;        // what the file has that celray ignores, one phrase each
     std::vector<std::string> warnings;       // full lines "<file>: <what>"
 };

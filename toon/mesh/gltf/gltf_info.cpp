@@ -8,7 +8,6 @@
 #include <celray/mesh_info.hpp>
 #include "toon/mesh/gltf/gltf_content.hpp"
 #include "toon/mesh/mesh_file_contents.hpp"
-#include "toon/mesh/gltf/gltf_content.hpp"
 
 namespace celray {
 
@@ -55,6 +54,22 @@ MeshFileContents describeMeshFileContents(const std::string& path) {
         const glm::vec3 at(l.world * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
         out.lights.push_back(printable(echoed(l.name) + ": " + echoed(l.type) + ", colour " + triple(l.color) + ", at " + triple(at) +
                              (k == 0 ? " (used)" : k < std::size_t(kMaxLights) ? " (used, a fill light)" : " (ignored: celray draws 8 lights)")));
+    }
+    for (std::size_t k = 0; k < content.rig.animations.size(); ++k) {
+        const GltfAnimation& a = content.rig.animations[k];
+        bool paths[3] = {false, false, false}, kinds[3] = {false, false, false};
+        for (const GltfChannel& c : a.channels) paths[int(c.path)] = true, kinds[int(c.interpolation)] = true;
+        static const char* pathNames[] = {"translation", "rotation", "scale"};
+        static const char* kindNames[] = {"STEP", "LINEAR", "CUBICSPLINE"};
+        std::string what, how;
+        for (int i = 0; i < 3; ++i) {
+            if (paths[i]) what += (what.empty() ? "" : ", ") + std::string(pathNames[i]);
+            if (kinds[i]) how += (how.empty() ? "" : ", ") + std::string(kindNames[i]);
+        }
+        std::string line = echoed(a.name) + ": " + number(a.duration) + " s, " + std::to_string(a.channels.size()) + " channels";
+        if (!what.empty()) line += " (" + what + "), " + how;
+        if (k == 0) line += " (played by default)";
+        out.animations.push_back(printable(line));
     }
     for (const std::string& what : content.ignored) out.ignored.push_back(printable(what));
     return out;
