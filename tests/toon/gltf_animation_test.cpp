@@ -264,3 +264,40 @@ TEST(GltfAnimation, MorphTargetWeightsAreIgnoredWithOneWarning) {
     EXPECT_EQ(warned, 1);
     expectNear(origin(p.at(1.0)), {1, 0, 0});
 }
+
+TEST(GltfAnimation, AJsonSceneObjectPlaysItsGltfAnimationUnderItsOwnTransform) {
+    TempDir dir;
+    GltfBuilder b;
+    const int node = b.node({{"mesh", triangleMesh(b)}});
+    b.scene({node});
+    animate(b, node, "translation", "LINEAR", {0.0f, 1.0f}, {{0, 0, 0, 0}, {1, 0, 0, 0}}, "walk");
+    animate(b, node, "translation", "LINEAR", {0.0f, 2.0f}, {{0, 0, 0, 0}, {0, 4, 0, 0}}, "jump");
+    b.writeGltf(dir.file("a.gltf"));
+    writeText(dir.file("s.json"), R"({"fps": 12, "objects": [
+        {"mesh": "a.gltf", "translate": [0, 0, 10], "animation": "jump"},
+        {"mesh": "a.gltf", "translate": [5, 0, 0]}]})");
+    const LoadedScene loaded = loadSceneFile(dir.file("s.json"));
+    ASSERT_TRUE(loaded.animation);
+    EXPECT_DOUBLE_EQ(loaded.animation->fps, 12.0);
+    EXPECT_DOUBLE_EQ(loaded.animation->duration, 2.0);  // the longer of the two played
+    Scene out = loaded.scene;
+    poseScene(*loaded.animation, 1.0, loaded.scene, out);
+    expectNear(origin(out, 0), {0, 2, 10});  // "jump" halfway, under the object's translation
+    expectNear(origin(out, 1), {6, 0, 0});   // the file's first, "walk", at its end
+    // The command line's name plays where the object names none.
+    SceneLoadOptions options;
+    options.animationName = "jump";
+    const LoadedScene named = loadSceneFile(dir.file("s.json"), options);
+    out = named.scene;
+    poseScene(*named.animation, 1.0, named.scene, out);
+    expectNear(origin(out, 1), {5, 2, 0});
+
+    writeText(dir.file("bad.json"), R"({"objects": [{"mesh": "a.gltf", "animation": "run"}]})");
+    EXPECT_EQ(errorOf([&] { loadSceneFile(dir.file("bad.json")); }),
+              dir.file("a.gltf") + ": has no animation named \"run\" (its animations: \"walk\", \"jump\")");
+    writeText(dir.file("ply.json"), "{\"objects\": [{\"mesh\": \"" + sourceDir() + "/scenes/meshes/sphere.ply\", \"animation\": \"walk\"}]}");
+    EXPECT_EQ(errorOf([&] { loadSceneFile(dir.file("ply.json")); }),
+              dir.file("ply.json") + ": objects[0].animation: the object's mesh is not a glTF file, which alone has animations");
+    writeText(dir.file("fps.json"), R"({"fps": -1, "objects": [{"mesh": "a.gltf"}]})");
+    EXPECT_NE(errorOf([&] { loadSceneFile(dir.file("fps.json")); }).find("fps: expected frames a second"), std::string::npos);
+}

@@ -10,6 +10,7 @@ namespace celray {
 
 FinishedGltf finishGltfPlacements(const GltfContent& content, const std::string& path, const MeshLoadOptions& options) {
     FinishedGltf out;
+    out.rig = content.rig;
     std::map<std::pair<std::size_t, bool>, std::size_t> partOf;  // (glTF mesh, mirrored) -> part
     for (const GltfInstance& instance : content.instances) {
         if (content.meshes[instance.mesh].triangles.empty()) continue;

@@ -23,6 +23,7 @@ struct GltfPlacement {
 struct FinishedGltf {
     std::vector<LoadedMesh> parts;
     std::vector<GltfPlacement> placements;  // the file's node instances with triangles, in order
+    GltfRig rig;                            // to pose the placements again (GltfContent::rig)
 };
 
 // A mirrored instance's mesh has its winding reversed so the node's transform turns it back; the

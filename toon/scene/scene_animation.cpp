@@ -1,6 +1,8 @@
 // A scene posed at one time of its glTF animation.
 #include "toon/scene/scene_animation.hpp"
 
+#include <algorithm>
+
 #include <celray/error.hpp>
 #include <celray/framing.hpp>
 #include "toon/scene/gltf_scene.hpp"
@@ -39,6 +41,21 @@ void poseScene(const SceneAnimation& animation, double seconds, const Scene& bas
             placeLightBehindEye(out);  // the bare-mesh light stays where it was put: behind the eye
         }
     }
+}
+
+void bindGltfObjects(SceneAnimation& animation, const FinishedGltf& file, const std::string& path, std::size_t first,
+                     const glm::mat4& prefix, const std::string& wanted) {
+    const std::optional<std::size_t> played = chooseGltfAnimation(file.rig, wanted, path);
+    if (!played) return;
+    AnimatedGltf bound;
+    bound.source = path;
+    bound.rig = file.rig;
+    bound.animation = *played;
+    for (std::size_t k = 0; k < file.placements.size(); ++k) bound.objects.push_back({first + k, file.placements[k].visit, prefix});
+    const GltfAnimation& a = bound.rig.animations[*played];
+    if (animation.files.empty()) animation.name = a.name;
+    animation.duration = std::max(animation.duration, a.duration);
+    animation.files.push_back(std::move(bound));
 }
 
 std::optional<std::size_t> chooseGltfAnimation(const GltfRig& rig, const std::string& wanted, const std::string& path) {

@@ -10,6 +10,7 @@
 
 #include <celray/scene.hpp>
 #include "toon/mesh/gltf/gltf_content.hpp"
+#include "toon/scene/gltf_placements.hpp"
 
 namespace celray {
 
@@ -28,6 +29,7 @@ struct AnimatedGltf {
 struct SceneAnimation {
     std::vector<AnimatedGltf> files;  // each file that plays an animation
     std::string name;                 // the animation played (the first file's), for messages
+    double fps = 0.0;                 // a scene file's "fps"; 0: not given
     double duration = 0.0;            // the longest played, seconds
 
     // A bare glTF scene's camera and lights follow their nodes in files[0] (where the file gave them).
@@ -46,6 +48,12 @@ void poseScene(const SceneAnimation& animation, double seconds, const Scene& bas
 // The animation to play of a glTF file: `wanted` by name, else the first; none when the file has
 // none and nothing was asked for. Throws Error("<path>: has no animation named "x" (its
 // animations: "a", "b")").
+// A scene file's glTF objects as loadSceneMeshes made them: object `first` onwards, `count` of
+// them, are the placements of `file` under `prefix` (the described object's model); they play
+// `wanted` (empty: the file's first). Adds them to `animation` where the file has animations.
+void bindGltfObjects(SceneAnimation& animation, const FinishedGltf& file, const std::string& path, std::size_t first,
+                     const glm::mat4& prefix, const std::string& wanted);
+
 std::optional<std::size_t> chooseGltfAnimation(const GltfRig& rig, const std::string& wanted, const std::string& path);
 
 }  // namespace celray

@@ -286,8 +286,14 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
                 obj.fail(obj.join("smoothNormals"), "expected steps from 0 to " + std::to_string(kMaxNormalSmoothingSteps) + ", got " +
                                                         ObjectReader::describe(obj.at("smoothNormals")));
         }
+        std::string animation;
+        if (obj.has("animation")) {
+            obj.string("animation", animation);
+            if (animation.empty()) obj.fail(obj.join("animation"), "expected the name of an animation of the glTF file");
+        }
         obj.rejectUnknownKeys({"name", "mesh", "matrix", "translate", "rotate", "scale", "material", "materials", "flipNormals", "weld",
-                               "smoothAngle", "smoothNormals", "lines"});
+                               "smoothAngle", "smoothNormals", "lines", "animation"});
+        out.animations.push_back(animation);
         out.smoothNormals.push_back(smoothNormals);
         out.weld.push_back(weld);
         out.smoothAngle.push_back(smoothAngle);
@@ -297,7 +303,14 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
         out.materialGiven.push_back(obj.has("material") || obj.has("materials"));
         scene.objects.push_back(std::move(object));
     }
-    top.rejectUnknownKeys({"image", "camera", "light", "lights", "toon", "shadows", "lines", "objects"});
+    if (top.has("fps")) {
+        float fps = 0.0f;
+        top.number("fps", fps);
+        out.fps = fps;
+        if (!(fps >= 0.001f && fps <= 100000.0f))
+            top.fail("fps", "expected frames a second of the glTF animations, 0.001 to 100000, got " + ObjectReader::describe(top.at("fps")));
+    }
+    top.rejectUnknownKeys({"image", "camera", "light", "lights", "toon", "shadows", "lines", "objects", "fps"});
     out.ignoredKeys = ignoredKeys(root, scene.toon.model.has_value());
     return out;
 }
@@ -314,9 +327,9 @@ LoadedScene loadSceneFile(const std::string& path, const SceneLoadOptions& optio
     if (isGltfFile(path)) return loadGltfScene(path, options);
     if (!options.cameraName.empty())
         throw fileError(path, "a camera is chosen by name (--camera) in glTF scenes only; this file has no named cameras");
-    if (!options.animationName.empty())
-        throw fileError(path, "an animation is chosen by name (--animation) in glTF scenes only; this file has no animations");
     if (isMeshFile(path)) {
+        if (!options.animationName.empty())
+            throw fileError(path, "an animation is chosen by name (--animation) in glTF files and scenes with glTF meshes only; this file has no animations");
         SceneDescription description;
         description.scene.source = path;
         applySizeOverride(description.scene, options);
@@ -343,6 +356,8 @@ LoadedScene loadSceneFile(const std::string& path, const SceneLoadOptions& optio
     applySizeOverride(description.scene, options);
     const double parseSeconds = secondsSince(start);
     LoadedScene loaded = loadSceneMeshes(std::move(description), options);
+    if (!options.animationName.empty() && !loaded.animation)
+        throw fileError(path, "an animation is chosen by name (--animation), but no object's mesh is a glTF file with animations");
     loaded.loadSeconds += parseSeconds;
     return loaded;
 }

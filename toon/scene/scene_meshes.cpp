@@ -16,6 +16,7 @@
 #include "toon/base/input_file.hpp"
 #include "toon/base/timing.hpp"
 #include "toon/scene/gltf_placements.hpp"
+#include "toon/scene/scene_animation.hpp"
 
 namespace celray {
 
@@ -78,9 +79,18 @@ LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions
     std::vector<SceneObject> described = std::move(out.scene.objects);
     out.scene.objects.clear();
     std::vector<std::size_t> origin;  // per object made: the described object it comes from
+    auto animation = std::make_shared<SceneAnimation>();
+    animation->fps = description.fps;
     for (std::size_t i = 0; i < described.size(); ++i) {
         const FinishedGltf& file = files[objectSlot[i]];
         const bool gltf = isGltf[objectSlot[i]];
+        const std::string wanted = i < description.animations.size() ? description.animations[i] : "";
+        if (!wanted.empty() && !gltf)
+            throw fileError(out.scene.source, "objects[" + std::to_string(i) + "].animation: the object's mesh is not a glTF file, which alone has animations");
+        // A glTF file's animation is chosen by the object, else the command line (where the file has it).
+        if (gltf)
+            bindGltfObjects(*animation, file, std::get<0>(keys[objectSlot[i]]), out.scene.objects.size(), described[i].model,
+                            !wanted.empty() ? wanted : options.animationName);
         const bool given = i < description.materialGiven.size() && description.materialGiven[i];
         // A glTF's nodes become one object each, sharing their meshes (instanced by the tracer as a
         // bare glTF's are), under the object's own transform, material and lines.
@@ -116,6 +126,7 @@ LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions
             out.normalSeconds += m.normalSeconds;
         }
     for (const SceneObject& o : out.scene.objects) out.triangles += o.mesh->triangleCount();
+    if (!animation->files.empty()) out.animation = std::move(animation);
     out.loadSeconds = secondsSince(start) - out.normalSeconds;
     return out;
 }

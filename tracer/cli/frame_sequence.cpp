@@ -96,7 +96,7 @@ void addFrameArguments(CLI::App& command, FrameArguments& args) {
                        "orbit the camera about its target's up axis, N frames a revolution, frame 1 the scene's camera "
                        "(camera.turntable; 0: none); alone it renders frames 1 to N")
         ->check(CLI::Range(0, kMaxTurntableFrames));
-    command.add_option("--fps", args.fps, "frames a second of a glTF animation (default 24): frame K shows time (K-1)/fps")
+    command.add_option("--fps", args.fps, "frames a second of a glTF animation (default: the scene's \"fps\", else 24): frame K shows time (K-1)/fps")
         ->check(CLI::Range(0.001, 100000.0));
     command.add_flag("--skip-existing", args.skipExisting, "skip the frames whose output files exist (outputs are only ever written whole)");
 }
@@ -108,14 +108,15 @@ void checkFrameArguments(const FrameArguments& args) {
     if (!args.frames.empty()) parseRange(args.frames);
     if (!args.frame.empty() && !args.frames.empty()) throw UsageError("--frame and --frames: give one of them");
     // Written to fail for NaN, which passes CLI11's range check.
-    if (!(args.fps >= 0.001 && args.fps <= 100000.0)) throw UsageError("--fps: expected frames a second, 0.001 to 100000");
+    if (args.fps != 0.0 && !(args.fps >= 0.001 && args.fps <= 100000.0)) throw UsageError("--fps: expected frames a second, 0.001 to 100000");
 }
 
 FramePlan planFrames(const FrameArguments& args, int sceneTurntable, const std::vector<std::pair<std::string, std::string>>& outputs) {
     checkFrameArguments(args);
     FramePlan plan;
     plan.turntable = args.turntable >= 0 ? args.turntable : sceneTurntable;
-    plan.fps = args.fps;
+    plan.fps = args.fps > 0.0 ? args.fps : 24.0;
+    plan.fpsGiven = args.fps > 0.0;
     Range range;
     if (!args.frame.empty()) {
         parseFrameNumber(args.frame, range.first);
@@ -147,6 +148,11 @@ std::string framePath(const std::string& pattern, int frame) {
     char number[32];
     std::snprintf(number, sizeof number, "%0*d", found.front().width, frame);
     return pattern.substr(0, found.front().begin) + number + pattern.substr(found.front().end);
+}
+
+void useAnimation(FramePlan& plan, std::shared_ptr<const SceneAnimation> animation) {
+    if (animation && !plan.fpsGiven && animation->fps > 0.0) plan.fps = animation->fps;
+    plan.animation = std::move(animation);
 }
 
 double frameSeconds(const FramePlan& plan, int frame) { return double(frame - 1) / plan.fps; }

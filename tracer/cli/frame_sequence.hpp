@@ -20,7 +20,7 @@ struct FrameArguments {
     std::string frames;    // --frames A-B[:STEP]
     int turntable = -1;    // --turntable N; -1: the scene's camera.turntable
     bool skipExisting = false;
-    double fps = 24.0;     // --fps: frame K of an animation shows time (K-1)/fps
+    double fps = 0.0;      // --fps: frame K of an animation shows time (K-1)/fps; 0: the scene's "fps", else 24
 };
 
 void addFrameArguments(CLI::App& command, FrameArguments& args);
@@ -37,7 +37,11 @@ struct FramePlan {
     double fps = 24.0;
     // The scene's glTF animation (LoadedScene::animation); null: nothing moves but a turntable's camera.
     std::shared_ptr<const SceneAnimation> animation;
+    bool fpsGiven = false;  // --fps was given: it beats the scene's "fps"
 };
+
+// Sets the plan's animation and, unless --fps was given, the scene's frame rate.
+void useAnimation(FramePlan& plan, std::shared_ptr<const SceneAnimation> animation);
 
 // The seconds frame `frame` shows: (frame - 1) / fps.
 double frameSeconds(const FramePlan& plan, int frame);

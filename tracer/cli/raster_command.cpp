@@ -61,7 +61,7 @@ int runRaster(const RasterArguments& args) {
         std::fprintf(stderr, "celray: note: the raster version resolves its multisamples with OpenGL's box; image.filter applies to render\n");
 
     FramePlan plan = planFrames(args.frames, scene.camera.turntable, {{"-o", args.output}});
-    plan.animation = loaded.animation;
+    useAnimation(plan, loaded.animation);
     const bool bareMesh = isMeshFile(args.scene.scene);
     RasterOptions options;
     options.platform = platform;

@@ -108,7 +108,7 @@ int runRender(const RenderArguments& args) {
     timer.add("bvh wait", waited);  // of the build above, most of it beside the load
 
     FramePlan plan = planFrames(args.frames, scene.camera.turntable, outputOptions(args));
-    plan.animation = loaded.animation;
+    useAnimation(plan, loaded.animation);
     std::size_t kept = 0, refits = 0, rebuilds = 0;
     double refitSeconds = 0.0;
     const bool bareMesh = isMeshFile(args.scene.scene);

@@ -29,6 +29,10 @@ struct SceneDescription {
     std::vector<std::optional<bool>> weld;
     std::vector<std::optional<float>> smoothAngle;
     std::vector<int> smoothNormals;  // one per object (missing: 0): MeshLoadOptions::smoothNormals
+    // One per object (missing: empty): its "animation", the glTF mesh's animation to play by name
+    // (empty: SceneLoadOptions::animationName, else the file's first).
+    std::vector<std::string> animations;
+    double fps = 0.0;  // "fps": frames a second of the glTF animations; 0: not given (the command's)
     // Key paths the file sets that no preset's shading reads ("light.color",
     // "objects[2].material.specularColor"): the seed declares them, so they are accepted.
     std::vector<std::string> ignoredKeys;
