@@ -166,9 +166,27 @@ TEST(GltfAnimationFrames, AnimationOptionsAndInfo) {
     EXPECT_NE(fps.output.find("--fps"), std::string::npos) << fps.output;
     const Outcome obj = runCelray("render " + sourceDir() + "/scenes/meshes/sphere.ply" + kSize + "--animation slide -o " + dir.file("x.png"));
     EXPECT_EQ(obj.exitCode, 1);
-    EXPECT_NE(obj.output.find("glTF scenes only"), std::string::npos) << obj.output;
+    EXPECT_NE(obj.output.find("in glTF files and scenes with glTF meshes only"), std::string::npos) << obj.output;
     const Outcome info = runCelray("info " + scene);
     ASSERT_EQ(info.exitCode, 0) << info.output;
     EXPECT_NE(info.output.find("animations          1\n  slide: 1 s, 1 channels (translation), LINEAR (played by default)\n"), std::string::npos)
         << info.output;
+}
+
+TEST(GltfAnimationFrames, AScenesFpsTimesItsFramesAndTheOptionOverridesIt) {
+    TempDir dir;
+    writeScene(dir.file("slide.gltf"), "object");
+    const std::string camera = R"("camera": {"eye": [0, 0, 8], "target": [0, 0, 0], "fovy": 35}, "light": {"position": [-6, 2, 4, 1]})";
+    writeText(dir.file("four.json"), "{\"fps\": 4, " + camera + ", \"objects\": [{\"mesh\": \"slide.gltf\", \"animation\": \"slide\"}]}");
+    writeText(dir.file("plain.json"), "{" + camera + ", \"objects\": [{\"mesh\": \"slide.gltf\"}]}");
+    const auto frame3 = [&](const std::string& scene, const std::string& extra, const std::string& out) {
+        const Outcome run = runCelray("render " + dir.file(scene) + kSize + "--frame 3 " + extra + " -o " + dir.file(out));
+        EXPECT_EQ(run.exitCode, 0) << run.output;
+        return readBytes(dir.file(out));
+    };
+    const std::string fromScene = frame3("four.json", "", "a.png");
+    EXPECT_TRUE(fromScene == frame3("plain.json", "--fps 4", "b.png"));  // 0.5 s both
+    EXPECT_FALSE(fromScene == frame3("plain.json", "", "c.png"));        // 24 fps: 1/12 s
+    EXPECT_TRUE(fromScene == frame3("four.json", "--fps 4", "d.png"));
+    EXPECT_FALSE(fromScene == frame3("four.json", "--fps 8", "e.png"));  // the option beats the scene
 }

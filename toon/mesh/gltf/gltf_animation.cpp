@@ -129,7 +129,7 @@ std::vector<GltfAnimation> readGltfAnimations(const tinygltf::Model& model, cons
                 continue;
             }
             // A channel without a node targets what an extension names (KHR_animation_pointer): not ours.
-            if (channel.target_node < 0 && channel.target_path.empty()) continue;
+            if (channel.target_node < 0) continue;
             try {
                 read.channels.push_back(readChannel(model, animation, channel));
             } catch (const GltfFault& e) {
