@@ -43,3 +43,5 @@ celray_test(trace_scene_update_test SOURCES trace_scene_update_test.cpp)
 celray_test(style_overrides_test SOURCES style_overrides_test.cpp)
 # The material's opacity: stacked panes' analytic composite, the blend order, shadows through panes, threads.
 celray_test(transparency_test SOURCES transparency_test.cpp)
+# A glTF animation's frames refit one kept TraceScene and render as a fresh build, bit for bit.
+celray_test(gltf_animation_refit_test SOURCES gltf_animation_refit_test.cpp)

@@ -10,6 +10,7 @@ namespace celray {
 
 FinishedGltf finishGltfPlacements(const GltfContent& content, const std::string& path, const MeshLoadOptions& options) {
     FinishedGltf out;
+    out.rig = content.rig;
     std::map<std::pair<std::size_t, bool>, std::size_t> partOf;  // (glTF mesh, mirrored) -> part
     for (const GltfInstance& instance : content.instances) {
         if (content.meshes[instance.mesh].triangles.empty()) continue;
@@ -22,7 +23,7 @@ FinishedGltf finishGltfPlacements(const GltfContent& content, const std::string&
             const std::string name = content.meshes.size() == 1 ? path : path + " (mesh \"" + printable(content.summaries[instance.mesh].name) + "\")";
             out.parts.push_back(finishMesh(std::move(arrays), name, options, MeshInput()));
         }
-        out.placements.push_back({it->second, instance.world, instance.node});
+        out.placements.push_back({it->second, instance.world, instance.node, instance.visit});
     }
     return out;
 }

@@ -17,11 +17,13 @@ struct GltfPlacement {
     std::size_t part = 0;   // into FinishedGltf::parts
     glm::mat4 world{1.0f};  // the node's transform in the file's coordinates
     std::string node;       // the node's name, or "node N"
+    std::size_t visit = 0;  // GltfInstance::visit
 };
 
 struct FinishedGltf {
     std::vector<LoadedMesh> parts;
     std::vector<GltfPlacement> placements;  // the file's node instances with triangles, in order
+    GltfRig rig;                            // to pose the placements again (GltfContent::rig)
 };
 
 // A mirrored instance's mesh has its winding reversed so the node's transform turns it back; the
