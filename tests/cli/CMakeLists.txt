@@ -34,3 +34,12 @@ celray_test(frames_test SOURCES frames_test.cpp)
 # byte the frame rendered alone, and a rerun renders only the missing frames.
 add_test(NAME Slurm.FrameArray COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:celray> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Slurm.FrameArray PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+# Slurm.TileMerge: the same one-node Slurm runs a 16-tile still through examples/slurm/submit_tiles.sh
+# (an array of render --tile I/16, a dependent merge), byte for byte the frame rendered alone.
+add_test(NAME Slurm.TileMerge COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:celray> ${PROJECT_SOURCE_DIR} tiles)
+set_tests_properties(Slurm.TileMerge PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+# Tiles.MergeEqualsUntiled: render --tile I/N (N = 1, 2, 3, 4, 7, 16) and --crop, joined by merge,
+# byte for byte the untiled PNG, EXR and passes on a scene with wide tapered lines, 3x3 samples and
+# a wide filter; merge refuses gaps, overlaps and mismatched tiles; bad --tile/--crop values.
+add_test(NAME Tiles.MergeEqualsUntiled COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tiles_test.sh $<TARGET_FILE:celray> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Tiles.MergeEqualsUntiled PROPERTIES TIMEOUT 900)

@@ -5,10 +5,16 @@
 # each frame compared byte for byte with the frame rendered alone by one process. Every wait has a
 # deadline; the daemons are stopped by their pid files whatever happens.
 #
-#   slurm_test.sh CELRAY SOURCE_DIR
+# Slurm.TileMerge (MODE tiles): the same Slurm, a 16-tile still through examples/slurm/submit_tiles.sh
+# (a 16-task array of celray render --tile I/16 and its dependent merge step), the merged PNG and
+# passes compared byte for byte with the frame rendered by one process; then two tiles deleted
+# and a second submission, whose merge step renders exactly those again.
+#
+#   slurm_test.sh CELRAY SOURCE_DIR [frames|tiles]
 set -eu
 CELRAY=$1
 SOURCE=$2
+MODE=${3:-frames}
 D=$(mktemp -d "${TMPDIR:-/tmp}/celray-slurm.XXXXXX")
 stop() {
     for pid in "$D/slurmd.pid" "$D/slurmctld.pid" "$D/munge/munged.pid"; do
@@ -19,7 +25,7 @@ stop() {
 }
 trap stop EXIT
 fail() {
-    echo "Slurm.FrameArray: $*" >&2
+    echo "Slurm ($MODE): $*" >&2
     for log in "$D"/slurmctld.log "$D"/slurmd.log "$D"/out/*.log; do
         [ -f "$log" ] && { echo "--- $log" >&2; tail -n 20 "$log" >&2; }
     done
@@ -87,6 +93,30 @@ export SLURM_CONF="$D/slurm.conf"
 slurmctld -i || fail "slurmctld did not start"
 slurmd -N localhost || fail "slurmd did not start"
 await 60 '[ "$(sinfo -h -o %t 2>/dev/null)" = idle ]' || fail "the node did not come up idle within 60 s"
+
+if [ "$MODE" = tiles ]; then
+    # A 16-tile still through the example's own scripts, lines, samples and a wide filter included.
+    out="$D/out/still.png"
+    options="--size 96x72 --lines --line-width 4 --samples 3 --filter gaussian:3"
+    ids=$(CELRAY="$CELRAY" CELRAY_AOV="$D/out/still.passes.exr" SUBMIT_ARGS="--cpus-per-task=1" \
+        "$SOURCE/examples/slurm/submit_tiles.sh" "$SOURCE/scenes/sphere_point.json" "$out" 16 $options) || fail "submit_tiles.sh failed"
+    merge=${ids#* }
+    await 300 '[ -z "$(squeue -h 2>/dev/null)" ]' || fail "the jobs did not end within 300 s"
+    grep -q "16 tiles merged" "$D/out/celray-$merge-merge.log" || fail "the merge step did not complete"
+    [ "$(ls "$D"/out/still.tiles/tile.*.png | wc -l)" -eq 16 ] || fail "the array did not leave 16 tiles"
+    "$CELRAY" render "$SOURCE/scenes/sphere_point.json" -o "$D/alone.png" --aov "$D/alone.exr" $options 2>/dev/null || fail "the frame alone failed"
+    cmp -s "$D/alone.png" "$out" || fail "the merged tiles differ from the frame rendered alone"
+    cmp -s "$D/alone.exr" "$D/out/still.passes.exr" || fail "the merged pass tiles differ from the passes rendered alone"
+    # Two failed tasks: their tiles are gone; the second submission's merge step renders exactly those.
+    rm "$D/out/still.tiles/tile.0004.png" "$D/out/still.tiles/tile.0011.passes.exr" "$out"
+    ids=$(CELRAY="$CELRAY" CELRAY_AOV="$D/out/still.passes.exr" SUBMIT_ARGS="--cpus-per-task=1" \
+        "$SOURCE/examples/slurm/submit_tiles.sh" "$SOURCE/scenes/sphere_point.json" "$out" 16 $options) || fail "the second submit_tiles.sh failed"
+    await 300 '[ -z "$(squeue -h 2>/dev/null)" ]' || fail "the second jobs did not end within 300 s"
+    cmp -s "$D/alone.png" "$out" || fail "the remerged tiles differ from the frame rendered alone"
+    cmp -s "$D/alone.exr" "$D/out/still.passes.exr" || fail "the remerged passes differ from the passes rendered alone"
+    echo "Slurm.TileMerge: 16 tiles through an array and a dependent merge, byte for byte the frame alone (PNG and passes); a rerun remerges"
+    exit 0
+fi
 
 # The sequence through the example's own scripts: 8 frames, 3 a task.
 out="$D/out/turn.####.png"

@@ -49,6 +49,7 @@ void writeChannelImage(const ChannelImage& image, const std::string& path) {
     }
     data.attributes = image.attributes;
     data.dateTime = recordedDateTime();
+    data.window = image.window;
     const ImageLibrary& library = imageLibrary(path);  // loaded before the temporary exists
     writeAtomically(path, [&](const std::string& temporary) {
         const std::string failure = library.writeChannels(temporary, data);
@@ -75,6 +76,7 @@ ChannelImage readChannelImage(const std::string& path) {
     image.planes = std::move(read.planes);
     for (const bool half : read.half) image.formats.push_back(half ? ChannelFormat::Half : ChannelFormat::Float);
     image.attributes = std::move(read.attributes);
+    image.window = read.window;
     return image;
 }
 

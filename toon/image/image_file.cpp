@@ -15,6 +15,7 @@
 #include <celray/error.hpp>
 #include "toon/base/atomic_file.hpp"
 #include "toon/base/input_file.hpp"
+#include "toon/image/float_image_write.hpp"
 #include "toon/image/image8_encoding.hpp"
 #include "toon/base/paths.hpp"
 #include "toon/image/image_library.hpp"
@@ -49,7 +50,8 @@ bool isPng(const std::string& path) { return lowerExtension(path) == ".png"; }
 
 // Everything but PNG goes through the image module (loaded here on first use).
 void writeThroughLibrary(const std::string& target, const std::string& temporary, int width, int height, int fileChannels,
-                         bool floatPixels, const void* pixels, std::size_t pixelStride, bool linearTag = false) {
+                         bool floatPixels, const void* pixels, std::size_t pixelStride, bool linearTag = false,
+                         const ImageWindow& window = {}, const ImageText& attributes = {}) {
     ImageWriteRequest request;
     request.path = temporary;
     request.width = width;
@@ -60,12 +62,11 @@ void writeThroughLibrary(const std::string& target, const std::string& temporary
     request.pixelStride = pixelStride;
     request.linearRec709 = linearTag;
     request.dateTime = recordedDateTime();  // identical input, identical bytes
+    request.window = window;
+    request.attributes = attributes;
     const std::string failure = imageLibrary(target).write(request);
     if (!failure.empty()) throw fileError(target, failure);
 }
-
-// Every float format, and the 8-bit ones through toImage8; linearTag: ImageWriteRequest::linearRec709.
-void writeImageTagged(const Image& image, const std::string& path, bool linearTag);
 
 }  // namespace
 
@@ -87,7 +88,7 @@ void checkWritableImagePath(const std::string& path) {
     if (fs::is_directory(path, ec)) throw fileError(path, "is a folder, not an image file");
 }
 
-void writeImage(const Image& image, const std::string& path) { writeImageTagged(image, path, false); }
+void writeImage(const Image& image, const std::string& path) { writeFloatImage(image, path, false); }
 
 void writeImage(const Image& image, const std::string& path, const ImageEncoding& encoding) {
     const bool floatFile = isFloatFormat(path);
@@ -99,6 +100,10 @@ void writeImage(const Image& image, const std::string& path, const ImageEncoding
         writeImage(encodeImage8(image, encoding), path);
         return;
     }
+    writeFloatImage(floatFileImage(image, encoding), path, true);
+}
+
+Image floatFileImage(const Image& image, const ImageEncoding& encoding) {
     Image out(image.width, image.height);
     const bool decode = encoding.colorSpace == ColorSpace::Raw;
     for (std::size_t i = 0; i < image.color.size(); ++i) {
@@ -111,7 +116,7 @@ void writeImage(const Image& image, const std::string& path, const ImageEncoding
         if (encoding.alpha) rgb *= a;  // EXR: associated alpha
         out.color[i] = glm::vec4(rgb, a);
     }
-    writeImageTagged(out, path, true);
+    return out;
 }
 
 void writeImage(const Image8& image, const std::string& path) {
@@ -132,8 +137,7 @@ void writeImage(const Image8& image, const std::string& path) {
     });
 }
 
-namespace {
-void writeImageTagged(const Image& image, const std::string& path, bool linearTag) {
+void writeFloatImage(const Image& image, const std::string& path, bool linearTag, const ImageWindow& window, const ImageText& attributes) {
     const std::string ext = lowerExtension(path);
     if (ext == ".hdr") {
         // Radiance HDR holds RGB only, and no negative value (its shared exponent makes one
@@ -151,13 +155,12 @@ void writeImageTagged(const Image& image, const std::string& path, bool linearTa
         const int channels = ext == ".exr" ? 4 : 3;
         writeAtomically(path, [&](const std::string& temporary) {
             writeThroughLibrary(path, temporary, image.width, image.height, channels, true, image.color.data(), sizeof(glm::vec4),
-                                linearTag);
+                                linearTag, ext == ".exr" ? window : ImageWindow{}, ext == ".exr" ? attributes : ImageText{});
         });
         return;
     }
     writeImage(toImage8(image, 3), path);
 }
-}  // namespace
 
 Image8 readImage8(const std::string& path) {
     // Before any reader opens it: a FIFO would block the open, a device such as /dev/zero never ends.

@@ -27,6 +27,7 @@
 #include <utility>
 #include <vector>
 
+#include <celray/channel_image.hpp>
 #include <celray/material.hpp>
 
 namespace celray {
@@ -55,6 +56,8 @@ struct ImageWriteRequest {
     // Tag the file as linear light with Rec.709/sRGB primaries (EXR: its chromaticities attribute
     // and OpenImageIO's colour-space name), for a float file written through an ImageEncoding.
     bool linearRec709 = false;
+    ImageWindow window;  // where the pixels sit in a larger image (a tile's), recorded by EXR
+    std::vector<std::pair<std::string, std::string>> attributes;  // string header attributes (EXR)
 };
 
 // A multi-channel float image (a multi-layer EXR of render passes): `planes[c]` holds channel
@@ -67,6 +70,7 @@ struct ChannelImageData {
     std::vector<bool> half;            // one per name: stored as 16-bit half (else 32-bit float)
     std::vector<std::pair<std::string, std::string>> attributes;
     std::string dateTime;  // as ImageWriteRequest::dateTime
+    ImageWindow window;
 };
 
 struct ChannelImageRead {
@@ -76,6 +80,7 @@ struct ChannelImageRead {
     std::vector<std::vector<float>> planes;  // one per name
     std::vector<bool> half;                  // one per name: the file stores it as half
     std::vector<std::pair<std::string, std::string>> attributes;  // every string attribute of the header
+    ImageWindow window;  // the data window's place in the display window
 };
 
 struct ImageRead8 {

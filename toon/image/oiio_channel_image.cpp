@@ -17,6 +17,7 @@
 #include <OpenImageIO/parallel.h>
 
 #include "toon/image/oiio_bounded_read.hpp"
+#include "toon/image/oiio_window.hpp"
 
 namespace celray {
 
@@ -79,6 +80,7 @@ std::string writeOiioChannels(const std::string& path, const ChannelImageData& i
     // (tracer/bench/README.md, "Render passes"). The level is the writer's alone; readers see plain ZIP.
     spec.attribute("compression", "zip:1");
     for (const auto& [name, value] : image.attributes) spec.attribute(name, value);
+    setWindow(spec, image.window);
     if (!out->open(path, spec)) return "cannot write (" + reasonOr(out->geterror(), "the image library gave no reason") + ")";
     for (int y = 0; y < image.height; y += blockRows) {
         const int rows = std::min(blockRows, image.height - y);
@@ -100,7 +102,7 @@ std::string writeOiioChannels(const std::string& path, const ChannelImageData& i
                 }
             }
         });
-        if (!out->write_scanlines(y, y + rows, 0, OIIO::TypeDesc::UNKNOWN, block.data(), OIIO::stride_t(pixelBytes))) {
+        if (!out->write_scanlines(spec.y + y, spec.y + y + rows, 0, OIIO::TypeDesc::UNKNOWN, block.data(), OIIO::stride_t(pixelBytes))) {
             const std::string reason = out->geterror();
             out->close();
             return "write failed (" + reasonOr(reason, "the image library gave no reason") + ")";
@@ -146,6 +148,7 @@ std::string readOiioChannels(const std::string& path, ChannelImageRead& image) {
     image.planes.assign(channels, std::vector<float>(pixels));
     for (std::size_t c = 0; c < channels; ++c)
         for (std::size_t i = 0; i < pixels; ++i) image.planes[c][i] = interleaved[i * channels + c];
+    image.window = readWindow(spec);
     image.attributes.clear();
     for (const OIIO::ParamValue& p : spec.extra_attribs)
         if (p.type() == OIIO::TypeDesc::STRING) image.attributes.emplace_back(p.name().string(), p.get_string());

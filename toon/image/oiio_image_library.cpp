@@ -19,6 +19,7 @@
 
 #include "toon/image/image_library.hpp"
 #include "toon/image/oiio_bounded_read.hpp"
+#include "toon/image/oiio_window.hpp"
 #include "toon/image/oiio_channel_image.hpp"
 #include "toon/image/oiio_textures.hpp"
 
@@ -146,6 +147,8 @@ public:
             spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), chromaticities);
             spec.attribute("oiio:ColorSpace", "Linear");
         }
+        setWindow(spec, r.window);
+        for (const auto& [name, value] : r.attributes) spec.attribute(name, value);
         if (!out->open(r.path, spec)) return "cannot write (" + reasonOr(out->geterror(), "the image library gave no reason") + ")";
         if (!out->write_image(type, r.pixels, OIIO::stride_t(r.pixelStride))) {
             const std::string reason = file && !file->failure().empty() ? file->failure() : out->geterror();

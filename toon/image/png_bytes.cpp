@@ -39,7 +39,9 @@ std::uint8_t colourType(int channels) {
 
 }  // namespace
 
-std::vector<std::uint8_t> encodePng(const Image8& image) {
+std::vector<std::uint8_t> encodePng(const Image8& image) { return encodePng(image, {}); }
+
+std::vector<std::uint8_t> encodePng(const Image8& image, const std::vector<std::pair<std::string, std::string>>& text) {
     if (image.width <= 0 || image.height <= 0 || image.channels < 1 || image.channels > 4 ||
         image.pixels.size() != std::size_t(image.width) * std::size_t(image.height) * std::size_t(image.channels))
         throw Error("png: not a whole 8-bit image");
@@ -54,6 +56,16 @@ std::vector<std::uint8_t> encodePng(const Image8& image) {
     if (!error) error = spng_set_ihdr(context.get(), &header);
     if (!error) error = spng_set_option(context.get(), SPNG_IMG_COMPRESSION_LEVEL, kCompressionLevel);
     if (!error) error = spng_set_option(context.get(), SPNG_FILTER_CHOICE, kFilterChoice);
+    std::vector<spng_text> chunks(text.size());
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const auto& [keyword, value] = text[i];
+        if (keyword.empty() || keyword.size() >= sizeof chunks[i].keyword) throw Error("png: a text keyword of 1-79 characters");
+        std::memcpy(chunks[i].keyword, keyword.c_str(), keyword.size() + 1);
+        chunks[i].type = SPNG_TEXT;
+        chunks[i].length = value.size();
+        chunks[i].text = const_cast<char*>(value.c_str());  // libspng copies it and never writes it
+    }
+    if (!error && !chunks.empty()) error = spng_set_text(context.get(), chunks.data(), std::uint32_t(chunks.size()));
     if (!error) error = spng_encode_image(context.get(), image.pixels.data(), image.pixels.size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE);
     if (error) throw Error(std::string("png: encoding failed (") + spng_strerror(error) + ")");
     std::size_t size = 0;
@@ -129,6 +141,23 @@ Image8 decodePng(const std::vector<std::uint8_t>& bytes, std::string& reason) {
     image.height = int(header.height);
     image.channels = channels;
     return image;
+}
+
+std::vector<std::pair<std::string, std::string>> pngText(const std::vector<std::uint8_t>& bytes) {
+    std::vector<std::pair<std::string, std::string>> out;
+    Context context(spng_ctx_new(0));
+    if (!context) return out;
+    spng_ihdr header{};
+    int error = spng_set_png_buffer(context.get(), bytes.data(), bytes.size());
+    if (!error) error = spng_set_image_limits(context.get(), std::uint32_t(kMaxImageSide), std::uint32_t(kMaxImageSide));
+    if (!error) error = spng_get_ihdr(context.get(), &header);
+    // The chunks before the pixels are read with the header; ours are written there.
+    std::uint32_t count = 0;
+    if (error || spng_get_text(context.get(), nullptr, &count) != 0 || count == 0) return out;
+    std::vector<spng_text> chunks(count);
+    if (spng_get_text(context.get(), chunks.data(), &count) != 0) return out;
+    for (std::uint32_t i = 0; i < count; ++i) out.emplace_back(chunks[i].keyword, std::string(chunks[i].text, chunks[i].length));
+    return out;
 }
 
 std::string pngDecodeProblem(const std::uint8_t* bytes, std::size_t size) {

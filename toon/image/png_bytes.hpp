@@ -4,6 +4,7 @@
 // inlined rather than written as files (the comparison report's zoomed crops).
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <celray/image.hpp>
@@ -14,6 +15,13 @@ namespace celray {
 // and image files"): zlib level 1, no row filter. Throws Error("png: ...") for an image that is not
 // whole (a size of zero, 1-4 channels).
 std::vector<std::uint8_t> encodePng(const Image8& image);
+
+// The same with tEXt chunks (keyword, Latin-1 text; keywords of 1-79 characters), before the pixels.
+std::vector<std::uint8_t> encodePng(const Image8& image, const std::vector<std::pair<std::string, std::string>>& text);
+
+// The tEXt, zTXt and iTXt chunks of PNG bytes, keyword and text; empty when there are none or the
+// bytes do not decode.
+std::vector<std::pair<std::string, std::string>> pngText(const std::vector<std::uint8_t>& bytes);
 
 // Decodes PNG bytes: 8-bit grey, grey+alpha, RGB and RGBA keep their channels; a palette or 16-bit
 // image becomes 8-bit RGB (RGBA with transparency). Returns empty pixels and sets `reason` on failure.

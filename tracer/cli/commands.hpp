@@ -18,6 +18,10 @@ void addCompareCommand(CLI::App& app, int& exitCode);
 // celray bench [SCENE] [--series 10k,100k,1m,10m] [--repeat N] [--csv F] [--plot F] [--explore] ...
 void addBenchCommand(CLI::App& app, int& exitCode);
 
+// celray merge TILES... -o OUT: the tiles of one render (render --tile/--crop) joined into the
+// frame, byte for byte the untiled render's file; refuses gaps, overlaps and mismatched tiles.
+void addMergeCommand(CLI::App& app, int& exitCode);
+
 // celray info MESH [--crease-angle DEG] [--json] [--verbose]: what a mesh file holds as a surface
 // (vertex and triangle counts, border, non-manifold and crease edges, closedness, volume, bounds).
 void addInfoCommand(CLI::App& app, int& exitCode);

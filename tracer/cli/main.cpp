@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     addCompareCommand(app, exitCode);
     addBenchCommand(app, exitCode);
     addInfoCommand(app, exitCode);
+    addMergeCommand(app, exitCode);
     refuseNonFiniteNumbers(app);
     installInterruptHandler();
     // After Ctrl-C whatever stopped the work (the render's cancel, a stage check, a failed write of

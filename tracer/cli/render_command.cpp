@@ -11,7 +11,10 @@
 #include "tracer/cli/frame_loop.hpp"
 #include "tracer/cli/output_arguments.hpp"
 #include "tracer/cli/overlapped_build.hpp"
+#include "tracer/cli/render_identity.hpp"
+#include "tracer/cli/render_tile_output.hpp"
 #include "tracer/cli/scene_arguments.hpp"
+#include "tracer/cli/tile_arguments.hpp"
 #include "tracer/cli/view_warnings.hpp"
 #include "tracer/cli/usage_error.hpp"
 #include <celray/aovs.hpp>
@@ -63,6 +66,7 @@ struct RenderArguments {
     int threads = 0;
     std::string quality = "low";
     FrameArguments frames;  // --frame, --frames, --turntable, --skip-existing
+    TileArguments tile;     // --tile, --crop
 };
 
 std::vector<std::pair<std::string, std::string>> outputOptions(const RenderArguments& args) {
@@ -72,7 +76,8 @@ std::vector<std::pair<std::string, std::string>> outputOptions(const RenderArgum
     return outputs;
 }
 
-int runRender(const RenderArguments& args) {
+int runRender(const RenderArguments& args, const CLI::App& command) {
+    if (wantsTile(args.tile)) checkTileOutputs(args.output, args.svg);
     checkWritableImagePath(args.output);
     if (!args.aov.empty()) checkWritablePassesPath(args.aov, args.output);
     if (!args.svg.empty()) checkWritableSvgPath(args.svg, args.output, args.aov);
@@ -107,11 +112,13 @@ int runRender(const RenderArguments& args) {
     timer.add("bvh wait", waited);  // of the build above, most of it beside the load
 
     const FramePlan plan = planFrames(args.frames, scene.camera.turntable, outputOptions(args));
+    const TilePlan tile = planTile(args.tile, scene.image.width, scene.image.height);
     const bool bareMesh = isMeshFile(args.scene.scene);
     RenderOptions options;
     options.threads = args.threads;
     options.clampSamples = !isFloatFormat(args.output);
     options.cancel = &interruptFlag();
+    options.window = tile.window;
     RenderStats total;
     double passesSeconds = 0.0, writeSeconds = 0.0, writePassesSeconds = 0.0, strokeSeconds = 0.0, writeSvgSeconds = 0.0;
     // The first frame rendered, for the warnings about what the camera sees.
@@ -146,11 +153,18 @@ int runRender(const RenderArguments& args) {
         throwIfInterrupted();
 
         const auto writeStart = std::chrono::steady_clock::now();
-        writeImage(framebuffer, paths[0], imageEncoding(frameScene));
+        const std::string identity = tile.tiled ? renderIdentity(command, args.scene.scene, frameScene, plan.sequence ? frame : 0) : "";
+        if (tile.tiled)
+            writeTileImage(framebuffer, tile, identity, paths[0], imageEncoding(frameScene));
+        else
+            writeImage(framebuffer, paths[0], imageEncoding(frameScene));
         writeSeconds += secondsSince(writeStart);
         if (!args.aov.empty()) {
             const auto passesStart = std::chrono::steady_clock::now();
-            writeChannelImage(passes, paths[1]);
+            if (tile.tiled)
+                writeTilePasses(passes, tile, identity, paths[1]);
+            else
+                writeChannelImage(passes, paths[1]);
             writePassesSeconds += secondsSince(passesStart);
         }
         if (!args.svg.empty()) {
@@ -164,7 +178,7 @@ int runRender(const RenderArguments& args) {
                 std::fprintf(stderr, "celray: svg: %zu edges in %zu chains, %zu occlusion rays, %zu strokes\n", strokeStats.edges,
                              strokeStats.chains, strokeStats.rays, strokes.size());
         }
-        if (warnedImage.width == 0) {
+        if (warnedImage.width == 0 && !tile.tiled) {  // a tile's frame is unrendered beyond its band
             warned = frameScene;
             warnedImage = std::move(framebuffer);
         }
@@ -211,7 +225,8 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
         ->check(CLI::Range(0, 4096));
     command->add_option("--quality", args->quality, "BVH build quality: low (default: the fastest build, and the fastest still overall), medium or high");
     addFrameArguments(*command, args->frames);
-    command->callback([args, &exitCode] { exitCode = runRender(*args); });
+    addTileArguments(*command, args->tile);
+    command->callback([args, command, &exitCode] { exitCode = runRender(*args, *command); });
 }
 
 }  // namespace celray::cli

@@ -18,6 +18,7 @@ celray_library(celray_embree
     kernel/fill_lighting.cpp
     kernel/ambient_occlusion.cpp
     renderer.cpp
+    render_window.cpp
     passes/aov_render.cpp
     primary_traversal.cpp
     view_check.cpp

@@ -153,8 +153,24 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
     const int originX = tileOrigin(framebuffer);
     const int tilesX = (width - originX + kTileSize - 1) / kTileSize;
     const int tilesY = (height + kTileSize - 1) / kTileSize;
-    const std::vector<int> order = tileOrder(tilesX * tilesY, framebufferOptions.order);
-    ProgressReporter progress(options.progress, tilesX * tilesY);
+    std::vector<int> order = tileOrder(tilesX * tilesY, framebufferOptions.order);
+    if (!options.window.empty()) {
+        // A windowed render traces the blocks that meet its guarded window; the pixel-centre hits
+        // of the others read as background to the line pass, which the band keeps out of reach.
+        const PixelWindow band = guardedWindow(scene, options.window);
+        order.erase(std::remove_if(order.begin(), order.end(),
+                                   [&](int tile) {
+                                       const int x = originX + (tile % tilesX) * kTileSize, y = (tile / tilesX) * kTileSize;
+                                       return x + kTileSize <= band.x0 || x >= band.x1 || y + kTileSize <= band.y0 || y >= band.y1;
+                                   }),
+                    order.end());
+        if (context.keepIds) arena.execute([&] {
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, framebuffer.lineHits.size(), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
+                std::fill(framebuffer.lineHits.begin() + std::ptrdiff_t(r.begin()), framebuffer.lineHits.begin() + std::ptrdiff_t(r.end()), kNoLineHit);
+            });
+        });
+    }
+    ProgressReporter progress(options.progress, int(std::max<std::size_t>(1, order.size())));
     std::atomic<std::size_t> primary{0}, shadow{0};
     std::atomic<bool> stopped{false};
 

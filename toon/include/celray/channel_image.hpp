@@ -11,6 +11,15 @@
 
 namespace celray {
 
+// Where an image's pixels sit in a larger one, a tile's in its frame: the pixels start at (x, y)
+// of a fullWidth x fullHeight image (OpenEXR's data window inside its display window). A
+// fullWidth of 0: the pixels are the whole image.
+struct ImageWindow {
+    int x = 0, y = 0;
+    int fullWidth = 0, fullHeight = 0;
+    bool whole() const { return fullWidth == 0; }
+};
+
 // How a channel is stored in the file: 32-bit float, or 16-bit half (1 sign, 5 exponent, 10
 // mantissa bits: integers to 2048 exact, about 3 significant digits).
 enum class ChannelFormat { Float, Half };
@@ -23,6 +32,7 @@ struct ChannelImage {
     std::vector<std::pair<std::string, std::string>> attributes;  // string header attributes
     // One per channel (as read; as written by add()); a channel past its end is Float.
     std::vector<ChannelFormat> formats;
+    ImageWindow window;  // as written and read (a tile of a farm render); whole by default
 
     // The plane of a channel, or null when there is none of that name.
     const std::vector<float>* find(const std::string& name) const;

@@ -32,16 +32,27 @@ void checkCancel(const RenderOptions& options) {
     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) throw LinesCancelled();
 }
 
-void traceGrid(LineGrid& grid, const LineFeatures& features, std::atomic<std::size_t>& rays, const RenderOptions& options) {
+// `traced`: the pixels a windowed render traces (RenderOptions::window); the grid points beyond
+// them read as background, as the tiles' pixel-centre hits do.
+void traceGrid(LineGrid& grid, const LineFeatures& features, std::atomic<std::size_t>& rays, const RenderOptions& options,
+               const PixelWindow& traced) {
     const std::size_t points = std::size_t(grid.width) * std::size_t(grid.height);
     grid.traced.resize(points);
     tbb::parallel_for(tbb::blocked_range<int>(0, grid.height, 4), [&](const tbb::blocked_range<int>& rows) {
         checkCancel(options);
-        for (int j = rows.begin(); j != rows.end(); ++j)
+        std::size_t count = 0;
+        for (int j = rows.begin(); j != rows.end(); ++j) {
+            const bool rowIn = grid.y(j) >= traced.y0 && grid.y(j) < traced.y1;
             for (int i = 0; i < grid.width; ++i) {
+                if (!rowIn || grid.x(i) < traced.x0 || grid.x(i) >= traced.x1) {
+                    grid.traced[grid.index(i, j)] = kNoLineHit;
+                    continue;
+                }
                 grid.traced[grid.index(i, j)] = features.traceHit(grid.x(i), grid.y(j));
+                ++count;
             }
-        rays += std::size_t(rows.size()) * std::size_t(grid.width);
+        }
+        rays += count;
     });
     grid.hits = grid.traced.data();
 }
@@ -254,7 +265,7 @@ void drawFeatureLines(const Scene& scene, const TraceScene::Impl& traced, const 
         if (fromRecords)
             grid.hits = fb.lineHits.data();
         else
-            traceGrid(grid, features, rays, options);
+            traceGrid(grid, features, rays, options, guardedWindow(scene, options.window));
         // Contour edges only where some style draws them: otherwise the pass is what it was.
         std::unique_ptr<ContourEdges> contours;
         for (std::uint32_t object = 0; object < features.objectCount(); ++object)

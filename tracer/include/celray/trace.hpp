@@ -111,8 +111,21 @@ private:
 // instance, the per-object shading tables and the framebuffer.
 std::size_t traceMemoryEstimate(const Scene& scene, const BuildOptions& options = {});
 
+// A rectangle of the image's pixels, [x0, x1) x [y0, y1), top row 0. Empty: the whole image.
+struct PixelWindow {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+    int width() const { return x1 - x0; }
+    int height() const { return y1 - y0; }
+};
+
 struct RenderOptions {
     int threads = 0;            // 0: all cores
+    // Only these pixels are wanted (a tile of a farm render): the render traces them and a guard
+    // band around them wide enough for all that reads neighbouring pixels (renderGuard), so the
+    // window's pixels equal the whole render's bit for bit; the image keeps its full size and
+    // the pixels beyond the band are left unrendered (of no meaning). Empty: every pixel.
+    PixelWindow window;
     bool clampSamples = true;   // clamp each sample to [0,1] before averaging (8-bit outputs); off for EXR
     std::function<void(double)> progress;       // fraction done, called from worker threads, serialised
     const std::atomic<bool>* cancel = nullptr;  // when it turns true the render stops and throws Error
@@ -125,6 +138,14 @@ struct RenderStats {
     std::size_t lineRays = 0;   // the feature-line pass's grid and bisection rays
     double lineSeconds = 0.0;   // of seconds, the feature-line pass
 };
+
+// The guard band a windowed render traces around its window, in pixels: the pixel filter's
+// reach, and the feature lines' (half their widest width, the grid's cells, and the strokes'
+// taper and minLength, which are measured along a stroke).
+int renderGuard(const Scene& scene);
+
+// The window grown by renderGuard and kept within the image: the pixels a windowed render traces.
+PixelWindow guardedWindow(const Scene& scene, const PixelWindow& window);
 
 // Validates the scene, builds its TraceScene and renders it. Throws Error("render interrupted")
 // if cancelled, Error("<source>: ...") for an invalid scene.
