@@ -194,7 +194,8 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
         });
     });
     if (stopped) throw Error("render interrupted");
-    if (context.sampleBuffer) arena.execute([&] { resolveFilter(scene.image.filter, samples, framebuffer); });
+    // A windowed render resolves the window's pixels alone: nothing reads the filtered colour of another.
+    if (context.sampleBuffer) arena.execute([&] { resolveFilter(scene.image.filter, samples, framebuffer, options.window); });
     LineStats lines;
     arena.execute([&] { drawFeatureLines(scene, TraceSceneAccess::impl(traced), camera, framebuffer,
                                                  keepRecords || framebufferOptions.aovs, options, &lines); });

@@ -35,21 +35,25 @@ glm::vec4 filterRun(const FilterTaps& taps, const glm::vec4* line, int start, in
 
 }  // namespace
 
-void resolveFilter(const PixelFilter& filter, const SampleBuffer& buffer, Framebuffer& out) {
+void resolveFilter(const PixelFilter& filter, const SampleBuffer& buffer, Framebuffer& out, const PixelWindow& window) {
     const int s = buffer.samples;
     const FilterTaps taps = filterTaps(filter, s);
     const int width = out.width, height = out.height;
+    const PixelWindow w = window.empty() ? PixelWindow{0, 0, width, height} : window;
+    // The sample rows the window's pixels read.
+    const int firstRow = std::max(0, w.y0 * s + taps.first);
+    const int endRow = std::min(buffer.height, (w.y1 - 1) * s + taps.first + int(taps.weights.size()));
     // Horizontal: every row of samples to output columns.
     std::vector<glm::vec4> rows;
     allocatePlane(rows, std::size_t(width) * std::size_t(buffer.height));
-    tbb::parallel_for(0, buffer.height, [&](int row) {
+    tbb::parallel_for(firstRow, endRow, [&](int row) {
         const glm::vec4* line = &buffer.values[std::size_t(row) * std::size_t(buffer.width)];
         glm::vec4* dst = &rows[std::size_t(row) * std::size_t(width)];
-        for (int x = 0; x < width; ++x) dst[x] = filterRun(taps, line, x * s + taps.first, buffer.width, 1);
+        for (int x = w.x0; x < w.x1; ++x) dst[x] = filterRun(taps, line, x * s + taps.first, buffer.width, 1);
     });
     // Vertical: columns of those rows to output pixels.
-    tbb::parallel_for(0, height, [&](int y) {
-        for (int x = 0; x < width; ++x)
+    tbb::parallel_for(w.y0, w.y1, [&](int y) {
+        for (int x = w.x0; x < w.x1; ++x)
             out.color[out.index(x, y)] = filterRun(taps, &rows[std::size_t(x)], y * s + taps.first, buffer.height, std::size_t(width));
     });
 }

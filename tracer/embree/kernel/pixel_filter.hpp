@@ -10,6 +10,8 @@
 // for any thread count; with the box filter none of this exists (no plane, no pass).
 #include <vector>
 
+#include <celray/trace.hpp>
+
 #include <glm/glm.hpp>
 
 #include <celray/image_output.hpp>
@@ -33,6 +35,8 @@ void allocateSamples(SampleBuffer& buffer, int width, int height, int samples);
 // Overwrites every pixel of `out` (colour and alpha) with the filtered samples. The weights are
 // normalised per pixel over the samples inside the image, so a flat frame stays flat up to its
 // edges. Runs in the caller's task arena.
-void resolveFilter(const PixelFilter& filter, const SampleBuffer& buffer, Framebuffer& out);
+// With a window (RenderOptions::window), only the window's pixels are resolved, each exactly as
+// in the whole image; the others are left as they are.
+void resolveFilter(const PixelFilter& filter, const SampleBuffer& buffer, Framebuffer& out, const PixelWindow& window = {});
 
 }  // namespace celray
