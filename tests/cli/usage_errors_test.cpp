@@ -64,7 +64,7 @@ TEST(UsageErrors, AMistypedOrMissingCommandSuggestsOrListsTheCommands) {
     expectUsageError("rendr " + defaultScene() + " -o x.png", "celray: unknown command rendr (did you mean render?)", "");
     expectUsageError("compre " + defaultScene(), "celray: unknown command compre (did you mean compare?)", "");
     expectUsageError("paint", "celray: unknown command paint", "");
-    expectUsageError("", "celray: no command given (render, raster, shaders, compare, bench or info)", "");
+    expectUsageError("", "celray: no command given (render, raster, shaders, compare, bench, info or merge)", "");
     expectUsageError("--shadows", "celray: unknown option --shadows", "");
 }
 
