@@ -66,6 +66,7 @@ void writeChannelImage(const ChannelImage& image, const std::string& path) {
     }
     data.attributes = image.attributes;
     data.dateTime = recordedDateTime();
+    data.window = image.window;  // a tile's place in its frame: the EXR's data window
     // Written by celray itself (exr_channel_writer.hpp says why): no OpenImageIO to load.
     writeAtomically(path, [&](const std::string& temporary) { writeExrChannels(path, temporary, data); });
 }
@@ -89,6 +90,7 @@ ChannelImage readChannelImage(const std::string& path) {
     image.planes = std::move(read.planes);
     for (const bool half : read.half) image.formats.push_back(half ? ChannelFormat::Half : ChannelFormat::Float);
     image.attributes = std::move(read.attributes);
+    image.window = read.window;
     return image;
 }
 

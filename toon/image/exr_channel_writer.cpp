@@ -70,9 +70,9 @@ void putAttribute(std::string& out, const std::string& name, const char* type, c
     putInt(out, std::int32_t(value.size()));
     out += value;
 }
-std::string box(int width, int height) {
+std::string box(int x, int y, int width, int height) {
     std::string b;
-    for (const int v : {0, 0, width - 1, height - 1}) putInt(b, v);
+    for (const int v : {x, y, x + width - 1, y + height - 1}) putInt(b, v);
     return b;
 }
 
@@ -243,8 +243,10 @@ std::string header(const ChannelImageData& image, const std::vector<std::size_t>
     channels += '\0';
     putAttribute(out, "channels", "chlist", channels);
     putAttribute(out, "compression", "compression", std::string(1, char(kZipCompression)));
-    putAttribute(out, "dataWindow", "box2i", box(image.width, image.height));
-    putAttribute(out, "displayWindow", "box2i", box(image.width, image.height));
+    // A tile of a frame (ImageWindow): its pixels are the data window inside the frame's display window.
+    const ImageWindow& w = image.window;
+    putAttribute(out, "dataWindow", "box2i", box(w.whole() ? 0 : w.x, w.whole() ? 0 : w.y, image.width, image.height));
+    putAttribute(out, "displayWindow", "box2i", w.whole() ? box(0, 0, image.width, image.height) : box(0, 0, w.fullWidth, w.fullHeight));
     putAttribute(out, "lineOrder", "lineOrder", std::string(1, '\0'));  // increasing y
     std::string one, centre;
     putFloat(one, 1.0f);
@@ -262,6 +264,9 @@ std::string header(const ChannelImageData& image, const std::vector<std::size_t>
 void checkNames(const std::string& target, const ChannelImageData& image) {
     if (image.names.empty() || image.planes.size() != image.names.size()) throw fileError(target, "write failed (no channels to write)");
     if (image.width <= 0 || image.height <= 0) throw fileError(target, "write failed (an image of no pixels)");
+    const ImageWindow& w = image.window;
+    if (!w.whole() && (w.x < 0 || w.y < 0 || w.fullHeight <= 0 || w.x > w.fullWidth - image.width || w.y > w.fullHeight - image.height))
+        throw fileError(target, "write failed (the tile's window does not lie inside its frame)");
     std::set<std::string> seen{"channels", "compression", "dataWindow", "displayWindow", "lineOrder", "pixelAspectRatio",
                                "screenWindowCenter", "screenWindowWidth", "capDate"};
     for (const auto& [name, value] : image.attributes)
@@ -303,7 +308,7 @@ void writeExrChannels(const std::string& target, const std::string& file, const 
             const std::uint64_t at = out.offset();
             for (int b = 0; b < 8; ++b) table[std::size_t(first + k) * 8 + std::size_t(b)] = std::uint8_t((at >> (8 * b)) & 0xffu);
             std::string prefix;
-            putInt(prefix, (first + k) * kRowsPerChunk);
+            putInt(prefix, (image.window.whole() ? 0 : image.window.y) + (first + k) * kRowsPerChunk);  // the chunk's first row, in the frame
             putInt(prefix, std::int32_t(chunk.packedSize));
             out.write(prefix.data(), prefix.size());
             out.write(chunk.stored ? chunk.raw.data() : chunk.packed.data(), chunk.packedSize);

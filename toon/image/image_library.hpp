@@ -27,6 +27,7 @@
 #include <utility>
 #include <vector>
 
+#include <celray/channel_image.hpp>
 #include <celray/material.hpp>
 
 namespace celray {
@@ -35,7 +36,7 @@ struct TextureImage;  // texture_sampler.hpp
 
 // The module's factory: extern "C" const ImageLibrary* CELRAY_IMAGE_LIBRARY_FACTORY(), the one symbol
 // it exports. The number is the interface's version.
-#define CELRAY_IMAGE_LIBRARY_FACTORY celray_image_library_v6
+#define CELRAY_IMAGE_LIBRARY_FACTORY celray_image_library_v7
 #define CELRAY_IMAGE_LIBRARY_NAME_OF(symbol) #symbol
 #define CELRAY_IMAGE_LIBRARY_NAME(symbol) CELRAY_IMAGE_LIBRARY_NAME_OF(symbol)
 inline constexpr const char* kImageLibraryFactory = CELRAY_IMAGE_LIBRARY_NAME(CELRAY_IMAGE_LIBRARY_FACTORY);
@@ -55,6 +56,8 @@ struct ImageWriteRequest {
     // Tag the file as linear light with Rec.709/sRGB primaries (EXR: its chromaticities attribute
     // and OpenImageIO's colour-space name), for a float file written through an ImageEncoding.
     bool linearRec709 = false;
+    ImageWindow window;  // where the pixels sit in a larger image (a tile's), recorded by EXR
+    std::vector<std::pair<std::string, std::string>> attributes;  // string header attributes (EXR)
 };
 
 // A multi-channel float image (a multi-layer EXR of render passes): `planes[c]` holds channel
@@ -68,6 +71,7 @@ struct ChannelImageData {
     std::vector<bool> half;            // one per name: stored as 16-bit half (else 32-bit float)
     std::vector<std::pair<std::string, std::string>> attributes;
     std::string dateTime;  // as ImageWriteRequest::dateTime
+    ImageWindow window;
 };
 
 struct ChannelImageRead {
@@ -77,6 +81,7 @@ struct ChannelImageRead {
     std::vector<std::vector<float>> planes;  // one per name
     std::vector<bool> half;                  // one per name: the file stores it as half
     std::vector<std::pair<std::string, std::string>> attributes;  // every string attribute of the header
+    ImageWindow window;  // the data window's place in the display window
 };
 
 struct ImageRead8 {

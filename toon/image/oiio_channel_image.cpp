@@ -7,6 +7,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "toon/image/oiio_bounded_read.hpp"
+#include "toon/image/oiio_window.hpp"
 
 namespace celray {
 
@@ -39,6 +40,7 @@ std::string readOiioChannels(const std::string& path, ChannelImageRead& image) {
     image.planes.assign(channels, std::vector<float>(pixels));
     for (std::size_t c = 0; c < channels; ++c)
         for (std::size_t i = 0; i < pixels; ++i) image.planes[c][i] = interleaved[i * channels + c];
+    image.window = readWindow(spec);
     image.attributes.clear();
     for (const OIIO::ParamValue& p : spec.extra_attribs)
         if (p.type() == OIIO::TypeDesc::STRING) image.attributes.emplace_back(p.name().string(), p.get_string());

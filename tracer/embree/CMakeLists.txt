@@ -21,6 +21,7 @@ celray_library(celray_embree
     kernel/shade_hits.cpp
     kernel/transparency.cpp
     renderer.cpp
+    render_window.cpp
     passes/aov_render.cpp
     primary_traversal.cpp
     view_check.cpp
