@@ -33,6 +33,7 @@ celray_library(celray_raster
     shader_program.cpp
     render_target.cpp
     raster_renderer.cpp
+    probe_values.cpp
     slot_ranges.cpp
     transparent_order.cpp
     blended_pass.cpp

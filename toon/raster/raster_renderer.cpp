@@ -14,6 +14,7 @@
 #include "toon/raster/render_target.hpp"
 #include "toon/raster/shader_program.hpp"
 #include "toon/raster/shader_sources.hpp"
+#include "toon/raster/probe_values.hpp"
 #include "toon/raster/slot_ranges.hpp"
 #include "toon/raster/toon_model_uniforms.hpp"
 #include "toon/raster/blended_pass.hpp"
@@ -369,28 +370,9 @@ RasterProbe RasterRenderer::renderProbe() {
     std::vector<glm::uvec2> ids;
     s.probeTarget->readProbe(values, ids);
 
-    RasterProbe probe;
-    probe.width = s.scene.image.width;
-    probe.height = s.scene.image.height;
-    const std::size_t n = values.size();
-    probe.intensity.resize(n);
-    probe.facing.resize(n);
-    probe.depth.resize(n);
-    probe.object.resize(n);
-    probe.primitive.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const bool hit = ids[i].x != 0;
-        probe.intensity[i] = values[i].x;
-        probe.facing[i] = values[i].y;
-        probe.depth[i] = hit ? values[i].z : 1.0f;  // the float target clears to 0, the depth buffer to 1
-        probe.object[i] = hit ? ids[i].x - 1 : kNoHit;
-        probe.primitive[i] = hit ? ids[i].y - 1 : kNoHit;
-        // The index buffer of a mesh with slots holds its triangles grouped by slot: back to the mesh's numbers.
-        if (hit && probe.object[i] < s.meshOfObject.size()) {
-            const std::vector<std::uint32_t>& meshTriangle = s.meshes[s.meshOfObject[probe.object[i]]].meshTriangle;
-            if (probe.primitive[i] < meshTriangle.size()) probe.primitive[i] = meshTriangle[probe.primitive[i]];
-        }
-    }
+    RasterProbe probe = probeFromTarget(values, ids, s.scene.image.width, s.scene.image.height, [&](std::uint32_t object) {
+        return object < s.meshOfObject.size() ? &s.meshes[s.meshOfObject[object]].meshTriangle : nullptr;
+    });
     probe.seconds = secondsSince(start);
     return probe;
 }
