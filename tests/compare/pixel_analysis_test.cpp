@@ -148,6 +148,18 @@ TEST(PixelAnalysis, AnotherTriangleIsACoverageEdgeOnlyWhereTheTrianglesTouch) {
     EXPECT_EQ(c.analyze(meshes).classes[c.at(1, 1)], PixelClass::CoverageEdge);
 }
 
+// A mirror's or glass's bounces gave part of the traced colour; the raster draws the toon colour.
+// Before shadow: what the mirror shows is not the raster's point at all.
+TEST(PixelAnalysis, ReflectedTracedPixelsAreMirrorGlass) {
+    Case c(3, 3);
+    c.records[c.at(1, 1)].reflected = true;
+    c.setTrace(1, 1, 40);
+    EXPECT_EQ(c.classAt(1, 1), PixelClass::MirrorGlass);
+    EXPECT_STREQ(pixelClassInfo(PixelClass::MirrorGlass).key, "mirror_glass");
+    c.records[c.at(1, 1)].reflected = false;
+    EXPECT_EQ(c.classAt(1, 1), PixelClass::Unexplained);
+}
+
 TEST(PixelAnalysis, ShadowedTracedPixelsAreShadow) {
     Case c(3, 3);
     c.records[c.at(1, 1)].shadowed = true;

@@ -218,6 +218,11 @@ TEST(ToonFields, TablesCoverEveryMember) {
     EXPECT_EQ(layoutGaps(light, sizeof(Light), alignof(Light)), "");
     std::vector<MemberSpan> material = tableSpans(kMaterialFields);
     material.push_back(spanOf("diffuseTexture", &Material::diffuseTexture));
+    for (const MemberSpan& span : tableSpans(kTracedMaterialFields)) material.push_back(span);
+    material.push_back(spanOf("glass", &Material::glass));
+    std::vector<MemberSpan> glass = tableSpans(kGlassFields);
+    glass.push_back(spanOf("enabled", &Glass::enabled));
+    EXPECT_EQ(layoutGaps(glass, sizeof(Glass), alignof(Glass)), "");
     EXPECT_EQ(layoutGaps(material, sizeof(Material), alignof(Material)), "");
 }
 

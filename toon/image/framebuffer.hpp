@@ -29,6 +29,7 @@ struct PixelRecord {
     bool shadowed = false;
     bool textured = false;  // the diffuse colour came from a texture (the comparison's "texture" class)
     bool occluded = false;  // stepped ambient occlusion darkened it (toon.ao: the comparison's trace-only class)
+    bool reflected = false;  // a mirror's or glass's bounces gave part of its colour (another trace-only class)
 };
 
 // Trivial (no member initialisers), so a plane of them can be allocated without being filled:

@@ -36,6 +36,7 @@
 #include "toon/scene/scene_toon.hpp"
 #include "toon/base/timing.hpp"
 #include "toon/base/paths.hpp"
+#include "toon/shading/field_check.hpp"
 #include "toon/shading/material_fields.hpp"
 
 namespace celray {
@@ -125,14 +126,26 @@ void readTexture(const ObjectReader& r, TextureRef& texture) {
     if (!wrap.is_array()) texture.wrapT = texture.wrapS;
 }
 
+// material.glass: {"ior": 1.5, "tint": [r, g, b]}; the block turns the glass on.
+void readGlass(const ObjectReader& r, Glass& glass) {
+    glass.enabled = true;
+    readFields(r, kGlassFields, glass);
+    checkFields(kGlassFields, glass, r.source(), r.path());
+    r.rejectUnknownKeys(fieldKeys(kGlassFields));
+}
+
 void readMaterial(const ObjectReader& r, Material& m) {
     readFields(r, kMaterialFields, m);
+    readFields(r, kTracedMaterialFields, m);
+    checkFields(kTracedMaterialFields, m, r.source(), r.path());
+    if (r.has("glass")) readGlass(ObjectReader(r.at("glass"), r.join("glass"), r.source()), m.glass);
     if (r.has("texture")) readTexture(r, m.diffuseTexture);
     else if (r.has("textureWrap")) r.fail(r.join("textureWrap"), "needs \"texture\" (the image it wraps)");
     else
         for (const char* key : {"textureFilter", "textureMaxAnisotropy"})
             if (r.has(key)) r.fail(r.join(key), "needs \"texture\" (the image it filters)");
     std::vector<std::string> known = fieldKeys(kMaterialFields);
+    for (const std::string& key : fieldKeys(kTracedMaterialFields)) known.push_back(key);
     known.insert(known.end(), {"texture", "textureWrap", "textureFilter", "textureMaxAnisotropy"});
     r.rejectUnknownKeys(known);
 }
@@ -243,6 +256,11 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
     if (top.has("lights")) readLights(top, scene);
     if (top.has("toon")) readToon(ObjectReader(top.at("toon"), "toon", source), scene.toon, ToonStart::FromPreset);
     top.boolean("shadows", scene.shadows);
+    if (top.has("maxDepth")) {
+        top.integer("maxDepth", scene.maxDepth);
+        if (scene.maxDepth < 0 || scene.maxDepth > kMaxTraceDepth)
+            top.fail("maxDepth", "expected bounces from 0 to " + std::to_string(kMaxTraceDepth) + ", got " + ObjectReader::describe(top.at("maxDepth")));
+    }
     if (scene.toon.featureLines) scene.lines.kinds = scene.toon.lineKinds;  // a lines block without "kinds" keeps the preset's
     if (top.has("lines")) readLineStyle(top.at("lines"), "lines", source, scene.lines, true);
     else if (scene.toon.featureLines) scene.lines.enabled = true;  // a preset with lines (cel)
@@ -297,7 +315,7 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
         out.materialGiven.push_back(obj.has("material") || obj.has("materials"));
         scene.objects.push_back(std::move(object));
     }
-    top.rejectUnknownKeys({"image", "camera", "light", "lights", "toon", "shadows", "lines", "objects"});
+    top.rejectUnknownKeys({"image", "camera", "light", "lights", "toon", "shadows", "maxDepth", "lines", "objects"});
     out.ignoredKeys = ignoredKeys(root, scene.toon.model.has_value());
     return out;
 }

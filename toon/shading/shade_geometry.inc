@@ -92,20 +92,28 @@ struct LitPoint {
     M silhouette, spared;
 };
 
+// The same point seen along a unit direction toEye (view space) rather than from the camera: a
+// point a mirror or a glass shows is seen back along the ray that met it.
 template <class F, class M>
-CELRAY_SHADE LitPoint<F, M> litPoint(const glm::vec4& lightView, LightingMode lighting, const LightView& key, float silhouetteCutoff,
-                                      const Xyz<F>& normalView, const Xyz<F>& p, M spared, bool parallelView) {
+CELRAY_SHADE LitPoint<F, M> litPointSeenFrom(const glm::vec4& lightView, LightingMode lighting, const LightView& key, float silhouetteCutoff,
+                                             const Xyz<F>& normalView, const Xyz<F>& p, M spared, const Xyz<F>& toEye) {
     LitPoint<F, M> out;
     out.spared = spared;
     out.normal = normalizeOrZero(normalView.x, normalView.y, normalView.z);
     out.light = towardsKeyLight(lightView, lighting, p);
     out.intensity = keyLightScaled(key, positivePart(dotXyz(out.normal, out.light)), p.x, p.y, p.z);
-    // Towards the eye: -fragPosition under a perspective camera (the seed's formula); under a
-    // parallel one the eye lies at infinity along view space's +z, the same direction everywhere.
-    const Xyz<F> toEye = parallelView ? Xyz<F>{splat(0.0f), splat(0.0f), splat(1.0f)} : normalizeOrZero(-p.x, -p.y, -p.z);
     out.facing = positivePart(dotXyz(out.normal, toEye));
     out.silhouette = (out.facing <= silhouetteCutoff) & maskNot(spared);
     return out;
+}
+
+template <class F, class M>
+CELRAY_SHADE LitPoint<F, M> litPoint(const glm::vec4& lightView, LightingMode lighting, const LightView& key, float silhouetteCutoff,
+                                      const Xyz<F>& normalView, const Xyz<F>& p, M spared, bool parallelView) {
+    // Towards the eye: -fragPosition under a perspective camera (the seed's formula); under a
+    // parallel one the eye lies at infinity along view space's +z, the same direction everywhere.
+    const Xyz<F> toEye = parallelView ? Xyz<F>{splat(0.0f), splat(0.0f), splat(1.0f)} : normalizeOrZero(-p.x, -p.y, -p.z);
+    return litPointSeenFrom<F, M>(lightView, lighting, key, silhouetteCutoff, normalView, p, spared, toEye);
 }
 
 // colour + diffuse * radiance * weight where the weight is positive: one fill light's term

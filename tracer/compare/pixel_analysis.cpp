@@ -216,6 +216,8 @@ PixelAnalysis analyzePixels(const Image8& raster, const raster::RasterProbe& pro
                 cls = PixelClass::DepthPrecision;
             } else if (!lineStrength.empty() && lineStrength[i] > 0.0f) {
                 cls = PixelClass::Line;
+            } else if (record.reflected) {
+                cls = PixelClass::MirrorGlass;
             } else if (record.shadowed) {
                 cls = PixelClass::Shadow;
             } else if (record.occluded) {

@@ -17,6 +17,7 @@ celray_library(celray_embree
     kernel/pixel_filter.cpp
     kernel/fill_lighting.cpp
     kernel/ambient_occlusion.cpp
+    kernel/secondary_rays.cpp
     renderer.cpp
     passes/aov_render.cpp
     primary_traversal.cpp

@@ -155,7 +155,7 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
     const int tilesY = (height + kTileSize - 1) / kTileSize;
     const std::vector<int> order = tileOrder(tilesX * tilesY, framebufferOptions.order);
     ProgressReporter progress(options.progress, tilesX * tilesY);
-    std::atomic<std::size_t> primary{0}, shadow{0};
+    std::atomic<std::size_t> primary{0}, shadow{0}, secondary{0};
     std::atomic<bool> stopped{false};
 
     arena.execute([&] {
@@ -175,6 +175,7 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
             tiles.finish();
             primary += counters.primaryRays;
             shadow += counters.shadowRays;
+            secondary += counters.secondaryRays;
         });
     });
     if (stopped) throw Error("render interrupted");
@@ -189,6 +190,7 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
         stats->seconds = secondsSince(start);
         stats->primaryRays = primary;
         stats->shadowRays = shadow;
+        stats->secondaryRays = secondary;
     }
 }
 

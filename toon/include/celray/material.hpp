@@ -30,6 +30,14 @@ struct TextureRef {
     bool empty() const { return path.empty(); }
 };
 
+// A clean toon glass (trace only): the surface shows what it refracts, tinted, and what it reflects,
+// shared by the exact dielectric Fresnel reflectance for unpolarised light at the index `ior`.
+struct Glass {
+    bool enabled = false;
+    float ior = 1.5f;             // the index of refraction inside (outside is 1)
+    glm::vec3 tint{1.0f};         // multiplies the refracted light, once per crossing of the surface
+};
+
 struct Material {
     glm::vec3 ambientColor{0.1f, 0.05f, 0.05f};
     glm::vec3 diffuseColor{0.8f, 0.3f, 0.2f};
@@ -40,6 +48,13 @@ struct Material {
     // Multiplies diffuseColor where the mesh has texture coordinates (not a seed uniform: the seed
     // has no textures, so an empty reference keeps its look exact).
     TextureRef diffuseTexture;
+    // Ray-traced effects (not seed uniforms; the raster back end does not draw them): the share of
+    // the toon colour replaced by what the mirror sees, that reflection's tint, and a glass that
+    // takes the place of the toon colour. 0 and disabled: the toon colour alone, bit for bit.
+    float mirror = 0.0f;
+    glm::vec3 mirrorTint{1.0f};
+    Glass glass;
+    bool traced() const { return mirror > 0.0f || glass.enabled; }
 };
 
 }  // namespace celray

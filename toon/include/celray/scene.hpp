@@ -67,6 +67,10 @@ struct SceneObject {
     bool hasMaterialSlots() const { return materials.size() > 1 && mesh && !mesh->materialSlots.empty(); }
 };
 
+// The most bounces a scene may ask for (Scene::maxDepth): a glass sphere's paths double with
+// each bounce, so the bound keeps a pixel's rays bounded too.
+constexpr int kMaxTraceDepth = 16;
+
 struct Scene {
     std::string source;  // the scene or mesh file, for messages
     ImageSettings image;
@@ -76,6 +80,9 @@ struct Scene {
     std::vector<Light> lights = std::vector<Light>(1);
     ToonPreset toon;
     bool shadows = false;
+    // Mirror and glass bounces per path (trace only): a surface met with no bounce left shows its
+    // own toon colour. "maxDepth" in the scene file.
+    int maxDepth = 4;
     LineStyle lines;  // the default style of every object without its own
     std::vector<SceneObject> objects;
 

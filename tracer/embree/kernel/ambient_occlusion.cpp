@@ -52,7 +52,7 @@ OcclusionSetup makeOcclusionSetup(const Scene& scene, const glm::mat3& viewToWor
 }
 
 std::size_t applyOcclusion(const OcclusionSetup& setup, RTCScene scene, const PacketSurface& s, const int* hit,
-                           PacketColor& color, int* occluded) {
+                           PacketColor& color, int* occluded, const RTCRay16* along) {
     alignas(64) int on[kShadeLanes];
     glm::vec3 normal[kShadeLanes], tangent[kShadeLanes], bitangent[kShadeLanes];
     int active = 0;
@@ -62,8 +62,10 @@ std::size_t applyOcclusion(const OcclusionSetup& setup, RTCScene scene, const Pa
         ++active;
         glm::vec3 n(s.normalX[lane], s.normalY[lane], s.normalZ[lane]);
         // The camera is at the view space origin: a normal pointing away from it is the far side's.
-        if (n.x * s.viewX[lane] + n.y * s.viewY[lane] + n.z * s.viewZ[lane] > 0.0f) n = -n;
+        if (!along && n.x * s.viewX[lane] + n.y * s.viewY[lane] + n.z * s.viewZ[lane] > 0.0f) n = -n;
         normal[lane] = glm::normalize(setup.viewToWorld * n);
+        if (along && glm::dot(normal[lane], glm::vec3(along->dir_x[lane], along->dir_y[lane], along->dir_z[lane])) > 0.0f)
+            normal[lane] = -normal[lane];
         frameAround(normal[lane], tangent[lane], bitangent[lane]);
     }
     if (active == 0) return 0;

@@ -32,8 +32,10 @@ struct OcclusionSetup {
 OcclusionSetup makeOcclusionSetup(const Scene& scene, const glm::mat3& viewToWorld, float epsilon, bool instances);
 
 // Darkens the hit lanes of `color` (not the silhouette's); sets occluded[lane] to 1 where a step
-// above none was applied. Returns the number of rays traced.
+// above none was applied. Returns the number of rays traced. `along`: the rays that met the points
+// when they are a mirror's or a glass's bounces (the hemisphere then faces back along each ray
+// rather than towards the camera).
 std::size_t applyOcclusion(const OcclusionSetup& setup, RTCScene scene, const PacketSurface& s, const int* hit,
-                           PacketColor& color, int* occluded);
+                           PacketColor& color, int* occluded, const RTCRay16* along = nullptr);
 
 }  // namespace celray

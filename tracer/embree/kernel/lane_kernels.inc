@@ -102,8 +102,18 @@ void shade(const ShadingConstants& c, const PacketHits& hits, const GatheredLane
     const Xyz<Float> p = pointToView<Float>(c.view, world);
     // The flat-triangle bound of the N.V line and the rim, for the presets that have it.
     const Int spared = c.toon.grazingFlat ? Int{} : hit & flatTriangle<Float, Int>(nv);
-    const LitPoint<Float, Int> lit =
-        litPoint<Float, Int>(c.lightView, c.toon.lighting, c.key, c.toon.silhouetteThreshold, normalView, p, spared, c.parallelView);
+    LitPoint<Float, Int> lit;
+    if (hits.secondary) {
+        // Back along the ray, turned into view space as a normal is by the view's rotation.
+        const Xyz<Float> back = {-load(hits.dirX), -load(hits.dirY), -load(hits.dirZ)};
+        const glm::mat4& V = c.view;
+        const Xyz<Float> e = {V[0][0] * back.x + V[1][0] * back.y + V[2][0] * back.z, V[0][1] * back.x + V[1][1] * back.y + V[2][1] * back.z,
+                              V[0][2] * back.x + V[1][2] * back.y + V[2][2] * back.z};
+        lit = litPointSeenFrom<Float, Int>(c.lightView, c.toon.lighting, c.key, c.toon.silhouetteThreshold, normalView, p, spared,
+                                           normalizeOrZero(e.x, e.y, e.z));
+    } else {
+        lit = litPoint<Float, Int>(c.lightView, c.toon.lighting, c.key, c.toon.silhouetteThreshold, normalView, p, spared, c.parallelView);
+    }
     const Xyz<Float>& n = lit.normal;
     const Xyz<Float>& l = lit.light;
     const Float wx = world.x, wy = world.y, wz = world.z, px = p.x, py = p.y, pz = p.z;

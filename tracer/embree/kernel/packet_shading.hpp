@@ -60,6 +60,9 @@ struct PacketHits {
     const float *t, *u, *v;
     const std::uint32_t *object, *primitive;
     const int* hit;
+    // Set for rays a mirror or a glass sent (secondary_rays.hpp): each point is then seen back
+    // along its ray's direction (the N.V line and the rim), not from the camera.
+    bool secondary = false;
 };
 
 // Everything about the visible points that does not depend on the shadow test. Lanes without a

@@ -23,21 +23,6 @@ RTCIntersectContext coherentContext() {
     return context;
 }
 
-// Occluded lanes come back with tfar = -inf.
-void traceShadows(const ShadingContext& c, const PacketSurface& s, const int* hit, const RTCHit16& h, int* shadowed,
-                  TileCounters& counters) {
-    alignas(64) RTCRay16 ray;
-    alignas(64) int need[N];
-    const int active = laneKernels().shadowRays(c.shadowSetup, s, hit, h, ray, need);
-    if (active == 0) return;
-    RTCIntersectContext context = coherentContext();
-    if (c.instances->any)
-        occludedByLane(c.scene, need, ray);
-    else
-        rtcOccluded16(need, c.scene, &context, &ray);
-    counters.shadowRays += std::size_t(active);
-    for (int i = 0; i < N; ++i) shadowed[i] = need[i] && ray.tfar[i] == -kInf;
-}
 
 // The window-space depth OpenGL would give the hit point: clip = projection * view * p, NDC z =
 // clip.z / clip.w, mapped to [0, 1] as glDepthRange(0, 1) does.
@@ -50,7 +35,7 @@ float windowDepth(const ShadingContext& c, const RTCRay16& ray, int lane) {
 }
 
 void writeRecords(const ShadingContext& c, const PacketSurface& s, const PacketColor& color, const int* valid,
-                  const int* hit, const int* shadowed, const int* textured, const int* occluded, const RTCRayHit16& rh,
+                  const int* hit, const int* shadowed, const int* textured, const int* occluded, const float* reflected, const RTCRayHit16& rh,
                   const unsigned* objects, int bx, int by, Framebuffer& fb) {
     const RTCHit16& h = rh.hit;
     for (int lane = 0; lane < N; ++lane) {
@@ -68,6 +53,7 @@ void writeRecords(const ShadingContext& c, const PacketSurface& s, const PacketC
         record.silhouette = s.silhouette[lane] != 0;
         record.shadowed = shadowed[lane] != 0;
         record.occluded = occluded[lane] != 0;
+        record.reflected = reflected[lane] > 0.0f;
         record.textured = textured[lane] != 0;
         record.intensityUnshadowed = s.intensity[lane];
         record.depth = windowDepth(c, rh.ray, lane);
@@ -139,6 +125,24 @@ void storeSamples(const PacketPixels& sample, int bx, int by, int sx, int sy, in
 
 }  // namespace
 
+// Occluded lanes come back with tfar = -inf.
+void traceShadowRays(const ShadingContext& c, const PacketSurface& s, const int* hit, const RTCHit16& h, int* shadowed,
+                     TileCounters& counters) {
+    alignas(64) RTCRay16 ray;
+    alignas(64) int need[N];
+    const int active = laneKernels().shadowRays(c.shadowSetup, s, hit, h, ray, need);
+    if (active == 0) return;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    if (c.instances->any)
+        occludedByLane(c.scene, need, ray);
+    else
+        rtcOccluded16(need, c.scene, &context, &ray);
+    counters.shadowRays += std::size_t(active);
+    for (int i = 0; i < N; ++i) shadowed[i] = need[i] && ray.tfar[i] == -kInf;
+}
+
 int tileOrigin(const Framebuffer& framebuffer) {
     // Pixel x lies at data + 16 * (y * width + x); with a width divisible by four every row has the
     // same alignment, and blocks starting at a pixel whose address is a multiple of 64 write whole
@@ -193,6 +197,7 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
     c.shadows = scene.keyLight().castsShadows(shadows);
     c.fills = makeFillLighting(scene, view, shadow.epsilon, shadows, traced.instances.any);
     c.occlusion = makeOcclusionSetup(scene, shadow.viewToWorld, shadow.epsilon, traced.instances.any);
+    c.secondary = makeSecondarySetup(scene, view, shadow.epsilon);
     c.width = scene.image.width;
     c.height = scene.image.height;
     c.samples = scene.image.samples;
@@ -236,6 +241,7 @@ struct TileRenderer::Storage {
     alignas(64) int shadowed[N];
     alignas(64) int textured[N];
     alignas(64) int occluded[N];
+    alignas(64) float reflected[N];  // the bounces' share of each lane's colour (secondary_rays.hpp)
 };
 
 namespace {
@@ -341,11 +347,12 @@ void TileRenderer::shade(Pass& pass) {
         std::fill(std::begin(scratch.shadowed), std::end(scratch.shadowed), 0);
         if (recordThis) std::fill(std::begin(scratch.textured), std::end(scratch.textured), 0);
         std::fill(std::begin(scratch.occluded), std::end(scratch.occluded), 0);
+        std::fill(std::begin(scratch.reflected), std::end(scratch.reflected), 0.0f);
         if (pass.anyHit[p]) {
             shadeSurface(c_.constants, c_.objects.data(), pass.hits(p), pass.triangles[p], scratch.surface);
             if (c_.textures)
                 c_.textures->apply(pass.hits(p), pass.bx[p], pass.by[p], pass.sx, pass.sy, s, scratch.surface, scratch.textured);
-            if (c_.shadows) traceShadows(c_, scratch.surface, pass.hit[p], pass.rh[p].hit, scratch.shadowed, counters_);
+            if (c_.shadows) traceShadowRays(c_, scratch.surface, pass.hit[p], pass.rh[p].hit, scratch.shadowed, counters_);
             toonColor(c_.constants, scratch.surface, scratch.shadowed, scratch.color);
             // After the key light's colour; a blocked fill light marks the lane shadowed too.
             if (!c_.fills.lights.empty())
@@ -355,6 +362,9 @@ void TileRenderer::shade(Pass& pass) {
             if (c_.occlusion.enabled)
                 counters_.occlusionRays +=
                     applyOcclusion(c_.occlusion, c_.scene, scratch.surface, pass.hit[p], scratch.color, scratch.occluded);
+            // Mirrors and glass: what their bounce rays see replaces their share of the colour.
+            if (c_.secondary.enabled)
+                applySecondary(c_, BounceInput{pass.rh[p], pass.hits(p), scratch.surface}, scratch.color, scratch.reflected, counters_);
         }
         kernels.accumulate(scratch.color, pass.hit[p], background, c_.clampSamples, weight, firstSample, scratch.pixels[p]);
         if (c_.sampleBuffer) {
@@ -364,7 +374,7 @@ void TileRenderer::shade(Pass& pass) {
         }
         if (recordThis)
             writeRecords(c_, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, scratch.textured, scratch.occluded,
-                         pass.rh[p], pass.object[p], pass.bx[p], pass.by[p], fb_);
+                         scratch.reflected, pass.rh[p], pass.object[p], pass.bx[p], pass.by[p], fb_);
         if (idsThis) writeLineHits(pass.valid[p], pass.hit[p], pass.rh[p], pass.object[p], pass.bx[p], pass.by[p], fb_);
         if (c_.aovs)
             writeAovSamples(c_.constants.toon, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, pass.rh[p], pass.object[p],

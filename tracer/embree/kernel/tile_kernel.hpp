@@ -24,6 +24,7 @@
 #include "tracer/embree/kernel/primary_rays.hpp"
 #include "tracer/embree/kernel/ambient_occlusion.hpp"
 #include "tracer/embree/kernel/ray_camera.hpp"
+#include "tracer/embree/kernel/secondary_rays.hpp"
 #include "tracer/embree/kernel/texture_shading.hpp"
 
 namespace celray {
@@ -38,6 +39,7 @@ struct ShadingContext {
     ShadowSetup shadowSetup;
     FillLighting fills;  // the lights beyond the key; none in a one-light scene
     OcclusionSetup occlusion;  // toon.ao; not enabled for most scenes
+    SecondarySetup secondary;  // mirrors and glass; not enabled for most scenes
     glm::vec3 background;
     bool shadows;
     int width, height, samples;
@@ -63,7 +65,13 @@ struct TileCounters {
     std::size_t primaryRays = 0;
     std::size_t shadowRays = 0;
     std::size_t occlusionRays = 0;
+    std::size_t secondaryRays = 0;  // mirror and glass bounces
 };
+
+// The key light's shadow rays for the hit lanes of a shaded packet; shadowed[lane] = 1 where the
+// light is blocked. Primary and bounce packets alike.
+void traceShadowRays(const ShadingContext& c, const PacketSurface& s, const int* hit, const RTCHit16& h, int* shadowed,
+                     TileCounters& counters);
 
 // Where the tile grid starts (-3 to 0): blocks of four pixels then begin on 64-byte boundaries of
 // the framebuffer's rows, so a block row is one whole cache line, streamed to memory.

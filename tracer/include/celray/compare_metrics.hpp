@@ -52,13 +52,14 @@ enum class PixelClass : std::uint8_t {
     Line,
     Shadow,
     AmbientOcclusion,
+    MirrorGlass,  // a mirror's or glass's bounces replaced part of the traced colour
     SilhouetteBoundary,
     BandBoundary,
     Texture,
     Unexplained,
 };
 
-constexpr int kPixelClassCount = 11;
+constexpr int kPixelClassCount = 12;
 
 struct PixelClassInfo {
     const char* key;          // report.json key

@@ -123,6 +123,7 @@ struct RenderStats {
     std::size_t primaryRays = 0;
     std::size_t shadowRays = 0;
     std::size_t lineRays = 0;   // the feature-line pass's grid and bisection rays
+    std::size_t secondaryRays = 0;  // mirror and glass bounces (Material::mirror, Material::glass)
     double lineSeconds = 0.0;   // of seconds, the feature-line pass
 };
 

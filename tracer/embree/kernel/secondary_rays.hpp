@@ -1,0 +1,53 @@
+#pragma once
+// Mirrors and glass in the tile kernel: after a packet's toon colour, the lanes on a material with
+// a mirror share or a glass send their reflected and refracted rays as packets of their own, lane
+// for lane (lane i of every bounce packet belongs to pixel lane i of the primary packet, so rays of
+// neighbouring pixels stay together as long as the surfaces they meet let them). A bounce packet
+// is traced with one rtcIntersect16 and shaded exactly as a primary one is (shadeSurface, its
+// shadows, fill lights and stepped occlusion, toonColor), each point seen back along its own ray.
+// The paths branch depth first: a mirror sends one ray, a glass two (reflection and refraction,
+// shared by the exact dielectric Fresnel reflectance); a surface met with no bounce left
+// (Scene::maxDepth) shows its own toon colour. No randomness and no Russian roulette: a pixel
+// depends on its own rays alone, for any thread count. A branch whose weight is under 1/1024 in
+// every channel is not followed (under a quarter of an 8-bit step at full brightness).
+#include <cstddef>
+
+#include <embree3/rtcore.h>
+#include <glm/glm.hpp>
+
+#include "tracer/embree/kernel/packet_shading.hpp"
+
+namespace celray {
+
+struct Scene;
+struct ShadingContext;
+struct TileCounters;
+
+struct SecondarySetup {
+    bool enabled = false;   // a material of the scene is a mirror or a glass, and maxDepth > 0
+    int maxDepth = 0;
+    float epsilon = 0.0f;   // the bounce rays' offset from the surface, along its geometric normal
+    glm::mat3 viewTransposed{1.0f};  // transpose(mat3(view)): a view-space normal back to world space
+};
+
+SecondarySetup makeSecondarySetup(const Scene& scene, const glm::mat4& view, float epsilon);
+
+// The hits of a packet whose rays `rays` met the scene (world space, as the tile kernel holds them).
+struct BounceInput {
+    const RTCRayHit16& rays;
+    const PacketHits& hits;
+    const PacketSurface& surface;
+};
+
+// Replaces the colour of the lanes `hit` on a traced material (Material::traced) by the toon
+// colour's kept share plus what their bounce rays see; `reflected[lane]` gets the share of the
+// colour that came from bounces (0 on other lanes). Returns the number of bounce rays traced.
+std::size_t applySecondary(const ShadingContext& c, const BounceInput& in, PacketColor& color, float* reflected, TileCounters& counters);
+
+// The direction a unit ray `d` takes into (or out of) a surface with unit normal `n` facing the
+// ray (dot(n, d) <= 0), eta the ratio of the indices (outside over inside on the way in), and the
+// share reflected: the exact Fresnel reflectance for unpolarised light, 1 under total internal
+// reflection (then `refracted` is not set). Exposed for the analytic tests.
+float refractRay(const glm::vec3& d, const glm::vec3& n, float eta, glm::vec3& refracted);
+
+}  // namespace celray
