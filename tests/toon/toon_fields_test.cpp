@@ -220,6 +220,11 @@ TEST(ToonFields, TablesCoverEveryMember) {
     material.push_back(spanOf("diffuseTexture", &Material::diffuseTexture));
     material.push_back(spanOf("lines", &Material::lines));  // the material's own styles (its "lines" and "toon" blocks)
     material.push_back(spanOf("toon", &Material::toon));
+    for (const MemberSpan& span : tableSpans(kTracedMaterialFields)) material.push_back(span);
+    material.push_back(spanOf("glass", &Material::glass));
+    std::vector<MemberSpan> glass = tableSpans(kGlassFields);
+    glass.push_back(spanOf("enabled", &Glass::enabled));
+    EXPECT_EQ(layoutGaps(glass, sizeof(Glass), alignof(Glass)), "");
     EXPECT_EQ(layoutGaps(material, sizeof(Material), alignof(Material)), "");
 }
 

@@ -37,6 +37,7 @@
 #include "toon/scene/scene_toon.hpp"
 #include "toon/base/timing.hpp"
 #include "toon/base/paths.hpp"
+#include "toon/shading/field_check.hpp"
 #include "toon/shading/material_fields.hpp"
 
 namespace celray {
@@ -126,9 +127,20 @@ void readTexture(const ObjectReader& r, TextureRef& texture) {
     if (!wrap.is_array()) texture.wrapT = texture.wrapS;
 }
 
+// material.glass: {"ior": 1.5, "tint": [r, g, b]}; the block turns the glass on.
+void readGlass(const ObjectReader& r, Glass& glass) {
+    glass.enabled = true;
+    readFields(r, kGlassFields, glass);
+    checkFields(kGlassFields, glass, r.source(), r.path());
+    r.rejectUnknownKeys(fieldKeys(kGlassFields));
+}
+
 // `scene` and `object` give the styles the material's own "lines" and "toon" blocks override.
 void readMaterial(const ObjectReader& r, const Scene& scene, const SceneObject& object, Material& m) {
     readFields(r, kMaterialFields, m);
+    readFields(r, kTracedMaterialFields, m);
+    checkFields(kTracedMaterialFields, m, r.source(), r.path());
+    if (r.has("glass")) readGlass(ObjectReader(r.at("glass"), r.join("glass"), r.source()), m.glass);
     readMaterialStyles(r, scene, object, m);
     // Both back ends blend by it: a share of the light, in [0, 1] (the field table's range).
     if (!(m.opacity >= 0.0f && m.opacity <= 1.0f))
@@ -139,6 +151,7 @@ void readMaterial(const ObjectReader& r, const Scene& scene, const SceneObject& 
         for (const char* key : {"textureFilter", "textureMaxAnisotropy"})
             if (r.has(key)) r.fail(r.join(key), "needs \"texture\" (the image it filters)");
     std::vector<std::string> known = fieldKeys(kMaterialFields);
+    for (const std::string& key : fieldKeys(kTracedMaterialFields)) known.push_back(key);
     known.insert(known.end(), {"texture", "textureWrap", "textureFilter", "textureMaxAnisotropy", "lines", "toon"});
     r.rejectUnknownKeys(known);
 }
@@ -250,6 +263,11 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
     if (top.has("lights")) readLights(top, scene);
     if (top.has("toon")) readToon(ObjectReader(top.at("toon"), "toon", source), scene.toon, ToonStart::FromPreset);
     top.boolean("shadows", scene.shadows);
+    if (top.has("maxDepth")) {
+        top.integer("maxDepth", scene.maxDepth);
+        if (scene.maxDepth < 0 || scene.maxDepth > kMaxTraceDepth)
+            top.fail("maxDepth", "expected bounces from 0 to " + std::to_string(kMaxTraceDepth) + ", got " + ObjectReader::describe(top.at("maxDepth")));
+    }
     if (scene.toon.featureLines) scene.lines.kinds = scene.toon.lineKinds;  // a lines block without "kinds" keeps the preset's
     if (top.has("lines")) readLineStyle(top.at("lines"), "lines", source, scene.lines, true);
     else if (scene.toon.featureLines) scene.lines.enabled = true;  // a preset with lines (cel)
@@ -312,7 +330,7 @@ SceneDescription parseSceneDescription(const std::string& jsonText, const std::s
         if (!(fps >= 0.001f && fps <= 100000.0f))
             top.fail("fps", "expected frames a second of the glTF animations, 0.001 to 100000, got " + ObjectReader::describe(top.at("fps")));
     }
-    top.rejectUnknownKeys({"image", "camera", "light", "lights", "toon", "shadows", "lines", "objects", "fps"});
+    top.rejectUnknownKeys({"image", "camera", "light", "lights", "toon", "shadows", "maxDepth", "lines", "objects", "fps"});
     out.ignoredKeys = ignoredKeys(root, scene.toon.model.has_value());
     return out;
 }

@@ -20,6 +20,7 @@ celray_library(celray_embree
     kernel/ambient_occlusion.cpp
     kernel/shade_hits.cpp
     kernel/transparency.cpp
+    kernel/secondary_rays.cpp
     renderer.cpp
     render_window.cpp
     passes/aov_render.cpp

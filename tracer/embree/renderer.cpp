@@ -171,7 +171,7 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
         });
     }
     ProgressReporter progress(options.progress, int(std::max<std::size_t>(1, order.size())));
-    std::atomic<std::size_t> primary{0}, shadow{0};
+    std::atomic<std::size_t> primary{0}, shadow{0}, secondary{0};
     std::atomic<bool> stopped{false};
 
     arena.execute([&] {
@@ -191,6 +191,7 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
             tiles.finish();
             primary += counters.primaryRays;
             shadow += counters.shadowRays;
+            secondary += counters.secondaryRays;
         });
     });
     if (stopped) throw Error("render interrupted");
@@ -206,6 +207,7 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
         stats->seconds = secondsSince(start);
         stats->primaryRays = primary;
         stats->shadowRays = shadow;
+        stats->secondaryRays = secondary;
     }
 }
 

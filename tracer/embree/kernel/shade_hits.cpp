@@ -15,9 +15,11 @@ namespace {
 constexpr int N = kShadeLanes;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
+}  // namespace
+
 // Occluded lanes come back with tfar = -inf. In a scene with semi-transparent materials a blocked
 // lane is traced again through what blocked it (transparency.hpp: lightTransmitted).
-void traceShadows(const ShadingContext& c, const PacketSurface& s, const int* hit, const RTCHit16& h, int* shadowed,
+void traceShadowRays(const ShadingContext& c, const PacketSurface& s, const int* hit, const RTCHit16& h, int* shadowed,
                   TileCounters& counters) {
     alignas(64) RTCRay16 ray;
     alignas(64) int need[N];
@@ -38,17 +40,16 @@ void traceShadows(const ShadingContext& c, const PacketSurface& s, const int* hi
         counters.shadowRays += lightTransmitted(c, setUp, shadowed);
 }
 
-}  // namespace
-
 void shadeHits(const ShadingContext& c, const PacketHits& hits, const PacketTriangles& triangles, const RTCRayHit16& rh,
                int bx, int by, int sx, int sy, PacketSurface& surface, PacketColor& color, int* shadowed, int* textured,
-               int* occluded, std::uint32_t* look, PacketColor& lookColor, TileCounters& counters) {
+               int* occluded, float* reflected, std::uint32_t* look, PacketColor& lookColor, TileCounters& counters) {
     std::fill(shadowed, shadowed + N, 0);
     std::fill(textured, textured + N, 0);
     std::fill(occluded, occluded + N, 0);
+    std::fill(reflected, reflected + N, 0.0f);
     shadeSurface(c.constants, c.objects.data(), hits, triangles, surface);
     if (c.textures) c.textures->apply(hits, bx, by, sx, sy, c.samples, surface, textured);
-    if (c.shadows) traceShadows(c, surface, hits.hit, rh.hit, shadowed, counters);
+    if (c.shadows) traceShadowRays(c, surface, hits.hit, rh.hit, shadowed, counters);
     if (c.looks.empty())
         toonColor(c.constants, surface, shadowed, color);
     else
@@ -58,6 +59,8 @@ void shadeHits(const ShadingContext& c, const PacketHits& hits, const PacketTria
         counters.shadowRays += addFillLights(c.fills, c.scene, surface, hits.hit, rh.hit, color, shadowed);
     // Last: the occlusion darkens the whole lit colour, fills included.
     if (c.occlusion.enabled) counters.occlusionRays += applyOcclusion(c.occlusion, c.scene, surface, hits.hit, color, occluded);
+    // Mirrors and glass: what their bounce rays see replaces their share of the colour.
+    if (c.secondary.enabled) applySecondary(c, BounceInput{rh, hits, surface}, color, reflected, counters);
 }
 
 }  // namespace celray

@@ -1,7 +1,7 @@
 #pragma once
 // Private to tracer/: the toon colour of one packet of resolved hits, every light and test the
 // scene asks for in their fixed order (surface, textures, the key light's shadow rays, the toon
-// model, fill lights, ambient occlusion). The tile kernel runs it for the primary hits and the
+// model, fill lights, ambient occlusion, mirrors and glass). The tile kernel runs it for the primary hits and the
 // transparency layers (transparency.hpp) for each surface behind a semi-transparent one, so every
 // layer is shaded by the one model.
 #include <cstdint>
@@ -16,11 +16,12 @@ struct ShadingContext;
 struct TileCounters;
 
 // (bx, by): the 4x4 block, (sx, sy) the sub-pixel sample (the textures' footprint). shadowed,
-// textured and occluded are set per lane (0 or nonzero) for the records and passes. With toon
+// textured and occluded are set per lane (0 or nonzero) for the records and passes, reflected to
+// the share of the colour mirrors and glass brought (secondary_rays.hpp). With toon
 // models of objects' or materials' own (toon_looks.hpp) look receives each lane's look and
 // lookColor is the scratch of the looks after the first; untouched otherwise.
 void shadeHits(const ShadingContext& c, const PacketHits& hits, const PacketTriangles& triangles, const RTCRayHit16& rh,
                int bx, int by, int sx, int sy, PacketSurface& surface, PacketColor& color, int* shadowed, int* textured,
-               int* occluded, std::uint32_t* look, PacketColor& lookColor, TileCounters& counters);
+               int* occluded, float* reflected, std::uint32_t* look, PacketColor& lookColor, TileCounters& counters);
 
 }  // namespace celray

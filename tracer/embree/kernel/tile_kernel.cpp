@@ -37,7 +37,7 @@ float windowDepth(const ShadingContext& c, const RTCRay16& ray, int lane) {
 }
 
 void writeRecords(const ShadingContext& c, const PacketSurface& s, const PacketColor& color, const int* valid,
-                  const int* hit, const int* shadowed, const int* textured, const int* occluded, const RTCRayHit16& rh,
+                  const int* hit, const int* shadowed, const int* textured, const int* occluded, const float* reflected, const RTCRayHit16& rh,
                   const unsigned* objects, const std::uint32_t* looks, int bx, int by, Framebuffer& fb) {
     const RTCHit16& h = rh.hit;
     for (int lane = 0; lane < N; ++lane) {
@@ -55,6 +55,7 @@ void writeRecords(const ShadingContext& c, const PacketSurface& s, const PacketC
         record.silhouette = s.silhouette[lane] != 0;
         record.shadowed = shadowed[lane] != 0;
         record.occluded = occluded[lane] != 0;
+        record.reflected = reflected[lane] > 0.0f;
         record.textured = textured[lane] != 0;
         record.intensityUnshadowed = s.intensity[lane];
         record.depth = windowDepth(c, rh.ray, lane);
@@ -182,6 +183,7 @@ ShadingContext makeShadingContext(const Scene& scene, const TraceScene::Impl& tr
     c.shadows = scene.keyLight().castsShadows(shadows);
     c.fills = makeFillLighting(scene, view, shadow.epsilon, shadows, traced.instances.any);
     c.occlusion = makeOcclusionSetup(scene, shadow.viewToWorld, shadow.epsilon, traced.instances.any);
+    c.secondary = makeSecondarySetup(scene, view, shadow.epsilon);
     c.width = scene.image.width;
     c.height = scene.image.height;
     c.samples = scene.image.samples;
@@ -228,6 +230,7 @@ struct TileRenderer::Storage {
     alignas(64) int occluded[N];
     alignas(64) std::uint32_t look[N];  // each lane's toon look (ShadingContext::looks), when there are several
     PacketColor lookColor;              // one further look's colours, merged lane by lane
+    alignas(64) float reflected[N];  // the bounces' share of each lane's colour (secondary_rays.hpp)
 };
 
 namespace {
@@ -332,9 +335,12 @@ void TileRenderer::shade(Pass& pass) {
         }
         if (pass.anyHit[p])
             shadeHits(c_, pass.hits(p), pass.triangles[p], pass.rh[p], pass.bx[p], pass.by[p], pass.sx, pass.sy, scratch.surface,
-                      scratch.color, scratch.shadowed, scratch.textured, scratch.occluded, scratch.look, scratch.lookColor, counters_);
+                      scratch.color, scratch.shadowed, scratch.textured, scratch.occluded, scratch.reflected, scratch.look, scratch.lookColor, counters_);
         else
+            {
             for (int* lanes : {scratch.shadowed, scratch.textured, scratch.occluded}) std::fill(lanes, lanes + N, 0);
+            std::fill(scratch.reflected, scratch.reflected + N, 0.0f);
+        }
         if (c_.transparent && pass.anyHit[p] &&
             anyLaneTransparent(c_.objects.data(), pass.object[p], pass.rh[p].hit.primID, pass.hit[p])) {
             // Layers behind semi-transparent hits (transparency.hpp), composited per sample.
@@ -352,7 +358,7 @@ void TileRenderer::shade(Pass& pass) {
         }
         if (recordThis)
             writeRecords(c_, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, scratch.textured, scratch.occluded,
-                         pass.rh[p], pass.object[p], scratch.look, pass.bx[p], pass.by[p], fb_);
+                         scratch.reflected, pass.rh[p], pass.object[p], scratch.look, pass.bx[p], pass.by[p], fb_);
         if (idsThis) writeLineHits(pass.valid[p], pass.hit[p], pass.rh[p], pass.object[p], pass.bx[p], pass.by[p], fb_);
         if (c_.aovs)
             writeAovSamples(c_, scratch.look, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, pass.rh[p], pass.object[p],

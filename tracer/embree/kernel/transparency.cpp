@@ -57,6 +57,7 @@ struct Layer {
     alignas(64) int hit[N];
     alignas(64) unsigned object[N];
     alignas(64) int shadowed[N], textured[N], occluded[N];
+    alignas(64) float reflected[N];
     alignas(64) float opacity[N];
     alignas(64) std::uint32_t look[N];  // each lane's toon look, when objects or materials have their own
     PacketTriangles triangles;
@@ -135,7 +136,7 @@ void compositeLayers(const ShadingContext& c, const RTCRayHit16& first, const in
             resolvePacketHits(*c.instances, live, layer.rh.hit, layer.object);
             fetchTriangles(c.objects.data(), layer.hits(), layer.triangles);
             shadeHits(c, layer.hits(), layer.triangles, layer.rh, bx, by, sx, sy, layer.surface, layer.color, layer.shadowed,
-                      layer.textured, layer.occluded, layer.look, layer.lookColor, counters);
+                      layer.textured, layer.occluded, layer.reflected, layer.look, layer.lookColor, counters);
             laneOpacity(c.objects.data(), layer.object, layer.rh.hit.primID, layer.hit, layer.opacity);
         }
         for (int lane = 0; lane < N; ++lane) {

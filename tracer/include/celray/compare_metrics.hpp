@@ -52,6 +52,7 @@ enum class PixelClass : std::uint8_t {
     Line,
     Shadow,
     AmbientOcclusion,
+    MirrorGlass,  // a mirror's or glass's bounces replaced part of the traced colour
     SilhouetteBoundary,
     BandBoundary,
     Texture,
