@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "toon/image/framebuffer.hpp"
 #include "toon/raster/raster_renderer.hpp"
 
 namespace celray::raster {

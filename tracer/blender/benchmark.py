@@ -1,10 +1,10 @@
 """Times a still of a 1M-triangle Blender scene with CELRAY against Blender's own Cycles (CPU), or
-against EEVEE with a Line Art object (--against eevee).
+against EEVEE with a Line Art object (--against eevee); --freestyle adds Freestyle's lines to Cycles.
 
     BLENDER_USER_SCRIPTS=build/tracer/blender/scripts PYTHONPATH=build/python \
       blender -b --factory-startup --python-use-system-env --addons celray_toon \
               --python tracer/blender/benchmark.py -- [--segments 1000] [--repeat 5] [--cycles-samples 16]
-              [--against eevee --eevee-samples 1]
+              [--against eevee --eevee-samples 1] [--freestyle]
 
 With --against eevee the scene gets a Grease Pencil object with a Line Art modifier over the whole
 scene (Blender's own feature lines, computed at each render) and EEVEE renders it with
@@ -35,6 +35,7 @@ def arguments():
     parser.add_argument("--cycles-repeat", type=int, default=None, help="default: --repeat")
     parser.add_argument("--against", choices=("cycles", "eevee"), default="cycles")
     parser.add_argument("--eevee-samples", type=int, default=1)
+    parser.add_argument("--freestyle", action="store_true", help="Cycles with Freestyle's lines (issue 25's comparison)")
     return parser.parse_args(argv)
 
 
@@ -133,6 +134,13 @@ def main():
         scene.cycles.use_adaptive_sampling = False
         other = 'CYCLES'
         described = f"Cycles (CPU, {options.cycles_samples} samples, no denoising, no adaptive sampling)"
+        if options.freestyle:
+            # Freestyle's default line set (visible silhouette, border and crease edges), as a
+            # Blender user turns it on: the lines celray draws, at Blender's cost for them.
+            scene.render.use_freestyle = True
+            scene.render.line_thickness_mode = 'ABSOLUTE'
+            scene.render.line_thickness = 1.5
+            described = described[:-1] + ", Freestyle's default line set)"
     other_times = time_renders(scene, options.cycles_repeat or options.repeat)
 
     cpu = {engine_name: statistics.median(values) for engine_name, values in cpu_times.items()}

@@ -60,7 +60,7 @@ enum class PixelClass : std::uint8_t {
     Unexplained,
 };
 
-constexpr int kPixelClassCount = 12;
+constexpr int kPixelClassCount = 13;
 
 struct PixelClassInfo {
     const char* key;          // report.json key
