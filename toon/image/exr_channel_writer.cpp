@@ -7,6 +7,8 @@
 #include <numeric>
 #include <memory>
 #include <set>
+#include <utility>
+#include <vector>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -256,7 +258,11 @@ std::string header(const ChannelImageData& image, const std::vector<std::size_t>
     putAttribute(out, "screenWindowCenter", "v2f", centre);
     putAttribute(out, "screenWindowWidth", "float", one);
     if (!image.dateTime.empty()) putAttribute(out, "capDate", "string", image.dateTime);
-    for (const auto& [name, value] : image.attributes) putAttribute(out, name, "string", value);
+    // Sorted by name, as OpenEXR's own header (a map) stores them: the bytes then do not depend on
+    // the order a caller gathered them in (celray merge reads a tile's back in the reader's order).
+    std::vector<std::pair<std::string, std::string>> attributes = image.attributes;
+    std::sort(attributes.begin(), attributes.end());
+    for (const auto& [name, value] : attributes) putAttribute(out, name, "string", value);
     out += '\0';
     return out;
 }

@@ -8,7 +8,7 @@
 // What is written (OpenEXR 2 file layout, version 2, single part, scanlines): the required header
 // attributes (channels sorted by name, as OpenEXR stores them; compression ZIP; data and display
 // window; increasing-y line order; pixel aspect 1; screen window centre 0, width 1), `capDate` from
-// the date (OpenImageIO's "DateTime"), then the caller's string attributes; the offset table; the
+// the date (OpenImageIO's "DateTime"), then the caller's string attributes sorted by name; the offset table; the
 // chunks of 16 rows, each zlib-compressed after OpenEXR's byte split and delta predictor (any
 // OpenEXR reader decodes them), or stored raw where compression would not make it smaller, as
 // OpenEXR's own writer does.
