@@ -13,6 +13,7 @@ set(python_tests
     Svg:test_svg
     LineFlicker:test_line_flicker
     TraceScene:test_trace_scene
+    Animation:test_animation
     Frames:test_frames
     StyleOverrides:test_style_overrides)
 foreach(entry IN LISTS python_tests)

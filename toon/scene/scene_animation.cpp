@@ -1,6 +1,8 @@
 // A scene posed at one time of its glTF animation.
 #include "toon/scene/scene_animation.hpp"
 
+#include <celray/animation.hpp>
+
 #include <algorithm>
 
 #include <celray/error.hpp>
@@ -42,6 +44,13 @@ void poseScene(const SceneAnimation& animation, double seconds, const Scene& bas
         }
     }
 }
+
+void poseSceneAt(const SceneAnimation& animation, double seconds, Scene& scene) {
+    const Scene base = scene;  // meshes are shared: a copy of the settings and the object list
+    poseScene(animation, seconds, base, scene);
+}
+
+AnimationSummary summarizeAnimation(const SceneAnimation& animation) { return {animation.name, animation.duration, animation.fps}; }
 
 void bindGltfObjects(SceneAnimation& animation, const FinishedGltf& file, const std::string& path, std::size_t first,
                      const glm::mat4& prefix, const std::string& wanted) {

@@ -4,7 +4,7 @@
 pybind11_add_module(celray_python MODULE NO_EXTRAS
     module.cpp python_values.cpp scene_keys.cpp scene_settings.cpp light_binding.cpp toon_binding.cpp schema_binding.cpp
     scene_binding.cpp image_settings.cpp mesh_objects.cpp background_work.cpp trace_scene_binding.cpp render_binding.cpp image_binding.cpp
-    svg_binding.cpp)
+    svg_binding.cpp animation_binding.cpp)
 target_link_libraries(celray_python PRIVATE celray::celray celray_warnings)
 # Its own headers by their path from the project root, as everywhere; tests/layers holds it to
 # those and the public <celray/...> ones.

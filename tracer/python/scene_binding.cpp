@@ -11,6 +11,7 @@
 
 #include <celray/error.hpp>
 #include <celray/framing.hpp>
+#include <celray/animation.hpp>
 #include <celray/scene_file.hpp>
 #include <celray/scene_validation.hpp>
 #include "tracer/python/bindings.hpp"
@@ -26,8 +27,9 @@ namespace celray::python {
 namespace {
 
 std::shared_ptr<PyScene> loadScene(const std::filesystem::path& path, const py::object& width, const py::object& height,
-                                   bool flipNormals, bool recomputeNormals) {
+                                   bool flipNormals, bool recomputeNormals, const std::string& animation) {
     SceneLoadOptions options;
+    options.animationName = animation;
     options.flipNormals = flipNormals;
     options.recomputeNormals = recomputeNormals;
     if (width.is_none() != height.is_none()) throw Error(echoed(path.string()) + ": give both width and height, or neither");
@@ -48,6 +50,9 @@ std::shared_ptr<PyScene> loadScene(const std::filesystem::path& path, const py::
     auto result = std::make_shared<PyScene>();
     result->scene = std::move(loaded.scene);
     for (const SceneObject& object : result->scene.objects) result->names.push_back(object.mesh ? object.mesh->source : std::string());
+    // As `celray render` shows a still of an animated file: at frame 1, time 0.
+    result->animation = loaded.animation;
+    if (result->animation) poseSceneAt(*result->animation, 0.0, result->scene);
     return result;
 }
 
@@ -177,11 +182,14 @@ Render it with celray.render(scene).)");
     });
     bindImageOutput(scene);
     bindObjects(m, scene);
+    bindAnimation(scene);
 
     m.def("load_scene", &loadScene, py::arg("path"), py::arg("width") = py::none(), py::arg("height") = py::none(),
-          py::arg("flip_normals") = false, py::arg("recompute_normals") = false,
+          py::arg("flip_normals") = false, py::arg("recompute_normals") = false, py::arg("animation") = "",
           R"(Reads a JSON scene file (scenes/README.md) or a bare mesh file (.obj .ply .off .stl ...), framed
 as `celray render` frames it. width and height (both or neither) replace the scene's image size.
+A glTF animation (animation: its name, default the file's first, as --animation) is posed at time
+0; Scene.pose_frame(K) moves it to frame K, as `celray render --frame K` shows it.
 Mesh warnings are issued as celray.Warning; anything wrong raises celray.Error with celray's
 one-line message ("<file>: <what is wrong>").)");
 }

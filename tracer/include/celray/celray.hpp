@@ -18,6 +18,7 @@
 #include <celray/camera.hpp>
 #include <celray/framing.hpp>
 #include <celray/turntable.hpp>
+#include <celray/animation.hpp>
 #include <celray/lights.hpp>
 #include <celray/lines.hpp>
 #include <celray/material.hpp>
