@@ -2,7 +2,8 @@
 // refraction follows Snell's law for a known index, ray by ray and through a tilted glass slab in
 // the image; a mirror of 0 and a bounce budget of 0 are the plain toon image bit for bit; the
 // budget bounds the bounces between two facing mirrors; a flat mirror shows the mirrored world in
-// the toon model; any thread count gives the same bytes; bad keys give one-line errors.
+// the toon model; any thread count gives the same bytes; the reflection pass holds the bounces'
+// share; bad keys give one-line errors.
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "tests/support/test_support.hpp"
 #include "tracer/embree/kernel/secondary_rays.hpp"
 #include "tracer/embree/renderer.hpp"
+#include <celray/aovs.hpp>
 #include <celray/procedural_meshes.hpp>
 #include <celray/scene_file.hpp>
 #include <celray/toon_preset.hpp>
@@ -288,4 +290,28 @@ TEST(MirrorGlass, BadKeysGiveOneLineErrors) {
     EXPECT_TRUE(d.scene.objects[0].material.glass.enabled);
     EXPECT_EQ(d.scene.objects[0].material.glass.ior, 1.7f);
     EXPECT_EQ(d.scene.objects[0].material.glass.tint, glm::vec3(1.0f));
+}
+
+TEST(MirrorGlass, TheReflectionPassIsTheBouncesShareAndOnlyInScenesWithMirrors) {
+    Scene scene = sphereOverFloor(0.4f);
+    scene.image.aovs = {"reflection", "objectId"};
+    const AovRender out = renderWithAovs(scene, TraceScene(scene));
+    const std::vector<float>* reflection = out.passes.find("reflection");
+    const std::vector<float>* object = out.passes.find("objectId");
+    ASSERT_NE(reflection, nullptr);
+    ASSERT_NE(object, nullptr);
+    int floor = 0;
+    for (std::size_t p = 0; p < reflection->size(); ++p) {
+        if ((*object)[p] == 0.0f && (*reflection)[p] != 0.0f) {
+            EXPECT_NEAR((*reflection)[p], 0.4f, 1e-3f);  // a half float
+            ++floor;
+        }
+        if ((*object)[p] != 0.0f) EXPECT_EQ((*reflection)[p], 0.0f);
+    }
+    EXPECT_GT(floor, 5000);
+    // A scene without a mirror or glass keeps its channels as they were.
+    const Scene plain = sphereOverFloor(0.0f);
+    Scene all = plain;
+    all.image.aovs.clear();
+    EXPECT_EQ(renderWithAovs(all, TraceScene(all)).passes.find("reflection"), nullptr);
 }

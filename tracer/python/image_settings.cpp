@@ -84,7 +84,7 @@ void bindImageOutput(SceneClass& scene) {
         "aovs", [](const PyScene& s) { return s.scene.image.aovs; },
         [](PyScene& s, const py::object& names) { setImageKey(s, "aovs", names.is_none() ? py::object(py::list()) : names); },
         "The render passes render_passes makes beside R G B A, by name (Z, N, intensity, band, line, shadow, objectId, "
-        "materialId, CryptoObject, CryptoMaterial); empty or None: all of them (image.aovs).");
+        "materialId, CryptoObject, CryptoMaterial, reflection); empty or None: all of them (image.aovs).");
 }
 
 }  // namespace celray::python

@@ -7,7 +7,7 @@
 
 namespace celray {
 
-inline constexpr std::array<const char*, 10> kAovPassNames = {
+inline constexpr std::array<const char*, 11> kAovPassNames = {
     "Z",           // view depth: distance along the view axis, camera space; +inf on the background
     "N",           // N.X N.Y N.Z: unit view-space shading normal; 0 on the background
     "intensity",   // the toon intensity max(0, N.L) after the shadow test
@@ -18,6 +18,7 @@ inline constexpr std::array<const char*, 10> kAovPassNames = {
     "materialId",  // index into the scene's material names (manifest order); -1 on the background
     "CryptoObject",    // Cryptomatte of the object names
     "CryptoMaterial",  // Cryptomatte of the material names
+    "reflection",  // the share of the colour mirrors and glass gave (0 to 1); only in scenes with either
 };
 
 inline bool isAovPassName(const std::string& name) {

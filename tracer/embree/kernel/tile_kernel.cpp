@@ -82,8 +82,8 @@ void writeLineHits(const int* valid, const int* hit, const RTCRayHit16& rh, cons
 // The passes' samples of one packet (aov_samples.hpp). Lanes without a hit read nothing of the
 // surface or colour, which may hold another packet's values.
 void writeAovSamples(const ShadingContext& c, const std::uint32_t* looks, const PacketSurface& s, const PacketColor& color, const int* valid,
-                     const int* hit, const int* shadowed, const RTCRayHit16& rh, const unsigned* objects, int bx, int by, int sx, int sy,
-                     AovSamples& aov) {
+                     const int* hit, const int* shadowed, const float* reflected, const RTCRayHit16& rh, const unsigned* objects, int bx,
+                     int by, int sx, int sy, AovSamples& aov) {
     const std::size_t perPixel = aov.samplesPerPixel();
     const std::size_t sample = std::size_t(sy) * std::size_t(aov.samples) + std::size_t(sx);
     const bool centre = sx == aov.samples / 2 && sy == aov.samples / 2;
@@ -93,6 +93,7 @@ void writeAovSamples(const ShadingContext& c, const std::uint32_t* looks, const 
         aov.object[pixel * perPixel + sample] = hit[lane] ? objects[lane] : kNoHit;
         if (!aov.primitive.empty()) aov.primitive[pixel * perPixel + sample] = hit[lane] ? rh.hit.primID[lane] : kNoHit;
         if (!centre) continue;
+        if (!aov.reflection.empty()) aov.reflection[pixel] = hit[lane] ? reflected[lane] : 0.0f;
         if (!hit[lane]) {
             aov.depth[pixel] = kInf;
             aov.normalX[pixel] = aov.normalY[pixel] = aov.normalZ[pixel] = aov.intensity[pixel] = 0.0f;
@@ -329,7 +330,7 @@ void TileRenderer::shade(Pass& pass) {
             if (recordThis) clearRecords(pass.valid[p], pass.bx[p], pass.by[p], fb_);
             if (idsThis) writeLineHits(pass.valid[p], pass.hit[p], pass.rh[p], pass.object[p], pass.bx[p], pass.by[p], fb_);
             if (c_.aovs)
-                writeAovSamples(c_, scratch.look, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, pass.rh[p], pass.object[p],
+                writeAovSamples(c_, scratch.look, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, scratch.reflected, pass.rh[p], pass.object[p],
                                 pass.bx[p], pass.by[p], pass.sx, pass.sy, *c_.aovs);
             continue;
         }
@@ -361,7 +362,7 @@ void TileRenderer::shade(Pass& pass) {
                          scratch.reflected, pass.rh[p], pass.object[p], scratch.look, pass.bx[p], pass.by[p], fb_);
         if (idsThis) writeLineHits(pass.valid[p], pass.hit[p], pass.rh[p], pass.object[p], pass.bx[p], pass.by[p], fb_);
         if (c_.aovs)
-            writeAovSamples(c_, scratch.look, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, pass.rh[p], pass.object[p],
+            writeAovSamples(c_, scratch.look, scratch.surface, scratch.color, pass.valid[p], pass.hit[p], scratch.shadowed, scratch.reflected, pass.rh[p], pass.object[p],
                             pass.bx[p], pass.by[p], pass.sx, pass.sy, *c_.aovs);
     }
     if (!lastSample) return;

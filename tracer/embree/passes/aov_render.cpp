@@ -130,6 +130,11 @@ AovRender renderWithAovs(const Scene& scene, const TraceScene& traced, const Ren
     const bool slots = std::any_of(scene.objects.begin(), scene.objects.end(), [](const SceneObject& o) { return o.hasMaterialSlots(); });
     AovSamples samples;
     arena.execute([&] { samples.allocate(width, height, scene.image.samples, materialPasses && slots); });
+    const auto mirrorOrGlass = [](const SceneObject& o) {
+        return o.material.traced() || std::any_of(o.materials.begin(), o.materials.end(), [](const Material& m) { return m.traced(); });
+    };
+    if (wanted(scene, "reflection") && std::any_of(scene.objects.begin(), scene.objects.end(), mirrorOrGlass))
+        arena.execute([&] { allocatePlane(samples.reflection, std::size_t(width) * std::size_t(height), 0.0f); });
     FramebufferOptions framebufferOptions;
     framebufferOptions.aovs = &samples;
     Framebuffer framebuffer = renderFramebuffer(scene, traced, options, framebufferOptions, stats);
@@ -183,6 +188,7 @@ AovRender renderWithAovs(const Scene& scene, const TraceScene& traced, const Ren
     if (wanted(scene, "shadow")) add("shadow", kHalf);
     if (wanted(scene, "objectId")) add("objectId", kFloat);
     if (wanted(scene, "materialId")) add("materialId", kFloat);
+    if (!samples.reflection.empty()) addMoved("reflection", samples.reflection, kHalf);  // a share in [0, 1], as intensity
     for (Listed& entry : listed)
         if (entry.plane.size() != pixels) fresh.push_back(&entry.plane);
     arena.execute([&] { allocatePlanes(fresh, pixels); });

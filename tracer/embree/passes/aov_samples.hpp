@@ -20,6 +20,9 @@ struct AovSamples {
     // intensity after the shadow test, its band, and whether a shadow ray found the light blocked.
     std::vector<float> depth, normalX, normalY, normalZ, intensity;
     std::vector<std::uint8_t> band, shadowed;
+    // Per pixel, of the centre sample: the share of its colour a mirror's or glass's bounces gave.
+    // Empty (and not written) unless the pass is wanted and the scene has a mirror or a glass.
+    std::vector<float> reflection;
 
     void allocate(int w, int h, int s, bool withPrimitives);
     std::size_t samplesPerPixel() const { return std::size_t(samples) * std::size_t(samples); }
