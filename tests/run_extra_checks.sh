@@ -60,15 +60,20 @@ only_tracer_crashes() {
     cur && index($0, "LeakSanitizer has encountered a fatal error") { lost[runs] = 1 }
     END { ok = runs > 0; for (i = 1; i <= runs; i++) if (!lost[i]) ok = 0; print ok ? "crash" : "other" }' "$logs/alone.log"
 }
+# CTest's list holds "number:name" lines, and a parameterised test's name has spaces and regex
+# characters ("Suite/Test.Case/p  # GetParam() = ..."): each test is rerun by its number.
 rerun_without_leak_checks() {
-  local list=build-asan/Testing/Temporary/LastTestsFailed.log name
+  local list=build-asan/Testing/Temporary/LastTestsFailed.log number name failed_tests
   [ -s "$list" ] || return 1
-  for name in $(cut -d: -f2 "$list"); do
+  failed_tests=$(cat "$list")  # read whole first: each rerun below rewrites the list
+  while IFS=: read -r number name; do
+    [ -n "$number" ] || continue
     [ "$(only_tracer_crashes "$name")" = crash ] || return 1
     ASAN_OPTIONS=detect_leaks=0:new_delete_type_mismatch=0 \
-      ctest --test-dir build-asan -R "^${name//./\\.}\$" --output-on-failure --timeout 900 -j 1 2>&1 | tee -a "$logs/no-leak-check.log" || return 1
+      ctest --test-dir build-asan -I "$number,$number" --no-tests=error --output-on-failure --timeout 900 -j 1 </dev/null 2>&1 |
+      tee -a "$logs/no-leak-check.log" || return 1
     tracer_lost="$tracer_lost${tracer_lost:+, }$name"
-  done
+  done <<<"$failed_tests"
 }
 ctest --test-dir build-asan --output-on-failure --timeout 900 -j "$jobs" --repeat until-pass:2 2>&1 |
   tee "$logs/parallel.log" ||
