@@ -41,6 +41,7 @@ target_compile_definitions(smooth_normals_test PRIVATE CELRAY_ASSIMP_MODELS="${C
 celray_test(smooth_fans_test SOURCES smooth_fans_test.cpp LIBS celray_mesh TBB::tbb)
 celray_test(smooth_reference_test SOURCES smooth_reference_test.cpp LIBS celray_mesh TBB::tbb)
 celray_test(triangle_adjacency_test SOURCES triangle_adjacency_test.cpp LIBS celray_mesh TBB::tbb)
+celray_test(joined_edges_test SOURCES joined_edges_test.cpp LIBS celray_mesh TBB::tbb)
 celray_test(texture_sampler_test SOURCES texture_sampler_test.cpp LIBS celray_image)
 # The tracer's MIP pyramid: levels, analytic box and trilinear values, anisotropic, wrap modes, threads.
 celray_test(texture_pyramid_test SOURCES texture_pyramid_test.cpp LIBS celray_image TBB::tbb)

@@ -26,6 +26,7 @@ celray_library(celray_mesh
     repair/smooth_distinct.cpp
     repair/smooth_fans_openmesh.cpp
     repair/triangle_adjacency.cpp
+    repair/joined_edges.cpp
     mesh_info.cpp
     gltf/gltf_model.cpp
     gltf/gltf_files.cpp

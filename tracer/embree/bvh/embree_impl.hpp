@@ -12,6 +12,7 @@
 
 #include <celray/scene_validation.hpp>
 #include <celray/trace.hpp>
+#include "toon/mesh/repair/joined_edges.hpp"
 #include "toon/mesh/repair/triangle_adjacency.hpp"
 #include "toon/scene/memory_limit.hpp"
 #include "tracer/embree/bvh/hit_object.hpp"
@@ -77,13 +78,22 @@ struct TraceScene::Impl {
     // style that draws contour or crease lines does) and kept for every later render of the scene.
     // Safe to call from several renders at once.
     const TriangleAdjacency& adjacency(const TriangleMesh& mesh) const;
+    // The joined edges of one of `meshes`, in clusters (the contour pass's candidates), made from
+    // its adjacency the first time a style draws contour and kept likewise.
+    const JoinedEdges& joinedEdges(const TriangleMesh& mesh) const;
 
 private:
-    struct AdjacencyCache {
-        std::mutex mutex;
-        std::vector<std::pair<const TriangleMesh*, std::unique_ptr<const TriangleAdjacency>>> built;
+    struct MeshTopology {
+        const TriangleMesh* mesh;
+        std::unique_ptr<const TriangleAdjacency> adjacency;
+        std::unique_ptr<const JoinedEdges> joined;  // null until asked for
     };
-    mutable AdjacencyCache adjacencies_;
+    struct TopologyCache {
+        std::mutex mutex;
+        std::vector<MeshTopology> built;
+    };
+    MeshTopology& topologyLocked(const TriangleMesh& mesh) const;
+    mutable TopologyCache topologies_;
 };
 // Throws Error when `scene` cannot be rendered with this TraceScene: another number of objects than
 // it traces, or an update that was interrupted (called by every render before it traces).

@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <utility>
 
 #include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <glm/gtc/matrix_access.hpp>
 
 namespace celray {
 
@@ -18,43 +17,17 @@ constexpr std::size_t kChunk = std::size_t(1) << 14;  // triangles: fixed chunks
 
 double cross2(glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; }
 
-// The corner of triangle u at neither end of the edge (its positions pa, pb); -1 if none.
-int oppositeCorner(const TriangleMesh& mesh, const glm::uvec3& u, const glm::vec3& pa, const glm::vec3& pb) {
-    for (int c = 0; c < 3; ++c) {
-        const glm::vec3& p = mesh.positions[u[c]];
-        if (p != pa && p != pb) return c;
-    }
-    return -1;
-}
-
-// A joined edge of a mesh, once, from its lower triangle: its ends, the far corner of that
-// triangle and the far corner of the one across. A property of the mesh and its adjacency alone,
-// so instances of one mesh share the list (at 100k instances of a 9k-triangle sphere, finding
-// them again per instance was most of the contour's cost).
-struct JoinedEdge {
-    std::uint32_t a, b, o, p;
-    std::uint32_t triangle;  // the lower triangle: its slot picks the edge's style
-};
-
-std::vector<JoinedEdge> joinedEdges(const TriangleMesh& mesh, const TriangleAdjacency& adjacency) {
-    const std::size_t chunks = (mesh.triangleCount() + kChunk - 1) / kChunk;
-    std::vector<std::vector<JoinedEdge>> found(chunks);
-    tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t chunk) {
-        const std::size_t end = std::min(mesh.triangleCount(), (chunk + 1) * kChunk);
-        for (std::size_t t = chunk * kChunk; t != end; ++t) {
-            const glm::uvec3& tri = mesh.triangles[t];
-            for (int k = 0; k < 3; ++k) {
-                const std::uint32_t u = adjacency.across[t][std::size_t(k)];
-                if (u == kNoTriangle || u < t) continue;  // each joined edge once, from its lower triangle
-                const std::uint32_t ia = tri[k], ib = tri[(k + 1) % 3], io = tri[(k + 2) % 3];
-                const int opposite = oppositeCorner(mesh, mesh.triangles[u], mesh.positions[ia], mesh.positions[ib]);
-                if (opposite >= 0) found[chunk].push_back({ia, ib, io, mesh.triangles[u][opposite], std::uint32_t(t)});
-            }
-        }
-    });
-    std::vector<JoinedEdge> edges;
-    for (const std::vector<JoinedEdge>& part : found) edges.insert(edges.end(), part.begin(), part.end());
-    return edges;
+// The centre of projection of a camera whose clip transform is `toClip`, in the space toClip maps
+// from: the point every image ray passes through (w = 1 after scaling) or, for a parallel camera,
+// the direction towards the eye (w = 0). It is the generalised cross product of toClip's x, y and w
+// rows, so that for any face through x with normal n, n . (c.xyz - c.w x) has the sign of that
+// face's orientation in the image, as the contour test sees it (up to one sign for every face).
+glm::dvec4 centreOfProjection(const glm::dmat4& toClip) {
+    const glm::dvec4 r0 = glm::row(toClip, 0), r1 = glm::row(toClip, 1), r3 = glm::row(toClip, 3);
+    auto minor = [&](int i, int j, int k) {
+        return glm::determinant(glm::dmat3(glm::dvec3(r0[i], r1[i], r3[i]), glm::dvec3(r0[j], r1[j], r3[j]), glm::dvec3(r0[k], r1[k], r3[k])));
+    };
+    return glm::dvec4(minor(1, 2, 3), -minor(0, 2, 3), minor(0, 1, 3), -minor(0, 1, 2));
 }
 
 }  // namespace
@@ -65,78 +38,85 @@ ContourEdges::ContourEdges(const TraceScene::Impl& traced, const LineFeatures& f
     const glm::dmat4 viewProjection = glm::dmat4(camera.projection()) * glm::dmat4(camera.view());
     const std::size_t objects = std::min<std::size_t>(features.objectCount(), traced.meshes.size());
     objectHas_.assign(features.objectCount(), 0);
-    std::map<std::pair<const TriangleMesh*, const TriangleAdjacency*>, std::vector<JoinedEdge>> joinedOf;
-    std::vector<const std::vector<JoinedEdge>*> joined(objects, nullptr);
-    for (std::uint32_t object = 0; object < objects; ++object) {
-        const TriangleAdjacency* adjacency = features.adjacency(object);
-        if (!features.objectDraws(object, kLineContour) || !adjacency) continue;
-        const TriangleMesh* mesh = traced.meshes[object];
-        auto it = joinedOf.find({mesh, adjacency});
-        if (it == joinedOf.end()) it = joinedOf.emplace(std::make_pair(mesh, adjacency), joinedEdges(*mesh, *adjacency)).first;
-        joined[object] = &it->second;
-    }
+    std::vector<const JoinedEdges*> joined(objects, nullptr);
+    for (std::uint32_t object = 0; object < objects; ++object)
+        if (features.objectDraws(object, kLineContour) && features.adjacency(object)) joined[object] = &traced.joinedEdges(*traced.meshes[object]);
 
-    // One object's contour edges, in the order of its joined edges: each vertex in the image
-    // once (pixel position and clip w; w <= 0: behind the eye), then each edge whose two faces lie
-    // on one side of it in the image. `parallel` splits a large mesh's work in fixed chunks.
-    auto contourOf = [&](std::uint32_t object, std::vector<Edge>& out, std::vector<glm::dvec3>& image, bool parallel) {
+    // One object's contour edges, in the order of its joined edges: each edge whose two faces lie
+    // on one side of it in the image, its ends behind the eye (clip w <= 0) left out. The clusters
+    // whose faces all face the camera, or all face away, are skipped whole; the ends of the other
+    // edges are projected as they are met (each vertex to the same bits every time), which at a
+    // few per cent of the edges costs less than projecting every vertex. `parallel` splits a
+    // large mesh's work in fixed chunks of clusters.
+    auto contourOf = [&](std::uint32_t object, std::vector<Edge>& out, bool parallel) {
         const TriangleMesh& mesh = *traced.meshes[object];
-        const std::vector<JoinedEdge>& edges = *joined[object];
+        const JoinedEdges& joinedEdges = *joined[object];
+        const std::vector<JoinedEdge>& edges = joinedEdges.edges;
         const glm::mat4& model = traced.models[object];
         const glm::dmat4 toClip = viewProjection * glm::dmat4(model);
-        image.resize(mesh.vertexCount());
-        auto project = [&](std::size_t begin, std::size_t end) {
-            for (std::size_t v = begin; v != end; ++v) {
-                const glm::dvec4 c = toClip * glm::dvec4(glm::dvec3(mesh.positions[v]), 1.0);
-                const double w = c.w > 0.0 ? c.w : 0.0;
-                image[v] = w > 0.0 ? glm::dvec3((c.x / w + 1.0) * 0.5 * width, (1.0 - c.y / w) * 0.5 * height, w) : glm::dvec3(0.0);
+        const glm::dvec4 centre = centreOfProjection(toClip);
+        auto project = [&](std::uint32_t v) {
+            const glm::dvec4 c = toClip * glm::dvec4(glm::dvec3(mesh.positions[v]), 1.0);
+            const double w = c.w > 0.0 ? c.w : 0.0;
+            return w > 0.0 ? glm::dvec3((c.x / w + 1.0) * 0.5 * width, (1.0 - c.y / w) * 0.5 * height, w) : glm::dvec3(0.0);
+        };
+        // The edges of the clusters [firstCluster, endCluster) that are contours, with their index.
+        auto test = [&](std::size_t firstCluster, std::size_t endCluster, std::vector<std::pair<std::uint32_t, Edge>>& into) {
+            for (std::size_t k = firstCluster; k != endCluster; ++k) {
+                const JoinedEdgeCluster& cluster = joinedEdges.clusters[k];
+                if (!clusterMayHoldContour(cluster, centre)) continue;
+                for (std::uint32_t j = cluster.begin; j != cluster.end; ++j) {
+                    const std::uint32_t i = joinedEdges.order[j];
+                    const JoinedEdge& e = edges[i];
+                    const glm::dvec3 a = project(e.a), b = project(e.b);
+                    if (a.z <= 0.0 || b.z <= 0.0) continue;
+                    const glm::dvec3 o = project(e.o), p = project(e.p);
+                    if (o.z <= 0.0 || p.z <= 0.0) continue;
+                    // Both faces on one side of the edge in the image: the surface turns back here,
+                    // whichever way either face is wound.
+                    const glm::dvec2 ab = glm::dvec2(b) - glm::dvec2(a);
+                    const double sideO = cross2(ab, glm::dvec2(o) - glm::dvec2(a)), sideP = cross2(ab, glm::dvec2(p) - glm::dvec2(a));
+                    if (!(sideO * sideP > 0.0)) continue;
+                    // The style of the edge's first face's slot (the faces of a contour share one as a rule).
+                    const std::uint32_t style = features.styleId(object, features.material(object, e.triangle));
+                    if (!(features.style(style).enabled && (features.style(style).kinds & kLineContour))) continue;
+                    into.push_back({i, Edge{glm::dvec2(a), glm::dvec2(b), a.z, b.z, glm::dvec3(model * glm::vec4(mesh.positions[e.a], 1.0f)),
+                                            glm::dvec3(model * glm::vec4(mesh.positions[e.b], 1.0f)), object, style}});
+                }
             }
         };
-        auto test = [&](std::size_t begin, std::size_t end, std::vector<Edge>& into) {
-            for (std::size_t i = begin; i != end; ++i) {
-                const JoinedEdge& e = edges[i];
-                const glm::dvec3 &a = image[e.a], &b = image[e.b], &o = image[e.o], &p = image[e.p];
-                if (a.z <= 0.0 || b.z <= 0.0 || o.z <= 0.0 || p.z <= 0.0) continue;
-                // Both faces on one side of the edge in the image: the surface turns back here,
-                // whichever way either face is wound.
-                const glm::dvec2 ab = glm::dvec2(b) - glm::dvec2(a);
-                const double sideO = cross2(ab, glm::dvec2(o) - glm::dvec2(a)), sideP = cross2(ab, glm::dvec2(p) - glm::dvec2(a));
-                if (!(sideO * sideP > 0.0)) continue;
-                // The style of the edge's first face's slot (the faces of a contour share one as a rule).
-                const std::uint32_t style = features.styleId(object, features.material(object, e.triangle));
-                if (!(features.style(style).enabled && (features.style(style).kinds & kLineContour))) continue;
-                into.push_back({glm::dvec2(a), glm::dvec2(b), a.z, b.z, glm::dvec3(model * glm::vec4(mesh.positions[e.a], 1.0f)),
-                                glm::dvec3(model * glm::vec4(mesh.positions[e.b], 1.0f)), object, style});
-            }
-        };
+        // Found patch by patch, kept in the order of the joined edges (the crossing test breaks ties
+        // by that order), so the list is the same for any thread count and any patching.
+        std::vector<std::pair<std::uint32_t, Edge>> found;
+        const std::size_t clusters = joinedEdges.clusters.size();
         if (!parallel) {
-            project(0, mesh.vertexCount());
-            test(0, edges.size(), out);
-            return;
+            test(0, clusters, found);
+        } else {
+            constexpr std::size_t kClustersPerChunk = kChunk / kJoinedEdgeCluster;
+            const std::size_t chunks = (clusters + kClustersPerChunk - 1) / kClustersPerChunk;
+            std::vector<std::vector<std::pair<std::uint32_t, Edge>>> parts(chunks);
+            tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t chunk) {
+                test(chunk * kClustersPerChunk, std::min(clusters, (chunk + 1) * kClustersPerChunk), parts[chunk]);
+            });
+            for (const auto& part : parts) found.insert(found.end(), part.begin(), part.end());
         }
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.vertexCount(), 1 << 14),
-                          [&](const auto& range) { project(range.begin(), range.end()); });
-        const std::size_t chunks = (edges.size() + kChunk - 1) / kChunk;
-        std::vector<std::vector<Edge>> found(chunks);
-        tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t chunk) { test(chunk * kChunk, std::min(edges.size(), (chunk + 1) * kChunk), found[chunk]); });
-        for (const std::vector<Edge>& part : found) out.insert(out.end(), part.begin(), part.end());
+        std::sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+        out.reserve(found.size());
+        for (const auto& entry : found) out.push_back(entry.second);
     };
     // Large meshes one at a time, each in parallel; the many small ones (instances) in parallel
     // with each other. Either way every object's edges are its own list, joined in object order.
     std::vector<std::vector<Edge>> perObject(objects);
     std::vector<std::uint32_t> small;
-    std::vector<glm::dvec3> image;
     for (std::uint32_t object = 0; object < objects; ++object) {
         if (!joined[object]) continue;
-        if (joined[object]->size() > kChunk)
-            contourOf(object, perObject[object], image, true);
+        if (joined[object]->edges.size() > kChunk)
+            contourOf(object, perObject[object], true);
         else
             small.push_back(object);
     }
-    tbb::enumerable_thread_specific<std::vector<glm::dvec3>> images;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, small.size(), 64), [&](const auto& range) {
-        std::vector<glm::dvec3>& local = images.local();
-        for (std::size_t i = range.begin(); i != range.end(); ++i) contourOf(small[i], perObject[small[i]], local, false);
+        for (std::size_t i = range.begin(); i != range.end(); ++i) contourOf(small[i], perObject[small[i]], false);
     });
     std::size_t total = 0;
     for (const std::vector<Edge>& edges : perObject) total += edges.size();
