@@ -26,7 +26,7 @@ function(celray_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-add_library(test_support STATIC support/test_support.cpp support/process.cpp support/gltf_builder.cpp)
+add_library(test_support STATIC support/test_support.cpp support/process.cpp support/gltf_builder.cpp support/pane_scenes.cpp)
 target_link_libraries(test_support PUBLIC celray_embree celray_scene celray_internal GTest::gtest nlohmann_json::nlohmann_json PRIVATE celray_warnings)
 target_compile_definitions(test_support PRIVATE
     CELRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

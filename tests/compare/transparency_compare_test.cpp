@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/pane_scenes.hpp"
 #include "tests/support/test_support.hpp"
 #include <celray/compare.hpp>
 #include <celray/procedural_meshes.hpp>
@@ -26,32 +27,8 @@ namespace {
 
 constexpr int kSize = 96;
 
-struct Pane {
-    float height;
-    glm::vec3 color;
-    float opacity;
-};
-
 Scene panes(const std::vector<Pane>& list) {
-    Scene scene;
-    scene.source = "panes";
-    scene.image.width = scene.image.height = kSize;
-    scene.image.alpha = true;
-    scene.camera.eye = glm::vec3(0.0f, 10.0f, 0.0f);
-    scene.camera.target = glm::vec3(0.0f);
-    scene.camera.up = glm::vec3(0.0f, 0.0f, -1.0f);
-    scene.camera.fovy = 30.0f;
-    scene.camera.near = 1.0f;
-    scene.camera.far = 30.0f;
-    scene.keyLight().setSeedPosition(glm::vec4(0.2f, 1.0f, 0.1f, 0.0f));
-    for (const Pane& pane : list) {
-        SceneObject object;
-        object.mesh = std::make_shared<TriangleMesh>(makeGroundPlane(1.0f, pane.height, 1));
-        object.material.diffuseColor = pane.color;
-        object.material.ambientColor = 0.25f * pane.color;
-        object.material.opacity = pane.opacity;
-        scene.objects.push_back(object);
-    }
+    Scene scene = panesFromAbove(list, kSize, true);
     validateScene(scene);
     return scene;
 }

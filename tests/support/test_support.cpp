@@ -11,6 +11,7 @@
 
 #include "tracer/embree/renderer.hpp"
 #include <celray/error.hpp>
+#include <celray/scene_file.hpp>
 #include <celray/trace.hpp>
 
 namespace celray::testing {
@@ -74,6 +75,10 @@ std::string errorOf(const std::function<void()>& f) {
         return e.what();
     }
     return "";
+}
+
+std::string sceneDescriptionError(const std::string& json) {
+    return errorOf([&] { parseSceneDescription(json, "scene.json"); });
 }
 
 }  // namespace celray::testing

@@ -36,4 +36,7 @@ Framebuffer renderScene(const Scene& scene, bool shadows = false, int threads = 
 // The message of the celray::Error that `f` throws; "" when it throws none.
 std::string errorOf(const std::function<void()>& f);
 
+// The message parseSceneDescription gives for this scene file text (named scene.json); "" if none.
+std::string sceneDescriptionError(const std::string& json);
+
 }  // namespace celray::testing

@@ -2,24 +2,13 @@
 // the key and the file.
 #include <gtest/gtest.h>
 
+#include "tests/support/test_support.hpp"
+
 #include <celray/error.hpp>
 #include <celray/scene_file.hpp>
 #include <celray/scene_validation.hpp>
 
 using namespace celray;
-
-namespace {
-
-std::string errorOf(const std::string& json) {
-    try {
-        parseSceneDescription(json, "scene.json");
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
-}
-
-}  // namespace
 
 TEST(SceneLines, TheIssuesExampleParsesToTheseValues) {
     const Scene s = parseSceneDescription(R"({"lines": {"width": 2.0, "color": [0, 0, 0], "kinds": ["outline", "crease", "depth", "material"],
@@ -60,20 +49,20 @@ TEST(SceneLines, AnObjectOverridesKeyByKeyOrTurnsItsLinesOff) {
 
 TEST(SceneLines, BadValuesAreErrorsNamingTheKey) {
     const std::string object = R"(, "objects": [{"mesh": "m.obj"}]})";
-    EXPECT_NE(errorOf(R"({"lines": {"widht": 2})" + object).find("scene.json: lines.widht: unknown key"), std::string::npos);
-    EXPECT_NE(errorOf(R"({"lines": {"width": 0})" + object).find("lines.width: must be between 0.25 and 64"), std::string::npos);
-    EXPECT_NE(errorOf(R"({"lines": {"width": 100})" + object).find("lines.width"), std::string::npos);
-    EXPECT_NE(errorOf(R"({"lines": {"kinds": ["outline", "hatching"]})" + object).find("lines.kinds: unknown line kind \"hatching\""),
+    EXPECT_NE(celray::testing::sceneDescriptionError(R"({"lines": {"widht": 2})" + object).find("scene.json: lines.widht: unknown key"), std::string::npos);
+    EXPECT_NE(celray::testing::sceneDescriptionError(R"({"lines": {"width": 0})" + object).find("lines.width: must be between 0.25 and 64"), std::string::npos);
+    EXPECT_NE(celray::testing::sceneDescriptionError(R"({"lines": {"width": 100})" + object).find("lines.width"), std::string::npos);
+    EXPECT_NE(celray::testing::sceneDescriptionError(R"({"lines": {"kinds": ["outline", "hatching"]})" + object).find("lines.kinds: unknown line kind \"hatching\""),
               std::string::npos);
-    EXPECT_NE(errorOf(R"({"lines": {"kinds": ["crease", "crease"]})" + object).find("listed twice"), std::string::npos);
-    EXPECT_NE(errorOf(R"({"lines": {"kinds": "outline"})" + object).find("lines.kinds: expected an array"), std::string::npos);
-    EXPECT_NE(errorOf(R"({"lines": {"quality": 5})" + object).find("lines.quality: must be between 1 and 4"), std::string::npos);
-    EXPECT_NE(errorOf(R"({"lines": {"creaseAngle": 200})" + object).find("lines.creaseAngle"), std::string::npos);
-    EXPECT_NE(errorOf(R"({"lines": {"depthThreshold": -1})" + object).find("lines.depthThreshold"), std::string::npos);
-    EXPECT_NE(errorOf(R"({"lines": {"color": [2, 0, 0]})" + object).find("lines.color"), std::string::npos);
-    EXPECT_NE(errorOf(R"({"lines": 2)" + object).find("scene.json: lines: expected true, false or an object of line settings, got an integer"), std::string::npos);
-    EXPECT_NE(errorOf(R"({"objects": [{"mesh": "m.obj", "lines": {"with": 2}}]})").find("objects[0].lines.with: unknown key"), std::string::npos);
-    EXPECT_NE(errorOf(R"({"toon": {"silhouetteLine": 0}, "objects": [{"mesh": "m.obj"}]})").find("toon.silhouetteLine: expected true or false"),
+    EXPECT_NE(celray::testing::sceneDescriptionError(R"({"lines": {"kinds": ["crease", "crease"]})" + object).find("listed twice"), std::string::npos);
+    EXPECT_NE(celray::testing::sceneDescriptionError(R"({"lines": {"kinds": "outline"})" + object).find("lines.kinds: expected an array"), std::string::npos);
+    EXPECT_NE(celray::testing::sceneDescriptionError(R"({"lines": {"quality": 5})" + object).find("lines.quality: must be between 1 and 4"), std::string::npos);
+    EXPECT_NE(celray::testing::sceneDescriptionError(R"({"lines": {"creaseAngle": 200})" + object).find("lines.creaseAngle"), std::string::npos);
+    EXPECT_NE(celray::testing::sceneDescriptionError(R"({"lines": {"depthThreshold": -1})" + object).find("lines.depthThreshold"), std::string::npos);
+    EXPECT_NE(celray::testing::sceneDescriptionError(R"({"lines": {"color": [2, 0, 0]})" + object).find("lines.color"), std::string::npos);
+    EXPECT_NE(celray::testing::sceneDescriptionError(R"({"lines": 2)" + object).find("scene.json: lines: expected true, false or an object of line settings, got an integer"), std::string::npos);
+    EXPECT_NE(celray::testing::sceneDescriptionError(R"({"objects": [{"mesh": "m.obj", "lines": {"with": 2}}]})").find("objects[0].lines.with: unknown key"), std::string::npos);
+    EXPECT_NE(celray::testing::sceneDescriptionError(R"({"toon": {"silhouetteLine": 0}, "objects": [{"mesh": "m.obj"}]})").find("toon.silhouetteLine: expected true or false"),
               std::string::npos);
 }
 

@@ -2,24 +2,13 @@
 // over its object's over the scene's, key by key, and one-line errors naming the file and the key.
 #include <gtest/gtest.h>
 
+#include "tests/support/test_support.hpp"
+
 #include <celray/error.hpp>
 #include <celray/scene_file.hpp>
 #include <celray/scene_validation.hpp>
 
 using namespace celray;
-
-namespace {
-
-std::string errorOf(const std::string& json) {
-    try {
-        parseSceneDescription(json, "scene.json");
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
-}
-
-}  // namespace
 
 TEST(SceneOverrides, AMaterialsLinesMergeOverItsObjectsOverTheScenes) {
     const Scene s = parseSceneDescription(R"({"lines": {"width": 3, "color": [0.1, 0.2, 0.3], "kinds": ["outline"]},
@@ -59,23 +48,23 @@ TEST(SceneOverrides, ToonBlocksMergeOverTheScenesModel) {
 }
 
 TEST(SceneOverrides, BadOverridesGetOneLineNamingTheFileAndTheKey) {
-    EXPECT_EQ(errorOf(R"({"toon": {"preset": "cel"}, "objects": [{"mesh": "a.obj", "toon": {"ramp": "r.png"}}]})"),
+    EXPECT_EQ(celray::testing::sceneDescriptionError(R"({"toon": {"preset": "cel"}, "objects": [{"mesh": "a.obj", "toon": {"ramp": "r.png"}}]})"),
               "scene.json: objects[0].toon.ramp: unknown key (known keys here: bands, softness, shadowColor, shadowTint, highlight, rim)");
-    EXPECT_EQ(errorOf(R"({"toon": {"preset": "cel"}, "objects": [{"mesh": "a.obj", "toon": {"bandThreshold": 0.3}}]})"),
+    EXPECT_EQ(celray::testing::sceneDescriptionError(R"({"toon": {"preset": "cel"}, "objects": [{"mesh": "a.obj", "toon": {"bandThreshold": 0.3}}]})"),
               "scene.json: objects[0].toon.bandThreshold: unknown key (known keys here: bands, softness, shadowColor, shadowTint, highlight, rim)");
-    EXPECT_EQ(errorOf(R"({"objects": [{"mesh": "a.obj", "toon": {"softness": 0.1}}]})"),
+    EXPECT_EQ(celray::testing::sceneDescriptionError(R"({"objects": [{"mesh": "a.obj", "toon": {"softness": 0.1}}]})"),
               "scene.json: objects[0].toon: a toon override needs a preset with the general toon model (cel, soft); this scene's is \"seed\"");
-    EXPECT_EQ(errorOf(R"({"toon": {"preset": "cel"}, "objects": [{"mesh": "a.obj", "materials": [{}, {"toon": {"rim": {"power": 0}}}]}]})"),
+    EXPECT_EQ(celray::testing::sceneDescriptionError(R"({"toon": {"preset": "cel"}, "objects": [{"mesh": "a.obj", "materials": [{}, {"toon": {"rim": {"power": 0}}}]}]})"),
               "scene.json: objects[0].materials[1].toon.rim.power: must be in (0, 16]");
-    EXPECT_EQ(errorOf(R"({"toon": {"preset": "cel"}, "objects": [{"mesh": "a.obj", "toon": []}]})"),
+    EXPECT_EQ(celray::testing::sceneDescriptionError(R"({"toon": {"preset": "cel"}, "objects": [{"mesh": "a.obj", "toon": []}]})"),
               "scene.json: objects[0].toon: expected an object, got an array");
-    EXPECT_EQ(errorOf(R"({"objects": [{"mesh": "a.obj", "material": {"lines": {"width": 100}}}]})"),
+    EXPECT_EQ(celray::testing::sceneDescriptionError(R"({"objects": [{"mesh": "a.obj", "material": {"lines": {"width": 100}}}]})"),
               "scene.json: objects[0].material.lines.width: must be between 0.25 and 64 pixels");
-    EXPECT_EQ(errorOf(R"({"objects": [{"mesh": "a.obj", "materials": [{"lines": {"kinds": ["edge"]}}]}]})"),
+    EXPECT_EQ(celray::testing::sceneDescriptionError(R"({"objects": [{"mesh": "a.obj", "materials": [{"lines": {"kinds": ["edge"]}}]}]})"),
               "scene.json: objects[0].materials[0].lines.kinds: unknown line kind \"edge\" (known: outline, crease, depth, material, contour)");
-    EXPECT_EQ(errorOf(R"({"objects": [{"mesh": "a.obj", "material": {"lines": {"colour": [1, 0, 0]}}}]})").rfind(
+    EXPECT_EQ(celray::testing::sceneDescriptionError(R"({"objects": [{"mesh": "a.obj", "material": {"lines": {"colour": [1, 0, 0]}}}]})").rfind(
                   "scene.json: objects[0].material.lines.colour: unknown key (known keys here: enabled, width, color, ", 0),
               0u);
-    EXPECT_EQ(errorOf(R"({"objects": [{"mesh": "a.obj", "material": {"lines": 3}}]})"),
+    EXPECT_EQ(celray::testing::sceneDescriptionError(R"({"objects": [{"mesh": "a.obj", "material": {"lines": 3}}]})"),
               "scene.json: objects[0].material.lines: expected true, false or an object of line settings, got an integer");
 }

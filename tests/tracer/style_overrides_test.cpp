@@ -72,6 +72,13 @@ SceneObject twoSlotSphere() {
     return object;
 }
 
+// That sphere alone, 240 pixels square, seen from 4.5 in front, lines of the given width.
+Scene twoSlotSphereScene(float lineWidth) {
+    Scene scene = lineScene({}, 240, 240, glm::vec3(0.0f, 0.0f, 4.5f), lineWidth);
+    scene.objects.push_back(twoSlotSphere());
+    return scene;
+}
+
 }  // namespace
 
 TEST(StyleOverrides, TwoObjectsDrawTheirOwnWidthsColoursAndKinds) {
@@ -111,9 +118,8 @@ TEST(StyleOverrides, TwoObjectsDrawTheirOwnWidthsColoursAndKinds) {
 }
 
 TEST(StyleOverrides, AMaterialsOwnLinesDrawItsSlotsOutline) {
-    Scene scene = lineScene({}, 240, 240, glm::vec3(0.0f, 0.0f, 4.5f), 2.0f);
+    Scene scene = twoSlotSphereScene(2.0f);
     scene.lines.kinds = kLineOutline;
-    scene.objects.push_back(twoSlotSphere());
     LineStyle red = scene.lines;
     red.color = glm::vec3(1.0f, 0.0f, 0.0f);
     red.width = 5.0f;
@@ -142,9 +148,8 @@ TEST(StyleOverrides, AMaterialsOwnLinesDrawItsSlotsOutline) {
 }
 
 TEST(StyleOverrides, AMaterialLineBetweenTwoStylesIsTheLowerSlotsUnlessTheOtherHasPriority) {
-    Scene scene = lineScene({}, 240, 240, glm::vec3(0.0f, 0.0f, 4.5f), 3.0f);
+    Scene scene = twoSlotSphereScene(3.0f);
     scene.lines.kinds = kLineMaterial;
-    scene.objects.push_back(twoSlotSphere());
     LineStyle blue = scene.lines;
     blue.color = glm::vec3(0.0f, 0.0f, 1.0f);
     scene.objects[0].materials[1].lines = blue;
@@ -163,9 +168,8 @@ TEST(StyleOverrides, AMaterialLineBetweenTwoStylesIsTheLowerSlotsUnlessTheOtherH
 }
 
 TEST(StyleOverrides, StylesPerMaterialAreTheSameForAnyThreadCount) {
-    Scene scene = lineScene({}, 240, 240, glm::vec3(0.0f, 0.0f, 4.5f), 3.0f);
+    Scene scene = twoSlotSphereScene(3.0f);
     scene.lines.kinds = kLineAllKinds;
-    scene.objects.push_back(twoSlotSphere());
     LineStyle blue = scene.lines;
     blue.color = glm::vec3(0.0f, 0.0f, 1.0f);
     blue.taper = 10.0f;
@@ -225,10 +229,9 @@ TEST(StyleOverrides, AnObjectsOwnToonModelShadesOnlyItsSurface) {
 }
 
 TEST(StyleOverrides, AMaterialsOwnToonModelOverridesItsObjectsInMixedPackets) {
-    Scene scene = lineScene({}, 240, 240, glm::vec3(0.0f, 0.0f, 4.5f), 2.0f);
+    Scene scene = twoSlotSphereScene(2.0f);
     scene.toon = presetByName("cel");
     scene.lines.enabled = false;
-    scene.objects.push_back(twoSlotSphere());
     const Framebuffer plain = renderScene(scene);
     // An override equal to the scene's model changes nothing: the look path is the plain path.
     scene.objects[0].toon = *scene.toon.model;

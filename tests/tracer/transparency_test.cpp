@@ -12,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include "tests/support/pane_scenes.hpp"
 #include "tests/support/test_support.hpp"
 #include <celray/image_file.hpp>
 #include <celray/procedural_meshes.hpp>
@@ -24,36 +25,10 @@ namespace {
 
 constexpr int kSize = 96;
 
-struct Pane {
-    float height;
-    glm::vec3 color;
-    float opacity;
-};
-
-SceneObject paneObject(const Pane& pane, float halfSize = 1.0f) {
-    SceneObject object;
-    object.mesh = std::make_shared<TriangleMesh>(makeGroundPlane(halfSize, pane.height, 1));
-    object.material.diffuseColor = pane.color;
-    object.material.ambientColor = 0.25f * pane.color;
-    object.material.opacity = pane.opacity;
-    return object;
-}
-
 // Horizontal panes seen from straight above, the light above them (directional).
 Scene panes(const std::vector<Pane>& list, bool alpha) {
-    Scene scene;
-    scene.source = "panes";
-    scene.image.width = scene.image.height = kSize;
-    scene.image.alpha = alpha;
+    Scene scene = panesFromAbove(list, kSize, alpha);
     scene.image.background = glm::vec3(0.3f, 0.5f, 0.7f);
-    scene.camera.eye = glm::vec3(0.0f, 10.0f, 0.0f);
-    scene.camera.target = glm::vec3(0.0f);
-    scene.camera.up = glm::vec3(0.0f, 0.0f, -1.0f);
-    scene.camera.fovy = 30.0f;
-    scene.camera.near = 1.0f;
-    scene.camera.far = 30.0f;
-    scene.keyLight().setSeedPosition(glm::vec4(0.2f, 1.0f, 0.1f, 0.0f));
-    for (const Pane& pane : list) scene.objects.push_back(paneObject(pane));
     return scene;
 }
 

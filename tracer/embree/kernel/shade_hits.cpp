@@ -27,9 +27,7 @@ void traceShadowRays(const ShadingContext& c, const PacketSurface& s, const int*
     if (active == 0) return;
     alignas(64) RTCRay16 setUp;
     if (c.transparent) setUp = ray;
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    RTCIntersectContext context = coherentContext();
     if (c.instances->any)
         occludedByLane(c.scene, need, ray);
     else

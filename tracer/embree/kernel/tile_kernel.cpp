@@ -19,13 +19,6 @@ namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr int N = kPacketSize;
 
-RTCIntersectContext coherentContext() {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    return context;
-}
-
 // The window-space depth OpenGL would give the hit point: clip = projection * view * p, NDC z =
 // clip.z / clip.w, mapped to [0, 1] as glDepthRange(0, 1) does.
 float windowDepth(const ShadingContext& c, const RTCRay16& ray, int lane) {
@@ -128,6 +121,13 @@ void storeSamples(const PacketPixels& sample, int bx, int by, int sx, int sy, in
 }
 
 }  // namespace
+
+RTCIntersectContext coherentContext() {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    return context;
+}
 
 int tileOrigin(const Framebuffer& framebuffer) {
     // Pixel x lies at data + 16 * (y * width + x); with a width divisible by four every row has the

@@ -86,6 +86,10 @@ void traceShadowRays(const ShadingContext& c, const PacketSurface& s, const int*
 // the framebuffer's rows, so a block row is one whole cache line, streamed to memory.
 int tileOrigin(const Framebuffer& framebuffer);
 
+// The intersect context of a packet whose rays stay beside their neighbouring pixels' (primary
+// rays, shadow rays towards one light, the layers behind a pane): Embree's coherent traversal.
+RTCIntersectContext coherentContext();
+
 // Renders the tiles given to it, in order, through a three-stage pipeline over passes (one tile,
 // one sub-pixel sample). A pass is traced and the indices of its hit triangles prefetched; while
 // the next pass is traced those indices are read and the vertex normals prefetched; one pass later

@@ -116,9 +116,7 @@ void compositeLayers(const ShadingContext& c, const RTCRayHit16& first, const in
     const LaneKernels& kernels = laneKernels();
     Layer layer;
     alignas(64) int valid[N];
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // the packet's neighbouring pixels, still
+    RTCIntersectContext context = coherentContext();  // the packet's neighbouring pixels, still
     for (int depth = 1; depth < kMaxLayers && anyLane(live); ++depth) {
         // The primary rays again, bit for bit, each live lane starting beyond its last hit.
         fillPrimaryPacket(kernels, c.grid, bx, by, sx, sy, layer.rh, valid);
