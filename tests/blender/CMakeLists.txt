@@ -37,10 +37,10 @@ foreach(entry IN LISTS blender_tests)
 endforeach()
 
 # celray's line art against Freestyle's on welded Wuson and the bunny (issue 23 item 7): recall and
-# precision within 2 px, printed, held to the floors below (what the code reaches, less a margin
-# for a regression to cross), and the pair pictures written to freestyle/ in this build folder.
-# The kinds are an argument: outline, contour and depth at a small depthThreshold (contour alone
-# misses Wuson's inner folds: tracer/bench/README.md).
+# precision within 2 px, printed, held to the issue's bar (recall 0.95 at precision 0.90 on every
+# view; the code reaches 0.98 / 0.97 or more), and the pair pictures written to freestyle/ in this
+# build folder. The kinds are an argument: outline, contour and depth at a small depthThreshold
+# (tracer/bench/README.md gives outline+contour alone as well).
 # Wuson is Debian's assimp-testmodels' OBJ; the test fails (rather than skips) when it is missing.
 add_test(NAME Blender.FreestyleAgreement
          COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup --python-use-system-env
@@ -48,7 +48,7 @@ add_test(NAME Blender.FreestyleAgreement
                  --python ${CMAKE_CURRENT_SOURCE_DIR}/test_freestyle_agreement.py --
                  --out ${CMAKE_CURRENT_BINARY_DIR}/freestyle
                  --kinds outline,contour,depth --depth-threshold 0.005
-                 --min-recall 0.93 --min-precision 0.93)
+                 --min-recall 0.95 --min-precision 0.90)
 set_tests_properties(Blender.FreestyleAgreement PROPERTIES
     TIMEOUT 300
     LABELS blender

@@ -1,7 +1,8 @@
 // The contour line kind (tracer/embree/lines/contour_edges.hpp): on a sphere it is the outline;
 // on a torus seen from above it also runs inside the object where the tube folds behind itself,
 // on every fold the depth kind finds and on more (where the jump is below its threshold); a sine
-// sheet seen at a grazing angle gets one along each visible crest and a flat sheet none; it is
+// sheet seen at a grazing angle gets one along each visible crest and a flat sheet none; an open
+// sheet's border close in front of the rest of its mesh is one (the sheet ends there); it is
 // the same for any thread count; its render pass line.contour holds it; and the cel preset draws
 // it where other styles keep their kinds.
 #include <algorithm>
@@ -122,9 +123,48 @@ TEST(ContourLines, ASineSheetAtAGrazingAngleHasOneAlongEachVisibleCrestAndAFlatO
         }
     EXPECT_GT(checked, 100);
     EXPECT_GT(behind, checked * 9 / 10);
-    EXPECT_EQ(countKind(withKinds(lineScene({sineSheet(2.0f, 0.0f, frequency, 40)}, 240, 160, scene.camera.eye, 2.0f), kLineContour),
+    // A flat sheet folds nowhere; its border, against the background, is the outline's.
+    EXPECT_EQ(countKind(withKinds(lineScene({sineSheet(2.0f, 0.0f, frequency, 40)}, 240, 160, scene.camera.eye, 2.0f),
+                                  kLineOutline | kLineContour),
                         kLineContour),
               0);
+}
+
+TEST(ContourLines, AFlapCloseInFrontOfItsOwnMeshIsOutlinedByItsBorder) {
+    // One mesh of two open squares of two triangles each: a wall and, 0.03 in front of it, a flap
+    // a tenth its area (a dewlap, a tuft: a sheet that ends close to the body). The gap is far
+    // under the flap's edges (1.0), so only the border, not a fold, can mark the flap; drawn as
+    // two objects, the outline marks the same line.
+    auto square = [](MeshArrays& arrays, glm::vec3 corner, float size) {
+        const std::uint32_t v = std::uint32_t(arrays.positions.size());
+        for (const glm::vec2 c : {glm::vec2(0, 0), glm::vec2(1, 0), glm::vec2(1, 1), glm::vec2(0, 1)})
+            arrays.positions.push_back(corner + glm::vec3(c * size, 0.0f));
+        arrays.triangles.emplace_back(v, v + 1, v + 2);
+        arrays.triangles.emplace_back(v, v + 2, v + 3);
+    };
+    MeshArrays both, wall, flap;
+    square(both, glm::vec3(-1.6f, -1.6f, 0.0f), 3.2f);
+    square(both, glm::vec3(-0.5f, -0.5f, 0.03f), 1.0f);
+    square(wall, glm::vec3(-1.6f, -1.6f, 0.0f), 3.2f);
+    square(flap, glm::vec3(-0.5f, -0.5f, 0.03f), 1.0f);
+    const glm::vec3 eye(0.6f, 0.4f, 4.0f);
+    const Framebuffer contour = withKinds(lineScene({*meshFromArrays(both, "wall and flap").mesh}, 200, 150, eye, 2.0f), kLineContour);
+    const Framebuffer outline = withKinds(
+        lineScene({*meshFromArrays(wall, "wall").mesh, *meshFromArrays(flap, "flap").mesh}, 200, 150, eye, 2.0f), kLineOutline);
+    int inside = 0, outlined = 0, matched = 0;
+    for (int y = 0; y < contour.height; ++y)
+        for (int x = 0; x < contour.width; ++x) {
+            const std::size_t k = std::size_t(y) * std::size_t(contour.width) + std::size_t(x);
+            if (!interior(contour, x, y)) continue;
+            outlined += outline.lineStrength[k] > 0.5f;
+            if (contour.lineStrength[k] > 0.5f) {
+                ++inside;
+                matched += lineWithin(outline, x, y, 1, kLineOutline);
+            }
+        }
+    ASSERT_GT(outlined, 100) << "the flap's outline against the wall";
+    EXPECT_GT(inside, outlined * 9 / 10) << "the flap's border is drawn where it lies over the wall";
+    EXPECT_GT(matched, inside * 95 / 100) << "and only there";
 }
 
 TEST(ContourLines, SameForAnyThreadCount) {

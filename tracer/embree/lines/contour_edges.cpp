@@ -27,12 +27,14 @@ int oppositeCorner(const TriangleMesh& mesh, const glm::uvec3& u, const glm::vec
     return -1;
 }
 
-// A joined edge of a mesh, once, from its lower triangle: its ends, the far corner of that
-// triangle and the far corner of the one across. A property of the mesh and its adjacency alone,
+constexpr std::uint32_t kBorder = 0xffffffffu;  // JoinedEdge::p of an edge with no triangle across
+
+// A joined edge of a mesh, once, from its lower triangle (a border from its one triangle): its
+// ends, the far corner of that triangle and the far corner of the one across. A property of the mesh and its adjacency alone,
 // so instances of one mesh share the list (at 100k instances of a 9k-triangle sphere, finding
 // them again per instance was most of the contour's cost).
 struct JoinedEdge {
-    std::uint32_t a, b, o, p;
+    std::uint32_t a, b, o, p;  // p = kBorder: no triangle across (an open mesh's border, a non-manifold edge)
     std::uint32_t triangle;  // the lower triangle: its slot picks the edge's style
 };
 
@@ -45,8 +47,12 @@ std::vector<JoinedEdge> joinedEdges(const TriangleMesh& mesh, const TriangleAdja
             const glm::uvec3& tri = mesh.triangles[t];
             for (int k = 0; k < 3; ++k) {
                 const std::uint32_t u = adjacency.across[t][std::size_t(k)];
-                if (u == kNoTriangle || u < t) continue;  // each joined edge once, from its lower triangle
                 const std::uint32_t ia = tri[k], ib = tri[(k + 1) % 3], io = tri[(k + 2) % 3];
+                if (u == kNoTriangle) {  // a border: the surface ends here (an edge of no length ends nothing)
+                    if (mesh.positions[ia] != mesh.positions[ib]) found[chunk].push_back({ia, ib, io, kBorder, std::uint32_t(t)});
+                    continue;
+                }
+                if (u < t) continue;  // each joined edge once, from its lower triangle
                 const int opposite = oppositeCorner(mesh, mesh.triangles[u], mesh.positions[ia], mesh.positions[ib]);
                 if (opposite >= 0) found[chunk].push_back({ia, ib, io, mesh.triangles[u][opposite], std::uint32_t(t)});
             }
@@ -95,18 +101,22 @@ ContourEdges::ContourEdges(const TraceScene::Impl& traced, const LineFeatures& f
         auto test = [&](std::size_t begin, std::size_t end, std::vector<Edge>& into) {
             for (std::size_t i = begin; i != end; ++i) {
                 const JoinedEdge& e = edges[i];
-                const glm::dvec3 &a = image[e.a], &b = image[e.b], &o = image[e.o], &p = image[e.p];
-                if (a.z <= 0.0 || b.z <= 0.0 || o.z <= 0.0 || p.z <= 0.0) continue;
-                // Both faces on one side of the edge in the image: the surface turns back here,
-                // whichever way either face is wound.
-                const glm::dvec2 ab = glm::dvec2(b) - glm::dvec2(a);
-                const double sideO = cross2(ab, glm::dvec2(o) - glm::dvec2(a)), sideP = cross2(ab, glm::dvec2(p) - glm::dvec2(a));
-                if (!(sideO * sideP > 0.0)) continue;
+                const glm::dvec3 &a = image[e.a], &b = image[e.b];
+                if (a.z <= 0.0 || b.z <= 0.0) continue;
+                if (e.p != kBorder) {
+                    // Both faces on one side of the edge in the image: the surface turns back here,
+                    // whichever way either face is wound.
+                    const glm::dvec3 &o = image[e.o], &p = image[e.p];
+                    if (o.z <= 0.0 || p.z <= 0.0) continue;
+                    const glm::dvec2 ab = glm::dvec2(b) - glm::dvec2(a);
+                    const double sideO = cross2(ab, glm::dvec2(o) - glm::dvec2(a)), sideP = cross2(ab, glm::dvec2(p) - glm::dvec2(a));
+                    if (!(sideO * sideP > 0.0)) continue;
+                }
                 // The style of the edge's first face's slot (the faces of a contour share one as a rule).
                 const std::uint32_t style = features.styleId(object, features.material(object, e.triangle));
                 if (!(features.style(style).enabled && (features.style(style).kinds & kLineContour))) continue;
                 into.push_back({glm::dvec2(a), glm::dvec2(b), a.z, b.z, glm::dvec3(model * glm::vec4(mesh.positions[e.a], 1.0f)),
-                                glm::dvec3(model * glm::vec4(mesh.positions[e.b], 1.0f)), object, style});
+                                glm::dvec3(model * glm::vec4(mesh.positions[e.b], 1.0f)), object, style, e.p == kBorder});
             }
         };
         if (!parallel) {
@@ -218,8 +228,11 @@ bool ContourEdges::crossing(glm::dvec2 p, glm::dvec2 q, const LineHit& hitA, con
         // A fold hides the surface behind it: a point past the edge lies farther than the edge by
         // more than the edge's own length. Where it does not, the faces turn back and forth across
         // a nearly grazing smooth surface (a mesh's contour edges zigzag there) and hide nothing
-        // a line should mark; such dashes came and went from frame to frame.
-        if (!(farther > rayT + edgeLength)) continue;
+        // a line should mark; such dashes came and went from frame to frame. A border has no such
+        // zigzag: the surface ends there, so whatever lies past it at all is hidden by it (a flap
+        // or a tuft close in front of the body; the edge's length dropped most of those).
+        const double margin = e.border ? 0.0 : edgeLength;
+        if (!(farther > rayT + margin)) continue;
         const Candidate candidate{rayT, s, tolerance, tileEdges_[i]};
         if (n < 8) {
             candidates[n++] = candidate;

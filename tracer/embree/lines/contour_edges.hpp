@@ -2,7 +2,10 @@
 // Private to tracer/embree: the contour kind of the feature-line pass. A contour is the visible
 // boundary between surface that faces the eye and surface that faces away: at an object's outline,
 // and inside it where the surface folds behind itself (a horn, a chin, a leg in front of the body),
-// whether or not the surface behind the fold is far enough to make a depth jump.
+// whether or not the surface behind the fold is far enough to make a depth jump. An open mesh's
+// border (an edge with no triangle across, a non-manifold edge too) is such a boundary as well: the
+// surface ends there and hides what lies behind it (a flap, a tuft, a shell's rim), as Freestyle's
+// border edges do.
 //
 // The contour is taken on the mesh's edges (the faces on either side of a welded edge, adjacency
 // from TriangleAdjacency, lie on the same side of it in the image: the surface turns back there),
@@ -45,6 +48,7 @@ private:
         glm::dvec3 worldA, worldB;
         std::uint32_t object;
         std::uint32_t style;  // LineFeatures::styleId of the edge's object and slot
+        bool border;          // no triangle across: the surface ends here
     };
     int tile(glm::dvec2 p) const;
 
