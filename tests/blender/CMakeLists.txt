@@ -53,3 +53,18 @@ set_tests_properties(Blender.FreestyleAgreement PROPERTIES
     TIMEOUT 300
     LABELS blender
     ENVIRONMENT "BLENDER_USER_SCRIPTS=${PROJECT_BINARY_DIR}/tracer/blender/scripts;BLENDER_USER_CONFIG=${CMAKE_CURRENT_BINARY_DIR}/config;PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+
+# The same on a scan-like noisy blob made by the script (scan_mesh), celray under `cel`'s defaults:
+# its minLength drops the short dashes Freestyle draws along the noisy silhouette (recall 93.8 %,
+# precision 100 %); held to floors under those.
+add_test(NAME Blender.FreestyleAgreementScan
+         COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup --python-use-system-env
+                 --python-exit-code 1 --addons celray_toon
+                 --python ${CMAKE_CURRENT_SOURCE_DIR}/test_freestyle_agreement.py --
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/freestyle
+                 --kinds outline,contour,depth --depth-threshold 0.005
+                 --models scan --min-recall 0.90 --min-precision 0.95)
+set_tests_properties(Blender.FreestyleAgreementScan PROPERTIES
+    TIMEOUT 300
+    LABELS blender
+    ENVIRONMENT "BLENDER_USER_SCRIPTS=${PROJECT_BINARY_DIR}/tracer/blender/scripts;BLENDER_USER_CONFIG=${CMAKE_CURRENT_BINARY_DIR}/config;PYTHONPATH=${PROJECT_BINARY_DIR}/python")
