@@ -37,10 +37,10 @@ foreach(entry IN LISTS blender_tests)
 endforeach()
 
 # celray's line art against Freestyle's on welded Wuson and the bunny (issue 23 item 7): recall and
-# precision within 2 px, printed, held to the floors below (what the code reaches, less a margin
-# for a regression to cross), and the pair pictures written to freestyle/ in this build folder.
-# The kinds are an argument: outline, contour and depth at a small depthThreshold (contour alone
-# misses Wuson's inner folds: tracer/bench/README.md).
+# precision within 2 px, printed, held to the issue's bar (recall 0.95 at precision 0.90 on every
+# view; the code reaches 0.98 / 0.97 or more), and the pair pictures written to freestyle/ in this
+# build folder. The kinds are an argument: outline, contour and depth at a small depthThreshold
+# (tracer/bench/README.md gives outline+contour alone as well).
 # Wuson is Debian's assimp-testmodels' OBJ; the test fails (rather than skips) when it is missing.
 add_test(NAME Blender.FreestyleAgreement
          COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup --python-use-system-env
@@ -48,8 +48,23 @@ add_test(NAME Blender.FreestyleAgreement
                  --python ${CMAKE_CURRENT_SOURCE_DIR}/test_freestyle_agreement.py --
                  --out ${CMAKE_CURRENT_BINARY_DIR}/freestyle
                  --kinds outline,contour,depth --depth-threshold 0.005
-                 --min-recall 0.93 --min-precision 0.93)
+                 --min-recall 0.95 --min-precision 0.90)
 set_tests_properties(Blender.FreestyleAgreement PROPERTIES
+    TIMEOUT 300
+    LABELS blender
+    ENVIRONMENT "BLENDER_USER_SCRIPTS=${PROJECT_BINARY_DIR}/tracer/blender/scripts;BLENDER_USER_CONFIG=${CMAKE_CURRENT_BINARY_DIR}/config;PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+
+# The same on a scan-like noisy blob made by the script (scan_mesh), celray under `cel`'s defaults:
+# its minLength drops the short dashes Freestyle draws along the noisy silhouette (recall 93.8 %,
+# precision 100 %); held to floors under those.
+add_test(NAME Blender.FreestyleAgreementScan
+         COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup --python-use-system-env
+                 --python-exit-code 1 --addons celray_toon
+                 --python ${CMAKE_CURRENT_SOURCE_DIR}/test_freestyle_agreement.py --
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/freestyle
+                 --kinds outline,contour,depth --depth-threshold 0.005
+                 --models scan --min-recall 0.90 --min-precision 0.95)
+set_tests_properties(Blender.FreestyleAgreementScan PROPERTIES
     TIMEOUT 300
     LABELS blender
     ENVIRONMENT "BLENDER_USER_SCRIPTS=${PROJECT_BINARY_DIR}/tracer/blender/scripts;BLENDER_USER_CONFIG=${CMAKE_CURRENT_BINARY_DIR}/config;PYTHONPATH=${PROJECT_BINARY_DIR}/python")

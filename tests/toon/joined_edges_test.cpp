@@ -45,7 +45,9 @@ bool imageContour(const TriangleMesh& mesh, const JoinedEdge& e, const glm::dmat
         return true;
     };
     glm::dvec2 a, b, o, p;
-    if (!project(e.a, a) || !project(e.b, b) || !project(e.o, o) || !project(e.p, p)) return false;
+    if (!project(e.a, a) || !project(e.b, b)) return false;
+    if (e.p == kBorderEdge) return true;  // a border is drawn facing or not
+    if (!project(e.o, o) || !project(e.p, p)) return false;
     return cross2(b - a, o - a) * cross2(b - a, p - a) > 0.0;
 }
 

@@ -36,8 +36,12 @@ std::vector<JoinedEdge> findEdges(const TriangleMesh& mesh, const TriangleAdjace
             const glm::uvec3& tri = mesh.triangles[t];
             for (int k = 0; k < 3; ++k) {
                 const std::uint32_t u = adjacency.across[t][std::size_t(k)];
-                if (u == kNoTriangle || u < t) continue;  // each joined edge once, from its lower triangle
                 const std::uint32_t ia = tri[k], ib = tri[(k + 1) % 3], io = tri[(k + 2) % 3];
+                if (u == kNoTriangle) {  // a border: the surface ends here (an edge of no length ends nothing)
+                    if (mesh.positions[ia] != mesh.positions[ib]) found[chunk].push_back({ia, ib, io, kBorderEdge, std::uint32_t(t)});
+                    continue;
+                }
+                if (u < t) continue;  // each joined edge once, from its lower triangle
                 const int opposite = oppositeCorner(mesh, mesh.triangles[u], mesh.positions[ia], mesh.positions[ib]);
                 if (opposite >= 0) found[chunk].push_back({ia, ib, io, mesh.triangles[u][opposite], std::uint32_t(t)});
             }
@@ -97,6 +101,7 @@ JoinedEdgeCluster boundCluster(const TriangleMesh& mesh, const JoinedEdges& join
     normals.reserve(2 * std::size_t(end - begin));
     for (std::uint32_t i = begin; i != end; ++i) {
         const JoinedEdge& e = edges[joined.order[i]];
+        if (e.p == kBorderEdge) return cluster;  // drawn facing or not
         const glm::dvec3 a(mesh.positions[e.a]), b(mesh.positions[e.b]);
         const glm::dvec3 n1 = faceNormal(a, b, glm::dvec3(mesh.positions[e.o]));
         const glm::dvec3 n2 = -faceNormal(a, b, glm::dvec3(mesh.positions[e.p]));

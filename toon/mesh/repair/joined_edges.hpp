@@ -1,5 +1,6 @@
 #pragma once
-// Each welded edge that joins two triangles, once, with the four corners around it, in clusters a
+// Each welded edge that joins two triangles, once, with the four corners around it (and each border
+// edge, with its three), in clusters a
 // camera can rule out as a whole. The contour line pass tests every joined edge of a mesh against
 // the camera on every frame (are its two faces one towards the eye and one away?); on a smooth
 // closed mesh all but a thin band of edges face one way, so a cluster whose faces provably all
@@ -15,17 +16,22 @@
 
 namespace celray {
 
+inline constexpr std::uint32_t kBorderEdge = 0xffffffffu;  // JoinedEdge::p of an edge with no triangle across
+
+// A border is listed too: an open mesh's rim (or a non-manifold edge) ends the surface, so the
+// contour pass draws it wherever it is seen, facing or not.
 struct JoinedEdge {
     std::uint32_t a, b;      // the edge's ends, as corners (k, k+1) of `triangle`
-    std::uint32_t o, p;      // the far corner of `triangle` and of the triangle across
-    std::uint32_t triangle;  // the lower of the two triangles
+    std::uint32_t o, p;      // the far corner of `triangle` and of the triangle across (kBorderEdge: none)
+    std::uint32_t triangle;  // the lower of the two triangles (a border's only one)
 };
 
 // A patch of joined edges (near each other in space), bounded: every end `a` of its edges lies within `radius` of
 // `center`, and both faces' normals, oriented as `triangle`'s winding continues across the edge,
 // lie within the cone about the unit `axis` whose half-angle has cosine `cosHalf` (and sine
 // `sinHalf`). `bounded` is false where no useful cone exists (normals spread over a half-space or
-// more, or a face too thin for its normal to decide its side): such a cluster is always tested.
+// more, a face too thin for its normal to decide its side, or a border among its edges): such a
+// cluster is always tested.
 struct JoinedEdgeCluster {
     std::uint32_t begin, end;  // the edges order[begin, end)
     glm::dvec3 center{0.0}, axis{0.0};

@@ -70,18 +70,21 @@ ContourEdges::ContourEdges(const TraceScene::Impl& traced, const LineFeatures& f
                     const JoinedEdge& e = edges[i];
                     const glm::dvec3 a = project(e.a), b = project(e.b);
                     if (a.z <= 0.0 || b.z <= 0.0) continue;
-                    const glm::dvec3 o = project(e.o), p = project(e.p);
-                    if (o.z <= 0.0 || p.z <= 0.0) continue;
-                    // Both faces on one side of the edge in the image: the surface turns back here,
-                    // whichever way either face is wound.
-                    const glm::dvec2 ab = glm::dvec2(b) - glm::dvec2(a);
-                    const double sideO = cross2(ab, glm::dvec2(o) - glm::dvec2(a)), sideP = cross2(ab, glm::dvec2(p) - glm::dvec2(a));
-                    if (!(sideO * sideP > 0.0)) continue;
+                    const bool border = e.p == kBorderEdge;
+                    if (!border) {
+                        const glm::dvec3 o = project(e.o), p = project(e.p);
+                        if (o.z <= 0.0 || p.z <= 0.0) continue;
+                        // Both faces on one side of the edge in the image: the surface turns back
+                        // here, whichever way either face is wound.
+                        const glm::dvec2 ab = glm::dvec2(b) - glm::dvec2(a);
+                        const double sideO = cross2(ab, glm::dvec2(o) - glm::dvec2(a)), sideP = cross2(ab, glm::dvec2(p) - glm::dvec2(a));
+                        if (!(sideO * sideP > 0.0)) continue;
+                    }
                     // The style of the edge's first face's slot (the faces of a contour share one as a rule).
                     const std::uint32_t style = features.styleId(object, features.material(object, e.triangle));
                     if (!(features.style(style).enabled && (features.style(style).kinds & kLineContour))) continue;
                     into.push_back({i, Edge{glm::dvec2(a), glm::dvec2(b), a.z, b.z, glm::dvec3(model * glm::vec4(mesh.positions[e.a], 1.0f)),
-                                            glm::dvec3(model * glm::vec4(mesh.positions[e.b], 1.0f)), object, style}});
+                                            glm::dvec3(model * glm::vec4(mesh.positions[e.b], 1.0f)), object, style, border}});
                 }
             }
         };
@@ -198,8 +201,11 @@ bool ContourEdges::crossing(glm::dvec2 p, glm::dvec2 q, const LineHit& hitA, con
         // A fold hides the surface behind it: a point past the edge lies farther than the edge by
         // more than the edge's own length. Where it does not, the faces turn back and forth across
         // a nearly grazing smooth surface (a mesh's contour edges zigzag there) and hide nothing
-        // a line should mark; such dashes came and went from frame to frame.
-        if (!(farther > rayT + edgeLength)) continue;
+        // a line should mark; such dashes came and went from frame to frame. A border has no such
+        // zigzag: the surface ends there, so whatever lies past it at all is hidden by it (a flap
+        // or a tuft close in front of the body; the edge's length dropped most of those).
+        const double margin = e.border ? 0.0 : edgeLength;
+        if (!(farther > rayT + margin)) continue;
         const Candidate candidate{rayT, s, tolerance, tileEdges_[i]};
         if (n < 8) {
             candidates[n++] = candidate;
