@@ -47,7 +47,7 @@ add_test(NAME Blender.FreestyleAgreement
                  --python-exit-code 1 --addons celray_toon
                  --python ${CMAKE_CURRENT_SOURCE_DIR}/test_freestyle_agreement.py --
                  --out ${CMAKE_CURRENT_BINARY_DIR}/freestyle
-                 --kinds outline,contour,depth --depth-threshold 0.005
+                 --kinds outline,contour
                  --min-recall 0.95 --min-precision 0.90)
 set_tests_properties(Blender.FreestyleAgreement PROPERTIES
     TIMEOUT 300

@@ -13,6 +13,7 @@ namespace celray {
 namespace {
 
 constexpr int kTile = 8;                       // pixels
+constexpr double kFoldMarginPixels = 8.0;      // the most a fold's surface behind must lie past it, in pixels
 constexpr std::size_t kChunk = std::size_t(1) << 14;  // triangles: fixed chunks keep the edge order for any thread count
 
 double cross2(glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; }
@@ -201,10 +202,18 @@ bool ContourEdges::crossing(glm::dvec2 p, glm::dvec2 q, const LineHit& hitA, con
         // A fold hides the surface behind it: a point past the edge lies farther than the edge by
         // more than the edge's own length. Where it does not, the faces turn back and forth across
         // a nearly grazing smooth surface (a mesh's contour edges zigzag there) and hide nothing
-        // a line should mark; such dashes came and went from frame to frame. A border has no such
-        // zigzag: the surface ends there, so whatever lies past it at all is hidden by it (a flap
-        // or a tuft close in front of the body; the edge's length dropped most of those).
-        const double margin = e.border ? 0.0 : edgeLength;
+        // a line should mark; such dashes came and went from frame to frame. The margin is capped
+        // at kFoldMarginPixels pixels' width at the edge's depth: a low-poly mesh's long edges
+        // otherwise dropped real folds close in front of the body (Wuson's neck and legs), and
+        // at 8 px the turntable's ink still changes smoothly (tracer/bench/README.md). A border
+        // has no zigzag: the surface ends there, so whatever lies past it at all is hidden by it
+        // (a flap or a tuft close in front of the body).
+        double margin = 0.0;
+        if (!e.border) {
+            const PrimaryRay beside = features_.camera().ray(c.x + 1.0, imageHeight - c.y);
+            const glm::dvec3 step = glm::dvec3(beside.origin) + glm::dvec3(beside.direction) * rayT - (origin + direction * rayT);
+            margin = std::min(edgeLength, kFoldMarginPixels * glm::length(step) / std::sqrt(lengthSquared));
+        }
         if (!(farther > rayT + margin)) continue;
         const Candidate candidate{rayT, s, tolerance, tileEdges_[i]};
         if (n < 8) {
