@@ -52,7 +52,7 @@ bool imageContour(const TriangleMesh& mesh, const JoinedEdge& e, const glm::dmat
 }
 
 struct Counts {
-    std::size_t clusters = 0, ruledOut = 0, contours = 0;
+    std::size_t clusters = 0, ruledOut = 0, contours = 0, edges = 0, edgesRuledOut = 0;
 };
 
 // For many cameras about the mesh: no contour edge in a ruled-out cluster.
@@ -78,9 +78,13 @@ Counts checkCameras(const TriangleMesh& mesh, bool parallel, int cameras) {
             counts.ruledOut += may ? 0 : 1;
             for (std::uint32_t k = cluster.begin; k != cluster.end; ++k) {
                 const std::uint32_t i = joined.order[k];
+                const bool edgeMay = edgeMayBeContour(joined, joined.edges[i], mesh.positions[joined.edges[i].a], centre);
+                counts.edgesRuledOut += edgeMay ? 0 : 1;
+                ++counts.edges;
                 if (!imageContour(mesh, joined.edges[i], toClip)) continue;
                 ++counts.contours;
                 if (!may) ADD_FAILURE() << "camera " << k << ": edge " << i << " is a contour in a ruled-out cluster";
+                if (!edgeMay) ADD_FAILURE() << "camera " << k << ": edge " << i << " is a contour but was ruled out by its faces";
             }
         }
     }
@@ -92,6 +96,8 @@ TEST(JoinedEdges, ARuledOutClusterHoldsNoContourUnderPerspective) {
     EXPECT_GT(counts.contours, 1000u);
     // From outside a smooth sphere only the clusters along the silhouette hold contour edges.
     EXPECT_GT(double(counts.ruledOut), 0.6 * double(counts.clusters));
+    // Edge by edge, every one that is not a contour but a few at the silhouette.
+    EXPECT_GT(double(counts.edgesRuledOut), 0.95 * double(counts.edges));
 }
 
 TEST(JoinedEdges, ARuledOutClusterHoldsNoContourUnderAParallelCamera) {

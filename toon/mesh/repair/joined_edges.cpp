@@ -38,12 +38,16 @@ std::vector<JoinedEdge> findEdges(const TriangleMesh& mesh, const TriangleAdjace
                 const std::uint32_t u = adjacency.across[t][std::size_t(k)];
                 const std::uint32_t ia = tri[k], ib = tri[(k + 1) % 3], io = tri[(k + 2) % 3];
                 if (u == kNoTriangle) {  // a border: the surface ends here (an edge of no length ends nothing)
-                    if (mesh.positions[ia] != mesh.positions[ib]) found[chunk].push_back({ia, ib, io, kBorderEdge, std::uint32_t(t)});
+                    if (mesh.positions[ia] != mesh.positions[ib]) found[chunk].push_back({ia, ib, io, kBorderEdge, std::uint32_t(t), kNoTriangle});
                     continue;
                 }
                 if (u < t) continue;  // each joined edge once, from its lower triangle
                 const int opposite = oppositeCorner(mesh, mesh.triangles[u], mesh.positions[ia], mesh.positions[ib]);
-                if (opposite >= 0) found[chunk].push_back({ia, ib, io, mesh.triangles[u][opposite], std::uint32_t(t)});
+                if (opposite < 0) continue;
+                // u continues t's winding when it runs the edge the other way, b to a.
+                const glm::uvec3& across = mesh.triangles[u];
+                const bool flipped = mesh.positions[across[(opposite + 1) % 3]] != mesh.positions[ib];
+                found[chunk].push_back({ia, ib, io, across[opposite], std::uint32_t(t), u | (flipped ? kAcrossFlipped : 0u)});
             }
         }
     });
@@ -125,12 +129,28 @@ JoinedEdgeCluster boundCluster(const TriangleMesh& mesh, const JoinedEdges& join
     return cluster;
 }
 
+std::vector<glm::vec3> faceNormals(const TriangleMesh& mesh) {
+    std::vector<glm::vec3> normals(mesh.triangleCount());
+    tbb::parallel_for(std::size_t(0), mesh.triangleCount(), [&](std::size_t t) {
+        const glm::uvec3& tri = mesh.triangles[t];
+        const glm::dvec3 p0(mesh.positions[tri[0]]), p1(mesh.positions[tri[1]]), p2(mesh.positions[tri[2]]);
+        const double l0 = glm::length(p1 - p0), l1 = glm::length(p2 - p1), l2 = glm::length(p0 - p2);
+        const glm::dvec3 n = glm::cross(p1 - p0, p2 - p0);
+        const double length = glm::length(n);
+        // Thin at any corner: the exact test may take its side from any of them.
+        const bool thin = !(length > kThinFace * std::max({l0 * l1, l1 * l2, l2 * l0}));
+        normals[t] = thin || !std::isfinite(length) ? glm::vec3(0.0f) : glm::vec3(n / length);
+    });
+    return normals;
+}
+
 }  // namespace
 
 JoinedEdges joinedEdges(const TriangleMesh& mesh, const TriangleAdjacency& adjacency) {
     JoinedEdges joined;
     joined.edges = findEdges(mesh, adjacency);
     joined.order = mortonOrder(mesh, joined.edges);
+    joined.faceNormals = faceNormals(mesh);
     const std::size_t clusters = (joined.edges.size() + kJoinedEdgeCluster - 1) / kJoinedEdgeCluster;
     joined.clusters.resize(clusters);
     tbb::parallel_for(std::size_t(0), clusters, [&](std::size_t k) {

@@ -69,6 +69,7 @@ ContourEdges::ContourEdges(const TraceScene::Impl& traced, const LineFeatures& f
                 for (std::uint32_t j = cluster.begin; j != cluster.end; ++j) {
                     const std::uint32_t i = joinedEdges.order[j];
                     const JoinedEdge& e = edges[i];
+                    if (!edgeMayBeContour(joinedEdges, e, mesh.positions[e.a], centre)) continue;
                     const glm::dvec3 a = project(e.a), b = project(e.b);
                     if (a.z <= 0.0 || b.z <= 0.0) continue;
                     const bool border = e.p == kBorderEdge;
