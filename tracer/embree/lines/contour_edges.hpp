@@ -15,8 +15,10 @@
 // occlusion by up to a triangle, and would need its own visibility test; tracer/bench/README.md
 // gives the steadiness measured.)
 //
-// Per render the contour edges of every object whose style draws contour are projected and filed
-// by 8-pixel tile. The pass asks, for two neighbouring grid points that see different triangles,
+// Per render the contour edges of every object whose style draws contour are found and filed by
+// 8-pixel tile. The candidates are the mesh's joined edges (toon/mesh/repair/joined_edges.hpp,
+// kept with the traced mesh): patches whose faces all face the camera, or all face away, are
+// skipped whole, then edges whose two faces face one way, and only the rest are projected. The pass asks, for two neighbouring grid points that see different triangles,
 // whether a contour edge of either point's object crosses the segment between them where nothing
 // lies in front of it: the crossing is then exact (the projected edge), with no bisection.
 #include <cstdint>
