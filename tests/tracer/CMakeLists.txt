@@ -28,6 +28,7 @@ celray_test(ambient_occlusion_test SOURCES ambient_occlusion_test.cpp)
 celray_test(mirror_glass_test SOURCES mirror_glass_test.cpp)
 # The render passes (--aov): channels, agreement with the colour image, ids, Cryptomatte.
 celray_test(aov_passes_test SOURCES aov_passes_test.cpp)
+celray_test(aov_cryptomatte_test SOURCES aov_cryptomatte_test.cpp)
 # The feature-line pass's quick test never rules out a line its exact test finds.
 celray_test(line_row_surfaces_test SOURCES line_row_surfaces_test.cpp)
 # The line pass reaches one welded adjacency per traced mesh, made only where a style needs it.

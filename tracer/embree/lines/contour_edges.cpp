@@ -226,7 +226,13 @@ bool ContourEdges::crossing(glm::dvec2 p, glm::dvec2 q, const LineHit& hitA, con
             if (candidate.rayT < candidates[farthest].rayT) candidates[farthest] = candidate;
         }
     }
-    std::sort(candidates, candidates + n, [](const Candidate& x, const Candidate& y) { return x.rayT != y.rayT ? x.rayT < y.rayT : x.edge < y.edge; });
+    // Nearest first (ties by edge), at most eight: an insertion sort.
+    for (int j = 1; j < n; ++j)
+        for (int at = j; at > 0; --at) {
+            const Candidate &x = candidates[at], &y = candidates[at - 1];
+            if (!(x.rayT != y.rayT ? x.rayT < y.rayT : x.edge < y.edge)) break;
+            std::swap(candidates[at], candidates[at - 1]);
+        }
     for (int j = 0; j < n; ++j) {
         const glm::dvec2 c = p + d * candidates[j].s;
         const LineHit hit = features_.traceHit(c.x, c.y);
