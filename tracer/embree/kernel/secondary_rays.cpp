@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <celray/scene.hpp>
 #include "tracer/embree/bvh/hit_object.hpp"
+#include "tracer/embree/kernel/shade_hits.hpp"
 #include "tracer/embree/kernel/tile_kernel.hpp"
 
 namespace celray {
@@ -21,6 +23,7 @@ struct Bounce {
     alignas(64) RTCRayHit16 rh;
     alignas(64) int on[N];
     float weight[3][N];
+    LaneRays right, up;  // the neighbouring rays, only in scenes with textures
     int any = 0;
 };
 
@@ -67,6 +70,24 @@ void addRay(Bounce& b, int lane, const glm::vec3& origin, const glm::vec3& direc
 
 void followBounce(const ShadingContext& c, Bounce& b, int depth, LaneSums& out, std::size_t& rays, TileCounters& counters);
 
+// A neighbouring ray past a bounce at p: it meets the tangent plane (p, ng), and leaves it as the
+// lane's own ray does, mirrored about the shading normal n or refracted with eta (mirrored when
+// it alone would be totally reflected). The planar approximation of Igehy's ray differentials:
+// exact for a flat mirror or a flat pane.
+void turnNeighbour(const LaneRays& in, int lane, const glm::vec3& p, const glm::vec3& n, const glm::vec3& ng, float offset,
+                   bool refract, float eta, LaneRays& out) {
+    const glm::vec3 o = in.origin(lane), d = glm::normalize(in.direction(lane));
+    const float along = glm::dot(d, ng);
+    const float t = std::fabs(along) > 1e-12f ? glm::dot(p - o, ng) / along : 0.0f;
+    const glm::vec3 at = std::isfinite(t) ? o + t * d : p;
+    glm::vec3 through = d - 2.0f * glm::dot(d, n) * n;
+    if (refract) {
+        glm::vec3 bent(0.0f);
+        if (refractRay(d, n, eta, bent) < 1.0f) through = bent;
+    }
+    out.set(lane, at + ng * offset, through);
+}
+
 // For each lane of `keep` (hit lanes the caller hands on): the toon colour's kept share times the
 // lane's weight into `out`, and the bounce rays its material sends, followed depth first. `depth`
 // is the number of bounces behind these hits.
@@ -96,19 +117,35 @@ void spawn(const ShadingContext& c, const BounceInput& in, const int* keep, cons
         if (glm::dot(ng, d) > 0.0f) ng = -ng;  // towards the side the ray came from
         const glm::vec3 p(s.worldX[lane], s.worldY[lane], s.worldZ[lane]);
         const glm::vec3 mirrored = d - 2.0f * glm::dot(d, n) * n;
-        const glm::vec3 above = p + ng * setup.epsilon, below = p - ng * setup.epsilon;
+        // The rays start on their own lines (a flat mirror's reflection is then the mirrored
+        // camera ray, to rounding), epsilon off the surface; a grazing one, whose line would take
+        // long to clear the surface, along the normal instead.
+        const auto leave = [&](const glm::vec3& direction, const glm::vec3& side) {
+            const float away = glm::dot(direction, side);
+            return away > 0.1f ? p + direction * (setup.epsilon / away) : p + side * setup.epsilon;
+        };
         if (material.glass.enabled) {
             glm::vec3 through(0.0f);
             const float eta = inside ? material.glass.ior : 1.0f / material.glass.ior;
             const float fresnel = refractRay(d, n, eta, through);
-            addRay(reflection, lane, above, mirrored, w * fresnel);
-            if (fresnel < 1.0f) addRay(refraction, lane, below, through, w * (1.0f - fresnel) * material.glass.tint);
+            addRay(reflection, lane, leave(mirrored, ng), mirrored, w * fresnel);
+            if (fresnel < 1.0f) addRay(refraction, lane, leave(through, -ng), through, w * (1.0f - fresnel) * material.glass.tint);
             if (reflected) reflected[lane] = 1.0f;
+            if (in.right && in.up) {
+                for (const auto& [from, to] : {std::pair{in.right, &reflection.right}, std::pair{in.up, &reflection.up}})
+                    turnNeighbour(*from, lane, p, n, ng, setup.epsilon, false, eta, *to);
+                for (const auto& [from, to] : {std::pair{in.right, &refraction.right}, std::pair{in.up, &refraction.up}})
+                    turnNeighbour(*from, lane, p, n, -ng, setup.epsilon, true, eta, *to);
+            }
         } else {
             const float m = material.mirror;
             for (int k = 0; k < 3; ++k) out.rgb[k][lane] += w[k] * ((1.0f - m) * toon[k]);
-            addRay(reflection, lane, above, mirrored, w * m * material.mirrorTint);
+            addRay(reflection, lane, leave(mirrored, ng), mirrored, w * m * material.mirrorTint);
             if (reflected) reflected[lane] = m;
+            if (in.right && in.up) {
+                turnNeighbour(*in.right, lane, p, n, ng, setup.epsilon, false, 1.0f, reflection.right);
+                turnNeighbour(*in.up, lane, p, n, ng, setup.epsilon, false, 1.0f, reflection.up);
+            }
         }
     }
     if (reflection.any) followBounce(c, reflection, depth + 1, out, rays, counters);
@@ -134,16 +171,16 @@ void followBounce(const ShadingContext& c, Bounce& b, int depth, LaneSums& out, 
                     r.hit.u,     r.hit.v,     object,      r.hit.primID, hit,         true};
     PacketTriangles triangles;
     fetchTriangles(c.objects.data(), hits, triangles);
+    // The primary packets' shading, each point seen along its ray (shade_hits.hpp).
+    const bool neighbours = c.textures != nullptr;
+    const SeenAlong along{&r.ray, neighbours ? &b.right : nullptr, neighbours ? &b.up : nullptr};
     PacketSurface surface;
-    shadeSurface(c.constants, c.objects.data(), hits, triangles, surface);
-    alignas(64) int shadowed[N] = {};
-    alignas(64) int occluded[N] = {};
-    if (c.shadows) traceShadowRays(c, surface, hit, r.hit, shadowed, counters);
-    PacketColor color;
-    toonColor(c.constants, surface, shadowed, color);
-    if (!c.fills.lights.empty()) counters.shadowRays += addFillLights(c.fills, c.scene, surface, hit, r.hit, color, shadowed);
-    if (c.occlusion.enabled) counters.occlusionRays += applyOcclusion(c.occlusion, c.scene, surface, hit, color, occluded, &r.ray);
-    spawn(c, BounceInput{r, hits, surface}, hit, color, b.weight, depth, out, nullptr, rays, counters);
+    PacketColor color, lookColor;
+    alignas(64) int shadowed[N], textured[N], occluded[N];
+    alignas(64) float reflected[N];
+    alignas(64) std::uint32_t look[N];
+    shadeHits(c, hits, triangles, r, 0, 0, 0, 0, surface, color, shadowed, textured, occluded, reflected, look, lookColor, counters, &along);
+    spawn(c, BounceInput{r, hits, surface, along.right, along.up}, hit, color, b.weight, depth, out, nullptr, rays, counters);
 }
 
 }  // namespace
@@ -176,7 +213,8 @@ float refractRay(const glm::vec3& d, const glm::vec3& n, float eta, glm::vec3& r
     return std::min(1.0f, 0.5f * (rs * rs + rp * rp));
 }
 
-std::size_t applySecondary(const ShadingContext& c, const BounceInput& in, PacketColor& color, float* reflected, TileCounters& counters) {
+std::size_t applySecondary(const ShadingContext& c, const BounceInput& in, int bx, int by, int sx, int sy, PacketColor& color,
+                           float* reflected, TileCounters& counters) {
     alignas(64) int traced[N];
     int any = 0;
     for (int lane = 0; lane < N; ++lane) {
@@ -195,7 +233,13 @@ std::size_t applySecondary(const ShadingContext& c, const BounceInput& in, Packe
             sums.rgb[k][lane] = 0.0f;
         }
     std::size_t rays = 0;
-    spawn(c, in, traced, color, ones, 0, sums, reflected, rays, counters);
+    if (c.textures) {
+        LaneRays right, up;
+        c.textures->neighbourRays(bx, by, sx, sy, c.samples, right, up);
+        spawn(c, BounceInput{in.rays, in.hits, in.surface, &right, &up}, traced, color, ones, 0, sums, reflected, rays, counters);
+    } else {
+        spawn(c, in, traced, color, ones, 0, sums, reflected, rays, counters);
+    }
     for (int lane = 0; lane < N; ++lane) {
         if (!traced[lane]) continue;
         color.r[lane] = sums.rgb[0][lane];

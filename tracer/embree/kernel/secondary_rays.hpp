@@ -3,8 +3,10 @@
 // a mirror share or a glass send their reflected and refracted rays as packets of their own, lane
 // for lane (lane i of every bounce packet belongs to pixel lane i of the primary packet, so rays of
 // neighbouring pixels stay together as long as the surfaces they meet let them). A bounce packet
-// is traced with one rtcIntersect16 and shaded exactly as a primary one is (shadeSurface, its
-// shadows, fill lights and stepped occlusion, toonColor), each point seen back along its own ray.
+// is traced with one rtcIntersect16 and shaded by the primary packets' own shadeHits (surface,
+// textures, shadows, the toon model of each object's or material's look, fill lights, stepped
+// occlusion), each point seen back along its own ray. For the textures' footprint the rays one
+// pixel right and up go along, turned by each bounce's tangent plane (planar ray differentials).
 // The paths branch depth first: a mirror sends one ray, a glass two (reflection and refraction,
 // shared by the exact dielectric Fresnel reflectance); a surface met with no bounce left
 // (Scene::maxDepth) shows its own toon colour. No randomness and no Russian roulette: a pixel
@@ -33,16 +35,21 @@ struct SecondarySetup {
 SecondarySetup makeSecondarySetup(const Scene& scene, const glm::mat4& view, float epsilon);
 
 // The hits of a packet whose rays `rays` met the scene (world space, as the tile kernel holds them).
+struct LaneRays;
 struct BounceInput {
     const RTCRayHit16& rays;
     const PacketHits& hits;
     const PacketSurface& surface;
+    const LaneRays* right = nullptr;  // the neighbouring rays (texture_shading.hpp); null: none kept
+    const LaneRays* up = nullptr;
 };
 
 // Replaces the colour of the lanes `hit` on a traced material (Material::traced) by the toon
 // colour's kept share plus what their bounce rays see; `reflected[lane]` gets the share of the
-// colour that came from bounces (0 on other lanes). Returns the number of bounce rays traced.
-std::size_t applySecondary(const ShadingContext& c, const BounceInput& in, PacketColor& color, float* reflected, TileCounters& counters);
+// colour that came from bounces (0 on other lanes). (bx, by, sx, sy): the primary packet's block
+// and sample, where the neighbouring rays start. Returns the number of bounce rays traced.
+std::size_t applySecondary(const ShadingContext& c, const BounceInput& in, int bx, int by, int sx, int sy, PacketColor& color,
+                           float* reflected, TileCounters& counters);
 
 // The direction a unit ray `d` takes into (or out of) a surface with unit normal `n` facing the
 // ray (dot(n, d) <= 0), eta the ratio of the indices (outside over inside on the way in), and the

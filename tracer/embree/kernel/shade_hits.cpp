@@ -42,13 +42,19 @@ void traceShadowRays(const ShadingContext& c, const PacketSurface& s, const int*
 
 void shadeHits(const ShadingContext& c, const PacketHits& hits, const PacketTriangles& triangles, const RTCRayHit16& rh,
                int bx, int by, int sx, int sy, PacketSurface& surface, PacketColor& color, int* shadowed, int* textured,
-               int* occluded, float* reflected, std::uint32_t* look, PacketColor& lookColor, TileCounters& counters) {
+               int* occluded, float* reflected, std::uint32_t* look, PacketColor& lookColor, TileCounters& counters,
+               const SeenAlong* along) {
     std::fill(shadowed, shadowed + N, 0);
     std::fill(textured, textured + N, 0);
     std::fill(occluded, occluded + N, 0);
     std::fill(reflected, reflected + N, 0.0f);
     shadeSurface(c.constants, c.objects.data(), hits, triangles, surface);
-    if (c.textures) c.textures->apply(hits, bx, by, sx, sy, c.samples, surface, textured);
+    if (c.textures) {
+        if (!along)
+            c.textures->apply(hits, bx, by, sx, sy, c.samples, surface, textured);
+        else if (along->right && along->up)
+            c.textures->applyAlong(hits, *along->right, *along->up, surface, textured);
+    }
     if (c.shadows) traceShadowRays(c, surface, hits.hit, rh.hit, shadowed, counters);
     if (c.looks.empty())
         toonColor(c.constants, surface, shadowed, color);
@@ -58,9 +64,9 @@ void shadeHits(const ShadingContext& c, const PacketHits& hits, const PacketTria
     if (!c.fills.lights.empty())
         counters.shadowRays += addFillLights(c.fills, c.scene, surface, hits.hit, rh.hit, color, shadowed);
     // Last: the occlusion darkens the whole lit colour, fills included.
-    if (c.occlusion.enabled) counters.occlusionRays += applyOcclusion(c.occlusion, c.scene, surface, hits.hit, color, occluded);
+    if (c.occlusion.enabled) counters.occlusionRays += applyOcclusion(c.occlusion, c.scene, surface, hits.hit, color, occluded, along ? along->ray : nullptr);
     // Mirrors and glass: what their bounce rays see replaces their share of the colour.
-    if (c.secondary.enabled) applySecondary(c, BounceInput{rh, hits, surface}, color, reflected, counters);
+    if (c.secondary.enabled && !along) applySecondary(c, BounceInput{rh, hits, surface}, bx, by, sx, sy, color, reflected, counters);
 }
 
 }  // namespace celray

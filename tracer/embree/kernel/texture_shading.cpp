@@ -151,6 +151,51 @@ TextureFootprint TextureShading::footprint(const TriangleMap& map, float u, floa
     return f;
 }
 
+void TextureShading::neighbourRays(int bx, int by, int sx, int sy, int samples, LaneRays& right, LaneRays& up) const {
+    for (int lane = 0; lane < kShadeLanes; ++lane) {
+        const int x = bx + (lane & 3), y = by + (lane >> 2);
+        const double wx = x + (sx + 0.5) / samples, wy = (height_ - 1 - y) + (sy + 0.5) / samples;
+        const PrimaryRay r = camera_.ray(wx + 1.0, wy), u = camera_.ray(wx, wy + 1.0);
+        right.set(lane, r.origin, r.direction);
+        up.set(lane, u.origin, u.direction);
+    }
+}
+
+void TextureShading::applyAlong(const PacketHits& hits, const LaneRays& right, const LaneRays& up, PacketSurface& surface,
+                                int* textured) const {
+    for (int lane = 0; lane < kShadeLanes; ++lane) {
+        textured[lane] = 0;
+        if (!hits.hit[lane]) continue;
+        const std::uint32_t object = hits.object[lane], primitive = hits.primitive[lane];
+        const int texture = textureOf(object, primitive);
+        if (texture < 0) continue;
+        glm::dvec3 p[3];
+        glm::dvec2 t[3];
+        objects_[object].worldTriangle(primitive, p, t);
+        TextureFootprint f;
+        f.uv = glm::vec2(interpolate(t, glm::dvec2(hits.u[lane], hits.v[lane])));
+        PrimaryRay ray;
+        ray.origin = glm::vec3(hits.orgX[lane], hits.orgY[lane], hits.orgZ[lane]);
+        ray.direction = glm::vec3(hits.dirX[lane], hits.dirY[lane], hits.dirZ[lane]);
+        const PrimaryRay toRight{right.origin(lane), right.direction(lane)}, toUp{up.origin(lane), up.direction(lane)};
+        glm::dvec2 centre, r, u;
+        if (planeBarycentrics(p, ray, centre)) {
+            // As footprint(): the centre through the same arithmetic as its neighbours.
+            const glm::dvec2 c = interpolate(t, centre);
+            const bool hasRight = planeBarycentrics(p, toRight, r), hasUp = planeBarycentrics(p, toUp, u);
+            if (hasRight) f.dx = glm::vec2(interpolate(t, r) - c);
+            if (hasUp) f.dy = glm::vec2(interpolate(t, u) - c);
+            if (!hasRight) f.dx = f.dy;
+            if (!hasUp) f.dy = f.dx;
+        }
+        const glm::vec3 colour = sampler_.sample(texture, f);
+        surface.diffuseR[lane] *= colour.r;
+        surface.diffuseG[lane] *= colour.g;
+        surface.diffuseB[lane] *= colour.b;
+        textured[lane] = 1;
+    }
+}
+
 void TextureShading::apply(const PacketHits& hits, int bx, int by, int sx, int sy, int samples, PacketSurface& surface,
                            int* textured) const {
     // Neighbouring lanes mostly meet the same triangle: its map is made once for them.

@@ -23,6 +23,19 @@
 
 namespace celray {
 
+// Per lane a ray (origin and direction, world space): the rays one pixel right and one pixel up
+// of a bounce packet's own, carried along the same mirrors and glass (secondary_rays.hpp) so that
+// a texture seen in a mirror gets the footprint it has there.
+struct LaneRays {
+    alignas(64) float org[3][kShadeLanes];
+    alignas(64) float dir[3][kShadeLanes];
+    void set(int lane, const glm::vec3& o, const glm::vec3& d) {
+        for (int k = 0; k < 3; ++k) org[k][lane] = o[k], dir[k][lane] = d[k];
+    }
+    glm::vec3 origin(int lane) const { return glm::vec3(org[0][lane], org[1][lane], org[2][lane]); }
+    glm::vec3 direction(int lane) const { return glm::vec3(dir[0][lane], dir[1][lane], dir[2][lane]); }
+};
+
 class TextureShading {
 public:
     // Null when no object has both a textured material and texture coordinates. Opens every
@@ -33,6 +46,15 @@ public:
     // textured ones get diffuse *= texture and textured[lane] = 1, the others textured[lane] = 0.
     void apply(const PacketHits& hits, int bx, int by, int sx, int sy, int samples, PacketSurface& surface,
                int* textured) const;
+
+    // apply() for the points of a bounce packet (hits.secondary): the footprint is where the
+    // packet's rays and their neighbours `right` and `up` meet each hit triangle's plane (ray
+    // differentials through the path's planes: exact behind a flat mirror).
+    void applyAlong(const PacketHits& hits, const LaneRays& right, const LaneRays& up, PacketSurface& surface, int* textured) const;
+
+    // The camera rays one pixel right and one pixel up of each lane's of the 4x4 block at (bx, by),
+    // sample (sx, sy): where a bounce path's neighbours start.
+    void neighbourRays(int bx, int by, int sx, int sy, int samples, LaneRays& right, LaneRays& up) const;
 
     // The texture coordinate and footprint of a hit at barycentrics (u, v) of `primitive` on
     // `object`, seen by the ray through window position (wx, wy), from the camera's rays: the path
