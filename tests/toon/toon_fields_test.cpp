@@ -101,14 +101,15 @@ LineStyle linesByHand() {
     s.taper = distinctValue(10, 0);
     s.creaseOnSmooth = !s.creaseOnSmooth;
     s.minLength = distinctValue(12, 0);
-    s.priority = 13 + 2;
+    s.inReflections = !s.inReflections;
+    s.priority = 14 + 2;
     return s;
 }
 bool sameLines(const LineStyle& a, const LineStyle& b) {
     return a.enabled == b.enabled && a.width == b.width && a.color == b.color && a.kinds == b.kinds && a.creaseAngle == b.creaseAngle &&
            a.depthThreshold == b.depthThreshold && a.quality == b.quality && a.farWidth == b.farWidth && a.nearDistance == b.nearDistance &&
            a.farDistance == b.farDistance && a.taper == b.taper && a.creaseOnSmooth == b.creaseOnSmooth && a.minLength == b.minLength &&
-           a.priority == b.priority;
+           a.inReflections == b.inReflections && a.priority == b.priority;
 }
 
 // Where a member lies in its struct, as a byte range: the table's members and the members left

@@ -27,6 +27,7 @@ celray_test(ambient_occlusion_test SOURCES ambient_occlusion_test.cpp)
 # Mirrors and glass (issue 26): Snell's law, bit-identical when off, the bounce budget, threads.
 celray_test(mirror_glass_test SOURCES mirror_glass_test.cpp)
 celray_test(mirror_looks_test SOURCES mirror_looks_test.cpp)
+celray_test(reflected_lines_test SOURCES reflected_lines_test.cpp)
 # The render passes (--aov): channels, agreement with the colour image, ids, Cryptomatte.
 celray_test(aov_passes_test SOURCES aov_passes_test.cpp)
 # The feature-line pass's quick test never rules out a line its exact test finds.

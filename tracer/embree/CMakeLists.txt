@@ -33,6 +33,7 @@ celray_library(celray_embree
     lines/short_strokes.cpp
     lines/line_strokes.cpp
     lines/feature_lines.cpp
+    lines/reflected_lines.cpp
     lines/mesh_strokes.cpp
     lines/stroke_visibility.cpp
     lines/visible_strokes.cpp

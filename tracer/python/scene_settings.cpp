@@ -224,6 +224,8 @@ Set scene.lines to one (None draws no lines), or pass one as add_object(lines=..
     style.def_readwrite("crease_on_smooth", &LineStyle::creaseOnSmooth,
                         "Creases by face angle on smooth-shaded edges too; False: only where the shading normal breaks.");
     style.def_readwrite("min_length", &LineStyle::minLength, "Strokes shorter than this many pixels along the stroke are dropped.");
+    style.def_readwrite("in_reflections", &LineStyle::inReflections,
+                        "The lines are drawn where a mirror or a glass shows the surface too; False: not there.");
     style.def("__repr__", [](const LineStyle& s) {
         return "celray.LineStyle(width=" + py::repr(py::float_(s.width)).cast<std::string>() + ", color=" + vecText(s.color) +
                ", kinds=" + py::repr(py::cast(kindNames(s.kinds))).cast<std::string>() + ", enabled=" + (s.enabled ? "True" : "False") + ")";

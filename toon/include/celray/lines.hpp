@@ -54,6 +54,9 @@ struct LineStyle {
     // face angle alone); false: only where the shading normal breaks (a hard edge, split normals).
     bool creaseOnSmooth = false;
     float minLength = 3.0f;             // strokes shorter than this, in pixels along the stroke, are dropped
+    // The surface's lines are drawn where a mirror or a glass shows it too, at this width in the
+    // image (traced only; the reflected lines' ink weighted by the mirror's or glass's share).
+    bool inReflections = true;
 
     bool reducesWithDepth() const { return farWidth > 0.0f; }
     // The full width, pixels, of a line whose surface lies `distance` from the eye.
@@ -66,7 +69,7 @@ struct LineStyle {
 };
 
 // The keys of a "lines" block (parameter_table.hpp); priority only in an object's own block.
-inline constexpr std::array<Field<LineStyle>, 14> kLineFields = {
+inline constexpr std::array<Field<LineStyle>, 15> kLineFields = {
     fields::flag("enabled", &LineStyle::enabled, "false draws no lines (a block given turns them on)"),
     fields::number("width", &LineStyle::width, between(0.25, 64), "full width in pixels of the output image", "pixels"),
     fields::color("color", &LineStyle::color, between(0, 1), "the line's colour; it covers the shading by its coverage"),
@@ -86,6 +89,8 @@ inline constexpr std::array<Field<LineStyle>, 14> kLineFields = {
     fields::flag("creaseOnSmooth", &LineStyle::creaseOnSmooth,
                  "creases by face angle on smooth-shaded edges too; false: only where the shading normal breaks"),
     fields::number("minLength", &LineStyle::minLength, between(0, 1e6), "strokes shorter than this along the stroke are dropped", "pixels"),
+    fields::flag("inReflections", &LineStyle::inReflections,
+                 "the surface's lines are drawn where a mirror or a glass shows it too (traced only); false: not there"),
     fields::integer("priority", &LineStyle::priority, anyFinite(), "an object's own block: on an edge two styles share, the higher draws it"),
 };
 

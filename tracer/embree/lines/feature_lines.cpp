@@ -18,6 +18,7 @@
 #include "tracer/embree/lines/line_features.hpp"
 #include "tracer/embree/lines/line_grid.hpp"
 #include "tracer/embree/lines/line_row_surfaces.hpp"
+#include "tracer/embree/lines/reflected_lines.hpp"
 #include "tracer/embree/lines/short_strokes.hpp"
 
 namespace celray {
@@ -60,7 +61,8 @@ void traceGrid(LineGrid& grid, const LineFeatures& features, std::atomic<std::si
 // The grid points of one row, their surfaces computed only when an edge needs them.
 class SampleRow {
 public:
-    SampleRow(const LineGrid& grid, const LineFeatures& features) : grid_(grid), features_(features), samples_(std::size_t(grid.width)), ready_(std::size_t(grid.width)) {}
+    SampleRow(const LineGrid& grid, const LineFeatures& features, const LinePaths* paths)
+        : grid_(grid), features_(features), paths_(paths), samples_(std::size_t(grid.width)), ready_(std::size_t(grid.width)) {}
     void reset(int j) {
         j_ = j;
         std::fill(ready_.begin(), ready_.end(), 0);
@@ -72,16 +74,20 @@ public:
     const LineHit& hit(int i) const { return grid_.hits[grid_.index(i, j_)]; }
     const LineSample& sample(int i) {
         if (!ready_[std::size_t(i)]) {
-            samples_[std::size_t(i)] = features_.fromHit(grid_.hits[grid_.index(i, j_)], grid_.x(i), grid_.y(j_), useRow_ ? &row_ : nullptr);
+            const std::size_t k = grid_.index(i, j_);
+            samples_[std::size_t(i)] = paths_ ? paths_->sample(grid_.hits[k], grid_.paths[k])
+                                              : features_.fromHit(grid_.hits[k], grid_.x(i), grid_.y(j_), useRow_ ? &row_ : nullptr);
             ready_[std::size_t(i)] = 1;
         }
         return samples_[std::size_t(i)];
     }
     glm::dvec2 point(int i) const { return {grid_.x(i), grid_.y(j_)}; }
+    const LinePath& path(int i) const { return grid_.paths[grid_.index(i, j_)]; }  // the second grid's
 
 private:
     const LineGrid& grid_;
     const LineFeatures& features_;
+    const LinePaths* paths_;  // the second grid's: points seen along their paths
     std::vector<LineSample> samples_;
     std::vector<std::uint8_t> ready_;
     RayCamera::Row row_{};
@@ -93,9 +99,11 @@ private:
 // side when it shows no line against a. Where `contours` is given (a contour edge of either
 // point's object is filed near), a visible contour edge between them takes the crossing first,
 // from every kind but a drawn outline (contour_edges.hpp). `exact`: the quick test left the pair
-// to the exact one. Returns the rays traced.
+// to the exact one. `paths`: the points are the second grid's (reflected_lines.hpp), of one path;
+// the bisection's rays follow their paths, and a midpoint on another path joins b's side. Returns
+// the rays traced.
 std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, SampleRow& rowB, int ib, CrossingRow& out,
-                         int edge, bool exact, const ContourEdges* contours) {
+                         int edge, bool exact, const ContourEdges* contours, const LinePaths* paths) {
     const std::uint32_t objectA = rowA.object(ia), objectB = rowB.object(ib);
     std::size_t rays = 0;
     // The width by depth reads how far the owner's surface lies, at its grid point.
@@ -133,32 +141,35 @@ std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, 
     LineEvent event = features.classify(*a, *b);
     if (contour(event)) return rays;
     if (!event) return 0;
+    if (paths && !features.style(event.owner).inReflections) return 0;
     const glm::dvec2 pa = rowA.point(ia), pb = rowB.point(ib);
     double low = 0.0, high = 1.0;
     for (int step = 0; step < kBisectionSteps; ++step) {
         const double mid = 0.5 * (low + high);
         const glm::dvec2 p = pa + (pb - pa) * mid;
-        const LineSample m = features.trace(p.x, p.y);
+        std::uint64_t key = 0;
+        const LineSample m = paths ? paths->trace(p.x, p.y, key) : features.trace(p.x, p.y);
         if (!surfaces && features.needsSurfaces(objectA, m.object)) {
             a = &rowA.sample(ia);  // the midpoint met a's object again: compare the surfaces
             surfaces = true;
         }
-        if (features.classify(*a, m))
+        if ((paths && key != rowA.path(ia).key) || features.classify(*a, m))
             high = mid;
         else
             low = mid;
     }
     out.push_back({edge, {float(0.5 * (low + high)), event.kind, event.owner, ownerDistance(event.owner, event.side)}});
+    if (paths) out.back().crossing.weight = (event.side == 0 ? rowA.path(ia) : rowB.path(ib)).weight;
     return rays + kBisectionSteps;
 }
 
 void findCrossings(LineGrid& grid, const LineFeatures& features, const ContourEdges* contours, std::atomic<std::size_t>& rays,
-                   const RenderOptions& options) {
+                   const RenderOptions& options, const LinePaths* paths = nullptr) {
     grid.across.assign(std::size_t(grid.height), {});
     grid.down.assign(std::size_t(grid.height), {});
     // The quick test computes the rays as the exact one does from the camera's rows, so it runs
     // where the exact test uses them, and where some object draws a line on its own surface.
-    bool quick = features.camera().unprojects();
+    bool quick = features.camera().unprojects() && !paths;  // the second grid's rays are not the camera's
     if (quick) {
         bool anySurfaceKinds = false;
         for (std::uint32_t object = 0; object < features.objectCount(); ++object) anySurfaceKinds |= features.needsSurfaces(object, object);
@@ -184,7 +195,7 @@ void findCrossings(LineGrid& grid, const LineFeatures& features, const ContourEd
         RowBuffers& local = buffers.local();
         if (!local.samples[0]) {
             for (int k = 0; k < 2; ++k) {
-                local.samples[k] = std::make_unique<SampleRow>(grid, features);
+                local.samples[k] = std::make_unique<SampleRow>(grid, features, paths);
                 if (quick) local.surfaces[k] = std::make_unique<RowSurfaces>(grid.width);
             }
         }
@@ -206,9 +217,12 @@ void findCrossings(LineGrid& grid, const LineFeatures& features, const ContourEd
             const LineHit* row = grid.hits + grid.index(0, j);
             const LineHit* rowBelow = below ? row + grid.width : nullptr;
             auto differ = [](const LineHit& a, const LineHit& b) { return a.object != b.object || a.primitive != b.primitive; };
+            // The second grid compares two points only on one path (its keys are 0 off mirrors).
+            const LinePath* path = paths ? grid.paths.data() + grid.index(0, j) : nullptr;
+            auto onePath = [&](int i, int k) { return !path || (path[i].key != 0 && path[i].key == path[k].key); };
             for (int i = 0; i < grid.width; ++i) {
-                const bool differsAcross = i + 1 < grid.width && differ(row[i], row[i + 1]);
-                const bool differsDown = below && differ(row[i], rowBelow[i]);
+                const bool differsAcross = i + 1 < grid.width && differ(row[i], row[i + 1]) && onePath(i, i + 1);
+                const bool differsDown = below && differ(row[i], rowBelow[i]) && onePath(i, i + grid.width);
                 if (!differsAcross && !differsDown) continue;
                 const bool across = differsAcross && !ruledOut(features, row[i], row[i + 1], currentSurfaces, i, currentSurfaces, i + 1);
                 const bool down = differsDown && !ruledOut(features, row[i], rowBelow[i], currentSurfaces, i, nextSurfaces, i);
@@ -218,9 +232,9 @@ void findCrossings(LineGrid& grid, const LineFeatures& features, const ContourEd
                                                       (differsDown && contours->near(current->point(i), rowBelow[i].object)));
                 const ContourEdges* nearby = contourNear ? contours : nullptr;
                 if (across || (differsAcross && nearby))
-                    traced += findCrossing(features, *current, i, *current, i + 1, grid.across[std::size_t(j)], i, across, nearby);
+                    traced += findCrossing(features, *current, i, *current, i + 1, grid.across[std::size_t(j)], i, across, nearby, paths);
                 if (down || (differsDown && nearby))
-                    traced += findCrossing(features, *current, i, *next, i, grid.down[std::size_t(j)], i, down, nearby);
+                    traced += findCrossing(features, *current, i, *next, i, grid.down[std::size_t(j)], i, down, nearby, paths);
             }
             std::swap(current, next);
             std::swap(currentSurfaces, nextSurfaces);
@@ -259,7 +273,7 @@ void drawFeatureLines(const Scene& scene, const TraceScene::Impl& traced, const 
         fb.lineKind = {};
     }
 
-    LineGrid grid;
+    LineGrid grid, reflected;  // reflected: the second grid, of lines in mirrors and glass
     grid.quality = features.quality();
     grid.width = fb.width * grid.quality;
     grid.height = fb.height * grid.quality;
@@ -280,7 +294,32 @@ void drawFeatureLines(const Scene& scene, const TraceScene::Impl& traced, const 
         findCrossings(grid, features, contours && contours->any() ? contours.get() : nullptr, rays, options);
         checkCancel(options);
         dropShortStrokes(grid, features);
+        // The lines mirrors and glass show first (reflected_lines.hpp), into planes of their own:
+        // the primary lines are drawn over them, each pixel's planes keep the stronger.
+        const LinePaths paths(scene, traced, features);
+        std::vector<float> reflectedStrength;
+        std::vector<std::uint8_t> reflectedKind;
+        if (paths.any()) {
+            traceReflectedGrid(grid, paths, reflected, rays, options);
+            findCrossings(reflected, features, nullptr, rays, options, &paths);
+            checkCancel(options);
+            dropShortStrokes(reflected, features);
+            if (keepPlanes) {
+                allocatePlane(reflectedStrength, pixels);
+                allocatePlane(reflectedKind, pixels);
+                std::swap(fb.lineStrength, reflectedStrength);
+                std::swap(fb.lineKind, reflectedKind);
+            }
+            drawLineCoverage(reflected, features, fb, keepPlanes, scene.image.alpha, options);
+            if (keepPlanes) {
+                std::swap(fb.lineStrength, reflectedStrength);
+                std::swap(fb.lineKind, reflectedKind);
+            }
+        }
         drawLineCoverage(grid, features, fb, keepPlanes, scene.image.alpha, options);
+        if (!reflectedStrength.empty())
+            for (std::size_t k = 0; k < pixels; ++k)
+                if (reflectedStrength[k] > fb.lineStrength[k]) fb.lineStrength[k] = reflectedStrength[k], fb.lineKind[k] = reflectedKind[k];
     } catch (const LinesCancelled&) {
         throw Error("render interrupted");
     }
@@ -289,6 +328,8 @@ void drawFeatureLines(const Scene& scene, const TraceScene::Impl& traced, const 
         stats->crossings = 0;
         for (const CrossingRow& row : grid.across) stats->crossings += row.size();
         for (const CrossingRow& row : grid.down) stats->crossings += row.size();
+        for (const CrossingRow& row : reflected.across) stats->crossings += row.size();
+        for (const CrossingRow& row : reflected.down) stats->crossings += row.size();
         stats->seconds = secondsSince(start);
     }
 }

@@ -220,6 +220,7 @@ void drawLineCoverage(const LineGrid& grid, const LineFeatures& features, Frameb
                     const double halfA = styled ? strokes.halfA[index] : 0.5 * double(style.width);
                     const double halfB = styled ? strokes.halfB[index] : halfA;
                     const int priority = style.priority;
+                    const float weight = c->weight;  // 1 but for lines in reflections: bit for bit the coverage
                     const double half = std::max(halfA, halfB), r = half + 0.5 + kReachMargin;
                     const glm::dvec2 ab = segment.b - segment.a;
                     const int x0 = std::max(cellX0, int(std::floor(std::min(segment.a.x, segment.b.x) - r - 0.5)));
@@ -244,7 +245,7 @@ void drawLineCoverage(const LineGrid& grid, const LineFeatures& features, Frameb
                         for (int x = x0; x <= x1; ++x) {
                             // Branch-free: most pixels a band reaches are covered, and at random.
                             // A zero coverage never wins (a held line has a positive one).
-                            const float s = coverage[x - x0], old = rowStrength[x];
+                            const float s = coverage[x - x0] * weight, old = rowStrength[x];
                             const bool wins = s > old || (s == old && owner[x] != nullptr && priority > held[x]);
                             rowStrength[x] = wins ? s : old;
                             owner[x] = wins ? c : owner[x];

@@ -105,9 +105,11 @@ public:
     // on one object, or an outline tie between two objects): the cheap test before fromHit.
     bool needsSurfaces(std::uint32_t objectA, std::uint32_t objectB) const;
 
+    // The surface a hit along `ray` shows (hit.t in the ray's units).
+    LineSample sampleAlong(const LineHit& hit, const PrimaryRay& ray) const;
+
 private:
     LineHit hitAlong(const PrimaryRay& ray) const;
-    LineSample sampleAlong(const LineHit& hit, const PrimaryRay& ray) const;
 
     const Scene& scene_;
     RTCScene embree_;

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include <celray/lines.hpp>
 #include "toon/image/framebuffer.hpp"
 
@@ -17,6 +19,16 @@ struct Crossing {
     std::uint32_t owner = kNoHit;  // the style that draws it (LineFeatures::style)
     float distance = 0.0f;  // the owner's surface from the eye, when its style's width follows the depth
     bool dropped = false;  // on a stroke shorter than its style's minLength (short_strokes.hpp)
+    float weight = 1.0f;  // the ink's share: a reflected line's path's (reflected_lines.hpp), else 1
+};
+
+// A point of the second grid, of lines seen in mirrors and glass (reflected_lines.hpp): the path's
+// key (0: the point sees no mirror or glass), the last ray of the path from the virtual eye (unit
+// direction, world space), and the share of the colour the path brings.
+struct LinePath {
+    std::uint64_t key = 0;
+    glm::vec3 origin{0.0f}, direction{0.0f};
+    float weight = 0.0f;
 };
 
 // A crossing on the grid edge from point (i, j) to (i + 1, j) ("across") or to (i, j + 1) ("down").
@@ -32,6 +44,7 @@ struct LineGrid {
     // otherwise.
     const LineHit* hits = nullptr;
     std::vector<LineHit> traced;
+    std::vector<LinePath> paths;  // per point, in the second grid only; empty: the camera's rays
     std::vector<CrossingRow> across, down;  // per grid row
     double x(double i) const { return (i + 0.5) / quality; }  // grid coordinate -> pixel units
     double y(double j) const { return (j + 0.5) / quality; }
