@@ -148,7 +148,7 @@ std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, 
         const double mid = 0.5 * (low + high);
         const glm::dvec2 p = pa + (pb - pa) * mid;
         std::uint64_t key = 0;
-        const LineSample m = paths ? paths->trace(p.x, p.y, key) : features.trace(p.x, p.y);
+        const LineSample m = paths ? paths->trace(p.x, p.y, key, &rays) : features.trace(p.x, p.y);
         if (!surfaces && features.needsSurfaces(objectA, m.object)) {
             a = &rowA.sample(ia);  // the midpoint met a's object again: compare the surfaces
             surfaces = true;
@@ -160,7 +160,7 @@ std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, 
     }
     out.push_back({edge, {float(0.5 * (low + high)), event.kind, event.owner, ownerDistance(event.owner, event.side)}});
     if (paths) out.back().crossing.weight = (event.side == 0 ? rowA.path(ia) : rowB.path(ib)).weight;
-    return rays + kBisectionSteps;
+    return paths ? rays : rays + kBisectionSteps;  // a path's rays are counted as they are traced
 }
 
 void findCrossings(LineGrid& grid, const LineFeatures& features, const ContourEdges* contours, std::atomic<std::size_t>& rays,

@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include <celray/lines.hpp>
+#include "toon/base/default_init_allocator.hpp"
 #include "toon/image/framebuffer.hpp"
 
 namespace celray {
@@ -24,11 +25,12 @@ struct Crossing {
 
 // A point of the second grid, of lines seen in mirrors and glass (reflected_lines.hpp): the path's
 // key (0: the point sees no mirror or glass), the last ray of the path from the virtual eye (unit
-// direction, world space), and the share of the colour the path brings.
+// direction, world space), and the share of the colour the path brings. Trivial, so that its
+// plane's pages are first touched by the parallel loop that writes it (LinePath{} is all zeros).
 struct LinePath {
-    std::uint64_t key = 0;
-    glm::vec3 origin{0.0f}, direction{0.0f};
-    float weight = 0.0f;
+    std::uint64_t key;
+    glm::vec3 origin, direction;
+    float weight;
 };
 
 // A crossing on the grid edge from point (i, j) to (i + 1, j) ("across") or to (i, j + 1) ("down").
@@ -44,7 +46,9 @@ struct LineGrid {
     // otherwise.
     const LineHit* hits = nullptr;
     std::vector<LineHit> traced;
-    std::vector<LinePath> paths;  // per point, in the second grid only; empty: the camera's rays
+    // Per point, in the second grid only (empty: the camera's rays): each point's path and its end's hit.
+    std::vector<LinePath, DefaultInitAllocator<LinePath>> paths;
+    std::vector<LineHit, DefaultInitAllocator<LineHit>> ends;
     std::vector<CrossingRow> across, down;  // per grid row
     double x(double i) const { return (i + 0.5) / quality; }  // grid coordinate -> pixel units
     double y(double j) const { return (j + 0.5) / quality; }

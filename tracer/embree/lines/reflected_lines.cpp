@@ -8,6 +8,7 @@
 #include "tracer/embree/bvh/hit_object.hpp"
 #include "tracer/embree/kernel/secondary_rays.hpp"
 #include "tracer/embree/lines/line_coverage.hpp"
+#include "toon/base/fresh_memory.hpp"
 #include "tracer/embree/lines/oct_normal.hpp"
 
 namespace celray {
@@ -22,6 +23,16 @@ struct PathHit {
     unsigned object = kNoHit;
     RTCRayHit rh{};
 };
+
+// The barycentrics (Embree's u, v) of point p on triangle (a, b, c).
+glm::dvec2 barycentrics(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& p) {
+    const glm::dvec3 e1 = b - a, e2 = c - a, r = p - a;
+    const double d00 = glm::dot(e1, e1), d01 = glm::dot(e1, e2), d11 = glm::dot(e2, e2);
+    const double d20 = glm::dot(r, e1), d21 = glm::dot(r, e2);
+    const double denominator = d00 * d11 - d01 * d01;
+    if (!(std::fabs(denominator) > 0.0)) return glm::dvec2(1.0 / 3.0);
+    return glm::dvec2((d11 * d20 - d01 * d21) / denominator, (d00 * d21 - d01 * d20) / denominator);
+}
 
 PathHit intersect(RTCScene scene, const InstanceTable& instances, std::size_t objectCount, const glm::vec3& origin, const glm::vec3& direction,
                   float tnear, float tfar) {
@@ -72,10 +83,41 @@ bool LinePaths::traced(const LineHit& hit) const {
     return scene_.objects[hit.object].surfaceMaterial(features_.material(hit.object, hit.primitive)).traced();
 }
 
-LineHit LinePaths::follow(double px, double py, LinePath& path) const {
+LineHit LinePaths::follow(double px, double py, LinePath& path, const LineHit* primary, std::size_t* rays) const {
     path = LinePath{};
+    std::size_t traced = 0;
+    struct Count {  // the rays this path traced, handed out however it returns
+        std::size_t* to;
+        const std::size_t& n;
+        ~Count() {
+            if (to) *to += n;
+        }
+    } count{rays, traced};
     const PrimaryRay camera = features_.camera().ray(px, features_.imageHeight() - py);
-    PathHit at = intersect(traced_.scene, traced_.instances, scene_.objects.size(), camera.origin, camera.direction, camera.tnear, camera.tfar);
+    PathHit at;
+    if (primary) {
+        // The primary grid's hit, as the ray met it: its barycentrics from the point on the
+        // triangle, no second ray.
+        at.hit = primary->object != kNoHit && primary->object < scene_.objects.size();
+        at.object = primary->object;
+        if (at.hit) {
+            const TriangleMesh& mesh = *objects_[at.object].mesh;
+            const glm::dmat4 model(scene_.objects[at.object].model);
+            const glm::uvec3 tri = mesh.triangles[primary->primitive];
+            glm::dvec3 corner[3];
+            for (int k = 0; k < 3; ++k) corner[k] = glm::dvec3(model * glm::dvec4(glm::dvec3(mesh.positions[tri[k]]), 1.0));
+            const glm::dvec3 p = glm::dvec3(camera.origin) + glm::dvec3(camera.direction) * double(primary->t);
+            const glm::dvec2 uv = barycentrics(corner[0], corner[1], corner[2], p);
+            const glm::vec3 ng(decodeOctNormal(primary->normal));
+            at.rh.hit.primID = primary->primitive;
+            at.rh.hit.u = float(uv.x), at.rh.hit.v = float(uv.y);
+            at.rh.hit.Ng_x = ng.x, at.rh.hit.Ng_y = ng.y, at.rh.hit.Ng_z = ng.z;
+            at.rh.ray.tfar = primary->t;
+        }
+    } else {
+        at = intersect(traced_.scene, traced_.instances, scene_.objects.size(), camera.origin, camera.direction, camera.tnear, camera.tfar);
+        ++traced;
+    }
     glm::vec3 origin = camera.origin, direction = camera.direction;
     double travelled = 0.0;  // the path's length before the current ray, in world units
     std::uint64_t key = 0;
@@ -138,6 +180,7 @@ LineHit LinePaths::follow(double px, double py, LinePath& path) const {
         origin = away > 0.1f ? p + next * (epsilon_ / away) : p + side * epsilon_;
         direction = next;
         at = intersect(traced_.scene, traced_.instances, scene_.objects.size(), origin, direction, 0.0f, kInf);
+        ++traced;
     }
 }
 
@@ -148,9 +191,9 @@ LineSample LinePaths::sample(const LineHit& hit, const LinePath& path) const {
     return features_.sampleAlong(hit, ray);
 }
 
-LineSample LinePaths::trace(double px, double py, std::uint64_t& key) const {
+LineSample LinePaths::trace(double px, double py, std::uint64_t& key, std::size_t* rays) const {
     LinePath path;
-    const LineHit end = follow(px, py, path);
+    const LineHit end = follow(px, py, path, nullptr, rays);
     key = path.key;
     return sample(end, path);
 }
@@ -159,21 +202,25 @@ void traceReflectedGrid(const LineGrid& primary, const LinePaths& paths, LineGri
                         const RenderOptions& options) {
     out.width = primary.width, out.height = primary.height, out.quality = primary.quality;
     const std::size_t points = std::size_t(out.width) * std::size_t(out.height);
-    out.traced.assign(points, kNoLineHit);
-    out.paths.assign(points, LinePath{});
+    // Written whole by the loop below, which first touches the pages on every thread.
+    allocateUnfilledPlane(out.ends, points);
+    allocateUnfilledPlane(out.paths, points);
     tbb::parallel_for(tbb::blocked_range<int>(0, out.height, 4), [&](const tbb::blocked_range<int>& rows) {
         if (options.cancel && options.cancel->load(std::memory_order_relaxed)) throw LinesCancelled();
         std::size_t count = 0;
         for (int j = rows.begin(); j != rows.end(); ++j)
             for (int i = 0; i < out.width; ++i) {
                 const std::size_t k = out.index(i, j);
-                if (!paths.traced(primary.hits[k])) continue;  // most points: no ray at all
-                out.traced[k] = paths.follow(out.x(i), out.y(j), out.paths[k]);
-                ++count;
+                if (!paths.traced(primary.hits[k])) {  // most points: no ray at all
+                    out.ends[k] = kNoLineHit;
+                    out.paths[k] = LinePath{};
+                    continue;
+                }
+                out.ends[k] = paths.follow(out.x(i), out.y(j), out.paths[k], &primary.hits[k], &count);
             }
         rays += count;
     });
-    out.hits = out.traced.data();
+    out.hits = out.ends.data();
 }
 
 }  // namespace celray

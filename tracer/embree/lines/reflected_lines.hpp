@@ -45,9 +45,11 @@ public:
 
     // The path of the camera ray through image point (px, py) past mirrors and glass: its end's
     // hit (t: the path's whole length) and `path` (key 0: the ray meets no mirror or glass first).
-    LineHit follow(double px, double py, LinePath& path) const;
+    // `primary`: that ray's hit, when the primary grid has it (then it is not traced again).
+    // `rays`, when given, counts the rays traced.
+    LineHit follow(double px, double py, LinePath& path, const LineHit* primary = nullptr, std::size_t* rays = nullptr) const;
     // The end's surface as the line tests read it; `key` the path's.
-    LineSample trace(double px, double py, std::uint64_t& key) const;
+    LineSample trace(double px, double py, std::uint64_t& key, std::size_t* rays = nullptr) const;
     // The surface of a point of the second grid.
     LineSample sample(const LineHit& hit, const LinePath& path) const;
 
