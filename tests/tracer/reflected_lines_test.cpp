@@ -3,8 +3,8 @@
 // line_styling_test measures), as the mirrored sphere's own outline does; seen through a tilted
 // glass slab the refracted outline has the asked width times the glass's transmitted share; a
 // 0.4 mirror shows the reflected ink at 0.4; the line passes (line, line.outline) carry the
-// reflected lines at that weight; inReflections false draws none of them; any thread count gives
-// the same bytes.
+// reflected lines at that weight; inReflections false draws none of them, an object's own block
+// deciding for its own lines; any thread count gives the same bytes.
 #include <cmath>
 #include <cstring>
 
@@ -178,6 +178,15 @@ TEST(ReflectedLines, InReflectionsFalseDrawsNoneOfThemAndThreadsAgree) {
     int inkWhereTheReflectionIs = 0;
     for (std::size_t k = 0; k < alone.lineStrength.size(); ++k) inkWhereTheReflectionIs += alone.lineStrength[k] > 0.0f && without.lineStrength[k] > 0.0f;
     EXPECT_EQ(inkWhereTheReflectionIs, 0);
+    // An object's own block decides for its own lines: the sphere's false is the scene's false here
+    // (the sphere is all the mirror shows), and the scene's false with the sphere's true draws them.
+    Scene sphereOff = sphereOverMirror(1.0f);
+    sphereOff.objects[1].lines = sphereOff.lines;
+    sphereOff.objects[1].lines->inReflections = false;
+    EXPECT_TRUE(sameBytes(without, renderLines(sphereOff, 1)));
+    Scene sphereOn = off;
+    sphereOn.objects[1].lines = sphereOverMirror(1.0f).lines;
+    EXPECT_TRUE(sameBytes(renderLines(sphereOverMirror(1.0f), 1), renderLines(sphereOn, 1)));
     // A mirror of 0 is no mirror: its lines are the plain scene's, bit for bit, either way.
     Scene plain = sphereOverMirror(0.0f);
     Scene plainOff = plain;

@@ -180,7 +180,7 @@ LineStyle(width=2.0, color=(0, 0, 0), kinds=["outline", "crease", "depth", "mate
 Set scene.lines to one (None draws no lines), or pass one as add_object(lines=...).)");
     style.def(py::init([](float width, const py::object& color, const std::vector<std::string>& kinds, float creaseAngle,
                           float depthThreshold, int quality, int priority, bool enabled, float farWidth, float nearDistance,
-                          float farDistance, float taper, bool creaseOnSmooth, float minLength) {
+                          float farDistance, float taper, bool creaseOnSmooth, float minLength, bool inReflections) {
                   LineStyle s;
                   s.farWidth = farWidth;
                   s.nearDistance = nearDistance;
@@ -188,6 +188,7 @@ Set scene.lines to one (None draws no lines), or pass one as add_object(lines=..
                   s.taper = taper;
                   s.creaseOnSmooth = creaseOnSmooth;
                   s.minLength = minLength;
+                  s.inReflections = inReflections;
                   s.enabled = enabled;
                   s.width = width;
                   s.color = toVec3(color, "LineStyle: color");
@@ -205,6 +206,7 @@ Set scene.lines to one (None draws no lines), or pass one as add_object(lines=..
               py::arg("far_width") = LineStyle{}.farWidth, py::arg("near_distance") = LineStyle{}.nearDistance,
               py::arg("far_distance") = LineStyle{}.farDistance, py::arg("taper") = LineStyle{}.taper,
               py::arg("crease_on_smooth") = LineStyle{}.creaseOnSmooth, py::arg("min_length") = LineStyle{}.minLength,
+              py::arg("in_reflections") = LineStyle{}.inReflections,
               "Values within the scene file's limits (scenes/README.md, \"lines\"), else celray.Error.");
     style.def_readwrite("enabled", &LineStyle::enabled, "False keeps the settings but draws nothing.");
     style.def_readwrite("width", &LineStyle::width, "Full width in pixels, 0.25 to 64.");

@@ -109,7 +109,9 @@ std::size_t findCrossing(const LineFeatures& features, SampleRow& rowA, int ia, 
     // The width by depth reads how far the owner's surface lies, at its grid point.
     auto ownerDistance = [&](std::uint32_t owner, int side) {
         if (!features.style(owner).reducesWithDepth()) return 0.0f;
-        return float(features.eyeDistance(side == 0 ? rowA.sample(ia) : rowB.sample(ib)));
+        const LineSample& sample = side == 0 ? rowA.sample(ia) : rowB.sample(ib);
+        // Seen along a path, the surface lies as far as the path is long (its virtual image).
+        return float(paths ? std::sqrt(sample.distanceSquared) : features.eyeDistance(sample));
     };
     auto contour = [&](LineEvent& event) {
         if (!contours || (event.kind == kLineOutline)) return false;
