@@ -1,8 +1,10 @@
 // A mirror's bounce hits are shaded by the primary hits' own shading (shade_hits.hpp): a textured
 // object and an object with a toon block of its own, seen in a flat full mirror, show the colours
 // that the same objects mirrored below a mirror-less world show seen directly (the texture with its
-// footprint carried through the mirror, the object's own bands and rim), pixel for pixel.
+// footprint carried through the mirror, the object's own bands and rim), pixel for pixel, and the
+// same bytes for any thread count.
 #include <cmath>
+#include <cstring>
 
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -130,4 +132,18 @@ TEST(MirrorLooks, ATexturedObjectAndAnObjectsOwnLookShowInAMirrorAsSeenDirectly)
     EXPECT_GT(differentColours, 300);  // the checker shows in the reference: a test of the texture
     EXPECT_GT(equal[0], compared[0] * 97 / 100) << "textured cube: " << equal[0] << " of " << compared[0];
     EXPECT_GT(equal[1], compared[1] * 97 / 100) << "own look: " << equal[1] << " of " << compared[1];
+}
+
+TEST(MirrorLooks, TexturesAndLooksInAMirrorAreTheSameBytesForOneTwoAndSevenThreads) {
+    TempDir dir;
+    writeChecker(dir.file("checker.png"));
+    Scene scene = mirrorScene(dir.file("checker.png"), false);
+    scene.objects[0].material.mirror = 0.7f;
+    scene.image.samples = 2;  // sub-pixel samples: each its own footprint through the mirror
+    const Framebuffer one = renderScene(scene, true, 1);
+    for (int threads : {2, 7}) {
+        const Framebuffer other = renderScene(scene, true, threads);
+        ASSERT_EQ(one.color.size(), other.color.size());
+        EXPECT_EQ(std::memcmp(one.color.data(), other.color.data(), one.color.size() * sizeof(glm::vec4)), 0) << threads;
+    }
 }
