@@ -16,6 +16,9 @@
 //    every pixel's coverage is the exact box-filtered coverage of a band of the style's width
 //    around its nearest segment (line_coverage.hpp): anti-aliased, full width at half coverage
 //    equal to the width at any distance, resolution or curvature.
+// 4. Where a mirror or a glass shows a surface, a second grid of the same points compares the
+//    surfaces at the ends of their paths (reflected_lines.hpp), drawn first and the lines above
+//    over them; a scene without a mirror or glass, or with lines.inReflections false, has none.
 // Every value depends only on the scene and the grid, so the image is the same for any thread
 // count.
 #include <cstddef>
