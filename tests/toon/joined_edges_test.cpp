@@ -76,8 +76,8 @@ Counts checkCameras(const TriangleMesh& mesh, bool parallel, int cameras) {
             ++counts.clusters;
             const bool may = clusterMayHoldContour(cluster, centre);
             counts.ruledOut += may ? 0 : 1;
-            for (std::uint32_t k = cluster.begin; k != cluster.end; ++k) {
-                const std::uint32_t i = joined.order[k];
+            for (std::uint32_t at = cluster.begin; at != cluster.end; ++at) {
+                const std::uint32_t i = joined.order[at];
                 const bool edgeMay = edgeMayBeContour(joined, joined.edges[i], mesh.positions[joined.edges[i].a], centre);
                 counts.edgesRuledOut += edgeMay ? 0 : 1;
                 ++counts.edges;
