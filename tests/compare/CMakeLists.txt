@@ -1,4 +1,5 @@
 celray_test(pixel_analysis_test SOURCES pixel_analysis_test.cpp LIBS celray_compare)
+celray_test(pixel_depth_analysis_test SOURCES pixel_depth_analysis_test.cpp LIBS celray_compare)
 celray_test(report_parts_test SOURCES report_parts_test.cpp LIBS celray_compare nlohmann_json::nlohmann_json)
 celray_test(compare_scenes_test SOURCES compare_scenes_test.cpp LIBS celray_compare nlohmann_json::nlohmann_json)
 celray_test(report_html_test SOURCES report_html_test.cpp LIBS nlohmann_json::nlohmann_json)
