@@ -14,6 +14,7 @@ celray_test(line_cleanup_test SOURCES line_cleanup_test.cpp)
 # Cameras that once aborted in Embree, and the documented coordinate and camera limits (issue 15).
 celray_test(extreme_cameras_test SOURCES extreme_cameras_test.cpp)
 celray_test(instancing_test SOURCES instancing_test.cpp)
+celray_test(line_topology_memory_test SOURCES line_topology_memory_test.cpp LIBS celray_mesh)
 # Coverage alpha and the reconstruction filters (image.alpha, image.filter).
 celray_test(output_filters_test SOURCES output_filters_test.cpp)
 # Lights beyond the key light: analytic steps, cones, shadows, thread-count identity (issue 12).

@@ -96,7 +96,7 @@ std::size_t geometryBytes(const Scene& scene, const GeometryPlan& plan) {
 }
 
 std::size_t estimateBytes(const Scene& scene, const GeometryPlan& plan) {
-    const double bytes = double(geometryBytes(scene, plan)) + double(renderPlaneBytes(scene, false));
+    const double bytes = double(geometryBytes(scene, plan)) + double(renderPlaneBytes(scene, false)) + double(lineTopologyBytes(scene));
     return bytes < 1.8e19 ? std::size_t(bytes) : SIZE_MAX;
 }
 

@@ -30,7 +30,8 @@ constexpr std::size_t kInstanceFromCopiedTriangles = std::size_t(1) << 18;
 GeometryPlan planGeometry(const Scene& scene, Instancing rule);
 
 // The peak bytes building the plan's BVH and holding its objects is expected to take, and that
-// with one frame's planes (renderPlaneBytes) as traceMemoryEstimate says.
+// with one frame's planes (renderPlaneBytes) and the line pass's mesh topology (lineTopologyBytes)
+// as traceMemoryEstimate says.
 std::size_t geometryBytes(const Scene& scene, const GeometryPlan& plan);
 std::size_t estimateBytes(const Scene& scene, const GeometryPlan& plan);
 

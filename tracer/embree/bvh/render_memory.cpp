@@ -5,8 +5,9 @@
 #include <celray/error.hpp>
 #include <celray/scene_validation.hpp>
 #include "toon/scene/memory_limit.hpp"
-#include "tracer/embree/bvh/embree_impl.hpp"
-#include "tracer/embree/lines/line_features.hpp"
+#include <map>
+
+#include "toon/mesh/repair/joined_edges.hpp"
 #include "tracer/embree/bvh/embree_impl.hpp"
 #include "tracer/embree/lines/line_features.hpp"
 
@@ -25,7 +26,32 @@ constexpr double kLineBytesPerPixel = 16 + sizeof(float) + 1;
 constexpr double kPassBytesPerSample = 2 * sizeof(std::uint32_t);
 constexpr double kPassSampleBytesPerPixel = 5 * sizeof(float) + 2;
 constexpr double kPassPlanes = 4 + 1 + 1 + 5 + 1 + 1 + 1 + 2 * 12;
+// Per triangle of a mesh whose style draws creases or contours: the welded adjacency kept with
+// the traced mesh (three neighbours and the smooth bits); with contours also its joined edges,
+// about 1.5 a triangle, each with its place in the Morton order and that sort's key while it is
+// built, the face normals and the patches (joined_edges.hpp).
+constexpr double kAdjacencyBytesPerTriangle = 3 * sizeof(std::uint32_t) + 1;
+constexpr double kJoinedEdgeBytesPerTriangle =
+    1.5 * (sizeof(JoinedEdge) + sizeof(std::uint32_t) + sizeof(std::uint64_t) + double(sizeof(JoinedEdgeCluster)) / kJoinedEdgeCluster) +
+    sizeof(glm::vec3);
 }  // namespace
+
+std::size_t lineTopologyBytes(const Scene& scene) {
+    if (!sceneDrawsLines(scene)) return 0;
+    std::map<const TriangleMesh*, std::uint8_t> kindsOf;  // each distinct mesh once, whatever its instances
+    for (const SceneObject& object : scene.objects) {
+        std::uint8_t kinds = 0;
+        for (std::uint32_t slot = 0; slot < object.styleSlots(); ++slot) {
+            const LineStyle& style = scene.lineStyleOf(object, slot);
+            if (style.enabled) kinds = std::uint8_t(kinds | style.kinds);
+        }
+        if (object.mesh && (kinds & (kLineCrease | kLineContour))) kindsOf[object.mesh.get()] |= kinds;
+    }
+    double bytes = 0.0;
+    for (const auto& [mesh, kinds] : kindsOf)
+        bytes += double(mesh->triangleCount()) * (kAdjacencyBytesPerTriangle + ((kinds & kLineContour) ? kJoinedEdgeBytesPerTriangle : 0.0));
+    return bytes < 1.8e19 ? std::size_t(bytes) : SIZE_MAX;
+}
 
 std::size_t renderPlaneBytes(const Scene& scene, bool withPasses) {
     const double pixels = double(scene.image.width) * double(scene.image.height);
@@ -42,14 +68,17 @@ void checkRenderMemory(const Scene& scene, const TraceScene& traced, bool withPa
     const TraceScene::Impl& s = TraceSceneAccess::impl(traced);
     checkTracedScene(scene, s);
     const double planes = double(renderPlaneBytes(scene, withPasses));
-    const double need = double(s.geometryBytes) + planes;
+    const double topology = double(lineTopologyBytes(scene));
+    const double need = double(s.geometryBytes) + planes + topology;
     if (need <= double(s.memoryLimit.bytes)) return;
     throw fileError(scene.source, "the scene needs about " + humanBytes(need) + " to trace (" + std::to_string(scene.objects.size()) +
                                       " objects, " + std::to_string(s.bvhTriangles) + " triangles in the BVH, " +
                                       std::to_string(s.instanceCount) + " instances; " + humanBytes(planes) + " of it the " +
                                       std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) + " image at " +
                                       std::to_string(scene.image.samples) + "x" + std::to_string(scene.image.samples) + " samples" +
-                                      (withPasses ? " with its passes" : "") + "), more than " + s.memoryLimit.what + ", " +
+                                      (withPasses ? " with its passes" : "") +
+                                      (topology > 0.0 ? ", " + humanBytes(topology) + " the meshes' topology for crease and contour lines" : std::string()) +
+                                      "), more than " + s.memoryLimit.what + ", " +
                                       humanBytes(double(s.memoryLimit.bytes)) +
                                       "; set CELRAY_MEMORY_LIMIT (e.g. CELRAY_MEMORY_LIMIT=64G) to allow more");
 }

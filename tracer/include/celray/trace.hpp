@@ -108,7 +108,8 @@ private:
 
 // Bytes a TraceScene of this scene (with these options' instancing rule) and its framebuffer are
 // expected to need at their peak: Embree's vertex copies and BVH nodes per triangle, one record per
-// instance, the per-object shading tables and the framebuffer.
+// instance, the per-object shading tables, the framebuffer and, where the lines draw creases or
+// contours, the topology kept for each such mesh.
 std::size_t traceMemoryEstimate(const Scene& scene, const BuildOptions& options = {});
 
 // A rectangle of the image's pixels, [x0, x1) x [y0, y1), top row 0. Empty: the whole image.
