@@ -15,7 +15,8 @@ set(python_tests
     TraceScene:test_trace_scene
     Animation:test_animation
     Frames:test_frames
-    StyleOverrides:test_style_overrides)
+    StyleOverrides:test_style_overrides
+    LineStyle:test_line_style)
 foreach(entry IN LISTS python_tests)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)

@@ -146,7 +146,7 @@ class Errors(ScratchTestCase):
         self.assertCelrayError("objects[1]: give material or materials, not both", scene.add_object, *QUAD,
                                material=celray.Material(), materials=[celray.Material()])
         self.assertCelrayError("scene: toon: ...", setattr, scene, "toon_preset", "noir")
-        self.assertCelrayError("LineStyle: kinds: unknown kind 'edges' (outline, crease, depth, material, contour)", celray.LineStyle, kinds=["edges"])
+        self.assertCelrayError('LineStyle: lines.kinds: unknown line kind "edges" (known: outline, crease, depth, material, contour)', celray.LineStyle, kinds=["edges"])
         self.assertCelrayError("LineStyle: lines.width: ...", celray.LineStyle, width=1000)
         self.assertCelrayError("Camera: camera: ...", celray.Camera, eye=(0, 0, 0), target=(0, 0, 0))
         self.assertCelrayError("Camera: fovy: this camera was made from matrices...", setattr,

@@ -8,6 +8,7 @@
 #include "toon/scene/scene_aovs.hpp"
 #include "toon/scene/scene_json.hpp"
 #include "toon/scene/scene_lights.hpp"
+#include "toon/scene/scene_lines.hpp"
 #include "toon/scene/scene_toon.hpp"
 
 namespace celray {
@@ -18,6 +19,13 @@ void readToonBlock(const std::string& jsonText, ToonPreset& toon, const std::str
     readToon(ObjectReader(block, where, source), read, ToonStart::FromSettings);
     if (read.model) loadToonRamp(*read.model);  // a ramp is loaded data: read with the block, not at each render
     toon = std::move(read);
+}
+
+void readLinesBlock(const std::string& jsonText, LineStyle& style, const std::string& source, const std::string& where) {
+    const json block = parseSceneJson(jsonText, source);
+    LineStyle read = style;
+    readLineStyle(block, where, source, read, true);
+    style = read;
 }
 
 Light readLightEntry(const std::string& jsonText, const std::string& source, const std::string& where) {

@@ -2,7 +2,7 @@
 # scripts and Blender. It links the shared library a C++ host links, so it sees nothing a host does
 # not. Built into build/python (PYTHONPATH=build/python) and installed into CELRAY_PYTHON_INSTALL_DIR.
 pybind11_add_module(celray_python MODULE NO_EXTRAS
-    module.cpp python_values.cpp scene_keys.cpp scene_settings.cpp light_binding.cpp toon_binding.cpp schema_binding.cpp
+    module.cpp python_values.cpp scene_keys.cpp scene_settings.cpp line_style_binding.cpp light_binding.cpp toon_binding.cpp schema_binding.cpp
     scene_binding.cpp image_settings.cpp mesh_objects.cpp background_work.cpp trace_scene_binding.cpp render_binding.cpp image_binding.cpp
     svg_binding.cpp animation_binding.cpp)
 target_link_libraries(celray_python PRIVATE celray::celray celray_warnings)

@@ -1,5 +1,5 @@
-// The scene's settings as Python classes: Camera, LineStyle, Material and Texture here, Light
-// (light_binding.cpp) and Toon with its blocks (toon_binding.cpp).
+// The scene's settings as Python classes: Camera, Material and Texture here, Light
+// (light_binding.cpp), LineStyle (line_style_binding.cpp) and Toon with its blocks (toon_binding.cpp).
 // Each wraps the public C++ struct itself (no copy of its fields), so what Python sets is exactly
 // what the C++ API and a scene file would set; keyword names are the scene file's keys in
 // snake_case, without the seed's "Color" suffixes on materials.
@@ -61,25 +61,6 @@ TextureWrap parseWrap(const std::string& name, const char* what) {
     if (name == "clamp") return TextureWrap::Clamp;
     if (name == "mirror") return TextureWrap::Mirror;
     throw Error(std::string("Texture: ") + what + ": unknown wrap mode '" + echoed(name) + "' (repeat, clamp, mirror)");
-}
-
-std::uint8_t parseKinds(const std::vector<std::string>& names) {
-    std::uint8_t kinds = kLineNone;
-    for (const std::string& name : names) {
-        std::uint8_t kind = kLineNone;
-        for (std::uint8_t bit = 1; bit <= kLineContour; bit <<= 1)
-            if (name == lineKindName(LineKind(bit))) kind = bit;
-        if (kind == kLineNone) throw Error("LineStyle: kinds: unknown kind '" + echoed(name) + "' (outline, crease, depth, material, contour)");
-        kinds |= kind;
-    }
-    return kinds;
-}
-
-std::vector<std::string> kindNames(std::uint8_t kinds) {
-    std::vector<std::string> names;
-    for (std::uint8_t bit = 1; bit <= kLineContour; bit <<= 1)
-        if (kinds & bit) names.emplace_back(lineKindName(LineKind(bit)));
-    return names;
 }
 
 void bindCamera(py::module_& m) {
@@ -169,68 +150,6 @@ given, whatever the image's aspect; near and far are read from it.)");
                ", fovy=" + py::repr(py::float_(c.fovy)).cast<std::string>() + ", near=" + py::repr(py::float_(c.near)).cast<std::string>() +
                ", far=" + py::repr(py::float_(c.far)).cast<std::string>() +
                (c.type == CameraType::Orthographic ? ", type='orthographic', size=" + py::repr(py::float_(c.size)).cast<std::string>() : std::string()) + ")";
-    });
-}
-
-void bindLineStyle(py::module_& m) {
-    py::class_<LineStyle> style(m, "LineStyle", R"(A feature-line style (the scene file's "lines" block): lines of a constant width in pixels.
-
-LineStyle(width=2.0, color=(0, 0, 0), kinds=["outline", "crease", "depth", "material"],
-          crease_angle=30, depth_threshold=0.05, quality=1, priority=0, enabled=True)
-Set scene.lines to one (None draws no lines), or pass one as add_object(lines=...).)");
-    style.def(py::init([](float width, const py::object& color, const std::vector<std::string>& kinds, float creaseAngle,
-                          float depthThreshold, int quality, int priority, bool enabled, float farWidth, float nearDistance,
-                          float farDistance, float taper, bool creaseOnSmooth, float minLength, bool inReflections) {
-                  LineStyle s;
-                  s.farWidth = farWidth;
-                  s.nearDistance = nearDistance;
-                  s.farDistance = farDistance;
-                  s.taper = taper;
-                  s.creaseOnSmooth = creaseOnSmooth;
-                  s.minLength = minLength;
-                  s.inReflections = inReflections;
-                  s.enabled = enabled;
-                  s.width = width;
-                  s.color = toVec3(color, "LineStyle: color");
-                  s.kinds = parseKinds(kinds);
-                  s.creaseAngle = creaseAngle;
-                  s.depthThreshold = depthThreshold;
-                  s.quality = quality;
-                  s.priority = priority;
-                  validateLineStyle(s, "LineStyle", "lines");
-                  return s;
-              }),
-              py::arg("width") = 2.0f, py::arg("color") = py::make_tuple(0.0, 0.0, 0.0),
-              py::arg("kinds") = std::vector<std::string>{"outline", "crease", "depth", "material"}, py::arg("crease_angle") = 30.0f,
-              py::arg("depth_threshold") = 0.05f, py::arg("quality") = 1, py::arg("priority") = 0, py::arg("enabled") = true,
-              py::arg("far_width") = LineStyle{}.farWidth, py::arg("near_distance") = LineStyle{}.nearDistance,
-              py::arg("far_distance") = LineStyle{}.farDistance, py::arg("taper") = LineStyle{}.taper,
-              py::arg("crease_on_smooth") = LineStyle{}.creaseOnSmooth, py::arg("min_length") = LineStyle{}.minLength,
-              py::arg("in_reflections") = LineStyle{}.inReflections,
-              "Values within the scene file's limits (scenes/README.md, \"lines\"), else celray.Error.");
-    style.def_readwrite("enabled", &LineStyle::enabled, "False keeps the settings but draws nothing.");
-    style.def_readwrite("width", &LineStyle::width, "Full width in pixels, 0.25 to 64.");
-    vec3Property<LineStyle>(style, "color", &LineStyle::color, "LineStyle: color", "Line colour (3 floats in [0, 1]).");
-    style.def_property(
-        "kinds", [](const LineStyle& s) { return kindNames(s.kinds); },
-        [](LineStyle& s, const std::vector<std::string>& kinds) { s.kinds = parseKinds(kinds); },
-        "The kinds drawn: a list of \"outline\", \"crease\", \"depth\", \"material\", \"contour\".");
-    style.def_readwrite("crease_angle", &LineStyle::creaseAngle, "Degrees between face normals above which an edge is a crease.");
-    style.def_readwrite("depth_threshold", &LineStyle::depthThreshold, "Relative depth jump that makes a depth line.");
-    style.def_readwrite("quality", &LineStyle::quality, "1 to 4: the edge search grid's spacing is 1/quality pixel.");
-    style.def_readwrite("priority", &LineStyle::priority, "On an edge two styles share, the higher priority draws it.");
-    style.def_readwrite("far_width", &LineStyle::farWidth, "The width from far_distance on (the width by depth); 0: width at every depth.");
-    style.def_readwrite("near_distance", &LineStyle::nearDistance, "Up to this distance from the eye the width is width.");
-    style.def_readwrite("far_distance", &LineStyle::farDistance, "From this distance from the eye on the width is far_width.");
-    style.def_readwrite("taper", &LineStyle::taper, "Pixels along a stroke over which it narrows to nothing at a free end; 0: none.");
-    style.def_readwrite("crease_on_smooth", &LineStyle::creaseOnSmooth,
-                        "Creases by face angle on smooth-shaded edges too; False: only where the shading normal breaks.");
-    style.def_readwrite("min_length", &LineStyle::minLength, "Strokes shorter than this many pixels along the stroke are dropped.");
-    style.def_readwrite("in_reflections", &LineStyle::inReflections,
-                        "The lines are drawn where a mirror or a glass shows the surface too; False: not there.");
-    style.def("__repr__", [](const LineStyle& s) {
-        return "celray.LineStyle(width=" + py::repr(py::float_(s.width)).cast<std::string>() + ", color=" + vecText(s.color) +
-               ", kinds=" + py::repr(py::cast(kindNames(s.kinds))).cast<std::string>() + ", enabled=" + (s.enabled ? "True" : "False") + ")";
     });
 }
 

@@ -18,6 +18,7 @@ ToonPreset presetNamed(const std::string& name, const std::string& what);
 
 void bindLight(py::module_& m);  // Light (light_binding.cpp)
 void bindToon(py::module_& m);   // Toon, Band, Highlight, Rim, presets (toon_binding.cpp)
+void bindLineStyle(py::module_& m);  // LineStyle (line_style_binding.cpp)
 void bindSchema(py::module_& m); // schema() (schema_binding.cpp)
 
 }  // namespace celray::python

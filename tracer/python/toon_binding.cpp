@@ -18,6 +18,7 @@
 #include <celray/toon_preset.hpp>
 #include "tracer/python/python_values.hpp"
 #include "tracer/python/scene_keys.hpp"
+#include "tracer/python/schema_fields.hpp"
 #include "tracer/python/scene_settings.hpp"
 
 namespace celray::python {
@@ -35,60 +36,6 @@ struct BlockKey {
     std::string doc;
 };
 
-// A member as Python has it: float, int, bool, a colour tuple, an enum's name.
-template <class T>
-py::object fieldValue(const Field<T>& f, const T& object) {
-    if (f.number) return py::float_(object.*f.number);
-    if (f.integer) return py::int_(object.*f.integer);
-    if (f.flag) return py::bool_(object.*f.flag);
-    if (f.vector) return fromVec3(object.*f.vector);
-    if (f.getChoice) return py::str(f.choices[f.getChoice(object)]);
-    return py::none();
-}
-
-// A default as the docstring shows it: 0.3, not the float's 0.30000001192092896.
-template <class T>
-std::string defaultText(const Field<T>& f, const T& object) {
-    const auto number = [](float v) {
-        char text[32];
-        std::snprintf(text, sizeof text, "%g", double(v));
-        return std::string(text);
-    };
-    if (f.number) return number(object.*f.number);
-    if (f.vector) {
-        const glm::vec3& v = object.*f.vector;
-        return "(" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + ")";
-    }
-    return std::string(py::str(py::repr(fieldValue(f, object))));
-}
-
-// The Python name of a key: its snake_case (shadowTint -> shadow_tint).
-std::string snakeCase(const std::string& key) {
-    std::string out;
-    for (char c : key) {
-        if (std::isupper(static_cast<unsigned char>(c))) {
-            out += '_';
-            out += char(std::tolower(static_cast<unsigned char>(c)));
-        } else {
-            out += c;
-        }
-    }
-    return out;
-}
-
-std::string rangeDoc(const FieldRange& r) {
-    const auto text = [](double v) {
-        std::string t = std::to_string(v);
-        while (t.size() > 1 && t.back() == '0') t.pop_back();
-        if (t.back() == '.') t.pop_back();
-        return t;
-    };
-    const bool lo = std::isfinite(r.min), hi = std::isfinite(r.max);
-    if (lo && hi) return std::string(" In ") + (r.minOpen ? "(" : "[") + text(r.min) + ", " + text(r.max) + (r.maxOpen ? ")." : "].");
-    if (lo) return (r.minOpen ? " Above " : " At least ") + text(r.min) + ".";
-    return "";
-}
-
 // The block's keywords from its field table, in the table's order with "enabled" last (where the
 // positional arguments have always had it).
 template <class T, std::size_t N>
@@ -97,9 +44,7 @@ std::vector<BlockKey> tableKeys(const std::array<Field<T>, N>& table) {
     std::vector<BlockKey> enabled;
     for (const Field<T>& f : table) {
         if (f.role == FieldRole::Derived) continue;
-        std::string doc = std::string(f.doc) + "." + rangeDoc(f.range);
-        doc[0] = char(std::toupper(static_cast<unsigned char>(doc[0])));
-        (std::string(f.key) == "enabled" ? enabled : keys).push_back({snakeCase(f.key), f.key, doc});
+        (std::string(f.key) == "enabled" ? enabled : keys).push_back({snakeCase(f.key), f.key, fieldDoc(f)});
     }
     keys.insert(keys.end(), enabled.begin(), enabled.end());
     return keys;

@@ -103,6 +103,11 @@ LoadedScene loadSceneMeshes(SceneDescription description, const SceneLoadOptions
 // folder. `where` names the block in messages ("toon"; "" for a block standing alone).
 void readToonBlock(const std::string& jsonText, ToonPreset& toon, const std::string& source, const std::string& where);
 
+// The keys of a "lines" block present in `jsonText` over `style`, as an object's own block reads
+// them ("priority" too). A block given turns the lines on unless it says "enabled": false, as in a
+// file; the whole style is then checked (validateLineStyle).
+void readLinesBlock(const std::string& jsonText, LineStyle& style, const std::string& source, const std::string& where);
+
 // One entry of a "lights" list alone, with the checks every entry gets (validateLight); which
 // entry is the key ("key", "ambientStrength" on the key only) comes with the list.
 Light readLightEntry(const std::string& jsonText, const std::string& source, const std::string& where);
