@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/compare/pixel_analysis_case.hpp"
 #include "tracer/compare/compare_report.hpp"
 #include "tracer/compare/diff_images.hpp"
 #include "tracer/compare/line_width_plot.hpp"
@@ -15,43 +16,7 @@
 
 using namespace celray;
 
-namespace {
-
-// Both images grey (128) on one surface, everywhere the same: tests then change single pixels.
-struct Case {
-    int width, height;
-    Image8 raster, trace;
-    std::vector<PixelRecord> records;
-    raster::RasterProbe probe;
-
-    Case(int w, int h) : width(w), height(h) {
-        for (Image8* image : {&raster, &trace}) {
-            image->width = w;
-            image->height = h;
-            image->channels = 3;
-            image->pixels.assign(std::size_t(w) * h * 3, 128);
-        }
-        PixelRecord r;
-        r.object = r.primitive = 0;
-        r.intensity = r.intensityUnshadowed = 0.5f;
-        r.facing = 0.8f;
-        r.depth = 0.5f;
-        records.assign(std::size_t(w) * h, r);
-        probe.width = w;
-        probe.height = h;
-        probe.intensity.assign(records.size(), 0.5f);
-        probe.facing.assign(records.size(), 0.8f);
-        probe.depth.assign(records.size(), 0.5f);
-        probe.object.assign(records.size(), 0);
-        probe.primitive.assign(records.size(), 0);
-    }
-    void setRaster(int x, int y, int v) {
-        for (int c = 0; c < 3; ++c) raster.pixels[(std::size_t(y) * width + x) * 3 + c] = std::uint8_t(v);
-    }
-    PixelAnalysis run() const { return analyzePixels(raster, probe, trace, records, AnalysisSettings{}); }
-};
-
-}  // namespace
+using Case = celray::testing::Case;  // both images grey on one surface: tests then change single pixels
 
 TEST(PixelAnalysisReport, SharesNeverRoundToAllOrNone) {
     // A hand-made 1280x720 result: one pixel outside 1/255, one pixel not identical... of 921600.
