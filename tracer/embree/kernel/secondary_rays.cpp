@@ -117,13 +117,7 @@ void spawn(const ShadingContext& c, const BounceInput& in, const int* keep, cons
         if (glm::dot(ng, d) > 0.0f) ng = -ng;  // towards the side the ray came from
         const glm::vec3 p(s.worldX[lane], s.worldY[lane], s.worldZ[lane]);
         const glm::vec3 mirrored = d - 2.0f * glm::dot(d, n) * n;
-        // The rays start on their own lines (a flat mirror's reflection is then the mirrored
-        // camera ray, to rounding), epsilon off the surface; a grazing one, whose line would take
-        // long to clear the surface, along the normal instead.
-        const auto leave = [&](const glm::vec3& direction, const glm::vec3& side) {
-            const float away = glm::dot(direction, side);
-            return away > 0.1f ? p + direction * (setup.epsilon / away) : p + side * setup.epsilon;
-        };
+        const auto leave = [&](const glm::vec3& direction, const glm::vec3& side) { return bounceOrigin(p, direction, side, setup.epsilon); };
         if (material.glass.enabled) {
             glm::vec3 through(0.0f);
             const float eta = inside ? material.glass.ior : 1.0f / material.glass.ior;

@@ -51,6 +51,16 @@ struct BounceInput {
 std::size_t applySecondary(const ShadingContext& c, const BounceInput& in, int bx, int by, int sx, int sy, PacketColor& color,
                            float* reflected, TileCounters& counters);
 
+// Where a bounce ray leaving surface point p along `direction` starts: on its own line, epsilon
+// off the surface (`side`: the unit geometric normal on the side it leaves by), so a flat
+// mirror's reflection is the mirrored camera ray to rounding; a grazing one, whose line would take
+// long to clear the surface, along the normal instead. The line pass's paths through mirrors and
+// glass (reflected_lines.cpp) start theirs here too, so they follow the rendered bounces.
+inline glm::vec3 bounceOrigin(const glm::vec3& p, const glm::vec3& direction, const glm::vec3& side, float epsilon) {
+    const float away = glm::dot(direction, side);
+    return away > 0.1f ? p + direction * (epsilon / away) : p + side * epsilon;
+}
+
 // The direction a unit ray `d` takes into (or out of) a surface with unit normal `n` facing the
 // ray (dot(n, d) <= 0), eta the ratio of the indices (outside over inside on the way in), and the
 // share reflected: the exact Fresnel reflectance for unpolarised light, 1 under total internal

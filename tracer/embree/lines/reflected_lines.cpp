@@ -176,8 +176,7 @@ LineHit LinePaths::follow(double px, double py, LinePath& path, const LineHit* p
         // Which surface, which way: FNV-1a over the path's steps (never 0 once a step is in).
         const std::uint64_t step = (std::uint64_t(at.object) << 1) | (refracted ? 1u : 0u);
         key = ((key ^ step) * 1099511628211ull) | 1ull;
-        const float away = glm::dot(next, side);
-        origin = away > 0.1f ? p + next * (epsilon_ / away) : p + side * epsilon_;
+        origin = bounceOrigin(p, next, side, epsilon_);
         direction = next;
         at = intersect(traced_.scene, traced_.instances, scene_.objects.size(), origin, direction, 0.0f, kInf);
         ++traced;
