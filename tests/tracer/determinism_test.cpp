@@ -17,7 +17,7 @@ using namespace celray::testing;
 
 namespace {
 
-std::string bytesOf(const std::vector<glm::vec4>& color) {
+std::string bytesOf(const ColorPlane& color) {
     return std::string(reinterpret_cast<const char*>(color.data()), color.size() * sizeof(glm::vec4));
 }
 
@@ -90,4 +90,37 @@ TEST(Determinism, CommandLineFilesAreByteIdenticalForOneTwoAndSevenThreads) {
             EXPECT_TRUE(bytes == reference) << threads << " threads " << extra;
         }
     }
+}
+
+// A frame's colour plane reuses the storage of the last one freed (celray/plane_allocator.hpp),
+// stale pixels and all: a whole frame writes every pixel, and a windowed render's fresh plane is
+// zeroed, so what a render gives never depends on the renders before it.
+TEST(Determinism, AFrameReusesTheLastFreedPlaneAndNoneOfItsPixels) {
+    Scene scene = loadScene(sourceDir() + "/scenes/default.json", SceneLoadOptions{});
+    scene.image.width = 320;  // 1.2 MB of colour: a plane the allocator keeps
+    scene.image.height = 240;
+    const TraceScene traced(scene);
+    RenderOptions windowed;
+    windowed.window = PixelWindow{200, 20, 260, 70};
+    const std::string first = bytesOf(render(scene, traced, windowed).color);
+    const void* storage = nullptr;
+    std::string whole;
+    {
+        Scene white = scene;
+        white.image.background = glm::vec3(1.0f);  // every pixel of the freed plane differs from zero
+        const Image frame = render(white, traced);
+        storage = frame.color.data();
+    }
+    const Image again = render(scene, traced, windowed);
+    EXPECT_EQ(static_cast<const void*>(again.color.data()), storage);  // the freed plane's storage
+    EXPECT_TRUE(bytesOf(again.color) == first);
+    const PixelWindow band = guardedWindow(scene, windowed.window);
+    ASSERT_GT(band.x0, 16);  // the tiles that meet the band are traced whole: look beyond them
+    EXPECT_EQ(again.at(band.x0 - 16, band.y0), glm::vec4(0.0f));  // not the white frame's pixel
+    EXPECT_EQ(again.at(0, scene.image.height - 1), glm::vec4(0.0f));
+    {
+        const Image frame = render(scene, traced);
+        whole = bytesOf(frame.color);
+    }
+    EXPECT_TRUE(bytesOf(render(scene, traced).color) == whole);  // into the reused plane: the same bytes
 }

@@ -158,10 +158,10 @@ TEST(ToonModelImages, GeneralPresetsAreByteIdenticalForAnyThreadCount) {
         const TraceScene traced(loaded.scene);
         RenderOptions options;
         options.threads = 1;
-        const std::vector<glm::vec4> reference = render(loaded.scene, traced, options).color;
+        const ColorPlane reference = render(loaded.scene, traced, options).color;
         for (const int threads : {2, 7}) {
             options.threads = threads;
-            const std::vector<glm::vec4> image = render(loaded.scene, traced, options).color;
+            const ColorPlane image = render(loaded.scene, traced, options).color;
             EXPECT_EQ(0, std::memcmp(image.data(), reference.data(), image.size() * sizeof(glm::vec4))) << preset << ", " << threads;
         }
     }

@@ -62,22 +62,23 @@ void allocatePlane(std::vector<T>& v, std::size_t n, const T& fill) {
     v.resize(n, fill);
 }
 
-// The same with value-initialised (for a trivial type: zero) elements, which the standard library
-// zeroes in one vectorised pass. Copying a fill value element by element took eight times as long
-// for a 1080p colour plane (8.7 ms against 1.0 ms of one thread's time, each frame, before any
-// tile ran).
-template <class T>
-void allocatePlane(std::vector<T>& v, std::size_t n) {
-    if (v.size() == n) {
-        if constexpr (std::is_trivial_v<T>)
-            std::memset(static_cast<void*>(v.data()), 0, n * sizeof(T));
-        else
-            std::fill(v.begin(), v.end(), T());
-        return;
+// The same with zeroed elements. A std::vector value-initialises them, which the standard library
+// zeroes in one vectorised pass; a plane whose allocator does not (celray::ColorPlane) is zeroed here.
+// Copying a fill value element by element took eight times as long for a 1080p colour plane
+// (8.7 ms against 1.0 ms of one thread's time, each frame, before any tile ran).
+template <class T, class Allocator>
+void allocatePlane(std::vector<T, Allocator>& v, std::size_t n) {
+    constexpr bool valueInitialises = std::is_same_v<Allocator, std::allocator<T>>;
+    if (v.size() != n) {
+        reserveFreshPlane(v, n);
+        populateInParallel(v.data(), n * sizeof(T));
+        v.resize(n);
+        if (valueInitialises) return;
     }
-    reserveFreshPlane(v, n);
-    populateInParallel(v.data(), n * sizeof(T));
-    v.resize(n);
+    if constexpr (std::is_trivial_v<T>)
+        std::memset(static_cast<void*>(v.data()), 0, n * sizeof(T));
+    else
+        std::fill(v.begin(), v.end(), T());
 }
 
 // The same for a plane its user writes in full before reading it (a DefaultInitAllocator vector

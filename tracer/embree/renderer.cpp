@@ -1,7 +1,9 @@
 #include "tracer/embree/renderer.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <limits>
 #include <mutex>
 #include <numeric>
 
@@ -46,12 +48,18 @@ std::vector<int> tileOrder(int tiles, TileOrder kind) {
     return order;
 }
 
+// The tiles are counted by each worker and added to the shared count a batch at a time: a shared
+// atomic and a lock taken for every tile bounced their cache line between the cores, about 5 ms of
+// a 1080p frame on two. A batch is at most a quarter of a percent, so every percent is still heard.
 class ProgressReporter {
 public:
-    ProgressReporter(const std::function<void(double)>& callback, int total) : callback_(callback), total_(total) {}
-    void tileDone() {
-        if (!callback_) return;
-        const int done = ++done_;
+    ProgressReporter(const std::function<void(double)>& callback, int total)
+        : callback_(callback), total_(total), batch_(std::max(1, total / 400)) {}
+    // The number of tiles a worker counts before it reports them.
+    int batch() const { return callback_ ? batch_ : std::numeric_limits<int>::max(); }
+    void tilesDone(int tiles) {
+        if (!callback_ || tiles == 0) return;
+        const int done = done_ += tiles;
         const int percent = int(100LL * done / total_);
         std::lock_guard<std::mutex> lock(mutex_);
         if (percent > lastPercent_) {
@@ -63,17 +71,24 @@ public:
 private:
     const std::function<void(double)>& callback_;
     int total_;
+    int batch_;
     std::atomic<int> done_{0};
     std::mutex mutex_;
     int lastPercent_ = -1;
 };
 
-void allocateFramebuffer(Framebuffer& fb, int width, int height, bool withRecords) {
+// The tiles write every pixel of a whole frame, so its fresh colour plane is left unwritten and
+// its pages are first touched, in parallel, by the tiles; a windowed render writes only its
+// window's tiles, and the rest of the frame reads as zero.
+void allocateFramebuffer(Framebuffer& fb, int width, int height, bool withRecords, bool wholeFrame) {
     const std::size_t pixels = std::size_t(width) * std::size_t(height);
     fb = Framebuffer();
     fb.width = width;
     fb.height = height;
-    allocatePlane(fb.color, pixels);
+    if (wholeFrame)
+        allocateUnfilledPlane(fb.color, pixels);
+    else
+        allocatePlane(fb.color, pixels);
     if (withRecords) fb.records.resize(pixels);
 }
 
@@ -131,7 +146,7 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
     if (framebuffer.width != width || framebuffer.height != height ||
         framebuffer.color.size() != std::size_t(width) * std::size_t(height) ||
         framebuffer.records.empty() != !keepRecords)
-        arena.execute([&] { allocateFramebuffer(framebuffer, width, height, keepRecords); });
+        arena.execute([&] { allocateFramebuffer(framebuffer, width, height, keepRecords, options.window.empty()); });
     const RayCamera camera(scene.camera, width, height);
     ShadingContext context =
         makeShadingContext(scene, TraceSceneAccess::impl(traced), camera, scene.shadows, options.clampSamples, keepRecords);
@@ -179,6 +194,8 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
             setFlushToZero();
             TileCounters counters;
             TileRenderer tiles(context, framebuffer, counters);
+            const int batch = progress.batch();
+            int unreported = 0;
             for (std::size_t i = range.begin(); i != range.end(); ++i) {
                 if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
                     stopped = true;
@@ -186,9 +203,13 @@ void renderInto(const Scene& scene, const TraceScene& traced, const RenderOption
                 }
                 const int tile = order[i];
                 tiles.add(originX + (tile % tilesX) * kTileSize, (tile / tilesX) * kTileSize);
-                progress.tileDone();
+                if (++unreported == batch) {
+                    progress.tilesDone(unreported);
+                    unreported = 0;
+                }
             }
             tiles.finish();
+            progress.tilesDone(unreported);
             primary += counters.primaryRays;
             shadow += counters.shadowRays;
             secondary += counters.secondaryRays;

@@ -8,12 +8,19 @@
 
 #include <glm/glm.hpp>
 
+#include <celray/plane_allocator.hpp>
+
 namespace celray {
+
+// A render writes every pixel of its frame: its plane is not zeroed first (that was a serial pass
+// over 33 MB at 1080p before any tile ran) and reuses the pages of the last frame freed
+// (plane_allocator.hpp). Image(w, h) and every copy still give defined values.
+using ColorPlane = std::vector<glm::vec4, PlaneAllocator<glm::vec4>>;
 
 struct Image {
     int width = 0;
     int height = 0;
-    std::vector<glm::vec4> color;  // linear, unclamped; width * height, top row first
+    ColorPlane color;  // linear, unclamped; width * height, top row first
 
     Image() = default;
     Image(int w, int h) : width(w), height(h), color(std::size_t(w) * std::size_t(h), glm::vec4(0.0f)) {}
