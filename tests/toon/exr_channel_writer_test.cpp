@@ -194,3 +194,50 @@ TEST(ExrChannelWriter, ChunksDeflateCannotShrinkAreStoredRawAndReadBack) {
     ASSERT_EQ(read.planes.size(), 1u);
     for (std::size_t p = 0; p < plane.size(); ++p) ASSERT_EQ(bitsOf(read.planes[0][p]), bitsOf(plane[p])) << "pixel " << p;
 }
+
+// Channels made a row at a time as they are written (the render passes' path, which holds no
+// plane for them) give the bytes of the same values held as planes, for any thread count; a row
+// source that fails leaves no file, as a bad path does.
+TEST(ExrChannelWriter, ChannelsMadeRowByRowWriteTheBytesOfTheirPlanes) {
+    TempDir dir;
+    const ChannelImage image = testImage(1024, 700);
+    writeChannelImage(image, dir.file("planes.exr"));
+    const std::string expected = bytesOf(dir.file("planes.exr"));
+    ChannelImageData data;
+    data.width = image.width;
+    data.height = image.height;
+    data.names = image.names;
+    data.attributes = image.attributes;
+    std::vector<ChannelRows> rows;
+    for (std::size_t c = 0; c < image.planes.size(); ++c) {
+        data.half.push_back(image.format(c) == ChannelFormat::Half);
+        const bool byRow = c % 2 == 0;  // half of them, float and half among them
+        data.planes.push_back(byRow ? nullptr : image.planes[c].data());
+        rows.push_back(byRow ? ChannelRows([&image, c](int y, float* out) {
+            std::copy_n(image.planes[c].data() + std::size_t(y) * std::size_t(image.width), image.width, out);
+        })
+                             : ChannelRows());
+    }
+    for (const int threads : {1, 2, 7}) {
+        const std::string path = dir.file("rows" + std::to_string(threads) + ".exr");
+        tbb::task_arena(threads).execute([&] { writeChannelImageData(path, data, rows); });
+        EXPECT_TRUE(bytesOf(path) == expected) << threads << " threads";
+    }
+
+    std::vector<ChannelRows> failing = rows;
+    failing[0] = [](int y, float*) {
+        if (y == 500) throw Error("row 500 cannot be made");
+    };
+    EXPECT_THROW(writeChannelImageData(dir.file("failed.exr"), data, failing), Error);
+    EXPECT_FALSE(std::ifstream(dir.file("failed.exr")).good()) << "a file was left where a row failed";
+    std::vector<ChannelRows> missing = rows;
+    missing[0] = ChannelRows();  // its plane is null too: nothing to write
+    try {
+        writeChannelImageData(dir.file("missing.exr"), data, missing);
+        FAIL() << "a channel with no values was written";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("has no values"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(std::ifstream(dir.file("missing.exr")).good());
+    EXPECT_THROW(writeChannelImageData(dir.file("no/such/folder/a.exr"), data, rows), Error);
+}

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -16,12 +17,22 @@
 #include "tests/tracer/aov_test_scene.hpp"
 #include <celray/aovs.hpp>
 #include <celray/channel_image.hpp>
+#include <celray/error.hpp>
 #include <celray/image_output.hpp>
 #include <celray/procedural_meshes.hpp>
 #include <celray/trace.hpp>
 
 using namespace celray;
 using namespace celray::testing;
+
+namespace {
+
+std::string bytesOf(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
 
 TEST(AovPasses, TheExrHoldsTheListedChannelsAndReadsBackAsRendered) {
     const AovRender rendered = renderPasses(threeSpheres(1));
@@ -164,6 +175,39 @@ TEST(AovPasses, CommandLineFilesAreByteIdenticalForOneTwoAndSevenThreads) {
             EXPECT_TRUE(bytes == reference) << filter << ", " << threads << " threads";
         }
     }
+}
+
+// The passes written from the render's records (AovFrame::writePasses, what celray render --aov
+// does) are the bytes of the planes renderWithAovs makes, written whole: with lines of two kinds,
+// a wide filter and two samples, for one, two and seven threads.
+TEST(AovPasses, PassesWrittenFromTheRecordsAreTheBytesOfTheWholePlanes) {
+    TempDir dir;
+    Scene scene = threeSpheres(2);
+    scene.lines.enabled = true;
+    scene.lines.width = 2.0f;
+    scene.image.filter = PixelFilter{FilterType::Gaussian, 3.0f};
+    const TraceScene traced(scene);
+    std::string reference;
+    for (const int threads : {1, 2, 7}) {
+        RenderOptions options;
+        options.threads = threads;
+        const std::string streamed = dir.file("streamed" + std::to_string(threads) + ".exr");
+        const std::string whole = dir.file("whole" + std::to_string(threads) + ".exr");
+        AovFrame frame = renderAovFrame(scene, traced, options);
+        frame.writePasses(streamed);
+        const Image color = frame.color();
+        writeChannelImage(frame.takePasses(), whole);
+        EXPECT_TRUE(frame.takeColor().color == color.color);
+        const std::string bytes = bytesOf(streamed);
+        ASSERT_GT(bytes.size(), 1000u);
+        EXPECT_TRUE(bytes == bytesOf(whole)) << threads << " threads";
+        if (reference.empty()) reference = bytes;
+        EXPECT_TRUE(bytes == reference) << threads << " threads";
+    }
+    // And renderWithAovs makes the same planes.
+    writeChannelImage(renderPasses(scene).passes, dir.file("render.exr"));
+    EXPECT_TRUE(bytesOf(dir.file("render.exr")) == reference);
+    EXPECT_THROW(renderAovFrame(scene, traced).writePasses(dir.file("no/such/folder/p.exr")), Error);
 }
 
 // Cryptomatte writes the layers the frame's ranks fill and no more: over 26 objects at 4x4 samples

@@ -65,10 +65,15 @@ void writeChannelImage(const ChannelImage& image, const std::string& path) {
         data.half.push_back(image.format(c) == ChannelFormat::Half);
     }
     data.attributes = image.attributes;
-    data.dateTime = recordedDateTime();
     data.window = image.window;  // a tile's place in its frame: the EXR's data window
+    writeChannelImageData(path, data);
+}
+
+void writeChannelImageData(const std::string& path, ChannelImageData& image, const std::vector<ChannelRows>& rows) {
+    checkWritableChannelImagePath(path);
+    image.dateTime = recordedDateTime();
     // Written by celray itself (exr_channel_writer.hpp says why): no OpenImageIO to load.
-    writeAtomically(path, [&](const std::string& temporary) { writeExrChannels(path, temporary, data); });
+    writeAtomically(path, [&](const std::string& temporary) { writeExrChannels(path, temporary, image, rows); });
 }
 
 ChannelImage readChannelImage(const std::string& path) {

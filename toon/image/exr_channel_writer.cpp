@@ -102,14 +102,15 @@ private:
 // One chunk being made: its rows interleaved as OpenEXR lays them out (row by row, each row every
 // channel in name order), reordered for the predictor, and compressed.
 struct ChunkBuffers {
-    Bytes raw, predicted, packed;
+    Bytes raw, predicted, packed, row;  // row: one row of a channel made as it is written
     std::size_t packedSize = 0;
     bool stored = false;  // compression did not make it smaller: the raw bytes are written
 };
 
 class Chunker {
 public:
-    Chunker(const ChannelImageData& image, std::vector<std::size_t> order) : image_(image), order_(std::move(order)) {
+    Chunker(const ChannelImageData& image, const std::vector<ChannelRows>& rows, std::vector<std::size_t> order)
+        : image_(image), rows_(rows), order_(std::move(order)) {
         for (const std::size_t c : order_) rowBytes_ += std::size_t(image.width) * (isHalf(image, c) ? 2 : 4);
     }
     std::size_t rowBytes() const { return rowBytes_; }
@@ -119,7 +120,8 @@ public:
         const std::size_t size = rowBytes_ * std::size_t(rows);
         chunk.raw.ensure(size);
         chunk.predicted.ensure(size);
-        interleave(firstRow, rows, chunk.raw.data());
+        chunk.row.ensure(std::size_t(image_.width) * sizeof(float));
+        interleave(firstRow, rows, chunk.raw.data(), chunk.row.data());
         // OpenEXR's ZIP filter: the even bytes, then the odd ones (the low and high bytes of the
         // values apart), then each byte as the difference from the one before, plus 128. Split
         // into `predicted` and differenced back into `raw` (loops without a carried dependency,
@@ -147,17 +149,21 @@ public:
         const bool packedOk = compress2(chunk.packed.data(), &packed, differences, uLong(size), 1) == Z_OK;
         chunk.stored = !packedOk || packed >= size;
         chunk.packedSize = chunk.stored ? size : std::size_t(packed);
-        if (chunk.stored) interleave(firstRow, rows, chunk.raw.data());
+        if (chunk.stored) interleave(firstRow, rows, chunk.raw.data(), chunk.row.data());
     }
 
 private:
     // Rows [firstRow, firstRow + rows) as OpenEXR lays a chunk out: row by row, each row every
-    // channel in name order, little-endian values.
-    void interleave(int firstRow, int rows, unsigned char* to) const {
+    // channel in name order, little-endian values. `scratch`: a row of floats for a channel made
+    // row by row.
+    void interleave(int firstRow, int rows, unsigned char* to, unsigned char* scratch) const {
         const std::size_t width = std::size_t(image_.width);
+        float* made = reinterpret_cast<float*>(scratch);  // new[]'s storage: aligned for any scalar
         for (int y = firstRow; y < firstRow + rows; ++y)
             for (const std::size_t c : order_) {
-                const float* from = image_.planes[c] + std::size_t(y) * width;
+                const bool byRow = c < rows_.size() && rows_[c];
+                if (byRow) rows_[c](y, made);
+                const float* from = byRow ? made : image_.planes[c] + std::size_t(y) * width;
                 if (isHalf(image_, c)) {
                     for (std::size_t i = 0; i < width; ++i, to += 2) {
                         const std::uint16_t h = halfBits(from[i]);
@@ -171,6 +177,7 @@ private:
     }
 
     const ChannelImageData& image_;
+    const std::vector<ChannelRows>& rows_;
     std::vector<std::size_t> order_;
     std::size_t rowBytes_ = 0;
 };
@@ -286,13 +293,16 @@ void checkNames(const std::string& target, const ChannelImageData& image) {
 
 }  // namespace
 
-void writeExrChannels(const std::string& target, const std::string& file, const ChannelImageData& image) {
+void writeExrChannels(const std::string& target, const std::string& file, const ChannelImageData& image,
+                      const std::vector<ChannelRows>& rows) {
     checkNames(target, image);
+    for (std::size_t c = 0; c < image.names.size(); ++c)
+        if (!image.planes[c] && !(c < rows.size() && rows[c])) throw fileError(target, "write failed (channel \"" + image.names[c] + "\" has no values)");
     // OpenEXR keeps the channels sorted by name (byte order), and readers list them so.
     std::vector<std::size_t> order(image.names.size());
     std::iota(order.begin(), order.end(), std::size_t(0));
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return image.names[a] < image.names[b]; });
-    const Chunker chunker(image, order);
+    const Chunker chunker(image, rows, order);
     const int chunks = (image.height + kRowsPerChunk - 1) / kRowsPerChunk;
     const std::size_t chunkBytes = chunker.rowBytes() * kRowsPerChunk;
     const std::size_t workers = std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));

@@ -13,7 +13,9 @@
 // OpenEXR reader decodes them), or stored raw where compression would not make it smaller, as
 // OpenEXR's own writer does.
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "toon/image/image_library.hpp"
 
@@ -24,7 +26,19 @@ namespace celray {
 // name, a failed write). Chunks are compressed in parallel in the caller's task arena, each by one
 // thread from its own rows only, so the bytes are the same for any thread count. At most a few
 // MiB of chunks are held at a time, whatever the image's size.
-void writeExrChannels(const std::string& target, const std::string& file, const ChannelImageData& image);
+// A channel made a row at a time as it is written instead of held as a plane: writes the width
+// values of row y (0: the image's top row) to `values`. Called from the writer's threads, for
+// each row once, in no fixed order: it reads only what does not change while the file is written.
+using ChannelRows = std::function<void(int y, float* values)>;
+
+// `rows`: empty, or one per name, where a non-empty one stands in for planes[c] (which may then
+// be null). The bytes are those of the same values held as planes.
+void writeExrChannels(const std::string& target, const std::string& file, const ChannelImageData& image,
+                      const std::vector<ChannelRows>& rows = {});
+
+// writeChannelImage's work for planes and rows alike: checks `path`, dates the header and writes
+// the file atomically (nothing is left at `path` when it fails).
+void writeChannelImageData(const std::string& path, ChannelImageData& image, const std::vector<ChannelRows>& rows = {});
 
 // The 16-bit half nearest `value` (ties to even; overflow to infinity; NaN stays NaN), as
 // OpenEXR's half type rounds.

@@ -21,9 +21,9 @@ double PassesFrame::passes(const Scene& scene, const TraceScene& traced, int thr
     RenderOptions options;
     options.threads = threads;
     const auto start = std::chrono::steady_clock::now();
-    AovRender rendered = renderWithAovs(scene, traced, options);
-    writeImage(rendered.color, scratch_.path() + "/passes.png");
-    writeChannelImage(rendered.passes, scratch_.path() + "/passes.exr");
+    const AovFrame frame = renderAovFrame(scene, traced, options);  // as celray render --aov
+    writeImage(frame.color(), scratch_.path() + "/passes.png");
+    frame.writePasses(scratch_.path() + "/passes.exr");
     return secondsSince(start);
 }
 

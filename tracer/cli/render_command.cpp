@@ -147,15 +147,13 @@ int runRender(const RenderArguments& args, const CLI::App& command) {
         options.progress = ProgressLine::fraction(plan.sequence ? label + ", tracing" : "tracing");
         RenderStats stats;
         Image framebuffer;
-        ChannelImage passes;
+        AovFrame passes;  // with --aov: the passes, written from the render's records (aovs.hpp)
         const auto traceStart = std::chrono::steady_clock::now();
-        if (args.aov.empty()) {
+        if (args.aov.empty())
             framebuffer = render(frameScene, traced, options, &stats);
-        } else {
-            AovRender rendered = renderWithAovs(frameScene, traced, options, &stats);
-            framebuffer = std::move(rendered.color);
-            passes = std::move(rendered.passes);
-        }
+        else
+            passes = renderAovFrame(frameScene, traced, options, &stats);
+        const Image& color = args.aov.empty() ? framebuffer : passes.color();
         ProgressLine::clear();
         if (!args.aov.empty()) passesSeconds += secondsSince(traceStart) - stats.seconds;
         total.seconds += stats.seconds;
@@ -168,17 +166,18 @@ int runRender(const RenderArguments& args, const CLI::App& command) {
         const auto writeStart = std::chrono::steady_clock::now();
         const std::string identity = tile.tiled ? renderIdentity(command, args.scene.scene, frameScene, plan.sequence ? frame : 0) : "";
         if (tile.tiled)
-            writeTileImage(framebuffer, tile, identity, paths[0], imageEncoding(frameScene));
+            writeTileImage(color, tile, identity, paths[0], imageEncoding(frameScene));
         else
-            writeImage(framebuffer, paths[0], imageEncoding(frameScene));
+            writeImage(color, paths[0], imageEncoding(frameScene));
         writeSeconds += secondsSince(writeStart);
         if (!args.aov.empty()) {
             const auto passesStart = std::chrono::steady_clock::now();
             if (tile.tiled)
-                writeTilePasses(passes, tile, identity, paths[1]);
+                writeTilePasses(passes.takePasses(), tile, identity, paths[1]);
             else
-                writeChannelImage(passes, paths[1]);
+                passes.writePasses(paths[1]);
             writePassesSeconds += secondsSince(passesStart);
+            framebuffer = passes.takeColor();
         }
         if (!args.svg.empty()) {
             StrokeStats strokeStats;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -17,6 +18,7 @@
 #include <celray/lines.hpp>
 #include "toon/base/fresh_memory.hpp"
 #include "toon/image/cryptomatte.hpp"
+#include "toon/image/exr_channel_writer.hpp"
 #include "toon/scene/scene_names.hpp"
 #include "tracer/embree/bvh/render_memory.hpp"
 #include "tracer/embree/renderer.hpp"
@@ -112,23 +114,157 @@ struct SampleMaterials {
     }
 };
 
-// The passes' planes filled in one parallel sweep over the pixels (null: not written).
-struct PixelPlanes {
-    float *r = nullptr, *g = nullptr, *b = nullptr, *a = nullptr;
-    float *band = nullptr, *shadow = nullptr, *objectId = nullptr, *materialId = nullptr;
-    const float* line = nullptr;
-    std::vector<std::pair<LineKind, float*>> lineKinds;
-};
-
 }  // namespace
 
-AovRender renderWithAovs(const Scene& scene, const TraceScene& traced, const RenderOptions& options, RenderStats* stats) {
+// Where each channel's values come from: a plane the render recorded (moved out or read as it
+// is), or made per pixel from the records when a row is written (no plane of its own until
+// takePasses() asks for the planes).
+enum class PassSource { Plane, Red, Green, Blue, Alpha, Band, Shadow, LineOfKind, Zero, ObjectId, MaterialId };
+
+struct AovPass {
+    std::string name;
+    ChannelFormat format = ChannelFormat::Float;
+    PassSource source = PassSource::Zero;
+    std::vector<float>* plane = nullptr;  // PassSource::Plane: the record, held by the frame
+    LineKind kind = LineKind(0);          // PassSource::LineOfKind
+};
+
+struct AovFrame::State {
+    int width = 0, height = 0;
+    int threads = 0;  // RenderOptions::threads: every pass runs in an arena of the render's size
+    bool pixelBox = true;
+    std::size_t perPixel = 1, centre = 0;
+    AovSamples samples;
+    Framebuffer framebuffer;
+    std::optional<SampleMaterials> materials;
+    std::vector<AovPass> passes;  // in the documented order, then the Cryptomatte layers
+    ChannelImage cryptomatte;     // the Cryptomatte layers and their header attributes
+
+    // Writes row y of `pass` (width values) to `out`: each pixel's value from its own records
+    // only, so no split into rows changes a byte. One loop per source (the choice made once a row).
+    void fillRow(const AovPass& pass, int y, float* out) const {
+        const std::size_t first = std::size_t(y) * std::size_t(width), n = std::size_t(width);
+        const glm::vec4* color = framebuffer.color.data() + first;
+        const auto each = [&](const auto& value) {
+            for (std::size_t x = 0; x < n; ++x) out[x] = value(x, first + x);
+        };
+        switch (pass.source) {
+        case PassSource::Plane: std::copy_n(pass.plane->data() + first, n, out); break;
+        case PassSource::Red: each([&](std::size_t x, std::size_t) { return color[x].r; }); break;
+        case PassSource::Green: each([&](std::size_t x, std::size_t) { return color[x].g; }); break;
+        case PassSource::Blue: each([&](std::size_t x, std::size_t) { return color[x].b; }); break;
+        case PassSource::Alpha:
+            if (pixelBox) {
+                const float weight = 1.0f / float(perPixel);
+                each([&](std::size_t, std::size_t p) {
+                    int covered = 0;
+                    for (std::size_t k = p * perPixel; k < (p + 1) * perPixel; ++k) covered += samples.object[k] != kNoHit;
+                    return float(covered) * weight;
+                });
+            } else {
+                each([&](std::size_t x, std::size_t) { return color[x].a; });  // the filtered coverage, as the colour image has it
+            }
+            break;
+        case PassSource::Band: each([&](std::size_t, std::size_t p) { return float(samples.band[p]); }); break;
+        case PassSource::Shadow: each([&](std::size_t, std::size_t p) { return float(samples.shadowed[p]); }); break;
+        case PassSource::LineOfKind:
+            each([&](std::size_t, std::size_t p) { return framebuffer.lineKind[p] == pass.kind ? framebuffer.lineStrength[p] : 0.0f; });
+            break;
+        case PassSource::Zero: std::fill_n(out, n, 0.0f); break;
+        case PassSource::ObjectId:
+            each([&](std::size_t, std::size_t p) {
+                const std::uint32_t object = samples.object[p * perPixel + centre];
+                return object == kNoHit ? -1.0f : float(object);
+            });
+            break;
+        case PassSource::MaterialId:
+            each([&](std::size_t, std::size_t p) {
+                const std::uint32_t material = materials->of(samples, p * perPixel + centre);
+                return material == kNoCryptomatteName ? -1.0f : float(material);
+            });
+            break;
+        }
+    }
+};
+
+AovFrame::AovFrame() = default;
+AovFrame::AovFrame(AovFrame&&) noexcept = default;
+AovFrame& AovFrame::operator=(AovFrame&&) noexcept = default;
+AovFrame::~AovFrame() = default;
+
+const Image& AovFrame::color() const { return state_->framebuffer.image(); }
+
+Image AovFrame::takeColor() { return state_->framebuffer.takeImage(); }
+
+void AovFrame::writePasses(const std::string& path) const {
+    const State& s = *state_;
+    ChannelImageData data;
+    data.width = s.width;
+    data.height = s.height;
+    std::vector<ChannelRows> rows;
+    for (const AovPass& pass : s.passes) {
+        data.names.push_back(pass.name);
+        data.half.push_back(pass.format == ChannelFormat::Half);
+        const bool recorded = pass.source == PassSource::Plane;
+        data.planes.push_back(recorded ? pass.plane->data() : nullptr);
+        rows.push_back(recorded ? ChannelRows() : ChannelRows([&s, &pass](int y, float* out) { s.fillRow(pass, y, out); }));
+    }
+    for (std::size_t c = 0; c < s.cryptomatte.names.size(); ++c) {
+        data.names.push_back(s.cryptomatte.names[c]);
+        data.half.push_back(s.cryptomatte.format(c) == ChannelFormat::Half);
+        data.planes.push_back(s.cryptomatte.planes[c].data());
+        rows.emplace_back();
+    }
+    data.attributes = s.cryptomatte.attributes;
+    tbb::task_arena arena(arenaConcurrency(s.threads));
+    arena.execute([&] { writeChannelImageData(path, data, rows); });
+}
+
+ChannelImage AovFrame::takePasses() {
+    State& s = *state_;
+    ChannelImage passes;
+    passes.width = s.width;
+    passes.height = s.height;
+    const std::size_t pixels = std::size_t(s.width) * std::size_t(s.height);
+    for (const AovPass& pass : s.passes) {
+        passes.names.push_back(pass.name);
+        passes.planes.emplace_back();
+        passes.formats.push_back(pass.format);
+    }
+    std::vector<std::vector<float>*> fresh;
+    std::vector<std::size_t> made;
+    for (std::size_t c = 0; c < s.passes.size(); ++c)
+        if (s.passes[c].source != PassSource::Plane) fresh.push_back(&passes.planes[c]), made.push_back(c);
+    tbb::task_arena arena(arenaConcurrency(s.threads));
+    arena.execute([&] {
+        allocatePlanes(fresh, pixels);  // side by side: their fresh pages are most of their cost
+        tbb::parallel_for(tbb::blocked_range<int>(0, s.height, 8), [&](const tbb::blocked_range<int>& rows) {
+            for (int y = rows.begin(); y != rows.end(); ++y)
+                for (const std::size_t c : made) s.fillRow(s.passes[c], y, passes.planes[c].data() + std::size_t(y) * std::size_t(s.width));
+        });
+    });
+    // The records last: a made channel (line.<kind>) may read one.
+    for (std::size_t c = 0; c < s.passes.size(); ++c)
+        if (s.passes[c].source == PassSource::Plane) passes.planes[c] = std::move(*s.passes[c].plane);
+    for (std::size_t c = 0; c < s.cryptomatte.names.size(); ++c)
+        passes.add(s.cryptomatte.names[c], std::move(s.cryptomatte.planes[c]), s.cryptomatte.format(c));
+    passes.attributes = std::move(s.cryptomatte.attributes);
+    s.passes.clear();
+    s.cryptomatte = ChannelImage();
+    return passes;
+}
+
+AovFrame renderAovFrame(const Scene& scene, const TraceScene& traced, const RenderOptions& options, RenderStats* stats) {
     const int width = scene.image.width, height = scene.image.height;
     checkRenderMemory(scene, traced, true);
     tbb::task_arena arena(arenaConcurrency(options.threads));  // the render's thread count, for every pass
     const bool materialPasses = wanted(scene, "materialId") || wanted(scene, "CryptoMaterial");
     const bool slots = std::any_of(scene.objects.begin(), scene.objects.end(), [](const SceneObject& o) { return o.hasMaterialSlots(); });
-    AovSamples samples;
+    AovFrame frame;
+    frame.state_ = std::make_unique<AovFrame::State>();
+    AovFrame::State& s = *frame.state_;
+    s.width = width, s.height = height, s.threads = options.threads;
+    AovSamples& samples = s.samples;
     arena.execute([&] { samples.allocate(width, height, scene.image.samples, materialPasses && slots); });
     const auto mirrorOrGlass = [](const SceneObject& o) {
         return o.material.traced() || std::any_of(o.materials.begin(), o.materials.end(), [](const Material& m) { return m.traced(); });
@@ -137,119 +273,74 @@ AovRender renderWithAovs(const Scene& scene, const TraceScene& traced, const Ren
         arena.execute([&] { allocatePlane(samples.reflection, std::size_t(width) * std::size_t(height), 0.0f); });
     FramebufferOptions framebufferOptions;
     framebufferOptions.aovs = &samples;
-    Framebuffer framebuffer = renderFramebuffer(scene, traced, options, framebufferOptions, stats);
-    const std::size_t perPixel = samples.samplesPerPixel();
-    const std::size_t centre = std::size_t(samples.samples / 2) * std::size_t(samples.samples) + std::size_t(samples.samples / 2);
-    const bool pixelBox = scene.image.filter.isPixelBox();
+    s.framebuffer = renderFramebuffer(scene, traced, options, framebufferOptions, stats);
+    s.perPixel = samples.samplesPerPixel();
+    s.centre = std::size_t(samples.samples / 2) * std::size_t(samples.samples) + std::size_t(samples.samples / 2);
+    s.pixelBox = scene.image.filter.isPixelBox();
     const MaterialNames materials = materialNames(scene);
 
-    AovRender out;
-    ChannelImage& passes = out.passes;
-    passes.width = width;
-    passes.height = height;
-    // Every plane is listed first, in the documented order: the planes of the tile kernel's values
-    // moved in, the others allocated side by side (their fresh pages are most of their cost), then
-    // filled in one sweep. Half in the file where 11 significant bits hold the value (the passes'
-    // doc says which and why): unit normals, [0, 1] fractions and the small integers of band and
-    // shadow; 32-bit float for the colour (as -o writes it), depth and the ids.
-    struct Listed {
-        std::string name;
-        std::vector<float> plane;
-        ChannelFormat format;
-    };
-    std::vector<Listed> listed;
-    std::vector<std::vector<float>*> fresh;
+    // Every channel in the documented order. Half in the file where 11 significant bits hold the
+    // value (the passes' doc says which and why): unit normals, [0, 1] fractions and the small
+    // integers of band and shadow; 32-bit float for the colour (as -o writes it), depth and the ids.
     constexpr ChannelFormat kFloat = ChannelFormat::Float, kHalf = ChannelFormat::Half;
-    const auto add = [&](const std::string& name, ChannelFormat format) { listed.push_back({name, std::vector<float>(), format}); };
-    const auto addMoved = [&](const std::string& name, std::vector<float>& plane, ChannelFormat format) {
-        listed.push_back({name, std::move(plane), format});
+    const auto add = [&](const std::string& name, ChannelFormat format, PassSource source, LineKind kind = LineKind(0)) {
+        s.passes.push_back({name, format, source, nullptr, kind});
     };
-    for (const char* name : {"R", "G", "B"}) add(name, kFloat);
-    add("A", kHalf);
-    if (wanted(scene, "Z")) addMoved("Z", samples.depth, kFloat);
+    const auto addRecord = [&](const std::string& name, std::vector<float>& plane, ChannelFormat format) {
+        s.passes.push_back({name, format, PassSource::Plane, &plane, LineKind(0)});
+    };
+    add("R", kFloat, PassSource::Red), add("G", kFloat, PassSource::Green), add("B", kFloat, PassSource::Blue);
+    add("A", kHalf, PassSource::Alpha);
+    if (wanted(scene, "Z")) addRecord("Z", samples.depth, kFloat);
     if (wanted(scene, "N")) {
-        addMoved("N.X", samples.normalX, kHalf);
-        addMoved("N.Y", samples.normalY, kHalf);
-        addMoved("N.Z", samples.normalZ, kHalf);
+        addRecord("N.X", samples.normalX, kHalf);
+        addRecord("N.Y", samples.normalY, kHalf);
+        addRecord("N.Z", samples.normalZ, kHalf);
     }
-    if (wanted(scene, "intensity")) addMoved("intensity", samples.intensity, kHalf);
-    if (wanted(scene, "band")) add("band", kHalf);
+    if (wanted(scene, "intensity")) addRecord("intensity", samples.intensity, kHalf);
+    if (wanted(scene, "band")) add("band", kHalf, PassSource::Band);
     const std::size_t pixels = std::size_t(width) * std::size_t(height);
-    const bool linesDrawn = framebuffer.lineStrength.size() == pixels;
-    const std::vector<LineKind> lineKinds = linesDrawn ? drawnLineKinds(scene) : std::vector<LineKind>();
+    const bool linesDrawn = s.framebuffer.lineStrength.size() == pixels;
     if (wanted(scene, "line")) {
         if (linesDrawn)
-            addMoved("line", framebuffer.lineStrength, kHalf);
+            addRecord("line", s.framebuffer.lineStrength, kHalf);
         else
-            add("line", kHalf);
+            add("line", kHalf, PassSource::Zero);
         // The per-kind channels whenever a style draws lines (zero where none was drawn).
-        for (const LineKind kind : drawnLineKinds(scene)) add(std::string("line.") + lineKindName(kind), kHalf);
+        for (const LineKind kind : drawnLineKinds(scene))
+            add(std::string("line.") + lineKindName(kind), kHalf, linesDrawn ? PassSource::LineOfKind : PassSource::Zero, kind);
     }
-    if (wanted(scene, "shadow")) add("shadow", kHalf);
-    if (wanted(scene, "objectId")) add("objectId", kFloat);
-    if (wanted(scene, "materialId")) add("materialId", kFloat);
-    if (!samples.reflection.empty()) addMoved("reflection", samples.reflection, kHalf);  // a share in [0, 1], as intensity
-    for (Listed& entry : listed)
-        if (entry.plane.size() != pixels) fresh.push_back(&entry.plane);
-    arena.execute([&] { allocatePlanes(fresh, pixels); });
-    for (Listed& entry : listed) passes.add(entry.name, std::move(entry.plane), entry.format);
-    const auto planeOf = [&](const std::string& name) -> float* {
-        for (std::size_t c = 0; c < passes.names.size(); ++c)
-            if (passes.names[c] == name) return passes.planes[c].data();
-        return nullptr;
-    };
-    PixelPlanes planes;
-    planes.r = planeOf("R"), planes.g = planeOf("G"), planes.b = planeOf("B"), planes.a = planeOf("A");
-    planes.band = planeOf("band"), planes.shadow = planeOf("shadow");
-    planes.objectId = planeOf("objectId"), planes.materialId = planeOf("materialId");
-    planes.line = linesDrawn ? planeOf("line") : nullptr;
-    if (planes.line)
-        for (const LineKind kind : lineKinds) planes.lineKinds.emplace_back(kind, planeOf(std::string("line.") + lineKindName(kind)));
+    if (wanted(scene, "shadow")) add("shadow", kHalf, PassSource::Shadow);
+    if (wanted(scene, "objectId")) add("objectId", kFloat, PassSource::ObjectId);
+    if (wanted(scene, "materialId")) add("materialId", kFloat, PassSource::MaterialId);
+    if (!samples.reflection.empty()) addRecord("reflection", samples.reflection, kHalf);  // a share in [0, 1], as intensity
 
+    s.cryptomatte.width = width;
+    s.cryptomatte.height = height;
     arena.execute([&] {
-        const SampleMaterials sampleMaterials(scene, materials, samples, materialPasses);
-        const float weight = 1.0f / float(perPixel);
-        forEachRow(width, height, [&](std::size_t first, std::size_t end) {
-            for (std::size_t p = first; p < end; ++p) {
-                const glm::vec4& c = framebuffer.color[p];
-                planes.r[p] = c.r, planes.g[p] = c.g, planes.b[p] = c.b;
-                if (pixelBox) {
-                    int covered = 0;
-                    for (std::size_t k = p * perPixel; k < (p + 1) * perPixel; ++k) covered += samples.object[k] != kNoHit;
-                    planes.a[p] = float(covered) * weight;
-                } else {
-                    planes.a[p] = c.a;  // the filtered coverage, as the colour image has it
-                }
-                if (planes.band) planes.band[p] = float(samples.band[p]);
-                if (planes.shadow) planes.shadow[p] = float(samples.shadowed[p]);
-                const std::size_t centreSample = p * perPixel + centre;
-                if (planes.objectId) {
-                    const std::uint32_t object = samples.object[centreSample];
-                    planes.objectId[p] = object == kNoHit ? -1.0f : float(object);
-                }
-                if (planes.materialId) {
-                    const std::uint32_t material = sampleMaterials.of(samples, centreSample);
-                    planes.materialId[p] = material == kNoCryptomatteName ? -1.0f : float(material);
-                }
-                for (const auto& [kind, plane] : planes.lineKinds)
-                    if (framebuffer.lineKind[p] == kind) plane[p] = planes.line[p];
-            }
-        });
+        s.materials.emplace(scene, materials, samples, materialPasses);
         // The same reconstruction filter as the colour image, so a matte's edge is the alpha's.
-        const FilterTaps taps = pixelBox ? FilterTaps() : filterTaps(scene.image.filter, samples.samples);
-        const FilterTaps* filter = pixelBox ? nullptr : &taps;
+        const FilterTaps taps = s.pixelBox ? FilterTaps() : filterTaps(scene.image.filter, samples.samples);
+        const FilterTaps* filter = s.pixelBox ? nullptr : &taps;
         if (wanted(scene, "CryptoObject")) {
             std::vector<std::string> all;
             for (std::size_t i = 0; i < scene.objects.size(); ++i) all.push_back(objectName(scene, i));
             std::vector<std::uint32_t> indexOf;
             const std::vector<std::string> names = distinct(all, indexOf);
             const CryptomatteSamples objects{width, height, samples.samples, samples.object.data(), indexOf.data()};
-            addCryptomatte(passes, "CryptoObject", names, objects, filter);
+            addCryptomatte(s.cryptomatte, "CryptoObject", names, objects, filter);
         }
         if (wanted(scene, "CryptoMaterial"))
-            addCryptomatte(passes, "CryptoMaterial", materials.names, sampleMaterials.cryptomatte(samples), filter);
+            addCryptomatte(s.cryptomatte, "CryptoMaterial", materials.names, s.materials->cryptomatte(samples), filter);
     });
-    out.color = framebuffer.takeImage();
+    return frame;
+}
+
+AovRender renderWithAovs(const Scene& scene, const TraceScene& traced, const RenderOptions& options, RenderStats* stats) {
+    AovFrame frame = renderAovFrame(scene, traced, options, stats);
+    AovRender out;
+    out.passes = frame.takePasses();
+    out.color = frame.takeColor();
     return out;
 }
 

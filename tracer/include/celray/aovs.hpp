@@ -22,6 +22,9 @@
 // pixel's own samples for the box, the whole footprint for a wider filter), so a one-object matte
 // is the image's alpha. Scene::image.aovs picks the passes (empty: all).
 // The render without passes (celray::render) does none of this work.
+#include <memory>
+#include <string>
+
 #include <celray/channel_image.hpp>
 #include <celray/image.hpp>
 #include <celray/scene.hpp>
@@ -37,5 +40,34 @@ struct AovRender {
 // Throws as render() does.
 AovRender renderWithAovs(const Scene& scene, const TraceScene& traced, const RenderOptions& options = {},
                          RenderStats* stats = nullptr);
+
+// The same render with its passes kept as the tile kernel recorded them: a pass that is not one
+// of those records (the colour, A, band, shadow, line.<kind>, the ids) is made a block of rows at
+// a time as writePasses() writes it, instead of as a plane of its own (some 100 MB fewer fresh
+// pages at 1080p). writePasses(path) writes the bytes writeChannelImage(takePasses(), path) would.
+class AovFrame {
+public:
+    AovFrame();
+    AovFrame(AovFrame&&) noexcept;
+    AovFrame& operator=(AovFrame&&) noexcept;
+    ~AovFrame();
+
+    const Image& color() const;  // what render() returns for the same scene
+    // The passes' .exr, as writeChannelImage writes it (throws as it does; nothing is left at
+    // `path` on failure). May be called more than once, before takePasses() and takeColor().
+    void writePasses(const std::string& path) const;
+    // AovRender::passes, made whole. The frame's passes are moved out: call once, before takeColor().
+    ChannelImage takePasses();
+    Image takeColor();  // the colour image moved out (the frame is spent)
+
+private:
+    friend AovFrame renderAovFrame(const Scene&, const TraceScene&, const RenderOptions&, RenderStats*);
+    struct State;
+    std::unique_ptr<State> state_;
+};
+
+// Throws as render() does.
+AovFrame renderAovFrame(const Scene& scene, const TraceScene& traced, const RenderOptions& options = {},
+                        RenderStats* stats = nullptr);
 
 }  // namespace celray
