@@ -21,7 +21,8 @@ celray_test(image_read_limits_test SOURCES image_read_limits_test.cpp LIBS celra
 # and the coverage of wide filters against their weights summed in two dimensions.
 # celray's own EXR writer of the passes: read back by OpenImageIO bit for bit, half as Imath rounds,
 # the same bytes for 1/2/7 threads, bad channel lists refused.
-celray_test(exr_channel_writer_test SOURCES exr_channel_writer_test.cpp LIBS celray_image celray_oiio TBB::tbb)
+find_package(ZLIB REQUIRED)  # the writer test checks its zlib stream against zlib's own
+celray_test(exr_channel_writer_test SOURCES exr_channel_writer_test.cpp LIBS celray_image celray_oiio TBB::tbb ZLIB::ZLIB)
 celray_test(cryptomatte_test SOURCES cryptomatte_test.cpp LIBS celray_image celray_scene)
 celray_test(raster_render_test SOURCES raster_render_test.cpp LIBS celray_raster)
 celray_test(toon_fields_test SOURCES toon_fields_test.cpp LIBS celray_shading celray_scene)

@@ -8,9 +8,11 @@
 #include <iterator>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
+#include <zlib.h>
 
 // Imath's half without its lookup table (a library this test does not link): the same values.
 #define IMATH_HALF_NO_LOOKUP_TABLE
@@ -240,4 +242,64 @@ TEST(ExrChannelWriter, ChannelsMadeRowByRowWriteTheBytesOfTheirPlanes) {
     }
     EXPECT_FALSE(std::ifstream(dir.file("missing.exr")).good());
     EXPECT_THROW(writeChannelImageData(dir.file("no/such/folder/a.exr"), data, rows), Error);
+}
+
+// The zlib stream is compress2's at level 1 byte for byte (one deflate state reset per chunk, and
+// Adler-32 summed 16 bytes at a time), on empty, tiny, run-length, noisy and large inputs, and
+// where it does not fit its room.
+TEST(ExrChannelWriter, ZlibLevelOneIsCompress2sBytesAndAdlerIsZlibs) {
+    std::vector<unsigned char> data(3 << 20);
+    std::uint32_t state = 5u;
+    for (std::size_t i = 0; i < data.size(); ++i) {
+        state = state * 1664525u + 1013904223u;
+        data[i] = i < (1u << 20) ? 0xff : i < (2u << 20) ? static_cast<unsigned char>(state >> 24) : static_cast<unsigned char>((i / 300) & 7);
+    }
+    ZlibLevel1 zlib;
+    for (const std::size_t size : {std::size_t(0), std::size_t(1), std::size_t(15), std::size_t(16), std::size_t(17), std::size_t(5552),
+                                   std::size_t(32768 + 3), std::size_t(1) << 20, data.size()})
+        for (const std::size_t offset : {std::size_t(0), std::size_t(1) << 20, std::size_t(2) << 20}) {
+            const std::size_t n = std::min(size, data.size() - offset);
+            EXPECT_EQ(adler32Of(data.data() + offset, n), std::uint32_t(adler32(1, data.data() + offset, uInt(n)))) << size << " at " << offset;
+            std::vector<unsigned char> ours(ZlibLevel1::bound(n)), theirs(compressBound(uLong(n)));
+            uLongf theirSize = uLongf(theirs.size());
+            ASSERT_EQ(compress2(theirs.data(), &theirSize, data.data() + offset, uLong(n), 1), Z_OK);
+            const std::size_t ourSize = zlib.compress(data.data() + offset, n, ours.data(), ours.size());
+            ASSERT_EQ(ourSize, std::size_t(theirSize)) << size << " at " << offset;
+            EXPECT_TRUE(std::equal(ours.begin(), ours.begin() + std::ptrdiff_t(ourSize), theirs.begin())) << size << " at " << offset;
+            if (n > 1000) EXPECT_EQ(zlib.compress(data.data() + offset, n, ours.data(), 40), 0u) << "no room: not written as if it were";
+        }
+}
+
+// Every codec the writer knows reads back through OpenImageIO as written (floats bit for bit,
+// halves as Imath rounds them), with runs longer than RLE's 128 and literals longer than its 127.
+TEST(ExrChannelWriter, EveryCodecReadsBackThroughOpenImageIo) {
+    TempDir dir;
+    ChannelImage written = testImage(301, 37);
+    std::fill_n(written.add("flat", ChannelFormat::Half).begin(), 301 * 37, 0.5f);
+    written.add("zero");
+    for (const ExrCodec codec : {ExrCodec::Zip, ExrCodec::Zips, ExrCodec::Rle, ExrCodec::None}) {
+        const std::string path = dir.file("codec" + std::to_string(int(codec)) + ".exr");
+        ChannelImageData data;
+        data.width = written.width;
+        data.height = written.height;
+        data.names = written.names;
+        for (std::size_t c = 0; c < written.planes.size(); ++c) {
+            data.planes.push_back(written.planes[c].data());
+            data.half.push_back(written.format(c) == ChannelFormat::Half);
+        }
+        writeChannelImageData(path, data, {}, codec);
+        const ChannelImage read = readChannelImage(path);
+        ASSERT_EQ(read.planes.size(), written.planes.size());
+        for (std::size_t c = 0; c < written.names.size(); ++c) {
+            const std::vector<float>* got = read.find(written.names[c]);
+            ASSERT_NE(got, nullptr) << written.names[c];
+            for (std::size_t p = 0; p < got->size(); ++p) {
+                const float expected = written.format(c) == ChannelFormat::Half ? halfRounded(written.planes[c][p]) : written.planes[c][p];
+                if (std::isnan(expected))
+                    ASSERT_TRUE(std::isnan((*got)[p]));
+                else
+                    ASSERT_EQ(bitsOf((*got)[p]), bitsOf(expected)) << int(codec) << " " << written.names[c] << " pixel " << p;
+            }
+        }
+    }
 }

@@ -69,11 +69,11 @@ void writeChannelImage(const ChannelImage& image, const std::string& path) {
     writeChannelImageData(path, data);
 }
 
-void writeChannelImageData(const std::string& path, ChannelImageData& image, const std::vector<ChannelRows>& rows) {
+void writeChannelImageData(const std::string& path, ChannelImageData& image, const std::vector<ChannelRows>& rows, ExrCodec codec) {
     checkWritableChannelImagePath(path);
     image.dateTime = recordedDateTime();
     // Written by celray itself (exr_channel_writer.hpp says why): no OpenImageIO to load.
-    writeAtomically(path, [&](const std::string& temporary) { writeExrChannels(path, temporary, image, rows); });
+    writeAtomically(path, [&](const std::string& temporary) { writeExrChannels(path, temporary, image, rows, codec); });
 }
 
 ChannelImage readChannelImage(const std::string& path) {

@@ -47,8 +47,9 @@ std::uint16_t halfBits(float value) {
 
 namespace {
 
-constexpr int kRowsPerChunk = 16;  // ZIP's block of scanlines
-constexpr std::uint8_t kZipCompression = 3;
+// A job is a ZIP chunk: 16 rows (ZIP's block of scanlines); RLE and no compression write a chunk
+// per row, 16 of them a job.
+constexpr int kRowsPerJob = 16;
 constexpr int kHalfType = 1, kFloatType = 2;
 // Chunks compressed per step: two per worker keep every worker busy; at most some 16 MiB of rows,
 // so the buffers stay small however large the frame (reused from step to step: no fresh pages
@@ -99,57 +100,159 @@ private:
     std::size_t capacity_ = 0;
 };
 
-// One chunk being made: its rows interleaved as OpenEXR lays them out (row by row, each row every
-// channel in name order), reordered for the predictor, and compressed.
+}  // namespace
+
+std::uint32_t adler32Of(const unsigned char* data, std::size_t size) {
+    // Adler-32 (RFC 1950): a = 1 + the sum of the bytes, b = the sum of a after each byte, both
+    // mod 65521. Blocks of 16-byte groups summed in 16 lanes (a loop the compiler vectorises; zlib's
+    // own sums one byte at a time): over a block of G groups, lane j's sum s_j and the running sum
+    // of its sums t_j give the block's sum Σ s_j and its weighted sum Σ (L - i) x_i as
+    // 16 Σ t_j - Σ j s_j (L = 16 G). 2048 groups keep every lane's t_j under 2^32.
+    constexpr std::uint64_t kBase = 65521;
+    constexpr std::size_t kGroups = 2048;
+    std::uint64_t a = 1, b = 0;
+    while (size >= 16) {
+        const std::size_t groups = std::min(size / 16, kGroups), length = groups * 16;
+        std::uint32_t sums[16] = {}, running[16] = {};
+        for (std::size_t g = 0; g < groups; ++g)
+            for (int j = 0; j < 16; ++j) {
+                sums[j] += data[g * 16 + std::size_t(j)];
+                running[j] += sums[j];
+            }
+        std::uint64_t sum = 0, weighted = 0;
+        for (int j = 0; j < 16; ++j) sum += sums[j], weighted += 16 * std::uint64_t(running[j]) - std::uint64_t(j) * sums[j];
+        b = (b + length * a + weighted) % kBase;
+        a = (a + sum) % kBase;
+        data += length;
+        size -= length;
+    }
+    for (std::size_t i = 0; i < size; ++i) a = (a + data[i]) % kBase, b = (b + a) % kBase;
+    return std::uint32_t(b << 16 | a);
+}
+
+ZlibLevel1::ZlibLevel1() : stream_(new z_stream{}) {
+    // A raw deflate stream with compress2's parameters at level 1 (window 2^15, memory level 8,
+    // default strategy): the same deflated bytes; the wrapper is written here.
+    if (deflateInit2(stream_.get(), 1, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) stream_.reset();
+}
+ZlibLevel1::~ZlibLevel1() {
+    if (stream_) deflateEnd(stream_.get());
+}
+std::size_t ZlibLevel1::bound(std::size_t size) { return compressBound(uLong(size)); }
+
+std::size_t ZlibLevel1::compress(const unsigned char* in, std::size_t size, unsigned char* out, std::size_t room) {
+    if (!stream_ || room < 6 || deflateReset(stream_.get()) != Z_OK) return 0;
+    out[0] = 0x78, out[1] = 0x01;  // deflate, 32 KiB window; level 1's flags and the check bits (RFC 1950)
+    z_stream& z = *stream_;
+    z.next_in = const_cast<unsigned char*>(in);
+    z.avail_in = uInt(size);
+    z.next_out = out + 2;
+    z.avail_out = uInt(room - 6);
+    if (deflate(&z, Z_FINISH) != Z_STREAM_END) return 0;
+    const std::size_t length = 2 + std::size_t(z.total_out);
+    const std::uint32_t check = adler32Of(in, size);
+    for (int i = 0; i < 4; ++i) out[length + std::size_t(i)] = std::uint8_t(check >> (24 - 8 * i));
+    return length + 4;
+}
+
+namespace {
+
+// OpenEXR's run-length code (RLE compression): a signed count byte, then for n >= 0 one byte
+// repeated n + 1 times (runs of 3 to 128), for n < 0 the -n bytes that follow (1 to 127).
+// Returns the bytes written to `out` (room for size + size / 127 + 1).
+std::size_t runLengthCode(const unsigned char* in, std::size_t size, unsigned char* out) {
+    std::size_t i = 0, o = 0;
+    while (i < size) {
+        std::size_t run = 1;
+        while (i + run < size && run < 128 && in[i + run] == in[i]) ++run;
+        if (run >= 3) {
+            out[o++] = static_cast<unsigned char>(run - 1);
+            out[o++] = in[i];
+            i += run;
+            continue;
+        }
+        const std::size_t start = i;  // literals up to the next run of three, at most 127
+        while (i < size && i - start < 127 && !(i + 2 < size && in[i] == in[i + 1] && in[i] == in[i + 2])) ++i;
+        out[o++] = static_cast<unsigned char>(256 - (i - start));
+        std::memcpy(out + o, in + start, i - start);
+        o += i - start;
+    }
+    return o;
+}
+
+// OpenEXR's filter before ZIP and RLE: the even bytes, then the odd ones (the low and high bytes
+// of the values apart), then each byte as the difference from the one before, plus 128. Split
+// into `split` and differenced into `out` (loops without a carried dependency, which the compiler
+// vectorises).
+void predict(const unsigned char* from, std::size_t size, unsigned char* split, unsigned char* out) {
+    unsigned char* evenBytes = split;
+    unsigned char* oddBytes = evenBytes + (size + 1) / 2;
+    for (std::size_t i = 0; i < size / 2; ++i) {
+        evenBytes[i] = from[2 * i];
+        oddBytes[i] = from[2 * i + 1];
+    }
+    if (size % 2) evenBytes[size / 2] = from[size - 1];
+    if (size) out[0] = split[0];
+    for (std::size_t i = 1; i < size; ++i) out[i] = static_cast<unsigned char>(split[i] - split[i - 1] + 128u);
+}
+
+// One job of kRowsPerJob rows: interleaved as OpenEXR lays them out (row by row, each row every
+// channel in name order), then filtered and compressed as one ZIP chunk or one chunk per row.
 struct ChunkBuffers {
-    Bytes raw, predicted, packed, row;  // row: one row of a channel made as it is written
-    std::size_t packedSize = 0;
-    bool stored = false;  // compression did not make it smaller: the raw bytes are written
+    Bytes raw, predicted, filtered, packed, row;  // row: one row of a channel made as it is written
+    ZlibLevel1 zlib;                              // its state kept from chunk to chunk
+    std::vector<const unsigned char*> data;       // per chunk: its bytes as written (packed, or raw where
+    std::vector<std::size_t> sizes;               // compression did not make them smaller, as OpenEXR does)
 };
 
 class Chunker {
 public:
-    Chunker(const ChannelImageData& image, const std::vector<ChannelRows>& rows, std::vector<std::size_t> order)
-        : image_(image), rows_(rows), order_(std::move(order)) {
+    Chunker(const ChannelImageData& image, const std::vector<ChannelRows>& rows, std::vector<std::size_t> order, ExrCodec codec)
+        : image_(image), rows_(rows), order_(std::move(order)), codec_(codec) {
         for (const std::size_t c : order_) rowBytes_ += std::size_t(image.width) * (isHalf(image, c) ? 2 : 4);
     }
     std::size_t rowBytes() const { return rowBytes_; }
 
-    void make(int firstRow, ChunkBuffers& chunk) const {
-        const int rows = std::min(kRowsPerChunk, image_.height - firstRow);
+    void make(int firstRow, ChunkBuffers& job) const {
+        const int rows = std::min(kRowsPerJob, image_.height - firstRow);
         const std::size_t size = rowBytes_ * std::size_t(rows);
-        chunk.raw.ensure(size);
-        chunk.predicted.ensure(size);
-        chunk.row.ensure(std::size_t(image_.width) * sizeof(float));
-        interleave(firstRow, rows, chunk.raw.data(), chunk.row.data());
-        // OpenEXR's ZIP filter: the even bytes, then the odd ones (the low and high bytes of the
-        // values apart), then each byte as the difference from the one before, plus 128. Split
-        // into `predicted` and differenced back into `raw` (loops without a carried dependency,
-        // which the compiler vectorises); `raw` is interleaved again in the rare chunk that
-        // compression does not make smaller.
-        const unsigned char* from = chunk.raw.data();
-        unsigned char* evenBytes = chunk.predicted.data();
-        unsigned char* oddBytes = evenBytes + (size + 1) / 2;
-        for (std::size_t i = 0; i < size / 2; ++i) {
-            evenBytes[i] = from[2 * i];
-            oddBytes[i] = from[2 * i + 1];
+        job.raw.ensure(size);
+        job.row.ensure(std::size_t(image_.width) * sizeof(float));
+        interleave(firstRow, rows, job.raw.data(), job.row.data());
+        job.data.clear();
+        job.sizes.clear();
+        if (codec_ == ExrCodec::None) {
+            for (int r = 0; r < rows; ++r) job.data.push_back(job.raw.data() + std::size_t(r) * rowBytes_), job.sizes.push_back(rowBytes_);
+            return;
         }
-        if (size % 2) evenBytes[size / 2] = from[size - 1];
-        unsigned char* differences = chunk.raw.data();
-        const unsigned char* split = chunk.predicted.data();
-        if (size) differences[0] = split[0];
-        for (std::size_t i = 1; i < size; ++i) differences[i] = static_cast<unsigned char>(split[i] - split[i - 1] + 128u);
-        uLongf packed = compressBound(uLong(size));
-        chunk.packed.ensure(packed);
-        // Level 1, default strategy: deflating the planes is most of the file's cost; level 1 takes
-        // about a third less time than the default level for a file about a tenth larger, and
-        // zlib's run-length and Huffman-only strategies were slower still (their larger output
-        // costs more than the matching they skip: 28 and 43 MB against 7 MB at 1080p).
-        // Readers see plain ZIP.
-        const bool packedOk = compress2(chunk.packed.data(), &packed, differences, uLong(size), 1) == Z_OK;
-        chunk.stored = !packedOk || packed >= size;
-        chunk.packedSize = chunk.stored ? size : std::size_t(packed);
-        if (chunk.stored) interleave(firstRow, rows, chunk.raw.data(), chunk.row.data());
+        job.predicted.ensure(size);
+        job.filtered.ensure(size);
+        const std::size_t chunkBytes = codec_ == ExrCodec::Zip ? size : rowBytes_;
+        const std::size_t chunks = size / chunkBytes;
+        const bool zlib = codec_ == ExrCodec::Zip || codec_ == ExrCodec::Zips;
+        const std::size_t bound = zlib ? ZlibLevel1::bound(chunkBytes) : chunkBytes + chunkBytes / 127 + 1;
+        job.packed.ensure(bound * chunks);
+        for (std::size_t k = 0; k < chunks; ++k) {
+            const unsigned char* raw = job.raw.data() + k * chunkBytes;
+            unsigned char* filtered = job.filtered.data() + k * chunkBytes;
+            unsigned char* packed = job.packed.data() + k * bound;
+            predict(raw, chunkBytes, job.predicted.data() + k * chunkBytes, filtered);
+            std::size_t packedSize = 0;
+            if (zlib) {
+                // Level 1, default strategy: deflating the planes is most of the file's cost; level
+                // 1 takes about a third less time than the default level for a file about a tenth
+                // larger, and zlib's run-length and Huffman-only strategies were slower still
+                // (their larger output costs more than the matching they skip: 28 and 43 MB against
+                // 7 MB at 1080p). Readers see plain ZIP.
+                packedSize = job.zlib.compress(filtered, chunkBytes, packed, bound);
+                if (packedSize == 0) packedSize = chunkBytes;  // not smaller: stored
+            } else {
+                packedSize = runLengthCode(filtered, chunkBytes, packed);
+            }
+            const bool stored = packedSize >= chunkBytes;
+            job.data.push_back(stored ? raw : packed);
+            job.sizes.push_back(stored ? chunkBytes : packedSize);
+        }
     }
 
 private:
@@ -179,6 +282,7 @@ private:
     const ChannelImageData& image_;
     const std::vector<ChannelRows>& rows_;
     std::vector<std::size_t> order_;
+    ExrCodec codec_;
     std::size_t rowBytes_ = 0;
 };
 
@@ -233,7 +337,7 @@ private:
     std::uint64_t offset_ = 0;
 };
 
-std::string header(const ChannelImageData& image, const std::vector<std::size_t>& order) {
+std::string header(const ChannelImageData& image, const std::vector<std::size_t>& order, ExrCodec codec) {
     bool longNames = false;
     for (const auto& [name, value] : image.attributes) longNames |= name.size() > 31;
     for (const std::string& name : image.names) longNames |= name.size() > 31;
@@ -251,7 +355,8 @@ std::string header(const ChannelImageData& image, const std::vector<std::size_t>
     }
     channels += '\0';
     putAttribute(out, "channels", "chlist", channels);
-    putAttribute(out, "compression", "compression", std::string(1, char(kZipCompression)));
+    const char compression = codec == ExrCodec::Zip ? 3 : codec == ExrCodec::Zips ? 2 : codec == ExrCodec::Rle ? 1 : 0;  // OpenEXR's numbers
+    putAttribute(out, "compression", "compression", std::string(1, compression));
     // A tile of a frame (ImageWindow): its pixels are the data window inside the frame's display window.
     const ImageWindow& w = image.window;
     putAttribute(out, "dataWindow", "box2i", box(w.whole() ? 0 : w.x, w.whole() ? 0 : w.y, image.width, image.height));
@@ -294,7 +399,7 @@ void checkNames(const std::string& target, const ChannelImageData& image) {
 }  // namespace
 
 void writeExrChannels(const std::string& target, const std::string& file, const ChannelImageData& image,
-                      const std::vector<ChannelRows>& rows) {
+                      const std::vector<ChannelRows>& rows, ExrCodec codec) {
     checkNames(target, image);
     for (std::size_t c = 0; c < image.names.size(); ++c)
         if (!image.planes[c] && !(c < rows.size() && rows[c])) throw fileError(target, "write failed (channel \"" + image.names[c] + "\" has no values)");
@@ -302,33 +407,36 @@ void writeExrChannels(const std::string& target, const std::string& file, const 
     std::vector<std::size_t> order(image.names.size());
     std::iota(order.begin(), order.end(), std::size_t(0));
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return image.names[a] < image.names[b]; });
-    const Chunker chunker(image, rows, order);
-    const int chunks = (image.height + kRowsPerChunk - 1) / kRowsPerChunk;
-    const std::size_t chunkBytes = chunker.rowBytes() * kRowsPerChunk;
+    const Chunker chunker(image, rows, order, codec);
+    const int rowsPerChunk = codec == ExrCodec::Zip ? kRowsPerJob : 1;
+    const int chunks = (image.height + rowsPerChunk - 1) / rowsPerChunk;
+    const int jobs = (image.height + kRowsPerJob - 1) / kRowsPerJob;
+    const std::size_t jobBytes = chunker.rowBytes() * kRowsPerJob;
     const std::size_t workers = std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
-    const std::size_t byBytes = std::max<std::size_t>(kStepBytes / std::max<std::size_t>(chunkBytes, 1), 1);
-    const int perStep = int(std::min({byBytes, 2 * workers, std::size_t(chunks)}));
+    const std::size_t byBytes = std::max<std::size_t>(kStepBytes / std::max<std::size_t>(jobBytes, 1), 1);
+    const int perStep = int(std::min({byBytes, 2 * workers, std::size_t(jobs)}));
 
     FileOut out(target, file);
-    const std::string head = header(image, order);
+    const std::string head = header(image, order, codec);
     out.write(head.data(), head.size());
     const std::uint64_t tableAt = out.offset();
     std::vector<unsigned char> table(std::size_t(chunks) * 8, 0);  // the offsets, filled in as the chunks are written
     out.write(table.data(), table.size());
     std::vector<ChunkBuffers> step(static_cast<std::size_t>(perStep));
-    for (int first = 0; first < chunks; first += perStep) {
-        const int count = std::min(perStep, chunks - first);
-        tbb::parallel_for(0, count, [&](int k) { chunker.make((first + k) * kRowsPerChunk, step[std::size_t(k)]); });
-        for (int k = 0; k < count; ++k) {
-            const ChunkBuffers& chunk = step[std::size_t(k)];
-            const std::uint64_t at = out.offset();
-            for (int b = 0; b < 8; ++b) table[std::size_t(first + k) * 8 + std::size_t(b)] = std::uint8_t((at >> (8 * b)) & 0xffu);
-            std::string prefix;
-            putInt(prefix, (image.window.whole() ? 0 : image.window.y) + (first + k) * kRowsPerChunk);  // the chunk's first row, in the frame
-            putInt(prefix, std::int32_t(chunk.packedSize));
-            out.write(prefix.data(), prefix.size());
-            out.write(chunk.stored ? chunk.raw.data() : chunk.packed.data(), chunk.packedSize);
-        }
+    int chunk = 0;
+    for (int first = 0; first < jobs; first += perStep) {
+        const int count = std::min(perStep, jobs - first);
+        tbb::parallel_for(0, count, [&](int k) { chunker.make((first + k) * kRowsPerJob, step[std::size_t(k)]); });
+        for (int k = 0; k < count; ++k)
+            for (std::size_t j = 0; j < step[std::size_t(k)].sizes.size(); ++j, ++chunk) {
+                const std::uint64_t at = out.offset();
+                for (int b = 0; b < 8; ++b) table[std::size_t(chunk) * 8 + std::size_t(b)] = std::uint8_t((at >> (8 * b)) & 0xffu);
+                std::string prefix;
+                putInt(prefix, (image.window.whole() ? 0 : image.window.y) + chunk * rowsPerChunk);  // the chunk's first row, in the frame
+                putInt(prefix, std::int32_t(step[std::size_t(k)].sizes[j]));
+                out.write(prefix.data(), prefix.size());
+                out.write(step[std::size_t(k)].data[j], step[std::size_t(k)].sizes[j]);
+            }
     }
     out.writeAt(tableAt, table.data(), table.size());
     out.finish();

@@ -6,18 +6,22 @@
 // it (tracer/bench/README.md, "Render passes"). Reading the passes back stays with OpenImageIO.
 //
 // What is written (OpenEXR 2 file layout, version 2, single part, scanlines): the required header
-// attributes (channels sorted by name, as OpenEXR stores them; compression ZIP; data and display
+// attributes (channels sorted by name, as OpenEXR stores them; compression (ZIP for the passes,
+// kPassesCodec); data and display
 // window; increasing-y line order; pixel aspect 1; screen window centre 0, width 1), `capDate` from
 // the date (OpenImageIO's "DateTime"), then the caller's string attributes sorted by name; the offset table; the
-// chunks of 16 rows, each zlib-compressed after OpenEXR's byte split and delta predictor (any
-// OpenEXR reader decodes them), or stored raw where compression would not make it smaller, as
-// OpenEXR's own writer does.
+// chunks (of 16 rows for ZIP), each compressed after OpenEXR's byte split and delta predictor
+// (any OpenEXR reader decodes them), or stored raw where compression would not make it smaller,
+// as OpenEXR's own writer does.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "toon/image/image_library.hpp"
+
+struct z_stream_s;  // zlib's, which this header does not include
 
 namespace celray {
 
@@ -31,14 +35,45 @@ namespace celray {
 // each row once, in no fixed order: it reads only what does not change while the file is written.
 using ChannelRows = std::function<void(int y, float* values)>;
 
+// How the chunks are compressed: ZIP (16-row chunks, zlib level 1), RLE (one row a chunk,
+// OpenEXR's run-length code) or none (one row a chunk); each after OpenEXR's byte split and delta
+// predictor but none, each chunk stored raw where the code would not make it smaller.
+enum class ExrCodec { Zip, Zips, Rle, None };
+
 // `rows`: empty, or one per name, where a non-empty one stands in for planes[c] (which may then
 // be null). The bytes are those of the same values held as planes.
 void writeExrChannels(const std::string& target, const std::string& file, const ChannelImageData& image,
-                      const std::vector<ChannelRows>& rows = {});
+                      const std::vector<ChannelRows>& rows = {}, ExrCodec codec = ExrCodec::Zip);
+
+// The codec celray's passes are written with (tracer/bench/README.md, "Render passes", has the
+// measurements that chose it).
+constexpr ExrCodec kPassesCodec = ExrCodec::Zip;
 
 // writeChannelImage's work for planes and rows alike: checks `path`, dates the header and writes
 // the file atomically (nothing is left at `path` when it fails).
-void writeChannelImageData(const std::string& path, ChannelImageData& image, const std::vector<ChannelRows>& rows = {});
+void writeChannelImageData(const std::string& path, ChannelImageData& image, const std::vector<ChannelRows>& rows = {},
+                           ExrCodec codec = kPassesCodec);
+
+// zlib's format (RFC 1950) at level 1: the bytes compress2(..., 1) makes, from one deflate state
+// kept from call to call (reset, not made again: compress2 allocates and clears some 260 KiB
+// each time) and with an Adler-32 that sums 16 bytes at a time (zlib's sums one).
+class ZlibLevel1 {
+public:
+    ZlibLevel1();
+    ~ZlibLevel1();
+    ZlibLevel1(const ZlibLevel1&) = delete;
+    ZlibLevel1& operator=(const ZlibLevel1&) = delete;
+    static std::size_t bound(std::size_t size);  // room enough for any `size` bytes
+    // Compresses in[0, size) to out (`room` bytes); returns the compressed size, or 0 when it
+    // does not fit (or zlib fails).
+    std::size_t compress(const unsigned char* in, std::size_t size, unsigned char* out, std::size_t room);
+
+private:
+    std::unique_ptr<z_stream_s> stream_;
+};
+
+// Adler-32 of data[0, size) (RFC 1950), as zlib's adler32(1, data, size) computes it.
+std::uint32_t adler32Of(const unsigned char* data, std::size_t size);
 
 // The 16-bit half nearest `value` (ties to even; overflow to infinity; NaN stays NaN), as
 // OpenEXR's half type rounds.
