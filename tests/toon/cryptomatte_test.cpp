@@ -258,3 +258,35 @@ TEST(Cryptomatte, AWideFilterWeighsEverySampleOfItsFootprintAndSumsToOne) {
         EXPECT_EQ(layersOf(image, "CryptoWide"), layers) << filterTypeName(filter.type);
     }
 }
+
+// The ranks made a row at a time (what the render passes write, with no plane past rank 0) are the
+// planes addCryptomatte makes, bit for bit, for the pixel box and a wide filter, over pixels where
+// up to eight names meet (three and four layers).
+TEST(Cryptomatte, RanksMadeRowByRowAreTheLayersPlanes) {
+    const int width = 23, height = 9, s = 4;
+    const std::vector<std::string> names = {"n0", "n1", "n2", "n3", "n4", "n5", "n6", "n7"};
+    const std::vector<std::uint32_t> keys = blobSamples(width, height, s, 8);
+    const FilterTaps taps = filterTaps(PixelFilter{FilterType::Gaussian, 6.0f}, s);
+    for (const FilterTaps* filter : {static_cast<const FilterTaps*>(nullptr), &taps}) {
+        const CryptomatteSamples samples{width, height, s, keys.data(), nullptr};
+        ChannelImage image;
+        image.width = width;
+        image.height = height;
+        const int layers = addCryptomatte(image, "CryptoRows", names, samples, filter, 8);
+        const CryptomatteRanks ranks = rankCryptomatte("CryptoRows", names, samples, filter, 8);
+        EXPECT_EQ(ranks.layers, layers);
+        EXPECT_GE(layers, 3) << "the blobs meet in threes";
+        ASSERT_EQ(ranks.channels(), image.names.size());
+        std::vector<float> row(static_cast<std::size_t>(width));
+        for (std::size_t c = 0; c < ranks.channels(); ++c) {
+            EXPECT_EQ(ranks.channelName(c), image.names[c]);
+            for (int y = 0; y < height; ++y) {
+                std::fill(row.begin(), row.end(), -7.0f);  // every value written, none left
+                ranks.row(c, y, row.data());
+                EXPECT_TRUE(std::memcmp(row.data(), image.planes[c].data() + std::size_t(y) * std::size_t(width), row.size() * sizeof(float)) == 0)
+                    << image.names[c] << " row " << y;
+            }
+        }
+        EXPECT_EQ(ranks.attributes, image.attributes);
+    }
+}

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <celray/channel_image.hpp>
@@ -58,5 +59,34 @@ struct CryptomatteSamples {
 // nothing but the samples.
 int addCryptomatte(ChannelImage& image, const std::string& typeName, const std::vector<std::string>& names,
                    const CryptomatteSamples& samples, const FilterTaps* filter, int levels = 6);
+
+// One rank of one pixel past rank 0 (only where names meet).
+struct CryptomatteRank {
+    std::size_t pixel;
+    std::uint32_t rank;
+    float id, coverage;
+};
+
+// A type's ranking, before it is made planes: rank 0 of every pixel as two planes (0 where no name
+// covers it), the ranks past it per row, the number of layers and the header attributes. So the
+// render passes write every layer past the first half from the rows (row()) with no plane of its
+// own; addCryptomatte(image, ranks) makes the planes addCryptomatte() adds.
+struct CryptomatteRanks {
+    std::string typeName;
+    int width = 0, height = 0, layers = 1;
+    std::vector<float> id, coverage;                 // rank 0, per pixel
+    std::vector<std::vector<CryptomatteRank>> rows;  // per row: its pixels' ranks past 0
+    std::vector<std::pair<std::string, std::string>> attributes;
+
+    std::size_t channels() const { return std::size_t(layers) * 4; }
+    std::string channelName(std::size_t channel) const;  // <typeName>00.R, ...: layer channel / 4, "RGBA"[channel % 4]
+    void row(std::size_t channel, int y, float* out) const;  // the width values of that channel's row y
+};
+
+// The ranking addCryptomatte does, as ranks (in the caller's task arena, rows in parallel).
+CryptomatteRanks rankCryptomatte(const std::string& typeName, const std::vector<std::string>& names, const CryptomatteSamples& samples,
+                                 const FilterTaps* filter, int levels = 6);
+// Adds the ranks' layers and attributes to `image` (of their size) as addCryptomatte does.
+void addCryptomatte(ChannelImage& image, CryptomatteRanks&& ranks);
 
 }  // namespace celray

@@ -22,20 +22,16 @@ struct NameWeight {
     Weight weight;
 };
 
-// A rank past the first layer's two: rare (the pixels where three or more names meet), so kept
-// per row until the ranking knows how many layers the frame needs.
-struct ExtraRank {
-    std::size_t pixel;
-    std::uint32_t rank;
-    float id, coverage;
-};
+// A rank past rank 0: only where names meet (at one sample, nowhere), so kept per row instead of
+// as planes, until the ranking knows how many layers the frame needs.
+using ExtraRank = CryptomatteRank;
 using ExtraRanks = std::vector<ExtraRank>;
 
-// The first layer's planes (ranks 0 and 1) and what is needed to fill one pixel of them.
+// Rank 0's planes (id, coverage) and what is needed to fill one pixel of them.
 class RankWriter {
 public:
-    RankWriter(const std::vector<std::string>& names, const std::vector<float*>& firstLayer, int levels)
-        : ids_(names.size()), idBits_(names.size()), planes_(firstLayer), levels_(std::size_t(levels)) {
+    RankWriter(const std::vector<std::string>& names, const std::vector<float*>& rankZero, int levels)
+        : ids_(names.size()), idBits_(names.size()), planes_(rankZero), levels_(std::size_t(levels)) {
         for (std::size_t i = 0; i < names.size(); ++i) {
             ids_[i] = cryptomatteId(names[i]);
             std::memcpy(&idBits_[i], &ids_[i], sizeof(float));
@@ -43,8 +39,8 @@ public:
     }
 
     // Sorts `weights` (heaviest first, equal weights by id bits) and writes the first `levels` of
-    // them to pixel p, coverage = coverage(weight): ranks 0 and 1 to the first layer, the others
-    // to `extra` (the pixel's row's).
+    // them to pixel p, coverage = coverage(weight): rank 0 to the planes, the others to `extra`
+    // (the pixel's row's).
     template <class Weight, class Coverage>
     void write(std::vector<NameWeight<Weight>>& weights, std::size_t p, ExtraRanks& extra, const Coverage& coverage) const {
         std::sort(weights.begin(), weights.end(), [&](const NameWeight<Weight>& a, const NameWeight<Weight>& b) {
@@ -53,9 +49,9 @@ public:
         const std::size_t ranked = std::min(weights.size(), levels_);
         for (std::size_t rank = 0; rank < ranked; ++rank) {
             const float id = ids_[weights[rank].name], value = coverage(weights[rank].weight);
-            if (rank < 2) {
-                planes_[2 * rank][p] = id;
-                planes_[2 * rank + 1][p] = value;
+            if (rank == 0) {
+                planes_[0][p] = id;
+                planes_[1][p] = value;
             } else {
                 extra.push_back({p, std::uint32_t(rank), id, value});
             }
@@ -183,44 +179,76 @@ void rankFiltered(const CryptomatteSamples& samples, const FilterTaps& taps, con
 
 }  // namespace
 
-int addCryptomatte(ChannelImage& image, const std::string& typeName, const std::vector<std::string>& names,
-                   const CryptomatteSamples& samples, const FilterTaps* filter, int levels) {
-    static const char* const kChannels[4] = {"R", "G", "B", "A"};
-    const std::size_t pixels = std::size_t(image.width) * std::size_t(image.height);
-    // The first layer (ranks 0 and 1) is ranked into; ranks past it are kept per row, and their
-    // layers made once the ranking knows how many the frame needs: a layer of ranks no pixel has
-    // would be four planes of zeros (at one sample, two of every three layers).
-    std::vector<std::vector<float>> planes(4);
-    allocatePlanes({&planes[0], &planes[1], &planes[2], &planes[3]}, pixels);
-    std::vector<ExtraRanks> extra(std::size_t(std::max(image.height, 0)));
-    const RankWriter writer(names, {planes[0].data(), planes[1].data(), planes[2].data(), planes[3].data()}, levels);
+CryptomatteRanks rankCryptomatte(const std::string& typeName, const std::vector<std::string>& names, const CryptomatteSamples& samples,
+                                 const FilterTaps* filter, int levels) {
+    CryptomatteRanks out;
+    out.typeName = typeName;
+    out.width = samples.width;
+    out.height = samples.height;
+    const std::size_t pixels = std::size_t(std::max(samples.width, 0)) * std::size_t(std::max(samples.height, 0));
+    allocatePlanes({&out.id, &out.coverage}, pixels);
+    out.rows.resize(std::size_t(std::max(samples.height, 0)));
+    const RankWriter writer(names, {out.id.data(), out.coverage.data()}, levels);
     if (filter)
-        rankFiltered(samples, *filter, writer, extra);
+        rankFiltered(samples, *filter, writer, out.rows);
     else
-        rankPixelBox(samples, writer, extra);
+        rankPixelBox(samples, writer, out.rows);
+    // As many layers as the frame's pixels need ranks (a reader takes a rank no layer holds for
+    // an empty one), at least one.
     std::uint32_t ranks = 2;
-    for (const ExtraRanks& row : extra)
+    for (const ExtraRanks& row : out.rows)
         for (const ExtraRank& entry : row) ranks = std::max(ranks, entry.rank + 1);
-    const int layers = int((ranks + 1) / 2);
-    planes.resize(std::size_t(layers) * 4);
+    out.layers = int((ranks + 1) / 2);
+    const std::string prefix = "cryptomatte/" + cryptomatteKey(typeName) + "/";
+    out.attributes.emplace_back(prefix + "name", typeName);
+    out.attributes.emplace_back(prefix + "hash", "MurmurHash3_32");
+    out.attributes.emplace_back(prefix + "conversion", "uint32_to_float32");
+    out.attributes.emplace_back(prefix + "manifest", cryptomatteManifest(names));
+    return out;
+}
+
+std::string CryptomatteRanks::channelName(std::size_t channel) const {
+    static const char* const kChannels[4] = {"R", "G", "B", "A"};
+    char suffix[12];
+    std::snprintf(suffix, sizeof suffix, "%02d", int(channel / 4));
+    return typeName + suffix + "." + kChannels[channel % 4];
+}
+
+void CryptomatteRanks::row(std::size_t channel, int y, float* out) const {
+    const std::size_t first = std::size_t(y) * std::size_t(width);
+    const std::uint32_t rank = std::uint32_t(channel / 2);  // R, G: rank 2 layer; B, A: rank 2 layer + 1
+    const bool isId = channel % 2 == 0;
+    if (rank == 0) {
+        std::copy_n((isId ? id : coverage).data() + first, std::size_t(width), out);
+        return;
+    }
+    std::fill_n(out, std::size_t(width), 0.0f);
+    for (const CryptomatteRank& entry : rows[std::size_t(y)])
+        if (entry.rank == rank) out[entry.pixel - first] = isId ? entry.id : entry.coverage;
+}
+
+void addCryptomatte(ChannelImage& image, CryptomatteRanks&& ranks) {
+    const std::size_t pixels = std::size_t(ranks.width) * std::size_t(ranks.height);
+    std::vector<std::vector<float>> planes(std::size_t(ranks.layers) * 4);
     std::vector<std::vector<float>*> fresh;
-    for (std::size_t c = 4; c < planes.size(); ++c) fresh.push_back(&planes[c]);
+    for (std::size_t c = 2; c < planes.size(); ++c) fresh.push_back(&planes[c]);
     allocatePlanes(fresh, pixels);
-    for (const ExtraRanks& row : extra)
+    planes[0] = std::move(ranks.id);
+    planes[1] = std::move(ranks.coverage);
+    for (const ExtraRanks& row : ranks.rows)
         for (const ExtraRank& entry : row) {
             planes[2 * entry.rank][entry.pixel] = entry.id;
             planes[2 * entry.rank + 1][entry.pixel] = entry.coverage;
         }
-    for (int layer = 0; layer < layers; ++layer) {
-        char suffix[12];
-        std::snprintf(suffix, sizeof suffix, "%02d", layer);
-        for (int c = 0; c < 4; ++c) image.add(typeName + suffix + "." + kChannels[c], std::move(planes[std::size_t(layer) * 4 + std::size_t(c)]));
-    }
-    const std::string prefix = "cryptomatte/" + cryptomatteKey(typeName) + "/";
-    image.attributes.emplace_back(prefix + "name", typeName);
-    image.attributes.emplace_back(prefix + "hash", "MurmurHash3_32");
-    image.attributes.emplace_back(prefix + "conversion", "uint32_to_float32");
-    image.attributes.emplace_back(prefix + "manifest", cryptomatteManifest(names));
+    for (std::size_t c = 0; c < planes.size(); ++c) image.add(ranks.channelName(c), std::move(planes[c]));
+    for (auto& attribute : ranks.attributes) image.attributes.push_back(std::move(attribute));
+}
+
+int addCryptomatte(ChannelImage& image, const std::string& typeName, const std::vector<std::string>& names,
+                   const CryptomatteSamples& samples, const FilterTaps* filter, int levels) {
+    CryptomatteRanks ranks = rankCryptomatte(typeName, names, samples, filter, levels);
+    const int layers = ranks.layers;
+    addCryptomatte(image, std::move(ranks));
     return layers;
 }
 

@@ -137,8 +137,8 @@ struct AovFrame::State {
     AovSamples samples;
     Framebuffer framebuffer;
     std::optional<SampleMaterials> materials;
-    std::vector<AovPass> passes;  // in the documented order, then the Cryptomatte layers
-    ChannelImage cryptomatte;     // the Cryptomatte layers and their header attributes
+    std::vector<AovPass> passes;                  // in the documented order, then the Cryptomatte layers
+    std::vector<CryptomatteRanks> cryptomatte;    // per type: its ranks, layers and header attributes
 
     // Writes row y of `pass` (width values) to `out`: each pixel's value from its own records
     // only, so no split into rows changes a byte. One loop per source (the choice made once a row).
@@ -209,13 +209,16 @@ void AovFrame::writePasses(const std::string& path) const {
         data.planes.push_back(recorded ? pass.plane->data() : nullptr);
         rows.push_back(recorded ? ChannelRows() : ChannelRows([&s, &pass](int y, float* out) { s.fillRow(pass, y, out); }));
     }
-    for (std::size_t c = 0; c < s.cryptomatte.names.size(); ++c) {
-        data.names.push_back(s.cryptomatte.names[c]);
-        data.half.push_back(s.cryptomatte.format(c) == ChannelFormat::Half);
-        data.planes.push_back(s.cryptomatte.planes[c].data());
-        rows.emplace_back();
+    for (const CryptomatteRanks& ranks : s.cryptomatte) {
+        for (std::size_t c = 0; c < ranks.channels(); ++c) {
+            data.names.push_back(ranks.channelName(c));
+            data.half.push_back(false);  // ids are float bit patterns (cryptomatte.hpp)
+            // Rank 0 as its planes; the ranks past it from their rows (zero where none).
+            data.planes.push_back(c == 0 ? ranks.id.data() : c == 1 ? ranks.coverage.data() : nullptr);
+            rows.push_back(c < 2 ? ChannelRows() : ChannelRows([&ranks, c](int y, float* out) { ranks.row(c, y, out); }));
+        }
+        data.attributes.insert(data.attributes.end(), ranks.attributes.begin(), ranks.attributes.end());
     }
-    data.attributes = s.cryptomatte.attributes;
     tbb::task_arena arena(arenaConcurrency(s.threads));
     arena.execute([&] { writeChannelImageData(path, data, rows); });
 }
@@ -246,11 +249,11 @@ ChannelImage AovFrame::takePasses() {
     // The records last: a made channel (line.<kind>) may read one.
     for (std::size_t c = 0; c < s.passes.size(); ++c)
         if (s.passes[c].source == PassSource::Plane) passes.planes[c] = std::move(*s.passes[c].plane);
-    for (std::size_t c = 0; c < s.cryptomatte.names.size(); ++c)
-        passes.add(s.cryptomatte.names[c], std::move(s.cryptomatte.planes[c]), s.cryptomatte.format(c));
-    passes.attributes = std::move(s.cryptomatte.attributes);
+    arena.execute([&] {
+        for (CryptomatteRanks& ranks : s.cryptomatte) addCryptomatte(passes, std::move(ranks));
+    });
     s.passes.clear();
-    s.cryptomatte = ChannelImage();
+    s.cryptomatte.clear();
     return passes;
 }
 
@@ -315,8 +318,6 @@ AovFrame renderAovFrame(const Scene& scene, const TraceScene& traced, const Rend
     if (wanted(scene, "materialId")) add("materialId", kFloat, PassSource::MaterialId);
     if (!samples.reflection.empty()) addRecord("reflection", samples.reflection, kHalf);  // a share in [0, 1], as intensity
 
-    s.cryptomatte.width = width;
-    s.cryptomatte.height = height;
     arena.execute([&] {
         s.materials.emplace(scene, materials, samples, materialPasses);
         // The same reconstruction filter as the colour image, so a matte's edge is the alpha's.
@@ -328,10 +329,10 @@ AovFrame renderAovFrame(const Scene& scene, const TraceScene& traced, const Rend
             std::vector<std::uint32_t> indexOf;
             const std::vector<std::string> names = distinct(all, indexOf);
             const CryptomatteSamples objects{width, height, samples.samples, samples.object.data(), indexOf.data()};
-            addCryptomatte(s.cryptomatte, "CryptoObject", names, objects, filter);
+            s.cryptomatte.push_back(rankCryptomatte("CryptoObject", names, objects, filter));
         }
         if (wanted(scene, "CryptoMaterial"))
-            addCryptomatte(s.cryptomatte, "CryptoMaterial", materials.names, s.materials->cryptomatte(samples), filter);
+            s.cryptomatte.push_back(rankCryptomatte("CryptoMaterial", materials.names, s.materials->cryptomatte(samples), filter));
     });
     return frame;
 }
