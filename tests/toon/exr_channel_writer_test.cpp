@@ -22,6 +22,7 @@
 #include <celray/error.hpp>
 #include "tests/support/test_support.hpp"
 #include "toon/image/exr_channel_writer.hpp"
+#include "toon/image/exr_chunk_codecs.hpp"
 
 using namespace celray;
 using celray::testing::TempDir;

@@ -15,13 +15,10 @@
 // as OpenEXR's own writer does.
 #include <cstdint>
 #include <functional>
-#include <memory>
 #include <string>
 #include <vector>
 
 #include "toon/image/image_library.hpp"
-
-struct z_stream_s;  // zlib's, which this header does not include
 
 namespace celray {
 
@@ -53,27 +50,6 @@ constexpr ExrCodec kPassesCodec = ExrCodec::Zip;
 // the file atomically (nothing is left at `path` when it fails).
 void writeChannelImageData(const std::string& path, ChannelImageData& image, const std::vector<ChannelRows>& rows = {},
                            ExrCodec codec = kPassesCodec);
-
-// zlib's format (RFC 1950) at level 1: the bytes compress2(..., 1) makes, from one deflate state
-// kept from call to call (reset, not made again: compress2 allocates and clears some 260 KiB
-// each time) and with an Adler-32 that sums 16 bytes at a time (zlib's sums one).
-class ZlibLevel1 {
-public:
-    ZlibLevel1();
-    ~ZlibLevel1();
-    ZlibLevel1(const ZlibLevel1&) = delete;
-    ZlibLevel1& operator=(const ZlibLevel1&) = delete;
-    static std::size_t bound(std::size_t size);  // room enough for any `size` bytes
-    // Compresses in[0, size) to out (`room` bytes); returns the compressed size, or 0 when it
-    // does not fit (or zlib fails).
-    std::size_t compress(const unsigned char* in, std::size_t size, unsigned char* out, std::size_t room);
-
-private:
-    std::unique_ptr<z_stream_s> stream_;
-};
-
-// Adler-32 of data[0, size) (RFC 1950), as zlib's adler32(1, data, size) computes it.
-std::uint32_t adler32Of(const unsigned char* data, std::size_t size);
 
 // The 16-bit half nearest `value` (ties to even; overflow to infinity; NaN stays NaN), as
 // OpenEXR's half type rounds.

@@ -43,8 +43,9 @@ AovRender renderWithAovs(const Scene& scene, const TraceScene& traced, const Ren
 
 // The same render with its passes kept as the tile kernel recorded them: a pass that is not one
 // of those records (the colour, A, band, shadow, line.<kind>, the ids) is made a block of rows at
-// a time as writePasses() writes it, instead of as a plane of its own (some 100 MB fewer fresh
-// pages at 1080p). writePasses(path) writes the bytes writeChannelImage(takePasses(), path) would.
+// a time as writePasses() writes it, instead of as a plane of its own, and so are the
+// Cryptomatte layers past rank 0 (celray render --aov at 1080p: 159 MB peak instead of 243 MB).
+// writePasses(path) writes the bytes writeChannelImage(takePasses(), path) would.
 class AovFrame {
 public:
     AovFrame();
