@@ -31,10 +31,23 @@ glm::dvec4 centreOfProjection(const glm::dmat4& toClip) {
     return glm::dvec4(minor(1, 2, 3), -minor(0, 2, 3), minor(0, 1, 3), -minor(0, 1, 2));
 }
 
+// Whether the interval [lo, hi] of pixel coordinates holds a grid line, (n + 0.5) / quality for an
+// integer n, or comes within kGridMargin of one. A contour edge is only ever tested against the
+// segment between two neighbouring grid points (a row's segments lie on the lines y = (j + 0.5) /
+// quality, a column's on x = (i + 0.5) / quality), so an edge whose box holds neither kind of line
+// cannot cross any: the crossing test's exact intersection (axis-aligned segments, so its
+// parameters round by a few units in the last place) never accepts an edge this far away.
+constexpr double kGridMargin = 1e-4;  // pixels
+bool holdsGridLine(double lo, double hi, int quality) {
+    const double q = double(quality);
+    const double first = std::ceil((lo - kGridMargin) * q - 0.5);  // the first grid line at or past lo
+    return (first + 0.5) / q <= hi + kGridMargin;
+}
+
 }  // namespace
 
-ContourEdges::ContourEdges(const TraceScene::Impl& traced, const LineFeatures& features, int width, int height)
-    : features_(features) {
+ContourEdges::ContourEdges(const TraceScene::Impl& traced, const LineFeatures& features, int width, int height, int quality)
+    : traced_(traced), features_(features) {
     const RayCamera& camera = features.camera();
     const glm::dmat4 viewProjection = glm::dmat4(camera.projection()) * glm::dmat4(camera.view());
     const std::size_t objects = std::min<std::size_t>(features.objectCount(), traced.meshes.size());
@@ -85,8 +98,12 @@ ContourEdges::ContourEdges(const TraceScene::Impl& traced, const LineFeatures& f
                     // The style of the edge's first face's slot (the faces of a contour share one as a rule).
                     const std::uint32_t style = features.styleId(object, features.material(object, e.triangle));
                     if (!(features.style(style).enabled && (features.style(style).kinds & kLineContour))) continue;
-                    into.push_back({i, Edge{glm::dvec2(a), glm::dvec2(b), a.z, b.z, glm::dvec3(model * glm::vec4(mesh.positions[e.a], 1.0f)),
-                                            glm::dvec3(model * glm::vec4(mesh.positions[e.b], 1.0f)), object, style, border}});
+                    // An edge that crosses no segment between grid points is never asked for.
+                    if (!holdsGridLine(std::min(a.x, b.x), std::max(a.x, b.x), quality) &&
+                        !holdsGridLine(std::min(a.y, b.y), std::max(a.y, b.y), quality))
+                        continue;
+                    Edge edge{glm::dvec2(a), glm::dvec2(b), a.z, b.z, e.a, e.b, object, style, border ? 1u : 0u};
+                    into.push_back({i, edge});
                 }
             }
         };
@@ -110,7 +127,7 @@ ContourEdges::ContourEdges(const TraceScene::Impl& traced, const LineFeatures& f
         for (const auto& entry : found) out.push_back(entry.second);
     };
     // Large meshes one at a time, each in parallel; the many small ones (instances) in parallel
-    // with each other. Either way every object's edges are its own list, joined in object order.
+    // with each other. Either way every object's edges are its own list, filed in object order.
     std::vector<std::vector<Edge>> perObject(objects);
     std::vector<std::uint32_t> small;
     for (std::uint32_t object = 0; object < objects; ++object) {
@@ -123,16 +140,9 @@ ContourEdges::ContourEdges(const TraceScene::Impl& traced, const LineFeatures& f
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, small.size(), 64), [&](const auto& range) {
         for (std::size_t i = range.begin(); i != range.end(); ++i) contourOf(small[i], perObject[small[i]], false);
     });
-    std::size_t total = 0;
-    for (const std::vector<Edge>& edges : perObject) total += edges.size();
-    edges_.reserve(total);  // one allocation: growing a vector of a million edges copied it many times over
-    for (std::vector<Edge>& edges : perObject) {
-        edges_.insert(edges_.end(), edges.begin(), edges.end());
-        std::vector<Edge>().swap(edges);
-    }
 
-    // Filed by tile: each edge in every tile its box, one pixel wider, touches, so a grid point
-    // within a pixel of a crossing finds the edge in its own tile.
+    // Filed by tile, straight from each object's list: each edge in every tile its box, one pixel
+    // wider, touches, so a grid point within a pixel of a crossing finds the edge in its own tile.
     tilesX_ = (width + kTile - 1) / kTile, tilesY_ = (height + kTile - 1) / kTile;
     const std::size_t tiles = std::size_t(tilesX_) * std::size_t(tilesY_);
     tileStart_.assign(tiles + 1, 0);
@@ -145,14 +155,24 @@ ContourEdges::ContourEdges(const TraceScene::Impl& traced, const LineFeatures& f
         for (int ty = ty0; ty <= ty1; ++ty)
             for (int tx = tx0; tx <= tx1; ++tx) visit(std::size_t(ty) * std::size_t(tilesX_) + std::size_t(tx));
     };
-    for (const Edge& e : edges_) eachTile(e, [&](std::size_t k) { ++tileStart_[k + 1]; });
+    for (const std::vector<Edge>& edges : perObject) {
+        edges_ += edges.size();
+        for (const Edge& e : edges) eachTile(e, [&](std::size_t k) { ++tileStart_[k + 1]; });
+    }
     for (std::size_t k = 0; k < tiles; ++k) tileStart_[k + 1] += tileStart_[k];
     tileEdges_.resize(tileStart_[tiles]);
     std::vector<std::uint32_t> next(tileStart_.begin(), tileStart_.end() - 1);
-    for (std::size_t i = 0; i < edges_.size(); ++i) {
-        eachTile(edges_[i], [&](std::size_t k) { tileEdges_[next[k]++] = std::uint32_t(i); });
-        objectHas_[edges_[i].object] = 1;
+    for (std::vector<Edge>& edges : perObject) {
+        for (const Edge& e : edges) {
+            eachTile(e, [&](std::size_t k) { tileEdges_[next[k]++] = e; });
+            objectHas_[e.object] = 1;
+        }
+        std::vector<Edge>().swap(edges);
     }
+}
+
+glm::dvec3 ContourEdges::world(const Edge& e, std::uint32_t vertex) const {
+    return glm::dvec3(traced_.models[e.object] * glm::vec4(traced_.meshes[e.object]->positions[vertex], 1.0f));
 }
 
 int ContourEdges::tile(glm::dvec2 p) const {
@@ -181,7 +201,7 @@ bool ContourEdges::crossing(glm::dvec2 p, glm::dvec2 q, const LineHit& hitA, con
     const glm::dvec2 d = q - p;
     const double imageHeight = features_.imageHeight();
     for (std::uint32_t i = tileStart_[k]; i != tileStart_[k + 1]; ++i) {
-        const Edge& e = edges_[tileEdges_[i]];
+        const Edge& e = tileEdges_[i];
         if (e.object != a && e.object != b) continue;
         const glm::dvec2 ed = e.b - e.a;
         const double denominator = cross2(d, ed);
@@ -190,7 +210,8 @@ bool ContourEdges::crossing(glm::dvec2 p, glm::dvec2 q, const LineHit& hitA, con
         if (!(s >= 0.0 && s <= 1.0 && r >= 0.0 && r <= 1.0)) continue;
         // The world point of the edge that projects there (perspective-correct along the edge).
         const double lambda = (r / e.wb) / ((1.0 - r) / e.wa + r / e.wb);
-        const glm::dvec3 x = e.worldA + (e.worldB - e.worldA) * lambda;
+        const glm::dvec3 worldA = world(e, e.va), worldB = world(e, e.vb);
+        const glm::dvec3 x = worldA + (worldB - worldA) * lambda;
         const glm::dvec2 c = p + d * s;
         const PrimaryRay ray = features_.camera().ray(c.x, imageHeight - c.y);
         const glm::dvec3 origin(ray.origin), direction(ray.direction);
@@ -198,7 +219,7 @@ bool ContourEdges::crossing(glm::dvec2 p, glm::dvec2 q, const LineHit& hitA, con
         const double rayT = glm::dot(x - origin, direction) / lengthSquared;
         // What lies closer than this in front of the edge's point is the surface around it (the
         // ray may meet either face at the edge, or a neighbour on the fold), not an occluder.
-        const double edgeLength = glm::length(e.worldB - e.worldA) / std::sqrt(lengthSquared);
+        const double edgeLength = glm::length(worldB - worldA) / std::sqrt(lengthSquared);
         const double tolerance = 1e-4 * glm::length(x - origin) / std::sqrt(lengthSquared) + 0.1 * edgeLength;
         // A fold hides the surface behind it: a point past the edge lies farther than the edge by
         // more than the edge's own length. Where it does not, the faces turn back and forth across
@@ -216,7 +237,7 @@ bool ContourEdges::crossing(glm::dvec2 p, glm::dvec2 q, const LineHit& hitA, con
             margin = std::min(edgeLength, kFoldMarginPixels * glm::length(step) / std::sqrt(lengthSquared));
         }
         if (!(farther > rayT + margin)) continue;
-        const Candidate candidate{rayT, s, tolerance, tileEdges_[i]};
+        const Candidate candidate{rayT, s, tolerance, i};  // i: the tile's own order, that of the objects and their edges
         if (n < 8) {
             candidates[n++] = candidate;
         } else {  // keep the eight nearest the eye
@@ -239,7 +260,7 @@ bool ContourEdges::crossing(glm::dvec2 p, glm::dvec2 q, const LineHit& hitA, con
         ++rays;
         if (hit.object == kNoHit || double(hit.t) >= candidates[j].rayT - candidates[j].tolerance) {
             t = candidates[j].s;
-            owner = edges_[candidates[j].edge].style;
+            owner = tileEdges_[candidates[j].edge].style;
             return true;
         }
     }

@@ -32,32 +32,42 @@ namespace celray {
 
 class ContourEdges {
 public:
-    ContourEdges(const TraceScene::Impl& traced, const LineFeatures& features, int width, int height);
-    bool any() const { return !edges_.empty(); }
-    std::size_t size() const { return edges_.size(); }
+    // `quality`: the grid's points per pixel (LineGrid): an edge that meets no grid edge is never
+    // asked for, so it is not kept.
+    ContourEdges(const TraceScene::Impl& traced, const LineFeatures& features, int width, int height, int quality = 1);
+    bool any() const { return !tileEdges_.empty(); }
+    std::size_t size() const { return edges_; }
 
     // Whether some contour edge of `object` is filed in the tile of pixel point p.
     bool near(glm::dvec2 p, std::uint32_t object) const;
-    // The visible contour edge of the object of hit a or b (at p and q) that crosses the segment
-    // from p to q nearest the eye: where along it (0-1) and whose object. False if none; `rays`
-    // counts the visibility rays traced.
+    // The visible contour edge of the object of hit a or b (at p and q, two neighbouring points of
+    // the grid) that crosses the segment from p to q nearest the eye: where along it (0-1) and
+    // whose object. False if none; `rays` counts the visibility rays traced.
     bool crossing(glm::dvec2 p, glm::dvec2 q, const LineHit& a, const LineHit& b, double& t, std::uint32_t& owner, std::size_t& rays) const;
 
 private:
+    // 64 bytes: only what the crossing test reads per edge; the world ends it needs for the few
+    // edges that do cross are made again from the mesh (the same bits as when they were tested).
     struct Edge {
-        glm::dvec2 a, b;        // pixel units, origin top-left
-        double wa, wb;          // the clip w of each end (perspective-correct interpolation)
-        glm::dvec3 worldA, worldB;
+        glm::dvec2 a, b;              // pixel units, origin top-left
+        double wa, wb;                // the clip w of each end (perspective-correct interpolation)
+        std::uint32_t va, vb;         // the ends' vertices in the object's mesh
         std::uint32_t object;
-        std::uint32_t style;  // LineFeatures::styleId of the edge's object and slot
-        bool border;          // no triangle across: the surface ends here
+        std::uint32_t style : 31;     // LineFeatures::styleId of the edge's object and slot
+        std::uint32_t border : 1;     // no triangle across: the surface ends here
     };
     int tile(glm::dvec2 p) const;
+    glm::dvec3 world(const Edge& e, std::uint32_t vertex) const;
 
+    const TraceScene::Impl& traced_;
     const LineFeatures& features_;
-    std::vector<Edge> edges_;
-    std::vector<std::uint32_t> tileStart_, tileEdges_;  // tile k's edges: tileEdges_[tileStart_[k], tileStart_[k + 1])
-    std::vector<std::uint8_t> objectHas_;               // per object: it has contour edges
+    std::size_t edges_ = 0;
+    // Tile k's edges, in the order of the objects and of each object's joined edges (the crossing
+    // test breaks ties by it): tileEdges_[tileStart_[k], tileStart_[k + 1]), each edge in every
+    // tile it is filed in, so that a tile's edges are read in one run.
+    std::vector<std::uint32_t> tileStart_;
+    std::vector<Edge> tileEdges_;
+    std::vector<std::uint8_t> objectHas_;  // per object: it has contour edges
     int tilesX_ = 0, tilesY_ = 0;
 };
 

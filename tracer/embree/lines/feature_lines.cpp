@@ -290,7 +290,7 @@ void drawFeatureLines(const Scene& scene, const TraceScene::Impl& traced, const 
         std::unique_ptr<ContourEdges> contours;
         for (std::uint32_t object = 0; object < features.objectCount(); ++object)
             if (features.objectDraws(object, kLineContour)) {
-                contours = std::make_unique<ContourEdges>(traced, features, fb.width, fb.height);
+                contours = std::make_unique<ContourEdges>(traced, features, fb.width, fb.height, grid.quality);
                 break;
             }
         findCrossings(grid, features, contours && contours->any() ? contours.get() : nullptr, rays, options);
