@@ -51,3 +51,5 @@ celray_test(style_overrides_test SOURCES style_overrides_test.cpp)
 celray_test(transparency_test SOURCES transparency_test.cpp)
 # A glTF animation's frames refit one kept TraceScene and render as a fresh build, bit for bit.
 celray_test(gltf_animation_refit_test SOURCES gltf_animation_refit_test.cpp)
+# Issue 27 item 2: the contour edges kept for the grid answer every grid segment as all of them do.
+celray_test(contour_edges_test SOURCES contour_edges_test.cpp)

@@ -1,7 +1,9 @@
 #include "tracer/embree/lines/contour_edges.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <unordered_map>
 #include <utility>
 
 #include <tbb/blocked_range.h>
@@ -44,9 +46,30 @@ bool holdsGridLine(double lo, double hi, int quality) {
     return (first + 0.5) / q <= hi + kGridMargin;
 }
 
+// Whether an object whose mesh lies in `box` (its own space) may have an edge the pass keeps: false
+// when all of it lies in front of the eye and its image (the box's projected corners bound it)
+// lies off the image by more than the tiles' one-pixel reach, or holds no grid line either way
+// (a small object between grid points). Its edges would all be dropped one by one.
+bool mayKeepEdges(const glm::dmat4& toClip, const std::array<glm::vec3, 2>& box, int width, int height, int quality) {
+    if (!(box[0].x <= box[1].x)) return false;  // no vertices
+    glm::dvec2 lo(HUGE_VAL), hi(-HUGE_VAL);
+    for (int k = 0; k < 8; ++k) {
+        const glm::dvec3 corner(box[k & 1].x, box[(k >> 1) & 1].y, box[(k >> 2) & 1].z);
+        const glm::dvec4 c = toClip * glm::dvec4(corner, 1.0);
+        if (!(c.w > 0.0)) return true;  // partly behind the eye: no bound in the image
+        const glm::dvec2 p((c.x / c.w + 1.0) * 0.5 * width, (1.0 - c.y / c.w) * 0.5 * height);
+        lo = glm::min(lo, p), hi = glm::max(hi, p);
+    }
+    constexpr double kRounding = 0.01;  // pixels: far above the rounding between this bound and the edges' own projections
+    lo -= kRounding, hi += kRounding;
+    if (hi.x < -2.0 || hi.y < -2.0 || lo.x > width + 2.0 || lo.y > height + 2.0) return false;
+    return holdsGridLine(lo.x, hi.x, quality) || holdsGridLine(lo.y, hi.y, quality);
+}
+
 }  // namespace
 
-ContourEdges::ContourEdges(const TraceScene::Impl& traced, const LineFeatures& features, int width, int height, int quality)
+ContourEdges::ContourEdges(const TraceScene::Impl& traced, const LineFeatures& features, int width, int height, int quality,
+                           bool keepAll)
     : traced_(traced), features_(features) {
     const RayCamera& camera = features.camera();
     const glm::dmat4 viewProjection = glm::dmat4(camera.projection()) * glm::dmat4(camera.view());
@@ -85,6 +108,11 @@ ContourEdges::ContourEdges(const TraceScene::Impl& traced, const LineFeatures& f
                     if (!edgeMayBeContour(joinedEdges, e, mesh.positions[e.a], centre)) continue;
                     const glm::dvec3 a = project(e.a), b = project(e.b);
                     if (a.z <= 0.0 || b.z <= 0.0) continue;
+                    // An edge that crosses no segment between grid points is never asked for (most
+                    // of a small object's: tested before the far corners are projected).
+                    if (!keepAll && !holdsGridLine(std::min(a.x, b.x), std::max(a.x, b.x), quality) &&
+                        !holdsGridLine(std::min(a.y, b.y), std::max(a.y, b.y), quality))
+                        continue;
                     const bool border = e.p == kBorderEdge;
                     if (!border) {
                         const glm::dvec3 o = project(e.o), p = project(e.p);
@@ -98,10 +126,6 @@ ContourEdges::ContourEdges(const TraceScene::Impl& traced, const LineFeatures& f
                     // The style of the edge's first face's slot (the faces of a contour share one as a rule).
                     const std::uint32_t style = features.styleId(object, features.material(object, e.triangle));
                     if (!(features.style(style).enabled && (features.style(style).kinds & kLineContour))) continue;
-                    // An edge that crosses no segment between grid points is never asked for.
-                    if (!holdsGridLine(std::min(a.x, b.x), std::max(a.x, b.x), quality) &&
-                        !holdsGridLine(std::min(a.y, b.y), std::max(a.y, b.y), quality))
-                        continue;
                     Edge edge{glm::dvec2(a), glm::dvec2(b), a.z, b.z, e.a, e.b, object, style, border ? 1u : 0u};
                     into.push_back({i, edge});
                 }
@@ -130,12 +154,22 @@ ContourEdges::ContourEdges(const TraceScene::Impl& traced, const LineFeatures& f
     // with each other. Either way every object's edges are its own list, filed in object order.
     std::vector<std::vector<Edge>> perObject(objects);
     std::vector<std::uint32_t> small;
+    std::unordered_map<const TriangleMesh*, std::array<glm::vec3, 2>> boxes;  // each small mesh's own box, once
     for (std::uint32_t object = 0; object < objects; ++object) {
         if (!joined[object]) continue;
-        if (joined[object]->edges.size() > kChunk)
+        if (joined[object]->edges.size() > kChunk) {
             contourOf(object, perObject[object], true);
-        else
-            small.push_back(object);
+            continue;
+        }
+        const TriangleMesh& mesh = *traced.meshes[object];
+        auto box = boxes.find(&mesh);
+        if (box == boxes.end()) {
+            std::array<glm::vec3, 2> bounds{glm::vec3(HUGE_VALF), glm::vec3(-HUGE_VALF)};
+            for (const glm::vec3& v : mesh.positions) bounds[0] = glm::min(bounds[0], v), bounds[1] = glm::max(bounds[1], v);
+            box = boxes.emplace(&mesh, bounds).first;
+        }
+        if (!keepAll && !mayKeepEdges(viewProjection * glm::dmat4(traced.models[object]), box->second, width, height, quality)) continue;
+        small.push_back(object);
     }
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, small.size(), 64), [&](const auto& range) {
         for (std::size_t i = range.begin(); i != range.end(); ++i) contourOf(small[i], perObject[small[i]], false);

@@ -26,6 +26,7 @@
 
 #include <glm/glm.hpp>
 
+#include "toon/base/default_init_allocator.hpp"
 #include "tracer/embree/lines/line_features.hpp"
 
 namespace celray {
@@ -33,8 +34,10 @@ namespace celray {
 class ContourEdges {
 public:
     // `quality`: the grid's points per pixel (LineGrid): an edge that meets no grid edge is never
-    // asked for, so it is not kept.
-    ContourEdges(const TraceScene::Impl& traced, const LineFeatures& features, int width, int height, int quality = 1);
+    // asked for, so it is not kept (nor is an object whose image holds no grid line or lies off
+    // the image); `keepAll` keeps them, the reference the tests hold the kept ones to.
+    ContourEdges(const TraceScene::Impl& traced, const LineFeatures& features, int width, int height, int quality = 1,
+                 bool keepAll = false);
     bool any() const { return !tileEdges_.empty(); }
     std::size_t size() const { return edges_; }
 
@@ -66,7 +69,7 @@ private:
     // test breaks ties by it): tileEdges_[tileStart_[k], tileStart_[k + 1]), each edge in every
     // tile it is filed in, so that a tile's edges are read in one run.
     std::vector<std::uint32_t> tileStart_;
-    std::vector<Edge> tileEdges_;
+    std::vector<Edge, DefaultInitAllocator<Edge>> tileEdges_;  // every one written once: no zeroing first
     std::vector<std::uint8_t> objectHas_;  // per object: it has contour edges
     int tilesX_ = 0, tilesY_ = 0;
 };
