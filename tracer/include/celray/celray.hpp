@@ -40,6 +40,7 @@
 #include <celray/aov_passes.hpp>
 #include <celray/channel_image.hpp>
 #include <celray/image.hpp>
+#include <celray/plane_allocator.hpp>
 #include <celray/image_file.hpp>
 #include <celray/image_tile_file.hpp>
 #include <celray/image_output.hpp>
