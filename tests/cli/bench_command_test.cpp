@@ -141,6 +141,33 @@ TEST(BenchCommand, AUsersSceneGetsNoTargetsAndAQuietPlot) {
     EXPECT_EQ(files, 2u) << "only the CSV and the plot";
 }
 
+// The value the table prints on the row that starts with `name`, or "" where there is no such row.
+static std::string rowValue(const std::string& output, const std::string& name) {
+    const std::size_t at = output.find("\n" + name);
+    if (at == std::string::npos) return "";
+    std::istringstream line(output.substr(at + 1 + name.size(), output.find('\n', at + 1) - at - 1 - name.size()));
+    std::string value;
+    line >> value;
+    return value;
+}
+
+// A scene with textures is timed again with them taken away, at one sample and at 3x3; a scene
+// without any prints "-" there.
+TEST(BenchCommand, ATexturedSceneIsTimedAgainstItselfUntextured) {
+    const auto textured = celray::testing::runCelray("bench " + celray::testing::sourceDir() +
+                                                     "/scenes/textured.json --size 96x54 --repeat 1 --setup-repeat 1 --no-raster --no-startup");
+    ASSERT_EQ(textured.exitCode, 0) << textured.output;
+    for (const char* row : {"textured / untextured, 1 sample", "textured / untextured, 3x3"}) {
+        const std::string value = rowValue(textured.output, row);
+        ASSERT_FALSE(value.empty() || value == "-") << row << "\n" << textured.output;
+        EXPECT_GT(std::stod(value), 0.0) << row;
+    }
+    const auto plain = celray::testing::runCelray("bench " + celray::testing::sourceDir() +
+                                                  "/scenes/sphere_point.json --size 64x36 --repeat 1 --setup-repeat 1 --no-raster --no-startup");
+    ASSERT_EQ(plain.exitCode, 0) << plain.output;
+    EXPECT_EQ(rowValue(plain.output, "textured / untextured, 1 sample"), "-") << plain.output;
+}
+
 TEST(BenchCommand, HelpShowsTheDefaults) {
     const auto result = celray::testing::runCelray("bench --help");
     ASSERT_EQ(result.exitCode, 0) << result.output;

@@ -43,6 +43,7 @@ struct FrameSamples {
     std::vector<double> lines, linesCpu;
     std::vector<double> general, generalCpu;
     std::vector<double> plainFrame, passesFrame, plainFrameCpu, passesFrameCpu;
+    std::vector<double> textured[2], untextured[2], texturedCpu[2], untexturedCpu[2];  // 1 and 3x3 samples
 };
 
 double processCpuSeconds() {
@@ -95,6 +96,33 @@ double generalSeconds(const Scene& scene, const TraceScene& traced, int threads)
     options.threads = threads;
     RenderStats stats;
     render(general, traced, options, &stats);
+    return stats.seconds;
+}
+
+// The scene with every material's texture taken away: the same frame, untextured. Null when no
+// material has one (a generated sphere has no texture coordinates anyway).
+std::unique_ptr<Scene> untexturedScene(const Scene& scene) {
+    auto bare = std::make_unique<Scene>(scene);
+    bool any = false;
+    auto strip = [&](Material& m) {
+        any = any || !m.diffuseTexture.empty();
+        m.diffuseTexture = TextureRef{};
+    };
+    for (SceneObject& object : bare->objects) {
+        strip(object.material);
+        for (Material& m : object.materials) strip(m);
+    }
+    return any ? std::move(bare) : nullptr;
+}
+
+// One frame of the scene at samples x samples per pixel.
+double samplesSeconds(const Scene& scene, const TraceScene& traced, int threads, int samples) {
+    Scene sampled = scene;
+    sampled.image.samples = samples;
+    RenderOptions options;
+    options.threads = threads;
+    RenderStats stats;
+    render(sampled, traced, options, &stats);
     return stats.seconds;
 }
 
@@ -165,6 +193,7 @@ BenchCase runBenchCase(const std::string& path, const std::string& label, const 
     FrameSamples s;
     Framebuffer kept;
     const PassesFrame passesFrame;
+    const std::unique_ptr<Scene> untextured = untexturedScene(scene);
     const int repeat = std::max(1, options.repeat);
     for (int r = 0; r < repeat; ++r) {
         stage(ofTotal("frames", r, repeat));
@@ -182,6 +211,13 @@ BenchCase runBenchCase(const std::string& path, const std::string& label, const 
         timed(s.lines, s.linesCpu, [&] { return linesSeconds(scene, *traced, options.threads, &stats); });
         out.lineRays = stats.lineRays;
         timed(s.general, s.generalCpu, [&] { return generalSeconds(scene, *traced, options.threads); });
+        if (untextured) {
+            for (const int samples : {1, 3}) {
+                const int k = samples == 1 ? 0 : 1;
+                timed(s.textured[k], s.texturedCpu[k], [&] { return samplesSeconds(scene, *traced, options.threads, samples); });
+                timed(s.untextured[k], s.untexturedCpu[k], [&] { return samplesSeconds(*untextured, *traced, options.threads, samples); });
+            }
+        }
         s.limitOne.push_back(tracePrimaryRays(scene, *traced, TraversalMode::Packet16, 1).seconds);
         s.limitTwo.push_back(tracePrimaryRays(scene, *traced, TraversalMode::Packet16, 2).seconds);
         s.renderOne.push_back(renderSeconds(scene, *traced, 1, false));
@@ -202,6 +238,12 @@ BenchCase runBenchCase(const std::string& path, const std::string& label, const 
     out.linesCpu = summarize(s.linesCpu);
     out.general = summarize(s.general);
     out.generalCpu = summarize(s.generalCpu);
+    for (int k = 0; k < 2; ++k) {
+        out.textured[k] = summarize(s.textured[k]);
+        out.untextured[k] = summarize(s.untextured[k]);
+        out.texturedCpu[k] = summarize(s.texturedCpu[k]);
+        out.untexturedCpu[k] = summarize(s.untexturedCpu[k]);
+    }
     out.limitOne = summarize(s.limitOne);
     out.limitTwo = summarize(s.limitTwo);
     out.renderOne = summarize(s.renderOne);

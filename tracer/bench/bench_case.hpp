@@ -44,6 +44,9 @@ struct BenchCase {
     TimingSummary shadows;                // render() with shadow rays
     TimingSummary lines, linesCpu;        // render() with feature lines of every kind, 2 px wide
     TimingSummary general, generalCpu;    // render() with the "cel" preset's general model, lines off
+    // A scene with textures, textured and with its textures taken away, at 1 and 3x3 samples
+    // (invalid, printed "-", for a scene without textures).
+    TimingSummary textured[2], untextured[2], texturedCpu[2], untexturedCpu[2];
     // The process's CPU time (all threads) for the same frames: on a machine others are using,
     // wall time includes waiting for a core, CPU time mostly does not.
     TimingSummary singleCpu, limitCpu, renderCpu, shadowsCpu;

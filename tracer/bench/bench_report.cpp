@@ -28,6 +28,10 @@ std::string milliseconds(double seconds) {
 }
 std::string milliseconds(const TimingSummary& t) { return t.valid() ? milliseconds(t.median) : "-"; }
 std::string ratio(double a, double b) { return b > 0.0 ? printf1("%.2f", a / b) : "-"; }
+// "-" for a scene without textures, which the bench does not time twice.
+std::string texturedRatio(const TimingSummary& textured, const TimingSummary& untextured) {
+    return textured.valid() && untextured.valid() ? ratio(textured.median, untextured.median) : "-";
+}
 std::string megabytes(std::size_t bytes) { return printf1("%.1f", double(bytes) / (1024.0 * 1024.0)); }
 std::string mrays(std::size_t rays, double seconds) { return seconds > 0.0 ? printf1("%.1f", double(rays) / seconds * 1e-6) : "-"; }
 double rasterSeconds(const BenchCase& c) { return c.raster.available ? c.raster.frameSeconds : NAN; }
@@ -86,6 +90,10 @@ std::vector<Row> tableRows() {
         {"  same, CPU time", [](const BenchCase& c) { return ratio(c.singleCpu.median, c.limitCpu.median); }, ""},
         {"raster / render", [](const BenchCase& c) { return c.raster.available ? ratio(rasterSeconds(c), c.render.median) : "n/a"; },
          ">= 10 at 1m"},
+        {"textured / untextured, 1 sample", [](const BenchCase& c) { return texturedRatio(c.textured[0], c.untextured[0]); }, "<= 1.5"},
+        {"  same, CPU time", [](const BenchCase& c) { return texturedRatio(c.texturedCpu[0], c.untexturedCpu[0]); }, ""},
+        {"textured / untextured, 3x3", [](const BenchCase& c) { return texturedRatio(c.textured[1], c.untextured[1]); }, "<= 1.5"},
+        {"  same, CPU time", [](const BenchCase& c) { return texturedRatio(c.texturedCpu[1], c.untexturedCpu[1]); }, ""},
         {"--aov frame+files / plain", [](const BenchCase& c) { return ratio(c.passesFrame.median, c.plainFrame.median); }, "<= 2.5"},
         {"  same, CPU time", [](const BenchCase& c) { return ratio(c.passesFrameCpu.median, c.plainFrameCpu.median); }, ""},
         {"limit: 1 thread / 2 threads", [](const BenchCase& c) { return ratio(c.limitOne.median, c.limitTwo.median); }, ""},
