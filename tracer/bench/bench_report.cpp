@@ -61,7 +61,7 @@ std::vector<Row> tableRows() {
         {"image", [](const BenchCase& c) { return std::to_string(c.width) + "x" + std::to_string(c.height); }, ""},
         {"load (ms)", [](const BenchCase& c) { return milliseconds(c.load); }, ""},
         {"  of which topology summary", [](const BenchCase& c) { return milliseconds(c.topology); }, ""},
-        {"normals, loader (ms)", [](const BenchCase& c) { return milliseconds(c.normals); }, ""},
+        {"normals, loader (ms)", [](const BenchCase& c) { return milliseconds(c.normals); }, "<= 5000 at 10m (--weld --smooth-angle)"},
         {"normals, computed (ms)", [](const BenchCase& c) { return milliseconds(c.normalsComputed); }, ""},
         // With --weld --smooth-angle the loader's normals are the weld and auto smooth (issue target: 3x).
         {"  normals, loader / computed", [](const BenchCase& c) { return ratio(c.normals.median, c.normalsComputed); },
