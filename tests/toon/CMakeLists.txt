@@ -23,6 +23,8 @@ celray_test(image_read_limits_test SOURCES image_read_limits_test.cpp LIBS celra
 # the same bytes for 1/2/7 threads, bad channel lists refused.
 find_package(ZLIB REQUIRED)  # the writer test checks its zlib stream against zlib's own
 celray_test(exr_channel_writer_test SOURCES exr_channel_writer_test.cpp LIBS celray_image celray_oiio TBB::tbb ZLIB::ZLIB)
+# The row conversion to half (F16C where the CPU has it) gives halfBits' bits, FTZ/DAZ off and on.
+celray_test(half_rows_test SOURCES half_rows_test.cpp LIBS celray_image)
 celray_test(cryptomatte_test SOURCES cryptomatte_test.cpp LIBS celray_image celray_scene)
 celray_test(raster_render_test SOURCES raster_render_test.cpp LIBS celray_raster)
 celray_test(toon_fields_test SOURCES toon_fields_test.cpp LIBS celray_shading celray_scene)

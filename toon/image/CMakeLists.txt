@@ -16,7 +16,7 @@ target_include_directories(celray_oiio_module PRIVATE ${PROJECT_SOURCE_DIR}/toon
 install(TARGETS celray_oiio_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 celray_library(celray_image image.cpp image_file.cpp image8_encoding.cpp image_library_loader.cpp image_library_version.cpp png_bytes.cpp
-    plane_allocator.cpp texture_sampler.cpp texture_pyramid.cpp toon_ramp.cpp channel_image_file.cpp exr_channel_writer.cpp exr_chunk_codecs.cpp image_tile_file.cpp cryptomatte.cpp cryptomatte_coverage.cpp)
+    plane_allocator.cpp texture_sampler.cpp texture_pyramid.cpp toon_ramp.cpp channel_image_file.cpp exr_channel_writer.cpp exr_chunk_codecs.cpp half_rows.cpp image_tile_file.cpp cryptomatte.cpp cryptomatte_coverage.cpp)
 target_link_libraries(celray_image PUBLIC celray_shading PRIVATE PkgConfig::CELRAY_SPNG ZLIB::ZLIB TBB::tbb ${CMAKE_DL_LIBS})
 # OpenImageIO's version header, for --version without loading the library; nothing here links it.
 target_include_directories(celray_image SYSTEM PRIVATE ${OIIO_INCLUDE_DIR})

@@ -18,6 +18,7 @@
 
 #include <celray/error.hpp>
 #include "toon/image/exr_chunk_codecs.hpp"
+#include "toon/image/half_rows.hpp"
 
 // The planes' floats are copied to the file as they lie in memory: OpenEXR is little-endian.
 static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the EXR writer copies floats as little-endian bytes");
@@ -172,10 +173,10 @@ private:
                 if (byRow) rows_[c](y, made);
                 const float* from = byRow ? made : image_.planes[c] + std::size_t(y) * width;
                 if (isHalf(image_, c)) {
-                    for (std::size_t i = 0; i < width; ++i, to += 2) {
-                        const std::uint16_t h = halfBits(from[i]);
-                        to[0] = std::uint8_t(h & 0xffu), to[1] = std::uint8_t(h >> 8);
-                    }
+                    // Little-endian halves, as the floats; every channel's row is an even number
+                    // of bytes into new[]'s storage, so the halves are aligned.
+                    halfRow(from, width, reinterpret_cast<std::uint16_t*>(to));
+                    to += width * 2;
                 } else {
                     std::memcpy(to, from, width * sizeof(float));  // little-endian, as every machine celray runs on
                     to += width * sizeof(float);

@@ -1,0 +1,83 @@
+#include "toon/image/half_rows.hpp"
+
+#include "toon/image/exr_channel_writer.hpp"
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define CELRAY_HALF_X86 1
+#endif
+
+namespace celray {
+namespace {
+
+void halfRowBaseline(const float* from, std::size_t count, std::uint16_t* to) {
+    for (std::size_t i = 0; i < count; ++i) to[i] = halfBits(from[i]);
+}
+
+#if defined(CELRAY_HALF_X86)
+// The instruction turns a NaN into a quiet NaN that keeps the payload's top bits; halfBits writes
+// sign | 0x7e00 for every NaN. A half is NaN exactly where the float was, so the fix-up looks at
+// the halves only.
+__attribute__((target("avx2,f16c"))) __m128i quietNaNs8(__m128i h) {
+    const __m128i magnitude = _mm_and_si128(h, _mm_set1_epi16(0x7fff));
+    const __m128i nan = _mm_cmpgt_epi16(magnitude, _mm_set1_epi16(0x7c00));  // both under 0x8000: signed compare is right
+    const __m128i quiet = _mm_or_si128(_mm_and_si128(h, _mm_set1_epi16(short(0x8000))), _mm_set1_epi16(0x7e00));
+    return _mm_blendv_epi8(h, quiet, nan);
+}
+
+__attribute__((target("avx2,f16c"))) void halfRowF16c(const float* from, std::size_t count, std::uint16_t* to) {
+    std::size_t i = 0;
+    for (; i + 8 <= count; i += 8) {
+        const __m128i h = _mm256_cvtps_ph(_mm256_loadu_ps(from + i), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(to + i), quietNaNs8(h));
+    }
+    halfRowBaseline(from + i, count - i, to + i);
+}
+
+__attribute__((target("avx512f,avx512bw,avx512vl,avx2,f16c"))) void halfRowAvx512(const float* from, std::size_t count,
+                                                                                   std::uint16_t* to) {
+    std::size_t i = 0;
+    const __m256i magnitudeBits = _mm256_set1_epi16(0x7fff), infinity = _mm256_set1_epi16(0x7c00);
+    const __m256i signBit = _mm256_set1_epi16(short(0x8000)), quietNaN = _mm256_set1_epi16(0x7e00);
+    for (; i + 16 <= count; i += 16) {
+        // The masked form with every lane set: the unmasked one leaves GCC warning of an
+        // uninitialised source inside its own header.
+        const __m256i h = _mm512_maskz_cvtps_ph(__mmask16(0xffff), _mm512_loadu_ps(from + i), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+        const __mmask16 nan = _mm256_cmpgt_epu16_mask(_mm256_and_si256(h, magnitudeBits), infinity);
+        const __m256i quiet = _mm256_or_si256(_mm256_and_si256(h, signBit), quietNaN);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(to + i), _mm256_mask_blend_epi16(nan, h, quiet));
+    }
+    halfRowF16c(from + i, count - i, to + i);
+}
+#endif
+
+HalfRowFunction pick() {
+#if defined(CELRAY_HALF_X86)
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl") &&
+        __builtin_cpu_supports("f16c"))
+        return &halfRowAvx512;
+    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("f16c")) return &halfRowF16c;
+#endif
+    return &halfRowBaseline;
+}
+
+}  // namespace
+
+void halfRow(const float* from, std::size_t count, std::uint16_t* to) {
+    static const HalfRowFunction chosen = pick();
+    chosen(from, count, to);
+}
+
+std::vector<HalfRowFunction> halfRowVariants() {
+    std::vector<HalfRowFunction> variants;
+#if defined(CELRAY_HALF_X86)
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl") &&
+        __builtin_cpu_supports("f16c"))
+        variants.push_back(&halfRowAvx512);
+    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("f16c")) variants.push_back(&halfRowF16c);
+#endif
+    variants.push_back(&halfRowBaseline);
+    return variants;
+}
+
+}  // namespace celray
