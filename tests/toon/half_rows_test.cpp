@@ -111,3 +111,30 @@ TEST(HalfRows, BaselineIsAlwaysOffered) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(HalfRows, EveryHalfWidensExactlyAndRoundTrips) {
+    std::vector<std::uint16_t> all(0x10000);
+    for (std::uint32_t h = 0; h < 0x10000u; ++h) all[h] = std::uint16_t(h);
+    std::vector<float> wide(all.size());
+    floatRow(all.data(), all.size(), wide.data());
+    for (std::uint32_t h = 0; h < 0x10000u; ++h) {
+        const float scalar = floatOfHalf(std::uint16_t(h));
+        ASSERT_EQ(bitsOf(wide[h]), bitsOf(scalar)) << std::hex << h;
+        const bool nan = ((h >> 10) & 0x1f) == 0x1f && (h & 0x3ff);
+        if (nan) {
+            ASSERT_TRUE(std::isnan(scalar)) << std::hex << h;
+            ASSERT_EQ(halfBits(scalar), (h & 0x8000) | 0x7e00) << "NaN of the same sign: " << std::hex << h;
+        } else {
+            if (((h >> 10) & 0x1f) != 0x1f) {
+                ASSERT_EQ(scalar, halfValue(std::uint16_t(h))) << std::hex << h;
+            }
+            ASSERT_EQ(halfBits(scalar), h) << "every non-NaN half round-trips: " << std::hex << h;
+        }
+    }
+    EXPECT_EQ(halfBits(floatOfHalf(0x7e00)), 0x7e00u);
+    EXPECT_EQ(halfBits(floatOfHalf(0xfe00)), 0xfe00u);
+}
+
+}  // namespace

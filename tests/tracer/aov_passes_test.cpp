@@ -179,7 +179,8 @@ TEST(AovPasses, CommandLineFilesAreByteIdenticalForOneTwoAndSevenThreads) {
 
 // The passes written from the render's records (AovFrame::writePasses, what celray render --aov
 // does) are the bytes of the planes renderWithAovs makes, written whole: with lines of two kinds,
-// a wide filter and two samples, for one, two and seven threads.
+// a wide filter and two samples, for one, two and seven threads, with the records kept exact and
+// as the file's halves (AovRecords::AsFile, as celray render --aov keeps them).
 TEST(AovPasses, PassesWrittenFromTheRecordsAreTheBytesOfTheWholePlanes) {
     TempDir dir;
     Scene scene = threeSpheres(2);
@@ -188,21 +189,23 @@ TEST(AovPasses, PassesWrittenFromTheRecordsAreTheBytesOfTheWholePlanes) {
     scene.image.filter = PixelFilter{FilterType::Gaussian, 3.0f};
     const TraceScene traced(scene);
     std::string reference;
+    for (const AovRecords records : {AovRecords::Exact, AovRecords::AsFile})
     for (const int threads : {1, 2, 7}) {
         RenderOptions options;
         options.threads = threads;
-        const std::string streamed = dir.file("streamed" + std::to_string(threads) + ".exr");
-        const std::string whole = dir.file("whole" + std::to_string(threads) + ".exr");
-        AovFrame frame = renderAovFrame(scene, traced, options);
+        const std::string name = std::to_string(threads) + (records == AovRecords::AsFile ? "half" : "exact");
+        const std::string streamed = dir.file("streamed" + name + ".exr");
+        const std::string whole = dir.file("whole" + name + ".exr");
+        AovFrame frame = renderAovFrame(scene, traced, options, nullptr, records);
         frame.writePasses(streamed);
         const Image color = frame.color();
         writeChannelImage(frame.takePasses(), whole);
         EXPECT_TRUE(frame.takeColor().color == color.color);
         const std::string bytes = bytesOf(streamed);
         ASSERT_GT(bytes.size(), 1000u);
-        EXPECT_TRUE(bytes == bytesOf(whole)) << threads << " threads";
+        EXPECT_TRUE(bytes == bytesOf(whole)) << name;
         if (reference.empty()) reference = bytes;
-        EXPECT_TRUE(bytes == reference) << threads << " threads";
+        EXPECT_TRUE(bytes == reference) << name;
     }
     // And renderWithAovs makes the same planes.
     writeChannelImage(renderPasses(scene).passes, dir.file("render.exr"));

@@ -2,6 +2,8 @@
 
 #include "toon/image/exr_channel_writer.hpp"
 
+#include <cstring>
+
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
 #define CELRAY_HALF_X86 1
@@ -51,6 +53,19 @@ __attribute__((target("avx512f,avx512bw,avx512vl,avx2,f16c"))) void halfRowAvx51
 }
 #endif
 
+void floatRowBaseline(const std::uint16_t* from, std::size_t count, float* to) {
+    for (std::size_t i = 0; i < count; ++i) to[i] = floatOfHalf(from[i]);
+}
+
+#if defined(CELRAY_HALF_X86)
+// Widening is exact: no rounding mode or MXCSR bit changes it (no half is a float subnormal).
+__attribute__((target("avx2,f16c"))) void floatRowF16c(const std::uint16_t* from, std::size_t count, float* to) {
+    std::size_t i = 0;
+    for (; i + 8 <= count; i += 8) _mm256_storeu_ps(to + i, _mm256_cvtph_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(from + i))));
+    floatRowBaseline(from + i, count - i, to + i);
+}
+#endif
+
 HalfRowFunction pick() {
 #if defined(CELRAY_HALF_X86)
     if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl") &&
@@ -62,6 +77,35 @@ HalfRowFunction pick() {
 }
 
 }  // namespace
+
+float floatOfHalf(std::uint16_t h) {
+    const std::uint32_t sign = std::uint32_t(h & 0x8000u) << 16, exponent = (h >> 10) & 0x1fu, mantissa = h & 0x3ffu;
+    std::uint32_t bits;
+    if (exponent == 0x1fu) {
+        // inf; a NaN quiet with its payload kept, as the conversion instruction makes it
+        bits = sign | 0x7f800000u | (mantissa << 13) | (mantissa ? 0x400000u : 0u);
+    } else if (exponent != 0) {
+        bits = sign | ((exponent + 112u) << 23) | (mantissa << 13);  // rebiased from 15 to 127
+    } else if (mantissa == 0) {
+        bits = sign;
+    } else {  // a subnormal half, mantissa * 2^-24: a normal float
+        int shift = 0;
+        std::uint32_t m = mantissa;
+        while (!(m & 0x400u)) m <<= 1, ++shift;
+        bits = sign | ((113u - std::uint32_t(shift)) << 23) | ((m & 0x3ffu) << 13);
+    }
+    float value;
+    std::memcpy(&value, &bits, sizeof value);
+    return value;
+}
+
+void floatRow(const std::uint16_t* from, std::size_t count, float* to) {
+#if defined(CELRAY_HALF_X86)
+    static const bool f16c = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("f16c");
+    if (f16c) return floatRowF16c(from, count, to);
+#endif
+    floatRowBaseline(from, count, to);
+}
 
 void halfRow(const float* from, std::size_t count, std::uint16_t* to) {
     static const HalfRowFunction chosen = pick();

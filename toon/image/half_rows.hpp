@@ -22,4 +22,11 @@ void halfRow(const float* from, std::size_t count, std::uint16_t* to);
 // Every variant this CPU can run, widest first, the baseline (halfBits) last: for the tests.
 std::vector<HalfRowFunction> halfRowVariants();
 
+// The float a half stands for, exactly (every half is a float; a NaN stays a NaN of the same sign),
+// so halfBits(floatOfHalf(h)) == h for every h that halfBits makes: a record held as half gives
+// the file the bytes it would have had as float.
+float floatOfHalf(std::uint16_t h);
+// to[i] = floatOfHalf(from[i]) for i < count (F16C where the CPU has it).
+void floatRow(const std::uint16_t* from, std::size_t count, float* to);
+
 }  // namespace celray

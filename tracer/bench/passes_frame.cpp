@@ -21,7 +21,7 @@ double PassesFrame::passes(const Scene& scene, const TraceScene& traced, int thr
     RenderOptions options;
     options.threads = threads;
     const auto start = std::chrono::steady_clock::now();
-    const AovFrame frame = renderAovFrame(scene, traced, options);  // as celray render --aov
+    const AovFrame frame = renderAovFrame(scene, traced, options, nullptr, AovRecords::AsFile);  // as celray render --aov
     writeImage(frame.color(), scratch_.path() + "/passes.png");
     frame.writePasses(scratch_.path() + "/passes.exr");
     return secondsSince(start);

@@ -152,7 +152,7 @@ int runRender(const RenderArguments& args, const CLI::App& command) {
         if (args.aov.empty())
             framebuffer = render(frameScene, traced, options, &stats);
         else
-            passes = renderAovFrame(frameScene, traced, options, &stats);
+            passes = renderAovFrame(frameScene, traced, options, &stats, AovRecords::AsFile);  // the passes only go to files
         const Image& color = args.aov.empty() ? framebuffer : passes.color();
         ProgressLine::clear();
         if (!args.aov.empty()) passesSeconds += secondsSince(traceStart) - stats.seconds;

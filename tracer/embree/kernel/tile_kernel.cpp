@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "toon/image/half_rows.hpp"
 #include "toon/shading/toon_shading.hpp"
 #include "tracer/embree/kernel/lane_kernels.hpp"
 #include "tracer/embree/kernel/toon_looks.hpp"
@@ -80,6 +81,14 @@ void writeAovSamples(const ShadingContext& c, const std::uint32_t* looks, const 
     const std::size_t perPixel = aov.samplesPerPixel();
     const std::size_t sample = std::size_t(sy) * std::size_t(aov.samples) + std::size_t(sx);
     const bool centre = sx == aov.samples / 2 && sy == aov.samples / 2;
+    // AovRecords::AsFile: the packet's normals and intensity as the file's halves, 16 lanes at once
+    // (lanes without a hit convert whatever they hold and are not read).
+    alignas(32) std::uint16_t halfX[N], halfY[N], halfZ[N], halfIntensity[N];
+    const bool half = centre && aov.halfRecords;
+    if (half) {
+        halfRow(s.normalX, N, halfX), halfRow(s.normalY, N, halfY), halfRow(s.normalZ, N, halfZ);
+        halfRow(color.intensity, N, halfIntensity);
+    }
     for (int lane = 0; lane < N; ++lane) {
         if (!valid[lane]) continue;
         const std::size_t pixel = std::size_t(by + (lane >> 2)) * std::size_t(aov.width) + std::size_t(bx + (lane & 3));
@@ -89,15 +98,23 @@ void writeAovSamples(const ShadingContext& c, const std::uint32_t* looks, const 
         if (!aov.reflection.empty()) aov.reflection[pixel] = hit[lane] ? reflected[lane] : 0.0f;
         if (!hit[lane]) {
             aov.depth[pixel] = kInf;
-            aov.normalX[pixel] = aov.normalY[pixel] = aov.normalZ[pixel] = aov.intensity[pixel] = 0.0f;
+            if (half)
+                aov.normalXHalf[pixel] = aov.normalYHalf[pixel] = aov.normalZHalf[pixel] = aov.intensityHalf[pixel] = 0;  // halfBits(0.0f)
+            else
+                aov.normalX[pixel] = aov.normalY[pixel] = aov.normalZ[pixel] = aov.intensity[pixel] = 0.0f;
             aov.band[pixel] = aov.shadowed[pixel] = 0;
             continue;
         }
         aov.depth[pixel] = -s.viewZ[lane];  // the camera looks down -Z in view space
-        aov.normalX[pixel] = s.normalX[lane];
-        aov.normalY[pixel] = s.normalY[lane];
-        aov.normalZ[pixel] = s.normalZ[lane];
-        aov.intensity[pixel] = color.intensity[lane];
+        if (half) {
+            aov.normalXHalf[pixel] = halfX[lane], aov.normalYHalf[pixel] = halfY[lane], aov.normalZHalf[pixel] = halfZ[lane];
+            aov.intensityHalf[pixel] = halfIntensity[lane];
+        } else {
+            aov.normalX[pixel] = s.normalX[lane];
+            aov.normalY[pixel] = s.normalY[lane];
+            aov.normalZ[pixel] = s.normalZ[lane];
+            aov.intensity[pixel] = color.intensity[lane];
+        }
         aov.band[pixel] = std::uint8_t(bandOf(color.intensity[lane], laneToon(c, looks, lane)));
         aov.shadowed[pixel] = shadowed[lane] != 0;
     }

@@ -19,6 +19,7 @@
 #include "toon/base/fresh_memory.hpp"
 #include "toon/image/cryptomatte.hpp"
 #include "toon/image/exr_channel_writer.hpp"
+#include "toon/image/half_rows.hpp"
 #include "toon/scene/scene_names.hpp"
 #include "tracer/embree/bvh/render_memory.hpp"
 #include "tracer/embree/renderer.hpp"
@@ -26,16 +27,22 @@
 
 namespace celray {
 
-void AovSamples::allocate(int w, int h, int s, bool withPrimitives) {
+void AovSamples::allocate(int w, int h, int s, bool withPrimitives, bool half) {
     width = w;
     height = h;
     samples = s;
+    halfRecords = half;
     const std::size_t pixels = std::size_t(w) * std::size_t(h);
     if (withPrimitives)
         allocatePlanes({&object, &primitive}, pixels * samplesPerPixel(), kNoHit);
     else
         allocatePlane(object, pixels * samplesPerPixel(), kNoHit);
-    allocatePlanes({&depth, &normalX, &normalY, &normalZ, &intensity}, pixels);
+    if (half) {
+        allocatePlane(depth, pixels);
+        allocatePlanes({&normalXHalf, &normalYHalf, &normalZHalf, &intensityHalf}, pixels);
+    } else {
+        allocatePlanes({&depth, &normalX, &normalY, &normalZ, &intensity}, pixels);
+    }
     allocatePlanes({&band, &shadowed}, pixels);
 }
 
@@ -119,13 +126,15 @@ struct SampleMaterials {
 // Where each channel's values come from: a plane the render recorded (moved out or read as it
 // is), or made per pixel from the records when a row is written (no plane of its own until
 // takePasses() asks for the planes).
-enum class PassSource { Plane, Red, Green, Blue, Alpha, Band, Shadow, LineOfKind, Zero, ObjectId, MaterialId };
+// HalfPlane: a record held as the file's halves (AovRecords::AsFile), widened exactly.
+enum class PassSource { Plane, HalfPlane, Red, Green, Blue, Alpha, Band, Shadow, LineOfKind, Zero, ObjectId, MaterialId };
 
 struct AovPass {
     std::string name;
     ChannelFormat format = ChannelFormat::Float;
     PassSource source = PassSource::Zero;
     std::vector<float>* plane = nullptr;  // PassSource::Plane: the record, held by the frame
+    const std::vector<std::uint16_t>* half = nullptr;  // PassSource::HalfPlane: the same as halves
     LineKind kind = LineKind(0);          // PassSource::LineOfKind
 };
 
@@ -150,6 +159,7 @@ struct AovFrame::State {
         };
         switch (pass.source) {
         case PassSource::Plane: std::copy_n(pass.plane->data() + first, n, out); break;
+        case PassSource::HalfPlane: floatRow(pass.half->data() + first, n, out); break;
         case PassSource::Red: each([&](std::size_t x, std::size_t) { return color[x].r; }); break;
         case PassSource::Green: each([&](std::size_t x, std::size_t) { return color[x].g; }); break;
         case PassSource::Blue: each([&](std::size_t x, std::size_t) { return color[x].b; }); break;
@@ -257,7 +267,8 @@ ChannelImage AovFrame::takePasses() {
     return passes;
 }
 
-AovFrame renderAovFrame(const Scene& scene, const TraceScene& traced, const RenderOptions& options, RenderStats* stats) {
+AovFrame renderAovFrame(const Scene& scene, const TraceScene& traced, const RenderOptions& options, RenderStats* stats,
+                        AovRecords records) {
     const int width = scene.image.width, height = scene.image.height;
     checkRenderMemory(scene, traced, true);
     tbb::task_arena arena(arenaConcurrency(options.threads));  // the render's thread count, for every pass
@@ -268,7 +279,7 @@ AovFrame renderAovFrame(const Scene& scene, const TraceScene& traced, const Rend
     AovFrame::State& s = *frame.state_;
     s.width = width, s.height = height, s.threads = options.threads;
     AovSamples& samples = s.samples;
-    arena.execute([&] { samples.allocate(width, height, scene.image.samples, materialPasses && slots); });
+    arena.execute([&] { samples.allocate(width, height, scene.image.samples, materialPasses && slots, records == AovRecords::AsFile); });
     const auto mirrorOrGlass = [](const SceneObject& o) {
         return o.material.traced() || std::any_of(o.materials.begin(), o.materials.end(), [](const Material& m) { return m.traced(); });
     };
@@ -287,20 +298,26 @@ AovFrame renderAovFrame(const Scene& scene, const TraceScene& traced, const Rend
     // integers of band and shadow; 32-bit float for the colour (as -o writes it), depth and the ids.
     constexpr ChannelFormat kFloat = ChannelFormat::Float, kHalf = ChannelFormat::Half;
     const auto add = [&](const std::string& name, ChannelFormat format, PassSource source, LineKind kind = LineKind(0)) {
-        s.passes.push_back({name, format, source, nullptr, kind});
+        s.passes.push_back({name, format, source, nullptr, nullptr, kind});
     };
     const auto addRecord = [&](const std::string& name, std::vector<float>& plane, ChannelFormat format) {
-        s.passes.push_back({name, format, PassSource::Plane, &plane, LineKind(0)});
+        s.passes.push_back({name, format, PassSource::Plane, &plane, nullptr, LineKind(0)});
+    };
+    const auto addHalfRecord = [&](const std::string& name, std::vector<float>& plane, const std::vector<std::uint16_t>& half) {
+        if (samples.halfRecords)
+            s.passes.push_back({name, kHalf, PassSource::HalfPlane, nullptr, &half, LineKind(0)});
+        else
+            addRecord(name, plane, kHalf);
     };
     add("R", kFloat, PassSource::Red), add("G", kFloat, PassSource::Green), add("B", kFloat, PassSource::Blue);
     add("A", kHalf, PassSource::Alpha);
     if (wanted(scene, "Z")) addRecord("Z", samples.depth, kFloat);
     if (wanted(scene, "N")) {
-        addRecord("N.X", samples.normalX, kHalf);
-        addRecord("N.Y", samples.normalY, kHalf);
-        addRecord("N.Z", samples.normalZ, kHalf);
+        addHalfRecord("N.X", samples.normalX, samples.normalXHalf);
+        addHalfRecord("N.Y", samples.normalY, samples.normalYHalf);
+        addHalfRecord("N.Z", samples.normalZ, samples.normalZHalf);
     }
-    if (wanted(scene, "intensity")) addRecord("intensity", samples.intensity, kHalf);
+    if (wanted(scene, "intensity")) addHalfRecord("intensity", samples.intensity, samples.intensityHalf);
     if (wanted(scene, "band")) add("band", kHalf, PassSource::Band);
     const std::size_t pixels = std::size_t(width) * std::size_t(height);
     const bool linesDrawn = s.framebuffer.lineStrength.size() == pixels;

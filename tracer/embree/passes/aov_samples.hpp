@@ -23,8 +23,13 @@ struct AovSamples {
     // Per pixel, of the centre sample: the share of its colour a mirror's or glass's bounces gave.
     // Empty (and not written) unless the pass is wanted and the scene has a mirror or a glass.
     std::vector<float> reflection;
+    // Where the passes go only to files (AovRecords::AsFile), the normal and the intensity, which
+    // the file holds as half, are kept as those halves (halfBits of the value) in the *Half planes
+    // and the float planes stay empty: half the pages, and the file's bytes are the same.
+    bool halfRecords = false;
+    std::vector<std::uint16_t> normalXHalf, normalYHalf, normalZHalf, intensityHalf;
 
-    void allocate(int w, int h, int s, bool withPrimitives);
+    void allocate(int w, int h, int s, bool withPrimitives, bool half);
     std::size_t samplesPerPixel() const { return std::size_t(samples) * std::size_t(samples); }
 };
 

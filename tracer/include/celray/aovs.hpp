@@ -41,6 +41,13 @@ struct AovRender {
 AovRender renderWithAovs(const Scene& scene, const TraceScene& traced, const RenderOptions& options = {},
                          RenderStats* stats = nullptr);
 
+// How renderAovFrame keeps the records of the passes the file holds as half (N, intensity): Exact
+// as the floats the image was shaded from (takePasses() gives renderWithAovs' values), or AsFile,
+// as the file's halves, for passes that only go to files (celray render --aov): half the memory,
+// the same bytes from writePasses() and from writeChannelImage(takePasses()), but takePasses()
+// then holds those channels rounded to half.
+enum class AovRecords { Exact, AsFile };
+
 // The same render with its passes kept as the tile kernel recorded them: a pass that is not one
 // of those records (the colour, A, band, shadow, line.<kind>, the ids) is made a block of rows at
 // a time as writePasses() writes it, instead of as a plane of its own, and so are the
@@ -62,13 +69,13 @@ public:
     Image takeColor();  // the colour image moved out (the frame is spent)
 
 private:
-    friend AovFrame renderAovFrame(const Scene&, const TraceScene&, const RenderOptions&, RenderStats*);
+    friend AovFrame renderAovFrame(const Scene&, const TraceScene&, const RenderOptions&, RenderStats*, AovRecords);
     struct State;
     std::unique_ptr<State> state_;
 };
 
 // Throws as render() does.
 AovFrame renderAovFrame(const Scene& scene, const TraceScene& traced, const RenderOptions& options = {},
-                        RenderStats* stats = nullptr);
+                        RenderStats* stats = nullptr, AovRecords records = AovRecords::Exact);
 
 }  // namespace celray
