@@ -81,14 +81,12 @@ void writeAovSamples(const ShadingContext& c, const std::uint32_t* looks, const 
     const std::size_t perPixel = aov.samplesPerPixel();
     const std::size_t sample = std::size_t(sy) * std::size_t(aov.samples) + std::size_t(sx);
     const bool centre = sx == aov.samples / 2 && sy == aov.samples / 2;
-    // AovRecords::AsFile: the packet's normals and intensity as the file's halves, 16 lanes at once
-    // (lanes without a hit convert whatever they hold and are not read).
+    // AovRecords::AsFile: the packet's normals and intensity as the file's halves, all lanes at once
+    // (those without a hit convert whatever they hold and are not read).
     alignas(32) std::uint16_t halfX[N], halfY[N], halfZ[N], halfIntensity[N];
     const bool half = centre && aov.halfRecords;
-    if (half) {
-        halfRow(s.normalX, N, halfX), halfRow(s.normalY, N, halfY), halfRow(s.normalZ, N, halfZ);
-        halfRow(color.intensity, N, halfIntensity);
-    }
+    if (half)
+        halfRow(s.normalX, N, halfX), halfRow(s.normalY, N, halfY), halfRow(s.normalZ, N, halfZ), halfRow(color.intensity, N, halfIntensity);
     for (int lane = 0; lane < N; ++lane) {
         if (!valid[lane]) continue;
         const std::size_t pixel = std::size_t(by + (lane >> 2)) * std::size_t(aov.width) + std::size_t(bx + (lane & 3));
@@ -110,9 +108,7 @@ void writeAovSamples(const ShadingContext& c, const std::uint32_t* looks, const 
             aov.normalXHalf[pixel] = halfX[lane], aov.normalYHalf[pixel] = halfY[lane], aov.normalZHalf[pixel] = halfZ[lane];
             aov.intensityHalf[pixel] = halfIntensity[lane];
         } else {
-            aov.normalX[pixel] = s.normalX[lane];
-            aov.normalY[pixel] = s.normalY[lane];
-            aov.normalZ[pixel] = s.normalZ[lane];
+            aov.normalX[pixel] = s.normalX[lane], aov.normalY[pixel] = s.normalY[lane], aov.normalZ[pixel] = s.normalZ[lane];
             aov.intensity[pixel] = color.intensity[lane];
         }
         aov.band[pixel] = std::uint8_t(bandOf(color.intensity[lane], laneToon(c, looks, lane)));
