@@ -27,23 +27,26 @@
 
 namespace celray {
 
-void AovSamples::allocate(int w, int h, int s, bool withPrimitives, bool half) {
+void AovSamples::allocate(int w, int h, int s, bool withPrimitives, bool half, bool whole) {
     width = w;
     height = h;
     samples = s;
     halfRecords = half;
     const std::size_t pixels = std::size_t(w) * std::size_t(h);
-    if (withPrimitives)
-        allocatePlanes({&object, &primitive}, pixels * samplesPerPixel(), kNoHit);
-    else
-        allocatePlane(object, pixels * samplesPerPixel(), kNoHit);
+    const auto record = [whole](auto& plane, std::size_t n, auto fill) {
+        allocateUnfilledPlane(plane, n);
+        if (!whole) std::fill(plane.begin(), plane.end(), fill);
+    };
+    record(object, pixels * samplesPerPixel(), kNoHit);
+    if (withPrimitives) record(primitive, pixels * samplesPerPixel(), kNoHit);
     if (half) {
         allocatePlane(depth, pixels);
-        allocatePlanes({&normalXHalf, &normalYHalf, &normalZHalf, &intensityHalf}, pixels);
+        for (RecordPlane<std::uint16_t>* plane : {&normalXHalf, &normalYHalf, &normalZHalf, &intensityHalf}) record(*plane, pixels, std::uint16_t(0));
     } else {
         allocatePlanes({&depth, &normalX, &normalY, &normalZ, &intensity}, pixels);
     }
-    allocatePlanes({&band, &shadowed}, pixels);
+    record(band, pixels, std::uint8_t(0));
+    record(shadowed, pixels, std::uint8_t(0));
 }
 
 namespace {
@@ -134,7 +137,7 @@ struct AovPass {
     ChannelFormat format = ChannelFormat::Float;
     PassSource source = PassSource::Zero;
     std::vector<float>* plane = nullptr;  // PassSource::Plane: the record, held by the frame
-    const std::vector<std::uint16_t>* half = nullptr;  // PassSource::HalfPlane: the same as halves
+    const RecordPlane<std::uint16_t>* half = nullptr;  // PassSource::HalfPlane: the same as halves
     LineKind kind = LineKind(0);          // PassSource::LineOfKind
 };
 
@@ -279,7 +282,8 @@ AovFrame renderAovFrame(const Scene& scene, const TraceScene& traced, const Rend
     AovFrame::State& s = *frame.state_;
     s.width = width, s.height = height, s.threads = options.threads;
     AovSamples& samples = s.samples;
-    arena.execute([&] { samples.allocate(width, height, scene.image.samples, materialPasses && slots, records == AovRecords::AsFile); });
+    arena.execute([&] { samples.allocate(width, height, scene.image.samples, materialPasses && slots, records == AovRecords::AsFile,
+                                                options.window.empty()); });
     const auto mirrorOrGlass = [](const SceneObject& o) {
         return o.material.traced() || std::any_of(o.materials.begin(), o.materials.end(), [](const Material& m) { return m.traced(); });
     };
@@ -303,7 +307,7 @@ AovFrame renderAovFrame(const Scene& scene, const TraceScene& traced, const Rend
     const auto addRecord = [&](const std::string& name, std::vector<float>& plane, ChannelFormat format) {
         s.passes.push_back({name, format, PassSource::Plane, &plane, nullptr, LineKind(0)});
     };
-    const auto addHalfRecord = [&](const std::string& name, std::vector<float>& plane, const std::vector<std::uint16_t>& half) {
+    const auto addHalfRecord = [&](const std::string& name, std::vector<float>& plane, const RecordPlane<std::uint16_t>& half) {
         if (samples.halfRecords)
             s.passes.push_back({name, kHalf, PassSource::HalfPlane, nullptr, &half, LineKind(0)});
         else
