@@ -61,16 +61,21 @@ void timed(std::vector<double>& wall, std::vector<double>& cpu, Frame&& frame) {
     cpu.push_back(processCpuSeconds() - before);
 }
 
+// One frame of `scene` on `threads` threads: the render's own seconds (RenderStats::seconds).
+double frameSeconds(const Scene& scene, const TraceScene& traced, int threads, RenderStats* keep = nullptr) {
+    RenderOptions options;
+    options.threads = threads;
+    RenderStats stats;
+    render(scene, traced, options, &stats);
+    if (keep) *keep = stats;
+    return stats.seconds;
+}
+
 // Shadows are the scene's setting; the bench times the same geometry with and without them.
 double renderSeconds(const Scene& scene, const TraceScene& traced, int threads, bool shadows, RenderStats* keep = nullptr) {
     Scene withShadows = scene;
     withShadows.shadows = shadows;
-    RenderOptions options;
-    options.threads = threads;
-    RenderStats stats;
-    render(withShadows, traced, options, &stats);
-    if (keep) *keep = stats;
-    return stats.seconds;
+    return frameSeconds(withShadows, traced, threads, keep);
 }
 
 // The frame with feature lines of every kind at the 2 px, the seed's N.V line left on.
@@ -80,10 +85,7 @@ double linesSeconds(const Scene& scene, const TraceScene& traced, int threads, R
     withLines.lines.width = 2.0f;
     withLines.lines.kinds = kLineAllKinds;
     for (SceneObject& object : withLines.objects) object.lines.reset();
-    RenderOptions options;
-    options.threads = threads;
-    render(withLines, traced, options, keep);
-    return keep->seconds;
+    return frameSeconds(withLines, traced, threads, keep);
 }
 
 // The frame shaded by the general model (the "cel" preset's bands, softness, shadow tint,
@@ -92,11 +94,7 @@ double generalSeconds(const Scene& scene, const TraceScene& traced, int threads)
     Scene general = scene;
     general.toon = presetByName("cel");
     general.toon.featureLines = false;
-    RenderOptions options;
-    options.threads = threads;
-    RenderStats stats;
-    render(general, traced, options, &stats);
-    return stats.seconds;
+    return frameSeconds(general, traced, threads);
 }
 
 // The scene with every material's texture taken away: the same frame, untextured. Null when no
@@ -119,11 +117,7 @@ std::unique_ptr<Scene> untexturedScene(const Scene& scene) {
 double samplesSeconds(const Scene& scene, const TraceScene& traced, int threads, int samples) {
     Scene sampled = scene;
     sampled.image.samples = samples;
-    RenderOptions options;
-    options.threads = threads;
-    RenderStats stats;
-    render(sampled, traced, options, &stats);
-    return stats.seconds;
+    return frameSeconds(sampled, traced, threads);
 }
 
 }  // namespace
