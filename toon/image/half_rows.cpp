@@ -5,6 +5,7 @@
 #include <cstring>
 
 #if defined(__x86_64__) && defined(__GNUC__)
+#include <cpuid.h>
 #include <immintrin.h>
 #define CELRAY_HALF_X86 1
 #endif
@@ -66,12 +67,22 @@ __attribute__((target("avx2,f16c"))) void floatRowF16c(const std::uint16_t* from
 }
 #endif
 
+#if defined(CELRAY_HALF_X86)
+// F16C from CPUID leaf 1 (ECX bit 29): clang's __builtin_cpu_supports does not know "f16c". AVX2
+// is asked of the builtin, which also checks that the system saves the vector registers.
+bool hasF16c() {
+    unsigned eax = 0, ebx = 0, ecx = 0, edx = 0;
+    return __builtin_cpu_supports("avx2") && __get_cpuid(1, &eax, &ebx, &ecx, &edx) && (ecx & bit_F16C) != 0;
+}
+bool hasAvx512Halves() {
+    return hasF16c() && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl");
+}
+#endif
+
 HalfRowFunction pick() {
 #if defined(CELRAY_HALF_X86)
-    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl") &&
-        __builtin_cpu_supports("f16c"))
-        return &halfRowAvx512;
-    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("f16c")) return &halfRowF16c;
+    if (hasAvx512Halves()) return &halfRowAvx512;
+    if (hasF16c()) return &halfRowF16c;
 #endif
     return &halfRowBaseline;
 }
@@ -101,7 +112,7 @@ float floatOfHalf(std::uint16_t h) {
 
 void floatRow(const std::uint16_t* from, std::size_t count, float* to) {
 #if defined(CELRAY_HALF_X86)
-    static const bool f16c = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("f16c");
+    static const bool f16c = hasF16c();
     if (f16c) return floatRowF16c(from, count, to);
 #endif
     floatRowBaseline(from, count, to);
@@ -115,10 +126,8 @@ void halfRow(const float* from, std::size_t count, std::uint16_t* to) {
 std::vector<HalfRowFunction> halfRowVariants() {
     std::vector<HalfRowFunction> variants;
 #if defined(CELRAY_HALF_X86)
-    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl") &&
-        __builtin_cpu_supports("f16c"))
-        variants.push_back(&halfRowAvx512);
-    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("f16c")) variants.push_back(&halfRowF16c);
+    if (hasAvx512Halves()) variants.push_back(&halfRowAvx512);
+    if (hasF16c()) variants.push_back(&halfRowF16c);
 #endif
     variants.push_back(&halfRowBaseline);
     return variants;
